@@ -1,6 +1,13 @@
 pub mod calibration;
+pub mod cycle;
 pub mod error;
 pub mod fusion;
 pub mod inclinometer;
 pub mod robust;
 pub mod rotation;
+pub mod stats;
+pub mod settings;
+pub mod single_cycle;
+
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;

@@ -193,6 +193,10 @@ pub fn robust_estimate(
         Covariance::MSandwich => cov.m_sandwich,
         Covariance::Paper => cov.paper,
     };
+    // The chosen covariance must be positive definite, or the fusion cannot weight the estimate.
+    if d0_deg2.cholesky().is_none() {
+        return Err(CoreError::DegenerateSamples("singular covariance of the estimate".into()));
+    }
     Ok(RobustEstimate {
         estimate_deg: [est.x, est.y],
         n_rejected: p.iter().filter(|&&w| w == 0.0).count(),
@@ -229,7 +233,6 @@ impl Covariances {
         sd: f64,
         opts: &RobustOptions,
     ) -> Result<Self, CoreError> {
-        let singular = || CoreError::DegenerateSamples("singular covariance of the estimate".into());
         let n_eff = p.iter().filter(|&&w| w > 0.0).count() as f64;
         if n_eff < 2.0 {
             return Err(CoreError::DegenerateSamples("fewer than 2 samples keep a weight".into()));
@@ -254,11 +257,11 @@ impl Covariances {
                 b += prior[i] * Matrix2::identity();
             }
         }
-        let paper = atpa.try_inverse().ok_or_else(singular)? * (sd * sd);
+        let nan = Matrix2::from_element(f64::NAN);
+        let paper = atpa.try_inverse().map_or(nan, |m| m * (sd * sd));
         let alt = rr / ((n_eff - 1.0) * sp);
         let sandwich = rr2 * (n_eff / (n_eff - 1.0)) / (sp * sp);
-        let binv = b.try_inverse().ok_or_else(singular)?;
-        let m_sandwich = binv * (rr2 * (n_eff / (n_eff - 1.0))) * binv;
+        let m_sandwich = b.try_inverse().map_or(nan, |binv| binv * (rr2 * (n_eff / (n_eff - 1.0))) * binv);
         Ok(Covariances { paper, alt, sandwich, m_sandwich })
     }
 
@@ -275,6 +278,14 @@ mod tests {
     use super::*;
 
     #[test]
+    fn all_weighted_samples_equal_is_degenerate() {
+        let mut s = vec![[0.5, 0.3]; 10];
+        s.push([0.6, 0.3]);
+        let r = robust_estimate(&s, None, &RobustOptions::default());
+        assert!(matches!(r, Err(CoreError::DegenerateSamples(_))), "{r:?}");
+    }
+
+    #[test]
     fn too_few_and_equal_samples_are_errors() {
         let o = RobustOptions::default();
         assert!(matches!(robust_estimate(&[[0.1, 0.2], [0.1, 0.3]], None, &o), Err(CoreError::DegenerateSamples(_))));
@@ -286,10 +297,10 @@ mod tests {
     #[test]
     fn quantised_samples_with_zero_mad_still_solve() {
         let mut s = vec![[0.5, 0.3]; 10];
-        s.push([0.501, 0.3]);
-        s.push([0.5, 0.299]);
+        s.extend([[0.501, 0.3]; 4]);
+        s.extend([[0.5, 0.301]; 4]);
         let r = robust_estimate(&s, None, &RobustOptions::default()).unwrap();
-        assert!((r.estimate_deg[0] - 0.5).abs() < 2e-4);
+        assert!((r.estimate_deg[0] - (0.5 * 14.0 + 0.501 * 4.0) / 18.0).abs() < 1e-12);
         assert!(r.d0_deg2.iter().all(|v| v.is_finite()));
     }
 }

@@ -46,7 +46,8 @@ pub fn drz(g: f64) -> Matrix3<f64> {
 /// Yaw, pitch and roll of a shield -> project (or level) rotation, radians.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Attitude {
-    /// Azimuth of the shield axis from north towards east, in `[0, 2π)`.
+    /// Azimuth of the shield axis from north towards east, `atan2` range `(-π, π]`
+    /// (files print it in `[0°, 360°)`, see [`Attitude::yaw_0_360_deg`]).
     pub yaw: f64,
     /// Head up positive.
     pub pitch: f64,
@@ -60,14 +61,14 @@ impl Attitude {
     pub fn from_rotation(r: &Matrix3<f64>) -> Self {
         let pitch = r[(2, 0)].clamp(-1.0, 1.0).asin();
         let roll = r[(2, 1)].atan2(r[(2, 2)]);
-        let mut yaw = r[(1, 0)].atan2(r[(0, 0)]);
-        if yaw < 0.0 {
-            yaw += std::f64::consts::TAU;
-        }
-        if yaw >= std::f64::consts::TAU {
-            yaw -= std::f64::consts::TAU;
-        }
+        let yaw = r[(1, 0)].atan2(r[(0, 0)]);
         Attitude { yaw, pitch, roll }
+    }
+
+    /// Yaw in degrees in `[0, 360)`, as the results files print it.
+    pub fn yaw_0_360_deg(&self) -> f64 {
+        let d = self.yaw.to_degrees().rem_euclid(360.0);
+        if d >= 360.0 { 0.0 } else { d }
     }
 
     /// The rotation `Rz(yaw) Ry(-pitch) Rx(roll)`.
@@ -99,7 +100,8 @@ mod tests {
         for &yaw in &[0.1, 1.7, 3.3, 5.9] {
             let a = Attitude { yaw, pitch: 0.05, roll: -0.08 };
             let b = Attitude::from_rotation(&a.rotation());
-            assert!((a.yaw - b.yaw).abs() < 1e-14);
+            assert!((a.yaw_0_360_deg() - b.yaw_0_360_deg()).abs() < 1e-12);
+            assert!((0.0..360.0).contains(&b.yaw_0_360_deg()));
             assert!((a.pitch - b.pitch).abs() < 1e-14);
             assert!((a.roll - b.roll).abs() < 1e-14);
         }

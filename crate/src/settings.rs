@@ -1,0 +1,92 @@
+//! The option objects shared by the project file and the single-cycle JSON (formats.md
+//! "Project file"): `inclinometer` and `outliers`. Every field is optional and takes the
+//! formats.md default; unknown keys are an error.
+
+use crate::cycle::{CycleOptions, OutlierOptions};
+use crate::error::CoreError;
+use crate::robust::{Covariance, RobustOptions, Start};
+use serde::{Deserialize, Serialize};
+
+/// `"inclinometer": {"k0", "k1", "start", "covariance", "min_samples"}`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct InclinometerSettings {
+    pub k0: f64,
+    pub k1: f64,
+    pub start: StartName,
+    pub covariance: CovarianceName,
+    pub min_samples: usize,
+}
+
+impl Default for InclinometerSettings {
+    fn default() -> Self {
+        InclinometerSettings { k0: 1.5, k1: 3.0, start: StartName::Median, covariance: CovarianceName::MSandwich, min_samples: 5 }
+    }
+}
+
+/// `"start"`: `"median"` (default) or `"mean"` (paper).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum StartName {
+    Median,
+    Mean,
+}
+
+/// `"covariance"`: `"m-sandwich"` (default) or `"paper"` (eq. 11).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CovarianceName {
+    MSandwich,
+    Paper,
+}
+
+/// `"outliers": {"alpha", "exclude"}`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OutlierSettings {
+    pub alpha: f64,
+    pub exclude: bool,
+}
+
+impl Default for OutlierSettings {
+    fn default() -> Self {
+        OutlierSettings { alpha: 0.001, exclude: true }
+    }
+}
+
+impl InclinometerSettings {
+    /// Checks ranges and converts to the core's options.
+    pub fn to_options(&self) -> Result<RobustOptions, CoreError> {
+        if !(self.k0.is_finite() && self.k0 > 0.0 && self.k1.is_finite() && self.k1 > self.k0) {
+            return Err(CoreError::InvalidInput(format!(
+                "inclinometer.k0 and k1 must satisfy 0 < k0 < k1 (got {} and {})",
+                self.k0, self.k1
+            )));
+        }
+        Ok(RobustOptions {
+            k0: self.k0,
+            k1: self.k1,
+            start: match self.start {
+                StartName::Median => Start::Median,
+                StartName::Mean => Start::Mean,
+            },
+            covariance: match self.covariance {
+                CovarianceName::MSandwich => Covariance::MSandwich,
+                CovarianceName::Paper => Covariance::Paper,
+            },
+            ..RobustOptions::default()
+        })
+    }
+}
+
+/// Builds the cycle options from the two setting objects.
+pub fn cycle_options(incl: &InclinometerSettings, out: &OutlierSettings) -> Result<CycleOptions, CoreError> {
+    if !(out.alpha > 0.0 && out.alpha < 1.0) {
+        return Err(CoreError::InvalidInput(format!("outliers.alpha must be in (0, 1) (got {})", out.alpha)));
+    }
+    Ok(CycleOptions {
+        robust: incl.to_options()?,
+        min_samples: incl.min_samples,
+        outliers: OutlierOptions { alpha: out.alpha, exclude: out.exclude },
+    })
+}
