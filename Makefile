@@ -1,0 +1,60 @@
+# ShieldPose build and test entry points. Every recipe installs what it needs, idempotently.
+SHELL := /bin/bash
+.SHELLFLAGS := -euo pipefail -c
+.DEFAULT_GOAL := help
+
+CARGO ?= cargo
+export NO_COLOR := 1
+# Version of the wasm-bindgen crate in Cargo.lock: the CLI must be exactly this version.
+WASM_BINDGEN_VERSION = $(shell awk '/^name = "wasm-bindgen"$$/ {getline; gsub(/version = |"/, ""); print; exit}' Cargo.lock)
+WASM_TARGET := wasm32-unknown-unknown
+WASM_OUT := target/$(WASM_TARGET)/wasm/shieldpose.wasm
+
+.PHONY: help setup setup-rust test test-rust test-wasm bench wasm wasm-node build serve
+
+help:
+	@echo "make serve   build the app and serve it on http://127.0.0.1:8080/"
+	@echo "make test    run every test suite (installs what is missing)"
+	@echo "make setup   install the toolchain pieces (wasm target, wasm-bindgen CLI, npm, chromium)"
+	@echo "make bench   criterion benchmarks and the wasm benchmark under Node"
+
+Cargo.lock:
+	$(CARGO) generate-lockfile
+
+## Rust side: wasm target and the wasm-bindgen CLI of exactly the locked version.
+setup-rust: Cargo.lock
+	@rustup target list --installed | grep -qx $(WASM_TARGET) || rustup target add $(WASM_TARGET)
+	@if [ "$$(wasm-bindgen --version 2>/dev/null | awk '{print $$2}')" != "$(WASM_BINDGEN_VERSION)" ]; then \
+	  echo "installing wasm-bindgen-cli $(WASM_BINDGEN_VERSION) (about 4 min)"; \
+	  $(CARGO) install wasm-bindgen-cli --version $(WASM_BINDGEN_VERSION) --force; \
+	fi
+
+setup: setup-rust $(if $(wildcard web/web.mk),web-setup)
+
+## The wasm module for the browser (web/pkg) and for Node (target/wasm-node).
+wasm: setup-rust
+	$(CARGO) build --lib --profile wasm --target $(WASM_TARGET) --no-default-features -p shieldpose
+	wasm-bindgen --target web --out-dir web/pkg $(WASM_OUT)
+	@if [ -x web/node_modules/.bin/wasm-opt ]; then \
+	  web/node_modules/.bin/wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals \
+	    web/pkg/shieldpose_bg.wasm -o web/pkg/shieldpose_bg.wasm; fi
+
+wasm-node: setup-rust
+	$(CARGO) build --lib --profile wasm --target $(WASM_TARGET) --no-default-features -p shieldpose
+	wasm-bindgen --target nodejs --out-dir target/wasm-node $(WASM_OUT)
+
+test-rust:
+	$(CARGO) test --workspace
+
+test-wasm: setup-rust wasm-node
+	$(CARGO) test -p shieldpose --target $(WASM_TARGET) --no-default-features --test wasm
+	$(CARGO) build --release -p shieldpose --bin shieldpose
+	node --test tests/wasm_native.test.mjs
+
+test: setup-rust test-rust test-wasm $(if $(wildcard web/web.mk),web-test)
+
+bench: wasm-node
+	$(CARGO) bench -p shieldpose
+	node tests/bench_wasm.mjs
+
+-include web/web.mk
