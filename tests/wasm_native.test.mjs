@@ -3,7 +3,9 @@
 // error for bad input. Native and wasm use different libm implementations of sin/cos, so tiny
 // quantities that are differences of large ones (residuals of a few µm, computed from
 // coordinates of tens of metres in the local origin) get an absolute floor of 1e-15 (~10 ulp of
-// those coordinates) besides the 1e-12 relative bound.
+// those coordinates) besides the 1e-12 relative bound; the statistics computed from those
+// residuals (w-tests, omega, sigma0²) inherit their relative error (~1e-9 for a 0.3 µm residual)
+// and are compared to 1e-9.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync, spawnSync } from 'node:child_process';
@@ -21,7 +23,9 @@ const wasm = createRequire(import.meta.url)(join(root, 'target', 'wasm-node', 's
 function agree(path, a, b) {
   if (typeof a === 'number' && typeof b === 'number') {
     const scale = Math.max(Math.abs(a), Math.abs(b), 1e-300);
-    assert.ok(Math.abs(a - b) <= Math.max(1e-12 * scale, 1e-15), `${path}: ${a} vs ${b}`);
+    const fromResiduals = /\.(w_test|omega|sigma0_sq)\b/.test(path);
+    const tol = fromResiduals ? 1e-9 * Math.max(scale, 1) : Math.max(1e-12 * scale, 1e-15);
+    assert.ok(Math.abs(a - b) <= tol, `${path}: ${a} vs ${b}`);
   } else if (Array.isArray(a)) {
     assert.equal(a.length, b.length, path);
     a.forEach((x, i) => agree(`${path}[${i}]`, x, b[i]));
