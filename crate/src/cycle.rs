@@ -137,7 +137,7 @@ pub struct CycleSolution {
     pub inclinometer: Option<InclinometerEstimate>,
     /// Why the inclinometer was not used (prisms-only cycles).
     pub inclinometer_unusable: Option<CoreError>,
-    /// The robust estimate even when it was not usable for fusion.
+    /// The w-test's critical value `c`.
     pub critical_value: f64,
     /// Observations of the final solution with |w| > c.
     pub flagged: usize,
@@ -194,10 +194,7 @@ pub fn solve_cycle(
     let needed = if prior.is_some() { 2 } else { 3 };
     if prisms.len() < needed {
         return Err(match &unusable {
-            Some(why) => CoreError::InvalidInput(format!(
-                "{} prism(s) and no usable inclinometer samples ({why})",
-                prisms.len()
-            )),
+            Some(why) => CoreError::NoUsableInclinometer { prisms: prisms.len(), why: why.to_string() },
             None => CoreError::TooFewPrisms { found: prisms.len(), needed },
         });
     }

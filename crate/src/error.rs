@@ -34,6 +34,9 @@ pub enum CoreError {
     /// Robust estimate of the inclinometer samples is impossible.
     #[error("degenerate inclinometer samples: {0}")]
     DegenerateSamples(String),
+    /// Too few prisms for a solve from prisms alone, and the inclinometer is not usable.
+    #[error("{prisms} prism(s) and no usable inclinometer samples ({why})")]
+    NoUsableInclinometer { prisms: usize, why: String },
     /// A covariance matrix is not symmetric positive definite.
     #[error("covariance matrix {0} is not positive definite")]
     NotPositiveDefinite(String),
