@@ -104,22 +104,30 @@ fn weighted_mean(x: &[[f64; 2]], p: &[f64]) -> Option<Vector2<f64>> {
     (sp > 0.0).then(|| s / sp)
 }
 
+/// Median by selection (linear time); the mean of the two middle values for even counts.
 fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
     let n = v.len();
+    let (left, mid, _) = v.select_nth_unstable_by(n / 2, f64::total_cmp);
+    let mid = *mid;
     if n % 2 == 1 {
-        v[n / 2]
+        mid
     } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
+        let below = left.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        0.5 * (below + mid)
     }
 }
 
+fn dist2(x: &[f64; 2], est: &Vector2<f64>) -> f64 {
+    let (a, b) = (x[0] - est.x, x[1] - est.y);
+    a * a + b * b
+}
+
 fn dist(x: &[f64; 2], est: &Vector2<f64>) -> f64 {
-    (x[0] - est.x).hypot(x[1] - est.y)
+    dist2(x, est).sqrt()
 }
 
 fn sigma_d(x: &[[f64; 2]], p: &[f64], est: &Vector2<f64>) -> f64 {
-    let s: f64 = x.iter().zip(p).map(|(xi, &pi)| pi * dist(xi, est).powi(2)).sum();
+    let s: f64 = x.iter().zip(p).map(|(xi, &pi)| pi * dist2(xi, est)).sum();
     (s / (x.len() as f64 - 1.0)).sqrt()
 }
 
@@ -166,16 +174,36 @@ pub fn robust_estimate(
         first_scale = Some(if s > 0.0 { s } else { sigma_d(samples, &p, &est) });
     }
     let (mut iterations, mut converged) = (0, false);
+    let mut d2 = vec![0.0; n];
     while iterations < opts.max_iter {
         iterations += 1;
-        let sd = first_scale.take().unwrap_or_else(|| sigma_d(samples, &p, &est));
+        for (di, xi) in d2.iter_mut().zip(samples) {
+            *di = dist2(xi, &est);
+        }
+        let sd = first_scale
+            .take()
+            .unwrap_or_else(|| (d2.iter().zip(&p).map(|(d, w)| w * d).sum::<f64>() / (n as f64 - 1.0)).sqrt());
         if !(sd > 0.0) {
             return Err(CoreError::DegenerateSamples("zero spread of the weighted samples".into()));
         }
-        for ((pi, qi), xi) in p.iter_mut().zip(&prior).zip(samples) {
-            *pi = qi * weight_factor(dist(xi, &est) / sd, opts.k0, opts.k1);
+        // Eq. (10) on squared distances: the square root is only needed between k0 and k1.
+        let (lo, hi) = ((opts.k0 * sd).powi(2), (opts.k1 * sd).powi(2));
+        let (mut sum, mut sum_p) = (Vector2::zeros(), 0.0);
+        for (((pi, qi), di), xi) in p.iter_mut().zip(&prior).zip(&d2).zip(samples) {
+            *pi = if *di < lo {
+                *qi
+            } else if *di < hi {
+                qi * weight_factor(di.sqrt() / sd, opts.k0, opts.k1)
+            } else {
+                0.0
+            };
+            sum += *pi * Vector2::new(xi[0], xi[1]);
+            sum_p += *pi;
         }
-        let new = weighted_mean(samples, &p).ok_or_else(degenerate)?;
+        if !(sum_p > 0.0) {
+            return Err(degenerate());
+        }
+        let new = sum / sum_p;
         let step = (new - est).amax();
         est = new;
         if step < opts.tol_deg {

@@ -231,6 +231,16 @@ pub struct PrismResidualJson {
 
 /// Solves a single-cycle input.
 pub fn solve(input: &CycleInputJson) -> Result<CycleResultJson, CoreError> {
+    let model = input.model;
+    solve_with_setup(input).map(|(setup, sol)| to_json(&setup, &sol, model))
+}
+
+/// Solves a single-cycle input and returns the core's solution (no JSON shaping).
+pub fn solve_core(input: &CycleInputJson) -> Result<CycleSolution, CoreError> {
+    solve_with_setup(input).map(|(_, sol)| sol)
+}
+
+fn solve_with_setup(input: &CycleInputJson) -> Result<(Setup, CycleSolution), CoreError> {
     let model = Model::from_number(input.model)
         .ok_or_else(|| CoreError::InvalidInput(format!("model must be 1 or 2, not {}", input.model)))?;
     let setup = Setup::new(&input.calibration.to_calibration(), model)?;
@@ -263,7 +273,7 @@ pub fn solve(input: &CycleInputJson) -> Result<CycleResultJson, CoreError> {
         None => InclinometerInput::Samples(&[]),
     };
     let sol = solve_cycle(&setup, &obs, incl, &opts)?;
-    Ok(to_json(&setup, &sol, input.model))
+    Ok((setup, sol))
 }
 
 /// Parses and solves a JSON text (the CLI's path).
