@@ -1,5 +1,6 @@
 pub mod calibration;
 pub mod cycle;
+pub mod design_axis;
 pub mod error;
 pub mod fusion;
 pub mod inclinometer;
