@@ -5,7 +5,7 @@
 //! element lengths and radii, chained from the first element's `Start`; the `Start`/`End`
 //! points written in the file are checked against it (a gap over 1 mm is an error).
 
-use super::alignment::{curvature, Alignment, AlignmentBuilder, AlignmentError, Element, ElementKind};
+use super::alignment::{curvature, normalize_azimuth, Alignment, AlignmentBuilder, AlignmentError, Element, ElementKind};
 use super::profile::{Profile, ProfileError, Pvi, VerticalCurve};
 use super::DesignAxisError;
 use roxmltree::{Document, Node};
@@ -346,7 +346,7 @@ fn read_geometry(cx: &Ctx, geom: Node, sta_start: f64) -> Result<Alignment, Desi
                     ElementKind::Spiral => Element::spiral([0.0, 0.0], 0.0, length, k0, k1),
                 };
                 let q = local.position(length);
-                let az = (en[1] - s[1]).atan2(en[0] - s[0]) - q[1].atan2(q[0]);
+                let az = normalize_azimuth((en[1] - s[1]).atan2(en[0] - s[0]) - q[1].atan2(q[0]));
                 builder.insert(AlignmentBuilder::new(sta_start, s, az))
             }
         };

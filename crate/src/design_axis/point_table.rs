@@ -110,23 +110,40 @@ impl PointTable {
             .max_by_key(|&(d, n)| (n, d == b','))
             .map_or(b',', |(d, n)| if n == 0 { b',' } else { d });
         let comma = delim != b',';
+        // Comment lines are blanked (keeping their line ends) so that the reader's line
+        // numbers stay physical.
+        let cleaned: String = text
+            .split_inclusive('\n')
+            .map(|l| if l.trim_start().starts_with('#') { if l.ends_with('\n') { "\n" } else { "" } } else { l })
+            .collect();
         let mut reader = csv::ReaderBuilder::new()
             .has_headers(false)
             .delimiter(delim)
             .flexible(true)
             .trim(csv::Trim::All)
-            .comment(Some(b'#'))
-            .from_reader(text.as_bytes());
+            .from_reader(cleaned.as_bytes());
+        // Physical line of a byte offset (the reader's own line count skips blank lines).
+        let starts: Vec<usize> = std::iter::once(0)
+            .chain(cleaned.match_indices('\n').map(|(i, _)| i + 1))
+            .collect();
+        // The reader reports the end of the previous record: skip the line ends after it.
+        let line_at = |byte: u64| {
+            let mut b = byte as usize;
+            while matches!(cleaned.as_bytes().get(b), Some(b'\n' | b'\r')) {
+                b += 1;
+            }
+            starts.partition_point(|&s| s <= b).max(1)
+        };
         let mut cols: Option<([usize; 4], Vec<String>)> = None;
         let mut rows = Vec::new();
         let mut lines = Vec::new();
         let mut last_line = 1;
         for rec in reader.records() {
             let rec = rec.map_err(|e| {
-                let line = e.position().map_or(last_line, |p| p.line() as usize);
+                let line = e.position().map_or(last_line, |p| line_at(p.byte()));
                 err(line, PointTableError::Csv(e.to_string()))
             })?;
-            let line = rec.position().map_or(last_line, |p| p.line() as usize);
+            let line = rec.position().map_or(last_line, |p| line_at(p.byte()));
             last_line = line;
             if rec.iter().all(|f| f.is_empty()) {
                 continue;
