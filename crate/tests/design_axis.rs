@@ -499,3 +499,88 @@ fn polyline_vertex_outside_of_a_bend() {
     assert!((r.hdev_m + 2f64.sqrt()).abs() < 1e-12, "outside of a right bend is left: {}", r.hdev_m);
     assert!(r.vdev_m.abs() < 1e-12);
 }
+
+#[test]
+fn projection_on_lines_and_arcs_matches_closed_forms() {
+    let prof = Profile::new(vec![Pvi::new(0.0, 10.0), Pvi::new(1000.0, 20.0)]).unwrap();
+    // Line heading 30° from (100, 200).
+    let line = AlignmentBuilder::new(0.0, [100.0, 200.0], 30f64.to_radians()).line(500.0).build().unwrap();
+    for p in [[150.0, 260.0, 11.0], [400.0, 300.0, 9.0], [120.0, 180.0, 10.0]] {
+        let (t, n) = frame(30f64.to_radians());
+        let (dx, dy) = (p[0] - 100.0, p[1] - 200.0);
+        let (s, h) = (dx * t[0] + dy * t[1], dx * n[0] + dy * n[1]);
+        let r = project(&line, &prof, p).unwrap();
+        assert!((r.chainage - s).abs() < 1e-9 && (r.hdev_m - h).abs() < 1e-9);
+        assert!((r.vdev_m - (p[2] - 10.0 - 0.01 * s)).abs() < 1e-9);
+    }
+    // Right arc R 250 heading north from the origin: centre (0, 250).
+    let right = AlignmentBuilder::new(0.0, [0.0, 0.0], 0.0).arc(300.0, 1.0 / 250.0).build().unwrap();
+    // Left arc R 250 heading east: centre at (250, 0) left of +Y... n(90°) = (-1, 0), so the
+    // centre is start − R·n = (250, 0).
+    let left = AlignmentBuilder::new(0.0, [0.0, 0.0], PI / 2.0).arc(300.0, -1.0 / 250.0).build().unwrap();
+    for p in [[100.0f64, 40.0, 0.0], [200.0, 200.0, 0.0], [10.0, 249.0, 0.0], [248.0, 500.0, 0.0], [30.0, 5.0, 0.0]] {
+        let (cx, cy) = (0.0f64, 250.0f64);
+        let th = (p[0] - cx).atan2(-(p[1] - cy));
+        let d = (p[0] - cx).hypot(p[1] - cy);
+        if let Some(r) = project(&right, &prof, p) {
+            assert!((r.chainage - 250.0 * th).abs() < 1e-9, "right {p:?}: {} vs {}", r.chainage, 250.0 * th);
+            assert!((r.hdev_m - (250.0 - d)).abs() < 1e-9);
+        } else {
+            assert!(!(0.0..=1.2).contains(&th), "right {p:?} {th}");
+        }
+        let (cx, cy) = (250.0f64, 0.0f64);
+        let az = (-(p[0] - cx)).atan2(p[1] - cy);
+        let d = (p[0] - cx).hypot(p[1] - cy);
+        let s = (PI / 2.0 - az) * 250.0;
+        if let Some(r) = project(&left, &prof, p) {
+            assert!((r.chainage - s).abs() < 1e-9, "left {p:?}: {} vs {s}", r.chainage);
+            assert!((r.hdev_m - (d - 250.0)).abs() < 1e-9);
+        } else {
+            assert!(!(0.0..=300.0).contains(&s), "left {p:?} {s}");
+        }
+    }
+}
+
+#[test]
+fn long_winding_alignment_round_trip() {
+    // 400 elements over ~40 km: spiral–arc–spiral–line groups with radii 250..2000 m,
+    // alternating turns.
+    let mut b = AlignmentBuilder::new(10_000.0, [5_000_000.0, 600_000.0], 1.0);
+    for i in 0..100 {
+        let r = 250.0 + (i * 173 % 1750) as f64;
+        let k = if i % 2 == 0 { 1.0 / r } else { -1.0 / r };
+        b = b.spiral(40.0, 0.0, k).arc(20.0 + (i * 37 % 150) as f64, k).spiral(40.0, k, 0.0).line(10.0 + (i * 53 % 300) as f64);
+    }
+    let al = b.build().unwrap();
+    assert_eq!(al.elements().len(), 400);
+    let prof = Profile::new(vec![Pvi::new(10_000.0, -30.0), Pvi::new(al.end_station() + 1.0, -10.0)]).unwrap();
+    let mut n = 0;
+    let mut c = al.start_station() + 0.01;
+    while c < al.end_station() {
+        for h in [-2.0, 0.8, 2.0] {
+            let p = offset_point(&al, &prof, c, h, 0.05);
+            let r = project(&al, &prof, p).unwrap();
+            assert!((r.chainage - c).abs() < 1e-9 && (r.hdev_m - h).abs() < 1e-9 && (r.vdev_m - 0.05).abs() < 1e-9, "{c} {h}: {r:?}");
+            n += 1;
+        }
+        c += 17.3;
+    }
+    assert!(n > 5000);
+}
+
+#[test]
+fn auto_detection_and_bom() {
+    let xml = format!("\u{feff}{}", read(&format!("{SHARED}axis.xml")));
+    let axis = DesignAxis::parse(xml.as_bytes(), "axis.xml", None).unwrap();
+    assert!(matches!(axis, DesignAxis::Elements(_)));
+    assert_eq!((axis.start_chainage(), axis.end_chainage()), (2000.0, 2270.0));
+    let table = DesignAxis::parse(read(&format!("{SHARED}axis.csv")).as_bytes(), "axis.csv", None).unwrap();
+    assert!(matches!(table, DesignAxis::Table(_)));
+    assert_eq!((table.start_chainage(), table.end_chainage()), (2000.0, 2270.0));
+    // Table rows lie on the elements (to the 9 printed decimals).
+    let DesignAxis::Table(t) = &table else { unreachable!() };
+    for r in t.rows() {
+        let (x, y, z, _, _) = axis.evaluate(r[0]);
+        assert!((x - r[1]).abs() < 2e-9 && (y - r[2]).abs() < 2e-9 && (z - r[3]).abs() < 2e-9, "{}", r[0]);
+    }
+}

@@ -149,20 +149,23 @@ impl Element {
     /// Plan position at distance `s` from the element start (the formula continues past the
     /// ends).
     pub fn position(&self, s: f64) -> [f64; 2] {
-        let [x0, y0] = self.start;
+        let [dx, dy] = self.offset(s);
+        [self.start[0] + dx, self.start[1] + dy]
+    }
+
+    /// Position relative to the start point (keeps full precision far from the origin).
+    pub fn offset(&self, s: f64) -> [f64; 2] {
         match self.kind {
-            ElementKind::Line => {
-                [x0 + s * self.azimuth.cos(), y0 + s * self.azimuth.sin()]
-            }
+            ElementKind::Line => [s * self.azimuth.cos(), s * self.azimuth.sin()],
             ElementKind::Arc => {
                 let half = 0.5 * self.k_start * s;
                 let chord = s * sinc(half);
                 let dir = self.azimuth + half;
-                [x0 + chord * dir.cos(), y0 + chord * dir.sin()]
+                [chord * dir.cos(), chord * dir.sin()]
             }
             ElementKind::Spiral => {
                 let (dx, dy) = self.integrate_heading(s);
-                [x0 + dx, y0 + dy]
+                [dx, dy]
             }
         }
     }
@@ -235,6 +238,8 @@ pub struct Alignment {
     elements: Vec<Element>,
     /// Distance along the alignment at each element start (plus the total at the end).
     offsets: Vec<f64>,
+    /// Middle point of each element (every point of it lies within length/2 of it).
+    mids: Vec<[f64; 2]>,
 }
 
 /// Builds an alignment element by element, each one starting where the previous one ends
@@ -323,7 +328,8 @@ impl Alignment {
             total += e.length;
         }
         offsets.push(total);
-        Ok(Alignment { sta_start, elements, offsets })
+        let mids = elements.iter().map(|e| e.position(0.5 * e.length)).collect();
+        Ok(Alignment { sta_start, elements, offsets, mids })
     }
 
     /// The elements in order.
@@ -390,7 +396,7 @@ impl Alignment {
             .iter()
             .enumerate()
             .map(|(i, e)| {
-                let m = e.position(0.5 * e.length);
+                let m = self.mids[i];
                 let d = (p[0] - m[0]).hypot(p[1] - m[1]);
                 ((d - 0.5 * e.length).max(0.0), i)
             })
@@ -412,10 +418,11 @@ impl Alignment {
         let (_, i, s) = best?;
         let pt = self.point_on(i, s);
         let (t, n) = frame(pt.azimuth);
-        let (dx, dy) = (p[0] - pt.x, p[1] - pt.y);
+        let e = &self.elements[i];
+        let q = e.offset(s);
+        let (dx, dy) = ((p[0] - e.start[0]) - q[0], (p[1] - e.start[1]) - q[1]);
         let along = dx * t[0] + dy * t[1];
         let last = self.elements.len() - 1;
-        let e = &self.elements[i];
         if (i == 0 && s <= 0.0 && along < -1e-9) || (i == last && s >= e.length && along > 1e-9) {
             return None;
         }
@@ -432,9 +439,9 @@ pub fn frame(az: f64) -> ([f64; 2], [f64; 2]) {
 /// Along-tangent component of (position − p), whose zero is a foot of the perpendicular, and
 /// the squared distance.
 fn foot_fn(e: &Element, s: f64, p: [f64; 2]) -> (f64, f64, f64) {
-    let q = e.position(s);
+    let q = e.offset(s);
     let (t, n) = frame(e.azimuth_at(s));
-    let (dx, dy) = (q[0] - p[0], q[1] - p[1]);
+    let (dx, dy) = ((e.start[0] - p[0]) + q[0], (e.start[1] - p[1]) + q[1]);
     let g = dx * t[0] + dy * t[1];
     let h = -(dx * n[0] + dy * n[1]);
     // d g / d s = 1 - k h
@@ -448,9 +455,10 @@ fn closest_on_element(e: &Element, p: [f64; 2]) -> (f64, f64) {
     let step = e.length / n as f64;
     let mut jbest = 0;
     let mut fbest = f64::INFINITY;
+    let (bx, by) = (e.start[0] - p[0], e.start[1] - p[1]);
     for j in 0..=n {
-        let q = e.position(j as f64 * step);
-        let f = (q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2);
+        let q = e.offset(j as f64 * step);
+        let f = (bx + q[0]).powi(2) + (by + q[1]).powi(2);
         if f < fbest {
             fbest = f;
             jbest = j;

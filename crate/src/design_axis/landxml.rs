@@ -264,7 +264,7 @@ pub fn parse_landxml(
 fn read_geometry(cx: &Ctx, geom: Node, sta_start: f64) -> Result<Alignment, DesignAxisError> {
     let mut builder: Option<AlignmentBuilder> = None;
     let mut station = sta_start;
-    for e in geom.children().filter(|n| n.is_element()) {
+    for e in geom.children().filter(|n| n.is_element() && name(*n) != "Feature") {
         let tag = name(e);
         let start = cx.point(e, "Start")?;
         let end = cx.point(e, "End")?;

@@ -275,4 +275,73 @@ mod tests {
         }
         assert!((prof.grade(2140.0) - (g1 + g2) / 2.0).abs() < 1e-14);
     }
+
+    /// Circle through offset-line intersection (independent of the tangent-length formulas).
+    fn circle_truth(sp: f64, zp: f64, g1: f64, g2: f64, r: f64) -> (f64, f64) {
+        let sgn = if g2 > g1 { 1.0 } else { -1.0 };
+        let (q1, q2) = ((1.0 + g1 * g1).sqrt(), (1.0 + g2 * g2).sqrt());
+        let sc = sp + sgn * r * (q2 - q1) / (g1 - g2);
+        (sc, zp + g1 * (sc - sp) + sgn * r * q1)
+    }
+
+    #[test]
+    fn circular_crest_and_sag_are_tangent_circles() {
+        for (z1, radius) in [(53.0, -2500.0), (47.0, 2500.0), (51.0, 800.0)] {
+            let (g1, g2) = ((50.0 - 48.0) / 100.0, (z1 - 50.0) / 100.0);
+            let mut c = Pvi::new(100.0, 50.0);
+            c.curve = VerticalCurve::Circle { radius: Some(radius), length: None };
+            let prof = Profile::new(vec![Pvi::new(0.0, 48.0), c, Pvi::new(200.0, z1)]).unwrap();
+            let r: f64 = radius.abs();
+            let (sc, zc) = circle_truth(100.0, 50.0, g1, g2, r);
+            let t1 = ((sc - 100.0) + g1 * (zc - 50.0)) / (1.0 + g1 * g1) + 100.0;
+            let t2 = ((sc - 100.0) + g2 * (zc - 50.0)) / (1.0 + g2 * g2) + 100.0;
+            assert!(t1 > 0.0 && t2 < 200.0 && t1 < 100.0 && t2 > 100.0);
+            let n = 40;
+            for i in 0..=n {
+                let s = t1 + (t2 - t1) * i as f64 / n as f64;
+                let (z, g) = prof.at(s);
+                assert!(((s - sc).hypot(z - zc) - r).abs() < 1e-9, "on the circle at {s}");
+                // Tangent to the circle: grade ⟂ radius.
+                assert!(((s - sc) + g * (z - zc)).abs() < 1e-9);
+                // Crest (g2 < g1) lies below both grade lines, sag above.
+                let line = (50.0 + g1 * (s - 100.0)).min(50.0 + g2 * (s - 100.0));
+                let line_max = (50.0 + g1 * (s - 100.0)).max(50.0 + g2 * (s - 100.0));
+                if g2 < g1 { assert!(z <= line + 1e-12) } else { assert!(z >= line_max - 1e-12) }
+            }
+            // Outside the curve: the grade lines.
+            assert!((prof.elevation(t1 - 1.0) - (50.0 + g1 * (t1 - 101.0))).abs() < 1e-12);
+            assert!((prof.elevation(t2 + 1.0) - (50.0 + g2 * (t2 - 99.0))).abs() < 1e-12);
+            // The length given consistently is accepted; a wrong one is refused.
+            let mut c2 = c;
+            c2.curve = VerticalCurve::Circle { radius: Some(radius), length: Some(t2 - t1) };
+            assert!(Profile::new(vec![Pvi::new(0.0, 48.0), c2, Pvi::new(200.0, z1)]).is_ok());
+            c2.curve = VerticalCurve::Circle { radius: Some(radius), length: Some(t2 - t1 + 0.05) };
+            assert!(matches!(
+                Profile::new(vec![Pvi::new(0.0, 48.0), c2, Pvi::new(200.0, z1)]),
+                Err(ProfileError::LengthMismatch { index: 1, .. })
+            ));
+            // Radius from the length alone.
+            c2.curve = VerticalCurve::Circle { radius: None, length: Some(t2 - t1) };
+            let p2 = Profile::new(vec![Pvi::new(0.0, 48.0), c2, Pvi::new(200.0, z1)]).unwrap();
+            assert!((p2.elevation(100.0) - prof.elevation(100.0)).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn invalid_profiles_are_refused() {
+        let mut big = Pvi::new(100.0, 50.0);
+        big.curve = VerticalCurve::Parabola { length: 250.0 };
+        assert_eq!(
+            Profile::new(vec![Pvi::new(0.0, 48.0), big, Pvi::new(200.0, 49.0)]),
+            Err(ProfileError::Overlap { index: 1 })
+        );
+        assert_eq!(
+            Profile::new(vec![Pvi::new(0.0, 48.0), Pvi::new(0.0, 49.0)]),
+            Err(ProfileError::NotIncreasing { index: 1, station: 0.0 })
+        );
+        assert_eq!(Profile::new(vec![Pvi::new(0.0, 48.0)]), Err(ProfileError::TooFewPvis(1)));
+        let mut end = Pvi::new(200.0, 49.0);
+        end.curve = VerticalCurve::Parabola { length: 10.0 };
+        assert_eq!(Profile::new(vec![Pvi::new(0.0, 48.0), end]), Err(ProfileError::CurveAtEnd { index: 1 }));
+    }
 }
