@@ -5,11 +5,15 @@ use shieldpose::design_axis::alignment::frame;
 use shieldpose::design_axis::*;
 use std::f64::consts::PI;
 
-const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/drives/design_axis/");
+const SHARED: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../shared/drives/design_axis/"
+);
 const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/axis/");
 
 fn read(path: &str) -> String {
-    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("cannot read {path}: {e} (is shared/ present?)"))
+    std::fs::read_to_string(path)
+        .unwrap_or_else(|e| panic!("cannot read {path}: {e} (is shared/ present?)"))
 }
 
 fn shared_xml() -> LandXmlAxis {
@@ -30,13 +34,23 @@ fn spirals() -> LandXmlAxis {
 /// A simple comma CSV as rows of named fields.
 fn csv_rows(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
     let mut lines = text.lines();
-    let head: Vec<String> = lines.next().unwrap().split(',').map(|s| s.to_string()).collect();
-    let rows = lines.filter(|l| !l.is_empty()).map(|l| l.split(',').map(|s| s.to_string()).collect()).collect();
+    let head: Vec<String> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|s| s.to_string())
+        .collect();
+    let rows = lines
+        .filter(|l| !l.is_empty())
+        .map(|l| l.split(',').map(|s| s.to_string()).collect())
+        .collect();
     (head, rows)
 }
 
 fn col(head: &[String], name: &str) -> usize {
-    head.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name}"))
+    head.iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name}"))
 }
 
 /// Point at `chainage` offset by `h` to the right and `v` up.
@@ -48,7 +62,18 @@ fn offset_point(al: &Alignment, prof: &Profile, c: f64, h: f64, v: f64) -> [f64;
 
 /// Adaptive Simpson of f on [a, b].
 fn adaptive_simpson(f: &dyn Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 {
-    fn rec(f: &dyn Fn(f64) -> f64, a: f64, b: f64, fa: f64, fm: f64, fb: f64, whole: f64, tol: f64, depth: u32) -> f64 {
+    #[allow(clippy::too_many_arguments)]
+    fn rec(
+        f: &dyn Fn(f64) -> f64,
+        a: f64,
+        b: f64,
+        fa: f64,
+        fm: f64,
+        fb: f64,
+        whole: f64,
+        tol: f64,
+        depth: u32,
+    ) -> f64 {
         let m = 0.5 * (a + b);
         let (lm, rm) = (0.5 * (a + m), 0.5 * (m + b));
         let (flm, frm) = (f(lm), f(rm));
@@ -57,19 +82,33 @@ fn adaptive_simpson(f: &dyn Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 {
         if depth == 0 || (left + right - whole).abs() <= 15.0 * tol {
             left + right + (left + right - whole) / 15.0
         } else {
-            rec(f, a, m, fa, flm, fm, left, 0.5 * tol, depth - 1) + rec(f, m, b, fm, frm, fb, right, 0.5 * tol, depth - 1)
+            rec(f, a, m, fa, flm, fm, left, 0.5 * tol, depth - 1)
+                + rec(f, m, b, fm, frm, fb, right, 0.5 * tol, depth - 1)
         }
     }
     let m = 0.5 * (a + b);
     let (fa, fm, fb) = (f(a), f(m), f(b));
-    rec(f, a, b, fa, fm, fb, (b - a) / 6.0 * (fa + 4.0 * fm + fb), tol, 40)
+    rec(
+        f,
+        a,
+        b,
+        fa,
+        fm,
+        fb,
+        (b - a) / 6.0 * (fa + 4.0 * fm + fb),
+        tol,
+        40,
+    )
 }
 
 /// Element end by adaptive integration of the heading.
 fn integrate_element(e: &Element, s: f64) -> [f64; 2] {
     let cx = |u: f64| e.azimuth_at(u).cos();
     let cy = |u: f64| e.azimuth_at(u).sin();
-    [e.start[0] + adaptive_simpson(&cx, 0.0, s, 1e-14), e.start[1] + adaptive_simpson(&cy, 0.0, s, 1e-14)]
+    [
+        e.start[0] + adaptive_simpson(&cx, 0.0, s, 1e-14),
+        e.start[1] + adaptive_simpson(&cy, 0.0, s, 1e-14),
+    ]
 }
 
 /// Standard clothoid from INF with A² = R·L, heading θ = u²/2A², by its power series
@@ -83,7 +122,8 @@ fn clothoid_series(s: f64, a2: f64) -> (f64, f64) {
             fact *= m as f64;
         }
         let sign = if (m / 2) % 2 == 0 { 1.0 } else { -1.0 };
-        let int = s.powi(2 * m as i32 + 1) / ((2 * m + 1) as f64 * (2.0 * a2).powi(m as i32) * fact);
+        let int =
+            s.powi(2 * m as i32 + 1) / ((2 * m + 1) as f64 * (2.0 * a2).powi(m as i32) * fact);
         if m % 2 == 0 {
             x += sign * int;
         } else {
@@ -96,7 +136,12 @@ fn clothoid_series(s: f64, a2: f64) -> (f64, f64) {
 #[test]
 fn clothoid_matches_series_and_adaptive_integration() {
     // Entry clothoids INF -> R, right and left, and a long strongly turning one (2 rad).
-    for &(r, l, right) in &[(600.0, 45.0, true), (600.0, 45.0, false), (250.0, 80.0, true), (25.0, 100.0, false)] {
+    for &(r, l, right) in &[
+        (600.0, 45.0, true),
+        (600.0, 45.0, false),
+        (250.0, 80.0, true),
+        (25.0, 100.0, false),
+    ] {
         let k = if right { 1.0 / r } else { -1.0 / r };
         let az0 = 1.1;
         let e = Element::spiral([1000.0, 2000.0], az0, l, 0.0, k);
@@ -106,9 +151,15 @@ fn clothoid_matches_series_and_adaptive_integration() {
             let v = if right { v } else { -v };
             let truth = [1000.0 + u * t[0] + v * n[0], 2000.0 + u * t[1] + v * n[1]];
             let q = e.position(s);
-            assert!((q[0] - truth[0]).abs() < 1e-9 && (q[1] - truth[1]).abs() < 1e-9, "series r {r} s {s}: {q:?} vs {truth:?}");
+            assert!(
+                (q[0] - truth[0]).abs() < 1e-9 && (q[1] - truth[1]).abs() < 1e-9,
+                "series r {r} s {s}: {q:?} vs {truth:?}"
+            );
             let adapt = integrate_element(&e, s);
-            assert!((q[0] - adapt[0]).abs() < 1e-9 && (q[1] - adapt[1]).abs() < 1e-9, "adaptive r {r} s {s}");
+            assert!(
+                (q[0] - adapt[0]).abs() < 1e-9 && (q[1] - adapt[1]).abs() < 1e-9,
+                "adaptive r {r} s {s}"
+            );
         }
         assert!((e.azimuth_at(l) - (az0 + k * l / 2.0)).abs() < 1e-15);
     }
@@ -122,7 +173,10 @@ fn clothoid_matches_series_and_adaptive_integration() {
         for s in [10.0, 33.3, e.length] {
             let q = e.position(s);
             let adapt = integrate_element(&e, s);
-            assert!((q[0] - adapt[0]).abs() < 1e-9 && (q[1] - adapt[1]).abs() < 1e-9, "{e:?} at {s}");
+            assert!(
+                (q[0] - adapt[0]).abs() < 1e-9 && (q[1] - adapt[1]).abs() < 1e-9,
+                "{e:?} at {s}"
+            );
         }
     }
 }
@@ -136,22 +190,39 @@ fn shared_axis_matches_its_description_and_written_points() {
     let kinds: Vec<ElementKind> = al.elements().iter().map(|e| e.kind).collect();
     use ElementKind::*;
     assert_eq!(kinds, [Line, Spiral, Arc, Spiral, Line]);
-    assert!((al.elements()[0].azimuth - 208f64.to_radians()).abs() < 1e-9, "{}", al.elements()[0].azimuth);
-    assert!((al.elements()[2].k_start + 1.0 / 600.0).abs() < 1e-15, "left arc R 600");
+    assert!(
+        (al.elements()[0].azimuth - 208f64.to_radians()).abs() < 1e-9,
+        "{}",
+        al.elements()[0].azimuth
+    );
+    assert!(
+        (al.elements()[2].k_start + 1.0 / 600.0).abs() < 1e-15,
+        "left arc R 600"
+    );
     // The End points written by the design software agree with the elements to 1e-8 m.
     let text = read(&format!("{SHARED}axis.xml"));
     let ends: Vec<[f64; 2]> = text
         .split("<End>")
         .skip(1)
         .map(|s| {
-            let v: Vec<f64> = s.split("</End>").next().unwrap().split_whitespace().map(|t| t.parse().unwrap()).collect();
+            let v: Vec<f64> = s
+                .split("</End>")
+                .next()
+                .unwrap()
+                .split_whitespace()
+                .map(|t| t.parse().unwrap())
+                .collect();
             [v[0], v[1]]
         })
         .collect();
     assert_eq!(ends.len(), 5);
     for (e, w) in al.elements().iter().zip(&ends) {
         let q = e.position(e.length);
-        assert!((q[0] - w[0]).hypot(q[1] - w[1]) < 1e-8, "{:?}: {q:?} vs {w:?}", e.kind);
+        assert!(
+            (q[0] - w[0]).hypot(q[1] - w[1]) < 1e-8,
+            "{:?}: {q:?} vs {w:?}",
+            e.kind
+        );
     }
     // Arc centre as written.
     let arc = &al.elements()[2];
@@ -170,8 +241,13 @@ fn element_joints_are_continuous() {
             assert!((w[0].azimuth_at(w[0].length) - w[1].azimuth).abs() < 1e-12);
             assert!((w[0].curvature_at(w[0].length) - w[1].k_start).abs() < 1e-12);
             // Station evaluation on both sides of the joint agrees.
-            let st = ax.alignment.element_station(els.iter().position(|e| e == &w[1]).unwrap());
-            let (a, b) = (ax.alignment.point_at(st - 1e-9), ax.alignment.point_at(st + 1e-9));
+            let st = ax
+                .alignment
+                .element_station(els.iter().position(|e| e == &w[1]).unwrap());
+            let (a, b) = (
+                ax.alignment.point_at(st - 1e-9),
+                ax.alignment.point_at(st + 1e-9),
+            );
             assert!((a.x - b.x).hypot(a.y - b.y) < 3e-9 && (a.azimuth - b.azimuth).abs() < 1e-11);
         }
         // Profile elevation and grade continuous at the vertical curve ends.
@@ -180,7 +256,10 @@ fn element_joints_are_continuous() {
         while s < prof.end_station() {
             let (z0, g0) = prof.at(s - 1e-7);
             let (z1, g1) = prof.at(s + 1e-7);
-            assert!((z0 - z1).abs() < 1e-8 && (g0 - g1).abs() < 1e-8, "profile jump at {s}");
+            assert!(
+                (z0 - z1).abs() < 1e-8 && (g0 - g1).abs() < 1e-8,
+                "profile jump at {s}"
+            );
             s += 0.5;
         }
     }
@@ -192,7 +271,10 @@ fn spirals_file_matches_independent_python_truth() {
     assert_eq!(ax.name, "SPIRALS");
     let kinds: Vec<ElementKind> = ax.alignment.elements().iter().map(|e| e.kind).collect();
     use ElementKind::*;
-    assert_eq!(kinds, [Line, Spiral, Arc, Spiral, Line, Spiral, Arc, Spiral, Line]);
+    assert_eq!(
+        kinds,
+        [Line, Spiral, Arc, Spiral, Line, Spiral, Arc, Spiral, Line]
+    );
     assert!(ax.alignment.elements()[2].k_start > 0.0 && ax.alignment.elements()[6].k_start < 0.0);
     let axis = DesignAxis::Elements(ax);
     let (head, rows) = csv_rows(&read(&format!("{DATA}spirals_truth.csv")));
@@ -200,7 +282,11 @@ fn spirals_file_matches_independent_python_truth() {
     for r in rows {
         let v: Vec<f64> = r.iter().map(|s| s.parse().unwrap()).collect();
         let (x, y, z, az, _) = axis.evaluate(v[col(&head, "station")]);
-        assert!((x - v[1]).abs() < 1e-8 && (y - v[2]).abs() < 1e-8, "plan at {}", v[0]);
+        assert!(
+            (x - v[1]).abs() < 1e-8 && (y - v[2]).abs() < 1e-8,
+            "plan at {}",
+            v[0]
+        );
         assert!((z - v[3]).abs() < 1e-9, "z at {}: {z} vs {}", v[0], v[3]);
         let daz = (az - v[4] + PI).rem_euclid(2.0 * PI) - PI;
         assert!(daz.abs() < 1e-11, "azimuth at {}", v[0]);
@@ -230,7 +316,10 @@ fn tight_axis() -> (Alignment, Profile) {
     let mut para = Pvi::new(600.0, 3.0);
     para.curve = VerticalCurve::Parabola { length: 60.0 };
     let mut circ = Pvi::new(760.0, -1.0);
-    circ.curve = VerticalCurve::Circle { radius: Some(3000.0), length: None };
+    circ.curve = VerticalCurve::Circle {
+        radius: Some(3000.0),
+        length: None,
+    };
     let prof = Profile::new(vec![Pvi::new(500.0, 0.0), para, circ, Pvi::new(870.0, 2.0)]).unwrap();
     (al, prof)
 }
@@ -243,7 +332,11 @@ fn round_trip(al: &Alignment, prof: &Profile, step: f64) -> usize {
             for v in [-0.3, 0.0, 0.45] {
                 let p = offset_point(al, prof, c, h, v);
                 let r = project(al, prof, p).unwrap_or_else(|| panic!("{c} {h}: outside"));
-                assert!((r.chainage - c).abs() < 1e-9, "chainage {c} h {h}: {}", r.chainage);
+                assert!(
+                    (r.chainage - c).abs() < 1e-9,
+                    "chainage {c} h {h}: {}",
+                    r.chainage
+                );
                 assert!((r.hdev_m - h).abs() < 1e-9, "hdev {c} h {h}: {}", r.hdev_m);
                 assert!((r.vdev_m - v).abs() < 1e-9, "vdev {c} h {h}: {}", r.vdev_m);
                 n += 1;
@@ -311,8 +404,15 @@ fn elements_and_point_table_agree_to_the_chord_error() {
             let a = project(&ax.alignment, &ax.profile, p).unwrap();
             let b = table.project(p).unwrap();
             let spread = h.abs() / 1200.0 * 1.001;
-            let (dh, dv, dc) = ((a.hdev_m - b.hdev_m).abs(), (a.vdev_m - b.vdev_m).abs(), (a.chainage - b.chainage).abs());
-            assert!(dh <= 0.21e-3 && dc <= 0.05e-3 + spread && dv <= 0.03e-3 + 0.011 * spread, "{c} {h}: {dh} {dv} {dc}");
+            let (dh, dv, dc) = (
+                (a.hdev_m - b.hdev_m).abs(),
+                (a.vdev_m - b.vdev_m).abs(),
+                (a.chainage - b.chainage).abs(),
+            );
+            assert!(
+                dh <= 0.21e-3 && dc <= 0.05e-3 + spread && dv <= 0.03e-3 + 0.011 * spread,
+                "{c} {h}: {dh} {dv} {dc}"
+            );
             if h.abs() <= 0.05 {
                 mh = mh.max(dh);
                 mv = mv.max(dv);
@@ -321,14 +421,23 @@ fn elements_and_point_table_agree_to_the_chord_error() {
         }
         c += 0.1;
     }
-    assert!(mh <= 0.21e-3 && mv <= 0.03e-3 && mc <= 0.05e-3, "hdev {mh} vdev {mv} chainage {mc}");
+    assert!(
+        mh <= 0.21e-3 && mv <= 0.03e-3 && mc <= 0.05e-3,
+        "hdev {mh} vdev {mv} chainage {mc}"
+    );
     // The drive's own tail and head points.
     let (head, rows) = csv_rows(&read(&format!("{SHARED}expected.csv")));
     for r in &rows {
         for end in ["tail", "head"] {
-            let p = ["x", "y", "z"].map(|k| r[col(&head, &format!("{end}_{k}"))].parse::<f64>().unwrap());
-            let (a, b) = (project(&ax.alignment, &ax.profile, p).unwrap(), table.project(p).unwrap());
-            assert!((a.hdev_m - b.hdev_m).abs() <= 0.21e-3 && (a.vdev_m - b.vdev_m).abs() <= 0.03e-3);
+            let p = ["x", "y", "z"]
+                .map(|k| r[col(&head, &format!("{end}_{k}"))].parse::<f64>().unwrap());
+            let (a, b) = (
+                project(&ax.alignment, &ax.profile, p).unwrap(),
+                table.project(p).unwrap(),
+            );
+            assert!(
+                (a.hdev_m - b.hdev_m).abs() <= 0.21e-3 && (a.vdev_m - b.vdev_m).abs() <= 0.03e-3
+            );
             assert!((a.chainage - b.chainage).abs() <= 0.05e-3);
         }
     }
@@ -338,7 +447,8 @@ fn elements_and_point_table_agree_to_the_chord_error() {
 
 #[test]
 fn shared_drive_expected_deviations_reproduced() {
-    let axis = DesignAxis::from_landxml(&read(&format!("{SHARED}axis.xml")), "axis.xml", None).unwrap();
+    let axis =
+        DesignAxis::from_landxml(&read(&format!("{SHARED}axis.xml")), "axis.xml", None).unwrap();
     let (head, rows) = csv_rows(&read(&format!("{SHARED}expected.csv")));
     let status = col(&head, "status");
     let mut checked = 0;
@@ -348,7 +458,12 @@ fn shared_drive_expected_deviations_reproduced() {
         }
         for end in ["tail", "head"] {
             let g = |n: &str| r[col(&head, n)].clone();
-            let p = [g(&format!("{end}_x")), g(&format!("{end}_y")), g(&format!("{end}_z"))].map(|s| s.parse::<f64>().unwrap());
+            let p = [
+                g(&format!("{end}_x")),
+                g(&format!("{end}_y")),
+                g(&format!("{end}_z")),
+            ]
+            .map(|s| s.parse::<f64>().unwrap());
             let want = g(&format!("chainage_{end}_m"));
             let got = axis.project(p);
             if want.is_empty() {
@@ -357,11 +472,25 @@ fn shared_drive_expected_deviations_reproduced() {
             }
             let got = got.unwrap_or_else(|| panic!("cycle {} {end}: outside", r[0]));
             let num = |n: String| n.parse::<f64>().unwrap();
-            assert!((got.chainage - num(want)).abs() < 1e-6, "cycle {} chainage", r[0]);
+            assert!(
+                (got.chainage - num(want)).abs() < 1e-6,
+                "cycle {} chainage",
+                r[0]
+            );
             let hd = num(g(&format!("hdev_{end}_mm")));
             let vd = num(g(&format!("vdev_{end}_mm")));
-            assert!((got.hdev_m * 1e3 - hd).abs() < 1e-3, "cycle {} {end} hdev {} vs {hd}", r[0], got.hdev_m * 1e3);
-            assert!((got.vdev_m * 1e3 - vd).abs() < 1e-3, "cycle {} {end} vdev {} vs {vd}", r[0], got.vdev_m * 1e3);
+            assert!(
+                (got.hdev_m * 1e3 - hd).abs() < 1e-3,
+                "cycle {} {end} hdev {} vs {hd}",
+                r[0],
+                got.hdev_m * 1e3
+            );
+            assert!(
+                (got.vdev_m * 1e3 - vd).abs() < 1e-3,
+                "cycle {} {end} vdev {} vs {vd}",
+                r[0],
+                got.vdev_m * 1e3
+            );
             checked += 1;
         }
     }
@@ -386,11 +515,15 @@ fn numeric_gradients(axis: &DesignAxis, p: [f64; 3]) -> ([f64; 3], [f64; 3]) {
 #[test]
 fn sigma_gradients_match_finite_differences() {
     let (al, prof) = tight_axis();
-    let tight = DesignAxis::Elements(LandXmlAxis { name: String::new(), alignment: al.clone(), profile: prof.clone() });
+    let tight = DesignAxis::Elements(LandXmlAxis {
+        name: String::new(),
+        alignment: al.clone(),
+        profile: prof.clone(),
+    });
     let shared = DesignAxis::Elements(shared_xml());
     let table = DesignAxis::Table(shared_csv());
     let cases: Vec<(&DesignAxis, [f64; 3])> = vec![
-        (&tight, offset_point(&al, &prof, 600.0, 1.9, 0.2)),  // arc R 250 right, outside
+        (&tight, offset_point(&al, &prof, 600.0, 1.9, 0.2)), // arc R 250 right, outside
         (&tight, offset_point(&al, &prof, 610.0, -2.0, 0.2)), // inside of the curve
         (&tight, offset_point(&al, &prof, 770.0, 1.5, -0.1)), // circular vertical curve, left arc
         (&tight, offset_point(&al, &prof, 688.0, -1.2, 0.0)), // spiral to spiral
@@ -401,8 +534,16 @@ fn sigma_gradients_match_finite_differences() {
         let r = axis.project(p).unwrap();
         let (gh, gv) = numeric_gradients(axis, p);
         for i in 0..3 {
-            assert!((r.grad_hdev[i] - gh[i]).abs() < 1e-7, "hdev grad {i}: {:?} vs {gh:?}", r.grad_hdev);
-            assert!((r.grad_vdev[i] - gv[i]).abs() < 1e-7, "vdev grad {i}: {:?} vs {gv:?}", r.grad_vdev);
+            assert!(
+                (r.grad_hdev[i] - gh[i]).abs() < 1e-7,
+                "hdev grad {i}: {:?} vs {gh:?}",
+                r.grad_hdev
+            );
+            assert!(
+                (r.grad_vdev[i] - gv[i]).abs() < 1e-7,
+                "vdev grad {i}: {:?} vs {gv:?}",
+                r.grad_vdev
+            );
         }
         // Isotropic covariance: σ(hdev) = σ; general covariance against gᵀCg by hand.
         let s2 = 1.0e-6;
@@ -410,7 +551,10 @@ fn sigma_gradients_match_finite_differences() {
         assert!((deviation_sigma(&r.grad_hdev, &iso) - 1e-3).abs() < 1e-15);
         let c = [[4e-6, 1e-6, 0.0], [1e-6, 9e-6, -2e-6], [0.0, -2e-6, 1e-6]];
         let g = r.grad_vdev;
-        let by_hand = (g[0] * g[0] * 4e-6 + g[1] * g[1] * 9e-6 + g[2] * g[2] * 1e-6 + 2.0 * g[0] * g[1] * 1e-6
+        let by_hand = (g[0] * g[0] * 4e-6
+            + g[1] * g[1] * 9e-6
+            + g[2] * g[2] * 1e-6
+            + 2.0 * g[0] * g[1] * 1e-6
             - 2.0 * g[1] * g[2] * 2e-6)
             .sqrt();
         assert!((deviation_sigma(&g, &c) - by_hand).abs() < 1e-15);
@@ -419,7 +563,9 @@ fn sigma_gradients_match_finite_differences() {
 
 /// Line number (1-based) of the first occurrence of `needle`.
 fn line_of(text: &str, needle: &str) -> usize {
-    let at = text.find(needle).unwrap_or_else(|| panic!("{needle} not in file"));
+    let at = text
+        .find(needle)
+        .unwrap_or_else(|| panic!("{needle} not in file"));
     1 + text[..at].matches('\n').count()
 }
 
@@ -432,14 +578,41 @@ fn xml_error(file: &str) -> (String, String) {
 #[test]
 fn malformed_landxml_errors_are_located() {
     let (msg, text) = xml_error("bad_number.xml");
-    assert_eq!(msg, format!("bad_number.xml:{}: <Curve>: bad number '6O.0' for length", line_of(&text, "6O.0")));
+    assert_eq!(
+        msg,
+        format!(
+            "bad_number.xml:{}: <Curve>: bad number '6O.0' for length",
+            line_of(&text, "6O.0")
+        )
+    );
     let (msg, text) = xml_error("missing_profile.xml");
-    assert_eq!(msg, format!("missing_profile.xml:{}: <Profile> has no <ProfAlign>", line_of(&text, "<!-- no ProfAlign")));
+    assert_eq!(
+        msg,
+        format!(
+            "missing_profile.xml:{}: <Profile> has no <ProfAlign>",
+            line_of(&text, "<!-- no ProfAlign")
+        )
+    );
     let (msg, text) = xml_error("sta_equation.xml");
-    assert_eq!(msg, format!("sta_equation.xml:{}: station equations are not supported", line_of(&text, "<StaEquation")));
+    assert_eq!(
+        msg,
+        format!(
+            "sta_equation.xml:{}: station equations are not supported",
+            line_of(&text, "<StaEquation")
+        )
+    );
     let (msg, text) = xml_error("gap.xml");
-    let line = text.lines().position(|l| l.contains("<Line staStart=\"1170")).unwrap() + 1;
-    assert!(msg.starts_with(&format!("gap.xml:{line}: <Line> at station 1170.0000: End point is 3.000 mm")), "{msg}");
+    let line = text
+        .lines()
+        .position(|l| l.contains("<Line staStart=\"1170"))
+        .unwrap()
+        + 1;
+    assert!(
+        msg.starts_with(&format!(
+            "gap.xml:{line}: <Line> at station 1170.0000: End point is 3.000 mm"
+        )),
+        "{msg}"
+    );
     // Only the moved End is reported: the next element chains from the computed geometry.
     let bad = "<LandXML>\n<Alignments>\n<Alignment staStart=\"0\">\n<CoordGeom>\n<Line><Start>0 0</Start><End>1 x</End></Line>\n</CoordGeom></Alignment></Alignments></LandXML>";
     let e = DesignAxis::parse(bad.as_bytes(), "a.xml", None).unwrap_err();
@@ -450,53 +623,131 @@ fn malformed_landxml_errors_are_located() {
     let e = DesignAxis::parse(spir.as_bytes(), "s.xml", Some("NOPE")).unwrap_err();
     assert_eq!(e.to_string(), "s.xml:2: no alignment named 'NOPE'");
     // The first alignment is the default.
-    let DesignAxis::Elements(first) = DesignAxis::parse(spir.as_bytes(), "s.xml", None).unwrap() else { panic!() };
+    let DesignAxis::Elements(first) = DesignAxis::parse(spir.as_bytes(), "s.xml", None).unwrap()
+    else {
+        panic!()
+    };
     assert_eq!(first.name, "OTHER");
     // A spiral type other than clothoid and a missing rot.
     let t = spir.replacen("spiType=\"clothoid\"", "spiType=\"bloss\"", 1);
     let e = DesignAxis::parse(t.as_bytes(), "s.xml", Some("SPIRALS")).unwrap_err();
-    assert_eq!(e.to_string(), format!("s.xml:{}: spiral type 'bloss' is not supported (only clothoid)", line_of(&t, "bloss")));
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "s.xml:{}: spiral type 'bloss' is not supported (only clothoid)",
+            line_of(&t, "bloss")
+        )
+    );
     let t = spir.replacen("<Curve rot=\"cw\"", "<Curve", 1);
     let e = DesignAxis::parse(t.as_bytes(), "s.xml", Some("SPIRALS")).unwrap_err();
-    assert!(e.to_string().ends_with("<Curve> has no attribute 'rot'"), "{e}");
+    assert!(
+        e.to_string().ends_with("<Curve> has no attribute 'rot'"),
+        "{e}"
+    );
     // A CircCurve whose length contradicts its radius.
     let t = spir.replacen("CircCurve length=\"106.04", "CircCurve length=\"107.04", 1);
     let e = DesignAxis::parse(t.as_bytes(), "s.xml", Some("SPIRALS")).unwrap_err();
-    assert!(e.to_string().starts_with(&format!("s.xml:{}: PVI 2: CircCurve length", line_of(&t, "<CircCurve"))), "{e}");
+    assert!(
+        e.to_string().starts_with(&format!(
+            "s.xml:{}: PVI 2: CircCurve length",
+            line_of(&t, "<CircCurve")
+        )),
+        "{e}"
+    );
 }
 
 #[test]
 fn point_table_reading_rules() {
     let text = "\u{feff}# design axis export\r\n\r\n Chainage ; X;Y ;z;note\r\n# comment\r\n100;10,5;20;1,0;a\r\n\r\n101;11,5;20;1,5;b\r\n102;12.5;20;2;c\r\n";
-    let DesignAxis::Table(t) = DesignAxis::parse(text.as_bytes(), "t.csv", None).unwrap() else { panic!("not a table") };
-    assert_eq!(t.rows(), &[[100.0, 10.5, 20.0, 1.0], [101.0, 11.5, 20.0, 1.5], [102.0, 12.5, 20.0, 2.0]]);
+    let DesignAxis::Table(t) = DesignAxis::parse(text.as_bytes(), "t.csv", None).unwrap() else {
+        panic!("not a table")
+    };
+    assert_eq!(
+        t.rows(),
+        &[
+            [100.0, 10.5, 20.0, 1.0],
+            [101.0, 11.5, 20.0, 1.5],
+            [102.0, 12.5, 20.0, 2.0]
+        ]
+    );
     let r = t.project([11.0, 20.3, 2.0]).unwrap();
-    assert!((r.chainage - 100.5).abs() < 1e-12 && (r.hdev_m - 0.3).abs() < 1e-12 && (r.vdev_m - 0.75).abs() < 1e-12);
+    assert!(
+        (r.chainage - 100.5).abs() < 1e-12
+            && (r.hdev_m - 0.3).abs() < 1e-12
+            && (r.vdev_m - 0.75).abs() < 1e-12
+    );
     let (x, y, z, az, g) = t.evaluate(101.25);
-    assert!((x - 11.75).abs() < 1e-12 && y == 20.0 && (z - 1.625).abs() < 1e-12 && az == 0.0 && (g - 0.5).abs() < 1e-12);
+    assert!(
+        (x - 11.75).abs() < 1e-12
+            && y == 20.0
+            && (z - 1.625).abs() < 1e-12
+            && az == 0.0
+            && (g - 0.5).abs() < 1e-12
+    );
     // Tab delimiter.
     let tab = "chainage\tx\ty\tz\n0\t0\t0\t0\n1\t0\t1\t0\n";
     let t = PointTable::parse(tab.as_bytes(), "t.tsv").unwrap();
     let r = t.project([0.2, 0.5, 0.0]).unwrap();
-    assert!((r.hdev_m + 0.2).abs() < 1e-12, "east heading, +X is left: {}", r.hdev_m);
-    let err = |s: &str| PointTable::parse(s.as_bytes(), "p.csv").unwrap_err().to_string();
-    assert_eq!(err("chainage,x,y,z\n0,0,0,0\n# c\n1,0,1x,0\n"), "p.csv:4: field 'y': bad number '1x'");
-    assert_eq!(err("chainage,x,y,z\n0,0,0,0\n1,0,\"0,5\",0\n"), "p.csv:3: field 'y': bad number '0,5'");
-    assert_eq!(err("\n\nchainage,x,z\n0,0,0\n"), "p.csv:3: missing column 'y' in the header");
-    assert_eq!(err("chainage,x,y,z\n0,0,0,0\n\n0,1,0,0\n"), "p.csv:4: chainage 0 does not increase");
-    assert_eq!(err("chainage,x,y,z\r\n0,0,0,0\r\n1,1,0\r\n"), "p.csv:3: missing field 'z'");
-    assert_eq!(err("chainage,x,y,z\n0,0,0,0\n1,1,0,0,9\n"), "p.csv:3: more fields than the header");
-    assert_eq!(err("chainage,x,y,z\n0,0,0,0\n1,1,0,inf\n"), "p.csv:3: field 'z': bad number 'inf'");
-    assert_eq!(err("chainage,x,y,z\n0,0,0,0\n"), "p.csv:2: the table needs at least two rows, found 1");
+    assert!(
+        (r.hdev_m + 0.2).abs() < 1e-12,
+        "east heading, +X is left: {}",
+        r.hdev_m
+    );
+    let err = |s: &str| {
+        PointTable::parse(s.as_bytes(), "p.csv")
+            .unwrap_err()
+            .to_string()
+    };
+    assert_eq!(
+        err("chainage,x,y,z\n0,0,0,0\n# c\n1,0,1x,0\n"),
+        "p.csv:4: field 'y': bad number '1x'"
+    );
+    assert_eq!(
+        err("chainage,x,y,z\n0,0,0,0\n1,0,\"0,5\",0\n"),
+        "p.csv:3: field 'y': bad number '0,5'"
+    );
+    assert_eq!(
+        err("\n\nchainage,x,z\n0,0,0\n"),
+        "p.csv:3: missing column 'y' in the header"
+    );
+    assert_eq!(
+        err("chainage,x,y,z\n0,0,0,0\n\n0,1,0,0\n"),
+        "p.csv:4: chainage 0 does not increase"
+    );
+    assert_eq!(
+        err("chainage,x,y,z\r\n0,0,0,0\r\n1,1,0\r\n"),
+        "p.csv:3: missing field 'z'"
+    );
+    assert_eq!(
+        err("chainage,x,y,z\n0,0,0,0\n1,1,0,0,9\n"),
+        "p.csv:3: more fields than the header"
+    );
+    assert_eq!(
+        err("chainage,x,y,z\n0,0,0,0\n1,1,0,inf\n"),
+        "p.csv:3: field 'z': bad number 'inf'"
+    );
+    assert_eq!(
+        err("chainage,x,y,z\n0,0,0,0\n"),
+        "p.csv:2: the table needs at least two rows, found 1"
+    );
 }
 
 #[test]
 fn polyline_vertex_outside_of_a_bend() {
     // Right-angle bend at (10, 0): heading north then east (a right turn).
-    let t = PointTable::from_rows(vec![[0.0, 0.0, 0.0, 0.0], [10.0, 10.0, 0.0, 1.0], [20.0, 10.0, 10.0, 1.0]]).unwrap();
+    let t = PointTable::from_rows(vec![
+        [0.0, 0.0, 0.0, 0.0],
+        [10.0, 10.0, 0.0, 1.0],
+        [20.0, 10.0, 10.0, 1.0],
+    ])
+    .unwrap();
     let r = t.project([11.0, -1.0, 1.0]).unwrap();
     assert!((r.chainage - 10.0).abs() < 1e-12);
-    assert!((r.hdev_m + 2f64.sqrt()).abs() < 1e-12, "outside of a right bend is left: {}", r.hdev_m);
+    assert!(
+        (r.hdev_m + 2f64.sqrt()).abs() < 1e-12,
+        "outside of a right bend is left: {}",
+        r.hdev_m
+    );
     assert!(r.vdev_m.abs() < 1e-12);
 }
 
@@ -504,8 +755,15 @@ fn polyline_vertex_outside_of_a_bend() {
 fn projection_on_lines_and_arcs_matches_closed_forms() {
     let prof = Profile::new(vec![Pvi::new(0.0, 10.0), Pvi::new(1000.0, 20.0)]).unwrap();
     // Line heading 30° from (100, 200).
-    let line = AlignmentBuilder::new(0.0, [100.0, 200.0], 30f64.to_radians()).line(500.0).build().unwrap();
-    for p in [[150.0, 260.0, 11.0], [400.0, 300.0, 9.0], [120.0, 180.0, 10.0]] {
+    let line = AlignmentBuilder::new(0.0, [100.0, 200.0], 30f64.to_radians())
+        .line(500.0)
+        .build()
+        .unwrap();
+    for p in [
+        [150.0, 260.0, 11.0],
+        [400.0, 300.0, 9.0],
+        [120.0, 180.0, 10.0],
+    ] {
         let (t, n) = frame(30f64.to_radians());
         let (dx, dy) = (p[0] - 100.0, p[1] - 200.0);
         let (s, h) = (dx * t[0] + dy * t[1], dx * n[0] + dy * n[1]);
@@ -514,16 +772,33 @@ fn projection_on_lines_and_arcs_matches_closed_forms() {
         assert!((r.vdev_m - (p[2] - 10.0 - 0.01 * s)).abs() < 1e-9);
     }
     // Right arc R 250 heading north from the origin: centre (0, 250).
-    let right = AlignmentBuilder::new(0.0, [0.0, 0.0], 0.0).arc(300.0, 1.0 / 250.0).build().unwrap();
+    let right = AlignmentBuilder::new(0.0, [0.0, 0.0], 0.0)
+        .arc(300.0, 1.0 / 250.0)
+        .build()
+        .unwrap();
     // Left arc R 250 heading east: centre at (250, 0) left of +Y... n(90°) = (-1, 0), so the
     // centre is start − R·n = (250, 0).
-    let left = AlignmentBuilder::new(0.0, [0.0, 0.0], PI / 2.0).arc(300.0, -1.0 / 250.0).build().unwrap();
-    for p in [[100.0f64, 40.0, 0.0], [200.0, 200.0, 0.0], [10.0, 249.0, 0.0], [248.0, 500.0, 0.0], [30.0, 5.0, 0.0]] {
+    let left = AlignmentBuilder::new(0.0, [0.0, 0.0], PI / 2.0)
+        .arc(300.0, -1.0 / 250.0)
+        .build()
+        .unwrap();
+    for p in [
+        [100.0f64, 40.0, 0.0],
+        [200.0, 200.0, 0.0],
+        [10.0, 249.0, 0.0],
+        [248.0, 500.0, 0.0],
+        [30.0, 5.0, 0.0],
+    ] {
         let (cx, cy) = (0.0f64, 250.0f64);
         let th = (p[0] - cx).atan2(-(p[1] - cy));
         let d = (p[0] - cx).hypot(p[1] - cy);
         if let Some(r) = project(&right, &prof, p) {
-            assert!((r.chainage - 250.0 * th).abs() < 1e-9, "right {p:?}: {} vs {}", r.chainage, 250.0 * th);
+            assert!(
+                (r.chainage - 250.0 * th).abs() < 1e-9,
+                "right {p:?}: {} vs {}",
+                r.chainage,
+                250.0 * th
+            );
             assert!((r.hdev_m - (250.0 - d)).abs() < 1e-9);
         } else {
             assert!(!(0.0..=1.2).contains(&th), "right {p:?} {th}");
@@ -533,7 +808,11 @@ fn projection_on_lines_and_arcs_matches_closed_forms() {
         let d = (p[0] - cx).hypot(p[1] - cy);
         let s = (PI / 2.0 - az) * 250.0;
         if let Some(r) = project(&left, &prof, p) {
-            assert!((r.chainage - s).abs() < 1e-9, "left {p:?}: {} vs {s}", r.chainage);
+            assert!(
+                (r.chainage - s).abs() < 1e-9,
+                "left {p:?}: {} vs {s}",
+                r.chainage
+            );
             assert!((r.hdev_m - (d - 250.0)).abs() < 1e-9);
         } else {
             assert!(!(0.0..=300.0).contains(&s), "left {p:?} {s}");
@@ -549,18 +828,31 @@ fn long_winding_alignment_round_trip() {
     for i in 0..100 {
         let r = 250.0 + (i * 173 % 1750) as f64;
         let k = if i % 2 == 0 { 1.0 / r } else { -1.0 / r };
-        b = b.spiral(40.0, 0.0, k).arc(20.0 + (i * 37 % 150) as f64, k).spiral(40.0, k, 0.0).line(10.0 + (i * 53 % 300) as f64);
+        b = b
+            .spiral(40.0, 0.0, k)
+            .arc(20.0 + (i * 37 % 150) as f64, k)
+            .spiral(40.0, k, 0.0)
+            .line(10.0 + (i * 53 % 300) as f64);
     }
     let al = b.build().unwrap();
     assert_eq!(al.elements().len(), 400);
-    let prof = Profile::new(vec![Pvi::new(10_000.0, -30.0), Pvi::new(al.end_station() + 1.0, -10.0)]).unwrap();
+    let prof = Profile::new(vec![
+        Pvi::new(10_000.0, -30.0),
+        Pvi::new(al.end_station() + 1.0, -10.0),
+    ])
+    .unwrap();
     let mut n = 0;
     let mut c = al.start_station() + 0.01;
     while c < al.end_station() {
         for h in [-2.0, 0.8, 2.0] {
             let p = offset_point(&al, &prof, c, h, 0.05);
             let r = project(&al, &prof, p).unwrap();
-            assert!((r.chainage - c).abs() < 1e-9 && (r.hdev_m - h).abs() < 1e-9 && (r.vdev_m - 0.05).abs() < 1e-9, "{c} {h}: {r:?}");
+            assert!(
+                (r.chainage - c).abs() < 1e-9
+                    && (r.hdev_m - h).abs() < 1e-9
+                    && (r.vdev_m - 0.05).abs() < 1e-9,
+                "{c} {h}: {r:?}"
+            );
             n += 1;
         }
         c += 17.3;
@@ -573,14 +865,31 @@ fn auto_detection_and_bom() {
     let xml = format!("\u{feff}{}", read(&format!("{SHARED}axis.xml")));
     let axis = DesignAxis::parse(xml.as_bytes(), "axis.xml", None).unwrap();
     assert!(matches!(axis, DesignAxis::Elements(_)));
-    assert_eq!((axis.start_chainage(), axis.end_chainage()), (2000.0, 2270.0));
-    let table = DesignAxis::parse(read(&format!("{SHARED}axis.csv")).as_bytes(), "axis.csv", None).unwrap();
+    assert_eq!(
+        (axis.start_chainage(), axis.end_chainage()),
+        (2000.0, 2270.0)
+    );
+    let table = DesignAxis::parse(
+        read(&format!("{SHARED}axis.csv")).as_bytes(),
+        "axis.csv",
+        None,
+    )
+    .unwrap();
     assert!(matches!(table, DesignAxis::Table(_)));
-    assert_eq!((table.start_chainage(), table.end_chainage()), (2000.0, 2270.0));
+    assert_eq!(
+        (table.start_chainage(), table.end_chainage()),
+        (2000.0, 2270.0)
+    );
     // Table rows lie on the elements (to the 9 printed decimals).
-    let DesignAxis::Table(t) = &table else { unreachable!() };
+    let DesignAxis::Table(t) = &table else {
+        unreachable!()
+    };
     for r in t.rows() {
         let (x, y, z, _, _) = axis.evaluate(r[0]);
-        assert!((x - r[1]).abs() < 2e-9 && (y - r[2]).abs() < 2e-9 && (z - r[3]).abs() < 2e-9, "{}", r[0]);
+        assert!(
+            (x - r[1]).abs() < 2e-9 && (y - r[2]).abs() < 2e-9 && (z - r[3]).abs() < 2e-9,
+            "{}",
+            r[0]
+        );
     }
 }

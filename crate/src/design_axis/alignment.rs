@@ -115,17 +115,38 @@ fn sinc(x: f64) -> f64 {
 impl Element {
     /// A straight line.
     pub fn line(start: [f64; 2], azimuth: f64, length: f64) -> Self {
-        Element { kind: ElementKind::Line, start, azimuth, length, k_start: 0.0, k_end: 0.0 }
+        Element {
+            kind: ElementKind::Line,
+            start,
+            azimuth,
+            length,
+            k_start: 0.0,
+            k_end: 0.0,
+        }
     }
 
     /// A circular arc of signed curvature `k` (positive to the right).
     pub fn arc(start: [f64; 2], azimuth: f64, length: f64, k: f64) -> Self {
-        Element { kind: ElementKind::Arc, start, azimuth, length, k_start: k, k_end: k }
+        Element {
+            kind: ElementKind::Arc,
+            start,
+            azimuth,
+            length,
+            k_start: k,
+            k_end: k,
+        }
     }
 
     /// A clothoid from signed curvature `k_start` to `k_end` (0 = infinite radius).
     pub fn spiral(start: [f64; 2], azimuth: f64, length: f64, k_start: f64, k_end: f64) -> Self {
-        Element { kind: ElementKind::Spiral, start, azimuth, length, k_start, k_end }
+        Element {
+            kind: ElementKind::Spiral,
+            start,
+            azimuth,
+            length,
+            k_start,
+            k_end,
+        }
     }
 
     /// Rate of change of curvature, 1/m².
@@ -255,7 +276,12 @@ pub struct AlignmentBuilder {
 impl AlignmentBuilder {
     /// Starts at `start` with the given azimuth (radians) and station.
     pub fn new(sta_start: f64, start: [f64; 2], azimuth: f64) -> Self {
-        AlignmentBuilder { sta_start, point: start, azimuth, elements: Vec::new() }
+        AlignmentBuilder {
+            sta_start,
+            point: start,
+            azimuth,
+            elements: Vec::new(),
+        }
     }
 
     /// Where the next element would start, and its azimuth.
@@ -268,7 +294,9 @@ impl AlignmentBuilder {
         let e = match kind {
             ElementKind::Line => Element::line(self.point, self.azimuth, length),
             ElementKind::Arc => Element::arc(self.point, self.azimuth, length, k_start),
-            ElementKind::Spiral => Element::spiral(self.point, self.azimuth, length, k_start, k_end),
+            ElementKind::Spiral => {
+                Element::spiral(self.point, self.azimuth, length, k_start, k_end)
+            }
         };
         self.point = e.position(length);
         self.azimuth = e.azimuth_at(length);
@@ -307,29 +335,52 @@ impl Alignment {
             return Err(AlignmentError::Empty);
         }
         if !sta_start.is_finite() {
-            return Err(AlignmentError::NonFinite { index: 0, what: "station" });
+            return Err(AlignmentError::NonFinite {
+                index: 0,
+                what: "station",
+            });
         }
         let mut offsets = Vec::with_capacity(elements.len() + 1);
         let mut total = 0.0;
         for (index, e) in elements.iter().enumerate() {
             if !(e.length.is_finite() && e.length > 0.0) {
-                return Err(AlignmentError::BadLength { index, length: e.length });
+                return Err(AlignmentError::BadLength {
+                    index,
+                    length: e.length,
+                });
             }
             if !(e.start[0].is_finite() && e.start[1].is_finite()) {
-                return Err(AlignmentError::NonFinite { index, what: "start point" });
+                return Err(AlignmentError::NonFinite {
+                    index,
+                    what: "start point",
+                });
             }
             if !e.azimuth.is_finite() {
-                return Err(AlignmentError::NonFinite { index, what: "azimuth" });
+                return Err(AlignmentError::NonFinite {
+                    index,
+                    what: "azimuth",
+                });
             }
             if !(e.k_start.is_finite() && e.k_end.is_finite()) {
-                return Err(AlignmentError::NonFinite { index, what: "curvature" });
+                return Err(AlignmentError::NonFinite {
+                    index,
+                    what: "curvature",
+                });
             }
             offsets.push(total);
             total += e.length;
         }
         offsets.push(total);
-        let mids = elements.iter().map(|e| e.position(0.5 * e.length)).collect();
-        Ok(Alignment { sta_start, elements, offsets, mids })
+        let mids = elements
+            .iter()
+            .map(|e| e.position(0.5 * e.length))
+            .collect();
+        Ok(Alignment {
+            sta_start,
+            elements,
+            offsets,
+            mids,
+        })
     }
 
     /// The elements in order.
@@ -426,7 +477,10 @@ impl Alignment {
         if (i == 0 && s <= 0.0 && along < -1e-9) || (i == last && s >= e.length && along > 1e-9) {
             return None;
         }
-        Some(PlanFoot { point: pt, offset: dx * n[0] + dy * n[1] })
+        Some(PlanFoot {
+            point: pt,
+            offset: dx * n[0] + dy * n[1],
+        })
     }
 }
 
@@ -465,7 +519,11 @@ fn closest_on_element(e: &Element, p: [f64; 2]) -> (f64, f64) {
         }
     }
     let mut a = jbest.saturating_sub(1) as f64 * step;
-    let mut b = if jbest == n { e.length } else { (jbest + 1) as f64 * step };
+    let mut b = if jbest == n {
+        e.length
+    } else {
+        (jbest + 1) as f64 * step
+    };
     let (ga, _, fa) = foot_fn(e, a, p);
     let (gb, _, fb) = foot_fn(e, b, p);
     if ga >= 0.0 && gb >= 0.0 {
@@ -476,7 +534,11 @@ fn closest_on_element(e: &Element, p: [f64; 2]) -> (f64, f64) {
     }
     if ga > 0.0 {
         // g decreasing through the bracket: a maximum of distance, take the better end.
-        return if fa <= fb { (a, fa.sqrt()) } else { (b, fb.sqrt()) };
+        return if fa <= fb {
+            (a, fa.sqrt())
+        } else {
+            (b, fb.sqrt())
+        };
     }
     // Safeguarded Newton on g with a sign bracket [a, b], g(a) < 0 < g(b).
     let mut s = jbest as f64 * step;
@@ -516,7 +578,11 @@ mod tests {
         assert!((w - 2.0).abs() < 1e-14);
         for deg in 0..20 {
             let q: f64 = gl.iter().map(|&(x, w)| w * x.powi(deg)).sum();
-            let exact = if deg % 2 == 1 { 0.0 } else { 2.0 / (deg as f64 + 1.0) };
+            let exact = if deg % 2 == 1 {
+                0.0
+            } else {
+                2.0 / (deg as f64 + 1.0)
+            };
             assert!((q - exact).abs() < 1e-14, "deg {deg}: {q} vs {exact}");
         }
     }

@@ -5,7 +5,9 @@
 //! element lengths and radii, chained from the first element's `Start`; the `Start`/`End`
 //! points written in the file are checked against it (a gap over 1 mm is an error).
 
-use super::alignment::{curvature, normalize_azimuth, Alignment, AlignmentBuilder, AlignmentError, Element, ElementKind};
+use super::alignment::{
+    curvature, normalize_azimuth, Alignment, AlignmentBuilder, AlignmentError, Element, ElementKind,
+};
 use super::profile::{Profile, ProfileError, Pvi, VerticalCurve};
 use super::DesignAxisError;
 use roxmltree::{Document, Node};
@@ -37,10 +39,18 @@ pub enum LandXmlError {
     MissingAttribute { element: String, attribute: String },
     /// A number could not be read.
     #[error("<{element}>: bad number '{text}' for {what}")]
-    BadNumber { element: String, what: String, text: String },
+    BadNumber {
+        element: String,
+        what: String,
+        text: String,
+    },
     /// A value is out of its range.
     #[error("<{element}>: {what} must be positive, found {value}")]
-    NotPositive { element: String, what: String, value: f64 },
+    NotPositive {
+        element: String,
+        what: String,
+        value: f64,
+    },
     /// `rot` is neither `cw` nor `ccw`.
     #[error("<{element}>: rot '{value}' is neither 'cw' nor 'ccw'")]
     BadRot { element: String, value: String },
@@ -52,10 +62,21 @@ pub enum LandXmlError {
     UnsupportedElement(String),
     /// The file's point differs from the geometry built from lengths and radii.
     #[error("<{element}> at station {station:.4}: {which} point is {gap_mm:.3} mm from the geometry built from the elements before it")]
-    Gap { element: String, station: f64, which: &'static str, gap_mm: f64 },
+    Gap {
+        element: String,
+        station: f64,
+        which: &'static str,
+        gap_mm: f64,
+    },
     /// The element's staStart differs from the chained stations.
-    #[error("<{element}>: staStart {given} differs from {computed:.4} (sum of the lengths before it)")]
-    StationMismatch { element: String, given: f64, computed: f64 },
+    #[error(
+        "<{element}>: staStart {given} differs from {computed:.4} (sum of the lengths before it)"
+    )]
+    StationMismatch {
+        element: String,
+        given: f64,
+        computed: f64,
+    },
     /// The profile does not cover the alignment.
     #[error("the profile covers stations {p0}-{p1} but the alignment runs {a0:.4}-{a1:.4}")]
     ProfileRange { p0: f64, p1: f64, a0: f64, a1: f64 },
@@ -89,7 +110,11 @@ impl Ctx<'_> {
     }
 
     fn err(&self, node: Node, reason: LandXmlError) -> DesignAxisError {
-        DesignAxisError::LandXml { path: self.path.to_string(), line: self.line(node), reason }
+        DesignAxisError::LandXml {
+            path: self.path.to_string(),
+            line: self.line(node),
+            reason,
+        }
     }
 
     fn number(&self, node: Node, what: &str, text: &str) -> Result<f64, DesignAxisError> {
@@ -110,14 +135,19 @@ impl Ctx<'_> {
         let text = node.attribute(a).ok_or_else(|| {
             self.err(
                 node,
-                LandXmlError::MissingAttribute { element: name(node).into(), attribute: a.into() },
+                LandXmlError::MissingAttribute {
+                    element: name(node).into(),
+                    attribute: a.into(),
+                },
             )
         })?;
         self.number(node, a, text)
     }
 
     fn opt_attr(&self, node: Node, a: &str) -> Result<Option<f64>, DesignAxisError> {
-        node.attribute(a).map(|t| self.number(node, a, t)).transpose()
+        node.attribute(a)
+            .map(|t| self.number(node, a, t))
+            .transpose()
     }
 
     fn positive(&self, node: Node, what: &str, v: f64) -> Result<f64, DesignAxisError> {
@@ -126,7 +156,11 @@ impl Ctx<'_> {
         } else {
             Err(self.err(
                 node,
-                LandXmlError::NotPositive { element: name(node).into(), what: what.into(), value: v },
+                LandXmlError::NotPositive {
+                    element: name(node).into(),
+                    what: what.into(),
+                    value: v,
+                },
             ))
         }
     }
@@ -148,11 +182,17 @@ impl Ctx<'_> {
             Some("ccw") => Ok(false),
             Some(v) => Err(self.err(
                 node,
-                LandXmlError::BadRot { element: name(node).into(), value: v.into() },
+                LandXmlError::BadRot {
+                    element: name(node).into(),
+                    value: v.into(),
+                },
             )),
             None => Err(self.err(
                 node,
-                LandXmlError::MissingAttribute { element: name(node).into(), attribute: "rot".into() },
+                LandXmlError::MissingAttribute {
+                    element: name(node).into(),
+                    attribute: "rot".into(),
+                },
             )),
         }
     }
@@ -160,20 +200,29 @@ impl Ctx<'_> {
     fn missing(&self, node: Node, child: &str) -> DesignAxisError {
         self.err(
             node,
-            LandXmlError::MissingElement { parent: name(node).into(), child: child.into() },
+            LandXmlError::MissingElement {
+                parent: name(node).into(),
+                child: child.into(),
+            },
         )
     }
 
     /// "northing easting [elevation]" of child `tag`, as (X, Y).
     fn point(&self, node: Node, tag: &str) -> Result<Option<[f64; 2]>, DesignAxisError> {
-        let Some(c) = child(node, tag) else { return Ok(None) };
+        let Some(c) = child(node, tag) else {
+            return Ok(None);
+        };
         let text = c.text().unwrap_or("");
         let mut it = text.split_whitespace();
         let mut get = |what: &str| match it.next() {
             Some(t) => self.number(c, what, t),
             None => Err(self.err(
                 c,
-                LandXmlError::BadNumber { element: tag.into(), what: what.into(), text: text.trim().into() },
+                LandXmlError::BadNumber {
+                    element: tag.into(),
+                    what: what.into(),
+                    text: text.trim().into(),
+                },
             )),
         };
         let x = get("northing")?;
@@ -195,7 +244,10 @@ impl Ctx<'_> {
                 },
             ));
         }
-        Ok((self.number(node, "station", v[0])?, self.number(node, "elevation", v[1])?))
+        Ok((
+            self.number(node, "station", v[0])?,
+            self.number(node, "elevation", v[1])?,
+        ))
     }
 }
 
@@ -228,14 +280,22 @@ pub fn parse_landxml(
     let mut all = root
         .descendants()
         .filter(|n| n.is_element() && name(*n) == "Alignments")
-        .flat_map(|n| n.children().filter(|c| c.is_element() && name(*c) == "Alignment"));
+        .flat_map(|n| {
+            n.children()
+                .filter(|c| c.is_element() && name(*c) == "Alignment")
+        });
     let al = match alignment {
-        None => all.next().ok_or_else(|| cx.err(root, LandXmlError::NoAlignment))?,
+        None => all
+            .next()
+            .ok_or_else(|| cx.err(root, LandXmlError::NoAlignment))?,
         Some(want) => all
             .find(|n| n.attribute("name") == Some(want))
             .ok_or_else(|| cx.err(root, LandXmlError::AlignmentNotFound(want.to_string())))?,
     };
-    if let Some(eq) = al.descendants().find(|n| n.is_element() && name(*n) == "StaEquation") {
+    if let Some(eq) = al
+        .descendants()
+        .find(|n| n.is_element() && name(*n) == "StaEquation")
+    {
         return Err(cx.err(eq, LandXmlError::StationEquation));
     }
     let sta_start = cx.attr(al, "staStart")?;
@@ -258,13 +318,20 @@ pub fn parse_landxml(
             },
         ));
     }
-    Ok(LandXmlAxis { name: al.attribute("name").unwrap_or("").to_string(), alignment, profile })
+    Ok(LandXmlAxis {
+        name: al.attribute("name").unwrap_or("").to_string(),
+        alignment,
+        profile,
+    })
 }
 
 fn read_geometry(cx: &Ctx, geom: Node, sta_start: f64) -> Result<Alignment, DesignAxisError> {
     let mut builder: Option<AlignmentBuilder> = None;
     let mut station = sta_start;
-    for e in geom.children().filter(|n| n.is_element() && name(*n) != "Feature") {
+    for e in geom
+        .children()
+        .filter(|n| n.is_element() && name(*n) != "Feature")
+    {
         let tag = name(e);
         let start = cx.point(e, "Start")?;
         let end = cx.point(e, "End")?;
@@ -274,10 +341,15 @@ fn read_geometry(cx: &Ctx, geom: Node, sta_start: f64) -> Result<Alignment, Desi
                     Some(l) => l,
                     None => match (start, end) {
                         (Some(a), Some(b)) => dist(a, b),
-                        _ => return Err(cx.err(e, LandXmlError::MissingAttribute {
-                            element: tag.into(),
-                            attribute: "length".into(),
-                        })),
+                        _ => {
+                            return Err(cx.err(
+                                e,
+                                LandXmlError::MissingAttribute {
+                                    element: tag.into(),
+                                    attribute: "length".into(),
+                                },
+                            ))
+                        }
                     },
                 };
                 (ElementKind::Line, length, 0.0, 0.0)
@@ -289,10 +361,15 @@ fn read_geometry(cx: &Ctx, geom: Node, sta_start: f64) -> Result<Alignment, Desi
                     Some(r) => r,
                     None => match (start, cx.point(e, "Center")?) {
                         (Some(a), Some(c)) => dist(a, c),
-                        _ => return Err(cx.err(e, LandXmlError::MissingAttribute {
-                            element: tag.into(),
-                            attribute: "radius".into(),
-                        })),
+                        _ => {
+                            return Err(cx.err(
+                                e,
+                                LandXmlError::MissingAttribute {
+                                    element: tag.into(),
+                                    attribute: "radius".into(),
+                                },
+                            ))
+                        }
                     },
                 };
                 let r = cx.positive(e, "radius", r)?;
@@ -309,7 +386,12 @@ fn read_geometry(cx: &Ctx, geom: Node, sta_start: f64) -> Result<Alignment, Desi
                 let length = cx.attr(e, "length")?;
                 let r0 = cx.radius(e, "radiusStart")?;
                 let r1 = cx.radius(e, "radiusEnd")?;
-                (ElementKind::Spiral, length, curvature(r0, right), curvature(r1, right))
+                (
+                    ElementKind::Spiral,
+                    length,
+                    curvature(r0, right),
+                    curvature(r1, right),
+                )
             }
             other => return Err(cx.err(e, LandXmlError::UnsupportedElement(other.to_string()))),
         };
@@ -318,12 +400,24 @@ fn read_geometry(cx: &Ctx, geom: Node, sta_start: f64) -> Result<Alignment, Desi
             if (given - station).abs() > CONTINUITY_TOLERANCE_M {
                 return Err(cx.err(
                     e,
-                    LandXmlError::StationMismatch { element: tag.into(), given, computed: station },
+                    LandXmlError::StationMismatch {
+                        element: tag.into(),
+                        given,
+                        computed: station,
+                    },
                 ));
             }
         }
         let gap = |which: &'static str, d: f64| {
-            cx.err(e, LandXmlError::Gap { element: tag.into(), station, which, gap_mm: d * 1e3 })
+            cx.err(
+                e,
+                LandXmlError::Gap {
+                    element: tag.into(),
+                    station,
+                    which,
+                    gap_mm: d * 1e3,
+                },
+            )
         };
         let b = match builder.as_mut() {
             Some(b) => {
@@ -360,7 +454,8 @@ fn read_geometry(cx: &Ctx, geom: Node, sta_start: f64) -> Result<Alignment, Desi
         station += length;
     }
     let b = builder.ok_or_else(|| cx.missing(geom, "Line"))?;
-    b.build().map_err(|r| cx.err(geom, LandXmlError::Alignment(r)))
+    b.build()
+        .map_err(|r| cx.err(geom, LandXmlError::Alignment(r)))
 }
 
 fn read_profile(cx: &Ctx, pa: Node) -> Result<Profile, DesignAxisError> {
@@ -383,7 +478,11 @@ fn read_profile(cx: &Ctx, pa: Node) -> Result<Profile, DesignAxisError> {
             },
             _ => VerticalCurve::None,
         };
-        pvis.push(Pvi { station, elevation, curve });
+        pvis.push(Pvi {
+            station,
+            elevation,
+            curve,
+        });
         nodes.push(n);
     }
     Profile::new(pvis).map_err(|r| {
@@ -394,7 +493,9 @@ fn read_profile(cx: &Ctx, pa: Node) -> Result<Profile, DesignAxisError> {
             | ProfileError::CurveAtEnd { index }
             | ProfileError::BadCurve { index, .. }
             | ProfileError::Overlap { index }
-            | ProfileError::LengthMismatch { index, .. } => nodes.get(*index).copied().unwrap_or(pa),
+            | ProfileError::LengthMismatch { index, .. } => {
+                nodes.get(*index).copied().unwrap_or(pa)
+            }
         };
         cx.err(at, LandXmlError::Profile(r))
     })

@@ -11,7 +11,9 @@ pub mod point_table;
 pub mod profile;
 pub mod projection;
 
-pub use alignment::{Alignment, AlignmentBuilder, AlignmentError, Element, ElementKind, PlanFoot, PlanPoint};
+pub use alignment::{
+    Alignment, AlignmentBuilder, AlignmentError, Element, ElementKind, PlanFoot, PlanPoint,
+};
 pub use landxml::{parse_landxml, LandXmlAxis, LandXmlError};
 pub use point_table::{PointTable, PointTableError};
 pub use profile::{Profile, ProfileError, Pvi, VerticalCurve};
@@ -24,24 +26,36 @@ use thiserror::Error;
 pub enum DesignAxisError {
     /// A LandXML file.
     #[error("{path}:{line}: {reason}")]
-    LandXml { path: String, line: usize, reason: LandXmlError },
+    LandXml {
+        path: String,
+        line: usize,
+        reason: LandXmlError,
+    },
     /// A point-table CSV file.
     #[error("{path}:{line}: {reason}")]
-    PointTable { path: String, line: usize, reason: PointTableError },
+    PointTable {
+        path: String,
+        line: usize,
+        reason: PointTableError,
+    },
 }
 
 impl DesignAxisError {
     /// The file path given to the parser.
     pub fn path(&self) -> &str {
         match self {
-            DesignAxisError::LandXml { path, .. } | DesignAxisError::PointTable { path, .. } => path,
+            DesignAxisError::LandXml { path, .. } | DesignAxisError::PointTable { path, .. } => {
+                path
+            }
         }
     }
 
     /// The 1-based line number.
     pub fn line(&self) -> usize {
         match self {
-            DesignAxisError::LandXml { line, .. } | DesignAxisError::PointTable { line, .. } => *line,
+            DesignAxisError::LandXml { line, .. } | DesignAxisError::PointTable { line, .. } => {
+                *line
+            }
         }
     }
 }
@@ -57,7 +71,11 @@ pub enum DesignAxis {
 
 impl DesignAxis {
     /// Reads a LandXML 1.2 axis (`alignment`: the name to pick, else the first).
-    pub fn from_landxml(text: &str, path: &str, alignment: Option<&str>) -> Result<Self, DesignAxisError> {
+    pub fn from_landxml(
+        text: &str,
+        path: &str,
+        alignment: Option<&str>,
+    ) -> Result<Self, DesignAxisError> {
         parse_landxml(text, path, alignment).map(DesignAxis::Elements)
     }
 
@@ -68,12 +86,19 @@ impl DesignAxis {
 
     /// Reads either kind: LandXML when the first non-blank character (after a BOM) is `<`,
     /// otherwise a point table.
-    pub fn parse(bytes: &[u8], path: &str, alignment: Option<&str>) -> Result<Self, DesignAxisError> {
+    pub fn parse(
+        bytes: &[u8],
+        path: &str,
+        alignment: Option<&str>,
+    ) -> Result<Self, DesignAxisError> {
         let body = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes);
         if body.iter().find(|b| !b.is_ascii_whitespace()) == Some(&b'<') {
             let text = std::str::from_utf8(body).map_err(|e| DesignAxisError::LandXml {
                 path: path.into(),
-                line: 1 + body[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count(),
+                line: 1 + body[..e.valid_up_to()]
+                    .iter()
+                    .filter(|&&b| b == b'\n')
+                    .count(),
                 reason: LandXmlError::Xml("the file is not valid UTF-8".into()),
             })?;
             Self::from_landxml(text, path, alignment)

@@ -80,7 +80,13 @@ impl PointTable {
         }
         for (i, r) in rows.iter().enumerate() {
             if let Some(v) = r.iter().find(|v| !v.is_finite()) {
-                return Err((i, PointTableError::BadNumber { column: "?".into(), text: v.to_string() }));
+                return Err((
+                    i,
+                    PointTableError::BadNumber {
+                        column: "?".into(),
+                        text: v.to_string(),
+                    },
+                ));
             }
             if i > 0 {
                 let q = &rows[i - 1];
@@ -97,13 +103,23 @@ impl PointTable {
 
     /// Reads a table from CSV bytes. `path` is only used in error messages.
     pub fn parse(bytes: &[u8], path: &str) -> Result<Self, DesignAxisError> {
-        let err = |line: usize, reason| DesignAxisError::PointTable { path: path.into(), line, reason };
+        let err = |line: usize, reason| DesignAxisError::PointTable {
+            path: path.into(),
+            line,
+            reason,
+        };
         let text = std::str::from_utf8(bytes).map_err(|e| {
-            let line = 1 + bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count();
+            let line = 1 + bytes[..e.valid_up_to()]
+                .iter()
+                .filter(|&&b| b == b'\n')
+                .count();
             err(line, PointTableError::NotUtf8)
         })?;
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-        let header = text.lines().find(|l| !is_skipped(l)).ok_or_else(|| err(1, PointTableError::NoHeader))?;
+        let header = text
+            .lines()
+            .find(|l| !is_skipped(l))
+            .ok_or_else(|| err(1, PointTableError::NoHeader))?;
         let count = |c: char| header.matches(c).count();
         let delim = [(b'\t', count('\t')), (b';', count(';')), (b',', count(','))]
             .into_iter()
@@ -114,7 +130,17 @@ impl PointTable {
         // numbers stay physical.
         let cleaned: String = text
             .split_inclusive('\n')
-            .map(|l| if l.trim_start().starts_with('#') { if l.ends_with('\n') { "\n" } else { "" } } else { l })
+            .map(|l| {
+                if l.trim_start().starts_with('#') {
+                    if l.ends_with('\n') {
+                        "\n"
+                    } else {
+                        ""
+                    }
+                } else {
+                    l
+                }
+            })
             .collect();
         let mut reader = csv::ReaderBuilder::new()
             .has_headers(false)
@@ -161,7 +187,12 @@ impl PointTable {
                     match found.as_slice() {
                         [] => return Err(err(line, PointTableError::MissingColumn(want))),
                         [i] => idx[k] = *i,
-                        _ => return Err(err(line, PointTableError::DuplicateColumn(want.to_string()))),
+                        _ => {
+                            return Err(err(
+                                line,
+                                PointTableError::DuplicateColumn(want.to_string()),
+                            ))
+                        }
                     }
                 }
                 cols = Some((idx, names));
@@ -177,7 +208,13 @@ impl PointTable {
                     return Err(err(line, PointTableError::MissingField(names[i].clone())));
                 }
                 row[k] = parse_number(f, comma).ok_or_else(|| {
-                    err(line, PointTableError::BadNumber { column: names[i].clone(), text: f.into() })
+                    err(
+                        line,
+                        PointTableError::BadNumber {
+                            column: names[i].clone(),
+                            text: f.into(),
+                        },
+                    )
                 })?;
             }
             rows.push(row);
@@ -186,7 +223,8 @@ impl PointTable {
         if cols.is_none() {
             return Err(err(1, PointTableError::NoHeader));
         }
-        PointTable::from_rows(rows).map_err(|(i, r)| err(lines.get(i).copied().unwrap_or(last_line), r))
+        PointTable::from_rows(rows)
+            .map_err(|(i, r)| err(lines.get(i).copied().unwrap_or(last_line), r))
     }
 
     /// The rows (chainage, x, y, z).

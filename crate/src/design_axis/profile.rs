@@ -32,7 +32,11 @@ pub enum ProfileError {
     Overlap { index: usize },
     /// A circular curve's length disagrees with its radius.
     #[error("PVI {index}: CircCurve length {given} m does not match its radius (tangent points {computed:.4} m apart)")]
-    LengthMismatch { index: usize, given: f64, computed: f64 },
+    LengthMismatch {
+        index: usize,
+        given: f64,
+        computed: f64,
+    },
 }
 
 /// Vertical curve at a PVI.
@@ -44,7 +48,10 @@ pub enum VerticalCurve {
     Parabola { length: f64 },
     /// Circle tangent to both grades; radius (sign ignored) and/or length (tangent-point
     /// station difference). With both, the radius is used and the length checked.
-    Circle { radius: Option<f64>, length: Option<f64> },
+    Circle {
+        radius: Option<f64>,
+        length: Option<f64>,
+    },
 }
 
 /// Point of vertical intersection.
@@ -61,14 +68,23 @@ pub struct Pvi {
 impl Pvi {
     /// A PVI without a curve.
     pub fn new(station: f64, elevation: f64) -> Self {
-        Pvi { station, elevation, curve: VerticalCurve::None }
+        Pvi {
+            station,
+            elevation,
+            curve: VerticalCurve::None,
+        }
     }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Shape {
     /// z = z0 + g1 (s − bvc) + (g2 − g1)/(2L) (s − bvc)²
-    Para { z0: f64, g1: f64, g2: f64, length: f64 },
+    Para {
+        z0: f64,
+        g1: f64,
+        g2: f64,
+        length: f64,
+    },
     /// Circle with centre (sc, zc), radius r; sag = centre above.
     Circ { sc: f64, zc: f64, r: f64, sag: bool },
 }
@@ -100,7 +116,10 @@ impl Profile {
                 return Err(ProfileError::NonFinite { index });
             }
             if index > 0 && p.station <= pvis[index - 1].station {
-                return Err(ProfileError::NotIncreasing { index, station: p.station });
+                return Err(ProfileError::NotIncreasing {
+                    index,
+                    station: p.station,
+                });
             }
         }
         let grades: Vec<f64> = pvis
@@ -110,7 +129,10 @@ impl Profile {
         let mut curves = Vec::new();
         let mut spans = vec![(0.0, 0.0); n];
         for (index, p) in pvis.iter().enumerate() {
-            let bad = |reason: &str| ProfileError::BadCurve { index, reason: reason.to_string() };
+            let bad = |reason: &str| ProfileError::BadCurve {
+                index,
+                reason: reason.to_string(),
+            };
             if matches!(p.curve, VerticalCurve::None) {
                 continue;
             }
@@ -131,7 +153,12 @@ impl Profile {
                     Curve {
                         bvc,
                         evc: p.station + 0.5 * length,
-                        shape: Shape::Para { z0: p.elevation - g1 * 0.5 * length, g1, g2, length },
+                        shape: Shape::Para {
+                            z0: p.elevation - g1 * 0.5 * length,
+                            g1,
+                            g2,
+                            length,
+                        },
                     }
                 }
                 VerticalCurve::Circle { radius, length } => {
@@ -162,7 +189,11 @@ impl Profile {
                     let computed = tan_len * (t1.cos() + t2.cos());
                     if let Some(l) = length {
                         if !l.is_finite() || (l - computed).abs() > CIRC_LENGTH_TOLERANCE_M {
-                            return Err(ProfileError::LengthMismatch { index, given: l, computed });
+                            return Err(ProfileError::LengthMismatch {
+                                index,
+                                given: l,
+                                computed,
+                            });
                         }
                     }
                     let bvc = p.station - tan_len * t1.cos();
@@ -188,12 +219,20 @@ impl Profile {
         for (k, (index, c)) in curves.iter().enumerate() {
             let prev = pvis[index - 1].station;
             let next = pvis[index + 1].station;
-            let prev_end = if k > 0 && curves[k - 1].0 == index - 1 { curves[k - 1].1.evc } else { prev };
+            let prev_end = if k > 0 && curves[k - 1].0 == index - 1 {
+                curves[k - 1].1.evc
+            } else {
+                prev
+            };
             if c.bvc < prev_end.max(prev) - eps || c.evc > next + eps {
                 return Err(ProfileError::Overlap { index: *index });
             }
         }
-        Ok(Profile { pvis, grades, curves: curves.into_iter().map(|c| c.1).collect() })
+        Ok(Profile {
+            pvis,
+            grades,
+            curves: curves.into_iter().map(|c| c.1).collect(),
+        })
     }
 
     /// The PVIs.
@@ -236,9 +275,16 @@ impl Profile {
             }
         }
         let n = self.pvis.len();
-        let i = self.pvis.partition_point(|p| p.station <= s).clamp(1, n - 1) - 1;
+        let i = self
+            .pvis
+            .partition_point(|p| p.station <= s)
+            .clamp(1, n - 1)
+            - 1;
         let p = &self.pvis[i];
-        (p.elevation + self.grades[i] * (s - p.station), self.grades[i])
+        (
+            p.elevation + self.grades[i] * (s - p.station),
+            self.grades[i],
+        )
     }
 
     /// Elevation at a station, metres.
@@ -260,9 +306,12 @@ mod tests {
     fn parabola_matches_closed_form() {
         let mut p = Pvi::new(2140.0, -13.41);
         p.curve = VerticalCurve::Parabola { length: 100.0 };
-        let prof = Profile::new(vec![Pvi::new(2000.0, -14.25), p, Pvi::new(2270.0, -14.84)]).unwrap();
+        let prof =
+            Profile::new(vec![Pvi::new(2000.0, -14.25), p, Pvi::new(2270.0, -14.84)]).unwrap();
         let (g1, g2) = (0.006, -0.011);
-        for s in [2000.0, 2050.0, 2090.0, 2120.0, 2140.0, 2177.0, 2190.0, 2230.0, 2270.0] {
+        for s in [
+            2000.0, 2050.0, 2090.0, 2120.0, 2140.0, 2177.0, 2190.0, 2230.0, 2270.0,
+        ] {
             let z = if s < 2090.0 {
                 -14.25 + g1 * (s - 2000.0)
             } else if s > 2190.0 {
@@ -289,7 +338,10 @@ mod tests {
         for (z1, radius) in [(53.0, -2500.0), (47.0, 2500.0), (51.0, 800.0)] {
             let (g1, g2) = ((50.0 - 48.0) / 100.0, (z1 - 50.0) / 100.0);
             let mut c = Pvi::new(100.0, 50.0);
-            c.curve = VerticalCurve::Circle { radius: Some(radius), length: None };
+            c.curve = VerticalCurve::Circle {
+                radius: Some(radius),
+                length: None,
+            };
             let prof = Profile::new(vec![Pvi::new(0.0, 48.0), c, Pvi::new(200.0, z1)]).unwrap();
             let r: f64 = radius.abs();
             let (sc, zc) = circle_truth(100.0, 50.0, g1, g2, r);
@@ -300,28 +352,44 @@ mod tests {
             for i in 0..=n {
                 let s = t1 + (t2 - t1) * i as f64 / n as f64;
                 let (z, g) = prof.at(s);
-                assert!(((s - sc).hypot(z - zc) - r).abs() < 1e-9, "on the circle at {s}");
+                assert!(
+                    ((s - sc).hypot(z - zc) - r).abs() < 1e-9,
+                    "on the circle at {s}"
+                );
                 // Tangent to the circle: grade ⟂ radius.
                 assert!(((s - sc) + g * (z - zc)).abs() < 1e-9);
                 // Crest (g2 < g1) lies below both grade lines, sag above.
                 let line = (50.0 + g1 * (s - 100.0)).min(50.0 + g2 * (s - 100.0));
                 let line_max = (50.0 + g1 * (s - 100.0)).max(50.0 + g2 * (s - 100.0));
-                if g2 < g1 { assert!(z <= line + 1e-12) } else { assert!(z >= line_max - 1e-12) }
+                if g2 < g1 {
+                    assert!(z <= line + 1e-12)
+                } else {
+                    assert!(z >= line_max - 1e-12)
+                }
             }
             // Outside the curve: the grade lines.
             assert!((prof.elevation(t1 - 1.0) - (50.0 + g1 * (t1 - 101.0))).abs() < 1e-12);
             assert!((prof.elevation(t2 + 1.0) - (50.0 + g2 * (t2 - 99.0))).abs() < 1e-12);
             // The length given consistently is accepted; a wrong one is refused.
             let mut c2 = c;
-            c2.curve = VerticalCurve::Circle { radius: Some(radius), length: Some(t2 - t1) };
+            c2.curve = VerticalCurve::Circle {
+                radius: Some(radius),
+                length: Some(t2 - t1),
+            };
             assert!(Profile::new(vec![Pvi::new(0.0, 48.0), c2, Pvi::new(200.0, z1)]).is_ok());
-            c2.curve = VerticalCurve::Circle { radius: Some(radius), length: Some(t2 - t1 + 0.05) };
+            c2.curve = VerticalCurve::Circle {
+                radius: Some(radius),
+                length: Some(t2 - t1 + 0.05),
+            };
             assert!(matches!(
                 Profile::new(vec![Pvi::new(0.0, 48.0), c2, Pvi::new(200.0, z1)]),
                 Err(ProfileError::LengthMismatch { index: 1, .. })
             ));
             // Radius from the length alone.
-            c2.curve = VerticalCurve::Circle { radius: None, length: Some(t2 - t1) };
+            c2.curve = VerticalCurve::Circle {
+                radius: None,
+                length: Some(t2 - t1),
+            };
             let p2 = Profile::new(vec![Pvi::new(0.0, 48.0), c2, Pvi::new(200.0, z1)]).unwrap();
             assert!((p2.elevation(100.0) - prof.elevation(100.0)).abs() < 1e-9);
         }
@@ -337,11 +405,20 @@ mod tests {
         );
         assert_eq!(
             Profile::new(vec![Pvi::new(0.0, 48.0), Pvi::new(0.0, 49.0)]),
-            Err(ProfileError::NotIncreasing { index: 1, station: 0.0 })
+            Err(ProfileError::NotIncreasing {
+                index: 1,
+                station: 0.0
+            })
         );
-        assert_eq!(Profile::new(vec![Pvi::new(0.0, 48.0)]), Err(ProfileError::TooFewPvis(1)));
+        assert_eq!(
+            Profile::new(vec![Pvi::new(0.0, 48.0)]),
+            Err(ProfileError::TooFewPvis(1))
+        );
         let mut end = Pvi::new(200.0, 49.0);
         end.curve = VerticalCurve::Parabola { length: 10.0 };
-        assert_eq!(Profile::new(vec![Pvi::new(0.0, 48.0), end]), Err(ProfileError::CurveAtEnd { index: 1 }));
+        assert_eq!(
+            Profile::new(vec![Pvi::new(0.0, 48.0), end]),
+            Err(ProfileError::CurveAtEnd { index: 1 })
+        );
     }
 }
