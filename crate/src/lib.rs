@@ -3,6 +3,7 @@ pub mod cycle;
 pub mod error;
 pub mod fusion;
 pub mod inclinometer;
+pub mod pipeline;
 pub mod prism_covariance;
 pub mod robust;
 pub mod rotation;

@@ -1,7 +1,9 @@
 //! The `shieldpose` command line: a thin layer over the library.
 
 use clap::{Parser, Subcommand};
-use std::path::PathBuf;
+use shieldpose::pipeline::{Output, Pipeline};
+use std::io::{IsTerminal, Read};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// ShieldPose: TBM shield attitude from prisms and an inclinometer (Pan & Fan 2018).
@@ -19,7 +21,40 @@ enum Command {
         /// The single-cycle JSON file (a fusion vector file works as is).
         file: PathBuf,
     },
+    /// Solve every cycle of a total-station log with an inclinometer log (formats.md).
+    Solve {
+        /// The project file (shieldpose-project/1).
+        #[arg(long)]
+        project: PathBuf,
+        /// The total-station log (CSV).
+        #[arg(long)]
+        total_station: PathBuf,
+        /// The inclinometer log (CSV), streamed.
+        #[arg(long)]
+        inclinometer: PathBuf,
+        /// The results CSV to write.
+        #[arg(long)]
+        out: PathBuf,
+        /// The residuals CSV to write.
+        #[arg(long)]
+        residuals: Option<PathBuf>,
+        /// A JSON export of everything.
+        #[arg(long)]
+        json: Option<PathBuf>,
+        /// An HTML report (summary and results table).
+        #[arg(long)]
+        report: Option<PathBuf>,
+        /// The design axis (LandXML 1.2 or chainage,x,y,z CSV): not supported yet.
+        #[arg(long)]
+        design_axis: Option<PathBuf>,
+        /// The LandXML alignment to use: not supported yet.
+        #[arg(long)]
+        alignment: Option<String>,
+    },
 }
+
+/// Bytes per inclinometer chunk.
+const CHUNK: usize = 1 << 20;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
@@ -43,5 +78,76 @@ fn main() -> ExitCode {
                 }
             }
         }
+        Command::Solve { project, total_station, inclinometer, out, residuals, json, report, design_axis, alignment } => {
+            if design_axis.is_some() || alignment.is_some() {
+                eprintln!("shieldpose solve: --design-axis/--alignment are not supported yet");
+                return ExitCode::from(2);
+            }
+            let output = match run(&project, &total_station, &inclinometer) {
+                Ok(o) => o,
+                Err(e) => {
+                    eprintln!("{e}");
+                    return ExitCode::from(2);
+                }
+            };
+            eprint!("{}", output.stderr_text());
+            let mut files: Vec<(&Path, String)> = vec![(&out, output.results_csv())];
+            if let Some(p) = &residuals {
+                files.push((p, output.residuals_csv()));
+            }
+            if let Some(p) = &json {
+                files.push((p, output.json()));
+            }
+            if let Some(p) = &report {
+                files.push((p, output.html()));
+            }
+            for (path, text) in files {
+                if let Err(e) = std::fs::write(path, text) {
+                    eprintln!("{}: {e}", path.display());
+                    return ExitCode::from(2);
+                }
+            }
+            ExitCode::SUCCESS
+        }
     }
+}
+
+fn run(project: &Path, ts: &Path, incl: &Path) -> Result<Output, String> {
+    fn at(p: &Path) -> impl Fn(std::io::Error) -> String + '_ {
+        move |e| format!("{}: {e}", p.display())
+    }
+    let project_text = std::fs::read_to_string(project).map_err(at(project))?;
+    let ts_bytes = std::fs::read(ts).map_err(at(ts))?;
+    let mut file = std::fs::File::open(incl).map_err(at(incl))?;
+    let size = file.metadata().map(|m| m.len()).unwrap_or(0);
+    let mut p = Pipeline::from_project_json(&project_text, &ts.display().to_string(), &incl.display().to_string())
+        .map_err(|e| format!("{}: {e}", project.display()))?;
+    p.push_total_station(&ts_bytes).map_err(|e| e.to_string())?;
+    p.end_total_station().map_err(|e| e.to_string())?;
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let b = indicatif::ProgressBar::new(size);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {bytes}/{total_bytes} {msg}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    });
+    let mut buf = vec![0u8; CHUNK];
+    loop {
+        let n = match file.read(&mut buf) {
+            Ok(0) => break,
+            Ok(n) => n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(at(incl)(e)),
+        };
+        p.push_inclinometer(&buf[..n]).map_err(|e| e.to_string())?;
+        if let Some(b) = &bar {
+            b.inc(n as u64);
+            b.set_message(format!("{}/{} cycles", p.cycles_solved(), p.cycle_count()));
+        }
+    }
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    p.finish().map_err(|e| e.to_string())
 }

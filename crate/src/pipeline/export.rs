@@ -1,0 +1,213 @@
+//! The written files (formats.md "Written files", "What the CLI prints on stderr"): results CSV,
+//! residuals CSV, the stderr text, a JSON export of everything and a minimal HTML report.
+//! Floats are printed with Rust's shortest round-trip `Display` (full precision).
+
+use super::run::{FileSummary, Output};
+use super::solve::Outcome;
+use serde::Serialize;
+use std::fmt::Write;
+
+/// The results CSV columns, in order.
+pub const RESULTS_COLUMNS: [&str; 24] = [
+    "cycle", "time", "status", "prisms", "excluded", "incl_samples", "incl_rejected", "tail_x", "tail_y", "tail_z", "head_x", "head_y",
+    "head_z", "pitch_deg", "roll_deg", "yaw_deg", "sd_tail_x_mm", "sd_tail_y_mm", "sd_tail_z_mm", "sd_head_x_mm", "sd_head_y_mm",
+    "sd_head_z_mm", "sigma0", "flagged",
+];
+
+/// The residuals CSV columns, in order.
+pub const RESIDUALS_COLUMNS: [&str; 7] = ["cycle", "observation", "unit", "residual", "w", "redundancy", "flagged"];
+
+fn is_number(s: &str) -> bool {
+    s.bytes().all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E')) && s.parse::<f64>().is_ok_and(f64::is_finite)
+}
+
+/// A text field for a written CSV: a leading `'` against formula injection (text starting with
+/// `=`, `+`, `-`, `@` that is not a number), then CSV quoting when needed.
+pub fn text_field(s: &str) -> String {
+    let guarded = if s.starts_with(['=', '+', '-', '@']) && !is_number(s) { format!("'{s}") } else { s.to_string() };
+    if guarded.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", guarded.replace('"', "\"\""))
+    } else {
+        guarded
+    }
+}
+
+fn line(out: &mut String, fields: &[String]) {
+    out.push_str(&fields.join(","));
+    out.push('\n');
+}
+
+fn opt<T: ToString>(v: Option<T>) -> String {
+    v.map_or_else(String::new, |v| v.to_string())
+}
+
+impl Output {
+    /// One row per cycle.
+    pub fn results_csv(&self) -> String {
+        let mut out = String::new();
+        line(&mut out, &RESULTS_COLUMNS.map(String::from));
+        for c in &self.cycles {
+            let mut f = vec![text_field(&c.cycle), text_field(&c.time), text_field(&c.status()), c.prisms.to_string()];
+            match &c.outcome {
+                Outcome::Solved(s) => {
+                    f.push(text_field(&s.excluded.join(";")));
+                    f.push(c.incl_samples.to_string());
+                    f.push(opt(s.incl_rejected));
+                    f.extend(s.tail_m.iter().chain(&s.head_m).map(f64::to_string));
+                    f.extend([s.pitch_deg, s.roll_deg, s.yaw_deg].map(|v| v.to_string()));
+                    f.extend(s.sd_mm.iter().map(f64::to_string));
+                    f.push(s.sigma0.to_string());
+                    f.push(s.flagged.to_string());
+                }
+                Outcome::Error(_) => {
+                    f.push(String::new());
+                    f.push(c.incl_samples.to_string());
+                    f.resize(RESULTS_COLUMNS.len(), String::new());
+                }
+            }
+            line(&mut out, &f);
+        }
+        out
+    }
+
+    /// One row per observation per solved cycle.
+    pub fn residuals_csv(&self) -> String {
+        let mut out = String::new();
+        line(&mut out, &RESIDUALS_COLUMNS.map(String::from));
+        for c in &self.cycles {
+            let Outcome::Solved(s) = &c.outcome else { continue };
+            for r in &s.residuals {
+                line(
+                    &mut out,
+                    &[
+                        text_field(&c.cycle),
+                        text_field(&r.observation),
+                        r.unit.to_string(),
+                        r.residual.to_string(),
+                        opt(r.w),
+                        opt(r.redundancy),
+                        (r.flagged as u8).to_string(),
+                    ],
+                );
+            }
+        }
+        out
+    }
+
+    /// The stderr lines: rejected rows (total station, then inclinometer), failed cycles, then
+    /// one summary line per log.
+    pub fn stderr_text(&self) -> String {
+        let mut out = String::new();
+        for f in [&self.total_station, &self.inclinometer] {
+            for r in &f.rejections {
+                let _ = writeln!(out, "{}:{}:{}: {}", f.path, r.line, r.column, r.reason);
+            }
+        }
+        for c in &self.cycles {
+            if let Outcome::Error(e) = &c.outcome {
+                let _ = writeln!(out, "cycle {}: {e}", c.cycle);
+            }
+        }
+        for f in [&self.total_station, &self.inclinometer] {
+            out.push_str(&summary_line(f));
+            out.push('\n');
+        }
+        out
+    }
+
+    /// Everything as one JSON document.
+    pub fn json(&self) -> String {
+        #[derive(Serialize)]
+        struct Doc<'a> {
+            format: &'static str,
+            summary: Summary<'a>,
+            settings: &'a super::project::ProjectJson,
+            cycles: &'a [super::solve::CycleResult],
+        }
+        #[derive(Serialize)]
+        struct Summary<'a> {
+            cycles: usize,
+            by_status: std::collections::BTreeMap<String, usize>,
+            total_station: &'a FileSummary,
+            inclinometer: &'a FileSummary,
+        }
+        let mut by_status = std::collections::BTreeMap::new();
+        for c in &self.cycles {
+            let s = match &c.outcome {
+                Outcome::Solved(s) => s.status.to_string(),
+                Outcome::Error(_) => "error".to_string(),
+            };
+            *by_status.entry(s).or_insert(0) += 1;
+        }
+        let doc = Doc {
+            format: "shieldpose-results/1",
+            summary: Summary { cycles: self.cycles.len(), by_status, total_station: &self.total_station, inclinometer: &self.inclinometer },
+            settings: &self.project.json,
+            cycles: &self.cycles,
+        };
+        serde_json::to_string_pretty(&doc).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+    }
+
+    /// A self-contained HTML page with the summary and the results table.
+    pub fn html(&self) -> String {
+        fn esc(s: &str) -> String {
+            s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+        }
+        let title = esc(self.project.json.name.as_deref().unwrap_or("ShieldPose results"));
+        let mut h = format!(
+            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{title}</title>\n<style>body{{font-family:sans-serif}}table{{border-collapse:collapse;font-size:12px}}td,th{{border:1px solid #ccc;padding:2px 4px;text-align:right}}tr.error td{{background:#fdd}}tr.excl td{{background:#ffd}}</style></head><body>\n<h1>{title}</h1>\n<ul>\n"
+        );
+        for f in [&self.total_station, &self.inclinometer] {
+            let _ = writeln!(h, "<li>{}</li>", esc(&summary_line(f)));
+        }
+        h.push_str("</ul>\n<table>\n<thead><tr>");
+        for c in RESULTS_COLUMNS {
+            let _ = write!(h, "<th>{c}</th>");
+        }
+        h.push_str("</tr></thead>\n<tbody>\n");
+        let csv = self.results_csv();
+        for (row, c) in csv.lines().skip(1).zip(&self.cycles) {
+            let class = match &c.outcome {
+                Outcome::Error(_) => " class=\"error\"",
+                Outcome::Solved(s) if !s.excluded.is_empty() => " class=\"excl\"",
+                _ => "",
+            };
+            let _ = write!(h, "<tr{class}>");
+            let mut rdr = csv::ReaderBuilder::new().has_headers(false).from_reader(row.as_bytes());
+            if let Some(Ok(rec)) = rdr.records().next() {
+                for f in rec.iter() {
+                    let _ = write!(h, "<td>{}</td>", esc(f));
+                }
+            }
+            h.push_str("</tr>\n");
+        }
+        h.push_str("</tbody></table>\n</body></html>\n");
+        h
+    }
+}
+
+/// `PATH: N rows read, A accepted, R rejected[, O outside any cycle]`.
+pub fn summary_line(f: &FileSummary) -> String {
+    let mut s = format!("{}: {} rows read, {} accepted, {} rejected", f.path, f.rows_read, f.accepted, f.rejected);
+    if let Some(o) = f.outside_any_cycle {
+        let _ = write!(s, ", {o} outside any cycle");
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn formula_injection_and_quoting() {
+        assert_eq!(text_field("=SUM(A1)"), "'=SUM(A1)");
+        assert_eq!(text_field("@x"), "'@x");
+        assert_eq!(text_field("-P1"), "'-P1");
+        assert_eq!(text_field("-12.5"), "-12.5");
+        assert_eq!(text_field("+3"), "+3");
+        assert_eq!(text_field("P1;P2"), "P1;P2");
+        assert_eq!(text_field("a,b"), "\"a,b\"");
+        assert_eq!(text_field("=a,\"b\""), "\"'=a,\"\"b\"\"\"");
+    }
+}

@@ -1,0 +1,38 @@
+//! The log pipeline (formats.md): a project file, a total-station log and an inclinometer log
+//! in; results, residuals, the stderr text and a JSON export out. No file I/O here: logs arrive
+//! as byte chunks of any size (the inclinometer log is streamed), outputs are strings.
+//!
+//! ```no_run
+//! # fn main() -> Result<(), shieldpose::pipeline::PipelineError> {
+//! use shieldpose::pipeline::Pipeline;
+//! let mut p = Pipeline::from_project_json("{...}", "ts.csv", "incl.csv")?;
+//! p.push_total_station(b"time,point,x,y,z\n...")?;
+//! p.end_total_station()?;
+//! p.push_inclinometer(b"time,pitch,roll\n...")?;
+//! let out = p.finish()?;
+//! let (results, residuals, stderr) = (out.results_csv(), out.residuals_csv(), out.stderr_text());
+//! # Ok(()) }
+//! ```
+
+mod error;
+mod export;
+mod project;
+mod reader;
+mod rows;
+mod run;
+mod segment;
+mod solve;
+mod time;
+
+pub use error::PipelineError;
+pub use export::{summary_line, text_field, RESIDUALS_COLUMNS, RESULTS_COLUMNS};
+pub use project::{CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson, FORMAT};
+pub use reader::{ChunkedCsv, Dialect, Header, RawRow};
+pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
+pub use run::{FileSummary, Output, Pipeline};
+pub use segment::{segment, CycleDef};
+pub use solve::{solve, CycleResult, Outcome, Residual, RobustJson, Solved};
+pub use time::{format_ns, parse_time, Time, TimeKind};
+
+#[cfg(test)]
+mod tests;

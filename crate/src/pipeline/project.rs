@@ -1,0 +1,224 @@
+//! The project file `shieldpose-project/1` (formats.md "Project file"): everything but
+//! `calibration` optional with the formats.md defaults, unknown keys an error.
+
+use super::error::PipelineError;
+use crate::cycle::{CycleOptions, Setup};
+use crate::inclinometer::Model;
+use crate::prism_covariance::PrismPrecision;
+use crate::settings::{cycle_options, InclinometerSettings, OutlierSettings};
+use crate::single_cycle::CalibrationJson;
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+pub const FORMAT: &str = "shieldpose-project/1";
+
+/// The project file as written.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProjectJson {
+    #[serde(default = "default_format")]
+    pub format: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    pub calibration: CalibrationJson,
+    #[serde(default)]
+    pub total_station: TotalStationJson,
+    #[serde(default)]
+    pub inclinometer: InclinometerSettings,
+    #[serde(default)]
+    pub cycles: CyclesJson,
+    #[serde(default)]
+    pub outliers: OutlierSettings,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub design_axis: Option<DesignAxisJson>,
+    #[serde(default = "default_model")]
+    pub model: u8,
+}
+
+fn default_format() -> String {
+    FORMAT.to_string()
+}
+
+fn default_model() -> u8 {
+    2
+}
+
+/// `total_station`: isotropic `{"sigma_mm"}` (default 1 mm) or polar
+/// `{"station_m", "sigma_hz_arcsec", "sigma_v_arcsec", "sigma_d_mm", "sigma_d_ppm"}`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TotalStationJson {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sigma_mm: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub station_m: Option<[f64; 3]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sigma_hz_arcsec: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sigma_v_arcsec: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sigma_d_mm: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sigma_d_ppm: Option<f64>,
+}
+
+/// `cycles`: segmentation gap and window margin, seconds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CyclesJson {
+    pub max_gap_s: f64,
+    pub margin_s: f64,
+}
+
+impl Default for CyclesJson {
+    fn default() -> Self {
+        CyclesJson { max_gap_s: 120.0, margin_s: 0.0 }
+    }
+}
+
+/// `design_axis`: only the alarm tolerance lives in the project.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DesignAxisJson {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tolerance_mm: Option<f64>,
+}
+
+/// A checked project, ready for the pipeline.
+#[derive(Debug, Clone)]
+pub struct Project {
+    pub json: ProjectJson,
+    pub setup: Setup,
+    pub options: CycleOptions,
+    pub precision: PrismPrecision,
+    /// The project's instrument position (polar), used for rows without `station_*`.
+    pub station: Option<Vector3<f64>>,
+    pub max_gap_ns: i64,
+    pub margin_ns: i64,
+}
+
+fn invalid(msg: impl Into<String>) -> PipelineError {
+    PipelineError::Project(msg.into())
+}
+
+fn seconds_ns(what: &str, s: f64, min_exclusive: bool) -> Result<i64, PipelineError> {
+    let ok = s.is_finite() && if min_exclusive { s > 0.0 } else { s >= 0.0 } && s < 9.0e9;
+    if !ok {
+        return Err(invalid(format!("{what} must be {} (got {s})", if min_exclusive { "> 0" } else { ">= 0" })));
+    }
+    Ok((s * 1e9).round() as i64)
+}
+
+impl TotalStationJson {
+    fn precision(&self) -> Result<PrismPrecision, PipelineError> {
+        let polar = [self.sigma_hz_arcsec, self.sigma_v_arcsec, self.sigma_d_mm, self.sigma_d_ppm];
+        let any_polar = polar.iter().any(Option::is_some) || self.station_m.is_some();
+        let positive = |what: &str, v: f64| {
+            if v.is_finite() && v > 0.0 { Ok(v) } else { Err(invalid(format!("total_station.{what} must be > 0 (got {v})"))) }
+        };
+        match (self.sigma_mm, any_polar) {
+            (Some(_), true) => Err(invalid("total_station: give either sigma_mm (isotropic) or the polar sigmas, not both")),
+            (s, false) => Ok(PrismPrecision::Isotropic { sigma_m: positive("sigma_mm", s.unwrap_or(1.0))? * 1e-3 }),
+            (None, true) => {
+                let need = |what: &str, v: Option<f64>| v.ok_or_else(|| invalid(format!("total_station: polar precision needs {what}")));
+                let ppm = self.sigma_d_ppm.unwrap_or(0.0);
+                if !(ppm.is_finite() && ppm >= 0.0) {
+                    return Err(invalid(format!("total_station.sigma_d_ppm must be >= 0 (got {ppm})")));
+                }
+                Ok(PrismPrecision::Polar {
+                    sigma_hz_arcsec: positive("sigma_hz_arcsec", need("sigma_hz_arcsec", self.sigma_hz_arcsec)?)?,
+                    sigma_v_arcsec: positive("sigma_v_arcsec", need("sigma_v_arcsec", self.sigma_v_arcsec)?)?,
+                    sigma_d_mm: positive("sigma_d_mm", need("sigma_d_mm", self.sigma_d_mm)?)?,
+                    sigma_d_ppm: ppm,
+                })
+            }
+        }
+    }
+}
+
+impl Project {
+    /// Parses and checks a project file.
+    pub fn parse(text: &str) -> Result<Project, PipelineError> {
+        let json: ProjectJson = serde_json::from_str(text).map_err(|e| invalid(e.to_string()))?;
+        Project::from_json(json)
+    }
+
+    pub fn from_json(json: ProjectJson) -> Result<Project, PipelineError> {
+        if json.format != FORMAT {
+            return Err(invalid(format!("format must be \"{FORMAT}\" (got \"{}\")", json.format)));
+        }
+        let model = Model::from_number(json.model).ok_or_else(|| invalid(format!("model must be 1 or 2 (got {})", json.model)))?;
+        let setup = Setup::new(&json.calibration.to_calibration(), model).map_err(|e| invalid(format!("calibration: {e}")))?;
+        let options = cycle_options(&json.inclinometer, &json.outliers).map_err(|e| invalid(e.to_string()))?;
+        let precision = json.total_station.precision()?;
+        let station = json.total_station.station_m.map(Vector3::from);
+        if let Some(s) = station {
+            if !s.iter().all(|v| v.is_finite()) {
+                return Err(invalid("total_station.station_m must be finite"));
+            }
+        }
+        if let Some(t) = json.design_axis.as_ref().and_then(|d| d.tolerance_mm) {
+            if !(t.is_finite() && t > 0.0) {
+                return Err(invalid(format!("design_axis.tolerance_mm must be > 0 (got {t})")));
+            }
+        }
+        let max_gap_ns = seconds_ns("cycles.max_gap_s", json.cycles.max_gap_s, true)?;
+        let margin_ns = seconds_ns("cycles.margin_s", json.cycles.margin_s, false)?;
+        Ok(Project { json, setup, options, precision, station, max_gap_ns, margin_ns })
+    }
+
+    /// Whether rows' `station_*` columns are used.
+    pub fn is_polar(&self) -> bool {
+        matches!(self.precision, PrismPrecision::Polar { .. })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const CAL: &str = r#""calibration": {"tail_m": [28176.833, 23355.424, -8.670], "head_m": [28176.806, 23362.304, -8.663],
+        "prisms": [{"name": "P1", "xyz_m": [28175.998, 23358.760, -6.178]}, {"name": "P2", "xyz_m": [28176.991, 23354.863, -6.095]},
+                   {"name": "P3", "xyz_m": [28177.642, 23358.762, -6.187]}],
+        "omega_p_deg": 0.1, "omega_s_deg": 0.1, "theta_deg": 0.1}"#;
+
+    #[test]
+    fn defaults() {
+        let p = Project::parse(&format!("{{{CAL}}}")).unwrap();
+        assert_eq!(p.max_gap_ns, 120_000_000_000);
+        assert_eq!(p.margin_ns, 0);
+        assert_eq!(p.precision, PrismPrecision::Isotropic { sigma_m: 1e-3 });
+        assert_eq!(p.options.min_samples, 5);
+        assert_eq!(p.json.model, 2);
+        let p = Project::parse(&format!(r#"{{{CAL}, "cycles": {{"margin_s": 0.5}}, "design_axis": {{"tolerance_mm": 40}}}}"#)).unwrap();
+        assert_eq!((p.max_gap_ns, p.margin_ns), (120_000_000_000, 500_000_000));
+        assert_eq!(p.json.design_axis.unwrap().tolerance_mm, Some(40.0));
+    }
+
+    #[test]
+    fn unknown_keys_are_errors() {
+        for bad in [
+            format!(r#"{{{CAL}, "cylces": {{}}}}"#),
+            format!(r#"{{{CAL}, "cycles": {{"max_gap": 3}}}}"#),
+            format!(r#"{{{CAL}, "inclinometer": {{"k2": 3}}}}"#),
+            format!(r#"{{{CAL}, "total_station": {{"sigma": 1}}}}"#),
+        ] {
+            let e = Project::parse(&bad).unwrap_err();
+            assert!(matches!(e, PipelineError::Project(ref m) if m.contains("unknown field")), "{e}");
+        }
+    }
+
+    #[test]
+    fn invalid_values() {
+        assert!(Project::parse(&format!(r#"{{{CAL}, "model": 3}}"#)).is_err());
+        assert!(Project::parse(&format!(r#"{{{CAL}, "format": "other/1"}}"#)).is_err());
+        assert!(Project::parse(&format!(r#"{{{CAL}, "cycles": {{"max_gap_s": 0}}}}"#)).is_err());
+        assert!(Project::parse(&format!(r#"{{{CAL}, "total_station": {{"sigma_mm": 1, "sigma_d_mm": 1}}}}"#)).is_err());
+        assert!(Project::parse(r#"{"format": "shieldpose-project/1"}"#).is_err());
+        let p = Project::parse(&format!(
+            r#"{{{CAL}, "total_station": {{"station_m": [1,2,3], "sigma_hz_arcsec": 1, "sigma_v_arcsec": 1, "sigma_d_mm": 1, "sigma_d_ppm": 1.5}}}}"#
+        ))
+        .unwrap();
+        assert!(p.is_polar());
+    }
+}

@@ -1,0 +1,201 @@
+//! Log times (formats.md "Reading rules"): ISO 8601 instants or plain decimal seconds, held
+//! exactly as integer nanoseconds so that window bounds are decided without rounding.
+
+/// Which kind of time a log uses; both logs of a run must use the same.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TimeKind {
+    Iso,
+    Numeric,
+}
+
+impl TimeKind {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            TimeKind::Iso => "ISO 8601",
+            TimeKind::Numeric => "numeric",
+        }
+    }
+}
+
+/// A parsed time: the instant (ns since the Unix epoch, or ns of the numeric value) and the text
+/// written back (ISO as read; numeric as a `.` decimal number).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Time {
+    pub ns: i64,
+    pub kind: TimeKind,
+    pub text: String,
+}
+
+/// Parses a trimmed time field. `decimal_comma` allows `52961,45` for numeric times.
+pub fn parse_time(s: &str, decimal_comma: bool) -> Option<Time> {
+    if let Some(ns) = parse_decimal_ns(s, decimal_comma) {
+        return Some(Time { ns, kind: TimeKind::Numeric, text: format_ns(ns) });
+    }
+    parse_iso(s).map(|ns| Time { ns, kind: TimeKind::Iso, text: s.to_string() })
+}
+
+/// `[+-]digits[.digits]` (or `,` when allowed) as exact nanoseconds; digits past the ninth
+/// decimal are rounded half up.
+fn parse_decimal_ns(s: &str, decimal_comma: bool) -> Option<i64> {
+    let (neg, body) = match s.as_bytes().first()? {
+        b'-' => (true, &s[1..]),
+        b'+' => (false, &s[1..]),
+        _ => (false, s),
+    };
+    let sep = body.find(|c| c == '.' || (decimal_comma && c == ','));
+    let (int, frac) = match sep {
+        Some(i) => (&body[..i], &body[i + 1..]),
+        None => (body, ""),
+    };
+    if int.is_empty() && frac.is_empty() {
+        return None;
+    }
+    if !int.bytes().all(|b| b.is_ascii_digit()) || !frac.bytes().all(|b| b.is_ascii_digit()) {
+        return None;
+    }
+    let mut ns: i64 = 0;
+    for b in int.bytes() {
+        ns = ns.checked_mul(10)?.checked_add((b - b'0') as i64)?;
+    }
+    ns = ns.checked_mul(1_000_000_000)?;
+    let mut scale = 100_000_000i64;
+    let mut round = false;
+    for (k, b) in frac.bytes().enumerate() {
+        if k < 9 {
+            ns = ns.checked_add((b - b'0') as i64 * scale)?;
+            scale /= 10;
+        } else {
+            round = k == 9 && b >= b'5';
+            break;
+        }
+    }
+    if round {
+        ns = ns.checked_add(1)?;
+    }
+    Some(if neg { -ns } else { ns })
+}
+
+/// Nanoseconds as the shortest exact decimal number of seconds (`52961.45`, `12`, `-0.5`).
+pub fn format_ns(ns: i64) -> String {
+    let neg = ns < 0;
+    let a = ns.unsigned_abs();
+    let (int, frac) = (a / 1_000_000_000, a % 1_000_000_000);
+    let mut out = String::new();
+    if neg {
+        out.push('-');
+    }
+    out.push_str(&int.to_string());
+    if frac != 0 {
+        let f = format!("{frac:09}");
+        out.push('.');
+        out.push_str(f.trim_end_matches('0'));
+    }
+    out
+}
+
+fn digits(s: &[u8], n: usize) -> Option<i64> {
+    if s.len() < n || !s[..n].iter().all(u8::is_ascii_digit) {
+        return None;
+    }
+    Some(s[..n].iter().fold(0i64, |a, b| a * 10 + (b - b'0') as i64))
+}
+
+/// Days from 1970-01-01 of a proleptic Gregorian date (H. Hinnant's algorithm).
+fn days_from_civil(y: i64, m: i64, d: i64) -> i64 {
+    let y = if m <= 2 { y - 1 } else { y };
+    let era = y.div_euclid(400);
+    let yoe = y - era * 400;
+    let mp = (m + 9) % 12;
+    let doy = (153 * mp + 2) / 5 + d - 1;
+    let doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+    era * 146_097 + doe - 719_468
+}
+
+fn days_in_month(y: i64, m: i64) -> i64 {
+    match m {
+        2 if (y % 4 == 0 && y % 100 != 0) || y % 400 == 0 => 29,
+        2 => 28,
+        4 | 6 | 9 | 11 => 30,
+        _ => 31,
+    }
+}
+
+/// `YYYY-MM-DD[T| ]HH:MM:SS[.fraction][Z|±HH:MM|±HHMM|±HH]`; zone-less is UTC.
+fn parse_iso(s: &str) -> Option<i64> {
+    let b = s.as_bytes();
+    let year = digits(b, 4)?;
+    if b.len() < 19 || b[4] != b'-' || b[7] != b'-' || !matches!(b[10], b'T' | b't' | b' ') || b[13] != b':' || b[16] != b':' {
+        return None;
+    }
+    let (month, day) = (digits(&b[5..], 2)?, digits(&b[8..], 2)?);
+    let (hour, minute, second) = (digits(&b[11..], 2)?, digits(&b[14..], 2)?, digits(&b[17..], 2)?);
+    if !(1..=12).contains(&month) || day < 1 || day > days_in_month(year, month) || hour > 23 || minute > 59 || second > 59 {
+        return None;
+    }
+    let mut i = 19;
+    let mut frac_ns = 0i64;
+    if i < b.len() && (b[i] == b'.' || b[i] == b',') {
+        i += 1;
+        let start = i;
+        let mut scale = 100_000_000i64;
+        while i < b.len() && b[i].is_ascii_digit() {
+            frac_ns += (b[i] - b'0') as i64 * scale;
+            scale /= 10;
+            i += 1;
+        }
+        if i == start {
+            return None;
+        }
+    }
+    let offset_s = match &b[i..] {
+        [] => 0,
+        [b'Z' | b'z'] => 0,
+        [sign @ (b'+' | b'-'), rest @ ..] => {
+            let (h, m) = match rest {
+                [_, _] => (digits(rest, 2)?, 0),
+                [_, _, b':', _, _] => (digits(rest, 2)?, digits(&rest[3..], 2)?),
+                [_, _, _, _] => (digits(rest, 2)?, digits(&rest[2..], 2)?),
+                _ => return None,
+            };
+            if h > 23 || m > 59 {
+                return None;
+            }
+            let o = h * 3600 + m * 60;
+            if *sign == b'-' { -o } else { o }
+        }
+        _ => return None,
+    };
+    let secs = days_from_civil(year, month, day) * 86_400 + hour * 3600 + minute * 60 + second - offset_s;
+    secs.checked_mul(1_000_000_000)?.checked_add(frac_ns)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numeric_times() {
+        let t = parse_time("52961,45", true).unwrap();
+        assert_eq!((t.ns, t.kind, t.text.as_str()), (52_961_450_000_000, TimeKind::Numeric, "52961.45"));
+        assert!(parse_time("52961,45", false).is_none());
+        assert_eq!(parse_time("-0.5", false).unwrap().text, "-0.5");
+        assert_eq!(parse_time("12.000", false).unwrap().text, "12");
+        assert!(parse_time("1e5", false).is_none());
+    }
+
+    #[test]
+    fn iso_times_are_instants() {
+        let z = parse_time("2025-09-16T07:45:18.85Z", false).unwrap();
+        let off = parse_time("2025-09-16 09:45:18.85+02:00", false).unwrap();
+        let plain = parse_time("2025-09-16T07:45:18.850", false).unwrap();
+        assert_eq!(z.kind, TimeKind::Iso);
+        assert_eq!(z.ns, off.ns);
+        assert_eq!(z.ns, plain.ns);
+        assert_eq!(off.text, "2025-09-16 09:45:18.85+02:00");
+        assert_eq!(parse_time("1970-01-01T00:00:00Z", false).unwrap().ns, 0);
+        assert_eq!(parse_time("1970-01-01T00:00:00-0130", false).unwrap().ns, 5_400_000_000_000);
+        assert!(parse_time("2025-02-29T00:00:00Z", false).is_none());
+        assert!(parse_time("2025-09-16T07:45", false).is_none());
+        assert!(parse_time("2025-09-16T07:45:00+2", false).is_none());
+    }
+}
