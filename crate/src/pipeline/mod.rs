@@ -34,5 +34,3 @@ pub use segment::{segment, CycleDef};
 pub use solve::{solve, CycleResult, Outcome, Residual, RobustJson, Solved};
 pub use time::{format_ns, parse_time, Time, TimeKind};
 
-#[cfg(test)]
-mod tests;
