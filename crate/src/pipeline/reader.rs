@@ -133,28 +133,32 @@ impl ChunkedCsv {
         if rest.is_empty() {
             return;
         }
-        // CRLF to LF first: the csv crate's line count then equals the physical one.
-        let mut lf = Vec::with_capacity(rest.len());
-        let mut it = rest.iter().peekable();
-        while let Some(&b) = it.next() {
-            if !(b == b'\r' && it.peek() == Some(&&b'\n')) {
-                lf.push(b);
-            }
-        }
-        let mut rdr = self.rows_of(&lf, header.dialect);
-        let mut rec = ByteRecord::new();
-        while let Ok(true) = rdr.read_byte_record(&mut rec) {
-            if rec.len() == 1 && rec[0].is_empty() {
+        // Blank and comment lines are dropped here, each kept line remembering its physical
+        // number (CRLF becomes LF), so numbering never depends on how the csv crate counts.
+        let mut kept = Vec::with_capacity(rest.len());
+        let mut numbers = Vec::new();
+        for line in rest.split_inclusive(|&b| b == b'\n') {
+            self.lines_before += 1;
+            let text = line.strip_suffix(b"\n").unwrap_or(line);
+            let text = text.strip_suffix(b"\r").unwrap_or(text);
+            if text.trim_ascii().is_empty() || text.starts_with(b"#") {
                 continue;
             }
-            let line = self.lines_before + rec.position().map_or(1, |p| p.line());
+            kept.extend_from_slice(text);
+            kept.push(b'\n');
+            numbers.push(self.lines_before);
+        }
+        let mut rdr = self.rows_of(&kept, header.dialect);
+        let mut rec = ByteRecord::new();
+        while let Ok(true) = rdr.read_byte_record(&mut rec) {
+            let k = rec.position().map_or(1, |p| p.line()).max(1) as usize;
+            let line = numbers.get(k - 1).or(numbers.last()).copied().unwrap_or(self.lines_before);
             let fields = rec
                 .iter()
                 .map(|f| std::str::from_utf8(f).ok().map(|s| s.trim().to_string()))
                 .collect::<Option<Vec<_>>>();
             on_row(header, RawRow { line, fields });
         }
-        self.lines_before += rest.iter().filter(|&&b| b == b'\n').count() as u64;
     }
 
     fn rows_of<'a>(&self, bytes: &'a [u8], d: Dialect) -> csv::Reader<&'a [u8]> {
@@ -162,7 +166,6 @@ impl ChunkedCsv {
             .has_headers(false)
             .flexible(true)
             .delimiter(d.delimiter)
-            .comment(Some(b'#'))
             .trim(Trim::All)
             .from_reader(bytes)
     }

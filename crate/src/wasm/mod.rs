@@ -1,6 +1,8 @@
 //! WebAssembly bindings (wasm-bindgen): a thin layer over the core, one file per export.
 //! Compiled only for `wasm32`; errors become a JS `Error` carrying the core's message.
 
+mod pipeline;
 mod solve_cycle;
 
+pub use pipeline::Pipeline;
 pub use solve_cycle::solve_cycle;
