@@ -1,10 +1,11 @@
 //! Chunked CSV reading (formats.md "Reading rules for every CSV"): BOM, comment and blank lines,
 //! header detection, the delimiter taken from the header line, trimmed fields and physical
 //! 1-based line numbers. Bytes come in chunks of any size; complete lines are handed to the `csv`
-//! crate as they arrive, so memory holds at most one chunk plus one partial line.
+//! crate as they arrive, so memory holds at most one chunk plus one partial line. Comment and
+//! blank lines are dropped here (not by the csv crate), each kept line carrying its physical
+//! number, so numbering holds with CRLF, comments and blank lines anywhere.
 //!
-//! Limitation: a quoted field spanning a line break is only parsed correctly when both lines
-//! arrive in the same chunk (log files do not have such fields).
+//! Limitation: a quoted field spanning a line break is not supported (log files have none).
 
 use csv::{ByteRecord, ReaderBuilder, Trim};
 
