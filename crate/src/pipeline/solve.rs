@@ -66,6 +66,8 @@ pub struct Solved {
 pub struct CycleResult {
     pub cycle: String,
     pub time: String,
+    /// The `status` column: `ok`, `prisms-only`, `prism-excluded` or `error: <message>`.
+    pub status: String,
     pub prisms: usize,
     pub incl_samples: usize,
     #[serde(flatten)]
@@ -82,10 +84,7 @@ pub enum Outcome {
 impl CycleResult {
     /// The `status` column.
     pub fn status(&self) -> String {
-        match &self.outcome {
-            Outcome::Solved(s) => s.status.to_string(),
-            Outcome::Error(e) => format!("error: {e}"),
-        }
+        self.status.clone()
     }
 }
 
@@ -95,7 +94,11 @@ pub fn solve(project: &Project, def: &CycleDef, samples: &[[f64; 2]]) -> CycleRe
         Ok(s) => Outcome::Solved(Box::new(s)),
         Err(e) => Outcome::Error(e),
     };
-    CycleResult { cycle: def.id.clone(), time: def.time.text.clone(), prisms: def.rows.len(), incl_samples: samples.len(), outcome }
+    let status = match &outcome {
+        Outcome::Solved(s) => s.status.to_string(),
+        Outcome::Error(e) => format!("error: {e}"),
+    };
+    CycleResult { cycle: def.id.clone(), time: def.time.text.clone(), status, prisms: def.rows.len(), incl_samples: samples.len(), outcome }
 }
 
 fn solve_inner(project: &Project, def: &CycleDef, samples: &[[f64; 2]]) -> Result<Solved, String> {
