@@ -3,7 +3,7 @@
 //! Monte-Carlo check of the robust covariance. Run with
 //! `cargo run --release --example reproduce_paper`; `docs/validation.md` holds its output.
 
-#[path = "paper_cases.rs"]
+#[path = "support/paper_cases.rs"]
 mod paper_cases;
 use paper_cases::*;
 use shieldpose::inclinometer::Model;

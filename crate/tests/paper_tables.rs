@@ -2,7 +2,7 @@
 //! model 1 within 0.6 mm of Table 4, model 2 exact to the readings' rounding, the Fig. 5 ranges,
 //! and the calibration of the default robust covariance (Monte Carlo).
 
-#[path = "../examples/paper_cases.rs"]
+#[path = "../examples/support/paper_cases.rs"]
 mod paper_cases;
 use paper_cases::*;
 use shieldpose::inclinometer::Model;

@@ -2,7 +2,9 @@
 //! Compiled only for `wasm32`; errors become a JS `Error` carrying the core's message.
 
 mod benchmark;
+mod pipeline;
 mod solve_cycle;
 
 pub use benchmark::benchmark_cycle;
+pub use pipeline::Pipeline;
 pub use solve_cycle::solve_cycle;
