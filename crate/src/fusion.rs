@@ -9,7 +9,7 @@
 //! All arithmetic runs in a local origin (the first observed prism), so project coordinates of
 //! any size (5e5 / 3e6 m) lose no precision. Each iteration works on fixed-size matrices only.
 
-use crate::calibration::{check_finite, ShieldFrame};
+use crate::calibration::ShieldFrame;
 use crate::error::CoreError;
 use crate::inclinometer::{eq7, Mounting};
 use crate::rotation::{drx, dry, drz, rx, ry, rz, Attitude};
@@ -167,18 +167,20 @@ pub fn solve(
             .map(|p| p.xyz)
             .ok_or_else(|| CoreError::InvalidInput(format!("prism index {} not in the calibration", o.index)))
     };
+    let name = |o: &PrismObservation| frame.prisms.get(o.index).map_or("?", |p| p.name.as_str()).to_string();
     for (i, o) in prisms.iter().enumerate() {
-        let name = &frame.prisms.get(o.index).map(|p| p.name.clone()).unwrap_or_default();
-        check_finite(&o.xyz, &format!("prism {name}"))?;
+        if !o.xyz.iter().all(|v| v.is_finite()) {
+            return Err(CoreError::NonFinite(format!("prism {}", name(o))));
+        }
         if o.cov.iter().any(|v| !v.is_finite()) {
-            return Err(CoreError::NonFinite(format!("covariance of prism {name}")));
+            return Err(CoreError::NonFinite(format!("covariance of prism {}", name(o))));
         }
         for b in &prisms[..i] {
             if b.index == o.index {
-                return Err(CoreError::DuplicatePrism(name.clone()));
+                return Err(CoreError::DuplicatePrism(name(o)));
             }
             if (b.xyz - o.xyz).norm() < 1e-6 {
-                return Err(CoreError::CoincidentPrisms(frame.prisms[b.index].name.clone(), name.clone()));
+                return Err(CoreError::CoincidentPrisms(name(b), name(o)));
             }
         }
     }
@@ -187,19 +189,20 @@ pub fn solve(
             return Err(CoreError::NonFinite("inclinometer prior".into()));
         }
     }
-    if prior.is_none() && collinear(prisms.iter().map(shield).collect::<Result<Vec<_>, _>>()?.as_slice()) {
-        let names: Vec<_> = prisms.iter().map(|o| frame.prisms[o.index].name.as_str()).collect();
+    let shield_xyz: Vec<Vector3<f64>> = prisms.iter().map(shield).collect::<Result<_, _>>()?;
+    if prior.is_none() && collinear(&shield_xyz) {
+        let names: Vec<_> = prisms.iter().map(name).collect();
         return Err(CoreError::CollinearPrisms(format!("{} (the roll is not determined without the inclinometer)", names.join(", "))));
     }
-    let weights: Vec<Matrix3<f64>> = prisms
-        .iter()
-        .map(|o| inverse_spd(&o.cov, &format!("D2 of prism {}", frame.prisms[o.index].name)))
-        .collect::<Result<_, _>>()?;
+    let mut weights = Vec::with_capacity(prisms.len());
+    for o in prisms {
+        let w = o.cov.cholesky().map(|c| c.inverse());
+        weights.push(w.ok_or_else(|| CoreError::NotPositiveDefinite(format!("D2 of prism {}", name(o))))?);
+    }
     let p1 = prior.map(|p| inverse_spd(&p.d1, "D1")).transpose()?;
 
     let origin = prisms[0].xyz;
     let local: Vec<Vector3<f64>> = prisms.iter().map(|o| o.xyz - origin).collect();
-    let shield_xyz: Vec<Vector3<f64>> = prisms.iter().map(shield).collect::<Result<_, _>>()?;
     let mut x = start(mounting, &shield_xyz, &local, prior)?;
 
     let mut iterations = 0;
