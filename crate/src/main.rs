@@ -1,6 +1,7 @@
 //! The `shieldpose` command line: a thin layer over the library.
 
 use clap::{Parser, Subcommand};
+use shieldpose::design_axis::DesignAxis;
 use shieldpose::pipeline::{Output, Pipeline};
 use std::io::{IsTerminal, Read};
 use std::path::{Path, PathBuf};
@@ -44,11 +45,11 @@ enum Command {
         /// An HTML report (summary and results table).
         #[arg(long)]
         report: Option<PathBuf>,
-        /// The design axis (LandXML 1.2 or chainage,x,y,z CSV): not supported yet.
+        /// The design axis (LandXML 1.2 or chainage,x,y,z CSV): adds the design-axis columns.
         #[arg(long)]
         design_axis: Option<PathBuf>,
-        /// The LandXML alignment to use: not supported yet.
-        #[arg(long)]
+        /// The LandXML alignment to use (default: the first).
+        #[arg(long, requires = "design_axis")]
         alignment: Option<String>,
     },
 }
@@ -79,11 +80,14 @@ fn main() -> ExitCode {
             }
         }
         Command::Solve { project, total_station, inclinometer, out, residuals, json, report, design_axis, alignment } => {
-            if design_axis.is_some() || alignment.is_some() {
-                eprintln!("shieldpose solve: --design-axis/--alignment are not supported yet");
-                return ExitCode::from(2);
-            }
-            let output = match run(&project, &total_station, &inclinometer) {
+            let axis = match design_axis.as_deref().map(|p| read_axis(p, alignment.as_deref())).transpose() {
+                Ok(a) => a,
+                Err(e) => {
+                    eprintln!("{e}");
+                    return ExitCode::from(2);
+                }
+            };
+            let output = match run(&project, &total_station, &inclinometer, axis) {
                 Ok(o) => o,
                 Err(e) => {
                     eprintln!("{e}");
@@ -112,7 +116,15 @@ fn main() -> ExitCode {
     }
 }
 
-fn run(project: &Path, ts: &Path, incl: &Path) -> Result<Output, String> {
+/// Reads and parses the design axis; errors are `PATH:LINE: REASON` with PATH as given (a file
+/// that cannot be read at all is reported at line 1).
+fn read_axis(path: &Path, alignment: Option<&str>) -> Result<DesignAxis, String> {
+    let name = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|e| format!("{name}:1: cannot read the design axis: {e}"))?;
+    DesignAxis::parse(&bytes, &name, alignment).map_err(|e| e.to_string())
+}
+
+fn run(project: &Path, ts: &Path, incl: &Path, axis: Option<DesignAxis>) -> Result<Output, String> {
     fn at(p: &Path) -> impl Fn(std::io::Error) -> String + '_ {
         move |e| format!("{}: {e}", p.display())
     }
@@ -122,6 +134,9 @@ fn run(project: &Path, ts: &Path, incl: &Path) -> Result<Output, String> {
     let size = file.metadata().map(|m| m.len()).unwrap_or(0);
     let mut p = Pipeline::from_project_json(&project_text, &ts.display().to_string(), &incl.display().to_string())
         .map_err(|e| format!("{}: {e}", project.display()))?;
+    if let Some(a) = axis {
+        p.set_design_axis(a).map_err(|e| e.to_string())?;
+    }
     p.push_total_station(&ts_bytes).map_err(|e| e.to_string())?;
     p.end_total_station().map_err(|e| e.to_string())?;
     let bar = std::io::stderr().is_terminal().then(|| {

@@ -2,8 +2,8 @@
 //! residuals CSV, the stderr text, a JSON export of everything and a minimal HTML report.
 //! Floats are printed with Rust's shortest round-trip `Display` (full precision).
 
-use super::run::{FileSummary, Output};
-use super::solve::Outcome;
+use super::run::{DesignAxisSummary, FileSummary, Output};
+use super::solve::{AxisColumns, AxisDeviation, Outcome};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -12,6 +12,12 @@ pub const RESULTS_COLUMNS: [&str; 24] = [
     "cycle", "time", "status", "prisms", "excluded", "incl_samples", "incl_rejected", "tail_x", "tail_y", "tail_z", "head_x", "head_y",
     "head_z", "pitch_deg", "roll_deg", "yaw_deg", "sd_tail_x_mm", "sd_tail_y_mm", "sd_tail_z_mm", "sd_head_x_mm", "sd_head_y_mm",
     "sd_head_z_mm", "sigma0", "flagged",
+];
+
+/// The columns that follow [`RESULTS_COLUMNS`] when the run has a design axis, in order.
+pub const DESIGN_AXIS_COLUMNS: [&str; 11] = [
+    "chainage_tail_m", "hdev_tail_mm", "vdev_tail_mm", "chainage_head_m", "hdev_head_mm", "vdev_head_mm", "alarm", "sd_hdev_tail_mm",
+    "sd_vdev_tail_mm", "sd_hdev_head_mm", "sd_vdev_head_mm",
 ];
 
 /// The residuals CSV columns, in order.
@@ -41,11 +47,38 @@ fn opt<T: ToString>(v: Option<T>) -> String {
     v.map_or_else(String::new, |v| v.to_string())
 }
 
+/// The [`DESIGN_AXIS_COLUMNS`] fields; a point outside the axis leaves its five empty.
+fn axis_fields(a: &AxisColumns) -> [String; 11] {
+    let (t, h) = (a.tail.as_ref(), a.head.as_ref());
+    let f = |p: Option<&AxisDeviation>, v: fn(&AxisDeviation) -> f64| opt(p.map(v));
+    [
+        f(t, |p| p.chainage_m),
+        f(t, |p| p.hdev_mm),
+        f(t, |p| p.vdev_mm),
+        f(h, |p| p.chainage_m),
+        f(h, |p| p.hdev_mm),
+        f(h, |p| p.vdev_mm),
+        opt(a.alarm.map(u8::from)),
+        f(t, |p| p.sd_hdev_mm),
+        f(t, |p| p.sd_vdev_mm),
+        f(h, |p| p.sd_hdev_mm),
+        f(h, |p| p.sd_vdev_mm),
+    ]
+}
+
 impl Output {
+    /// The results CSV columns of this run: [`RESULTS_COLUMNS`], then [`DESIGN_AXIS_COLUMNS`]
+    /// when the run has a design axis.
+    pub fn results_columns(&self) -> Vec<&'static str> {
+        let axis: &[&str] = if self.design_axis.is_some() { &DESIGN_AXIS_COLUMNS } else { &[] };
+        RESULTS_COLUMNS.iter().chain(axis).copied().collect()
+    }
+
     /// One row per cycle.
     pub fn results_csv(&self) -> String {
         let mut out = String::new();
-        line(&mut out, &RESULTS_COLUMNS.map(String::from));
+        let columns = self.results_columns();
+        line(&mut out, &columns.iter().map(|c| c.to_string()).collect::<Vec<_>>());
         for c in &self.cycles {
             let mut f = vec![text_field(&c.cycle), text_field(&c.time), text_field(&c.status()), c.prisms.to_string()];
             match &c.outcome {
@@ -58,13 +91,16 @@ impl Output {
                     f.extend(s.sd_mm.iter().map(f64::to_string));
                     f.push(s.sigma0.to_string());
                     f.push(s.flagged.to_string());
+                    if let (Some(_), Some(a)) = (&self.design_axis, &s.design_axis) {
+                        f.extend(axis_fields(a));
+                    }
                 }
                 Outcome::Error(_) => {
                     f.push(String::new());
                     f.push(c.incl_samples.to_string());
-                    f.resize(RESULTS_COLUMNS.len(), String::new());
                 }
             }
+            f.resize(columns.len(), String::new());
             line(&mut out, &f);
         }
         out
@@ -122,6 +158,8 @@ impl Output {
             format: &'static str,
             summary: Summary<'a>,
             settings: &'a super::project::ProjectJson,
+            #[serde(skip_serializing_if = "Option::is_none")]
+            design_axis: Option<&'a DesignAxisSummary>,
             cycles: &'a [super::solve::CycleResult],
         }
         #[derive(Serialize)]
@@ -143,6 +181,7 @@ impl Output {
             format: "shieldpose-results/1",
             summary: Summary { cycles: self.cycles.len(), by_status, total_station: &self.total_station, inclinometer: &self.inclinometer },
             settings: &self.project.json,
+            design_axis: self.design_axis.as_ref(),
             cycles: &self.cycles,
         };
         serde_json::to_string_pretty(&doc).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
@@ -155,13 +194,13 @@ impl Output {
         }
         let title = esc(self.project.json.name.as_deref().unwrap_or("ShieldPose results"));
         let mut h = format!(
-            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{title}</title>\n<style>body{{font-family:sans-serif}}table{{border-collapse:collapse;font-size:12px}}td,th{{border:1px solid #ccc;padding:2px 4px;text-align:right}}tr.error td{{background:#fdd}}tr.excl td{{background:#ffd}}</style></head><body>\n<h1>{title}</h1>\n<ul>\n"
+            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{title}</title>\n<style>body{{font-family:sans-serif}}table{{border-collapse:collapse;font-size:12px}}td,th{{border:1px solid #ccc;padding:2px 4px;text-align:right}}tr.error td{{background:#fdd}}tr.excl td{{background:#ffd}}tr.alarm td{{background:#fdb}}</style></head><body>\n<h1>{title}</h1>\n<ul>\n"
         );
         for f in [&self.total_station, &self.inclinometer] {
             let _ = writeln!(h, "<li>{}</li>", esc(&summary_line(f)));
         }
         h.push_str("</ul>\n<table>\n<thead><tr>");
-        for c in RESULTS_COLUMNS {
+        for c in self.results_columns() {
             let _ = write!(h, "<th>{c}</th>");
         }
         h.push_str("</tr></thead>\n<tbody>\n");
@@ -169,6 +208,7 @@ impl Output {
         for (row, c) in csv.lines().skip(1).zip(&self.cycles) {
             let class = match &c.outcome {
                 Outcome::Error(_) => " class=\"error\"",
+                Outcome::Solved(s) if s.design_axis.is_some_and(|a| a.alarm == Some(true)) => " class=\"alarm\"",
                 Outcome::Solved(s) if !s.excluded.is_empty() => " class=\"excl\"",
                 _ => "",
             };

@@ -6,6 +6,10 @@
 //! # fn main() -> Result<(), shieldpose::pipeline::PipelineError> {
 //! use shieldpose::pipeline::Pipeline;
 //! let mut p = Pipeline::from_project_json("{...}", "ts.csv", "incl.csv")?;
+//! // Optional: a design axis adds the design-axis columns (formats.md "Results CSV").
+//! # let axis_bytes: &[u8] = b"";
+//! let axis = shieldpose::design_axis::DesignAxis::parse(axis_bytes, "axis.xml", None).expect("axis");
+//! p.set_design_axis(axis)?;
 //! p.push_total_station(b"time,point,x,y,z\n...")?;
 //! p.end_total_station()?;
 //! p.push_inclinometer(b"time,pitch,roll\n...")?;
@@ -25,12 +29,12 @@ mod solve;
 mod time;
 
 pub use error::PipelineError;
-pub use export::{summary_line, text_field, RESIDUALS_COLUMNS, RESULTS_COLUMNS};
-pub use project::{CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson, FORMAT};
+pub use export::{summary_line, text_field, DESIGN_AXIS_COLUMNS, RESIDUALS_COLUMNS, RESULTS_COLUMNS};
+pub use project::{CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson, DEFAULT_TOLERANCE_MM, FORMAT};
 pub use reader::{ChunkedCsv, Dialect, Header, RawRow};
 pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
-pub use run::{FileSummary, Output, Pipeline};
+pub use run::{DesignAxisSummary, FileSummary, Output, Pipeline};
 pub use segment::{segment, CycleDef};
-pub use solve::{solve, CycleResult, Outcome, Residual, RobustJson, Solved};
+pub use solve::{solve, AxisColumns, AxisDeviation, CycleResult, Outcome, Residual, RobustJson, Solved};
 pub use time::{format_ns, parse_time, Time, TimeKind};
 

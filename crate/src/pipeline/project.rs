@@ -12,6 +12,10 @@ use serde::{Deserialize, Serialize};
 
 pub const FORMAT: &str = "shieldpose-project/1";
 
+/// The alarm tolerance when the project has no `design_axis.tolerance_mm` (formats.md gives no
+/// default; 50 mm is the value of its example).
+pub const DEFAULT_TOLERANCE_MM: f64 = 50.0;
+
 /// The project file as written.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -167,6 +171,12 @@ impl Project {
         Ok(Project { json, setup, options, precision, station, max_gap_ns, margin_ns })
     }
 
+    /// The design-axis alarm tolerance, mm (`design_axis.tolerance_mm`, else
+    /// [`DEFAULT_TOLERANCE_MM`]).
+    pub fn tolerance_mm(&self) -> f64 {
+        self.json.design_axis.as_ref().and_then(|d| d.tolerance_mm).unwrap_or(DEFAULT_TOLERANCE_MM)
+    }
+
     /// Whether rows' `station_*` columns are used.
     pub fn is_polar(&self) -> bool {
         matches!(self.precision, PrismPrecision::Polar { .. })
@@ -190,8 +200,11 @@ mod tests {
         assert_eq!(p.precision, PrismPrecision::Isotropic { sigma_m: 1e-3 });
         assert_eq!(p.options.min_samples, 5);
         assert_eq!(p.json.model, 2);
+        assert_eq!(p.tolerance_mm(), DEFAULT_TOLERANCE_MM);
+        assert_eq!(Project::parse(&format!(r#"{{{CAL}, "design_axis": {{}}}}"#)).unwrap().tolerance_mm(), DEFAULT_TOLERANCE_MM);
         let p = Project::parse(&format!(r#"{{{CAL}, "cycles": {{"margin_s": 0.5}}, "design_axis": {{"tolerance_mm": 40}}}}"#)).unwrap();
         assert_eq!((p.max_gap_ns, p.margin_ns), (120_000_000_000, 500_000_000));
+        assert_eq!(p.tolerance_mm(), 40.0);
         assert_eq!(p.json.design_axis.unwrap().tolerance_mm, Some(40.0));
     }
 

@@ -8,7 +8,8 @@ use super::project::Project;
 use super::reader::{ChunkedCsv, RawRow};
 use super::rows::{FileState, InclRows, Rejection, TsRow, TsRows};
 use super::segment::{segment, CycleDef};
-use super::solve::{solve, CycleResult};
+use super::solve::{solve, AxisColumns, CycleResult, Outcome};
+use crate::design_axis::DesignAxis;
 use serde::Serialize;
 
 /// Accounting of one log (formats.md): `read = accepted + rejected`.
@@ -25,12 +26,34 @@ pub struct FileSummary {
     pub rejections: Vec<Rejection>,
 }
 
+/// The design axis a run used (for the exports).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DesignAxisSummary {
+    /// `"landxml"` or `"point-table"`.
+    pub source: &'static str,
+    pub start_chainage_m: f64,
+    pub end_chainage_m: f64,
+    pub tolerance_mm: f64,
+}
+
+impl DesignAxisSummary {
+    fn new(axis: &DesignAxis, tolerance_mm: f64) -> DesignAxisSummary {
+        let source = match axis {
+            DesignAxis::Elements(_) => "landxml",
+            DesignAxis::Table(_) => "point-table",
+        };
+        DesignAxisSummary { source, start_chainage_m: axis.start_chainage(), end_chainage_m: axis.end_chainage(), tolerance_mm }
+    }
+}
+
 /// Everything a run produced; the exports are methods (see `export.rs`).
 #[derive(Debug, Clone)]
 pub struct Output {
     pub project: Project,
     pub total_station: FileSummary,
     pub inclinometer: FileSummary,
+    /// The design axis, when the run had one: the results then carry the design-axis columns.
+    pub design_axis: Option<DesignAxisSummary>,
     /// In cycle order.
     pub cycles: Vec<CycleResult>,
 }
@@ -46,6 +69,7 @@ enum Stage {
 #[derive(Debug)]
 pub struct Pipeline {
     project: Project,
+    axis: Option<DesignAxis>,
     ts_name: String,
     incl_name: String,
     stage: Stage,
@@ -72,6 +96,7 @@ impl Pipeline {
     pub fn new(project: Project, ts_name: &str, incl_name: &str) -> Pipeline {
         Pipeline {
             project,
+            axis: None,
             ts_name: ts_name.to_string(),
             incl_name: incl_name.to_string(),
             stage: Stage::TotalStation,
@@ -95,6 +120,16 @@ impl Pipeline {
     /// Parses the project file and starts a run.
     pub fn from_project_json(project_json: &str, ts_name: &str, incl_name: &str) -> Result<Pipeline, PipelineError> {
         Ok(Pipeline::new(Project::parse(project_json)?, ts_name, incl_name))
+    }
+
+    /// Gives the run a design axis: every solved cycle then gets its design-axis fields, with
+    /// the project's alarm tolerance. Call before `end_total_station`.
+    pub fn set_design_axis(&mut self, axis: DesignAxis) -> Result<(), PipelineError> {
+        if self.stage != Stage::TotalStation {
+            return Err(PipelineError::Order("set_design_axis after end_total_station"));
+        }
+        self.axis = Some(axis);
+        Ok(())
     }
 
     /// Cycles known (after `end_total_station`) and cycles solved so far, for progress.
@@ -185,7 +220,11 @@ impl Pipeline {
     }
 
     fn close(&mut self, i: usize, samples: &[[f64; 2]]) {
-        self.results[i] = Some(solve(&self.project, &self.cycles[i], samples));
+        let mut r = solve(&self.project, &self.cycles[i], samples);
+        if let (Some(axis), Outcome::Solved(s)) = (&self.axis, &mut r.outcome) {
+            s.design_axis = Some(AxisColumns::compute(axis, self.project.tolerance_mm(), s));
+        }
+        self.results[i] = Some(r);
         self.solved += 1;
     }
 
@@ -248,6 +287,7 @@ impl Pipeline {
         Ok(Output {
             total_station: summary(&self.ts_name, self.ts, None),
             inclinometer: summary(&self.incl_name, self.incl, Some(self.outside)),
+            design_axis: self.axis.as_ref().map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm())),
             cycles: self.results.into_iter().flatten().collect(),
             project: self.project,
         })

@@ -4,6 +4,7 @@
 use super::project::Project;
 use super::segment::CycleDef;
 use crate::cycle::{solve_cycle, CycleSolution, InclinometerInput};
+use crate::design_axis::{deviation_sigma, DesignAxis};
 use crate::error::CoreError;
 use crate::fusion::PrismObservation;
 use serde::Serialize;
@@ -59,6 +60,52 @@ pub struct Solved {
     /// Why the inclinometer was not used (prisms-only).
     pub inclinometer_unusable: Option<String>,
     pub residuals: Vec<Residual>,
+    /// The design-axis fields (`None` when the run has no design axis).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub design_axis: Option<AxisColumns>,
+}
+
+/// One point (tail or head) against the design axis; mm for deviations and their a-priori σ.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct AxisDeviation {
+    pub chainage_m: f64,
+    pub hdev_mm: f64,
+    pub vdev_mm: f64,
+    pub sd_hdev_mm: f64,
+    pub sd_vdev_mm: f64,
+}
+
+/// A solved cycle's design-axis fields (formats.md "Results CSV"). A point outside the axis (its
+/// closest plan point is an end of the axis) is `None`. `alarm` is taken over the deviations
+/// that exist: `None` only when both points are outside.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct AxisColumns {
+    pub tail: Option<AxisDeviation>,
+    pub head: Option<AxisDeviation>,
+    pub alarm: Option<bool>,
+}
+
+impl AxisColumns {
+    /// Projects the solved tail and head onto `axis`; σ from the tail/head 3×3 blocks of
+    /// `D_tail_head`; `alarm` when any deviation exceeds `tolerance_mm` in absolute value.
+    pub fn compute(axis: &DesignAxis, tolerance_mm: f64, s: &Solved) -> AxisColumns {
+        let d = &s.d_tail_head_m2;
+        let point = |xyz: [f64; 3], o: usize| {
+            let a = axis.project(xyz)?;
+            let cov: [[f64; 3]; 3] = m2(|i, j| d[o + i][o + j]);
+            Some(AxisDeviation {
+                chainage_m: a.chainage,
+                hdev_mm: a.hdev_m * 1e3,
+                vdev_mm: a.vdev_m * 1e3,
+                sd_hdev_mm: deviation_sigma(&a.grad_hdev, &cov) * 1e3,
+                sd_vdev_mm: deviation_sigma(&a.grad_vdev, &cov) * 1e3,
+            })
+        };
+        let (tail, head) = (point(s.tail_m, 0), point(s.head_m, 3));
+        let alarm = (tail.is_some() || head.is_some())
+            .then(|| [tail, head].iter().flatten().any(|p| p.hdev_mm.abs() > tolerance_mm || p.vdev_mm.abs() > tolerance_mm));
+        AxisColumns { tail, head, alarm }
+    }
 }
 
 /// A cycle's result: solved, or the error message (status `error: <message>`).
@@ -189,5 +236,6 @@ fn flatten(project: &Project, sol: &CycleSolution) -> Solved {
         robust,
         inclinometer_unusable: sol.inclinometer_unusable.as_ref().map(|e| e.to_string()),
         residuals,
+        design_axis: None,
     }
 }
