@@ -1,4 +1,4 @@
-//! The wasm `Pipeline` class on the paper_example and mixed_formats drives (run under Node by
+//! The wasm `Pipeline` class on the paper_example, mixed_formats and design_axis drives (run under Node by
 //! wasm-bindgen-test-runner: `cargo test --target wasm32-unknown-unknown --no-default-features
 //! --test drives_wasm`): chunked input, the exact-match fields of the expected files, and
 //! errors thrown as JS `Error`s.
@@ -20,7 +20,10 @@ fn message(e: wasm_bindgen::JsError) -> String {
 }
 
 fn run(project: &str, ts: &str, incl: &str, chunk: usize) -> Pipeline {
-    let mut p = Pipeline::new(project, "ts.csv", "incl.csv").map_err(message).expect("project");
+    run_with(Pipeline::new(project, "ts.csv", "incl.csv").map_err(message).expect("project"), ts, incl, chunk)
+}
+
+fn run_with(mut p: Pipeline, ts: &str, incl: &str, chunk: usize) -> Pipeline {
     for c in ts.as_bytes().chunks(chunk) {
         p.push_total_station(c).map_err(message).expect("ts");
     }
@@ -66,4 +69,35 @@ fn errors_are_js_errors() {
     p.end_total_station().map_err(message).expect("end");
     let e = p.push_inclinometer(drive!("mixed_formats", "incl.csv").as_bytes()).err().map(message).unwrap_or_default();
     assert!(e.contains("same kind"), "{e}");
+}
+
+#[wasm_bindgen_test]
+fn design_axis_through_the_class() {
+    let mut p = Pipeline::new(drive!("design_axis", "project.json"), "ts.csv", "incl.csv").map_err(message).expect("project");
+    p.set_design_axis("axis.xml", drive!("design_axis", "axis.xml").as_bytes(), None).map_err(message).expect("axis");
+    let p = run_with(p, drive!("design_axis", "ts.csv"), drive!("design_axis", "incl.csv"), 65536);
+    let got = p.results_csv().unwrap_or_default();
+    let want = drive!("design_axis", "expected.csv");
+    assert_eq!(got.lines().next(), want.lines().next(), "header with the design-axis columns");
+    assert_eq!(key(&got, 7), key(want, 7));
+    let field = |l: &str, i: usize| l.split(',').nth(i).unwrap_or_default().to_string();
+    for (g, w) in got.lines().zip(want.lines()).skip(1) {
+        // 24 chainage_tail_m, 25 hdev_tail_mm, 26 vdev_tail_mm, 27 chainage_head_m, 28, 29, 30 alarm.
+        assert_eq!(field(g, 30), field(w, 30), "alarm: {g}");
+        for (i, tol) in [(24, 1e-6), (25, 1e-3), (26, 1e-3), (27, 1e-6), (28, 1e-3), (29, 1e-3)] {
+            let (a, b): (f64, f64) = (field(g, i).parse().unwrap_or(f64::NAN), field(w, i).parse().unwrap_or(f64::NAN));
+            assert!((a - b).abs() <= tol, "column {i}: {a} vs {b}");
+        }
+    }
+    assert!(p.json().unwrap_or_default().contains("\"hdev_mm\""));
+}
+
+#[wasm_bindgen_test]
+fn bad_design_axis_is_a_located_js_error() {
+    let mut p = Pipeline::new(drive!("design_axis", "project.json"), "ts.csv", "incl.csv").map_err(message).expect("project");
+    let bad = "chainage,x,y,z\n0,0,0,0\n1,1,x,0\n";
+    let e = p.set_design_axis("axis.csv", bad.as_bytes(), None).err().map(message).unwrap_or_default();
+    assert!(e.starts_with("axis.csv:3: "), "{e}");
+    let e = p.set_design_axis("axis.xml", drive!("design_axis", "axis.xml").as_bytes(), Some("NOPE".into())).err().map(message).unwrap_or_default();
+    assert!(e.starts_with("axis.xml:") && e.contains("NOPE"), "{e}");
 }

@@ -1,7 +1,9 @@
-//! `new Pipeline(projectJson, tsName, inclName)`: the chunked log pipeline for JS. Push the
-//! total-station log, end it, push the inclinometer log, `finish()`, then read the outputs.
+//! `new Pipeline(projectJson, tsName, inclName)`: the chunked log pipeline for JS. Optionally
+//! `setDesignAxis(...)`, push the total-station log, end it, push the inclinometer log,
+//! `finish()`, then read the outputs.
 //! Every method throws an `Error` with the message on failure.
 
+use crate::design_axis::DesignAxis;
 use crate::pipeline::{Output, Pipeline as Core};
 use wasm_bindgen::prelude::*;
 
@@ -43,6 +45,17 @@ impl Pipeline {
             State::Done(o) => Ok(o),
             _ => Err(JsError::new("pipeline not finished: call finish() first")),
         }
+    }
+
+    /// The design axis (LandXML 1.2 or a `chainage,x,y,z` table; `fileName` is used in messages,
+    /// `alignment` picks a LandXML alignment, default the first). Call before
+    /// `pushTotalStation` (at the latest before `endTotalStation`); throws `PATH:LINE: REASON`
+    /// for an invalid axis.
+    #[wasm_bindgen(js_name = setDesignAxis)]
+    pub fn set_design_axis(&mut self, file_name: &str, bytes: &[u8], alignment: Option<String>) -> Result<(), JsError> {
+        let core = self.running()?;
+        let axis = DesignAxis::parse(bytes, file_name, alignment.as_deref()).map_err(err)?;
+        core.set_design_axis(axis).map_err(err)
     }
 
     /// A chunk of the total-station log.
