@@ -91,7 +91,7 @@ impl Output {
                     f.extend(s.sd_mm.iter().map(f64::to_string));
                     f.push(s.sigma0.to_string());
                     f.push(s.flagged.to_string());
-                    if let (Some(_), Some(a)) = (&self.design_axis, &s.design_axis) {
+                    if let Some(a) = &s.design_axis {
                         f.extend(axis_fields(a));
                     }
                 }
