@@ -47,7 +47,7 @@ test-rust:
 	$(CARGO) test --workspace
 
 test-wasm: setup-rust wasm-node
-	$(CARGO) test -p shieldpose --target $(WASM_TARGET) --no-default-features --test wasm
+	$(CARGO) test -p shieldpose --target $(WASM_TARGET) --no-default-features --test wasm --test drives_wasm
 	$(CARGO) build --release -p shieldpose --bin shieldpose
 	node --test tests/wasm_native.test.mjs
 
