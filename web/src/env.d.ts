@@ -1,0 +1,5 @@
+/// <reference types="vite/client" />
+declare module '*?raw' {
+  const s: string;
+  export default s;
+}

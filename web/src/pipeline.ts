@@ -1,0 +1,148 @@
+// The chunked pipeline contract of the wasm core, behind a small interface so that the run
+// logic can be exercised in Vitest with a mock. The real class is `Pipeline` of web/pkg.
+
+export interface PipelineLike {
+  pushTotalStation(chunk: Uint8Array): void;
+  endTotalStation(): void;
+  pushInclinometer(chunk: Uint8Array): void;
+  finish(): void;
+  resultsCsv(): string;
+  residualsCsv(): string;
+  stderrText(): string;
+  json(): string;
+  cyclesSolved(): number;
+  free?(): void;
+}
+
+export type PipelineFactory = (projectJson: string, tsName: string, inclName: string) => PipelineLike;
+
+export interface RunInput {
+  projectJson: string;
+  ts: Blob;
+  tsName: string;
+  incl: Blob;
+  inclName: string;
+}
+
+export interface RunOutput {
+  resultsCsv: string;
+  residualsCsv: string;
+  stderrText: string;
+  json: string;
+  cyclesSolved: number;
+  elapsedMs: number;
+}
+
+export type Phase = 'ts' | 'incl' | 'solve';
+
+export interface Progress {
+  phase: Phase;
+  /** bytes pushed so far, over both files */
+  bytes: number;
+  totalBytes: number;
+  /** physical lines pushed so far, over both files */
+  rows: number;
+  rowsPerSec: number;
+  mbPerSec: number;
+}
+
+export const CHUNK_BYTES = 256 * 1024;
+
+function countLines(chunk: Uint8Array): number {
+  let n = 0;
+  for (let i = 0; i < chunk.length; i++) if (chunk[i] === 10) n++;
+  return n;
+}
+
+export class CancelledError extends Error {
+  constructor() {
+    super('cancelled');
+    this.name = 'CancelledError';
+  }
+}
+
+export interface RunOptions {
+  chunkBytes?: number;
+  /** Called between chunks; the main-thread fallback yields to the event loop here. */
+  between?: () => Promise<void> | void;
+  isCancelled?: () => boolean;
+  now?: () => number;
+  /** Minimum milliseconds between two progress reports (the last one is always sent). */
+  progressEveryMs?: number;
+}
+
+/** Feeds both logs to a pipeline chunk by chunk (File.slice, so a large log is never read at
+ * once) and returns the wasm's strings unchanged. */
+export async function runPipeline(
+  factory: PipelineFactory,
+  input: RunInput,
+  onProgress: (p: Progress) => void,
+  opts: RunOptions = {},
+): Promise<RunOutput> {
+  const chunkBytes = opts.chunkBytes ?? CHUNK_BYTES;
+  const now = opts.now ?? (() => performance.now());
+  const every = opts.progressEveryMs ?? 100;
+  const t0 = now();
+  const total = input.ts.size + input.incl.size;
+  let bytes = 0;
+  let rows = 0;
+  let lastReport = -Infinity;
+  const report = (phase: Phase, force = false) => {
+    const t = now();
+    if (!force && t - lastReport < every) return;
+    lastReport = t;
+    const s = Math.max((t - t0) / 1000, 1e-6);
+    onProgress({ phase, bytes, totalBytes: total, rows, rowsPerSec: rows / s, mbPerSec: bytes / 1e6 / s });
+  };
+  const check = () => {
+    if (opts.isCancelled?.()) throw new CancelledError();
+  };
+  const p = factory(input.projectJson, input.tsName, input.inclName);
+  try {
+    const feed = async (blob: Blob, phase: Phase, push: (c: Uint8Array) => void) => {
+      for (let off = 0; off < blob.size; off += chunkBytes) {
+        check();
+        const chunk = new Uint8Array(await blob.slice(off, off + chunkBytes).arrayBuffer());
+        push(chunk);
+        bytes += chunk.length;
+        rows += countLines(chunk);
+        report(phase);
+        if (opts.between) await opts.between();
+      }
+      report(phase, true);
+    };
+    report('ts', true);
+    await feed(input.ts, 'ts', (c) => p.pushTotalStation(c));
+    check();
+    p.endTotalStation();
+    await feed(input.incl, 'incl', (c) => p.pushInclinometer(c));
+    check();
+    report('solve', true);
+    if (opts.between) await opts.between();
+    p.finish();
+    return {
+      resultsCsv: p.resultsCsv(),
+      residualsCsv: p.residualsCsv(),
+      stderrText: p.stderrText(),
+      json: p.json(),
+      cyclesSolved: p.cyclesSolved(),
+      elapsedMs: now() - t0,
+    };
+  } finally {
+    try {
+      p.free?.();
+    } catch {
+      /* already freed */
+    }
+  }
+}
+
+/** Returns a factory for the wasm module's `Pipeline` class, or throws a clear error when the
+ * core in this build has none. */
+export function wasmFactory(mod: Record<string, unknown>): PipelineFactory {
+  const Cls = mod['Pipeline'] as (new (a: string, b: string, c: string) => PipelineLike) | undefined;
+  if (typeof Cls !== 'function') {
+    throw new Error('This build of the core has no Pipeline class (the chunked log pipeline); rebuild the wasm from a newer main.');
+  }
+  return (a, b, c) => new Cls(a, b, c);
+}

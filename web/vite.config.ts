@@ -1,0 +1,116 @@
+import { defineConfig, type Plugin } from 'vite';
+import { VitePWA } from 'vite-plugin-pwa';
+import { viteSingleFile } from 'vite-plugin-singlefile';
+import { fileURLToPath } from 'node:url';
+
+
+// Content-Security-Policy of the served web app. The single-file build gets its own, with the
+// hashes of its inline script and style (see singleFileCsp below).
+const CSP_WEB = [
+  "default-src 'self'",
+  "script-src 'self' 'wasm-unsafe-eval'",
+  "worker-src 'self' blob:",
+  "style-src 'self'",
+  "img-src 'self' data: blob:",
+  "connect-src 'self'",
+  "font-src 'self'",
+  "manifest-src 'self'",
+  "object-src 'none'",
+  "base-uri 'none'",
+  "form-action 'none'",
+  "frame-src 'none'",
+].join('; ');
+
+/** The wasm-bindgen glue falls back to `new URL('shieldpose_bg.wasm', import.meta.url)`; Vite
+ * would bundle the wasm a second time for it (into the worker). The app always passes the
+ * bytes, so the fallback is cut out. */
+function noGlueWasmUrl(): Plugin {
+  return {
+    name: 'shieldpose-no-glue-wasm-url',
+    enforce: 'pre',
+    transform(code, id) {
+      if (!id.includes('/pkg/shieldpose.js')) return null;
+      const out = code.replace(/new URL\(['"]shieldpose_bg\.wasm['"],\s*import\.meta\.url\)/g, 'undefined');
+      return out === code ? null : { code: out, map: null };
+    },
+  };
+}
+
+function csp(single: boolean): Plugin {
+  return {
+    name: 'shieldpose-csp',
+    transformIndexHtml: {
+      order: 'post',
+      handler(html, ctx) {
+        if (ctx.server) return html.replace(/\s*<meta http-equiv="Content-Security-Policy"[^>]*>/, '');
+        if (single) return html; // filled in after inlining (scripts/singlefile-csp.mjs)
+        return html.replace('__CSP__', CSP_WEB);
+      },
+    },
+  };
+}
+
+export default defineConfig(({ mode }) => {
+  const single = mode === 'singlefile';
+  return {
+    root: fileURLToPath(new URL('.', import.meta.url)),
+    base: './',
+    publicDir: single ? false : '../static',
+    plugins: [
+      noGlueWasmUrl(),
+      csp(single),
+      ...(single
+        ? [viteSingleFile({ removeViteModuleLoader: true })]
+        : [
+            VitePWA({
+              injectRegister: false,
+              registerType: 'autoUpdate',
+              filename: 'sw.js',
+              manifestFilename: 'manifest.webmanifest',
+              includeAssets: ['icons/*', 'example/*'],
+              manifest: {
+                name: 'ShieldPose',
+                short_name: 'ShieldPose',
+                description: 'TBM shield attitude from prisms and an inclinometer, offline.',
+                start_url: './',
+                scope: './',
+                display: 'standalone',
+                orientation: 'any',
+                background_color: '#f1f5f9',
+                theme_color: '#0b2e4f',
+                icons: [
+                  { src: 'icons/icon-192.png', sizes: '192x192', type: 'image/png' },
+                  { src: 'icons/icon-512.png', sizes: '512x512', type: 'image/png' },
+                  { src: 'icons/icon-maskable-512.png', sizes: '512x512', type: 'image/png', purpose: 'maskable' },
+                  { src: 'icons/icon.svg', sizes: 'any', type: 'image/svg+xml' },
+                ],
+              },
+              workbox: {
+                globPatterns: ['**/*.{js,css,html,wasm,svg,png,webmanifest,json,csv}'],
+                globIgnores: ['shieldpose-offline.html'],
+                maximumFileSizeToCacheInBytes: 8 * 1024 * 1024,
+                cleanupOutdatedCaches: true,
+                clientsClaim: true,
+                skipWaiting: true,
+                navigateFallback: 'index.html',
+              },
+            }),
+          ]),
+    ],
+    worker: { format: 'es', plugins: () => [noGlueWasmUrl()] },
+    build: {
+      outDir: single ? '../dist-single' : '../dist',
+      emptyOutDir: true,
+      target: 'es2022',
+      assetsInlineLimit: single ? 100_000_000 : 0,
+      chunkSizeWarningLimit: 2000,
+      reportCompressedSize: false,
+    },
+    test: {
+      include: ['test/**/*.test.ts'],
+      environment: 'node',
+    },
+  };
+});
+
+
