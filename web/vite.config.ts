@@ -52,10 +52,13 @@ function csp(single: boolean): Plugin {
 
 export default defineConfig(({ mode }) => {
   const single = mode === 'singlefile';
+  const mock = mode === 'mock';
   return {
     root: fileURLToPath(new URL('.', import.meta.url)),
     base: './',
     publicDir: single ? false : '../static',
+    resolve: mock ? { alias: [{ find: /^.*\/pkg\/shieldpose\.js$/, replacement: fileURLToPath(new URL('./test/mock/shieldpose.ts', import.meta.url)) }] } : {},
+    server: { fs: { allow: ['..', '../../shared'] } },
     plugins: [
       noGlueWasmUrl(),
       csp(single),

@@ -1,4 +1,5 @@
 import './style.css';
+import iconUrl from '../../static/icons/icon.svg?url';
 import { h, clear, download } from './dom';
 import { t, setLang, getLang, detectLang, fmt, type Key, type Lang } from './i18n';
 import {
@@ -101,7 +102,7 @@ function render() {
     h('option', { value: 'en' }, 'English'), h('option', { value: 'zh' }, '简体中文'));
   langSel.value = getLang();
   const header = h('header', { class: 'top' },
-    h('div', { class: 'brand' }, h('img', { src: './icons/icon.svg', alt: '', width: 36, height: 36 }),
+    h('div', { class: 'brand' }, h('img', { src: iconUrl, alt: '', width: 36, height: 36 }),
       h('div', {}, h('h1', {}, t('app.title')), h('span', { class: 'sub' }, S.project.name || t('app.subtitle')))),
     h('div', { class: 'top-actions' },
       h('button', { type: 'button', class: 'btn', onclick: newProject }, t('action.newProject')),
@@ -224,7 +225,7 @@ function renderDerived(box: HTMLElement) {
       h('dt', {}, t('project.calPitch')), h('dd', {}, `${fmt(d.pitch_deg, 6)}°`),
       h('dt', {}, t('project.azimuth')), h('dd', {}, `${fmt(d.azimuth_deg, 4)}°`)),
     h('table', { class: 'mini' }, h('caption', {}, t('project.shieldCoords')),
-      h('thead', {}, h('tr', {}, h('th', { scope: 'col' }, t('project.prismName')), h('th', { scope: 'col' }, 'x'), h('th', { scope: 'col' }, 'y'), h('th', { scope: 'col' }, 'z'))),
+      h('thead', {}, h('tr', {}, h('th', { scope: 'col' }, t('project.prismName')), h('th', { scope: 'col', class: 'num' }, 'x'), h('th', { scope: 'col', class: 'num' }, 'y'), h('th', { scope: 'col', class: 'num' }, 'z'))),
       h('tbody', {}, ...d.prisms.map((p) => h('tr', {}, h('th', { scope: 'row' }, p.name), ...p.shield_m.map((v) => h('td', { class: 'num' }, fmt(v, 4))))))),
     d.warnings.length ? h('ul', { class: 'warnings' }, ...d.warnings.map((w) => h('li', { class: 'warn' }, issueText(w)))) : null);
 }
@@ -391,7 +392,7 @@ function renderSummary(s: StderrSummary) {
   return h('div', { class: 'card' },
     h('h2', {}, t('logs.summary')),
     h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('logs.summary') },
-      h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.read', 'logs.accepted', 'logs.rejected', 'logs.outside'] as Key[]).map((k) => h('th', { scope: 'col' }, t(k))))),
+      h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.read', 'logs.accepted', 'logs.rejected', 'logs.outside'] as Key[]).map((k, i) => h('th', { scope: 'col', class: i ? 'num' : null }, t(k))))),
       h('tbody', {}, ...s.files.map((f) => h('tr', {}, h('th', { scope: 'row' }, f.path), h('td', { class: 'num' }, String(f.read)), h('td', { class: 'num' }, String(f.accepted)), h('td', { class: 'num' }, String(f.rejected)), h('td', { class: 'num' }, f.outside === null ? '—' : String(f.outside))))))),
     h('h3', {}, t('logs.cycles')),
     h('p', { class: 'chips' }, h('strong', {}, String(S.rows.length)), ' ',
@@ -400,11 +401,11 @@ function renderSummary(s: StderrSummary) {
     h('h3', {}, t('logs.byReason')),
     byReason.length === 0 ? h('p', { class: 'muted' }, t('logs.noRejected')) :
       h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('logs.byReason') },
-        h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.column', 'logs.reason', 'logs.count'] as Key[]).map((k) => h('th', { scope: 'col' }, t(k))))),
+        h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.column', 'logs.reason', 'logs.count'] as Key[]).map((k) => h('th', { scope: 'col', class: k === 'logs.count' ? 'num' : null }, t(k))))),
         h('tbody', {}, ...byReason.map((r) => h('tr', {}, h('td', {}, r.path), h('td', {}, r.column), h('td', {}, r.kind), h('td', { class: 'num' }, String(r.count))))))),
     s.rejected.length ? h('div', {}, h('h3', {}, t('logs.rejectedRows')),
       h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('logs.rejectedRows') },
-        h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.line', 'logs.column', 'logs.reason'] as Key[]).map((k) => h('th', { scope: 'col' }, t(k))))),
+        h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.line', 'logs.column', 'logs.reason'] as Key[]).map((k) => h('th', { scope: 'col', class: k === 'logs.line' ? 'num' : null }, t(k))))),
         h('tbody', {}, ...s.rejected.map((r) => h('tr', { class: 'rejected' }, h('td', {}, r.path), h('td', { class: 'num' }, String(r.line)), h('td', {}, r.column), h('td', {}, r.reason))))))) : null,
     s.other.length ? h('pre', { class: 'other' }, s.other.join('\n')) : null);
 }
@@ -476,19 +477,19 @@ function cancelRun() {
 
 const COLS: { key: SortKey | null; label: Key; cls?: string }[] = [
   { key: 'cycle', label: 'results.cycle' },
-  { key: 'time', label: 'results.time' },
+  { key: 'time', label: 'results.time', cls: 'c-time' },
   { key: 'status', label: 'results.status' },
-  { key: 'prisms', label: 'results.prisms', cls: 'num' },
-  { key: null, label: 'results.incl', cls: 'num' },
-  { key: 'tail', label: 'results.tail', cls: 'num' },
-  { key: 'head', label: 'results.head', cls: 'num' },
   { key: 'pitch', label: 'results.pitch', cls: 'num' },
   { key: 'roll', label: 'results.roll', cls: 'num' },
   { key: 'yaw', label: 'results.yaw', cls: 'num' },
-  { key: 'sdTail', label: 'results.sdTail', cls: 'num' },
-  { key: 'sdHead', label: 'results.sdHead', cls: 'num' },
   { key: 'sigma0', label: 'results.sigma0', cls: 'num' },
   { key: 'flagged', label: 'results.flagged', cls: 'num' },
+  { key: 'tail', label: 'results.tail', cls: 'num' },
+  { key: 'head', label: 'results.head', cls: 'num' },
+  { key: 'sdTail', label: 'results.sdTail', cls: 'num' },
+  { key: 'sdHead', label: 'results.sdHead', cls: 'num' },
+  { key: 'prisms', label: 'results.prisms', cls: 'num' },
+  { key: null, label: 'results.incl', cls: 'num' },
 ];
 
 let plotBox: HTMLElement | null = null;
@@ -519,19 +520,19 @@ function renderResults() {
   }));
   const body = h('tbody', {}, ...shown.map((r) => h('tr', { class: `${r.kind}${r.cycle === S.selected ? ' selected' : ''}`, 'data-cycle': r.cycle },
     h('td', {}, h('button', { type: 'button', class: 'cyc', 'aria-pressed': String(r.cycle === S.selected), onclick: () => selectCycle(r.cycle) }, r.cycle)),
-    h('td', { title: r.time }, shortTime(r.time)),
+    h('td', { title: r.time, class: 'c-time' }, shortTime(r.time)),
     h('td', {}, chip(r.kind, r.status), r.excluded ? h('span', { class: 'excl' }, ` −${r.excluded}`) : null),
-    h('td', { class: 'num' }, r.prisms === null ? '' : String(r.prisms)),
-    h('td', { class: 'num' }, r.inclSamples === null ? '' : String(r.inclSamples) + (r.inclRejected !== null ? ` (−${r.inclRejected})` : '')),
-    h('td', { class: 'num' }, stack(r.tail, 4)),
-    h('td', { class: 'num' }, stack(r.head, 4)),
     h('td', { class: 'num' }, fmt(r.pitch, 5)),
     h('td', { class: 'num' }, fmt(r.roll, 5)),
     h('td', { class: 'num' }, fmt(r.yaw, 5)),
+    h('td', { class: 'num' }, fmt(r.sigma0, 3)),
+    h('td', { class: `num${(r.flagged ?? 0) > 0 ? ' hot' : ''}` }, r.flagged === null ? '' : String(r.flagged)),
+    h('td', { class: 'num' }, stack(r.tail, 4)),
+    h('td', { class: 'num' }, stack(r.head, 4)),
     h('td', { class: 'num' }, stack(r.sdTail, 2)),
     h('td', { class: 'num' }, stack(r.sdHead, 2)),
-    h('td', { class: 'num' }, fmt(r.sigma0, 3)),
-    h('td', { class: `num${(r.flagged ?? 0) > 0 ? ' hot' : ''}` }, r.flagged === null ? '' : String(r.flagged)))));
+    h('td', { class: 'num' }, r.prisms === null ? '' : String(r.prisms)),
+    h('td', { class: 'num' }, r.inclSamples === null ? '' : String(r.inclSamples) + (r.inclRejected !== null ? ` (−${r.inclRejected})` : '')))));
   plotBox = h('div', { class: 'plots' });
   clear(panels.results,
     h('div', { class: 'card' },
@@ -562,10 +563,10 @@ function renderResidualBox() {
   const box = h('div', { class: 'card residuals' }, h('h2', {}, t('results.residuals', { c })));
   if (!rows.length) box.append(h('p', { class: 'muted' }, t('results.noResiduals')));
   else box.append(h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('results.residualsTable') },
-    h('thead', {}, h('tr', {}, ...(['results.observation', 'results.unit', 'results.residual', 'results.w', 'results.redundancy', 'results.flagged'] as Key[]).map((k) => h('th', { scope: 'col' }, t(k))))),
+    h('thead', {}, h('tr', {}, ...(['results.observation', 'results.unit', 'results.residual', 'results.w', 'results.redundancy', 'results.flagged'] as Key[]).map((k, i) => h('th', { scope: 'col', class: i >= 2 && i <= 4 ? 'num' : null }, t(k))))),
     h('tbody', {}, ...rows.map((r) => h('tr', { class: r.flagged ? 'flagged' : '' },
       h('th', { scope: 'row' }, r.observation), h('td', {}, r.unit),
-      h('td', { class: 'num' }, fmt(r.residual, r.unit === 'deg' ? 6 : 3)),
+      h('td', { class: 'num' }, fmt(r.residual, r.unit === 'deg' ? 8 : 3)),
       h('td', { class: 'num' }, fmt(r.w, 3)),
       h('td', { class: 'num' }, fmt(r.redundancy, 4)),
       h('td', {}, r.excluded ? h('span', { class: 'chip error' }, t('results.excludedObs')) : r.flagged ? h('span', { class: 'chip prism-excluded' }, t('results.flaggedObs')) : '')))))));

@@ -6,7 +6,7 @@ const COLORS = ['#1d4ed8', '#dc2626', '#059669', '#7c3aed', '#d97706', '#0891b2'
 
 export interface PlotSpec {
   title: string;
-  series: { label: string; values: (number | null)[] }[];
+  series: { label: string; values: (number | null)[]; scale?: string }[];
 }
 
 export function plotSpecs(rows: CycleRow[], labels: { angles: string; yaw: string; pos: string }): { x: number[]; isTime: boolean; specs: PlotSpec[] } {
@@ -26,10 +26,10 @@ export function plotSpecs(rows: CycleRow[], labels: { angles: string; yaw: strin
         title: labels.pos,
         series: [
           { label: 'tail ΔX', values: withT.map((r) => d(r.tail, first?.tail, 0)) },
-          { label: 'tail ΔY', values: withT.map((r) => d(r.tail, first?.tail, 1)) },
+          { label: 'tail ΔY →', values: withT.map((r) => d(r.tail, first?.tail, 1)), scale: 'y2' },
           { label: 'tail ΔZ', values: withT.map((r) => d(r.tail, first?.tail, 2)) },
           { label: 'head ΔX', values: withT.map((r) => d(r.head, first?.head, 0)) },
-          { label: 'head ΔY', values: withT.map((r) => d(r.head, first?.head, 1)) },
+          { label: 'head ΔY →', values: withT.map((r) => d(r.head, first?.head, 1)), scale: 'y2' },
           { label: 'head ΔZ', values: withT.map((r) => d(r.head, first?.head, 2)) },
         ],
       },
@@ -59,14 +59,14 @@ export function drawPlots(container: HTMLElement, rows: CycleRow[], labels: { an
     const opts: uPlot.Options = {
       width,
       height: 200,
-      scales: { x: { time: isTime } },
+      scales: { x: { time: isTime }, y: {}, y2: {} },
       legend: { show: true },
       cursor: { drag: { x: true, y: false } },
       series: [
         { label: isTime ? 'time' : 't (s)' },
-        ...spec.series.map((s, i) => ({ label: s.label, stroke: COLORS[i % COLORS.length], width: 1.5, points: { show: true, size: 4 }, spanGaps: false })),
+        ...spec.series.map((s, i) => ({ label: s.label, stroke: COLORS[i % COLORS.length], width: 1.5, points: { show: true, size: 4 }, spanGaps: false, scale: s.scale ?? 'y' })),
       ],
-      axes: [{}, { size: 64 }],
+      axes: [{}, { size: 64, scale: 'y' }, ...(spec.series.some((s) => s.scale === 'y2') ? [{ side: 1, scale: 'y2', size: 64, grid: { show: false } }] : [])],
       hooks: selectedT === null ? {} : {
         draw: [
           (u: uPlot) => {

@@ -1,0 +1,151 @@
+import { readFileSync, writeFileSync, mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { test, expect, ready, tab, importAndSolve, compareResults, EXAMPLE, SHOTS, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+
+const files = { project: `${EXAMPLE}project.json`, ts: `${EXAMPLE}ts.csv`, incl: `${EXAMPLE}incl.csv` };
+
+test('first start shows the app, tabs and screenshots at 1024x768 and 390x844', async ({ page }) => {
+  for (const [w, hgt] of [[1024, 768], [390, 844]]) {
+    await page.setViewportSize({ width: w, height: hgt });
+    await page.goto('./');
+    await ready(page);
+    await expect(page.getByRole('tablist')).toBeVisible();
+    await expect(page.getByRole('tab')).toHaveCount(4);
+    await expect(page.getByRole('button', { name: 'New project', exact: true })).toBeVisible();
+    if (HAS_PIPELINE) await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
+    for (const name of ['Results', 'Project', 'Logs', 'Export']) {
+      await tab(page, name);
+      await expect(page.getByRole('tabpanel')).toBeVisible();
+      await page.waitForTimeout(150);
+      await page.screenshot({ path: `${SHOTS}${w}x${hgt}-${name.toLowerCase()}.png`, fullPage: name !== 'Results' });
+    }
+    // touch targets: every visible button, link, tab and input box is at least 44 px high
+    const small = await page.evaluate(() => {
+      const out: string[] = [];
+      for (const el of document.querySelectorAll<HTMLElement>('button, a.btn, [role=tab], input:not([type=file]):not([type=checkbox]):not([type=radio]), select, label.check, label.radio')) {
+        const r = el.getBoundingClientRect();
+        if (r.width === 0 || el.closest('[hidden]') || el.closest('.u-legend')) continue;
+        if (r.height < 43.5) out.push(`${el.tagName} "${(el.textContent ?? '').trim().slice(0, 20)}" ${r.height}`);
+      }
+      return out;
+    });
+    expect(small).toEqual([]);
+    // no horizontal page scroll in either orientation
+    expect(await page.evaluate(() => document.documentElement.scrollWidth <= window.innerWidth + 1)).toBe(true);
+  }
+});
+
+test('project form validates and derives the shield frame', async ({ page }) => {
+  await page.goto('./');
+  await ready(page);
+  await page.getByRole('button', { name: 'New project', exact: true }).click();
+  await tab(page, 'Project');
+  await page.getByLabel('Project file', { exact: true }).setInputFiles(files.project);
+  await expect(page.locator('.derived')).toContainText('6.88006 m');
+  await expect(page.locator('.derived')).toContainText('0.058295');
+  await expect(page.locator('.derived')).toContainText('90.2249');
+  await page.locator('#calibration\\.tail_m\\.0').fill('abc');
+  await expect(page.locator('#err-calibration\\.tail_m\\.0')).toHaveText('Enter a number.');
+  await page.getByRole('button', { name: 'Paper values', exact: true }).click();
+  await expect(page.locator('#inclinometer\\.start')).toHaveValue('mean');
+  await expect(page.locator('#inclinometer\\.covariance')).toHaveValue('paper');
+});
+
+test('language switch to Simplified Chinese is remembered', async ({ page }) => {
+  await page.goto('./');
+  await ready(page);
+  await page.getByLabel('Language').selectOption('zh');
+  await expect(page.getByRole('tab', { name: '结果' })).toBeVisible();
+  await page.reload();
+  await ready(page);
+  await expect(page.getByRole('tab', { name: '结果' })).toBeVisible();
+  await page.screenshot({ path: `${SHOTS}1024x768-zh.png` });
+  await page.getByLabel('语言').selectOption('en');
+  await expect(page.getByRole('tab', { name: 'Results' })).toBeVisible();
+});
+
+test('import the example through the labelled inputs, solve, download results CSV = expected.csv', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  await page.goto('./');
+  await ready(page);
+  await page.getByRole('button', { name: 'New project', exact: true }).click();
+  await importAndSolve(page, files);
+  // import summary: counts and the located rejected rows
+  await expect(page.getByRole('table', { name: 'Import summary', exact: true })).toContainText('17868');
+  const rej = page.getByRole('table', { name: 'Rejected rows', exact: true });
+  await expect(rej).toContainText('69');
+  await expect(rej).toContainText('4325');
+  await expect(rej).toContainText('12350');
+  await tab(page, 'Results');
+  const table = page.getByRole('table', { name: 'Cycle results', exact: true });
+  await expect(table.locator('tbody tr')).toHaveCount(60);
+  await page.getByLabel('Only non-ok cycles').check();
+  await expect(table.locator('tbody tr')).toHaveCount(2); // 32 prism-excluded, 47 prisms-only
+  await table.locator('tbody tr[data-cycle="32"] button').click();
+  await expect(page.getByRole('table', { name: 'Residuals', exact: true }).locator('tr.flagged')).not.toHaveCount(0);
+  await page.screenshot({ path: `${SHOTS}1024x768-results-cycle32.png`, fullPage: true });
+  await tab(page, 'Export');
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download results CSV', exact: true }).click()]);
+  const text = readFileSync((await dl.path())!, 'utf8');
+  expect(text.includes('\r')).toBe(false);
+  expect(text.charCodeAt(0)).not.toBe(0xfeff);
+  compareResults(text, readFileSync(`${EXAMPLE}expected.csv`, 'utf8'));
+  const [dl2] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download residuals CSV', exact: true }).click()]);
+  const res = readFileSync((await dl2.path())!, 'utf8');
+  expect(res.split('\n').filter(Boolean).length).toBe(readFileSync(`${EXAMPLE}expected_residuals.csv`, 'utf8').split('\n').filter(Boolean).length);
+  const [dl3] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download report', exact: true }).click()]);
+  const report = readFileSync((await dl3.path())!, 'utf8');
+  expect(() => JSON.parse(report)).not.toThrow();
+});
+
+test('a log with a bad row shows the located error and still solves', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  const dir = mkdtempSync(join(tmpdir(), 'sp-'));
+  const lines = readFileSync(`${EXAMPLE}ts.csv`, 'utf8').split('\n');
+  // line 5 of the new file: an unparsable x
+  lines.splice(4, 0, '2025-09-16T07:45:18.90Z,P1,abc,23360.7382,-6.1241');
+  const bad = join(dir, 'ts-bad.csv');
+  writeFileSync(bad, lines.join('\n'));
+  await page.goto('./');
+  await ready(page);
+  await importAndSolve(page, { ts: bad, incl: files.incl });
+  const rej = page.getByRole('table', { name: 'Rejected rows', exact: true });
+  await expect(rej.locator('tr', { hasText: 'ts-bad.csv' }).filter({ hasText: /\b5\b/ }).first()).toContainText('x');
+  await tab(page, 'Results');
+  await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
+});
+
+test('project and last results survive a reload; Clear all data empties them', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  await page.goto('./');
+  await ready(page);
+  await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
+  await tab(page, 'Project');
+  await page.getByLabel('Project name').fill('Reload test');
+  await page.waitForTimeout(500);
+  await page.reload();
+  await ready(page);
+  await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
+  await tab(page, 'Project');
+  await expect(page.getByLabel('Project name')).toHaveValue('Reload test');
+  await tab(page, 'Export');
+  page.once('dialog', (d) => d.accept());
+  await page.getByRole('button', { name: 'Clear all data', exact: true }).click();
+  await expect(page.getByRole('status')).toContainText('All data cleared.');
+});
+
+test('Cancel stops a run and a new Solve still works', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  await page.goto('./');
+  await ready(page);
+  await tab(page, 'Logs');
+  await page.getByRole('button', { name: 'Solve', exact: true }).click();
+  const cancel = page.getByRole('button', { name: 'Cancel', exact: true });
+  if (await cancel.isVisible()) {
+    await cancel.click();
+    await expect(page.getByRole('status')).toContainText(/Cancelled|Solved/);
+  }
+  await page.getByRole('button', { name: 'Solve', exact: true }).click();
+  await expect(page.getByRole('status')).toContainText(/Solved 60 cycles/, { timeout: 60_000 });
+});

@@ -1,0 +1,42 @@
+# Web app (web/, static/, tests/e2e/). Included by the root Makefile; paths are relative to the
+# repository root. Needs web/pkg from `make wasm` (wasm-bindgen --target web output).
+.PHONY: web-setup web-build serve web-test web-unit web-e2e web-clean
+
+WEB_NPM_STAMP := web/node_modules/.package-lock.json
+WEB_PORT ?= 8080
+
+# npm ci only when the lock file is newer than the installed tree (idempotent).
+web-setup: $(WEB_NPM_STAMP) tests/e2e/node_modules
+
+$(WEB_NPM_STAMP): web/package-lock.json web/package.json
+	cd web && npm ci --no-audit --no-fund
+	@touch $(WEB_NPM_STAMP)
+
+# Playwright loads the specs from tests/e2e: let them resolve web/'s dev dependencies.
+tests/e2e/node_modules:
+	ln -sfn ../../web/node_modules tests/e2e/node_modules
+
+web/pkg/shieldpose.js web/pkg/shieldpose_bg.wasm:
+	@echo "web/pkg is missing: run 'make wasm' first" >&2; exit 1
+
+# dist/ (the PWA) and dist/shieldpose-offline.html (single file, wasm inlined); checks the
+# bundle budget (JS+CSS+wasm gzip <= 350 KB).
+web-build: web-setup web/pkg/shieldpose.js web/pkg/shieldpose_bg.wasm
+	@bash -euo pipefail -c 'cd web && NO_COLOR=1 npm run --silent build'
+
+serve: web-build
+	@echo "ShieldPose: http://127.0.0.1:$(WEB_PORT)/"
+	cd web && ./node_modules/.bin/sirv ../dist --host 127.0.0.1 --port $(WEB_PORT)
+
+web-unit: web-setup
+	@bash -euo pipefail -c 'cd web && NO_COLOR=1 ./node_modules/.bin/vitest run'
+
+web-e2e: web-build
+	@bash -euo pipefail -c 'cd web && NO_COLOR=1 ./node_modules/.bin/playwright test -c ../tests/e2e/playwright.config.ts'
+
+# Vitest unit tests, then Playwright (Debian chromium, /usr/bin/chromium) against dist/.
+web-test: web-build
+	@bash -euo pipefail -c 'cd web && NO_COLOR=1 ./node_modules/.bin/vitest run && NO_COLOR=1 ./node_modules/.bin/playwright test -c ../tests/e2e/playwright.config.ts'
+
+web-clean:
+	rm -rf dist dist-single test-results
