@@ -1,0 +1,81 @@
+import { describe, it, expect } from 'vitest';
+import { runPipeline, wasmFactory, CancelledError, type PipelineLike, type Progress } from '../src/pipeline';
+
+class MockPipeline implements PipelineLike {
+  calls: string[] = [];
+  ts = '';
+  incl = '';
+  freed = false;
+  constructor(public project: string, public tsName: string, public inclName: string) {}
+  pushTotalStation(c: Uint8Array) { this.calls.push(`ts:${c.length}`); this.ts += new TextDecoder().decode(c); }
+  endTotalStation() { this.calls.push('endTs'); }
+  pushInclinometer(c: Uint8Array) { this.calls.push(`incl:${c.length}`); this.incl += new TextDecoder().decode(c); }
+  finish() { this.calls.push('finish'); }
+  resultsCsv() { return 'cycle\n1\n'; }
+  residualsCsv() { return 'cycle,observation\n'; }
+  stderrText() { return `${this.tsName}: 2 rows read, 2 accepted, 0 rejected\n`; }
+  json() { return '{}'; }
+  cyclesSolved() { return 1; }
+  free() { this.freed = true; }
+}
+
+const tsText = 'time,point,x,y,z\n' + 'a,P1,1,2,3\n'.repeat(50);
+const inclText = 'time,pitch,roll\n' + '1,0.1,0.2\n'.repeat(300);
+
+describe('runPipeline', () => {
+  it('pushes both files in chunks, in order, and returns the strings unchanged', async () => {
+    let made: MockPipeline | null = null;
+    const progress: Progress[] = [];
+    const out = await runPipeline(
+      (p, a, b) => (made = new MockPipeline(p, a, b)),
+      { projectJson: '{"x":1}', ts: new Blob([tsText]), tsName: 'ts.csv', incl: new Blob([inclText]), inclName: 'incl.csv' },
+      (p) => progress.push(p),
+      { chunkBytes: 100, progressEveryMs: 0 },
+    );
+    const m = made as unknown as MockPipeline;
+    expect(m.project).toBe('{"x":1}');
+    expect(m.ts).toBe(tsText);
+    expect(m.incl).toBe(inclText);
+    const endAt = m.calls.indexOf('endTs');
+    expect(m.calls.slice(0, endAt).every((c) => c.startsWith('ts:'))).toBe(true);
+    expect(m.calls.slice(endAt + 1, -1).every((c) => c.startsWith('incl:'))).toBe(true);
+    expect(m.calls.at(-1)).toBe('finish');
+    expect(m.calls.filter((c) => c.startsWith('ts:')).length).toBe(Math.ceil(tsText.length / 100));
+    expect(out.stderrText).toBe('ts.csv: 2 rows read, 2 accepted, 0 rejected\n');
+    expect(out.cyclesSolved).toBe(1);
+    expect(m.freed).toBe(true);
+    const last = progress.filter((p) => p.phase === 'incl').at(-1)!;
+    expect(last.bytes).toBe(tsText.length + inclText.length);
+    expect(last.rows).toBe(51 + 301);
+    expect(progress.at(-1)!.phase).toBe('solve');
+    expect(progress.every((p) => p.rowsPerSec >= 0 && p.mbPerSec >= 0)).toBe(true);
+  });
+
+  it('stops between chunks when cancelled, and frees the pipeline', async () => {
+    let n = 0;
+    let made: MockPipeline | null = null;
+    const run = runPipeline(
+      (p, a, b) => (made = new MockPipeline(p, a, b)),
+      { projectJson: '{}', ts: new Blob([tsText]), tsName: 't', incl: new Blob([inclText]), inclName: 'i' },
+      () => {},
+      { chunkBytes: 50, isCancelled: () => ++n > 3, between: () => Promise.resolve() },
+    );
+    await expect(run).rejects.toBeInstanceOf(CancelledError);
+    expect((made as unknown as MockPipeline).calls).not.toContain('finish');
+    expect((made as unknown as MockPipeline).freed).toBe(true);
+  });
+
+  it('passes errors of the core through', async () => {
+    const bad = () => {
+      const m = new MockPipeline('', '', '');
+      m.finish = () => { throw new Error('ts.csv: no header'); };
+      return m;
+    };
+    await expect(runPipeline(bad, { projectJson: '{}', ts: new Blob(['a']), tsName: 't', incl: new Blob(['b']), inclName: 'i' }, () => {})).rejects.toThrow('ts.csv: no header');
+  });
+
+  it('explains a core without Pipeline', () => {
+    expect(() => wasmFactory({ solveCycle() {} })).toThrow(/no Pipeline class/);
+    expect(typeof wasmFactory({ Pipeline: MockPipeline })).toBe('function');
+  });
+});

@@ -1,0 +1,41 @@
+import { describe, it, expect } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { parseResults } from '../src/csv';
+import { sortCycles, filterCycles, toggleSort, isNonOk } from '../src/table';
+
+const rows = parseResults(readFileSync('/work/shared/drives/paper_example/expected.csv', 'utf8'));
+const withError = parseResults(
+  'cycle,time,status,prisms,pitch_deg,flagged\n1,1,ok,3,0.5,0\n2,2,error: x,1,,\n3,3,ok,3,0.4,1\n10,4,prisms-only,3,0.6,0\n',
+);
+
+describe('sorting', () => {
+  it('sorts cycles numerically, both ways', () => {
+    const a = sortCycles(withError, { key: 'cycle', dir: 'asc' }).map((r) => r.cycle);
+    expect(a).toEqual(['1', '2', '3', '10']);
+    expect(sortCycles(withError, { key: 'cycle', dir: 'desc' }).map((r) => r.cycle)).toEqual(['10', '3', '2', '1']);
+  });
+  it('puts empty values last in either direction', () => {
+    expect(sortCycles(withError, { key: 'pitch', dir: 'asc' }).map((r) => r.cycle)).toEqual(['3', '1', '10', '2']);
+    expect(sortCycles(withError, { key: 'pitch', dir: 'desc' }).map((r) => r.cycle)).toEqual(['10', '1', '3', '2']);
+  });
+  it('sorts by status with problems first', () => {
+    expect(sortCycles(withError, { key: 'status', dir: 'asc' }).map((r) => r.kind)).toEqual(['error', 'prisms-only', 'ok', 'ok']);
+  });
+  it('sorts 60 real cycles by yaw', () => {
+    const s = sortCycles(rows, { key: 'yaw', dir: 'asc' });
+    for (let i = 1; i < s.length; i++) expect(s[i].yaw!).toBeGreaterThanOrEqual(s[i - 1].yaw!);
+  });
+  it('toggles direction on the same key and resets on another', () => {
+    expect(toggleSort({ key: 'cycle', dir: 'asc' }, 'cycle')).toEqual({ key: 'cycle', dir: 'desc' });
+    expect(toggleSort({ key: 'cycle', dir: 'desc' }, 'pitch')).toEqual({ key: 'pitch', dir: 'asc' });
+  });
+});
+
+describe('filter', () => {
+  it('keeps non-ok cycles: any status but ok, or flagged observations', () => {
+    expect(filterCycles(withError, { nonOkOnly: true }).map((r) => r.cycle)).toEqual(['2', '3', '10']);
+    expect(filterCycles(withError, { nonOkOnly: false })).toHaveLength(4);
+    expect(filterCycles(rows, { nonOkOnly: true }).map((r) => r.cycle)).toEqual(['32', '47']);
+    expect(isNonOk(rows[0])).toBe(false);
+  });
+});
