@@ -1,8 +1,10 @@
 pub mod calibration;
 pub mod cycle;
+pub mod design_axis;
 pub mod error;
 pub mod fusion;
 pub mod inclinometer;
+pub mod pipeline;
 pub mod prism_covariance;
 pub mod robust;
 pub mod rotation;
