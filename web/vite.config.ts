@@ -100,7 +100,8 @@ export default defineConfig(({ mode }) => {
             }),
           ]),
     ],
-    worker: { format: 'es', plugins: () => [noGlueWasmUrl()] },
+    // classic (iife) worker: a module worker from a blob: URL does not load on file:// pages
+    worker: { format: 'iife', plugins: () => [noGlueWasmUrl()] },
     build: {
       outDir: single ? '../dist-single' : '../dist',
       emptyOutDir: true,

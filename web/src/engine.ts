@@ -46,6 +46,8 @@ export class Engine {
   private job: Job | null = null;
   private nextId = 1;
   mode: EngineMode = 'worker';
+  /** why the worker could not be used, when mode is main-thread */
+  fallbackReason = '';
 
   private startWorker(): Promise<void> {
     if (this.workerReady) return this.workerReady;
@@ -106,8 +108,9 @@ export class Engine {
     if (this.mode === 'main-thread') return;
     try {
       await this.startWorker();
-    } catch {
+    } catch (e) {
       this.mode = 'main-thread';
+      this.fallbackReason = String((e as Error)?.message ?? e);
     }
   }
 

@@ -382,7 +382,7 @@ function renderLogs() {
         h('button', { type: 'button', class: 'btn primary', id: 'solve', onclick: () => void solve() }, t('logs.solve')),
         running ? h('button', { type: 'button', class: 'btn danger', onclick: cancelRun }, t('logs.cancel')) : null),
       h('div', { class: 'progress', hidden: !running }, progressEl, progressText),
-      engine.mode === 'main-thread' ? h('p', { class: 'muted' }, t('logs.engineMain')) : null),
+      engine.mode === 'main-thread' ? h('p', { class: 'muted', title: engine.fallbackReason }, t('logs.engineMain'), h('span', { class: 'why' }, ` (${engine.fallbackReason})`)) : null),
     summary);
 }
 
@@ -421,7 +421,7 @@ function showProgress(p: Progress) {
     progressText.textContent = t('logs.reading', {
       phase: t(`logs.phase.${p.phase}` as Key), pct: (frac * 100).toFixed(0),
       rows: Math.round(p.rowsPerSec).toLocaleString('en-US'), mb: p.mbPerSec.toFixed(1),
-    });
+    }) + (p.cycleCount ? ' — ' + t('logs.cyclesProgress', { n: p.cyclesSolved ?? 0, m: p.cycleCount }) : '');
   }
 }
 
@@ -615,7 +615,10 @@ function renderExport() {
         ? h('div', { class: 'btncol' },
             link('export.results', out.resultsCsv, 'results.csv', 'text/csv'),
             link('export.residuals', out.residualsCsv, 'residuals.csv', 'text/csv'),
-            link('export.report', out.json, 'report.json', 'application/json'),
+            out.reportHtml !== undefined
+              ? link('export.report', out.reportHtml, 'report.html', 'text/html')
+              : link('export.report', out.json, 'report.json', 'application/json'),
+            out.reportHtml !== undefined ? link('export.json', out.json, 'results.json', 'application/json') : null,
             link('export.messages', out.stderrText, 'messages.txt', 'text/plain'))
         : h('p', { class: 'muted' }, t('export.noResults')),
       h('div', { class: 'btncol' },

@@ -11,6 +11,10 @@ export interface PipelineLike {
   stderrText(): string;
   json(): string;
   cyclesSolved(): number;
+  /** cycles of the total-station log, known after endTotalStation (optional in the contract) */
+  cycleCount?(): number;
+  /** a small HTML report (optional in the contract) */
+  reportHtml?(): string;
   free?(): void;
 }
 
@@ -29,6 +33,7 @@ export interface RunOutput {
   residualsCsv: string;
   stderrText: string;
   json: string;
+  reportHtml?: string;
   cyclesSolved: number;
   elapsedMs: number;
 }
@@ -44,6 +49,9 @@ export interface Progress {
   rows: number;
   rowsPerSec: number;
   mbPerSec: number;
+  /** cycles solved so far and cycles found, when the core tells */
+  cyclesSolved?: number;
+  cycleCount?: number;
 }
 
 export const CHUNK_BYTES = 256 * 1024;
@@ -92,12 +100,15 @@ export async function runPipeline(
     if (!force && t - lastReport < every) return;
     lastReport = t;
     const s = Math.max((t - t0) / 1000, 1e-6);
-    onProgress({ phase, bytes, totalBytes: total, rows, rowsPerSec: rows / s, mbPerSec: bytes / 1e6 / s });
+    onProgress({ phase, bytes, totalBytes: total, rows, rowsPerSec: rows / s, mbPerSec: bytes / 1e6 / s, cyclesSolved: solved(), cycleCount: count() });
   };
   const check = () => {
     if (opts.isCancelled?.()) throw new CancelledError();
   };
   const p = factory(input.projectJson, input.tsName, input.inclName);
+  let ended = false;
+  const solved = () => { try { return p.cyclesSolved(); } catch { return undefined; } };
+  const count = () => { try { return ended && p.cycleCount ? p.cycleCount() : undefined; } catch { return undefined; } };
   try {
     const feed = async (blob: Blob, phase: Phase, push: (c: Uint8Array) => void) => {
       for (let off = 0; off < blob.size; off += chunkBytes) {
@@ -115,6 +126,7 @@ export async function runPipeline(
     await feed(input.ts, 'ts', (c) => p.pushTotalStation(c));
     check();
     p.endTotalStation();
+    ended = true;
     await feed(input.incl, 'incl', (c) => p.pushInclinometer(c));
     check();
     report('solve', true);
@@ -125,6 +137,7 @@ export async function runPipeline(
       residualsCsv: p.residualsCsv(),
       stderrText: p.stderrText(),
       json: p.json(),
+      ...(typeof p.reportHtml === 'function' ? { reportHtml: p.reportHtml() } : {}),
       cyclesSolved: p.cyclesSolved(),
       elapsedMs: now() - t0,
     };
