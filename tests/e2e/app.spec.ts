@@ -96,7 +96,9 @@ test('import the example through the labelled inputs, solve, download results CS
   expect(res.split('\n').filter(Boolean).length).toBe(readFileSync(`${EXAMPLE}expected_residuals.csv`, 'utf8').split('\n').filter(Boolean).length);
   const [dl3] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download report', exact: true }).click()]);
   const report = readFileSync((await dl3.path())!, 'utf8');
-  expect(() => JSON.parse(report)).not.toThrow();
+  // the core's HTML report when it has one, else its JSON
+  if (dl3.suggestedFilename().endsWith('.html')) expect(report).toMatch(/^<!DOCTYPE html>/i);
+  else expect(() => JSON.parse(report)).not.toThrow();
 });
 
 test('a log with a bad row shows the located error and still solves', async ({ page }) => {
@@ -111,7 +113,9 @@ test('a log with a bad row shows the located error and still solves', async ({ p
   await ready(page);
   await importAndSolve(page, { ts: bad, incl: files.incl });
   const rej = page.getByRole('table', { name: 'Rejected rows', exact: true });
-  await expect(rej.locator('tr', { hasText: 'ts-bad.csv' }).filter({ hasText: /\b5\b/ }).first()).toContainText('x');
+  await expect(rej.getByRole('row', { name: /^ts-bad\.csv 5 x / })).toHaveCount(1);
+  await expect(rej.getByRole('row', { name: /^ts-bad\.csv 70 point / })).toHaveCount(1);
+  await expect(page.getByRole('table', { name: 'Import summary', exact: true }).getByRole('row', { name: 'ts-bad.csv 181 179 2 —' })).toHaveCount(1);
   await tab(page, 'Results');
   await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
 });
@@ -135,17 +139,47 @@ test('project and last results survive a reload; Clear all data empties them', a
   await expect(page.getByRole('status')).toContainText('All data cleared.');
 });
 
-test('Cancel stops a run and a new Solve still works', async ({ page }) => {
+test('progress is reported, Cancel stops a long run, and a new Solve still works', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  // a long inclinometer log: the example plus 1.2 million samples after the last cycle
+  const dir = mkdtempSync(join(tmpdir(), 'sp-'));
+  const big = join(dir, 'incl-long.csv');
+  const start = Date.parse('2025-09-16T09:00:00Z');
+  const parts = [readFileSync(files.incl, 'utf8')];
+  for (let b = 0; b < 12; b++) {
+    let chunk = '';
+    for (let i = 0; i < 100_000; i++) chunk += `${new Date(start + (b * 100_000 + i) * 100).toISOString()},0.55,0.50\n`;
+    parts.push(chunk);
+  }
+  writeFileSync(big, parts.join(''));
+  await page.goto('./');
+  await ready(page);
+  await tab(page, 'Logs');
+  await page.getByLabel('Inclinometer log', { exact: true }).setInputFiles(big);
+  await page.getByRole('button', { name: 'Solve', exact: true }).click();
+  await expect(page.locator('.ptext')).toContainText(/rows\/s, [\d.]+ MB\/s/);
+  // the UI stays responsive while the worker reads
+  const t0 = Date.now();
+  await page.evaluate(() => new Promise((r) => setTimeout(r, 10)));
+  expect(Date.now() - t0).toBeLessThan(1000);
+  await page.getByRole('button', { name: 'Cancel', exact: true }).click();
+  await expect(page.getByRole('status')).toHaveText('Cancelled.');
+  await expect(page.getByRole('button', { name: 'Cancel', exact: true })).toHaveCount(0);
+  // a new run on the fresh worker
+  await page.getByLabel('Inclinometer log', { exact: true }).setInputFiles(files.incl);
+  await page.getByRole('button', { name: 'Solve', exact: true }).click();
+  await expect(page.getByRole('status')).toContainText(/Solved 60 cycles/, { timeout: 60_000 });
+});
+
+test('solving again while a run is in progress cancels the old run', async ({ page }) => {
   test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
   await page.goto('./');
   await ready(page);
   await tab(page, 'Logs');
-  await page.getByRole('button', { name: 'Solve', exact: true }).click();
-  const cancel = page.getByRole('button', { name: 'Cancel', exact: true });
-  if (await cancel.isVisible()) {
-    await cancel.click();
-    await expect(page.getByRole('status')).toContainText(/Cancelled|Solved/);
-  }
-  await page.getByRole('button', { name: 'Solve', exact: true }).click();
+  const solve = page.getByRole('button', { name: 'Solve', exact: true });
+  await solve.click();
+  await solve.click();
   await expect(page.getByRole('status')).toContainText(/Solved 60 cycles/, { timeout: 60_000 });
+  await tab(page, 'Results');
+  await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
 });
