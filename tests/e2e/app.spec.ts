@@ -94,6 +94,8 @@ test('import the example through the labelled inputs, solve, download results CS
   const [dl2] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download residuals CSV', exact: true }).click()]);
   const res = readFileSync((await dl2.path())!, 'utf8');
   expect(res.split('\n').filter(Boolean).length).toBe(readFileSync(`${EXAMPLE}expected_residuals.csv`, 'utf8').split('\n').filter(Boolean).length);
+  const [dl4] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download log messages', exact: true }).click()]);
+  expect(readFileSync((await dl4.path())!, 'utf8')).toBe(readFileSync(`${EXAMPLE}expected_stderr.txt`, 'utf8'));
   const [dl3] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download report', exact: true }).click()]);
   const report = readFileSync((await dl3.path())!, 'utf8');
   // the core's HTML report when it has one, else its JSON

@@ -17,8 +17,11 @@ export const test = base.extend<{ requests: string[] }>({
   requests: [
     async ({ context }, use) => {
       const seen: string[] = [];
+      const csp: string[] = [];
       context.on('request', (r) => seen.push(r.url()));
+      context.on('console', (m) => { if (/Content Security Policy/i.test(m.text())) csp.push(m.text()); });
       await use(seen);
+      expect(csp, 'CSP violations').toEqual([]);
       const foreign = seen.filter((u) => {
         if (/^(blob|data|file|about|chrome-extension):/.test(u)) return false;
         return new URL(u).host !== `127.0.0.1:${process.env.E2E_PORT ?? 4178}` && !/^http:\/\/127\.0\.0\.1:\d+\//.test(u);
