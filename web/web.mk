@@ -16,12 +16,17 @@ $(WEB_NPM_STAMP): web/package-lock.json web/package.json
 tests/e2e/node_modules:
 	ln -sfn ../../web/node_modules tests/e2e/node_modules
 
-web/pkg/shieldpose.js web/pkg/shieldpose_bg.wasm:
-	@echo "web/pkg is missing: run 'make wasm' first" >&2; exit 1
+# web/pkg comes from the root Makefile's `wasm` target (after web-setup, so that its wasm-opt from
+# the npm binaryen package is there); rebuilt when the crate changes.
+WEB_CRATE_SOURCES := $(shell find crate/src -name '*.rs' 2>/dev/null) crate/Cargo.toml Cargo.lock
+web/pkg/shieldpose_bg.wasm: $(WEB_CRATE_SOURCES) | web-setup
+	$(MAKE) wasm
+	@touch web/pkg/shieldpose_bg.wasm web/pkg/shieldpose.js
+web/pkg/shieldpose.js: web/pkg/shieldpose_bg.wasm
 
 # dist/ (the PWA) and dist/shieldpose-offline.html (single file, wasm inlined); checks the
 # bundle budget (JS+CSS+wasm gzip <= 350 KB).
-web-build: web-setup web/pkg/shieldpose.js web/pkg/shieldpose_bg.wasm
+web-build: web-setup web/pkg/shieldpose_bg.wasm web/pkg/shieldpose.js
 	@bash -euo pipefail -c 'cd web && NO_COLOR=1 npm run --silent build'
 
 serve: web-build

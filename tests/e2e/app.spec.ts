@@ -185,3 +185,41 @@ test('solving again while a run is in progress cancels the old run', async ({ pa
   await tab(page, 'Results');
   await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
 });
+
+test('tabs follow the WAI-ARIA pattern and the results table sorts', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  await page.goto('./');
+  await ready(page);
+  const results = page.getByRole('tab', { name: 'Results', exact: true });
+  await expect(results).toHaveAttribute('aria-selected', 'true');
+  await results.focus();
+  await page.keyboard.press('ArrowRight');
+  await expect(page.getByRole('tab', { name: 'Export', exact: true })).toBeFocused();
+  await expect(page.getByRole('tabpanel', { name: 'Export' })).toBeVisible();
+  await page.keyboard.press('Home');
+  await expect(page.getByRole('tabpanel', { name: 'Project' })).toBeVisible();
+  await tab(page, 'Results');
+  const table = page.getByRole('table', { name: 'Cycle results', exact: true });
+  await table.getByRole('button', { name: /^Yaw/ }).click();
+  await expect(table.getByRole('columnheader', { name: /^Yaw/ })).toHaveAttribute('aria-sort', 'ascending');
+  const yaws = await table.locator('tbody tr td:nth-child(6)').allTextContents();
+  const nums = yaws.map(Number);
+  expect(nums).toEqual([...nums].sort((a, b) => a - b));
+  await table.getByRole('button', { name: /^Yaw/ }).click();
+  await expect(table.getByRole('columnheader', { name: /^Yaw/ })).toHaveAttribute('aria-sort', 'descending');
+});
+
+test('logs can be dropped onto the drop zones', async ({ page }) => {
+  await page.goto('./');
+  await ready(page);
+  await page.getByRole('button', { name: 'New project', exact: true }).click();
+  await tab(page, 'Logs');
+  const ts = readFileSync(files.ts, 'utf8');
+  const dt = await page.evaluateHandle((text) => {
+    const d = new DataTransfer();
+    d.items.add(new File([text], 'dropped-ts.csv', { type: 'text/csv' }));
+    return d;
+  }, ts);
+  await page.locator('.drop').first().dispatchEvent('drop', { dataTransfer: dt });
+  await expect(page.locator('.drop').first()).toContainText('dropped-ts.csv');
+});
