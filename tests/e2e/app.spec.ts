@@ -19,18 +19,18 @@ test('first start shows the app, tabs and screenshots at 1024x768 and 390x844', 
       await expect(page.getByRole('tabpanel')).toBeVisible();
       await page.waitForTimeout(150);
       await page.screenshot({ path: `${SHOTS}${w}x${hgt}-${name.toLowerCase()}.png`, fullPage: name !== 'Results' });
+      // touch targets: every visible button, link, tab and input box is at least 44 px high
+      const small = await page.evaluate(() => {
+        const out: string[] = [];
+        for (const el of document.querySelectorAll<HTMLElement>('button, a.btn, [role=tab], input:not([type=file]):not([type=checkbox]):not([type=radio]), select, label.check, label.radio')) {
+          const r = el.getBoundingClientRect();
+          if (r.width === 0 || el.closest('[hidden]') || el.closest('.u-legend')) continue;
+          if (r.height < 43.5) out.push(`${el.tagName} "${(el.textContent ?? '').trim().slice(0, 20)}" ${r.height}`);
+        }
+        return out;
+      });
+      expect(small, `${name} at ${w}x${hgt}`).toEqual([]);
     }
-    // touch targets: every visible button, link, tab and input box is at least 44 px high
-    const small = await page.evaluate(() => {
-      const out: string[] = [];
-      for (const el of document.querySelectorAll<HTMLElement>('button, a.btn, [role=tab], input:not([type=file]):not([type=checkbox]):not([type=radio]), select, label.check, label.radio')) {
-        const r = el.getBoundingClientRect();
-        if (r.width === 0 || el.closest('[hidden]') || el.closest('.u-legend')) continue;
-        if (r.height < 43.5) out.push(`${el.tagName} "${(el.textContent ?? '').trim().slice(0, 20)}" ${r.height}`);
-      }
-      return out;
-    });
-    expect(small).toEqual([]);
     // no horizontal page scroll in either orientation
     expect(await page.evaluate(() => document.documentElement.scrollWidth <= window.innerWidth + 1)).toBe(true);
   }
@@ -61,6 +61,12 @@ test('language switch to Simplified Chinese is remembered', async ({ page }) => 
   await ready(page);
   await expect(page.getByRole('tab', { name: '结果' })).toBeVisible();
   await page.screenshot({ path: `${SHOTS}1024x768-zh.png` });
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.getByRole('tab', { name: '项目' }).click();
+  await page.screenshot({ path: `${SHOTS}390x844-zh-project.png` });
+  await page.getByRole('tab', { name: '日志' }).click();
+  await page.screenshot({ path: `${SHOTS}390x844-zh-logs.png`, fullPage: true });
+  await page.setViewportSize({ width: 1024, height: 768 });
   await page.getByLabel('语言').selectOption('en');
   await expect(page.getByRole('tab', { name: 'Results' })).toBeVisible();
 });
@@ -222,4 +228,18 @@ test('logs can be dropped onto the drop zones', async ({ page }) => {
   }, ts);
   await page.locator('.drop').first().dispatchEvent('drop', { dataTransfer: dt });
   await expect(page.locator('.drop').first()).toContainText('dropped-ts.csv');
+});
+
+test('a tap on a plot selects that cycle and shows its residuals', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  await page.goto('./');
+  await ready(page);
+  await tab(page, 'Results');
+  const over = page.locator('.plot .u-over').first();
+  await over.scrollIntoViewIfNeeded();
+  const box = (await over.boundingBox())!;
+  await page.mouse.move(box.x + 3, box.y + box.height / 2);
+  await page.mouse.click(box.x + 3, box.y + box.height / 2);
+  await expect(page.getByRole('heading', { name: 'Residuals of cycle 1' })).toBeVisible();
+  await expect(page.locator('tr[data-cycle="1"] button.cyc')).toHaveAttribute('aria-pressed', 'true');
 });

@@ -16,7 +16,7 @@ import { Engine, CancelledError } from './engine';
 import type { Progress, RunOutput } from './pipeline';
 import { store } from './store';
 import { loadExample } from './example';
-import { drawPlots, drawSamples, destroyPlots } from './plots';
+import { drawPlots, drawSamples, destroyPlots, setSelectedTime } from './plots';
 import { findSamples } from './samples';
 
 type Tab = 'project' | 'logs' | 'results' | 'export';
@@ -540,20 +540,31 @@ function renderResults() {
         h('label', { class: 'check' }, h('input', { type: 'checkbox', id: 'nonok', checked: S.nonOkOnly, onchange: (e: Event) => { S.nonOkOnly = (e.target as HTMLInputElement).checked; renderResults(); } }), t('results.nonOk')),
         h('span', { class: 'muted' }, t('results.shown', { n: shown.length, m: S.rows.length }))),
       h('div', { class: 'scroll tablewrap' }, h('table', { class: 'results', 'aria-label': t('results.table') }, h('thead', {}, head), body))),
-    renderResidualBox(),
+    h('div', { class: 'residual-slot' }, renderResidualBox()),
     h('div', { class: 'card' }, plotBox));
   if (S.tab === 'results') renderPlots();
 }
 
-function selectCycle(c: string) {
+function selectCycle(c: string, focus = true) {
   S.selected = c;
-  const scroller = panels.results.querySelector('.tablewrap');
-  const top = scroller?.scrollTop ?? 0;
-  const left = scroller?.scrollLeft ?? 0;
-  renderResults();
-  const s2 = panels.results.querySelector('.tablewrap');
-  if (s2) { s2.scrollTop = top; s2.scrollLeft = left; }
-  panels.results.querySelector<HTMLButtonElement>(`tr[data-cycle="${CSS.escape(c)}"] button.cyc`)?.focus();
+  // update in place: the table keeps its scroll position and the plots are not rebuilt
+  for (const tr of panels.results.querySelectorAll<HTMLTableRowElement>('table.results tbody tr')) {
+    const on = tr.dataset.cycle === c;
+    tr.classList.toggle('selected', on);
+    tr.querySelector('button.cyc')?.setAttribute('aria-pressed', String(on));
+  }
+  panels.results.querySelector('.residual-slot')?.replaceChildren(renderResidualBox());
+  setSelectedTime(S.rows.find((r) => r.cycle === c)?.t ?? null);
+  const btn = panels.results.querySelector<HTMLButtonElement>(`tr[data-cycle="${CSS.escape(c)}"] button.cyc`);
+  if (focus) btn?.focus();
+  else if (btn) {
+    // bring the row into view inside the table's own scroller only (the page stays put)
+    const wrap = panels.results.querySelector<HTMLElement>('.tablewrap');
+    if (wrap) {
+      const r = btn.getBoundingClientRect(), w = wrap.getBoundingClientRect();
+      if (r.top < w.top + 48 || r.bottom > w.bottom) wrap.scrollTop += r.top - w.top - w.height / 2;
+    }
+  }
 }
 
 function renderResidualBox() {
@@ -585,7 +596,7 @@ function renderPlots() {
   plotRaf = requestAnimationFrame(() => {
     if (!plotBox || S.tab !== 'results' || !S.rows.length) return;
     const sel = S.rows.find((r) => r.cycle === S.selected)?.t ?? null;
-    drawPlots(plotBox, S.rows, { angles: t('results.plotAngles'), yaw: t('results.plotYaw'), pos: t('results.plotPos') }, sel);
+    drawPlots(plotBox, S.rows, { angles: t('results.plotAngles'), yaw: t('results.plotYaw'), pos: t('results.plotPos') }, sel, (c) => selectCycle(c, false));
   });
 }
 let lastW = 0;

@@ -9,7 +9,7 @@ export interface PlotSpec {
   series: { label: string; values: (number | null)[]; scale?: string }[];
 }
 
-export function plotSpecs(rows: CycleRow[], labels: { angles: string; yaw: string; pos: string }): { x: number[]; isTime: boolean; specs: PlotSpec[] } {
+export function plotSpecs(rows: CycleRow[], labels: { angles: string; yaw: string; pos: string }): { x: number[]; cycles: string[]; isTime: boolean; specs: PlotSpec[] } {
   const withT = rows.filter((r) => r.t !== null).sort((a, b) => a.t! - b.t!);
   const isoTime = withT.some((r) => /[T ]/.test(r.time));
   const x = withT.map((r) => r.t!);
@@ -18,6 +18,7 @@ export function plotSpecs(rows: CycleRow[], labels: { angles: string; yaw: strin
     v && ref ? (v[i] - ref[i]) * 1000 : null;
   return {
     x,
+    cycles: withT.map((r) => r.cycle),
     isTime: isoTime,
     specs: [
       { title: labels.angles, series: [{ label: 'pitch', values: withT.map((r) => r.pitch) }, { label: 'roll', values: withT.map((r) => r.roll) }] },
@@ -38,17 +39,25 @@ export function plotSpecs(rows: CycleRow[], labels: { angles: string; yaw: strin
 }
 
 const live: uPlot[] = [];
+let selT: number | null = null;
+
+/** Moves the selected-cycle marker without rebuilding the plots. */
+export function setSelectedTime(t: number | null) {
+  selT = t;
+  for (const u of live) u.redraw(false, false);
+}
 
 export function destroyPlots() {
   while (live.length) live.pop()!.destroy();
 }
 
-export function drawPlots(container: HTMLElement, rows: CycleRow[], labels: { angles: string; yaw: string; pos: string }, selectedT: number | null) {
+export function drawPlots(container: HTMLElement, rows: CycleRow[], labels: { angles: string; yaw: string; pos: string }, selectedT: number | null, onPick?: (cycle: string) => void) {
+  const width = Math.max(280, container.clientWidth - 8);
   destroyPlots();
   container.replaceChildren();
+  selT = selectedT;
   if (rows.length === 0) return;
-  const { x, isTime, specs } = plotSpecs(rows, labels);
-  const width = Math.max(280, container.clientWidth - 8);
+  const { x, cycles, isTime, specs } = plotSpecs(rows, labels);
   for (const spec of specs) {
     const box = document.createElement('figure');
     box.className = 'plot';
@@ -67,10 +76,11 @@ export function drawPlots(container: HTMLElement, rows: CycleRow[], labels: { an
         ...spec.series.map((s, i) => ({ label: s.label, stroke: COLORS[i % COLORS.length], width: 1.5, points: { show: true, size: 4 }, spanGaps: false, scale: s.scale ?? 'y' })),
       ],
       axes: [{}, { size: 64, scale: 'y' }, ...(spec.series.some((s) => s.scale === 'y2') ? [{ side: 1, scale: 'y2', size: 64, grid: { show: false } }] : [])],
-      hooks: selectedT === null ? {} : {
+      hooks: {
         draw: [
           (u: uPlot) => {
-            const px = u.valToPos(selectedT, 'x', true);
+            if (selT === null) return;
+            const px = u.valToPos(selT, 'x', true);
             const ctx = u.ctx;
             ctx.save();
             ctx.strokeStyle = '#f59e0b';
@@ -85,7 +95,15 @@ export function drawPlots(container: HTMLElement, rows: CycleRow[], labels: { an
       },
     };
     const data = [x, ...spec.series.map((s) => s.values)] as uPlot.AlignedData;
-    live.push(new uPlot(opts, data, box));
+    const u = new uPlot(opts, data, box);
+    if (onPick) {
+      // a tap on a plot selects the nearest cycle
+      u.over.addEventListener('click', () => {
+        const i = u.cursor.idx;
+        if (i !== null && i !== undefined && cycles[i] !== undefined) onPick(cycles[i]);
+      });
+    }
+    live.push(u);
   }
 }
 
