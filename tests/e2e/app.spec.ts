@@ -243,3 +243,19 @@ test('a tap on a plot selects that cycle and shows its residuals', async ({ page
   await expect(page.getByRole('heading', { name: 'Residuals of cycle 1' })).toBeVisible();
   await expect(page.locator('tr[data-cycle="1"] button.cyc')).toHaveAttribute('aria-pressed', 'true');
 });
+
+test('design_axis drive with its LandXML axis: deviations and alarms match expected.csv', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  const D = '/work/shared/drives/design_axis/';
+  await page.goto('./');
+  await ready(page);
+  await page.getByRole('button', { name: 'New project', exact: true }).click();
+  await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
+  await tab(page, 'Results');
+  await page.getByLabel('Only non-ok cycles').check();
+  await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).getByText('alarm', { exact: true })).toHaveCount(7);
+  await page.screenshot({ path: `${SHOTS}1024x768-results-axis.png` });
+  await tab(page, 'Export');
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download results CSV', exact: true }).click()]);
+  compareResults(readFileSync((await dl.path())!, 'utf8'), readFileSync(`${D}expected.csv`, 'utf8'));
+});

@@ -42,7 +42,7 @@ export async function tab(page: Page, name: string) {
 }
 
 /** Imports the example (or given) files through the labelled inputs and solves. */
-export async function importAndSolve(page: Page, files: { project?: string; ts: string; incl: string }) {
+export async function importAndSolve(page: Page, files: { project?: string; ts: string; incl: string; axis?: string }) {
   if (files.project) {
     await tab(page, 'Project');
     await page.getByLabel('Project file', { exact: true }).setInputFiles(files.project);
@@ -51,6 +51,7 @@ export async function importAndSolve(page: Page, files: { project?: string; ts: 
   await tab(page, 'Logs');
   await page.getByLabel('Total station log', { exact: true }).setInputFiles(files.ts);
   await page.getByLabel('Inclinometer log', { exact: true }).setInputFiles(files.incl);
+  if (files.axis) await page.getByLabel('Design axis', { exact: true }).setInputFiles(files.axis);
   await page.getByRole('button', { name: 'Solve', exact: true }).click();
   await expect(page.getByRole('status')).toContainText(/Solved \d+ cycles/, { timeout: 60_000 });
 }
@@ -66,13 +67,15 @@ export function compareResults(actual: string, expected: string) {
   expect(a.header.slice(0, e.header.length)).toEqual(e.header);
   expect(a.rows.length).toBe(e.rows.length);
   const tol = (col: string, ev: number): [number, 'abs' | 'rel'] => {
-    if (/^(tail|head)_/.test(col)) return [1e-6, 'abs'];
+    if (/^sd_/.test(col)) return [0.01, 'rel'];
+    if (/^(tail|head)_/.test(col) || /^chainage_/.test(col)) return [1e-6, 'abs'];
+    if (/^[hv]dev_/.test(col)) return [1e-3, 'abs'];
     if (/_deg$/.test(col)) return [1e-7, 'abs'];
     if (/^sd_/.test(col)) return [0.01, 'rel'];
     if (col === 'sigma0') return [1e-4, 'rel'];
     return [0, 'abs'];
   };
-  const exact = new Set(['cycle', 'time', 'status', 'prisms', 'excluded', 'incl_samples', 'incl_rejected', 'flagged']);
+  const exact = new Set(['cycle', 'time', 'status', 'prisms', 'excluded', 'incl_samples', 'incl_rejected', 'flagged', 'alarm']);
   e.rows.forEach((er, i) => {
     const ar = a.rows[i];
     e.header.forEach((col, j) => {

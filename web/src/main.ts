@@ -32,6 +32,7 @@ const S = {
   project: emptyProject() as Project,
   ts: null as File | null,
   incl: null as File | null,
+  axis: null as File | null,
   out: null as RunOutput | null,
   rows: [] as CycleRow[],
   residuals: new Map<string, ResidualRow[]>(),
@@ -336,8 +337,8 @@ function renderProject() {
 let progressEl: HTMLProgressElement | null = null;
 let progressText: HTMLElement | null = null;
 
-function fileZone(id: string, label: string, current: File | null, set: (f: File) => void) {
-  const input = h('input', { type: 'file', id, class: 'file', accept: '.csv,.txt,text/csv,text/plain',
+function fileZone(id: string, label: string, current: File | null, set: (f: File) => void, accept = '.csv,.txt,text/csv,text/plain') {
+  const input = h('input', { type: 'file', id, class: 'file', accept,
     onchange: (e: Event) => {
       const f = (e.target as HTMLInputElement).files?.[0];
       if (f) set(f);
@@ -358,7 +359,7 @@ function fileZone(id: string, label: string, current: File | null, set: (f: File
   return zone;
 }
 
-function setLog(which: 'ts' | 'incl', f: File) {
+function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
   if (engine.busy) {
     engine.cancel();
     announce(t('logs.cancelled'));
@@ -378,6 +379,9 @@ function renderLogs() {
       h('div', { class: 'drops' },
         fileZone('ts-file', t('logs.ts'), S.ts, (f) => setLog('ts', f)),
         fileZone('incl-file', t('logs.incl'), S.incl, (f) => setLog('incl', f))),
+      h('div', { class: 'drops axis' },
+        fileZone('axis-file', t('logs.axis'), S.axis, (f) => setLog('axis', f), '.xml,.csv,.txt,application/xml,text/xml,text/csv'),
+        S.axis ? h('div', { class: 'btnrow' }, h('button', { type: 'button', class: 'btn secondary', onclick: () => setLog('axis', null) }, t('logs.axisRemove'))) : h('p', { class: 'muted' }, t('logs.axisHint'))),
       h('div', { class: 'btnrow' },
         h('button', { type: 'button', class: 'btn primary', id: 'solve', onclick: () => void solve() }, t('logs.solve')),
         running ? h('button', { type: 'button', class: 'btn danger', onclick: cancelRun }, t('logs.cancel')) : null),
@@ -443,7 +447,7 @@ async function solve(opts: { quiet?: boolean; showResults?: boolean } = {}) {
   if (hideNote) hideNote.hidden = false;
   try {
     const out = await engine.run(
-      { projectJson: serializeProject(S.project), ts: S.ts, tsName: S.ts.name, incl: S.incl, inclName: S.incl.name },
+      { projectJson: serializeProject(S.project), ts: S.ts, tsName: S.ts.name, incl: S.incl, inclName: S.incl.name, axis: S.axis, axisName: S.axis?.name },
       (p) => { if (id === S.runId) showProgress(p); },
     );
     if (id !== S.runId) return;
@@ -494,6 +498,28 @@ const COLS: { key: SortKey | null; label: Key; cls?: string }[] = [
 
 let plotBox: HTMLElement | null = null;
 
+function sortHeader(c: (typeof COLS)[number]) {
+  if (!c.key) return h('th', { scope: 'col', class: c.cls }, t(c.label));
+  const on = S.sort.key === c.key;
+  return h('th', { scope: 'col', class: c.cls, 'aria-sort': on ? (S.sort.dir === 'asc' ? 'ascending' : 'descending') : 'none' },
+    h('button', { type: 'button', class: 'sort', onclick: () => { S.sort = toggleSort(S.sort, c.key!); renderResults(); } },
+      t(c.label), h('span', { class: 'arrow', 'aria-hidden': 'true' }, on ? (S.sort.dir === 'asc' ? '▲' : '▼') : '↕')));
+}
+
+function axisCells(r: CycleRow) {
+  const n = (k: string, d: number) => {
+    const v = r.raw[k];
+    return v === undefined || v === '' ? '' : Number(v).toFixed(d);
+  };
+  const pair = (a: string, b: string) => h('span', { class: 'stack' }, h('span', {}, n(a, 1)), h('span', {}, n(b, 1)));
+  return [
+    h('td', { class: 'num' }, h('span', { class: 'stack' }, h('span', {}, n('chainage_tail_m', 3)), h('span', {}, n('chainage_head_m', 3)))),
+    h('td', { class: 'num' }, pair('hdev_tail_mm', 'vdev_tail_mm')),
+    h('td', { class: 'num' }, pair('hdev_head_mm', 'vdev_head_mm')),
+    h('td', { class: 'num' }, r.raw.alarm === '1' ? h('span', { class: 'chip error' }, t('results.alarmOn')) : r.raw.alarm === '0' ? '0' : ''),
+  ];
+}
+
 function chip(kind: string, status: string) {
   return h('span', { class: `chip ${kind}`, title: status }, kind === 'error' ? status : t(`status.${kind}` as Key));
 }
@@ -511,13 +537,9 @@ function renderResults() {
     return;
   }
   const shown = sortCycles(filterCycles(S.rows, { nonOkOnly: S.nonOkOnly }), S.sort);
-  const head = h('tr', {}, ...COLS.map((c) => {
-    if (!c.key) return h('th', { scope: 'col', class: c.cls }, t(c.label));
-    const on = S.sort.key === c.key;
-    return h('th', { scope: 'col', class: c.cls, 'aria-sort': on ? (S.sort.dir === 'asc' ? 'ascending' : 'descending') : 'none' },
-      h('button', { type: 'button', class: 'sort', onclick: () => { S.sort = toggleSort(S.sort, c.key!); renderResults(); } },
-        t(c.label), h('span', { class: 'arrow', 'aria-hidden': 'true' }, on ? (S.sort.dir === 'asc' ? '▲' : '▼') : '↕')));
-  }));
+  const axis = S.rows.some((r) => 'alarm' in r.raw);
+  const axisHead = axis ? (['results.chainage', 'results.devTail', 'results.devHead', 'results.alarm'] as Key[]).map((k) => h('th', { scope: 'col', class: 'num' }, t(k))) : [];
+  const head = h('tr', {}, ...COLS.slice(0, 8).map(sortHeader), ...axisHead, ...COLS.slice(8).map(sortHeader));
   const body = h('tbody', {}, ...shown.map((r) => h('tr', { class: `${r.kind}${r.cycle === S.selected ? ' selected' : ''}`, 'data-cycle': r.cycle },
     h('td', {}, h('button', { type: 'button', class: 'cyc', 'aria-pressed': String(r.cycle === S.selected), onclick: () => selectCycle(r.cycle) }, r.cycle)),
     h('td', { title: r.time, class: 'c-time' }, shortTime(r.time)),
@@ -527,6 +549,7 @@ function renderResults() {
     h('td', { class: 'num' }, fmt(r.yaw, 5)),
     h('td', { class: 'num' }, fmt(r.sigma0, 3)),
     h('td', { class: `num${(r.flagged ?? 0) > 0 ? ' hot' : ''}` }, r.flagged === null ? '' : String(r.flagged)),
+    ...(axis ? axisCells(r) : []),
     h('td', { class: 'num' }, stack(r.tail, 4)),
     h('td', { class: 'num' }, stack(r.head, 4)),
     h('td', { class: 'num' }, stack(r.sdTail, 2)),
@@ -647,7 +670,7 @@ async function clearAll() {
   await store.clear();
   try { localStorage.removeItem('shieldpose.lang'); } catch { /* blocked */ }
   S.project = emptyProject();
-  S.ts = S.incl = null;
+  S.ts = S.incl = S.axis = null;
   setOutput(null);
   S.importMsg = '';
   render();
@@ -659,12 +682,13 @@ async function clearAll() {
 function newProject() {
   if (S.running) cancelRun();
   S.project = emptyProject();
-  S.ts = S.incl = null;
+  S.ts = S.incl = S.axis = null;
   S.importMsg = '';
   setOutput(null);
   void store.set('project', serializeProject(S.project));
   void store.set('ts', null);
   void store.set('incl', null);
+  void store.set('axis', null);
   void store.set('results', null);
   S.tab = 'project';
   render();
@@ -676,10 +700,12 @@ async function useExample(solveNow: boolean) {
   S.project = parseProject(ex.project);
   S.ts = ex.ts;
   S.incl = ex.incl;
+  S.axis = null;
   S.importMsg = '';
   void store.set('project', serializeProject(S.project));
   void store.set('ts', ex.ts);
   void store.set('incl', ex.incl);
+  void store.set('axis', null);
   render();
   if (solveNow) await solve({ quiet: true, showResults: true });
 }
@@ -703,6 +729,7 @@ async function boot() {
     try { S.project = parseProject(proj); } catch { S.project = emptyProject(); }
     S.ts = (await store.get<File>('ts')) ?? null;
     S.incl = (await store.get<File>('incl')) ?? null;
+    S.axis = (await store.get<File>('axis')) ?? null;
     const saved = await store.get<Saved>('results');
     if (saved?.output) {
       setOutput(saved.output);

@@ -15,6 +15,8 @@ export interface PipelineLike {
   cycleCount?(): number;
   /** a small HTML report (optional in the contract) */
   reportHtml?(): string;
+  /** design axis file (LandXML or point-table CSV), before the logs */
+  setDesignAxis?(fileName: string, bytes: Uint8Array, alignment?: string): void;
   free?(): void;
 }
 
@@ -26,6 +28,8 @@ export interface RunInput {
   tsName: string;
   incl: Blob;
   inclName: string;
+  axis?: Blob | null;
+  axisName?: string;
 }
 
 export interface RunOutput {
@@ -122,6 +126,10 @@ export async function runPipeline(
       }
       report(phase, true);
     };
+    if (input.axis) {
+      if (typeof p.setDesignAxis !== 'function') throw new Error('this build of the core cannot read a design axis');
+      p.setDesignAxis(input.axisName ?? 'axis', new Uint8Array(await input.axis.arrayBuffer()));
+    }
     report('ts', true);
     await feed(input.ts, 'ts', (c) => p.pushTotalStation(c));
     check();

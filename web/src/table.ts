@@ -55,9 +55,9 @@ export interface FilterState {
   nonOkOnly: boolean;
 }
 
-/** "Non-ok": any status but ok, or an ok cycle with flagged observations. */
+/** "Non-ok": any status but ok, an ok cycle with flagged observations, or a design-axis alarm. */
 export function isNonOk(r: CycleRow): boolean {
-  return r.kind !== 'ok' || (r.flagged ?? 0) > 0;
+  return r.kind !== 'ok' || (r.flagged ?? 0) > 0 || r.raw.alarm === '1';
 }
 
 export function filterCycles(rows: readonly CycleRow[], f: FilterState): CycleRow[] {

@@ -79,3 +79,15 @@ describe('runPipeline', () => {
     expect(typeof wasmFactory({ Pipeline: MockPipeline })).toBe('function');
   });
 });
+
+describe('design axis', () => {
+  it('is handed to the core before the logs', async () => {
+    const calls: string[] = [];
+    class P extends MockPipeline {
+      setDesignAxis(name: string, bytes: Uint8Array) { calls.push(`axis:${name}:${bytes.length}`); }
+      pushTotalStation(c: Uint8Array) { calls.push('ts'); super.pushTotalStation(c); }
+    }
+    await runPipeline((a, b, c) => new P(a, b, c), { projectJson: '{}', ts: new Blob(['t']), tsName: 't', incl: new Blob(['i']), inclName: 'i', axis: new Blob(['<xml/>']), axisName: 'axis.xml' }, () => {});
+    expect(calls).toEqual(['axis:axis.xml:6', 'ts']);
+  });
+});

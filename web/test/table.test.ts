@@ -39,3 +39,10 @@ describe('filter', () => {
     expect(isNonOk(rows[0])).toBe(false);
   });
 });
+
+describe('design-axis alarm', () => {
+  it('counts an alarm as non-ok', () => {
+    const r = parseResults('cycle,time,status,flagged,alarm\n1,1,ok,0,0\n2,2,ok,0,1\n');
+    expect(filterCycles(r, { nonOkOnly: true }).map((x) => x.cycle)).toEqual(['2']);
+  });
+});
