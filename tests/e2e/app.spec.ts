@@ -1,7 +1,7 @@
 import { readFileSync, writeFileSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { test, expect, ready, tab, importAndSolve, compareResults, EXAMPLE, SHOTS, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+import { test, expect, ready, tab, importAndSolve, compareResults, EXAMPLE, SHARED, SHOTS, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
 
 const files = { project: `${EXAMPLE}project.json`, ts: `${EXAMPLE}ts.csv`, incl: `${EXAMPLE}incl.csv` };
 
@@ -246,7 +246,7 @@ test('a tap on a plot selects that cycle and shows its residuals', async ({ page
 
 test('design_axis drive with its LandXML axis: deviations and alarms match expected.csv', async ({ page }) => {
   test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
-  const D = '/work/shared/drives/design_axis/';
+  const D = `${SHARED}drives/design_axis/`;
   await page.goto('./');
   await ready(page);
   await page.getByRole('button', { name: 'New project', exact: true }).click();

@@ -3,7 +3,9 @@ import { readFileSync, existsSync, mkdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
 export const ROOT = fileURLToPath(new URL('../../', import.meta.url));
-export const EXAMPLE = '/work/shared/drives/paper_example/';
+/** shared/: $SHIELDPOSE_SHARED, else beside the repository (as CI lays it out), else /work/shared */
+export const SHARED = process.env.SHIELDPOSE_SHARED?.replace(/\/?$/, '/') ?? (existsSync(`${ROOT}../shared/drives`) ? `${ROOT}../shared/` : '/work/shared/');
+export const EXAMPLE = `${SHARED}drives/paper_example/`;
 export const SHOTS = `${ROOT}test-results/screenshots/`;
 mkdirSync(SHOTS, { recursive: true });
 

@@ -1,8 +1,9 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
+import { PAPER } from './shared';
 import { parseResults, parseResiduals, parseStderr, rejectedByReason, reasonKind, splitCsvLine, parseTime, statusCounts } from '../src/csv';
 
-const EX = '/work/shared/drives/paper_example/';
+const EX = PAPER;
 const results = readFileSync(`${EX}expected.csv`, 'utf8');
 const residuals = readFileSync(`${EX}expected_residuals.csv`, 'utf8');
 const stderr = readFileSync(`${EX}expected_stderr.txt`, 'utf8');

@@ -1,8 +1,9 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
+import { PAPER } from './shared';
 import { parseProject, serializeProject, validateProject, deriveFrame, emptyProject, type Project } from '../src/project';
 
-const text = readFileSync('/work/shared/drives/paper_example/project.json', 'utf8');
+const text = readFileSync(`${PAPER}project.json`, 'utf8');
 
 describe('project file', () => {
   it('reads the paper example and writes it back equivalently', () => {

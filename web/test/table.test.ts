@@ -1,9 +1,10 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
+import { PAPER } from './shared';
 import { parseResults } from '../src/csv';
 import { sortCycles, filterCycles, toggleSort, isNonOk } from '../src/table';
 
-const rows = parseResults(readFileSync('/work/shared/drives/paper_example/expected.csv', 'utf8'));
+const rows = parseResults(readFileSync(`${PAPER}expected.csv`, 'utf8'));
 const withError = parseResults(
   'cycle,time,status,prisms,pitch_deg,flagged\n1,1,ok,3,0.5,0\n2,2,error: x,1,,\n3,3,ok,3,0.4,1\n10,4,prisms-only,3,0.6,0\n',
 );
