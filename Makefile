@@ -10,7 +10,7 @@ WASM_BINDGEN_VERSION = $(shell awk '/^name = "wasm-bindgen"$$/ {getline; gsub(/v
 WASM_TARGET := wasm32-unknown-unknown
 WASM_OUT := target/$(WASM_TARGET)/wasm/shieldpose.wasm
 
-.PHONY: help setup setup-rust test test-rust test-wasm bench wasm wasm-node
+.PHONY: help setup setup-rust setup-browser test test-rust test-wasm bench wasm wasm-node
 
 help:
 	@echo "make serve   build the app and serve it on http://127.0.0.1:8080/"
@@ -29,7 +29,14 @@ setup-rust: Cargo.lock
 	  $(CARGO) install wasm-bindgen-cli --version $(WASM_BINDGEN_VERSION) --force; \
 	fi
 
-setup: setup-rust $(if $(wildcard web/web.mk),web-setup)
+## Debian's chromium for the browser tests (never a test tool's own browser download).
+setup-browser:
+	@if [ ! -x /usr/bin/chromium ]; then \
+	  echo "installing Debian's chromium (about 70 s)"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; \
+	fi
+
+setup: setup-rust setup-browser $(if $(wildcard web/web.mk),web-setup)
 
 ## The wasm module for the browser (web/pkg) and for Node (target/wasm-node).
 wasm: setup-rust
@@ -51,7 +58,7 @@ test-wasm: setup-rust wasm-node
 	$(CARGO) build --release -p shieldpose --bin shieldpose
 	node --test tests/wasm_native.test.mjs
 
-test: setup-rust test-rust test-wasm $(if $(wildcard web/web.mk),web-test)
+test: setup-rust test-rust test-wasm $(if $(wildcard web/web.mk),setup-browser web-test)
 
 bench: wasm-node
 	$(CARGO) bench -p shieldpose
