@@ -10,6 +10,7 @@ pub mod robust;
 pub mod rotation;
 pub mod stats;
 pub mod settings;
+pub mod simulate;
 pub mod single_cycle;
 
 #[cfg(target_arch = "wasm32")]

@@ -51,14 +51,19 @@ enum Command {
         #[arg(long)]
         alignment: Option<String>,
     },
+    /// Write a simulated drive (project.json, ts.csv, incl.csv, truth.csv) into a folder.
+    Simulate(sim_cli::SimulateArgs),
 }
 
 /// Bytes per inclinometer chunk.
 const CHUNK: usize = 1 << 20;
 
+mod sim_cli;
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
+        Command::Simulate(args) => sim_cli::run(&args),
         Command::Cycle { file } => {
             let text = match std::fs::read_to_string(&file) {
                 Ok(t) => t,

@@ -1,0 +1,126 @@
+//! `shieldpose simulate`: the files of a simulated drive (the library's `simulate` module does
+//! the work; this only opens the files).
+
+use clap::{Args, ValueEnum};
+use shieldpose::simulate::{project_json, simulate, SimConfig, SimFormat, SimTime};
+use std::io::{BufWriter, Write};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum FormatArg {
+    Comma,
+    SemicolonDecimalComma,
+    Tab,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum TimeArg {
+    Iso,
+    Numeric,
+}
+
+#[derive(Args)]
+pub struct SimulateArgs {
+    /// Output folder (created if missing).
+    #[arg(long)]
+    out: PathBuf,
+    /// Number of cycles (86400 at 30 s is a 30-day drive).
+    #[arg(long, default_value_t = 60)]
+    cycles: usize,
+    /// Random seed: the same seed gives the same files.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Number of prisms (2..8).
+    #[arg(long, default_value_t = 3)]
+    prisms: usize,
+    /// Seconds between cycles.
+    #[arg(long, default_value_t = 30.0)]
+    interval_s: f64,
+    /// Inclinometer sampling rate, Hz.
+    #[arg(long, default_value_t = 10.0)]
+    rate_hz: f64,
+    /// Probability of a 10–50 σ spike per inclinometer sample.
+    #[arg(long, default_value_t = 0.05)]
+    spikes: f64,
+    /// Probability that a cycle is a dropout (no inclinometer samples, or one prism fewer).
+    #[arg(long, default_value_t = 0.0)]
+    dropouts: f64,
+    /// Number of cycles with a 120 mm blunder on one prism.
+    #[arg(long, default_value_t = 0)]
+    blunders: usize,
+    /// Number of bad rows (unknown prism, NaN, time going backwards, in turn).
+    #[arg(long, default_value_t = 0)]
+    bad_rows: usize,
+    /// Delimiter and decimal separator of the logs.
+    #[arg(long, value_enum, default_value_t = FormatArg::Comma)]
+    format: FormatArg,
+    /// Times as ISO 8601 or as seconds.
+    #[arg(long, value_enum, default_value_t = TimeArg::Iso)]
+    time: TimeArg,
+    /// Polar total-station errors (1", 1", 1 mm + 1.5 ppm) with station_* columns.
+    #[arg(long)]
+    polar: bool,
+}
+
+pub fn run(a: &SimulateArgs) -> ExitCode {
+    let cfg = SimConfig {
+        cycles: a.cycles,
+        seed: a.seed,
+        prisms: a.prisms,
+        interval_s: a.interval_s,
+        rate_hz: a.rate_hz,
+        spikes: a.spikes,
+        dropouts: a.dropouts,
+        blunders: a.blunders,
+        bad_rows: a.bad_rows,
+        format: match a.format {
+            FormatArg::Comma => SimFormat::Comma,
+            FormatArg::SemicolonDecimalComma => SimFormat::SemicolonDecimalComma,
+            FormatArg::Tab => SimFormat::Tab,
+        },
+        time: match a.time {
+            TimeArg::Iso => SimTime::Iso,
+            TimeArg::Numeric => SimTime::Numeric,
+        },
+        polar: a.polar,
+        ..SimConfig::default()
+    };
+    match write_all(&cfg, &a.out) {
+        Ok(s) => {
+            eprintln!(
+                "{}: {} cycles, ts.csv {} rows ({} bytes), incl.csv {} rows ({} bytes), {} events, {} bad rows",
+                a.out.display(),
+                s.cycles,
+                s.ts_rows,
+                s.ts_bytes,
+                s.incl_rows,
+                s.incl_bytes,
+                s.events.len(),
+                s.bad_rows.len()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("shieldpose simulate: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn write_all(cfg: &SimConfig, out: &std::path::Path) -> Result<shieldpose::simulate::SimSummary, String> {
+    let at = |p: &std::path::Path| {
+        let p = p.display().to_string();
+        move |e: std::io::Error| format!("{p}: {e}")
+    };
+    std::fs::create_dir_all(out).map_err(at(out))?;
+    let path = |n: &str| out.join(n);
+    let create = |n: &str| std::fs::File::create(path(n)).map(|f| BufWriter::with_capacity(1 << 20, f)).map_err(at(&path(n)));
+    let (mut ts, mut incl, mut truth) = (create("ts.csv")?, create("incl.csv")?, create("truth.csv")?);
+    let summary = simulate(cfg, &mut ts, &mut incl, &mut truth).map_err(|e| e.to_string())?;
+    for (n, w) in [("ts.csv", &mut ts), ("incl.csv", &mut incl), ("truth.csv", &mut truth)] {
+        w.flush().map_err(at(&path(n)))?;
+    }
+    std::fs::write(path("project.json"), project_json(cfg)).map_err(at(&path("project.json")))?;
+    Ok(summary)
+}

@@ -1,0 +1,151 @@
+//! Simulated drives (`shieldpose::simulate`) solved through the library pipeline: the solution
+//! agrees with the truth within its a-priori σ, the planted events come out with the right
+//! status, and the planted bad rows are rejected with the right column and counted.
+
+use shieldpose::pipeline::{Outcome, Output, Pipeline};
+use shieldpose::simulate::{simulate_to_strings, BadRow, Drive, Event, SimConfig, SimFile, SimFormat, SimTime};
+use std::collections::HashMap;
+
+fn solve(d: &Drive, chunk: usize) -> Output {
+    let mut p = Pipeline::from_project_json(&d.project, "ts.csv", "incl.csv").expect("project");
+    p.push_total_station(d.ts.as_bytes()).unwrap();
+    p.end_total_station().unwrap();
+    for c in d.incl.as_bytes().chunks(chunk) {
+        p.push_inclinometer(c).unwrap();
+    }
+    p.finish().unwrap()
+}
+
+/// truth.csv by cycle id: tail xyz, head xyz.
+fn truth(d: &Drive) -> HashMap<String, [f64; 6]> {
+    let mut r = csv::Reader::from_reader(d.truth.as_bytes());
+    assert_eq!(r.headers().unwrap().iter().collect::<Vec<_>>()[..12], shieldpose::simulate::TRUTH_COLUMNS[..12]);
+    r.records()
+        .map(|x| {
+            let x = x.unwrap();
+            (x[1].to_string(), std::array::from_fn(|i| x[3 + i].parse().unwrap()))
+        })
+        .collect()
+}
+
+fn check(cfg: &SimConfig) {
+    let d = simulate_to_strings(cfg).unwrap();
+    let out = solve(&d, 64 * 1024 + 7);
+    let s = &d.summary;
+    let names = &s.prism_names;
+    let truth = truth(&d);
+    assert_eq!(out.cycles.len(), cfg.cycles, "every simulated cycle is a cycle");
+    let events: HashMap<String, Event> = s.events.iter().map(|(k, e)| (k.to_string(), *e)).collect();
+
+    // Statistics against the truth over the `ok` cycles.
+    let (mut sum2, mut n) = (0.0, 0usize);
+    let mut chance_exclusions = 0;
+    for c in &out.cycles {
+        let ev = events.get(&c.cycle).copied().unwrap_or(Event::None);
+        let Outcome::Solved(sol) = &c.outcome else { panic!("cycle {}: {}", c.cycle, c.status) };
+        match ev {
+            Event::Blunder { prism } => {
+                assert_eq!(sol.status, "prism-excluded", "cycle {}", c.cycle);
+                assert_eq!(sol.excluded, vec![names[prism].clone()], "cycle {}: the blundered prism", c.cycle);
+            }
+            Event::NoInclinometer => {
+                assert_eq!((sol.status, c.incl_samples, sol.incl_rejected), ("prisms-only", 0, None), "cycle {}", c.cycle);
+                assert_eq!(sol.redundancy, 3 * cfg.prisms - 6);
+            }
+            Event::MissingPrism { prism } => {
+                assert_eq!(c.prisms, cfg.prisms - 1, "cycle {}", c.cycle);
+                assert!(sol.residuals.iter().all(|r| !r.observation.starts_with(&format!("{}.", names[prism]))));
+                assert!(sol.status == "ok" || sol.status == "prism-excluded");
+            }
+            Event::None => {
+                assert_eq!(c.prisms, cfg.prisms);
+                assert!(c.incl_samples >= 50, "cycle {}: {} samples", c.cycle, c.incl_samples);
+                if sol.status == "prism-excluded" {
+                    chance_exclusions += 1;
+                } else {
+                    assert_eq!(sol.status, "ok", "cycle {}", c.cycle);
+                }
+            }
+        }
+        if sol.status == "ok" {
+            let t = truth[&c.cycle];
+            let got = [sol.tail_m, sol.head_m].concat();
+            for i in 0..6 {
+                let z = (got[i] - t[i]) * 1e3 / sol.sd_mm[i];
+                sum2 += z * z;
+                n += 1;
+            }
+        }
+    }
+    let rms = (sum2 / n as f64).sqrt();
+    eprintln!("{} cycles, {} ok coordinates, RMS (solved - truth)/sd = {rms:.3}, {chance_exclusions} chance exclusions", cfg.cycles, n);
+    assert!(rms < 1.5 && rms > 0.5, "RMS of (solved - truth)/sd = {rms}");
+    assert!(chance_exclusions * 20 <= cfg.cycles, "too many chance exclusions: {chance_exclusions}");
+
+    // Bad rows: right file, line and column; counts reconcile.
+    let mut want: Vec<(SimFile, u64, &str, BadRow)> = s.bad_rows.iter().map(|b| (b.kind.file(), b.line, b.kind.column(), b.kind)).collect();
+    want.sort_by_key(|w| (w.0 == SimFile::Inclinometer, w.1));
+    let got: Vec<(SimFile, u64, &str, &str)> = [(SimFile::TotalStation, &out.total_station), (SimFile::Inclinometer, &out.inclinometer)]
+        .into_iter()
+        .flat_map(|(f, fs)| fs.rejections.iter().map(move |r| (f, r.line, r.column.as_str(), r.reason.as_str())))
+        .collect();
+    assert_eq!(got.len(), want.len(), "rejections: {got:?}");
+    for (g, w) in got.iter().zip(&want) {
+        assert_eq!((g.0, g.1, g.2), (w.0, w.1, w.2));
+        let reason = match w.3 {
+            BadRow::UnknownPrism => "unknown prism 'P9'",
+            BadRow::NaN => "non-finite value 'NaN'",
+            BadRow::TimeBackwards => "is earlier than the previous accepted row",
+        };
+        assert!(g.3.contains(reason), "{g:?}");
+    }
+    let (ts, incl) = (&out.total_station, &out.inclinometer);
+    assert_eq!((ts.rows_read, incl.rows_read), (s.ts_rows, s.incl_rows));
+    assert_eq!(ts.rows_read, ts.accepted + ts.rejected);
+    assert_eq!(incl.rows_read, incl.accepted + incl.rejected);
+    let bad_ts = s.bad_rows.iter().filter(|b| b.kind.file() == SimFile::TotalStation).count();
+    assert_eq!((ts.rejected, incl.rejected), (bad_ts, s.bad_rows.len() - bad_ts));
+    assert_eq!(incl.outside_any_cycle, Some(s.incl_outside));
+    let in_cycles: usize = out.cycles.iter().map(|c| c.incl_samples).sum();
+    assert_eq!(in_cycles + s.incl_outside, incl.accepted, "every accepted sample is in one cycle or outside");
+}
+
+#[test]
+fn paper_like_drive() {
+    check(&SimConfig { cycles: 200, seed: 7, blunders: 6, bad_rows: 9, dropouts: 0.05, ..SimConfig::default() });
+}
+
+#[test]
+fn semicolon_numeric_four_prisms() {
+    check(&SimConfig {
+        cycles: 120,
+        seed: 11,
+        prisms: 4,
+        rate_hz: 5.0,
+        blunders: 4,
+        bad_rows: 6,
+        dropouts: 0.05,
+        format: SimFormat::SemicolonDecimalComma,
+        time: SimTime::Numeric,
+        ..SimConfig::default()
+    });
+}
+
+#[test]
+fn polar_tab_drive_with_station_moves() {
+    // 2500 cycles move the shield 187 m: the station is set up anew at least once.
+    let cfg = SimConfig { cycles: 2500, seed: 3, polar: true, format: SimFormat::Tab, blunders: 10, bad_rows: 6, dropouts: 0.01, ..SimConfig::default() };
+    let d = simulate_to_strings(&cfg).unwrap();
+    let stations: std::collections::HashSet<&str> =
+        d.ts.lines().skip(2).map(|l| l.splitn(6, '\t').nth(5).unwrap_or("")).collect();
+    assert!(stations.len() >= 2, "station set-ups: {}", stations.len());
+    check(&cfg);
+}
+
+#[test]
+fn same_seed_same_files_and_chunking_does_not_matter() {
+    let cfg = SimConfig { cycles: 30, blunders: 1, bad_rows: 3, dropouts: 0.1, ..SimConfig::default() };
+    let a = simulate_to_strings(&cfg).unwrap();
+    assert_eq!(a.ts, simulate_to_strings(&cfg).unwrap().ts);
+    assert_eq!(solve(&a, 1 << 20).results_csv(), solve(&a, 333).results_csv());
+}
