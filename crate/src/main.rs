@@ -104,7 +104,7 @@ fn main() -> ExitCode {
                 files.push((p, output.json()));
             }
             if let Some(p) = &report {
-                files.push((p, output.html()));
+                files.push((p, output.report_html()));
             }
             for (path, text) in files {
                 if let Err(e) = std::fs::write(path, text) {

@@ -18,6 +18,7 @@ mod error;
 mod export;
 mod project;
 mod reader;
+mod report;
 mod rows;
 mod run;
 mod segment;

@@ -120,6 +120,6 @@ impl Pipeline {
     /// A minimal HTML report (summary and results table).
     #[wasm_bindgen(js_name = reportHtml)]
     pub fn report_html(&self) -> Result<String, JsError> {
-        Ok(self.output()?.html())
+        Ok(self.output()?.report_html())
     }
 }
