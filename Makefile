@@ -10,13 +10,14 @@ WASM_BINDGEN_VERSION = $(shell awk '/^name = "wasm-bindgen"$$/ {getline; gsub(/v
 WASM_TARGET := wasm32-unknown-unknown
 WASM_OUT := target/$(WASM_TARGET)/wasm/shieldpose.wasm
 
-.PHONY: help setup setup-rust test test-rust test-wasm bench wasm wasm-node build serve
+.PHONY: help setup setup-rust test test-rust test-wasm bench bench-month wasm wasm-node build serve
 
 help:
 	@echo "make serve   build the app and serve it on http://127.0.0.1:8080/"
 	@echo "make test    run every test suite (installs what is missing)"
 	@echo "make setup   install the toolchain pieces (wasm target, wasm-bindgen CLI, npm, chromium)"
 	@echo "make bench   criterion benchmarks and the wasm benchmark under Node"
+	@echo "make bench-month  end-to-end throughput and peak RSS on a simulated 30-day drive"
 
 Cargo.lock:
 	$(CARGO) generate-lockfile
@@ -52,6 +53,10 @@ test-wasm: setup-rust wasm-node
 	node --test tests/wasm_native.test.mjs
 
 test: setup-rust test-rust test-wasm $(if $(wildcard web/web.mk),web-test)
+
+## A simulated 30-day drive through `shieldpose solve`: MB/s, peak RSS, csv-parse baseline.
+bench-month:
+	tests/bench_month.sh
 
 bench: wasm-node
 	$(CARGO) bench -p shieldpose
