@@ -36,7 +36,7 @@ fn paper_example_report() {
     }
     // Six inline SVG plots with polylines, no external resources.
     assert_eq!(html.matches("<svg ").count(), 6);
-    assert!(html.matches("<polyline ").count() >= 6 * 1 + 4);
+    assert!(html.matches("<polyline ").count() >= 10);
     for bad in ["<script", "<link", "src=\"http", "href=\"http", "@import", "url("] {
         assert!(!html.contains(bad), "external resource or script: {bad}");
     }

@@ -149,3 +149,39 @@ fn same_seed_same_files_and_chunking_does_not_matter() {
     assert_eq!(a.ts, simulate_to_strings(&cfg).unwrap().ts);
     assert_eq!(solve(&a, 1 << 20).results_csv(), solve(&a, 333).results_csv());
 }
+
+#[test]
+fn cli_simulate_then_solve() {
+    let bin = env!("CARGO_BIN_EXE_shieldpose");
+    let dir = std::env::temp_dir().join(format!("shieldpose-sim-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let st = std::process::Command::new(bin)
+        .args(["simulate", "--cycles", "25", "--seed", "9", "--blunders", "1", "--bad-rows", "3", "--dropouts", "0.1"])
+        .args(["--format", "semicolon-decimal-comma", "--time", "numeric", "--polar", "--rate-hz", "5", "--out"])
+        .arg(&dir)
+        .status()
+        .unwrap();
+    assert!(st.success());
+    for f in ["project.json", "ts.csv", "incl.csv", "truth.csv"] {
+        assert!(dir.join(f).is_file(), "{f}");
+    }
+    let ts = std::fs::read_to_string(dir.join("ts.csv")).unwrap();
+    assert_eq!(ts.lines().nth(1), Some("time;point;x;y;z;station_x;station_y;station_z"));
+    assert!(ts.lines().nth(2).unwrap().contains(','), "decimal comma");
+    let out = std::process::Command::new(bin)
+        .current_dir(&dir)
+        .args(["solve", "--project", "project.json", "--total-station", "ts.csv", "--inclinometer", "incl.csv"])
+        .args(["--out", "results.csv", "--report", "report.html"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.lines().filter(|l| l.starts_with("ts.csv:") || l.starts_with("incl.csv:")).count(), 3 + 2, "{err}");
+    assert_eq!(std::fs::read_to_string(dir.join("results.csv")).unwrap().lines().count(), 26);
+    assert!(std::fs::read_to_string(dir.join("report.html")).unwrap().contains("<svg "));
+    // Bad options are a clear error with exit status 2.
+    let st = std::process::Command::new(bin).args(["simulate", "--prisms", "1", "--out"]).arg(&dir).output().unwrap();
+    assert_eq!(st.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&st.stderr).contains("--prisms"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

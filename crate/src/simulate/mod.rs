@@ -342,7 +342,7 @@ pub fn project_json(cfg: &SimConfig) -> String {
 fn station_for(tail: &Vector3<f64>, dir: &Vector3<f64>, n: usize) -> Vector3<f64> {
     let h = Vector3::new(dir.x, dir.y, 0.0).normalize();
     let right = Vector3::new(-h.y, h.x, 0.0);
-    let side = if n % 2 == 0 { 1.6 } else { -1.6 };
+    let side = if n.is_multiple_of(2) { 1.6 } else { -1.6 };
     (tail - dir * 40.0 + right * side + Vector3::new(0.0, 0.0, 1.1)).map(|v| (v * 1e4).round() / 1e4)
 }
 
