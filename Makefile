@@ -10,7 +10,7 @@ WASM_BINDGEN_VERSION = $(shell awk '/^name = "wasm-bindgen"$$/ {getline; gsub(/v
 WASM_TARGET := wasm32-unknown-unknown
 WASM_OUT := target/$(WASM_TARGET)/wasm/shieldpose.wasm
 
-.PHONY: help setup setup-rust test test-rust test-wasm bench bench-month wasm wasm-node build serve
+.PHONY: help setup setup-rust test test-rust test-wasm bench wasm wasm-node build serve
 
 help:
 	@echo "make serve   build the app and serve it on http://127.0.0.1:8080/"
