@@ -2,8 +2,8 @@
 
 use clap::{Parser, Subcommand};
 use shieldpose::design_axis::DesignAxis;
-use shieldpose::pipeline::{Output, Pipeline};
-use std::io::{IsTerminal, Read};
+use shieldpose::pipeline::{Pipeline, StreamOutputs};
+use std::io::{IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -92,33 +92,24 @@ fn main() -> ExitCode {
                     return ExitCode::from(2);
                 }
             };
-            let output = match run(&project, &total_station, &inclinometer, axis) {
-                Ok(o) => o,
+            let files = Files { out: &out, residuals: residuals.as_deref(), json: json.as_deref(), report: report.as_deref() };
+            match run(&project, &total_station, &inclinometer, axis, &files) {
+                Ok(()) => ExitCode::SUCCESS,
                 Err(e) => {
                     eprintln!("{e}");
-                    return ExitCode::from(2);
-                }
-            };
-            eprint!("{}", output.stderr_text());
-            let mut files: Vec<(&Path, String)> = vec![(&out, output.results_csv())];
-            if let Some(p) = &residuals {
-                files.push((p, output.residuals_csv()));
-            }
-            if let Some(p) = &json {
-                files.push((p, output.json()));
-            }
-            if let Some(p) = &report {
-                files.push((p, output.report_html()));
-            }
-            for (path, text) in files {
-                if let Err(e) = std::fs::write(path, text) {
-                    eprintln!("{}: {e}", path.display());
-                    return ExitCode::from(2);
+                    ExitCode::from(2)
                 }
             }
-            ExitCode::SUCCESS
         }
     }
+}
+
+/// The files `solve` writes.
+struct Files<'a> {
+    out: &'a Path,
+    residuals: Option<&'a Path>,
+    json: Option<&'a Path>,
+    report: Option<&'a Path>,
 }
 
 /// Reads and parses the design axis; errors are `PATH:LINE: REASON` with PATH as given (a file
@@ -129,12 +120,20 @@ fn read_axis(path: &Path, alignment: Option<&str>) -> Result<DesignAxis, String>
     DesignAxis::parse(&bytes, &name, alignment).map_err(|e| e.to_string())
 }
 
-fn run(project: &Path, ts: &Path, incl: &Path, axis: Option<DesignAxis>) -> Result<Output, String> {
+fn create(p: &Path) -> Result<Box<dyn Write>, String> {
+    let f = std::fs::File::create(p).map_err(|e| format!("{}: {e}", p.display()))?;
+    Ok(Box::new(std::io::BufWriter::with_capacity(1 << 16, f)))
+}
+
+/// Streams the run: results and residual rows are written as the cycles are solved, the JSON
+/// cycle objects go to a temporary file next to the JSON file (the document's summary comes
+/// first and is known at the end), and the stderr text is printed at the end.
+fn run(project: &Path, ts: &Path, incl: &Path, axis: Option<DesignAxis>, files: &Files) -> Result<(), String> {
     fn at(p: &Path) -> impl Fn(std::io::Error) -> String + '_ {
         move |e| format!("{}: {e}", p.display())
     }
     let project_text = std::fs::read_to_string(project).map_err(at(project))?;
-    let ts_bytes = std::fs::read(ts).map_err(at(ts))?;
+    let mut ts_file = std::fs::File::open(ts).map_err(at(ts))?;
     let mut file = std::fs::File::open(incl).map_err(at(incl))?;
     let size = file.metadata().map(|m| m.len()).unwrap_or(0);
     let mut p = Pipeline::from_project_json(&project_text, &ts.display().to_string(), &incl.display().to_string())
@@ -142,7 +141,33 @@ fn run(project: &Path, ts: &Path, incl: &Path, axis: Option<DesignAxis>) -> Resu
     if let Some(a) = axis {
         p.set_design_axis(a).map_err(|e| e.to_string())?;
     }
-    p.push_total_station(&ts_bytes).map_err(|e| e.to_string())?;
+    let json_tmp = files.json.map(|j| {
+        let mut name = j.file_name().unwrap_or_default().to_os_string();
+        name.push(".cycles.tmp");
+        j.with_file_name(name)
+    });
+    let outputs = StreamOutputs {
+        results: Some(create(files.out)?),
+        residuals: files.residuals.map(create).transpose()?,
+        json_cycles: json_tmp.as_deref().map(create).transpose()?,
+        report: files.report.is_some(),
+    };
+    p.stream(outputs).map_err(|e| e.to_string())?;
+    let mut buf = vec![0u8; CHUNK];
+    let read = |f: &mut std::fs::File, path: &Path, buf: &mut [u8]| loop {
+        match f.read(buf) {
+            Ok(n) => return Ok(n),
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(at(path)(e)),
+        }
+    };
+    loop {
+        let n = read(&mut ts_file, ts, &mut buf)?;
+        if n == 0 {
+            break;
+        }
+        p.push_total_station(&buf[..n]).map_err(|e| e.to_string())?;
+    }
     p.end_total_station().map_err(|e| e.to_string())?;
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = indicatif::ProgressBar::new(size);
@@ -152,14 +177,11 @@ fn run(project: &Path, ts: &Path, incl: &Path, axis: Option<DesignAxis>) -> Resu
         );
         b
     });
-    let mut buf = vec![0u8; CHUNK];
     loop {
-        let n = match file.read(&mut buf) {
-            Ok(0) => break,
-            Ok(n) => n,
-            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
-            Err(e) => return Err(at(incl)(e)),
-        };
+        let n = read(&mut file, incl, &mut buf)?;
+        if n == 0 {
+            break;
+        }
         p.push_inclinometer(&buf[..n]).map_err(|e| e.to_string())?;
         if let Some(b) = &bar {
             b.inc(n as u64);
@@ -169,5 +191,16 @@ fn run(project: &Path, ts: &Path, incl: &Path, axis: Option<DesignAxis>) -> Resu
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    p.finish().map_err(|e| e.to_string())
+    let summary = p.finish_streaming().map_err(|e| e.to_string())?;
+    eprint!("{}", summary.stderr_text());
+    if let (Some(path), Some(tmp)) = (files.json, &json_tmp) {
+        let mut cycles = std::fs::File::open(tmp).map_err(at(tmp))?;
+        let mut w = create(path)?;
+        summary.write_json(&mut cycles, &mut w).and_then(|_| w.flush()).map_err(at(path))?;
+        let _ = std::fs::remove_file(tmp);
+    }
+    if let Some(path) = files.report {
+        std::fs::write(path, summary.report_html().unwrap_or_default()).map_err(at(path))?;
+    }
+    Ok(())
 }

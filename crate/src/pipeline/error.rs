@@ -21,4 +21,7 @@ pub enum PipelineError {
     /// The API was called out of order (e.g. an inclinometer chunk before `end_total_station`).
     #[error("pipeline used out of order: {0}")]
     Order(&'static str),
+    /// A streaming run could not write an output.
+    #[error("cannot write an output: {0}")]
+    Write(String),
 }

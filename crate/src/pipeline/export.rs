@@ -3,7 +3,7 @@
 //! Floats are printed with Rust's shortest round-trip `Display` (full precision).
 
 use super::run::{DesignAxisSummary, FileSummary, Output};
-use super::solve::{AxisColumns, AxisDeviation, Outcome};
+use super::solve::{AxisColumns, AxisDeviation, CycleResult, Outcome};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -36,11 +36,6 @@ pub fn text_field(s: &str) -> String {
     } else {
         guarded
     }
-}
-
-fn line(out: &mut String, fields: &[String]) {
-    out.push_str(&fields.join(","));
-    out.push('\n');
 }
 
 fn opt<T: ToString>(v: Option<T>) -> String {
@@ -78,30 +73,10 @@ impl Output {
     pub fn results_csv(&self) -> String {
         let mut out = String::new();
         let columns = self.results_columns();
-        line(&mut out, &columns.iter().map(|c| c.to_string()).collect::<Vec<_>>());
+        out.push_str(&columns.join(","));
+        out.push('\n');
         for c in &self.cycles {
-            let mut f = vec![text_field(&c.cycle), text_field(&c.time), text_field(&c.status()), c.prisms.to_string()];
-            match &c.outcome {
-                Outcome::Solved(s) => {
-                    f.push(text_field(&s.excluded.join(";")));
-                    f.push(c.incl_samples.to_string());
-                    f.push(opt(s.incl_rejected));
-                    f.extend(s.tail_m.iter().chain(&s.head_m).map(f64::to_string));
-                    f.extend([s.pitch_deg, s.roll_deg, s.yaw_deg].map(|v| v.to_string()));
-                    f.extend(s.sd_mm.iter().map(f64::to_string));
-                    f.push(s.sigma0.to_string());
-                    f.push(s.flagged.to_string());
-                    if let Some(a) = &s.design_axis {
-                        f.extend(axis_fields(a));
-                    }
-                }
-                Outcome::Error(_) => {
-                    f.push(String::new());
-                    f.push(c.incl_samples.to_string());
-                }
-            }
-            f.resize(columns.len(), String::new());
-            line(&mut out, &f);
+            write_results_row(c, columns.len(), &mut out);
         }
         out
     }
@@ -109,23 +84,10 @@ impl Output {
     /// One row per observation per solved cycle.
     pub fn residuals_csv(&self) -> String {
         let mut out = String::new();
-        line(&mut out, &RESIDUALS_COLUMNS.map(String::from));
+        out.push_str(&RESIDUALS_COLUMNS.join(","));
+        out.push('\n');
         for c in &self.cycles {
-            let Outcome::Solved(s) = &c.outcome else { continue };
-            for r in &s.residuals {
-                line(
-                    &mut out,
-                    &[
-                        text_field(&c.cycle),
-                        text_field(&r.observation),
-                        r.unit.to_string(),
-                        r.residual.to_string(),
-                        opt(r.w),
-                        opt(r.redundancy),
-                        (r.flagged as u8).to_string(),
-                    ],
-                );
-            }
+            write_residual_rows(c, &mut out);
         }
         out
     }
@@ -133,58 +95,21 @@ impl Output {
     /// The stderr lines: rejected rows (total station, then inclinometer), failed cycles, then
     /// one summary line per log.
     pub fn stderr_text(&self) -> String {
-        let mut out = String::new();
-        for f in [&self.total_station, &self.inclinometer] {
-            for r in &f.rejections {
-                let _ = writeln!(out, "{}:{}:{}: {}", f.path, r.line, r.column, r.reason);
-            }
-        }
-        for c in &self.cycles {
-            if let Outcome::Error(e) = &c.outcome {
-                let _ = writeln!(out, "cycle {}: {e}", c.cycle);
-            }
-        }
-        for f in [&self.total_station, &self.inclinometer] {
-            out.push_str(&summary_line(f));
-            out.push('\n');
-        }
-        out
+        let errors = self.cycles.iter().filter_map(|c| match &c.outcome {
+            Outcome::Error(e) => Some((c.cycle.as_str(), e.as_str())),
+            Outcome::Solved(_) => None,
+        });
+        stderr_text(&self.total_station, &self.inclinometer, errors)
     }
 
     /// Everything as one JSON document.
     pub fn json(&self) -> String {
-        #[derive(Serialize)]
-        struct Doc<'a> {
-            format: &'static str,
-            summary: Summary<'a>,
-            settings: &'a super::project::ProjectJson,
-            #[serde(skip_serializing_if = "Option::is_none")]
-            design_axis: Option<&'a DesignAxisSummary>,
-            cycles: &'a [super::solve::CycleResult],
-        }
-        #[derive(Serialize)]
-        struct Summary<'a> {
-            cycles: usize,
-            by_status: std::collections::BTreeMap<String, usize>,
-            total_station: &'a FileSummary,
-            inclinometer: &'a FileSummary,
-        }
         let mut by_status = std::collections::BTreeMap::new();
         for c in &self.cycles {
-            let s = match &c.outcome {
-                Outcome::Solved(s) => s.status.to_string(),
-                Outcome::Error(_) => "error".to_string(),
-            };
-            *by_status.entry(s).or_insert(0) += 1;
+            *by_status.entry(status_key(c).to_string()).or_insert(0) += 1;
         }
-        let doc = Doc {
-            format: "shieldpose-results/1",
-            summary: Summary { cycles: self.cycles.len(), by_status, total_station: &self.total_station, inclinometer: &self.inclinometer },
-            settings: &self.project.json,
-            design_axis: self.design_axis.as_ref(),
-            cycles: &self.cycles,
-        };
-        serde_json::to_string_pretty(&doc).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+        let h = JsonHead { project: &self.project, total_station: &self.total_station, inclinometer: &self.inclinometer, design_axis: self.design_axis.as_ref(), cycles: self.cycles.len(), by_status: &by_status };
+        json_doc(&h, &self.cycles)
     }
 
     /// A self-contained HTML page with the summary and the results table.
@@ -224,6 +149,165 @@ impl Output {
         h.push_str("</tbody></table>\n</body></html>\n");
         h
     }
+}
+
+/// The `summary.by_status` key of a cycle.
+pub(crate) fn status_key(c: &CycleResult) -> &str {
+    match &c.outcome {
+        Outcome::Solved(s) => s.status,
+        Outcome::Error(_) => "error",
+    }
+}
+
+/// Everything of the JSON export but the cycles.
+pub(crate) struct JsonHead<'a> {
+    pub project: &'a super::project::Project,
+    pub total_station: &'a FileSummary,
+    pub inclinometer: &'a FileSummary,
+    pub design_axis: Option<&'a DesignAxisSummary>,
+    pub cycles: usize,
+    pub by_status: &'a std::collections::BTreeMap<String, usize>,
+}
+
+/// The JSON export (pretty-printed) with the given cycles.
+pub(crate) fn json_doc(h: &JsonHead<'_>, cycles: &[CycleResult]) -> String {
+    #[derive(Serialize)]
+    struct Doc<'a> {
+        format: &'static str,
+        summary: Summary<'a>,
+        settings: &'a super::project::ProjectJson,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        design_axis: Option<&'a DesignAxisSummary>,
+        cycles: &'a [CycleResult],
+    }
+    #[derive(Serialize)]
+    struct Summary<'a> {
+        cycles: usize,
+        by_status: &'a std::collections::BTreeMap<String, usize>,
+        total_station: &'a FileSummary,
+        inclinometer: &'a FileSummary,
+    }
+    let doc = Doc {
+        format: "shieldpose-results/1",
+        summary: Summary { cycles: h.cycles, by_status: h.by_status, total_station: h.total_station, inclinometer: h.inclinometer },
+        settings: &h.project.json,
+        design_axis: h.design_axis,
+        cycles,
+    };
+    serde_json::to_string_pretty(&doc).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+}
+
+/// One cycle object as it appears in the JSON export's `cycles` array (indented for it), with
+/// the separator before it (`first`: the first cycle).
+pub(crate) fn json_cycle(c: &CycleResult, first: bool, out: &mut String) {
+    out.push_str(if first { "\n    " } else { ",\n    " });
+    let text = serde_json::to_string_pretty(c).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
+    out.push_str(&text.replace('\n', "\n    "));
+}
+
+/// Writes the JSON export: the document of `h` with the cycle objects `cycles` (as written by
+/// [`json_cycle`]) copied in.
+pub(crate) fn write_json(h: &JsonHead<'_>, cycles: &mut dyn std::io::Read, w: &mut dyn std::io::Write) -> std::io::Result<()> {
+    let doc = json_doc(h, &[]);
+    let head = doc.strip_suffix("[]\n}").unwrap_or(&doc);
+    w.write_all(head.as_bytes())?;
+    if h.cycles == 0 {
+        w.write_all(b"[]\n}")
+    } else {
+        w.write_all(b"[")?;
+        std::io::copy(cycles, w)?;
+        w.write_all(b"\n  ]\n}")
+    }
+}
+
+/// A text field appended to `out` (see [`text_field`]), without allocating in the usual case.
+fn push_text(out: &mut String, s: &str) {
+    let plain = !s.starts_with(['=', '+', '-', '@']) && !s.contains([',', '"', '\n', '\r']);
+    if plain {
+        out.push_str(s);
+    } else {
+        out.push_str(&text_field(s));
+    }
+}
+
+fn push_opt<T: std::fmt::Display>(out: &mut String, v: Option<T>) {
+    if let Some(v) = v {
+        let _ = write!(out, "{v}");
+    }
+}
+
+/// Appends the results CSV row of a cycle (`ncols` columns, see [`Output::results_columns`]).
+pub(crate) fn write_results_row(c: &CycleResult, ncols: usize, out: &mut String) {
+    push_text(out, &c.cycle);
+    out.push(',');
+    push_text(out, &c.time);
+    out.push(',');
+    push_text(out, &c.status);
+    let _ = write!(out, ",{}", c.prisms);
+    let n;
+    match &c.outcome {
+        Outcome::Solved(s) => {
+            out.push(',');
+            push_text(out, &s.excluded.join(";"));
+            let _ = write!(out, ",{},", c.incl_samples);
+            push_opt(out, s.incl_rejected);
+            for v in s.tail_m.iter().chain(&s.head_m).chain(&[s.pitch_deg, s.roll_deg, s.yaw_deg]).chain(&s.sd_mm).chain(&[s.sigma0]) {
+                let _ = write!(out, ",{v}");
+            }
+            let _ = write!(out, ",{}", s.flagged);
+            let mut m = 24;
+            if let Some(a) = &s.design_axis {
+                for f in axis_fields(a) {
+                    out.push(',');
+                    out.push_str(&f);
+                }
+                m += 11;
+            }
+            n = m;
+        }
+        Outcome::Error(_) => {
+            let _ = write!(out, ",,{}", c.incl_samples);
+            n = 6;
+        }
+    }
+    for _ in n..ncols {
+        out.push(',');
+    }
+    out.push('\n');
+}
+
+/// Appends the residuals CSV rows of a cycle (none for an error cycle).
+pub(crate) fn write_residual_rows(c: &CycleResult, out: &mut String) {
+    let Outcome::Solved(s) = &c.outcome else { return };
+    for r in &s.residuals {
+        push_text(out, &c.cycle);
+        out.push(',');
+        push_text(out, &r.observation);
+        let _ = write!(out, ",{},{},", r.unit, r.residual);
+        push_opt(out, r.w);
+        out.push(',');
+        push_opt(out, r.redundancy);
+        let _ = writeln!(out, ",{}", r.flagged as u8);
+    }
+}
+
+/// The stderr text: rejected rows (total station, then inclinometer), the failed cycles
+/// `(id, message)`, then one summary line per log.
+pub(crate) fn stderr_text<'a>(ts: &FileSummary, incl: &FileSummary, errors: impl Iterator<Item = (&'a str, &'a str)>) -> String {
+    let mut out = String::new();
+    for f in [ts, incl] {
+        for r in &f.rejections {
+            let _ = writeln!(out, "{}:{}:{}: {}", f.path, r.line, r.column, r.reason);
+        }
+    }
+    for (id, e) in errors {
+        let _ = writeln!(out, "cycle {id}: {e}");
+    }
+    for f in [ts, incl] {
+        out.push_str(&summary_line(f));
+        out.push('\n');
+    }
+    out
 }
 
 /// `PATH: N rows read, A accepted, R rejected[, O outside any cycle]`.

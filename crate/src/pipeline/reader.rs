@@ -53,16 +53,43 @@ pub struct RawRow {
 }
 
 /// A push parser: feed chunks, get the header once and then the data rows.
-#[derive(Debug, Default)]
+///
+/// Lines are cut at `\n` here (their physical number counted exactly); a line that is neither
+/// blank nor a comment goes through the `csv` crate's tokenizer (`csv_core`, reused for every
+/// line) straight from the caller's chunk. Only a line split across two chunks is copied (into
+/// a small carry buffer). The fields are lent to the callback as trimmed `&str`s, without
+/// allocating.
+#[derive(Debug)]
 pub struct ChunkedCsv {
-    buf: Vec<u8>,
-    /// Physical lines before `buf`.
+    /// The partial line at the end of the last chunk.
+    carry: Vec<u8>,
+    /// Physical lines seen so far.
     lines_before: u64,
     bom_checked: bool,
     header: Option<Header>,
+    core: csv_core::Reader,
+    out: Vec<u8>,
+    ends: Vec<usize>,
+}
+
+impl Default for ChunkedCsv {
+    fn default() -> Self {
+        ChunkedCsv {
+            carry: Vec::new(),
+            lines_before: 0,
+            bom_checked: false,
+            header: None,
+            core: csv_core::Reader::new(),
+            out: vec![0; 256],
+            ends: vec![0; 32],
+        }
+    }
 }
 
 const BOM: &[u8] = b"\xEF\xBB\xBF";
+
+/// Fields lent to a callback: `None` when the row is not valid UTF-8.
+pub type Fields<'a> = Option<&'a [&'a str]>;
 
 impl ChunkedCsv {
     pub fn new() -> Self {
@@ -74,102 +101,166 @@ impl ChunkedCsv {
         self.header.as_ref()
     }
 
-    /// Adds bytes; calls `row` for every complete data row (after `on_header` once).
+    /// Adds bytes; calls `row` for every complete data row.
     pub fn push(&mut self, chunk: &[u8], on_row: &mut dyn FnMut(&Header, RawRow)) {
-        self.buf.extend_from_slice(chunk);
-        if !self.bom_checked {
-            if self.buf.len() < BOM.len() && BOM.starts_with(&self.buf) {
-                return;
-            }
-            self.strip_bom();
-        }
-        if let Some(end) = self.buf.iter().rposition(|&b| b == b'\n') {
-            let rest = self.buf.split_off(end + 1);
-            let done = std::mem::replace(&mut self.buf, rest);
-            self.process(&done, on_row);
-        }
+        self.push_records(chunk, &mut |h, line, f| on_row(h, raw_row(line, f)));
     }
 
     /// Processes the last, unterminated line.
     pub fn finish(&mut self, on_row: &mut dyn FnMut(&Header, RawRow)) {
+        self.finish_records(&mut |h, line, f| on_row(h, raw_row(line, f)));
+    }
+
+    /// Adds bytes; lends every complete data row (its physical line and trimmed fields).
+    pub fn push_records(&mut self, chunk: &[u8], on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
         if !self.bom_checked {
-            self.strip_bom();
-        }
-        let done = std::mem::take(&mut self.buf);
-        if !done.is_empty() {
-            self.process(&done, on_row);
-        }
-    }
-
-    fn strip_bom(&mut self) {
-        if self.buf.starts_with(BOM) {
-            self.buf.drain(..BOM.len());
-        }
-        self.bom_checked = true;
-    }
-
-    /// `bytes` holds whole lines (the last one possibly unterminated at the end of the file).
-    fn process(&mut self, bytes: &[u8], on_row: &mut dyn FnMut(&Header, RawRow)) {
-        let mut rest = bytes;
-        while self.header.is_none() && !rest.is_empty() {
-            let end = rest.iter().position(|&b| b == b'\n').map_or(rest.len(), |i| i + 1);
-            let (line, tail) = rest.split_at(end);
-            rest = tail;
-            self.lines_before += 1;
-            let text = line.strip_suffix(b"\n").unwrap_or(line);
-            let text = text.strip_suffix(b"\r").unwrap_or(text);
-            if text.trim_ascii().is_empty() || text.starts_with(b"#") {
-                continue;
+            self.carry.extend_from_slice(chunk);
+            if self.carry.len() < BOM.len() && BOM.starts_with(&self.carry) {
+                return;
             }
+            let mut start = std::mem::take(&mut self.carry);
+            if start.starts_with(BOM) {
+                start.drain(..BOM.len());
+            }
+            self.bom_checked = true;
+            self.feed(&start, on_rec);
+            return;
+        }
+        self.feed(chunk, on_rec);
+    }
+
+    /// `finish` for `push_records`.
+    pub fn finish_records(&mut self, on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
+        if !self.bom_checked {
+            if self.carry.starts_with(BOM) {
+                self.carry.drain(..BOM.len());
+            }
+            self.bom_checked = true;
+        }
+        let last = std::mem::take(&mut self.carry);
+        if !last.is_empty() {
+            self.line(&last, on_rec);
+        }
+    }
+
+    fn feed(&mut self, mut data: &[u8], on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
+        if !self.carry.is_empty() {
+            let Some(i) = memchr::memchr(b'\n', data) else {
+                self.carry.extend_from_slice(data);
+                return;
+            };
+            let mut line = std::mem::take(&mut self.carry);
+            line.extend_from_slice(&data[..i]);
+            self.line(&line, on_rec);
+            line.clear();
+            self.carry = line;
+            data = &data[i + 1..];
+        }
+        while let Some(i) = memchr::memchr(b'\n', data) {
+            self.line(&data[..i], on_rec);
+            data = &data[i + 1..];
+        }
+        self.carry.extend_from_slice(data);
+    }
+
+    /// One physical line without its `\n`.
+    fn line(&mut self, line: &[u8], on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
+        self.lines_before += 1;
+        let text = line.strip_suffix(b"\r").unwrap_or(line);
+        match text.first() {
+            None | Some(b'#') => return,
+            Some(b) if b.is_ascii_whitespace() && text.trim_ascii().is_empty() => return,
+            _ => {}
+        }
+        let Some(header) = &self.header else {
             let dialect = Dialect::detect(text);
-            let mut rows = self.rows_of(text, dialect);
+            let mut rows = ReaderBuilder::new()
+                .has_headers(false)
+                .flexible(true)
+                .delimiter(dialect.delimiter)
+                .trim(Trim::All)
+                .from_reader(text);
             let mut rec = ByteRecord::new();
             let names = match rows.read_byte_record(&mut rec) {
                 Ok(true) => rec.iter().map(|f| String::from_utf8_lossy(f).trim().to_string()).collect(),
                 _ => Vec::new(),
             };
+            self.core = csv_core::ReaderBuilder::new().delimiter(dialect.delimiter).build();
             self.header = Some(Header { names, line: self.lines_before, dialect });
-        }
-        let Some(header) = &self.header else { return };
-        if rest.is_empty() {
             return;
-        }
-        // Blank and comment lines are dropped here, each kept line remembering its physical
-        // number (CRLF becomes LF), so numbering never depends on how the csv crate counts.
-        let mut kept = Vec::with_capacity(rest.len());
-        let mut numbers = Vec::new();
-        for line in rest.split_inclusive(|&b| b == b'\n') {
-            self.lines_before += 1;
-            let text = line.strip_suffix(b"\n").unwrap_or(line);
-            let text = text.strip_suffix(b"\r").unwrap_or(text);
-            if text.trim_ascii().is_empty() || text.starts_with(b"#") {
-                continue;
+        };
+        let line_no = self.lines_before;
+        let mut input = text;
+        // After the text, a `\n` ends the record; a record still open then (in quotes) is ended
+        // by the end of input, and the tokenizer is reset.
+        let mut stage = 0u8;
+        let (mut nout, mut nend) = (0usize, 0usize);
+        loop {
+            let (res, i, o, e) = self.core.read_record(input, &mut self.out[nout..], &mut self.ends[nend..]);
+            input = &input[i..];
+            nout += o;
+            nend += e;
+            use csv_core::ReadRecordResult as R;
+            match res {
+                R::OutputFull => {
+                    let n = self.out.len() * 2;
+                    self.out.resize(n, 0);
+                }
+                R::OutputEndsFull => {
+                    let n = self.ends.len() * 2;
+                    self.ends.resize(n, 0);
+                }
+                R::Record => {
+                    emit(header, line_no, &self.out[..nout], &self.ends[..nend], on_rec);
+                    (nout, nend) = (0, 0);
+                    if input.is_empty() && stage == 0 {
+                        return;
+                    }
+                    if stage > 0 {
+                        if stage == 2 {
+                            self.core.reset();
+                        }
+                        return;
+                    }
+                }
+                R::InputEmpty if stage == 0 => {
+                    stage = 1;
+                    input = b"\n";
+                }
+                R::InputEmpty if stage == 1 => {
+                    stage = 2;
+                    input = b"";
+                }
+                R::InputEmpty | R::End => {
+                    self.core.reset();
+                    return;
+                }
             }
-            kept.extend_from_slice(text);
-            kept.push(b'\n');
-            numbers.push(self.lines_before);
-        }
-        let mut rdr = self.rows_of(&kept, header.dialect);
-        let mut rec = ByteRecord::new();
-        while let Ok(true) = rdr.read_byte_record(&mut rec) {
-            let k = rec.position().map_or(1, |p| p.line()).max(1) as usize;
-            let line = numbers.get(k - 1).or(numbers.last()).copied().unwrap_or(self.lines_before);
-            let fields = rec
-                .iter()
-                .map(|f| std::str::from_utf8(f).ok().map(|s| s.trim().to_string()))
-                .collect::<Option<Vec<_>>>();
-            on_row(header, RawRow { line, fields });
         }
     }
+}
 
-    fn rows_of<'a>(&self, bytes: &'a [u8], d: Dialect) -> csv::Reader<&'a [u8]> {
-        ReaderBuilder::new()
-            .has_headers(false)
-            .flexible(true)
-            .delimiter(d.delimiter)
-            .trim(Trim::All)
-            .from_reader(bytes)
+/// Lends one tokenized record as trimmed `&str`s (no allocation up to 32 fields).
+fn emit(header: &Header, line: u64, bytes: &[u8], ends: &[usize], on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
+    let text = match std::str::from_utf8(bytes) {
+        Ok(t) if ends.iter().all(|&e| t.is_char_boundary(e)) => t,
+        _ => return on_rec(header, line, None),
+    };
+    let field = |k: usize| text[if k == 0 { 0 } else { ends[k - 1] }..ends[k]].trim();
+    if ends.len() <= 32 {
+        let mut buf = [""; 32];
+        for (k, b) in buf.iter_mut().enumerate().take(ends.len()) {
+            *b = field(k);
+        }
+        on_rec(header, line, Some(&buf[..ends.len()]));
+    } else {
+        let v: Vec<&str> = (0..ends.len()).map(field).collect();
+        on_rec(header, line, Some(&v));
     }
+}
+
+fn raw_row(line: u64, f: Fields<'_>) -> RawRow {
+    RawRow { line, fields: f.map(|f| f.iter().map(|s| s.to_string()).collect()) }
 }
 
 #[cfg(test)]

@@ -5,8 +5,10 @@
 //! resources: the CSS is inline, there is no script, the plots are SVG polylines. All text goes
 //! through maud's escaping. Pure (no I/O), so the browser build produces the same page.
 
+use super::project::Project;
+use super::rows::Rejection;
 use super::run::{FileSummary, Output};
-use super::solve::{CycleResult, Outcome, Solved};
+use super::solve::{CycleResult, Outcome, Residual};
 use super::time::parse_time;
 use maud::{html, Markup, PreEscaped, DOCTYPE};
 
@@ -50,21 +52,102 @@ ul.rej{font:11px ui-monospace,Menlo,Consolas,monospace;padding-left:18px}
 impl Output {
     /// The printable HTML report (see the module docs).
     pub fn report_html(&self) -> String {
-        report(self)
+        let cycles: Vec<ReportCycle> = self.cycles.iter().map(ReportCycle::new).collect();
+        report(&ReportData { project: &self.project, total_station: &self.total_station, inclinometer: &self.inclinometer, cycles: &cycles })
     }
 }
 
-fn status_class(c: &CycleResult) -> &'static str {
+/// What the report needs of one cycle (kept per cycle by a streaming run, about 250 bytes).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReportCycle {
+    pub cycle: Box<str>,
+    pub time: Box<str>,
+    pub prisms: u32,
+    pub incl_samples: u32,
+    pub outcome: ReportOutcome,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum ReportOutcome {
+    Solved(ReportSolved),
+    Error(Box<str>),
+}
+
+/// The numbers of a solved cycle the report shows.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReportSolved {
+    pub status: &'static str,
+    /// The excluded prisms joined by `, ` (`None`: none).
+    pub excluded: Option<Box<str>>,
+    pub incl_rejected: Option<u32>,
+    pub tail_m: [f64; 3],
+    pub head_m: [f64; 3],
+    pub pitch_deg: f64,
+    pub roll_deg: f64,
+    pub yaw_deg: f64,
+    /// The largest a-priori σ of the tail and of the head coordinates, mm.
+    pub sd_max_mm: [f64; 2],
+    pub sigma0: f64,
+    pub flagged: u32,
+    /// `(n_rejected, n_downweighted, converged)` of the robust estimate.
+    pub robust: Option<(u32, u32, bool)>,
+    pub inclinometer_unusable: Option<Box<str>>,
+    /// The flagged residuals only.
+    pub flagged_residuals: Box<[Residual]>,
+}
+
+impl ReportCycle {
+    pub fn new(c: &CycleResult) -> ReportCycle {
+        let outcome = match &c.outcome {
+            Outcome::Error(e) => ReportOutcome::Error(e.as_str().into()),
+            Outcome::Solved(s) => ReportOutcome::Solved(ReportSolved {
+                status: s.status,
+                excluded: (!s.excluded.is_empty()).then(|| s.excluded.join(", ").into()),
+                incl_rejected: s.incl_rejected.map(|n| n as u32),
+                tail_m: s.tail_m,
+                head_m: s.head_m,
+                pitch_deg: s.pitch_deg,
+                roll_deg: s.roll_deg,
+                yaw_deg: s.yaw_deg,
+                sd_max_mm: [s.sd_mm[..3].iter().cloned().fold(0.0, f64::max), s.sd_mm[3..].iter().cloned().fold(0.0, f64::max)],
+                sigma0: s.sigma0,
+                flagged: s.flagged as u32,
+                robust: s.robust.as_ref().map(|r| (r.n_rejected as u32, r.n_downweighted as u32, r.converged)),
+                inclinometer_unusable: s.inclinometer_unusable.as_deref().map(Into::into),
+                flagged_residuals: s.residuals.iter().filter(|r| r.flagged).cloned().collect(),
+            }),
+        };
+        ReportCycle { cycle: c.cycle.as_str().into(), time: c.time.as_str().into(), prisms: c.prisms as u32, incl_samples: c.incl_samples as u32, outcome }
+    }
+
+    /// The `status` column.
+    fn status(&self) -> String {
+        match &self.outcome {
+            ReportOutcome::Solved(s) => s.status.to_string(),
+            ReportOutcome::Error(e) => format!("error: {e}"),
+        }
+    }
+}
+
+/// What the report is made of.
+pub struct ReportData<'a> {
+    pub project: &'a Project,
+    pub total_station: &'a FileSummary,
+    pub inclinometer: &'a FileSummary,
+    pub cycles: &'a [ReportCycle],
+}
+
+fn status_class(c: &ReportCycle) -> &'static str {
     match &c.outcome {
-        Outcome::Error(_) => "error",
-        Outcome::Solved(s) => s.status,
+        ReportOutcome::Error(_) => "error",
+        ReportOutcome::Solved(s) => s.status,
     }
 }
 
-fn chip(c: &CycleResult) -> Markup {
+fn chip(c: &ReportCycle) -> Markup {
     let class = status_class(c);
     let label = if class == "error" { "error" } else { class };
-    html! { span class={ "chip " (class) } title=(c.status) { (label) } }
+    html! { span class={ "chip " (class) } title=(c.status()) { (label) } }
 }
 
 fn f(v: f64, dec: usize) -> String {
@@ -103,7 +186,7 @@ fn flatten(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, String)>)
 
 /// The x axis of the time plots: hours since the first cycle when every time parses, else the
 /// cycle sequence number.
-fn x_axis(cycles: &[CycleResult]) -> (Vec<f64>, &'static str) {
+fn x_axis(cycles: &[ReportCycle]) -> (Vec<f64>, &'static str) {
     let ns: Option<Vec<i64>> = cycles.iter().map(|c| parse_time(&c.time, false).or_else(|| parse_time(&c.time, true)).map(|t| t.ns)).collect();
     match ns {
         Some(ns) if !ns.is_empty() && ns.windows(2).all(|w| w[0] <= w[1]) && ns[ns.len() - 1] > ns[0] => {
@@ -231,19 +314,19 @@ fn plot(title: &str, unit: &str, x: &[f64], x_label: &str, series: &[(&str, &str
     }
 }
 
-fn solved(c: &CycleResult) -> Option<&Solved> {
+fn solved(c: &ReportCycle) -> Option<&ReportSolved> {
     match &c.outcome {
-        Outcome::Solved(s) => Some(s),
-        Outcome::Error(_) => None,
+        ReportOutcome::Solved(s) => Some(s),
+        ReportOutcome::Error(_) => None,
     }
 }
 
-fn plots(out: &Output) -> Markup {
-    let cycles = &out.cycles;
+fn plots(out: &ReportData) -> Markup {
+    let cycles = out.cycles;
     let (x, x_label) = x_axis(cycles);
-    let col = |g: &dyn Fn(&Solved) -> f64| -> Vec<Option<f64>> { cycles.iter().map(|c| solved(c).map(g)).collect() };
+    let col = |g: &dyn Fn(&ReportSolved) -> f64| -> Vec<Option<f64>> { cycles.iter().map(|c| solved(c).map(g)).collect() };
     let first = cycles.iter().find_map(solved);
-    let delta = |pick: fn(&Solved) -> [f64; 3], k: usize| -> Vec<Option<f64>> {
+    let delta = |pick: fn(&ReportSolved) -> [f64; 3], k: usize| -> Vec<Option<f64>> {
         let base = first.map_or(0.0, |s| pick(s)[k]);
         cycles.iter().map(|c| solved(c).map(|s| pick(s)[k] - base)).collect()
     };
@@ -262,8 +345,8 @@ fn plots(out: &Output) -> Markup {
     }
 }
 
-fn calibration(out: &Output) -> Markup {
-    let p = &out.project;
+fn calibration(out: &ReportData) -> Markup {
+    let p = out.project;
     let cal = &p.json.calibration;
     let fr = &p.setup.frame;
     html! {
@@ -297,7 +380,7 @@ fn calibration(out: &Output) -> Markup {
     }
 }
 
-fn settings(out: &Output) -> Markup {
+fn settings(out: &ReportData) -> Markup {
     let mut rows = Vec::new();
     if let Ok(serde_json::Value::Object(mut m)) = serde_json::to_value(&out.project.json) {
         for k in ["calibration", "name", "format"] {
@@ -313,7 +396,7 @@ fn settings(out: &Output) -> Markup {
     }
 }
 
-fn cycles_table(out: &Output) -> Markup {
+fn cycles_table(out: &ReportData) -> Markup {
     html! {
         table {
             thead {
@@ -325,19 +408,19 @@ fn cycles_table(out: &Output) -> Markup {
                 }
             }
             tbody {
-                @for c in &out.cycles {
+                @for c in out.cycles {
                     tr class=(status_class(c)) {
                         td { (c.cycle) } td.l { (c.time) } td.l { (chip(c)) } td { (c.prisms) }
                         @match &c.outcome {
-                            Outcome::Solved(s) => {
-                                td.l { (s.excluded.join(", ")) }
+                            ReportOutcome::Solved(s) => {
+                                td.l { (s.excluded.as_deref().unwrap_or("")) }
                                 td { (c.incl_samples) } td { (opt(s.incl_rejected)) }
                                 @for v in s.tail_m.iter().chain(&s.head_m) { td { (f(*v, 4)) } }
                                 td { (f(s.pitch_deg, 4)) } td { (f(s.roll_deg, 4)) } td { (f(s.yaw_deg, 4)) }
-                                td { (f(s.sd_mm[..3].iter().cloned().fold(0.0, f64::max), 2)) " / " (f(s.sd_mm[3..].iter().cloned().fold(0.0, f64::max), 2)) }
+                                td { (f(s.sd_max_mm[0], 2)) " / " (f(s.sd_max_mm[1], 2)) }
                                 td { (f(s.sigma0, 3)) } td { (s.flagged) }
                             }
-                            Outcome::Error(e) => {
+                            ReportOutcome::Error(e) => {
                                 td {} td { (c.incl_samples) } td.l colspan="13" { (e) }
                             }
                         }
@@ -348,12 +431,12 @@ fn cycles_table(out: &Output) -> Markup {
     }
 }
 
-fn flagged(out: &Output) -> Markup {
+fn flagged(out: &ReportData) -> Markup {
     let rows: Vec<_> = out
         .cycles
         .iter()
         .filter_map(|c| solved(c).map(|s| (c, s)))
-        .flat_map(|(c, s)| s.residuals.iter().filter(|r| r.flagged).map(move |r| (c, s, r)))
+        .flat_map(|(c, s)| s.flagged_residuals.iter().map(move |r| (c, s, r)))
         .collect();
     html! {
         @if rows.is_empty() {
@@ -368,7 +451,7 @@ fn flagged(out: &Output) -> Markup {
                             td { (if r.unit == "deg" { f(r.residual, 6) } else { f(r.residual, 2) }) } td.l { (r.unit) }
                             td { (r.w.map_or(String::new(), |w| f(w, 2))) }
                             td { (r.redundancy.map_or(String::new(), |v| f(v, 3))) }
-                            td.l { (if r.w.is_none() { "excluded prism" } else if s.excluded.is_empty() { "" } else { "after exclusion" }) }
+                            td.l { (if r.w.is_none() { "excluded prism" } else if s.excluded.is_none() { "" } else { "after exclusion" }) }
                         }
                     }
                 }
@@ -377,17 +460,17 @@ fn flagged(out: &Output) -> Markup {
     }
 }
 
-fn inclinometer(out: &Output) -> Markup {
-    let solved: Vec<(&CycleResult, &Solved)> = out.cycles.iter().filter_map(|c| solved(c).map(|s| (c, s))).collect();
-    let with_estimate: Vec<_> = solved.iter().filter_map(|(c, s)| s.robust.as_ref().map(|r| (c.incl_samples, r))).collect();
+fn inclinometer(out: &ReportData) -> Markup {
+    let solved: Vec<(&ReportCycle, &ReportSolved)> = out.cycles.iter().filter_map(|c| solved(c).map(|s| (c, s))).collect();
+    let with_estimate: Vec<_> = solved.iter().filter_map(|(c, s)| s.robust.map(|r| (c.incl_samples as usize, r))).collect();
     let samples: usize = with_estimate.iter().map(|(n, _)| n).sum();
-    let rejected: usize = with_estimate.iter().map(|(_, r)| r.n_rejected).sum();
-    let down: usize = with_estimate.iter().map(|(_, r)| r.n_downweighted).sum();
-    let mut frac: Vec<f64> = with_estimate.iter().filter(|(n, _)| *n > 0).map(|(n, r)| r.n_rejected as f64 / *n as f64 * 100.0).collect();
+    let rejected: usize = with_estimate.iter().map(|(_, r)| r.0 as usize).sum();
+    let down: usize = with_estimate.iter().map(|(_, r)| r.1 as usize).sum();
+    let mut frac: Vec<f64> = with_estimate.iter().filter(|(n, _)| *n > 0).map(|(n, r)| r.0 as f64 / *n as f64 * 100.0).collect();
     frac.sort_by(f64::total_cmp);
     let q = |p: f64| frac.get(((frac.len().saturating_sub(1)) as f64 * p).round() as usize).copied().unwrap_or(f64::NAN);
     let unusable: Vec<_> = solved.iter().filter(|(_, s)| s.inclinometer_unusable.is_some()).collect();
-    let not_converged = with_estimate.iter().filter(|(_, r)| !r.converged).count();
+    let not_converged = with_estimate.iter().filter(|(_, r)| !r.2).count();
     let pct = |a: usize, b: usize| if b == 0 { "–".to_string() } else { format!("{:.2} %", a as f64 / b as f64 * 100.0) };
     html! {
         table.kv {
@@ -411,16 +494,16 @@ fn inclinometer(out: &Output) -> Markup {
     }
 }
 
-fn rejected_rows(out: &Output) -> Markup {
-    let all: Vec<(&str, &super::rows::Rejection)> =
-        [&out.total_station, &out.inclinometer].into_iter().flat_map(|f| f.rejections.iter().map(move |r| (f.path.as_str(), r))).collect();
+fn rejected_rows(out: &ReportData) -> Markup {
+    let all: Vec<(&str, &Rejection)> =
+        [out.total_station, out.inclinometer].into_iter().flat_map(|f| f.rejections.iter().map(move |r| (f.path.as_str(), r))).collect();
     html! {
         @if all.is_empty() {
             p.muted { "No input row was rejected." }
         } @else {
             ul.rej { @for (path, r) in &all { li { (path) ":" (r.line) ":" (r.column) ": " (r.reason) } } }
         }
-        @let errors: Vec<_> = out.cycles.iter().filter_map(|c| match &c.outcome { Outcome::Error(e) => Some((c, e)), _ => None }).collect();
+        @let errors: Vec<_> = out.cycles.iter().filter_map(|c| match &c.outcome { ReportOutcome::Error(e) => Some((c, e)), _ => None }).collect();
         @if !errors.is_empty() {
             h3 { "Cycles that could not be solved" }
             ul.rej { @for (c, e) in &errors { li { "cycle " (c.cycle) ": " (e) } } }
@@ -429,10 +512,10 @@ fn rejected_rows(out: &Output) -> Markup {
 }
 
 /// The whole page.
-pub fn report(out: &Output) -> String {
+pub fn report(out: &ReportData) -> String {
     let name = out.project.json.name.clone().unwrap_or_else(|| "ShieldPose results".to_string());
     let mut counts: Vec<(&'static str, usize)> = Vec::new();
-    for c in &out.cycles {
+    for c in out.cycles {
         let k = status_class(c);
         match counts.iter_mut().find(|(s, _)| *s == k) {
             Some(e) => e.1 += 1,
@@ -473,7 +556,7 @@ pub fn report(out: &Output) -> String {
                     h2 { "Input files" }
                     table {
                         thead { tr { th.l { "file" } th { "rows read" } th { "accepted" } th { "rejected" } th { "outside any cycle" } th.l { "times" } } }
-                        tbody { (file_row(&out.total_station)) (file_row(&out.inclinometer)) }
+                        tbody { (file_row(out.total_station)) (file_row(out.inclinometer)) }
                     }
                 }
                 section {

@@ -2,8 +2,8 @@
 //! log"): each data row becomes an accepted record or a [`Rejection`] naming the offending column.
 
 use super::error::PipelineError;
-use super::reader::{Header, RawRow};
-use super::time::{parse_time, Time, TimeKind};
+use super::reader::{Fields, Header, RawRow};
+use super::time::{parse_time, parse_time_ns, Time, TimeKind};
 use nalgebra::Vector3;
 
 /// A rejected row: `PATH:LINE:COLUMN: REASON` on stderr.
@@ -27,21 +27,21 @@ pub struct FileState {
 
 impl FileState {
     /// Time kind and order: equal times are fine, earlier than the last accepted row is not.
-    fn check_time(&self, t: &Time, raw: &str, column: &str) -> Result<(), Rejection> {
+    fn check_time(&self, ns: i64, kind: TimeKind, raw: &str, column: &str) -> Result<(), Rejection> {
         if let Some(k) = self.kind {
-            if k != t.kind {
-                return Err(reject_at(column, format!("{} time {raw} in a log of {} times", t.kind.as_str(), k.as_str())));
+            if k != kind {
+                return Err(reject_at(column, format!("{} time {raw} in a log of {} times", kind.as_str(), k.as_str())));
             }
         }
         match self.last_ns {
-            Some(last) if t.ns < last => Err(reject_at(column, format!("time {raw} is earlier than the previous accepted row"))),
+            Some(last) if ns < last => Err(reject_at(column, format!("time {raw} is earlier than the previous accepted row"))),
             _ => Ok(()),
         }
     }
 
-    fn accept(&mut self, t: &Time) {
-        self.kind = Some(t.kind);
-        self.last_ns = Some(t.ns);
+    fn accept(&mut self, ns: i64, kind: TimeKind) {
+        self.kind = Some(kind);
+        self.last_ns = Some(ns);
         self.accepted += 1;
     }
 
@@ -56,13 +56,26 @@ fn reject_at(column: &str, reason: String) -> Rejection {
 
 /// Why a number field is bad.
 fn parse_number(s: &str, decimal_comma: bool) -> Result<f64, String> {
-    let fixed;
+    let mut fixed = [0u8; 64];
     let t = if decimal_comma && s.contains(',') && !s.contains('.') {
-        fixed = s.replacen(',', ".", 1);
-        fixed.as_str()
+        if s.len() <= fixed.len() {
+            // `,` -> `.` (the first one) without allocating.
+            let b = &mut fixed[..s.len()];
+            b.copy_from_slice(s.as_bytes());
+            if let Some(i) = b.iter().position(|&c| c == b',') {
+                b[i] = b'.';
+            }
+            std::str::from_utf8(&fixed[..s.len()]).unwrap_or(s)
+        } else {
+            return parse_plain(&s.replacen(',', ".", 1), s);
+        }
     } else {
         s
     };
+    parse_plain(t, s)
+}
+
+fn parse_plain(t: &str, s: &str) -> Result<f64, String> {
     let plain = t.bytes().all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E'));
     match t.parse::<f64>() {
         Ok(v) if v.is_finite() && plain => Ok(v),
@@ -95,7 +108,7 @@ impl Columns {
         Ok(Columns { required: req, names: h.names.clone(), width: h.names.len() })
     }
 
-    fn get<'a>(&self, fields: &'a [String], idx: usize, what: &str) -> Result<&'a str, Rejection> {
+    fn get<'a>(&self, fields: &[&'a str], idx: usize, what: &str) -> Result<&'a str, Rejection> {
         match fields.get(idx) {
             None => Err(reject_at(&self.names[idx], format!("missing field {what}"))),
             Some(f) if f.is_empty() => Err(reject_at(&self.names[idx], format!("missing field {what} (empty)"))),
@@ -104,8 +117,8 @@ impl Columns {
     }
 
     /// Whole-row checks, then the required fields in header order; `parse(role, text, column)`.
-    fn fields<'a>(&self, row: &'a RawRow, roles: &[&str], mut parse: impl FnMut(usize, &'a str, &str) -> Result<(), Rejection>) -> Result<&'a [String], Rejection> {
-        let fields = row.fields.as_deref().ok_or_else(|| reject_at("-", "row is not valid UTF-8".into()))?;
+    fn fields<'a, 'b>(&self, fields: Fields<'b>, roles: &[&str], mut parse: impl FnMut(usize, &'b str, &str) -> Result<(), Rejection>) -> Result<&'b [&'b str], Rejection> {
+        let fields = fields.ok_or_else(|| reject_at("-", "row is not valid UTF-8".into()))?;
         if fields.len() > self.width {
             return Err(reject_at("-", format!("row has {} fields, the header {}", fields.len(), self.width)));
         }
@@ -153,23 +166,29 @@ impl TsRows {
 
     /// Checks one row; `prism_index` maps a point name to its calibration prism.
     pub fn read(&self, state: &mut FileState, row: &RawRow, prism_index: &dyn Fn(&str) -> Option<usize>) -> Option<TsRow> {
+        let fields: Option<Vec<&str>> = row.fields.as_ref().map(|f| f.iter().map(String::as_str).collect());
+        self.read_fields(state, row.line, fields.as_deref(), prism_index)
+    }
+
+    /// [`TsRows::read`] on lent fields (see [`super::ChunkedCsv::push_records`]).
+    pub fn read_fields(&self, state: &mut FileState, line: u64, fields: Fields<'_>, prism_index: &dyn Fn(&str) -> Option<usize>) -> Option<TsRow> {
         state.read += 1;
-        match self.parse(state, row, prism_index) {
+        match self.parse(state, line, fields, prism_index) {
             Ok(r) => {
-                state.accept(&r.time);
+                state.accept(r.time.ns, r.time.kind);
                 Some(r)
             }
             Err(e) => {
-                state.reject(row.line, e);
+                state.reject(line, e);
                 None
             }
         }
     }
 
-    fn parse(&self, state: &FileState, row: &RawRow, prism_index: &dyn Fn(&str) -> Option<usize>) -> Result<TsRow, Rejection> {
+    fn parse(&self, state: &FileState, line: u64, fields: Fields<'_>, prism_index: &dyn Fn(&str) -> Option<usize>) -> Result<TsRow, Rejection> {
         let dc = self.decimal_comma;
         let (mut time, mut point, mut xyz) = (None, "", [0.0; 3]);
-        let fields = self.cols.fields(row, &TS_ROLES, |role, text, col| {
+        let fields = self.cols.fields(fields, &TS_ROLES, |role, text, col| {
             match role {
                 0 => time = Some((parse_time(text, dc).ok_or_else(|| reject_at(col, format!("unparsable time '{text}'")))?, text, col.to_string())),
                 1 => point = text,
@@ -181,7 +200,7 @@ impl TsRows {
             Some(idx) if idx.iter().all(|&i| fields.get(i).is_some_and(|f| !f.is_empty())) => {
                 let mut s = [0.0; 3];
                 for (k, &i) in idx.iter().enumerate() {
-                    s[k] = parse_number(&fields[i], dc).map_err(|e| reject_at(&self.cols.names[i], e))?;
+                    s[k] = parse_number(fields[i], dc).map_err(|e| reject_at(&self.cols.names[i], e))?;
                 }
                 Some(Vector3::from(s))
             }
@@ -194,15 +213,16 @@ impl TsRows {
         let (time, raw, tcol) = time.ok_or_else(|| reject_at("-", "no time".into()))?;
         let point_col = &self.cols.names[self.cols.required.iter().find(|r| r.0 == 1).map_or(0, |r| r.1)];
         let prism = prism_index(point).ok_or_else(|| reject_at(point_col, format!("unknown prism '{point}'")))?;
-        state.check_time(&time, raw, &tcol)?;
-        Ok(TsRow { line: row.line, time, point: point.to_string(), prism, xyz: Vector3::from(xyz), cycle, station })
+        state.check_time(time.ns, time.kind, raw, &tcol)?;
+        Ok(TsRow { line, time, point: point.to_string(), prism, xyz: Vector3::from(xyz), cycle, station })
     }
 }
 
-/// An accepted inclinometer sample: time and `(pitch, roll)` readings in degrees.
-#[derive(Debug, Clone, PartialEq)]
+/// An accepted inclinometer sample: time (ns) and `(pitch, roll)` readings in degrees.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct InclRow {
-    pub time: Time,
+    pub ns: i64,
+    pub kind: TimeKind,
     pub reading: [f64; 2],
 }
 
@@ -221,33 +241,43 @@ impl InclRows {
     }
 
     pub fn read(&self, state: &mut FileState, row: &RawRow) -> Option<InclRow> {
+        let fields: Option<Vec<&str>> = row.fields.as_ref().map(|f| f.iter().map(String::as_str).collect());
+        self.read_fields(state, row.line, fields.as_deref())
+    }
+
+    /// [`InclRows::read`] on lent fields: no allocation for a good row.
+    pub fn read_fields(&self, state: &mut FileState, line: u64, fields: Fields<'_>) -> Option<InclRow> {
         state.read += 1;
         let dc = self.decimal_comma;
         let mut time = None;
         let mut reading = [0.0; 2];
         let r = self
             .cols
-            .fields(row, &INCL_ROLES, |role, text, col| {
+            .fields(fields, &INCL_ROLES, |role, text, col| {
                 match role {
-                    0 => time = Some((parse_time(text, dc).ok_or_else(|| reject_at(col, format!("unparsable time '{text}'")))?, text, col.to_string())),
+                    0 => time = Some((parse_time_ns(text, dc).ok_or_else(|| reject_at(col, format!("unparsable time '{text}'")))?, text)),
                     k => reading[k - 1] = parse_number(text, dc).map_err(|e| reject_at(col, e))?,
                 }
                 Ok(())
             })
             .and_then(|_| {
-                let (t, raw, col) = time.take().ok_or_else(|| reject_at("-", "no time".into()))?;
-                state.check_time(&t, raw, &col)?;
-                Ok(t)
+                let ((ns, kind), raw) = time.take().ok_or_else(|| reject_at("-", "no time".into()))?;
+                state.check_time(ns, kind, raw, self.time_column())?;
+                Ok((ns, kind))
             });
         match r {
-            Ok(t) => {
-                state.accept(&t);
-                Some(InclRow { time: t, reading })
+            Ok((ns, kind)) => {
+                state.accept(ns, kind);
+                Some(InclRow { ns, kind, reading })
             }
             Err(e) => {
-                state.reject(row.line, e);
+                state.reject(line, e);
                 None
             }
         }
+    }
+
+    fn time_column(&self) -> &str {
+        &self.cols.names[self.cols.required.iter().find(|r| r.0 == 0).map_or(0, |r| r.1)]
     }
 }

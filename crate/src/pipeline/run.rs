@@ -2,13 +2,23 @@
 //! Each inclinometer sample goes to every open cycle window holding it; a cycle is solved as soon
 //! as a sample beyond its window arrives (or at the end), and its samples are dropped, so memory
 //! does not grow with the inclinometer log.
+//!
+//! Solved cycles go, in cycle order (a small reorder buffer puts the window order back), either
+//! into [`Output::cycles`] (`finish`) or, after [`Pipeline::stream`], straight into writers as
+//! results CSV rows, residuals CSV rows and JSON cycle objects; a streaming run then keeps only
+//! a compact per-cycle summary for the HTML report (when asked) and the stderr text
+//! (`finish_streaming` gives a [`RunSummary`]).
 
 use super::error::PipelineError;
 use super::project::Project;
-use super::reader::{ChunkedCsv, RawRow};
-use super::rows::{FileState, InclRows, Rejection, TsRow, TsRows};
-use super::segment::{segment, CycleDef};
-use super::solve::{solve, AxisColumns, CycleResult, Outcome};
+use super::export::{self, JsonHead};
+use super::reader::{ChunkedCsv, Fields, Header};
+use super::report::{report, ReportCycle, ReportData};
+use super::rows::{FileState, InclRows, Rejection, TsRows};
+use super::segment::{CycleDef, Segmenter};
+use super::solve::{solve_keeping, AxisColumns, CycleResult, Outcome};
+use std::collections::BTreeMap;
+use std::io::Write;
 use crate::design_axis::DesignAxis;
 use serde::Serialize;
 
@@ -58,6 +68,150 @@ pub struct Output {
     pub cycles: Vec<CycleResult>,
 }
 
+/// Where a streaming run writes (see [`Pipeline::stream`]). The CSV headers are written at
+/// `end_total_station`, the rows as the cycles are solved.
+#[derive(Default)]
+pub struct StreamOutputs {
+    pub results: Option<Box<dyn Write>>,
+    pub residuals: Option<Box<dyn Write>>,
+    /// The JSON export's cycle objects, each with the separator before it; the whole document
+    /// is [`RunSummary::write_json`] with these bytes.
+    pub json_cycles: Option<Box<dyn Write>>,
+    /// Keep the compact per-cycle summary of the HTML report ([`RunSummary::report_html`]).
+    pub report: bool,
+}
+
+/// What a streaming run keeps: everything of [`Output`] but the cycles themselves.
+#[derive(Debug, Clone)]
+pub struct RunSummary {
+    pub project: Project,
+    pub total_station: FileSummary,
+    pub inclinometer: FileSummary,
+    pub design_axis: Option<DesignAxisSummary>,
+    pub cycles: usize,
+    /// Cycles by status (`error` for error cycles).
+    pub by_status: BTreeMap<String, usize>,
+    /// The error cycles: (id, message).
+    pub errors: Vec<(String, String)>,
+    /// The report's per-cycle summary, when [`StreamOutputs::report`] was set.
+    pub report_cycles: Option<Vec<ReportCycle>>,
+}
+
+impl RunSummary {
+    /// As [`Output::stderr_text`].
+    pub fn stderr_text(&self) -> String {
+        export::stderr_text(&self.total_station, &self.inclinometer, self.errors.iter().map(|(a, b)| (a.as_str(), b.as_str())))
+    }
+
+    /// As [`Output::json`], with the cycle objects the run wrote to `json_cycles`.
+    pub fn write_json(&self, json_cycles: &mut dyn std::io::Read, w: &mut dyn Write) -> std::io::Result<()> {
+        let h = JsonHead {
+            project: &self.project,
+            total_station: &self.total_station,
+            inclinometer: &self.inclinometer,
+            design_axis: self.design_axis.as_ref(),
+            cycles: self.cycles,
+            by_status: &self.by_status,
+        };
+        export::write_json(&h, json_cycles, w)
+    }
+
+    /// As [`Output::report_html`] (`None` unless the run kept the report summary).
+    pub fn report_html(&self) -> Option<String> {
+        let cycles = self.report_cycles.as_deref()?;
+        Some(report(&ReportData { project: &self.project, total_station: &self.total_station, inclinometer: &self.inclinometer, cycles }))
+    }
+}
+
+/// Writes cycles as they come, keeps the summary.
+struct Streamer {
+    out: StreamOutputs,
+    ncols: usize,
+    json_first: bool,
+    buf: String,
+    by_status: BTreeMap<String, usize>,
+    errors: Vec<(String, String)>,
+    report: Option<Vec<ReportCycle>>,
+    count: usize,
+    error: Option<std::io::Error>,
+}
+
+impl Streamer {
+    fn write(w: &mut Option<Box<dyn Write>>, bytes: &[u8], error: &mut Option<std::io::Error>) {
+        if let (Some(w), None) = (w.as_mut(), error.as_ref()) {
+            if let Err(e) = w.write_all(bytes) {
+                *error = Some(e);
+            }
+        }
+    }
+
+    fn begin(&mut self, columns: &[&str]) {
+        self.ncols = columns.len();
+        let mut h = columns.join(",");
+        h.push('\n');
+        Self::write(&mut self.out.results, h.as_bytes(), &mut self.error);
+        let mut h = export::RESIDUALS_COLUMNS.join(",");
+        h.push('\n');
+        Self::write(&mut self.out.residuals, h.as_bytes(), &mut self.error);
+    }
+
+    fn cycle(&mut self, c: CycleResult) {
+        self.count += 1;
+        match self.by_status.get_mut(export::status_key(&c)) {
+            Some(n) => *n += 1,
+            None => {
+                self.by_status.insert(export::status_key(&c).to_string(), 1);
+            }
+        }
+        if let Outcome::Error(e) = &c.outcome {
+            self.errors.push((c.cycle.clone(), e.clone()));
+        }
+        if self.out.results.is_some() {
+            self.buf.clear();
+            export::write_results_row(&c, self.ncols, &mut self.buf);
+            Self::write(&mut self.out.results, self.buf.as_bytes(), &mut self.error);
+        }
+        if self.out.residuals.is_some() {
+            self.buf.clear();
+            export::write_residual_rows(&c, &mut self.buf);
+            Self::write(&mut self.out.residuals, self.buf.as_bytes(), &mut self.error);
+        }
+        if self.out.json_cycles.is_some() {
+            self.buf.clear();
+            export::json_cycle(&c, self.json_first, &mut self.buf);
+            self.json_first = false;
+            Self::write(&mut self.out.json_cycles, self.buf.as_bytes(), &mut self.error);
+        }
+        if let Some(r) = &mut self.report {
+            r.push(ReportCycle::new(&c));
+        }
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        if let Some(e) = self.error.take() {
+            return Err(e);
+        }
+        for w in [&mut self.out.results, &mut self.out.residuals, &mut self.out.json_cycles].into_iter().flatten() {
+            w.flush()?;
+        }
+        Ok(())
+    }
+}
+
+enum Sink {
+    Collect(Vec<CycleResult>),
+    Stream(Box<Streamer>),
+}
+
+impl std::fmt::Debug for Sink {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Sink::Collect(c) => write!(f, "Collect({} cycles)", c.len()),
+            Sink::Stream(s) => write!(f, "Stream({} cycles)", s.count),
+        }
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Stage {
     TotalStation,
@@ -65,7 +219,7 @@ enum Stage {
 }
 
 /// A chunked run. Call order: `push_total_station`*, `end_total_station`,
-/// `push_inclinometer`*, `finish`.
+/// `push_inclinometer`*, `finish` (or, after `stream`, `finish_streaming`).
 #[derive(Debug)]
 pub struct Pipeline {
     project: Project,
@@ -76,7 +230,7 @@ pub struct Pipeline {
     ts_csv: ChunkedCsv,
     ts_reader: Option<TsRows>,
     ts: FileState,
-    ts_rows: Vec<TsRow>,
+    segmenter: Option<Segmenter>,
     incl_csv: ChunkedCsv,
     incl_reader: Option<InclRows>,
     incl: FileState,
@@ -86,14 +240,21 @@ pub struct Pipeline {
     next_open: usize,
     /// Open windows with their samples so far.
     open: Vec<(usize, Vec<[f64; 2]>)>,
-    results: Vec<Option<CycleResult>>,
+    /// Solved cycles not yet emitted (the reorder buffer) and the next cycle to emit.
+    pending: BTreeMap<usize, CycleResult>,
+    next_emit: usize,
+    sink: Sink,
     solved: usize,
     outside: usize,
+    /// `keep_samples`: (max total, kept so far, exhausted).
+    keep: Option<(usize, usize, bool)>,
+    error: Option<PipelineError>,
 }
 
 impl Pipeline {
     /// `ts_name`/`incl_name` are the paths printed in messages.
     pub fn new(project: Project, ts_name: &str, incl_name: &str) -> Pipeline {
+        let segmenter = Some(Segmenter::new(project.max_gap_ns, project.margin_ns));
         Pipeline {
             project,
             axis: None,
@@ -103,7 +264,7 @@ impl Pipeline {
             ts_csv: ChunkedCsv::new(),
             ts_reader: None,
             ts: FileState::default(),
-            ts_rows: Vec::new(),
+            segmenter,
             incl_csv: ChunkedCsv::new(),
             incl_reader: None,
             incl: FileState::default(),
@@ -111,9 +272,13 @@ impl Pipeline {
             by_start: Vec::new(),
             next_open: 0,
             open: Vec::new(),
-            results: Vec::new(),
+            pending: BTreeMap::new(),
+            next_emit: 0,
+            sink: Sink::Collect(Vec::new()),
             solved: 0,
             outside: 0,
+            keep: None,
+            error: None,
         }
     }
 
@@ -132,6 +297,40 @@ impl Pipeline {
         Ok(())
     }
 
+    /// Streams the outputs instead of collecting the cycles: each solved cycle is written (in
+    /// cycle order) to `outputs` and dropped. Call before `end_total_station`; end the run with
+    /// `finish_streaming`.
+    pub fn stream(&mut self, outputs: StreamOutputs) -> Result<(), PipelineError> {
+        if self.stage != Stage::TotalStation {
+            return Err(PipelineError::Order("stream after end_total_station"));
+        }
+        let report = outputs.report.then(Vec::new);
+        self.sink = Sink::Stream(Box::new(Streamer {
+            out: outputs,
+            ncols: 0,
+            json_first: true,
+            buf: String::new(),
+            by_status: BTreeMap::new(),
+            errors: Vec::new(),
+            report,
+            count: 0,
+            error: None,
+        }));
+        Ok(())
+    }
+
+    /// The JSON export then carries, per cycle, `solved.robust.samples_deg` and
+    /// `solved.robust.weights` (the final robust weights), for cycles in order as long as the
+    /// samples kept stay within `max_total` in all; later cycles omit both keys. Call before
+    /// the inclinometer log.
+    pub fn keep_samples(&mut self, max_total: usize) -> Result<(), PipelineError> {
+        if self.incl.read > 0 {
+            return Err(PipelineError::Order("keep_samples after inclinometer rows"));
+        }
+        self.keep = Some((max_total, 0, false));
+        Ok(())
+    }
+
     /// Cycles known (after `end_total_station`) and cycles solved so far, for progress.
     pub fn cycle_count(&self) -> usize {
         self.cycles.len()
@@ -146,24 +345,36 @@ impl Pipeline {
         if self.stage != Stage::TotalStation {
             return Err(PipelineError::Order("total-station data after end_total_station"));
         }
-        let mut rows = Vec::new();
-        self.ts_csv.push(chunk, &mut |_, r| rows.push(r));
-        self.ts_take(rows)
-    }
-
-    fn ts_take(&mut self, rows: Vec<RawRow>) -> Result<(), PipelineError> {
-        if self.ts_reader.is_none() {
-            let Some(h) = self.ts_csv.header() else { return Ok(()) };
+        let mut csv = std::mem::take(&mut self.ts_csv);
+        csv.push_records(chunk, &mut |h, line, f| self.ts_record(h, line, f));
+        self.ts_csv = csv;
+        if let Some(e) = self.error.take() {
+            return Err(e);
+        }
+        if let (None, Some(h)) = (&self.ts_reader, self.ts_csv.header()) {
             self.ts_reader = Some(TsRows::new(&self.ts_name, h, self.project.is_polar())?);
         }
-        let (Some(reader), frame) = (&self.ts_reader, &self.project.setup.frame) else { return Ok(()) };
-        let index = |name: &str| frame.prism_index(name);
-        for r in &rows {
-            if let Some(row) = reader.read(&mut self.ts, r, &index) {
-                self.ts_rows.push(row);
+        Ok(())
+    }
+
+    fn ts_record(&mut self, h: &Header, line: u64, fields: Fields<'_>) {
+        if self.error.is_some() {
+            return;
+        }
+        if self.ts_reader.is_none() {
+            match TsRows::new(&self.ts_name, h, self.project.is_polar()) {
+                Ok(r) => self.ts_reader = Some(r),
+                Err(e) => {
+                    self.error = Some(e);
+                    return;
+                }
             }
         }
-        Ok(())
+        let (Some(reader), frame) = (&self.ts_reader, &self.project.setup.frame) else { return };
+        let index = |name: &str| frame.prism_index(name);
+        if let (Some(row), Some(s)) = (reader.read_fields(&mut self.ts, line, fields, &index), self.segmenter.as_mut()) {
+            s.push(row);
+        }
     }
 
     /// Ends the total-station log: its cycles and windows are now fixed.
@@ -171,16 +382,31 @@ impl Pipeline {
         if self.stage != Stage::TotalStation {
             return Err(PipelineError::Order("end_total_station called twice"));
         }
-        let mut rows = Vec::new();
-        self.ts_csv.finish(&mut |_, r| rows.push(r));
-        self.ts_take(rows)?;
-        if self.ts_csv.header().is_none() {
+        let mut csv = std::mem::take(&mut self.ts_csv);
+        csv.finish_records(&mut |h, line, f| self.ts_record(h, line, f));
+        let has_header = csv.header().is_some();
+        self.ts_csv = csv;
+        if let Some(e) = self.error.take() {
+            return Err(e);
+        }
+        if !has_header {
             return Err(PipelineError::NoHeader { file: self.ts_name.clone() });
         }
-        self.cycles = segment(std::mem::take(&mut self.ts_rows), self.project.max_gap_ns, self.project.margin_ns);
+        // A header without data rows still needs its columns checked.
+        if self.ts_reader.is_none() {
+            if let Some(h) = self.ts_csv.header() {
+                self.ts_reader = Some(TsRows::new(&self.ts_name, h, self.project.is_polar())?);
+            }
+        }
+        self.ts_csv = ChunkedCsv::new();
+        self.cycles = self.segmenter.take().map_or_else(Vec::new, Segmenter::finish);
         self.by_start = (0..self.cycles.len()).collect();
         self.by_start.sort_by_key(|&i| self.cycles[i].lo_ns);
-        self.results = vec![None; self.cycles.len()];
+        let axis: &[&str] = if self.axis.is_some() { &export::DESIGN_AXIS_COLUMNS } else { &[] };
+        let columns: Vec<&str> = export::RESULTS_COLUMNS.iter().chain(axis).copied().collect();
+        if let Sink::Stream(s) = &mut self.sink {
+            s.begin(&columns);
+        }
         self.stage = Stage::Inclinometer;
         Ok(())
     }
@@ -190,42 +416,94 @@ impl Pipeline {
         if self.stage != Stage::Inclinometer {
             return Err(PipelineError::Order("inclinometer data before end_total_station"));
         }
-        let mut rows = Vec::new();
-        self.incl_csv.push(chunk, &mut |_, r| rows.push(r));
-        self.incl_take(rows)
-    }
-
-    fn incl_take(&mut self, rows: Vec<RawRow>) -> Result<(), PipelineError> {
-        if self.incl_reader.is_none() {
-            let Some(h) = self.incl_csv.header() else { return Ok(()) };
+        let mut csv = std::mem::take(&mut self.incl_csv);
+        csv.push_records(chunk, &mut |h, line, f| self.incl_record(h, line, f));
+        self.incl_csv = csv;
+        self.take_error()?;
+        if let (None, Some(h)) = (&self.incl_reader, self.incl_csv.header()) {
             self.incl_reader = Some(InclRows::new(&self.incl_name, h)?);
-        }
-        let Some(reader) = self.incl_reader.clone() else { return Ok(()) };
-        for r in &rows {
-            let first = self.incl.accepted == 0;
-            let Some(s) = reader.read(&mut self.incl, r) else { continue };
-            if first {
-                if let Some(k) = self.ts.kind.filter(|&k| k != s.time.kind) {
-                    return Err(PipelineError::MixedTimeKinds {
-                        ts_file: self.ts_name.clone(),
-                        ts_kind: k.as_str(),
-                        incl_file: self.incl_name.clone(),
-                        incl_kind: s.time.kind.as_str(),
-                    });
-                }
-            }
-            self.sample(s.time.ns, s.reading);
         }
         Ok(())
     }
 
+    fn take_error(&mut self) -> Result<(), PipelineError> {
+        if let Some(e) = self.error.take() {
+            return Err(e);
+        }
+        if let Sink::Stream(s) = &mut self.sink {
+            if let Some(e) = s.error.take() {
+                return Err(PipelineError::Write(e.to_string()));
+            }
+        }
+        Ok(())
+    }
+
+    fn incl_record(&mut self, h: &Header, line: u64, fields: Fields<'_>) {
+        if self.error.is_some() {
+            return;
+        }
+        if self.incl_reader.is_none() {
+            match InclRows::new(&self.incl_name, h) {
+                Ok(r) => self.incl_reader = Some(r),
+                Err(e) => {
+                    self.error = Some(e);
+                    return;
+                }
+            }
+        }
+        let Some(reader) = &self.incl_reader else { return };
+        let first = self.incl.accepted == 0;
+        let Some(s) = reader.read_fields(&mut self.incl, line, fields) else { return };
+        if first {
+            if let Some(k) = self.ts.kind.filter(|&k| k != s.kind) {
+                self.error = Some(PipelineError::MixedTimeKinds {
+                    ts_file: self.ts_name.clone(),
+                    ts_kind: k.as_str(),
+                    incl_file: self.incl_name.clone(),
+                    incl_kind: s.kind.as_str(),
+                });
+                return;
+            }
+        }
+        self.sample(s.ns, s.reading);
+    }
+
     fn close(&mut self, i: usize, samples: &[[f64; 2]]) {
-        let mut r = solve(&self.project, &self.cycles[i], samples);
+        let keep = self.keep.is_some_and(|k| !k.2);
+        let mut r = solve_keeping(&self.project, &self.cycles[i], samples, keep);
         if let (Some(axis), Outcome::Solved(s)) = (&self.axis, &mut r.outcome) {
             s.design_axis = Some(AxisColumns::compute(axis, self.project.tolerance_mm(), s));
         }
-        self.results[i] = Some(r);
+        // The cycle's rows are no longer needed.
+        let def = &mut self.cycles[i];
+        def.rows = Vec::new();
+        def.id = String::new();
+        def.time.text = String::new();
         self.solved += 1;
+        self.pending.insert(i, r);
+        while let Some(r) = self.pending.remove(&self.next_emit) {
+            self.next_emit += 1;
+            self.emit(r);
+        }
+    }
+
+    fn emit(&mut self, mut r: CycleResult) {
+        if let (Some(k), Outcome::Solved(s)) = (&mut self.keep, &mut r.outcome) {
+            if let Some(rb) = &mut s.robust {
+                let n = rb.samples_deg.as_ref().map_or(0, Vec::len);
+                if !k.2 && rb.samples_deg.is_some() && k.1 + n <= k.0 {
+                    k.1 += n;
+                } else {
+                    k.2 = true;
+                    rb.samples_deg = None;
+                    rb.weights = None;
+                }
+            }
+        }
+        match &mut self.sink {
+            Sink::Collect(v) => v.push(r),
+            Sink::Stream(s) => s.cycle(r),
+        }
     }
 
     fn sample(&mut self, t: i64, reading: [f64; 2]) {
@@ -257,16 +535,24 @@ impl Pipeline {
         }
     }
 
-    /// Ends the inclinometer log, solves the remaining cycles and returns the output.
-    pub fn finish(mut self) -> Result<Output, PipelineError> {
+    /// Ends the inclinometer log and solves the remaining cycles.
+    fn end(&mut self) -> Result<(), PipelineError> {
         if self.stage != Stage::Inclinometer {
             return Err(PipelineError::Order("finish before end_total_station"));
         }
-        let mut rows = Vec::new();
-        self.incl_csv.finish(&mut |_, r| rows.push(r));
-        self.incl_take(rows)?;
-        if self.incl_csv.header().is_none() {
+        let mut csv = std::mem::take(&mut self.incl_csv);
+        csv.finish_records(&mut |h, line, f| self.incl_record(h, line, f));
+        let has_header = csv.header().is_some();
+        let header = csv.header().cloned();
+        self.incl_csv = csv;
+        self.take_error()?;
+        if !has_header {
             return Err(PipelineError::NoHeader { file: self.incl_name.clone() });
+        }
+        if self.incl_reader.is_none() {
+            if let Some(h) = header {
+                self.incl_reader = Some(InclRows::new(&self.incl_name, &h)?);
+            }
         }
         for (i, s) in std::mem::take(&mut self.open) {
             self.close(i, &s);
@@ -275,6 +561,10 @@ impl Pipeline {
             self.next_open += 1;
             self.close(i, &[]);
         }
+        self.take_error()
+    }
+
+    fn summaries(&mut self) -> (FileSummary, FileSummary) {
         let summary = |path: &str, st: FileState, outside: Option<usize>| FileSummary {
             path: path.to_string(),
             rows_read: st.read,
@@ -284,12 +574,49 @@ impl Pipeline {
             time_kind: st.kind.map(|k| k.as_str()),
             rejections: st.rejections,
         };
+        (summary(&self.ts_name, std::mem::take(&mut self.ts), None), summary(&self.incl_name, std::mem::take(&mut self.incl), Some(self.outside)))
+    }
+
+    /// Ends the inclinometer log, solves the remaining cycles and returns the output (not
+    /// after `stream`: use `finish_streaming`).
+    pub fn finish(mut self) -> Result<Output, PipelineError> {
+        if matches!(self.sink, Sink::Stream(_)) {
+            return Err(PipelineError::Order("finish on a streaming run (use finish_streaming)"));
+        }
+        self.end()?;
+        let (total_station, inclinometer) = self.summaries();
+        let cycles = match std::mem::replace(&mut self.sink, Sink::Collect(Vec::new())) {
+            Sink::Collect(v) => v,
+            Sink::Stream(_) => Vec::new(),
+        };
         Ok(Output {
-            total_station: summary(&self.ts_name, self.ts, None),
-            inclinometer: summary(&self.incl_name, self.incl, Some(self.outside)),
+            total_station,
+            inclinometer,
             design_axis: self.axis.as_ref().map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm())),
-            cycles: self.results.into_iter().flatten().collect(),
+            cycles,
             project: self.project,
+        })
+    }
+
+    /// Ends a streaming run: solves and writes the remaining cycles, flushes the writers and
+    /// returns the summary.
+    pub fn finish_streaming(mut self) -> Result<RunSummary, PipelineError> {
+        self.end()?;
+        let (total_station, inclinometer) = self.summaries();
+        let design_axis = self.axis.as_ref().map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm()));
+        let Sink::Stream(mut s) = std::mem::replace(&mut self.sink, Sink::Collect(Vec::new())) else {
+            return Err(PipelineError::Order("finish_streaming without stream"));
+        };
+        s.flush().map_err(|e| PipelineError::Write(e.to_string()))?;
+        Ok(RunSummary {
+            project: self.project,
+            total_station,
+            inclinometer,
+            design_axis,
+            cycles: s.count,
+            by_status: std::mem::take(&mut s.by_status),
+            errors: std::mem::take(&mut s.errors),
+            report_cycles: s.report.take(),
         })
     }
 }

@@ -1,58 +1,104 @@
 //! Observation cycles from the accepted total-station rows (formats.md "Observation cycles").
+//! The rows are grouped as they arrive ([`Segmenter`]); a cycle keeps only what its solve needs
+//! (prism index, xyz, station) plus its id and reference time.
 
 use super::rows::TsRow;
 use super::time::Time;
+use nalgebra::Vector3;
 
-/// A cycle: its id, rows, window `[lo, hi]` (ns, inclusive) and reference time (last row's).
+/// One prism observation of a cycle (a compact accepted total-station row).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CycleObs {
+    /// Index into the calibration's prisms (the point name is that prism's name).
+    pub prism: usize,
+    pub xyz: Vector3<f64>,
+    pub station: Option<Vector3<f64>>,
+}
+
+/// A cycle: its id, observations, window `[lo, hi]` (ns, inclusive) and reference time (last
+/// row's).
 #[derive(Debug, Clone, PartialEq)]
 pub struct CycleDef {
     pub id: String,
-    pub rows: Vec<TsRow>,
+    pub rows: Vec<CycleObs>,
     pub lo_ns: i64,
     pub hi_ns: i64,
     pub time: Time,
 }
 
+/// Groups rows as they come (see [`segment`]).
+#[derive(Debug, Clone)]
+pub struct Segmenter {
+    max_gap_ns: i64,
+    margin_ns: i64,
+    explicit: Option<bool>,
+    index: std::collections::HashMap<String, usize>,
+    /// (cycle, first row ns, last row ns).
+    groups: Vec<(CycleDef, i64, i64)>,
+}
+
+impl Segmenter {
+    pub fn new(max_gap_ns: i64, margin_ns: i64) -> Segmenter {
+        Segmenter { max_gap_ns, margin_ns, explicit: None, index: Default::default(), groups: Vec::new() }
+    }
+
+    pub fn push(&mut self, r: TsRow) {
+        let explicit = *self.explicit.get_or_insert(r.cycle.is_some());
+        let obs = CycleObs { prism: r.prism, xyz: r.xyz, station: r.station };
+        let k = if explicit {
+            let id = r.cycle.unwrap_or_default();
+            match self.index.get(&id) {
+                Some(&k) => k,
+                None => {
+                    self.index.insert(id.clone(), self.groups.len());
+                    self.new_group(id, &r.time)
+                }
+            }
+        } else {
+            let new = match self.groups.last() {
+                None => true,
+                Some((g, _, last)) => g.rows.iter().any(|p| p.prism == obs.prism) || r.time.ns - last > self.max_gap_ns,
+            };
+            if new {
+                self.new_group((self.groups.len() + 1).to_string(), &r.time)
+            } else {
+                self.groups.len() - 1
+            }
+        };
+        let g = &mut self.groups[k];
+        g.0.rows.push(obs);
+        g.2 = r.time.ns;
+        g.0.time = r.time;
+    }
+
+    fn new_group(&mut self, id: String, t: &Time) -> usize {
+        let def = CycleDef { id, rows: Vec::new(), lo_ns: 0, hi_ns: 0, time: t.clone() };
+        self.groups.push((def, t.ns, t.ns));
+        self.groups.len() - 1
+    }
+
+    pub fn finish(self) -> Vec<CycleDef> {
+        let m = self.margin_ns;
+        self.groups
+            .into_iter()
+            .map(|(mut c, first, last)| {
+                c.lo_ns = first.saturating_sub(m);
+                c.hi_ns = last.saturating_add(m);
+                c.rows.shrink_to_fit();
+                c
+            })
+            .collect()
+    }
+}
+
 /// Groups rows by their explicit `cycle` value (in order of first appearance) when they have one;
 /// otherwise starts a new cycle at a repeated point or after a gap of more than `max_gap_ns`.
 pub fn segment(rows: Vec<TsRow>, max_gap_ns: i64, margin_ns: i64) -> Vec<CycleDef> {
-    let mut groups: Vec<(String, Vec<TsRow>)> = Vec::new();
-    let explicit = rows.first().is_some_and(|r| r.cycle.is_some());
-    if explicit {
-        let mut index = std::collections::HashMap::new();
-        for r in rows {
-            let id = r.cycle.clone().unwrap_or_default();
-            let k = *index.entry(id.clone()).or_insert_with(|| {
-                groups.push((id, Vec::new()));
-                groups.len() - 1
-            });
-            groups[k].1.push(r);
-        }
-    } else {
-        for r in rows {
-            let new = match groups.last() {
-                None => true,
-                Some((_, g)) => {
-                    let prev = g.last().map_or(r.time.ns, |p| p.time.ns);
-                    g.iter().any(|p| p.point == r.point) || r.time.ns - prev > max_gap_ns
-                }
-            };
-            if new {
-                groups.push(((groups.len() + 1).to_string(), Vec::new()));
-            }
-            if let Some(g) = groups.last_mut() {
-                g.1.push(r);
-            }
-        }
+    let mut s = Segmenter::new(max_gap_ns, margin_ns);
+    for r in rows {
+        s.push(r);
     }
-    groups
-        .into_iter()
-        .filter_map(|(id, rows)| {
-            let first = rows.first()?.time.ns;
-            let last = rows.last()?.time.clone();
-            Some(CycleDef { id, lo_ns: first.saturating_sub(margin_ns), hi_ns: last.ns.saturating_add(margin_ns), time: last, rows })
-        })
-        .collect()
+    s.finish()
 }
 
 #[cfg(test)]
@@ -66,7 +112,7 @@ mod tests {
             line: 0,
             time: parse_time(t, false).unwrap(),
             point: p.into(),
-            prism: 0,
+            prism: p[1..].parse::<usize>().unwrap() - 1,
             xyz: Vector3::zeros(),
             cycle: cycle.map(Into::into),
             station: None,
@@ -74,7 +120,7 @@ mod tests {
     }
 
     fn ids(c: &[CycleDef]) -> Vec<(String, Vec<String>)> {
-        c.iter().map(|c| (c.id.clone(), c.rows.iter().map(|r| r.point.clone()).collect())).collect()
+        c.iter().map(|c| (c.id.clone(), c.rows.iter().map(|r| format!("P{}", r.prism + 1)).collect())).collect()
     }
 
     #[test]

@@ -33,6 +33,12 @@ pub struct RobustJson {
     pub converged: bool,
     pub n_rejected: usize,
     pub n_downweighted: usize,
+    /// The window's samples `[pitch, roll]` (degrees), only with `Pipeline::keep_samples`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub samples_deg: Option<Vec<[f64; 2]>>,
+    /// The final robust weights of those samples, only with `Pipeline::keep_samples`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub weights: Option<Vec<f64>>,
 }
 
 /// A solved cycle's numbers.
@@ -137,7 +143,12 @@ impl CycleResult {
 
 /// Solves a cycle with its window's samples (degrees).
 pub fn solve(project: &Project, def: &CycleDef, samples: &[[f64; 2]]) -> CycleResult {
-    let outcome = match solve_inner(project, def, samples) {
+    solve_keeping(project, def, samples, false)
+}
+
+/// [`solve`]; `keep_samples`: the robust estimate also carries the samples and final weights.
+pub fn solve_keeping(project: &Project, def: &CycleDef, samples: &[[f64; 2]], keep_samples: bool) -> CycleResult {
+    let outcome = match solve_inner(project, def, samples, keep_samples) {
         Ok(s) => Outcome::Solved(Box::new(s)),
         Err(e) => Outcome::Error(e),
     };
@@ -148,11 +159,12 @@ pub fn solve(project: &Project, def: &CycleDef, samples: &[[f64; 2]]) -> CycleRe
     CycleResult { cycle: def.id.clone(), time: def.time.text.clone(), status, prisms: def.rows.len(), incl_samples: samples.len(), outcome }
 }
 
-fn solve_inner(project: &Project, def: &CycleDef, samples: &[[f64; 2]]) -> Result<Solved, String> {
+fn solve_inner(project: &Project, def: &CycleDef, samples: &[[f64; 2]], keep: bool) -> Result<Solved, String> {
     let mut obs = Vec::with_capacity(def.rows.len());
     for r in &def.rows {
         let station = r.station.as_ref().or(project.station.as_ref());
-        let cov = project.precision.covariance(&r.xyz, station).map_err(|e| format!("{}: {e}", r.point))?;
+        let point = &project.setup.frame.prisms[r.prism].name;
+        let cov = project.precision.covariance(&r.xyz, station).map_err(|e| format!("{point}: {e}"))?;
         obs.push(PrismObservation { index: r.prism, xyz: r.xyz, cov });
     }
     if samples.len() < project.options.min_samples && obs.len() < 3 {
@@ -162,14 +174,14 @@ fn solve_inner(project: &Project, def: &CycleDef, samples: &[[f64; 2]]) -> Resul
         CoreError::InvalidInput(m) => m,
         e => e.to_string(),
     })?;
-    Ok(flatten(project, &sol))
+    Ok(flatten(project, &sol, keep.then_some(samples)))
 }
 
 fn m2<const N: usize>(m: impl Fn(usize, usize) -> f64) -> [[f64; N]; N] {
     std::array::from_fn(|i| std::array::from_fn(|j| m(i, j)))
 }
 
-fn flatten(project: &Project, sol: &CycleSolution) -> Solved {
+fn flatten(project: &Project, sol: &CycleSolution, keep: Option<&[[f64; 2]]>) -> Solved {
     let f = &sol.fusion;
     let prisms = &project.setup.frame.prisms;
     let c = sol.critical_value;
@@ -215,6 +227,8 @@ fn flatten(project: &Project, sol: &CycleSolution) -> Solved {
             converged: r.converged,
             n_rejected: r.n_rejected,
             n_downweighted: r.n_downweighted,
+            samples_deg: keep.map(<[_]>::to_vec),
+            weights: keep.map(|_| r.weights.clone()),
         })
     });
     let d = &f.d_tail_head;

@@ -26,6 +26,14 @@ pub struct Time {
     pub text: String,
 }
 
+/// The instant and kind of a trimmed time field, without allocating (see [`parse_time`]).
+pub fn parse_time_ns(s: &str, decimal_comma: bool) -> Option<(i64, TimeKind)> {
+    if let Some(ns) = parse_decimal_ns(s, decimal_comma) {
+        return Some((ns, TimeKind::Numeric));
+    }
+    parse_iso(s).map(|ns| (ns, TimeKind::Iso))
+}
+
 /// Parses a trimmed time field. `decimal_comma` allows `52961,45` for numeric times.
 pub fn parse_time(s: &str, decimal_comma: bool) -> Option<Time> {
     if let Some(ns) = parse_decimal_ns(s, decimal_comma) {
