@@ -96,7 +96,16 @@ fn main() -> ExitCode {
             match run(&project, &total_station, &inclinometer, axis, &files) {
                 Ok(()) => ExitCode::SUCCESS,
                 Err(e) => {
-                    eprintln!("{e}");
+                    // No partly written outputs are left behind.
+                    if e.written {
+                        for p in [Some(files.out), files.residuals, files.json, files.report].into_iter().flatten() {
+                            let _ = std::fs::remove_file(p);
+                        }
+                        if let Some(j) = files.json {
+                            let _ = std::fs::remove_file(json_tmp(j));
+                        }
+                    }
+                    eprintln!("{}", e.message);
                     ExitCode::from(2)
                 }
             }
@@ -120,7 +129,19 @@ fn read_axis(path: &Path, alignment: Option<&str>) -> Result<DesignAxis, String>
     DesignAxis::parse(&bytes, &name, alignment).map_err(|e| e.to_string())
 }
 
-fn create(p: &Path) -> Result<Box<dyn Write>, String> {
+/// A failed run: the message, and whether output files had been created.
+struct Failed {
+    message: String,
+    written: bool,
+}
+
+fn json_tmp(j: &Path) -> PathBuf {
+    let mut name = j.file_name().unwrap_or_default().to_os_string();
+    name.push(".cycles.tmp");
+    j.with_file_name(name)
+}
+
+fn create(p: &Path) -> Result<Box<dyn Write + Send>, String> {
     let f = std::fs::File::create(p).map_err(|e| format!("{}: {e}", p.display()))?;
     Ok(Box::new(std::io::BufWriter::with_capacity(1 << 16, f)))
 }
@@ -128,7 +149,12 @@ fn create(p: &Path) -> Result<Box<dyn Write>, String> {
 /// Streams the run: results and residual rows are written as the cycles are solved, the JSON
 /// cycle objects go to a temporary file next to the JSON file (the document's summary comes
 /// first and is known at the end), and the stderr text is printed at the end.
-fn run(project: &Path, ts: &Path, incl: &Path, axis: Option<DesignAxis>, files: &Files) -> Result<(), String> {
+fn run(project: &Path, ts: &Path, incl: &Path, axis: Option<DesignAxis>, files: &Files) -> Result<(), Failed> {
+    let mut written = false;
+    run_streaming(project, ts, incl, axis, files, &mut written).map_err(|message| Failed { message, written })
+}
+
+fn run_streaming(project: &Path, ts: &Path, incl: &Path, axis: Option<DesignAxis>, files: &Files, written: &mut bool) -> Result<(), String> {
     fn at(p: &Path) -> impl Fn(std::io::Error) -> String + '_ {
         move |e| format!("{}: {e}", p.display())
     }
@@ -141,11 +167,8 @@ fn run(project: &Path, ts: &Path, incl: &Path, axis: Option<DesignAxis>, files: 
     if let Some(a) = axis {
         p.set_design_axis(a).map_err(|e| e.to_string())?;
     }
-    let json_tmp = files.json.map(|j| {
-        let mut name = j.file_name().unwrap_or_default().to_os_string();
-        name.push(".cycles.tmp");
-        j.with_file_name(name)
-    });
+    let json_tmp = files.json.map(json_tmp);
+    *written = true;
     let outputs = StreamOutputs {
         results: Some(create(files.out)?),
         residuals: files.residuals.map(create).transpose()?,

@@ -157,22 +157,33 @@ impl ChunkedCsv {
             data = &data[i + 1..];
         }
         while let Some(i) = memchr::memchr(b'\n', data) {
-            self.line(&data[..i], on_rec);
+            if i > 0 && data[i - 1] != b'\r' && self.header.is_some() {
+                self.line_nl(&data[..=i], on_rec);
+            } else {
+                self.line(&data[..i], on_rec);
+            }
             data = &data[i + 1..];
         }
         self.carry.extend_from_slice(data);
+    }
+
+    /// One physical data line ending in `\n` (not `\r\n`): tokenized with its terminator.
+    fn line_nl(&mut self, line: &[u8], on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
+        self.lines_before += 1;
+        if skip(&line[..line.len() - 1]) {
+            return;
+        }
+        self.tokenize(line, 1, on_rec);
     }
 
     /// One physical line without its `\n`.
     fn line(&mut self, line: &[u8], on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
         self.lines_before += 1;
         let text = line.strip_suffix(b"\r").unwrap_or(line);
-        match text.first() {
-            None | Some(b'#') => return,
-            Some(b) if b.is_ascii_whitespace() && text.trim_ascii().is_empty() => return,
-            _ => {}
+        if skip(text) {
+            return;
         }
-        let Some(header) = &self.header else {
+        if self.header.is_none() {
             let dialect = Dialect::detect(text);
             let mut rows = ReaderBuilder::new()
                 .has_headers(false)
@@ -188,12 +199,17 @@ impl ChunkedCsv {
             self.core = csv_core::ReaderBuilder::new().delimiter(dialect.delimiter).build();
             self.header = Some(Header { names, line: self.lines_before, dialect });
             return;
-        };
+        }
+        self.tokenize(text, 0, on_rec);
+    }
+
+    /// Tokenizes one line's text (`stage` 0) or text and `\n` (`stage` 1). After the text, a
+    /// `\n` ends the record; a record still open then (in quotes) is ended by the end of input,
+    /// and the tokenizer is reset.
+    fn tokenize(&mut self, text: &[u8], mut stage: u8, on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
+        let Some(header) = &self.header else { return };
         let line_no = self.lines_before;
         let mut input = text;
-        // After the text, a `\n` ends the record; a record still open then (in quotes) is ended
-        // by the end of input, and the tokenizer is reset.
-        let mut stage = 0u8;
         let (mut nout, mut nend) = (0usize, 0usize);
         loop {
             let (res, i, o, e) = self.core.read_record(input, &mut self.out[nout..], &mut self.ends[nend..]);
@@ -213,10 +229,7 @@ impl ChunkedCsv {
                 R::Record => {
                     emit(header, line_no, &self.out[..nout], &self.ends[..nend], on_rec);
                     (nout, nend) = (0, 0);
-                    if input.is_empty() && stage == 0 {
-                        return;
-                    }
-                    if stage > 0 {
+                    if input.is_empty() {
                         if stage == 2 {
                             self.core.reset();
                         }
@@ -240,13 +253,30 @@ impl ChunkedCsv {
     }
 }
 
+/// A blank or comment line.
+fn skip(text: &[u8]) -> bool {
+    match text.first() {
+        None | Some(b'#') => true,
+        Some(b) => b.is_ascii_whitespace() && text.trim_ascii().is_empty(),
+    }
+}
+
+/// `str::trim`, quicker when there is nothing to trim.
+fn trim(s: &str) -> &str {
+    let b = s.as_bytes();
+    match (b.first(), b.last()) {
+        (Some(&f), Some(&l)) if f.is_ascii_graphic() && l.is_ascii_graphic() => s,
+        _ => s.trim(),
+    }
+}
+
 /// Lends one tokenized record as trimmed `&str`s (no allocation up to 32 fields).
 fn emit(header: &Header, line: u64, bytes: &[u8], ends: &[usize], on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
     let text = match std::str::from_utf8(bytes) {
         Ok(t) if ends.iter().all(|&e| t.is_char_boundary(e)) => t,
         _ => return on_rec(header, line, None),
     };
-    let field = |k: usize| text[if k == 0 { 0 } else { ends[k - 1] }..ends[k]].trim();
+    let field = |k: usize| trim(&text[if k == 0 { 0 } else { ends[k - 1] }..ends[k]]);
     if ends.len() <= 32 {
         let mut buf = [""; 32];
         for (k, b) in buf.iter_mut().enumerate().take(ends.len()) {

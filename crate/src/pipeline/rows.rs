@@ -3,7 +3,7 @@
 
 use super::error::PipelineError;
 use super::reader::{Fields, Header, RawRow};
-use super::time::{parse_time, parse_time_ns, Time, TimeKind};
+use super::time::{parse_time, parse_time_cached, Time, TimeKind};
 use nalgebra::Vector3;
 
 /// A rejected row: `PATH:LINE:COLUMN: REASON` on stderr.
@@ -233,11 +233,13 @@ const INCL_ROLES: [&str; 3] = ["time", "pitch", "roll"];
 pub struct InclRows {
     cols: Columns,
     decimal_comma: bool,
+    /// The last ISO date and its days (see `parse_time_cached`).
+    date: std::cell::Cell<Option<([u8; 10], i64)>>,
 }
 
 impl InclRows {
     pub fn new(file: &str, h: &Header) -> Result<Self, PipelineError> {
-        Ok(InclRows { cols: Columns::new(file, h, &INCL_ROLES)?, decimal_comma: h.dialect.decimal_comma })
+        Ok(InclRows { cols: Columns::new(file, h, &INCL_ROLES)?, decimal_comma: h.dialect.decimal_comma, date: Default::default() })
     }
 
     pub fn read(&self, state: &mut FileState, row: &RawRow) -> Option<InclRow> {
@@ -255,7 +257,7 @@ impl InclRows {
             .cols
             .fields(fields, &INCL_ROLES, |role, text, col| {
                 match role {
-                    0 => time = Some((parse_time_ns(text, dc).ok_or_else(|| reject_at(col, format!("unparsable time '{text}'")))?, text)),
+                    0 => time = Some((self.parse_time(text, dc).ok_or_else(|| reject_at(col, format!("unparsable time '{text}'")))?, text)),
                     k => reading[k - 1] = parse_number(text, dc).map_err(|e| reject_at(col, e))?,
                 }
                 Ok(())
@@ -275,6 +277,13 @@ impl InclRows {
                 None
             }
         }
+    }
+
+    fn parse_time(&self, text: &str, dc: bool) -> Option<(i64, TimeKind)> {
+        let mut d = self.date.get();
+        let r = parse_time_cached(text, dc, &mut d);
+        self.date.set(d);
+        r
     }
 
     fn time_column(&self) -> &str {

@@ -19,6 +19,8 @@ use super::segment::{CycleDef, Segmenter};
 use super::solve::{solve_keeping, AxisColumns, CycleResult, Outcome};
 use std::collections::BTreeMap;
 use std::io::Write;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
 use crate::design_axis::DesignAxis;
 use serde::Serialize;
 
@@ -72,11 +74,11 @@ pub struct Output {
 /// `end_total_station`, the rows as the cycles are solved.
 #[derive(Default)]
 pub struct StreamOutputs {
-    pub results: Option<Box<dyn Write>>,
-    pub residuals: Option<Box<dyn Write>>,
+    pub results: Option<Box<dyn Write + Send>>,
+    pub residuals: Option<Box<dyn Write + Send>>,
     /// The JSON export's cycle objects, each with the separator before it; the whole document
     /// is [`RunSummary::write_json`] with these bytes.
-    pub json_cycles: Option<Box<dyn Write>>,
+    pub json_cycles: Option<Box<dyn Write + Send>>,
     /// Keep the compact per-cycle summary of the HTML report ([`RunSummary::report_html`]).
     pub report: bool,
 }
@@ -137,7 +139,7 @@ struct Streamer {
 }
 
 impl Streamer {
-    fn write(w: &mut Option<Box<dyn Write>>, bytes: &[u8], error: &mut Option<std::io::Error>) {
+    fn write(w: &mut Option<Box<dyn Write + Send>>, bytes: &[u8], error: &mut Option<std::io::Error>) {
         if let (Some(w), None) = (w.as_mut(), error.as_ref()) {
             if let Err(e) = w.write_all(bytes) {
                 *error = Some(e);
@@ -222,8 +224,8 @@ enum Stage {
 /// `push_inclinometer`*, `finish` (or, after `stream`, `finish_streaming`).
 #[derive(Debug)]
 pub struct Pipeline {
-    project: Project,
-    axis: Option<DesignAxis>,
+    project: Arc<Project>,
+    axis: Option<Arc<DesignAxis>>,
     ts_name: String,
     incl_name: String,
     stage: Stage,
@@ -240,23 +242,81 @@ pub struct Pipeline {
     next_open: usize,
     /// Open windows with their samples so far.
     open: Vec<(usize, Vec<[f64; 2]>)>,
+    /// Solves and emits the cycles: here, or (natively, when streaming) on a thread of its own.
+    solver: Option<Box<Solver>>,
+    worker: Option<Worker>,
+    threaded: bool,
+    solved: Arc<AtomicUsize>,
+    outside: usize,
+    error: Option<PipelineError>,
+}
+
+/// A closed window: the cycle, its definition and its samples.
+type Job = (usize, CycleDef, Vec<[f64; 2]>);
+
+#[derive(Debug)]
+struct Worker {
+    tx: std::sync::mpsc::SyncSender<Job>,
+    handle: std::thread::JoinHandle<Box<Solver>>,
+}
+
+/// Solves closed windows and emits the results in cycle order.
+#[derive(Debug)]
+struct Solver {
+    project: Arc<Project>,
+    axis: Option<Arc<DesignAxis>>,
     /// Solved cycles not yet emitted (the reorder buffer) and the next cycle to emit.
     pending: BTreeMap<usize, CycleResult>,
     next_emit: usize,
     sink: Sink,
-    solved: usize,
-    outside: usize,
     /// `keep_samples`: (max total, kept so far, exhausted).
     keep: Option<(usize, usize, bool)>,
-    error: Option<PipelineError>,
+    solved: Arc<AtomicUsize>,
+}
+
+impl Solver {
+    fn job(&mut self, (i, def, samples): Job) {
+        let keep = self.keep.is_some_and(|k| !k.2);
+        let mut r = solve_keeping(&self.project, &def, &samples, keep);
+        if let (Some(axis), Outcome::Solved(s)) = (&self.axis, &mut r.outcome) {
+            s.design_axis = Some(AxisColumns::compute(axis, self.project.tolerance_mm(), s));
+        }
+        self.pending.insert(i, r);
+        while let Some(r) = self.pending.remove(&self.next_emit) {
+            self.next_emit += 1;
+            self.emit(r);
+        }
+        self.solved.fetch_add(1, Ordering::Relaxed);
+    }
+
+    fn emit(&mut self, mut r: CycleResult) {
+        if let (Some(k), Outcome::Solved(s)) = (&mut self.keep, &mut r.outcome) {
+            if let Some(rb) = &mut s.robust {
+                let n = rb.samples_deg.as_ref().map_or(0, Vec::len);
+                if !k.2 && rb.samples_deg.is_some() && k.1 + n <= k.0 {
+                    k.1 += n;
+                } else {
+                    k.2 = true;
+                    rb.samples_deg = None;
+                    rb.weights = None;
+                }
+            }
+        }
+        match &mut self.sink {
+            Sink::Collect(v) => v.push(r),
+            Sink::Stream(s) => s.cycle(r),
+        }
+    }
 }
 
 impl Pipeline {
     /// `ts_name`/`incl_name` are the paths printed in messages.
     pub fn new(project: Project, ts_name: &str, incl_name: &str) -> Pipeline {
         let segmenter = Some(Segmenter::new(project.max_gap_ns, project.margin_ns));
+        let project = Arc::new(project);
+        let solved = Arc::new(AtomicUsize::new(0));
         Pipeline {
-            project,
+            project: project.clone(),
             axis: None,
             ts_name: ts_name.to_string(),
             incl_name: incl_name.to_string(),
@@ -272,12 +332,19 @@ impl Pipeline {
             by_start: Vec::new(),
             next_open: 0,
             open: Vec::new(),
-            pending: BTreeMap::new(),
-            next_emit: 0,
-            sink: Sink::Collect(Vec::new()),
-            solved: 0,
+            solver: Some(Box::new(Solver {
+                project: project.clone(),
+                axis: None,
+                pending: BTreeMap::new(),
+                next_emit: 0,
+                sink: Sink::Collect(Vec::new()),
+                keep: None,
+                solved: solved.clone(),
+            })),
+            worker: None,
+            threaded: false,
+            solved,
             outside: 0,
-            keep: None,
             error: None,
         }
     }
@@ -293,7 +360,11 @@ impl Pipeline {
         if self.stage != Stage::TotalStation {
             return Err(PipelineError::Order("set_design_axis after end_total_station"));
         }
-        self.axis = Some(axis);
+        let axis = Arc::new(axis);
+        self.axis = Some(axis.clone());
+        if let Some(s) = &mut self.solver {
+            s.axis = Some(axis);
+        }
         Ok(())
     }
 
@@ -305,7 +376,10 @@ impl Pipeline {
             return Err(PipelineError::Order("stream after end_total_station"));
         }
         let report = outputs.report.then(Vec::new);
-        self.sink = Sink::Stream(Box::new(Streamer {
+        let Some(solver) = &mut self.solver else { return Err(PipelineError::Order("stream after the solving started")) };
+        // Natively the cycles are then solved and written on a thread of their own.
+        self.threaded = cfg!(not(target_arch = "wasm32"));
+        solver.sink = Sink::Stream(Box::new(Streamer {
             out: outputs,
             ncols: 0,
             json_first: true,
@@ -327,7 +401,10 @@ impl Pipeline {
         if self.incl.read > 0 {
             return Err(PipelineError::Order("keep_samples after inclinometer rows"));
         }
-        self.keep = Some((max_total, 0, false));
+        match &mut self.solver {
+            Some(s) => s.keep = Some((max_total, 0, false)),
+            None => return Err(PipelineError::Order("keep_samples after the solving started")),
+        }
         Ok(())
     }
 
@@ -337,7 +414,13 @@ impl Pipeline {
     }
 
     pub fn cycles_solved(&self) -> usize {
-        self.solved
+        self.solved.load(Ordering::Relaxed)
+    }
+
+    /// Natively, whether a streaming run solves and writes the cycles on a thread of its own
+    /// (the default after `stream`); call before the inclinometer log.
+    pub fn solve_on_thread(&mut self, on: bool) {
+        self.threaded = on && cfg!(not(target_arch = "wasm32"));
     }
 
     /// Total-station bytes.
@@ -404,7 +487,7 @@ impl Pipeline {
         self.by_start.sort_by_key(|&i| self.cycles[i].lo_ns);
         let axis: &[&str] = if self.axis.is_some() { &export::DESIGN_AXIS_COLUMNS } else { &[] };
         let columns: Vec<&str> = export::RESULTS_COLUMNS.iter().chain(axis).copied().collect();
-        if let Sink::Stream(s) = &mut self.sink {
+        if let Some(Solver { sink: Sink::Stream(s), .. }) = self.solver.as_deref_mut() {
             s.begin(&columns);
         }
         self.stage = Stage::Inclinometer;
@@ -430,7 +513,7 @@ impl Pipeline {
         if let Some(e) = self.error.take() {
             return Err(e);
         }
-        if let Sink::Stream(s) = &mut self.sink {
+        if let Some(Solver { sink: Sink::Stream(s), .. }) = self.solver.as_deref_mut() {
             if let Some(e) = s.error.take() {
                 return Err(PipelineError::Write(e.to_string()));
             }
@@ -468,41 +551,33 @@ impl Pipeline {
         self.sample(s.ns, s.reading);
     }
 
-    fn close(&mut self, i: usize, samples: &[[f64; 2]]) {
-        let keep = self.keep.is_some_and(|k| !k.2);
-        let mut r = solve_keeping(&self.project, &self.cycles[i], samples, keep);
-        if let (Some(axis), Outcome::Solved(s)) = (&self.axis, &mut r.outcome) {
-            s.design_axis = Some(AxisColumns::compute(axis, self.project.tolerance_mm(), s));
-        }
-        // The cycle's rows are no longer needed.
-        let def = &mut self.cycles[i];
-        def.rows = Vec::new();
-        def.id = String::new();
-        def.time.text = String::new();
-        self.solved += 1;
-        self.pending.insert(i, r);
-        while let Some(r) = self.pending.remove(&self.next_emit) {
-            self.next_emit += 1;
-            self.emit(r);
-        }
-    }
-
-    fn emit(&mut self, mut r: CycleResult) {
-        if let (Some(k), Outcome::Solved(s)) = (&mut self.keep, &mut r.outcome) {
-            if let Some(rb) = &mut s.robust {
-                let n = rb.samples_deg.as_ref().map_or(0, Vec::len);
-                if !k.2 && rb.samples_deg.is_some() && k.1 + n <= k.0 {
-                    k.1 += n;
-                } else {
-                    k.2 = true;
-                    rb.samples_deg = None;
-                    rb.weights = None;
-                }
+    fn close(&mut self, i: usize, samples: Vec<[f64; 2]>) {
+        // The cycle's definition goes to the solver; only its window stays.
+        let c = &mut self.cycles[i];
+        let empty = CycleDef { id: String::new(), rows: Vec::new(), lo_ns: c.lo_ns, hi_ns: c.hi_ns, time: super::time::Time { text: String::new(), ..c.time } };
+        let def = std::mem::replace(c, empty);
+        let job = (i, def, samples);
+        if let Some(w) = &self.worker {
+            if let Err(e) = w.tx.send(job) {
+                // The thread is gone (it panicked): `end` reports it.
+                drop(e);
             }
+            return;
         }
-        match &mut self.sink {
-            Sink::Collect(v) => v.push(r),
-            Sink::Stream(s) => s.cycle(r),
+        let Some(mut solver) = self.solver.take() else { return };
+        if self.threaded {
+            let (tx, rx) = std::sync::mpsc::sync_channel::<Job>(64);
+            let handle = std::thread::spawn(move || {
+                solver.job(job);
+                while let Ok(job) = rx.recv() {
+                    solver.job(job);
+                }
+                solver
+            });
+            self.worker = Some(Worker { tx, handle });
+        } else {
+            solver.job(job);
+            self.solver = Some(solver);
         }
     }
 
@@ -511,7 +586,7 @@ impl Pipeline {
         while k < self.open.len() {
             if self.cycles[self.open[k].0].hi_ns < t {
                 let (i, s) = self.open.swap_remove(k);
-                self.close(i, &s);
+                self.close(i, s);
             } else {
                 k += 1;
             }
@@ -522,7 +597,7 @@ impl Pipeline {
             }
             self.next_open += 1;
             if self.cycles[i].hi_ns < t {
-                self.close(i, &[]);
+                self.close(i, Vec::new());
             } else {
                 self.open.push((i, Vec::new()));
             }
@@ -555,14 +630,24 @@ impl Pipeline {
             }
         }
         for (i, s) in std::mem::take(&mut self.open) {
-            self.close(i, &s);
+            self.close(i, s);
         }
         while let Some(&i) = self.by_start.get(self.next_open) {
             self.next_open += 1;
-            self.close(i, &[]);
+            self.close(i, Vec::new());
+        }
+        if let Some(w) = self.worker.take() {
+            drop(w.tx);
+            let solver = w.handle.join().map_err(|_| PipelineError::Write("the solver thread panicked".into()))?;
+            self.solver = Some(solver);
         }
         self.take_error()
     }
+
+    fn take_sink(&mut self) -> Sink {
+        self.solver.as_mut().map_or(Sink::Collect(Vec::new()), |s| std::mem::replace(&mut s.sink, Sink::Collect(Vec::new())))
+    }
+
 
     fn summaries(&mut self) -> (FileSummary, FileSummary) {
         let summary = |path: &str, st: FileState, outside: Option<usize>| FileSummary {
@@ -580,22 +665,18 @@ impl Pipeline {
     /// Ends the inclinometer log, solves the remaining cycles and returns the output (not
     /// after `stream`: use `finish_streaming`).
     pub fn finish(mut self) -> Result<Output, PipelineError> {
-        if matches!(self.sink, Sink::Stream(_)) {
+        if matches!(self.solver.as_deref(), Some(Solver { sink: Sink::Stream(_), .. })) {
             return Err(PipelineError::Order("finish on a streaming run (use finish_streaming)"));
         }
         self.end()?;
         let (total_station, inclinometer) = self.summaries();
-        let cycles = match std::mem::replace(&mut self.sink, Sink::Collect(Vec::new())) {
+        let cycles = match self.take_sink() {
             Sink::Collect(v) => v,
             Sink::Stream(_) => Vec::new(),
         };
-        Ok(Output {
-            total_station,
-            inclinometer,
-            design_axis: self.axis.as_ref().map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm())),
-            cycles,
-            project: self.project,
-        })
+        let design_axis = self.axis.as_ref().map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm()));
+        self.solver = None;
+        Ok(Output { total_station, inclinometer, design_axis, cycles, project: Arc::try_unwrap(self.project).unwrap_or_else(|p| (*p).clone()) })
     }
 
     /// Ends a streaming run: solves and writes the remaining cycles, flushes the writers and
@@ -604,12 +685,13 @@ impl Pipeline {
         self.end()?;
         let (total_station, inclinometer) = self.summaries();
         let design_axis = self.axis.as_ref().map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm()));
-        let Sink::Stream(mut s) = std::mem::replace(&mut self.sink, Sink::Collect(Vec::new())) else {
+        let Sink::Stream(mut s) = self.take_sink() else {
             return Err(PipelineError::Order("finish_streaming without stream"));
         };
         s.flush().map_err(|e| PipelineError::Write(e.to_string()))?;
+        self.solver = None;
         Ok(RunSummary {
-            project: self.project,
+            project: Arc::try_unwrap(self.project).unwrap_or_else(|p| (*p).clone()),
             total_station,
             inclinometer,
             design_axis,

@@ -28,6 +28,27 @@ pub struct Time {
 
 /// The instant and kind of a trimmed time field, without allocating (see [`parse_time`]).
 pub fn parse_time_ns(s: &str, decimal_comma: bool) -> Option<(i64, TimeKind)> {
+    parse_time_cached(s, decimal_comma, &mut None)
+}
+
+/// [`parse_time_ns`] with the day of the last ISO date remembered (`cache`: the date bytes
+/// and their days since the epoch), which a log repeats on row after row.
+pub fn parse_time_cached(s: &str, decimal_comma: bool, cache: &mut Option<([u8; 10], i64)>) -> Option<(i64, TimeKind)> {
+    let b = s.as_bytes();
+    // An ISO time has `-` at index 4, which no decimal number has: try it first.
+    if b.len() >= 19 && b[4] == b'-' {
+        let days = match cache {
+            Some((d, days)) if b[..10] == d[..] => Some(*days),
+            _ => None,
+        };
+        let r = parse_iso_with(s, days);
+        if let (Some((_, days)), None) = (r, days) {
+            let mut d = [0u8; 10];
+            d.copy_from_slice(&b[..10]);
+            *cache = Some((d, days));
+        }
+        return r.map(|(ns, _)| (ns, TimeKind::Iso));
+    }
     if let Some(ns) = parse_decimal_ns(s, decimal_comma) {
         return Some((ns, TimeKind::Numeric));
     }
@@ -130,14 +151,29 @@ fn days_in_month(y: i64, m: i64) -> i64 {
 
 /// `YYYY-MM-DD[T| ]HH:MM:SS[.fraction][Z|±HH:MM|±HHMM|±HH]`; zone-less is UTC.
 fn parse_iso(s: &str) -> Option<i64> {
+    parse_iso_with(s, None).map(|r| r.0)
+}
+
+/// [`parse_iso`] and the days of its date; `days`: those of the date (its first 10 bytes),
+/// already known valid.
+fn parse_iso_with(s: &str, days: Option<i64>) -> Option<(i64, i64)> {
     let b = s.as_bytes();
-    let year = digits(b, 4)?;
     if b.len() < 19 || b[4] != b'-' || b[7] != b'-' || !matches!(b[10], b'T' | b't' | b' ') || b[13] != b':' || b[16] != b':' {
         return None;
     }
-    let (month, day) = (digits(&b[5..], 2)?, digits(&b[8..], 2)?);
+    let days = match days {
+        Some(d) => d,
+        None => {
+            let year = digits(b, 4)?;
+            let (month, day) = (digits(&b[5..], 2)?, digits(&b[8..], 2)?);
+            if !(1..=12).contains(&month) || day < 1 || day > days_in_month(year, month) {
+                return None;
+            }
+            days_from_civil(year, month, day)
+        }
+    };
     let (hour, minute, second) = (digits(&b[11..], 2)?, digits(&b[14..], 2)?, digits(&b[17..], 2)?);
-    if !(1..=12).contains(&month) || day < 1 || day > days_in_month(year, month) || hour > 23 || minute > 59 || second > 59 {
+    if hour > 23 || minute > 59 || second > 59 {
         return None;
     }
     let mut i = 19;
@@ -173,8 +209,8 @@ fn parse_iso(s: &str) -> Option<i64> {
         }
         _ => return None,
     };
-    let secs = days_from_civil(year, month, day) * 86_400 + hour * 3600 + minute * 60 + second - offset_s;
-    secs.checked_mul(1_000_000_000)?.checked_add(frac_ns)
+    let secs = days * 86_400 + hour * 3600 + minute * 60 + second - offset_s;
+    Some((secs.checked_mul(1_000_000_000)?.checked_add(frac_ns)?, days))
 }
 
 #[cfg(test)]
