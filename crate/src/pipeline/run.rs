@@ -246,6 +246,7 @@ pub struct Pipeline {
     solver: Option<Box<Solver>>,
     worker: Option<Worker>,
     threaded: bool,
+    streaming: bool,
     solved: Arc<AtomicUsize>,
     outside: usize,
     error: Option<PipelineError>,
@@ -343,6 +344,7 @@ impl Pipeline {
             })),
             worker: None,
             threaded: false,
+            streaming: false,
             solved,
             outside: 0,
             error: None,
@@ -379,6 +381,7 @@ impl Pipeline {
         let Some(solver) = &mut self.solver else { return Err(PipelineError::Order("stream after the solving started")) };
         // Natively the cycles are then solved and written on a thread of their own.
         self.threaded = cfg!(not(target_arch = "wasm32"));
+        self.streaming = true;
         solver.sink = Sink::Stream(Box::new(Streamer {
             out: outputs,
             ncols: 0,
@@ -665,7 +668,7 @@ impl Pipeline {
     /// Ends the inclinometer log, solves the remaining cycles and returns the output (not
     /// after `stream`: use `finish_streaming`).
     pub fn finish(mut self) -> Result<Output, PipelineError> {
-        if matches!(self.solver.as_deref(), Some(Solver { sink: Sink::Stream(_), .. })) {
+        if self.streaming {
             return Err(PipelineError::Order("finish on a streaming run (use finish_streaming)"));
         }
         self.end()?;
@@ -682,6 +685,9 @@ impl Pipeline {
     /// Ends a streaming run: solves and writes the remaining cycles, flushes the writers and
     /// returns the summary.
     pub fn finish_streaming(mut self) -> Result<RunSummary, PipelineError> {
+        if !self.streaming {
+            return Err(PipelineError::Order("finish_streaming without stream"));
+        }
         self.end()?;
         let (total_station, inclinometer) = self.summaries();
         let design_axis = self.axis.as_ref().map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm()));

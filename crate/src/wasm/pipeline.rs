@@ -1,16 +1,51 @@
 //! `new Pipeline(projectJson, tsName, inclName)`: the chunked log pipeline for JS. Optionally
-//! `setDesignAxis(...)`, push the total-station log, end it, push the inclinometer log,
-//! `finish()`, then read the outputs.
+//! `setDesignAxis(...)`, `setOutputs(...)`, push the total-station log, end it, optionally
+//! `keepSamples(n)`, push the inclinometer log, `finish()`, then read the outputs.
+//!
+//! The run streams: each cycle's results and residual rows (and JSON cycle object) are written
+//! as it is solved, into buffers in wasm memory. `takeResultsCsv()` / `takeResidualsCsv()`
+//! return what has accumulated since the last take (header first) and empty the buffer, at any
+//! time, so a long log needs no more memory than the JS side keeps. `resultsCsv()`,
+//! `residualsCsv()` (what was not taken), `json()`, `stderrText()` and `reportHtml()` are read
+//! after `finish()`.
 //! Every method throws an `Error` with the message on failure.
 
 use crate::design_axis::DesignAxis;
-use crate::pipeline::{Output, Pipeline as Core};
+use crate::pipeline::{Pipeline as Core, RunSummary, StreamOutputs};
+use std::sync::{Arc, Mutex};
 use wasm_bindgen::prelude::*;
 
 enum State {
     Running(Box<Core>),
-    Done(Box<Output>),
+    Done(Box<RunSummary>),
     Failed,
+}
+
+/// An output buffer shared by the core's writer and the JS methods.
+#[derive(Clone, Default)]
+struct Buf(Arc<Mutex<Vec<u8>>>);
+
+impl std::io::Write for Buf {
+    fn write(&mut self, b: &[u8]) -> std::io::Result<usize> {
+        self.0.lock().map_err(|_| std::io::Error::other("poisoned"))?.extend_from_slice(b);
+        Ok(b.len())
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+impl Buf {
+    fn take(&self) -> String {
+        let v = self.0.lock().map(|mut v| std::mem::take(&mut *v)).unwrap_or_default();
+        String::from_utf8(v).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
+    }
+    fn text(&self) -> String {
+        self.0.lock().map(|v| String::from_utf8_lossy(&v).into_owned()).unwrap_or_default()
+    }
+    fn bytes(&self) -> Vec<u8> {
+        self.0.lock().map(|v| v.clone()).unwrap_or_default()
+    }
 }
 
 /// The chunked pipeline (formats.md), as in `shieldpose solve`.
@@ -18,6 +53,10 @@ enum State {
 pub struct Pipeline {
     state: State,
     solved: usize,
+    results: Buf,
+    residuals: Buf,
+    json: Option<Buf>,
+    report: bool,
 }
 
 fn err(e: impl std::fmt::Display) -> JsError {
@@ -30,7 +69,9 @@ impl Pipeline {
     #[wasm_bindgen(constructor)]
     pub fn new(project_json: &str, ts_name: &str, incl_name: &str) -> Result<Pipeline, JsError> {
         let core = Core::from_project_json(project_json, ts_name, incl_name).map_err(err)?;
-        Ok(Pipeline { state: State::Running(Box::new(core)), solved: 0 })
+        let mut p = Pipeline { state: State::Running(Box::new(core)), solved: 0, results: Buf::default(), residuals: Buf::default(), json: None, report: false };
+        p.set_outputs(true, true)?;
+        Ok(p)
     }
 
     fn running(&mut self) -> Result<&mut Core, JsError> {
@@ -40,11 +81,38 @@ impl Pipeline {
         }
     }
 
-    fn output(&self) -> Result<&Output, JsError> {
+    fn output(&self) -> Result<&RunSummary, JsError> {
         match &self.state {
             State::Done(o) => Ok(o),
             _ => Err(JsError::new("pipeline not finished: call finish() first")),
         }
+    }
+
+    /// Whether the run keeps the JSON export's cycles (`json()`) and the report's per-cycle
+    /// summary (`reportHtml()`); both on by default. Turn them off for a long log whose results
+    /// are drained with `takeResultsCsv()`. Call before `endTotalStation`.
+    #[wasm_bindgen(js_name = setOutputs)]
+    pub fn set_outputs(&mut self, json: bool, report: bool) -> Result<(), JsError> {
+        let (results, residuals) = (self.results.clone(), self.residuals.clone());
+        let json_buf = json.then(Buf::default);
+        let outputs = StreamOutputs {
+            results: Some(Box::new(results)),
+            residuals: Some(Box::new(residuals)),
+            json_cycles: json_buf.clone().map(|b| Box::new(b) as Box<dyn std::io::Write + Send>),
+            report,
+        };
+        self.running()?.stream(outputs).map_err(err)?;
+        (self.json, self.report) = (json_buf, report);
+        Ok(())
+    }
+
+    /// The JSON export then carries per cycle `solved.robust.samples_deg` (`[[pitch, roll],
+    /// ...]`, degrees) and `solved.robust.weights` (the final robust weights) until `maxTotal`
+    /// samples in all have been kept; later cycles omit both keys. Off by default. Call before
+    /// the inclinometer log.
+    #[wasm_bindgen(js_name = keepSamples)]
+    pub fn keep_samples(&mut self, max_total: usize) -> Result<(), JsError> {
+        self.running()?.keep_samples(max_total).map_err(err)
     }
 
     /// The design axis (LandXML 1.2 or a `chainage,x,y,z` table; `fileName` is used in messages,
@@ -70,7 +138,8 @@ impl Pipeline {
         self.running()?.end_total_station().map_err(err)
     }
 
-    /// A chunk of the inclinometer log; cycles whose window closed are solved now.
+    /// A chunk of the inclinometer log; cycles whose window closed are solved (and their rows
+    /// written to the output buffers) now.
     #[wasm_bindgen(js_name = pushInclinometer)]
     pub fn push_inclinometer(&mut self, chunk: &[u8]) -> Result<(), JsError> {
         let c = self.running()?;
@@ -83,8 +152,8 @@ impl Pipeline {
     pub fn finish(&mut self) -> Result<(), JsError> {
         match std::mem::replace(&mut self.state, State::Failed) {
             State::Running(c) => {
-                let out = c.finish().map_err(err)?;
-                self.solved = out.cycles.len();
+                let out = c.finish_streaming().map_err(err)?;
+                self.solved = out.cycles;
                 self.state = State::Done(Box::new(out));
                 Ok(())
             }
@@ -106,19 +175,36 @@ impl Pipeline {
     pub fn cycle_count(&self) -> usize {
         match &self.state {
             State::Running(c) => c.cycle_count(),
-            State::Done(o) => o.cycles.len(),
+            State::Done(o) => o.cycles,
             State::Failed => 0,
         }
     }
 
-    #[wasm_bindgen(js_name = resultsCsv)]
-    pub fn results_csv(&self) -> Result<String, JsError> {
-        Ok(self.output()?.results_csv())
+    /// The results CSV written since the last take (the header comes with the first), and
+    /// empties the buffer. Works while running and after `finish()`.
+    #[wasm_bindgen(js_name = takeResultsCsv)]
+    pub fn take_results_csv(&self) -> String {
+        self.results.take()
     }
 
+    /// The residuals CSV written since the last take, and empties the buffer.
+    #[wasm_bindgen(js_name = takeResidualsCsv)]
+    pub fn take_residuals_csv(&self) -> String {
+        self.residuals.take()
+    }
+
+    /// After `finish()`: the results CSV not yet taken (the whole file without takes).
+    #[wasm_bindgen(js_name = resultsCsv)]
+    pub fn results_csv(&self) -> Result<String, JsError> {
+        self.output()?;
+        Ok(self.results.text())
+    }
+
+    /// After `finish()`: the residuals CSV not yet taken (the whole file without takes).
     #[wasm_bindgen(js_name = residualsCsv)]
     pub fn residuals_csv(&self) -> Result<String, JsError> {
-        Ok(self.output()?.residuals_csv())
+        self.output()?;
+        Ok(self.residuals.text())
     }
 
     #[wasm_bindgen(js_name = stderrText)]
@@ -126,13 +212,18 @@ impl Pipeline {
         Ok(self.output()?.stderr_text())
     }
 
+    /// The JSON export (throws when `setOutputs` turned it off).
     pub fn json(&self) -> Result<String, JsError> {
-        Ok(self.output()?.json())
+        let out = self.output()?;
+        let cycles = self.json.as_ref().ok_or_else(|| JsError::new("the JSON export was turned off (setOutputs)"))?.bytes();
+        let mut doc = Vec::new();
+        out.write_json(&mut cycles.as_slice(), &mut doc).map_err(err)?;
+        String::from_utf8(doc).map_err(err)
     }
 
-    /// A minimal HTML report (summary and results table).
+    /// The HTML report (throws when `setOutputs` turned it off).
     #[wasm_bindgen(js_name = reportHtml)]
     pub fn report_html(&self) -> Result<String, JsError> {
-        Ok(self.output()?.report_html())
+        self.output()?.report_html().ok_or_else(|| JsError::new("the report was turned off (setOutputs)"))
     }
 }
