@@ -58,11 +58,12 @@ test-wasm: setup-rust wasm-node
 	$(CARGO) test -p shieldpose --target $(WASM_TARGET) --no-default-features --test wasm --test drives_wasm
 	$(CARGO) build --release -p shieldpose --bin shieldpose
 	node --test tests/wasm_native.test.mjs
+	node --test tests/wasm_native_pipeline.test.mjs
 
 test: setup-rust test-rust test-wasm $(if $(wildcard web/web.mk),setup-browser web-test)
 
 ## A simulated 30-day drive through `shieldpose solve`: MB/s, peak RSS, csv-parse baseline.
-bench-month:
+bench-month: wasm-node
 	tests/bench_month.sh
 
 bench: wasm-node

@@ -6,7 +6,9 @@
 # 2. `shieldpose solve` runs end to end under /usr/bin/time -v: wall time, MB/s of input
 #    (ts.csv + incl.csv), peak RSS.
 # 3. `examples/parse_baseline.rs` only parses the same two files with the csv crate.
-# Targets: >= 150 MB/s, peak RSS <= 150 MB, >= half the csv-parse speed. Misses are printed;
+# 4. `tests/bench_wasm_pipeline.mjs`: the wasm Pipeline under Node on a tenth of the drive
+#    (WASM_CYCLES, default CYCLES/10), MB/s and peak RSS of node (needs `make wasm-node`).
+# Targets: >= 150 MB/s, peak RSS <= 150 MB, >= half the csv-parse speed, wasm >= 75 MB/s. Misses are printed;
 # STRICT=1 makes them a non-zero exit. CYCLES=N picks another drive size. On a shared machine
 # the wall time depends on the load: the CPU time (user + sys) is printed too.
 set -euo pipefail
@@ -49,12 +51,28 @@ BASELINE=$("$BASE" ts.csv incl.csv)
 echo "$BASELINE" | sed 's/^/  baseline /'
 BASE_MBS=$(echo "$BASELINE" | awk '/^total:/ {print $(NF-1)}')
 
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 awk -v b="$BYTES" -v w="$WALL" -v cpu="$CPU" -v r="$RSS_KB" -v base="$BASE_MBS" -v strict="${STRICT:-0}" 'BEGIN {
   mbs = b / 1e6 / w; rss = r / 1024; ratio = mbs / base; miss = 0
   printf "input %.1f MB, solve %.2f s wall (%.2f s CPU): %.1f MB/s (%.1f MB/s per CPU second), peak RSS %.1f MB; csv-parse baseline %.1f MB/s (ratio %.2f)\n", b/1e6, w, cpu, mbs, b/1e6/cpu, rss, base, ratio
   if (mbs < 150)   { print "MISS: throughput below 150 MB/s"; miss = 1 }
   if (rss > 150)   { print "MISS: peak RSS above 150 MB"; miss = 1 }
   if (ratio < 0.5) { print "MISS: below half the csv-parse speed"; miss = 1 }
-  if (!miss) print "all targets met"
+  if (!miss) print "all native targets met"
   exit (miss && strict == 1) ? 1 : 0
 }'
+
+WASM_CYCLES=${WASM_CYCLES:-$((CYCLES / 10))}
+WDIR=$TARGET/bench-month/c$WASM_CYCLES
+if [ -f "$ROOT/target/wasm-node/shieldpose.js" ] && command -v node >/dev/null; then
+  mkdir -p "$WDIR"
+  if [ ! -f "$WDIR/.complete" ]; then
+    "$BIN" simulate --out "$WDIR" --cycles "$WASM_CYCLES" --seed 1 --blunders 10 --bad-rows 6 --dropouts 0.01 2>/dev/null
+    touch "$WDIR/.complete"
+  fi
+  cat "$WDIR/ts.csv" "$WDIR/incl.csv" > /dev/null
+  node "$ROOT/tests/bench_wasm_pipeline.mjs" "$WDIR"
+  echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+else
+  echo "wasm pipeline benchmark skipped: run make wasm-node first"
+fi

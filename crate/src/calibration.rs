@@ -4,6 +4,8 @@
 //! `E = [ex ey ez] = Rz(gamma0) Ry(-beta)` with `beta = asin(ex_z)`. A prism's shield coordinates
 //! are `p = Eᵀ (P - T)`; the head is `(L, 0, 0)`.
 
+#[allow(unused_imports)]
+use crate::fm::Libm;
 use crate::error::CoreError;
 use nalgebra::{Matrix3, Vector3};
 
@@ -55,7 +57,7 @@ impl ShieldFrame {
             return Err(CoreError::ZeroLengthShield);
         }
         let ex = d / length;
-        let hn = ex.x.hypot(ex.y);
+        let hn = ex.x.l_hypot(ex.y);
         if hn < 1e-9 {
             return Err(CoreError::VerticalShield);
         }
@@ -63,8 +65,8 @@ impl ShieldFrame {
         let ey = Vector3::new(-h.y, h.x, 0.0);
         let ez = ex.cross(&ey);
         let e = Matrix3::from_columns(&[ex, ey, ez]);
-        let beta = ex.z.clamp(-1.0, 1.0).asin();
-        let gamma0 = h.y.atan2(h.x);
+        let beta = ex.z.clamp(-1.0, 1.0).l_asin();
+        let gamma0 = h.y.l_atan2(h.x);
         for (i, a) in survey.prisms.iter().enumerate() {
             for b in &survey.prisms[..i] {
                 if a.name == b.name {

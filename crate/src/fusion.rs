@@ -9,6 +9,8 @@
 //! All arithmetic runs in a local origin (the first observed prism), so project coordinates of
 //! any size (5e5 / 3e6 m) lose no precision. Each iteration works on fixed-size matrices only.
 
+#[allow(unused_imports)]
+use crate::fm::Libm;
 use crate::calibration::ShieldFrame;
 use crate::error::CoreError;
 use crate::inclinometer::{eq7, Mounting};
@@ -54,14 +56,14 @@ impl Rotation {
         if !(s.abs() < 1.0) {
             return Err(CoreError::NotConverged(0));
         }
-        let alpha = s.asin();
+        let alpha = s.l_asin();
         let (zg, zt) = (rz(gamma), rz(m.theta));
         let (yb, xa) = (ry(-beta), rx(alpha));
         let tail = xa * m.rc;
         Ok(Rotation {
             r: zg * zt * yb * tail,
             d_beta: -(zg * zt * dry(-beta) * tail),
-            d_s: zg * zt * yb * drx(alpha) * m.rc / alpha.cos(),
+            d_s: zg * zt * yb * drx(alpha) * m.rc / alpha.l_cos(),
             d_gamma: drz(gamma) * zt * yb * tail,
         })
     }
@@ -288,7 +290,7 @@ fn statistics(
     let mut jth = SMatrix::<f64, 6, 6>::zeros();
     jth.fixed_view_mut::<3, 3>(0, 2).copy_from(&Matrix3::identity());
     jth.fixed_view_mut::<3, 6>(3, 0).copy_from(&rot.jacobian(&head_shield));
-    let alpha = x.0[1].asin();
+    let alpha = x.0[1].l_asin();
     let gamma = normalize_angle(x.0[5]);
     Ok(Fusion {
         beta_ts: x.0[0],
@@ -362,7 +364,7 @@ fn collinear(p: &[Vector3<f64>]) -> bool {
 fn start(m: &Mounting, shield_xyz: &[Vector3<f64>], local: &[Vector3<f64>], prior: Option<&Prior>) -> Result<Params, CoreError> {
     let (beta, s) = match prior {
         Some(p) => (p.beta_ts, p.sin_alpha_ts),
-        None => (m.beta_t, m.alpha_t.sin()),
+        None => (m.beta_t, m.alpha_t.l_sin()),
     };
     let tilt = Rotation::at(m, beta, s, 0.0)?.r;
     let k = shield_xyz.len() as f64;
@@ -375,10 +377,10 @@ fn start(m: &Mounting, shield_xyz: &[Vector3<f64>], local: &[Vector3<f64>], prio
         sin += a.x * b.y - a.y * b.x;
         cos += a.x * b.x + a.y * b.y;
     }
-    if sin.hypot(cos) < 1e-12 {
+    if sin.l_hypot(cos) < 1e-12 {
         return Err(CoreError::CollinearPrisms("the prisms are on one vertical line: no heading".into()));
     }
-    let gamma = sin.atan2(cos);
+    let gamma = sin.l_atan2(cos);
     let t = oc - rz(gamma) * qc;
     Ok(Params(Vector6::new(beta, s, t.x, t.y, t.z, gamma)))
 }

@@ -6,6 +6,8 @@
 //! Ry(-beta)` (eq. 4, with theta the right way round per eqs. 4/5), and in construction the shield
 //! -> level rotation is `Rv = Rz(theta) Ry(-beta_ts) Rx(alpha_ts) Rc` (eq. 5).
 
+#[allow(unused_imports)]
+use crate::fm::Libm;
 use crate::error::CoreError;
 use crate::rotation::{rx, ry, rz};
 use nalgebra::{Matrix2, Matrix3};
@@ -44,7 +46,7 @@ pub fn readings_to_tilt(omega_p: f64, omega_s: f64) -> Result<(f64, f64), CoreEr
     if !omega_p.is_finite() || !omega_s.is_finite() {
         return Err(CoreError::NonFinite("inclinometer readings".into()));
     }
-    let s = omega_s.sin() / omega_p.cos();
+    let s = omega_s.l_sin() / omega_p.l_cos();
     if !(s.abs() < 1.0) {
         return Err(CoreError::InvalidInput(format!(
             "inclinometer readings ({:.4}°, {:.4}°) are not a possible tilt",
@@ -57,8 +59,8 @@ pub fn readings_to_tilt(omega_p: f64, omega_s: f64) -> Result<(f64, f64), CoreEr
 
 /// Jacobian `A0 = d(beta_ts, sin alpha_ts) / d(omega_ps, omega_ss)` (eq. 14, corrected sign).
 pub fn a0(omega_ps: f64, omega_ss: f64) -> Matrix2<f64> {
-    let (sp, cp) = omega_ps.sin_cos();
-    let (ss, cs) = omega_ss.sin_cos();
+    let (sp, cp) = omega_ps.l_sin_cos();
+    let (ss, cs) = omega_ss.l_sin_cos();
     Matrix2::new(1.0, 0.0, ss * sp / (cp * cp), cs / cp)
 }
 
@@ -83,7 +85,7 @@ impl Mounting {
             return Err(CoreError::NonFinite("inclinometer calibration".into()));
         }
         let (beta_t, sin_alpha_t) = readings_to_tilt(omega_p, omega_s)?;
-        let alpha_t = sin_alpha_t.asin();
+        let alpha_t = sin_alpha_t.l_asin();
         Ok(match model {
             Model::Rigorous => Mounting {
                 rc: rx(-alpha_t) * ry(beta_t) * rz(-theta) * ry(-beta),
@@ -105,22 +107,22 @@ impl Mounting {
     /// `R_true Rcᵀ`.
     pub fn forward_readings(&self, r_true: &Matrix3<f64>) -> (f64, f64) {
         let m = r_true * self.rc.transpose();
-        (m[(2, 0)].clamp(-1.0, 1.0).asin(), m[(2, 1)].clamp(-1.0, 1.0).asin())
+        (m[(2, 0)].clamp(-1.0, 1.0).l_asin(), m[(2, 1)].clamp(-1.0, 1.0).l_asin())
     }
 }
 
 /// Pitch and the paper's approximate roll from `Rv` (eq. 7):
 /// `pitch = asin Rv[2][0]`, `roll_eq7 = sign(Rv[2][1]) acos(Rv[1][1])`.
 pub fn eq7(rv: &Matrix3<f64>) -> (f64, f64) {
-    let pitch = rv[(2, 0)].clamp(-1.0, 1.0).asin();
-    let roll = rv[(1, 1)].clamp(-1.0, 1.0).acos();
+    let pitch = rv[(2, 0)].clamp(-1.0, 1.0).l_asin();
+    let roll = rv[(1, 1)].clamp(-1.0, 1.0).l_acos();
     (pitch, if rv[(2, 1)] < 0.0 { -roll } else { roll })
 }
 
 /// The exact roll of `Rv`: `asin(Rv[2][1] / cos(pitch))`.
 pub fn roll_exact(rv: &Matrix3<f64>) -> f64 {
-    let pitch = rv[(2, 0)].clamp(-1.0, 1.0).asin();
-    (rv[(2, 1)] / pitch.cos()).clamp(-1.0, 1.0).asin()
+    let pitch = rv[(2, 0)].clamp(-1.0, 1.0).l_asin();
+    (rv[(2, 1)] / pitch.l_cos()).clamp(-1.0, 1.0).l_asin()
 }
 
 #[cfg(test)]

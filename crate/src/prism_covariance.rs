@@ -2,6 +2,8 @@
 //! measurement `Q = S + D (sin z cos a, sin z sin a, cos z)` with independent angle and distance
 //! errors (`sigma_D = a mm + b ppm · D`).
 
+#[allow(unused_imports)]
+use crate::fm::Libm;
 use crate::error::CoreError;
 use nalgebra::{Matrix3, Vector3};
 
@@ -34,10 +36,10 @@ impl PrismPrecision {
                 if !(dist > 1e-3) {
                     return Err(CoreError::InvalidInput("prism at the station: polar precision undefined".into()));
                 }
-                let a = d.y.atan2(d.x);
-                let z = (d.z / dist).clamp(-1.0, 1.0).acos();
-                let (sa, ca) = a.sin_cos();
-                let (sz, cz) = z.sin_cos();
+                let a = d.y.l_atan2(d.x);
+                let z = (d.z / dist).clamp(-1.0, 1.0).l_acos();
+                let (sa, ca) = a.l_sin_cos();
+                let (sz, cz) = z.l_sin_cos();
                 // Columns: d/da, d/dz, d/dD of S + D (sin z cos a, sin z sin a, cos z).
                 let j = Matrix3::new(
                     -dist * sz * sa, dist * cz * ca, sz * ca,

@@ -9,6 +9,8 @@
 //! * `Covariance::MSandwich` (default): the Huber M-estimator sandwich `B⁻¹ M B⁻¹`; eq. (11)
 //!   overstates the variance about 3.8×.
 
+#[allow(unused_imports)]
+use crate::fm::Libm;
 use crate::error::CoreError;
 use nalgebra::{Matrix2, Vector2};
 
@@ -170,7 +172,7 @@ pub fn robust_estimate(
         est = Vector2::new(mp, ms);
         // More than half of the samples on one value gives MAD = 0: fall back to the RMS scale
         // about the median (a quantised sensor at rest), which is > 0 as not all are equal.
-        let s = sp.hypot(ss);
+        let s = sp.l_hypot(ss);
         first_scale = Some(if s > 0.0 { s } else { sigma_d(samples, &p, &est) });
     }
     let (mut iterations, mut converged) = (0, false);

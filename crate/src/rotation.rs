@@ -5,41 +5,43 @@
 //! The project frame is X north, Y east, Z up; every frame is used with that handedness and no
 //! reflection is ever introduced.
 
+#[allow(unused_imports)]
+use crate::fm::Libm;
 use nalgebra::Matrix3;
 
 /// `Rx(a) = [[1,0,0],[0,c,-s],[0,s,c]]`.
 pub fn rx(a: f64) -> Matrix3<f64> {
-    let (s, c) = a.sin_cos();
+    let (s, c) = a.l_sin_cos();
     Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
 }
 
 /// `Ry(b) = [[c,0,s],[0,1,0],[-s,0,c]]` (the paper prints `Ry(-b)`).
 pub fn ry(b: f64) -> Matrix3<f64> {
-    let (s, c) = b.sin_cos();
+    let (s, c) = b.l_sin_cos();
     Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
 }
 
 /// `Rz(g) = [[c,-s,0],[s,c,0],[0,0,1]]`.
 pub fn rz(g: f64) -> Matrix3<f64> {
-    let (s, c) = g.sin_cos();
+    let (s, c) = g.l_sin_cos();
     Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
 }
 
 /// `d Rx(a) / da`.
 pub fn drx(a: f64) -> Matrix3<f64> {
-    let (s, c) = a.sin_cos();
+    let (s, c) = a.l_sin_cos();
     Matrix3::new(0.0, 0.0, 0.0, 0.0, -s, -c, 0.0, c, -s)
 }
 
 /// `d Ry(b) / db`.
 pub fn dry(b: f64) -> Matrix3<f64> {
-    let (s, c) = b.sin_cos();
+    let (s, c) = b.l_sin_cos();
     Matrix3::new(-s, 0.0, c, 0.0, 0.0, 0.0, -c, 0.0, -s)
 }
 
 /// `d Rz(g) / dg`.
 pub fn drz(g: f64) -> Matrix3<f64> {
-    let (s, c) = g.sin_cos();
+    let (s, c) = g.l_sin_cos();
     Matrix3::new(-s, -c, 0.0, c, -s, 0.0, 0.0, 0.0, 0.0)
 }
 
@@ -59,9 +61,9 @@ impl Attitude {
     /// Decomposes `R = Rz(yaw) Ry(-pitch) Rx(roll)`: `pitch = asin R[2][0]`,
     /// `roll = atan2(R[2][1], R[2][2])`, `yaw = atan2(R[1][0], R[0][0])`.
     pub fn from_rotation(r: &Matrix3<f64>) -> Self {
-        let pitch = r[(2, 0)].clamp(-1.0, 1.0).asin();
-        let roll = r[(2, 1)].atan2(r[(2, 2)]);
-        let yaw = r[(1, 0)].atan2(r[(0, 0)]);
+        let pitch = r[(2, 0)].clamp(-1.0, 1.0).l_asin();
+        let roll = r[(2, 1)].l_atan2(r[(2, 2)]);
+        let yaw = r[(1, 0)].l_atan2(r[(0, 0)]);
         Attitude { yaw, pitch, roll }
     }
 

@@ -1,5 +1,7 @@
 //! Small statistics helpers: the standard normal quantile for the w-test's critical value.
 
+#[allow(unused_imports)]
+use crate::fm::Libm;
 /// `Φ⁻¹(p)`, the standard normal quantile, by Wichura's algorithm AS 241 (PPND16), accurate to
 /// about 1e-16 relative. Returns ±∞ at 0 and 1 and NaN outside [0, 1].
 pub fn normal_quantile(p: f64) -> f64 {
@@ -18,7 +20,7 @@ pub fn normal_quantile(p: f64) -> f64 {
         return q * poly(&A, r) / poly(&B, r);
     }
     let r = if q < 0.0 { p } else { 1.0 - p };
-    let r = (-r.ln()).sqrt();
+    let r = (-r.l_ln()).sqrt();
     let x = if r <= 5.0 {
         let r = r - 1.6;
         poly(&C, r) / poly(&D, r)

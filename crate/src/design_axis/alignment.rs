@@ -6,6 +6,8 @@
 //! in its length parameter, so one formula (heading `az0 + k0 s + (k1 - k0) s² / 2L`) covers
 //! lines, arcs and spirals from any radius to any other.
 
+#[allow(unused_imports)]
+use crate::fm::Libm;
 use std::f64::consts::TAU;
 use std::sync::OnceLock;
 use thiserror::Error;
@@ -81,7 +83,7 @@ fn gauss_legendre() -> &'static [(f64, f64); 10] {
         const N: usize = 10;
         let mut out = [(0.0, 0.0); N];
         for (i, slot) in out.iter_mut().enumerate() {
-            let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (N as f64 + 0.5)).cos();
+            let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (N as f64 + 0.5)).l_cos();
             let mut dp = 1.0;
             for _ in 0..100 {
                 let (mut p0, mut p1) = (1.0, x);
@@ -108,7 +110,7 @@ fn sinc(x: f64) -> f64 {
     if x.abs() < 1e-4 {
         1.0 - x * x / 6.0
     } else {
-        x.sin() / x
+        x.l_sin() / x
     }
 }
 
@@ -177,12 +179,12 @@ impl Element {
     /// Position relative to the start point (keeps full precision far from the origin).
     pub fn offset(&self, s: f64) -> [f64; 2] {
         match self.kind {
-            ElementKind::Line => [s * self.azimuth.cos(), s * self.azimuth.sin()],
+            ElementKind::Line => [s * self.azimuth.l_cos(), s * self.azimuth.l_sin()],
             ElementKind::Arc => {
                 let half = 0.5 * self.k_start * s;
                 let chord = s * sinc(half);
                 let dir = self.azimuth + half;
-                [chord * dir.cos(), chord * dir.sin()]
+                [chord * dir.l_cos(), chord * dir.l_sin()]
             }
             ElementKind::Spiral => {
                 let (dx, dy) = self.integrate_heading(s);
@@ -208,8 +210,8 @@ impl Element {
             let (mut px, mut py) = (0.0, 0.0);
             for &(x, w) in gl.iter() {
                 let a = self.azimuth_at(mid + 0.5 * h * x);
-                px += w * a.cos();
-                py += w * a.sin();
+                px += w * a.l_cos();
+                py += w * a.l_sin();
             }
             sx += 0.5 * h * px;
             sy += 0.5 * h * py;
@@ -448,7 +450,7 @@ impl Alignment {
             .enumerate()
             .map(|(i, e)| {
                 let m = self.mids[i];
-                let d = (p[0] - m[0]).hypot(p[1] - m[1]);
+                let d = (p[0] - m[0]).l_hypot(p[1] - m[1]);
                 ((d - 0.5 * e.length).max(0.0), i)
             })
             .collect();
@@ -486,7 +488,7 @@ impl Alignment {
 
 /// Unit tangent (cos az, sin az) and right normal (−sin az, cos az).
 pub fn frame(az: f64) -> ([f64; 2], [f64; 2]) {
-    let (s, c) = az.sin_cos();
+    let (s, c) = az.l_sin_cos();
     ([c, s], [-s, c])
 }
 
@@ -591,15 +593,15 @@ mod tests {
     fn line_and_arc_closed_forms() {
         let e = Element::line([100.0, 200.0], 0.3, 50.0);
         let q = e.position(20.0);
-        assert!((q[0] - (100.0 + 20.0 * 0.3f64.cos())).abs() < 1e-12);
-        assert!((q[1] - (200.0 + 20.0 * 0.3f64.sin())).abs() < 1e-12);
+        assert!((q[0] - (100.0 + 20.0 * 0.3f64.l_cos())).abs() < 1e-12);
+        assert!((q[1] - (200.0 + 20.0 * 0.3f64.l_sin())).abs() < 1e-12);
         // Right arc R 250: centre on the right normal; point at angle s/R around it.
         let (r, az0) = (250.0, 1.0f64);
         let a = Element::arc([10.0, 20.0], az0, 100.0, 1.0 / r);
-        let c = [10.0 - r * az0.sin(), 20.0 + r * az0.cos()];
+        let c = [10.0 - r * az0.l_sin(), 20.0 + r * az0.l_cos()];
         for s in [0.0, 13.0, 57.5, 100.0] {
             let az = az0 + s / r;
-            let expect = [c[0] + r * az.sin(), c[1] - r * az.cos()];
+            let expect = [c[0] + r * az.l_sin(), c[1] - r * az.l_cos()];
             let q = a.position(s);
             assert!((q[0] - expect[0]).abs() < 1e-10 && (q[1] - expect[1]).abs() < 1e-10);
         }

@@ -5,6 +5,8 @@
 //! element lengths and radii, chained from the first element's `Start`; the `Start`/`End`
 //! points written in the file are checked against it (a gap over 1 mm is an error).
 
+#[allow(unused_imports)]
+use crate::fm::Libm;
 use super::alignment::{
     curvature, normalize_azimuth, Alignment, AlignmentBuilder, AlignmentError, Element, ElementKind,
 };
@@ -260,7 +262,7 @@ fn child<'a, 'i>(n: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> {
 }
 
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
+    (a[0] - b[0]).l_hypot(a[1] - b[1])
 }
 
 /// Reads the alignment `alignment` (or the first one) of a LandXML 1.2 document. `path` is only
@@ -440,7 +442,7 @@ fn read_geometry(cx: &Ctx, geom: Node, sta_start: f64) -> Result<Alignment, Desi
                     ElementKind::Spiral => Element::spiral([0.0, 0.0], 0.0, length, k0, k1),
                 };
                 let q = local.position(length);
-                let az = normalize_azimuth((en[1] - s[1]).atan2(en[0] - s[0]) - q[1].atan2(q[0]));
+                let az = normalize_azimuth((en[1] - s[1]).l_atan2(en[0] - s[0]) - q[1].l_atan2(q[0]));
                 builder.insert(AlignmentBuilder::new(sta_start, s, az))
             }
         };

@@ -5,6 +5,8 @@
 //! header names matched case-insensitively after trimming, delimiter `,` `;` or tab detected from
 //! the header, decimal comma only with `;` or tab. Any bad row makes the table invalid.
 
+#[allow(unused_imports)]
+use crate::fm::Libm;
 use super::alignment::{frame, normalize_azimuth};
 use super::projection::{hdev_gradient, AxisPoint};
 use super::DesignAxisError;
@@ -248,7 +250,7 @@ impl PointTable {
         let i = self.rows.partition_point(|r| r[0] <= c).clamp(1, n - 1) - 1;
         let (a, b) = (&self.rows[i], &self.rows[i + 1]);
         let t = (c - a[0]) / (b[0] - a[0]);
-        let az = normalize_azimuth((b[2] - a[2]).atan2(b[1] - a[1]));
+        let az = normalize_azimuth((b[2] - a[2]).l_atan2(b[1] - a[1]));
         (
             a[1] + t * (b[1] - a[1]),
             a[2] + t * (b[2] - a[2]),
@@ -281,7 +283,7 @@ impl PointTable {
             return None;
         }
         let (a, b) = (&self.rows[i], &self.rows[i + 1]);
-        let seg_az = (b[2] - a[2]).atan2(b[1] - a[1]);
+        let seg_az = (b[2] - a[2]).l_atan2(b[1] - a[1]);
         let chainage = a[0] + tc * (b[0] - a[0]);
         let z = a[3] + tc * (b[3] - a[3]);
         let fx = a[1] + tc * (b[1] - a[1]);
@@ -290,7 +292,7 @@ impl PointTable {
         let v = if tc <= 0.0 { i } else { i + 1 };
         if t == tc || v == 0 || v == n - 1 {
             let (tan, nrm) = frame(seg_az);
-            let seg_len = (b[1] - a[1]).hypot(b[2] - a[2]);
+            let seg_len = (b[1] - a[1]).l_hypot(b[2] - a[2]);
             let g = (b[3] - a[3]) / seg_len;
             return Some(AxisPoint {
                 chainage,
@@ -302,18 +304,18 @@ impl PointTable {
         }
         // Foot at an interior vertex: the side is taken from the bisector of the two segments.
         let (p0, p1, p2) = (&self.rows[v - 1], &self.rows[v], &self.rows[v + 1]);
-        let az1 = (p1[2] - p0[2]).atan2(p1[1] - p0[1]);
-        let az2 = (p2[2] - p1[2]).atan2(p2[1] - p1[1]);
+        let az1 = (p1[2] - p0[2]).l_atan2(p1[1] - p0[1]);
+        let az2 = (p2[2] - p1[2]).l_atan2(p2[1] - p1[1]);
         let (_, n1) = frame(az1);
         let (_, n2) = frame(az2);
         let side = rx * (n1[0] + n2[0]) + ry * (n1[1] + n2[1]);
-        let dist = rx.hypot(ry);
+        let dist = rx.l_hypot(ry);
         let sign = if side < 0.0 { -1.0 } else { 1.0 };
         let grad_hdev = if dist > 0.0 {
             [sign * rx / dist, sign * ry / dist, 0.0]
         } else {
             let (bx, by) = (n1[0] + n2[0], n1[1] + n2[1]);
-            let l = bx.hypot(by);
+            let l = bx.l_hypot(by);
             [bx / l, by / l, 0.0]
         };
         Some(AxisPoint {

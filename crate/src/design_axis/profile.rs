@@ -4,6 +4,8 @@
 //! curve is the circle of the given radius tangent to both grades; its length is the station
 //! difference of the tangent points (the radius sign is ignored, the grades decide crest/sag).
 
+#[allow(unused_imports)]
+use crate::fm::Libm;
 use thiserror::Error;
 
 /// Tolerance between a given circular-curve length and the one its radius implies, metres.
@@ -162,7 +164,7 @@ impl Profile {
                     }
                 }
                 VerticalCurve::Circle { radius, length } => {
-                    let (t1, t2) = (g1.atan(), g2.atan());
+                    let (t1, t2) = (g1.l_atan(), g2.l_atan());
                     let delta = t2 - t1;
                     let r = match (radius, length) {
                         (Some(r), _) => {
@@ -178,15 +180,15 @@ impl Profile {
                             if delta == 0.0 {
                                 continue;
                             }
-                            l / (t2.sin() - t1.sin()).abs()
+                            l / (t2.l_sin() - t1.l_sin()).abs()
                         }
                         (None, None) => return Err(bad("CircCurve needs a radius or a length")),
                     };
                     if delta == 0.0 {
                         continue;
                     }
-                    let tan_len = r * (0.5 * delta.abs()).tan();
-                    let computed = tan_len * (t1.cos() + t2.cos());
+                    let tan_len = r * (0.5 * delta.abs()).l_tan();
+                    let computed = tan_len * (t1.l_cos() + t2.l_cos());
                     if let Some(l) = length {
                         if !l.is_finite() || (l - computed).abs() > CIRC_LENGTH_TOLERANCE_M {
                             return Err(ProfileError::LengthMismatch {
@@ -196,17 +198,17 @@ impl Profile {
                             });
                         }
                     }
-                    let bvc = p.station - tan_len * t1.cos();
-                    let z1 = p.elevation - tan_len * t1.sin();
+                    let bvc = p.station - tan_len * t1.l_cos();
+                    let z1 = p.elevation - tan_len * t1.l_sin();
                     let sag = delta > 0.0;
                     let (sc, zc) = if sag {
-                        (bvc - r * t1.sin(), z1 + r * t1.cos())
+                        (bvc - r * t1.l_sin(), z1 + r * t1.l_cos())
                     } else {
-                        (bvc + r * t1.sin(), z1 - r * t1.cos())
+                        (bvc + r * t1.l_sin(), z1 - r * t1.l_cos())
                     };
                     Curve {
                         bvc,
-                        evc: p.station + tan_len * t2.cos(),
+                        evc: p.station + tan_len * t2.l_cos(),
                         shape: Shape::Circ { sc, zc, r, sag },
                     }
                 }
@@ -353,7 +355,7 @@ mod tests {
                 let s = t1 + (t2 - t1) * i as f64 / n as f64;
                 let (z, g) = prof.at(s);
                 assert!(
-                    ((s - sc).hypot(z - zc) - r).abs() < 1e-9,
+                    ((s - sc).l_hypot(z - zc) - r).abs() < 1e-9,
                     "on the circle at {s}"
                 );
                 // Tangent to the circle: grade ⟂ radius.
