@@ -76,9 +76,13 @@ fn parse_number(s: &str, decimal_comma: bool) -> Result<f64, String> {
 }
 
 fn parse_plain(t: &str, s: &str) -> Result<f64, String> {
-    let plain = t.bytes().all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E'));
+    // A finite value can only come from digits, signs, `.` and an exponent (the other
+    // spellings `f64` accepts are inf, infinity and nan): no character scan is needed.
     match t.parse::<f64>() {
-        Ok(v) if v.is_finite() && plain => Ok(v),
+        Ok(v) if v.is_finite() => {
+            debug_assert!(t.bytes().all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E')));
+            Ok(v)
+        }
         Ok(_) => Err(format!("non-finite value '{s}'")),
         Err(_) => Err(format!("unparsable number '{s}'")),
     }

@@ -247,6 +247,8 @@ pub struct Pipeline {
     worker: Option<Worker>,
     threaded: bool,
     streaming: bool,
+    /// Capacity for a new window's samples (the size of the last one).
+    window_hint: usize,
     solved: Arc<AtomicUsize>,
     outside: usize,
     error: Option<PipelineError>,
@@ -257,8 +259,21 @@ type Job = (usize, CycleDef, Vec<[f64; 2]>);
 
 #[derive(Debug)]
 struct Worker {
-    tx: std::sync::mpsc::SyncSender<Job>,
+    tx: std::sync::mpsc::SyncSender<Vec<Job>>,
+    /// Jobs not yet sent (they go in batches: fewer wake-ups).
+    batch: Vec<Job>,
     handle: std::thread::JoinHandle<Box<Solver>>,
+}
+
+/// Jobs per message to the solver thread.
+const BATCH: usize = 16;
+
+impl Worker {
+    fn send(&mut self) {
+        let jobs = std::mem::replace(&mut self.batch, Vec::with_capacity(BATCH));
+        // An error means the thread is gone (it panicked): `end` reports it.
+        let _ = self.tx.send(jobs);
+    }
 }
 
 /// Solves closed windows and emits the results in cycle order.
@@ -345,6 +360,7 @@ impl Pipeline {
             worker: None,
             threaded: false,
             streaming: false,
+            window_hint: 0,
             solved,
             outside: 0,
             error: None,
@@ -560,24 +576,26 @@ impl Pipeline {
         let empty = CycleDef { id: String::new(), rows: Vec::new(), lo_ns: c.lo_ns, hi_ns: c.hi_ns, time: super::time::Time { text: String::new(), ..c.time } };
         let def = std::mem::replace(c, empty);
         let job = (i, def, samples);
-        if let Some(w) = &self.worker {
-            if let Err(e) = w.tx.send(job) {
-                // The thread is gone (it panicked): `end` reports it.
-                drop(e);
+        if let Some(w) = &mut self.worker {
+            w.batch.push(job);
+            if w.batch.len() >= BATCH {
+                w.send();
             }
             return;
         }
         let Some(mut solver) = self.solver.take() else { return };
         if self.threaded {
-            let (tx, rx) = std::sync::mpsc::sync_channel::<Job>(64);
+            let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<Job>>(8);
             let handle = std::thread::spawn(move || {
                 solver.job(job);
-                while let Ok(job) = rx.recv() {
-                    solver.job(job);
+                while let Ok(jobs) = rx.recv() {
+                    for job in jobs {
+                        solver.job(job);
+                    }
                 }
                 solver
             });
-            self.worker = Some(Worker { tx, handle });
+            self.worker = Some(Worker { tx, batch: Vec::with_capacity(BATCH), handle });
         } else {
             solver.job(job);
             self.solver = Some(solver);
@@ -589,6 +607,7 @@ impl Pipeline {
         while k < self.open.len() {
             if self.cycles[self.open[k].0].hi_ns < t {
                 let (i, s) = self.open.swap_remove(k);
+                self.window_hint = s.len().next_power_of_two().min(1 << 16);
                 self.close(i, s);
             } else {
                 k += 1;
@@ -602,7 +621,7 @@ impl Pipeline {
             if self.cycles[i].hi_ns < t {
                 self.close(i, Vec::new());
             } else {
-                self.open.push((i, Vec::new()));
+                self.open.push((i, Vec::with_capacity(self.window_hint)));
             }
         }
         if self.open.is_empty() {
@@ -639,7 +658,8 @@ impl Pipeline {
             self.next_open += 1;
             self.close(i, Vec::new());
         }
-        if let Some(w) = self.worker.take() {
+        if let Some(mut w) = self.worker.take() {
+            w.send();
             drop(w.tx);
             let solver = w.handle.join().map_err(|_| PipelineError::Write("the solver thread panicked".into()))?;
             self.solver = Some(solver);
