@@ -1,7 +1,7 @@
-import { readFileSync, writeFileSync, mkdtempSync } from 'node:fs';
+import { readFileSync, writeFileSync, mkdtempSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { test, expect, ready, tab, importAndSolve, compareResults, EXAMPLE, SHARED, SHOTS, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+import { test, expect, ready, tab, importAndSolve, compareResults, parseCsv, EXAMPLE, SHARED, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
 
 const files = { project: `${EXAMPLE}project.json`, ts: `${EXAMPLE}ts.csv`, incl: `${EXAMPLE}incl.csv` };
 
@@ -258,4 +258,134 @@ test('design_axis drive with its LandXML axis: deviations and alarms match expec
   await tab(page, 'Export');
   const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download results CSV', exact: true }).click()]);
   compareResults(readFileSync((await dl.path())!, 'utf8'), readFileSync(`${D}expected.csv`, 'utf8'));
+});
+
+test('design axis: deviation plots along chainage, guidance view and inclinometer cloud of a selected cycle', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  const D = `${SHARED}drives/design_axis/`;
+  const exp = parseCsv(readFileSync(`${D}expected.csv`, 'utf8'));
+  const col = (row: string[], name: string) => row[exp.header.indexOf(name)];
+  await page.goto('./');
+  await ready(page);
+  await page.getByRole('button', { name: 'New project', exact: true }).click();
+  await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
+  await tab(page, 'Results');
+  for (const name of ['Horizontal deviation along chainage (mm)', 'Vertical deviation along chainage (mm)']) {
+    const fig = page.getByRole('figure', { name, exact: true });
+    await expect(fig).toBeVisible();
+    await expect(fig.locator('canvas')).toHaveCount(1);
+    // the text alternative names the tolerance and every alarm cycle
+    await expect(fig.locator('.sr-only')).toHaveText(/tolerance ±50 mm; alarm cycles: 19, 20, 21, 22, 23, 28, 29\.$/);
+  }
+  const numOf = (s: string) => Number(s.replace('−', '-'));
+  for (const c of ['19', '4']) {
+    await page.getByRole('table', { name: 'Cycle results', exact: true }).locator(`tbody tr[data-cycle="${c}"] button.cyc`).click();
+    const guide = page.getByRole('img', { name: new RegExp(`^Guidance of cycle ${c};`) });
+    await expect(guide).toBeVisible();
+    const label = (await guide.getAttribute('aria-label'))!;
+    const row = exp.rows.find((r) => r[0] === c)!;
+    for (const m of ['head', 'tail'] as const) {
+      const re = new RegExp(`${m === 'head' ? 'Head' : 'Tail'} at chainage ([\\d.]+) m: horizontal ([+−]?[\\d.]+) mm, vertical ([+−]?[\\d.]+) mm`);
+      const g = re.exec(label);
+      expect(g, label).not.toBeNull();
+      expect(Math.abs(Number(g![1]) - Number(col(row, `chainage_${m}_m`)))).toBeLessThanOrEqual(0.0005 + 1e-6);
+      expect(Math.abs(numOf(g![2]) - Number(col(row, `hdev_${m}_mm`)))).toBeLessThanOrEqual(0.05 + 1e-3);
+      expect(Math.abs(numOf(g![3]) - Number(col(row, `vdev_${m}_mm`)))).toBeLessThanOrEqual(0.05 + 1e-3);
+    }
+    expect(label).toContain('tolerance ±50 mm');
+    const alarm = col(row, 'alarm') === '1';
+    expect(label.endsWith('; ALARM.')).toBe(alarm);
+    const card = page.locator('.guidance');
+    await expect(card.getByRole('heading', { name: `Guidance — cycle ${c}` })).toBeVisible();
+    await expect(card.locator('.alarm-badge')).toHaveCount(alarm ? 1 : 0);
+    // the large attitude readout
+    await expect(card.locator('.att-v').nth(1)).toHaveText(`${Number(col(row, 'pitch_deg')).toFixed(3)}°`);
+    await expect(card.locator('.att-v').nth(0)).toHaveText(`${Number(col(row, 'roll_deg')).toFixed(3)}°`);
+    await expect(card.locator('.att-v').nth(2)).toHaveText(`${Number(col(row, 'yaw_deg')).toFixed(3)}°`);
+    // the inclinometer cloud: the robust estimate and its ellipse, with samples when the core kept them
+    const cloud = page.getByRole('img', { name: new RegExp(`^Inclinometer (samples|estimate) of cycle ${c}:`) });
+    await expect(cloud).toBeVisible();
+    if (/estimate of cycle/.test((await cloud.getAttribute('aria-label'))!)) await expect(page.getByText('Samples not kept for this cycle.')).toBeVisible();
+  }
+  await page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr[data-cycle="21"] button.cyc').click();
+  for (const [w, hgt] of [[1024, 768], [390, 844]]) {
+    await page.setViewportSize({ width: w, height: hgt });
+    await page.waitForTimeout(300);
+    await page.locator('.guidance').scrollIntoViewIfNeeded();
+    await page.screenshot({ path: `${SHOTS}${w}x${hgt}-guidance.png` });
+    await page.getByRole('figure', { name: 'Horizontal deviation along chainage (mm)', exact: true }).scrollIntoViewIfNeeded();
+    await page.screenshot({ path: `${SHOTS}${w}x${hgt}-deviation.png` });
+    await page.locator('.cloudbox').scrollIntoViewIfNeeded();
+    await page.screenshot({ path: `${SHOTS}${w}x${hgt}-cloud.png` });
+    await page.screenshot({ path: `${SHOTS}${w}x${hgt}-results-axis-full.png`, fullPage: true });
+    expect(await page.evaluate(() => document.documentElement.scrollWidth <= window.innerWidth + 1)).toBe(true);
+  }
+});
+
+test('the first-start example: guidance view with its design axis, or the note that none is loaded', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  await page.goto('./');
+  await ready(page);
+  await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
+  const card = page.locator('.guidance');
+  await expect(card.locator('.att-v')).toHaveCount(3);
+  if (existsSync(`${ROOT}static/example/axis.xml`)) {
+    await expect(card.getByRole('img', { name: /^Guidance of cycle \d+;/ })).toBeVisible();
+    await expect(page.getByRole('figure', { name: 'Horizontal deviation along chainage (mm)', exact: true })).toBeVisible();
+  } else {
+    await expect(card).toContainText('No design axis loaded');
+    await expect(page.getByRole('figure', { name: 'Horizontal deviation along chainage (mm)', exact: true })).toHaveCount(0);
+  }
+  await page.screenshot({ path: `${SHOTS}1024x768-example-guidance.png` });
+});
+
+test('inclinometer cloud: kept samples coloured by weight, with the estimate and its 95 % ellipse', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  await page.goto('./');
+  await ready(page);
+  await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
+  await page.waitForTimeout(300);
+  // what a core with keepSamples writes: samples_deg and weights on cycle 5 (added to the stored run)
+  await page.evaluate(() => new Promise<void>((resolve, reject) => {
+    const req = indexedDB.open('shieldpose', 1);
+    req.onerror = () => reject(req.error);
+    req.onsuccess = () => {
+      const db = req.result;
+      const tx = db.transaction('kv', 'readwrite');
+      const st = tx.objectStore('kv');
+      const g = st.get('results');
+      g.onsuccess = () => {
+        const saved = g.result;
+        const j = JSON.parse(saved.output.json);
+        const c = j.cycles.find((x: { cycle: string }) => x.cycle === '5');
+        const [p0, r0] = c.solved.robust.estimate_deg;
+        const samples: number[][] = [], weights: number[] = [];
+        let seed = 7;
+        const rnd = () => ((seed = (seed * 16807) % 2147483647) / 2147483647 - 0.5) * 2;
+        for (let i = 0; i < 40; i++) {
+          const out = i >= 36 ? 0.03 : i >= 30 ? 0.012 : 0.006;
+          samples.push([p0 + rnd() * out, r0 + rnd() * out]);
+          weights.push(i >= 36 ? 0 : i >= 30 ? 0.2 + 0.1 * (i - 30) : 1);
+        }
+        c.solved.robust.samples_deg = samples;
+        c.solved.robust.weights = weights;
+        saved.output.json = JSON.stringify(j);
+        st.put(saved, 'results');
+      };
+      tx.oncomplete = () => resolve();
+      tx.onerror = () => reject(tx.error);
+    };
+  }));
+  await page.reload();
+  await ready(page);
+  await page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr[data-cycle="5"] button.cyc').click();
+  const cloud = page.getByRole('img', { name: /^Inclinometer samples of cycle 5: 40 samples, 30 full weight, 6 down-weighted, 4 rejected; estimate pitch [\d.-]+°, roll [\d.-]+°; 95 % ellipse semi-axes [\d.]+″ and [\d.]+″$/ });
+  await expect(cloud).toBeVisible();
+  await expect(cloud.locator('circle')).toHaveCount(36);
+  await expect(page.getByText('Samples not kept for this cycle.')).toHaveCount(0);
+  for (const [w, hgt] of [[1024, 768], [390, 844]]) {
+    await page.setViewportSize({ width: w, height: hgt });
+    await cloud.scrollIntoViewIfNeeded();
+    await page.screenshot({ path: `${SHOTS}${w}x${hgt}-cloud-samples.png` });
+  }
 });

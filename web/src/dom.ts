@@ -26,3 +26,13 @@ export function clear(el: Element, ...children: (Child | Child[])[]) {
 export function download(text: string, mime: string): string {
   return URL.createObjectURL(new Blob([text], { type: mime }));
 }
+
+const SVG_NS = 'http://www.w3.org/2000/svg';
+
+/** SVG element builder: s('circle', { cx: 1, r: 2 }). */
+export function s(tag: string, attrs: Record<string, string | number | null | undefined> = {}, ...children: (Node | string | null | undefined | false)[]): SVGElement {
+  const el = document.createElementNS(SVG_NS, tag);
+  for (const [k, v] of Object.entries(attrs)) if (v !== null && v !== undefined) el.setAttribute(k, String(v));
+  for (const c of children) if (c !== null && c !== undefined && c !== false) el.append(typeof c === 'string' ? document.createTextNode(c) : c);
+  return el;
+}

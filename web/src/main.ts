@@ -16,8 +16,10 @@ import { Engine, CancelledError } from './engine';
 import type { Progress, RunOutput } from './pipeline';
 import { store } from './store';
 import { loadExample } from './example';
-import { drawPlots, drawSamples, destroyPlots, setSelectedTime } from './plots';
-import { findSamples } from './samples';
+import { drawPlots, destroyPlots, setSelected, type AxisPlots } from './plots';
+import { readReport, DEFAULT_TOLERANCE_MM, type Report } from './viz';
+import { renderGuidance } from './guidance';
+import { renderCloud } from './cloud';
 
 type Tab = 'project' | 'logs' | 'results' | 'export';
 const TABS: Tab[] = ['project', 'logs', 'results', 'export'];
@@ -558,6 +560,7 @@ function renderResults() {
     h('td', { class: 'num' }, r.inclSamples === null ? '' : String(r.inclSamples) + (r.inclRejected !== null ? ` (−${r.inclRejected})` : '')))));
   plotBox = h('div', { class: 'plots' });
   clear(panels.results,
+    h('div', { class: 'guide-slot' }, renderGuidanceBox()),
     h('div', { class: 'card' },
       h('div', { class: 'toolbar' },
         h('label', { class: 'check' }, h('input', { type: 'checkbox', id: 'nonok', checked: S.nonOkOnly, onchange: (e: Event) => { S.nonOkOnly = (e.target as HTMLInputElement).checked; renderResults(); } }), t('results.nonOk')),
@@ -577,7 +580,8 @@ function selectCycle(c: string, focus = true) {
     tr.querySelector('button.cyc')?.setAttribute('aria-pressed', String(on));
   }
   panels.results.querySelector('.residual-slot')?.replaceChildren(renderResidualBox());
-  setSelectedTime(S.rows.find((r) => r.cycle === c)?.t ?? null);
+  panels.results.querySelector('.guide-slot')?.replaceChildren(renderGuidanceBox());
+  setSelected(S.rows.find((r) => r.cycle === c)?.t ?? null, c);
   const btn = panels.results.querySelector<HTMLButtonElement>(`tr[data-cycle="${CSS.escape(c)}"] button.cyc`);
   if (focus) btn?.focus();
   else if (btn) {
@@ -604,13 +608,42 @@ function renderResidualBox() {
       h('td', { class: 'num' }, fmt(r.w, 3)),
       h('td', { class: 'num' }, fmt(r.redundancy, 4)),
       h('td', {}, r.excluded ? h('span', { class: 'chip error' }, t('results.excludedObs')) : r.flagged ? h('span', { class: 'chip prism-excluded' }, t('results.flaggedObs')) : '')))))));
-  const samples = S.out ? findSamples(S.out.json, c) : null;
-  if (samples && samples.length) {
-    const canvas = h('canvas', { width: 480, height: 260, class: 'cloud', role: 'img', 'aria-label': t('results.samples', { c }) });
-    box.append(h('h3', {}, t('results.samples', { c })), canvas);
-    drawSamples(canvas, samples);
-  }
+  const info = report()?.byCycle.get(c);
+  if (info?.robust) box.append(renderCloud(c, info.robust));
+  else if (info && info.status !== 'prisms-only' && !info.status.startsWith('error')) box.append(renderCloud(c, null));
   return box;
+}
+
+function report(): Report | null {
+  return S.out ? readReport(S.out.json) : null;
+}
+
+/** The alarm tolerance of the run (the core's report), null when no design axis was used. */
+function tolerance(rep: Report | null): number | null {
+  if (!rep) return null;
+  if (rep.axis) return rep.axis.tolerance_mm;
+  // an older core without the design_axis summary: the cycles still tell
+  return rep.cycles.some((c) => c.axis) ? S.project.design_axis?.tolerance_mm ?? DEFAULT_TOLERANCE_MM : null;
+}
+
+function renderGuidanceBox() {
+  const rep = report();
+  const info = S.selected ? rep?.byCycle.get(S.selected) ?? null : null;
+  return renderGuidance(info, tolerance(rep));
+}
+
+function axisPlots(): AxisPlots | null {
+  const rep = report();
+  const tol = tolerance(rep);
+  if (!rep || tol === null) return null;
+  return {
+    cycles: rep.cycles.flatMap((c) => (c.axis ? [c.axis] : [])),
+    tolerance_mm: tol,
+    labels: {
+      h: t('results.plotDevH'), v: t('results.plotDevV'), legend: t('results.devLegend', { tol: String(tol) }),
+      summary: (w, n, a) => t('results.devSummary', { w: t(w === 'h' ? 'results.devSummaryH' : 'results.devSummaryV'), n, tol: String(tol), a: a.length ? a.join(', ') : t('results.devNone') }),
+    },
+  };
 }
 
 let plotRaf = 0;
@@ -619,7 +652,7 @@ function renderPlots() {
   plotRaf = requestAnimationFrame(() => {
     if (!plotBox || S.tab !== 'results' || !S.rows.length) return;
     const sel = S.rows.find((r) => r.cycle === S.selected)?.t ?? null;
-    drawPlots(plotBox, S.rows, { angles: t('results.plotAngles'), yaw: t('results.plotYaw'), pos: t('results.plotPos') }, sel, (c) => selectCycle(c, false));
+    drawPlots(plotBox, S.rows, { angles: t('results.plotAngles'), yaw: t('results.plotYaw'), pos: t('results.plotPos') }, sel, (c) => selectCycle(c, false), axisPlots(), S.selected);
   });
 }
 let lastW = 0;
@@ -700,12 +733,12 @@ async function useExample(solveNow: boolean) {
   S.project = parseProject(ex.project);
   S.ts = ex.ts;
   S.incl = ex.incl;
-  S.axis = null;
+  S.axis = ex.axis;
   S.importMsg = '';
   void store.set('project', serializeProject(S.project));
   void store.set('ts', ex.ts);
   void store.set('incl', ex.incl);
-  void store.set('axis', null);
+  void store.set('axis', ex.axis);
   render();
   if (solveNow) await solve({ quiet: true, showResults: true });
 }

@@ -17,6 +17,9 @@ export interface PipelineLike {
   reportHtml?(): string;
   /** design axis file (LandXML or point-table CSV), before the logs */
   setDesignAxis?(fileName: string, bytes: Uint8Array, alignment?: string): void;
+  /** keep the inclinometer samples and their robust weights in json() for cycles until
+   * maxTotal samples in all are kept; before pushInclinometer (optional in the contract) */
+  keepSamples?(maxTotal: number): void;
   free?(): void;
 }
 
@@ -30,6 +33,8 @@ export interface RunInput {
   inclName: string;
   axis?: Blob | null;
   axisName?: string;
+  /** maximum number of inclinometer samples kept for the point cloud (default KEEP_SAMPLES) */
+  keepSamples?: number;
 }
 
 export interface RunOutput {
@@ -59,6 +64,10 @@ export interface Progress {
 }
 
 export const CHUNK_BYTES = 256 * 1024;
+/** Inclinometer samples kept for the point cloud, over all cycles. Each costs about 60 bytes of
+ * JSON (pitch, roll, weight) in the worker's message, in JSON.parse and in IndexedDB: 500 k
+ * ≈ 30 MB, which a tablet still handles (2 M would be ≈ 120 MB). */
+export const KEEP_SAMPLES = 500_000;
 
 function countLines(chunk: Uint8Array): number {
   let n = 0;
@@ -130,6 +139,7 @@ export async function runPipeline(
       if (typeof p.setDesignAxis !== 'function') throw new Error('this build of the core cannot read a design axis');
       p.setDesignAxis(input.axisName ?? 'axis', new Uint8Array(await input.axis.arrayBuffer()));
     }
+    if (typeof p.keepSamples === 'function') p.keepSamples(input.keepSamples ?? KEEP_SAMPLES);
     report('ts', true);
     await feed(input.ts, 'ts', (c) => p.pushTotalStation(c));
     check();

@@ -1,6 +1,8 @@
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import type { CycleRow } from './csv';
+import { deviationData, type CycleAxis } from './viz';
+import { HEAD_COLOR, TAIL_COLOR } from './guidance';
 
 const COLORS = ['#1d4ed8', '#dc2626', '#059669', '#7c3aed', '#d97706', '#0891b2'];
 
@@ -40,10 +42,12 @@ export function plotSpecs(rows: CycleRow[], labels: { angles: string; yaw: strin
 
 const live: uPlot[] = [];
 let selT: number | null = null;
+let selCycle: string | null = null;
 
-/** Moves the selected-cycle marker without rebuilding the plots. */
-export function setSelectedTime(t: number | null) {
+/** Moves the selected-cycle markers without rebuilding the plots. */
+export function setSelected(t: number | null, cycle: string | null) {
   selT = t;
+  selCycle = cycle;
   for (const u of live) u.redraw(false, false);
 }
 
@@ -51,12 +55,131 @@ export function destroyPlots() {
   while (live.length) live.pop()!.destroy();
 }
 
-export function drawPlots(container: HTMLElement, rows: CycleRow[], labels: { angles: string; yaw: string; pos: string }, selectedT: number | null, onPick?: (cycle: string) => void) {
+export interface AxisPlots {
+  cycles: CycleAxis[];
+  tolerance_mm: number;
+  labels: { h: string; v: string; legend: string; summary: (which: 'h' | 'v', n: number, alarms: string[]) => string };
+}
+
+/** Deviation along chainage (tail and head) with the ±tolerance band shaded, alarm cycles ringed
+ * in red and the selected cycle's shield (tail to head chainage) shaded in amber. */
+function drawDeviation(container: HTMLElement, width: number, a: AxisPlots, which: 'h' | 'v', onPick?: (cycle: string) => void) {
+  const d = deviationData(a.cycles, which, a.tolerance_mm);
+  if (d.x.length === 0) return;
+  const box = document.createElement('figure');
+  box.className = 'plot dev';
+  box.dataset.which = which;
+  const cap = document.createElement('figcaption');
+  cap.textContent = which === 'h' ? a.labels.h : a.labels.v;
+  const legend = document.createElement('p');
+  legend.className = 'dev-legend';
+  legend.textContent = a.labels.legend;
+  const alarms = [...new Set(d.alarmIdx.map((i) => d.cycleAt[i]))];
+  const summary = document.createElement('p');
+  summary.className = 'sr-only';
+  summary.textContent = a.labels.summary(which, new Set(d.cycleAt).size, alarms);
+  box.append(cap, legend, summary);
+  container.append(box);
+  const chOf = (c: string | null) => {
+    const ax = a.cycles.find((x) => x.cycle === c);
+    return ax ? [ax.tail?.chainage_m, ax.head?.chainage_m].filter((v): v is number => v !== undefined) : [];
+  };
+  const opts: uPlot.Options = {
+    width,
+    height: 220,
+    scales: { x: { time: false }, y: { range: () => d.range } },
+    legend: { show: true },
+    cursor: { drag: { x: true, y: false } },
+    series: [
+      { label: 'chainage (m)', value: (_u, v) => (v === null || v === undefined ? '—' : v.toFixed(3)) },
+      { label: 'tail', stroke: TAIL_COLOR, width: 2, dash: [6, 4], spanGaps: true, points: { show: true, size: 6, fill: TAIL_COLOR }, value: (_u, v) => (v === null || v === undefined ? '—' : v.toFixed(1)) },
+      { label: 'head', stroke: HEAD_COLOR, width: 2, spanGaps: true, points: { show: true, size: 6, fill: HEAD_COLOR }, value: (_u, v) => (v === null || v === undefined ? '—' : v.toFixed(1)) },
+    ],
+    axes: [{ label: 'chainage (m)', size: 44 }, { size: 56, label: 'mm' }],
+    hooks: {
+      drawAxes: [
+        (u: uPlot) => {
+          const ctx = u.ctx;
+          const yTop = u.valToPos(d.band[1], 'y', true), yBot = u.valToPos(d.band[0], 'y', true);
+          ctx.save();
+          ctx.fillStyle = 'rgba(4,120,87,0.13)';
+          ctx.fillRect(u.bbox.left, yTop, u.bbox.width, yBot - yTop);
+          ctx.strokeStyle = '#047857';
+          ctx.lineWidth = 1.5 * devicePixelRatio;
+          ctx.setLineDash([8 * devicePixelRatio, 4 * devicePixelRatio]);
+          for (const y of [yTop, yBot]) {
+            ctx.beginPath();
+            ctx.moveTo(u.bbox.left, y);
+            ctx.lineTo(u.bbox.left + u.bbox.width, y);
+            ctx.stroke();
+          }
+          ctx.setLineDash([]);
+          ctx.strokeStyle = '#64748b';
+          ctx.lineWidth = 1 * devicePixelRatio;
+          const y0 = u.valToPos(0, 'y', true);
+          ctx.beginPath();
+          ctx.moveTo(u.bbox.left, y0);
+          ctx.lineTo(u.bbox.left + u.bbox.width, y0);
+          ctx.stroke();
+          // the selected cycle: its shield from tail to head chainage
+          const ch = chOf(selCycle);
+          if (ch.length) {
+            const xs = ch.map((c) => u.valToPos(c, 'x', true));
+            const xa = Math.min(...xs), xb = Math.max(...xs);
+            ctx.fillStyle = 'rgba(245,158,11,0.28)';
+            ctx.fillRect(xa - 2 * devicePixelRatio, u.bbox.top, xb - xa + 4 * devicePixelRatio, u.bbox.height);
+            ctx.strokeStyle = '#b45309';
+            ctx.lineWidth = 2 * devicePixelRatio;
+            for (const x of xs) {
+              ctx.beginPath();
+              ctx.moveTo(x, u.bbox.top);
+              ctx.lineTo(x, u.bbox.top + u.bbox.height);
+              ctx.stroke();
+            }
+          }
+          ctx.restore();
+        },
+      ],
+      draw: [
+        (u: uPlot) => {
+          const ctx = u.ctx;
+          ctx.save();
+          ctx.strokeStyle = '#dc2626';
+          ctx.lineWidth = 2.5 * devicePixelRatio;
+          for (const i of d.alarmIdx) {
+            const v = d.head[i] ?? d.tail[i];
+            if (v === null) continue;
+            const x = u.valToPos(d.x[i], 'x', true), y = u.valToPos(v, 'y', true);
+            ctx.beginPath();
+            ctx.arc(x, y, 7 * devicePixelRatio, 0, 2 * Math.PI);
+            ctx.stroke();
+          }
+          ctx.restore();
+        },
+      ],
+    },
+  };
+  const u = new uPlot(opts, [d.x, d.tail, d.head] as uPlot.AlignedData, box);
+  if (onPick) {
+    u.over.addEventListener('click', () => {
+      const i = u.cursor.idx;
+      if (i !== null && i !== undefined && d.cycleAt[i] !== undefined) onPick(d.cycleAt[i]);
+    });
+  }
+  live.push(u);
+}
+
+export function drawPlots(container: HTMLElement, rows: CycleRow[], labels: { angles: string; yaw: string; pos: string }, selectedT: number | null, onPick?: (cycle: string) => void, axis?: AxisPlots | null, selectedCycle: string | null = null) {
   const width = Math.max(280, container.clientWidth - 8);
   destroyPlots();
   container.replaceChildren();
   selT = selectedT;
+  selCycle = selectedCycle;
   if (rows.length === 0) return;
+  if (axis && axis.cycles.length) {
+    drawDeviation(container, width, axis, 'h', onPick);
+    drawDeviation(container, width, axis, 'v', onPick);
+  }
   const { x, cycles, isTime, specs } = plotSpecs(rows, labels);
   for (const spec of specs) {
     const box = document.createElement('figure');
@@ -104,34 +227,5 @@ export function drawPlots(container: HTMLElement, rows: CycleRow[], labels: { an
       });
     }
     live.push(u);
-  }
-}
-
-/** A scatter of (pitch, roll) samples on a canvas, with weight-0 samples in red. */
-export function drawSamples(canvas: HTMLCanvasElement, pts: { x: number; y: number; bad: boolean }[]) {
-  const ctx = canvas.getContext('2d');
-  if (!ctx || pts.length === 0) return;
-  const W = canvas.width, H = canvas.height, pad = 36;
-  const xs = pts.map((p) => p.x), ys = pts.map((p) => p.y);
-  const [x0, x1] = [Math.min(...xs), Math.max(...xs)];
-  const [y0, y1] = [Math.min(...ys), Math.max(...ys)];
-  const sx = (v: number) => pad + ((v - x0) / (x1 - x0 || 1)) * (W - 2 * pad);
-  const sy = (v: number) => H - pad - ((v - y0) / (y1 - y0 || 1)) * (H - 2 * pad);
-  ctx.clearRect(0, 0, W, H);
-  ctx.strokeStyle = '#94a3b8';
-  ctx.strokeRect(pad, pad, W - 2 * pad, H - 2 * pad);
-  ctx.fillStyle = '#334155';
-  ctx.font = '12px sans-serif';
-  ctx.fillText(`pitch ${x0.toFixed(4)} … ${x1.toFixed(4)}°`, pad, H - 10);
-  ctx.save();
-  ctx.translate(12, H - pad);
-  ctx.rotate(-Math.PI / 2);
-  ctx.fillText(`roll ${y0.toFixed(4)} … ${y1.toFixed(4)}°`, 0, 0);
-  ctx.restore();
-  for (const p of pts) {
-    ctx.fillStyle = p.bad ? '#dc2626' : '#1d4ed8';
-    ctx.beginPath();
-    ctx.arc(sx(p.x), sy(p.y), p.bad ? 4 : 3, 0, 2 * Math.PI);
-    ctx.fill();
   }
 }
