@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { runPipeline, wasmFactory, CancelledError, type PipelineLike, type Progress } from '../src/pipeline';
+import { runPipeline, wasmFactory, CancelledError, KEEP_SAMPLES, type PipelineLike, type Progress } from '../src/pipeline';
 
 class MockPipeline implements PipelineLike {
   calls: string[] = [];
@@ -23,6 +23,24 @@ const tsText = 'time,point,x,y,z\n' + 'a,P1,1,2,3\n'.repeat(50);
 const inclText = 'time,pitch,roll\n' + '1,0.1,0.2\n'.repeat(300);
 
 describe('runPipeline', () => {
+  it('asks a core that can keep the inclinometer samples to keep them, before the first inclinometer chunk', async () => {
+    class Keeping extends MockPipeline {
+      keepSamples(n: number) { this.calls.push(`keep:${n}`); }
+    }
+    let made: Keeping | null = null;
+    const input = { projectJson: '{}', ts: new Blob([tsText]), tsName: 't', incl: new Blob([inclText]), inclName: 'i' };
+    await runPipeline((p, a, b) => (made = new Keeping(p, a, b)), input, () => {}, { chunkBytes: 100 });
+    const m = made as unknown as Keeping;
+    expect(m.calls.filter((c) => c.startsWith('keep:'))).toEqual([`keep:${KEEP_SAMPLES}`]);
+    expect(m.calls.indexOf(`keep:${KEEP_SAMPLES}`)).toBeLessThan(m.calls.findIndex((c) => c.startsWith('incl:')));
+    await runPipeline((p, a, b) => (made = new Keeping(p, a, b)), { ...input, keepSamples: 1000 }, () => {}, { chunkBytes: 100 });
+    expect((made as unknown as Keeping).calls[0]).toBe('keep:1000');
+    // a core without the method runs as before
+    let plain: MockPipeline | null = null;
+    await runPipeline((p, a, b) => (plain = new MockPipeline(p, a, b)), input, () => {}, { chunkBytes: 100 });
+    expect((plain as unknown as MockPipeline).calls.some((c) => c.startsWith('keep'))).toBe(false);
+  });
+
   it('pushes both files in chunks, in order, and returns the strings unchanged', async () => {
     let made: MockPipeline | null = null;
     const progress: Progress[] = [];
