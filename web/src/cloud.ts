@@ -31,7 +31,7 @@ export function renderCloud(cycle: string, r: RobustInfo | null): HTMLElement {
   const label = r.samples
     ? t('cloud.aria', { c: cycle, n: samples.length, full: n.full, down: n.down, rej: n.rejected, p: r.estimate[0].toFixed(5), r: r.estimate[1].toFixed(5), a: (ell.semi[0] * 3600).toFixed(2), b: (ell.semi[1] * 3600).toFixed(2) })
     : t('cloud.ariaNoSamples', { c: cycle, p: r.estimate[0].toFixed(5), r: r.estimate[1].toFixed(5), a: (ell.semi[0] * 3600).toFixed(2), b: (ell.semi[1] * 3600).toFixed(2) });
-  const svg = s('svg', { viewBox: `0 0 ${W} ${H}`, class: 'cloud-svg', role: 'img', 'aria-label': label, 'font-family': 'system-ui, sans-serif', 'font-size': 13 });
+  const svg = s('svg', { viewBox: `0 0 ${W} ${H}`, class: 'cloud-svg', role: 'img', 'aria-label': label, 'font-family': 'system-ui, sans-serif', 'font-size': 15 });
   svg.append(s('rect', { x: L, y: T, width: pw, height: ph, fill: '#fff', stroke: '#94a3b8' }));
   const xt = niceTicks(lo[0], hi[0], 4), yt = niceTicks(lo[1], hi[1], 4);
   const dx = tickDecimals(xt), dy = tickDecimals(yt);
