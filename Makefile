@@ -17,6 +17,7 @@ help:
 	@echo "make test    run every test suite (installs what is missing)"
 	@echo "make setup   install the toolchain pieces (wasm target, wasm-bindgen CLI, npm, chromium)"
 	@echo "make bench   criterion benchmarks and the wasm benchmark under Node"
+	@echo "make bench-month  end-to-end throughput and peak RSS on a simulated 30-day drive"
 
 Cargo.lock:
 	$(CARGO) generate-lockfile
@@ -59,6 +60,10 @@ test-wasm: setup-rust wasm-node
 	node --test tests/wasm_native.test.mjs
 
 test: setup-rust test-rust test-wasm $(if $(wildcard web/web.mk),setup-browser web-test)
+
+## A simulated 30-day drive through `shieldpose solve`: MB/s, peak RSS, csv-parse baseline.
+bench-month:
+	tests/bench_month.sh
 
 bench: wasm-node
 	$(CARGO) bench -p shieldpose
