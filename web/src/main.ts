@@ -95,7 +95,10 @@ function selectTab(tab: Tab, focus = false) {
   }
   if (focus) tabButtons[tab].focus();
   if (tab === 'results') renderPlots();
-  else destroyPlots();
+  else {
+    destroyPlots();
+    drawnBox = null;
+  }
 }
 
 function render() {
@@ -647,20 +650,23 @@ function axisPlots(): AxisPlots | null {
 }
 
 let plotRaf = 0;
-function renderPlots() {
+/** the plot container last drawn into, and at what width: a tap on the selected tab or a
+ * resize of a few pixels does not rebuild the plots */
+let drawnBox: HTMLElement | null = null;
+function renderPlots(force = false) {
   cancelAnimationFrame(plotRaf);
   plotRaf = requestAnimationFrame(() => {
     if (!plotBox || S.tab !== 'results' || !S.rows.length) return;
+    if (!force && drawnBox === plotBox && Math.abs(app.clientWidth - lastW) <= 20) return;
+    drawnBox = plotBox;
+    lastW = app.clientWidth;
     const sel = S.rows.find((r) => r.cycle === S.selected)?.t ?? null;
     drawPlots(plotBox, S.rows, { angles: t('results.plotAngles'), yaw: t('results.plotYaw'), pos: t('results.plotPos') }, sel, (c) => selectCycle(c, false), axisPlots(), S.selected);
   });
 }
 let lastW = 0;
 new ResizeObserver(() => {
-  if (Math.abs(app.clientWidth - lastW) > 20) {
-    lastW = app.clientWidth;
-    renderPlots();
-  }
+  if (Math.abs(app.clientWidth - lastW) > 20) renderPlots(true);
 }).observe(app);
 
 // ---------------------------------------------------------------- export
