@@ -7,6 +7,7 @@
 
 pub mod alignment;
 pub mod landxml;
+pub mod landxml_writer;
 pub mod point_table;
 pub mod profile;
 pub mod projection;
@@ -15,6 +16,7 @@ pub use alignment::{
     Alignment, AlignmentBuilder, AlignmentError, Element, ElementKind, PlanFoot, PlanPoint,
 };
 pub use landxml::{parse_landxml, LandXmlAxis, LandXmlError};
+pub use landxml_writer::{write_landxml, LandXmlMeta};
 pub use point_table::{PointTable, PointTableError};
 pub use profile::{Profile, ProfileError, Pvi, VerticalCurve};
 pub use projection::{hdev_gradient, project, vdev_gradient, AxisPoint};
