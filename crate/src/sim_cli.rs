@@ -2,7 +2,7 @@
 //! the work; this only opens the files).
 
 use clap::{Args, ValueEnum};
-use shieldpose::simulate::{project_json, simulate, SimConfig, SimFormat, SimTime};
+use shieldpose::simulate::{axis_xml, project_json, simulate, SimConfig, SimFormat, SimTime};
 use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -61,6 +61,12 @@ pub struct SimulateArgs {
     /// Polar total-station errors (1", 1", 1 mm + 1.5 ppm) with station_* columns.
     #[arg(long)]
     polar: bool,
+    /// No design axis: the shield drives a free curve, and neither axis.xml nor the project's
+    /// `design_axis` nor the true deviations in truth.csv are written. By default the drive
+    /// follows a line-clothoid-arc-clothoid-line axis with a parabolic vertical curve, written
+    /// as axis.xml (solve with `--design-axis axis.xml`; alarm tolerance 50 mm).
+    #[arg(long)]
+    no_axis: bool,
 }
 
 pub fn run(a: &SimulateArgs) -> ExitCode {
@@ -84,12 +90,13 @@ pub fn run(a: &SimulateArgs) -> ExitCode {
             TimeArg::Numeric => SimTime::Numeric,
         },
         polar: a.polar,
+        axis: !a.no_axis,
         ..SimConfig::default()
     };
     match write_all(&cfg, &a.out) {
         Ok(s) => {
             eprintln!(
-                "{}: {} cycles, ts.csv {} rows ({} bytes), incl.csv {} rows ({} bytes), {} events, {} bad rows",
+                "{}: {} cycles, ts.csv {} rows ({} bytes), incl.csv {} rows ({} bytes), {} events, {} bad rows{}",
                 a.out.display(),
                 s.cycles,
                 s.ts_rows,
@@ -97,7 +104,8 @@ pub fn run(a: &SimulateArgs) -> ExitCode {
                 s.incl_rows,
                 s.incl_bytes,
                 s.events.len(),
-                s.bad_rows.len()
+                s.bad_rows.len(),
+                if cfg.axis { ", design axis axis.xml" } else { "" }
             );
             ExitCode::SUCCESS
         }
@@ -122,5 +130,8 @@ fn write_all(cfg: &SimConfig, out: &std::path::Path) -> Result<shieldpose::simul
         w.flush().map_err(at(&path(n)))?;
     }
     std::fs::write(path("project.json"), project_json(cfg)).map_err(at(&path("project.json")))?;
+    if let Some(xml) = axis_xml(cfg) {
+        std::fs::write(path("axis.xml"), xml).map_err(at(&path("axis.xml")))?;
+    }
     Ok(summary)
 }

@@ -10,6 +10,14 @@
 //! Events: blunders (120 mm on one prism), dropouts (cycles without inclinometer samples, cycles
 //! with one prism fewer) and bad rows (unknown prism, `NaN`, time going backwards).
 //!
+//! By default the drive follows a design axis ([`design_axis`], written as LandXML by
+//! [`axis_xml`]): a line–clothoid–arc (left)–clothoid–line alignment sized to the drive, with a
+//! parabolic vertical curve. Tail and head are axis points plus smooth lateral and vertical
+//! offsets of up to ≈ ±60 mm (so some cycles alarm at the 50 mm tolerance); yaw and pitch follow
+//! from the tail→head chord, i.e. the axis azimuth and grade plus a small wander. truth.csv then
+//! carries the true chainages, deviations and alarm. With `axis: false` the shield drives the
+//! old free curve (no axis files, no axis columns).
+//!
 //! Everything is streamed: one cycle's rows at a time go to the writers, so a month-long drive
 //! (86 400 cycles, ≈ 10 M inclinometer rows) needs a few MB. Deterministic for a seed: the event
 //! plan, the trajectory and the noise use separate `StdRng` streams.
@@ -21,6 +29,7 @@
 //! ```
 
 use crate::calibration::{NamedPoint, ShieldFrame, Survey};
+use crate::design_axis::{project, AlignmentBuilder, LandXmlAxis, LandXmlMeta, Profile, Pvi, VerticalCurve};
 use crate::cycle::{Calibration, Setup};
 use crate::error::CoreError;
 use crate::inclinometer::Model;
@@ -41,6 +50,14 @@ pub const PRISM_SIGMA_M: f64 = 0.001;
 pub const BLUNDER_M: f64 = 0.120;
 /// Polar precision of the simulated total station: 1", 1", 1 mm + 1.5 ppm.
 pub const POLAR: [f64; 4] = [1.0, 1.0, 1.0, 1.5];
+/// The design-axis alarm tolerance written to project.json, mm.
+pub const AXIS_TOLERANCE_MM: f64 = 50.0;
+/// Name of the simulated design axis (the LandXML `Alignment`).
+pub const AXIS_NAME: &str = "SIM-TBM-AXIS";
+/// First station of the simulated design axis, m.
+pub const AXIS_STA_START: f64 = 2000.0;
+/// Axis before the first tail and after the last head, m.
+pub const AXIS_MARGIN_M: f64 = 5.0;
 
 /// Delimiter and decimal separator of the written logs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -90,6 +107,9 @@ pub struct SimConfig {
     pub polar: bool,
     /// Start of the drive, seconds since 1970-01-01T00:00:00Z.
     pub start_unix_s: i64,
+    /// Drive along a design axis ([`design_axis`]): axis.xml, `design_axis.tolerance_mm` in the
+    /// project and the true deviations in truth.csv. `false`: the free curve of old.
+    pub axis: bool,
 }
 
 impl Default for SimConfig {
@@ -109,6 +129,7 @@ impl Default for SimConfig {
             polar: false,
             // 2025-09-16T07:45:00Z, the paper example's start.
             start_unix_s: 1_758_008_700,
+            axis: true,
         }
     }
 }
@@ -203,16 +224,34 @@ pub struct SimSummary {
 #[derive(Debug, Clone)]
 pub struct Drive {
     pub project: String,
+    /// The design axis as LandXML (`None` without an axis).
+    pub axis: Option<String>,
     pub ts: String,
     pub incl: String,
     pub truth: String,
     pub summary: SimSummary,
 }
 
-/// The truth.csv header: that of `drives/*/truth.csv`, plus `event`.
+/// The truth.csv header without a design axis: that of `drives/*/truth.csv`, plus `event`.
 pub const TRUTH_COLUMNS: [&str; 13] = [
     "cycle_index", "cycle", "time", "tail_x", "tail_y", "tail_z", "head_x", "head_y", "head_z", "pitch_deg", "roll_deg", "yaw_deg", "event",
 ];
+
+/// With a design axis these follow `yaw_deg` (as in `drives/design_axis/truth.csv`), before
+/// `event`: the true tail/head projected onto the axis, mm for deviations, `true_alarm` 0/1.
+pub const TRUTH_AXIS_COLUMNS: [&str; 7] = [
+    "true_chainage_tail_m", "true_hdev_tail_mm", "true_vdev_tail_mm", "true_chainage_head_m", "true_hdev_head_mm", "true_vdev_head_mm", "true_alarm",
+];
+
+/// The truth.csv header of a configuration.
+pub fn truth_columns(cfg: &SimConfig) -> Vec<&'static str> {
+    let mut v = TRUTH_COLUMNS[..12].to_vec();
+    if cfg.axis {
+        v.extend(TRUTH_AXIS_COLUMNS);
+    }
+    v.push("event");
+    v
+}
 
 /// The paper's Table 2 survey (tail, head, P1..P3), as in `drives/paper_example/project.json`.
 const PAPER_TAIL: [f64; 3] = [28176.833, 23355.424, -8.670];
@@ -333,9 +372,117 @@ pub fn project_json(cfg: &SimConfig) -> String {
         "outliers": {"alpha": 0.001, "exclude": true},
         "model": 2
     });
+    let mut doc = doc;
+    if cfg.axis {
+        doc["design_axis"] = serde_json::json!({"tolerance_mm": AXIS_TOLERANCE_MM});
+    }
     let mut out = serde_json::to_string_pretty(&doc).expect("json");
     out.push('\n');
     out
+}
+
+/// The design axis of a configuration (`None` when `cfg.axis` is off). It starts
+/// [`AXIS_MARGIN_M`] behind the calibration tail in the calibration heading and ends that much
+/// beyond the last head, at station [`AXIS_STA_START`]. Plan: line, clothoid (INF → R, left),
+/// arc R left, clothoid (R → INF), line, in lengths 1 : 1 : 2 : 1 : 1 of the total T (a multiple of 6 m), with
+/// R = 600 m · max(1, T / 270 m) (T = 270 m is the shape of `drives/design_axis/`). Profile: +0.6 %,
+/// then a parabola of 0.37 T at 0.52 T, then −1.1 %.
+pub fn design_axis(cfg: &SimConfig) -> Option<LandXmlAxis> {
+    if !cfg.axis {
+        return None;
+    }
+    let s = survey(cfg.prisms);
+    let frame = ShieldFrame::from_survey(&s).expect("paper survey");
+    let drive = cfg.cycles.saturating_sub(1) as f64 * STEP_M + frame.length;
+    // A multiple of 6 m: whole-metre elements.
+    let total = 6.0 * ((2.0 * AXIS_MARGIN_M + drive) / 6.0).ceil();
+    let az = frame.gamma0;
+    let (sin, cos) = az.sin_cos();
+    let start = [s.tail.x - AXIS_MARGIN_M * cos, s.tail.y - AXIS_MARGIN_M * sin];
+    let k = -1.0 / (600.0 * (total / 270.0).max(1.0));
+    let e = total / 6.0;
+    let alignment = AlignmentBuilder::new(AXIS_STA_START, start, az)
+        .line(e)
+        .spiral(e, 0.0, k)
+        .arc(2.0 * e, k)
+        .spiral(e, k, 0.0)
+        .line(total - 5.0 * e)
+        .build()
+        .expect("simulated alignment");
+    let (g1, g2) = (0.006, -0.011);
+    let z0 = s.tail.z - AXIS_MARGIN_M * g1;
+    let mut pvi = Pvi::new(AXIS_STA_START + 0.52 * total, z0 + g1 * 0.52 * total);
+    pvi.curve = VerticalCurve::Parabola { length: 0.37 * total };
+    let end = Pvi::new(AXIS_STA_START + total, pvi.elevation + g2 * 0.48 * total);
+    let profile = Profile::new(vec![Pvi::new(AXIS_STA_START, z0), pvi, end]).expect("simulated profile");
+    Some(LandXmlAxis { name: AXIS_NAME.into(), alignment, profile })
+}
+
+/// [`design_axis`] as LandXML 1.2 (axis.xml).
+pub fn axis_xml(cfg: &SimConfig) -> Option<String> {
+    let axis = design_axis(cfg)?;
+    let meta = LandXmlMeta {
+        date: "2025-09-16".into(),
+        time: "07:45:00".into(),
+        project: "ShieldPose simulated drive".into(),
+        desc: format!("Simulated design tunnel axis: L-S-C(R{:.0} left)-S-L, one ParaCurve", 1.0 / axis.alignment.elements()[2].k_start.abs()),
+        application: "shieldpose simulate".into(),
+    };
+    Some(axis.to_landxml(&meta))
+}
+
+/// Where the shield is on the design axis in a cycle: offsets of tail and head (m, positive to
+/// the right and up), smooth wanders of up to ≈ ±60 mm.
+struct AxisWander {
+    /// Horizontal and vertical: the common part and the head-minus-tail part.
+    common: [Wander; 2],
+    diff: [Wander; 2],
+}
+
+impl AxisWander {
+    fn new(rng: &mut StdRng) -> AxisWander {
+        let mut w = || (Wander::raw(rng, &[0.036, 0.012], (70.0, 18.0)), Wander::raw(rng, &[0.020, 0.008], (50.0, 12.0)));
+        let (h, hd) = w();
+        let (v, vd) = w();
+        AxisWander { common: [h, v], diff: [hd, vd] }
+    }
+    /// (hdev, vdev) of the tail and of the head, m.
+    fn at(&self, k: f64) -> ([f64; 2], [f64; 2]) {
+        let c = [self.common[0].at(k), self.common[1].at(k)];
+        let d = [self.diff[0].at(k), self.diff[1].at(k)];
+        ([c[0] - 0.5 * d[0], c[1] - 0.5 * d[1]], [c[0] + 0.5 * d[0], c[1] + 0.5 * d[1]])
+    }
+}
+
+/// The point `off` = (hdev, vdev) off the axis at chainage `c`.
+fn off_axis(axis: &LandXmlAxis, c: f64, off: [f64; 2]) -> Vector3<f64> {
+    let p = axis.alignment.point_at(c);
+    let (s, co) = p.azimuth.sin_cos();
+    Vector3::new(p.x - off[0] * s, p.y + off[0] * co, axis.profile.elevation(c) + off[1])
+}
+
+/// The shield on the axis: tail at chainage `c` with offsets `tail_off`, head at distance
+/// `length` from it with offsets `head_off`. Returns the tail and the unit tail→head vector.
+fn place_on_axis(axis: &LandXmlAxis, c: f64, tail_off: [f64; 2], head_off: [f64; 2], length: f64) -> (Vector3<f64>, Vector3<f64>) {
+    let tail = off_axis(axis, c, tail_off);
+    let f = |ch: f64| (off_axis(axis, ch, head_off) - tail).norm() - length;
+    // Secant on the head chainage (f' ≈ 1).
+    let (mut a, mut b) = (c + length - 0.01, c + length);
+    let (mut fa, mut fb) = (f(a), f(b));
+    for _ in 0..30 {
+        if fb == 0.0 || fb == fa {
+            break;
+        }
+        let next = b - fb * (b - a) / (fb - fa);
+        (a, fa) = (b, fb);
+        b = next;
+        fb = f(b);
+        if fb.abs() < 1e-13 {
+            break;
+        }
+    }
+    let dir = (off_axis(axis, b, head_off) - tail).normalize();
+    (tail, dir)
 }
 
 /// A total-station set-up 40 m behind `tail` along `-dir`, on alternating tunnel walls.
@@ -352,13 +499,20 @@ struct Wander {
 }
 
 impl Wander {
+    /// Amplitudes in degrees, the wander in radians.
     fn new(rng: &mut StdRng, amplitudes_deg: &[f64], periods: (f64, f64)) -> Wander {
-        let terms = amplitudes_deg
+        let a: Vec<f64> = amplitudes_deg.iter().map(|a| a.to_radians()).collect();
+        Wander::raw(rng, &a, periods)
+    }
+    /// Amplitudes and wander in the same unit; periods in cycles, from `periods.0` down to
+    /// about `periods.1`.
+    fn raw(rng: &mut StdRng, amplitudes: &[f64], periods: (f64, f64)) -> Wander {
+        let terms = amplitudes
             .iter()
             .enumerate()
             .map(|(j, &a)| {
-                let t = periods.0 * (periods.1 / periods.0).powf(j as f64 / amplitudes_deg.len().max(1) as f64) * rng.random_range(0.8..1.25);
-                (a.to_radians(), t, rng.random_range(0.0..std::f64::consts::TAU))
+                let t = periods.0 * (periods.1 / periods.0).powf(j as f64 / amplitudes.len().max(1) as f64) * rng.random_range(0.8..1.25);
+                (a, t, rng.random_range(0.0..std::f64::consts::TAU))
             })
             .collect();
         Wander { terms }
@@ -521,6 +675,8 @@ pub fn simulate<T: Write, I: Write, U: Write>(cfg: &SimConfig, ts: &mut T, incl:
     // A gentle curve: curvature k0 sin(2π s / LAMBDA + φ), radius ≥ 800 m.
     let (k0, lambda, phi) = (1.0 / 800.0, 2400.0, traj_rng.random_range(0.0..std::f64::consts::TAU));
     let heading = |s: f64| k0 * lambda / std::f64::consts::TAU * (phi.cos() - (std::f64::consts::TAU * s / lambda + phi).cos());
+    let axis = design_axis(cfg);
+    let axis_wander = AxisWander::new(&mut StdRng::seed_from_u64(cfg.seed ^ 0xA715_0004));
 
     let (delim, sep) = (cfg.delimiter(), cfg.decimal());
     let start_ms = cfg.start_unix_s * 1000;
@@ -536,7 +692,7 @@ pub fn simulate<T: Write, I: Write, U: Write>(cfg: &SimConfig, ts: &mut T, incl:
     let station_cols = if cfg.polar { format!("{d}station_x{d}station_y{d}station_z") } else { String::new() };
     ts_out.put(format!("# total-station log, simulated by shieldpose simulate (seed {})\ntime{d}point{d}x{d}y{d}z{station_cols}\n", cfg.seed).as_bytes())?;
     incl_out.put(format!("# inclinometer log, simulated by shieldpose simulate (seed {}), {} Hz\ntime{d}pitch{d}roll\n", cfg.seed, cfg.rate_hz).as_bytes())?;
-    truth.write_all(format!("{}\n", TRUTH_COLUMNS.join(",")).as_bytes())?;
+    truth.write_all(format!("{}\n", truth_columns(cfg).join(",")).as_bytes())?;
 
     let mut sum = SimSummary { cycles: cfg.cycles, prism_names: names.clone(), ..SimSummary::default() };
     let (mut ts_line, mut incl_line) = (2u64, 2u64);
@@ -548,19 +704,34 @@ pub fn simulate<T: Write, I: Write, U: Write>(cfg: &SimConfig, ts: &mut T, incl:
 
     for k in 0..cfg.cycles {
         let kf = k as f64;
-        let base_yaw = frame.gamma0 + heading(kf * STEP_M);
-        let att = Attitude {
-            yaw: base_yaw + yaw_w.at(kf),
-            pitch: BASE_PITCH_DEG.to_radians() + pitch_w.at(kf),
-            roll: BASE_ROLL_DEG.to_radians() + roll_w.at(kf),
+        let (att, on_axis) = match &axis {
+            None => {
+                let base_yaw = frame.gamma0 + heading(kf * STEP_M);
+                let att = Attitude {
+                    yaw: base_yaw + yaw_w.at(kf),
+                    pitch: BASE_PITCH_DEG.to_radians() + pitch_w.at(kf),
+                    roll: BASE_ROLL_DEG.to_radians() + roll_w.at(kf),
+                };
+                tail += att.rotation() * Vector3::x() * STEP_M;
+                (att, None)
+            }
+            Some(ax) => {
+                // The tail advances along the axis; yaw and pitch are those of the chord to
+                // the head, which has its own offsets.
+                let (tail_off, head_off) = axis_wander.at(kf);
+                let c = AXIS_STA_START + AXIS_MARGIN_M + kf * STEP_M;
+                let (t, dir) = place_on_axis(ax, c, tail_off, head_off, frame.length);
+                tail = t;
+                let att = Attitude { yaw: dir.y.atan2(dir.x), pitch: dir.z.clamp(-1.0, 1.0).asin(), roll: BASE_ROLL_DEG.to_radians() + roll_w.at(kf) };
+                (att, Some(ax))
+            }
         };
         let r: Matrix3<f64> = att.rotation();
-        let axis = r * Vector3::x();
-        tail += axis * STEP_M;
-        let head = tail + axis * frame.length;
+        let axis_dir = r * Vector3::x();
+        let head = tail + axis_dir * frame.length;
         if cfg.polar && (tail - station).norm() > 150.0 {
             station_n += 1;
-            station = station_for(&tail, &axis, station_n);
+            station = station_for(&tail, &axis_dir, station_n);
         }
         let (wp, ws) = setup.mounting.forward_readings(&r);
         let event = events[k];
@@ -696,7 +867,18 @@ pub fn simulate<T: Write, I: Write, U: Write>(cfg: &SimConfig, ts: &mut T, incl:
         for v in [tail.x, tail.y, tail.z, head.x, head.y, head.z] {
             let _ = write!(ub, ",{v}");
         }
-        let _ = writeln!(ub, ",{},{},{},{}", att.pitch.to_degrees(), att.roll.to_degrees(), att.yaw_0_360_deg(), event.label(&names));
+        let _ = write!(ub, ",{},{},{}", att.pitch.to_degrees(), att.roll.to_degrees(), att.yaw_0_360_deg());
+        if let Some(ax) = on_axis {
+            let mut alarm = false;
+            for p in [tail, head] {
+                let a = project(&ax.alignment, &ax.profile, [p.x, p.y, p.z]).ok_or_else(|| invalid(format!("cycle {id}: the shield is outside the design axis")))?;
+                let (h, v) = (a.hdev_m * 1e3, a.vdev_m * 1e3);
+                alarm |= h.abs() > AXIS_TOLERANCE_MM || v.abs() > AXIS_TOLERANCE_MM;
+                let _ = write!(ub, ",{},{h},{v}", a.chainage);
+            }
+            let _ = write!(ub, ",{}", u8::from(alarm));
+        }
+        let _ = writeln!(ub, ",{}", event.label(&names));
         truth.write_all(&ub)?;
     }
     sum.ts_bytes = ts_out.bytes;
@@ -713,7 +895,7 @@ pub fn simulate_to_strings(cfg: &SimConfig) -> io::Result<Drive> {
     let (mut ts, mut incl, mut truth) = (Vec::new(), Vec::new(), Vec::new());
     let summary = simulate(cfg, &mut ts, &mut incl, &mut truth)?;
     let s = |v: Vec<u8>| String::from_utf8(v).expect("utf-8");
-    Ok(Drive { project: project_json(cfg), ts: s(ts), incl: s(incl), truth: s(truth), summary })
+    Ok(Drive { project: project_json(cfg), axis: axis_xml(cfg), ts: s(ts), incl: s(incl), truth: s(truth), summary })
 }
 
 #[cfg(test)]
