@@ -185,3 +185,149 @@ fn cli_simulate_then_solve() {
     assert!(String::from_utf8_lossy(&st.stderr).contains("--prisms"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// truth.csv as rows of named fields, by cycle id.
+fn truth_table(d: &Drive) -> HashMap<String, HashMap<String, String>> {
+    let mut r = csv::Reader::from_reader(d.truth.as_bytes());
+    let head: Vec<String> = r.headers().unwrap().iter().map(String::from).collect();
+    r.records().map(|x| {
+        let x = x.unwrap();
+        (x[1].to_string(), head.iter().cloned().zip(x.iter().map(String::from)).collect())
+    }).collect()
+}
+
+fn num(row: &HashMap<String, String>, k: &str) -> f64 {
+    row[k].parse().unwrap_or_else(|_| panic!("{k}: '{}'", row[k]))
+}
+
+#[test]
+fn axis_drive_deviations_and_alarms_agree_with_the_truth() {
+    use shieldpose::design_axis::DesignAxis;
+    let cfg = SimConfig { cycles: 400, seed: 21, blunders: 3, dropouts: 0.02, ..SimConfig::default() };
+    assert!(cfg.axis, "the axis is on by default");
+    let d = simulate_to_strings(&cfg).unwrap();
+    let xml = d.axis.as_deref().expect("axis.xml");
+    let project: serde_json::Value = serde_json::from_str(&d.project).unwrap();
+    assert_eq!(project["design_axis"]["tolerance_mm"], 50.0);
+    let mut want = shieldpose::simulate::TRUTH_COLUMNS[..12].to_vec();
+    want.extend(shieldpose::simulate::TRUTH_AXIS_COLUMNS);
+    want.push("event");
+    assert_eq!(d.truth.lines().next().unwrap(), want.join(","));
+    assert!(d.truth.lines().next().unwrap().contains(
+        "yaw_deg,true_chainage_tail_m,true_hdev_tail_mm,true_vdev_tail_mm,true_chainage_head_m,true_hdev_head_mm,true_vdev_head_mm,true_alarm"
+    ));
+
+    let axis = DesignAxis::parse(xml.as_bytes(), "axis.xml", None).expect("axis.xml parses");
+    let truth = truth_table(&d);
+    // The truth follows the written axis: its columns are the true tail/head projected onto
+    // axis.xml; the tail advances STEP_M a cycle along it; yaw and pitch are the axis azimuth and
+    // grade (at the middle of the shield) plus a small wander; the deviations reach about ±60 mm.
+    let (mut max_dev, mut max_yaw, mut max_pitch, mut true_alarms) = (0.0f64, 0.0f64, 0.0f64, 0);
+    for k in 1..=cfg.cycles {
+        let t = &truth[&k.to_string()];
+        for w in ["tail", "head"] {
+            let xyz: [f64; 3] = std::array::from_fn(|i| num(t, &format!("{w}_{}", ["x", "y", "z"][i])));
+            let a = axis.project(xyz).expect("inside the axis");
+            assert!((a.chainage - num(t, &format!("true_chainage_{w}_m"))).abs() < 1e-8, "cycle {k} {w}");
+            assert!((a.hdev_m * 1e3 - num(t, &format!("true_hdev_{w}_mm"))).abs() < 1e-6, "cycle {k} {w}");
+            assert!((a.vdev_m * 1e3 - num(t, &format!("true_vdev_{w}_mm"))).abs() < 1e-6, "cycle {k} {w}");
+            max_dev = max_dev.max(a.hdev_m.abs()).max(a.vdev_m.abs());
+        }
+        let c = num(t, "true_chainage_tail_m");
+        assert!((c - (shieldpose::simulate::AXIS_STA_START + shieldpose::simulate::AXIS_MARGIN_M + (k - 1) as f64 * shieldpose::simulate::STEP_M)).abs() < 1e-6);
+        let (_, _, _, az, g) = axis.evaluate(c + 3.44);
+        let dy = (num(t, "yaw_deg") - az.to_degrees() + 180.0).rem_euclid(360.0) - 180.0;
+        max_yaw = max_yaw.max(dy.abs());
+        max_pitch = max_pitch.max((num(t, "pitch_deg") - g.atan().to_degrees()).abs());
+        true_alarms += usize::from(t["true_alarm"] == "1");
+    }
+    eprintln!("max |dev| {:.1} mm, max |yaw - az| {max_yaw:.3}°, max |pitch - grade| {max_pitch:.3}°, {true_alarms} true alarms", max_dev * 1e3);
+    assert!(max_dev > 0.045 && max_dev < 0.065, "deviations up to about ±60 mm: {max_dev}");
+    assert!(max_yaw < 0.6 && max_pitch < 0.6, "small wander about the axis");
+    assert!(true_alarms > 10 && true_alarms < cfg.cycles / 2, "{true_alarms} true alarms");
+
+    // Solved with the axis through the library pipeline.
+    let mut p = Pipeline::from_project_json(&d.project, "ts.csv", "incl.csv").expect("project");
+    p.set_design_axis(axis).unwrap();
+    p.push_total_station(d.ts.as_bytes()).unwrap();
+    p.end_total_station().unwrap();
+    p.push_inclinometer(d.incl.as_bytes()).unwrap();
+    let out = p.finish().unwrap();
+    assert_eq!(out.design_axis.as_ref().map(|a| a.tolerance_mm), Some(50.0));
+    let (mut sum2, mut n, mut agree, mut near, mut ok) = (0.0, 0usize, 0, 0, 0);
+    for c in &out.cycles {
+        let Outcome::Solved(sol) = &c.outcome else { panic!("cycle {}: {}", c.cycle, c.status) };
+        if sol.status != "ok" {
+            continue;
+        }
+        ok += 1;
+        let t = &truth[&c.cycle];
+        let cols = sol.design_axis.expect("design-axis fields");
+        let mut within = false;
+        for (w, dev) in [("tail", cols.tail), ("head", cols.head)] {
+            let dev = dev.unwrap_or_else(|| panic!("cycle {}: {w} outside the axis", c.cycle));
+            assert!((dev.chainage_m - num(t, &format!("true_chainage_{w}_m"))).abs() < 0.01, "cycle {} {w} chainage", c.cycle);
+            for (got, sd, tk) in [(dev.hdev_mm, dev.sd_hdev_mm, "hdev"), (dev.vdev_mm, dev.sd_vdev_mm, "vdev")] {
+                let tv = num(t, &format!("true_{tk}_{w}_mm"));
+                let z = (got - tv) / sd;
+                sum2 += z * z;
+                n += 1;
+                within |= (tv.abs() - 50.0).abs() <= 3.0 * sd;
+            }
+        }
+        let alarm = cols.alarm.expect("alarm");
+        if alarm == (t["true_alarm"] == "1") {
+            agree += 1;
+        } else {
+            assert!(within, "cycle {}: alarm {alarm} but true_alarm {} with every |true dev| more than 3 sd from 50 mm", c.cycle, t["true_alarm"]);
+            near += 1;
+        }
+    }
+    let rms = (sum2 / n as f64).sqrt();
+    eprintln!("{ok} ok cycles, RMS (solved - true)/sd of the deviations = {rms:.3}, alarms agree in {agree}, {near} disagree near the tolerance");
+    assert!(rms > 0.5 && rms < 1.6, "RMS {rms}");
+    assert!(ok * 10 >= cfg.cycles * 8 && near * 20 <= ok, "{ok} ok, {near} alarm disagreements");
+}
+
+#[test]
+fn no_axis_writes_the_old_files() {
+    let cfg = SimConfig { cycles: 20, axis: false, ..SimConfig::default() };
+    let d = simulate_to_strings(&cfg).unwrap();
+    assert!(d.axis.is_none() && shieldpose::simulate::axis_xml(&cfg).is_none());
+    assert!(!d.project.contains("design_axis"));
+    assert_eq!(d.truth.lines().next().unwrap(), shieldpose::simulate::TRUTH_COLUMNS.join(","));
+    // The axis changes the trajectory, not the noise nor the events.
+    let a = simulate_to_strings(&SimConfig { axis: true, ..cfg }).unwrap();
+    assert_ne!(a.ts, d.ts);
+    assert_eq!(a.ts.lines().count(), d.ts.lines().count());
+}
+
+#[test]
+fn cli_simulate_with_axis_then_solve_with_it() {
+    let bin = env!("CARGO_BIN_EXE_shieldpose");
+    let dir = std::env::temp_dir().join(format!("shieldpose-sim-axis-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let st = std::process::Command::new(bin).args(["simulate", "--cycles", "40", "--seed", "3", "--out"]).arg(&dir).status().unwrap();
+    assert!(st.success());
+    let project = std::fs::read_to_string(dir.join("project.json")).unwrap();
+    assert!(project.contains("\"design_axis\""), "{project}");
+    let xml = std::fs::read_to_string(dir.join("axis.xml")).unwrap();
+    assert!(xml.contains("<Spiral ") && xml.contains("radiusStart=\"INF\"") && xml.contains("<ParaCurve "));
+    let out = std::process::Command::new(bin)
+        .current_dir(&dir)
+        .args(["solve", "--project", "project.json", "--total-station", "ts.csv", "--inclinometer", "incl.csv"])
+        .args(["--out", "results.csv", "--design-axis", "axis.xml"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let results = std::fs::read_to_string(dir.join("results.csv")).unwrap();
+    assert!(results.lines().next().unwrap().contains("chainage_tail_m,hdev_tail_mm,vdev_tail_mm"));
+    assert_eq!(results.lines().count(), 41);
+    // --no-axis: no axis.xml, no design_axis in the project.
+    let dir2 = dir.join("no-axis");
+    let st = std::process::Command::new(bin).args(["simulate", "--cycles", "5", "--no-axis", "--out"]).arg(&dir2).status().unwrap();
+    assert!(st.success());
+    assert!(!dir2.join("axis.xml").exists());
+    assert!(!std::fs::read_to_string(dir2.join("project.json")).unwrap().contains("design_axis"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
