@@ -18,7 +18,7 @@ fn solve(v: Value) -> Result<single_cycle::CycleResultJson, CoreError> {
 fn err(mut edit: impl FnMut(&mut Value)) -> String {
     let mut v = base();
     edit(&mut v);
-    solve(v).err().expect("must fail").to_string()
+    solve(v).expect_err("must fail").to_string()
 }
 
 #[test]
