@@ -244,8 +244,7 @@ pub(crate) fn write_results_row(c: &CycleResult, ncols: usize, out: &mut String)
     out.push(',');
     push_text(out, &c.status);
     let _ = write!(out, ",{}", c.prisms);
-    let n;
-    match &c.outcome {
+    let n = match &c.outcome {
         Outcome::Solved(s) => {
             out.push(',');
             push_text(out, &s.excluded.join(";"));
@@ -263,13 +262,13 @@ pub(crate) fn write_results_row(c: &CycleResult, ncols: usize, out: &mut String)
                 }
                 m += 11;
             }
-            n = m;
+            m
         }
         Outcome::Error(_) => {
             let _ = write!(out, ",,{}", c.incl_samples);
-            n = 6;
+            6
         }
-    }
+    };
     for _ in n..ncols {
         out.push(',');
     }

@@ -115,7 +115,7 @@ impl Columns {
     fn get<'a>(&self, fields: &[&'a str], idx: usize, what: &str) -> Result<&'a str, Rejection> {
         match fields.get(idx) {
             None => Err(reject_at(&self.names[idx], format!("missing field {what}"))),
-            Some(f) if f.is_empty() => Err(reject_at(&self.names[idx], format!("missing field {what} (empty)"))),
+            Some(&"") => Err(reject_at(&self.names[idx], format!("missing field {what} (empty)"))),
             Some(f) => Ok(f),
         }
     }
