@@ -1,11 +1,8 @@
 // Cross-layer check: the native CLI (`shieldpose cycle FILE`) and the wasm build under Node
 // (`solveCycle`) give the same result for every fusion vector, to 1e-12 relative, and the same
-// error for bad input. Native and wasm use different libm implementations of sin/cos, so tiny
-// quantities that are differences of large ones (residuals of a few µm, computed from
-// coordinates of tens of metres in the local origin) get an absolute floor of 1e-15 (~10 ulp of
-// those coordinates) besides the 1e-12 relative bound; the statistics computed from those
-// residuals (w-tests, omega, sigma0²) inherit their relative error (~1e-9 for a 0.3 µm residual)
-// and are compared to 1e-9.
+// error for bad input. The core takes its transcendental functions from the `libm` crate on
+// every target (crate/src/fm.rs), so the two builds are in fact bit-identical; the test asks for
+// the 1e-12 relative agreement the issue sets (and a failure prints both values).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync, spawnSync } from 'node:child_process';
@@ -23,9 +20,7 @@ const wasm = createRequire(import.meta.url)(join(root, 'target', 'wasm-node', 's
 function agree(path, a, b) {
   if (typeof a === 'number' && typeof b === 'number') {
     const scale = Math.max(Math.abs(a), Math.abs(b), 1e-300);
-    const fromResiduals = /\.(w_test|omega|sigma0_sq)\b/.test(path);
-    const tol = fromResiduals ? 1e-9 * Math.max(scale, 1) : Math.max(1e-12 * scale, 1e-15);
-    assert.ok(Math.abs(a - b) <= tol, `${path}: ${a} vs ${b}`);
+    assert.ok(Math.abs(a - b) <= 1e-12 * scale, `${path}: ${a} vs ${b}`);
   } else if (Array.isArray(a)) {
     assert.equal(a.length, b.length, path);
     a.forEach((x, i) => agree(`${path}[${i}]`, x, b[i]));
