@@ -194,6 +194,7 @@ pub fn solve_cycle(
     let needed = if prior.is_some() { 2 } else { 3 };
     if prisms.len() < needed {
         return Err(match &unusable {
+            Some(CoreError::DegenerateSamples(why)) => CoreError::NoUsableInclinometer { prisms: prisms.len(), why: why.clone() },
             Some(why) => CoreError::NoUsableInclinometer { prisms: prisms.len(), why: why.to_string() },
             None => CoreError::TooFewPrisms { found: prisms.len(), needed },
         });

@@ -34,8 +34,9 @@ pub enum CoreError {
     /// Robust estimate of the inclinometer samples is impossible.
     #[error("degenerate inclinometer samples: {0}")]
     DegenerateSamples(String),
-    /// Too few prisms for a solve from prisms alone, and the inclinometer is not usable.
-    #[error("{prisms} prism(s) and no usable inclinometer samples ({why})")]
+    /// Too few prisms for a solve from prisms alone, and the inclinometer is not usable
+    /// (`why` says why; the message keeps the wording of the shared expected files).
+    #[error("{prisms} prism(s) and no usable inclinometer samples")]
     NoUsableInclinometer { prisms: usize, why: String },
     /// A covariance matrix is not symmetric positive definite.
     #[error("covariance matrix {0} is not positive definite")]

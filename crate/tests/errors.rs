@@ -72,10 +72,9 @@ fn too_few_prisms_and_degenerate_samples() {
     let m: Vec<Vec<f64>> = (0..6).map(|i| (0..6).map(|j| if i == j { 1e-6 } else { 0.0 }).collect()).collect();
     v["construction"]["D2"]["matrix_m2"] = json!(m);
     v["construction"]["inclinometer"] = json!({"samples_deg": vec![[0.6, 0.6]; 10]});
-    assert_eq!(
-        solve(v).err().unwrap().to_string(),
-        "2 prism(s) and no usable inclinometer samples (degenerate inclinometer samples: all samples are equal)"
-    );
+    let e = solve(v).err().unwrap();
+    assert_eq!(e.to_string(), "2 prism(s) and no usable inclinometer samples");
+    assert_eq!(e, CoreError::NoUsableInclinometer { prisms: 2, why: "all samples are equal".into() });
     // Three prisms on one line through the shield and no inclinometer.
     let mut v = base();
     v["construction"]["inclinometer"] = Value::Null;

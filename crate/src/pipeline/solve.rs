@@ -167,9 +167,6 @@ fn solve_inner(project: &Project, def: &CycleDef, samples: &[[f64; 2]], keep: bo
         let cov = project.precision.covariance(&r.xyz, station).map_err(|e| format!("{point}: {e}"))?;
         obs.push(PrismObservation { index: r.prism, xyz: r.xyz, cov });
     }
-    if samples.len() < project.options.min_samples && obs.len() < 3 {
-        return Err(format!("{} prism(s) and no usable inclinometer samples", obs.len()));
-    }
     let sol = solve_cycle(&project.setup, &obs, InclinometerInput::Samples(samples), &project.options).map_err(|e| match e {
         CoreError::InvalidInput(m) => m,
         e => e.to_string(),
