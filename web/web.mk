@@ -1,6 +1,6 @@
 # Web app (web/, static/, tests/e2e/). Included by the root Makefile; paths are relative to the
 # repository root. Needs web/pkg from `make wasm` (wasm-bindgen --target web output).
-.PHONY: web-setup web-build serve web-test web-unit web-e2e web-clean
+.PHONY: web-setup web-build serve web-test web-unit web-e2e web-clean web-cli
 
 WEB_NPM_STAMP := web/node_modules/.package-lock.json
 WEB_PORT ?= 8080
@@ -36,11 +36,15 @@ serve: web-build
 web-unit: web-setup
 	@bash -euo pipefail -c 'cd web && NO_COLOR=1 ./node_modules/.bin/vitest run'
 
-web-e2e: web-build
+# The native CLI: tests/e2e/perf.spec.ts compares the app's downloads with its output.
+web-cli:
+	$(CARGO) build --release -p shieldpose --bin shieldpose
+
+web-e2e: web-build web-cli
 	@bash -euo pipefail -c 'cd web && NO_COLOR=1 ./node_modules/.bin/playwright test -c ../tests/e2e/playwright.config.ts'
 
 # Vitest unit tests, then Playwright (Debian chromium, /usr/bin/chromium) against dist/.
-web-test: web-build
+web-test: web-build web-cli
 	@bash -euo pipefail -c 'cd web && NO_COLOR=1 ./node_modules/.bin/vitest run && NO_COLOR=1 ./node_modules/.bin/playwright test -c ../tests/e2e/playwright.config.ts'
 
 web-clean:

@@ -95,6 +95,8 @@ export class Engine {
     if (!job || m.type === 'ready' || m.id !== job.id) return;
     if (m.type === 'progress') job.onProgress(m.progress);
     else if (m.type === 'done') {
+      // the worker's output has arrived (the e2e tests split main-thread stalls at this mark)
+      performance.mark('shieldpose:run-output');
       this.job = null;
       job.resolve(m.output);
     } else if (m.type === 'error') {

@@ -465,6 +465,7 @@ async function solve(opts: { quiet?: boolean; showResults?: boolean } = {}) {
     renderResults();
     renderExport();
     if (opts.showResults) selectTab('results');
+    markFirstResult();
   } catch (e) {
     if (id !== S.runId) return;
     S.running = false;
@@ -472,6 +473,15 @@ async function solve(opts: { quiet?: boolean; showResults?: boolean } = {}) {
     else announce(t('logs.failed', { msg: (e as Error).message }), 'error');
     renderLogs();
   }
+}
+
+let firstResultMarked = false;
+/** performance.mark('shieldpose:first-result') once, when a results table is first in the DOM
+ * (measured by the e2e tests; docs/performance.md) */
+function markFirstResult() {
+  if (firstResultMarked || !S.rows.length) return;
+  firstResultMarked = true;
+  try { performance.mark('shieldpose:first-result'); } catch { /* no User Timing */ }
 }
 
 function cancelRun() {
@@ -775,6 +785,7 @@ async function boot() {
       S.tab = 'results';
     }
     render();
+    markFirstResult();
   }
   document.body.dataset.ready = '1';
 }
