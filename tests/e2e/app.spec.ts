@@ -149,12 +149,13 @@ test('project and last results survive a reload; Clear all data empties them', a
 
 test('progress is reported, Cancel stops a long run, and a new Solve still works', async ({ page }) => {
   test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
-  // a long inclinometer log: the example plus 1.2 million samples after the last cycle
+  // a long inclinometer log: the example plus 3.6 million samples after the last cycle (long
+  // enough that the run is still going when Cancel is clicked, even on a fast machine)
   const dir = mkdtempSync(join(tmpdir(), 'sp-'));
   const big = join(dir, 'incl-long.csv');
   const start = Date.parse('2025-09-16T09:00:00Z');
   const parts = [readFileSync(files.incl, 'utf8')];
-  for (let b = 0; b < 12; b++) {
+  for (let b = 0; b < 36; b++) {
     let chunk = '';
     for (let i = 0; i < 100_000; i++) chunk += `${new Date(start + (b * 100_000 + i) * 100).toISOString()},0.55,0.50\n`;
     parts.push(chunk);
