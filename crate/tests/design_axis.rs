@@ -5,6 +5,9 @@ use shieldpose::design_axis::alignment::frame;
 use shieldpose::design_axis::*;
 use std::f64::consts::PI;
 
+mod axes;
+use axes::tight_axis;
+
 const SHARED: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/../../shared/drives/design_axis/"
@@ -299,29 +302,6 @@ fn spirals_file_matches_independent_python_truth() {
     };
     assert!((z - (51.2 + (g2 - g1) * 80.0 / 8.0)).abs() < 1e-12);
     assert!((g - 0.5 * (g1 + g2)).abs() < 1e-14);
-}
-
-fn tight_axis() -> (Alignment, Profile) {
-    let al = AlignmentBuilder::new(500.0, [1000.0, 1000.0], 0.7)
-        .line(20.0)
-        .spiral(30.0, 0.0, 1.0 / 250.0)
-        .arc(120.0, 1.0 / 250.0)
-        .spiral(30.0, 1.0 / 250.0, 0.0)
-        .spiral(25.0, 0.0, -1.0 / 250.0)
-        .arc(90.0, -1.0 / 250.0)
-        .spiral(40.0, -1.0 / 250.0, 1.0 / 600.0)
-        .line(15.0)
-        .build()
-        .unwrap();
-    let mut para = Pvi::new(600.0, 3.0);
-    para.curve = VerticalCurve::Parabola { length: 60.0 };
-    let mut circ = Pvi::new(760.0, -1.0);
-    circ.curve = VerticalCurve::Circle {
-        radius: Some(3000.0),
-        length: None,
-    };
-    let prof = Profile::new(vec![Pvi::new(500.0, 0.0), para, circ, Pvi::new(870.0, 2.0)]).unwrap();
-    (al, prof)
 }
 
 fn round_trip(al: &Alignment, prof: &Profile, step: f64) -> usize {

@@ -6,6 +6,9 @@ use roxmltree::{Document, Node};
 use shieldpose::design_axis::*;
 use std::f64::consts::TAU;
 
+mod axes;
+use axes::tight_axis;
+
 const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/drives/design_axis/");
 const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/axis/");
 
@@ -152,22 +155,7 @@ fn rewritten_files_and_built_axes_round_trip() {
     let sp = parse_landxml(&read(&path), &path, Some("SPIRALS")).unwrap();
     assert_round_trip("spirals.xml", &sp.alignment, &sp.profile, 0.1);
     // Reverse curves, a spiral through zero curvature, a circular vertical curve.
-    let al = AlignmentBuilder::new(500.0, [1000.0, 1000.0], 0.7)
-        .line(20.0)
-        .spiral(30.0, 0.0, 1.0 / 250.0)
-        .arc(120.0, 1.0 / 250.0)
-        .spiral(30.0, 1.0 / 250.0, 0.0)
-        .spiral(25.0, 0.0, -1.0 / 250.0)
-        .arc(90.0, -1.0 / 250.0)
-        .spiral(40.0, -1.0 / 250.0, 1.0 / 600.0)
-        .line(15.0)
-        .build()
-        .unwrap();
-    let mut para = Pvi::new(600.0, 3.0);
-    para.curve = VerticalCurve::Parabola { length: 60.0 };
-    let mut circ = Pvi::new(760.0, -1.0);
-    circ.curve = VerticalCurve::Circle { radius: Some(3000.0), length: None };
-    let pr = Profile::new(vec![Pvi::new(500.0, 0.0), para, circ, Pvi::new(870.0, 2.0)]).unwrap();
+    let (al, pr) = tight_axis();
     assert_round_trip("tight", &al, &pr, 0.05);
     // Far from the origin, 41 elements over ~5 km. The reader takes the first azimuth from the
     // first element's Start and End, rounded to 10 decimals and to the f64 spacing there: the
