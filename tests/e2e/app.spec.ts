@@ -347,36 +347,40 @@ test('inclinometer cloud: kept samples coloured by weight, with the estimate and
   await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
   await page.waitForTimeout(300);
   // what a core with keepSamples writes: samples_deg and weights on cycle 5 (added to the stored run)
-  await page.evaluate(() => new Promise<void>((resolve, reject) => {
-    const req = indexedDB.open('shieldpose', 1);
-    req.onerror = () => reject(req.error);
-    req.onsuccess = () => {
-      const db = req.result;
+  await page.evaluate(async () => {
+    const db = await new Promise<IDBDatabase>((resolve, reject) => {
+      const req = indexedDB.open('shieldpose', 1);
+      req.onerror = () => reject(req.error);
+      req.onsuccess = () => resolve(req.result);
+    });
+    const saved = await new Promise<{ output: { json: Blob | string } }>((resolve, reject) => {
+      const g = db.transaction('kv', 'readonly').objectStore('kv').get('results');
+      g.onsuccess = () => resolve(g.result);
+      g.onerror = () => reject(g.error);
+    });
+    // the app keeps the run's downloads as Blobs
+    const j = JSON.parse(typeof saved.output.json === 'string' ? saved.output.json : await saved.output.json.text());
+    const c = j.cycles.find((x: { cycle: string }) => x.cycle === '5');
+    const [p0, r0] = c.solved.robust.estimate_deg;
+    const samples: number[][] = [], weights: number[] = [];
+    let seed = 7;
+    const rnd = () => ((seed = (seed * 16807) % 2147483647) / 2147483647 - 0.5) * 2;
+    for (let i = 0; i < 40; i++) {
+      const out = i >= 36 ? 0.03 : i >= 30 ? 0.012 : 0.006;
+      samples.push([p0 + rnd() * out, r0 + rnd() * out]);
+      weights.push(i >= 36 ? 0 : i >= 30 ? 0.2 + 0.1 * (i - 30) : 1);
+    }
+    c.solved.robust.samples_deg = samples;
+    c.solved.robust.weights = weights;
+    saved.output.json = new Blob([JSON.stringify(j)], { type: 'application/json' });
+    await new Promise<void>((resolve, reject) => {
       const tx = db.transaction('kv', 'readwrite');
-      const st = tx.objectStore('kv');
-      const g = st.get('results');
-      g.onsuccess = () => {
-        const saved = g.result;
-        const j = JSON.parse(saved.output.json);
-        const c = j.cycles.find((x: { cycle: string }) => x.cycle === '5');
-        const [p0, r0] = c.solved.robust.estimate_deg;
-        const samples: number[][] = [], weights: number[] = [];
-        let seed = 7;
-        const rnd = () => ((seed = (seed * 16807) % 2147483647) / 2147483647 - 0.5) * 2;
-        for (let i = 0; i < 40; i++) {
-          const out = i >= 36 ? 0.03 : i >= 30 ? 0.012 : 0.006;
-          samples.push([p0 + rnd() * out, r0 + rnd() * out]);
-          weights.push(i >= 36 ? 0 : i >= 30 ? 0.2 + 0.1 * (i - 30) : 1);
-        }
-        c.solved.robust.samples_deg = samples;
-        c.solved.robust.weights = weights;
-        saved.output.json = JSON.stringify(j);
-        st.put(saved, 'results');
-      };
+      tx.objectStore('kv').put(saved, 'results');
       tx.oncomplete = () => resolve();
       tx.onerror = () => reject(tx.error);
-    };
-  }));
+    });
+    db.close();
+  });
   await page.reload();
   await ready(page);
   await page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr[data-cycle="5"] button.cyc').click();

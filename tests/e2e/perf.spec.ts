@@ -74,6 +74,12 @@ test('a 100 MB inclinometer log: progress, a responsive page, and results equal 
       await page.waitForTimeout(100);
     }
     const wall = Date.now() - t0;
+    // keep pinging for ~3 s after the run is done: showing the results (table, plots, download
+    // links, IndexedDB) must not block the page either
+    await page.waitForTimeout(3000);
+    const roundTrip = Date.now();
+    await page.evaluate(() => new Promise((r) => setTimeout(r, 0)));
+    const afterRoundTrip = Date.now() - roundTrip;
     // split at the mark the app sets when the worker's output arrives: pings that ended before
     // it measure the run (reading and solving in the worker), later ones the rendering of the
     // results on the main thread
@@ -85,7 +91,8 @@ test('a 100 MB inclinometer log: progress, a responsive page, and results equal 
       const run = w.__lag.pings.filter(([t]) => t > click && t <= start);
       const after = w.__lag.pings.filter(([t]) => t > start);
       const max = (a: [number, number][]) => a.reduce((m, [, l]) => Math.max(m, l), 0);
-      return { n: run.length, max: max(run), after: max(after), runMs: start - click };
+      const end = w.__lag.pings.at(-1)?.[0] ?? start;
+      return { n: run.length, max: max(run), after: max(after), nAfter: after.length, afterMs: end - start, runMs: start - click };
     });
     const statusText = (await status.textContent()) ?? '';
     const secs = Number(/in ([\d.]+) s/.exec(statusText)?.[1]);
@@ -94,12 +101,28 @@ test('a 100 MB inclinometer log: progress, a responsive page, and results equal 
     note('import+solve (worker)', `${secs} s = ${(total / 1e6 / secs).toFixed(1)} MB/s over ${(total / 1e6).toFixed(1)} MB (wall ${(wall / 1000).toFixed(1)} s from the click to "Solved")`);
     note('last progress text', lastProgress);
     note('main-thread max delay during the run', `${lag.max.toFixed(1)} ms over ${lag.n} pings in ${(lag.runMs / 1000).toFixed(1)} s; max test round trip ${maxRoundTrip} ms`);
-    note('main-thread stall after the output arrived (parse, render, Blob URLs, IndexedDB)', `${lag.after.toFixed(0)} ms`);
+    note('main-thread max delay after the output arrived (table, plots, Blob URLs, IndexedDB)', `${lag.after.toFixed(1)} ms over ${lag.nAfter} pings in ${(lag.afterMs / 1000).toFixed(1)} s; test round trip ${afterRoundTrip} ms`);
     expect(lag.n).toBeGreaterThan(100);
     expect(lag.max, 'longest main-thread stall while the worker runs (ms)').toBeLessThan(200);
+    expect(lag.afterMs, 'pinged for ≥ 3 s after the output arrived').toBeGreaterThanOrEqual(2900);
+    expect(lag.nAfter).toBeGreaterThan(100);
+    expect(lag.after, 'longest main-thread stall after the output arrived (ms)').toBeLessThan(200);
 
     await tab(page, 'Results');
-    await expect(page.getByRole('table', { name: 'Cycle results', exact: true })).toBeVisible();
+    const table = page.getByRole('table', { name: 'Cycle results', exact: true });
+    await expect(table).toBeVisible();
+    // a long run is shown a page at a time
+    await expect(table.locator('tbody tr')).toHaveCount(250);
+    await expect(page.getByText(`rows 1–250 of ${CYCLES}`, { exact: true }).first()).toBeVisible();
+    await page.getByRole('button', { name: 'Next rows', exact: true }).first().click();
+    await expect(page.getByText(`rows 251–500 of ${CYCLES}`, { exact: true }).first()).toBeVisible();
+    // a cycle's residuals come from the worker on selection
+    const first = table.locator('tbody tr button.cyc').first();
+    const cyc = (await first.textContent())!;
+    await first.click();
+    await expect(page.locator('.card.residuals:not([aria-busy])')).toContainText(/Residuals|No residuals/);
+    await expect(page.locator('.card.residuals:not([aria-busy])').getByRole('table', { name: 'Residuals', exact: true }).or(page.getByText('No residuals for this cycle.'))).toBeVisible();
+    note('selected cycle (residuals from the worker)', cyc);
     await tab(page, 'Export');
     for (const [label, file] of [['Download results CSV', R], ['Download residuals CSV', RES]] as const) {
       const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: label, exact: true }).click()]);

@@ -5,6 +5,7 @@ import wasmUrl from '../pkg/shieldpose_bg.wasm?url';
 import CoreWorker from './worker?worker&inline';
 import { CancelledError, runPipeline, wasmFactory, type Progress, type RunInput, type RunOutput } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
+import { assemble, prepareRun, prepareStored, type CycleDetail, type Prepared, type RunFiles, type RunPart, type RunSummary, type StoredOutput } from './results';
 
 export { CancelledError };
 
@@ -30,9 +31,13 @@ export function loadWasmBytes(): Promise<ArrayBuffer> {
   return wasmBytes;
 }
 
+let keySeq = 0;
+const newKey = () => `${Date.now().toString(36)}-${++keySeq}`;
+
 interface Job {
   id: number;
-  resolve: (o: RunOutput) => void;
+  parts: RunPart[];
+  resolve: (o: RunSummary) => void;
   reject: (e: Error) => void;
   onProgress: (p: Progress) => void;
   cancelled?: boolean;
@@ -45,6 +50,10 @@ export class Engine {
   private workerReady: Promise<void> | null = null;
   private job: Job | null = null;
   private nextId = 1;
+  private nextReq = 1;
+  private reqs = new Map<number, { resolve: (d: CycleDetail | null) => void; reject: (e: Error) => void }>();
+  /** main-thread fallback: the detail of the last run parsed here */
+  private local: { key: string; details: Promise<Map<string, CycleDetail>> } | null = null;
   mode: EngineMode = 'worker';
   /** why the worker could not be used, when mode is main-thread */
   fallbackReason = '';
@@ -85,20 +94,34 @@ export class Engine {
   }
 
   private dropWorker() {
+    for (const r of this.reqs.values()) r.reject(new CancelledError());
+    this.reqs.clear();
     this.worker?.terminate();
     this.worker = null;
     this.workerReady = null;
   }
 
   private onMessage(m: FromWorker) {
+    if (m.type === 'detail') {
+      const r = this.reqs.get(m.req);
+      this.reqs.delete(m.req);
+      if (r) r.resolve(m.detail);
+      return;
+    }
     const job = this.job;
     if (!job || m.type === 'ready' || m.id !== job.id) return;
     if (m.type === 'progress') job.onProgress(m.progress);
-    else if (m.type === 'done') {
-      // the worker's output has arrived (the e2e tests split main-thread stalls at this mark)
-      performance.mark('shieldpose:run-output');
+    else if (m.type === 'part') {
+      // the worker's output is arriving (the e2e tests split main-thread stalls at this mark)
+      if (!job.parts.length) performance.mark('shieldpose:run-output');
+      job.parts.push(m.part);
+      const w = this.worker;
+      setTimeout(() => {
+        if (this.job === job && this.worker === w) w?.postMessage({ type: 'ack', id: job.id } satisfies ToWorker);
+      }, 0);
+    } else if (m.type === 'done') {
       this.job = null;
-      job.resolve(m.output);
+      job.resolve(assemble(m.head, job.parts));
     } else if (m.type === 'error') {
       this.job = null;
       job.reject(new Error(m.message));
@@ -117,33 +140,64 @@ export class Engine {
   }
 
   /** Starts a run; a run still in progress is cancelled first. */
-  async run(input: RunInput, onProgress: (p: Progress) => void): Promise<RunOutput> {
+  run(input: RunInput, onProgress: (p: Progress) => void): Promise<RunSummary> {
+    return this.start(onProgress, (id, key) => ({ type: 'run', id, key, ...input }), async (job, key) => {
+      const core = await import('../pkg/shieldpose.js');
+      await core.default({ module_or_path: await loadWasmBytes() });
+      const out: RunOutput = await runPipeline(wasmFactory(core as unknown as Record<string, unknown>), input, job.onProgress, {
+        between: () => new Promise((r) => setTimeout(r, 0)),
+        isCancelled: () => !!job.cancelled,
+      });
+      return prepareRun(key, out);
+    });
+  }
+
+  /** Parses a saved run (where a run would be parsed) into its summary. */
+  load(output: StoredOutput): Promise<RunSummary> {
+    return this.start(() => {}, (id, key) => ({ type: 'load', id, key, output }), (_job, key) => prepareStored(key, output));
+  }
+
+  /** One cycle's residuals and kept samples, from where run `key` was parsed. */
+  async detail(key: string, cycle: string, files: RunFiles): Promise<CycleDetail | null> {
+    if (this.mode === 'worker') await this.prepare();
+    if (this.mode === 'worker' && this.worker) {
+      const req = this.nextReq++;
+      const w = this.worker;
+      return new Promise((resolve, reject) => {
+        this.reqs.set(req, { resolve, reject });
+        w.postMessage({ type: 'detail', req, key, cycle, files } satisfies ToWorker);
+      });
+    }
+    if (!this.local || this.local.key !== key) {
+      this.local = { key, details: prepareStored(key, { ...files, stderrText: '', cyclesSolved: 0, elapsedMs: 0 }).then((p) => p.details) };
+    }
+    return (await this.local.details).get(cycle) ?? null;
+  }
+
+  private async start(onProgress: (p: Progress) => void, msg: (id: number, key: string) => ToWorker, here: (job: Job, key: string) => Promise<Prepared>): Promise<RunSummary> {
     this.cancel();
     const id = this.nextId++;
     await this.prepare();
     if (this.nextId - 1 !== id) throw new CancelledError();
-    return new Promise<RunOutput>((resolve, reject) => {
-      const job: Job = { id, resolve, reject, onProgress };
+    const key = newKey();
+    return new Promise<RunSummary>((resolve, reject) => {
+      const job: Job = { id, parts: [], resolve, reject, onProgress };
       this.job = job;
       if (this.mode === 'worker' && this.worker) {
-        const msg: ToWorker = { type: 'run', id, ...input };
-        this.worker.postMessage(msg);
+        this.worker.postMessage(msg(id, key));
       } else {
-        void this.runHere(job, input);
+        void this.runHere(job, key, here);
       }
     });
   }
 
-  private async runHere(job: Job, input: RunInput) {
+  private async runHere(job: Job, key: string, here: (job: Job, key: string) => Promise<Prepared>) {
     try {
-      const core = await import('../pkg/shieldpose.js');
-      await core.default({ module_or_path: await loadWasmBytes() });
-      const out = await runPipeline(wasmFactory(core as unknown as Record<string, unknown>), input, job.onProgress, {
-        between: () => new Promise((r) => setTimeout(r, 0)),
-        isCancelled: () => !!job.cancelled,
-      });
+      const p = await here(job, key);
+      performance.mark('shieldpose:run-output');
+      this.local = { key, details: Promise.resolve(p.details) };
       if (this.job === job) this.job = null;
-      job.resolve(out);
+      job.resolve(assemble(p.head, p.parts));
     } catch (e) {
       if (this.job === job) this.job = null;
       job.reject(e instanceof Error ? e : new Error(String(e)));

@@ -8,16 +8,17 @@ import {
   type Project, type Issue, type Vec3,
 } from './project';
 import {
-  parseResults, parseResiduals, parseStderr, rejectedByReason, statusCounts,
-  type CycleRow, type ResidualRow, type StderrSummary,
+  parseStderr, rejectedByReason, statusCounts,
+  type CycleRow, type StderrSummary,
 } from './csv';
 import { sortCycles, filterCycles, toggleSort, type SortKey, type SortState } from './table';
 import { Engine, CancelledError } from './engine';
-import type { Progress, RunOutput } from './pipeline';
+import type { Progress } from './pipeline';
+import { storedOf, type CycleDetail, type RunSummary, type StoredOutput } from './results';
 import { store } from './store';
 import { loadExample } from './example';
 import { drawPlots, destroyPlots, setSelected, type AxisPlots } from './plots';
-import { readReport, DEFAULT_TOLERANCE_MM, type Report } from './viz';
+import { DEFAULT_TOLERANCE_MM, type Report } from './viz';
 import { renderGuidance } from './guidance';
 import { renderCloud } from './cloud';
 
@@ -25,7 +26,8 @@ type Tab = 'project' | 'logs' | 'results' | 'export';
 const TABS: Tab[] = ['project', 'logs', 'results', 'export'];
 
 interface Saved {
-  output: RunOutput;
+  /** Blobs (strings from an older app are read too) */
+  output: StoredOutput;
   tsName: string;
   inclName: string;
 }
@@ -35,9 +37,11 @@ const S = {
   ts: null as File | null,
   incl: null as File | null,
   axis: null as File | null,
-  out: null as RunOutput | null,
+  out: null as RunSummary | null,
+  report: null as Report | null,
   rows: [] as CycleRow[],
-  residuals: new Map<string, ResidualRow[]>(),
+  /** first row shown when the results table is paged (long runs) */
+  page: 0,
   stderr: null as StderrSummary | null,
   sort: { key: 'cycle', dir: 'asc' } as SortState,
   nonOkOnly: false,
@@ -64,10 +68,11 @@ function saveProject() {
   saveTimer = setTimeout(() => void store.set('project', serializeProject(S.project)), 250);
 }
 
-function setOutput(out: RunOutput | null) {
+function setOutput(out: RunSummary | null) {
   S.out = out;
-  S.rows = out ? parseResults(out.resultsCsv) : [];
-  S.residuals = out ? parseResiduals(out.residualsCsv) : new Map();
+  S.report = out ? { axis: out.axis, cycles: out.cycles, byCycle: out.byCycle } : null;
+  S.rows = out ? out.rows : [];
+  S.page = 0;
   S.stderr = out ? parseStderr(out.stderrText) : null;
   if (S.selected && !S.rows.some((r) => r.cycle === S.selected)) S.selected = null;
   if (!S.selected) S.selected = S.rows.find((r) => r.kind !== 'ok')?.cycle ?? S.rows[0]?.cycle ?? null;
@@ -457,13 +462,17 @@ async function solve(opts: { quiet?: boolean; showResults?: boolean } = {}) {
     );
     if (id !== S.runId) return;
     setOutput(out);
-    const saved: Saved = { output: out, tsName: S.ts.name, inclName: S.incl.name };
-    void store.set('results', saved);
+    const saved: Saved = { output: storedOf(out), tsName: S.ts.name, inclName: S.incl.name };
     S.running = false;
     announce(opts.quiet ? t('example.loaded') : t('logs.done', { n: out.cyclesSolved, s: (out.elapsedMs / 1000).toFixed(2) }));
     renderLogs();
+    await nextTask();
+    if (id !== S.runId) return;
     renderResults();
+    await nextTask();
+    if (id !== S.runId) return;
     renderExport();
+    void store.set('results', saved);
     if (opts.showResults) selectTab('results');
     markFirstResult();
   } catch (e) {
@@ -474,6 +483,9 @@ async function solve(opts: { quiet?: boolean; showResults?: boolean } = {}) {
     renderLogs();
   }
 }
+
+/** lets the event loop run between the steps of showing a long run */
+const nextTask = () => new Promise<void>((r) => setTimeout(r, 0));
 
 let firstResultMarked = false;
 /** performance.mark('shieldpose:first-result') once, when a results table is first in the DOM
@@ -517,7 +529,7 @@ function sortHeader(c: (typeof COLS)[number]) {
   if (!c.key) return h('th', { scope: 'col', class: c.cls }, t(c.label));
   const on = S.sort.key === c.key;
   return h('th', { scope: 'col', class: c.cls, 'aria-sort': on ? (S.sort.dir === 'asc' ? 'ascending' : 'descending') : 'none' },
-    h('button', { type: 'button', class: 'sort', onclick: () => { S.sort = toggleSort(S.sort, c.key!); renderResults(); } },
+    h('button', { type: 'button', class: 'sort', onclick: () => { S.sort = toggleSort(S.sort, c.key!); S.page = 0; rerenderTable(); } },
       t(c.label), h('span', { class: 'arrow', 'aria-hidden': 'true' }, on ? (S.sort.dir === 'asc' ? '▲' : '▼') : '↕')));
 }
 
@@ -546,16 +558,13 @@ function shortTime(s: string) {
   return m ? m[1] : s;
 }
 
-function renderResults() {
-  if (!S.out) {
-    clear(panels.results, h('p', { class: 'card muted' }, t('results.none')));
-    return;
-  }
-  const shown = sortCycles(filterCycles(S.rows, { nonOkOnly: S.nonOkOnly }), S.sort);
-  const axis = S.rows.some((r) => 'alarm' in r.raw);
-  const axisHead = axis ? (['results.chainage', 'results.devTail', 'results.devHead', 'results.alarm'] as Key[]).map((k) => h('th', { scope: 'col', class: 'num' }, t(k))) : [];
-  const head = h('tr', {}, ...COLS.slice(0, 8).map(sortHeader), ...axisHead, ...COLS.slice(8).map(sortHeader));
-  const body = h('tbody', {}, ...shown.map((r) => h('tr', { class: `${r.kind}${r.cycle === S.selected ? ' selected' : ''}`, 'data-cycle': r.cycle },
+/** Tables longer than this are shown a page at a time. */
+const PAGE_ABOVE = 2000;
+const PAGE_ROWS = 250;
+let shownRows: CycleRow[] = [];
+
+function cycleRow(r: CycleRow, axis: boolean) {
+  return h('tr', { class: `${r.kind}${r.cycle === S.selected ? ' selected' : ''}`, 'data-cycle': r.cycle },
     h('td', {}, h('button', { type: 'button', class: 'cyc', 'aria-pressed': String(r.cycle === S.selected), onclick: () => selectCycle(r.cycle) }, r.cycle)),
     h('td', { title: r.time, class: 'c-time' }, shortTime(r.time)),
     h('td', {}, chip(r.kind, r.status), r.excluded ? h('span', { class: 'excl' }, ` −${r.excluded}`) : null),
@@ -570,15 +579,58 @@ function renderResults() {
     h('td', { class: 'num' }, stack(r.sdTail, 2)),
     h('td', { class: 'num' }, stack(r.sdHead, 2)),
     h('td', { class: 'num' }, r.prisms === null ? '' : String(r.prisms)),
-    h('td', { class: 'num' }, r.inclSamples === null ? '' : String(r.inclSamples) + (r.inclRejected !== null ? ` (−${r.inclRejected})` : '')))));
+    h('td', { class: 'num' }, r.inclSamples === null ? '' : String(r.inclSamples) + (r.inclRejected !== null ? ` (−${r.inclRejected})` : '')));
+}
+
+/** The results table card (sorted, filtered, and paged when long). */
+function renderTableCard() {
+  const shown = sortCycles(filterCycles(S.rows, { nonOkOnly: S.nonOkOnly }), S.sort);
+  shownRows = shown;
+  const paged = shown.length > PAGE_ABOVE;
+  if (!paged || S.page >= shown.length || S.page < 0) S.page = 0;
+  const from = paged ? S.page : 0;
+  const to = paged ? Math.min(shown.length, from + PAGE_ROWS) : shown.length;
+  const axis = S.rows.some((r) => 'alarm' in r.raw);
+  const axisHead = axis ? (['results.chainage', 'results.devTail', 'results.devHead', 'results.alarm'] as Key[]).map((k) => h('th', { scope: 'col', class: 'num' }, t(k))) : [];
+  const head = h('tr', {}, ...COLS.slice(0, 8).map(sortHeader), ...axisHead, ...COLS.slice(8).map(sortHeader));
+  const body = h('tbody', {});
+  for (let i = from; i < to; i++) body.append(cycleRow(shown[i], axis));
+  const goPage = (p: number) => {
+    S.page = Math.max(0, Math.min(p, Math.floor((shown.length - 1) / PAGE_ROWS) * PAGE_ROWS));
+    rerenderTable();
+    panels.results.querySelector<HTMLElement>('.tablewrap')?.scrollTo({ top: 0 });
+  };
+  const pager = () => h('nav', { class: 'pager btnrow', 'aria-label': t('results.pages') },
+    h('button', { type: 'button', class: 'btn secondary', disabled: from === 0, onclick: () => goPage(0) }, t('results.pageFirst')),
+    h('button', { type: 'button', class: 'btn secondary', disabled: from === 0, onclick: () => goPage(from - PAGE_ROWS) }, t('results.pagePrev')),
+    h('span', { class: 'muted', 'aria-live': 'polite' }, t('results.rowsOf', { a: from + 1, b: to, n: shown.length })),
+    h('button', { type: 'button', class: 'btn secondary', disabled: to >= shown.length, onclick: () => goPage(from + PAGE_ROWS) }, t('results.pageNext')),
+    h('button', { type: 'button', class: 'btn secondary', disabled: to >= shown.length, onclick: () => goPage(shown.length) }, t('results.pageLast')));
+  return h('div', { class: 'card table-card' },
+    h('div', { class: 'toolbar' },
+      h('label', { class: 'check' }, h('input', { type: 'checkbox', id: 'nonok', checked: S.nonOkOnly, onchange: (e: Event) => { S.nonOkOnly = (e.target as HTMLInputElement).checked; S.page = 0; rerenderTable(); } }), t('results.nonOk')),
+      h('span', { class: 'muted' }, t('results.shown', { n: shown.length, m: S.rows.length }))),
+    paged ? pager() : null,
+    h('div', { class: 'scroll tablewrap' }, h('table', { class: 'results', 'aria-label': t('results.table') }, h('thead', {}, head), body)),
+    paged ? pager() : null);
+}
+
+/** only the table (sorting, filtering, paging): the plots stay */
+function rerenderTable() {
+  const card = panels.results.querySelector('.table-card');
+  if (card) card.replaceWith(renderTableCard());
+  else renderResults();
+}
+
+function renderResults() {
+  if (!S.out) {
+    clear(panels.results, h('p', { class: 'card muted' }, t('results.none')));
+    return;
+  }
   plotBox = h('div', { class: 'plots' });
   clear(panels.results,
     h('div', { class: 'guide-slot' }, renderGuidanceBox()),
-    h('div', { class: 'card' },
-      h('div', { class: 'toolbar' },
-        h('label', { class: 'check' }, h('input', { type: 'checkbox', id: 'nonok', checked: S.nonOkOnly, onchange: (e: Event) => { S.nonOkOnly = (e.target as HTMLInputElement).checked; renderResults(); } }), t('results.nonOk')),
-        h('span', { class: 'muted' }, t('results.shown', { n: shown.length, m: S.rows.length }))),
-      h('div', { class: 'scroll tablewrap' }, h('table', { class: 'results', 'aria-label': t('results.table') }, h('thead', {}, head), body))),
+    renderTableCard(),
     h('div', { class: 'residual-slot' }, renderResidualBox()),
     h('div', { class: 'card' }, plotBox));
   if (S.tab === 'results') renderPlots();
@@ -586,6 +638,14 @@ function renderResults() {
 
 function selectCycle(c: string, focus = true) {
   S.selected = c;
+  // a long table shows the page of the selected cycle
+  if (shownRows.length > PAGE_ABOVE && !panels.results.querySelector(`table.results tr[data-cycle="${CSS.escape(c)}"]`)) {
+    const i = shownRows.findIndex((r) => r.cycle === c);
+    if (i >= 0) {
+      S.page = Math.floor(i / PAGE_ROWS) * PAGE_ROWS;
+      rerenderTable();
+    }
+  }
   // update in place: the table keeps its scroll position and the plots are not rebuilt
   for (const tr of panels.results.querySelectorAll<HTMLTableRowElement>('table.results tbody tr')) {
     const on = tr.dataset.cycle === c;
@@ -607,10 +667,40 @@ function selectCycle(c: string, focus = true) {
   }
 }
 
+/** one cycle's residuals and samples: held for small runs, else fetched from the worker */
+function cycleDetail(c: string): CycleDetail | Promise<CycleDetail | null> | null {
+  const out = S.out;
+  if (!out) return null;
+  const d = out.details.get(c);
+  if (d) return d;
+  return engine.detail(out.key, c, out.files).then((x) => {
+    if (x && S.out === out) {
+      // a few recent cycles stay (a long run's details are not all kept here)
+      if (out.details.size >= 64 && out.rows.length > 2000) out.details.delete(out.details.keys().next().value!);
+      out.details.set(c, x);
+    }
+    return x;
+  });
+}
+
 function renderResidualBox() {
   const c = S.selected;
   if (!c) return h('div', { class: 'card muted' }, t('results.selectCycle'));
-  const rows = S.residuals.get(c) ?? [];
+  const d = cycleDetail(c);
+  if (d instanceof Promise) {
+    const out = S.out;
+    const wait = h('div', { class: 'card residuals', 'aria-busy': 'true' }, h('h2', {}, t('results.residuals', { c })));
+    d.then((x) => {
+      if (S.out !== out || S.selected !== c || !wait.isConnected) return;
+      wait.replaceWith(residualCard(c, x));
+    }, () => { /* the worker was replaced (a new run): the next selection asks again */ });
+    return wait;
+  }
+  return residualCard(c, d);
+}
+
+function residualCard(c: string, d: CycleDetail | null) {
+  const rows = d?.residuals ?? [];
   const box = h('div', { class: 'card residuals' }, h('h2', {}, t('results.residuals', { c })));
   if (!rows.length) box.append(h('p', { class: 'muted' }, t('results.noResiduals')));
   else box.append(h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('results.residualsTable') },
@@ -622,13 +712,13 @@ function renderResidualBox() {
       h('td', { class: 'num' }, fmt(r.redundancy, 4)),
       h('td', {}, r.excluded ? h('span', { class: 'chip error' }, t('results.excludedObs')) : r.flagged ? h('span', { class: 'chip prism-excluded' }, t('results.flaggedObs')) : '')))))));
   const info = report()?.byCycle.get(c);
-  if (info?.robust) box.append(renderCloud(c, info.robust));
+  if (info?.robust) box.append(renderCloud(c, { ...info.robust, samples: d?.samples ?? null, weights: d?.weights ?? null }));
   else if (info && info.status !== 'prisms-only' && !info.status.startsWith('error')) box.append(renderCloud(c, null));
   return box;
 }
 
 function report(): Report | null {
-  return S.out ? readReport(S.out.json) : null;
+  return S.report;
 }
 
 /** The alarm tolerance of the run (the core's report), null when no design axis was used. */
@@ -684,8 +774,8 @@ new ResizeObserver(() => {
 function renderExport() {
   for (const u of urls) URL.revokeObjectURL(u);
   urls = [];
-  const link = (label: Key, text: string, name: string, mime: string) => {
-    const u = download(text, mime);
+  const link = (label: Key, text: string | Blob, name: string, mime: string) => {
+    const u = typeof text === 'string' ? download(text, mime) : URL.createObjectURL(text);
     urls.push(u);
     return h('a', { class: 'btn', href: u, download: name }, t(label));
   };
@@ -696,12 +786,12 @@ function renderExport() {
       h('h2', {}, t('tab.export')),
       out
         ? h('div', { class: 'btncol' },
-            link('export.results', out.resultsCsv, 'results.csv', 'text/csv'),
-            link('export.residuals', out.residualsCsv, 'residuals.csv', 'text/csv'),
-            out.reportHtml !== undefined
-              ? link('export.report', out.reportHtml, 'report.html', 'text/html')
-              : link('export.report', out.json, 'report.json', 'application/json'),
-            out.reportHtml !== undefined ? link('export.json', out.json, 'results.json', 'application/json') : null,
+            link('export.results', out.files.resultsCsv, 'results.csv', 'text/csv'),
+            link('export.residuals', out.files.residualsCsv, 'residuals.csv', 'text/csv'),
+            out.files.reportHtml !== undefined
+              ? link('export.report', out.files.reportHtml, 'report.html', 'text/html')
+              : link('export.report', out.files.json, 'report.json', 'application/json'),
+            out.files.reportHtml !== undefined ? link('export.json', out.files.json, 'results.json', 'application/json') : null,
             link('export.messages', out.stderrText, 'messages.txt', 'text/plain'))
         : h('p', { class: 'muted' }, t('export.noResults')),
       h('div', { class: 'btncol' },
@@ -781,8 +871,12 @@ async function boot() {
     S.axis = (await store.get<File>('axis')) ?? null;
     const saved = await store.get<Saved>('results');
     if (saved?.output) {
-      setOutput(saved.output);
-      S.tab = 'results';
+      try {
+        setOutput(await engine.load(saved.output));
+        S.tab = 'results';
+      } catch (e) {
+        if (!(e instanceof CancelledError)) announce(String((e as Error).message), 'error');
+      }
     }
     render();
     markFirstResult();

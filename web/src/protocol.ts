@@ -1,11 +1,20 @@
-import type { Progress, RunOutput } from './pipeline';
+import type { Progress } from './pipeline';
+import type { CycleDetail, RunFiles, RunHead, RunPart, StoredOutput } from './results';
 
 export type ToWorker =
   | { type: 'init'; wasm: ArrayBuffer }
-  | { type: 'run'; id: number; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string; axis?: Blob | null; axisName?: string };
+  | { type: 'run'; id: number; key: string; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string; axis?: Blob | null; axisName?: string }
+  /** a saved run: parse it (the summary comes back like a run's) and keep its detail */
+  | { type: 'load'; id: number; key: string; output: StoredOutput }
+  /** one cycle's detail of run `key`; the worker re-reads `files` when it holds another run */
+  | { type: 'detail'; req: number; key: string; cycle: string; files: RunFiles }
+  /** the main thread has taken a part (and let its event loop run): send the next one */
+  | { type: 'ack'; id: number };
 
 export type FromWorker =
   | { type: 'ready' }
   | { type: 'progress'; id: number; progress: Progress }
-  | { type: 'done'; id: number; output: RunOutput }
+  | { type: 'part'; id: number; part: RunPart }
+  | { type: 'done'; id: number; head: RunHead }
+  | { type: 'detail'; req: number; detail: CycleDetail | null; message?: string }
   | { type: 'error'; id: number; message: string };

@@ -20,6 +20,8 @@ export interface RobustInfo {
   /** [pitch, roll] of each sample, when the core kept them for this cycle */
   samples: [number, number][] | null;
   weights: number[] | null;
+  /** set on a compact copy whose samples stay with the worker: whether the core kept any */
+  hasSamples?: boolean;
 }
 export interface CycleInfo {
   cycle: string;
