@@ -18,9 +18,23 @@ pub struct InclinometerSettings {
     pub min_samples: usize,
 }
 
+/// The defaults are the core's ([`CycleOptions::default`]), so they are written down once.
 impl Default for InclinometerSettings {
     fn default() -> Self {
-        InclinometerSettings { k0: 1.5, k1: 3.0, start: StartName::Median, covariance: CovarianceName::MSandwich, min_samples: 5 }
+        let d = CycleOptions::default();
+        InclinometerSettings {
+            k0: d.robust.k0,
+            k1: d.robust.k1,
+            start: match d.robust.start {
+                Start::Median => StartName::Median,
+                Start::Mean => StartName::Mean,
+            },
+            covariance: match d.robust.covariance {
+                Covariance::MSandwich => CovarianceName::MSandwich,
+                Covariance::Paper => CovarianceName::Paper,
+            },
+            min_samples: d.min_samples,
+        }
     }
 }
 
@@ -50,7 +64,8 @@ pub struct OutlierSettings {
 
 impl Default for OutlierSettings {
     fn default() -> Self {
-        OutlierSettings { alpha: 0.001, exclude: true }
+        let d = OutlierOptions::default();
+        OutlierSettings { alpha: d.alpha, exclude: d.exclude }
     }
 }
 
