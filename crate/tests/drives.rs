@@ -183,18 +183,8 @@ fn drives_cli() {
         let tmp = std::env::temp_dir().join(format!("shieldpose-drives-{}-{name}", std::process::id()));
         std::fs::create_dir_all(&tmp).expect("temp dir");
         let (out, res, json, html) = (tmp.join("results.csv"), tmp.join("residuals.csv"), tmp.join("out.json"), tmp.join("report.html"));
-        let o = Command::new(exe)
-            .current_dir(&d)
-            .args(["solve", "--project", "project.json", "--total-station", "ts.csv", "--inclinometer", "incl.csv", "--out"])
-            .arg(&out)
-            .arg("--residuals")
-            .arg(&res)
-            .arg("--json")
-            .arg(&json)
-            .arg("--report")
-            .arg(&html)
-            .output()
-            .expect("run shieldpose");
+        let mut cmd = solve_command(exe, &d, &out, &res, &json);
+        let o = cmd.arg("--report").arg(&html).output().expect("run shieldpose");
         let stderr = String::from_utf8_lossy(&o.stderr);
         assert!(o.status.success(), "{name}: exit {:?}\n{stderr}", o.status);
         check(name, &read(&out), &read(&res), &stderr);
@@ -401,17 +391,8 @@ fn design_axis_cli() {
     let tmp = std::env::temp_dir().join(format!("shieldpose-axis-cli-{}", std::process::id()));
     std::fs::create_dir_all(&tmp).expect("temp dir");
     let (out, res, json) = (tmp.join("results.csv"), tmp.join("residuals.csv"), tmp.join("out.json"));
-    let o = Command::new(exe)
-        .current_dir(&d)
-        .args(["solve", "--project", "project.json", "--total-station", "ts.csv", "--inclinometer", "incl.csv", "--out"])
-        .arg(&out)
-        .arg("--residuals")
-        .arg(&res)
-        .arg("--json")
-        .arg(&json)
-        .args(["--design-axis", "axis.xml", "--alignment", "DEMO-TBM-AXIS"])
-        .output()
-        .expect("run shieldpose");
+    let mut cmd = solve_command(exe, &d, &out, &res, &json);
+    let o = cmd.args(["--design-axis", "axis.xml", "--alignment", "DEMO-TBM-AXIS"]).output().expect("run shieldpose");
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "exit {:?}\n{stderr}", o.status);
     check("design_axis", &read(&out), &read(&res), &stderr);
@@ -457,4 +438,18 @@ fn design_axis_cli_bad_axis_stops_the_run() {
         assert!(!out.exists(), "{axis}: no results written");
     }
     let _ = std::fs::remove_dir_all(&tmp);
+}
+
+/// `shieldpose solve` from inside a drive folder, as drives/README.md runs it, writing the
+/// results, residuals and JSON to the given paths.
+fn solve_command(exe: &str, dir: &std::path::Path, out: &std::path::Path, res: &std::path::Path, json: &std::path::Path) -> Command {
+    let mut c = Command::new(exe);
+    c.current_dir(dir)
+        .args(["solve", "--project", "project.json", "--total-station", "ts.csv", "--inclinometer", "incl.csv", "--out"])
+        .arg(out)
+        .arg("--residuals")
+        .arg(res)
+        .arg("--json")
+        .arg(json);
+    c
 }
