@@ -8,11 +8,22 @@ use shieldpose::robust::{robust_estimate, RobustOptions};
 use shieldpose::single_cycle::CycleInputJson;
 use std::hint::black_box;
 
-const V6: &str = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/vectors/fusion_v6_E_3prisms_samples.json"));
+const V6: &str = include_str!(concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../shared/vectors/fusion_v6_E_3prisms_samples.json"
+));
 
-fn inputs() -> (shieldpose::cycle::Setup, Vec<PrismObservation>, Vec<[f64; 2]>) {
+fn inputs() -> (
+    shieldpose::cycle::Setup,
+    Vec<PrismObservation>,
+    Vec<[f64; 2]>,
+) {
     let input: CycleInputJson = serde_json::from_str(V6).unwrap();
-    let setup = shieldpose::cycle::Setup::new(&input.calibration.to_calibration(), shieldpose::inclinometer::Model::Rigorous).unwrap();
+    let setup = shieldpose::cycle::Setup::new(
+        &input.calibration.to_calibration(),
+        shieldpose::inclinometer::Model::Rigorous,
+    )
+    .unwrap();
     let obs = input
         .construction
         .prisms
@@ -24,7 +35,9 @@ fn inputs() -> (shieldpose::cycle::Setup, Vec<PrismObservation>, Vec<[f64; 2]>) 
         })
         .collect();
     let samples = match input.construction.inclinometer {
-        Some(shieldpose::single_cycle::InclinometerJson::Samples { samples_deg, .. }) => samples_deg,
+        Some(shieldpose::single_cycle::InclinometerJson::Samples { samples_deg, .. }) => {
+            samples_deg
+        }
         _ => unreachable!("v6 carries samples"),
     };
     assert_eq!(samples.len(), 100);
@@ -39,10 +52,26 @@ fn benches(c: &mut Criterion) {
     });
     let est = shieldpose::cycle::estimate_samples(&samples, &opts).unwrap();
     c.bench_function("fusion, 3 prisms", |b| {
-        b.iter(|| fusion::solve(&setup.frame, &setup.mounting, black_box(&obs), Some(&est.prior)).unwrap())
+        b.iter(|| {
+            fusion::solve(
+                &setup.frame,
+                &setup.mounting,
+                black_box(&obs),
+                Some(&est.prior),
+            )
+            .unwrap()
+        })
     });
     c.bench_function("whole cycle, 100 samples + 3 prisms", |b| {
-        b.iter(|| solve_cycle(&setup, black_box(&obs), InclinometerInput::Samples(black_box(&samples)), &opts).unwrap())
+        b.iter(|| {
+            solve_cycle(
+                &setup,
+                black_box(&obs),
+                InclinometerInput::Samples(black_box(&samples)),
+                &opts,
+            )
+            .unwrap()
+        })
     });
 }
 

@@ -8,7 +8,15 @@ use shieldpose::simulate::{simulate_to_strings, Drive, SimConfig};
 use std::hint::black_box;
 
 fn drive() -> Drive {
-    simulate_to_strings(&SimConfig { cycles: 500, seed: 5, blunders: 5, bad_rows: 6, dropouts: 0.02, ..SimConfig::default() }).unwrap()
+    simulate_to_strings(&SimConfig {
+        cycles: 500,
+        seed: 5,
+        blunders: 5,
+        bad_rows: 6,
+        dropouts: 0.02,
+        ..SimConfig::default()
+    })
+    .unwrap()
 }
 
 fn run(d: &Drive) -> Output {
@@ -22,7 +30,10 @@ fn run(d: &Drive) -> Output {
 }
 
 fn csv_parse(bytes: &[u8]) -> f64 {
-    let mut rdr = csv::ReaderBuilder::new().comment(Some(b'#')).flexible(true).from_reader(bytes);
+    let mut rdr = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .flexible(true)
+        .from_reader(bytes);
     let mut rec = csv::ByteRecord::new();
     let mut sum = 0.0;
     while rdr.read_byte_record(&mut rec).unwrap_or(false) {
@@ -42,9 +53,13 @@ fn benches(c: &mut Criterion) {
     g.sample_size(10);
     g.throughput(Throughput::Bytes(bytes));
     g.bench_function("solve", |b| b.iter(|| black_box(run(&d))));
-    g.bench_function("csv_parse_baseline", |b| b.iter(|| black_box(csv_parse(d.ts.as_bytes()) + csv_parse(d.incl.as_bytes()))));
+    g.bench_function("csv_parse_baseline", |b| {
+        b.iter(|| black_box(csv_parse(d.ts.as_bytes()) + csv_parse(d.incl.as_bytes())))
+    });
     let out = run(&d);
-    g.bench_function("results_and_residuals_csv", |b| b.iter(|| black_box((out.results_csv(), out.residuals_csv()))));
+    g.bench_function("results_and_residuals_csv", |b| {
+        b.iter(|| black_box((out.results_csv(), out.residuals_csv())))
+    });
     g.bench_function("report_html", |b| b.iter(|| black_box(out.report_html())));
     g.finish();
     let mut g = c.benchmark_group("simulate");

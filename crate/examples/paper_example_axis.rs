@@ -30,8 +30,13 @@ pub fn paper_example_axis() -> LandXmlAxis {
         .build()
         .expect("alignment");
     let end = STA_START + LINE_M + ARC_M;
-    let profile = Profile::new(vec![Pvi::new(STA_START, Z_START), Pvi::new(end, Z_END)]).expect("profile");
-    LandXmlAxis { name: NAME.into(), alignment, profile }
+    let profile =
+        Profile::new(vec![Pvi::new(STA_START, Z_START), Pvi::new(end, Z_END)]).expect("profile");
+    LandXmlAxis {
+        name: NAME.into(),
+        alignment,
+        profile,
+    }
 }
 
 /// The file's text.
@@ -40,21 +45,27 @@ pub fn paper_example_axis_xml() -> String {
         date: "2025-09-16".into(),
         time: "07:45:00".into(),
         project: "ShieldPose paper example".into(),
-        desc: "Design tunnel axis of the paper example drive: line, arc R1600 left, grade +0.94 %".into(),
+        desc: "Design tunnel axis of the paper example drive: line, arc R1600 left, grade +0.94 %"
+            .into(),
         application: "ShieldPose example data".into(),
     })
 }
 
 #[allow(dead_code)]
 fn main() {
-    let out = std::env::args()
-        .nth(1)
-        .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/../static/example/axis.xml").to_string());
+    let out = std::env::args().nth(1).unwrap_or_else(|| {
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../static/example/axis.xml").to_string()
+    });
     let xml = paper_example_axis_xml();
     if let Err(e) = std::fs::write(&out, &xml) {
         eprintln!("{out}: {e}");
         std::process::exit(2);
     }
     let a = paper_example_axis();
-    eprintln!("{out}: {} stations {}-{}", NAME, a.alignment.start_station(), a.alignment.end_station());
+    eprintln!(
+        "{out}: {} stations {}-{}",
+        NAME,
+        a.alignment.start_station(),
+        a.alignment.end_station()
+    );
 }

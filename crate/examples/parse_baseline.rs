@@ -12,18 +12,33 @@ fn parse(path: &str) -> (u64, u64, f64) {
     let mut first = [0u8; 4096];
     let delim = {
         use std::io::Read;
-        let n = std::fs::File::open(path).and_then(|mut f| f.read(&mut first)).unwrap_or(0);
-        let head = first[..n].split(|&b| b == b'\n').find(|l| !l.starts_with(b"#")).unwrap_or(b"");
-        [b';', b'\t'].into_iter().find(|d| head.contains(d)).unwrap_or(b',')
+        let n = std::fs::File::open(path)
+            .and_then(|mut f| f.read(&mut first))
+            .unwrap_or(0);
+        let head = first[..n]
+            .split(|&b| b == b'\n')
+            .find(|l| !l.starts_with(b"#"))
+            .unwrap_or(b"");
+        [b';', b'\t']
+            .into_iter()
+            .find(|d| head.contains(d))
+            .unwrap_or(b',')
     };
-    let mut rdr = csv::ReaderBuilder::new().delimiter(delim).comment(Some(b'#')).flexible(true).buffer_capacity(1 << 20).from_reader(file);
+    let mut rdr = csv::ReaderBuilder::new()
+        .delimiter(delim)
+        .comment(Some(b'#'))
+        .flexible(true)
+        .buffer_capacity(1 << 20)
+        .from_reader(file);
     let mut rec = csv::ByteRecord::new();
     let (mut rows, mut sum) = (0u64, 0.0f64);
     while rdr.read_byte_record(&mut rec).unwrap_or(false) {
         rows += 1;
         for f in rec.iter().skip(1) {
             let text = std::str::from_utf8(f).unwrap_or("");
-            let v = text.parse::<f64>().or_else(|_| text.replacen(',', ".", 1).parse::<f64>());
+            let v = text
+                .parse::<f64>()
+                .or_else(|_| text.replacen(',', ".", 1).parse::<f64>());
             if let Ok(v) = v {
                 sum += v;
             }
@@ -39,9 +54,15 @@ fn main() {
     let (mut tb, mut tt) = (0u64, 0.0);
     for f in &files {
         let (b, r, s) = parse(f);
-        println!("{f}: {b} bytes, {r} rows, {s:.3} s, {:.1} MB/s", b as f64 / 1e6 / s);
+        println!(
+            "{f}: {b} bytes, {r} rows, {s:.3} s, {:.1} MB/s",
+            b as f64 / 1e6 / s
+        );
         tb += b;
         tt += s;
     }
-    println!("total: {tb} bytes, {tt:.3} s, {:.1} MB/s", tb as f64 / 1e6 / tt);
+    println!(
+        "total: {tb} bytes, {tt:.3} s, {:.1} MB/s",
+        tb as f64 / 1e6 / tt
+    );
 }

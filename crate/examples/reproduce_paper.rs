@@ -9,19 +9,41 @@ use paper_cases::*;
 use shieldpose::inclinometer::Model;
 
 fn main() {
-    let rows = [(0, 2, "group 1 + P1P2"), (1, 2, "group 2 + P1P2"), (0, 3, "group 1 + P1P2P3"), (1, 3, "group 2 + P1P2P3")];
-    for (model, table, name) in [(Model::AxesParallel, &TABLE4, "Table 4 (model 1, axes parallel)"), (Model::Rigorous, &TABLE5, "Table 5 (model 2, rigorous)")] {
+    let rows = [
+        (0, 2, "group 1 + P1P2"),
+        (1, 2, "group 2 + P1P2"),
+        (0, 3, "group 1 + P1P2P3"),
+        (1, 3, "group 2 + P1P2P3"),
+    ];
+    for (model, table, name) in [
+        (
+            Model::AxesParallel,
+            &TABLE4,
+            "Table 4 (model 1, axes parallel)",
+        ),
+        (Model::Rigorous, &TABLE5, "Table 5 (model 2, rigorous)"),
+    ] {
         println!("## {name}: truth − computed, mm (the paper's sign)\n");
         println!("| case | | tail ΔX | tail ΔY | tail ΔZ | head ΔX | head ΔY | head ΔZ |");
         println!("|---|---|---:|---:|---:|---:|---:|---:|");
         let mut worst: f64 = 0.0;
         for (k, (group, n, label)) in rows.iter().enumerate() {
             let ours = table45_row(model, *group, *n);
-            let fmt = |v: &[f64; 6]| v.iter().map(|x| format!("{x:.2}")).collect::<Vec<_>>().join(" | ");
+            let fmt = |v: &[f64; 6]| {
+                v.iter()
+                    .map(|x| format!("{x:.2}"))
+                    .collect::<Vec<_>>()
+                    .join(" | ")
+            };
             println!("| {label} | paper | {} |", fmt(&table[k]));
             println!("| | ours | {} |", fmt(&ours));
             if model == Model::AxesParallel {
-                worst = worst.max(ours.iter().zip(&table[k]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max));
+                worst = worst.max(
+                    ours.iter()
+                        .zip(&table[k])
+                        .map(|(a, b)| (a - b).abs())
+                        .fold(0.0, f64::max),
+                );
             } else {
                 worst = worst.max(ours.iter().map(|a| a.abs()).fold(0.0, f64::max));
             }
@@ -45,7 +67,8 @@ fn main() {
     let draws: Vec<[f64; 2]> = (0..seeds).map(table1_draw).collect();
     let stat = |k: usize| {
         let m = draws.iter().map(|d| d[k]).sum::<f64>() / seeds as f64;
-        let s = (draws.iter().map(|d| (d[k] - m).powi(2)).sum::<f64>() / (seeds as f64 - 1.0)).sqrt();
+        let s =
+            (draws.iter().map(|d| (d[k] - m).powi(2)).sum::<f64>() / (seeds as f64 - 1.0)).sqrt();
         (m, s)
     };
     let ((mp, sp), (ms, ss)) = (stat(0), stat(1));
@@ -53,7 +76,10 @@ fn main() {
     println!("| | pitch | roll |\n|---|---:|---:|");
     println!("| paper (one draw) | −0.00001° | +0.00012° |");
     println!("| ours, mean ± sd | {mp:+.5}° ± {sp:.5}° | {ms:+.5}° ± {ss:.5}° |");
-    println!("| ours, seed 0 | {:+.5}° | {:+.5}° |", draws[0][0], draws[0][1]);
+    println!(
+        "| ours, seed 0 | {:+.5}° | {:+.5}° |",
+        draws[0][0], draws[0][1]
+    );
     println!("\n## Robust covariance: Monte Carlo, n = 100, σ = 0.005°, default (median) start\n");
     println!("| contamination | trials | m-sandwich coverage | m-sandwich var ratio | eq. (11) coverage | eq. (11) var ratio |");
     println!("|---:|---:|---:|---:|---:|---:|");

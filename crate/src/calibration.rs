@@ -4,9 +4,9 @@
 //! `E = [ex ey ez] = Rz(gamma0) Ry(-beta)` with `beta = asin(ex_z)`. A prism's shield coordinates
 //! are `p = Eᵀ (P - T)`; the head is `(L, 0, 0)`.
 
+use crate::error::CoreError;
 #[allow(unused_imports)]
 use crate::fm::Libm;
-use crate::error::CoreError;
 use nalgebra::{Matrix3, Vector3};
 
 /// A named point in some frame, metres.
@@ -80,9 +80,18 @@ impl ShieldFrame {
         let prisms = survey
             .prisms
             .iter()
-            .map(|p| NamedPoint { name: p.name.clone(), xyz: e.transpose() * (p.xyz - survey.tail) })
+            .map(|p| NamedPoint {
+                name: p.name.clone(),
+                xyz: e.transpose() * (p.xyz - survey.tail),
+            })
             .collect();
-        Ok(ShieldFrame { e, beta, gamma0, length, prisms })
+        Ok(ShieldFrame {
+            e,
+            beta,
+            gamma0,
+            length,
+            prisms,
+        })
     }
 
     /// Index of a prism by name.
@@ -108,7 +117,10 @@ mod tests {
         Survey {
             tail: Vector3::from(tail),
             head: Vector3::from(head),
-            prisms: vec![NamedPoint { name: "P1".into(), xyz: Vector3::new(1.0, 2.0, 3.0) }],
+            prisms: vec![NamedPoint {
+                name: "P1".into(),
+                xyz: Vector3::new(1.0, 2.0, 3.0),
+            }],
         }
     }
 
@@ -139,9 +151,21 @@ mod tests {
     #[test]
     fn coincident_and_duplicate_prisms_are_errors() {
         let mut s = survey([0.0, 0.0, 0.0], [5.0, 0.0, 0.0]);
-        s.prisms.push(NamedPoint { name: "P2".into(), xyz: Vector3::new(1.0, 2.0, 3.0) });
-        assert!(matches!(ShieldFrame::from_survey(&s), Err(CoreError::CoincidentPrisms(..))));
-        s.prisms[1] = NamedPoint { name: "P1".into(), xyz: Vector3::new(1.0, 2.5, 3.0) };
-        assert!(matches!(ShieldFrame::from_survey(&s), Err(CoreError::DuplicatePrism(..))));
+        s.prisms.push(NamedPoint {
+            name: "P2".into(),
+            xyz: Vector3::new(1.0, 2.0, 3.0),
+        });
+        assert!(matches!(
+            ShieldFrame::from_survey(&s),
+            Err(CoreError::CoincidentPrisms(..))
+        ));
+        s.prisms[1] = NamedPoint {
+            name: "P1".into(),
+            xyz: Vector3::new(1.0, 2.5, 3.0),
+        };
+        assert!(matches!(
+            ShieldFrame::from_survey(&s),
+            Err(CoreError::DuplicatePrism(..))
+        ));
     }
 }

@@ -42,7 +42,11 @@ impl Setup {
             frame.beta,
             model,
         )?;
-        Ok(Setup { frame, mounting, model })
+        Ok(Setup {
+            frame,
+            mounting,
+            model,
+        })
     }
 }
 
@@ -57,7 +61,10 @@ pub struct OutlierOptions {
 
 impl Default for OutlierOptions {
     fn default() -> Self {
-        OutlierOptions { alpha: 0.001, exclude: true }
+        OutlierOptions {
+            alpha: 0.001,
+            exclude: true,
+        }
     }
 }
 
@@ -79,7 +86,11 @@ pub struct CycleOptions {
 
 impl Default for CycleOptions {
     fn default() -> Self {
-        CycleOptions { robust: RobustOptions::default(), min_samples: 5, outliers: OutlierOptions::default() }
+        CycleOptions {
+            robust: RobustOptions::default(),
+            min_samples: 5,
+            outliers: OutlierOptions::default(),
+        }
     }
 }
 
@@ -89,7 +100,11 @@ pub enum InclinometerInput<'a> {
     /// The raw samples of the cycle's window, `(omega_p, omega_s)` in degrees.
     Samples(&'a [[f64; 2]]),
     /// An already estimated reading with its covariance `D0` (rad²).
-    Reading { omega_ps_deg: f64, omega_ss_deg: f64, d0_rad2: Matrix2<f64> },
+    Reading {
+        omega_ps_deg: f64,
+        omega_ss_deg: f64,
+        d0_rad2: Matrix2<f64>,
+    },
 }
 
 /// Status of a solved cycle.
@@ -144,7 +159,11 @@ pub struct CycleSolution {
 }
 
 /// The inclinometer prior from a reading and its covariance (eqs. 2, 14).
-pub fn prior_from_reading(omega_ps: f64, omega_ss: f64, d0: Matrix2<f64>) -> Result<InclinometerEstimate, CoreError> {
+pub fn prior_from_reading(
+    omega_ps: f64,
+    omega_ss: f64,
+    d0: Matrix2<f64>,
+) -> Result<InclinometerEstimate, CoreError> {
     let (beta_ts, sin_alpha_ts) = readings_to_tilt(omega_ps, omega_ss)?;
     let a = a0(omega_ps, omega_ss);
     Ok(InclinometerEstimate {
@@ -152,12 +171,19 @@ pub fn prior_from_reading(omega_ps: f64, omega_ss: f64, d0: Matrix2<f64>) -> Res
         omega_rad: [omega_ps, omega_ss],
         d0_rad2: d0,
         a0: a,
-        prior: Prior { beta_ts, sin_alpha_ts, d1: a * d0 * a.transpose() },
+        prior: Prior {
+            beta_ts,
+            sin_alpha_ts,
+            d1: a * d0 * a.transpose(),
+        },
     })
 }
 
 /// Robust estimate of samples (degrees) turned into a prior; errors mean "not usable".
-pub fn estimate_samples(samples: &[[f64; 2]], opts: &CycleOptions) -> Result<InclinometerEstimate, CoreError> {
+pub fn estimate_samples(
+    samples: &[[f64; 2]],
+    opts: &CycleOptions,
+) -> Result<InclinometerEstimate, CoreError> {
     if samples.len() < opts.min_samples {
         return Err(CoreError::DegenerateSamples(format!(
             "{} sample(s), at least {} needed",
@@ -167,7 +193,11 @@ pub fn estimate_samples(samples: &[[f64; 2]], opts: &CycleOptions) -> Result<Inc
     }
     let r = robust_estimate(samples, None, &opts.robust)?;
     let k = (std::f64::consts::PI / 180.0).powi(2);
-    let mut e = prior_from_reading(r.estimate_deg[0].to_radians(), r.estimate_deg[1].to_radians(), r.d0_deg2 * k)?;
+    let mut e = prior_from_reading(
+        r.estimate_deg[0].to_radians(),
+        r.estimate_deg[1].to_radians(),
+        r.d0_deg2 * k,
+    )?;
     e.robust = Some(r);
     Ok(e)
 }
@@ -181,9 +211,15 @@ pub fn solve_cycle(
 ) -> Result<CycleSolution, CoreError> {
     let estimate = match inclinometer {
         InclinometerInput::Samples(s) => estimate_samples(s, opts),
-        InclinometerInput::Reading { omega_ps_deg, omega_ss_deg, d0_rad2 } => {
-            prior_from_reading(omega_ps_deg.to_radians(), omega_ss_deg.to_radians(), d0_rad2)
-        }
+        InclinometerInput::Reading {
+            omega_ps_deg,
+            omega_ss_deg,
+            d0_rad2,
+        } => prior_from_reading(
+            omega_ps_deg.to_radians(),
+            omega_ss_deg.to_radians(),
+            d0_rad2,
+        ),
     };
     let (estimate, unusable) = match estimate {
         Ok(e) => (Some(e), None),
@@ -194,9 +230,18 @@ pub fn solve_cycle(
     let needed = if prior.is_some() { 2 } else { 3 };
     if prisms.len() < needed {
         return Err(match &unusable {
-            Some(CoreError::DegenerateSamples(why)) => CoreError::NoUsableInclinometer { prisms: prisms.len(), why: why.clone() },
-            Some(why) => CoreError::NoUsableInclinometer { prisms: prisms.len(), why: why.to_string() },
-            None => CoreError::TooFewPrisms { found: prisms.len(), needed },
+            Some(CoreError::DegenerateSamples(why)) => CoreError::NoUsableInclinometer {
+                prisms: prisms.len(),
+                why: why.clone(),
+            },
+            Some(why) => CoreError::NoUsableInclinometer {
+                prisms: prisms.len(),
+                why: why.to_string(),
+            },
+            None => CoreError::TooFewPrisms {
+                found: prisms.len(),
+                needed,
+            },
         });
     }
     let c = opts.outliers.critical_value();
@@ -221,12 +266,22 @@ pub fn solve_cycle(
     let excluded = excluded_idx
         .iter()
         .map(|&i| {
-            let obs = prisms.iter().find(|o| o.index == i).map(|o| o.xyz).unwrap_or_default();
+            let obs = prisms
+                .iter()
+                .find(|o| o.index == i)
+                .map(|o| o.xyz)
+                .unwrap_or_default();
             (i, sol.predict(&setup.frame.prisms[i].xyz) - obs)
         })
         .collect::<Vec<_>>();
-    let flagged = sol.prisms.iter().map(|p| p.w.iter().filter(|w| w.abs() > c).count()).sum::<usize>()
-        + sol.prior.map_or(0, |p| p.w.iter().filter(|w| w.abs() > c).count());
+    let flagged = sol
+        .prisms
+        .iter()
+        .map(|p| p.w.iter().filter(|w| w.abs() > c).count())
+        .sum::<usize>()
+        + sol
+            .prior
+            .map_or(0, |p| p.w.iter().filter(|w| w.abs() > c).count());
     let status = if !excluded.is_empty() {
         Status::PrismExcluded
     } else if prior.is_none() {

@@ -9,10 +9,10 @@
 //! All arithmetic runs in a local origin (the first observed prism), so project coordinates of
 //! any size (5e5 / 3e6 m) lose no precision. Each iteration works on fixed-size matrices only.
 
-#[allow(unused_imports)]
-use crate::fm::Libm;
 use crate::calibration::ShieldFrame;
 use crate::error::CoreError;
+#[allow(unused_imports)]
+use crate::fm::Libm;
 use crate::inclinometer::{eq7, Mounting};
 use crate::rotation::{drx, dry, drz, rx, ry, rz, Attitude};
 use nalgebra::{Matrix2, Matrix3, Matrix6, SMatrix, Vector2, Vector3, Vector6};
@@ -73,7 +73,8 @@ impl Rotation {
         let mut a = Matrix3x6::zeros();
         a.set_column(0, &(self.d_beta * p));
         a.set_column(1, &(self.d_s * p));
-        a.fixed_view_mut::<3, 3>(0, 2).copy_from(&Matrix3::identity());
+        a.fixed_view_mut::<3, 3>(0, 2)
+            .copy_from(&Matrix3::identity());
         a.set_column(5, &(self.d_gamma * p));
         a
     }
@@ -141,7 +142,10 @@ const TOL_ANGLE: f64 = 1e-12;
 const TOL_COORD: f64 = 1e-10;
 const MAX_ITER: usize = 50;
 
-fn inverse_spd<const D: usize>(m: &SMatrix<f64, D, D>, what: &str) -> Result<SMatrix<f64, D, D>, CoreError>
+fn inverse_spd<const D: usize>(
+    m: &SMatrix<f64, D, D>,
+    what: &str,
+) -> Result<SMatrix<f64, D, D>, CoreError>
 where
     nalgebra::Const<D>: nalgebra::DimMin<nalgebra::Const<D>, Output = nalgebra::Const<D>>,
 {
@@ -160,22 +164,32 @@ pub fn solve(
 ) -> Result<Fusion, CoreError> {
     let needed = if prior.is_some() { 2 } else { 3 };
     if prisms.len() < needed {
-        return Err(CoreError::TooFewPrisms { found: prisms.len(), needed });
+        return Err(CoreError::TooFewPrisms {
+            found: prisms.len(),
+            needed,
+        });
     }
     let shield = |o: &PrismObservation| -> Result<Vector3<f64>, CoreError> {
+        frame.prisms.get(o.index).map(|p| p.xyz).ok_or_else(|| {
+            CoreError::InvalidInput(format!("prism index {} not in the calibration", o.index))
+        })
+    };
+    let name = |o: &PrismObservation| {
         frame
             .prisms
             .get(o.index)
-            .map(|p| p.xyz)
-            .ok_or_else(|| CoreError::InvalidInput(format!("prism index {} not in the calibration", o.index)))
+            .map_or("?", |p| p.name.as_str())
+            .to_string()
     };
-    let name = |o: &PrismObservation| frame.prisms.get(o.index).map_or("?", |p| p.name.as_str()).to_string();
     for (i, o) in prisms.iter().enumerate() {
         if !o.xyz.iter().all(|v| v.is_finite()) {
             return Err(CoreError::NonFinite(format!("prism {}", name(o))));
         }
         if o.cov.iter().any(|v| !v.is_finite()) {
-            return Err(CoreError::NonFinite(format!("covariance of prism {}", name(o))));
+            return Err(CoreError::NonFinite(format!(
+                "covariance of prism {}",
+                name(o)
+            )));
         }
         for b in &prisms[..i] {
             if b.index == o.index {
@@ -187,19 +201,27 @@ pub fn solve(
         }
     }
     if let Some(p) = prior {
-        if !(p.beta_ts.is_finite() && p.sin_alpha_ts.is_finite() && p.d1.iter().all(|v| v.is_finite())) {
+        if !(p.beta_ts.is_finite()
+            && p.sin_alpha_ts.is_finite()
+            && p.d1.iter().all(|v| v.is_finite()))
+        {
             return Err(CoreError::NonFinite("inclinometer prior".into()));
         }
     }
     let shield_xyz: Vec<Vector3<f64>> = prisms.iter().map(shield).collect::<Result<_, _>>()?;
     if prior.is_none() && collinear(&shield_xyz) {
         let names: Vec<_> = prisms.iter().map(name).collect();
-        return Err(CoreError::CollinearPrisms(format!("{} (the roll is not determined without the inclinometer)", names.join(", "))));
+        return Err(CoreError::CollinearPrisms(format!(
+            "{} (the roll is not determined without the inclinometer)",
+            names.join(", ")
+        )));
     }
     let mut weights = Vec::with_capacity(prisms.len());
     for o in prisms {
         let w = o.cov.cholesky().map(|c| c.inverse());
-        weights.push(w.ok_or_else(|| CoreError::NotPositiveDefinite(format!("D2 of prism {}", name(o))))?);
+        weights.push(
+            w.ok_or_else(|| CoreError::NotPositiveDefinite(format!("D2 of prism {}", name(o))))?,
+        );
     }
     let p1 = prior.map(|p| inverse_spd(&p.d1, "D1")).transpose()?;
 
@@ -237,7 +259,19 @@ pub fn solve(
             return Err(CoreError::NotConverged(iterations));
         }
     }
-    statistics(frame, mounting, prisms, prior, &weights, p1.as_ref(), &shield_xyz, &local, x, origin, iterations)
+    statistics(
+        frame,
+        mounting,
+        prisms,
+        prior,
+        &weights,
+        p1.as_ref(),
+        &shield_xyz,
+        &local,
+        x,
+        origin,
+        iterations,
+    )
 }
 
 use std::ops::AddAssign;
@@ -273,7 +307,11 @@ fn statistics(
             let v = Vector2::new(x.0[0] - pr.beta_ts, x.0[1] - pr.sin_alpha_ts);
             omega += (v.transpose() * p1 * v)[0];
             let qvv = pr.d1 - dx.fixed_view::<2, 2>(0, 0);
-            Some(PriorStats { residual: v, redundancy: (qvv * p1).diagonal(), w: w_test(&(p1 * v), &(p1 * qvv * p1)) })
+            Some(PriorStats {
+                residual: v,
+                redundancy: (qvv * p1).diagonal(),
+                w: w_test(&(p1 * v), &(p1 * qvv * p1)),
+            })
         }
         _ => None,
     };
@@ -283,13 +321,20 @@ fn statistics(
         let w = &weights[i];
         omega += (v.transpose() * w * v)[0];
         let qvv = o.cov - jac[i] * dx * jac[i].transpose();
-        stats.push(PrismStats { index: o.index, residual: v, redundancy: (qvv * w).diagonal(), w: w_test(&(w * v), &(w * qvv * w)) });
+        stats.push(PrismStats {
+            index: o.index,
+            residual: v,
+            redundancy: (qvv * w).diagonal(),
+            w: w_test(&(w * v), &(w * qvv * w)),
+        });
     }
     let redundancy = 3 * prisms.len() + if prior.is_some() { 2 } else { 0 } - 6;
     let head_shield = Vector3::new(frame.length, 0.0, 0.0);
     let mut jth = SMatrix::<f64, 6, 6>::zeros();
-    jth.fixed_view_mut::<3, 3>(0, 2).copy_from(&Matrix3::identity());
-    jth.fixed_view_mut::<3, 6>(3, 0).copy_from(&rot.jacobian(&head_shield));
+    jth.fixed_view_mut::<3, 3>(0, 2)
+        .copy_from(&Matrix3::identity());
+    jth.fixed_view_mut::<3, 6>(3, 0)
+        .copy_from(&rot.jacobian(&head_shield));
     let alpha = x.0[1].l_asin();
     let gamma = normalize_angle(x.0[5]);
     Ok(Fusion {
@@ -307,7 +352,11 @@ fn statistics(
         prisms: stats,
         omega,
         redundancy,
-        sigma0_sq: if redundancy > 0 { omega / redundancy as f64 } else { f64::NAN },
+        sigma0_sq: if redundancy > 0 {
+            omega / redundancy as f64
+        } else {
+            f64::NAN
+        },
         iterations,
         origin,
         length: frame.length,
@@ -331,7 +380,11 @@ impl Fusion {
 fn w_test<const D: usize>(pv: &SMatrix<f64, D, 1>, pqp: &SMatrix<f64, D, D>) -> SMatrix<f64, D, 1> {
     SMatrix::<f64, D, 1>::from_fn(|i, _| {
         let d = pqp[(i, i)];
-        if d > 0.0 { pv[i] / d.sqrt() } else { 0.0 }
+        if d > 0.0 {
+            pv[i] / d.sqrt()
+        } else {
+            0.0
+        }
     })
 }
 
@@ -361,7 +414,12 @@ fn collinear(p: &[Vector3<f64>]) -> bool {
 
 /// Starting values: the prior tilt (or the calibration attitude from prisms alone), gamma from
 /// a 2-D Procrustes fit of the horizontal prism components (any quadrant), t from the centroids.
-fn start(m: &Mounting, shield_xyz: &[Vector3<f64>], local: &[Vector3<f64>], prior: Option<&Prior>) -> Result<Params, CoreError> {
+fn start(
+    m: &Mounting,
+    shield_xyz: &[Vector3<f64>],
+    local: &[Vector3<f64>],
+    prior: Option<&Prior>,
+) -> Result<Params, CoreError> {
     let (beta, s) = match prior {
         Some(p) => (p.beta_ts, p.sin_alpha_ts),
         None => (m.beta_t, m.alpha_t.l_sin()),
@@ -378,7 +436,9 @@ fn start(m: &Mounting, shield_xyz: &[Vector3<f64>], local: &[Vector3<f64>], prio
         cos += a.x * b.x + a.y * b.y;
     }
     if sin.l_hypot(cos) < 1e-12 {
-        return Err(CoreError::CollinearPrisms("the prisms are on one vertical line: no heading".into()));
+        return Err(CoreError::CollinearPrisms(
+            "the prisms are on one vertical line: no heading".into(),
+        ));
     }
     let gamma = sin.l_atan2(cos);
     let t = oc - rz(gamma) * qc;
@@ -415,9 +475,18 @@ mod tests {
             tail: Vector3::new(0.0, 0.0, 0.0),
             head: Vector3::new(0.0, 7.0, 0.0),
             prisms: vec![
-                NamedPoint { name: "P1".into(), xyz: Vector3::new(-1.0, 3.0, 2.5) },
-                NamedPoint { name: "P2".into(), xyz: Vector3::new(0.0, 3.0, 2.5) },
-                NamedPoint { name: "P3".into(), xyz: Vector3::new(1.0, 3.0, 2.5) },
+                NamedPoint {
+                    name: "P1".into(),
+                    xyz: Vector3::new(-1.0, 3.0, 2.5),
+                },
+                NamedPoint {
+                    name: "P2".into(),
+                    xyz: Vector3::new(0.0, 3.0, 2.5),
+                },
+                NamedPoint {
+                    name: "P3".into(),
+                    xyz: Vector3::new(1.0, 3.0, 2.5),
+                },
             ],
         })
         .unwrap()
@@ -431,18 +500,44 @@ mod tests {
             .prisms
             .iter()
             .enumerate()
-            .map(|(i, p)| PrismObservation { index: i, xyz: p.xyz, cov: Matrix3::identity() * 1e-6 })
+            .map(|(i, p)| PrismObservation {
+                index: i,
+                xyz: p.xyz,
+                cov: Matrix3::identity() * 1e-6,
+            })
             .collect();
-        assert!(matches!(solve(&f, &m, &obs, None), Err(CoreError::CollinearPrisms(_))));
-        assert!(matches!(solve(&f, &m, &obs[..1], None), Err(CoreError::TooFewPrisms { found: 1, needed: 3 })));
+        assert!(matches!(
+            solve(&f, &m, &obs, None),
+            Err(CoreError::CollinearPrisms(_))
+        ));
+        assert!(matches!(
+            solve(&f, &m, &obs[..1], None),
+            Err(CoreError::TooFewPrisms {
+                found: 1,
+                needed: 3
+            })
+        ));
         let mut bad = obs.clone();
         bad[1].xyz = bad[0].xyz;
-        let pr = Prior { beta_ts: 0.0, sin_alpha_ts: 0.0, d1: Matrix2::identity() * 1e-10 };
-        assert!(matches!(solve(&f, &m, &bad, Some(&pr)), Err(CoreError::CoincidentPrisms(..))));
+        let pr = Prior {
+            beta_ts: 0.0,
+            sin_alpha_ts: 0.0,
+            d1: Matrix2::identity() * 1e-10,
+        };
+        assert!(matches!(
+            solve(&f, &m, &bad, Some(&pr)),
+            Err(CoreError::CoincidentPrisms(..))
+        ));
         bad[1].xyz.x = f64::INFINITY;
-        assert!(matches!(solve(&f, &m, &bad, Some(&pr)), Err(CoreError::NonFinite(_))));
+        assert!(matches!(
+            solve(&f, &m, &bad, Some(&pr)),
+            Err(CoreError::NonFinite(_))
+        ));
         let mut neg = obs.clone();
         neg[0].cov = -Matrix3::identity();
-        assert!(matches!(solve(&f, &m, &neg, Some(&pr)), Err(CoreError::NotPositiveDefinite(_))));
+        assert!(matches!(
+            solve(&f, &m, &neg, Some(&pr)),
+            Err(CoreError::NotPositiveDefinite(_))
+        ));
     }
 }

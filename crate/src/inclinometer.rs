@@ -6,9 +6,9 @@
 //! Ry(-beta)` (eq. 4, with theta the right way round per eqs. 4/5), and in construction the shield
 //! -> level rotation is `Rv = Rz(theta) Ry(-beta_ts) Rx(alpha_ts) Rc` (eq. 5).
 
+use crate::error::CoreError;
 #[allow(unused_imports)]
 use crate::fm::Libm;
-use crate::error::CoreError;
 use crate::rotation::{rx, ry, rz};
 use nalgebra::{Matrix2, Matrix3};
 
@@ -80,7 +80,13 @@ pub struct Mounting {
 impl Mounting {
     /// Eq. (4) from the calibration readings `omega_p, omega_s`, the angle `theta` (all radians)
     /// and the shield's calibration pitch `beta` (from the survey).
-    pub fn new(omega_p: f64, omega_s: f64, theta: f64, beta: f64, model: Model) -> Result<Self, CoreError> {
+    pub fn new(
+        omega_p: f64,
+        omega_s: f64,
+        theta: f64,
+        beta: f64,
+        model: Model,
+    ) -> Result<Self, CoreError> {
         if !theta.is_finite() || !beta.is_finite() {
             return Err(CoreError::NonFinite("inclinometer calibration".into()));
         }
@@ -93,7 +99,12 @@ impl Mounting {
                 beta_t,
                 alpha_t,
             },
-            Model::AxesParallel => Mounting { rc: Matrix3::identity(), theta: 0.0, beta_t, alpha_t },
+            Model::AxesParallel => Mounting {
+                rc: Matrix3::identity(),
+                theta: 0.0,
+                beta_t,
+                alpha_t,
+            },
         })
     }
 
@@ -107,7 +118,10 @@ impl Mounting {
     /// `R_true Rcᵀ`.
     pub fn forward_readings(&self, r_true: &Matrix3<f64>) -> (f64, f64) {
         let m = r_true * self.rc.transpose();
-        (m[(2, 0)].clamp(-1.0, 1.0).l_asin(), m[(2, 1)].clamp(-1.0, 1.0).l_asin())
+        (
+            m[(2, 0)].clamp(-1.0, 1.0).l_asin(),
+            m[(2, 1)].clamp(-1.0, 1.0).l_asin(),
+        )
     }
 }
 
@@ -135,7 +149,10 @@ mod tests {
         let f = |p: f64, s: f64| readings_to_tilt(p, s).unwrap();
         let h = 1e-7;
         let a = a0(wp, ws);
-        let dp = ((f(wp + h, ws).1 - f(wp - h, ws).1) / (2.0 * h), (f(wp, ws + h).1 - f(wp, ws - h).1) / (2.0 * h));
+        let dp = (
+            (f(wp + h, ws).1 - f(wp - h, ws).1) / (2.0 * h),
+            (f(wp, ws + h).1 - f(wp, ws - h).1) / (2.0 * h),
+        );
         assert!((a[(1, 0)] - dp.0).abs() < 1e-8);
         assert!((a[(1, 1)] - dp.1).abs() < 1e-8);
     }

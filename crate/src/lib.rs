@@ -60,21 +60,21 @@
 // NaN must fail every range check on input-driven values: `!(x > 0.0)` is deliberate.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-mod fm;
 pub mod calibration;
 pub mod cycle;
 pub mod design_axis;
 pub mod error;
+mod fm;
 pub mod fusion;
 pub mod inclinometer;
 pub mod pipeline;
 pub mod prism_covariance;
 pub mod robust;
 pub mod rotation;
-pub mod stats;
 pub mod settings;
 pub mod simulate;
 pub mod single_cycle;
+pub mod stats;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

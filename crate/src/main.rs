@@ -84,21 +84,43 @@ fn main() -> ExitCode {
                 }
             }
         }
-        Command::Solve { project, total_station, inclinometer, out, residuals, json, report, design_axis, alignment } => {
-            let axis = match design_axis.as_deref().map(|p| read_axis(p, alignment.as_deref())).transpose() {
+        Command::Solve {
+            project,
+            total_station,
+            inclinometer,
+            out,
+            residuals,
+            json,
+            report,
+            design_axis,
+            alignment,
+        } => {
+            let axis = match design_axis
+                .as_deref()
+                .map(|p| read_axis(p, alignment.as_deref()))
+                .transpose()
+            {
                 Ok(a) => a,
                 Err(e) => {
                     eprintln!("{e}");
                     return ExitCode::from(2);
                 }
             };
-            let files = Files { out: &out, residuals: residuals.as_deref(), json: json.as_deref(), report: report.as_deref() };
+            let files = Files {
+                out: &out,
+                residuals: residuals.as_deref(),
+                json: json.as_deref(),
+                report: report.as_deref(),
+            };
             match run(&project, &total_station, &inclinometer, axis, &files) {
                 Ok(()) => ExitCode::SUCCESS,
                 Err(e) => {
                     // No partly written outputs are left behind.
                     if e.written {
-                        for p in [Some(files.out), files.residuals, files.json, files.report].into_iter().flatten() {
+                        for p in [Some(files.out), files.residuals, files.json, files.report]
+                            .into_iter()
+                            .flatten()
+                        {
                             let _ = std::fs::remove_file(p);
                         }
                         if let Some(j) = files.json {
@@ -125,7 +147,8 @@ struct Files<'a> {
 /// that cannot be read at all is reported at line 1).
 fn read_axis(path: &Path, alignment: Option<&str>) -> Result<DesignAxis, String> {
     let name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| format!("{name}:1: cannot read the design axis: {e}"))?;
+    let bytes =
+        std::fs::read(path).map_err(|e| format!("{name}:1: cannot read the design axis: {e}"))?;
     DesignAxis::parse(&bytes, &name, alignment).map_err(|e| e.to_string())
 }
 
@@ -149,12 +172,26 @@ fn create(p: &Path) -> Result<Box<dyn Write + Send>, String> {
 /// Streams the run: results and residual rows are written as the cycles are solved, the JSON
 /// cycle objects go to a temporary file next to the JSON file (the document's summary comes
 /// first and is known at the end), and the stderr text is printed at the end.
-fn run(project: &Path, ts: &Path, incl: &Path, axis: Option<DesignAxis>, files: &Files) -> Result<(), Failed> {
+fn run(
+    project: &Path,
+    ts: &Path,
+    incl: &Path,
+    axis: Option<DesignAxis>,
+    files: &Files,
+) -> Result<(), Failed> {
     let mut written = false;
-    run_streaming(project, ts, incl, axis, files, &mut written).map_err(|message| Failed { message, written })
+    run_streaming(project, ts, incl, axis, files, &mut written)
+        .map_err(|message| Failed { message, written })
 }
 
-fn run_streaming(project: &Path, ts: &Path, incl: &Path, axis: Option<DesignAxis>, files: &Files, written: &mut bool) -> Result<(), String> {
+fn run_streaming(
+    project: &Path,
+    ts: &Path,
+    incl: &Path,
+    axis: Option<DesignAxis>,
+    files: &Files,
+    written: &mut bool,
+) -> Result<(), String> {
     fn at(p: &Path) -> impl Fn(std::io::Error) -> String + '_ {
         move |e| format!("{}: {e}", p.display())
     }
@@ -162,8 +199,12 @@ fn run_streaming(project: &Path, ts: &Path, incl: &Path, axis: Option<DesignAxis
     let mut ts_file = std::fs::File::open(ts).map_err(at(ts))?;
     let mut file = std::fs::File::open(incl).map_err(at(incl))?;
     let size = file.metadata().map(|m| m.len()).unwrap_or(0);
-    let mut p = Pipeline::from_project_json(&project_text, &ts.display().to_string(), &incl.display().to_string())
-        .map_err(|e| format!("{}: {e}", project.display()))?;
+    let mut p = Pipeline::from_project_json(
+        &project_text,
+        &ts.display().to_string(),
+        &incl.display().to_string(),
+    )
+    .map_err(|e| format!("{}: {e}", project.display()))?;
     if let Some(a) = axis {
         p.set_design_axis(a).map_err(|e| e.to_string())?;
     }
@@ -219,7 +260,10 @@ fn run_streaming(project: &Path, ts: &Path, incl: &Path, axis: Option<DesignAxis
     if let (Some(path), Some(tmp)) = (files.json, &json_tmp) {
         let mut cycles = std::fs::File::open(tmp).map_err(at(tmp))?;
         let mut w = create(path)?;
-        summary.write_json(&mut cycles, &mut w).and_then(|_| w.flush()).map_err(at(path))?;
+        summary
+            .write_json(&mut cycles, &mut w)
+            .and_then(|_| w.flush())
+            .map_err(at(path))?;
         let _ = std::fs::remove_file(tmp);
     }
     if let Some(path) = files.report {

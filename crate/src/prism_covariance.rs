@@ -2,9 +2,9 @@
 //! measurement `Q = S + D (sin z cos a, sin z sin a, cos z)` with independent angle and distance
 //! errors (`sigma_D = a mm + b ppm · D`).
 
+use crate::error::CoreError;
 #[allow(unused_imports)]
 use crate::fm::Libm;
-use crate::error::CoreError;
 use nalgebra::{Matrix3, Vector3};
 
 /// Arc-seconds to radians.
@@ -16,25 +16,46 @@ pub enum PrismPrecision {
     /// The same sigma (m) for each coordinate.
     Isotropic { sigma_m: f64 },
     /// Polar: direction sigmas (arc-seconds) and distance sigma `sigma_d_mm + sigma_d_ppm · D`.
-    Polar { sigma_hz_arcsec: f64, sigma_v_arcsec: f64, sigma_d_mm: f64, sigma_d_ppm: f64 },
+    Polar {
+        sigma_hz_arcsec: f64,
+        sigma_v_arcsec: f64,
+        sigma_d_mm: f64,
+        sigma_d_ppm: f64,
+    },
 }
 
 impl PrismPrecision {
     /// The 3×3 covariance (m²) of a prism at `prism`, measured from `station` (needed for polar).
-    pub fn covariance(&self, prism: &Vector3<f64>, station: Option<&Vector3<f64>>) -> Result<Matrix3<f64>, CoreError> {
+    pub fn covariance(
+        &self,
+        prism: &Vector3<f64>,
+        station: Option<&Vector3<f64>>,
+    ) -> Result<Matrix3<f64>, CoreError> {
         match *self {
             PrismPrecision::Isotropic { sigma_m } => {
                 if !(sigma_m.is_finite() && sigma_m > 0.0) {
-                    return Err(CoreError::InvalidInput(format!("total_station.sigma_mm must be > 0 (got {} mm)", sigma_m * 1e3)));
+                    return Err(CoreError::InvalidInput(format!(
+                        "total_station.sigma_mm must be > 0 (got {} mm)",
+                        sigma_m * 1e3
+                    )));
                 }
                 Ok(Matrix3::identity() * (sigma_m * sigma_m))
             }
-            PrismPrecision::Polar { sigma_hz_arcsec, sigma_v_arcsec, sigma_d_mm, sigma_d_ppm } => {
-                let s = station.ok_or_else(|| CoreError::InvalidInput("polar precision needs the station position".into()))?;
+            PrismPrecision::Polar {
+                sigma_hz_arcsec,
+                sigma_v_arcsec,
+                sigma_d_mm,
+                sigma_d_ppm,
+            } => {
+                let s = station.ok_or_else(|| {
+                    CoreError::InvalidInput("polar precision needs the station position".into())
+                })?;
                 let d = prism - s;
                 let dist = d.norm();
                 if !(dist > 1e-3) {
-                    return Err(CoreError::InvalidInput("prism at the station: polar precision undefined".into()));
+                    return Err(CoreError::InvalidInput(
+                        "prism at the station: polar precision undefined".into(),
+                    ));
                 }
                 let a = d.y.l_atan2(d.x);
                 let z = (d.z / dist).clamp(-1.0, 1.0).l_acos();
@@ -42,9 +63,15 @@ impl PrismPrecision {
                 let (sz, cz) = z.l_sin_cos();
                 // Columns: d/da, d/dz, d/dD of S + D (sin z cos a, sin z sin a, cos z).
                 let j = Matrix3::new(
-                    -dist * sz * sa, dist * cz * ca, sz * ca,
-                    dist * sz * ca, dist * cz * sa, sz * sa,
-                    0.0, -dist * sz, cz,
+                    -dist * sz * sa,
+                    dist * cz * ca,
+                    sz * ca,
+                    dist * sz * ca,
+                    dist * cz * sa,
+                    sz * sa,
+                    0.0,
+                    -dist * sz,
+                    cz,
                 );
                 let sd = sigma_d_mm * 1e-3 + sigma_d_ppm * 1e-6 * dist;
                 let (sh, sv) = (sigma_hz_arcsec * ARCSEC, sigma_v_arcsec * ARCSEC);

@@ -9,9 +9,9 @@
 //! * `Covariance::MSandwich` (default): the Huber M-estimator sandwich `B⁻¹ M B⁻¹`; eq. (11)
 //!   overstates the variance about 3.8×.
 
+use crate::error::CoreError;
 #[allow(unused_imports)]
 use crate::fm::Libm;
-use crate::error::CoreError;
 use nalgebra::{Matrix2, Vector2};
 
 /// Consistency factor of the MAD for a normal distribution, `1 / Φ⁻¹(3/4)`.
@@ -141,17 +141,24 @@ pub fn robust_estimate(
 ) -> Result<RobustEstimate, CoreError> {
     let n = samples.len();
     if n < 3 {
-        return Err(CoreError::DegenerateSamples(format!("{n} sample(s), at least 3 needed")));
+        return Err(CoreError::DegenerateSamples(format!(
+            "{n} sample(s), at least 3 needed"
+        )));
     }
     if samples.iter().flatten().any(|v| !v.is_finite()) {
         return Err(CoreError::NonFinite("inclinometer samples".into()));
     }
     let prior: Vec<f64> = match prior {
         Some(q) if q.len() != n => {
-            return Err(CoreError::InvalidInput(format!("{} prior weights for {n} samples", q.len())))
+            return Err(CoreError::InvalidInput(format!(
+                "{} prior weights for {n} samples",
+                q.len()
+            )))
         }
         Some(q) if q.iter().any(|w| !(w.is_finite() && *w >= 0.0)) => {
-            return Err(CoreError::InvalidInput("prior weights must be finite and >= 0".into()))
+            return Err(CoreError::InvalidInput(
+                "prior weights must be finite and >= 0".into(),
+            ))
         }
         Some(q) => q.to_vec(),
         None => vec![1.0; n],
@@ -173,7 +180,11 @@ pub fn robust_estimate(
         // More than half of the samples on one value gives MAD = 0: fall back to the RMS scale
         // about the median (a quantised sensor at rest), which is > 0 as not all are equal.
         let s = sp.l_hypot(ss);
-        first_scale = Some(if s > 0.0 { s } else { sigma_d(samples, &p, &est) });
+        first_scale = Some(if s > 0.0 {
+            s
+        } else {
+            sigma_d(samples, &p, &est)
+        });
     }
     let (mut iterations, mut converged) = (0, false);
     let mut d2 = vec![0.0; n];
@@ -182,11 +193,13 @@ pub fn robust_estimate(
         for (di, xi) in d2.iter_mut().zip(samples) {
             *di = dist2(xi, &est);
         }
-        let sd = first_scale
-            .take()
-            .unwrap_or_else(|| (d2.iter().zip(&p).map(|(d, w)| w * d).sum::<f64>() / (n as f64 - 1.0)).sqrt());
+        let sd = first_scale.take().unwrap_or_else(|| {
+            (d2.iter().zip(&p).map(|(d, w)| w * d).sum::<f64>() / (n as f64 - 1.0)).sqrt()
+        });
         if !(sd > 0.0) {
-            return Err(CoreError::DegenerateSamples("zero spread of the weighted samples".into()));
+            return Err(CoreError::DegenerateSamples(
+                "zero spread of the weighted samples".into(),
+            ));
         }
         // Eq. (10) on squared distances: the square root is only needed between k0 and k1.
         let (lo, hi) = ((opts.k0 * sd).powi(2), (opts.k1 * sd).powi(2));
@@ -215,7 +228,9 @@ pub fn robust_estimate(
     }
     let sd = sigma_d(samples, &p, &est);
     if !(sd > 0.0) {
-        return Err(CoreError::DegenerateSamples("zero spread of the weighted samples".into()));
+        return Err(CoreError::DegenerateSamples(
+            "zero spread of the weighted samples".into(),
+        ));
     }
     let v: Vec<f64> = samples.iter().map(|x| dist(x, &est) / sd).collect();
     let cov = Covariances::compute(samples, &prior, &p, &v, &est, sd, opts)?;
@@ -225,12 +240,17 @@ pub fn robust_estimate(
     };
     // The chosen covariance must be positive definite, or the fusion cannot weight the estimate.
     if d0_deg2.cholesky().is_none() {
-        return Err(CoreError::DegenerateSamples("singular covariance of the estimate".into()));
+        return Err(CoreError::DegenerateSamples(
+            "singular covariance of the estimate".into(),
+        ));
     }
     Ok(RobustEstimate {
         estimate_deg: [est.x, est.y],
         n_rejected: p.iter().filter(|&&w| w == 0.0).count(),
-        n_downweighted: v.iter().filter(|&&vi| vi >= opts.k0 && vi < opts.k1).count(),
+        n_downweighted: v
+            .iter()
+            .filter(|&&vi| vi >= opts.k0 && vi < opts.k1)
+            .count(),
         weights: p,
         sigma_d_deg: sd,
         v,
@@ -265,9 +285,16 @@ impl Covariances {
     ) -> Result<Self, CoreError> {
         let n_eff = p.iter().filter(|&&w| w > 0.0).count() as f64;
         if n_eff < 2.0 {
-            return Err(CoreError::DegenerateSamples("fewer than 2 samples keep a weight".into()));
+            return Err(CoreError::DegenerateSamples(
+                "fewer than 2 samples keep a weight".into(),
+            ));
         }
-        let (mut atpa, mut rr, mut rr2, mut b) = (Matrix2::zeros(), Matrix2::zeros(), Matrix2::zeros(), Matrix2::zeros());
+        let (mut atpa, mut rr, mut rr2, mut b) = (
+            Matrix2::zeros(),
+            Matrix2::zeros(),
+            Matrix2::zeros(),
+            Matrix2::zeros(),
+        );
         let mut sp = 0.0;
         for i in 0..x.len() {
             let r = Vector2::new(x[i][0] - est.x, x[i][1] - est.y);
@@ -291,15 +318,35 @@ impl Covariances {
         let paper = atpa.try_inverse().map_or(nan, |m| m * (sd * sd));
         let alt = rr / ((n_eff - 1.0) * sp);
         let sandwich = rr2 * (n_eff / (n_eff - 1.0)) / (sp * sp);
-        let m_sandwich = b.try_inverse().map_or(nan, |binv| binv * (rr2 * (n_eff / (n_eff - 1.0))) * binv);
-        Ok(Covariances { paper, alt, sandwich, m_sandwich })
+        let m_sandwich = b
+            .try_inverse()
+            .map_or(nan, |binv| binv * (rr2 * (n_eff / (n_eff - 1.0))) * binv);
+        Ok(Covariances {
+            paper,
+            alt,
+            sandwich,
+            m_sandwich,
+        })
     }
 
     /// All four variants for the final state of an estimate (for comparisons and tests).
-    pub fn of(samples: &[[f64; 2]], prior: Option<&[f64]>, r: &RobustEstimate, opts: &RobustOptions) -> Result<Self, CoreError> {
+    pub fn of(
+        samples: &[[f64; 2]],
+        prior: Option<&[f64]>,
+        r: &RobustEstimate,
+        opts: &RobustOptions,
+    ) -> Result<Self, CoreError> {
         let ones = vec![1.0; samples.len()];
         let est = Vector2::new(r.estimate_deg[0], r.estimate_deg[1]);
-        Self::compute(samples, prior.unwrap_or(&ones), &r.weights, &r.v, &est, r.sigma_d_deg, opts)
+        Self::compute(
+            samples,
+            prior.unwrap_or(&ones),
+            &r.weights,
+            &r.v,
+            &est,
+            r.sigma_d_deg,
+            opts,
+        )
     }
 }
 
@@ -318,9 +365,18 @@ mod tests {
     #[test]
     fn too_few_and_equal_samples_are_errors() {
         let o = RobustOptions::default();
-        assert!(matches!(robust_estimate(&[[0.1, 0.2], [0.1, 0.3]], None, &o), Err(CoreError::DegenerateSamples(_))));
-        assert!(matches!(robust_estimate(&[[0.1, 0.2]; 5], None, &o), Err(CoreError::DegenerateSamples(_))));
-        assert!(matches!(robust_estimate(&[[0.1, f64::NAN]; 5], None, &o), Err(CoreError::NonFinite(_))));
+        assert!(matches!(
+            robust_estimate(&[[0.1, 0.2], [0.1, 0.3]], None, &o),
+            Err(CoreError::DegenerateSamples(_))
+        ));
+        assert!(matches!(
+            robust_estimate(&[[0.1, 0.2]; 5], None, &o),
+            Err(CoreError::DegenerateSamples(_))
+        ));
+        assert!(matches!(
+            robust_estimate(&[[0.1, f64::NAN]; 5], None, &o),
+            Err(CoreError::NonFinite(_))
+        ));
         assert!(robust_estimate(&[[0.1, 0.2]; 5], Some(&[1.0]), &o).is_err());
     }
 

@@ -70,7 +70,11 @@ impl Attitude {
     /// Yaw in degrees in `[0, 360)`, as the results files print it.
     pub fn yaw_0_360_deg(&self) -> f64 {
         let d = self.yaw.to_degrees().rem_euclid(360.0);
-        if d >= 360.0 { 0.0 } else { d }
+        if d >= 360.0 {
+            0.0
+        } else {
+            d
+        }
     }
 
     /// The rotation `Rz(yaw) Ry(-pitch) Rx(roll)`.
@@ -100,7 +104,11 @@ mod tests {
     #[test]
     fn decomposition_round_trips_in_all_quadrants() {
         for &yaw in &[0.1, 1.7, 3.3, 5.9] {
-            let a = Attitude { yaw, pitch: 0.05, roll: -0.08 };
+            let a = Attitude {
+                yaw,
+                pitch: 0.05,
+                roll: -0.08,
+            };
             let b = Attitude::from_rotation(&a.rotation());
             assert!((a.yaw_0_360_deg() - b.yaw_0_360_deg()).abs() < 1e-12);
             assert!((0.0..360.0).contains(&b.yaw_0_360_deg()));

@@ -65,7 +65,10 @@ pub struct OutlierSettings {
 impl Default for OutlierSettings {
     fn default() -> Self {
         let d = OutlierOptions::default();
-        OutlierSettings { alpha: d.alpha, exclude: d.exclude }
+        OutlierSettings {
+            alpha: d.alpha,
+            exclude: d.exclude,
+        }
     }
 }
 
@@ -95,13 +98,22 @@ impl InclinometerSettings {
 }
 
 /// Builds the cycle options from the two setting objects.
-pub fn cycle_options(incl: &InclinometerSettings, out: &OutlierSettings) -> Result<CycleOptions, CoreError> {
+pub fn cycle_options(
+    incl: &InclinometerSettings,
+    out: &OutlierSettings,
+) -> Result<CycleOptions, CoreError> {
     if !(out.alpha > 0.0 && out.alpha < 1.0) {
-        return Err(CoreError::InvalidInput(format!("outliers.alpha must be in (0, 1) (got {})", out.alpha)));
+        return Err(CoreError::InvalidInput(format!(
+            "outliers.alpha must be in (0, 1) (got {})",
+            out.alpha
+        )));
     }
     Ok(CycleOptions {
         robust: incl.to_options()?,
         min_samples: incl.min_samples,
-        outliers: OutlierOptions { alpha: out.alpha, exclude: out.exclude },
+        outliers: OutlierOptions {
+            alpha: out.alpha,
+            exclude: out.exclude,
+        },
     })
 }

@@ -116,17 +116,29 @@ pub fn run(a: &SimulateArgs) -> ExitCode {
     }
 }
 
-fn write_all(cfg: &SimConfig, out: &std::path::Path) -> Result<shieldpose::simulate::SimSummary, String> {
+fn write_all(
+    cfg: &SimConfig,
+    out: &std::path::Path,
+) -> Result<shieldpose::simulate::SimSummary, String> {
     let at = |p: &std::path::Path| {
         let p = p.display().to_string();
         move |e: std::io::Error| format!("{p}: {e}")
     };
     std::fs::create_dir_all(out).map_err(at(out))?;
     let path = |n: &str| out.join(n);
-    let create = |n: &str| std::fs::File::create(path(n)).map(|f| BufWriter::with_capacity(1 << 20, f)).map_err(at(&path(n)));
-    let (mut ts, mut incl, mut truth) = (create("ts.csv")?, create("incl.csv")?, create("truth.csv")?);
+    let create = |n: &str| {
+        std::fs::File::create(path(n))
+            .map(|f| BufWriter::with_capacity(1 << 20, f))
+            .map_err(at(&path(n)))
+    };
+    let (mut ts, mut incl, mut truth) =
+        (create("ts.csv")?, create("incl.csv")?, create("truth.csv")?);
     let summary = simulate(cfg, &mut ts, &mut incl, &mut truth).map_err(|e| e.to_string())?;
-    for (n, w) in [("ts.csv", &mut ts), ("incl.csv", &mut incl), ("truth.csv", &mut truth)] {
+    for (n, w) in [
+        ("ts.csv", &mut ts),
+        ("incl.csv", &mut incl),
+        ("truth.csv", &mut truth),
+    ] {
         w.flush().map_err(at(&path(n)))?;
     }
     std::fs::write(path("project.json"), project_json(cfg)).map_err(at(&path("project.json")))?;

@@ -39,7 +39,14 @@ impl CalibrationJson {
             survey: Survey {
                 tail: Vector3::from(self.tail_m),
                 head: Vector3::from(self.head_m),
-                prisms: self.prisms.iter().map(|p| NamedPoint { name: p.name.clone(), xyz: Vector3::from(p.xyz_m) }).collect(),
+                prisms: self
+                    .prisms
+                    .iter()
+                    .map(|p| NamedPoint {
+                        name: p.name.clone(),
+                        xyz: Vector3::from(p.xyz_m),
+                    })
+                    .collect(),
             },
             omega_p_deg: self.omega_p_deg,
             omega_s_deg: self.omega_s_deg,
@@ -122,7 +129,9 @@ pub struct OptionsJson {
 type M = Vec<Vec<f64>>;
 
 fn mat<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> M {
-    (0..R).map(|i| (0..C).map(|j| m[(i, j)]).collect()).collect()
+    (0..R)
+        .map(|i| (0..C).map(|j| m[(i, j)]).collect())
+        .collect()
 }
 
 /// The result object.
@@ -241,35 +250,54 @@ pub fn solve_core(input: &CycleInputJson) -> Result<CycleSolution, CoreError> {
 }
 
 fn solve_with_setup(input: &CycleInputJson) -> Result<(Setup, CycleSolution), CoreError> {
-    let model = Model::from_number(input.model)
-        .ok_or_else(|| CoreError::InvalidInput(format!("model must be 1 or 2, not {}", input.model)))?;
+    let model = Model::from_number(input.model).ok_or_else(|| {
+        CoreError::InvalidInput(format!("model must be 1 or 2, not {}", input.model))
+    })?;
     let setup = Setup::new(&input.calibration.to_calibration(), model)?;
     let opts = cycle_options(&input.options.inclinometer, &input.options.outliers)?;
     let c = &input.construction;
     let m = c.prisms.len();
     if c.d2.matrix_m2.len() != 3 * m || c.d2.matrix_m2.iter().any(|r| r.len() != 3 * m) {
-        return Err(CoreError::InvalidInput(format!("D2.matrix_m2 must be {0}×{0} for {m} prisms", 3 * m)));
+        return Err(CoreError::InvalidInput(format!(
+            "D2.matrix_m2 must be {0}×{0} for {m} prisms",
+            3 * m
+        )));
     }
     let mut obs = Vec::with_capacity(m);
     for (k, p) in c.prisms.iter().enumerate() {
-        let index = setup.frame.prism_index(&p.name).ok_or_else(|| CoreError::UnknownPrism(p.name.clone()))?;
+        let index = setup
+            .frame
+            .prism_index(&p.name)
+            .ok_or_else(|| CoreError::UnknownPrism(p.name.clone()))?;
         for (i, row) in c.d2.matrix_m2.iter().enumerate() {
             for (j, v) in row.iter().enumerate() {
                 if i / 3 != j / 3 && *v != 0.0 && (i / 3 == k || j / 3 == k) {
-                    return Err(CoreError::InvalidInput("D2 must be block diagonal (prisms independent)".into()));
+                    return Err(CoreError::InvalidInput(
+                        "D2 must be block diagonal (prisms independent)".into(),
+                    ));
                 }
             }
         }
         let cov = Matrix3::from_fn(|i, j| c.d2.matrix_m2[3 * k + i][3 * k + j]);
-        obs.push(PrismObservation { index, xyz: Vector3::from(p.xyz_m), cov });
+        obs.push(PrismObservation {
+            index,
+            xyz: Vector3::from(p.xyz_m),
+            cov,
+        });
     }
     let incl = match &c.inclinometer {
-        Some(InclinometerJson::Reading { omega_ps_deg, omega_ss_deg, d0_rad2 }) => InclinometerInput::Reading {
+        Some(InclinometerJson::Reading {
+            omega_ps_deg,
+            omega_ss_deg,
+            d0_rad2,
+        }) => InclinometerInput::Reading {
             omega_ps_deg: *omega_ps_deg,
             omega_ss_deg: *omega_ss_deg,
             d0_rad2: Matrix2::new(d0_rad2[0][0], d0_rad2[0][1], d0_rad2[1][0], d0_rad2[1][1]),
         },
-        Some(InclinometerJson::Samples { samples_deg, .. }) => InclinometerInput::Samples(samples_deg),
+        Some(InclinometerJson::Samples { samples_deg, .. }) => {
+            InclinometerInput::Samples(samples_deg)
+        }
         None => InclinometerInput::Samples(&[]),
     };
     let sol = solve_cycle(&setup, &obs, incl, &opts)?;
@@ -278,7 +306,8 @@ fn solve_with_setup(input: &CycleInputJson) -> Result<(Setup, CycleSolution), Co
 
 /// Parses and solves a JSON text (the CLI's path).
 pub fn solve_str(text: &str) -> Result<String, CoreError> {
-    let input: CycleInputJson = serde_json::from_str(text).map_err(|e| CoreError::InvalidInput(e.to_string()))?;
+    let input: CycleInputJson =
+        serde_json::from_str(text).map_err(|e| CoreError::InvalidInput(e.to_string()))?;
     let out = solve(&input)?;
     serde_json::to_string_pretty(&out).map_err(|e| CoreError::InvalidInput(e.to_string()))
 }
@@ -290,7 +319,10 @@ fn to_json(setup: &Setup, sol: &CycleSolution, model: u8) -> CycleResultJson {
     let mut order = Vec::new();
     let (mut rn, mut w) = (Vec::new(), Vec::new());
     if let Some(p) = &f.prior {
-        order.extend(["prior_beta_ts".to_string(), "prior_sin_alpha_ts".to_string()]);
+        order.extend([
+            "prior_beta_ts".to_string(),
+            "prior_sin_alpha_ts".to_string(),
+        ]);
         rn.extend(p.redundancy.iter());
         w.extend(p.w.iter());
     }
@@ -301,9 +333,20 @@ fn to_json(setup: &Setup, sol: &CycleSolution, model: u8) -> CycleResultJson {
         rn.extend(p.redundancy.iter());
         w.extend(p.w.iter());
     }
-    let mut prisms_m: Vec<PrismResidualJson> =
-        f.prisms.iter().map(|p| PrismResidualJson { name: name(p.index), v_m: p.residual.into(), excluded: false }).collect();
-    prisms_m.extend(sol.excluded.iter().map(|(i, v)| PrismResidualJson { name: name(*i), v_m: (*v).into(), excluded: true }));
+    let mut prisms_m: Vec<PrismResidualJson> = f
+        .prisms
+        .iter()
+        .map(|p| PrismResidualJson {
+            name: name(p.index),
+            v_m: p.residual.into(),
+            excluded: false,
+        })
+        .collect();
+    prisms_m.extend(sol.excluded.iter().map(|(i, v)| PrismResidualJson {
+        name: name(*i),
+        v_m: (*v).into(),
+        excluded: true,
+    }));
     let incl = sol.inclinometer.as_ref();
     CycleResultJson {
         status: sol.status.as_str().to_string(),
@@ -311,8 +354,20 @@ fn to_json(setup: &Setup, sol: &CycleSolution, model: u8) -> CycleResultJson {
         flagged: sol.flagged,
         critical_value: sol.critical_value,
         model,
-        shield_frame: ShieldFrameJson { e: mat(&fr.e), beta_rad: fr.beta, gamma0_rad: fr.gamma0, l_m: fr.length },
-        prism_shield_coords_m: fr.prisms.iter().map(|p| PrismJson { name: p.name.clone(), xyz_m: p.xyz.into() }).collect(),
+        shield_frame: ShieldFrameJson {
+            e: mat(&fr.e),
+            beta_rad: fr.beta,
+            gamma0_rad: fr.gamma0,
+            l_m: fr.length,
+        },
+        prism_shield_coords_m: fr
+            .prisms
+            .iter()
+            .map(|p| PrismJson {
+                name: p.name.clone(),
+                xyz_m: p.xyz.into(),
+            })
+            .collect(),
         rc: mat(&setup.mounting.rc),
         theta_used_rad: setup.mounting.theta,
         robust: incl.and_then(|e| e.robust.as_ref()).map(|r| RobustJson {
@@ -329,7 +384,10 @@ fn to_json(setup: &Setup, sol: &CycleSolution, model: u8) -> CycleResultJson {
         omega_ps_rad: incl.map(|e| e.omega_rad[0]),
         omega_ss_rad: incl.map(|e| e.omega_rad[1]),
         d0_rad2: incl.map(|e| mat(&e.d0_rad2)),
-        prior: incl.map(|e| PriorJson { beta_ts_rad: e.prior.beta_ts, sin_alpha_ts: e.prior.sin_alpha_ts }),
+        prior: incl.map(|e| PriorJson {
+            beta_ts_rad: e.prior.beta_ts,
+            sin_alpha_ts: e.prior.sin_alpha_ts,
+        }),
         a0: incl.map(|e| mat(&e.a0)),
         d1: incl.map(|e| mat(&e.prior.d1)),
         params: ParamsJson {
@@ -354,7 +412,10 @@ fn to_json(setup: &Setup, sol: &CycleSolution, model: u8) -> CycleResultJson {
         pitch_deg: f.attitude.pitch.to_degrees(),
         roll_deg: f.attitude.roll.to_degrees(),
         observation_order: order,
-        residuals: ResidualsJson { prior: f.prior.map(|p| [p.residual.x, p.residual.y]), prisms_m },
+        residuals: ResidualsJson {
+            prior: f.prior.map(|p| [p.residual.x, p.residual.y]),
+            prisms_m,
+        },
         omega: f.omega,
         redundancy: f.redundancy,
         sigma0_sq: f.sigma0_sq,

@@ -40,12 +40,19 @@ fn allocations_do_not_depend_on_the_iteration_count() {
         Vector3::new(10.0, 20.0, 0.0),
         (0.3, 0.002),
         (0.01, -0.01, 0.005),
-        Attitude { yaw: 2.0, pitch: 0.08, roll: -0.07 },
+        Attitude {
+            yaw: 2.0,
+            pitch: 0.08,
+            roll: -0.07,
+        },
         Vector3::new(500.0, 800.0, -3.0),
         Model::Rigorous,
     );
     let obs = s.observations(0.001);
-    let (b, a) = ((s.readings_deg[0]).to_radians(), (s.readings_deg[1]).to_radians());
+    let (b, a) = (
+        (s.readings_deg[0]).to_radians(),
+        (s.readings_deg[1]).to_radians(),
+    );
     let (beta, sin_alpha) = shieldpose::inclinometer::readings_to_tilt(b, a).unwrap();
     let d1 = sim::d0(0.0005);
     let run = |prior: Option<&Prior>| {
@@ -55,11 +62,22 @@ fn allocations_do_not_depend_on_the_iteration_count() {
     };
     // With the exact prior Gauss–Newton starts at the solution; a weak prior 0.05 rad off makes
     // it start far away and iterate more.
-    let exact = Prior { beta_ts: beta, sin_alpha_ts: sin_alpha, d1 };
-    let far = Prior { beta_ts: beta + 0.05, sin_alpha_ts: sin_alpha - 0.05, d1: d1 * 1e8 };
+    let exact = Prior {
+        beta_ts: beta,
+        sin_alpha_ts: sin_alpha,
+        d1,
+    };
+    let far = Prior {
+        beta_ts: beta + 0.05,
+        sin_alpha_ts: sin_alpha - 0.05,
+        d1: d1 * 1e8,
+    };
     run(Some(&exact)); // warm-up: one-time lazy initialisation is not per iteration
     let (n_few, it_few) = run(Some(&exact));
     let (n_many, it_many) = run(Some(&far));
     assert!(it_many >= it_few + 2, "iterations {it_few} vs {it_many}");
-    assert_eq!(n_few, n_many, "allocations {n_few} ({it_few} iterations) vs {n_many} ({it_many} iterations)");
+    assert_eq!(
+        n_few, n_many,
+        "allocations {n_few} ({it_few} iterations) vs {n_many} ({it_many} iterations)"
+    );
 }

@@ -18,8 +18,16 @@ fn four_prism_scene() -> Scene {
         &p,
         Vector3::new(28176.8, 23355.4, -8.7),
         (1.5747, 0.001),
-        (0.1f64.to_radians(), 0.1f64.to_radians(), 0.1f64.to_radians()),
-        Attitude { yaw: 1.58, pitch: 0.0098, roll: 0.0087 },
+        (
+            0.1f64.to_radians(),
+            0.1f64.to_radians(),
+            0.1f64.to_radians(),
+        ),
+        Attitude {
+            yaw: 1.58,
+            pitch: 0.0098,
+            roll: 0.0087,
+        },
         Vector3::new(28176.9, 23357.5, -8.65),
         Model::Rigorous,
     )
@@ -36,7 +44,11 @@ fn noisy(s: &Scene, seed: u64) -> Vec<shieldpose::fusion::PrismObservation> {
 }
 
 fn reading(s: &Scene) -> InclinometerInput<'static> {
-    InclinometerInput::Reading { omega_ps_deg: s.readings_deg[0], omega_ss_deg: s.readings_deg[1], d0_rad2: d0(0.0005) }
+    InclinometerInput::Reading {
+        omega_ps_deg: s.readings_deg[0],
+        omega_ss_deg: s.readings_deg[1],
+        d0_rad2: d0(0.0005),
+    }
 }
 
 #[test]
@@ -54,13 +66,23 @@ fn a_blunder_is_excluded_and_the_right_prism_named() {
     assert_eq!(sol.excluded.len(), 1);
     assert_eq!(sol.excluded[0].0, 2);
     // Residual = adjusted - observed: about minus the blunder.
-    assert!((sol.excluded[0].1.y + 0.120).abs() < 0.006, "{:?}", sol.excluded[0].1);
+    assert!(
+        (sol.excluded[0].1.y + 0.120).abs() < 0.006,
+        "{:?}",
+        sol.excluded[0].1
+    );
     assert_eq!(sol.fusion.prisms.len(), 3);
     assert!((sol.fusion.tail - s.tail).amax() < 0.005);
     assert!(sol.fusion.prisms.iter().all(|p| p.index != 2));
 
     // Without exclusion the same cycle is "ok" with flagged observations, the largest |w| on P3.y.
-    let keep = CycleOptions { outliers: OutlierOptions { exclude: false, ..Default::default() }, ..Default::default() };
+    let keep = CycleOptions {
+        outliers: OutlierOptions {
+            exclude: false,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
     let sol = solve_cycle(&s.setup, &obs, reading(&s), &keep).unwrap();
     assert_eq!(sol.status, Status::Ok);
     assert!(sol.flagged >= 1);
@@ -68,7 +90,11 @@ fn a_blunder_is_excluded_and_the_right_prism_named() {
         .fusion
         .prisms
         .iter()
-        .flat_map(|p| p.w.iter().enumerate().map(move |(k, w)| ((p.index, k), w.abs())))
+        .flat_map(|p| {
+            p.w.iter()
+                .enumerate()
+                .map(move |(k, w)| ((p.index, k), w.abs()))
+        })
         .max_by(|a, b| a.1.total_cmp(&b.1))
         .unwrap();
     assert_eq!(worst, (2, 1));
@@ -81,7 +107,11 @@ fn no_exclusion_below_the_minimum_number_of_prisms() {
     obs.truncate(2);
     obs[1].xyz.z += 0.2;
     let sol = solve_cycle(&s.setup, &obs, reading(&s), &CycleOptions::default()).unwrap();
-    assert_eq!(sol.status, Status::Ok, "two prisms are the minimum with the inclinometer");
+    assert_eq!(
+        sol.status,
+        Status::Ok,
+        "two prisms are the minimum with the inclinometer"
+    );
     assert!(sol.excluded.is_empty());
     assert!(sol.flagged > 0);
 }
@@ -91,16 +121,41 @@ fn missing_inclinometer_gives_prisms_only_or_an_error() {
     let s = four_prism_scene();
     let obs = noisy(&s, 3);
     let few = [[0.56, 0.5]; 4];
-    let sol = solve_cycle(&s.setup, &obs[..3], InclinometerInput::Samples(&few), &CycleOptions::default()).unwrap();
+    let sol = solve_cycle(
+        &s.setup,
+        &obs[..3],
+        InclinometerInput::Samples(&few),
+        &CycleOptions::default(),
+    )
+    .unwrap();
     assert_eq!(sol.status, Status::PrismsOnly);
     assert!(sol.inclinometer.is_none());
-    assert!(matches!(sol.inclinometer_unusable, Some(CoreError::DegenerateSamples(_))));
+    assert!(matches!(
+        sol.inclinometer_unusable,
+        Some(CoreError::DegenerateSamples(_))
+    ));
     assert_eq!(sol.fusion.redundancy, 3);
     assert!((sol.fusion.tail - s.tail).amax() < 0.01);
-    let err = solve_cycle(&s.setup, &obs[..2], InclinometerInput::Samples(&[]), &CycleOptions::default()).unwrap_err();
-    assert!(err.to_string().starts_with("2 prism(s) and no usable inclinometer samples"), "{err}");
+    let err = solve_cycle(
+        &s.setup,
+        &obs[..2],
+        InclinometerInput::Samples(&[]),
+        &CycleOptions::default(),
+    )
+    .unwrap_err();
+    assert!(
+        err.to_string()
+            .starts_with("2 prism(s) and no usable inclinometer samples"),
+        "{err}"
+    );
     let err = solve_cycle(&s.setup, &obs[..1], reading(&s), &CycleOptions::default()).unwrap_err();
-    assert_eq!(err, CoreError::TooFewPrisms { found: 1, needed: 2 });
+    assert_eq!(
+        err,
+        CoreError::TooFewPrisms {
+            found: 1,
+            needed: 2
+        }
+    );
 }
 
 #[test]
@@ -110,14 +165,31 @@ fn raw_samples_with_spikes_solve_close_to_the_truth() {
     let n = Normal::new(0.0, 0.005).unwrap();
     let samples: Vec<[f64; 2]> = (0..100)
         .map(|i| {
-            let spike = if i % 10 == 3 { 0.005 * rng.random_range(10.0..50.0) } else { 0.0 };
-            [s.readings_deg[0] + n.sample(&mut rng) + spike, s.readings_deg[1] + n.sample(&mut rng) - spike]
+            let spike = if i % 10 == 3 {
+                0.005 * rng.random_range(10.0..50.0)
+            } else {
+                0.0
+            };
+            [
+                s.readings_deg[0] + n.sample(&mut rng) + spike,
+                s.readings_deg[1] + n.sample(&mut rng) - spike,
+            ]
         })
         .collect();
-    let sol = solve_cycle(&s.setup, &noisy(&s, 9), InclinometerInput::Samples(&samples), &CycleOptions::default()).unwrap();
+    let sol = solve_cycle(
+        &s.setup,
+        &noisy(&s, 9),
+        InclinometerInput::Samples(&samples),
+        &CycleOptions::default(),
+    )
+    .unwrap();
     assert_eq!(sol.status, Status::Ok);
     let r = sol.inclinometer.as_ref().unwrap().robust.as_ref().unwrap();
-    assert!(r.n_rejected >= 10, "all spikes rejected, got {}", r.n_rejected);
+    assert!(
+        r.n_rejected >= 10,
+        "all spikes rejected, got {}",
+        r.n_rejected
+    );
     let sd = |i: usize| sol.fusion.d_tail_head[(i, i)].sqrt();
     for i in 0..3 {
         assert!((sol.fusion.tail[i] - s.tail[i]).abs() < 4.0 * sd(i));

@@ -13,7 +13,11 @@ const DRIVES: [&str; 3] = ["paper_example", "mixed_formats", "design_axis"];
 
 fn drive(name: &str) -> PathBuf {
     let d = common::shared().join("drives").join(name);
-    assert!(d.join("expected.csv").is_file(), "drive {} missing", d.display());
+    assert!(
+        d.join("expected.csv").is_file(),
+        "drive {} missing",
+        d.display()
+    );
     d
 }
 
@@ -22,14 +26,25 @@ fn read(p: &Path) -> String {
 }
 
 fn table(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut r = csv::ReaderBuilder::new().has_headers(true).from_reader(text.as_bytes());
-    let head = r.headers().expect("header").iter().map(String::from).collect();
-    let rows = r.records().map(|x| x.expect("record").iter().map(String::from).collect()).collect();
+    let mut r = csv::ReaderBuilder::new()
+        .has_headers(true)
+        .from_reader(text.as_bytes());
+    let head = r
+        .headers()
+        .expect("header")
+        .iter()
+        .map(String::from)
+        .collect();
+    let rows = r
+        .records()
+        .map(|x| x.expect("record").iter().map(String::from).collect())
+        .collect();
     (head, rows)
 }
 
 fn num(what: &str, s: &str) -> f64 {
-    s.parse().unwrap_or_else(|_| panic!("{what}: not a number '{s}'"))
+    s.parse()
+        .unwrap_or_else(|_| panic!("{what}: not a number '{s}'"))
 }
 
 /// Compares a field: both empty, or both numbers within `tol` (absolute, or relative if `rel`).
@@ -40,7 +55,11 @@ fn close_field(what: &str, got: &str, want: &str, tol: f64, rel: bool) {
     }
     let (g, w) = (num(what, got), num(what, want));
     let t = if rel { tol * w.abs() } else { tol };
-    assert!((g - w).abs() <= t, "{what}: got {g}, want {w}, diff {:e} > {t:e}", (g - w).abs());
+    assert!(
+        (g - w).abs() <= t,
+        "{what}: got {g}, want {w}, diff {:e} > {t:e}",
+        (g - w).abs()
+    );
 }
 
 /// Compares the results CSV: the 24 formats.md columns, and the 11 design-axis columns when
@@ -55,7 +74,11 @@ fn compare_results_within(drive: &str, got: &str, want: &str, extra: [f64; 3]) {
     let (gh, g) = table(got);
     let (wh, w) = table(want);
     // Without a design axis only the 24 formats.md columns exist.
-    assert!(gh.len() == 24 || gh.len() == 35, "{drive}: {} results columns", gh.len());
+    assert!(
+        gh.len() == 24 || gh.len() == 35,
+        "{drive}: {} results columns",
+        gh.len()
+    );
     assert_eq!(gh[..], wh[..gh.len()], "{drive}: results columns");
     assert_eq!(g.len(), w.len(), "{drive}: results rows");
     for (i, (gr, wr)) in g.iter().zip(&w).enumerate() {
@@ -63,14 +86,21 @@ fn compare_results_within(drive: &str, got: &str, want: &str, extra: [f64; 3]) {
             let what = format!("{drive} results row {} {name}", i + 1);
             let (gf, wf) = (gr[c].as_str(), wr[c].as_str());
             match name.as_str() {
-                "status" if wf.starts_with("error: ") => assert!(gf.starts_with("error: "), "{what}: {gf} vs {wf}"),
-                "cycle" | "time" | "status" | "prisms" | "excluded" | "incl_samples" | "incl_rejected" | "flagged" | "alarm" => {
+                "status" if wf.starts_with("error: ") => {
+                    assert!(gf.starts_with("error: "), "{what}: {gf} vs {wf}")
+                }
+                "cycle" | "time" | "status" | "prisms" | "excluded" | "incl_samples"
+                | "incl_rejected" | "flagged" | "alarm" => {
                     assert_eq!(gf, wf, "{what}")
                 }
-                n if n.starts_with("chainage_") => close_field(&what, gf, wf, 1e-6 + extra[0], false),
+                n if n.starts_with("chainage_") => {
+                    close_field(&what, gf, wf, 1e-6 + extra[0], false)
+                }
                 n if n.starts_with("hdev_") => close_field(&what, gf, wf, 1e-3 + extra[1], false),
                 n if n.starts_with("vdev_") => close_field(&what, gf, wf, 1e-3 + extra[2], false),
-                n if n.starts_with("tail_") || n.starts_with("head_") => close_field(&what, gf, wf, 1e-6, false),
+                n if n.starts_with("tail_") || n.starts_with("head_") => {
+                    close_field(&what, gf, wf, 1e-6, false)
+                }
                 "pitch_deg" | "roll_deg" | "yaw_deg" => close_field(&what, gf, wf, 1e-7, false),
                 n if n.starts_with("sd_") => close_field(&what, gf, wf, 0.01, true),
                 "sigma0" => close_field(&what, gf, wf, 1e-4, true),
@@ -117,9 +147,14 @@ fn run_library(name: &str, chunk: usize) -> shieldpose::pipeline::Output {
     run_library_with_axis(name, chunk, None)
 }
 
-fn run_library_with_axis(name: &str, chunk: usize, axis: Option<DesignAxis>) -> shieldpose::pipeline::Output {
+fn run_library_with_axis(
+    name: &str,
+    chunk: usize,
+    axis: Option<DesignAxis>,
+) -> shieldpose::pipeline::Output {
     let d = drive(name);
-    let mut p = Pipeline::from_project_json(&read(&d.join("project.json")), "ts.csv", "incl.csv").expect("project");
+    let mut p = Pipeline::from_project_json(&read(&d.join("project.json")), "ts.csv", "incl.csv")
+        .expect("project");
     if let Some(a) = axis {
         p.set_design_axis(a).expect("set_design_axis");
     }
@@ -146,13 +181,22 @@ fn check(name: &str, results: &str, residuals: &str, stderr: &str) {
 fn drives_library_whole_files() {
     for name in DRIVES {
         let out = run_library(name, usize::MAX);
-        check(name, &out.results_csv(), &out.residuals_csv(), &out.stderr_text());
+        check(
+            name,
+            &out.results_csv(),
+            &out.residuals_csv(),
+            &out.stderr_text(),
+        );
     }
 }
 
 #[test]
 fn drives_library_small_chunks_give_identical_output() {
-    for (name, chunk) in [("paper_example", 4096), ("mixed_formats", 777), ("design_axis", 1 << 16)] {
+    for (name, chunk) in [
+        ("paper_example", 4096),
+        ("mixed_formats", 777),
+        ("design_axis", 1 << 16),
+    ] {
         let whole = run_library(name, usize::MAX);
         let chunked = run_library(name, chunk);
         assert_eq!(whole.results_csv(), chunked.results_csv(), "{name}");
@@ -167,11 +211,22 @@ fn drives_exact_fields_written_byte_for_byte() {
     for name in DRIVES {
         let out = run_library(name, usize::MAX);
         let want = read(&drive(name).join("expected.csv"));
-        let key = |t: &str| t.lines().map(|l| l.split(',').take(2).collect::<Vec<_>>().join(",")).collect::<Vec<_>>();
+        let key = |t: &str| {
+            t.lines()
+                .map(|l| l.split(',').take(2).collect::<Vec<_>>().join(","))
+                .collect::<Vec<_>>()
+        };
         assert_eq!(key(&out.results_csv()), key(&want), "{name}");
         let v: serde_json::Value = serde_json::from_str(&out.json()).expect("json export");
-        assert_eq!(v["cycles"].as_array().map(Vec::len), Some(out.cycles.len()), "{name}");
-        assert_eq!(v["summary"]["inclinometer"]["rows_read"], out.inclinometer.rows_read, "{name}");
+        assert_eq!(
+            v["cycles"].as_array().map(Vec::len),
+            Some(out.cycles.len()),
+            "{name}"
+        );
+        assert_eq!(
+            v["summary"]["inclinometer"]["rows_read"], out.inclinometer.rows_read,
+            "{name}"
+        );
     }
 }
 
@@ -180,15 +235,28 @@ fn drives_cli() {
     let exe = env!("CARGO_BIN_EXE_shieldpose");
     for name in DRIVES {
         let d = drive(name);
-        let tmp = std::env::temp_dir().join(format!("shieldpose-drives-{}-{name}", std::process::id()));
+        let tmp =
+            std::env::temp_dir().join(format!("shieldpose-drives-{}-{name}", std::process::id()));
         std::fs::create_dir_all(&tmp).expect("temp dir");
-        let (out, res, json, html) = (tmp.join("results.csv"), tmp.join("residuals.csv"), tmp.join("out.json"), tmp.join("report.html"));
+        let (out, res, json, html) = (
+            tmp.join("results.csv"),
+            tmp.join("residuals.csv"),
+            tmp.join("out.json"),
+            tmp.join("report.html"),
+        );
         let mut cmd = solve_command(exe, &d, &out, &res, &json);
-        let o = cmd.arg("--report").arg(&html).output().expect("run shieldpose");
+        let o = cmd
+            .arg("--report")
+            .arg(&html)
+            .output()
+            .expect("run shieldpose");
         let stderr = String::from_utf8_lossy(&o.stderr);
         assert!(o.status.success(), "{name}: exit {:?}\n{stderr}", o.status);
         check(name, &read(&out), &read(&res), &stderr);
-        assert!(serde_json::from_str::<serde_json::Value>(&read(&json)).is_ok(), "{name}: json");
+        assert!(
+            serde_json::from_str::<serde_json::Value>(&read(&json)).is_ok(),
+            "{name}: json"
+        );
         assert!(read(&html).contains("<table>"), "{name}: report");
         let _ = std::fs::remove_dir_all(&tmp);
     }
@@ -198,20 +266,60 @@ fn drives_cli() {
 fn cli_errors_exit_non_zero() {
     let exe = env!("CARGO_BIN_EXE_shieldpose");
     let d = drive("paper_example");
-    let run = |args: &[&str]| Command::new(exe).current_dir(&d).args(args).output().expect("run");
+    let run = |args: &[&str]| {
+        Command::new(exe)
+            .current_dir(&d)
+            .args(args)
+            .output()
+            .expect("run")
+    };
     let tmp = std::env::temp_dir().join(format!("shieldpose-cli-err-{}.csv", std::process::id()));
     let out = tmp.to_str().expect("utf-8 temp path");
     // Unreadable file.
-    let o = run(&["solve", "--project", "project.json", "--total-station", "nope.csv", "--inclinometer", "incl.csv", "--out", out]);
+    let o = run(&[
+        "solve",
+        "--project",
+        "project.json",
+        "--total-station",
+        "nope.csv",
+        "--inclinometer",
+        "incl.csv",
+        "--out",
+        out,
+    ]);
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("nope.csv"));
     // Mixed time kinds: the numeric inclinometer log of mixed_formats with this ISO drive.
     let other = drive("mixed_formats").join("incl.csv");
-    let o = run(&["solve", "--project", "project.json", "--total-station", "ts.csv", "--inclinometer", other.to_str().expect("path"), "--out", out]);
+    let o = run(&[
+        "solve",
+        "--project",
+        "project.json",
+        "--total-station",
+        "ts.csv",
+        "--inclinometer",
+        other.to_str().expect("path"),
+        "--out",
+        out,
+    ]);
     assert!(!o.status.success());
-    assert!(String::from_utf8_lossy(&o.stderr).contains("same kind"), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("same kind"),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     // Invalid project.
-    let o = run(&["solve", "--project", "ts.csv", "--total-station", "ts.csv", "--inclinometer", "incl.csv", "--out", out]);
+    let o = run(&[
+        "solve",
+        "--project",
+        "ts.csv",
+        "--total-station",
+        "ts.csv",
+        "--inclinometer",
+        "incl.csv",
+        "--out",
+        out,
+    ]);
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("invalid project file"));
     let _ = std::fs::remove_file(&tmp);
@@ -227,29 +335,69 @@ fn axis_file(name: &str, alignment: Option<&str>) -> DesignAxis {
 
 /// A column of a results table by name.
 fn col<'a>(head: &[String], row: &'a [String], name: &str) -> &'a str {
-    &row[head.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name}"))]
+    &row[head
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name}"))]
 }
 
 #[test]
 fn design_axis_xml_reproduces_every_column() {
-    let out = run_library_with_axis("design_axis", usize::MAX, Some(axis_file("axis.xml", Some("DEMO-TBM-AXIS"))));
+    let out = run_library_with_axis(
+        "design_axis",
+        usize::MAX,
+        Some(axis_file("axis.xml", Some("DEMO-TBM-AXIS"))),
+    );
     let results = out.results_csv();
-    assert!(results.starts_with(&read(&drive("design_axis").join("expected.csv")).lines().next().unwrap_or_default().to_string()));
-    check("design_axis", &results, &out.residuals_csv(), &out.stderr_text());
+    assert!(results.starts_with(
+        &read(&drive("design_axis").join("expected.csv"))
+            .lines()
+            .next()
+            .unwrap_or_default()
+            .to_string()
+    ));
+    check(
+        "design_axis",
+        &results,
+        &out.residuals_csv(),
+        &out.stderr_text(),
+    );
     // The chunked run gives the same, and the JSON export carries the fields per cycle.
-    assert_eq!(run_library_with_axis("design_axis", 4096, Some(axis_file("axis.xml", None))).results_csv(), results);
+    assert_eq!(
+        run_library_with_axis("design_axis", 4096, Some(axis_file("axis.xml", None))).results_csv(),
+        results
+    );
     let v: serde_json::Value = serde_json::from_str(&out.json()).expect("json");
     assert_eq!(v["design_axis"]["tolerance_mm"], 50.0);
     assert_eq!(v["design_axis"]["source"], "landxml");
     let c0 = &v["cycles"][0]["solved"]["design_axis"];
     let (h, rows) = table(&results);
-    assert_eq!(c0["tail"]["hdev_mm"].as_f64().map(|x| x.to_string()).as_deref(), Some(col(&h, &rows[0], "hdev_tail_mm")));
-    assert_eq!(c0["head"]["sd_vdev_mm"].as_f64().map(|x| x.to_string()).as_deref(), Some(col(&h, &rows[0], "sd_vdev_head_mm")));
+    assert_eq!(
+        c0["tail"]["hdev_mm"]
+            .as_f64()
+            .map(|x| x.to_string())
+            .as_deref(),
+        Some(col(&h, &rows[0], "hdev_tail_mm"))
+    );
+    assert_eq!(
+        c0["head"]["sd_vdev_mm"]
+            .as_f64()
+            .map(|x| x.to_string())
+            .as_deref(),
+        Some(col(&h, &rows[0], "sd_vdev_head_mm"))
+    );
     assert_eq!(c0["alarm"], false);
     let html = out.html();
-    assert!(html.contains("<th>hdev_tail_mm</th>") && html.contains("class=\"alarm\""), "report");
+    assert!(
+        html.contains("<th>hdev_tail_mm</th>") && html.contains("class=\"alarm\""),
+        "report"
+    );
     // The README's story: 7 alarms, cycles 19-23, 28 and 29.
-    let alarms: Vec<&str> = rows.iter().filter(|r| col(&h, r, "alarm") == "1").map(|r| col(&h, r, "cycle")).collect();
+    let alarms: Vec<&str> = rows
+        .iter()
+        .filter(|r| col(&h, r, "alarm") == "1")
+        .map(|r| col(&h, r, "cycle"))
+        .collect();
     assert_eq!(alarms, ["19", "20", "21", "22", "23", "28", "29"]);
 }
 
@@ -257,7 +405,12 @@ fn design_axis_xml_reproduces_every_column() {
 fn design_axis_point_table_within_the_chord_error() {
     let out = run_library_with_axis("design_axis", usize::MAX, Some(axis_file("axis.csv", None)));
     // README: on top of the tolerances, <= 0.05 mm chainage (5e-5 m), 0.21 mm hdev, 0.03 mm vdev.
-    compare_results_within("design_axis/axis.csv", &out.results_csv(), &read(&drive("design_axis").join("expected.csv")), [5e-5, 0.21, 0.03]);
+    compare_results_within(
+        "design_axis/axis.csv",
+        &out.results_csv(),
+        &read(&drive("design_axis").join("expected.csv")),
+        [5e-5, 0.21, 0.03],
+    );
     let v: serde_json::Value = serde_json::from_str(&out.json()).expect("json");
     assert_eq!(v["design_axis"]["source"], "point-table");
 }
@@ -272,7 +425,10 @@ fn design_axis_deviations_agree_with_the_truth_statistically() {
         if !col(&h, r, "excluded").is_empty() {
             continue;
         }
-        let t = truth.iter().find(|t| col(&th, t, "cycle") == col(&h, r, "cycle")).expect("truth row");
+        let t = truth
+            .iter()
+            .find(|t| col(&th, t, "cycle") == col(&h, r, "cycle"))
+            .expect("truth row");
         for q in ["hdev_tail", "vdev_tail", "hdev_head", "vdev_head"] {
             let (kind, end) = q.split_once('_').expect("name");
             let solved = num(q, col(&h, r, &format!("{q}_mm")));
@@ -285,9 +441,15 @@ fn design_axis_deviations_agree_with_the_truth_statistically() {
     }
     let rms = (sum / n as f64).sqrt();
     assert!(n >= 4 * 55, "{n} normalized errors");
-    assert!(rms > 0.5 && rms < 2.0, "RMS of (solved - true)/sd = {rms} over {n}");
+    assert!(
+        rms > 0.5 && rms < 2.0,
+        "RMS of (solved - true)/sd = {rms} over {n}"
+    );
     assert!(max < 5.0, "largest |(solved - true)/sd| = {max}");
-    let true_alarms = truth.iter().filter(|t| col(&th, t, "true_alarm") == "1").count();
+    let true_alarms = truth
+        .iter()
+        .filter(|t| col(&th, t, "true_alarm") == "1")
+        .count();
     let alarms = rows.iter().filter(|r| col(&h, r, "alarm") == "1").count();
     assert_eq!((alarms, true_alarms), (7, 7));
 }
@@ -301,7 +463,13 @@ fn design_axis_points_outside_the_axis_have_empty_fields() {
     let cut: String = full
         .lines()
         .enumerate()
-        .filter(|(i, l)| *i == 0 || l.split(',').next().and_then(|c| c.parse::<f64>().ok()).is_some_and(|c| (lo..=hi).contains(&c)))
+        .filter(|(i, l)| {
+            *i == 0
+                || l.split(',')
+                    .next()
+                    .and_then(|c| c.parse::<f64>().ok())
+                    .is_some_and(|c| (lo..=hi).contains(&c))
+        })
         .map(|(_, l)| format!("{l}\n"))
         .collect();
     let axis = DesignAxis::parse(cut.as_bytes(), "cut.csv", None).expect("cut axis");
@@ -313,23 +481,49 @@ fn design_axis_points_outside_the_axis_have_empty_fields() {
         let mut inside = [false; 2];
         for (k, end) in ["tail", "head"].into_iter().enumerate() {
             let chainage = num("chainage", col(&wh, w, &format!("chainage_{end}_m")));
-            assert!((chainage - lo).abs() > 0.1 && (chainage - hi).abs() > 0.1, "a point too close to a cut end");
+            assert!(
+                (chainage - lo).abs() > 0.1 && (chainage - hi).abs() > 0.1,
+                "a point too close to a cut end"
+            );
             inside[k] = (lo..=hi).contains(&chainage);
-            for q in ["chainage_{}_m", "hdev_{}_mm", "vdev_{}_mm", "sd_hdev_{}_mm", "sd_vdev_{}_mm"] {
+            for q in [
+                "chainage_{}_m",
+                "hdev_{}_mm",
+                "vdev_{}_mm",
+                "sd_hdev_{}_mm",
+                "sd_vdev_{}_mm",
+            ] {
                 let name = q.replace("{}", end);
                 let (g, wf) = (col(&h, r, &name), col(&wh, w, &name));
                 if inside[k] {
-                    let tol = if name.starts_with("chainage") { 5e-5 } else if name.starts_with("sd_") { 0.01 * num(&name, wf) } else { 0.25 };
-                    assert!((num(&name, g) - num(&name, wf)).abs() <= tol, "cycle {} {name}: {g} vs {wf}", col(&h, r, "cycle"));
+                    let tol = if name.starts_with("chainage") {
+                        5e-5
+                    } else if name.starts_with("sd_") {
+                        0.01 * num(&name, wf)
+                    } else {
+                        0.25
+                    };
+                    assert!(
+                        (num(&name, g) - num(&name, wf)).abs() <= tol,
+                        "cycle {} {name}: {g} vs {wf}",
+                        col(&h, r, "cycle")
+                    );
                 } else {
-                    assert_eq!(g, "", "cycle {} {name}: outside the axis", col(&h, r, "cycle"));
+                    assert_eq!(
+                        g,
+                        "",
+                        "cycle {} {name}: outside the axis",
+                        col(&h, r, "cycle")
+                    );
                 }
             }
         }
         // The alarm is over the deviations that exist; empty when neither point is on the axis.
         let alarm = col(&h, r, "alarm");
         let over = |end: &str| {
-            ["hdev", "vdev"].iter().any(|q| num(q, col(&wh, w, &format!("{q}_{end}_mm"))).abs() > 50.0)
+            ["hdev", "vdev"]
+                .iter()
+                .any(|q| num(q, col(&wh, w, &format!("{q}_{end}_mm"))).abs() > 50.0)
         };
         match inside {
             [false, false] => {
@@ -340,11 +534,19 @@ fn design_axis_points_outside_the_axis_have_empty_fields() {
                 seen_tail_only |= t && !hd;
                 seen_head_only |= hd && !t;
                 let want_alarm = (t && over("tail")) || (hd && over("head"));
-                assert_eq!(alarm, if want_alarm { "1" } else { "0" }, "cycle {}", col(&h, r, "cycle"));
+                assert_eq!(
+                    alarm,
+                    if want_alarm { "1" } else { "0" },
+                    "cycle {}",
+                    col(&h, r, "cycle")
+                );
             }
         }
     }
-    assert!(seen_tail_only && seen_none && seen_head_only, "the cut must exercise every case");
+    assert!(
+        seen_tail_only && seen_none && seen_head_only,
+        "the cut must exercise every case"
+    );
 }
 
 #[test]
@@ -373,10 +575,19 @@ fn design_axis_error_cycles_have_empty_fields() {
     for (i, r) in rows.iter().enumerate() {
         if col(&gh, r, "status").starts_with("error") {
             errors += 1;
-            assert!(r[24..].iter().all(String::is_empty), "error cycle {}: {:?}", col(&gh, r, "cycle"), &r[24..]);
+            assert!(
+                r[24..].iter().all(String::is_empty),
+                "error cycle {}: {:?}",
+                col(&gh, r, "cycle"),
+                &r[24..]
+            );
         } else if i > 0 && i + 1 < rows.len() {
             for q in ["hdev_tail_mm", "vdev_tail_mm"] {
-                assert!(num(q, col(&gh, r, q)).abs() < 1e-6, "cycle {} {q}", col(&gh, r, "cycle"));
+                assert!(
+                    num(q, col(&gh, r, q)).abs() < 1e-6,
+                    "cycle {} {q}",
+                    col(&gh, r, "cycle")
+                );
             }
             assert_eq!(col(&gh, r, "alarm"), "0");
         }
@@ -390,9 +601,16 @@ fn design_axis_cli() {
     let d = drive("design_axis");
     let tmp = std::env::temp_dir().join(format!("shieldpose-axis-cli-{}", std::process::id()));
     std::fs::create_dir_all(&tmp).expect("temp dir");
-    let (out, res, json) = (tmp.join("results.csv"), tmp.join("residuals.csv"), tmp.join("out.json"));
+    let (out, res, json) = (
+        tmp.join("results.csv"),
+        tmp.join("residuals.csv"),
+        tmp.join("out.json"),
+    );
     let mut cmd = solve_command(exe, &d, &out, &res, &json);
-    let o = cmd.args(["--design-axis", "axis.xml", "--alignment", "DEMO-TBM-AXIS"]).output().expect("run shieldpose");
+    let o = cmd
+        .args(["--design-axis", "axis.xml", "--alignment", "DEMO-TBM-AXIS"])
+        .output()
+        .expect("run shieldpose");
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "exit {:?}\n{stderr}", o.status);
     check("design_axis", &read(&out), &read(&res), &stderr);
@@ -408,12 +626,20 @@ fn design_axis_cli_bad_axis_stops_the_run() {
     std::fs::create_dir_all(&tmp).expect("temp dir");
     std::fs::write(tmp.join("bad.csv"), "chainage,x,y,z\n0,0,0,0\n1,1,oops,0\n").expect("write");
     let bad_xml = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/axis/bad_number.xml");
-    let xml_line = read(&bad_xml).lines().position(|l| l.contains("6O.0")).expect("the bad number") + 1;
+    let xml_line = read(&bad_xml)
+        .lines()
+        .position(|l| l.contains("6O.0"))
+        .expect("the bad number")
+        + 1;
     let out = tmp.join("results.csv");
     let run = |axis: &str, alignment: Option<&str>| {
         let mut c = Command::new(exe);
         c.current_dir(&tmp).arg("solve");
-        for (k, f) in [("--project", "project.json"), ("--total-station", "ts.csv"), ("--inclinometer", "incl.csv")] {
+        for (k, f) in [
+            ("--project", "project.json"),
+            ("--total-station", "ts.csv"),
+            ("--inclinometer", "incl.csv"),
+        ] {
             c.arg(k).arg(d.join(f));
         }
         c.arg("--out").arg(&out).args(["--design-axis", axis]);
@@ -430,11 +656,21 @@ fn design_axis_cli_bad_axis_stops_the_run() {
         ("./bad.csv", None, "./bad.csv:3: ".to_string()),
         (xml.as_str(), Some("SPIRALS"), format!("{xml}:{xml_line}: ")),
         ("missing.xml", None, "missing.xml:1: ".to_string()),
-        (axis_xml.as_str(), Some("NO-SUCH-AXIS"), format!("{axis_xml}:")),
+        (
+            axis_xml.as_str(),
+            Some("NO-SUCH-AXIS"),
+            format!("{axis_xml}:"),
+        ),
     ] {
         let (status, stderr) = run(axis, alignment);
-        assert!(!status.success() && status.code().is_some(), "{axis}: {status:?}");
-        assert!(stderr.starts_with(&prefix) && stderr.lines().count() == 1, "{axis}: {stderr}");
+        assert!(
+            !status.success() && status.code().is_some(),
+            "{axis}: {status:?}"
+        );
+        assert!(
+            stderr.starts_with(&prefix) && stderr.lines().count() == 1,
+            "{axis}: {stderr}"
+        );
         assert!(!out.exists(), "{axis}: no results written");
     }
     let _ = std::fs::remove_dir_all(&tmp);
@@ -442,10 +678,25 @@ fn design_axis_cli_bad_axis_stops_the_run() {
 
 /// `shieldpose solve` from inside a drive folder, as drives/README.md runs it, writing the
 /// results, residuals and JSON to the given paths.
-fn solve_command(exe: &str, dir: &std::path::Path, out: &std::path::Path, res: &std::path::Path, json: &std::path::Path) -> Command {
+fn solve_command(
+    exe: &str,
+    dir: &std::path::Path,
+    out: &std::path::Path,
+    res: &std::path::Path,
+    json: &std::path::Path,
+) -> Command {
     let mut c = Command::new(exe);
     c.current_dir(dir)
-        .args(["solve", "--project", "project.json", "--total-station", "ts.csv", "--inclinometer", "incl.csv", "--out"])
+        .args([
+            "solve",
+            "--project",
+            "project.json",
+            "--total-station",
+            "ts.csv",
+            "--inclinometer",
+            "incl.csv",
+            "--out",
+        ])
         .arg(out)
         .arg("--residuals")
         .arg(res)

@@ -10,7 +10,13 @@ use wasm_bindgen_test::*;
 
 macro_rules! drive {
     ($d:literal, $f:literal) => {
-        include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/drives/", $d, "/", $f))
+        include_str!(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../shared/drives/",
+            $d,
+            "/",
+            $f
+        ))
     };
 }
 
@@ -20,7 +26,14 @@ fn message(e: wasm_bindgen::JsError) -> String {
 }
 
 fn run(project: &str, ts: &str, incl: &str, chunk: usize) -> Pipeline {
-    run_with(Pipeline::new(project, "ts.csv", "incl.csv").map_err(message).expect("project"), ts, incl, chunk)
+    run_with(
+        Pipeline::new(project, "ts.csv", "incl.csv")
+            .map_err(message)
+            .expect("project"),
+        ts,
+        incl,
+        chunk,
+    )
 }
 
 fn run_with(mut p: Pipeline, ts: &str, incl: &str, chunk: usize) -> Pipeline {
@@ -39,53 +52,122 @@ fn run_with(mut p: Pipeline, ts: &str, incl: &str, chunk: usize) -> Pipeline {
 }
 
 fn key(csv: &str, n: usize) -> Vec<String> {
-    csv.lines().map(|l| l.split(',').take(n).collect::<Vec<_>>().join(",")).collect()
+    csv.lines()
+        .map(|l| l.split(',').take(n).collect::<Vec<_>>().join(","))
+        .collect()
 }
 
 #[wasm_bindgen_test]
 fn paper_example_through_the_class() {
-    let p = run(drive!("paper_example", "project.json"), drive!("paper_example", "ts.csv"), drive!("paper_example", "incl.csv"), 65536);
+    let p = run(
+        drive!("paper_example", "project.json"),
+        drive!("paper_example", "ts.csv"),
+        drive!("paper_example", "incl.csv"),
+        65536,
+    );
     assert_eq!(p.cycles_solved(), 60);
-    assert_eq!(key(&p.results_csv().unwrap_or_default(), 7), key(drive!("paper_example", "expected.csv"), 7));
-    assert_eq!(p.stderr_text().unwrap_or_default(), drive!("paper_example", "expected_stderr.txt"));
-    assert_eq!(key(&p.residuals_csv().unwrap_or_default(), 3), key(drive!("paper_example", "expected_residuals.csv"), 3));
+    assert_eq!(
+        key(&p.results_csv().unwrap_or_default(), 7),
+        key(drive!("paper_example", "expected.csv"), 7)
+    );
+    assert_eq!(
+        p.stderr_text().unwrap_or_default(),
+        drive!("paper_example", "expected_stderr.txt")
+    );
+    assert_eq!(
+        key(&p.residuals_csv().unwrap_or_default(), 3),
+        key(drive!("paper_example", "expected_residuals.csv"), 3)
+    );
     assert!(p.json().unwrap_or_default().contains("\"cycles\""));
 }
 
 #[wasm_bindgen_test]
 fn mixed_formats_through_the_class() {
-    let p = run(drive!("mixed_formats", "project.json"), drive!("mixed_formats", "ts.csv"), drive!("mixed_formats", "incl.csv"), 1000);
-    assert_eq!(key(&p.results_csv().unwrap_or_default(), 7), key(drive!("mixed_formats", "expected.csv"), 7));
-    assert_eq!(p.stderr_text().unwrap_or_default(), drive!("mixed_formats", "expected_stderr.txt"));
+    let p = run(
+        drive!("mixed_formats", "project.json"),
+        drive!("mixed_formats", "ts.csv"),
+        drive!("mixed_formats", "incl.csv"),
+        1000,
+    );
+    assert_eq!(
+        key(&p.results_csv().unwrap_or_default(), 7),
+        key(drive!("mixed_formats", "expected.csv"), 7)
+    );
+    assert_eq!(
+        p.stderr_text().unwrap_or_default(),
+        drive!("mixed_formats", "expected_stderr.txt")
+    );
 }
 
 #[wasm_bindgen_test]
 fn errors_are_js_errors() {
-    let e = Pipeline::new("{\"calibration\": 1}", "a", "b").err().map(message).unwrap_or_default();
+    let e = Pipeline::new("{\"calibration\": 1}", "a", "b")
+        .err()
+        .map(message)
+        .unwrap_or_default();
     assert!(e.starts_with("invalid project file"), "{e}");
-    let mut p = Pipeline::new(drive!("paper_example", "project.json"), "ts.csv", "incl.csv").map_err(message).expect("project");
+    let mut p = Pipeline::new(
+        drive!("paper_example", "project.json"),
+        "ts.csv",
+        "incl.csv",
+    )
+    .map_err(message)
+    .expect("project");
     assert!(p.results_csv().is_err(), "not finished");
-    p.push_total_station(drive!("paper_example", "ts.csv").as_bytes()).map_err(message).expect("ts");
+    p.push_total_station(drive!("paper_example", "ts.csv").as_bytes())
+        .map_err(message)
+        .expect("ts");
     p.end_total_station().map_err(message).expect("end");
-    let e = p.push_inclinometer(drive!("mixed_formats", "incl.csv").as_bytes()).err().map(message).unwrap_or_default();
+    let e = p
+        .push_inclinometer(drive!("mixed_formats", "incl.csv").as_bytes())
+        .err()
+        .map(message)
+        .unwrap_or_default();
     assert!(e.contains("same kind"), "{e}");
 }
 
 #[wasm_bindgen_test]
 fn design_axis_through_the_class() {
-    let mut p = Pipeline::new(drive!("design_axis", "project.json"), "ts.csv", "incl.csv").map_err(message).expect("project");
-    p.set_design_axis("axis.xml", drive!("design_axis", "axis.xml").as_bytes(), None).map_err(message).expect("axis");
-    let p = run_with(p, drive!("design_axis", "ts.csv"), drive!("design_axis", "incl.csv"), 65536);
+    let mut p = Pipeline::new(drive!("design_axis", "project.json"), "ts.csv", "incl.csv")
+        .map_err(message)
+        .expect("project");
+    p.set_design_axis(
+        "axis.xml",
+        drive!("design_axis", "axis.xml").as_bytes(),
+        None,
+    )
+    .map_err(message)
+    .expect("axis");
+    let p = run_with(
+        p,
+        drive!("design_axis", "ts.csv"),
+        drive!("design_axis", "incl.csv"),
+        65536,
+    );
     let got = p.results_csv().unwrap_or_default();
     let want = drive!("design_axis", "expected.csv");
-    assert_eq!(got.lines().next(), want.lines().next(), "header with the design-axis columns");
+    assert_eq!(
+        got.lines().next(),
+        want.lines().next(),
+        "header with the design-axis columns"
+    );
     assert_eq!(key(&got, 7), key(want, 7));
     let field = |l: &str, i: usize| l.split(',').nth(i).unwrap_or_default().to_string();
     for (g, w) in got.lines().zip(want.lines()).skip(1) {
         // 24 chainage_tail_m, 25 hdev_tail_mm, 26 vdev_tail_mm, 27 chainage_head_m, 28, 29, 30 alarm.
         assert_eq!(field(g, 30), field(w, 30), "alarm: {g}");
-        for (i, tol) in [(24, 1e-6), (25, 1e-3), (26, 1e-3), (27, 1e-6), (28, 1e-3), (29, 1e-3)] {
-            let (a, b): (f64, f64) = (field(g, i).parse().unwrap_or(f64::NAN), field(w, i).parse().unwrap_or(f64::NAN));
+        for (i, tol) in [
+            (24, 1e-6),
+            (25, 1e-3),
+            (26, 1e-3),
+            (27, 1e-6),
+            (28, 1e-3),
+            (29, 1e-3),
+        ] {
+            let (a, b): (f64, f64) = (
+                field(g, i).parse().unwrap_or(f64::NAN),
+                field(w, i).parse().unwrap_or(f64::NAN),
+            );
             assert!((a - b).abs() <= tol, "column {i}: {a} vs {b}");
         }
     }
@@ -94,10 +176,24 @@ fn design_axis_through_the_class() {
 
 #[wasm_bindgen_test]
 fn bad_design_axis_is_a_located_js_error() {
-    let mut p = Pipeline::new(drive!("design_axis", "project.json"), "ts.csv", "incl.csv").map_err(message).expect("project");
+    let mut p = Pipeline::new(drive!("design_axis", "project.json"), "ts.csv", "incl.csv")
+        .map_err(message)
+        .expect("project");
     let bad = "chainage,x,y,z\n0,0,0,0\n1,1,x,0\n";
-    let e = p.set_design_axis("axis.csv", bad.as_bytes(), None).err().map(message).unwrap_or_default();
+    let e = p
+        .set_design_axis("axis.csv", bad.as_bytes(), None)
+        .err()
+        .map(message)
+        .unwrap_or_default();
     assert!(e.starts_with("axis.csv:3: "), "{e}");
-    let e = p.set_design_axis("axis.xml", drive!("design_axis", "axis.xml").as_bytes(), Some("NOPE".into())).err().map(message).unwrap_or_default();
+    let e = p
+        .set_design_axis(
+            "axis.xml",
+            drive!("design_axis", "axis.xml").as_bytes(),
+            Some("NOPE".into()),
+        )
+        .err()
+        .map(message)
+        .unwrap_or_default();
     assert!(e.starts_with("axis.xml:") && e.contains("NOPE"), "{e}");
 }

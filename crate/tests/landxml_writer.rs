@@ -9,11 +9,15 @@ use std::f64::consts::TAU;
 mod axes;
 use axes::tight_axis;
 
-const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/drives/design_axis/");
+const SHARED: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../shared/drives/design_axis/"
+);
 const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/axis/");
 
 fn read(path: &str) -> String {
-    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("cannot read {path}: {e} (is shared/ present?)"))
+    std::fs::read_to_string(path)
+        .unwrap_or_else(|e| panic!("cannot read {path}: {e} (is shared/ present?)"))
 }
 
 /// The demo axis of drives/README.md, from its description.
@@ -29,7 +33,12 @@ fn demo() -> (Alignment, Profile) {
         .unwrap();
     let mut para = Pvi::new(2140.0, -13.41);
     para.curve = VerticalCurve::Parabola { length: 100.0 };
-    let pr = Profile::new(vec![Pvi::new(2000.0, -14.25), para, Pvi::new(2270.0, -14.84)]).unwrap();
+    let pr = Profile::new(vec![
+        Pvi::new(2000.0, -14.25),
+        para,
+        Pvi::new(2270.0, -14.84),
+    ])
+    .unwrap();
     (al, pr)
 }
 
@@ -48,7 +57,12 @@ fn round_trip(al: &Alignment, pr: &Profile, step: f64) -> [f64; 4] {
         let (z, g) = pr.at(c);
         let (x, y, zz, az, gg) = axis.evaluate(c);
         let da = (az - p.azimuth).rem_euclid(TAU);
-        for (w, d) in worst.iter_mut().zip([(x - p.x).hypot(y - p.y), da.min(TAU - da), (zz - z).abs(), (gg - g).abs()]) {
+        for (w, d) in worst.iter_mut().zip([
+            (x - p.x).hypot(y - p.y),
+            da.min(TAU - da),
+            (zz - z).abs(),
+            (gg - g).abs(),
+        ]) {
             *w = w.max(d);
         }
     }
@@ -57,8 +71,13 @@ fn round_trip(al: &Alignment, pr: &Profile, step: f64) -> [f64; 4] {
 
 fn assert_round_trip(what: &str, al: &Alignment, pr: &Profile, step: f64) {
     let [dp, da, dz, dg] = round_trip(al, pr, step);
-    eprintln!("{what}: position {dp:.2e} m, azimuth {da:.2e} rad, elevation {dz:.2e} m, grade {dg:.2e}");
-    assert!(dp < 1e-9 && dz < 1e-9, "{what}: position {dp}, elevation {dz}");
+    eprintln!(
+        "{what}: position {dp:.2e} m, azimuth {da:.2e} rad, elevation {dz:.2e} m, grade {dg:.2e}"
+    );
+    assert!(
+        dp < 1e-9 && dz < 1e-9,
+        "{what}: position {dp}, elevation {dz}"
+    );
     assert!(da < 1e-11 && dg < 1e-12, "{what}: azimuth {da}, grade {dg}");
 }
 
@@ -79,11 +98,16 @@ fn same_tree(a: Node, b: Node, tol: f64, path: &str) {
     };
     assert_eq!(names(a), names(b), "{here}: attributes");
     let close = |x: &str, y: &str, what: &str| {
-        let (xs, ys): (Vec<&str>, Vec<&str>) = (x.split_whitespace().collect(), y.split_whitespace().collect());
+        let (xs, ys): (Vec<&str>, Vec<&str>) = (
+            x.split_whitespace().collect(),
+            y.split_whitespace().collect(),
+        );
         assert_eq!(xs.len(), ys.len(), "{here} {what}: '{x}' vs '{y}'");
         for (u, v) in xs.iter().zip(&ys) {
             match (u.parse::<f64>(), v.parse::<f64>()) {
-                (Ok(u), Ok(v)) if u.is_finite() => assert!((u - v).abs() <= tol, "{here} {what}: {u} vs {v}"),
+                (Ok(u), Ok(v)) if u.is_finite() => {
+                    assert!((u - v).abs() <= tol, "{here} {what}: {u} vs {v}")
+                }
                 _ => assert_eq!(u, v, "{here} {what}"),
             }
         }
@@ -113,15 +137,34 @@ fn demo_axis_is_written_like_the_shared_axis_xml() {
     };
     let ours = write_landxml("DEMO-TBM-AXIS", &al, &pr, &meta);
     let theirs = read(&format!("{SHARED}axis.xml"));
-    let (a, b) = (Document::parse(&ours).unwrap(), Document::parse(&theirs).unwrap());
-    let al_of = |d: &'_ Document<'_>| d.descendants().find(|n| n.has_tag_name("Alignment")).unwrap().id();
-    let (na, nb) = (a.get_node(al_of(&a)).unwrap(), b.get_node(al_of(&b)).unwrap());
+    let (a, b) = (
+        Document::parse(&ours).unwrap(),
+        Document::parse(&theirs).unwrap(),
+    );
+    let al_of = |d: &'_ Document<'_>| {
+        d.descendants()
+            .find(|n| n.has_tag_name("Alignment"))
+            .unwrap()
+            .id()
+    };
+    let (na, nb) = (
+        a.get_node(al_of(&a)).unwrap(),
+        b.get_node(al_of(&b)).unwrap(),
+    );
     // Every number of the alignment, its elements and its profile within 2e-9 (the shared file
     // comes from an independent implementation and is rounded to 10 decimals).
     same_tree(na, nb, 2e-9, "");
     // The header and line layout too.
     for (i, (x, y)) in ours.lines().zip(theirs.lines()).enumerate() {
-        let strip = |s: &str| s.split('>').next().unwrap().split(' ').next().unwrap().to_string();
+        let strip = |s: &str| {
+            s.split('>')
+                .next()
+                .unwrap()
+                .split(' ')
+                .next()
+                .unwrap()
+                .to_string()
+        };
         assert_eq!(strip(x), strip(y), "line {}", i + 1);
     }
     assert_eq!(ours.lines().count(), theirs.lines().count());
@@ -143,7 +186,12 @@ fn demo_axis_round_trip() {
         let (h, v) = (0.043, -0.021);
         let q = [p.x + h * n[0], p.y + h * n[1], pr.elevation(c) + v];
         let r = axis.project(q).unwrap();
-        assert!((r.chainage - c).abs() < 1e-9 && (r.hdev_m - h).abs() < 1e-9 && (r.vdev_m - v).abs() < 1e-9, "{c}: {r:?}");
+        assert!(
+            (r.chainage - c).abs() < 1e-9
+                && (r.hdev_m - h).abs() < 1e-9
+                && (r.vdev_m - v).abs() < 1e-9,
+            "{c}: {r:?}"
+        );
         c += 0.7;
     }
 }
@@ -164,13 +212,24 @@ fn rewritten_files_and_built_axes_round_trip() {
     for i in 0..10 {
         let r = 300.0 + (i * 173 % 1700) as f64;
         let k = if i % 2 == 0 { 1.0 / r } else { -1.0 / r };
-        b = b.line(30.0 + (i * 53 % 300) as f64).spiral(60.0, 0.0, k).arc(40.0 + (i * 37 % 150) as f64, k).spiral(60.0, k, 0.0);
+        b = b
+            .line(30.0 + (i * 53 % 300) as f64)
+            .spiral(60.0, 0.0, k)
+            .arc(40.0 + (i * 37 % 150) as f64, k)
+            .spiral(60.0, k, 0.0);
     }
     let al = b.line(50.0).build().unwrap();
-    let pr = Profile::new(vec![Pvi::new(10_000.0, -30.0), Pvi::new(al.end_station(), -10.0)]).unwrap();
+    let pr = Profile::new(vec![
+        Pvi::new(10_000.0, -30.0),
+        Pvi::new(al.end_station(), -10.0),
+    ])
+    .unwrap();
     let [dp, da, dz, _] = round_trip(&al, &pr, 0.5);
     let eps = 0.5e-10 + 2.0 * f64::EPSILON * 5_000_000.0;
     let bound = eps * (1.0 + 2.0 * al.length() / al.elements()[0].length) + 1e-9;
     eprintln!("long: position {dp:.2e} m (bound {bound:.2e}), azimuth {da:.2e} rad");
-    assert!(dp < bound && da < 2.0 * 2.0 * eps / al.elements()[0].length + 1e-12 && dz < 1e-9, "{dp} {da} {dz}");
+    assert!(
+        dp < bound && da < 2.0 * 2.0 * eps / al.elements()[0].length + 1e-12 && dz < 1e-9,
+        "{dp} {da} {dz}"
+    );
 }

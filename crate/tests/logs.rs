@@ -18,12 +18,22 @@ fn project() -> String {
 
 /// Header plus the first three cycles (9 rows).
 fn ts_iso() -> String {
-    paper("ts.csv").lines().skip(1).take(10).map(|l| format!("{l}\n")).collect()
+    paper("ts.csv")
+        .lines()
+        .skip(1)
+        .take(10)
+        .map(|l| format!("{l}\n"))
+        .collect()
 }
 
 /// Header plus the samples up to 07:46:17 (covers the three cycles).
 fn incl_iso() -> String {
-    paper("incl.csv").lines().skip(1).take(740).map(|l| format!("{l}\n")).collect()
+    paper("incl.csv")
+        .lines()
+        .skip(1)
+        .take(740)
+        .map(|l| format!("{l}\n"))
+        .collect()
 }
 
 fn run_with(project: &str, ts: &[u8], incl: &[u8], chunk: usize) -> Result<Output, PipelineError> {
@@ -51,12 +61,17 @@ fn to_numeric(text: &str, delim: char, decimal: char) -> String {
             .map(|f| {
                 let f = if let Some(rest) = f.strip_prefix("2025-09-16T") {
                     let (h, m, s) = (&rest[0..2], &rest[3..5], rest[6..].trim_end_matches('Z'));
-                    let secs: f64 = h.parse::<f64>().unwrap() * 3600.0 + m.parse::<f64>().unwrap() * 60.0;
+                    let secs: f64 =
+                        h.parse::<f64>().unwrap() * 3600.0 + m.parse::<f64>().unwrap() * 60.0;
                     format!("{}{}", secs + s[..2].parse::<f64>().unwrap(), &s[2..])
                 } else {
                     f.to_string()
                 };
-                if i > 0 { f.replace('.', &decimal.to_string()) } else { f }
+                if i > 0 {
+                    f.replace('.', &decimal.to_string())
+                } else {
+                    f
+                }
             })
             .collect();
         out.push_str(&fields.join(&delim.to_string()));
@@ -77,16 +92,45 @@ fn column(csv: &str, name: &str) -> Vec<String> {
 
 fn numbers_only(csv: &str) -> Vec<Vec<String>> {
     // Results without the time column (which is written as read).
-    csv.lines().map(|l| l.split(',').enumerate().filter(|(i, _)| *i != 1).map(|(_, f)| f.to_string()).collect()).collect()
+    csv.lines()
+        .map(|l| {
+            l.split(',')
+                .enumerate()
+                .filter(|(i, _)| *i != 1)
+                .map(|(_, f)| f.to_string())
+                .collect()
+        })
+        .collect()
 }
 
 #[test]
 fn baseline_three_cycles() {
     let o = run(&ts_iso(), &incl_iso());
     assert_eq!(column(&o.results_csv(), "status"), ["ok", "ok", "ok"]);
-    assert_eq!(column(&o.results_csv(), "time"), ["2025-09-16T07:45:18.85Z", "2025-09-16T07:45:49.75Z", "2025-09-16T07:46:16.45Z"]);
+    assert_eq!(
+        column(&o.results_csv(), "time"),
+        [
+            "2025-09-16T07:45:18.85Z",
+            "2025-09-16T07:45:49.75Z",
+            "2025-09-16T07:46:16.45Z"
+        ]
+    );
     let want = paper("expected.csv");
-    assert_eq!(o.results_csv().lines().nth(1).unwrap().split(',').take(7).collect::<Vec<_>>(), want.lines().nth(1).unwrap().split(',').take(7).collect::<Vec<_>>());
+    assert_eq!(
+        o.results_csv()
+            .lines()
+            .nth(1)
+            .unwrap()
+            .split(',')
+            .take(7)
+            .collect::<Vec<_>>(),
+        want.lines()
+            .nth(1)
+            .unwrap()
+            .split(',')
+            .take(7)
+            .collect::<Vec<_>>()
+    );
     assert_eq!(o.total_station.rows_read, 9);
     assert_eq!(o.inclinometer.rows_read, 739);
 }
@@ -108,10 +152,24 @@ fn every_rejection_reason_names_its_column() {
               2025-09-16T07:45:18.85Z,P3,28177.6521,23360.7425,-6.1449\n";
     let o = run(ts, &incl_iso());
     let l = lines(&o);
-    let prefixes: Vec<String> = l.iter().map(|s| s.splitn(4, ':').take(3).collect::<Vec<_>>().join(":")).collect();
+    let prefixes: Vec<String> = l
+        .iter()
+        .map(|s| s.splitn(4, ':').take(3).collect::<Vec<_>>().join(":"))
+        .collect();
     assert_eq!(
         prefixes[..10],
-        ["ts.csv:3:y", "ts.csv:4:X", "ts.csv:5:X", "ts.csv:6:y", "ts.csv:7:z", "ts.csv:8:point", "ts.csv:9:time", "ts.csv:10:-", "ts.csv:11:time", "ts.csv: 12 rows read, 3 accepted, 9 rejected"]
+        [
+            "ts.csv:3:y",
+            "ts.csv:4:X",
+            "ts.csv:5:X",
+            "ts.csv:6:y",
+            "ts.csv:7:z",
+            "ts.csv:8:point",
+            "ts.csv:9:time",
+            "ts.csv:10:-",
+            "ts.csv:11:time",
+            "ts.csv: 12 rows read, 3 accepted, 9 rejected"
+        ]
     );
     assert!(l[0].ends_with("missing field y"), "{}", l[0]);
     assert!(l[1].ends_with("missing field x (empty)"), "{}", l[1]);
@@ -136,7 +194,11 @@ fn order_check_uses_the_previous_accepted_row() {
     let o = run(ts, &incl_iso());
     assert_eq!(o.total_station.rejected, 1);
     assert_eq!(o.total_station.rejections[0].column, "point");
-    assert_eq!(column(&o.results_csv(), "prisms"), ["3"], "equal times are fine");
+    assert_eq!(
+        column(&o.results_csv(), "prisms"),
+        ["3"],
+        "equal times are fine"
+    );
 }
 
 #[test]
@@ -145,32 +207,83 @@ fn inclinometer_rejections_and_accounting() {
     incl.push_str("2025-09-16T07:46:30.1Z,0.5\n2025-09-16T07:46:30.2Z,0.5,NaN\n2025-09-16T07:40:00Z,0.5,0.5\n2025-09-16T07:46:30.3Z,0.5,0.5\n");
     let o = run(&ts_iso(), &incl);
     let l = lines(&o);
-    assert!(l[0].starts_with("incl.csv:741:roll: missing field roll"), "{}", l[0]);
-    assert!(l[1].starts_with("incl.csv:742:roll: non-finite"), "{}", l[1]);
+    assert!(
+        l[0].starts_with("incl.csv:741:roll: missing field roll"),
+        "{}",
+        l[0]
+    );
+    assert!(
+        l[1].starts_with("incl.csv:742:roll: non-finite"),
+        "{}",
+        l[1]
+    );
     assert!(l[2].starts_with("incl.csv:743:time: "), "{}", l[2]);
     let i = &o.inclinometer;
     assert_eq!((i.rows_read, i.accepted, i.rejected), (743, 740, 3));
     assert_eq!(i.rows_read, i.accepted + i.rejected);
-    let in_windows: usize = column(&o.results_csv(), "incl_samples").iter().map(|s| s.parse::<usize>().unwrap()).sum();
-    assert_eq!(in_windows + i.outside_any_cycle.unwrap(), i.accepted, "margin 0: windows do not overlap");
-    assert_eq!(l.last().unwrap(), &format!("incl.csv: 743 rows read, 740 accepted, 3 rejected, {} outside any cycle", i.outside_any_cycle.unwrap()));
+    let in_windows: usize = column(&o.results_csv(), "incl_samples")
+        .iter()
+        .map(|s| s.parse::<usize>().unwrap())
+        .sum();
+    assert_eq!(
+        in_windows + i.outside_any_cycle.unwrap(),
+        i.accepted,
+        "margin 0: windows do not overlap"
+    );
+    assert_eq!(
+        l.last().unwrap(),
+        &format!(
+            "incl.csv: 743 rows read, 740 accepted, 3 rejected, {} outside any cycle",
+            i.outside_any_cycle.unwrap()
+        )
+    );
 }
 
 #[test]
 fn dialects_give_the_same_results() {
-    let base = run(&to_numeric(&ts_iso(), ',', '.'), &to_numeric(&incl_iso(), ',', '.'));
+    let base = run(
+        &to_numeric(&ts_iso(), ',', '.'),
+        &to_numeric(&incl_iso(), ',', '.'),
+    );
     let iso = run(&ts_iso(), &incl_iso());
-    assert_eq!(numbers_only(&base.results_csv()), numbers_only(&iso.results_csv()), "numeric vs ISO time");
-    assert_eq!(column(&base.results_csv(), "time"), ["27918.85", "27949.75", "27976.45"]);
-    let semi = (to_numeric(&ts_iso(), ';', ','), to_numeric(&incl_iso(), ';', ','));
-    let tab = (to_numeric(&ts_iso(), '\t', ','), to_numeric(&incl_iso(), '\t', ','));
-    let crlf = |s: &str| format!("\u{feff}# a comment\r\n\r\n{}", s.replace('\n', "\r\n").replacen("\r\n", "\r\n# inner comment\r\n\r\n", 3));
-    for (what, ts, incl) in [("semicolon", semi.0.clone(), semi.1.clone()), ("tab", tab.0, tab.1), ("bom crlf comments", crlf(&semi.0), crlf(&semi.1))] {
+    assert_eq!(
+        numbers_only(&base.results_csv()),
+        numbers_only(&iso.results_csv()),
+        "numeric vs ISO time"
+    );
+    assert_eq!(
+        column(&base.results_csv(), "time"),
+        ["27918.85", "27949.75", "27976.45"]
+    );
+    let semi = (
+        to_numeric(&ts_iso(), ';', ','),
+        to_numeric(&incl_iso(), ';', ','),
+    );
+    let tab = (
+        to_numeric(&ts_iso(), '\t', ','),
+        to_numeric(&incl_iso(), '\t', ','),
+    );
+    let crlf = |s: &str| {
+        format!(
+            "\u{feff}# a comment\r\n\r\n{}",
+            s.replace('\n', "\r\n")
+                .replacen("\r\n", "\r\n# inner comment\r\n\r\n", 3)
+        )
+    };
+    for (what, ts, incl) in [
+        ("semicolon", semi.0.clone(), semi.1.clone()),
+        ("tab", tab.0, tab.1),
+        ("bom crlf comments", crlf(&semi.0), crlf(&semi.1)),
+    ] {
         for chunk in [usize::MAX, 1000, 3] {
             let o = run_with(&project(), ts.as_bytes(), incl.as_bytes(), chunk).expect(what);
             assert_eq!(o.results_csv(), base.results_csv(), "{what}, chunk {chunk}");
             assert_eq!(o.residuals_csv(), base.residuals_csv(), "{what}");
-            assert_eq!(o.total_station.rejected + o.inclinometer.rejected, 0, "{what}");
+            assert_eq!(
+                o.total_station.rejected + o.inclinometer.rejected,
+                0,
+                "{what}"
+            );
         }
     }
     // Title-case, padded headers, unknown columns, any column order.
@@ -194,7 +307,9 @@ fn decimal_comma_only_with_semicolon_or_tab() {
     let ts = ts_iso().replacen("28176.0077", "\"28176,0077\"", 1);
     let o = run(&ts, &incl_iso());
     assert_eq!(o.total_station.rejections[0].column, "x");
-    assert!(o.total_station.rejections[0].reason.contains("unparsable number"));
+    assert!(o.total_station.rejections[0]
+        .reason
+        .contains("unparsable number"));
 }
 
 #[test]
@@ -209,16 +324,31 @@ fn zones_are_honoured() {
     };
     let z = run(&ts_iso(), &incl_iso());
     let off = run(&shift(&ts_iso()), &incl_iso());
-    assert_eq!(numbers_only(&z.results_csv()), numbers_only(&off.results_csv()));
-    assert_eq!(column(&off.results_csv(), "time")[0], "2025-09-16 09:45:18.85+02:00");
+    assert_eq!(
+        numbers_only(&z.results_csv()),
+        numbers_only(&off.results_csv())
+    );
+    assert_eq!(
+        column(&off.results_csv(), "time")[0],
+        "2025-09-16 09:45:18.85+02:00"
+    );
     // Zone-less is UTC.
     let plain = run(&ts_iso().replace('Z', ""), &incl_iso());
-    assert_eq!(numbers_only(&z.results_csv()), numbers_only(&plain.results_csv()));
+    assert_eq!(
+        numbers_only(&z.results_csv()),
+        numbers_only(&plain.results_csv())
+    );
 }
 
 #[test]
 fn mixed_time_kinds_stop_the_run() {
-    let e = run_with(&project(), ts_iso().as_bytes(), to_numeric(&incl_iso(), ',', '.').as_bytes(), usize::MAX).unwrap_err();
+    let e = run_with(
+        &project(),
+        ts_iso().as_bytes(),
+        to_numeric(&incl_iso(), ',', '.').as_bytes(),
+        usize::MAX,
+    )
+    .unwrap_err();
     assert!(matches!(e, PipelineError::MixedTimeKinds { .. }), "{e}");
     assert!(e.to_string().contains("same kind"));
     // Within one file, a row of the other kind is rejected.
@@ -230,11 +360,28 @@ fn mixed_time_kinds_stop_the_run() {
 
 #[test]
 fn run_stopping_errors() {
-    let e = Pipeline::from_project_json(&project().replacen("\"model\"", "\"modle\"", 1), "ts.csv", "incl.csv").unwrap_err();
+    let e = Pipeline::from_project_json(
+        &project().replacen("\"model\"", "\"modle\"", 1),
+        "ts.csv",
+        "incl.csv",
+    )
+    .unwrap_err();
     assert!(e.to_string().contains("unknown field"), "{e}");
-    let e = run_with(&project(), b"time,point,x,y\n", incl_iso().as_bytes(), usize::MAX).unwrap_err();
+    let e = run_with(
+        &project(),
+        b"time,point,x,y\n",
+        incl_iso().as_bytes(),
+        usize::MAX,
+    )
+    .unwrap_err();
     assert_eq!(e.to_string(), "ts.csv:1: header has no 'z' column");
-    let e = run_with(&project(), b"# only a comment\n\n", incl_iso().as_bytes(), usize::MAX).unwrap_err();
+    let e = run_with(
+        &project(),
+        b"# only a comment\n\n",
+        incl_iso().as_bytes(),
+        usize::MAX,
+    )
+    .unwrap_err();
     assert!(matches!(e, PipelineError::NoHeader { .. }));
     let mut p = Pipeline::from_project_json(&project(), "ts.csv", "incl.csv").unwrap();
     assert!(p.push_inclinometer(b"time,pitch,roll\n").is_err(), "order");
@@ -276,11 +423,24 @@ fn explicit_cycle_ids_and_empty_windows() {
     let r = o.results_csv();
     // Ids as written, with the formula guard for `=B`; `A-1` is not a number but starts with a letter.
     assert_eq!(column(&r, "cycle"), ["A-1", "'=B"]);
-    assert_eq!(column(&r, "status"), ["ok", "prisms-only"], "no samples in B's window");
+    assert_eq!(
+        column(&r, "status"),
+        ["ok", "prisms-only"],
+        "no samples in B's window"
+    );
     assert_eq!(column(&r, "incl_samples"), ["88", "0"]);
     assert_eq!(column(&r, "incl_rejected")[1], "");
-    assert!(!o.residuals_csv().lines().any(|l| l.starts_with("'=B,incl.")));
-    assert_eq!(o.residuals_csv().lines().filter(|l| l.starts_with("'=B,P")).count(), 9);
+    assert!(!o
+        .residuals_csv()
+        .lines()
+        .any(|l| l.starts_with("'=B,incl.")));
+    assert_eq!(
+        o.residuals_csv()
+            .lines()
+            .filter(|l| l.starts_with("'=B,P"))
+            .count(),
+        9
+    );
     // A repeated point inside an explicit cycle is the user's word: it stays one cycle (error).
     let ts = "time,cycle,point,x,y,z\n0,7,P1,28176.0077,23360.7382,-6.1241\n1,7,P1,28176.0077,23360.7382,-6.1241\n";
     let o = run(ts, "time,pitch,roll\n");
@@ -291,12 +451,27 @@ fn explicit_cycle_ids_and_empty_windows() {
 fn overlapping_margins_share_samples() {
     let with_margin = project().replacen("\"margin_s\": 0", "\"margin_s\": 15", 1);
     assert_ne!(with_margin, project());
-    let o = run_with(&with_margin, ts_iso().as_bytes(), incl_iso().as_bytes(), 2000).unwrap();
-    let n: Vec<usize> = column(&o.results_csv(), "incl_samples").iter().map(|s| s.parse().unwrap()).collect();
-    let base: Vec<usize> = column(&run(&ts_iso(), &incl_iso()).results_csv(), "incl_samples").iter().map(|s| s.parse().unwrap()).collect();
+    let o = run_with(
+        &with_margin,
+        ts_iso().as_bytes(),
+        incl_iso().as_bytes(),
+        2000,
+    )
+    .unwrap();
+    let n: Vec<usize> = column(&o.results_csv(), "incl_samples")
+        .iter()
+        .map(|s| s.parse().unwrap())
+        .collect();
+    let base: Vec<usize> = column(&run(&ts_iso(), &incl_iso()).results_csv(), "incl_samples")
+        .iter()
+        .map(|s| s.parse().unwrap())
+        .collect();
     assert!(n.iter().zip(&base).all(|(a, b)| a > b), "{n:?} vs {base:?}");
     // Cycle 1 ends 07:45:18.85 + 15 s, cycle 2 starts 07:45:38.25 - 15 s: they overlap.
     let i = &o.inclinometer;
-    assert!(n.iter().sum::<usize>() + i.outside_any_cycle.unwrap() > i.accepted, "a sample in two windows counts twice");
+    assert!(
+        n.iter().sum::<usize>() + i.outside_any_cycle.unwrap() > i.accepted,
+        "a sample in two windows counts twice"
+    );
     assert_eq!(i.rows_read, i.accepted + i.rejected);
 }

@@ -33,7 +33,10 @@ fn model_2_is_exact_to_the_rounding_of_the_readings() {
 
 #[test]
 fn fig5_ranges_match() {
-    let expect = [(0.3, (-0.3088, -0.2877), (-0.3174, -0.2964)), (0.9, (-0.9171, -0.8528), (-0.9619, -0.8986))];
+    let expect = [
+        (0.3, (-0.3088, -0.2877), (-0.3174, -0.2964)),
+        (0.9, (-0.9171, -0.8528), (-0.9619, -0.8986)),
+    ];
     for (d, b, a) in expect {
         let (gb, ga) = fig5_ranges(d);
         for (x, y) in [(gb.0, b.0), (gb.1, b.1), (ga.0, a.0), (ga.1, a.1)] {
@@ -46,8 +49,16 @@ fn fig5_ranges_match() {
 fn default_covariance_is_calibrated_and_eq_11_over_covers() {
     for spikes in [0.0, 0.15] {
         let c = coverage(1500, 100, spikes, 7);
-        assert!((0.93..=0.97).contains(&c.m_sandwich.0), "m-sandwich coverage {}", c.m_sandwich.0);
-        assert!((0.85..1.15).contains(&c.m_sandwich.1), "m-sandwich variance ratio {}", c.m_sandwich.1);
+        assert!(
+            (0.93..=0.97).contains(&c.m_sandwich.0),
+            "m-sandwich coverage {}",
+            c.m_sandwich.0
+        );
+        assert!(
+            (0.85..1.15).contains(&c.m_sandwich.1),
+            "m-sandwich variance ratio {}",
+            c.m_sandwich.1
+        );
         assert!(c.paper.0 > 0.99, "eq. 11 coverage {}", c.paper.0);
         assert!(c.paper.1 > 2.5, "eq. 11 variance ratio {}", c.paper.1);
     }
@@ -56,7 +67,9 @@ fn default_covariance_is_calibrated_and_eq_11_over_covers() {
 #[test]
 fn table_1_experiment_is_unbiased_to_a_tenth_of_sigma() {
     let n = 200;
-    let m: [f64; 2] = (0..n).map(table1_draw).fold([0.0, 0.0], |a, d| [a[0] + d[0] / n as f64, a[1] + d[1] / n as f64]);
+    let m: [f64; 2] = (0..n).map(table1_draw).fold([0.0, 0.0], |a, d| {
+        [a[0] + d[0] / n as f64, a[1] + d[1] / n as f64]
+    });
     // 3σ errors on 5 of 100 pairs shift the mean by at most 5·0.015/100 = 0.00075°; the
     // robust estimate must stay well inside σ/√n·3 + that bound.
     assert!(m[0].abs() < 0.0005 && m[1].abs() < 0.0005, "{m:?}");

@@ -16,17 +16,28 @@ fn polar_d2_matches_vector() {
         sigma_d_ppm: f(&d2["sigma_d_ppm"]),
     };
     let s: [f64; 3] = serde_json::from_value(d2["station_m"].clone()).unwrap();
-    for (k, p) in v["construction"]["prisms"].as_array().unwrap().iter().enumerate() {
+    for (k, p) in v["construction"]["prisms"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .enumerate()
+    {
         let q: [f64; 3] = serde_json::from_value(p["xyz_m"].clone()).unwrap();
-        let c = prec.covariance(&Vector3::from(q), Some(&Vector3::from(s))).unwrap();
+        let c = prec
+            .covariance(&Vector3::from(q), Some(&Vector3::from(s)))
+            .unwrap();
         for i in 0..3 {
             for j in 0..3 {
                 let want = f(&d2["matrix_m2"][3 * k + i][3 * k + j]);
-                let scale = (f(&d2["matrix_m2"][3 * k + i][3 * k + i]) * f(&d2["matrix_m2"][3 * k + j][3 * k + j])).sqrt();
+                let scale = (f(&d2["matrix_m2"][3 * k + i][3 * k + i])
+                    * f(&d2["matrix_m2"][3 * k + j][3 * k + j]))
+                .sqrt();
                 close(&format!("D2[{k}][{i}][{j}]"), c[(i, j)], want, 1e-8 * scale);
             }
         }
     }
-    assert!(PrismPrecision::Isotropic { sigma_m: 0.0 }.covariance(&Vector3::zeros(), None).is_err());
+    assert!(PrismPrecision::Isotropic { sigma_m: 0.0 }
+        .covariance(&Vector3::zeros(), None)
+        .is_err());
     assert!(prec.covariance(&Vector3::zeros(), None).is_err());
 }

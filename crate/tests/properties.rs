@@ -21,7 +21,13 @@ fn prism_set(n: usize, angles: &[f64], xs: &[f64]) -> Vec<Vector3<f64>> {
 }
 
 fn opts() -> CycleOptions {
-    CycleOptions { outliers: OutlierOptions { exclude: false, ..Default::default() }, ..Default::default() }
+    CycleOptions {
+        outliers: OutlierOptions {
+            exclude: false,
+            ..Default::default()
+        },
+        ..Default::default()
+    }
 }
 
 prop_compose! {
@@ -43,7 +49,11 @@ prop_compose! {
 }
 
 fn reading(s: &Scene) -> InclinometerInput<'static> {
-    InclinometerInput::Reading { omega_ps_deg: s.readings_deg[0], omega_ss_deg: s.readings_deg[1], d0_rad2: d0(0.0005) }
+    InclinometerInput::Reading {
+        omega_ps_deg: s.readings_deg[0],
+        omega_ss_deg: s.readings_deg[1],
+        d0_rad2: d0(0.0005),
+    }
 }
 
 proptest! {

@@ -10,7 +10,10 @@ use std::io::Write;
 use std::sync::{Arc, Mutex};
 
 fn drive(name: &str, file: &str) -> Vec<u8> {
-    let p = format!("{}/../../shared/drives/{name}/{file}", env!("CARGO_MANIFEST_DIR"));
+    let p = format!(
+        "{}/../../shared/drives/{name}/{file}",
+        env!("CARGO_MANIFEST_DIR")
+    );
     std::fs::read(&p).unwrap_or_else(|e| panic!("{p}: {e}"))
 }
 
@@ -37,7 +40,8 @@ fn pipeline(name: &str, axis: bool, keep: Option<usize>) -> Pipeline {
     let project = String::from_utf8(drive(name, "project.json")).unwrap();
     let mut p = Pipeline::from_project_json(&project, "ts.csv", "incl.csv").unwrap();
     if axis {
-        p.set_design_axis(DesignAxis::parse(&drive(name, "axis.xml"), "axis.xml", None).unwrap()).unwrap();
+        p.set_design_axis(DesignAxis::parse(&drive(name, "axis.xml"), "axis.xml", None).unwrap())
+            .unwrap();
     }
     if let Some(k) = keep {
         p.keep_samples(k).unwrap();
@@ -71,28 +75,55 @@ struct Streamed {
 fn stream(name: &str, axis: bool, keep: Option<usize>, chunk: usize, thread: bool) -> Streamed {
     let mut p = pipeline(name, axis, keep);
     let (r, rr, j) = (Buf::default(), Buf::default(), Buf::default());
-    p.stream(StreamOutputs { results: Some(Box::new(r.clone())), residuals: Some(Box::new(rr.clone())), json_cycles: Some(Box::new(j.clone())), report: true }).unwrap();
+    p.stream(StreamOutputs {
+        results: Some(Box::new(r.clone())),
+        residuals: Some(Box::new(rr.clone())),
+        json_cycles: Some(Box::new(j.clone())),
+        report: true,
+    })
+    .unwrap();
     p.solve_on_thread(thread);
     feed(&mut p, name, chunk);
     let summary = p.finish_streaming().unwrap();
     let cycles = j.0.lock().unwrap().clone();
     let mut json = Vec::new();
-    summary.write_json(&mut cycles.as_slice(), &mut json).unwrap();
-    Streamed { results: r.text(), residuals: rr.text(), json: String::from_utf8(json).unwrap(), summary }
+    summary
+        .write_json(&mut cycles.as_slice(), &mut json)
+        .unwrap();
+    Streamed {
+        results: r.text(),
+        residuals: rr.text(),
+        json: String::from_utf8(json).unwrap(),
+        summary,
+    }
 }
 
 #[test]
 fn streaming_equals_collecting() {
-    for (name, axis) in [("paper_example", false), ("mixed_formats", false), ("design_axis", true), ("design_axis", false)] {
+    for (name, axis) in [
+        ("paper_example", false),
+        ("mixed_formats", false),
+        ("design_axis", true),
+        ("design_axis", false),
+    ] {
         let want = collect(name, axis, None);
-        for (chunk, thread) in [(1 << 16, true), (1 << 16, false), (977, true), (1 << 20, false)] {
+        for (chunk, thread) in [
+            (1 << 16, true),
+            (1 << 16, false),
+            (977, true),
+            (1 << 20, false),
+        ] {
             let got = stream(name, axis, None, chunk, thread);
             let at = format!("{name} axis={axis} chunk={chunk} thread={thread}");
             assert_eq!(got.results, want.results_csv(), "{at}");
             assert_eq!(got.residuals, want.residuals_csv(), "{at}");
             assert_eq!(got.summary.stderr_text(), want.stderr_text(), "{at}");
             assert_eq!(got.json, want.json(), "{at}");
-            assert_eq!(got.summary.report_html().as_deref(), Some(want.report_html().as_str()), "{at}");
+            assert_eq!(
+                got.summary.report_html().as_deref(),
+                Some(want.report_html().as_str()),
+                "{at}"
+            );
             assert_eq!(got.summary.cycles, want.cycles.len(), "{at}");
         }
     }
@@ -120,11 +151,21 @@ fn kept(json: &str) -> Vec<(usize, Option<usize>, Option<usize>)> {
             let r = &c["solved"]["robust"];
             let len = |k: &str| r.get(k).and_then(|x| x.as_array()).map(Vec::len);
             if let Some(s) = r.get("samples_deg").and_then(|x| x.as_array()) {
-                assert!(s.iter().all(|p| p.as_array().is_some_and(|p| p.len() == 2 && p.iter().all(|x| x.is_f64()))));
+                assert!(s.iter().all(|p| p
+                    .as_array()
+                    .is_some_and(|p| p.len() == 2 && p.iter().all(|x| x.is_f64()))));
                 let w = r["weights"].as_array().unwrap();
-                assert!(w.iter().all(|x| x.as_f64().is_some_and(|w| (0.0..=1.0 + 1e-12).contains(&w))), "weights in [0, 1]");
+                assert!(
+                    w.iter()
+                        .all(|x| x.as_f64().is_some_and(|w| (0.0..=1.0 + 1e-12).contains(&w))),
+                    "weights in [0, 1]"
+                );
             }
-            (c["incl_samples"].as_u64().unwrap() as usize, len("samples_deg"), len("weights"))
+            (
+                c["incl_samples"].as_u64().unwrap() as usize,
+                len("samples_deg"),
+                len("weights"),
+            )
         })
         .collect()
 }
@@ -133,7 +174,9 @@ fn kept(json: &str) -> Vec<(usize, Option<usize>, Option<usize>)> {
 fn keep_samples_within_the_budget() {
     // Off by default: no cycle has the keys.
     let plain = collect("paper_example", false, None);
-    assert!(kept(&plain.json()).iter().all(|k| k.1.is_none() && k.2.is_none()));
+    assert!(kept(&plain.json())
+        .iter()
+        .all(|k| k.1.is_none() && k.2.is_none()));
     for max in [0, 500, 3000, usize::MAX] {
         let out = collect("paper_example", false, Some(max));
         let k = kept(&out.json());
@@ -143,7 +186,10 @@ fn keep_samples_within_the_budget() {
             assert_eq!(s, w, "cycle {i}: as many weights as samples");
             match s {
                 Some(len) => {
-                    assert!(!stopped, "max {max}: cycle {i} keeps samples after a cycle that did not");
+                    assert!(
+                        !stopped,
+                        "max {max}: cycle {i} keeps samples after a cycle that did not"
+                    );
                     assert_eq!(len, n, "cycle {i}: every sample of the window");
                     total += len;
                 }
@@ -173,7 +219,11 @@ fn keep_samples_within_the_budget() {
         };
         assert_eq!(strip(&out.json()), strip(&plain.json()));
         // Streaming gives the same export.
-        assert_eq!(stream("paper_example", false, Some(max), 4096, true).json, out.json(), "max {max}");
+        assert_eq!(
+            stream("paper_example", false, Some(max), 4096, true).json,
+            out.json(),
+            "max {max}"
+        );
     }
 }
 

@@ -70,7 +70,9 @@ fn chunks<'a>(body: &'a [u8], lens: &[u8]) -> Vec<&'a [u8]> {
 /// The log is run once whole and once split into chunks of those lengths (cycled); both runs
 /// must give the same outputs (or the same error).
 pub fn inclinometer_log(data: &[u8]) {
-    let Some((&k, rest)) = data.split_first() else { return };
+    let Some((&k, rest)) = data.split_first() else {
+        return;
+    };
     let k = (k as usize % 8).min(rest.len());
     let (lens, body) = rest.split_at(k);
     let whole = run(PROJECT_JSON, TS_LOG_SHORT, [body]).map_err(|e| e.to_string());
@@ -113,6 +115,10 @@ pub fn design_axis(data: &[u8]) {
     check_axis(DesignAxis::from_point_table(data, "axis.csv"));
     if let Ok(text) = std::str::from_utf8(data) {
         check_axis(DesignAxis::from_landxml(text, "axis.xml", None));
-        check_axis(DesignAxis::from_landxml(text, "axis.xml", Some("DEMO-TBM-AXIS")));
+        check_axis(DesignAxis::from_landxml(
+            text,
+            "axis.xml",
+            Some("DEMO-TBM-AXIS"),
+        ));
     }
 }

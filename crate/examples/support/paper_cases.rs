@@ -6,7 +6,9 @@ use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 use rand::{rngs::StdRng, SeedableRng};
 use rand_distr::{Distribution, Normal};
 use shieldpose::calibration::{NamedPoint, Survey};
-use shieldpose::cycle::{solve_cycle, Calibration, CycleOptions, InclinometerInput, OutlierOptions, Setup};
+use shieldpose::cycle::{
+    solve_cycle, Calibration, CycleOptions, InclinometerInput, OutlierOptions, Setup,
+};
 use shieldpose::fusion::PrismObservation;
 use shieldpose::inclinometer::{eq7, readings_to_tilt, Model, Mounting};
 use shieldpose::robust::{robust_estimate, Covariance, Covariances, RobustOptions, Start};
@@ -21,7 +23,10 @@ pub const TABLE2: [[f64; 3]; 5] = [
     [28176.806, 23362.304, -8.663],
 ];
 /// Table 3: (omega_p, omega_s, theta, omega_ps, omega_ss) per group, degrees.
-pub const TABLE3: [[f64; 5]; 2] = [[0.1, 0.1, 0.1, 0.6028, 0.5972], [0.6, 0.6, 0.6, 1.1071, 1.0927]];
+pub const TABLE3: [[f64; 5]; 2] = [
+    [0.1, 0.1, 0.1, 0.6028, 0.5972],
+    [0.6, 0.6, 0.6, 1.1071, 1.0927],
+];
 /// Table 4 (model 1) and Table 5 (model 2) as printed, truth − computed in mm:
 /// rows group1 P1P2, group2 P1P2, group1 P1P2P3, group2 P1P2P3; tail XYZ then head XYZ.
 pub const TABLE4: [[f64; 6]; 4] = [
@@ -46,7 +51,12 @@ pub fn calibration(group: usize) -> Calibration {
         survey: Survey {
             tail: Vector3::from(TABLE2[3]),
             head: Vector3::from(TABLE2[4]),
-            prisms: (0..3).map(|i| NamedPoint { name: format!("P{}", i + 1), xyz: Vector3::from(TABLE2[i]) }).collect(),
+            prisms: (0..3)
+                .map(|i| NamedPoint {
+                    name: format!("P{}", i + 1),
+                    xyz: Vector3::from(TABLE2[i]),
+                })
+                .collect(),
         },
         omega_p_deg: g[0],
         omega_s_deg: g[1],
@@ -70,7 +80,11 @@ pub fn table45_row(model: Model, group: usize, n_prisms: usize) -> [f64; 6] {
     let head = tail + r * Vector3::new(setup.frame.length, 0.0, 0.0);
     let round = |v: Vector3<f64>| v.map(|x| (x * 1e6).round() / 1e6);
     let obs: Vec<PrismObservation> = (0..n_prisms)
-        .map(|i| PrismObservation { index: i, xyz: round(tail + r * setup.frame.prisms[i].xyz), cov: Matrix3::identity() * 1e-6 })
+        .map(|i| PrismObservation {
+            index: i,
+            xyz: round(tail + r * setup.frame.prisms[i].xyz),
+            cov: Matrix3::identity() * 1e-6,
+        })
         .collect();
     let setup = Setup::new(&cal, model).expect("paper geometry");
     let g = TABLE3[group];
@@ -79,9 +93,18 @@ pub fn table45_row(model: Model, group: usize, n_prisms: usize) -> [f64; 6] {
         omega_ss_deg: g[4],
         d0_rad2: Matrix2::identity() * 0.0005f64.to_radians().powi(2),
     };
-    let opts = CycleOptions { outliers: OutlierOptions { exclude: false, ..Default::default() }, ..Default::default() };
+    let opts = CycleOptions {
+        outliers: OutlierOptions {
+            exclude: false,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
     let sol = solve_cycle(&setup, &obs, incl, &opts).expect("paper cycle");
-    let (dt, dh) = ((tail - sol.fusion.tail) * 1e3, (head - sol.fusion.head) * 1e3);
+    let (dt, dh) = (
+        (tail - sol.fusion.tail) * 1e3,
+        (head - sol.fusion.head) * 1e3,
+    );
     [dt.x, dt.y, dt.z, dh.x, dh.y, dh.z]
 }
 
@@ -96,7 +119,10 @@ pub fn fig5_ranges(delta_deg: f64) -> ((f64, f64), (f64, f64)) {
     let (mut db, mut da) = ((f64::MAX, f64::MIN), (f64::MAX, f64::MIN));
     for i in 0..=80 {
         for j in 0..=80 {
-            let (wp, ws) = ((-2.0 + 0.05 * i as f64).to_radians(), (-2.0 + 0.05 * j as f64).to_radians());
+            let (wp, ws) = (
+                (-2.0 + 0.05 * i as f64).to_radians(),
+                (-2.0 + 0.05 * j as f64).to_radians(),
+            );
             let (b, s) = readings_to_tilt(wp, ws).expect("small readings");
             let (p2, r2) = eq7(&m2.rv(b, s.asin()));
             let (p1, r1) = eq7(&m1.rv(b, s.asin()));
@@ -115,14 +141,20 @@ pub fn table1_draw(seed: u64) -> [f64; 2] {
     let truth = [0.66850, 1.28430];
     let mut rng = StdRng::seed_from_u64(seed);
     let n = Normal::new(0.0, 0.005).expect("sigma > 0");
-    let mut x: Vec<[f64; 2]> = (0..100).map(|_| [truth[0] + n.sample(&mut rng), truth[1] + n.sample(&mut rng)]).collect();
+    let mut x: Vec<[f64; 2]> = (0..100)
+        .map(|_| [truth[0] + n.sample(&mut rng), truth[1] + n.sample(&mut rng)])
+        .collect();
     for k in [26, 49, 73] {
         x[k - 1][0] += 0.015;
         x[k - 1][1] += 0.015;
     }
     x[16][0] += 0.015;
     x[87][1] += 0.015;
-    let opts = RobustOptions { start: Start::Mean, covariance: Covariance::Paper, ..RobustOptions::default() };
+    let opts = RobustOptions {
+        start: Start::Mean,
+        covariance: Covariance::Paper,
+        ..RobustOptions::default()
+    };
     let r = robust_estimate(&x, None, &opts).expect("table 1 cloud");
     [r.estimate_deg[0] - truth[0], r.estimate_deg[1] - truth[1]]
 }
@@ -167,6 +199,15 @@ pub fn coverage(trials: usize, n: usize, spikes: f64, seed: u64) -> Coverage {
         errs.push(e);
     }
     let emp = errs.iter().map(|e| e.norm_squared()).sum::<f64>() / (2.0 * trials as f64);
-    let f = |k: usize| (hit[k] as f64 / trials as f64, var_rep[k] / trials as f64 / emp);
-    Coverage { m_sandwich: f(0), paper: f(1), trials }
+    let f = |k: usize| {
+        (
+            hit[k] as f64 / trials as f64,
+            var_rep[k] / trials as f64 / emp,
+        )
+    };
+    Coverage {
+        m_sandwich: f(0),
+        paper: f(1),
+        trials,
+    }
 }

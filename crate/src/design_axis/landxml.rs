@@ -5,13 +5,13 @@
 //! element lengths and radii, chained from the first element's `Start`; the `Start`/`End`
 //! points written in the file are checked against it (a gap over 1 mm is an error).
 
-#[allow(unused_imports)]
-use crate::fm::Libm;
 use super::alignment::{
     curvature, normalize_azimuth, Alignment, AlignmentBuilder, AlignmentError, Element, ElementKind,
 };
 use super::profile::{Profile, ProfileError, Pvi, VerticalCurve};
 use super::DesignAxisError;
+#[allow(unused_imports)]
+use crate::fm::Libm;
 use roxmltree::{Document, Node};
 use thiserror::Error;
 
@@ -442,7 +442,8 @@ fn read_geometry(cx: &Ctx, geom: Node, sta_start: f64) -> Result<Alignment, Desi
                     ElementKind::Spiral => Element::spiral([0.0, 0.0], 0.0, length, k0, k1),
                 };
                 let q = local.position(length);
-                let az = normalize_azimuth((en[1] - s[1]).l_atan2(en[0] - s[0]) - q[1].l_atan2(q[0]));
+                let az =
+                    normalize_azimuth((en[1] - s[1]).l_atan2(en[0] - s[0]) - q[1].l_atan2(q[0]));
                 builder.insert(AlignmentBuilder::new(sta_start, s, az))
             }
         };

@@ -63,7 +63,12 @@ const MAX_TURN: f64 = FRAC_PI_2;
 /// A LandXML 1.2 document holding one alignment `name` (with `CoordGeom` from `alignment` and
 /// `Profile/ProfAlign` from `profile`). The elements are expected to be continuous, as
 /// [`super::AlignmentBuilder`] makes them: each one is written with its own `Start` and `End`.
-pub fn write_landxml(name: &str, alignment: &Alignment, profile: &Profile, meta: &LandXmlMeta) -> String {
+pub fn write_landxml(
+    name: &str,
+    alignment: &Alignment,
+    profile: &Profile,
+    meta: &LandXmlMeta,
+) -> String {
     let mut o = String::with_capacity(4096);
     let name = escape(name);
     let _ = writeln!(o, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
@@ -78,9 +83,17 @@ pub fn write_landxml(name: &str, alignment: &Alignment, profile: &Profile, meta:
     o.push_str("\n  </Units>\n");
     let project = escape(&meta.project);
     let _ = writeln!(o, r#"  <Project name="{project}"/>"#);
-    let _ = writeln!(o, r#"  <Application name="{}" desc="design tunnel axis export" manufacturer="ShieldPose" version="1"/>"#, escape(&meta.application));
+    let _ = writeln!(
+        o,
+        r#"  <Application name="{}" desc="design tunnel axis export" manufacturer="ShieldPose" version="1"/>"#,
+        escape(&meta.application)
+    );
     let _ = writeln!(o, r#"  <Alignments name="{project}">"#);
-    let desc = if meta.desc.is_empty() { String::new() } else { format!(r#" desc="{}""#, escape(&meta.desc)) };
+    let desc = if meta.desc.is_empty() {
+        String::new()
+    } else {
+        format!(r#" desc="{}""#, escape(&meta.desc))
+    };
     let _ = writeln!(
         o,
         r#"    <Alignment name="{name}" length="{}" staStart="{}"{desc}>"#,
@@ -102,7 +115,11 @@ pub fn write_landxml(name: &str, alignment: &Alignment, profile: &Profile, meta:
         let se = format!("{} {}", num(p.station), num(p.elevation));
         let _ = match p.curve {
             VerticalCurve::None => writeln!(o, "          <PVI>{se}</PVI>"),
-            VerticalCurve::Parabola { length } => writeln!(o, r#"          <ParaCurve length="{}">{se}</ParaCurve>"#, num(length)),
+            VerticalCurve::Parabola { length } => writeln!(
+                o,
+                r#"          <ParaCurve length="{}">{se}</ParaCurve>"#,
+                num(length)
+            ),
             VerticalCurve::Circle { radius, length } => {
                 let mut attrs = String::new();
                 if let Some(r) = radius {
@@ -115,7 +132,9 @@ pub fn write_landxml(name: &str, alignment: &Alignment, profile: &Profile, meta:
             }
         };
     }
-    o.push_str("        </ProfAlign>\n      </Profile>\n    </Alignment>\n  </Alignments>\n</LandXML>\n");
+    o.push_str(
+        "        </ProfAlign>\n      </Profile>\n    </Alignment>\n  </Alignments>\n</LandXML>\n",
+    );
     o
 }
 
@@ -139,7 +158,13 @@ fn pieces(e: &Element) -> Vec<Element> {
             // Through zero curvature: two spirals meeting at INF.
             let s0 = e.length * k0 / (k0 - k1);
             let mut v = split(&Element::spiral(e.start, e.azimuth, s0, k0, 0.0));
-            v.extend(split(&Element::spiral(e.position(s0), e.azimuth_at(s0), e.length - s0, 0.0, k1)));
+            v.extend(split(&Element::spiral(
+                e.position(s0),
+                e.azimuth_at(s0),
+                e.length - s0,
+                0.0,
+                k1,
+            )));
             v
         }
         ElementKind::Spiral => split(e),
@@ -189,7 +214,10 @@ fn write_element(o: &mut String, e: &Element, station: f64) {
             let delta = (k * e.length).abs();
             let (_, n) = frame(e.azimuth);
             // The centre is on the right normal for a right turn, on the left for a left turn.
-            let centre = [start[0] + n[0] * k.signum() * r, start[1] + n[1] * k.signum() * r];
+            let centre = [
+                start[0] + n[0] * k.signum() * r,
+                start[1] + n[1] * k.signum() * r,
+            ];
             let pi = tangent_intersection(start, e.azimuth, end, az1);
             let _ = writeln!(
                 o,
@@ -210,7 +238,11 @@ fn write_element(o: &mut String, e: &Element, station: f64) {
             let pi = tangent_intersection(start, e.azimuth, end, az1);
             let (t_start, t_end) = (dist(start, pi), dist(pi, end));
             // The long tangent is on the side of the larger radius.
-            let (tan_long, tan_short) = if k0.abs() <= k1.abs() { (t_start, t_end) } else { (t_end, t_start) };
+            let (tan_long, tan_short) = if k0.abs() <= k1.abs() {
+                (t_start, t_end)
+            } else {
+                (t_end, t_start)
+            };
             let constant = (e.length / (k1 - k0).abs()).sqrt();
             let _ = writeln!(
                 o,
@@ -301,7 +333,8 @@ mod tests {
 
     fn roundtrip_error(al: &Alignment, pr: &Profile) -> (f64, f64, f64, String) {
         let xml = write_landxml("T", al, pr, &LandXmlMeta::default());
-        let axis = DesignAxis::parse(xml.as_bytes(), "t.xml", None).unwrap_or_else(|e| panic!("{e}\n{xml}"));
+        let axis = DesignAxis::parse(xml.as_bytes(), "t.xml", None)
+            .unwrap_or_else(|e| panic!("{e}\n{xml}"));
         let (mut dp, mut da, mut dz) = (0.0f64, 0.0f64, 0.0f64);
         let n = 2000;
         for i in 0..=n {
@@ -334,8 +367,16 @@ mod tests {
         let pr = Profile::new(vec![Pvi::new(-1.0, 5.0), Pvi::new(end + 1.0, 6.0)]).unwrap();
         let (dp, da, dz, xml) = roundtrip_error(&al, &pr);
         assert!(dp < 1e-9 && da < 1e-11 && dz < 1e-12, "{dp} {da} {dz}");
-        assert_eq!(xml.matches("<Spiral ").count(), 2 + 2, "reverse spiral in 2, 200 m spiral in 2");
-        assert_eq!(xml.matches("<Curve ").count(), 3 + 1, "200° arc in 3, constant spiral as arc");
+        assert_eq!(
+            xml.matches("<Spiral ").count(),
+            2 + 2,
+            "reverse spiral in 2, 200 m spiral in 2"
+        );
+        assert_eq!(
+            xml.matches("<Curve ").count(),
+            3 + 1,
+            "200° arc in 3, constant spiral as arc"
+        );
         assert_eq!(xml.matches("<Line ").count(), 3);
         assert!(xml.contains(r#"radiusStart="300.0000000000" radiusEnd="INF" rot="cw""#));
         assert!(xml.contains(r#"radiusStart="INF" radiusEnd="500.0000000000" rot="ccw""#));
@@ -343,15 +384,29 @@ mod tests {
 
     #[test]
     fn names_are_escaped_and_circular_curves_written() {
-        let al = AlignmentBuilder::new(10.0, [0.0, 0.0], 0.0).line(100.0).build().unwrap();
+        let al = AlignmentBuilder::new(10.0, [0.0, 0.0], 0.0)
+            .line(100.0)
+            .build()
+            .unwrap();
         let mut c = Pvi::new(60.0, 1.0);
-        c.curve = VerticalCurve::Circle { radius: Some(-2000.0), length: None };
+        c.curve = VerticalCurve::Circle {
+            radius: Some(-2000.0),
+            length: None,
+        };
         let pr = Profile::new(vec![Pvi::new(10.0, 0.0), c, Pvi::new(110.0, 0.5)]).unwrap();
-        let meta = LandXmlMeta { desc: "a \"<&>\" b".into(), ..LandXmlMeta::default() };
+        let meta = LandXmlMeta {
+            desc: "a \"<&>\" b".into(),
+            ..LandXmlMeta::default()
+        };
         let xml = write_landxml("A&B", &al, &pr, &meta);
         assert!(xml.contains(r#"<Alignment name="A&amp;B" length="100.0000000000" staStart="10.0000000000" desc="a &quot;&lt;&amp;&gt;&quot; b">"#));
-        assert!(xml.contains(r#"<CircCurve radius="-2000.0000000000">60.0000000000 1.0000000000</CircCurve>"#));
-        let DesignAxis::Elements(a) = DesignAxis::parse(xml.as_bytes(), "t.xml", None).unwrap() else { panic!() };
+        assert!(xml.contains(
+            r#"<CircCurve radius="-2000.0000000000">60.0000000000 1.0000000000</CircCurve>"#
+        ));
+        let DesignAxis::Elements(a) = DesignAxis::parse(xml.as_bytes(), "t.xml", None).unwrap()
+        else {
+            panic!()
+        };
         assert_eq!(a.name, "A&B");
         assert!((a.profile.elevation(61.0) - pr.elevation(61.0)).abs() < 1e-12);
     }

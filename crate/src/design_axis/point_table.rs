@@ -5,11 +5,11 @@
 //! header names matched case-insensitively after trimming, delimiter `,` `;` or tab detected from
 //! the header, decimal comma only with `;` or tab. Any bad row makes the table invalid.
 
-#[allow(unused_imports)]
-use crate::fm::Libm;
 use super::alignment::{frame, normalize_azimuth};
 use super::projection::{hdev_gradient, AxisPoint};
 use super::DesignAxisError;
+#[allow(unused_imports)]
+use crate::fm::Libm;
 use thiserror::Error;
 
 /// What is wrong with a point table (the location is added by [`DesignAxisError`]).

@@ -14,10 +14,19 @@ pub enum PipelineError {
     NoHeader { file: String },
     /// A log's header lacks a required column.
     #[error("{file}:{line}: header has no '{column}' column")]
-    MissingColumn { file: String, line: u64, column: String },
+    MissingColumn {
+        file: String,
+        line: u64,
+        column: String,
+    },
     /// One log uses ISO times, the other numeric seconds.
     #[error("{ts_file} uses {ts_kind} times but {incl_file} uses {incl_kind} times: both logs must use the same kind")]
-    MixedTimeKinds { ts_file: String, ts_kind: &'static str, incl_file: String, incl_kind: &'static str },
+    MixedTimeKinds {
+        ts_file: String,
+        ts_kind: &'static str,
+        incl_file: String,
+        incl_kind: &'static str,
+    },
     /// The API was called out of order (e.g. an inclinometer chunk before `end_total_station`).
     #[error("pipeline used out of order: {0}")]
     Order(&'static str),

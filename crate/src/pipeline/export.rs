@@ -9,28 +9,72 @@ use std::fmt::Write;
 
 /// The results CSV columns, in order.
 pub const RESULTS_COLUMNS: [&str; 24] = [
-    "cycle", "time", "status", "prisms", "excluded", "incl_samples", "incl_rejected", "tail_x", "tail_y", "tail_z", "head_x", "head_y",
-    "head_z", "pitch_deg", "roll_deg", "yaw_deg", "sd_tail_x_mm", "sd_tail_y_mm", "sd_tail_z_mm", "sd_head_x_mm", "sd_head_y_mm",
-    "sd_head_z_mm", "sigma0", "flagged",
+    "cycle",
+    "time",
+    "status",
+    "prisms",
+    "excluded",
+    "incl_samples",
+    "incl_rejected",
+    "tail_x",
+    "tail_y",
+    "tail_z",
+    "head_x",
+    "head_y",
+    "head_z",
+    "pitch_deg",
+    "roll_deg",
+    "yaw_deg",
+    "sd_tail_x_mm",
+    "sd_tail_y_mm",
+    "sd_tail_z_mm",
+    "sd_head_x_mm",
+    "sd_head_y_mm",
+    "sd_head_z_mm",
+    "sigma0",
+    "flagged",
 ];
 
 /// The columns that follow [`RESULTS_COLUMNS`] when the run has a design axis, in order.
 pub const DESIGN_AXIS_COLUMNS: [&str; 11] = [
-    "chainage_tail_m", "hdev_tail_mm", "vdev_tail_mm", "chainage_head_m", "hdev_head_mm", "vdev_head_mm", "alarm", "sd_hdev_tail_mm",
-    "sd_vdev_tail_mm", "sd_hdev_head_mm", "sd_vdev_head_mm",
+    "chainage_tail_m",
+    "hdev_tail_mm",
+    "vdev_tail_mm",
+    "chainage_head_m",
+    "hdev_head_mm",
+    "vdev_head_mm",
+    "alarm",
+    "sd_hdev_tail_mm",
+    "sd_vdev_tail_mm",
+    "sd_hdev_head_mm",
+    "sd_vdev_head_mm",
 ];
 
 /// The residuals CSV columns, in order.
-pub const RESIDUALS_COLUMNS: [&str; 7] = ["cycle", "observation", "unit", "residual", "w", "redundancy", "flagged"];
+pub const RESIDUALS_COLUMNS: [&str; 7] = [
+    "cycle",
+    "observation",
+    "unit",
+    "residual",
+    "w",
+    "redundancy",
+    "flagged",
+];
 
 fn is_number(s: &str) -> bool {
-    s.bytes().all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E')) && s.parse::<f64>().is_ok_and(f64::is_finite)
+    s.bytes()
+        .all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E'))
+        && s.parse::<f64>().is_ok_and(f64::is_finite)
 }
 
 /// A text field for a written CSV: a leading `'` against formula injection (text starting with
 /// `=`, `+`, `-`, `@` that is not a number), then CSV quoting when needed.
 pub fn text_field(s: &str) -> String {
-    let guarded = if s.starts_with(['=', '+', '-', '@']) && !is_number(s) { format!("'{s}") } else { s.to_string() };
+    let guarded = if s.starts_with(['=', '+', '-', '@']) && !is_number(s) {
+        format!("'{s}")
+    } else {
+        s.to_string()
+    };
     if guarded.contains([',', '"', '\n', '\r']) {
         format!("\"{}\"", guarded.replace('"', "\"\""))
     } else {
@@ -65,7 +109,11 @@ impl Output {
     /// The results CSV columns of this run: [`RESULTS_COLUMNS`], then [`DESIGN_AXIS_COLUMNS`]
     /// when the run has a design axis.
     pub fn results_columns(&self) -> Vec<&'static str> {
-        let axis: &[&str] = if self.design_axis.is_some() { &DESIGN_AXIS_COLUMNS } else { &[] };
+        let axis: &[&str] = if self.design_axis.is_some() {
+            &DESIGN_AXIS_COLUMNS
+        } else {
+            &[]
+        };
         RESULTS_COLUMNS.iter().chain(axis).copied().collect()
     }
 
@@ -108,16 +156,31 @@ impl Output {
         for c in &self.cycles {
             *by_status.entry(status_key(c).to_string()).or_insert(0) += 1;
         }
-        let h = JsonHead { project: &self.project, total_station: &self.total_station, inclinometer: &self.inclinometer, design_axis: self.design_axis.as_ref(), cycles: self.cycles.len(), by_status: &by_status };
+        let h = JsonHead {
+            project: &self.project,
+            total_station: &self.total_station,
+            inclinometer: &self.inclinometer,
+            design_axis: self.design_axis.as_ref(),
+            cycles: self.cycles.len(),
+            by_status: &by_status,
+        };
         json_doc(&h, &self.cycles)
     }
 
     /// A self-contained HTML page with the summary and the results table.
     pub fn html(&self) -> String {
         fn esc(s: &str) -> String {
-            s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+            s.replace('&', "&amp;")
+                .replace('<', "&lt;")
+                .replace('>', "&gt;")
+                .replace('"', "&quot;")
         }
-        let title = esc(self.project.json.name.as_deref().unwrap_or("ShieldPose results"));
+        let title = esc(self
+            .project
+            .json
+            .name
+            .as_deref()
+            .unwrap_or("ShieldPose results"));
         let mut h = format!(
             "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{title}</title>\n<style>body{{font-family:sans-serif}}table{{border-collapse:collapse;font-size:12px}}td,th{{border:1px solid #ccc;padding:2px 4px;text-align:right}}tr.error td{{background:#fdd}}tr.excl td{{background:#ffd}}tr.alarm td{{background:#fdb}}</style></head><body>\n<h1>{title}</h1>\n<ul>\n"
         );
@@ -133,12 +196,16 @@ impl Output {
         for (row, c) in csv.lines().skip(1).zip(&self.cycles) {
             let class = match &c.outcome {
                 Outcome::Error(_) => " class=\"error\"",
-                Outcome::Solved(s) if s.design_axis.is_some_and(|a| a.alarm == Some(true)) => " class=\"alarm\"",
+                Outcome::Solved(s) if s.design_axis.is_some_and(|a| a.alarm == Some(true)) => {
+                    " class=\"alarm\""
+                }
                 Outcome::Solved(s) if !s.excluded.is_empty() => " class=\"excl\"",
                 _ => "",
             };
             let _ = write!(h, "<tr{class}>");
-            let mut rdr = csv::ReaderBuilder::new().has_headers(false).from_reader(row.as_bytes());
+            let mut rdr = csv::ReaderBuilder::new()
+                .has_headers(false)
+                .from_reader(row.as_bytes());
             if let Some(Ok(rec)) = rdr.records().next() {
                 for f in rec.iter() {
                     let _ = write!(h, "<td>{}</td>", esc(f));
@@ -189,7 +256,12 @@ pub(crate) fn json_doc(h: &JsonHead<'_>, cycles: &[CycleResult]) -> String {
     }
     let doc = Doc {
         format: "shieldpose-results/1",
-        summary: Summary { cycles: h.cycles, by_status: h.by_status, total_station: h.total_station, inclinometer: h.inclinometer },
+        summary: Summary {
+            cycles: h.cycles,
+            by_status: h.by_status,
+            total_station: h.total_station,
+            inclinometer: h.inclinometer,
+        },
         settings: &h.project.json,
         design_axis: h.design_axis,
         cycles,
@@ -201,13 +273,18 @@ pub(crate) fn json_doc(h: &JsonHead<'_>, cycles: &[CycleResult]) -> String {
 /// the separator before it (`first`: the first cycle).
 pub(crate) fn json_cycle(c: &CycleResult, first: bool, out: &mut String) {
     out.push_str(if first { "\n    " } else { ",\n    " });
-    let text = serde_json::to_string_pretty(c).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
+    let text =
+        serde_json::to_string_pretty(c).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
     out.push_str(&text.replace('\n', "\n    "));
 }
 
 /// Writes the JSON export: the document of `h` with the cycle objects `cycles` (as written by
 /// [`json_cycle`]) copied in.
-pub(crate) fn write_json(h: &JsonHead<'_>, cycles: &mut dyn std::io::Read, w: &mut dyn std::io::Write) -> std::io::Result<()> {
+pub(crate) fn write_json(
+    h: &JsonHead<'_>,
+    cycles: &mut dyn std::io::Read,
+    w: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
     let doc = json_doc(h, &[]);
     let head = doc.strip_suffix("[]\n}").unwrap_or(&doc);
     w.write_all(head.as_bytes())?;
@@ -250,7 +327,14 @@ pub(crate) fn write_results_row(c: &CycleResult, ncols: usize, out: &mut String)
             push_text(out, &s.excluded.join(";"));
             let _ = write!(out, ",{},", c.incl_samples);
             push_opt(out, s.incl_rejected);
-            for v in s.tail_m.iter().chain(&s.head_m).chain(&[s.pitch_deg, s.roll_deg, s.yaw_deg]).chain(&s.sd_mm).chain(&[s.sigma0]) {
+            for v in s
+                .tail_m
+                .iter()
+                .chain(&s.head_m)
+                .chain(&[s.pitch_deg, s.roll_deg, s.yaw_deg])
+                .chain(&s.sd_mm)
+                .chain(&[s.sigma0])
+            {
                 let _ = write!(out, ",{v}");
             }
             let _ = write!(out, ",{}", s.flagged);
@@ -277,7 +361,9 @@ pub(crate) fn write_results_row(c: &CycleResult, ncols: usize, out: &mut String)
 
 /// Appends the residuals CSV rows of a cycle (none for an error cycle).
 pub(crate) fn write_residual_rows(c: &CycleResult, out: &mut String) {
-    let Outcome::Solved(s) = &c.outcome else { return };
+    let Outcome::Solved(s) = &c.outcome else {
+        return;
+    };
     for r in &s.residuals {
         push_text(out, &c.cycle);
         out.push(',');
@@ -292,7 +378,11 @@ pub(crate) fn write_residual_rows(c: &CycleResult, out: &mut String) {
 
 /// The stderr text: rejected rows (total station, then inclinometer), the failed cycles
 /// `(id, message)`, then one summary line per log.
-pub(crate) fn stderr_text<'a>(ts: &FileSummary, incl: &FileSummary, errors: impl Iterator<Item = (&'a str, &'a str)>) -> String {
+pub(crate) fn stderr_text<'a>(
+    ts: &FileSummary,
+    incl: &FileSummary,
+    errors: impl Iterator<Item = (&'a str, &'a str)>,
+) -> String {
     let mut out = String::new();
     for f in [ts, incl] {
         for r in &f.rejections {
@@ -311,7 +401,10 @@ pub(crate) fn stderr_text<'a>(ts: &FileSummary, incl: &FileSummary, errors: impl
 
 /// `PATH: N rows read, A accepted, R rejected[, O outside any cycle]`.
 pub fn summary_line(f: &FileSummary) -> String {
-    let mut s = format!("{}: {} rows read, {} accepted, {} rejected", f.path, f.rows_read, f.accepted, f.rejected);
+    let mut s = format!(
+        "{}: {} rows read, {} accepted, {} rejected",
+        f.path, f.rows_read, f.accepted, f.rejected
+    );
     if let Some(o) = f.outside_any_cycle {
         let _ = write!(s, ", {o} outside any cycle");
     }

@@ -30,13 +30,20 @@ mod solve;
 mod time;
 
 pub use error::PipelineError;
-pub use export::{summary_line, text_field, DESIGN_AXIS_COLUMNS, RESIDUALS_COLUMNS, RESULTS_COLUMNS};
-pub use project::{CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson, DEFAULT_TOLERANCE_MM, FORMAT};
+pub use export::{
+    summary_line, text_field, DESIGN_AXIS_COLUMNS, RESIDUALS_COLUMNS, RESULTS_COLUMNS,
+};
+pub use project::{
+    CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson, DEFAULT_TOLERANCE_MM,
+    FORMAT,
+};
 pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
-pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
 pub use report::{ReportCycle, ReportData, ReportOutcome, ReportSolved};
+pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
 pub use run::{DesignAxisSummary, FileSummary, Output, Pipeline, RunSummary, StreamOutputs};
 pub use segment::{segment, CycleDef, CycleObs, Segmenter};
-pub use solve::{solve, solve_keeping, AxisColumns, AxisDeviation, CycleResult, Outcome, Residual, RobustJson, Solved};
+pub use solve::{
+    solve, solve_keeping, AxisColumns, AxisDeviation, CycleResult, Outcome, Residual, RobustJson,
+    Solved,
+};
 pub use time::{format_ns, parse_time, parse_time_ns, Time, TimeKind};
-

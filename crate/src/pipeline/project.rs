@@ -76,7 +76,10 @@ pub struct CyclesJson {
 
 impl Default for CyclesJson {
     fn default() -> Self {
-        CyclesJson { max_gap_s: 120.0, margin_s: 0.0 }
+        CyclesJson {
+            max_gap_s: 120.0,
+            margin_s: 0.0,
+        }
     }
 }
 
@@ -108,30 +111,58 @@ fn invalid(msg: impl Into<String>) -> PipelineError {
 fn seconds_ns(what: &str, s: f64, min_exclusive: bool) -> Result<i64, PipelineError> {
     let ok = s.is_finite() && if min_exclusive { s > 0.0 } else { s >= 0.0 } && s < 9.0e9;
     if !ok {
-        return Err(invalid(format!("{what} must be {} (got {s})", if min_exclusive { "> 0" } else { ">= 0" })));
+        return Err(invalid(format!(
+            "{what} must be {} (got {s})",
+            if min_exclusive { "> 0" } else { ">= 0" }
+        )));
     }
     Ok((s * 1e9).round() as i64)
 }
 
 impl TotalStationJson {
     fn precision(&self) -> Result<PrismPrecision, PipelineError> {
-        let polar = [self.sigma_hz_arcsec, self.sigma_v_arcsec, self.sigma_d_mm, self.sigma_d_ppm];
+        let polar = [
+            self.sigma_hz_arcsec,
+            self.sigma_v_arcsec,
+            self.sigma_d_mm,
+            self.sigma_d_ppm,
+        ];
         let any_polar = polar.iter().any(Option::is_some) || self.station_m.is_some();
         let positive = |what: &str, v: f64| {
-            if v.is_finite() && v > 0.0 { Ok(v) } else { Err(invalid(format!("total_station.{what} must be > 0 (got {v})"))) }
+            if v.is_finite() && v > 0.0 {
+                Ok(v)
+            } else {
+                Err(invalid(format!(
+                    "total_station.{what} must be > 0 (got {v})"
+                )))
+            }
         };
         match (self.sigma_mm, any_polar) {
-            (Some(_), true) => Err(invalid("total_station: give either sigma_mm (isotropic) or the polar sigmas, not both")),
-            (s, false) => Ok(PrismPrecision::Isotropic { sigma_m: positive("sigma_mm", s.unwrap_or(1.0))? * 1e-3 }),
+            (Some(_), true) => Err(invalid(
+                "total_station: give either sigma_mm (isotropic) or the polar sigmas, not both",
+            )),
+            (s, false) => Ok(PrismPrecision::Isotropic {
+                sigma_m: positive("sigma_mm", s.unwrap_or(1.0))? * 1e-3,
+            }),
             (None, true) => {
-                let need = |what: &str, v: Option<f64>| v.ok_or_else(|| invalid(format!("total_station: polar precision needs {what}")));
+                let need = |what: &str, v: Option<f64>| {
+                    v.ok_or_else(|| invalid(format!("total_station: polar precision needs {what}")))
+                };
                 let ppm = self.sigma_d_ppm.unwrap_or(0.0);
                 if !(ppm.is_finite() && ppm >= 0.0) {
-                    return Err(invalid(format!("total_station.sigma_d_ppm must be >= 0 (got {ppm})")));
+                    return Err(invalid(format!(
+                        "total_station.sigma_d_ppm must be >= 0 (got {ppm})"
+                    )));
                 }
                 Ok(PrismPrecision::Polar {
-                    sigma_hz_arcsec: positive("sigma_hz_arcsec", need("sigma_hz_arcsec", self.sigma_hz_arcsec)?)?,
-                    sigma_v_arcsec: positive("sigma_v_arcsec", need("sigma_v_arcsec", self.sigma_v_arcsec)?)?,
+                    sigma_hz_arcsec: positive(
+                        "sigma_hz_arcsec",
+                        need("sigma_hz_arcsec", self.sigma_hz_arcsec)?,
+                    )?,
+                    sigma_v_arcsec: positive(
+                        "sigma_v_arcsec",
+                        need("sigma_v_arcsec", self.sigma_v_arcsec)?,
+                    )?,
                     sigma_d_mm: positive("sigma_d_mm", need("sigma_d_mm", self.sigma_d_mm)?)?,
                     sigma_d_ppm: ppm,
                 })
@@ -149,11 +180,17 @@ impl Project {
 
     pub fn from_json(json: ProjectJson) -> Result<Project, PipelineError> {
         if json.format != FORMAT {
-            return Err(invalid(format!("format must be \"{FORMAT}\" (got \"{}\")", json.format)));
+            return Err(invalid(format!(
+                "format must be \"{FORMAT}\" (got \"{}\")",
+                json.format
+            )));
         }
-        let model = Model::from_number(json.model).ok_or_else(|| invalid(format!("model must be 1 or 2 (got {})", json.model)))?;
-        let setup = Setup::new(&json.calibration.to_calibration(), model).map_err(|e| invalid(format!("calibration: {e}")))?;
-        let options = cycle_options(&json.inclinometer, &json.outliers).map_err(|e| invalid(e.to_string()))?;
+        let model = Model::from_number(json.model)
+            .ok_or_else(|| invalid(format!("model must be 1 or 2 (got {})", json.model)))?;
+        let setup = Setup::new(&json.calibration.to_calibration(), model)
+            .map_err(|e| invalid(format!("calibration: {e}")))?;
+        let options = cycle_options(&json.inclinometer, &json.outliers)
+            .map_err(|e| invalid(e.to_string()))?;
         let precision = json.total_station.precision()?;
         let station = json.total_station.station_m.map(Vector3::from);
         if let Some(s) = station {
@@ -163,18 +200,32 @@ impl Project {
         }
         if let Some(t) = json.design_axis.as_ref().and_then(|d| d.tolerance_mm) {
             if !(t.is_finite() && t > 0.0) {
-                return Err(invalid(format!("design_axis.tolerance_mm must be > 0 (got {t})")));
+                return Err(invalid(format!(
+                    "design_axis.tolerance_mm must be > 0 (got {t})"
+                )));
             }
         }
         let max_gap_ns = seconds_ns("cycles.max_gap_s", json.cycles.max_gap_s, true)?;
         let margin_ns = seconds_ns("cycles.margin_s", json.cycles.margin_s, false)?;
-        Ok(Project { json, setup, options, precision, station, max_gap_ns, margin_ns })
+        Ok(Project {
+            json,
+            setup,
+            options,
+            precision,
+            station,
+            max_gap_ns,
+            margin_ns,
+        })
     }
 
     /// The design-axis alarm tolerance, mm (`design_axis.tolerance_mm`, else
     /// [`DEFAULT_TOLERANCE_MM`]).
     pub fn tolerance_mm(&self) -> f64 {
-        self.json.design_axis.as_ref().and_then(|d| d.tolerance_mm).unwrap_or(DEFAULT_TOLERANCE_MM)
+        self.json
+            .design_axis
+            .as_ref()
+            .and_then(|d| d.tolerance_mm)
+            .unwrap_or(DEFAULT_TOLERANCE_MM)
     }
 
     /// Whether rows' `station_*` columns are used.
@@ -201,8 +252,16 @@ mod tests {
         assert_eq!(p.options.min_samples, 5);
         assert_eq!(p.json.model, 2);
         assert_eq!(p.tolerance_mm(), DEFAULT_TOLERANCE_MM);
-        assert_eq!(Project::parse(&format!(r#"{{{CAL}, "design_axis": {{}}}}"#)).unwrap().tolerance_mm(), DEFAULT_TOLERANCE_MM);
-        let p = Project::parse(&format!(r#"{{{CAL}, "cycles": {{"margin_s": 0.5}}, "design_axis": {{"tolerance_mm": 40}}}}"#)).unwrap();
+        assert_eq!(
+            Project::parse(&format!(r#"{{{CAL}, "design_axis": {{}}}}"#))
+                .unwrap()
+                .tolerance_mm(),
+            DEFAULT_TOLERANCE_MM
+        );
+        let p = Project::parse(&format!(
+            r#"{{{CAL}, "cycles": {{"margin_s": 0.5}}, "design_axis": {{"tolerance_mm": 40}}}}"#
+        ))
+        .unwrap();
         assert_eq!((p.max_gap_ns, p.margin_ns), (120_000_000_000, 500_000_000));
         assert_eq!(p.tolerance_mm(), 40.0);
         assert_eq!(p.json.design_axis.unwrap().tolerance_mm, Some(40.0));
@@ -217,7 +276,10 @@ mod tests {
             format!(r#"{{{CAL}, "total_station": {{"sigma": 1}}}}"#),
         ] {
             let e = Project::parse(&bad).unwrap_err();
-            assert!(matches!(e, PipelineError::Project(ref m) if m.contains("unknown field")), "{e}");
+            assert!(
+                matches!(e, PipelineError::Project(ref m) if m.contains("unknown field")),
+                "{e}"
+            );
         }
     }
 
@@ -226,7 +288,10 @@ mod tests {
         assert!(Project::parse(&format!(r#"{{{CAL}, "model": 3}}"#)).is_err());
         assert!(Project::parse(&format!(r#"{{{CAL}, "format": "other/1"}}"#)).is_err());
         assert!(Project::parse(&format!(r#"{{{CAL}, "cycles": {{"max_gap_s": 0}}}}"#)).is_err());
-        assert!(Project::parse(&format!(r#"{{{CAL}, "total_station": {{"sigma_mm": 1, "sigma_d_mm": 1}}}}"#)).is_err());
+        assert!(Project::parse(&format!(
+            r#"{{{CAL}, "total_station": {{"sigma_mm": 1, "sigma_d_mm": 1}}}}"#
+        ))
+        .is_err());
         assert!(Project::parse(r#"{"format": "shieldpose-project/1"}"#).is_err());
         let p = Project::parse(&format!(
             r#"{{{CAL}, "total_station": {{"station_m": [1,2,3], "sigma_hz_arcsec": 1, "sigma_v_arcsec": 1, "sigma_d_mm": 1, "sigma_d_ppm": 1.5}}}}"#

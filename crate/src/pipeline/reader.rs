@@ -26,7 +26,10 @@ impl Dialect {
             .max_by_key(|&c| (count(c), c == b','))
             .filter(|&c| count(c) > 0)
             .unwrap_or(b',');
-        Dialect { delimiter, decimal_comma: delimiter != b',' }
+        Dialect {
+            delimiter,
+            decimal_comma: delimiter != b',',
+        }
     }
 }
 
@@ -193,11 +196,20 @@ impl ChunkedCsv {
                 .from_reader(text);
             let mut rec = ByteRecord::new();
             let names = match rows.read_byte_record(&mut rec) {
-                Ok(true) => rec.iter().map(|f| String::from_utf8_lossy(f).trim().to_string()).collect(),
+                Ok(true) => rec
+                    .iter()
+                    .map(|f| String::from_utf8_lossy(f).trim().to_string())
+                    .collect(),
                 _ => Vec::new(),
             };
-            self.core = csv_core::ReaderBuilder::new().delimiter(dialect.delimiter).build();
-            self.header = Some(Header { names, line: self.lines_before, dialect });
+            self.core = csv_core::ReaderBuilder::new()
+                .delimiter(dialect.delimiter)
+                .build();
+            self.header = Some(Header {
+                names,
+                line: self.lines_before,
+                dialect,
+            });
             return;
         }
         self.tokenize(text, 0, on_rec);
@@ -206,13 +218,20 @@ impl ChunkedCsv {
     /// Tokenizes one line's text (`stage` 0) or text and `\n` (`stage` 1). After the text, a
     /// `\n` ends the record; a record still open then (in quotes) is ended by the end of input,
     /// and the tokenizer is reset.
-    fn tokenize(&mut self, text: &[u8], mut stage: u8, on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
+    fn tokenize(
+        &mut self,
+        text: &[u8],
+        mut stage: u8,
+        on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>),
+    ) {
         let Some(header) = &self.header else { return };
         let line_no = self.lines_before;
         let mut input = text;
         let (mut nout, mut nend) = (0usize, 0usize);
         loop {
-            let (res, i, o, e) = self.core.read_record(input, &mut self.out[nout..], &mut self.ends[nend..]);
+            let (res, i, o, e) =
+                self.core
+                    .read_record(input, &mut self.out[nout..], &mut self.ends[nend..]);
             input = &input[i..];
             nout += o;
             nend += e;
@@ -227,7 +246,13 @@ impl ChunkedCsv {
                     self.ends.resize(n, 0);
                 }
                 R::Record => {
-                    emit(header, line_no, &self.out[..nout], &self.ends[..nend], on_rec);
+                    emit(
+                        header,
+                        line_no,
+                        &self.out[..nout],
+                        &self.ends[..nend],
+                        on_rec,
+                    );
                     (nout, nend) = (0, 0);
                     if input.is_empty() {
                         if stage == 2 {
@@ -271,7 +296,13 @@ fn trim(s: &str) -> &str {
 }
 
 /// Lends one tokenized record as trimmed `&str`s (no allocation up to 32 fields).
-fn emit(header: &Header, line: u64, bytes: &[u8], ends: &[usize], on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
+fn emit(
+    header: &Header,
+    line: u64,
+    bytes: &[u8],
+    ends: &[usize],
+    on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>),
+) {
     let text = match std::str::from_utf8(bytes) {
         Ok(t) if ends.iter().all(|&e| t.is_char_boundary(e)) => t,
         _ => return on_rec(header, line, None),
@@ -290,7 +321,10 @@ fn emit(header: &Header, line: u64, bytes: &[u8], ends: &[usize], on_rec: &mut d
 }
 
 fn raw_row(line: u64, f: Fields<'_>) -> RawRow {
-    RawRow { line, fields: f.map(|f| f.iter().map(|s| s.to_string()).collect()) }
+    RawRow {
+        line,
+        fields: f.map(|f| f.iter().map(|s| s.to_string()).collect()),
+    }
 }
 
 #[cfg(test)]
@@ -314,7 +348,13 @@ mod tests {
             let (h, r) = rows(text, chunk);
             assert_eq!(h.names, ["Time", "Point", "X"]);
             assert_eq!(h.line, 3);
-            assert_eq!(h.dialect, Dialect { delimiter: b';', decimal_comma: true });
+            assert_eq!(
+                h.dialect,
+                Dialect {
+                    delimiter: b';',
+                    decimal_comma: true
+                }
+            );
             let lines: Vec<u64> = r.iter().map(|r| r.line).collect();
             assert_eq!(lines, [4, 7, 8], "chunk {chunk}");
             assert_eq!(r[0].fields.as_deref().unwrap(), ["1,5", "P1", "2,5"]);
@@ -324,7 +364,13 @@ mod tests {
     #[test]
     fn delimiters() {
         assert_eq!(Dialect::detect(b"time\tpitch\troll").delimiter, b'\t');
-        assert_eq!(Dialect::detect(b"time,pitch,roll"), Dialect { delimiter: b',', decimal_comma: false });
+        assert_eq!(
+            Dialect::detect(b"time,pitch,roll"),
+            Dialect {
+                delimiter: b',',
+                decimal_comma: false
+            }
+        );
         let (h, r) = rows(b"time\tpitch\troll\n1\t0,5\t0,25\n", 4);
         assert_eq!(h.dialect.delimiter, b'\t');
         assert_eq!(r[0].fields.as_deref().unwrap(), ["1", "0,5", "0,25"]);

@@ -53,7 +53,12 @@ impl Output {
     /// The printable HTML report (see the module docs).
     pub fn report_html(&self) -> String {
         let cycles: Vec<ReportCycle> = self.cycles.iter().map(ReportCycle::new).collect();
-        report(&ReportData { project: &self.project, total_station: &self.total_station, inclinometer: &self.inclinometer, cycles: &cycles })
+        report(&ReportData {
+            project: &self.project,
+            total_station: &self.total_station,
+            inclinometer: &self.inclinometer,
+            cycles: &cycles,
+        })
     }
 }
 
@@ -109,15 +114,27 @@ impl ReportCycle {
                 pitch_deg: s.pitch_deg,
                 roll_deg: s.roll_deg,
                 yaw_deg: s.yaw_deg,
-                sd_max_mm: [s.sd_mm[..3].iter().cloned().fold(0.0, f64::max), s.sd_mm[3..].iter().cloned().fold(0.0, f64::max)],
+                sd_max_mm: [
+                    s.sd_mm[..3].iter().cloned().fold(0.0, f64::max),
+                    s.sd_mm[3..].iter().cloned().fold(0.0, f64::max),
+                ],
                 sigma0: s.sigma0,
                 flagged: s.flagged as u32,
-                robust: s.robust.as_ref().map(|r| (r.n_rejected as u32, r.n_downweighted as u32, r.converged)),
+                robust: s
+                    .robust
+                    .as_ref()
+                    .map(|r| (r.n_rejected as u32, r.n_downweighted as u32, r.converged)),
                 inclinometer_unusable: s.inclinometer_unusable.as_deref().map(Into::into),
                 flagged_residuals: s.residuals.iter().filter(|r| r.flagged).cloned().collect(),
             }),
         };
-        ReportCycle { cycle: c.cycle.as_str().into(), time: c.time.as_str().into(), prisms: c.prisms as u32, incl_samples: c.incl_samples as u32, outcome }
+        ReportCycle {
+            cycle: c.cycle.as_str().into(),
+            time: c.time.as_str().into(),
+            prisms: c.prisms as u32,
+            incl_samples: c.incl_samples as u32,
+            outcome,
+        }
     }
 
     /// The `status` column.
@@ -175,7 +192,11 @@ fn flatten(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, String)>)
     match v {
         serde_json::Value::Object(m) => {
             for (k, x) in m {
-                let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+                let key = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
                 flatten(&key, x, out);
             }
         }
@@ -187,15 +208,32 @@ fn flatten(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, String)>)
 /// The x axis of the time plots: hours since the first cycle when every time parses, else the
 /// cycle sequence number.
 fn x_axis(cycles: &[ReportCycle]) -> (Vec<f64>, &'static str) {
-    let ns: Option<Vec<i64>> = cycles.iter().map(|c| parse_time(&c.time, false).or_else(|| parse_time(&c.time, true)).map(|t| t.ns)).collect();
+    let ns: Option<Vec<i64>> = cycles
+        .iter()
+        .map(|c| {
+            parse_time(&c.time, false)
+                .or_else(|| parse_time(&c.time, true))
+                .map(|t| t.ns)
+        })
+        .collect();
     match ns {
-        Some(ns) if !ns.is_empty() && ns.windows(2).all(|w| w[0] <= w[1]) && ns[ns.len() - 1] > ns[0] => {
+        Some(ns)
+            if !ns.is_empty()
+                && ns.windows(2).all(|w| w[0] <= w[1])
+                && ns[ns.len() - 1] > ns[0] =>
+        {
             let t0 = ns[0];
             let span_h = (ns[ns.len() - 1] - t0) as f64 / 3.6e12;
             if span_h > 72.0 {
-                (ns.iter().map(|&t| (t - t0) as f64 / 8.64e13).collect(), "days since the first cycle")
+                (
+                    ns.iter().map(|&t| (t - t0) as f64 / 8.64e13).collect(),
+                    "days since the first cycle",
+                )
             } else {
-                (ns.iter().map(|&t| (t - t0) as f64 / 3.6e12).collect(), "hours since the first cycle")
+                (
+                    ns.iter().map(|&t| (t - t0) as f64 / 3.6e12).collect(),
+                    "hours since the first cycle",
+                )
             }
         }
         _ => ((1..=cycles.len()).map(|i| i as f64).collect(), "cycle"),
@@ -242,8 +280,14 @@ fn reduce(x: &[f64], y: &[Option<f64>]) -> Vec<Vec<(f64, f64)>> {
             if pts.is_empty() {
                 segments.push(Vec::new());
             } else {
-                let lo = pts.iter().copied().fold(pts[0], |a, b| if b.1 < a.1 { b } else { a });
-                let hi = pts.iter().copied().fold(pts[0], |a, b| if b.1 > a.1 { b } else { a });
+                let lo = pts
+                    .iter()
+                    .copied()
+                    .fold(pts[0], |a, b| if b.1 < a.1 { b } else { a });
+                let hi = pts
+                    .iter()
+                    .copied()
+                    .fold(pts[0], |a, b| if b.1 > a.1 { b } else { a });
                 let seg = segments.last_mut().expect("segment");
                 if lo.0 <= hi.0 {
                     seg.extend([lo, hi]);
@@ -259,13 +303,34 @@ fn reduce(x: &[f64], y: &[Option<f64>]) -> Vec<Vec<(f64, f64)>> {
 }
 
 /// One line chart as inline SVG.
-fn plot(title: &str, unit: &str, x: &[f64], x_label: &str, series: &[(&str, &str, Vec<Option<f64>>)]) -> Markup {
+fn plot(
+    title: &str,
+    unit: &str,
+    x: &[f64],
+    x_label: &str,
+    series: &[(&str, &str, Vec<Option<f64>>)],
+) -> Markup {
     let (w, h) = (520.0, 220.0);
     let (ml, mr, mt, mb) = (58.0, 10.0, 22.0, 34.0);
-    let values: Vec<f64> = series.iter().flat_map(|s| s.2.iter().flatten().copied()).filter(|v| v.is_finite()).collect();
-    let (x0, x1) = (x.first().copied().unwrap_or(0.0), x.last().copied().unwrap_or(1.0));
-    let (x0, x1) = if x1 > x0 { (x0, x1) } else { (x0 - 0.5, x0 + 0.5) };
-    let (mut y0, mut y1) = values.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
+    let values: Vec<f64> = series
+        .iter()
+        .flat_map(|s| s.2.iter().flatten().copied())
+        .filter(|v| v.is_finite())
+        .collect();
+    let (x0, x1) = (
+        x.first().copied().unwrap_or(0.0),
+        x.last().copied().unwrap_or(1.0),
+    );
+    let (x0, x1) = if x1 > x0 {
+        (x0, x1)
+    } else {
+        (x0 - 0.5, x0 + 0.5)
+    };
+    let (mut y0, mut y1) = values
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
     if !(y0.is_finite() && y1.is_finite()) {
         (y0, y1) = (0.0, 1.0);
     }
@@ -278,13 +343,20 @@ fn plot(title: &str, unit: &str, x: &[f64], x_label: &str, series: &[(&str, &str
     let sy = |v: f64| h - mb - (v - y0) / (y1 - y0) * (h - mt - mb);
     let ystep = nice_step(y1 - y0, 5.0);
     let xstep = nice_step(x1 - x0, 6.0);
-    let yticks: Vec<f64> = (((y0 / ystep).ceil() as i64)..=((y1 / ystep).floor() as i64)).map(|k| k as f64 * ystep).collect();
-    let xticks: Vec<f64> = (((x0 / xstep).ceil() as i64)..=((x1 / xstep).floor() as i64)).map(|k| k as f64 * xstep).collect();
+    let yticks: Vec<f64> = (((y0 / ystep).ceil() as i64)..=((y1 / ystep).floor() as i64))
+        .map(|k| k as f64 * ystep)
+        .collect();
+    let xticks: Vec<f64> = (((x0 / xstep).ceil() as i64)..=((x1 / xstep).floor() as i64))
+        .map(|k| k as f64 * xstep)
+        .collect();
     let polylines: Vec<(&str, String)> = series
         .iter()
         .flat_map(|(_, color, ys)| {
             reduce(x, ys).into_iter().map(move |seg| {
-                let pts: Vec<String> = seg.iter().map(|&(a, b)| format!("{:.1},{:.1}", sx(a), sy(b))).collect();
+                let pts: Vec<String> = seg
+                    .iter()
+                    .map(|&(a, b)| format!("{:.1},{:.1}", sx(a), sy(b)))
+                    .collect();
                 (*color, pts.join(" "))
             })
         })
@@ -324,11 +396,16 @@ fn solved(c: &ReportCycle) -> Option<&ReportSolved> {
 fn plots(out: &ReportData) -> Markup {
     let cycles = out.cycles;
     let (x, x_label) = x_axis(cycles);
-    let col = |g: &dyn Fn(&ReportSolved) -> f64| -> Vec<Option<f64>> { cycles.iter().map(|c| solved(c).map(g)).collect() };
+    let col = |g: &dyn Fn(&ReportSolved) -> f64| -> Vec<Option<f64>> {
+        cycles.iter().map(|c| solved(c).map(g)).collect()
+    };
     let first = cycles.iter().find_map(solved);
     let delta = |pick: fn(&ReportSolved) -> [f64; 3], k: usize| -> Vec<Option<f64>> {
         let base = first.map_or(0.0, |s| pick(s)[k]);
-        cycles.iter().map(|c| solved(c).map(|s| pick(s)[k] - base)).collect()
+        cycles
+            .iter()
+            .map(|c| solved(c).map(|s| pick(s)[k] - base))
+            .collect()
     };
     let (cx, cy, cz) = ("#1f77b4", "#d62728", "#2ca02c");
     html! {
@@ -461,17 +538,41 @@ fn flagged(out: &ReportData) -> Markup {
 }
 
 fn inclinometer(out: &ReportData) -> Markup {
-    let solved: Vec<(&ReportCycle, &ReportSolved)> = out.cycles.iter().filter_map(|c| solved(c).map(|s| (c, s))).collect();
-    let with_estimate: Vec<_> = solved.iter().filter_map(|(c, s)| s.robust.map(|r| (c.incl_samples as usize, r))).collect();
+    let solved: Vec<(&ReportCycle, &ReportSolved)> = out
+        .cycles
+        .iter()
+        .filter_map(|c| solved(c).map(|s| (c, s)))
+        .collect();
+    let with_estimate: Vec<_> = solved
+        .iter()
+        .filter_map(|(c, s)| s.robust.map(|r| (c.incl_samples as usize, r)))
+        .collect();
     let samples: usize = with_estimate.iter().map(|(n, _)| n).sum();
     let rejected: usize = with_estimate.iter().map(|(_, r)| r.0 as usize).sum();
     let down: usize = with_estimate.iter().map(|(_, r)| r.1 as usize).sum();
-    let mut frac: Vec<f64> = with_estimate.iter().filter(|(n, _)| *n > 0).map(|(n, r)| r.0 as f64 / *n as f64 * 100.0).collect();
+    let mut frac: Vec<f64> = with_estimate
+        .iter()
+        .filter(|(n, _)| *n > 0)
+        .map(|(n, r)| r.0 as f64 / *n as f64 * 100.0)
+        .collect();
     frac.sort_by(f64::total_cmp);
-    let q = |p: f64| frac.get(((frac.len().saturating_sub(1)) as f64 * p).round() as usize).copied().unwrap_or(f64::NAN);
-    let unusable: Vec<_> = solved.iter().filter(|(_, s)| s.inclinometer_unusable.is_some()).collect();
+    let q = |p: f64| {
+        frac.get(((frac.len().saturating_sub(1)) as f64 * p).round() as usize)
+            .copied()
+            .unwrap_or(f64::NAN)
+    };
+    let unusable: Vec<_> = solved
+        .iter()
+        .filter(|(_, s)| s.inclinometer_unusable.is_some())
+        .collect();
     let not_converged = with_estimate.iter().filter(|(_, r)| !r.2).count();
-    let pct = |a: usize, b: usize| if b == 0 { "–".to_string() } else { format!("{:.2} %", a as f64 / b as f64 * 100.0) };
+    let pct = |a: usize, b: usize| {
+        if b == 0 {
+            "–".to_string()
+        } else {
+            format!("{:.2} %", a as f64 / b as f64 * 100.0)
+        }
+    };
     html! {
         table.kv {
             tr { td { "Cycles with a robust estimate" } td { (with_estimate.len()) " of " (out.cycles.len()) } }
@@ -495,8 +596,10 @@ fn inclinometer(out: &ReportData) -> Markup {
 }
 
 fn rejected_rows(out: &ReportData) -> Markup {
-    let all: Vec<(&str, &Rejection)> =
-        [out.total_station, out.inclinometer].into_iter().flat_map(|f| f.rejections.iter().map(move |r| (f.path.as_str(), r))).collect();
+    let all: Vec<(&str, &Rejection)> = [out.total_station, out.inclinometer]
+        .into_iter()
+        .flat_map(|f| f.rejections.iter().map(move |r| (f.path.as_str(), r)))
+        .collect();
     html! {
         @if all.is_empty() {
             p.muted { "No input row was rejected." }
@@ -513,7 +616,12 @@ fn rejected_rows(out: &ReportData) -> Markup {
 
 /// The whole page.
 pub fn report(out: &ReportData) -> String {
-    let name = out.project.json.name.clone().unwrap_or_else(|| "ShieldPose results".to_string());
+    let name = out
+        .project
+        .json
+        .name
+        .clone()
+        .unwrap_or_else(|| "ShieldPose results".to_string());
     let mut counts: Vec<(&'static str, usize)> = Vec::new();
     for c in out.cycles {
         let k = status_class(c);

@@ -27,14 +27,30 @@ pub struct FileState {
 
 impl FileState {
     /// Time kind and order: equal times are fine, earlier than the last accepted row is not.
-    fn check_time(&self, ns: i64, kind: TimeKind, raw: &str, column: &str) -> Result<(), Rejection> {
+    fn check_time(
+        &self,
+        ns: i64,
+        kind: TimeKind,
+        raw: &str,
+        column: &str,
+    ) -> Result<(), Rejection> {
         if let Some(k) = self.kind {
             if k != kind {
-                return Err(reject_at(column, format!("{} time {raw} in a log of {} times", kind.as_str(), k.as_str())));
+                return Err(reject_at(
+                    column,
+                    format!(
+                        "{} time {raw} in a log of {} times",
+                        kind.as_str(),
+                        k.as_str()
+                    ),
+                ));
             }
         }
         match self.last_ns {
-            Some(last) if ns < last => Err(reject_at(column, format!("time {raw} is earlier than the previous accepted row"))),
+            Some(last) if ns < last => Err(reject_at(
+                column,
+                format!("time {raw} is earlier than the previous accepted row"),
+            )),
             _ => Ok(()),
         }
     }
@@ -51,7 +67,11 @@ impl FileState {
 }
 
 fn reject_at(column: &str, reason: String) -> Rejection {
-    Rejection { line: 0, column: column.to_string(), reason }
+    Rejection {
+        line: 0,
+        column: column.to_string(),
+        reason,
+    }
 }
 
 /// Why a number field is bad.
@@ -80,7 +100,9 @@ fn parse_plain(t: &str, s: &str) -> Result<f64, String> {
     // spellings `f64` accepts are inf, infinity and nan): no character scan is needed.
     match t.parse::<f64>() {
         Ok(v) if v.is_finite() => {
-            debug_assert!(t.bytes().all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E')));
+            debug_assert!(t
+                .bytes()
+                .all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E')));
             Ok(v)
         }
         Ok(_) => Err(format!("non-finite value '{s}'")),
@@ -109,22 +131,37 @@ impl Columns {
             req.push((role, idx));
         }
         req.sort_by_key(|&(_, i)| i);
-        Ok(Columns { required: req, names: h.names.clone(), width: h.names.len() })
+        Ok(Columns {
+            required: req,
+            names: h.names.clone(),
+            width: h.names.len(),
+        })
     }
 
     fn get<'a>(&self, fields: &[&'a str], idx: usize, what: &str) -> Result<&'a str, Rejection> {
         match fields.get(idx) {
             None => Err(reject_at(&self.names[idx], format!("missing field {what}"))),
-            Some(&"") => Err(reject_at(&self.names[idx], format!("missing field {what} (empty)"))),
+            Some(&"") => Err(reject_at(
+                &self.names[idx],
+                format!("missing field {what} (empty)"),
+            )),
             Some(f) => Ok(f),
         }
     }
 
     /// Whole-row checks, then the required fields in header order; `parse(role, text, column)`.
-    fn fields<'a, 'b>(&self, fields: Fields<'b>, roles: &[&str], mut parse: impl FnMut(usize, &'b str, &str) -> Result<(), Rejection>) -> Result<&'b [&'b str], Rejection> {
+    fn fields<'a, 'b>(
+        &self,
+        fields: Fields<'b>,
+        roles: &[&str],
+        mut parse: impl FnMut(usize, &'b str, &str) -> Result<(), Rejection>,
+    ) -> Result<&'b [&'b str], Rejection> {
         let fields = fields.ok_or_else(|| reject_at("-", "row is not valid UTF-8".into()))?;
         if fields.len() > self.width {
-            return Err(reject_at("-", format!("row has {} fields, the header {}", fields.len(), self.width)));
+            return Err(reject_at(
+                "-",
+                format!("row has {} fields, the header {}", fields.len(), self.width),
+            ));
         }
         for &(role, idx) in &self.required {
             let text = self.get(fields, idx, roles[role])?;
@@ -161,21 +198,44 @@ pub struct TsRows {
 impl TsRows {
     /// `use_station`: read `station_*` columns (polar precision).
     pub fn new(file: &str, h: &Header, use_station: bool) -> Result<Self, PipelineError> {
-        let station = match (h.find("station_x"), h.find("station_y"), h.find("station_z")) {
+        let station = match (
+            h.find("station_x"),
+            h.find("station_y"),
+            h.find("station_z"),
+        ) {
             (Some(a), Some(b), Some(c)) if use_station => Some([a, b, c]),
             _ => None,
         };
-        Ok(TsRows { cols: Columns::new(file, h, &TS_ROLES)?, cycle: h.find("cycle"), station, decimal_comma: h.dialect.decimal_comma })
+        Ok(TsRows {
+            cols: Columns::new(file, h, &TS_ROLES)?,
+            cycle: h.find("cycle"),
+            station,
+            decimal_comma: h.dialect.decimal_comma,
+        })
     }
 
     /// Checks one row; `prism_index` maps a point name to its calibration prism.
-    pub fn read(&self, state: &mut FileState, row: &RawRow, prism_index: &dyn Fn(&str) -> Option<usize>) -> Option<TsRow> {
-        let fields: Option<Vec<&str>> = row.fields.as_ref().map(|f| f.iter().map(String::as_str).collect());
+    pub fn read(
+        &self,
+        state: &mut FileState,
+        row: &RawRow,
+        prism_index: &dyn Fn(&str) -> Option<usize>,
+    ) -> Option<TsRow> {
+        let fields: Option<Vec<&str>> = row
+            .fields
+            .as_ref()
+            .map(|f| f.iter().map(String::as_str).collect());
         self.read_fields(state, row.line, fields.as_deref(), prism_index)
     }
 
     /// [`TsRows::read`] on lent fields (see [`super::ChunkedCsv::push_records`]).
-    pub fn read_fields(&self, state: &mut FileState, line: u64, fields: Fields<'_>, prism_index: &dyn Fn(&str) -> Option<usize>) -> Option<TsRow> {
+    pub fn read_fields(
+        &self,
+        state: &mut FileState,
+        line: u64,
+        fields: Fields<'_>,
+        prism_index: &dyn Fn(&str) -> Option<usize>,
+    ) -> Option<TsRow> {
         state.read += 1;
         match self.parse(state, line, fields, prism_index) {
             Ok(r) => {
@@ -189,22 +249,40 @@ impl TsRows {
         }
     }
 
-    fn parse(&self, state: &FileState, line: u64, fields: Fields<'_>, prism_index: &dyn Fn(&str) -> Option<usize>) -> Result<TsRow, Rejection> {
+    fn parse(
+        &self,
+        state: &FileState,
+        line: u64,
+        fields: Fields<'_>,
+        prism_index: &dyn Fn(&str) -> Option<usize>,
+    ) -> Result<TsRow, Rejection> {
         let dc = self.decimal_comma;
         let (mut time, mut point, mut xyz) = (None, "", [0.0; 3]);
         let fields = self.cols.fields(fields, &TS_ROLES, |role, text, col| {
             match role {
-                0 => time = Some((parse_time(text, dc).ok_or_else(|| reject_at(col, format!("unparsable time '{text}'")))?, text, col.to_string())),
+                0 => {
+                    time = Some((
+                        parse_time(text, dc)
+                            .ok_or_else(|| reject_at(col, format!("unparsable time '{text}'")))?,
+                        text,
+                        col.to_string(),
+                    ))
+                }
                 1 => point = text,
                 k => xyz[k - 2] = parse_number(text, dc).map_err(|e| reject_at(col, e))?,
             }
             Ok(())
         })?;
         let station = match self.station {
-            Some(idx) if idx.iter().all(|&i| fields.get(i).is_some_and(|f| !f.is_empty())) => {
+            Some(idx)
+                if idx
+                    .iter()
+                    .all(|&i| fields.get(i).is_some_and(|f| !f.is_empty())) =>
+            {
                 let mut s = [0.0; 3];
                 for (k, &i) in idx.iter().enumerate() {
-                    s[k] = parse_number(fields[i], dc).map_err(|e| reject_at(&self.cols.names[i], e))?;
+                    s[k] = parse_number(fields[i], dc)
+                        .map_err(|e| reject_at(&self.cols.names[i], e))?;
                 }
                 Some(Vector3::from(s))
             }
@@ -215,10 +293,24 @@ impl TsRows {
             None => None,
         };
         let (time, raw, tcol) = time.ok_or_else(|| reject_at("-", "no time".into()))?;
-        let point_col = &self.cols.names[self.cols.required.iter().find(|r| r.0 == 1).map_or(0, |r| r.1)];
-        let prism = prism_index(point).ok_or_else(|| reject_at(point_col, format!("unknown prism '{point}'")))?;
+        let point_col = &self.cols.names[self
+            .cols
+            .required
+            .iter()
+            .find(|r| r.0 == 1)
+            .map_or(0, |r| r.1)];
+        let prism = prism_index(point)
+            .ok_or_else(|| reject_at(point_col, format!("unknown prism '{point}'")))?;
         state.check_time(time.ns, time.kind, raw, &tcol)?;
-        Ok(TsRow { line, time, point: point.to_string(), prism, xyz: Vector3::from(xyz), cycle, station })
+        Ok(TsRow {
+            line,
+            time,
+            point: point.to_string(),
+            prism,
+            xyz: Vector3::from(xyz),
+            cycle,
+            station,
+        })
     }
 }
 
@@ -243,16 +335,28 @@ pub struct InclRows {
 
 impl InclRows {
     pub fn new(file: &str, h: &Header) -> Result<Self, PipelineError> {
-        Ok(InclRows { cols: Columns::new(file, h, &INCL_ROLES)?, decimal_comma: h.dialect.decimal_comma, date: Default::default() })
+        Ok(InclRows {
+            cols: Columns::new(file, h, &INCL_ROLES)?,
+            decimal_comma: h.dialect.decimal_comma,
+            date: Default::default(),
+        })
     }
 
     pub fn read(&self, state: &mut FileState, row: &RawRow) -> Option<InclRow> {
-        let fields: Option<Vec<&str>> = row.fields.as_ref().map(|f| f.iter().map(String::as_str).collect());
+        let fields: Option<Vec<&str>> = row
+            .fields
+            .as_ref()
+            .map(|f| f.iter().map(String::as_str).collect());
         self.read_fields(state, row.line, fields.as_deref())
     }
 
     /// [`InclRows::read`] on lent fields: no allocation for a good row.
-    pub fn read_fields(&self, state: &mut FileState, line: u64, fields: Fields<'_>) -> Option<InclRow> {
+    pub fn read_fields(
+        &self,
+        state: &mut FileState,
+        line: u64,
+        fields: Fields<'_>,
+    ) -> Option<InclRow> {
         state.read += 1;
         let dc = self.decimal_comma;
         let mut time = None;
@@ -261,13 +365,22 @@ impl InclRows {
             .cols
             .fields(fields, &INCL_ROLES, |role, text, col| {
                 match role {
-                    0 => time = Some((self.parse_time(text, dc).ok_or_else(|| reject_at(col, format!("unparsable time '{text}'")))?, text)),
+                    0 => {
+                        time = Some((
+                            self.parse_time(text, dc).ok_or_else(|| {
+                                reject_at(col, format!("unparsable time '{text}'"))
+                            })?,
+                            text,
+                        ))
+                    }
                     k => reading[k - 1] = parse_number(text, dc).map_err(|e| reject_at(col, e))?,
                 }
                 Ok(())
             })
             .and_then(|_| {
-                let ((ns, kind), raw) = time.take().ok_or_else(|| reject_at("-", "no time".into()))?;
+                let ((ns, kind), raw) = time
+                    .take()
+                    .ok_or_else(|| reject_at("-", "no time".into()))?;
                 state.check_time(ns, kind, raw, self.time_column())?;
                 Ok((ns, kind))
             });
@@ -291,6 +404,11 @@ impl InclRows {
     }
 
     fn time_column(&self) -> &str {
-        &self.cols.names[self.cols.required.iter().find(|r| r.0 == 0).map_or(0, |r| r.1)]
+        &self.cols.names[self
+            .cols
+            .required
+            .iter()
+            .find(|r| r.0 == 0)
+            .map_or(0, |r| r.1)]
     }
 }

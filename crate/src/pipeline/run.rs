@@ -10,19 +10,19 @@
 //! (`finish_streaming` gives a [`RunSummary`]).
 
 use super::error::PipelineError;
-use super::project::Project;
 use super::export::{self, JsonHead};
+use super::project::Project;
 use super::reader::{ChunkedCsv, Fields, Header};
 use super::report::{report, ReportCycle, ReportData};
 use super::rows::{FileState, InclRows, Rejection, TsRows};
 use super::segment::{CycleDef, Segmenter};
 use super::solve::{solve_keeping, AxisColumns, CycleResult, Outcome};
+use crate::design_axis::DesignAxis;
+use serde::Serialize;
 use std::collections::BTreeMap;
 use std::io::Write;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
-use crate::design_axis::DesignAxis;
-use serde::Serialize;
 
 /// Accounting of one log (formats.md): `read = accepted + rejected`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -54,7 +54,12 @@ impl DesignAxisSummary {
             DesignAxis::Elements(_) => "landxml",
             DesignAxis::Table(_) => "point-table",
         };
-        DesignAxisSummary { source, start_chainage_m: axis.start_chainage(), end_chainage_m: axis.end_chainage(), tolerance_mm }
+        DesignAxisSummary {
+            source,
+            start_chainage_m: axis.start_chainage(),
+            end_chainage_m: axis.end_chainage(),
+            tolerance_mm,
+        }
     }
 }
 
@@ -102,11 +107,19 @@ pub struct RunSummary {
 impl RunSummary {
     /// As [`Output::stderr_text`].
     pub fn stderr_text(&self) -> String {
-        export::stderr_text(&self.total_station, &self.inclinometer, self.errors.iter().map(|(a, b)| (a.as_str(), b.as_str())))
+        export::stderr_text(
+            &self.total_station,
+            &self.inclinometer,
+            self.errors.iter().map(|(a, b)| (a.as_str(), b.as_str())),
+        )
     }
 
     /// As [`Output::json`], with the cycle objects the run wrote to `json_cycles`.
-    pub fn write_json(&self, json_cycles: &mut dyn std::io::Read, w: &mut dyn Write) -> std::io::Result<()> {
+    pub fn write_json(
+        &self,
+        json_cycles: &mut dyn std::io::Read,
+        w: &mut dyn Write,
+    ) -> std::io::Result<()> {
         let h = JsonHead {
             project: &self.project,
             total_station: &self.total_station,
@@ -121,7 +134,12 @@ impl RunSummary {
     /// As [`Output::report_html`] (`None` unless the run kept the report summary).
     pub fn report_html(&self) -> Option<String> {
         let cycles = self.report_cycles.as_deref()?;
-        Some(report(&ReportData { project: &self.project, total_station: &self.total_station, inclinometer: &self.inclinometer, cycles }))
+        Some(report(&ReportData {
+            project: &self.project,
+            total_station: &self.total_station,
+            inclinometer: &self.inclinometer,
+            cycles,
+        }))
     }
 }
 
@@ -139,7 +157,11 @@ struct Streamer {
 }
 
 impl Streamer {
-    fn write(w: &mut Option<Box<dyn Write + Send>>, bytes: &[u8], error: &mut Option<std::io::Error>) {
+    fn write(
+        w: &mut Option<Box<dyn Write + Send>>,
+        bytes: &[u8],
+        error: &mut Option<std::io::Error>,
+    ) {
         if let (Some(w), None) = (w.as_mut(), error.as_ref()) {
             if let Err(e) = w.write_all(bytes) {
                 *error = Some(e);
@@ -176,13 +198,21 @@ impl Streamer {
         if self.out.residuals.is_some() {
             self.buf.clear();
             export::write_residual_rows(&c, &mut self.buf);
-            Self::write(&mut self.out.residuals, self.buf.as_bytes(), &mut self.error);
+            Self::write(
+                &mut self.out.residuals,
+                self.buf.as_bytes(),
+                &mut self.error,
+            );
         }
         if self.out.json_cycles.is_some() {
             self.buf.clear();
             export::json_cycle(&c, self.json_first, &mut self.buf);
             self.json_first = false;
-            Self::write(&mut self.out.json_cycles, self.buf.as_bytes(), &mut self.error);
+            Self::write(
+                &mut self.out.json_cycles,
+                self.buf.as_bytes(),
+                &mut self.error,
+            );
         }
         if let Some(r) = &mut self.report {
             r.push(ReportCycle::new(&c));
@@ -193,7 +223,14 @@ impl Streamer {
         if let Some(e) = self.error.take() {
             return Err(e);
         }
-        for w in [&mut self.out.results, &mut self.out.residuals, &mut self.out.json_cycles].into_iter().flatten() {
+        for w in [
+            &mut self.out.results,
+            &mut self.out.residuals,
+            &mut self.out.json_cycles,
+        ]
+        .into_iter()
+        .flatten()
+        {
             w.flush()?;
         }
         Ok(())
@@ -368,15 +405,25 @@ impl Pipeline {
     }
 
     /// Parses the project file and starts a run.
-    pub fn from_project_json(project_json: &str, ts_name: &str, incl_name: &str) -> Result<Pipeline, PipelineError> {
-        Ok(Pipeline::new(Project::parse(project_json)?, ts_name, incl_name))
+    pub fn from_project_json(
+        project_json: &str,
+        ts_name: &str,
+        incl_name: &str,
+    ) -> Result<Pipeline, PipelineError> {
+        Ok(Pipeline::new(
+            Project::parse(project_json)?,
+            ts_name,
+            incl_name,
+        ))
     }
 
     /// Gives the run a design axis: every solved cycle then gets its design-axis fields, with
     /// the project's alarm tolerance. Call before `end_total_station`.
     pub fn set_design_axis(&mut self, axis: DesignAxis) -> Result<(), PipelineError> {
         if self.stage != Stage::TotalStation {
-            return Err(PipelineError::Order("set_design_axis after end_total_station"));
+            return Err(PipelineError::Order(
+                "set_design_axis after end_total_station",
+            ));
         }
         let axis = Arc::new(axis);
         self.axis = Some(axis.clone());
@@ -394,7 +441,9 @@ impl Pipeline {
             return Err(PipelineError::Order("stream after end_total_station"));
         }
         let report = outputs.report.then(Vec::new);
-        let Some(solver) = &mut self.solver else { return Err(PipelineError::Order("stream after the solving started")) };
+        let Some(solver) = &mut self.solver else {
+            return Err(PipelineError::Order("stream after the solving started"));
+        };
         // Natively the cycles are then solved and written on a thread of their own.
         self.threaded = cfg!(not(target_arch = "wasm32"));
         self.streaming = true;
@@ -422,7 +471,11 @@ impl Pipeline {
         }
         match &mut self.solver {
             Some(s) => s.keep = Some((max_total, 0, false)),
-            None => return Err(PipelineError::Order("keep_samples after the solving started")),
+            None => {
+                return Err(PipelineError::Order(
+                    "keep_samples after the solving started",
+                ))
+            }
         }
         Ok(())
     }
@@ -445,7 +498,9 @@ impl Pipeline {
     /// Total-station bytes.
     pub fn push_total_station(&mut self, chunk: &[u8]) -> Result<(), PipelineError> {
         if self.stage != Stage::TotalStation {
-            return Err(PipelineError::Order("total-station data after end_total_station"));
+            return Err(PipelineError::Order(
+                "total-station data after end_total_station",
+            ));
         }
         let mut csv = std::mem::take(&mut self.ts_csv);
         csv.push_records(chunk, &mut |h, line, f| self.ts_record(h, line, f));
@@ -472,9 +527,14 @@ impl Pipeline {
                 }
             }
         }
-        let (Some(reader), frame) = (&self.ts_reader, &self.project.setup.frame) else { return };
+        let (Some(reader), frame) = (&self.ts_reader, &self.project.setup.frame) else {
+            return;
+        };
         let index = |name: &str| frame.prism_index(name);
-        if let (Some(row), Some(s)) = (reader.read_fields(&mut self.ts, line, fields, &index), self.segmenter.as_mut()) {
+        if let (Some(row), Some(s)) = (
+            reader.read_fields(&mut self.ts, line, fields, &index),
+            self.segmenter.as_mut(),
+        ) {
             s.push(row);
         }
     }
@@ -492,7 +552,9 @@ impl Pipeline {
             return Err(e);
         }
         if !has_header {
-            return Err(PipelineError::NoHeader { file: self.ts_name.clone() });
+            return Err(PipelineError::NoHeader {
+                file: self.ts_name.clone(),
+            });
         }
         // A header without data rows still needs its columns checked.
         if self.ts_reader.is_none() {
@@ -501,12 +563,27 @@ impl Pipeline {
             }
         }
         self.ts_csv = ChunkedCsv::new();
-        self.cycles = self.segmenter.take().map_or_else(Vec::new, Segmenter::finish);
+        self.cycles = self
+            .segmenter
+            .take()
+            .map_or_else(Vec::new, Segmenter::finish);
         self.by_start = (0..self.cycles.len()).collect();
         self.by_start.sort_by_key(|&i| self.cycles[i].lo_ns);
-        let axis: &[&str] = if self.axis.is_some() { &export::DESIGN_AXIS_COLUMNS } else { &[] };
-        let columns: Vec<&str> = export::RESULTS_COLUMNS.iter().chain(axis).copied().collect();
-        if let Some(Solver { sink: Sink::Stream(s), .. }) = self.solver.as_deref_mut() {
+        let axis: &[&str] = if self.axis.is_some() {
+            &export::DESIGN_AXIS_COLUMNS
+        } else {
+            &[]
+        };
+        let columns: Vec<&str> = export::RESULTS_COLUMNS
+            .iter()
+            .chain(axis)
+            .copied()
+            .collect();
+        if let Some(Solver {
+            sink: Sink::Stream(s),
+            ..
+        }) = self.solver.as_deref_mut()
+        {
             s.begin(&columns);
         }
         self.stage = Stage::Inclinometer;
@@ -516,7 +593,9 @@ impl Pipeline {
     /// Inclinometer bytes.
     pub fn push_inclinometer(&mut self, chunk: &[u8]) -> Result<(), PipelineError> {
         if self.stage != Stage::Inclinometer {
-            return Err(PipelineError::Order("inclinometer data before end_total_station"));
+            return Err(PipelineError::Order(
+                "inclinometer data before end_total_station",
+            ));
         }
         let mut csv = std::mem::take(&mut self.incl_csv);
         csv.push_records(chunk, &mut |h, line, f| self.incl_record(h, line, f));
@@ -532,7 +611,11 @@ impl Pipeline {
         if let Some(e) = self.error.take() {
             return Err(e);
         }
-        if let Some(Solver { sink: Sink::Stream(s), .. }) = self.solver.as_deref_mut() {
+        if let Some(Solver {
+            sink: Sink::Stream(s),
+            ..
+        }) = self.solver.as_deref_mut()
+        {
             if let Some(e) = s.error.take() {
                 return Err(PipelineError::Write(e.to_string()));
             }
@@ -553,9 +636,13 @@ impl Pipeline {
                 }
             }
         }
-        let Some(reader) = &self.incl_reader else { return };
+        let Some(reader) = &self.incl_reader else {
+            return;
+        };
         let first = self.incl.accepted == 0;
-        let Some(s) = reader.read_fields(&mut self.incl, line, fields) else { return };
+        let Some(s) = reader.read_fields(&mut self.incl, line, fields) else {
+            return;
+        };
         if first {
             if let Some(k) = self.ts.kind.filter(|&k| k != s.kind) {
                 self.error = Some(PipelineError::MixedTimeKinds {
@@ -573,7 +660,16 @@ impl Pipeline {
     fn close(&mut self, i: usize, samples: Vec<[f64; 2]>) {
         // The cycle's definition goes to the solver; only its window stays.
         let c = &mut self.cycles[i];
-        let empty = CycleDef { id: String::new(), rows: Vec::new(), lo_ns: c.lo_ns, hi_ns: c.hi_ns, time: super::time::Time { text: String::new(), ..c.time } };
+        let empty = CycleDef {
+            id: String::new(),
+            rows: Vec::new(),
+            lo_ns: c.lo_ns,
+            hi_ns: c.hi_ns,
+            time: super::time::Time {
+                text: String::new(),
+                ..c.time
+            },
+        };
         let def = std::mem::replace(c, empty);
         let job = (i, def, samples);
         if let Some(w) = &mut self.worker {
@@ -583,7 +679,9 @@ impl Pipeline {
             }
             return;
         }
-        let Some(mut solver) = self.solver.take() else { return };
+        let Some(mut solver) = self.solver.take() else {
+            return;
+        };
         if self.threaded {
             let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<Job>>(8);
             let handle = std::thread::spawn(move || {
@@ -595,7 +693,11 @@ impl Pipeline {
                 }
                 solver
             });
-            self.worker = Some(Worker { tx, batch: Vec::with_capacity(BATCH), handle });
+            self.worker = Some(Worker {
+                tx,
+                batch: Vec::with_capacity(BATCH),
+                handle,
+            });
         } else {
             solver.job(job);
             self.solver = Some(solver);
@@ -644,7 +746,9 @@ impl Pipeline {
         self.incl_csv = csv;
         self.take_error()?;
         if !has_header {
-            return Err(PipelineError::NoHeader { file: self.incl_name.clone() });
+            return Err(PipelineError::NoHeader {
+                file: self.incl_name.clone(),
+            });
         }
         if self.incl_reader.is_none() {
             if let Some(h) = header {
@@ -661,16 +765,20 @@ impl Pipeline {
         if let Some(mut w) = self.worker.take() {
             w.send();
             drop(w.tx);
-            let solver = w.handle.join().map_err(|_| PipelineError::Write("the solver thread panicked".into()))?;
+            let solver = w
+                .handle
+                .join()
+                .map_err(|_| PipelineError::Write("the solver thread panicked".into()))?;
             self.solver = Some(solver);
         }
         self.take_error()
     }
 
     fn take_sink(&mut self) -> Sink {
-        self.solver.as_mut().map_or(Sink::Collect(Vec::new()), |s| std::mem::replace(&mut s.sink, Sink::Collect(Vec::new())))
+        self.solver.as_mut().map_or(Sink::Collect(Vec::new()), |s| {
+            std::mem::replace(&mut s.sink, Sink::Collect(Vec::new()))
+        })
     }
-
 
     fn summaries(&mut self) -> (FileSummary, FileSummary) {
         let summary = |path: &str, st: FileState, outside: Option<usize>| FileSummary {
@@ -682,14 +790,23 @@ impl Pipeline {
             time_kind: st.kind.map(|k| k.as_str()),
             rejections: st.rejections,
         };
-        (summary(&self.ts_name, std::mem::take(&mut self.ts), None), summary(&self.incl_name, std::mem::take(&mut self.incl), Some(self.outside)))
+        (
+            summary(&self.ts_name, std::mem::take(&mut self.ts), None),
+            summary(
+                &self.incl_name,
+                std::mem::take(&mut self.incl),
+                Some(self.outside),
+            ),
+        )
     }
 
     /// Ends the inclinometer log, solves the remaining cycles and returns the output (not
     /// after `stream`: use `finish_streaming`).
     pub fn finish(mut self) -> Result<Output, PipelineError> {
         if self.streaming {
-            return Err(PipelineError::Order("finish on a streaming run (use finish_streaming)"));
+            return Err(PipelineError::Order(
+                "finish on a streaming run (use finish_streaming)",
+            ));
         }
         self.end()?;
         let (total_station, inclinometer) = self.summaries();
@@ -697,9 +814,18 @@ impl Pipeline {
             Sink::Collect(v) => v,
             Sink::Stream(_) => Vec::new(),
         };
-        let design_axis = self.axis.as_ref().map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm()));
+        let design_axis = self
+            .axis
+            .as_ref()
+            .map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm()));
         self.solver = None;
-        Ok(Output { total_station, inclinometer, design_axis, cycles, project: Arc::try_unwrap(self.project).unwrap_or_else(|p| (*p).clone()) })
+        Ok(Output {
+            total_station,
+            inclinometer,
+            design_axis,
+            cycles,
+            project: Arc::try_unwrap(self.project).unwrap_or_else(|p| (*p).clone()),
+        })
     }
 
     /// Ends a streaming run: solves and writes the remaining cycles, flushes the writers and
@@ -710,7 +836,10 @@ impl Pipeline {
         }
         self.end()?;
         let (total_station, inclinometer) = self.summaries();
-        let design_axis = self.axis.as_ref().map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm()));
+        let design_axis = self
+            .axis
+            .as_ref()
+            .map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm()));
         let Sink::Stream(mut s) = self.take_sink() else {
             return Err(PipelineError::Order("finish_streaming without stream"));
         };

@@ -39,12 +39,22 @@ pub struct Segmenter {
 
 impl Segmenter {
     pub fn new(max_gap_ns: i64, margin_ns: i64) -> Segmenter {
-        Segmenter { max_gap_ns, margin_ns, explicit: None, index: Default::default(), groups: Vec::new() }
+        Segmenter {
+            max_gap_ns,
+            margin_ns,
+            explicit: None,
+            index: Default::default(),
+            groups: Vec::new(),
+        }
     }
 
     pub fn push(&mut self, r: TsRow) {
         let explicit = *self.explicit.get_or_insert(r.cycle.is_some());
-        let obs = CycleObs { prism: r.prism, xyz: r.xyz, station: r.station };
+        let obs = CycleObs {
+            prism: r.prism,
+            xyz: r.xyz,
+            station: r.station,
+        };
         let k = if explicit {
             let id = r.cycle.unwrap_or_default();
             match self.index.get(&id) {
@@ -57,7 +67,10 @@ impl Segmenter {
         } else {
             let new = match self.groups.last() {
                 None => true,
-                Some((g, _, last)) => g.rows.iter().any(|p| p.prism == obs.prism) || r.time.ns - last > self.max_gap_ns,
+                Some((g, _, last)) => {
+                    g.rows.iter().any(|p| p.prism == obs.prism)
+                        || r.time.ns - last > self.max_gap_ns
+                }
             };
             if new {
                 self.new_group((self.groups.len() + 1).to_string(), &r.time)
@@ -72,7 +85,13 @@ impl Segmenter {
     }
 
     fn new_group(&mut self, id: String, t: &Time) -> usize {
-        let def = CycleDef { id, rows: Vec::new(), lo_ns: 0, hi_ns: 0, time: t.clone() };
+        let def = CycleDef {
+            id,
+            rows: Vec::new(),
+            lo_ns: 0,
+            hi_ns: 0,
+            time: t.clone(),
+        };
         self.groups.push((def, t.ns, t.ns));
         self.groups.len() - 1
     }
@@ -120,25 +139,67 @@ mod tests {
     }
 
     fn ids(c: &[CycleDef]) -> Vec<(String, Vec<String>)> {
-        c.iter().map(|c| (c.id.clone(), c.rows.iter().map(|r| format!("P{}", r.prism + 1)).collect())).collect()
+        c.iter()
+            .map(|c| {
+                (
+                    c.id.clone(),
+                    c.rows.iter().map(|r| format!("P{}", r.prism + 1)).collect(),
+                )
+            })
+            .collect()
     }
 
     #[test]
     fn repeated_point_and_gap() {
-        let rows = vec![row("0", "P1", None), row("5", "P2", None), row("10", "P1", None), row("15", "P2", None), row("200", "P3", None)];
+        let rows = vec![
+            row("0", "P1", None),
+            row("5", "P2", None),
+            row("10", "P1", None),
+            row("15", "P2", None),
+            row("200", "P3", None),
+        ];
         let c = segment(rows, 120_000_000_000, 1_000_000_000);
-        assert_eq!(ids(&c), [("1".into(), vec!["P1".into(), "P2".into()]), ("2".into(), vec!["P1".into(), "P2".into()]), ("3".into(), vec!["P3".into()])]);
-        assert_eq!((c[0].lo_ns, c[0].hi_ns, c[0].time.text.as_str()), (-1_000_000_000, 6_000_000_000, "5"));
+        assert_eq!(
+            ids(&c),
+            [
+                ("1".into(), vec!["P1".into(), "P2".into()]),
+                ("2".into(), vec!["P1".into(), "P2".into()]),
+                ("3".into(), vec!["P3".into()])
+            ]
+        );
+        assert_eq!(
+            (c[0].lo_ns, c[0].hi_ns, c[0].time.text.as_str()),
+            (-1_000_000_000, 6_000_000_000, "5")
+        );
         // Exactly max_gap is not a gap.
-        let c = segment(vec![row("0", "P1", None), row("120", "P2", None), row("240.5", "P3", None)], 120_000_000_000, 0);
+        let c = segment(
+            vec![
+                row("0", "P1", None),
+                row("120", "P2", None),
+                row("240.5", "P3", None),
+            ],
+            120_000_000_000,
+            0,
+        );
         assert_eq!(c.len(), 2);
     }
 
     #[test]
     fn explicit_ids_in_order_of_first_appearance() {
-        let rows = vec![row("0", "P1", Some("a7")), row("1", "P1", Some("b")), row("2", "P2", Some("a7")), row("500", "P3", Some("b"))];
+        let rows = vec![
+            row("0", "P1", Some("a7")),
+            row("1", "P1", Some("b")),
+            row("2", "P2", Some("a7")),
+            row("500", "P3", Some("b")),
+        ];
         let c = segment(rows, 120_000_000_000, 0);
-        assert_eq!(ids(&c), [("a7".into(), vec!["P1".into(), "P2".into()]), ("b".into(), vec!["P1".into(), "P3".into()])]);
+        assert_eq!(
+            ids(&c),
+            [
+                ("a7".into(), vec!["P1".into(), "P2".into()]),
+                ("b".into(), vec!["P1".into(), "P3".into()])
+            ]
+        );
         assert_eq!((c[1].lo_ns, c[1].hi_ns), (1_000_000_000, 500_000_000_000));
     }
 }

@@ -108,8 +108,12 @@ impl AxisColumns {
             })
         };
         let (tail, head) = (point(s.tail_m, 0), point(s.head_m, 3));
-        let alarm = (tail.is_some() || head.is_some())
-            .then(|| [tail, head].iter().flatten().any(|p| p.hdev_mm.abs() > tolerance_mm || p.vdev_mm.abs() > tolerance_mm));
+        let alarm = (tail.is_some() || head.is_some()).then(|| {
+            [tail, head]
+                .iter()
+                .flatten()
+                .any(|p| p.hdev_mm.abs() > tolerance_mm || p.vdev_mm.abs() > tolerance_mm)
+        });
         AxisColumns { tail, head, alarm }
     }
 }
@@ -147,7 +151,12 @@ pub fn solve(project: &Project, def: &CycleDef, samples: &[[f64; 2]]) -> CycleRe
 }
 
 /// [`solve`]; `keep_samples`: the robust estimate also carries the samples and final weights.
-pub fn solve_keeping(project: &Project, def: &CycleDef, samples: &[[f64; 2]], keep_samples: bool) -> CycleResult {
+pub fn solve_keeping(
+    project: &Project,
+    def: &CycleDef,
+    samples: &[[f64; 2]],
+    keep_samples: bool,
+) -> CycleResult {
     let outcome = match solve_inner(project, def, samples, keep_samples) {
         Ok(s) => Outcome::Solved(Box::new(s)),
         Err(e) => Outcome::Error(e),
@@ -156,18 +165,43 @@ pub fn solve_keeping(project: &Project, def: &CycleDef, samples: &[[f64; 2]], ke
         Outcome::Solved(s) => s.status.to_string(),
         Outcome::Error(e) => format!("error: {e}"),
     };
-    CycleResult { cycle: def.id.clone(), time: def.time.text.clone(), status, prisms: def.rows.len(), incl_samples: samples.len(), outcome }
+    CycleResult {
+        cycle: def.id.clone(),
+        time: def.time.text.clone(),
+        status,
+        prisms: def.rows.len(),
+        incl_samples: samples.len(),
+        outcome,
+    }
 }
 
-fn solve_inner(project: &Project, def: &CycleDef, samples: &[[f64; 2]], keep: bool) -> Result<Solved, String> {
+fn solve_inner(
+    project: &Project,
+    def: &CycleDef,
+    samples: &[[f64; 2]],
+    keep: bool,
+) -> Result<Solved, String> {
     let mut obs = Vec::with_capacity(def.rows.len());
     for r in &def.rows {
         let station = r.station.as_ref().or(project.station.as_ref());
         let point = &project.setup.frame.prisms[r.prism].name;
-        let cov = project.precision.covariance(&r.xyz, station).map_err(|e| format!("{point}: {e}"))?;
-        obs.push(PrismObservation { index: r.prism, xyz: r.xyz, cov });
+        let cov = project
+            .precision
+            .covariance(&r.xyz, station)
+            .map_err(|e| format!("{point}: {e}"))?;
+        obs.push(PrismObservation {
+            index: r.prism,
+            xyz: r.xyz,
+            cov,
+        });
     }
-    let sol = solve_cycle(&project.setup, &obs, InclinometerInput::Samples(samples), &project.options).map_err(|e| match e {
+    let sol = solve_cycle(
+        &project.setup,
+        &obs,
+        InclinometerInput::Samples(samples),
+        &project.options,
+    )
+    .map_err(|e| match e {
         CoreError::InvalidInput(m) => m,
         e => e.to_string(),
     })?;
@@ -185,7 +219,10 @@ fn flatten(project: &Project, sol: &CycleSolution, keep: Option<&[[f64; 2]]>) ->
     let mut residuals = Vec::new();
     if let Some(p) = &f.prior {
         let cos_alpha = (1.0 - f.sin_alpha_ts * f.sin_alpha_ts).sqrt();
-        let v = [p.residual[0].to_degrees(), (p.residual[1] / cos_alpha).to_degrees()];
+        let v = [
+            p.residual[0].to_degrees(),
+            (p.residual[1] / cos_alpha).to_degrees(),
+        ];
         for (k, name) in ["incl.pitch", "incl.roll"].into_iter().enumerate() {
             residuals.push(Residual {
                 observation: name.into(),
@@ -211,7 +248,14 @@ fn flatten(project: &Project, sol: &CycleSolution, keep: Option<&[[f64; 2]]>) ->
     }
     for (i, v) in &sol.excluded {
         for (k, axis) in ["x", "y", "z"].into_iter().enumerate() {
-            residuals.push(Residual { observation: format!("{}.{axis}", prisms[*i].name), unit: "mm", residual: v[k] * 1e3, w: None, redundancy: None, flagged: true });
+            residuals.push(Residual {
+                observation: format!("{}.{axis}", prisms[*i].name),
+                unit: "mm",
+                residual: v[k] * 1e3,
+                w: None,
+                redundancy: None,
+                flagged: true,
+            });
         }
     }
     let robust = sol.inclinometer.as_ref().and_then(|e| {
@@ -231,7 +275,11 @@ fn flatten(project: &Project, sol: &CycleSolution, keep: Option<&[[f64; 2]]>) ->
     let d = &f.d_tail_head;
     Solved {
         status: sol.status.as_str(),
-        excluded: sol.excluded.iter().map(|(i, _)| prisms[*i].name.clone()).collect(),
+        excluded: sol
+            .excluded
+            .iter()
+            .map(|(i, _)| prisms[*i].name.clone())
+            .collect(),
         tail_m: [f.tail.x, f.tail.y, f.tail.z],
         head_m: [f.head.x, f.head.y, f.head.z],
         pitch_deg: f.attitude.pitch.to_degrees(),

@@ -33,7 +33,11 @@ pub fn parse_time_ns(s: &str, decimal_comma: bool) -> Option<(i64, TimeKind)> {
 
 /// [`parse_time_ns`] with the day of the last ISO date remembered (`cache`: the date bytes
 /// and their days since the epoch), which a log repeats on row after row.
-pub fn parse_time_cached(s: &str, decimal_comma: bool, cache: &mut Option<([u8; 10], i64)>) -> Option<(i64, TimeKind)> {
+pub fn parse_time_cached(
+    s: &str,
+    decimal_comma: bool,
+    cache: &mut Option<([u8; 10], i64)>,
+) -> Option<(i64, TimeKind)> {
     let b = s.as_bytes();
     // An ISO time has `-` at index 4, which no decimal number has: try it first.
     if b.len() >= 19 && b[4] == b'-' {
@@ -58,9 +62,17 @@ pub fn parse_time_cached(s: &str, decimal_comma: bool, cache: &mut Option<([u8; 
 /// Parses a trimmed time field. `decimal_comma` allows `52961,45` for numeric times.
 pub fn parse_time(s: &str, decimal_comma: bool) -> Option<Time> {
     if let Some(ns) = parse_decimal_ns(s, decimal_comma) {
-        return Some(Time { ns, kind: TimeKind::Numeric, text: format_ns(ns) });
+        return Some(Time {
+            ns,
+            kind: TimeKind::Numeric,
+            text: format_ns(ns),
+        });
     }
-    parse_iso(s).map(|ns| Time { ns, kind: TimeKind::Iso, text: s.to_string() })
+    parse_iso(s).map(|ns| Time {
+        ns,
+        kind: TimeKind::Iso,
+        text: s.to_string(),
+    })
 }
 
 /// `[+-]digits[.digits]` (or `,` when allowed) as exact nanoseconds; digits past the ninth
@@ -158,7 +170,13 @@ fn parse_iso(s: &str) -> Option<i64> {
 /// already known valid.
 fn parse_iso_with(s: &str, days: Option<i64>) -> Option<(i64, i64)> {
     let b = s.as_bytes();
-    if b.len() < 19 || b[4] != b'-' || b[7] != b'-' || !matches!(b[10], b'T' | b't' | b' ') || b[13] != b':' || b[16] != b':' {
+    if b.len() < 19
+        || b[4] != b'-'
+        || b[7] != b'-'
+        || !matches!(b[10], b'T' | b't' | b' ')
+        || b[13] != b':'
+        || b[16] != b':'
+    {
         return None;
     }
     let days = match days {
@@ -172,7 +190,11 @@ fn parse_iso_with(s: &str, days: Option<i64>) -> Option<(i64, i64)> {
             days_from_civil(year, month, day)
         }
     };
-    let (hour, minute, second) = (digits(&b[11..], 2)?, digits(&b[14..], 2)?, digits(&b[17..], 2)?);
+    let (hour, minute, second) = (
+        digits(&b[11..], 2)?,
+        digits(&b[14..], 2)?,
+        digits(&b[17..], 2)?,
+    );
     if hour > 23 || minute > 59 || second > 59 {
         return None;
     }
@@ -205,7 +227,11 @@ fn parse_iso_with(s: &str, days: Option<i64>) -> Option<(i64, i64)> {
                 return None;
             }
             let o = h * 3600 + m * 60;
-            if *sign == b'-' { -o } else { o }
+            if *sign == b'-' {
+                -o
+            } else {
+                o
+            }
         }
         _ => return None,
     };
@@ -220,7 +246,10 @@ mod tests {
     #[test]
     fn numeric_times() {
         let t = parse_time("52961,45", true).unwrap();
-        assert_eq!((t.ns, t.kind, t.text.as_str()), (52_961_450_000_000, TimeKind::Numeric, "52961.45"));
+        assert_eq!(
+            (t.ns, t.kind, t.text.as_str()),
+            (52_961_450_000_000, TimeKind::Numeric, "52961.45")
+        );
         assert!(parse_time("52961,45", false).is_none());
         assert_eq!(parse_time("-0.5", false).unwrap().text, "-0.5");
         assert_eq!(parse_time("12.000", false).unwrap().text, "12");
@@ -237,7 +266,10 @@ mod tests {
         assert_eq!(z.ns, plain.ns);
         assert_eq!(off.text, "2025-09-16 09:45:18.85+02:00");
         assert_eq!(parse_time("1970-01-01T00:00:00Z", false).unwrap().ns, 0);
-        assert_eq!(parse_time("1970-01-01T00:00:00-0130", false).unwrap().ns, 5_400_000_000_000);
+        assert_eq!(
+            parse_time("1970-01-01T00:00:00-0130", false).unwrap().ns,
+            5_400_000_000_000
+        );
         assert!(parse_time("2025-02-29T00:00:00Z", false).is_none());
         assert!(parse_time("2025-09-16T07:45", false).is_none());
         assert!(parse_time("2025-09-16T07:45:00+2", false).is_none());

@@ -29,8 +29,10 @@
 //! ```
 
 use crate::calibration::{NamedPoint, ShieldFrame, Survey};
-use crate::design_axis::{project, AlignmentBuilder, LandXmlAxis, LandXmlMeta, Profile, Pvi, VerticalCurve};
 use crate::cycle::{Calibration, Setup};
+use crate::design_axis::{
+    project, AlignmentBuilder, LandXmlAxis, LandXmlMeta, Profile, Pvi, VerticalCurve,
+};
 use crate::error::CoreError;
 use crate::inclinometer::Model;
 use crate::rotation::Attitude;
@@ -139,9 +141,13 @@ impl Default for SimConfig {
 pub enum Event {
     None,
     /// 120 mm on this prism (index into the calibration prisms).
-    Blunder { prism: usize },
+    Blunder {
+        prism: usize,
+    },
     /// This prism (never the first) is not measured.
-    MissingPrism { prism: usize },
+    MissingPrism {
+        prism: usize,
+    },
     /// No inclinometer samples.
     NoInclinometer,
 }
@@ -234,13 +240,31 @@ pub struct Drive {
 
 /// The truth.csv header without a design axis: that of `drives/*/truth.csv`, plus `event`.
 pub const TRUTH_COLUMNS: [&str; 13] = [
-    "cycle_index", "cycle", "time", "tail_x", "tail_y", "tail_z", "head_x", "head_y", "head_z", "pitch_deg", "roll_deg", "yaw_deg", "event",
+    "cycle_index",
+    "cycle",
+    "time",
+    "tail_x",
+    "tail_y",
+    "tail_z",
+    "head_x",
+    "head_y",
+    "head_z",
+    "pitch_deg",
+    "roll_deg",
+    "yaw_deg",
+    "event",
 ];
 
 /// With a design axis these follow `yaw_deg` (as in `drives/design_axis/truth.csv`), before
 /// `event`: the true tail/head projected onto the axis, mm for deviations, `true_alarm` 0/1.
 pub const TRUTH_AXIS_COLUMNS: [&str; 7] = [
-    "true_chainage_tail_m", "true_hdev_tail_mm", "true_vdev_tail_mm", "true_chainage_head_m", "true_hdev_head_mm", "true_vdev_head_mm", "true_alarm",
+    "true_chainage_tail_m",
+    "true_hdev_tail_mm",
+    "true_vdev_tail_mm",
+    "true_chainage_head_m",
+    "true_hdev_head_mm",
+    "true_vdev_head_mm",
+    "true_alarm",
 ];
 
 /// The truth.csv header of a configuration.
@@ -256,7 +280,11 @@ pub fn truth_columns(cfg: &SimConfig) -> Vec<&'static str> {
 /// The paper's Table 2 survey (tail, head, P1..P3), as in `drives/paper_example/project.json`.
 const PAPER_TAIL: [f64; 3] = [28176.833, 23355.424, -8.670];
 const PAPER_HEAD: [f64; 3] = [28176.806, 23362.304, -8.663];
-const PAPER_PRISMS: [[f64; 3]; 3] = [[28175.998, 23358.760, -6.178], [28176.991, 23354.863, -6.095], [28177.642, 23358.762, -6.187]];
+const PAPER_PRISMS: [[f64; 3]; 3] = [
+    [28175.998, 23358.760, -6.178],
+    [28176.991, 23354.863, -6.095],
+    [28177.642, 23358.762, -6.187],
+];
 /// Calibration readings and theta of Table 3 group 1, degrees.
 const PAPER_INCL_DEG: f64 = 0.1;
 
@@ -271,21 +299,35 @@ fn invalid(msg: String) -> io::Error {
 impl SimConfig {
     fn check(&self) -> io::Result<()> {
         if !(2..=8).contains(&self.prisms) {
-            return Err(invalid(format!("--prisms must be 2..8 (got {})", self.prisms)));
+            return Err(invalid(format!(
+                "--prisms must be 2..8 (got {})",
+                self.prisms
+            )));
         }
         if !(self.interval_s.is_finite() && self.interval_s >= 5.0 * self.prisms as f64) {
-            return Err(invalid(format!("--interval-s must be at least 5 s per prism ({} s)", 5 * self.prisms)));
+            return Err(invalid(format!(
+                "--interval-s must be at least 5 s per prism ({} s)",
+                5 * self.prisms
+            )));
         }
         if !(self.rate_hz.is_finite() && self.rate_hz > 0.0 && self.rate_hz <= 1000.0) {
-            return Err(invalid(format!("--rate-hz must be in (0, 1000] (got {})", self.rate_hz)));
+            return Err(invalid(format!(
+                "--rate-hz must be in (0, 1000] (got {})",
+                self.rate_hz
+            )));
         }
         for (what, p) in [("--spikes", self.spikes), ("--dropouts", self.dropouts)] {
             if !(0.0..=1.0).contains(&p) {
-                return Err(invalid(format!("{what} must be a probability in [0, 1] (got {p})")));
+                return Err(invalid(format!(
+                    "{what} must be a probability in [0, 1] (got {p})"
+                )));
             }
         }
         if self.blunders + self.bad_rows > self.cycles.saturating_sub(1) {
-            return Err(invalid(format!("--blunders + --bad-rows must be below --cycles ({})", self.cycles)));
+            return Err(invalid(format!(
+                "--blunders + --bad-rows must be below --cycles ({})",
+                self.cycles
+            )));
         }
         Ok(())
     }
@@ -309,7 +351,15 @@ impl SimConfig {
     /// Milliseconds between inclinometer samples, and the decimals their times need.
     fn tick(&self) -> (i64, u32) {
         let dt = ((1000.0 / self.rate_hz).round() as i64).max(1);
-        let dec = if dt % 1000 == 0 { 0 } else if dt % 100 == 0 { 1 } else if dt % 10 == 0 { 2 } else { 3 };
+        let dec = if dt % 1000 == 0 {
+            0
+        } else if dt % 100 == 0 {
+            1
+        } else if dt % 10 == 0 {
+            2
+        } else {
+            3
+        };
         (dt, dec)
     }
 }
@@ -321,7 +371,10 @@ fn survey(prisms: usize) -> Survey {
     let base = ShieldFrame::from_survey(&Survey {
         tail,
         head,
-        prisms: vec![NamedPoint { name: "P1".into(), xyz: Vector3::from(PAPER_PRISMS[0]) }],
+        prisms: vec![NamedPoint {
+            name: "P1".into(),
+            xyz: Vector3::from(PAPER_PRISMS[0]),
+        }],
     })
     .expect("paper survey");
     let points = (0..prisms)
@@ -336,20 +389,36 @@ fn survey(prisms: usize) -> Survey {
                 let q = tail + base.e * p;
                 q.map(|v| (v * 1e3).round() / 1e3)
             };
-            NamedPoint { name: format!("P{}", i + 1), xyz }
+            NamedPoint {
+                name: format!("P{}", i + 1),
+                xyz,
+            }
         })
         .collect();
-    Survey { tail, head, prisms: points }
+    Survey {
+        tail,
+        head,
+        prisms: points,
+    }
 }
 
 fn calibration(prisms: usize) -> Calibration {
-    Calibration { survey: survey(prisms), omega_p_deg: PAPER_INCL_DEG, omega_s_deg: PAPER_INCL_DEG, theta_deg: PAPER_INCL_DEG }
+    Calibration {
+        survey: survey(prisms),
+        omega_p_deg: PAPER_INCL_DEG,
+        omega_s_deg: PAPER_INCL_DEG,
+        theta_deg: PAPER_INCL_DEG,
+    }
 }
 
 /// The project file (formats.md) of the simulated drive; every option spelled out.
 pub fn project_json(cfg: &SimConfig) -> String {
     let s = survey(cfg.prisms);
-    let prisms: Vec<_> = s.prisms.iter().map(|p| serde_json::json!({"name": p.name, "xyz_m": [p.xyz.x, p.xyz.y, p.xyz.z]})).collect();
+    let prisms: Vec<_> = s
+        .prisms
+        .iter()
+        .map(|p| serde_json::json!({"name": p.name, "xyz_m": [p.xyz.x, p.xyz.y, p.xyz.z]}))
+        .collect();
     let total_station = if cfg.polar {
         let st = station_for(&s.tail, &(s.head - s.tail).normalize(), 0);
         serde_json::json!({"station_m": [st.x, st.y, st.z], "sigma_hz_arcsec": POLAR[0], "sigma_v_arcsec": POLAR[1],
@@ -398,7 +467,10 @@ pub fn design_axis(cfg: &SimConfig) -> Option<LandXmlAxis> {
     let total = 6.0 * ((2.0 * AXIS_MARGIN_M + drive) / 6.0).ceil();
     let az = frame.gamma0;
     let (sin, cos) = az.sin_cos();
-    let start = [s.tail.x - AXIS_MARGIN_M * cos, s.tail.y - AXIS_MARGIN_M * sin];
+    let start = [
+        s.tail.x - AXIS_MARGIN_M * cos,
+        s.tail.y - AXIS_MARGIN_M * sin,
+    ];
     let k = -1.0 / (600.0 * (total / 270.0).max(1.0));
     let e = total / 6.0;
     let alignment = AlignmentBuilder::new(AXIS_STA_START, start, az)
@@ -412,10 +484,17 @@ pub fn design_axis(cfg: &SimConfig) -> Option<LandXmlAxis> {
     let (g1, g2) = (0.006, -0.011);
     let z0 = s.tail.z - AXIS_MARGIN_M * g1;
     let mut pvi = Pvi::new(AXIS_STA_START + 0.52 * total, z0 + g1 * 0.52 * total);
-    pvi.curve = VerticalCurve::Parabola { length: 0.37 * total };
+    pvi.curve = VerticalCurve::Parabola {
+        length: 0.37 * total,
+    };
     let end = Pvi::new(AXIS_STA_START + total, pvi.elevation + g2 * 0.48 * total);
-    let profile = Profile::new(vec![Pvi::new(AXIS_STA_START, z0), pvi, end]).expect("simulated profile");
-    Some(LandXmlAxis { name: AXIS_NAME.into(), alignment, profile })
+    let profile =
+        Profile::new(vec![Pvi::new(AXIS_STA_START, z0), pvi, end]).expect("simulated profile");
+    Some(LandXmlAxis {
+        name: AXIS_NAME.into(),
+        alignment,
+        profile,
+    })
 }
 
 /// [`design_axis`] as LandXML 1.2 (axis.xml).
@@ -425,7 +504,10 @@ pub fn axis_xml(cfg: &SimConfig) -> Option<String> {
         date: "2025-09-16".into(),
         time: "07:45:00".into(),
         project: "ShieldPose simulated drive".into(),
-        desc: format!("Simulated design tunnel axis: L-S-C(R{:.0} left)-S-L, one ParaCurve", 1.0 / axis.alignment.elements()[2].k_start.abs()),
+        desc: format!(
+            "Simulated design tunnel axis: L-S-C(R{:.0} left)-S-L, one ParaCurve",
+            1.0 / axis.alignment.elements()[2].k_start.abs()
+        ),
         application: "shieldpose simulate".into(),
     };
     Some(axis.to_landxml(&meta))
@@ -441,16 +523,27 @@ struct AxisWander {
 
 impl AxisWander {
     fn new(rng: &mut StdRng) -> AxisWander {
-        let mut w = || (Wander::raw(rng, &[0.036, 0.012], (70.0, 18.0)), Wander::raw(rng, &[0.020, 0.008], (50.0, 12.0)));
+        let mut w = || {
+            (
+                Wander::raw(rng, &[0.036, 0.012], (70.0, 18.0)),
+                Wander::raw(rng, &[0.020, 0.008], (50.0, 12.0)),
+            )
+        };
         let (h, hd) = w();
         let (v, vd) = w();
-        AxisWander { common: [h, v], diff: [hd, vd] }
+        AxisWander {
+            common: [h, v],
+            diff: [hd, vd],
+        }
     }
     /// (hdev, vdev) of the tail and of the head, m.
     fn at(&self, k: f64) -> ([f64; 2], [f64; 2]) {
         let c = [self.common[0].at(k), self.common[1].at(k)];
         let d = [self.diff[0].at(k), self.diff[1].at(k)];
-        ([c[0] - 0.5 * d[0], c[1] - 0.5 * d[1]], [c[0] + 0.5 * d[0], c[1] + 0.5 * d[1]])
+        (
+            [c[0] - 0.5 * d[0], c[1] - 0.5 * d[1]],
+            [c[0] + 0.5 * d[0], c[1] + 0.5 * d[1]],
+        )
     }
 }
 
@@ -458,12 +551,22 @@ impl AxisWander {
 fn off_axis(axis: &LandXmlAxis, c: f64, off: [f64; 2]) -> Vector3<f64> {
     let p = axis.alignment.point_at(c);
     let (s, co) = p.azimuth.sin_cos();
-    Vector3::new(p.x - off[0] * s, p.y + off[0] * co, axis.profile.elevation(c) + off[1])
+    Vector3::new(
+        p.x - off[0] * s,
+        p.y + off[0] * co,
+        axis.profile.elevation(c) + off[1],
+    )
 }
 
 /// The shield on the axis: tail at chainage `c` with offsets `tail_off`, head at distance
 /// `length` from it with offsets `head_off`. Returns the tail and the unit tail→head vector.
-fn place_on_axis(axis: &LandXmlAxis, c: f64, tail_off: [f64; 2], head_off: [f64; 2], length: f64) -> (Vector3<f64>, Vector3<f64>) {
+fn place_on_axis(
+    axis: &LandXmlAxis,
+    c: f64,
+    tail_off: [f64; 2],
+    head_off: [f64; 2],
+    length: f64,
+) -> (Vector3<f64>, Vector3<f64>) {
     let tail = off_axis(axis, c, tail_off);
     let f = |ch: f64| (off_axis(axis, ch, head_off) - tail).norm() - length;
     // Secant on the head chainage (f' ≈ 1).
@@ -490,7 +593,8 @@ fn station_for(tail: &Vector3<f64>, dir: &Vector3<f64>, n: usize) -> Vector3<f64
     let h = Vector3::new(dir.x, dir.y, 0.0).normalize();
     let right = Vector3::new(-h.y, h.x, 0.0);
     let side = if n.is_multiple_of(2) { 1.6 } else { -1.6 };
-    (tail - dir * 40.0 + right * side + Vector3::new(0.0, 0.0, 1.1)).map(|v| (v * 1e4).round() / 1e4)
+    (tail - dir * 40.0 + right * side + Vector3::new(0.0, 0.0, 1.1))
+        .map(|v| (v * 1e4).round() / 1e4)
 }
 
 /// Smooth bounded wander: `Σ a_j sin(2π k / T_j + φ_j)`.
@@ -511,14 +615,19 @@ impl Wander {
             .iter()
             .enumerate()
             .map(|(j, &a)| {
-                let t = periods.0 * (periods.1 / periods.0).powf(j as f64 / amplitudes.len().max(1) as f64) * rng.random_range(0.8..1.25);
+                let t = periods.0
+                    * (periods.1 / periods.0).powf(j as f64 / amplitudes.len().max(1) as f64)
+                    * rng.random_range(0.8..1.25);
                 (a, t, rng.random_range(0.0..std::f64::consts::TAU))
             })
             .collect();
         Wander { terms }
     }
     fn at(&self, k: f64) -> f64 {
-        self.terms.iter().map(|&(a, t, phi)| a * (std::f64::consts::TAU * k / t + phi).sin()).sum()
+        self.terms
+            .iter()
+            .map(|&(a, t, phi)| a * (std::f64::consts::TAU * k / t + phi).sin())
+            .sum()
     }
 }
 
@@ -536,15 +645,23 @@ fn plan(cfg: &SimConfig) -> (Vec<Event>, Vec<Option<BadRow>>) {
     let kinds = [BadRow::UnknownPrism, BadRow::NaN, BadRow::TimeBackwards];
     for (j, i) in special.iter().enumerate() {
         if j < cfg.blunders {
-            events[i + 1] = Event::Blunder { prism: rng.random_range(0..cfg.prisms) };
+            events[i + 1] = Event::Blunder {
+                prism: rng.random_range(0..cfg.prisms),
+            };
         } else {
             bad[i + 1] = Some(kinds[(j - cfg.blunders) % 3]);
         }
     }
     for i in 1..n {
-        if events[i] == Event::None && bad[i].is_none() && cfg.dropouts > 0.0 && rng.random_bool(cfg.dropouts) {
+        if events[i] == Event::None
+            && bad[i].is_none()
+            && cfg.dropouts > 0.0
+            && rng.random_bool(cfg.dropouts)
+        {
             events[i] = if cfg.prisms >= 3 && rng.random_bool(0.5) {
-                Event::MissingPrism { prism: rng.random_range(1..cfg.prisms) }
+                Event::MissingPrism {
+                    prism: rng.random_range(1..cfg.prisms),
+                }
             } else {
                 Event::NoInclinometer
             };
@@ -660,7 +777,12 @@ impl<W: Write> Counting<'_, W> {
 
 /// Streams a drive: the total-station log to `ts`, the inclinometer log to `incl`, the truth
 /// (one row per cycle) to `truth`. The project file is [`project_json`].
-pub fn simulate<T: Write, I: Write, U: Write>(cfg: &SimConfig, ts: &mut T, incl: &mut I, truth: &mut U) -> io::Result<SimSummary> {
+pub fn simulate<T: Write, I: Write, U: Write>(
+    cfg: &SimConfig,
+    ts: &mut T,
+    incl: &mut I,
+    truth: &mut U,
+) -> io::Result<SimSummary> {
     cfg.check()?;
     let cal = calibration(cfg.prisms);
     let setup = Setup::new(&cal, Model::Rigorous).map_err(|e: CoreError| invalid(e.to_string()))?;
@@ -673,34 +795,64 @@ pub fn simulate<T: Write, I: Write, U: Write>(cfg: &SimConfig, ts: &mut T, incl:
     let roll_w = Wander::new(&mut traj_rng, &[0.08, 0.04, 0.015], (250.0, 10.0));
     let yaw_w = Wander::new(&mut traj_rng, &[0.08, 0.04, 0.015], (400.0, 15.0));
     // A gentle curve: curvature k0 sin(2π s / LAMBDA + φ), radius ≥ 800 m.
-    let (k0, lambda, phi) = (1.0 / 800.0, 2400.0, traj_rng.random_range(0.0..std::f64::consts::TAU));
-    let heading = |s: f64| k0 * lambda / std::f64::consts::TAU * (phi.cos() - (std::f64::consts::TAU * s / lambda + phi).cos());
+    let (k0, lambda, phi) = (
+        1.0 / 800.0,
+        2400.0,
+        traj_rng.random_range(0.0..std::f64::consts::TAU),
+    );
+    let heading = |s: f64| {
+        k0 * lambda / std::f64::consts::TAU
+            * (phi.cos() - (std::f64::consts::TAU * s / lambda + phi).cos())
+    };
     let axis = design_axis(cfg);
     let axis_wander = AxisWander::new(&mut StdRng::seed_from_u64(cfg.seed ^ 0xA715_0004));
 
     let (delim, sep) = (cfg.delimiter(), cfg.decimal());
     let start_ms = cfg.start_unix_s * 1000;
-    let tf = TimeFmt { kind: cfg.time, start_ms, day0_ms: start_ms.div_euclid(86_400_000) * 86_400_000, sep };
+    let tf = TimeFmt {
+        kind: cfg.time,
+        start_ms,
+        day0_ms: start_ms.div_euclid(86_400_000) * 86_400_000,
+        sep,
+    };
     let (dt_ms, incl_dec) = cfg.tick();
     let interval_ms = (cfg.interval_s * 1000.0).round() as i64;
     let sigma_rad = INCL_SIGMA_DEG.to_radians();
     let arcsec = std::f64::consts::PI / 648_000.0;
 
-    let mut ts_out = Counting { inner: ts, bytes: 0 };
-    let mut incl_out = Counting { inner: incl, bytes: 0 };
+    let mut ts_out = Counting {
+        inner: ts,
+        bytes: 0,
+    };
+    let mut incl_out = Counting {
+        inner: incl,
+        bytes: 0,
+    };
     let d = delim as char;
-    let station_cols = if cfg.polar { format!("{d}station_x{d}station_y{d}station_z") } else { String::new() };
+    let station_cols = if cfg.polar {
+        format!("{d}station_x{d}station_y{d}station_z")
+    } else {
+        String::new()
+    };
     ts_out.put(format!("# total-station log, simulated by shieldpose simulate (seed {})\ntime{d}point{d}x{d}y{d}z{station_cols}\n", cfg.seed).as_bytes())?;
     incl_out.put(format!("# inclinometer log, simulated by shieldpose simulate (seed {}), {} Hz\ntime{d}pitch{d}roll\n", cfg.seed, cfg.rate_hz).as_bytes())?;
     truth.write_all(format!("{}\n", truth_columns(cfg).join(",")).as_bytes())?;
 
-    let mut sum = SimSummary { cycles: cfg.cycles, prism_names: names.clone(), ..SimSummary::default() };
+    let mut sum = SimSummary {
+        cycles: cfg.cycles,
+        prism_names: names.clone(),
+        ..SimSummary::default()
+    };
     let (mut ts_line, mut incl_line) = (2u64, 2u64);
     let mut last_tick: i64 = i64::MIN;
     let mut tail = Vector3::from(PAPER_TAIL);
     let mut station_n = 0usize;
     let mut station = station_for(&tail, &(Vector3::from(PAPER_HEAD) - tail).normalize(), 0);
-    let (mut tb, mut ib, mut ub) = (Vec::with_capacity(1024), Vec::with_capacity(16 * 1024), Vec::with_capacity(512));
+    let (mut tb, mut ib, mut ub) = (
+        Vec::with_capacity(1024),
+        Vec::with_capacity(16 * 1024),
+        Vec::with_capacity(512),
+    );
 
     for k in 0..cfg.cycles {
         let kf = k as f64;
@@ -722,7 +874,11 @@ pub fn simulate<T: Write, I: Write, U: Write>(cfg: &SimConfig, ts: &mut T, incl:
                 let c = AXIS_STA_START + AXIS_MARGIN_M + kf * STEP_M;
                 let (t, dir) = place_on_axis(ax, c, tail_off, head_off, frame.length);
                 tail = t;
-                let att = Attitude { yaw: dir.y.atan2(dir.x), pitch: dir.z.clamp(-1.0, 1.0).asin(), roll: BASE_ROLL_DEG.to_radians() + roll_w.at(kf) };
+                let att = Attitude {
+                    yaw: dir.y.atan2(dir.x),
+                    pitch: dir.z.clamp(-1.0, 1.0).asin(),
+                    roll: BASE_ROLL_DEG.to_radians() + roll_w.at(kf),
+                };
                 (att, Some(ax))
             }
         };
@@ -759,14 +915,17 @@ pub fn simulate<T: Write, I: Write, U: Write>(cfg: &SimConfig, ts: &mut T, incl:
                 let dd = dist + (POLAR[2] * 1e-3 + POLAR[3] * 1e-6 * dist) * gauss(&mut noise);
                 station + dd * Vector3::new(z.sin() * a.cos(), z.sin() * a.sin(), z.cos())
             } else {
-                truth_q + Vector3::new(gauss(&mut noise), gauss(&mut noise), gauss(&mut noise)) * PRISM_SIGMA_M
+                truth_q
+                    + Vector3::new(gauss(&mut noise), gauss(&mut noise), gauss(&mut noise))
+                        * PRISM_SIGMA_M
             };
             if event == (Event::Blunder { prism: i }) {
                 // Mostly vertical: the redundancy of a prism's z is ≈ 2/3, while a horizontal
                 // blunder across the shield is largely absorbed by the yaw and the translation
                 // (redundancy numbers down to 0.02) and may then pin the wrong prism.
                 let up = if noise.random_bool(0.5) { 1.0 } else { -1.0 };
-                let dir = Vector3::new(0.3 * gauss(&mut noise), 0.3 * gauss(&mut noise), up).normalize();
+                let dir =
+                    Vector3::new(0.3 * gauss(&mut noise), 0.3 * gauss(&mut noise), up).normalize();
                 q += dir * BLUNDER_M;
             }
             rows.push((t, i, q));
@@ -801,7 +960,11 @@ pub fn simulate<T: Write, I: Write, U: Write>(cfg: &SimConfig, ts: &mut T, incl:
                 ts_row(&mut tb, t_bad, "P9", q);
                 ts_line += 1;
                 sum.ts_rows += 1;
-                sum.bad_rows.push(BadRowAt { kind: BadRow::UnknownPrism, line: ts_line, cycle: k + 1 });
+                sum.bad_rows.push(BadRowAt {
+                    kind: BadRow::UnknownPrism,
+                    line: ts_line,
+                    cycle: k + 1,
+                });
             }
         }
         ts_out.put(&tb)?;
@@ -830,7 +993,10 @@ pub fn simulate<T: Write, I: Write, U: Write>(cfg: &SimConfig, ts: &mut T, incl:
                     continue;
                 }
                 last_tick = tm;
-                let mut x = [wp + sigma_rad * gauss(&mut noise), ws + sigma_rad * gauss(&mut noise)];
+                let mut x = [
+                    wp + sigma_rad * gauss(&mut noise),
+                    ws + sigma_rad * gauss(&mut noise),
+                ];
                 if noise.random_bool(cfg.spikes) {
                     let m = noise.random_range(10.0..50.0) * sigma_rad;
                     let a: f64 = noise.random_range(0.0..std::f64::consts::TAU);
@@ -846,12 +1012,21 @@ pub fn simulate<T: Write, I: Write, U: Write>(cfg: &SimConfig, ts: &mut T, incl:
                 if tick == mid {
                     match bad[k] {
                         Some(BadRow::NaN) => incl_row(&mut ib, tm, [x[0].to_degrees(), 0.0], true),
-                        Some(BadRow::TimeBackwards) => incl_row(&mut ib, tm - 5000, [wp.to_degrees(), ws.to_degrees()], false),
+                        Some(BadRow::TimeBackwards) => incl_row(
+                            &mut ib,
+                            tm - 5000,
+                            [wp.to_degrees(), ws.to_degrees()],
+                            false,
+                        ),
                         _ => continue,
                     }
                     incl_line += 1;
                     sum.incl_rows += 1;
-                    sum.bad_rows.push(BadRowAt { kind: bad[k].expect("bad row"), line: incl_line, cycle: k + 1 });
+                    sum.bad_rows.push(BadRowAt {
+                        kind: bad[k].expect("bad row"),
+                        line: incl_line,
+                        cycle: k + 1,
+                    });
                 }
             }
             incl_out.put(&ib)?;
@@ -867,11 +1042,19 @@ pub fn simulate<T: Write, I: Write, U: Write>(cfg: &SimConfig, ts: &mut T, incl:
         for v in [tail.x, tail.y, tail.z, head.x, head.y, head.z] {
             let _ = write!(ub, ",{v}");
         }
-        let _ = write!(ub, ",{},{},{}", att.pitch.to_degrees(), att.roll.to_degrees(), att.yaw_0_360_deg());
+        let _ = write!(
+            ub,
+            ",{},{},{}",
+            att.pitch.to_degrees(),
+            att.roll.to_degrees(),
+            att.yaw_0_360_deg()
+        );
         if let Some(ax) = on_axis {
             let mut alarm = false;
             for p in [tail, head] {
-                let a = project(&ax.alignment, &ax.profile, [p.x, p.y, p.z]).ok_or_else(|| invalid(format!("cycle {id}: the shield is outside the design axis")))?;
+                let a = project(&ax.alignment, &ax.profile, [p.x, p.y, p.z]).ok_or_else(|| {
+                    invalid(format!("cycle {id}: the shield is outside the design axis"))
+                })?;
                 let (h, v) = (a.hdev_m * 1e3, a.vdev_m * 1e3);
                 alarm |= h.abs() > AXIS_TOLERANCE_MM || v.abs() > AXIS_TOLERANCE_MM;
                 let _ = write!(ub, ",{},{h},{v}", a.chainage);
@@ -895,7 +1078,14 @@ pub fn simulate_to_strings(cfg: &SimConfig) -> io::Result<Drive> {
     let (mut ts, mut incl, mut truth) = (Vec::new(), Vec::new(), Vec::new());
     let summary = simulate(cfg, &mut ts, &mut incl, &mut truth)?;
     let s = |v: Vec<u8>| String::from_utf8(v).expect("utf-8");
-    Ok(Drive { project: project_json(cfg), axis: axis_xml(cfg), ts: s(ts), incl: s(incl), truth: s(truth), summary })
+    Ok(Drive {
+        project: project_json(cfg),
+        axis: axis_xml(cfg),
+        ts: s(ts),
+        incl: s(incl),
+        truth: s(truth),
+        summary,
+    })
 }
 
 #[cfg(test)]
@@ -912,11 +1102,21 @@ mod tests {
         b.push(b' ');
         push_fixed(&mut b, -1.5, 6, b'.');
         assert_eq!(String::from_utf8(b).unwrap(), "0.0000 28176,0078 -1.500000");
-        let tf = TimeFmt { kind: SimTime::Iso, start_ms: 1_758_008_700_000, day0_ms: 0, sep: b'.' };
+        let tf = TimeFmt {
+            kind: SimTime::Iso,
+            start_ms: 1_758_008_700_000,
+            day0_ms: 0,
+            sep: b'.',
+        };
         let mut b = Vec::new();
         tf.push(&mut b, 18_850, 2);
         assert_eq!(String::from_utf8(b).unwrap(), "2025-09-16T07:45:18.85Z");
-        let tf = TimeFmt { kind: SimTime::Numeric, start_ms: 1_758_008_700_000, day0_ms: 1_757_980_800_000, sep: b',' };
+        let tf = TimeFmt {
+            kind: SimTime::Numeric,
+            start_ms: 1_758_008_700_000,
+            day0_ms: 1_757_980_800_000,
+            sep: b',',
+        };
         let mut b = Vec::new();
         tf.push(&mut b, 18_800, 1);
         assert_eq!(String::from_utf8(b).unwrap(), "27918,8");
@@ -926,10 +1126,19 @@ mod tests {
 
     #[test]
     fn deterministic_for_a_seed() {
-        let cfg = SimConfig { cycles: 20, blunders: 2, bad_rows: 3, dropouts: 0.2, ..SimConfig::default() };
+        let cfg = SimConfig {
+            cycles: 20,
+            blunders: 2,
+            bad_rows: 3,
+            dropouts: 0.2,
+            ..SimConfig::default()
+        };
         let a = simulate_to_strings(&cfg).unwrap();
         let b = simulate_to_strings(&cfg).unwrap();
-        assert_eq!((a.ts.as_str(), a.incl.as_str(), a.truth.as_str()), (b.ts.as_str(), b.incl.as_str(), b.truth.as_str()));
+        assert_eq!(
+            (a.ts.as_str(), a.incl.as_str(), a.truth.as_str()),
+            (b.ts.as_str(), b.incl.as_str(), b.truth.as_str())
+        );
         let c = simulate_to_strings(&SimConfig { seed: 2, ..cfg }).unwrap();
         assert_ne!(a.incl, c.incl);
     }

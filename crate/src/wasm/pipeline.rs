@@ -27,7 +27,10 @@ struct Buf(Arc<Mutex<Vec<u8>>>);
 
 impl std::io::Write for Buf {
     fn write(&mut self, b: &[u8]) -> std::io::Result<usize> {
-        self.0.lock().map_err(|_| std::io::Error::other("poisoned"))?.extend_from_slice(b);
+        self.0
+            .lock()
+            .map_err(|_| std::io::Error::other("poisoned"))?
+            .extend_from_slice(b);
         Ok(b.len())
     }
     fn flush(&mut self) -> std::io::Result<()> {
@@ -37,11 +40,18 @@ impl std::io::Write for Buf {
 
 impl Buf {
     fn take(&self) -> String {
-        let v = self.0.lock().map(|mut v| std::mem::take(&mut *v)).unwrap_or_default();
+        let v = self
+            .0
+            .lock()
+            .map(|mut v| std::mem::take(&mut *v))
+            .unwrap_or_default();
         String::from_utf8(v).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
     }
     fn text(&self) -> String {
-        self.0.lock().map(|v| String::from_utf8_lossy(&v).into_owned()).unwrap_or_default()
+        self.0
+            .lock()
+            .map(|v| String::from_utf8_lossy(&v).into_owned())
+            .unwrap_or_default()
     }
     fn bytes(&self) -> Vec<u8> {
         self.0.lock().map(|v| v.clone()).unwrap_or_default()
@@ -69,7 +79,14 @@ impl Pipeline {
     #[wasm_bindgen(constructor)]
     pub fn new(project_json: &str, ts_name: &str, incl_name: &str) -> Result<Pipeline, JsError> {
         let core = Core::from_project_json(project_json, ts_name, incl_name).map_err(err)?;
-        let mut p = Pipeline { state: State::Running(Box::new(core)), solved: 0, results: Buf::default(), residuals: Buf::default(), json: None, report: false };
+        let mut p = Pipeline {
+            state: State::Running(Box::new(core)),
+            solved: 0,
+            results: Buf::default(),
+            residuals: Buf::default(),
+            json: None,
+            report: false,
+        };
         p.set_outputs(true, true)?;
         Ok(p)
     }
@@ -98,7 +115,9 @@ impl Pipeline {
         let outputs = StreamOutputs {
             results: Some(Box::new(results)),
             residuals: Some(Box::new(residuals)),
-            json_cycles: json_buf.clone().map(|b| Box::new(b) as Box<dyn std::io::Write + Send>),
+            json_cycles: json_buf
+                .clone()
+                .map(|b| Box::new(b) as Box<dyn std::io::Write + Send>),
             report,
         };
         self.running()?.stream(outputs).map_err(err)?;
@@ -120,7 +139,12 @@ impl Pipeline {
     /// `pushTotalStation` (at the latest before `endTotalStation`); throws `PATH:LINE: REASON`
     /// for an invalid axis.
     #[wasm_bindgen(js_name = setDesignAxis)]
-    pub fn set_design_axis(&mut self, file_name: &str, bytes: &[u8], alignment: Option<String>) -> Result<(), JsError> {
+    pub fn set_design_axis(
+        &mut self,
+        file_name: &str,
+        bytes: &[u8],
+        alignment: Option<String>,
+    ) -> Result<(), JsError> {
         let core = self.running()?;
         let axis = DesignAxis::parse(bytes, file_name, alignment.as_deref()).map_err(err)?;
         core.set_design_axis(axis).map_err(err)
@@ -215,15 +239,22 @@ impl Pipeline {
     /// The JSON export (throws when `setOutputs` turned it off).
     pub fn json(&self) -> Result<String, JsError> {
         let out = self.output()?;
-        let cycles = self.json.as_ref().ok_or_else(|| JsError::new("the JSON export was turned off (setOutputs)"))?.bytes();
+        let cycles = self
+            .json
+            .as_ref()
+            .ok_or_else(|| JsError::new("the JSON export was turned off (setOutputs)"))?
+            .bytes();
         let mut doc = Vec::new();
-        out.write_json(&mut cycles.as_slice(), &mut doc).map_err(err)?;
+        out.write_json(&mut cycles.as_slice(), &mut doc)
+            .map_err(err)?;
         String::from_utf8(doc).map_err(err)
     }
 
     /// The HTML report (throws when `setOutputs` turned it off).
     #[wasm_bindgen(js_name = reportHtml)]
     pub fn report_html(&self) -> Result<String, JsError> {
-        self.output()?.report_html().ok_or_else(|| JsError::new("the report was turned off (setOutputs)"))
+        self.output()?
+            .report_html()
+            .ok_or_else(|| JsError::new("the report was turned off (setOutputs)"))
     }
 }

@@ -9,8 +9,8 @@ use wasm_bindgen::prelude::*;
 /// `status` and `excluded`. Throws an `Error` with the message on invalid input.
 #[wasm_bindgen(js_name = solveCycle)]
 pub fn solve_cycle(input: JsValue) -> Result<JsValue, JsError> {
-    let input: CycleInputJson =
-        serde_wasm_bindgen::from_value(input).map_err(|e| JsError::new(&format!("invalid input: {e}")))?;
+    let input: CycleInputJson = serde_wasm_bindgen::from_value(input)
+        .map_err(|e| JsError::new(&format!("invalid input: {e}")))?;
     let out = single_cycle::solve(&input).map_err(|e| JsError::new(&e.to_string()))?;
     out.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
         .map_err(|e| JsError::new(&e.to_string()))

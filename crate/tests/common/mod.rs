@@ -10,7 +10,11 @@ pub fn shared() -> PathBuf {
     let p = std::env::var_os("SHIELDPOSE_SHARED")
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared")));
-    assert!(p.join("vectors").is_dir(), "shared folder not found at {} (set SHIELDPOSE_SHARED)", p.display());
+    assert!(
+        p.join("vectors").is_dir(),
+        "shared folder not found at {} (set SHIELDPOSE_SHARED)",
+        p.display()
+    );
     p
 }
 
@@ -25,12 +29,20 @@ pub fn f(v: &Value) -> f64 {
 }
 
 pub fn close(what: &str, got: f64, want: f64, tol: f64) {
-    assert!((got - want).abs() <= tol, "{what}: got {got:e}, want {want:e}, diff {:e} > {tol:e}", (got - want).abs());
+    assert!(
+        (got - want).abs() <= tol,
+        "{what}: got {got:e}, want {want:e}, diff {:e} > {tol:e}",
+        (got - want).abs()
+    );
 }
 
 pub fn close_rel(what: &str, got: f64, want: f64, tol: f64) {
     let t = tol * want.abs().max(f64::MIN_POSITIVE);
-    assert!((got - want).abs() <= t, "{what}: got {got:e}, want {want:e}, rel diff {:e} > {tol:e}", ((got - want) / want).abs());
+    assert!(
+        (got - want).abs() <= t,
+        "{what}: got {got:e}, want {want:e}, rel diff {:e} > {tol:e}",
+        ((got - want) / want).abs()
+    );
 }
 
 /// Compares a JSON matrix/vector element-wise with an absolute tolerance.
@@ -52,7 +64,12 @@ pub fn close_cov(what: &str, got: &Value, want: &Value, tol: f64) {
     for i in 0..n {
         for j in 0..n {
             let scale = (f(&want[i][i]) * f(&want[j][j])).sqrt();
-            close(&format!("{what}[{i}][{j}]"), f(&got[i][j]), f(&want[i][j]), tol * scale);
+            close(
+                &format!("{what}[{i}][{j}]"),
+                f(&got[i][j]),
+                f(&want[i][j]),
+                tol * scale,
+            );
         }
     }
 }

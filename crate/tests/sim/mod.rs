@@ -43,14 +43,27 @@ pub fn scene(
         prisms: shield_prisms
             .iter()
             .enumerate()
-            .map(|(i, p)| NamedPoint { name: format!("P{}", i + 1), xyz: cal_tail + e * p })
+            .map(|(i, p)| NamedPoint {
+                name: format!("P{}", i + 1),
+                xyz: cal_tail + e * p,
+            })
             .collect(),
     };
-    let cal = Calibration { survey, omega_p_deg: incl.0.to_degrees(), omega_s_deg: incl.1.to_degrees(), theta_deg: incl.2.to_degrees() };
+    let cal = Calibration {
+        survey,
+        omega_p_deg: incl.0.to_degrees(),
+        omega_s_deg: incl.1.to_degrees(),
+        theta_deg: incl.2.to_degrees(),
+    };
     let setup = Setup::new(&cal, model).unwrap();
     let r = truth.rotation();
     // Shield coordinates as the core derives them (equal to shield_prisms up to rounding).
-    let prisms = setup.frame.prisms.iter().map(|p| tail + r * p.xyz).collect();
+    let prisms = setup
+        .frame
+        .prisms
+        .iter()
+        .map(|p| tail + r * p.xyz)
+        .collect();
     let (wp, ws) = setup.mounting.forward_readings(&r);
     Scene {
         head: tail + r * Vector3::new(setup.frame.length, 0.0, 0.0),
@@ -68,7 +81,11 @@ impl Scene {
         self.prisms
             .iter()
             .enumerate()
-            .map(|(i, q)| PrismObservation { index: i, xyz: *q, cov: Matrix3::identity() * sigma_m * sigma_m })
+            .map(|(i, q)| PrismObservation {
+                index: i,
+                xyz: *q,
+                cov: Matrix3::identity() * sigma_m * sigma_m,
+            })
             .collect()
     }
 }
@@ -80,5 +97,9 @@ pub fn d0(sigma_deg: f64) -> Matrix2<f64> {
 
 /// Three prisms on the shield's upper half, typical of a TBM.
 pub fn three_prisms() -> Vec<Vector3<f64>> {
-    vec![Vector3::new(3.3, 1.0, 2.5), Vector3::new(-0.5, -1.1, 2.6), Vector3::new(3.4, -0.9, 2.4)]
+    vec![
+        Vector3::new(3.3, 1.0, 2.5),
+        Vector3::new(-0.5, -1.1, 2.6),
+        Vector3::new(3.4, -0.9, 2.4),
+    ]
 }
