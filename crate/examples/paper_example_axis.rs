@@ -32,11 +32,7 @@ pub fn paper_example_axis() -> LandXmlAxis {
     let end = STA_START + LINE_M + ARC_M;
     let profile =
         Profile::new(vec![Pvi::new(STA_START, Z_START), Pvi::new(end, Z_END)]).expect("profile");
-    LandXmlAxis {
-        name: NAME.into(),
-        alignment,
-        profile,
-    }
+    LandXmlAxis::new(NAME, alignment, Some(profile))
 }
 
 /// The file's text.

@@ -95,9 +95,12 @@ fn main() -> ExitCode {
             design_axis,
             alignment,
         } => {
+            let unit = std::fs::read_to_string(&project)
+                .ok()
+                .and_then(|t| shieldpose::pipeline::linear_unit_of(&t));
             let axis = match design_axis
                 .as_deref()
-                .map(|p| read_axis(p, alignment.as_deref()))
+                .map(|p| read_axis(p, alignment.as_deref(), unit))
                 .transpose()
             {
                 Ok(a) => a,
@@ -145,11 +148,19 @@ struct Files<'a> {
 
 /// Reads and parses the design axis; errors are `PATH:LINE: REASON` with PATH as given (a file
 /// that cannot be read at all is reported at line 1).
-fn read_axis(path: &Path, alignment: Option<&str>) -> Result<DesignAxis, String> {
+fn read_axis(
+    path: &Path,
+    alignment: Option<&str>,
+    linear_unit: Option<shieldpose::design_axis::LinearUnit>,
+) -> Result<DesignAxis, String> {
     let name = path.display().to_string();
     let bytes =
         std::fs::read(path).map_err(|e| format!("{name}:1: cannot read the design axis: {e}"))?;
-    DesignAxis::parse(&bytes, &name, alignment).map_err(|e| e.to_string())
+    let opts = shieldpose::design_axis::AxisOptions {
+        alignment: alignment.map(str::to_string),
+        linear_unit,
+    };
+    DesignAxis::parse_with(&bytes, &name, &opts).map_err(|e| e.to_string())
 }
 
 /// A failed run: the message, and whether output files had been created.

@@ -241,7 +241,8 @@ fn element_joints_are_continuous() {
         for w in els.windows(2) {
             let q = w[0].position(w[0].length);
             assert!((q[0] - w[1].start[0]).hypot(q[1] - w[1].start[1]) < 1e-9);
-            assert!((w[0].azimuth_at(w[0].length) - w[1].azimuth).abs() < 1e-12);
+            // Placed by their own points: the file's 10-decimal coordinates set each direction.
+            assert!((w[0].azimuth_at(w[0].length) - w[1].azimuth).abs() < 1e-9);
             assert!((w[0].curvature_at(w[0].length) - w[1].k_start).abs() < 1e-12);
             // Station evaluation on both sides of the joint agrees.
             let st = ax
@@ -254,7 +255,7 @@ fn element_joints_are_continuous() {
             assert!((a.x - b.x).hypot(a.y - b.y) < 3e-9 && (a.azimuth - b.azimuth).abs() < 1e-11);
         }
         // Profile elevation and grade continuous at the vertical curve ends.
-        let prof = &ax.profile;
+        let prof = ax.profile.as_ref().unwrap();
         let mut s = prof.start_station() + 0.5;
         while s < prof.end_station() {
             let (z0, g0) = prof.at(s - 1e-7);
@@ -297,7 +298,7 @@ fn spirals_file_matches_independent_python_truth() {
     // Closed forms of the profile: parabola 1060–1140 and the grade at its PVI.
     let (g1, g2) = (1.2 / 100.0, -2.2 / 120.0);
     let (z, g) = match &axis {
-        DesignAxis::Elements(a) => a.profile.at(1100.0),
+        DesignAxis::Elements(a) => a.profile.as_ref().unwrap().at(1100.0),
         _ => unreachable!(),
     };
     assert!((z - (51.2 + (g2 - g1) * 80.0 / 8.0)).abs() < 1e-12);
@@ -311,14 +312,18 @@ fn round_trip(al: &Alignment, prof: &Profile, step: f64) -> usize {
         for h in [-2.0, -1.3, -0.25, 0.0, 0.6, 1.7, 2.0] {
             for v in [-0.3, 0.0, 0.45] {
                 let p = offset_point(al, prof, c, h, v);
-                let r = project(al, prof, p).unwrap_or_else(|| panic!("{c} {h}: outside"));
+                let r = project(al, Some(prof), p).unwrap_or_else(|| panic!("{c} {h}: outside"));
                 assert!(
                     (r.chainage - c).abs() < 1e-9,
                     "chainage {c} h {h}: {}",
                     r.chainage
                 );
                 assert!((r.hdev_m - h).abs() < 1e-9, "hdev {c} h {h}: {}", r.hdev_m);
-                assert!((r.vdev_m - v).abs() < 1e-9, "vdev {c} h {h}: {}", r.vdev_m);
+                assert!(
+                    (r.vdev_m.unwrap() - v).abs() < 1e-9,
+                    "vdev {c} h {h}: {:?}",
+                    r.vdev_m
+                );
                 n += 1;
             }
         }
@@ -330,16 +335,16 @@ fn round_trip(al: &Alignment, prof: &Profile, step: f64) -> usize {
 #[test]
 fn round_trip_over_whole_alignments() {
     let ax = shared_xml();
-    assert!(round_trip(&ax.alignment, &ax.profile, 0.37) > 10000);
+    assert!(round_trip(&ax.alignment, ax.profile.as_ref().unwrap(), 0.37) > 10000);
     let sp = spirals();
-    round_trip(&sp.alignment, &sp.profile, 0.53);
+    round_trip(&sp.alignment, sp.profile.as_ref().unwrap(), 0.53);
     let (al, prof) = tight_axis();
     round_trip(&al, &prof, 0.29);
     // Exactly at the joints.
     for i in 1..al.elements().len() {
         let c = al.element_station(i);
         for h in [-2.0, 2.0] {
-            let r = project(&al, &prof, offset_point(&al, &prof, c, h, 0.1)).unwrap();
+            let r = project(&al, Some(&prof), offset_point(&al, &prof, c, h, 0.1)).unwrap();
             assert!((r.chainage - c).abs() < 1e-9 && (r.hdev_m - h).abs() < 1e-9);
         }
     }
@@ -380,13 +385,13 @@ fn elements_and_point_table_agree_to_the_chord_error() {
     let mut c = 2000.05;
     while c < 2270.0 {
         for h in [-2.0, -0.4, -0.05, 0.0, 0.03, 0.05, 1.1, 2.0] {
-            let p = offset_point(&ax.alignment, &ax.profile, c, h, 0.2);
-            let a = project(&ax.alignment, &ax.profile, p).unwrap();
+            let p = offset_point(&ax.alignment, ax.profile.as_ref().unwrap(), c, h, 0.2);
+            let a = project(&ax.alignment, ax.profile.as_ref(), p).unwrap();
             let b = table.project(p).unwrap();
             let spread = h.abs() / 1200.0 * 1.001;
             let (dh, dv, dc) = (
                 (a.hdev_m - b.hdev_m).abs(),
-                (a.vdev_m - b.vdev_m).abs(),
+                (a.vdev_m.unwrap() - b.vdev_m.unwrap()).abs(),
                 (a.chainage - b.chainage).abs(),
             );
             assert!(
@@ -412,11 +417,12 @@ fn elements_and_point_table_agree_to_the_chord_error() {
             let p = ["x", "y", "z"]
                 .map(|k| r[col(&head, &format!("{end}_{k}"))].parse::<f64>().unwrap());
             let (a, b) = (
-                project(&ax.alignment, &ax.profile, p).unwrap(),
+                project(&ax.alignment, ax.profile.as_ref(), p).unwrap(),
                 table.project(p).unwrap(),
             );
             assert!(
-                (a.hdev_m - b.hdev_m).abs() <= 0.21e-3 && (a.vdev_m - b.vdev_m).abs() <= 0.03e-3
+                (a.hdev_m - b.hdev_m).abs() <= 0.21e-3
+                    && (a.vdev_m.unwrap() - b.vdev_m.unwrap()).abs() <= 0.03e-3
             );
             assert!((a.chainage - b.chainage).abs() <= 0.05e-3);
         }
@@ -466,10 +472,10 @@ fn shared_drive_expected_deviations_reproduced() {
                 got.hdev_m * 1e3
             );
             assert!(
-                (got.vdev_m * 1e3 - vd).abs() < 1e-3,
+                (got.vdev_m.unwrap() * 1e3 - vd).abs() < 1e-3,
                 "cycle {} {end} vdev {} vs {vd}",
                 r[0],
-                got.vdev_m * 1e3
+                got.vdev_m.unwrap() * 1e3
             );
             checked += 1;
         }
@@ -487,7 +493,7 @@ fn numeric_gradients(axis: &DesignAxis, p: [f64; 3]) -> ([f64; 3], [f64; 3]) {
         b[i] -= d;
         let (ra, rb) = (axis.project(a).unwrap(), axis.project(b).unwrap());
         gh[i] = (ra.hdev_m - rb.hdev_m) / (2.0 * d);
-        gv[i] = (ra.vdev_m - rb.vdev_m) / (2.0 * d);
+        gv[i] = (ra.vdev_m.unwrap() - rb.vdev_m.unwrap()) / (2.0 * d);
     }
     (gh, gv)
 }
@@ -495,11 +501,7 @@ fn numeric_gradients(axis: &DesignAxis, p: [f64; 3]) -> ([f64; 3], [f64; 3]) {
 #[test]
 fn sigma_gradients_match_finite_differences() {
     let (al, prof) = tight_axis();
-    let tight = DesignAxis::Elements(LandXmlAxis {
-        name: String::new(),
-        alignment: al.clone(),
-        profile: prof.clone(),
-    });
+    let tight = DesignAxis::Elements(LandXmlAxis::new("", al.clone(), Some(prof.clone())));
     let shared = DesignAxis::Elements(shared_xml());
     let table = DesignAxis::Table(shared_csv());
     let cases: Vec<(&DesignAxis, [f64; 3])> = vec![
@@ -520,7 +522,7 @@ fn sigma_gradients_match_finite_differences() {
                 r.grad_hdev
             );
             assert!(
-                (r.grad_vdev[i] - gv[i]).abs() < 1e-7,
+                (r.grad_vdev.unwrap()[i] - gv[i]).abs() < 1e-7,
                 "vdev grad {i}: {:?} vs {gv:?}",
                 r.grad_vdev
             );
@@ -530,7 +532,7 @@ fn sigma_gradients_match_finite_differences() {
         let iso = [[s2, 0.0, 0.0], [0.0, s2, 0.0], [0.0, 0.0, s2]];
         assert!((deviation_sigma(&r.grad_hdev, &iso) - 1e-3).abs() < 1e-15);
         let c = [[4e-6, 1e-6, 0.0], [1e-6, 9e-6, -2e-6], [0.0, -2e-6, 1e-6]];
-        let g = r.grad_vdev;
+        let g = r.grad_vdev.unwrap();
         let by_hand = (g[0] * g[0] * 4e-6
             + g[1] * g[1] * 9e-6
             + g[2] * g[2] * 1e-6
@@ -565,20 +567,15 @@ fn malformed_landxml_errors_are_located() {
             line_of(&text, "6O.0")
         )
     );
-    let (msg, text) = xml_error("missing_profile.xml");
+    // A Profile without ProfAlign: a plan-only axis, with a warning at the Profile.
+    let text = read(&format!("{DATA}missing_profile.xml"));
+    let ax = DesignAxis::parse(text.as_bytes(), "missing_profile.xml", Some("SPIRALS")).unwrap();
+    assert_eq!(ax.profile_range(), None);
     assert_eq!(
-        msg,
+        ax.warnings()[0].to_string(),
         format!(
-            "missing_profile.xml:{}: <Profile> has no <ProfAlign>",
+            "missing_profile.xml:{}: warning: <Profile> has no <ProfAlign>: a plan-only axis (no vertical deviations)",
             line_of(&text, "<!-- no ProfAlign")
-        )
-    );
-    let (msg, text) = xml_error("sta_equation.xml");
-    assert_eq!(
-        msg,
-        format!(
-            "sta_equation.xml:{}: station equations are not supported",
-            line_of(&text, "<StaEquation")
         )
     );
     let (msg, text) = xml_error("gap.xml");
@@ -587,13 +584,20 @@ fn malformed_landxml_errors_are_located() {
         .position(|l| l.contains("<Line staStart=\"1170"))
         .unwrap()
         + 1;
-    assert!(
-        msg.starts_with(&format!(
-            "gap.xml:{line}: <Line> at station 1170.0000: End point is 3.000 mm"
-        )),
-        "{msg}"
+    // The End moved 3 mm north: the line is placed from its Start towards its End, and its
+    // Start-to-End distance is compared with the written length.
+    let (s0, e0): ([f64; 2], [f64; 2]) = (
+        [4623.9190612147, 2415.5049232374],
+        [4635.6499061379, 2431.7054680881],
     );
-    // Only the moved End is reported: the next element chains from the computed geometry.
+    let chord = (e0[0] - s0[0]).hypot(e0[1] - s0[1]);
+    assert_eq!(
+        msg,
+        format!(
+            "gap.xml:{line}: <Line> at station 1170.000 m: its End point is {:.3} mm from where its Start and length put it",
+            (chord - 20.0).abs() * 1e3
+        )
+    );
     let bad = "<LandXML>\n<Alignments>\n<Alignment staStart=\"0\">\n<CoordGeom>\n<Line><Start>0 0</Start><End>1 x</End></Line>\n</CoordGeom></Alignment></Alignments></LandXML>";
     let e = DesignAxis::parse(bad.as_bytes(), "a.xml", None).unwrap_err();
     assert_eq!(e.to_string(), "a.xml:5: <End>: bad number 'x' for easting");
@@ -601,7 +605,10 @@ fn malformed_landxml_errors_are_located() {
     assert!(e.to_string().starts_with("b.xml:3: invalid XML"), "{e}");
     let spir = read(&format!("{DATA}spirals.xml"));
     let e = DesignAxis::parse(spir.as_bytes(), "s.xml", Some("NOPE")).unwrap_err();
-    assert_eq!(e.to_string(), "s.xml:2: no alignment named 'NOPE'");
+    assert_eq!(
+        e.to_string(),
+        "s.xml:2: no alignment named 'NOPE' (the file has 'OTHER', 'SPIRALS')"
+    );
     // The first alignment is the default.
     let DesignAxis::Elements(first) = DesignAxis::parse(spir.as_bytes(), "s.xml", None).unwrap()
     else {
@@ -629,9 +636,9 @@ fn malformed_landxml_errors_are_located() {
     let e = DesignAxis::parse(t.as_bytes(), "s.xml", Some("SPIRALS")).unwrap_err();
     assert!(
         e.to_string().starts_with(&format!(
-            "s.xml:{}: PVI 2: CircCurve length",
+            "s.xml:{}: <CircCurve> at station ",
             line_of(&t, "<CircCurve")
-        )),
+        )) && e.to_string().contains(": length 107.047 m is neither its arc length 106.052 m nor the station difference of its tangent points 106.047 m"),
         "{e}"
     );
 }
@@ -654,7 +661,7 @@ fn point_table_reading_rules() {
     assert!(
         (r.chainage - 100.5).abs() < 1e-12
             && (r.hdev_m - 0.3).abs() < 1e-12
-            && (r.vdev_m - 0.75).abs() < 1e-12
+            && (r.vdev_m.unwrap() - 0.75).abs() < 1e-12
     );
     let (x, y, z, az, g) = t.evaluate(101.25);
     assert!(
@@ -728,7 +735,7 @@ fn polyline_vertex_outside_of_a_bend() {
         "outside of a right bend is left: {}",
         r.hdev_m
     );
-    assert!(r.vdev_m.abs() < 1e-12);
+    assert!(r.vdev_m.unwrap().abs() < 1e-12);
 }
 
 #[test]
@@ -747,9 +754,9 @@ fn projection_on_lines_and_arcs_matches_closed_forms() {
         let (t, n) = frame(30f64.to_radians());
         let (dx, dy) = (p[0] - 100.0, p[1] - 200.0);
         let (s, h) = (dx * t[0] + dy * t[1], dx * n[0] + dy * n[1]);
-        let r = project(&line, &prof, p).unwrap();
+        let r = project(&line, Some(&prof), p).unwrap();
         assert!((r.chainage - s).abs() < 1e-9 && (r.hdev_m - h).abs() < 1e-9);
-        assert!((r.vdev_m - (p[2] - 10.0 - 0.01 * s)).abs() < 1e-9);
+        assert!((r.vdev_m.unwrap() - (p[2] - 10.0 - 0.01 * s)).abs() < 1e-9);
     }
     // Right arc R 250 heading north from the origin: centre (0, 250).
     let right = AlignmentBuilder::new(0.0, [0.0, 0.0], 0.0)
@@ -772,7 +779,7 @@ fn projection_on_lines_and_arcs_matches_closed_forms() {
         let (cx, cy) = (0.0f64, 250.0f64);
         let th = (p[0] - cx).atan2(-(p[1] - cy));
         let d = (p[0] - cx).hypot(p[1] - cy);
-        if let Some(r) = project(&right, &prof, p) {
+        if let Some(r) = project(&right, Some(&prof), p) {
             assert!(
                 (r.chainage - 250.0 * th).abs() < 1e-9,
                 "right {p:?}: {} vs {}",
@@ -787,7 +794,7 @@ fn projection_on_lines_and_arcs_matches_closed_forms() {
         let az = (-(p[0] - cx)).atan2(p[1] - cy);
         let d = (p[0] - cx).hypot(p[1] - cy);
         let s = (PI / 2.0 - az) * 250.0;
-        if let Some(r) = project(&left, &prof, p) {
+        if let Some(r) = project(&left, Some(&prof), p) {
             assert!(
                 (r.chainage - s).abs() < 1e-9,
                 "left {p:?}: {} vs {s}",
@@ -826,11 +833,11 @@ fn long_winding_alignment_round_trip() {
     while c < al.end_station() {
         for h in [-2.0, 0.8, 2.0] {
             let p = offset_point(&al, &prof, c, h, 0.05);
-            let r = project(&al, &prof, p).unwrap();
+            let r = project(&al, Some(&prof), p).unwrap();
             assert!(
                 (r.chainage - c).abs() < 1e-9
                     && (r.hdev_m - h).abs() < 1e-9
-                    && (r.vdev_m - 0.05).abs() < 1e-9,
+                    && (r.vdev_m.unwrap() - 0.05).abs() < 1e-9,
                 "{c} {h}: {r:?}"
             );
             n += 1;

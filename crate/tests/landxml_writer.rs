@@ -189,7 +189,7 @@ fn demo_axis_round_trip() {
         assert!(
             (r.chainage - c).abs() < 1e-9
                 && (r.hdev_m - h).abs() < 1e-9
-                && (r.vdev_m - v).abs() < 1e-9,
+                && (r.vdev_m.unwrap() - v).abs() < 1e-9,
             "{c}: {r:?}"
         );
         c += 0.7;
@@ -201,7 +201,12 @@ fn rewritten_files_and_built_axes_round_trip() {
     // The independent spirals file (spirals between finite radii, right and left, CircCurves).
     let path = format!("{DATA}spirals.xml");
     let sp = parse_landxml(&read(&path), &path, Some("SPIRALS")).unwrap();
-    assert_round_trip("spirals.xml", &sp.alignment, &sp.profile, 0.1);
+    assert_round_trip(
+        "spirals.xml",
+        &sp.alignment,
+        sp.profile.as_ref().unwrap(),
+        0.1,
+    );
     // Reverse curves, a spiral through zero curvature, a circular vertical curve.
     let (al, pr) = tight_axis();
     assert_round_trip("tight", &al, &pr, 0.05);

@@ -70,11 +70,11 @@ fn paper_example_shield_follows_the_axis() {
                     .project(*p)
                     .unwrap_or_else(|| panic!("{file} cycle {cycle}: {w} outside the axis"));
                 assert!(
-                    a.hdev_m.abs() < 0.060 && a.vdev_m.abs() < 0.060,
+                    a.hdev_m.abs() < 0.060 && a.vdev_m.is_some_and(|v| v.abs() < 0.060),
                     "{file} cycle {cycle} {w}: {a:?}"
                 );
                 hmax = hmax.max(a.hdev_m.abs());
-                vmax = vmax.max(a.vdev_m.abs());
+                vmax = vmax.max(a.vdev_m.map_or(f64::INFINITY, f64::abs));
                 c0 = c0.min(a.chainage);
                 c1 = c1.max(a.chainage);
             }

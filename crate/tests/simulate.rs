@@ -394,10 +394,10 @@ fn axis_drive_deviations_and_alarms_agree_with_the_truth() {
                 "cycle {k} {w}"
             );
             assert!(
-                (a.vdev_m * 1e3 - num(t, &format!("true_vdev_{w}_mm"))).abs() < 1e-6,
+                (a.vdev_m.unwrap() * 1e3 - num(t, &format!("true_vdev_{w}_mm"))).abs() < 1e-6,
                 "cycle {k} {w}"
             );
-            max_dev = max_dev.max(a.hdev_m.abs()).max(a.vdev_m.abs());
+            max_dev = max_dev.max(a.hdev_m.abs()).max(a.vdev_m.unwrap().abs());
         }
         let c = num(t, "true_chainage_tail_m");
         assert!(
@@ -456,7 +456,11 @@ fn axis_drive_deviations_and_alarms_agree_with_the_truth() {
             );
             for (got, sd, tk) in [
                 (dev.hdev_mm, dev.sd_hdev_mm, "hdev"),
-                (dev.vdev_mm, dev.sd_vdev_mm, "vdev"),
+                (
+                    dev.vdev_mm.expect("vdev"),
+                    dev.sd_vdev_mm.expect("sd vdev"),
+                    "vdev",
+                ),
             ] {
                 let tv = num(t, &format!("true_{tk}_{w}_mm"));
                 let z = (got - tv) / sd;

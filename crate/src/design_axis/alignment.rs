@@ -24,7 +24,28 @@ pub enum AlignmentError {
     /// A coordinate, azimuth, curvature or station is not finite.
     #[error("element {index}: non-finite {what}")]
     NonFinite { index: usize, what: &'static str },
+    /// A radius below [`MIN_RADIUS_M`] (curvature above 1/m).
+    #[error("element {index}: radius {radius_m} m is below 1 m")]
+    RadiusTooSmall { index: usize, radius_m: f64 },
+    /// An element turning by more than a full circle.
+    #[error("element {index}: turns by {turn_deg:.1}°, more than a full circle")]
+    TooMuchTurning { index: usize, turn_deg: f64 },
 }
+
+/// Smallest accepted radius, metres (formats.md 1.1 "Design axis"): with it and
+/// [`MAX_TURN_RAD`], every element needs a bounded number of integration panels and samples.
+pub const MIN_RADIUS_M: f64 = 1.0;
+
+/// Largest total heading change of one element, radians (a full circle; a little slack for
+/// rounding in the file).
+pub const MAX_TURN_RAD: f64 = TAU * (1.0 + 1e-9);
+
+/// Heading change per Gauss–Legendre panel, radians.
+const PANEL_TURN_RAD: f64 = 0.25;
+
+/// Panels at most for one evaluation: a full circle needs 26; positions far beyond an element's
+/// end (the continued formula) are evaluated with this many at most.
+const MAX_PANELS: usize = 64;
 
 /// Kind of a horizontal element.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -194,14 +215,15 @@ impl Element {
     }
 
     /// ∫₀ˢ (cos az, sin az) du by Gauss–Legendre on panels of at most 0.25 rad heading change
-    /// (10 nodes per panel: the truncation error is far below 1e-12 m).
+    /// (10 nodes per panel: the truncation error is far below 1e-12 m). The panel count is
+    /// bounded by the turning over [0, s] (≤ 2π on the element, so ≤ 26) and by `MAX_PANELS`.
     fn integrate_heading(&self, s: f64) -> (f64, f64) {
         if s == 0.0 {
             return (0.0, 0.0);
         }
         let kmax = self.k_start.abs().max(self.curvature_at(s).abs());
         let turn = kmax * s.abs();
-        let panels = ((turn / 0.25).ceil() as usize).clamp(1, 1_000_000);
+        let panels = ((turn / PANEL_TURN_RAD).ceil() as usize).clamp(1, MAX_PANELS);
         let h = s / panels as f64;
         let gl = gauss_legendre();
         let (mut sx, mut sy) = (0.0, 0.0);
@@ -220,7 +242,7 @@ impl Element {
     }
 
     /// Total absolute heading change along the element (bound), radians.
-    fn turn(&self) -> f64 {
+    pub fn turn(&self) -> f64 {
         let (a, b) = (self.k_start, self.k_end);
         if a * b >= 0.0 {
             0.5 * (a.abs() + b.abs()) * self.length
@@ -261,8 +283,70 @@ pub struct Alignment {
     elements: Vec<Element>,
     /// Distance along the alignment at each element start (plus the total at the end).
     offsets: Vec<f64>,
-    /// Middle point of each element (every point of it lies within length/2 of it).
-    mids: Vec<[f64; 2]>,
+    /// Bounding circles over ranges of consecutive elements (see [`BoundTree`]).
+    tree: BoundTree,
+}
+
+/// A circle holding every point of some elements: (centre, radius).
+type Bound = ([f64; 2], f64);
+
+/// A tree node: its bound, its element range `lo..hi` and its children (leaf: `None`).
+type TreeNode = (Bound, usize, usize, Option<(usize, usize)>);
+
+/// A balanced binary tree of bounding circles over consecutive elements (O(N) to build), so
+/// that the closest element to a point near the axis is found by visiting O(log N) nodes.
+/// Node `k` covers elements `lo..hi`; a leaf's circle is centred on the element's middle point
+/// with radius length/2 (every point of an element lies within half its length of its middle).
+#[derive(Debug, Clone, PartialEq)]
+struct BoundTree {
+    /// Children are indices into `nodes`; the root is last.
+    nodes: Vec<TreeNode>,
+}
+
+impl BoundTree {
+    fn new(leaves: &[Bound]) -> BoundTree {
+        fn build(nodes: &mut Vec<TreeNode>, leaves: &[Bound], lo: usize, hi: usize) -> usize {
+            if hi - lo == 1 {
+                nodes.push((leaves[lo], lo, hi, None));
+                return nodes.len() - 1;
+            }
+            let mid = lo + (hi - lo) / 2;
+            let a = build(nodes, leaves, lo, mid);
+            let b = build(nodes, leaves, mid, hi);
+            let bound = enclose(nodes[a].0, nodes[b].0);
+            nodes.push((bound, lo, hi, Some((a, b))));
+            nodes.len() - 1
+        }
+        let mut nodes = Vec::with_capacity(2 * leaves.len());
+        build(&mut nodes, leaves, 0, leaves.len());
+        BoundTree { nodes }
+    }
+
+    /// Lower bound of the distance from `p` to anything inside node `k`.
+    fn lower(&self, k: usize, p: [f64; 2]) -> f64 {
+        let ((c, r), _, _, _) = self.nodes[k];
+        ((p[0] - c[0]).l_hypot(p[1] - c[1]) - r).max(0.0)
+    }
+}
+
+/// The smallest circle holding two circles.
+fn enclose(a: Bound, b: Bound) -> Bound {
+    let d = (b.0[0] - a.0[0]).l_hypot(b.0[1] - a.0[1]);
+    if d + b.1 <= a.1 {
+        return a;
+    }
+    if d + a.1 <= b.1 {
+        return b;
+    }
+    let r = 0.5 * (d + a.1 + b.1);
+    // Centre on the line of centres, at r − a.r from a's centre (d > 0 here).
+    let t = (r - a.1) / d;
+    let c = [
+        a.0[0] + t * (b.0[0] - a.0[0]),
+        a.0[1] + t * (b.0[1] - a.0[1]),
+    ];
+    // A little slack against rounding: the bound must never be too small.
+    (c, r * (1.0 + 1e-12) + 1e-9)
 }
 
 /// Builds an alignment element by element, each one starting where the previous one ends
@@ -369,19 +453,37 @@ impl Alignment {
                     what: "curvature",
                 });
             }
+            let k = e.k_start.abs().max(e.k_end.abs());
+            if k > 1.0 / MIN_RADIUS_M {
+                return Err(AlignmentError::RadiusTooSmall {
+                    index,
+                    radius_m: 1.0 / k,
+                });
+            }
+            if e.turn() > MAX_TURN_RAD {
+                return Err(AlignmentError::TooMuchTurning {
+                    index,
+                    turn_deg: e.turn().to_degrees(),
+                });
+            }
             offsets.push(total);
             total += e.length;
         }
         offsets.push(total);
-        let mids = elements
+        let leaves: Vec<Bound> = elements
             .iter()
-            .map(|e| e.position(0.5 * e.length))
+            .map(|e| {
+                (
+                    e.position(0.5 * e.length),
+                    0.5 * e.length * (1.0 + 1e-12) + 1e-9,
+                )
+            })
             .collect();
         Ok(Alignment {
             sta_start,
             elements,
             offsets,
-            mids,
+            tree: BoundTree::new(&leaves),
         })
     }
 
@@ -441,48 +543,85 @@ impl Alignment {
 
     /// Closest point in plan. `None` when the closest point is an end of the alignment with
     /// the perpendicular foot beyond it (the point lies outside the axis).
+    ///
+    /// Best-first search of the bounding-circle tree: nodes are opened in the order of their
+    /// distance lower bound until that bound exceeds the best distance found; each element
+    /// visited costs a bounded number of samples and Newton steps ([`closest_on_element`]).
+    /// Where the foot is an interior joint with a change of direction (a kink), the offset is
+    /// the distance to the joint, on the side of the bisector of the two normals.
     pub fn closest(&self, p: [f64; 2]) -> Option<PlanFoot> {
-        // Candidate elements by a lower bound of their distance: every point of an element
-        // lies within length/2 of its middle point.
-        let mut cand: Vec<(f64, usize)> = self
-            .elements
-            .iter()
-            .enumerate()
-            .map(|(i, e)| {
-                let m = self.mids[i];
-                let d = (p[0] - m[0]).l_hypot(p[1] - m[1]);
-                ((d - 0.5 * e.length).max(0.0), i)
-            })
-            .collect();
-        cand.sort_by(|a, b| a.0.total_cmp(&b.0));
+        use std::cmp::Reverse;
+        use std::collections::BinaryHeap;
+        #[derive(PartialEq)]
+        struct Key(f64);
+        impl Eq for Key {}
+        impl PartialOrd for Key {
+            fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
+                Some(self.cmp(o))
+            }
+        }
+        impl Ord for Key {
+            fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+                self.0.total_cmp(&o.0)
+            }
+        }
+        let root = self.tree.nodes.len() - 1;
+        let mut heap = BinaryHeap::new();
+        heap.push(Reverse((Key(self.tree.lower(root, p)), root)));
         let mut best: Option<(f64, usize, f64)> = None;
-        for (bound, i) in cand {
+        while let Some(Reverse((Key(bound), k))) = heap.pop() {
             if let Some((bd, _, _)) = best {
                 if bound > bd + 1e-9 {
                     break;
                 }
             }
-            let (s, d) = closest_on_element(&self.elements[i], p);
-            let better = best.is_none_or(|(bd, _, _)| d < bd);
-            if better {
-                best = Some((d, i, s));
+            let (_, lo, _, children) = self.tree.nodes[k];
+            match children {
+                None => {
+                    let (s, d) = closest_on_element(&self.elements[lo], p);
+                    let better = best.is_none_or(|(bd, bi, _)| d < bd || (d == bd && lo < bi));
+                    if better {
+                        best = Some((d, lo, s));
+                    }
+                }
+                Some((a, b)) => {
+                    for c in [a, b] {
+                        heap.push(Reverse((Key(self.tree.lower(c, p)), c)));
+                    }
+                }
             }
         }
-        let (_, i, s) = best?;
+        let (_, mut i, mut s) = best?;
+        let last = self.elements.len() - 1;
+        // A foot at a joint is taken on the later element (its start), so that a kink is seen
+        // from both sides.
+        if i < last && s >= self.elements[i].length {
+            i += 1;
+            s = 0.0;
+        }
         let pt = self.point_on(i, s);
         let (t, n) = frame(pt.azimuth);
         let e = &self.elements[i];
         let q = e.offset(s);
         let (dx, dy) = ((p[0] - e.start[0]) - q[0], (p[1] - e.start[1]) - q[1]);
         let along = dx * t[0] + dy * t[1];
-        let last = self.elements.len() - 1;
         if (i == 0 && s <= 0.0 && along < -1e-9) || (i == last && s >= e.length && along > 1e-9) {
             return None;
         }
-        Some(PlanFoot {
-            point: pt,
-            offset: dx * n[0] + dy * n[1],
-        })
+        let mut offset = dx * n[0] + dy * n[1];
+        if i > 0 && s <= 0.0 {
+            // At the joint with the element before: a kink when the directions differ.
+            let prev = &self.elements[i - 1];
+            let az_in = prev.azimuth_at(prev.length);
+            let (t0, n0) = frame(az_in);
+            let along_in = dx * t0[0] + dy * t0[1];
+            if along < -1e-9 || along_in > 1e-9 {
+                let side = dx * (n0[0] + n[0]) + dy * (n0[1] + n[1]);
+                let dist = dx.l_hypot(dy);
+                offset = if side < 0.0 { -dist } else { dist };
+            }
+        }
+        Some(PlanFoot { point: pt, offset })
     }
 }
 
@@ -507,7 +646,8 @@ fn foot_fn(e: &Element, s: f64, p: [f64; 2]) -> (f64, f64, f64) {
 
 /// Distance along `e` of its point closest to `p`, and that distance.
 fn closest_on_element(e: &Element, p: [f64; 2]) -> (f64, f64) {
-    let n = ((e.turn() / 0.1).ceil() as usize).clamp(2, 100_000);
+    // At most 63 samples: the turning is at most a full circle (`MAX_TURN_RAD`).
+    let n = ((e.turn() / 0.1).ceil() as usize).clamp(2, 64);
     let step = e.length / n as f64;
     let mut jbest = 0;
     let mut fbest = f64::INFINITY;

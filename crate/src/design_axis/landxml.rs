@@ -1,21 +1,27 @@
-//! LandXML 1.2 reader for `Alignment` (`CoordGeom` of `Line`, `Curve`, clothoid `Spiral`) and
-//! its first `Profile/ProfAlign` (`PVI`, `ParaCurve`, `CircCurve`).
+//! LandXML 1.2 reader for `Alignment` (`CoordGeom` of `Line`, `Curve`, clothoid `Spiral`), its
+//! `StaEquation`s and the first `Profile/ProfAlign` (`PVI`, `ParaCurve`, `CircCurve`), as
+//! formats.md 1.1 "Design axis" says.
 //!
-//! Point text is "northing easting [elevation]", i.e. our X then Y. The geometry is built from
-//! element lengths and radii, chained from the first element's `Start`; the `Start`/`End`
-//! points written in the file are checked against it (a gap over 1 mm is an error).
+//! Point text is "northing easting [elevation]", i.e. our X then Y. The file's linear unit (or
+//! the project's) converts every coordinate, station, length, radius and elevation to metres.
+//! Every number of the selected alignment and its profile must parse (checked first, in
+//! document order, so that a bad number is reported even where it is redundant). The elements
+//! are placed by their own points ([`super::landxml_geometry`]). Line numbers are counted as an
+//! editor counts them ([`LineIndex`]).
 
-use super::alignment::{
-    curvature, normalize_azimuth, Alignment, AlignmentBuilder, AlignmentError, Element, ElementKind,
-};
+use super::alignment::{Alignment, AlignmentError};
+use super::landxml_geometry::read_geometry;
+use super::lines::LineIndex;
 use super::profile::{Profile, ProfileError, Pvi, VerticalCurve};
+use super::stations::StationEquations;
+use super::units::{LinearUnit, Station};
 use super::DesignAxisError;
-#[allow(unused_imports)]
-use crate::fm::Libm;
 use roxmltree::{Document, Node};
+use std::fmt;
 use thiserror::Error;
 
-/// Largest accepted gap between the computed geometry and the points of the file, metres.
+/// Largest accepted gap between an element's points and its own shape, or between an element
+/// and the one before it, metres.
 pub const CONTINUITY_TOLERANCE_M: f64 = 1e-3;
 
 /// What is wrong with a LandXML axis (the location is added by [`DesignAxisError`]).
@@ -28,11 +34,11 @@ pub enum LandXmlError {
     #[error("no <Alignment> in <Alignments>")]
     NoAlignment,
     /// The requested alignment name is absent.
-    #[error("no alignment named '{0}'")]
-    AlignmentNotFound(String),
-    /// `StaEquation` elements are present.
-    #[error("station equations are not supported")]
-    StationEquation,
+    #[error("no alignment named '{name}' (the file has {})", quoted_list(.names))]
+    AlignmentNotFound { name: String, names: Vec<String> },
+    /// A `linearUnit` that formats.md does not list.
+    #[error("unknown linear unit '{0}' (expected meter, millimeter, centimeter, kilometer, foot or USSurveyFoot)")]
+    UnknownUnit(String),
     /// A required child element is absent.
     #[error("<{parent}> has no <{child}>")]
     MissingElement { parent: String, child: String },
@@ -47,11 +53,27 @@ pub enum LandXmlError {
         text: String,
     },
     /// A value is out of its range.
-    #[error("<{element}>: {what} must be positive, found {value}")]
+    #[error("<{element}> at station {station}: {what} must be positive, found {value}")]
     NotPositive {
         element: String,
+        station: Station,
         what: String,
-        value: f64,
+        value: Station,
+    },
+    /// A radius below 1 m.
+    #[error("<{element}> at station {station}: {what} {value} is below 1 m")]
+    RadiusTooSmall {
+        element: String,
+        station: Station,
+        what: String,
+        value: Station,
+    },
+    /// An element turning by more than a full circle.
+    #[error("<{element}> at station {station}: turns by {turn_deg:.1}°, more than a full circle")]
+    TooMuchTurning {
+        element: String,
+        station: Station,
+        turn_deg: f64,
     },
     /// `rot` is neither `cw` nor `ccw`.
     #[error("<{element}>: rot '{value}' is neither 'cw' nor 'ccw'")]
@@ -62,56 +84,139 @@ pub enum LandXmlError {
     /// An element this reader does not handle.
     #[error("<{0}> is not supported")]
     UnsupportedElement(String),
-    /// The file's point differs from the geometry built from lengths and radii.
-    #[error("<{element}> at station {station:.4}: {which} point is {gap_mm:.3} mm from the geometry built from the elements before it")]
+    /// An element's point disagrees with the element's own shape.
+    #[error("<{element}> at station {station}: its {which} point is {gap_mm:.3} mm from where {basis} put it")]
+    Shape {
+        element: String,
+        station: Station,
+        which: &'static str,
+        basis: &'static str,
+        gap_mm: f64,
+    },
+    /// An element does not start where the one before it ends.
+    #[error("<{element}> at station {station}: starts {gap_mm:.3} mm from the end of the <{previous}> before it")]
     Gap {
         element: String,
-        station: f64,
-        which: &'static str,
+        station: Station,
+        previous: String,
         gap_mm: f64,
     },
     /// The element's staStart differs from the chained stations.
-    #[error(
-        "<{element}>: staStart {given} differs from {computed:.4} (sum of the lengths before it)"
-    )]
+    #[error("<{element}>: staStart {given} differs from {computed} (the alignment's staStart plus the lengths before it)")]
     StationMismatch {
         element: String,
-        given: f64,
-        computed: f64,
+        given: Station,
+        computed: Station,
     },
-    /// The profile does not cover the alignment.
-    #[error("the profile covers stations {p0}-{p1} but the alignment runs {a0:.4}-{a1:.4}")]
-    ProfileRange { p0: f64, p1: f64, a0: f64, a1: f64 },
+    /// Station equations out of order.
+    #[error("<StaEquation>: staInternal {0} is not after the previous equation's")]
+    StaEquationOrder(Station),
+    /// A CircCurve length that is neither its arc length nor its tangent-point distance.
+    #[error("<CircCurve> at station {station}: length {given} is neither its arc length {arc} nor the station difference of its tangent points {tangent} (within 10 mm)")]
+    CircLength {
+        station: Station,
+        given: Station,
+        arc: Station,
+        tangent: Station,
+    },
     /// Invalid profile.
-    #[error("{0}")]
-    Profile(ProfileError),
+    #[error("<{element}> at station {station}: {reason}")]
+    Profile {
+        element: String,
+        station: Station,
+        reason: ProfileError,
+    },
+    /// Invalid profile as a whole.
+    #[error("<ProfAlign>: {0}")]
+    ProfileWhole(ProfileError),
     /// Invalid alignment.
     #[error("{0}")]
     Alignment(AlignmentError),
 }
 
+fn quoted_list(names: &[String]) -> String {
+    if names.is_empty() {
+        return "no named alignment".into();
+    }
+    names
+        .iter()
+        .map(|n| format!("'{n}'"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// A warning about an axis file that is nevertheless used (formats.md "What the CLI prints on
+/// stderr"): `PATH:LINE: warning: REASON`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AxisWarning {
+    pub path: String,
+    pub line: usize,
+    pub reason: String,
+}
+
+impl fmt::Display for AxisWarning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}:{}: warning: {}", self.path, self.line, self.reason)
+    }
+}
+
+/// How to read an axis file.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct AxisOptions {
+    /// The LandXML alignment to use (default: the first).
+    pub alignment: Option<String>,
+    /// The project's `design_axis.linear_unit`: overrides the file's unit.
+    pub linear_unit: Option<LinearUnit>,
+}
+
 /// An axis read from LandXML.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LandXmlAxis {
+    /// The file's path as given to the reader (for messages).
+    pub path: String,
     /// The alignment's `name` attribute (empty if none).
     pub name: String,
-    /// Horizontal alignment.
+    /// The unit the file was read in.
+    pub unit: LinearUnit,
+    /// Horizontal alignment (internal stations).
     pub alignment: Alignment,
-    /// Vertical profile (first `ProfAlign`).
-    pub profile: Profile,
+    /// Vertical profile (first `ProfAlign`, design stations); `None`: a plan-only axis.
+    pub profile: Option<Profile>,
+    /// Station equations (internal → design station).
+    pub stations: StationEquations,
+    /// Kinks and other things worth saying.
+    pub warnings: Vec<AxisWarning>,
 }
 
-struct Ctx<'a> {
-    doc: &'a Document<'a>,
-    path: &'a str,
+impl LandXmlAxis {
+    /// An axis without station equations or warnings.
+    pub fn new(name: &str, alignment: Alignment, profile: Option<Profile>) -> LandXmlAxis {
+        LandXmlAxis {
+            path: String::new(),
+            name: name.to_string(),
+            unit: LinearUnit::Meter,
+            alignment,
+            profile,
+            stations: StationEquations::default(),
+            warnings: Vec::new(),
+        }
+    }
+}
+
+pub(super) struct Ctx<'a> {
+    pub path: &'a str,
+    pub lines: LineIndex,
+    /// Metres per file unit.
+    pub f: f64,
+    pub unit: LinearUnit,
 }
 
 impl Ctx<'_> {
-    fn line(&self, node: Node) -> usize {
-        self.doc.text_pos_at(node.range().start).row as usize
+    pub fn line(&self, node: Node) -> usize {
+        self.lines.line(node.range().start)
     }
 
-    fn err(&self, node: Node, reason: LandXmlError) -> DesignAxisError {
+    pub fn err(&self, node: Node, reason: LandXmlError) -> DesignAxisError {
         DesignAxisError::LandXml {
             path: self.path.to_string(),
             line: self.line(node),
@@ -119,7 +224,12 @@ impl Ctx<'_> {
         }
     }
 
-    fn number(&self, node: Node, what: &str, text: &str) -> Result<f64, DesignAxisError> {
+    pub fn station(&self, m: f64) -> Station {
+        Station { m, unit: self.unit }
+    }
+
+    /// A number as written (no unit conversion).
+    pub fn number(&self, node: Node, what: &str, text: &str) -> Result<f64, DesignAxisError> {
         match text.trim().parse::<f64>() {
             Ok(v) if v.is_finite() => Ok(v),
             _ => Err(self.err(
@@ -127,58 +237,47 @@ impl Ctx<'_> {
                 LandXmlError::BadNumber {
                     element: name(node).to_string(),
                     what: what.to_string(),
-                    text: text.trim().to_string(),
+                    text: cut(text.trim()),
                 },
             )),
         }
     }
 
-    fn attr(&self, node: Node, a: &str) -> Result<f64, DesignAxisError> {
-        let text = node.attribute(a).ok_or_else(|| {
-            self.err(
-                node,
-                LandXmlError::MissingAttribute {
-                    element: name(node).into(),
-                    attribute: a.into(),
-                },
-            )
-        })?;
-        self.number(node, a, text)
+    /// A length attribute, converted to metres.
+    pub fn attr(&self, node: Node, a: &str) -> Result<f64, DesignAxisError> {
+        let text = node
+            .attribute(a)
+            .ok_or_else(|| self.missing_attr(node, a))?;
+        Ok(self.number(node, a, text)? * self.f)
     }
 
-    fn opt_attr(&self, node: Node, a: &str) -> Result<Option<f64>, DesignAxisError> {
+    pub fn missing_attr(&self, node: Node, a: &str) -> DesignAxisError {
+        self.err(
+            node,
+            LandXmlError::MissingAttribute {
+                element: name(node).into(),
+                attribute: a.into(),
+            },
+        )
+    }
+
+    /// An optional length attribute, in metres.
+    pub fn opt_attr(&self, node: Node, a: &str) -> Result<Option<f64>, DesignAxisError> {
         node.attribute(a)
-            .map(|t| self.number(node, a, t))
+            .map(|t| Ok(self.number(node, a, t)? * self.f))
             .transpose()
     }
 
-    fn positive(&self, node: Node, what: &str, v: f64) -> Result<f64, DesignAxisError> {
-        if v > 0.0 {
-            Ok(v)
-        } else {
-            Err(self.err(
-                node,
-                LandXmlError::NotPositive {
-                    element: name(node).into(),
-                    what: what.into(),
-                    value: v,
-                },
-            ))
-        }
-    }
-
-    /// Radius attribute: a positive number or `INF`.
-    fn radius(&self, node: Node, a: &str) -> Result<f64, DesignAxisError> {
+    /// Radius attribute: a number (metres) or `INF`; `None` when absent.
+    pub fn radius(&self, node: Node, a: &str) -> Result<Option<f64>, DesignAxisError> {
         match node.attribute(a) {
-            Some(t) if t.trim().eq_ignore_ascii_case("inf") => Ok(f64::INFINITY),
-            _ => {
-                let r = self.attr(node, a)?;
-                self.positive(node, a, r)
-            }
+            Some(t) if is_inf(t) => Ok(Some(f64::INFINITY)),
+            Some(_) => self.opt_attr(node, a),
+            None => Ok(None),
         }
     }
 
-    fn rot_right(&self, node: Node) -> Result<bool, DesignAxisError> {
+    pub fn rot_right(&self, node: Node) -> Result<bool, DesignAxisError> {
         match node.attribute("rot").map(str::trim) {
             Some("cw") => Ok(true),
             Some("ccw") => Ok(false),
@@ -186,20 +285,14 @@ impl Ctx<'_> {
                 node,
                 LandXmlError::BadRot {
                     element: name(node).into(),
-                    value: v.into(),
+                    value: cut(v),
                 },
             )),
-            None => Err(self.err(
-                node,
-                LandXmlError::MissingAttribute {
-                    element: name(node).into(),
-                    attribute: "rot".into(),
-                },
-            )),
+            None => Err(self.missing_attr(node, "rot")),
         }
     }
 
-    fn missing(&self, node: Node, child: &str) -> DesignAxisError {
+    pub fn missing(&self, node: Node, child: &str) -> DesignAxisError {
         self.err(
             node,
             LandXmlError::MissingElement {
@@ -209,21 +302,21 @@ impl Ctx<'_> {
         )
     }
 
-    /// "northing easting [elevation]" of child `tag`, as (X, Y).
-    fn point(&self, node: Node, tag: &str) -> Result<Option<[f64; 2]>, DesignAxisError> {
+    /// "northing easting [elevation]" of child `tag`, as (X, Y) in metres.
+    pub fn point(&self, node: Node, tag: &str) -> Result<Option<[f64; 2]>, DesignAxisError> {
         let Some(c) = child(node, tag) else {
             return Ok(None);
         };
         let text = c.text().unwrap_or("");
         let mut it = text.split_whitespace();
         let mut get = |what: &str| match it.next() {
-            Some(t) => self.number(c, what, t),
+            Some(t) => Ok(self.number(c, what, t)? * self.f),
             None => Err(self.err(
                 c,
                 LandXmlError::BadNumber {
                     element: tag.into(),
                     what: what.into(),
-                    text: text.trim().into(),
+                    text: cut(text.trim()),
                 },
             )),
         };
@@ -232,7 +325,7 @@ impl Ctx<'_> {
         Ok(Some([x, y]))
     }
 
-    /// "station elevation" text of a profile node.
+    /// "station elevation" text of a profile node, metres.
     fn sta_elev(&self, node: Node) -> Result<(f64, f64), DesignAxisError> {
         let text = node.text().unwrap_or("");
         let v: Vec<&str> = text.split_whitespace().collect();
@@ -242,223 +335,273 @@ impl Ctx<'_> {
                 LandXmlError::BadNumber {
                     element: name(node).into(),
                     what: "\"station elevation\"".into(),
-                    text: text.trim().into(),
+                    text: cut(text.trim()),
                 },
             ));
         }
         Ok((
-            self.number(node, "station", v[0])?,
-            self.number(node, "elevation", v[1])?,
+            self.number(node, "station", v[0])? * self.f,
+            self.number(node, "elevation", v[1])? * self.f,
         ))
     }
 }
 
-fn name<'a>(n: Node<'a, '_>) -> &'a str {
+/// At most 60 characters of a quoted value, then `…` (formats.md "Reading rules").
+fn cut(s: &str) -> String {
+    match s.char_indices().nth(60) {
+        Some((k, _)) => format!("{}…", &s[..k]),
+        None => s.to_string(),
+    }
+}
+
+fn is_inf(t: &str) -> bool {
+    matches!(
+        t.trim().to_ascii_lowercase().as_str(),
+        "inf" | "+inf" | "infinity" | "+infinity"
+    )
+}
+
+pub(super) fn name<'a>(n: Node<'a, '_>) -> &'a str {
     n.tag_name().name()
 }
 
-fn child<'a, 'i>(n: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> {
+pub(super) fn child<'a, 'i>(n: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> {
     n.children().find(|c| c.is_element() && name(*c) == tag)
 }
 
-fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
-    (a[0] - b[0]).l_hypot(a[1] - b[1])
+/// Attributes that hold numbers (lengths, stations, radii, angles) wherever they appear.
+const NUMERIC_ATTRS: [&str; 21] = [
+    "length",
+    "staStart",
+    "radius",
+    "radiusStart",
+    "radiusEnd",
+    "staAhead",
+    "staBack",
+    "staInternal",
+    "chord",
+    "delta",
+    "tangent",
+    "midOrd",
+    "external",
+    "constant",
+    "dirStart",
+    "dirEnd",
+    "theta",
+    "totalX",
+    "totalY",
+    "tanLong",
+    "tanShort",
+];
+
+/// Elements whose text is a list of numbers.
+const NUMERIC_TEXT: [&str; 7] = [
+    "Start",
+    "End",
+    "Center",
+    "PI",
+    "PVI",
+    "ParaCurve",
+    "CircCurve",
+];
+
+/// Every number of the alignment `al` and its profile `pa` must parse: the first bad one is an
+/// error at its line. `Feature` blocks and the other children of `Profile` (ground surfaces,
+/// other profiles) are not ours to check.
+fn check_numbers(cx: &Ctx, al: Node, pa: Option<Node>) -> Result<(), DesignAxisError> {
+    fn walk(cx: &Ctx, n: Node, pa: Option<Node>) -> Result<(), DesignAxisError> {
+        for a in n.attributes() {
+            let an = a.name();
+            let inf_ok = an.starts_with("radius") || an == "constant";
+            if NUMERIC_ATTRS.contains(&an) && !(inf_ok && is_inf(a.value())) {
+                cx.number(n, an, a.value())?;
+            }
+        }
+        if NUMERIC_TEXT.contains(&name(n)) {
+            let text = n.text().unwrap_or("");
+            let names: &[&str] = if matches!(name(n), "PVI" | "ParaCurve" | "CircCurve") {
+                &["station", "elevation"]
+            } else {
+                &["northing", "easting", "elevation"]
+            };
+            for (k, t) in text.split_whitespace().enumerate() {
+                cx.number(n, names.get(k).copied().unwrap_or("coordinate"), t)?;
+            }
+        }
+        for c in n.children().filter(|c| c.is_element()) {
+            match name(c) {
+                "Feature" => continue,
+                "Profile" => {
+                    for_profile(cx, c, pa)?;
+                    continue;
+                }
+                _ => walk(cx, c, pa)?,
+            }
+        }
+        Ok(())
+    }
+    fn for_profile(cx: &Ctx, prof: Node, pa: Option<Node>) -> Result<(), DesignAxisError> {
+        match pa {
+            Some(p) if p.parent() == Some(prof) => walk(cx, p, Some(p)),
+            _ => Ok(()),
+        }
+    }
+    walk(cx, al, pa)
 }
 
-/// Reads the alignment `alignment` (or the first one) of a LandXML 1.2 document. `path` is only
-/// used in error messages (`PATH:LINE: REASON`).
+/// The file's linear unit (`Units/Metric` or `Units/Imperial` `linearUnit`), metres by default.
+fn file_unit(cx: &Ctx, root: Node) -> Result<LinearUnit, DesignAxisError> {
+    let Some(units) = child(root, "Units") else {
+        return Ok(LinearUnit::Meter);
+    };
+    for sys in units.children().filter(|c| c.is_element()) {
+        if matches!(name(sys), "Metric" | "Imperial") {
+            return match sys.attribute("linearUnit") {
+                None => Ok(if name(sys) == "Metric" {
+                    LinearUnit::Meter
+                } else {
+                    LinearUnit::Foot
+                }),
+                Some(u) => LinearUnit::from_landxml(u)
+                    .ok_or_else(|| cx.err(sys, LandXmlError::UnknownUnit(cut(u)))),
+            };
+        }
+    }
+    Ok(LinearUnit::Meter)
+}
+
+/// Reads the alignment `alignment` (or the first one) of a LandXML 1.2 document in the file's
+/// unit. `path` is only used in messages (`PATH:LINE: REASON`).
 pub fn parse_landxml(
     text: &str,
     path: &str,
     alignment: Option<&str>,
 ) -> Result<LandXmlAxis, DesignAxisError> {
+    let opts = AxisOptions {
+        alignment: alignment.map(str::to_string),
+        linear_unit: None,
+    };
+    parse_landxml_with(text, path, &opts)
+}
+
+/// [`parse_landxml`] with the project's options (unit override).
+pub fn parse_landxml_with(
+    text: &str,
+    path: &str,
+    opts: &AxisOptions,
+) -> Result<LandXmlAxis, DesignAxisError> {
+    let lines = LineIndex::new(text.as_bytes());
     let doc = Document::parse(text).map_err(|e| DesignAxisError::LandXml {
         path: path.to_string(),
-        line: e.pos().row as usize,
+        line: lines.line_of_text_pos(text, e.pos().row, e.pos().col),
         reason: LandXmlError::Xml(e.to_string()),
     })?;
-    let cx = Ctx { doc: &doc, path };
+    let mut cx = Ctx {
+        path,
+        lines,
+        f: 1.0,
+        unit: LinearUnit::Meter,
+    };
     let root = doc.root_element();
-    let mut all = root
-        .descendants()
+    let unit = match opts.linear_unit {
+        Some(u) => u,
+        None => file_unit(&cx, root)?,
+    };
+    cx.unit = unit;
+    cx.f = unit.metres();
+    let all: Vec<Node> = root
+        .children()
         .filter(|n| n.is_element() && name(*n) == "Alignments")
         .flat_map(|n| {
             n.children()
                 .filter(|c| c.is_element() && name(*c) == "Alignment")
-        });
-    let al = match alignment {
-        None => all
-            .next()
+        })
+        .collect();
+    let al = match opts.alignment.as_deref() {
+        None => *all
+            .first()
             .ok_or_else(|| cx.err(root, LandXmlError::NoAlignment))?,
-        Some(want) => all
+        Some(want) => *all
+            .iter()
             .find(|n| n.attribute("name") == Some(want))
-            .ok_or_else(|| cx.err(root, LandXmlError::AlignmentNotFound(want.to_string())))?,
+            .ok_or_else(|| {
+                cx.err(
+                    root,
+                    LandXmlError::AlignmentNotFound {
+                        name: cut(want),
+                        names: all
+                            .iter()
+                            .filter_map(|n| n.attribute("name"))
+                            .map(cut)
+                            .collect(),
+                    },
+                )
+            })?,
     };
-    if let Some(eq) = al
-        .descendants()
-        .find(|n| n.is_element() && name(*n) == "StaEquation")
-    {
-        return Err(cx.err(eq, LandXmlError::StationEquation));
-    }
+    let prof = child(al, "Profile");
+    let pa = prof.and_then(|p| child(p, "ProfAlign"));
+    check_numbers(&cx, al, pa)?;
     let sta_start = cx.attr(al, "staStart")?;
+    let stations = read_equations(&cx, al)?;
     let geom = child(al, "CoordGeom").ok_or_else(|| cx.missing(al, "CoordGeom"))?;
-    let alignment = read_geometry(&cx, geom, sta_start)?;
-    let prof = child(al, "Profile").ok_or_else(|| cx.missing(al, "Profile"))?;
-    let pa = child(prof, "ProfAlign").ok_or_else(|| cx.missing(prof, "ProfAlign"))?;
-    let profile = read_profile(&cx, pa)?;
-    let tol = CONTINUITY_TOLERANCE_M;
-    if profile.start_station() > alignment.start_station() + tol
-        || profile.end_station() < alignment.end_station() - tol
-    {
-        return Err(cx.err(
-            pa,
-            LandXmlError::ProfileRange {
-                p0: profile.start_station(),
-                p1: profile.end_station(),
-                a0: alignment.start_station(),
-                a1: alignment.end_station(),
-            },
-        ));
-    }
+    let (alignment, mut warnings) = read_geometry(&cx, geom, sta_start, &stations)?;
+    let profile = match (prof, pa) {
+        (_, Some(pa)) => Some(read_profile(&cx, pa)?),
+        (Some(p), None) => {
+            warnings.push(AxisWarning {
+                path: path.to_string(),
+                line: cx.line(p),
+                reason: "<Profile> has no <ProfAlign>: a plan-only axis (no vertical deviations)"
+                    .into(),
+            });
+            None
+        }
+        (None, None) => None,
+    };
     Ok(LandXmlAxis {
+        path: path.to_string(),
         name: al.attribute("name").unwrap_or("").to_string(),
+        unit,
         alignment,
         profile,
+        stations,
+        warnings,
     })
 }
 
-fn read_geometry(cx: &Ctx, geom: Node, sta_start: f64) -> Result<Alignment, DesignAxisError> {
-    let mut builder: Option<AlignmentBuilder> = None;
-    let mut station = sta_start;
-    for e in geom
+/// `StaEquation`s: (staInternal, staAhead) in metres. Without `staInternal`, the equation sits
+/// where the design stations before it reach `staBack`.
+fn read_equations(cx: &Ctx, al: Node) -> Result<StationEquations, DesignAxisError> {
+    let mut eqs: Vec<(f64, f64)> = Vec::new();
+    let mut nodes = Vec::new();
+    for n in al
         .children()
-        .filter(|n| n.is_element() && name(*n) != "Feature")
+        .filter(|n| n.is_element() && name(*n) == "StaEquation")
     {
-        let tag = name(e);
-        let start = cx.point(e, "Start")?;
-        let end = cx.point(e, "End")?;
-        let (kind, length, k0, k1) = match tag {
-            "Line" => {
-                let length = match cx.opt_attr(e, "length")? {
-                    Some(l) => l,
-                    None => match (start, end) {
-                        (Some(a), Some(b)) => dist(a, b),
-                        _ => {
-                            return Err(cx.err(
-                                e,
-                                LandXmlError::MissingAttribute {
-                                    element: tag.into(),
-                                    attribute: "length".into(),
-                                },
-                            ))
-                        }
-                    },
-                };
-                (ElementKind::Line, length, 0.0, 0.0)
-            }
-            "Curve" => {
-                let right = cx.rot_right(e)?;
-                let length = cx.attr(e, "length")?;
-                let r = match cx.opt_attr(e, "radius")? {
-                    Some(r) => r,
-                    None => match (start, cx.point(e, "Center")?) {
-                        (Some(a), Some(c)) => dist(a, c),
-                        _ => {
-                            return Err(cx.err(
-                                e,
-                                LandXmlError::MissingAttribute {
-                                    element: tag.into(),
-                                    attribute: "radius".into(),
-                                },
-                            ))
-                        }
-                    },
-                };
-                let r = cx.positive(e, "radius", r)?;
-                let k = curvature(r, right);
-                (ElementKind::Arc, length, k, k)
-            }
-            "Spiral" => {
-                if let Some(t) = e.attribute("spiType") {
-                    if !t.trim().eq_ignore_ascii_case("clothoid") {
-                        return Err(cx.err(e, LandXmlError::UnsupportedSpiral(t.to_string())));
-                    }
-                }
-                let right = cx.rot_right(e)?;
-                let length = cx.attr(e, "length")?;
-                let r0 = cx.radius(e, "radiusStart")?;
-                let r1 = cx.radius(e, "radiusEnd")?;
-                (
-                    ElementKind::Spiral,
-                    length,
-                    curvature(r0, right),
-                    curvature(r1, right),
-                )
-            }
-            other => return Err(cx.err(e, LandXmlError::UnsupportedElement(other.to_string()))),
-        };
-        let length = cx.positive(e, "length", length)?;
-        if let Some(given) = cx.opt_attr(e, "staStart")? {
-            if (given - station).abs() > CONTINUITY_TOLERANCE_M {
-                return Err(cx.err(
-                    e,
-                    LandXmlError::StationMismatch {
-                        element: tag.into(),
-                        given,
-                        computed: station,
-                    },
-                ));
-            }
-        }
-        let gap = |which: &'static str, d: f64| {
-            cx.err(
-                e,
-                LandXmlError::Gap {
-                    element: tag.into(),
-                    station,
-                    which,
-                    gap_mm: d * 1e3,
-                },
-            )
-        };
-        let b = match builder.as_mut() {
-            Some(b) => {
-                if let Some(s) = start {
-                    let d = dist(s, b.current().0);
-                    if d > CONTINUITY_TOLERANCE_M {
-                        return Err(gap("Start", d));
-                    }
-                }
-                b
-            }
+        let ahead = cx.attr(n, "staAhead")?;
+        let internal = match cx.opt_attr(n, "staInternal")? {
+            Some(s) => s,
             None => {
-                // First element: its azimuth is the Start→End direction less the element's
-                // chord angle.
-                let s = start.ok_or_else(|| cx.missing(e, "Start"))?;
-                let en = end.ok_or_else(|| cx.missing(e, "End"))?;
-                let local = match kind {
-                    ElementKind::Line => Element::line([0.0, 0.0], 0.0, length),
-                    ElementKind::Arc => Element::arc([0.0, 0.0], 0.0, length, k0),
-                    ElementKind::Spiral => Element::spiral([0.0, 0.0], 0.0, length, k0, k1),
-                };
-                let q = local.position(length);
-                let az =
-                    normalize_azimuth((en[1] - s[1]).l_atan2(en[0] - s[0]) - q[1].l_atan2(q[0]));
-                builder.insert(AlignmentBuilder::new(sta_start, s, az))
+                let back = cx.attr(n, "staBack")?;
+                StationEquations::new(eqs.clone())
+                    .map_err(|i| {
+                        cx.err(
+                            nodes[i],
+                            LandXmlError::StaEquationOrder(cx.station(eqs[i].0)),
+                        )
+                    })?
+                    .internal(back)
             }
         };
-        let placed = b.push(kind, length, k0, k1);
-        if let Some(en) = end {
-            let d = dist(en, placed.position(length));
-            if d > CONTINUITY_TOLERANCE_M {
-                return Err(gap("End", d));
-            }
-        }
-        station += length;
+        eqs.push((internal, ahead));
+        nodes.push(n);
     }
-    let b = builder.ok_or_else(|| cx.missing(geom, "Line"))?;
-    b.build()
-        .map_err(|r| cx.err(geom, LandXmlError::Alignment(r)))
+    StationEquations::new(eqs.clone()).map_err(|i| {
+        cx.err(
+            nodes[i],
+            LandXmlError::StaEquationOrder(cx.station(eqs[i].0)),
+        )
+    })
 }
 
 fn read_profile(cx: &Ctx, pa: Node) -> Result<Profile, DesignAxisError> {
@@ -471,10 +614,9 @@ fn read_profile(cx: &Ctx, pa: Node) -> Result<Profile, DesignAxisError> {
             other => return Err(cx.err(n, LandXmlError::UnsupportedElement(other.to_string()))),
         };
         let curve = match name(n) {
-            "ParaCurve" => {
-                let length = cx.attr(n, "length")?;
-                VerticalCurve::Parabola { length }
-            }
+            "ParaCurve" => VerticalCurve::Parabola {
+                length: cx.attr(n, "length")?,
+            },
             "CircCurve" => VerticalCurve::Circle {
                 radius: cx.opt_attr(n, "radius")?,
                 length: cx.opt_attr(n, "length")?,
@@ -488,18 +630,36 @@ fn read_profile(cx: &Ctx, pa: Node) -> Result<Profile, DesignAxisError> {
         });
         nodes.push(n);
     }
-    Profile::new(pvis).map_err(|r| {
-        let at = match &r {
-            ProfileError::TooFewPvis(_) => pa,
+    Profile::new(pvis.clone()).map_err(|r| {
+        let index = match &r {
+            ProfileError::TooFewPvis(_) => return cx.err(pa, LandXmlError::ProfileWhole(r)),
             ProfileError::NonFinite { index }
             | ProfileError::NotIncreasing { index, .. }
             | ProfileError::CurveAtEnd { index }
             | ProfileError::BadCurve { index, .. }
             | ProfileError::Overlap { index }
-            | ProfileError::LengthMismatch { index, .. } => {
-                nodes.get(*index).copied().unwrap_or(pa)
-            }
+            | ProfileError::LengthMismatch { index, .. } => *index,
         };
-        cx.err(at, LandXmlError::Profile(r))
+        let node = nodes.get(index).copied().unwrap_or(pa);
+        let station = cx.station(pvis.get(index).map_or(0.0, |p| p.station));
+        let reason = match r {
+            ProfileError::LengthMismatch {
+                given,
+                arc,
+                tangent,
+                ..
+            } => LandXmlError::CircLength {
+                station,
+                given: cx.station(given),
+                arc: cx.station(arc),
+                tangent: cx.station(tangent),
+            },
+            r => LandXmlError::Profile {
+                element: name(node).to_string(),
+                station,
+                reason: r,
+            },
+        };
+        cx.err(node, reason)
     })
 }

@@ -69,6 +69,16 @@ pub fn write_landxml(
     profile: &Profile,
     meta: &LandXmlMeta,
 ) -> String {
+    write_axis(name, alignment, Some(profile), meta)
+}
+
+/// [`write_landxml`]; without a profile, a plan-only alignment (no `Profile`).
+fn write_axis(
+    name: &str,
+    alignment: &Alignment,
+    profile: Option<&Profile>,
+    meta: &LandXmlMeta,
+) -> String {
     let mut o = String::with_capacity(4096);
     let name = escape(name);
     let _ = writeln!(o, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
@@ -109,6 +119,14 @@ pub fn write_landxml(
         }
     }
     o.push_str("      </CoordGeom>\n");
+    if let Some(profile) = profile {
+        write_profile(&mut o, &name, profile);
+    }
+    o.push_str("    </Alignment>\n  </Alignments>\n</LandXML>\n");
+    o
+}
+
+fn write_profile(o: &mut String, name: &str, profile: &Profile) {
     let _ = writeln!(o, r#"      <Profile name="{name}">"#);
     let _ = writeln!(o, r#"        <ProfAlign name="{name} design grade">"#);
     for p in profile.pvis() {
@@ -132,16 +150,13 @@ pub fn write_landxml(
             }
         };
     }
-    o.push_str(
-        "        </ProfAlign>\n      </Profile>\n    </Alignment>\n  </Alignments>\n</LandXML>\n",
-    );
-    o
+    o.push_str("        </ProfAlign>\n      </Profile>\n");
 }
 
 impl LandXmlAxis {
     /// This axis as a LandXML 1.2 document ([`write_landxml`]).
     pub fn to_landxml(&self, meta: &LandXmlMeta) -> String {
-        write_landxml(&self.name, &self.alignment, &self.profile, meta)
+        write_axis(&self.name, &self.alignment, self.profile.as_ref(), meta)
     }
 }
 
@@ -408,6 +423,6 @@ mod tests {
             panic!()
         };
         assert_eq!(a.name, "A&B");
-        assert!((a.profile.elevation(61.0) - pr.elevation(61.0)).abs() < 1e-12);
+        assert!((a.profile.unwrap().elevation(61.0) - pr.elevation(61.0)).abs() < 1e-12);
     }
 }

@@ -7,19 +7,28 @@
 
 pub mod alignment;
 pub mod landxml;
+mod landxml_geometry;
 pub mod landxml_writer;
+pub mod lines;
 pub mod point_table;
 pub mod profile;
 pub mod projection;
+pub mod stations;
+pub mod units;
 
 pub use alignment::{
     Alignment, AlignmentBuilder, AlignmentError, Element, ElementKind, PlanFoot, PlanPoint,
 };
-pub use landxml::{parse_landxml, LandXmlAxis, LandXmlError};
+pub use landxml::{
+    parse_landxml, parse_landxml_with, AxisOptions, AxisWarning, LandXmlAxis, LandXmlError,
+};
+pub use landxml_geometry::KINK_DEG;
 pub use landxml_writer::{write_landxml, LandXmlMeta};
 pub use point_table::{PointTable, PointTableError};
 pub use profile::{Profile, ProfileError, Pvi, VerticalCurve};
-pub use projection::{hdev_gradient, project, vdev_gradient, AxisPoint};
+pub use projection::{hdev_gradient, project, project_with, vdev_gradient, AxisPoint};
+pub use stations::StationEquations;
+pub use units::{LinearUnit, Station};
 
 use thiserror::Error;
 
@@ -62,7 +71,8 @@ impl DesignAxisError {
     }
 }
 
-/// A design axis from either source.
+/// A design axis from either source (one per run: the size difference does not matter).
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq)]
 pub enum DesignAxis {
     /// Alignment elements and a profile (LandXML).
@@ -93,34 +103,66 @@ impl DesignAxis {
         path: &str,
         alignment: Option<&str>,
     ) -> Result<Self, DesignAxisError> {
+        let opts = AxisOptions {
+            alignment: alignment.map(str::to_string),
+            linear_unit: None,
+        };
+        Self::parse_with(bytes, path, &opts)
+    }
+
+    /// [`DesignAxis::parse`] with the project's options: `linear_unit` overrides a LandXML
+    /// file's unit and gives the point table's.
+    pub fn parse_with(
+        bytes: &[u8],
+        path: &str,
+        opts: &AxisOptions,
+    ) -> Result<Self, DesignAxisError> {
         let body = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes);
         if body.iter().find(|b| !b.is_ascii_whitespace()) == Some(&b'<') {
             let text = std::str::from_utf8(body).map_err(|e| DesignAxisError::LandXml {
                 path: path.into(),
-                line: 1 + body[..e.valid_up_to()]
-                    .iter()
-                    .filter(|&&b| b == b'\n')
-                    .count(),
+                line: lines::LineIndex::new(body).line(e.valid_up_to()),
                 reason: LandXmlError::Xml("the file is not valid UTF-8".into()),
             })?;
-            Self::from_landxml(text, path, alignment)
+            parse_landxml_with(text, path, opts).map(DesignAxis::Elements)
         } else {
-            Self::from_point_table(bytes, path)
+            let f = opts.linear_unit.map_or(1.0, LinearUnit::metres);
+            PointTable::parse_in(bytes, path, f).map(DesignAxis::Table)
         }
     }
 
-    /// First chainage of the axis, metres.
+    /// What the reader has to say about the file (kinks, a profile without `ProfAlign`).
+    pub fn warnings(&self) -> &[AxisWarning] {
+        match self {
+            DesignAxis::Elements(a) => &a.warnings,
+            DesignAxis::Table(_) => &[],
+        }
+    }
+
+    /// The profile's design stations (first, last), `None` for a plan-only axis. A point table
+    /// covers its whole range.
+    pub fn profile_range(&self) -> Option<(f64, f64)> {
+        match self {
+            DesignAxis::Elements(a) => a
+                .profile
+                .as_ref()
+                .map(|p| (p.start_station(), p.end_station())),
+            DesignAxis::Table(t) => Some((t.start_chainage(), t.end_chainage())),
+        }
+    }
+
+    /// First chainage (design station) of the axis, metres.
     pub fn start_chainage(&self) -> f64 {
         match self {
-            DesignAxis::Elements(a) => a.alignment.start_station(),
+            DesignAxis::Elements(a) => a.stations.design(a.alignment.start_station()),
             DesignAxis::Table(t) => t.start_chainage(),
         }
     }
 
-    /// Last chainage of the axis, metres.
+    /// Last chainage (design station) of the axis, metres.
     pub fn end_chainage(&self) -> f64 {
         match self {
-            DesignAxis::Elements(a) => a.alignment.end_station(),
+            DesignAxis::Elements(a) => a.stations.design(a.alignment.end_station()),
             DesignAxis::Table(t) => t.end_chainage(),
         }
     }
@@ -129,18 +171,24 @@ impl DesignAxis {
     /// an end of the axis).
     pub fn project(&self, p: [f64; 3]) -> Option<AxisPoint> {
         match self {
-            DesignAxis::Elements(a) => project(&a.alignment, &a.profile, p),
+            DesignAxis::Elements(a) => {
+                project_with(&a.alignment, &a.stations, a.profile.as_ref(), p)
+            }
             DesignAxis::Table(t) => t.project(p),
         }
     }
 
-    /// (x, y, z, azimuth in [0, 2π) rad, grade dz/dchainage) of the axis at a chainage. Outside
-    /// the range the end element (or segment) is continued.
+    /// (x, y, z, azimuth in [0, 2π) rad, grade dz/dchainage) of the axis at a chainage (design
+    /// station). Outside the range the end element (or segment) is continued, and the end
+    /// grades of the profile; a plan-only axis has z and grade NaN (no elevation).
     pub fn evaluate(&self, chainage: f64) -> (f64, f64, f64, f64, f64) {
         match self {
             DesignAxis::Elements(a) => {
-                let p = a.alignment.point_at(chainage);
-                let (z, g) = a.profile.at(chainage);
+                let p = a.alignment.point_at(a.stations.internal(chainage));
+                let (z, g) = a
+                    .profile
+                    .as_ref()
+                    .map_or((f64::NAN, f64::NAN), |pr| pr.at(chainage));
                 (p.x, p.y, z, p.azimuth, g)
             }
             DesignAxis::Table(t) => t.evaluate(chainage),

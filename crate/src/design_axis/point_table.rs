@@ -6,6 +6,7 @@
 //! the header, decimal comma only with `;` or tab. Any bad row makes the table invalid.
 
 use super::alignment::{frame, normalize_azimuth};
+use super::lines::{lines_inclusive, LineIndex};
 use super::projection::{hdev_gradient, AxisPoint};
 use super::DesignAxisError;
 #[allow(unused_imports)]
@@ -103,23 +104,32 @@ impl PointTable {
         Ok(PointTable { rows })
     }
 
-    /// Reads a table from CSV bytes. `path` is only used in error messages.
+    /// Reads a table from CSV bytes (metres). `path` is only used in error messages.
     pub fn parse(bytes: &[u8], path: &str) -> Result<Self, DesignAxisError> {
+        Self::parse_in(bytes, path, 1.0)
+    }
+
+    /// Reads a table whose values are in a unit of `metres_per_unit` metres (the project's
+    /// `design_axis.linear_unit`); they are converted to metres.
+    pub fn parse_in(
+        bytes: &[u8],
+        path: &str,
+        metres_per_unit: f64,
+    ) -> Result<Self, DesignAxisError> {
         let err = |line: usize, reason| DesignAxisError::PointTable {
             path: path.into(),
             line,
             reason,
         };
         let text = std::str::from_utf8(bytes).map_err(|e| {
-            let line = 1 + bytes[..e.valid_up_to()]
-                .iter()
-                .filter(|&&b| b == b'\n')
-                .count();
-            err(line, PointTableError::NotUtf8)
+            err(
+                LineIndex::new(bytes).line(e.valid_up_to()),
+                PointTableError::NotUtf8,
+            )
         })?;
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-        let header = text
-            .lines()
+        let header = lines_inclusive(text)
+            .into_iter()
             .find(|l| !is_skipped(l))
             .ok_or_else(|| err(1, PointTableError::NoHeader))?;
         let count = |c: char| header.matches(c).count();
@@ -129,16 +139,12 @@ impl PointTable {
             .map_or(b',', |(d, n)| if n == 0 { b',' } else { d });
         let comma = delim != b',';
         // Comment lines are blanked (keeping their line ends) so that the reader's line
-        // numbers stay physical.
-        let cleaned: String = text
-            .split_inclusive('\n')
+        // numbers stay physical; lines end at LF, CRLF or a lone CR, as an editor counts them.
+        let cleaned: String = lines_inclusive(text)
+            .into_iter()
             .map(|l| {
                 if l.trim_start().starts_with('#') {
-                    if l.ends_with('\n') {
-                        "\n"
-                    } else {
-                        ""
-                    }
+                    &l[l.trim_end_matches(['\r', '\n']).len()..]
                 } else {
                     l
                 }
@@ -150,17 +156,14 @@ impl PointTable {
             .flexible(true)
             .trim(csv::Trim::All)
             .from_reader(cleaned.as_bytes());
-        // Physical line of a byte offset (the reader's own line count skips blank lines).
-        let starts: Vec<usize> = std::iter::once(0)
-            .chain(cleaned.match_indices('\n').map(|(i, _)| i + 1))
-            .collect();
+        let index = LineIndex::new(cleaned.as_bytes());
         // The reader reports the end of the previous record: skip the line ends after it.
         let line_at = |byte: u64| {
             let mut b = byte as usize;
             while matches!(cleaned.as_bytes().get(b), Some(b'\n' | b'\r')) {
                 b += 1;
             }
-            starts.partition_point(|&s| s <= b).max(1)
+            index.line(b)
         };
         let mut cols: Option<([usize; 4], Vec<String>)> = None;
         let mut rows = Vec::new();
@@ -219,7 +222,7 @@ impl PointTable {
                     )
                 })?;
             }
-            rows.push(row);
+            rows.push(row.map(|v| v * metres_per_unit));
             lines.push(line);
         }
         if cols.is_none() {
@@ -297,9 +300,9 @@ impl PointTable {
             return Some(AxisPoint {
                 chainage,
                 hdev_m: rx * nrm[0] + ry * nrm[1],
-                vdev_m: p[2] - z,
+                vdev_m: Some(p[2] - z),
                 grad_hdev: hdev_gradient(seg_az),
-                grad_vdev: [-g * tan[0], -g * tan[1], 1.0],
+                grad_vdev: Some([-g * tan[0], -g * tan[1], 1.0]),
             });
         }
         // Foot at an interior vertex: the side is taken from the bisector of the two segments.
@@ -321,9 +324,9 @@ impl PointTable {
         Some(AxisPoint {
             chainage: p1[0],
             hdev_m: sign * dist,
-            vdev_m: p[2] - p1[3],
+            vdev_m: Some(p[2] - p1[3]),
             grad_hdev,
-            grad_vdev: [0.0, 0.0, 1.0],
+            grad_vdev: Some([0.0, 0.0, 1.0]),
         })
     }
 }

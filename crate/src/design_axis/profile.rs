@@ -2,7 +2,9 @@
 //!
 //! Grades are dimensionless (dz/dstation). A parabolic curve is centred on its PVI. A circular
 //! curve is the circle of the given radius tangent to both grades; its length is the station
-//! difference of the tangent points (the radius sign is ignored, the grades decide crest/sag).
+//! the radius sign is ignored, the grades decide crest/sag; its length may be the arc length or
+//! the station difference of the tangent points (formats.md 1.1: design programs write either),
+//! within 10 mm. A profile may cover only part of an alignment ([`Profile::covers`]).
 
 #[allow(unused_imports)]
 use crate::fm::Libm;
@@ -18,26 +20,27 @@ pub enum ProfileError {
     #[error("the profile needs at least two PVIs, found {0}")]
     TooFewPvis(usize),
     /// A station or elevation is not finite.
-    #[error("PVI {index}: non-finite station or elevation")]
+    #[error("non-finite station or elevation")]
     NonFinite { index: usize },
     /// Stations must increase.
-    #[error("PVI {index}: station {station} does not increase")]
+    #[error("the station does not increase (point {} of the profile)", .index + 1)]
     NotIncreasing { index: usize, station: f64 },
     /// The first and last PVIs cannot carry a vertical curve.
-    #[error("PVI {index}: a vertical curve at the first or last PVI")]
+    #[error("a vertical curve at the first or last point of the profile")]
     CurveAtEnd { index: usize },
     /// A curve parameter is invalid.
-    #[error("PVI {index}: {reason}")]
+    #[error("{reason}")]
     BadCurve { index: usize, reason: String },
     /// A vertical curve reaches past a neighbouring PVI or into the next curve.
-    #[error("PVI {index}: vertical curve overlaps its neighbour")]
+    #[error("the vertical curve reaches past the next point of the profile or into its curve")]
     Overlap { index: usize },
-    /// A circular curve's length disagrees with its radius.
-    #[error("PVI {index}: CircCurve length {given} m does not match its radius (tangent points {computed:.4} m apart)")]
+    /// A circular curve's length is neither its arc length nor its tangent-point distance.
+    #[error("CircCurve length {given:.4} m is neither its arc length {arc:.4} m nor the station difference of its tangent points {tangent:.4} m (within 10 mm)")]
     LengthMismatch {
         index: usize,
         given: f64,
-        computed: f64,
+        arc: f64,
+        tangent: f64,
     },
 }
 
@@ -48,8 +51,9 @@ pub enum VerticalCurve {
     None,
     /// Parabola of the given length, centred on the PVI.
     Parabola { length: f64 },
-    /// Circle tangent to both grades; radius (sign ignored) and/or length (tangent-point
-    /// station difference). With both, the radius is used and the length checked.
+    /// Circle tangent to both grades; radius (sign ignored) and/or length (arc length or
+    /// tangent-point station difference). With both, the radius is used and the length checked
+    /// against both conventions; a length alone is read as the tangent-point difference.
     Circle {
         radius: Option<f64>,
         length: Option<f64>,
@@ -188,13 +192,16 @@ impl Profile {
                         continue;
                     }
                     let tan_len = r * (0.5 * delta.abs()).l_tan();
-                    let computed = tan_len * (t1.l_cos() + t2.l_cos());
+                    let tangent = tan_len * (t1.l_cos() + t2.l_cos());
+                    let arc = r * delta.abs();
                     if let Some(l) = length {
-                        if !l.is_finite() || (l - computed).abs() > CIRC_LENGTH_TOLERANCE_M {
+                        let near = |v: f64| (l - v).abs() <= CIRC_LENGTH_TOLERANCE_M;
+                        if !(l.is_finite() && (near(tangent) || near(arc))) {
                             return Err(ProfileError::LengthMismatch {
                                 index,
                                 given: l,
-                                computed,
+                                arc,
+                                tangent,
                             });
                         }
                     }
@@ -250,6 +257,11 @@ impl Profile {
     /// Station of the last PVI.
     pub fn end_station(&self) -> f64 {
         self.pvis[self.pvis.len() - 1].station
+    }
+
+    /// Whether a station lies within the profile (first to last PVI).
+    pub fn covers(&self, s: f64) -> bool {
+        s >= self.start_station() && s <= self.end_station()
     }
 
     /// Elevation (m) and grade at a station; beyond the ends the end grades are extended.

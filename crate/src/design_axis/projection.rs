@@ -3,20 +3,22 @@
 
 use super::alignment::{frame, Alignment};
 use super::profile::Profile;
+use super::stations::StationEquations;
 
 /// A point projected onto the design axis.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AxisPoint {
-    /// Station of the closest point in plan, metres.
+    /// Design station of the closest point in plan, metres.
     pub chainage: f64,
     /// Signed plan distance, positive to the right looking towards increasing chainage, m.
     pub hdev_m: f64,
-    /// Z minus the profile elevation at the chainage, m.
-    pub vdev_m: f64,
+    /// Z minus the profile elevation at the chainage, m; `None` where the chainage lies
+    /// outside the profile (or the axis has none).
+    pub vdev_m: Option<f64>,
     /// ∂hdev/∂(x, y, z).
     pub grad_hdev: [f64; 3],
-    /// ∂vdev/∂(x, y, z).
-    pub grad_vdev: [f64; 3],
+    /// ∂vdev/∂(x, y, z) (`None` with `vdev_m`).
+    pub grad_vdev: Option<[f64; 3]>,
 }
 
 /// Gradient of the horizontal deviation: the right normal (−sin az, cos az, 0).
@@ -33,16 +35,31 @@ pub fn vdev_gradient(azimuth: f64, grade: f64, curvature: f64, hdev: f64) -> [f6
     [-f * t[0], -f * t[1], 1.0]
 }
 
-/// Projects `p` = (x, y, z) onto the alignment and profile. `None` when the closest plan point
-/// is an end of the axis (the point is outside it).
-pub fn project(alignment: &Alignment, profile: &Profile, p: [f64; 3]) -> Option<AxisPoint> {
+/// Projects `p` = (x, y, z) onto the alignment and profile (no station equation). `None` when
+/// the closest plan point is an end of the axis (the point is outside it).
+pub fn project(alignment: &Alignment, profile: Option<&Profile>, p: [f64; 3]) -> Option<AxisPoint> {
+    project_with(alignment, &StationEquations::default(), profile, p)
+}
+
+/// [`project`] with station equations: the chainage is the design station, at which the
+/// profile (in design stations) is read.
+pub fn project_with(
+    alignment: &Alignment,
+    stations: &StationEquations,
+    profile: Option<&Profile>,
+    p: [f64; 3],
+) -> Option<AxisPoint> {
     let foot = alignment.closest([p[0], p[1]])?;
-    let (z, g) = profile.at(foot.point.station);
+    let chainage = stations.design(foot.point.station);
+    let vert = profile
+        .filter(|pr| pr.covers(chainage))
+        .map(|pr| pr.at(chainage));
     Some(AxisPoint {
-        chainage: foot.point.station,
+        chainage,
         hdev_m: foot.offset,
-        vdev_m: p[2] - z,
+        vdev_m: vert.map(|(z, _)| p[2] - z),
         grad_hdev: hdev_gradient(foot.point.azimuth),
-        grad_vdev: vdev_gradient(foot.point.azimuth, g, foot.point.curvature, foot.offset),
+        grad_vdev: vert
+            .map(|(_, g)| vdev_gradient(foot.point.azimuth, g, foot.point.curvature, foot.offset)),
     })
 }

@@ -90,18 +90,20 @@ fn opt<T: ToString>(v: Option<T>) -> String {
 fn axis_fields(a: &AxisColumns) -> [String; 11] {
     let (t, h) = (a.tail.as_ref(), a.head.as_ref());
     let f = |p: Option<&AxisDeviation>, v: fn(&AxisDeviation) -> f64| opt(p.map(v));
+    // vdev and its σ are empty also where the chainage lies outside the profile.
+    let g = |p: Option<&AxisDeviation>, v: fn(&AxisDeviation) -> Option<f64>| opt(p.and_then(v));
     [
         f(t, |p| p.chainage_m),
         f(t, |p| p.hdev_mm),
-        f(t, |p| p.vdev_mm),
+        g(t, |p| p.vdev_mm),
         f(h, |p| p.chainage_m),
         f(h, |p| p.hdev_mm),
-        f(h, |p| p.vdev_mm),
+        g(h, |p| p.vdev_mm),
         opt(a.alarm.map(u8::from)),
         f(t, |p| p.sd_hdev_mm),
-        f(t, |p| p.sd_vdev_mm),
+        g(t, |p| p.sd_vdev_mm),
         f(h, |p| p.sd_hdev_mm),
-        f(h, |p| p.sd_vdev_mm),
+        g(h, |p| p.sd_vdev_mm),
     ]
 }
 
@@ -147,7 +149,12 @@ impl Output {
             Outcome::Error(e) => Some((c.cycle.as_str(), e.as_str())),
             Outcome::Solved(_) => None,
         });
-        stderr_text(&self.total_station, &self.inclinometer, errors)
+        stderr_text(
+            self.design_axis.as_ref(),
+            &self.total_station,
+            &self.inclinometer,
+            errors,
+        )
     }
 
     /// Everything as one JSON document.
@@ -379,6 +386,7 @@ pub(crate) fn write_residual_rows(c: &CycleResult, out: &mut String) {
 /// The stderr text: rejected rows (total station, then inclinometer), the failed cycles
 /// `(id, message)`, then one summary line per log.
 pub(crate) fn stderr_text<'a>(
+    axis: Option<&DesignAxisSummary>,
     ts: &FileSummary,
     incl: &FileSummary,
     errors: impl Iterator<Item = (&'a str, &'a str)>,
@@ -391,6 +399,10 @@ pub(crate) fn stderr_text<'a>(
     }
     for (id, e) in errors {
         let _ = writeln!(out, "cycle {id}: {e}");
+    }
+    // Warning lines come before the summary lines (formats.md 1.1).
+    for w in axis.iter().flat_map(|a| &a.warnings) {
+        let _ = writeln!(out, "{w}");
     }
     for f in [ts, incl] {
         out.push_str(&summary_line(f));

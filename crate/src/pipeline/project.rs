@@ -3,6 +3,7 @@
 
 use super::error::PipelineError;
 use crate::cycle::{CycleOptions, Setup};
+use crate::design_axis::LinearUnit;
 use crate::inclinometer::Model;
 use crate::prism_covariance::PrismPrecision;
 use crate::settings::{cycle_options, InclinometerSettings, OutlierSettings};
@@ -83,12 +84,22 @@ impl Default for CyclesJson {
     }
 }
 
-/// `design_axis`: only the alarm tolerance lives in the project.
+/// `design_axis`: the alarm tolerance and (1.1) the axis file's linear unit.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DesignAxisJson {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tolerance_mm: Option<f64>,
+    /// `"m"`, `"ft"` or `"usft"`: overrides the LandXML file's unit, gives the point table's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub linear_unit: Option<String>,
+}
+
+/// `design_axis.linear_unit` of a project file's text, without checking the rest (the CLI reads
+/// the axis before the project is checked; an invalid project is reported by the pipeline).
+pub fn linear_unit_of(project_json: &str) -> Option<LinearUnit> {
+    let v: serde_json::Value = serde_json::from_str(project_json).ok()?;
+    LinearUnit::from_project(v.get("design_axis")?.get("linear_unit")?.as_str()?)
 }
 
 /// A checked project, ready for the pipeline.
@@ -205,6 +216,17 @@ impl Project {
                 )));
             }
         }
+        if let Some(u) = json
+            .design_axis
+            .as_ref()
+            .and_then(|d| d.linear_unit.as_deref())
+        {
+            if LinearUnit::from_project(u).is_none() {
+                return Err(invalid(format!(
+                    "design_axis.linear_unit must be \"m\", \"ft\" or \"usft\" (got \"{u}\")"
+                )));
+            }
+        }
         let max_gap_ns = seconds_ns("cycles.max_gap_s", json.cycles.max_gap_s, true)?;
         let margin_ns = seconds_ns("cycles.margin_s", json.cycles.margin_s, false)?;
         Ok(Project {
@@ -226,6 +248,15 @@ impl Project {
             .as_ref()
             .and_then(|d| d.tolerance_mm)
             .unwrap_or(DEFAULT_TOLERANCE_MM)
+    }
+
+    /// The design axis file's unit from `design_axis.linear_unit` (`None`: the file's own).
+    pub fn linear_unit(&self) -> Option<LinearUnit> {
+        self.json
+            .design_axis
+            .as_ref()
+            .and_then(|d| d.linear_unit.as_deref())
+            .and_then(LinearUnit::from_project)
     }
 
     /// Whether rows' `station_*` columns are used.

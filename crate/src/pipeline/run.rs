@@ -17,7 +17,7 @@ use super::report::{report, ReportCycle, ReportData};
 use super::rows::{FileState, InclRows, Rejection, TsRows};
 use super::segment::{CycleDef, Segmenter};
 use super::solve::{solve_keeping, AxisColumns, CycleResult, Outcome};
-use crate::design_axis::DesignAxis;
+use crate::design_axis::{DesignAxis, LinearUnit, Station};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::io::Write;
@@ -46,19 +46,49 @@ pub struct DesignAxisSummary {
     pub start_chainage_m: f64,
     pub end_chainage_m: f64,
     pub tolerance_mm: f64,
+    /// The LandXML alignment's name (empty for a point table).
+    pub name: String,
+    /// The unit the file was read in (`"m"`, `"ft"`, `"US ft"`, ...).
+    pub unit: &'static str,
+    /// The profile's first and last design stations, m (`None`: a plan-only axis).
+    pub profile_m: Option<(f64, f64)>,
+    /// Solved cycles with a point on the axis but outside the profile (vdev empty).
+    pub cycles_outside_profile: usize,
+    /// The warning lines for stderr (formats.md "What the CLI prints on stderr"): the file's
+    /// (kinks, ...) and the run's count of cycles outside the profile.
+    pub warnings: Vec<String>,
 }
 
 impl DesignAxisSummary {
-    fn new(axis: &DesignAxis, tolerance_mm: f64) -> DesignAxisSummary {
-        let source = match axis {
-            DesignAxis::Elements(_) => "landxml",
-            DesignAxis::Table(_) => "point-table",
+    fn new(axis: &DesignAxis, tolerance_mm: f64, outside_profile: usize) -> DesignAxisSummary {
+        let (source, name, unit) = match axis {
+            DesignAxis::Elements(a) => ("landxml", a.name.clone(), a.unit),
+            DesignAxis::Table(_) => ("point-table", String::new(), LinearUnit::Meter),
         };
+        let mut warnings: Vec<String> = axis.warnings().iter().map(|w| w.to_string()).collect();
+        let profile_m = axis.profile_range();
+        if let (DesignAxis::Elements(a), Some((p0, p1))) = (axis, profile_m) {
+            if outside_profile > 0 {
+                let st = |m| Station { m, unit };
+                warnings.push(format!(
+                    "{}: warning: {outside_profile} cycle{} with a point outside the profile (stations {} to {}): vdev empty there",
+                    a.path,
+                    if outside_profile == 1 { "" } else { "s" },
+                    st(p0),
+                    st(p1)
+                ));
+            }
+        }
         DesignAxisSummary {
             source,
             start_chainage_m: axis.start_chainage(),
             end_chainage_m: axis.end_chainage(),
             tolerance_mm,
+            name,
+            unit: unit.symbol(),
+            profile_m,
+            cycles_outside_profile: outside_profile,
+            warnings,
         }
     }
 }
@@ -108,6 +138,7 @@ impl RunSummary {
     /// As [`Output::stderr_text`].
     pub fn stderr_text(&self) -> String {
         export::stderr_text(
+            self.design_axis.as_ref(),
             &self.total_station,
             &self.inclinometer,
             self.errors.iter().map(|(a, b)| (a.as_str(), b.as_str())),
@@ -287,6 +318,8 @@ pub struct Pipeline {
     /// Capacity for a new window's samples (the size of the last one).
     window_hint: usize,
     solved: Arc<AtomicUsize>,
+    /// Solved cycles with a point outside the profile.
+    outside_profile: Arc<AtomicUsize>,
     outside: usize,
     error: Option<PipelineError>,
 }
@@ -325,6 +358,7 @@ struct Solver {
     /// `keep_samples`: (max total, kept so far, exhausted).
     keep: Option<(usize, usize, bool)>,
     solved: Arc<AtomicUsize>,
+    outside_profile: Arc<AtomicUsize>,
 }
 
 impl Solver {
@@ -332,7 +366,16 @@ impl Solver {
         let keep = self.keep.is_some_and(|k| !k.2);
         let mut r = solve_keeping(&self.project, &def, &samples, keep);
         if let (Some(axis), Outcome::Solved(s)) = (&self.axis, &mut r.outcome) {
-            s.design_axis = Some(AxisColumns::compute(axis, self.project.tolerance_mm(), s));
+            let a = AxisColumns::compute(axis, self.project.tolerance_mm(), s);
+            if [a.tail, a.head]
+                .iter()
+                .flatten()
+                .any(|d| d.vdev_mm.is_none())
+                && axis.profile_range().is_some()
+            {
+                self.outside_profile.fetch_add(1, Ordering::Relaxed);
+            }
+            s.design_axis = Some(a);
         }
         self.pending.insert(i, r);
         while let Some(r) = self.pending.remove(&self.next_emit) {
@@ -368,6 +411,7 @@ impl Pipeline {
         let segmenter = Some(Segmenter::new(project.max_gap_ns, project.margin_ns));
         let project = Arc::new(project);
         let solved = Arc::new(AtomicUsize::new(0));
+        let outside_profile = Arc::new(AtomicUsize::new(0));
         Pipeline {
             project: project.clone(),
             axis: None,
@@ -393,12 +437,14 @@ impl Pipeline {
                 sink: Sink::Collect(Vec::new()),
                 keep: None,
                 solved: solved.clone(),
+                outside_profile: outside_profile.clone(),
             })),
             worker: None,
             threaded: false,
             streaming: false,
             window_hint: 0,
             solved,
+            outside_profile,
             outside: 0,
             error: None,
         }
@@ -415,6 +461,11 @@ impl Pipeline {
             ts_name,
             incl_name,
         ))
+    }
+
+    /// The project's `design_axis.linear_unit` (read axis files with it).
+    pub fn linear_unit(&self) -> Option<LinearUnit> {
+        self.project.linear_unit()
     }
 
     /// Gives the run a design axis: every solved cycle then gets its design-axis fields, with
@@ -814,10 +865,10 @@ impl Pipeline {
             Sink::Collect(v) => v,
             Sink::Stream(_) => Vec::new(),
         };
-        let design_axis = self
-            .axis
-            .as_ref()
-            .map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm()));
+        let design_axis = self.axis.as_ref().map(|a| {
+            let n = self.outside_profile.load(Ordering::Relaxed);
+            DesignAxisSummary::new(a, self.project.tolerance_mm(), n)
+        });
         self.solver = None;
         Ok(Output {
             total_station,
@@ -836,10 +887,10 @@ impl Pipeline {
         }
         self.end()?;
         let (total_station, inclinometer) = self.summaries();
-        let design_axis = self
-            .axis
-            .as_ref()
-            .map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm()));
+        let design_axis = self.axis.as_ref().map(|a| {
+            let n = self.outside_profile.load(Ordering::Relaxed);
+            DesignAxisSummary::new(a, self.project.tolerance_mm(), n)
+        });
         let Sink::Stream(mut s) = self.take_sink() else {
             return Err(PipelineError::Order("finish_streaming without stream"));
         };

@@ -76,14 +76,16 @@ pub struct Solved {
 pub struct AxisDeviation {
     pub chainage_m: f64,
     pub hdev_mm: f64,
-    pub vdev_mm: f64,
+    /// `None` where the chainage lies outside the profile (or the axis has none).
+    pub vdev_mm: Option<f64>,
     pub sd_hdev_mm: f64,
-    pub sd_vdev_mm: f64,
+    pub sd_vdev_mm: Option<f64>,
 }
 
 /// A solved cycle's design-axis fields (formats.md "Results CSV"). A point outside the axis (its
-/// closest plan point is an end of the axis) is `None`. `alarm` is taken over the deviations
-/// that exist: `None` only when both points are outside.
+/// closest plan point is an end of the axis) is `None`; a vdev outside the profile is `None`.
+/// `alarm` is taken over the deviations that exist: `None` when none of the four does
+/// (formats.md 1.1 "Results CSV").
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct AxisColumns {
     pub tail: Option<AxisDeviation>,
@@ -102,18 +104,19 @@ impl AxisColumns {
             Some(AxisDeviation {
                 chainage_m: a.chainage,
                 hdev_mm: a.hdev_m * 1e3,
-                vdev_mm: a.vdev_m * 1e3,
+                vdev_mm: a.vdev_m.map(|v| v * 1e3),
                 sd_hdev_mm: deviation_sigma(&a.grad_hdev, &cov) * 1e3,
-                sd_vdev_mm: deviation_sigma(&a.grad_vdev, &cov) * 1e3,
+                sd_vdev_mm: a.grad_vdev.map(|g| deviation_sigma(&g, &cov) * 1e3),
             })
         };
         let (tail, head) = (point(s.tail_m, 0), point(s.head_m, 3));
-        let alarm = (tail.is_some() || head.is_some()).then(|| {
-            [tail, head]
-                .iter()
-                .flatten()
-                .any(|p| p.hdev_mm.abs() > tolerance_mm || p.vdev_mm.abs() > tolerance_mm)
-        });
+        let present: Vec<f64> = [tail, head]
+            .iter()
+            .flatten()
+            .flat_map(|p| [Some(p.hdev_mm), p.vdev_mm])
+            .flatten()
+            .collect();
+        let alarm = (!present.is_empty()).then(|| present.iter().any(|d| d.abs() > tolerance_mm));
         AxisColumns { tail, head, alarm }
     }
 }

@@ -490,11 +490,7 @@ pub fn design_axis(cfg: &SimConfig) -> Option<LandXmlAxis> {
     let end = Pvi::new(AXIS_STA_START + total, pvi.elevation + g2 * 0.48 * total);
     let profile =
         Profile::new(vec![Pvi::new(AXIS_STA_START, z0), pvi, end]).expect("simulated profile");
-    Some(LandXmlAxis {
-        name: AXIS_NAME.into(),
-        alignment,
-        profile,
-    })
+    Some(LandXmlAxis::new(AXIS_NAME, alignment, Some(profile)))
 }
 
 /// [`design_axis`] as LandXML 1.2 (axis.xml).
@@ -554,7 +550,7 @@ fn off_axis(axis: &LandXmlAxis, c: f64, off: [f64; 2]) -> Vector3<f64> {
     Vector3::new(
         p.x - off[0] * s,
         p.y + off[0] * co,
-        axis.profile.elevation(c) + off[1],
+        axis.profile.as_ref().map_or(0.0, |pr| pr.elevation(c)) + off[1],
     )
 }
 
@@ -1052,10 +1048,10 @@ pub fn simulate<T: Write, I: Write, U: Write>(
         if let Some(ax) = on_axis {
             let mut alarm = false;
             for p in [tail, head] {
-                let a = project(&ax.alignment, &ax.profile, [p.x, p.y, p.z]).ok_or_else(|| {
-                    invalid(format!("cycle {id}: the shield is outside the design axis"))
-                })?;
-                let (h, v) = (a.hdev_m * 1e3, a.vdev_m * 1e3);
+                let a = project(&ax.alignment, ax.profile.as_ref(), [p.x, p.y, p.z]).ok_or_else(
+                    || invalid(format!("cycle {id}: the shield is outside the design axis")),
+                )?;
+                let (h, v) = (a.hdev_m * 1e3, a.vdev_m.unwrap_or(0.0) * 1e3);
                 alarm |= h.abs() > AXIS_TOLERANCE_MM || v.abs() > AXIS_TOLERANCE_MM;
                 let _ = write!(ub, ",{},{h},{v}", a.chainage);
             }

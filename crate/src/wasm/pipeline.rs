@@ -10,7 +10,7 @@
 //! after `finish()`.
 //! Every method throws an `Error` with the message on failure.
 
-use crate::design_axis::DesignAxis;
+use crate::design_axis::{AxisOptions, DesignAxis};
 use crate::pipeline::{Pipeline as Core, RunSummary, StreamOutputs};
 use std::sync::{Arc, Mutex};
 use wasm_bindgen::prelude::*;
@@ -146,7 +146,11 @@ impl Pipeline {
         alignment: Option<String>,
     ) -> Result<(), JsError> {
         let core = self.running()?;
-        let axis = DesignAxis::parse(bytes, file_name, alignment.as_deref()).map_err(err)?;
+        let opts = AxisOptions {
+            alignment,
+            linear_unit: core.linear_unit(),
+        };
+        let axis = DesignAxis::parse_with(bytes, file_name, &opts).map_err(err)?;
         core.set_design_axis(axis).map_err(err)
     }
 
