@@ -238,8 +238,7 @@ fn kinks_gaps_and_shape_errors_name_the_element() {
     // A curve whose End is off its own circle by 5 mm; a non-numeric Center; a bad redundant
     // number; a radius below 1 m.
     let good = line_curve_xml(0.0, 0.0, 0.0, 10.0, 50.0, 20.0);
-    let t = good.replacen("</End></Curve>", "</End></Curve>", 1);
-    assert!(DesignAxis::parse(doc("", "0", &t).as_bytes(), "c.xml", None).is_ok());
+    assert!(DesignAxis::parse(doc("", "0", &good).as_bytes(), "c.xml", None).is_ok());
     let (c, a0) = curve_centre(0.0, 0.0, 0.0, 10.0, 50.0);
     let end = format!(
         "<End>{:.10} {:.10}</End></Curve>",
