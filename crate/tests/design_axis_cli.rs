@@ -3,7 +3,6 @@
 //! profile, the alarm decided on the deviations present, one warning line per run before the
 //! summary lines; the project's `design_axis.linear_unit` is checked.
 
-#[allow(dead_code)]
 mod common;
 
 use std::path::{Path, PathBuf};
