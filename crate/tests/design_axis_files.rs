@@ -250,7 +250,7 @@ fn kinks_gaps_and_shape_errors_name_the_element() {
     let e = DesignAxis::parse(doc("", "0", &t).as_bytes(), "c.xml", None).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "c.xml:8: <Curve> at station 10.000 m: its End point is 5.000 mm from where its Center and radius put it"
+        "c.xml:8: <Curve> at station 10.000 m: its End point is 5.000 mm from where its Start, Center, radius and length put it"
     );
     let t = good.replacen("<Center>", "<Center>x", 1);
     let e = DesignAxis::parse(doc("", "0", &t).as_bytes(), "c.xml", None).unwrap_err();
