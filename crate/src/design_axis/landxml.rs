@@ -24,12 +24,75 @@ use thiserror::Error;
 /// and the one before it, metres.
 pub const CONTINUITY_TOLERANCE_M: f64 = 1e-3;
 
+/// Deepest element nesting accepted.
+pub const MAX_DEPTH: usize = 256;
+
+/// Byte offset of the first start tag nested deeper than `limit`, by a linear scan of the
+/// markup (comments, CDATA, processing instructions and declarations skipped; quotes inside
+/// tags respected). Exact for well-formed XML; for malformed XML the parser reports the error.
+fn too_deep(text: &str, limit: usize) -> Option<usize> {
+    let b = text.as_bytes();
+    let find = |from: usize, pat: &[u8]| {
+        b[from.min(b.len())..]
+            .windows(pat.len())
+            .position(|w| w == pat)
+            .map(|k| from + k + pat.len())
+    };
+    let (mut i, mut depth) = (0usize, 0usize);
+    while i < b.len() {
+        if b[i] != b'<' {
+            i += 1;
+            continue;
+        }
+        let at = i;
+        match b.get(i + 1) {
+            Some(b'/') => {
+                depth = depth.saturating_sub(1);
+                i = find(i, b">")?;
+            }
+            Some(b'?') => i = find(i, b"?>")?,
+            Some(b'!') if b[i..].starts_with(b"<!--") => i = find(i + 4, b"-->")?,
+            Some(b'!') if b[i..].starts_with(b"<![CDATA[") => i = find(i, b"]]>")?,
+            Some(b'!') => i = find(i, b">")?,
+            _ => {
+                // A start tag: to its '>' outside quotes.
+                let mut q = 0u8;
+                let mut j = i + 1;
+                while j < b.len() {
+                    match b[j] {
+                        c @ (b'"' | b'\'') if q == 0 => q = c,
+                        c if c == q => q = 0,
+                        b'>' if q == 0 => break,
+                        _ => {}
+                    }
+                    j += 1;
+                }
+                if j >= b.len() {
+                    return None;
+                }
+                if b[j - 1] != b'/' {
+                    depth += 1;
+                    if depth > limit {
+                        return Some(at);
+                    }
+                }
+                i = j + 1;
+            }
+        }
+    }
+    None
+}
+
 /// What is wrong with a LandXML axis (the location is added by [`DesignAxisError`]).
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum LandXmlError {
     /// The XML is not well formed.
     #[error("invalid XML: {0}")]
     Xml(String),
+    /// Elements nested deeper than [`MAX_DEPTH`] (LandXML needs about ten levels; the XML
+    /// parser's recursion must stay bounded).
+    #[error("elements nested deeper than {0} levels")]
+    TooDeep(usize),
     /// No `Alignments/Alignment`.
     #[error("no <Alignment> in <Alignments>")]
     NoAlignment,
@@ -405,11 +468,13 @@ const NUMERIC_TEXT: [&str; 7] = [
     "CircCurve",
 ];
 
-/// Every number of the alignment `al` and its profile `pa` must parse: the first bad one is an
-/// error at its line. `Feature` blocks and the other children of `Profile` (ground surfaces,
-/// other profiles) are not ours to check.
+/// Every number of the alignment `al` and its profile `pa` must parse: the first bad one (in
+/// document order) is an error at its line. `Feature` blocks and the other children of
+/// `Profile` (ground surfaces, other profiles) are not ours to check. Iterative (an explicit
+/// stack): any nesting depth costs no call stack.
 fn check_numbers(cx: &Ctx, al: Node, pa: Option<Node>) -> Result<(), DesignAxisError> {
-    fn walk(cx: &Ctx, n: Node, pa: Option<Node>) -> Result<(), DesignAxisError> {
+    let mut stack = vec![al];
+    while let Some(n) = stack.pop() {
         for a in n.attributes() {
             let an = a.name();
             let inf_ok = an.starts_with("radius") || an == "constant";
@@ -428,25 +493,16 @@ fn check_numbers(cx: &Ctx, al: Node, pa: Option<Node>) -> Result<(), DesignAxisE
                 cx.number(n, names.get(k).copied().unwrap_or("coordinate"), t)?;
             }
         }
-        for c in n.children().filter(|c| c.is_element()) {
-            match name(c) {
-                "Feature" => continue,
-                "Profile" => {
-                    for_profile(cx, c, pa)?;
-                    continue;
-                }
-                _ => walk(cx, c, pa)?,
-            }
-        }
-        Ok(())
+        let in_profile = name(n) == "Profile" && n.parent() == Some(al);
+        // Children pushed in reverse: popped in document order.
+        let kids: Vec<Node> = n
+            .children()
+            .filter(|c| c.is_element() && name(*c) != "Feature")
+            .filter(|c| !in_profile || Some(*c) == pa)
+            .collect();
+        stack.extend(kids.into_iter().rev());
     }
-    fn for_profile(cx: &Ctx, prof: Node, pa: Option<Node>) -> Result<(), DesignAxisError> {
-        match pa {
-            Some(p) if p.parent() == Some(prof) => walk(cx, p, Some(p)),
-            _ => Ok(()),
-        }
-    }
-    walk(cx, al, pa)
+    Ok(())
 }
 
 /// The file's linear unit (`Units/Metric` or `Units/Imperial` `linearUnit`), metres by default.
@@ -491,6 +547,13 @@ pub fn parse_landxml_with(
     opts: &AxisOptions,
 ) -> Result<LandXmlAxis, DesignAxisError> {
     let lines = LineIndex::new(text.as_bytes());
+    if let Some(at) = too_deep(text, MAX_DEPTH) {
+        return Err(DesignAxisError::LandXml {
+            path: path.to_string(),
+            line: lines.line(at),
+            reason: LandXmlError::TooDeep(MAX_DEPTH),
+        });
+    }
     let doc = Document::parse(text).map_err(|e| DesignAxisError::LandXml {
         path: path.to_string(),
         line: lines.line_of_text_pos(text, e.pos().row, e.pos().col),
@@ -581,16 +644,10 @@ fn read_equations(cx: &Ctx, al: Node) -> Result<StationEquations, DesignAxisErro
         let ahead = cx.attr(n, "staAhead")?;
         let internal = match cx.opt_attr(n, "staInternal")? {
             Some(s) => s,
+            // staBack is a design station of the stretch before this equation.
             None => {
                 let back = cx.attr(n, "staBack")?;
-                StationEquations::new(eqs.clone())
-                    .map_err(|i| {
-                        cx.err(
-                            nodes[i],
-                            LandXmlError::StaEquationOrder(cx.station(eqs[i].0)),
-                        )
-                    })?
-                    .internal(back)
+                eqs.last().map_or(back, |&(i, a)| i + (back - a))
             }
         };
         eqs.push((internal, ahead));
@@ -662,4 +719,23 @@ fn read_profile(cx: &Ctx, pa: Node) -> Result<Profile, DesignAxisError> {
         };
         cx.err(node, reason)
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nesting_depth_scan() {
+        let ok = "<?xml version=\"1.0\"?><!-- <a><a> --><a x=\"&gt;/\" y='<'><b/><![CDATA[<c><c>]]><c></c></a>";
+        assert_eq!(too_deep(ok, 2), None);
+        assert_eq!(too_deep(ok, 1), Some(ok.rfind("<c>").unwrap()));
+        let deep = format!("<r>\n{}{}</r>", "<a>".repeat(300), "</a>".repeat(300));
+        assert_eq!(too_deep(&deep, MAX_DEPTH), Some(4 + 3 * 255));
+        let e = parse_landxml(&deep, "d.xml", None).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "d.xml:2: elements nested deeper than 256 levels"
+        );
+    }
 }

@@ -22,6 +22,10 @@ use std::f64::consts::{PI, TAU};
 /// Direction change at a joint above which it is a kink, degrees.
 pub const KINK_DEG: f64 = 0.01;
 
+/// Relative tolerance of a `Curve`'s `Center` distance from its `Start` against its radius
+/// (Aplitop MDT writes a radius 1.3 mm off its points on R 1387 m).
+pub const CENTER_REL_TOLERANCE: f64 = 1e-5;
+
 /// Tolerance of an element's `staStart` against the chained stations, metres (rounded lengths
 /// accumulate along the alignment).
 pub const STATION_TOLERANCE_M: f64 = 0.01;
@@ -138,15 +142,13 @@ pub(super) fn read_geometry(
                     .ok_or_else(|| cx.missing_attr(e, "radius"))?;
                 let r = radius_ok("radius", r)?;
                 if let Some(c) = center {
+                    // The Center gives the start direction; its distance from the Start only
+                    // has to agree with the written radius to the radius's own rounding (a
+                    // radial offset of the Center moves no point of the curve: the End check
+                    // below holds the curve itself to 1 mm).
                     let d0 = dist(s0, c);
-                    if (d0 - r).abs() > tol {
-                        return Err(shape("Start", "its Center and radius", (d0 - r).abs()));
-                    }
-                    if let Some(en) = end {
-                        let d1 = dist(en, c);
-                        if (d1 - r).abs() > tol {
-                            return Err(shape("End", "its Center and radius", (d1 - r).abs()));
-                        }
+                    if (d0 - r).abs() > tol.max(CENTER_REL_TOLERANCE * r) {
+                        return Err(shape("Center", "its Start and radius", (d0 - r).abs()));
                     }
                 }
                 let k = curvature(r, right);
