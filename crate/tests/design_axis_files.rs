@@ -379,3 +379,50 @@ fn line_numbers_count_cr_cr_lf_as_two_lines() {
     let e = DesignAxis::parse(t.as_bytes(), "t.csv", None).unwrap_err();
     assert_eq!(e.to_string(), "t.csv:5: field 'z': bad number 'q'");
 }
+
+#[test]
+fn axis_info_for_the_app() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/axis/spirals.xml");
+    let bytes = std::fs::read(path).unwrap();
+    let opts = AxisOptions {
+        alignment: Some("SPIRALS".into()),
+        linear_unit: None,
+    };
+    let info = AxisInfo::read(&bytes, "s.xml", &opts).unwrap();
+    assert_eq!(info.alignments, ["OTHER", "SPIRALS"]);
+    assert_eq!(
+        (info.source, info.name.as_str(), info.unit),
+        ("landxml", "SPIRALS", "m")
+    );
+    assert_eq!(
+        (info.start_chainage_m, info.end_chainage_m),
+        (1000.0, 1330.0)
+    );
+    assert_eq!(info.profile_m, Some((1000.0, 1330.0)));
+    assert!(info.warnings.is_empty());
+    // The OpenRoads file in US survey feet, with its partial profile.
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/real/landxml/openroads_indot_usft.xml"
+    );
+    let info = AxisInfo::read(
+        &std::fs::read(path).unwrap(),
+        "o.xml",
+        &AxisOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(info.unit, "US ft");
+    assert_eq!(info.alignments, ["PR_Twin_Branch_section"]);
+    let ft = 1200.0 / 3937.0;
+    assert!((info.end_chainage_m - (2103.72056 + 2796.6790253265699) * ft).abs() < 1e-6);
+    // A wrong name lists the names in the file.
+    let opts = AxisOptions {
+        alignment: Some("NOPE".into()),
+        linear_unit: None,
+    };
+    let e = AxisInfo::read(&std::fs::read(path).unwrap(), "o.xml", &opts).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "o.xml:2: no alignment named 'NOPE' (the file has 'PR_Twin_Branch_section')"
+    );
+}

@@ -526,6 +526,27 @@ fn file_unit(cx: &Ctx, root: Node) -> Result<LinearUnit, DesignAxisError> {
     Ok(LinearUnit::Meter)
 }
 
+/// The `name`s of the document's alignments, in file order (empty when the XML is unreadable:
+/// reading the axis then reports why).
+pub fn alignment_names(text: &str) -> Vec<String> {
+    if too_deep(text, MAX_DEPTH).is_some() {
+        return Vec::new();
+    }
+    let Ok(doc) = Document::parse(text) else {
+        return Vec::new();
+    };
+    let root = doc.root_element();
+    root.children()
+        .filter(|n| n.is_element() && name(*n) == "Alignments")
+        .flat_map(|n| {
+            n.children()
+                .filter(|c| c.is_element() && name(*c) == "Alignment")
+        })
+        .filter_map(|n| n.attribute("name"))
+        .map(str::to_string)
+        .collect()
+}
+
 /// Reads the alignment `alignment` (or the first one) of a LandXML 1.2 document in the file's
 /// unit. `path` is only used in messages (`PATH:LINE: REASON`).
 pub fn parse_landxml(

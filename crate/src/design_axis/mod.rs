@@ -20,7 +20,8 @@ pub use alignment::{
     Alignment, AlignmentBuilder, AlignmentError, Element, ElementKind, PlanFoot, PlanPoint,
 };
 pub use landxml::{
-    parse_landxml, parse_landxml_with, AxisOptions, AxisWarning, LandXmlAxis, LandXmlError,
+    alignment_names, parse_landxml, parse_landxml_with, AxisOptions, AxisWarning, LandXmlAxis,
+    LandXmlError,
 };
 pub use landxml_geometry::KINK_DEG;
 pub use landxml_writer::{write_landxml, LandXmlMeta};
@@ -30,7 +31,59 @@ pub use projection::{hdev_gradient, project, project_with, vdev_gradient, AxisPo
 pub use stations::StationEquations;
 pub use units::{LinearUnit, Station};
 
+use serde::Serialize;
 use thiserror::Error;
+
+/// What the app shows about an axis file before a run: its unit, the alignment read and the
+/// others in the file, the stations it covers, the profile's and the reader's warnings.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AxisInfo {
+    /// `"landxml"` or `"point-table"`.
+    pub source: &'static str,
+    /// The alignment read (empty for a point table).
+    pub name: String,
+    /// Every alignment name in the file (LandXML), for picking another.
+    pub alignments: Vec<String>,
+    /// The unit the file was read in (`"m"`, `"ft"`, `"US ft"`, ...).
+    pub unit: &'static str,
+    pub start_chainage_m: f64,
+    pub end_chainage_m: f64,
+    /// The profile's first and last design stations, m (`None`: plan-only).
+    pub profile_m: Option<(f64, f64)>,
+    /// `PATH:LINE: warning: REASON` lines.
+    pub warnings: Vec<String>,
+}
+
+impl AxisInfo {
+    /// Reads the file as [`DesignAxis::parse_with`] does and describes it.
+    pub fn read(bytes: &[u8], path: &str, opts: &AxisOptions) -> Result<AxisInfo, DesignAxisError> {
+        let axis = DesignAxis::parse_with(bytes, path, opts)?;
+        let (source, name, unit, alignments) = match &axis {
+            DesignAxis::Elements(a) => {
+                let text =
+                    std::str::from_utf8(bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes))
+                        .unwrap_or("");
+                ("landxml", a.name.clone(), a.unit, alignment_names(text))
+            }
+            DesignAxis::Table(_) => (
+                "point-table",
+                String::new(),
+                opts.linear_unit.unwrap_or(LinearUnit::Meter),
+                Vec::new(),
+            ),
+        };
+        Ok(AxisInfo {
+            source,
+            name,
+            alignments,
+            unit: unit.symbol(),
+            start_chainage_m: axis.start_chainage(),
+            end_chainage_m: axis.end_chainage(),
+            profile_m: axis.profile_range(),
+            warnings: axis.warnings().iter().map(|w| w.to_string()).collect(),
+        })
+    }
+}
 
 /// An unreadable or invalid axis file, displayed `PATH:LINE: REASON`.
 #[derive(Debug, Clone, PartialEq, Error)]

@@ -2,9 +2,11 @@
 //! Compiled only for `wasm32`; errors become a JS `Error` carrying the core's message.
 
 mod benchmark;
+mod design_axis;
 mod pipeline;
 mod solve_cycle;
 
 pub use benchmark::benchmark_cycle;
+pub use design_axis::design_axis_info;
 pub use pipeline::Pipeline;
 pub use solve_cycle::solve_cycle;
