@@ -414,7 +414,7 @@ fn axis_info_for_the_app() {
     assert_eq!(info.unit, "US ft");
     assert_eq!(info.alignments, ["PR_Twin_Branch_section"]);
     let ft = 1200.0 / 3937.0;
-    assert!((info.end_chainage_m - (2103.72056 + 2796.6790253265699) * ft).abs() < 1e-6);
+    assert!((info.end_chainage_m - (2103.72056 + 2796.67902532657) * ft).abs() < 1e-6);
     // A wrong name lists the names in the file.
     let opts = AxisOptions {
         alignment: Some("NOPE".into()),
