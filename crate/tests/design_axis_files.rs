@@ -378,6 +378,24 @@ fn line_numbers_count_cr_cr_lf_as_two_lines() {
     let t = "chainage,x,y,z\r0,0,0,0\r\r\n1,1,0,0\r2,2,0,q\r";
     let e = DesignAxis::parse(t.as_bytes(), "t.csv", None).unwrap_err();
     assert_eq!(e.to_string(), "t.csv:5: field 'z': bad number 'q'");
+    // A line over 1 MiB stops the run; a long bad field is quoted to 60 characters.
+    let long = format!("chainage,x,y,z\n0,0,0,0\n1,1,0,{}\n", "9".repeat(1 << 20));
+    let e = DesignAxis::parse(long.as_bytes(), "t.csv", None).unwrap_err();
+    assert_eq!(e.to_string(), "t.csv:3: line longer than 1 MiB");
+    let bad = format!("chainage,x,y,z\n0,0,0,0\n1,1,0,{}x\n", "7".repeat(100));
+    let e = DesignAxis::parse(bad.as_bytes(), "t.csv", None).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        format!("t.csv:3: field 'z': bad number '{}…'", "7".repeat(60))
+    );
+    // A bad redundant direction attribute of a LandXML line is an error too.
+    let t = doc(
+        "",
+        "0",
+        "<CoordGeom>\n<Line dir=\"12.5g\"><Start>0 0</Start><End>1 1</End></Line>\n</CoordGeom>",
+    );
+    let e = DesignAxis::parse(t.as_bytes(), "d.xml", None).unwrap_err();
+    assert_eq!(e.to_string(), "d.xml:7: <Line>: bad number '12.5g' for dir");
 }
 
 #[test]

@@ -433,8 +433,10 @@ pub(super) fn child<'a, 'i>(n: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> 
 }
 
 /// Attributes that hold numbers (lengths, stations, radii, angles) wherever they appear.
-const NUMERIC_ATTRS: [&str; 21] = [
+const NUMERIC_ATTRS: [&str; 23] = [
     "length",
+    "dir",
+    "staEnd",
     "staStart",
     "radius",
     "radiusStart",

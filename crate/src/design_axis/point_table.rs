@@ -46,6 +46,9 @@ pub enum PointTableError {
     /// Fewer than two rows.
     #[error("the table needs at least two rows, found {0}")]
     TooFewRows(usize),
+    /// A line longer than 1 MiB (formats.md "Reading rules").
+    #[error("line longer than 1 MiB")]
+    LineTooLong,
     /// The CSV reader failed.
     #[error("{0}")]
     Csv(String),
@@ -63,6 +66,17 @@ const COLUMNS: [&str; 4] = ["chainage", "x", "y", "z"];
 fn is_skipped(line: &str) -> bool {
     let t = line.trim();
     t.is_empty() || t.starts_with('#')
+}
+
+/// Longest accepted line, bytes without its line end.
+const MAX_LINE: usize = 1 << 20;
+
+/// At most 60 characters of a quoted field, then `…` (formats.md "Reading rules").
+fn cut(s: &str) -> String {
+    match s.char_indices().nth(60) {
+        Some((k, _)) => format!("{}…", &s[..k]),
+        None => s.to_string(),
+    }
 }
 
 /// Parses a field; decimal comma allowed when `comma` is true.
@@ -128,8 +142,15 @@ impl PointTable {
             )
         })?;
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-        let header = lines_inclusive(text)
-            .into_iter()
+        let all_lines = lines_inclusive(text);
+        if let Some(k) = all_lines
+            .iter()
+            .position(|l| l.trim_end_matches(['\r', '\n']).len() > MAX_LINE)
+        {
+            return Err(err(k + 1, PointTableError::LineTooLong));
+        }
+        let header = all_lines
+            .iter()
             .find(|l| !is_skipped(l))
             .ok_or_else(|| err(1, PointTableError::NoHeader))?;
         let count = |c: char| header.matches(c).count();
@@ -140,8 +161,8 @@ impl PointTable {
         let comma = delim != b',';
         // Comment lines are blanked (keeping their line ends) so that the reader's line
         // numbers stay physical; lines end at LF, CRLF or a lone CR, as an editor counts them.
-        let cleaned: String = lines_inclusive(text)
-            .into_iter()
+        let cleaned: String = all_lines
+            .iter()
             .map(|l| {
                 if l.trim_start().starts_with('#') {
                     &l[l.trim_end_matches(['\r', '\n']).len()..]
@@ -217,7 +238,7 @@ impl PointTable {
                         line,
                         PointTableError::BadNumber {
                             column: names[i].clone(),
-                            text: f.into(),
+                            text: cut(f),
                         },
                     )
                 })?;
