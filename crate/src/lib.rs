@@ -75,6 +75,7 @@ pub mod settings;
 pub mod simulate;
 pub mod single_cycle;
 pub mod stats;
+pub mod steering;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

@@ -51,6 +51,8 @@ enum Command {
         /// The LandXML alignment to use (default: the first).
         #[arg(long, requires = "design_axis")]
         alignment: Option<String>,
+        #[command(flatten)]
+        steering: cli_steering::SteeringArgs,
     },
     /// Write a simulated drive (project.json, ts.csv, incl.csv, truth.csv) into a folder.
     Simulate(sim_cli::SimulateArgs),
@@ -59,6 +61,7 @@ enum Command {
 /// Bytes per inclinometer chunk.
 const CHUNK: usize = 1 << 20;
 
+mod cli_steering;
 mod sim_cli;
 
 fn main() -> ExitCode {
@@ -94,6 +97,7 @@ fn main() -> ExitCode {
             report,
             design_axis,
             alignment,
+            steering,
         } => {
             let axis = match design_axis
                 .as_deref()
@@ -111,6 +115,7 @@ fn main() -> ExitCode {
                 residuals: residuals.as_deref(),
                 json: json.as_deref(),
                 report: report.as_deref(),
+                steering: &steering,
             };
             match run(&project, &total_station, &inclinometer, axis, &files) {
                 Ok(()) => ExitCode::SUCCESS,
@@ -120,6 +125,7 @@ fn main() -> ExitCode {
                         for p in [Some(files.out), files.residuals, files.json, files.report]
                             .into_iter()
                             .flatten()
+                            .chain(files.steering.outputs())
                         {
                             let _ = std::fs::remove_file(p);
                         }
@@ -141,6 +147,7 @@ struct Files<'a> {
     residuals: Option<&'a Path>,
     json: Option<&'a Path>,
     report: Option<&'a Path>,
+    steering: &'a cli_steering::SteeringArgs,
 }
 
 /// Reads and parses the design axis; errors are `PATH:LINE: REASON` with PATH as given (a file
@@ -208,6 +215,7 @@ fn run_streaming(
     if let Some(a) = axis {
         p.set_design_axis(a).map_err(|e| e.to_string())?;
     }
+    let rings = files.steering.read_rings()?;
     let json_tmp = files.json.map(json_tmp);
     *written = true;
     let outputs = StreamOutputs {
@@ -217,6 +225,7 @@ fn run_streaming(
         report: files.report.is_some(),
     };
     p.stream(outputs).map_err(|e| e.to_string())?;
+    files.steering.attach(&mut p, rings, &create)?;
     let mut buf = vec![0u8; CHUNK];
     let read = |f: &mut std::fs::File, path: &Path, buf: &mut [u8]| loop {
         match f.read(buf) {

@@ -20,30 +20,39 @@
 
 mod error;
 mod export;
+mod observer;
 mod project;
 mod reader;
 mod report;
+mod rings;
 mod rows;
 mod run;
 mod segment;
 mod solve;
+mod steering;
 mod time;
 
 pub use error::PipelineError;
 pub use export::{
     summary_line, text_field, DESIGN_AXIS_COLUMNS, RESIDUALS_COLUMNS, RESULTS_COLUMNS,
 };
+pub use observer::CycleObserver;
 pub use project::{
-    CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson, DEFAULT_TOLERANCE_MM,
-    FORMAT,
+    CyclesJson, DesignAxisJson, Project, ProjectJson, SteeringJson, TotalStationJson,
+    DEFAULT_TOLERANCE_MM, FORMAT,
 };
 pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
 pub use report::{ReportCycle, ReportData, ReportOutcome, ReportSolved};
+pub use rings::{parse_rings, RingsError};
 pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
 pub use run::{DesignAxisSummary, FileSummary, Output, Pipeline, RunSummary, StreamOutputs};
 pub use segment::{segment, CycleDef, CycleObs, Segmenter};
 pub use solve::{
     solve, solve_keeping, AxisColumns, AxisDeviation, CycleResult, Outcome, Residual, RobustJson,
     Solved,
+};
+pub use steering::{
+    ring_cycle, ring_table_csv, steering_csv, steering_rows, RingTableCsv, SteeringCsv,
+    RING_TABLE_COLUMNS, STEERING_COLUMNS,
 };
 pub use time::{format_ns, parse_time, parse_time_ns, Time, TimeKind};

@@ -7,6 +7,7 @@ use crate::inclinometer::Model;
 use crate::prism_covariance::PrismPrecision;
 use crate::settings::{cycle_options, InclinometerSettings, OutlierSettings};
 use crate::single_cycle::CalibrationJson;
+use crate::steering::SteeringParams;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -37,6 +38,9 @@ pub struct ProjectJson {
     pub design_axis: Option<DesignAxisJson>,
     #[serde(default = "default_model")]
     pub model: u8,
+    /// `steering` (formats.md 1.1): prognosis and correction curve settings.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub steering: Option<SteeringJson>,
 }
 
 fn default_format() -> String {
@@ -91,6 +95,68 @@ pub struct DesignAxisJson {
     pub tolerance_mm: Option<f64>,
 }
 
+/// `steering`: ring length, rings ahead, the steering limits (`docs/steering.md`). Counts are
+/// read as numbers so that a non-integer is reported with its key path.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SteeringJson {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ring_length_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ahead_rings: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_radius_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_mm_per_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rejoin_rings: Option<f64>,
+}
+
+impl SteeringJson {
+    /// Checks the values: ring length in (0, 10] m, ring counts integers in 1..=1000, the
+    /// limits > 0 (min radius ≥ 1 m, like a design radius).
+    pub fn params(&self) -> Result<SteeringParams, PipelineError> {
+        let range = |key: &str, v: Option<f64>, ok: fn(f64) -> bool, want: &str| match v {
+            Some(v) if !ok(v) => Err(invalid(format!("steering.{key}: must be {want} (got {v})"))),
+            _ => Ok(v),
+        };
+        let count = |key: &str, v: Option<f64>| {
+            range(
+                key,
+                v,
+                |v| v.fract() == 0.0 && (1.0..=1000.0).contains(&v),
+                "an integer from 1 to 1000",
+            )
+            .map(|v| v.map(|v| v as u32))
+        };
+        let d = SteeringParams::default();
+        let ahead_rings = count("ahead_rings", self.ahead_rings)?.unwrap_or(d.ahead_rings);
+        Ok(SteeringParams {
+            ring_length_m: range(
+                "ring_length_m",
+                self.ring_length_m,
+                |v| v > 0.0 && v <= 10.0,
+                "> 0 and <= 10",
+            )?
+            .unwrap_or(d.ring_length_m),
+            ahead_rings,
+            min_radius_m: range(
+                "min_radius_m",
+                self.min_radius_m,
+                |v| v >= 1.0 && v.is_finite(),
+                ">= 1 and finite",
+            )?,
+            max_mm_per_m: range(
+                "max_mm_per_m",
+                self.max_mm_per_m,
+                |v| v > 0.0 && v <= 1000.0,
+                "> 0 and <= 1000",
+            )?,
+            rejoin_rings: count("rejoin_rings", self.rejoin_rings)?.unwrap_or(ahead_rings),
+        })
+    }
+}
+
 /// A checked project, ready for the pipeline.
 #[derive(Debug, Clone)]
 pub struct Project {
@@ -102,6 +168,8 @@ pub struct Project {
     pub station: Option<Vector3<f64>>,
     pub max_gap_ns: i64,
     pub margin_ns: i64,
+    /// The checked `steering` settings (defaults when absent).
+    pub steering: SteeringParams,
 }
 
 fn invalid(msg: impl Into<String>) -> PipelineError {
@@ -207,7 +275,12 @@ impl Project {
         }
         let max_gap_ns = seconds_ns("cycles.max_gap_s", json.cycles.max_gap_s, true)?;
         let margin_ns = seconds_ns("cycles.margin_s", json.cycles.margin_s, false)?;
+        let steering = json
+            .steering
+            .as_ref()
+            .map_or(Ok(SteeringParams::default()), SteeringJson::params)?;
         Ok(Project {
+            steering,
             json,
             setup,
             options,
@@ -281,6 +354,32 @@ mod tests {
                 "{e}"
             );
         }
+    }
+
+    #[test]
+    fn steering_keys() {
+        let p = Project::parse(&format!("{{{CAL}}}")).unwrap();
+        assert_eq!(p.steering, SteeringParams::default());
+        assert_eq!((p.steering.ring_length_m, p.steering.ahead_rings), (1.5, 5));
+        let p = Project::parse(&format!(
+            r#"{{{CAL}, "steering": {{"ring_length_m": 1.2, "ahead_rings": 8, "min_radius_m": 250, "max_mm_per_m": 3}}}}"#
+        ))
+        .unwrap();
+        assert_eq!(p.steering.ring_length_m, 1.2);
+        assert_eq!((p.steering.ahead_rings, p.steering.rejoin_rings), (8, 8));
+        assert_eq!(p.steering.max_curvature(), Some(0.003));
+        for (bad, key) in [
+            (r#"{"ring_length_m": 0}"#, "steering.ring_length_m"),
+            (r#"{"ahead_rings": 2.5}"#, "steering.ahead_rings"),
+            (r#"{"ahead_rings": 0}"#, "steering.ahead_rings"),
+            (r#"{"min_radius_m": 0.5}"#, "steering.min_radius_m"),
+            (r#"{"max_mm_per_m": -1}"#, "steering.max_mm_per_m"),
+            (r#"{"rejoin_rings": 1e9}"#, "steering.rejoin_rings"),
+        ] {
+            let e = Project::parse(&format!(r#"{{{CAL}, "steering": {bad}}}"#)).unwrap_err();
+            assert!(e.to_string().contains(key), "{bad}: {e}");
+        }
+        assert!(Project::parse(&format!(r#"{{{CAL}, "steering": {{"rings": 3}}}}"#)).is_err());
     }
 
     #[test]

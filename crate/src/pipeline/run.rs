@@ -11,6 +11,7 @@
 
 use super::error::PipelineError;
 use super::export::{self, JsonHead};
+use super::observer::{CycleObserver, Observers};
 use super::project::Project;
 use super::reader::{ChunkedCsv, Fields, Header};
 use super::report::{report, ReportCycle, ReportData};
@@ -325,6 +326,8 @@ struct Solver {
     /// `keep_samples`: (max total, kept so far, exhausted).
     keep: Option<(usize, usize, bool)>,
     solved: Arc<AtomicUsize>,
+    /// Extra per-cycle outputs ([`Pipeline::observe`]).
+    observers: Observers,
 }
 
 impl Solver {
@@ -355,6 +358,7 @@ impl Solver {
                 }
             }
         }
+        self.observers.cycle(&r);
         match &mut self.sink {
             Sink::Collect(v) => v.push(r),
             Sink::Stream(s) => s.cycle(r),
@@ -393,6 +397,7 @@ impl Pipeline {
                 sink: Sink::Collect(Vec::new()),
                 keep: None,
                 solved: solved.clone(),
+                observers: Observers::default(),
             })),
             worker: None,
             threaded: false,
@@ -433,6 +438,16 @@ impl Pipeline {
         Ok(())
     }
 
+    /// The run's design axis (shared), when it has one.
+    pub fn design_axis(&self) -> Option<Arc<DesignAxis>> {
+        self.axis.clone()
+    }
+
+    /// The run's project.
+    pub fn project(&self) -> &Project {
+        &self.project
+    }
+
     /// Streams the outputs instead of collecting the cycles: each solved cycle is written (in
     /// cycle order) to `outputs` and dropped. Call before `end_total_station`; end the run with
     /// `finish_streaming`.
@@ -459,6 +474,19 @@ impl Pipeline {
             error: None,
         }));
         Ok(())
+    }
+
+    /// Adds an extra per-cycle output (e.g. the steering CSV): it sees every cycle result in
+    /// cycle order; its `finish` runs when the run ends, its errors end the run. Call before
+    /// the inclinometer log.
+    pub fn observe(&mut self, o: Box<dyn CycleObserver>) -> Result<(), PipelineError> {
+        match &mut self.solver {
+            Some(s) if self.incl.read == 0 => {
+                s.observers.add(o);
+                Ok(())
+            }
+            _ => Err(PipelineError::Order("observe after the solving started")),
+        }
     }
 
     /// The JSON export then carries, per cycle, `solved.robust.samples_deg` and
@@ -771,7 +799,14 @@ impl Pipeline {
                 .map_err(|_| PipelineError::Write("the solver thread panicked".into()))?;
             self.solver = Some(solver);
         }
-        self.take_error()
+        self.take_error()?;
+        match &mut self.solver {
+            Some(s) => s
+                .observers
+                .finish()
+                .map_err(|e| PipelineError::Write(e.to_string())),
+            None => Ok(()),
+        }
     }
 
     fn take_sink(&mut self) -> Sink {

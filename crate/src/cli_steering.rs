@@ -1,0 +1,70 @@
+//! `shieldpose solve ... --steering STEER.csv --rings RINGS.csv --ring-table RINGS_OUT.csv`
+//! (formats.md 1.1 "Steering CSV", `docs/steering.md`): the options, the rings file, and the
+//! observers that write the files through the writers the CLI opens.
+
+use clap::Args;
+use shieldpose::pipeline::{parse_rings, Pipeline, RingTableCsv, SteeringCsv};
+use shieldpose::steering::rings::Ring;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// The steering outputs of `solve`.
+#[derive(Args, Debug, Clone, Default)]
+pub struct SteeringArgs {
+    /// The steering CSV: per solved cycle and ring ahead the predicted deviations of tail and
+    /// head and the correction curve back to the axis (needs --design-axis).
+    #[arg(long, requires = "design_axis")]
+    pub steering: Option<PathBuf>,
+    /// The rings file (`ring,chainage_m`) for the per-ring table (needs --design-axis and
+    /// --ring-table).
+    #[arg(long, requires_all = ["design_axis", "ring_table"])]
+    pub rings: Option<PathBuf>,
+    /// The per-ring table CSV to write (needs --rings).
+    #[arg(long, requires = "rings")]
+    pub ring_table: Option<PathBuf>,
+}
+
+impl SteeringArgs {
+    /// The files these options write.
+    pub fn outputs(&self) -> impl Iterator<Item = &Path> {
+        [self.steering.as_deref(), self.ring_table.as_deref()]
+            .into_iter()
+            .flatten()
+    }
+
+    /// Reads the rings file (`PATH:LINE:COLUMN: REASON` on a bad row), before anything is
+    /// written.
+    pub fn read_rings(&self) -> Result<Option<Vec<Ring>>, String> {
+        let Some(path) = &self.rings else {
+            return Ok(None);
+        };
+        let name = path.display().to_string();
+        let bytes = std::fs::read(path).map_err(|e| format!("{name}: {e}"))?;
+        parse_rings(&bytes, &name)
+            .map(Some)
+            .map_err(|e| e.to_string())
+    }
+
+    /// Adds the steering CSV and the ring table to the run; `create` opens an output file.
+    pub fn attach(
+        &self,
+        p: &mut Pipeline,
+        rings: Option<Vec<Ring>>,
+        create: &dyn Fn(&Path) -> Result<Box<dyn Write + Send>, String>,
+    ) -> Result<(), String> {
+        let params = p.project().steering;
+        let axis = p.design_axis();
+        let need_axis = || "--steering and --rings need --design-axis".to_string();
+        if let Some(path) = &self.steering {
+            let axis = axis.clone().ok_or_else(need_axis)?;
+            let o = SteeringCsv::new(axis, params, create(path)?);
+            p.observe(Box::new(o)).map_err(|e| e.to_string())?;
+        }
+        if let (Some(path), Some(rings)) = (&self.ring_table, rings) {
+            let axis = axis.ok_or_else(need_axis)?;
+            let o = RingTableCsv::new(axis, params, rings, create(path)?);
+            p.observe(Box::new(o)).map_err(|e| e.to_string())?;
+        }
+        Ok(())
+    }
+}

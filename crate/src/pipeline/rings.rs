@@ -1,0 +1,166 @@
+//! The rings file `ring,chainage_m` (`docs/steering.md` "Ring table"): the CSV reading rules of
+//! formats.md (BOM, comments, blank lines, delimiter from the header, decimal comma with `;` or
+//! tab), but like a design axis it is never read in part: any bad row stops the run with
+//! `PATH:LINE:COLUMN: REASON`.
+
+use super::reader::{ChunkedCsv, Fields, Header};
+use super::rows::parse_number;
+use crate::steering::rings::Ring;
+use thiserror::Error;
+
+/// Why a rings file cannot be used.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum RingsError {
+    #[error("{path}:1: no header line")]
+    NoHeader { path: String },
+    #[error("{path}:{line}: header has no '{column}' column")]
+    MissingColumn {
+        path: String,
+        line: u64,
+        column: String,
+    },
+    #[error("{path}:{line}:{column}: {reason}")]
+    Row {
+        path: String,
+        line: u64,
+        column: String,
+        reason: String,
+    },
+    #[error("{path}: no rings")]
+    Empty { path: String },
+}
+
+/// Reads a rings file. `path` is only used in messages. Equal chainages are an error (at the
+/// later row).
+pub fn parse_rings(bytes: &[u8], path: &str) -> Result<Vec<Ring>, RingsError> {
+    let mut csv = ChunkedCsv::new();
+    let mut rings: Vec<(u64, Ring)> = Vec::new();
+    let mut error: Option<RingsError> = None;
+    let mut cols: Option<(usize, usize)> = None;
+    let mut on = |h: &Header, line: u64, fields: Fields<'_>| {
+        if error.is_some() {
+            return;
+        }
+        let (ri, ci) = match cols {
+            Some(c) => c,
+            None => match (h.find("ring"), h.find("chainage_m")) {
+                (Some(r), Some(c)) => *cols.insert((r, c)),
+                (r, _) => {
+                    error = Some(RingsError::MissingColumn {
+                        path: path.into(),
+                        line: h.line,
+                        column: if r.is_none() { "ring" } else { "chainage_m" }.into(),
+                    });
+                    return;
+                }
+            },
+        };
+        let row_err = |column: &str, reason: String| RingsError::Row {
+            path: path.into(),
+            line,
+            column: column.into(),
+            reason,
+        };
+        let Some(fields) = fields else {
+            error = Some(row_err("-", "line is not valid UTF-8".into()));
+            return;
+        };
+        let get = |i: usize| fields.get(i).copied().filter(|s| !s.is_empty());
+        // The first bad field in header order is named.
+        let mut order = [(ri, true), (ci, false)];
+        order.sort_by_key(|o| o.0);
+        let mut name = None;
+        let mut chainage = None;
+        for (i, is_ring) in order {
+            let column = h.names[i].as_str();
+            let Some(v) = get(i) else {
+                error = Some(row_err(column, "missing field".into()));
+                return;
+            };
+            if is_ring {
+                name = Some(v.to_string());
+            } else {
+                match parse_number(v, h.dialect.decimal_comma) {
+                    Ok(c) => chainage = Some(c),
+                    Err(reason) => {
+                        error = Some(row_err(column, reason));
+                        return;
+                    }
+                }
+            }
+        }
+        let (Some(name), Some(chainage_m)) = (name, chainage) else {
+            return;
+        };
+        if let Some((l, r)) = rings.iter().find(|(_, r)| r.chainage_m == chainage_m) {
+            error = Some(row_err(
+                h.names[ci].as_str(),
+                format!(
+                    "ring {name} has the chainage of ring {} (line {l}): {chainage_m}",
+                    r.name
+                ),
+            ));
+            return;
+        }
+        rings.push((line, Ring { name, chainage_m }));
+    };
+    csv.push_records(bytes, &mut on);
+    csv.finish_records(&mut on);
+    if let Some(e) = error {
+        return Err(e);
+    }
+    match csv.header() {
+        None => Err(RingsError::NoHeader { path: path.into() }),
+        Some(h) if cols.is_none() => {
+            // A header without rows: its columns are still checked.
+            for c in ["ring", "chainage_m"] {
+                if h.find(c).is_none() {
+                    return Err(RingsError::MissingColumn {
+                        path: path.into(),
+                        line: h.line,
+                        column: c.into(),
+                    });
+                }
+            }
+            Err(RingsError::Empty { path: path.into() })
+        }
+        Some(_) => Ok(rings.into_iter().map(|(_, r)| r).collect()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_and_locates_errors() {
+        let r = parse_rings(
+            b"\xef\xbb\xbf# rings\nRing;Chainage_m\n\n120;2001,5\r\n121;2003\n",
+            "r.csv",
+        )
+        .unwrap();
+        assert_eq!(r.len(), 2);
+        assert_eq!((r[0].name.as_str(), r[0].chainage_m), ("120", 2001.5));
+        assert_eq!(r[1].chainage_m, 2003.0);
+        let e = parse_rings(b"ring,chainage_m\n1,10\n2,x\n", "r.csv").unwrap_err();
+        assert_eq!(e.to_string(), "r.csv:3:chainage_m: unparsable number 'x'");
+        let e = parse_rings(b"ring,chainage_m\n1,10\n,11\n", "r.csv").unwrap_err();
+        assert_eq!(e.to_string(), "r.csv:3:ring: missing field");
+        let e = parse_rings(b"ring,chainage\n1,10\n", "r.csv").unwrap_err();
+        assert_eq!(e.to_string(), "r.csv:1: header has no 'chainage_m' column");
+        let e = parse_rings(b"ring,chainage_m\n1,10\n2,10\n", "r.csv").unwrap_err();
+        assert!(
+            e.to_string()
+                .starts_with("r.csv:3:chainage_m: ring 2 has the chainage of ring 1 (line 2)"),
+            "{e}"
+        );
+        assert!(matches!(
+            parse_rings(b"ring,chainage_m\n", "r.csv"),
+            Err(RingsError::Empty { .. })
+        ));
+        assert!(matches!(
+            parse_rings(b"", "r.csv"),
+            Err(RingsError::NoHeader { .. })
+        ));
+    }
+}

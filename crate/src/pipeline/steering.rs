@@ -1,0 +1,289 @@
+//! The steering CSV (formats.md 1.1 "Steering CSV", `docs/steering.md`) and the ring table,
+//! written as the cycles are solved through a `std::io::Write` the caller gives (the CLI's
+//! output files, a buffer in tests).
+
+use super::export::text_field;
+use super::observer::CycleObserver;
+use super::solve::{CycleResult, Outcome, Solved};
+use crate::design_axis::DesignAxis;
+use crate::steering::rings::{Ring, RingCycle, RingDeviation, RingTable};
+use crate::steering::{correction, prognosis, Correction, Prognosis, SteeringParams};
+use std::io::Write;
+use std::sync::Arc;
+
+/// The steering CSV columns: the formats.md ten, then the correction curve's, then the tail's σ.
+pub const STEERING_COLUMNS: [&str; 23] = [
+    "cycle",
+    "ahead_m",
+    "chainage_tail_m",
+    "hdev_tail_mm",
+    "vdev_tail_mm",
+    "chainage_head_m",
+    "hdev_head_mm",
+    "vdev_head_mm",
+    "sd_hdev_head_mm",
+    "sd_vdev_head_mm",
+    "rejoin_m",
+    "rejoin_rings",
+    "steer_h_mm_per_m",
+    "steer_v_mm_per_m",
+    "kappa_h_per_m",
+    "kappa_v_per_m",
+    "switch_h_m",
+    "switch_v_m",
+    "corr_hdev_head_mm",
+    "corr_vdev_head_mm",
+    "feasible",
+    "sd_hdev_tail_mm",
+    "sd_vdev_tail_mm",
+];
+
+/// The ring table columns (`docs/steering.md` "Ring table").
+pub const RING_TABLE_COLUMNS: [&str; 21] = [
+    "ring",
+    "chainage_m",
+    "cycles",
+    "first_cycle",
+    "last_cycle",
+    "pitch_deg",
+    "roll_deg",
+    "yaw_deg",
+    "chainage_tail_m",
+    "hdev_tail_mm",
+    "vdev_tail_mm",
+    "chainage_head_m",
+    "hdev_head_mm",
+    "vdev_head_mm",
+    "alarms",
+    "prog_ahead_m",
+    "prog_hdev_head_mm",
+    "prog_vdev_head_mm",
+    "prog_sd_hdev_head_mm",
+    "rejoin_m",
+    "feasible",
+];
+
+fn f(v: Option<f64>) -> String {
+    v.map_or_else(String::new, |v| v.to_string())
+}
+
+fn cycle_correction(axis: &DesignAxis, s: &Solved, p: &SteeringParams) -> Option<Correction> {
+    correction(axis, s.tail_m, s.head_m, p)
+}
+
+fn cycle_prognosis(axis: &DesignAxis, s: &Solved, ahead_m: f64) -> Prognosis {
+    prognosis(axis, s.tail_m, s.head_m, &s.d_tail_head_m2, ahead_m)
+}
+
+/// Appends a solved cycle's steering rows (one per ring ahead) to `out`.
+pub fn steering_rows(
+    cycle: &str,
+    s: &Solved,
+    axis: &DesignAxis,
+    p: &SteeringParams,
+    out: &mut String,
+) {
+    use std::fmt::Write as _;
+    let corr = cycle_correction(axis, s, p);
+    let id = text_field(cycle);
+    for k in 1..=p.ahead_rings {
+        let a = p.ahead_m(k);
+        let g = cycle_prognosis(axis, s, a);
+        let (t, h) = (g.tail.as_ref(), g.head.as_ref());
+        let (s0, s1) = (p.ahead_m(k - 1), a);
+        let c = corr.as_ref();
+        let fields = [
+            id.clone(),
+            a.to_string(),
+            f(t.map(|t| t.chainage_m)),
+            f(t.map(|t| t.hdev_mm)),
+            f(t.and_then(|t| t.vdev_mm)),
+            f(h.map(|h| h.chainage_m)),
+            f(h.map(|h| h.hdev_mm)),
+            f(h.and_then(|h| h.vdev_mm)),
+            f(h.map(|h| h.sd_hdev_mm)),
+            f(h.and_then(|h| h.sd_vdev_mm)),
+            f(c.map(|c| c.rejoin_m)),
+            c.map_or_else(String::new, |c| c.rejoin_rings(p.ring_length_m).to_string()),
+            f(c.map(|c| c.h.mean_curvature(s0, s1) * 1e3)),
+            f(c.and_then(|c| c.v).map(|v| v.mean_curvature(s0, s1) * 1e3)),
+            f(c.map(|c| c.h.kappa)),
+            f(c.and_then(|c| c.v).map(|v| v.kappa)),
+            f(c.map(|c| c.h.switch_m)),
+            f(c.and_then(|c| c.v).map(|v| v.switch_m)),
+            f(c.map(|c| c.h.deviation_at(a) * 1e3)),
+            f(c.and_then(|c| c.v).map(|v| v.deviation_at(a) * 1e3)),
+            c.map_or_else(String::new, |c| u8::from(c.feasible).to_string()),
+            f(t.map(|t| t.sd_hdev_mm)),
+            f(t.and_then(|t| t.sd_vdev_mm)),
+        ];
+        let _ = writeln!(out, "{}", fields.join(","));
+    }
+}
+
+/// The steering CSV of collected cycles (header included).
+pub fn steering_csv(cycles: &[CycleResult], axis: &DesignAxis, p: &SteeringParams) -> String {
+    let mut out = STEERING_COLUMNS.join(",");
+    out.push('\n');
+    for c in cycles {
+        if let Outcome::Solved(s) = &c.outcome {
+            steering_rows(&c.cycle, s, axis, p, &mut out);
+        }
+    }
+    out
+}
+
+/// Writes the steering CSV as the cycles come ([`super::Pipeline::observe`]).
+pub struct SteeringCsv {
+    axis: Arc<DesignAxis>,
+    params: SteeringParams,
+    out: Box<dyn Write + Send>,
+    buf: String,
+    header: bool,
+}
+
+impl SteeringCsv {
+    pub fn new(axis: Arc<DesignAxis>, params: SteeringParams, out: Box<dyn Write + Send>) -> Self {
+        SteeringCsv {
+            axis,
+            params,
+            out,
+            buf: String::new(),
+            header: false,
+        }
+    }
+
+    fn header(&mut self) -> std::io::Result<()> {
+        if !self.header {
+            self.header = true;
+            let h = STEERING_COLUMNS.join(",") + "\n";
+            self.out.write_all(h.as_bytes())?;
+        }
+        Ok(())
+    }
+}
+
+impl CycleObserver for SteeringCsv {
+    fn cycle(&mut self, c: &CycleResult) -> std::io::Result<()> {
+        self.header()?;
+        if let Outcome::Solved(s) = &c.outcome {
+            self.buf.clear();
+            steering_rows(&c.cycle, s, &self.axis, &self.params, &mut self.buf);
+            self.out.write_all(self.buf.as_bytes())?;
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self) -> std::io::Result<()> {
+        self.header()?;
+        self.out.flush()
+    }
+}
+
+/// What the ring table keeps of a solved cycle.
+pub fn ring_cycle(cycle: &str, s: &Solved, axis: &DesignAxis, p: &SteeringParams) -> RingCycle {
+    let dev = |d: Option<&super::solve::AxisDeviation>| {
+        d.map(|d| RingDeviation {
+            chainage_m: d.chainage_m,
+            hdev_mm: d.hdev_mm,
+            vdev_mm: Some(d.vdev_mm).filter(|v| v.is_finite()),
+        })
+    };
+    let a = s.design_axis.as_ref();
+    let ahead = p.ahead_m(p.ahead_rings);
+    RingCycle {
+        cycle: cycle.to_string(),
+        attitude_deg: [s.pitch_deg, s.roll_deg, s.yaw_deg],
+        tail: dev(a.and_then(|a| a.tail.as_ref())),
+        head: dev(a.and_then(|a| a.head.as_ref())),
+        alarm: a.and_then(|a| a.alarm),
+        prognosis: cycle_prognosis(axis, s, ahead).head.map(|h| (ahead, h)),
+        correction: cycle_correction(axis, s, p).map(|c| (c.rejoin_m, c.feasible)),
+    }
+}
+
+/// Writes the ring table at the end of the run ([`super::Pipeline::observe`]).
+pub struct RingTableCsv {
+    axis: Arc<DesignAxis>,
+    params: SteeringParams,
+    table: RingTable,
+    out: Box<dyn Write + Send>,
+}
+
+impl RingTableCsv {
+    pub fn new(
+        axis: Arc<DesignAxis>,
+        params: SteeringParams,
+        rings: Vec<Ring>,
+        out: Box<dyn Write + Send>,
+    ) -> Self {
+        RingTableCsv {
+            axis,
+            params,
+            table: RingTable::new(rings, params.ring_length_m),
+            out,
+        }
+    }
+
+    /// The table as CSV (header included).
+    pub fn csv(&self) -> String {
+        ring_table_csv(&self.table)
+    }
+}
+
+/// The ring table as CSV (header included).
+pub fn ring_table_csv(table: &RingTable) -> String {
+    let mut out = RING_TABLE_COLUMNS.join(",");
+    out.push('\n');
+    for r in table.rows() {
+        let l = r.last.as_ref();
+        let (t, h) = (l.and_then(|l| l.tail), l.and_then(|l| l.head));
+        let m = r.median_attitude_deg;
+        let g = l.and_then(|l| l.prognosis);
+        let c = l.and_then(|l| l.correction);
+        let fields = [
+            text_field(&r.ring),
+            r.chainage_m.to_string(),
+            r.cycles.to_string(),
+            r.first_cycle
+                .as_deref()
+                .map_or_else(String::new, text_field),
+            l.map_or_else(String::new, |l| text_field(&l.cycle)),
+            f(m.map(|m| m[0])),
+            f(m.map(|m| m[1])),
+            f(m.map(|m| m[2])),
+            f(t.map(|t| t.chainage_m)),
+            f(t.map(|t| t.hdev_mm)),
+            f(t.and_then(|t| t.vdev_mm)),
+            f(h.map(|h| h.chainage_m)),
+            f(h.map(|h| h.hdev_mm)),
+            f(h.and_then(|h| h.vdev_mm)),
+            r.alarms.to_string(),
+            f(g.map(|g| g.0)),
+            f(g.map(|g| g.1.hdev_mm)),
+            f(g.and_then(|g| g.1.vdev_mm)),
+            f(g.map(|g| g.1.sd_hdev_mm)),
+            f(c.map(|c| c.0)),
+            c.map_or_else(String::new, |c| u8::from(c.1).to_string()),
+        ];
+        out.push_str(&fields.join(","));
+        out.push('\n');
+    }
+    out
+}
+
+impl CycleObserver for RingTableCsv {
+    fn cycle(&mut self, c: &CycleResult) -> std::io::Result<()> {
+        if let Outcome::Solved(s) = &c.outcome {
+            let rc = ring_cycle(&c.cycle, s, &self.axis, &self.params);
+            self.table.push(rc);
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self) -> std::io::Result<()> {
+        let csv = self.csv();
+        self.out.write_all(csv.as_bytes())?;
+        self.out.flush()
+    }
+}

@@ -1,0 +1,181 @@
+//! The per-ring table (`docs/steering.md` "Ring table"): which cycles belong to which ring, the
+//! ring's median attitude, the deviations at its end, its alarms and the prognosis there.
+//!
+//! Rings are given as (name, chainage) and sorted by chainage. A ring's chainage is where it is
+//! built, at the shield tail; the advance that makes room for ring k takes the tail from the
+//! previous ring's chainage to ring k's, so ring k's cycles are those whose tail chainage lies
+//! in (c_{k−1}, c_k] (the first ring: (c_1 − ring length, c_1]). "At the ring's end" is the
+//! ring's last cycle (in cycle order).
+
+use super::PointPrognosis;
+
+/// One ring of the rings file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ring {
+    pub name: String,
+    pub chainage_m: f64,
+}
+
+/// A point's chainage and deviations (m, mm).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RingDeviation {
+    pub chainage_m: f64,
+    pub hdev_mm: f64,
+    pub vdev_mm: Option<f64>,
+}
+
+/// What the ring table needs of a solved cycle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RingCycle {
+    pub cycle: String,
+    /// Pitch, roll, yaw in degrees.
+    pub attitude_deg: [f64; 3],
+    pub tail: Option<RingDeviation>,
+    pub head: Option<RingDeviation>,
+    pub alarm: Option<bool>,
+    /// The head's prognosis at the horizon (`ahead_rings` rings).
+    pub prognosis: Option<(f64, PointPrognosis)>,
+    /// The correction curve's rejoin distance (m) and feasibility.
+    pub correction: Option<(f64, bool)>,
+}
+
+#[derive(Debug, Clone, Default)]
+struct Acc {
+    cycles: usize,
+    first: Option<String>,
+    last: Option<RingCycle>,
+    attitudes: Vec<[f64; 3]>,
+    alarms: usize,
+}
+
+/// A row of the ring table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RingRow {
+    pub ring: String,
+    pub chainage_m: f64,
+    pub cycles: usize,
+    pub first_cycle: Option<String>,
+    /// The ring's last cycle (its deviations, prognosis, correction are the row's).
+    pub last: Option<RingCycle>,
+    /// Median pitch, roll, yaw of the ring's cycles, degrees (yaw in [0, 360)).
+    pub median_attitude_deg: Option<[f64; 3]>,
+    /// Cycles of the ring with `alarm` 1.
+    pub alarms: usize,
+}
+
+/// Builds the ring table as the cycles come.
+#[derive(Debug, Clone)]
+pub struct RingTable {
+    rings: Vec<Ring>,
+    ring_length_m: f64,
+    acc: Vec<Acc>,
+}
+
+impl RingTable {
+    /// `rings` in any order (sorted here by chainage; the caller rejects equal chainages).
+    pub fn new(mut rings: Vec<Ring>, ring_length_m: f64) -> Self {
+        rings.sort_by(|a, b| a.chainage_m.total_cmp(&b.chainage_m));
+        let acc = vec![Acc::default(); rings.len()];
+        RingTable {
+            rings,
+            ring_length_m,
+            acc,
+        }
+    }
+
+    /// The ring a tail chainage belongs to.
+    pub fn ring_of(&self, tail_chainage_m: f64) -> Option<usize> {
+        let k = self
+            .rings
+            .partition_point(|r| r.chainage_m < tail_chainage_m);
+        let r = self.rings.get(k)?;
+        let lower = match k {
+            0 => r.chainage_m - self.ring_length_m,
+            _ => self.rings[k - 1].chainage_m,
+        };
+        (tail_chainage_m > lower).then_some(k)
+    }
+
+    /// Adds a solved cycle (cycles without a tail chainage belong to no ring).
+    pub fn push(&mut self, c: RingCycle) {
+        let Some(k) = c.tail.and_then(|t| self.ring_of(t.chainage_m)) else {
+            return;
+        };
+        let a = &mut self.acc[k];
+        a.cycles += 1;
+        if a.first.is_none() {
+            a.first = Some(c.cycle.clone());
+        }
+        a.attitudes.push(c.attitude_deg);
+        a.alarms += usize::from(c.alarm == Some(true));
+        a.last = Some(c);
+    }
+
+    /// One row per ring, in chainage order.
+    pub fn rows(&self) -> Vec<RingRow> {
+        self.rings
+            .iter()
+            .zip(&self.acc)
+            .map(|(r, a)| RingRow {
+                ring: r.name.clone(),
+                chainage_m: r.chainage_m,
+                cycles: a.cycles,
+                first_cycle: a.first.clone(),
+                last: a.last.clone(),
+                median_attitude_deg: median_attitude(&a.attitudes),
+                alarms: a.alarms,
+            })
+            .collect()
+    }
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
+/// Component-wise median; yaw unwrapped around the first cycle's yaw (no jump at 0°/360°).
+pub fn median_attitude(a: &[[f64; 3]]) -> Option<[f64; 3]> {
+    let y0 = a.first()?[2];
+    let unwrap = |y: f64| y0 + (y - y0 + 180.0).rem_euclid(360.0) - 180.0;
+    let yaw = median(a.iter().map(|x| unwrap(x[2])).collect()).rem_euclid(360.0);
+    Some([
+        median(a.iter().map(|x| x[0]).collect()),
+        median(a.iter().map(|x| x[1]).collect()),
+        yaw,
+    ])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn yaw_median_across_north() {
+        let m = median_attitude(&[[0.0, 0.0, 359.0], [1.0, 0.0, 1.0], [2.0, 0.0, 0.5]]).unwrap();
+        assert_eq!(m[0], 1.0);
+        assert!((m[2] - 0.5).abs() < 1e-12, "{m:?}");
+        let m = median_attitude(&[[0.0, 0.0, 358.0], [0.0, 0.0, 359.0]]).unwrap();
+        assert!((m[2] - 358.5).abs() < 1e-12, "{m:?}");
+    }
+
+    #[test]
+    fn membership_by_tail_chainage() {
+        let ring = |n: &str, c| Ring {
+            name: n.into(),
+            chainage_m: c,
+        };
+        let t = RingTable::new(vec![ring("2", 103.0), ring("1", 101.5)], 1.5);
+        assert_eq!(t.ring_of(100.0), None);
+        assert_eq!(t.ring_of(100.01), Some(0));
+        assert_eq!(t.ring_of(101.5), Some(0));
+        assert_eq!(t.ring_of(101.51), Some(1));
+        assert_eq!(t.ring_of(103.0), Some(1));
+        assert_eq!(t.ring_of(103.01), None);
+    }
+}
