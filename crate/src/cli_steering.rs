@@ -8,6 +8,9 @@ use shieldpose::steering::rings::Ring;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+/// Opens an output file for writing (the CLI's own writer).
+pub type Create = dyn Fn(&Path) -> Result<Box<dyn Write + Send>, String>;
+
 /// The steering outputs of `solve`.
 #[derive(Args, Debug, Clone, Default)]
 pub struct SteeringArgs {
@@ -50,7 +53,7 @@ impl SteeringArgs {
         &self,
         p: &mut Pipeline,
         rings: Option<Vec<Ring>>,
-        create: &dyn Fn(&Path) -> Result<Box<dyn Write + Send>, String>,
+        create: &Create,
     ) -> Result<(), String> {
         let params = p.project().steering;
         let axis = p.design_axis();

@@ -67,9 +67,10 @@ impl SteeringParams {
         }
     }
 
-    /// `ahead_m` of ring k: k · ring length.
+    /// `ahead_m` of ring k: k · ring length, rounded to 1e-9 m (3 × 1.2 is 3.6, not
+    /// 3.5999999999999996).
     pub fn ahead_m(&self, k: u32) -> f64 {
-        f64::from(k) * self.ring_length_m
+        (f64::from(k) * self.ring_length_m * 1e9).round() / 1e9
     }
 
     /// The distance within which the correction should rejoin: `rejoin_rings` · ring length.
