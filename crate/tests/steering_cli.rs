@@ -106,6 +106,27 @@ fn advanced(
     ([0, 1, 2].map(|i| from[i] + a * u[i]), cov)
 }
 
+/// The axis' vdev and its gradient as `Option`s, whether the axis gives them as `f64`/arrays
+/// or as `Option`s (profile coverage).
+trait Opt<T> {
+    fn opt(self) -> Option<T>;
+}
+impl Opt<f64> for f64 {
+    fn opt(self) -> Option<f64> {
+        Some(self)
+    }
+}
+impl Opt<[f64; 3]> for [f64; 3] {
+    fn opt(self) -> Option<[f64; 3]> {
+        Some(self)
+    }
+}
+impl<T> Opt<T> for Option<T> {
+    fn opt(self) -> Option<T> {
+        self
+    }
+}
+
 fn sigma(g: &[f64; 3], c: &[[f64; 3]; 3]) -> f64 {
     let mut v = 0.0;
     for i in 0..3 {
@@ -204,7 +225,12 @@ fn steering_csv_on_the_design_axis_drive() {
             let what = format!("row {i} {ch}");
             close(&what, &row[c(ch)], at.map(|x| x.chainage), 1e-9);
             close(&what, &row[c(hd)], at.map(|x| x.hdev_m * 1e3), 1e-7);
-            close(&what, &row[c(vd)], at.map(|x| x.vdev_m * 1e3), 1e-7);
+            close(
+                &what,
+                &row[c(vd)],
+                at.and_then(|x| x.vdev_m.opt()).map(|v| v * 1e3),
+                1e-7,
+            );
             close(
                 &what,
                 &row[c(sdh)],
@@ -214,7 +240,8 @@ fn steering_csv_on_the_design_axis_drive() {
             close(
                 &what,
                 &row[c(sdv)],
-                at.map(|x| sigma(&x.grad_vdev, &cov) * 1e3),
+                at.and_then(|x| x.grad_vdev.opt())
+                    .map(|g| sigma(&g, &cov) * 1e3),
                 1e-9,
             );
         }

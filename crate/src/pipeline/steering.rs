@@ -7,7 +7,7 @@ use super::observer::CycleObserver;
 use super::solve::{CycleResult, Outcome, Solved};
 use crate::design_axis::DesignAxis;
 use crate::steering::rings::{Ring, RingCycle, RingDeviation, RingTable};
-use crate::steering::{correction, prognosis, Correction, Prognosis, SteeringParams};
+use crate::steering::{correction, prognosis, Correction, Present, Prognosis, SteeringParams};
 use std::io::Write;
 use std::sync::Arc;
 
@@ -186,7 +186,7 @@ pub fn ring_cycle(cycle: &str, s: &Solved, axis: &DesignAxis, p: &SteeringParams
         d.map(|d| RingDeviation {
             chainage_m: d.chainage_m,
             hdev_mm: d.hdev_mm,
-            vdev_mm: Some(d.vdev_mm).filter(|v| v.is_finite()),
+            vdev_mm: d.vdev_mm.present(),
         })
     };
     let a = s.design_axis.as_ref();

@@ -130,15 +130,46 @@ pub trait SteeringAxis {
     }
 }
 
+/// A vertical value that may be absent: the design axis gives `f64` (NaN when absent) or
+/// `Option` (formats.md 1.1 profile coverage); steering takes either as an `Option`.
+pub(crate) trait Present<T> {
+    fn present(self) -> Option<T>;
+}
+
+impl Present<f64> for f64 {
+    fn present(self) -> Option<f64> {
+        Some(self).filter(|v| v.is_finite())
+    }
+}
+
+impl Present<f64> for Option<f64> {
+    fn present(self) -> Option<f64> {
+        self.filter(|v| v.is_finite())
+    }
+}
+
+impl Present<[f64; 3]> for [f64; 3] {
+    fn present(self) -> Option<[f64; 3]> {
+        Some(self).filter(|g| g.iter().all(|v| v.is_finite()))
+    }
+}
+
+impl Present<[f64; 3]> for Option<[f64; 3]> {
+    fn present(self) -> Option<[f64; 3]> {
+        self.and_then(Present::present)
+    }
+}
+
 impl SteeringAxis for DesignAxis {
     fn locate(&self, p: [f64; 3]) -> Option<Located> {
         let a = self.project(p)?;
+        let vdev_m = a.vdev_m.present();
         Some(Located {
             chainage: a.chainage,
             hdev_m: a.hdev_m,
-            vdev_m: Some(a.vdev_m).filter(|v| v.is_finite()),
+            vdev_m,
             grad_hdev: a.grad_hdev,
-            grad_vdev: Some(a.grad_vdev).filter(|_| a.vdev_m.is_finite()),
+            grad_vdev: a.grad_vdev.present().filter(|_| vdev_m.is_some()),
         })
     }
 
