@@ -37,9 +37,10 @@ pub use export::{
     summary_line, text_field, DESIGN_AXIS_COLUMNS, RESIDUALS_COLUMNS, RESULTS_COLUMNS,
 };
 pub use observer::CycleObserver;
+pub use project::SteeringJson;
 pub use project::{
-    CyclesJson, DesignAxisJson, Project, ProjectJson, SteeringJson, TotalStationJson,
-    DEFAULT_TOLERANCE_MM, FORMAT,
+    CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson, DEFAULT_TOLERANCE_MM,
+    FORMAT,
 };
 pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
 pub use report::{ReportCycle, ReportData, ReportOutcome, ReportSolved};

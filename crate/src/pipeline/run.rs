@@ -323,11 +323,11 @@ struct Solver {
     pending: BTreeMap<usize, CycleResult>,
     next_emit: usize,
     sink: Sink,
+    /// Extra per-cycle outputs ([`Pipeline::observe`]).
+    observers: Observers,
     /// `keep_samples`: (max total, kept so far, exhausted).
     keep: Option<(usize, usize, bool)>,
     solved: Arc<AtomicUsize>,
-    /// Extra per-cycle outputs ([`Pipeline::observe`]).
-    observers: Observers,
 }
 
 impl Solver {
@@ -395,9 +395,9 @@ impl Pipeline {
                 pending: BTreeMap::new(),
                 next_emit: 0,
                 sink: Sink::Collect(Vec::new()),
+                observers: Observers::default(),
                 keep: None,
                 solved: solved.clone(),
-                observers: Observers::default(),
             })),
             worker: None,
             threaded: false,
