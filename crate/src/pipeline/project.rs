@@ -161,6 +161,8 @@ impl SteeringJson {
 #[derive(Debug, Clone)]
 pub struct Project {
     pub json: ProjectJson,
+    /// The checked `steering` settings (defaults when absent).
+    pub steering: SteeringParams,
     pub setup: Setup,
     pub options: CycleOptions,
     pub precision: PrismPrecision,
@@ -168,8 +170,6 @@ pub struct Project {
     pub station: Option<Vector3<f64>>,
     pub max_gap_ns: i64,
     pub margin_ns: i64,
-    /// The checked `steering` settings (defaults when absent).
-    pub steering: SteeringParams,
 }
 
 fn invalid(msg: impl Into<String>) -> PipelineError {
@@ -253,6 +253,10 @@ impl Project {
                 json.format
             )));
         }
+        let steering = json
+            .steering
+            .as_ref()
+            .map_or(Ok(SteeringParams::default()), SteeringJson::params)?;
         let model = Model::from_number(json.model)
             .ok_or_else(|| invalid(format!("model must be 1 or 2 (got {})", json.model)))?;
         let setup = Setup::new(&json.calibration.to_calibration(), model)
@@ -275,10 +279,6 @@ impl Project {
         }
         let max_gap_ns = seconds_ns("cycles.max_gap_s", json.cycles.max_gap_s, true)?;
         let margin_ns = seconds_ns("cycles.margin_s", json.cycles.margin_s, false)?;
-        let steering = json
-            .steering
-            .as_ref()
-            .map_or(Ok(SteeringParams::default()), SteeringJson::params)?;
         Ok(Project {
             steering,
             json,
