@@ -61,8 +61,9 @@ enum Command {
 /// Bytes per inclinometer chunk.
 const CHUNK: usize = 1 << 20;
 
-mod cli_steering;
 mod sim_cli;
+// The steering outputs of `solve` (issue 13).
+mod cli_steering;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
