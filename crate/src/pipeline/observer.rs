@@ -1,7 +1,7 @@
 //! Extra per-cycle outputs (the steering CSV, the ring table, ...): an observer sees every cycle
 //! result as it is emitted, in cycle order, in a collecting and a streaming run alike.
 
-use super::solve::CycleResult;
+use super::CycleResult;
 
 /// Takes each cycle result in cycle order; `finish` after the last one.
 pub trait CycleObserver: Send {

@@ -3,8 +3,7 @@
 //! tab), but like a design axis it is never read in part: any bad row stops the run with
 //! `PATH:LINE:COLUMN: REASON`.
 
-use super::reader::{ChunkedCsv, Fields, Header};
-use super::rows::parse_number;
+use super::{ChunkedCsv, Fields, Header};
 use crate::steering::rings::Ring;
 use thiserror::Error;
 
@@ -28,6 +27,31 @@ pub enum RingsError {
     },
     #[error("{path}: no rings")]
     Empty { path: String },
+}
+
+/// A chainage field: a finite number, `,` as decimal point only with `;` or tab delimiters.
+fn parse_number(s: &str, decimal_comma: bool) -> Result<f64, String> {
+    let t = if decimal_comma && s.contains(',') && !s.contains('.') {
+        s.replacen(',', ".", 1)
+    } else {
+        s.to_string()
+    };
+    let plain = t
+        .bytes()
+        .all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E'));
+    match t.parse::<f64>() {
+        Ok(v) if v.is_finite() && plain => Ok(v),
+        Ok(_) if plain => Err(format!("non-finite value '{s}'")),
+        _ => Err(format!("unparsable number '{}'", clip(s))),
+    }
+}
+
+/// At most 60 characters of a field, then `…` (formats.md).
+fn clip(s: &str) -> String {
+    match s.char_indices().nth(60) {
+        Some((i, _)) => format!("{}…", &s[..i]),
+        None => s.to_string(),
+    }
 }
 
 /// Reads a rings file. `path` is only used in messages. Equal chainages are an error (at the

@@ -75,7 +75,7 @@ fn reject_at(column: &str, reason: String) -> Rejection {
 }
 
 /// Why a number field is bad.
-pub(super) fn parse_number(s: &str, decimal_comma: bool) -> Result<f64, String> {
+fn parse_number(s: &str, decimal_comma: bool) -> Result<f64, String> {
     let mut fixed = [0u8; 64];
     let t = if decimal_comma && s.contains(',') && !s.contains('.') {
         if s.len() <= fixed.len() {

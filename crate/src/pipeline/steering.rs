@@ -2,9 +2,8 @@
 //! written as the cycles are solved through a `std::io::Write` the caller gives (the CLI's
 //! output files, a buffer in tests).
 
-use super::export::text_field;
 use super::observer::CycleObserver;
-use super::solve::{CycleResult, Outcome, Solved};
+use super::{text_field, AxisDeviation, CycleResult, Outcome, Solved};
 use crate::design_axis::DesignAxis;
 use crate::steering::rings::{Ring, RingCycle, RingDeviation, RingTable};
 use crate::steering::{correction, prognosis, Correction, Present, Prognosis, SteeringParams};
@@ -182,7 +181,7 @@ impl CycleObserver for SteeringCsv {
 
 /// What the ring table keeps of a solved cycle.
 pub fn ring_cycle(cycle: &str, s: &Solved, axis: &DesignAxis, p: &SteeringParams) -> RingCycle {
-    let dev = |d: Option<&super::solve::AxisDeviation>| {
+    let dev = |d: Option<&AxisDeviation>| {
         d.map(|d| RingDeviation {
             chainage_m: d.chainage_m,
             hdev_mm: d.hdev_mm,
