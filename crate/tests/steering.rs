@@ -482,3 +482,62 @@ fn infeasible_before_the_end_of_the_axis() {
     // At the limit κ = 2e-3 1/m: S = 2√(d0/κ) = 20 m.
     assert!((c.rejoin_m - 20.0).abs() < 1e-9, "{}", c.rejoin_m);
 }
+
+#[test]
+fn trend_on_a_circular_path_continues_the_circle() {
+    use shieldpose::steering::{advance_on_trend, TrendPoint, TrendWindow};
+    // The shield follows a right-hand circle of radius 300 m tangent to the X axis at the
+    // origin: tail and head on the circle 7 m of arc apart, one cycle per 1.5 m.
+    let rho = 300.0;
+    let arc = 7.0;
+    let on = |s: f64| [rho * (s / rho).sin(), rho - rho * (s / rho).cos(), 0.0];
+    let d = d_iso();
+    let mut w = TrendWindow::new(4);
+    let mut trend = None;
+    let mut heads = Vec::new();
+    for i in 0..6 {
+        let s = 1.5 * f64::from(i);
+        let (tail, head) = (on(s - arc), on(s));
+        // On a straight axis along X the head's chainage is its x.
+        trend = w.push(TrendPoint::new(head[0], tail, head, &d));
+        heads.push((s, tail, head));
+        if i == 0 {
+            assert!(trend.is_none(), "one cycle has no trend");
+        }
+    }
+    let t = trend.unwrap();
+    assert_eq!(t.cycles, 4);
+    // dθ/dc = 1/(ρ cos θ): 1/ρ to within θ²/2 < 4e-4.
+    assert!((t.kappa_h * rho - 1.0).abs() < 4e-4, "{}", t.kappa_h * rho);
+    assert!(t.kappa_v.abs() < 1e-12);
+    // σ(κ): equal heading variances (σ_t² + σ_h²)/chord² = 2e-6/chord² over Σ(c − c̄)².
+    let window = &heads[2..];
+    let c: Vec<f64> = window.iter().map(|h| h.2[0]).collect();
+    let cm = c.iter().sum::<f64>() / c.len() as f64;
+    let sxx: f64 = c.iter().map(|x| (x - cm) * (x - cm)).sum();
+    let (s_last, tail, head) = *heads.last().unwrap();
+    let chord = Vector3::from(head) - Vector3::from(tail);
+    let sd_want = (2e-6 / chord.norm_squared() / sxx).sqrt();
+    assert!(
+        (t.sd_kappa_h - sd_want).abs() < 1e-3 * sd_want,
+        "{} {sd_want}",
+        t.sd_kappa_h
+    );
+    let u = chord.normalize();
+    for a in [1.5, 4.5, 7.5] {
+        let q = advance_on_trend(head, u.into(), &t, a, 0.5 * chord.norm());
+        let want = on(s_last + a);
+        let miss = (Vector3::from(q) - Vector3::from(want)).norm();
+        assert!(
+            miss < 2e-4,
+            "a {a}: the trend misses the circle by {miss} m"
+        );
+        // Straight ahead misses it by about a(L + a)/(2ρ).
+        let straight = Vector3::from(head) + a * u;
+        let off = (straight - Vector3::from(want)).norm();
+        assert!(
+            (off - a * (arc + a) / (2.0 * rho)).abs() < 0.05 * off,
+            "{off}"
+        );
+    }
+}

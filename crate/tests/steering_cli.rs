@@ -267,8 +267,7 @@ fn project_steering_keys_and_ring_table() {
     let d = drive();
     let mut project: Value =
         serde_json::from_str(&std::fs::read_to_string(d.join("project.json")).unwrap()).unwrap();
-    project["steering"] =
-        serde_json::json!({"ring_length_m": 1.2, "ahead_rings": 3, "max_mm_per_m": 2.0});
+    project["steering"] = serde_json::json!({"ring_length_m": 1.2, "ahead_rings": 3, "max_mm_per_m": 2.0, "trend_cycles": 4});
     let pj = dir.join("project.json");
     std::fs::write(&pj, project.to_string()).unwrap();
     // Rings every 1.2 m from 2004.0 m (the first drive cycles' tails are near 2006 m).
@@ -315,6 +314,18 @@ fn project_steering_keys_and_ring_table() {
         .map(|r| num(&r[col(&sh, "ahead_m")]))
         .collect();
     assert_eq!(ahead, [1.2, 2.4, 3.6]);
+    // The trend: none for the first cycle (one cycle in the window), then present, with a σ
+    // at least the no-trend one.
+    for (i, r) in srows.iter().enumerate() {
+        let tr = r[col(&sh, "trend_hdev_head_mm")].as_str();
+        if i < 3 {
+            assert_eq!(tr, "", "row {i}");
+        } else {
+            assert!(!tr.is_empty(), "row {i}");
+            let sd = num(&r[col(&sh, "sd_trend_hdev_head_mm")]);
+            assert!(sd >= num(&r[col(&sh, "sd_hdev_head_mm")]));
+        }
+    }
     // max 2 mm/m per m: no steering beyond it.
     for r in &srows {
         for k in ["kappa_h_per_m", "kappa_v_per_m"] {

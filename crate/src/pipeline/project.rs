@@ -110,6 +110,8 @@ pub struct SteeringJson {
     pub max_mm_per_m: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rejoin_rings: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trend_cycles: Option<f64>,
 }
 
 impl SteeringJson {
@@ -129,6 +131,13 @@ impl SteeringJson {
             )
             .map(|v| v.map(|v| v as u32))
         };
+        let trend_cycles = range(
+            "trend_cycles",
+            self.trend_cycles,
+            |v| v.fract() == 0.0 && (2.0..=1000.0).contains(&v),
+            "an integer from 2 to 1000",
+        )?
+        .map(|v| v as u32);
         let d = SteeringParams::default();
         let ahead_rings = count("ahead_rings", self.ahead_rings)?.unwrap_or(d.ahead_rings);
         Ok(SteeringParams {
@@ -153,6 +162,7 @@ impl SteeringJson {
                 "> 0 and <= 1000",
             )?,
             rejoin_rings: count("rejoin_rings", self.rejoin_rings)?.unwrap_or(ahead_rings),
+            trend_cycles,
         })
     }
 }
@@ -375,6 +385,7 @@ mod tests {
             (r#"{"min_radius_m": 0.5}"#, "steering.min_radius_m"),
             (r#"{"max_mm_per_m": -1}"#, "steering.max_mm_per_m"),
             (r#"{"rejoin_rings": 1e9}"#, "steering.rejoin_rings"),
+            (r#"{"trend_cycles": 1}"#, "steering.trend_cycles"),
         ] {
             let e = Project::parse(&format!(r#"{{{CAL}, "steering": {bad}}}"#)).unwrap_err();
             assert!(e.to_string().contains(key), "{bad}: {e}");

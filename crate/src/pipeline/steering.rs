@@ -6,12 +6,15 @@ use super::observer::CycleObserver;
 use super::{text_field, AxisDeviation, CycleResult, Outcome, Solved};
 use crate::design_axis::DesignAxis;
 use crate::steering::rings::{Ring, RingCycle, RingDeviation, RingTable};
-use crate::steering::{correction, prognosis, Correction, Present, Prognosis, SteeringParams};
+use crate::steering::{
+    advance_on_trend, correction, prognosis, Correction, Present, Prognosis, SteeringAxis,
+    SteeringParams, Trend, TrendPoint, TrendWindow,
+};
 use std::io::Write;
 use std::sync::Arc;
 
 /// The steering CSV columns: the formats.md ten, then the correction curve's, then the tail's σ.
-pub const STEERING_COLUMNS: [&str; 23] = [
+pub const STEERING_COLUMNS: [&str; 29] = [
     "cycle",
     "ahead_m",
     "chainage_tail_m",
@@ -35,6 +38,12 @@ pub const STEERING_COLUMNS: [&str; 23] = [
     "feasible",
     "sd_hdev_tail_mm",
     "sd_vdev_tail_mm",
+    "trend_kappa_h_per_m",
+    "trend_kappa_v_per_m",
+    "trend_hdev_head_mm",
+    "trend_vdev_head_mm",
+    "sd_trend_hdev_head_mm",
+    "sd_trend_vdev_head_mm",
 ];
 
 /// The ring table columns (`docs/steering.md` "Ring table").
@@ -74,12 +83,61 @@ fn cycle_prognosis(axis: &DesignAxis, s: &Solved, ahead_m: f64) -> Prognosis {
     prognosis(axis, s.tail_m, s.head_m, &s.d_tail_head_m2, ahead_m)
 }
 
-/// Appends a solved cycle's steering rows (one per ring ahead) to `out`.
+/// Adds a solved cycle to the trend window (when the project asks for a trend and the head is
+/// on the axis) and gives the window's trend.
+fn trend_of(window: &mut Option<TrendWindow>, s: &Solved) -> Option<Trend> {
+    let w = window.as_mut()?;
+    let ch = s.design_axis.as_ref()?.head.as_ref()?.chainage_m;
+    w.push(TrendPoint::new(ch, s.tail_m, s.head_m, &s.d_tail_head_m2))
+}
+
+/// The trend prognosis of the head, mm.
+#[derive(Debug, Clone, Copy)]
+struct TrendHead {
+    hdev_mm: f64,
+    vdev_mm: Option<f64>,
+    sd_hdev_mm: Option<f64>,
+    sd_vdev_mm: Option<f64>,
+}
+
+/// The head `a` ahead on the trend's curve: (hdev, vdev, σ hdev, σ vdev) in mm, the σ the
+/// no-trend ones (`sd`) and the curvature's in quadrature.
+fn trend_head(
+    axis: &DesignAxis,
+    s: &Solved,
+    t: &Trend,
+    a: f64,
+    sd: (Option<f64>, Option<f64>),
+) -> Option<TrendHead> {
+    let d = [0, 1, 2].map(|i| s.head_m[i] - s.tail_m[i]);
+    let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    if !(l > 0.0) {
+        return None;
+    }
+    let u = d.map(|x| x / l);
+    let q = advance_on_trend(s.head_m, u, t, a, 0.5 * l);
+    let at = axis.locate(q)?;
+    // A curvature error δκ moves the head sideways by δκ·(L/2·σ + σ²/2), σ the plan advance.
+    let cos = u[0].hypot(u[1]);
+    let plan = a * cos;
+    let lever = 0.5 * plan * (l * cos + plan) * 1e3;
+    let quad = |sd: Option<f64>, k: f64| sd.map(|x| x.hypot(k * lever));
+    Some(TrendHead {
+        hdev_mm: at.hdev_m * 1e3,
+        vdev_mm: at.vdev_m.map(|v| v * 1e3),
+        sd_hdev_mm: quad(sd.0, t.sd_kappa_h),
+        sd_vdev_mm: quad(sd.1, t.sd_kappa_v).filter(|_| at.vdev_m.is_some()),
+    })
+}
+
+/// Appends a solved cycle's steering rows (one per ring ahead) to `out`; `trend` from the
+/// cycle's trend window, if any.
 pub fn steering_rows(
     cycle: &str,
     s: &Solved,
     axis: &DesignAxis,
     p: &SteeringParams,
+    trend: Option<&Trend>,
     out: &mut String,
 ) {
     use std::fmt::Write as _;
@@ -91,6 +149,15 @@ pub fn steering_rows(
         let (t, h) = (g.tail.as_ref(), g.head.as_ref());
         let (s0, s1) = (p.ahead_m(k - 1), a);
         let c = corr.as_ref();
+        let tr = trend.and_then(|t| {
+            trend_head(
+                axis,
+                s,
+                t,
+                a,
+                (h.map(|h| h.sd_hdev_mm), h.and_then(|h| h.sd_vdev_mm)),
+            )
+        });
         let fields = [
             id.clone(),
             a.to_string(),
@@ -115,6 +182,12 @@ pub fn steering_rows(
             c.map_or_else(String::new, |c| u8::from(c.feasible).to_string()),
             f(t.map(|t| t.sd_hdev_mm)),
             f(t.and_then(|t| t.sd_vdev_mm)),
+            f(trend.map(|t| t.kappa_h)),
+            f(trend.map(|t| t.kappa_v)),
+            f(tr.map(|x| x.hdev_mm)),
+            f(tr.and_then(|x| x.vdev_mm)),
+            f(tr.and_then(|x| x.sd_hdev_mm)),
+            f(tr.and_then(|x| x.sd_vdev_mm)),
         ];
         let _ = writeln!(out, "{}", fields.join(","));
     }
@@ -124,9 +197,11 @@ pub fn steering_rows(
 pub fn steering_csv(cycles: &[CycleResult], axis: &DesignAxis, p: &SteeringParams) -> String {
     let mut out = STEERING_COLUMNS.join(",");
     out.push('\n');
+    let mut window = p.trend_cycles.map(|n| TrendWindow::new(n as usize));
     for c in cycles {
         if let Outcome::Solved(s) = &c.outcome {
-            steering_rows(&c.cycle, s, axis, p, &mut out);
+            let t = trend_of(&mut window, s);
+            steering_rows(&c.cycle, s, axis, p, t.as_ref(), &mut out);
         }
     }
     out
@@ -139,6 +214,7 @@ pub struct SteeringCsv {
     out: Box<dyn Write + Send>,
     buf: String,
     header: bool,
+    window: Option<TrendWindow>,
 }
 
 impl SteeringCsv {
@@ -149,6 +225,7 @@ impl SteeringCsv {
             out,
             buf: String::new(),
             header: false,
+            window: params.trend_cycles.map(|n| TrendWindow::new(n as usize)),
         }
     }
 
@@ -167,7 +244,15 @@ impl CycleObserver for SteeringCsv {
         self.header()?;
         if let Outcome::Solved(s) = &c.outcome {
             self.buf.clear();
-            steering_rows(&c.cycle, s, &self.axis, &self.params, &mut self.buf);
+            let t = trend_of(&mut self.window, s);
+            steering_rows(
+                &c.cycle,
+                s,
+                &self.axis,
+                &self.params,
+                t.as_ref(),
+                &mut self.buf,
+            );
             self.out.write_all(self.buf.as_bytes())?;
         }
         Ok(())

@@ -6,6 +6,7 @@
 //! |---|---|
 //! | [`prognosis`] | tail and head advanced along the shield axis by k rings, located on the axis, σ by the formats.md Jacobian |
 //! | [`correction`] | the two-arc correction curve back to the axis (horizontal and vertical separately) within the project's limits |
+//! | [`trend`] | optional: the curvature of the last N cycles, and the prognosis on that curve |
 //! | [`rings`] | the per-ring table: a ring's cycles, median attitude, deviations at its end, alarms, prognosis |
 //!
 //! The design axis is used only through its public `project`/`evaluate` API, behind the small
@@ -14,10 +15,12 @@
 pub mod correction;
 pub mod prognosis;
 pub mod rings;
+pub mod trend;
 
 pub use correction::{correction, Correction, PlaneCurve};
 pub use prognosis::{advance, prognosis, Advanced, PointPrognosis, Prognosis};
 pub use rings::{RingCycle, RingRow, RingTable};
+pub use trend::{advance_on_trend, Trend, TrendPoint, TrendWindow};
 
 use crate::design_axis::{deviation_sigma, DesignAxis};
 
@@ -41,6 +44,8 @@ pub struct SteeringParams {
     /// The correction curve should rejoin the axis within this many rings
     /// (`steering.rejoin_rings`, default `ahead_rings`).
     pub rejoin_rings: u32,
+    /// Cycles of the trend window (`steering.trend_cycles`); `None`: no trend.
+    pub trend_cycles: Option<u32>,
 }
 
 impl Default for SteeringParams {
@@ -51,6 +56,7 @@ impl Default for SteeringParams {
             min_radius_m: None,
             max_mm_per_m: None,
             rejoin_rings: DEFAULT_AHEAD_RINGS,
+            trend_cycles: None,
         }
     }
 }
