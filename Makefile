@@ -10,7 +10,7 @@ WASM_BINDGEN_VERSION = $(shell awk '/^name = "wasm-bindgen"$$/ {getline; gsub(/v
 WASM_TARGET := wasm32-unknown-unknown
 WASM_OUT := target/$(WASM_TARGET)/wasm/shieldpose.wasm
 
-.PHONY: help setup setup-rust setup-browser test test-rust test-wasm bench wasm wasm-node
+.PHONY: help setup setup-rust setup-browser test test-rust test-wasm lint bench wasm wasm-node
 
 help:
 	@echo "make serve   build the app and serve it on http://127.0.0.1:8080/"
@@ -55,13 +55,19 @@ wasm-node: setup-rust
 test-rust:
 	$(CARGO) test --workspace
 
+## Formatting and lints: part of `make test` (CI fails on an unformatted file or a warning).
+lint:
+	$(CARGO) fmt --all --check
+	cd fuzz && $(CARGO) fmt --check
+	$(CARGO) clippy --workspace --all-targets -- -D warnings
+
 test-wasm: setup-rust wasm-node
 	$(CARGO) test -p shieldpose --target $(WASM_TARGET) --no-default-features --test wasm --test drives_wasm
 	$(CARGO) build --release -p shieldpose --bin shieldpose
 	node --test tests/wasm_native.test.mjs
 	node --test tests/wasm_native_pipeline.test.mjs
 
-test: setup-rust test-rust test-wasm $(if $(wildcard web/web.mk),setup-browser web-test)
+test: setup-rust lint test-rust test-wasm $(if $(wildcard web/web.mk),setup-browser web-test)
 
 ## A simulated 30-day drive through `shieldpose solve`: MB/s, peak RSS, csv-parse baseline.
 bench-month: wasm-node

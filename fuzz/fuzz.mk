@@ -7,6 +7,8 @@
 CARGO ?= cargo
 FUZZ_SECONDS ?= 60
 FUZZ_RSS_MB ?= 2048
+# No single allocation of more than this (issue 8: no input may allocate more than 200 MB).
+FUZZ_MALLOC_MB ?= 200
 FUZZ_TARGETS ?= total_station_log inclinometer_log project_json design_axis
 FUZZ_TOOLCHAIN ?= nightly
 
@@ -21,5 +23,5 @@ fuzz: fuzz-setup
 	  mkdir -p corpus/$$t; \
 	  echo "== fuzz $$t for $(FUZZ_SECONDS) s"; \
 	  $(CARGO) +$(FUZZ_TOOLCHAIN) fuzz run --debug-assertions $$t corpus/$$t seeds/$$t -- \
-	    -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=$(FUZZ_RSS_MB) -timeout=10 -print_final_stats=1 || exit 1; \
+	    -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=$(FUZZ_RSS_MB) -malloc_limit_mb=$(FUZZ_MALLOC_MB) -timeout=2 -print_final_stats=1 || exit 1; \
 	done

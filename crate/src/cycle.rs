@@ -202,6 +202,33 @@ pub fn estimate_samples(
     Ok(e)
 }
 
+/// The solution without one prism that fits best (smallest σ0²), for a cycle whose full
+/// solution failed: `(position in prisms, solution)`, or `None` when no such solution exists.
+fn best_without_one(
+    setup: &Setup,
+    prisms: &[PrismObservation],
+    prior: Option<&Prior>,
+) -> Option<(usize, Fusion)> {
+    let mut rest = Vec::with_capacity(prisms.len().saturating_sub(1));
+    let mut best: Option<(usize, Fusion)> = None;
+    for k in 0..prisms.len() {
+        rest.clear();
+        rest.extend(
+            prisms
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| *i != k)
+                .map(|(_, p)| *p),
+        );
+        if let Ok(s) = fusion::solve(&setup.frame, &setup.mounting, &rest, prior) {
+            if best.as_ref().is_none_or(|(_, b)| s.sigma0_sq < b.sigma0_sq) {
+                best = Some((k, s));
+            }
+        }
+    }
+    best
+}
+
 /// Solves a cycle by the rules of formats.md "Solving a cycle".
 pub fn solve_cycle(
     setup: &Setup,
@@ -247,7 +274,19 @@ pub fn solve_cycle(
     let c = opts.outliers.critical_value();
     let mut active: Vec<PrismObservation> = prisms.to_vec();
     let mut excluded_idx = Vec::new();
-    let mut sol = fusion::solve(&setup.frame, &setup.mounting, &active, prior.as_ref())?;
+    let mut sol = match fusion::solve(&setup.frame, &setup.mounting, &active, prior.as_ref()) {
+        Ok(s) => s,
+        // A blunder so large that Gauss–Newton fails from its start values goes through the
+        // exclusion too: the prism without which the others fit best is excluded.
+        Err(e @ (CoreError::NotConverged(_) | CoreError::Singular))
+            if opts.outliers.exclude && active.len() > needed =>
+        {
+            let (k, s) = best_without_one(setup, &active, prior.as_ref()).ok_or(e)?;
+            excluded_idx.push(active.remove(k).index);
+            s
+        }
+        Err(e) => return Err(e),
+    };
     while opts.outliers.exclude && active.len() > needed {
         let worst = sol
             .prisms

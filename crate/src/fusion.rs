@@ -232,7 +232,9 @@ pub fn solve(
     let mut iterations = 0;
     loop {
         iterations += 1;
-        let rot = Rotation::at(mounting, x.0[0], x.0[1], x.0[5])?;
+        // The roll leaving ±90° means the iteration diverged (a gross error in the prisms).
+        let rot = Rotation::at(mounting, x.0[0], x.0[1], x.0[5])
+            .map_err(|_| CoreError::NotConverged(iterations))?;
         let (mut n, mut u) = (Matrix6::<f64>::zeros(), Vector6::<f64>::zeros());
         for ((p, q), w) in shield_xyz.iter().zip(&local).zip(&weights) {
             let a = rot.jacobian(p);

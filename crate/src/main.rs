@@ -59,31 +59,20 @@ enum Command {
 /// Bytes per inclinometer chunk.
 const CHUNK: usize = 1 << 20;
 
+mod cli_outputs;
+mod cli_signal;
+mod cli_stdio;
 mod sim_cli;
+
+use cli_outputs::OutputSet;
+use cli_stdio::{err_line, out_text};
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    cli_signal::install();
     match cli.command {
         Command::Simulate(args) => sim_cli::run(&args),
-        Command::Cycle { file } => {
-            let text = match std::fs::read_to_string(&file) {
-                Ok(t) => t,
-                Err(e) => {
-                    eprintln!("{}: {e}", file.display());
-                    return ExitCode::from(2);
-                }
-            };
-            match shieldpose::single_cycle::solve_str(&text) {
-                Ok(out) => {
-                    println!("{out}");
-                    ExitCode::SUCCESS
-                }
-                Err(e) => {
-                    eprintln!("{}: {e}", file.display());
-                    ExitCode::FAILURE
-                }
-            }
-        }
+        Command::Cycle { file } => cycle(&file),
         Command::Solve {
             project,
             total_station,
@@ -95,16 +84,12 @@ fn main() -> ExitCode {
             design_axis,
             alignment,
         } => {
-            let axis = match design_axis
-                .as_deref()
-                .map(|p| read_axis(p, alignment.as_deref()))
-                .transpose()
-            {
-                Ok(a) => a,
-                Err(e) => {
-                    eprintln!("{e}");
-                    return ExitCode::from(2);
-                }
+            let inputs = Inputs {
+                project: &project,
+                ts: &total_station,
+                incl: &inclinometer,
+                axis: design_axis.as_deref(),
+                alignment: alignment.as_deref(),
             };
             let files = Files {
                 out: &out,
@@ -112,27 +97,31 @@ fn main() -> ExitCode {
                 json: json.as_deref(),
                 report: report.as_deref(),
             };
-            match run(&project, &total_station, &inclinometer, axis, &files) {
-                Ok(()) => ExitCode::SUCCESS,
-                Err(e) => {
-                    // No partly written outputs are left behind.
-                    if e.written {
-                        for p in [Some(files.out), files.residuals, files.json, files.report]
-                            .into_iter()
-                            .flatten()
-                        {
-                            let _ = std::fs::remove_file(p);
-                        }
-                        if let Some(j) = files.json {
-                            let _ = std::fs::remove_file(json_tmp(j));
-                        }
-                    }
-                    eprintln!("{}", e.message);
-                    ExitCode::from(2)
-                }
-            }
+            solve(&inputs, &files)
         }
     }
+}
+
+/// `shieldpose cycle FILE`: the result JSON on stdout (a closed pipe or a full disk ends the
+/// run quietly with status 2).
+fn cycle(file: &Path) -> ExitCode {
+    let text = match std::fs::read_to_string(file) {
+        Ok(t) => t,
+        Err(e) => return err_line(&format!("{}: {e}", file.display())),
+    };
+    match shieldpose::single_cycle::solve_str(&text) {
+        Ok(out) => out_text(&format!("{out}\n")),
+        Err(e) => err_line(&format!("{}: {e}", file.display())),
+    }
+}
+
+/// The files `solve` reads.
+struct Inputs<'a> {
+    project: &'a Path,
+    ts: &'a Path,
+    incl: &'a Path,
+    axis: Option<&'a Path>,
+    alignment: Option<&'a str>,
 }
 
 /// The files `solve` writes.
@@ -141,6 +130,44 @@ struct Files<'a> {
     residuals: Option<&'a Path>,
     json: Option<&'a Path>,
     report: Option<&'a Path>,
+}
+
+/// `shieldpose solve`: every output is planned (an output naming an input or another output
+/// is refused before anything is read), written to temporary files, and renamed into place only
+/// when the whole run succeeded (formats.md "Safe outputs").
+fn solve(inputs: &Inputs, files: &Files) -> ExitCode {
+    let ins: Vec<&Path> = [
+        Some(inputs.project),
+        Some(inputs.ts),
+        Some(inputs.incl),
+        inputs.axis,
+    ]
+    .into_iter()
+    .flatten()
+    .collect();
+    let outs: Vec<&Path> = [Some(files.out), files.residuals, files.json, files.report]
+        .into_iter()
+        .flatten()
+        .collect();
+    let mut set = match OutputSet::plan(&ins, &outs) {
+        Ok(s) => s,
+        Err(e) => return err_line(&e.to_string()),
+    };
+    match run(inputs, files, &mut set) {
+        Ok(stderr_text) => {
+            // The outputs are complete: they are kept even when stderr cannot take the summary.
+            let committed = set.commit();
+            let printed = cli_stdio::err_text(&stderr_text);
+            match committed {
+                Err(e) => err_line(&e.to_string()),
+                Ok(()) => printed,
+            }
+        }
+        Err(message) => {
+            set.abort();
+            err_line(&message)
+        }
+    }
 }
 
 /// Reads and parses the design axis; errors are `PATH:LINE: REASON` with PATH as given (a file
@@ -152,81 +179,75 @@ fn read_axis(path: &Path, alignment: Option<&str>) -> Result<DesignAxis, String>
     DesignAxis::parse(&bytes, &name, alignment).map_err(|e| e.to_string())
 }
 
-/// A failed run: the message, and whether output files had been created.
-struct Failed {
-    message: String,
-    written: bool,
+fn at(p: &Path) -> impl Fn(std::io::Error) -> String + '_ {
+    move |e| format!("{}: {e}", p.display())
 }
 
-fn json_tmp(j: &Path) -> PathBuf {
-    let mut name = j.file_name().unwrap_or_default().to_os_string();
-    name.push(".cycles.tmp");
-    j.with_file_name(name)
-}
-
-fn create(p: &Path) -> Result<Box<dyn Write + Send>, String> {
-    let f = std::fs::File::create(p).map_err(|e| format!("{}: {e}", p.display()))?;
-    Ok(Box::new(std::io::BufWriter::with_capacity(1 << 16, f)))
-}
-
-/// Streams the run: results and residual rows are written as the cycles are solved, the JSON
-/// cycle objects go to a temporary file next to the JSON file (the document's summary comes
-/// first and is known at the end), and the stderr text is printed at the end.
-fn run(
-    project: &Path,
-    ts: &Path,
-    incl: &Path,
-    axis: Option<DesignAxis>,
-    files: &Files,
-) -> Result<(), Failed> {
-    let mut written = false;
-    run_streaming(project, ts, incl, axis, files, &mut written)
-        .map_err(|message| Failed { message, written })
-}
-
-fn run_streaming(
-    project: &Path,
-    ts: &Path,
-    incl: &Path,
-    axis: Option<DesignAxis>,
-    files: &Files,
-    written: &mut bool,
-) -> Result<(), String> {
-    fn at(p: &Path) -> impl Fn(std::io::Error) -> String + '_ {
-        move |e| format!("{}: {e}", p.display())
-    }
-    let project_text = std::fs::read_to_string(project).map_err(at(project))?;
-    let mut ts_file = std::fs::File::open(ts).map_err(at(ts))?;
-    let mut file = std::fs::File::open(incl).map_err(at(incl))?;
-    let size = file.metadata().map(|m| m.len()).unwrap_or(0);
-    let mut p = Pipeline::from_project_json(
-        &project_text,
-        &ts.display().to_string(),
-        &incl.display().to_string(),
-    )
-    .map_err(|e| format!("{}: {e}", project.display()))?;
-    if let Some(a) = axis {
-        p.set_design_axis(a).map_err(|e| e.to_string())?;
-    }
-    let json_tmp = files.json.map(json_tmp);
-    *written = true;
-    let outputs = StreamOutputs {
-        results: Some(create(files.out)?),
-        residuals: files.residuals.map(create).transpose()?,
-        json_cycles: json_tmp.as_deref().map(create).transpose()?,
-        report: files.report.is_some(),
-    };
-    p.stream(outputs).map_err(|e| e.to_string())?;
-    let mut buf = vec![0u8; CHUNK];
-    let read = |f: &mut std::fs::File, path: &Path, buf: &mut [u8]| loop {
+/// Reads into `buf`, retrying on EINTR.
+fn read_chunk(f: &mut std::fs::File, path: &Path, buf: &mut [u8]) -> Result<usize, String> {
+    loop {
         match f.read(buf) {
             Ok(n) => return Ok(n),
             Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
             Err(e) => return Err(at(path)(e)),
         }
+    }
+}
+
+/// Streams the run into the planned outputs: results and residual rows are written as the
+/// cycles are solved, the JSON cycle objects go to a scratch file (the document's summary comes
+/// first and is known at the end). Returns the stderr text.
+fn run(inputs: &Inputs, files: &Files, set: &mut OutputSet) -> Result<String, String> {
+    let project_text = std::fs::read_to_string(inputs.project).map_err(at(inputs.project))?;
+    let mut p = Pipeline::from_project_json(
+        &project_text,
+        &inputs.ts.display().to_string(),
+        &inputs.incl.display().to_string(),
+    )
+    .map_err(|e| e.located(&inputs.project.display().to_string()))?;
+    if let Some(axis) = inputs.axis {
+        let a = read_axis(axis, inputs.alignment)?;
+        p.set_design_axis(a).map_err(|e| e.to_string())?;
+    }
+    let mut ts_file = std::fs::File::open(inputs.ts).map_err(at(inputs.ts))?;
+    let mut incl_file = std::fs::File::open(inputs.incl).map_err(at(inputs.incl))?;
+    let size = incl_file.metadata().map(|m| m.len()).unwrap_or(0);
+    // Output indices follow the order of `solve`'s plan.
+    let mut next = 0usize;
+    let mut index = |present: bool| {
+        present.then(|| {
+            next += 1;
+            next - 1
+        })
     };
+    let (i_out, i_res, i_json, i_report) = (
+        index(true),
+        index(files.residuals.is_some()),
+        index(files.json.is_some()),
+        index(files.report.is_some()),
+    );
+    let open = |set: &mut OutputSet, i: Option<usize>| {
+        i.map(|i| set.open(i).map_err(|e| e.to_string()))
+            .transpose()
+    };
+    let scratch = i_json
+        .map(|i| set.scratch(i).map_err(|e| e.to_string()))
+        .transpose()?;
+    let json_cycles = scratch
+        .as_ref()
+        .map(|(_, f)| f.try_clone().map_err(|e| e.to_string()))
+        .transpose()?
+        .map(|f| Box::new(std::io::BufWriter::with_capacity(1 << 16, f)) as Box<dyn Write + Send>);
+    let outputs = StreamOutputs {
+        results: open(set, i_out)?,
+        residuals: open(set, i_res)?,
+        json_cycles,
+        report: files.report.is_some(),
+    };
+    p.stream(outputs).map_err(|e| e.to_string())?;
+    let mut buf = vec![0u8; CHUNK];
     loop {
-        let n = read(&mut ts_file, ts, &mut buf)?;
+        let n = read_chunk(&mut ts_file, inputs.ts, &mut buf)?;
         if n == 0 {
             break;
         }
@@ -242,7 +263,7 @@ fn run_streaming(
         b
     });
     loop {
-        let n = read(&mut file, incl, &mut buf)?;
+        let n = read_chunk(&mut incl_file, inputs.incl, &mut buf)?;
         if n == 0 {
             break;
         }
@@ -256,18 +277,20 @@ fn run_streaming(
         b.finish_and_clear();
     }
     let summary = p.finish_streaming().map_err(|e| e.to_string())?;
-    eprint!("{}", summary.stderr_text());
-    if let (Some(path), Some(tmp)) = (files.json, &json_tmp) {
-        let mut cycles = std::fs::File::open(tmp).map_err(at(tmp))?;
-        let mut w = create(path)?;
+    if let (Some(i), Some((scratch_path, _))) = (i_json, &scratch) {
+        let mut cycles = std::fs::File::open(scratch_path).map_err(at(scratch_path))?;
+        let mut w = set.open(i).map_err(|e| e.to_string())?;
+        let path = files.json.unwrap_or(scratch_path);
         summary
             .write_json(&mut cycles, &mut w)
             .and_then(|_| w.flush())
             .map_err(at(path))?;
-        let _ = std::fs::remove_file(tmp);
     }
-    if let Some(path) = files.report {
-        std::fs::write(path, summary.report_html().unwrap_or_default()).map_err(at(path))?;
+    if let (Some(i), Some(path)) = (i_report, files.report) {
+        let mut w = set.open(i).map_err(|e| e.to_string())?;
+        w.write_all(summary.report_html().unwrap_or_default().as_bytes())
+            .and_then(|_| w.flush())
+            .map_err(at(path))?;
     }
-    Ok(())
+    Ok(summary.stderr_text())
 }

@@ -94,9 +94,8 @@ pub fn run(a: &SimulateArgs) -> ExitCode {
         ..SimConfig::default()
     };
     match write_all(&cfg, &a.out) {
-        Ok(s) => {
-            eprintln!(
-                "{}: {} cycles, ts.csv {} rows ({} bytes), incl.csv {} rows ({} bytes), {} events, {} bad rows{}",
+        Ok(s) => crate::cli_stdio::err_text(&format!(
+            "{}: {} cycles, ts.csv {} rows ({} bytes), incl.csv {} rows ({} bytes), {} events, {} bad rows{}\n",
                 a.out.display(),
                 s.cycles,
                 s.ts_rows,
@@ -106,13 +105,8 @@ pub fn run(a: &SimulateArgs) -> ExitCode {
                 s.events.len(),
                 s.bad_rows.len(),
                 if cfg.axis { ", design axis axis.xml" } else { "" }
-            );
-            ExitCode::SUCCESS
-        }
-        Err(e) => {
-            eprintln!("shieldpose simulate: {e}");
-            ExitCode::from(2)
-        }
+        )),
+        Err(e) => crate::cli_stdio::err_line(&format!("shieldpose simulate: {e}")),
     }
 }
 
@@ -124,6 +118,7 @@ fn write_all(
         let p = p.display().to_string();
         move |e: std::io::Error| format!("{p}: {e}")
     };
+    cfg.check().map_err(|e| e.to_string())?;
     std::fs::create_dir_all(out).map_err(at(out))?;
     let path = |n: &str| out.join(n);
     let create = |n: &str| {

@@ -196,3 +196,32 @@ fn raw_samples_with_spikes_solve_close_to_the_truth() {
         assert!((sol.fusion.head[i] - s.head[i]).abs() < 4.0 * sd(3 + i));
     }
 }
+
+/// Issue 8: one prism at x = 0 (a 28 km blunder) makes Gauss–Newton fail from its start
+/// values; the cycle still goes through the exclusion and names that prism, with and without
+/// the inclinometer.
+#[test]
+fn a_blunder_too_large_for_the_start_values_is_excluded() {
+    let s = four_prism_scene();
+    for with_incl in [true, false] {
+        for k in 0..4 {
+            let mut obs = s.observations(0.001);
+            obs[k].xyz.x = 0.0;
+            let incl = if with_incl {
+                reading(&s)
+            } else {
+                InclinometerInput::Samples(&[])
+            };
+            let sol = solve_cycle(&s.setup, &obs, incl, &CycleOptions::default())
+                .unwrap_or_else(|e| panic!("prism {k}, inclinometer {with_incl}: {e}"));
+            assert_eq!(sol.status, Status::PrismExcluded, "prism {k}");
+            assert_eq!(sol.excluded.len(), 1, "prism {k}");
+            assert_eq!(sol.excluded[0].0, k);
+            // Noise-free: the rest gives the truth.
+            assert!((sol.fusion.tail - s.tail).amax() < 1e-9, "prism {k}");
+            assert!((sol.fusion.head - s.head).amax() < 1e-9, "prism {k}");
+            // Its residual is the blunder, about +28 km in x.
+            assert!((sol.excluded[0].1.x - s.prisms[k].x).abs() < 1e-6);
+        }
+    }
+}

@@ -1,6 +1,7 @@
 //! Run-stopping errors of the pipeline. Bad rows and failed cycles are not errors: they are
 //! reported in the output (formats.md) and the run goes on.
 
+use super::project_check::ProjectProblem;
 use thiserror::Error;
 
 /// Why a run cannot go on.
@@ -9,6 +10,13 @@ pub enum PipelineError {
     /// The project file is not valid JSON, has an unknown key, or an invalid value.
     #[error("invalid project file: {0}")]
     Project(String),
+    /// The project file has values out of their range: every problem, with its key path.
+    #[error("{}", lines(.0))]
+    InvalidProject(Vec<ProjectProblem>),
+    /// The project file is not valid JSON or has an unknown key, at a key path (empty: the
+    /// document itself).
+    #[error("{}", if key.is_empty() { format!("invalid project file: {message}") } else { format!("{key}: {message}") })]
+    ProjectSyntax { key: String, message: String },
     /// A log has no header line.
     #[error("{file}: no header line")]
     NoHeader { file: String },
@@ -33,4 +41,30 @@ pub enum PipelineError {
     /// A streaming run could not write an output.
     #[error("cannot write an output: {0}")]
     Write(String),
+}
+
+fn lines(problems: &[ProjectProblem]) -> String {
+    problems
+        .iter()
+        .map(|p| p.to_string())
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+impl PipelineError {
+    /// The message with the project file's path in front of each line (`PATH: key: REASON`),
+    /// for errors of the project file; other errors as they are.
+    pub fn located(&self, project_path: &str) -> String {
+        match self {
+            PipelineError::InvalidProject(ps) => ps
+                .iter()
+                .map(|p| format!("{project_path}: {p}"))
+                .collect::<Vec<_>>()
+                .join("\n"),
+            PipelineError::ProjectSyntax { .. } | PipelineError::Project(_) => {
+                format!("{project_path}: {self}")
+            }
+            other => other.to_string(),
+        }
+    }
 }

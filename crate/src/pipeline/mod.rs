@@ -21,6 +21,7 @@
 mod error;
 mod export;
 mod project;
+mod project_check;
 mod reader;
 mod report;
 mod rows;
@@ -37,6 +38,7 @@ pub use project::{
     CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson, DEFAULT_TOLERANCE_MM,
     FORMAT,
 };
+pub use project_check::{Problem as ProjectProblemKind, ProjectProblem};
 pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
 pub use report::{ReportCycle, ReportData, ReportOutcome, ReportSolved};
 pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};

@@ -174,11 +174,22 @@ impl TotalStationJson {
 impl Project {
     /// Parses and checks a project file.
     pub fn parse(text: &str) -> Result<Project, PipelineError> {
-        let json: ProjectJson = serde_json::from_str(text).map_err(|e| invalid(e.to_string()))?;
+        let mut de = serde_json::Deserializer::from_str(text);
+        let json: ProjectJson = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+            let key = e.path().to_string();
+            PipelineError::ProjectSyntax {
+                key: if key == "." { String::new() } else { key },
+                message: e.into_inner().to_string(),
+            }
+        })?;
         Project::from_json(json)
     }
 
     pub fn from_json(json: ProjectJson) -> Result<Project, PipelineError> {
+        let problems = super::project_check::check(&json);
+        if !problems.is_empty() {
+            return Err(PipelineError::InvalidProject(problems));
+        }
         if json.format != FORMAT {
             return Err(invalid(format!(
                 "format must be \"{FORMAT}\" (got \"{}\")",
@@ -277,7 +288,7 @@ mod tests {
         ] {
             let e = Project::parse(&bad).unwrap_err();
             assert!(
-                matches!(e, PipelineError::Project(ref m) if m.contains("unknown field")),
+                matches!(e, PipelineError::ProjectSyntax { ref message, .. } if message.contains("unknown field")),
                 "{e}"
             );
         }

@@ -42,6 +42,10 @@ use rand::{Rng, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
 use std::io::{self, Write};
 
+/// The largest `cycles` a simulation accepts: 100 million cycles at 30 s is 95 years of
+/// driving (and some 10 TB of logs).
+pub const MAX_CYCLES: usize = 100_000_000;
+
 /// Advance of the shield per cycle, m (a ring of 1.5 m every 20 cycles).
 pub const STEP_M: f64 = 0.075;
 /// Inclinometer noise, degrees.
@@ -297,7 +301,8 @@ fn invalid(msg: String) -> io::Error {
 }
 
 impl SimConfig {
-    fn check(&self) -> io::Result<()> {
+    /// The options' ranges, checked before anything is written.
+    pub fn check(&self) -> io::Result<()> {
         if !(2..=8).contains(&self.prisms) {
             return Err(invalid(format!(
                 "--prisms must be 2..8 (got {})",
@@ -323,7 +328,15 @@ impl SimConfig {
                 )));
             }
         }
-        if self.blunders + self.bad_rows > self.cycles.saturating_sub(1) {
+        // Two bytes of event state per cycle are allocated up front: bound the count so that
+        // an absurd `--cycles` is a clear error, not a capacity overflow (issue 8).
+        if self.cycles == 0 || self.cycles > MAX_CYCLES {
+            return Err(invalid(format!(
+                "--cycles must be 1..{MAX_CYCLES} (got {})",
+                self.cycles
+            )));
+        }
+        if self.blunders.saturating_add(self.bad_rows) > self.cycles.saturating_sub(1) {
             return Err(invalid(format!(
                 "--blunders + --bad-rows must be below --cycles ({})",
                 self.cycles

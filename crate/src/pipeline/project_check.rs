@@ -1,0 +1,288 @@
+//! The project checks of formats.md 1.1 "Project file": run before any log is read, reporting
+//! every problem with its key path (`calibration.prisms[1].name: ...`), so that a project that
+//! cannot solve a single cycle is refused at once instead of failing every cycle.
+
+use super::project::ProjectJson;
+use std::fmt;
+
+/// What is wrong with one value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Problem {
+    /// Not a finite number.
+    NotFinite,
+    /// Outside its physical range: `expected` says the range.
+    OutOfRange { value: f64, expected: &'static str },
+    /// Fewer calibration prisms than the minimum.
+    TooFewPrisms { count: usize, min: usize },
+    /// A prism name used twice (`first` is the index of its first use).
+    DuplicateName { name: String, first: usize },
+    /// An empty name.
+    EmptyName,
+    /// Two values that must differ (e.g. tail and head) coincide.
+    Coincident { other: &'static str },
+    /// `k0` must be below `k1`.
+    K0NotBelowK1 { k0: f64, k1: f64 },
+}
+
+impl fmt::Display for Problem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Problem::NotFinite => write!(f, "must be a finite number"),
+            Problem::OutOfRange { value, expected } => {
+                write!(f, "must be {expected} (got {value})")
+            }
+            Problem::TooFewPrisms { count, min } => {
+                write!(f, "needs at least {min} prisms (got {count})")
+            }
+            Problem::DuplicateName { name, first } => write!(
+                f,
+                "prism name \"{name}\" is already used by calibration.prisms[{first}]"
+            ),
+            Problem::EmptyName => write!(f, "must not be empty"),
+            Problem::Coincident { other } => write!(f, "must differ from {other}"),
+            Problem::K0NotBelowK1 { k0, k1 } => {
+                write!(f, "k0 must be below k1 (got k0 {k0}, k1 {k1})")
+            }
+        }
+    }
+}
+
+/// A problem at a key path of the project file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProjectProblem {
+    pub key: String,
+    pub problem: Problem,
+}
+
+impl fmt::Display for ProjectProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.key, self.problem)
+    }
+}
+
+/// The largest inclinometer reading (degrees, absolute) the model takes: |ω| < 90°.
+const MAX_OMEGA_DEG: f64 = 90.0;
+/// The largest prism standard deviation, m (formats.md: σ ≤ 1 m).
+const MAX_SIGMA_M: f64 = 1.0;
+/// The largest angular standard deviation of a polar instrument, arc seconds (1 m at 100 m is
+/// ~2000″; anything beyond is no total station).
+const MAX_SIGMA_ARCSEC: f64 = 3600.0;
+/// The smallest standard deviation, mm or arc seconds: below a nanometre the squares of the
+/// weights leave the range of floating point (a σ of 1e-300 mm makes every cycle singular).
+const MIN_SIGMA: f64 = 1e-6;
+/// The largest time parameter, s (a year).
+const MAX_SECONDS: f64 = 3.2e7;
+
+struct Checker {
+    problems: Vec<ProjectProblem>,
+}
+
+impl Checker {
+    fn push(&mut self, key: impl Into<String>, problem: Problem) {
+        self.problems.push(ProjectProblem {
+            key: key.into(),
+            problem,
+        });
+    }
+
+    /// A finite value in `[lo, hi]` (open ends where the flags say so).
+    fn range(
+        &mut self,
+        key: impl Into<String>,
+        v: f64,
+        lo: Bound,
+        hi: Bound,
+        expected: &'static str,
+    ) {
+        let key = key.into();
+        if !v.is_finite() {
+            return self.push(key, Problem::NotFinite);
+        }
+        if !(lo.admits_above(v) && hi.admits_below(v)) {
+            self.push(key, Problem::OutOfRange { value: v, expected });
+        }
+    }
+
+    fn finite3(&mut self, key: &str, v: &[f64; 3]) -> bool {
+        let mut ok = true;
+        for (i, x) in v.iter().enumerate() {
+            if !x.is_finite() {
+                self.push(format!("{key}[{i}]"), Problem::NotFinite);
+                ok = false;
+            }
+        }
+        ok
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Bound {
+    Open(f64),
+    Closed(f64),
+}
+
+impl Bound {
+    fn admits_above(self, v: f64) -> bool {
+        match self {
+            Bound::Open(b) => v > b,
+            Bound::Closed(b) => v >= b,
+        }
+    }
+    fn admits_below(self, v: f64) -> bool {
+        match self {
+            Bound::Open(b) => v < b,
+            Bound::Closed(b) => v <= b,
+        }
+    }
+}
+
+/// Every problem of `json` (empty when it is fine), in key order of the file format.
+pub fn check(json: &ProjectJson) -> Vec<ProjectProblem> {
+    use Bound::{Closed, Open};
+    let mut c = Checker {
+        problems: Vec::new(),
+    };
+    let cal = &json.calibration;
+    let tail_ok = c.finite3("calibration.tail_m", &cal.tail_m);
+    let head_ok = c.finite3("calibration.head_m", &cal.head_m);
+    if tail_ok && head_ok && cal.tail_m == cal.head_m {
+        c.push(
+            "calibration.head_m",
+            Problem::Coincident {
+                other: "calibration.tail_m",
+            },
+        );
+    }
+    if cal.prisms.len() < 2 {
+        c.push(
+            "calibration.prisms",
+            Problem::TooFewPrisms {
+                count: cal.prisms.len(),
+                min: 2,
+            },
+        );
+    }
+    for (i, p) in cal.prisms.iter().enumerate() {
+        let name = p.name.trim();
+        if name.is_empty() {
+            c.push(format!("calibration.prisms[{i}].name"), Problem::EmptyName);
+        } else if let Some(first) = cal.prisms[..i].iter().position(|q| q.name.trim() == name) {
+            c.push(
+                format!("calibration.prisms[{i}].name"),
+                Problem::DuplicateName {
+                    name: name.to_string(),
+                    first,
+                },
+            );
+        }
+        c.finite3(&format!("calibration.prisms[{i}].xyz_m"), &p.xyz_m);
+    }
+    for (key, v) in [
+        ("calibration.omega_p_deg", cal.omega_p_deg),
+        ("calibration.omega_s_deg", cal.omega_s_deg),
+        ("calibration.theta_deg", cal.theta_deg),
+    ] {
+        c.range(
+            key,
+            v,
+            Open(-MAX_OMEGA_DEG),
+            Open(MAX_OMEGA_DEG),
+            "between -90 and 90 degrees (exclusive)",
+        );
+    }
+    let ts = &json.total_station;
+    if let Some(s) = ts.sigma_mm {
+        c.range(
+            "total_station.sigma_mm",
+            s,
+            Closed(MIN_SIGMA),
+            Closed(MAX_SIGMA_M * 1e3),
+            "between 1e-6 and 1000 mm",
+        );
+    }
+    for (key, v) in [
+        ("total_station.sigma_hz_arcsec", ts.sigma_hz_arcsec),
+        ("total_station.sigma_v_arcsec", ts.sigma_v_arcsec),
+    ] {
+        if let Some(v) = v {
+            c.range(
+                key,
+                v,
+                Closed(MIN_SIGMA),
+                Closed(MAX_SIGMA_ARCSEC),
+                "between 1e-6 and 3600 arc seconds",
+            );
+        }
+    }
+    if let Some(v) = ts.sigma_d_mm {
+        c.range(
+            "total_station.sigma_d_mm",
+            v,
+            Closed(MIN_SIGMA),
+            Closed(MAX_SIGMA_M * 1e3),
+            "between 1e-6 and 1000 mm",
+        );
+    }
+    if let Some(v) = ts.sigma_d_ppm {
+        c.range(
+            "total_station.sigma_d_ppm",
+            v,
+            Closed(0.0),
+            Closed(1e4),
+            ">= 0 and <= 10000 ppm",
+        );
+    }
+    if let Some(s) = &ts.station_m {
+        c.finite3("total_station.station_m", s);
+    }
+    let inc = &json.inclinometer;
+    c.range("inclinometer.k0", inc.k0, Open(0.0), Closed(1e3), "> 0");
+    c.range("inclinometer.k1", inc.k1, Open(0.0), Closed(1e3), "> 0");
+    if inc.k0.is_finite() && inc.k1.is_finite() && inc.k0 > 0.0 && inc.k0 >= inc.k1 {
+        c.push(
+            "inclinometer.k1",
+            Problem::K0NotBelowK1 {
+                k0: inc.k0,
+                k1: inc.k1,
+            },
+        );
+    }
+    c.range(
+        "inclinometer.min_samples",
+        inc.min_samples as f64,
+        Closed(1.0),
+        Closed(1e9),
+        ">= 1",
+    );
+    c.range(
+        "outliers.alpha",
+        json.outliers.alpha,
+        Open(0.0),
+        Open(1.0),
+        "between 0 and 1 (exclusive)",
+    );
+    c.range(
+        "cycles.max_gap_s",
+        json.cycles.max_gap_s,
+        Open(0.0),
+        Closed(MAX_SECONDS),
+        "> 0 and <= 3.2e7 s",
+    );
+    c.range(
+        "cycles.margin_s",
+        json.cycles.margin_s,
+        Closed(0.0),
+        Closed(MAX_SECONDS),
+        ">= 0 and <= 3.2e7 s",
+    );
+    if let Some(t) = json.design_axis.as_ref().and_then(|d| d.tolerance_mm) {
+        c.range(
+            "design_axis.tolerance_mm",
+            t,
+            Open(0.0),
+            Closed(1e6),
+            "> 0 mm",
+        );
+    }
+    c.problems
+}
