@@ -18,6 +18,7 @@
 //! # Ok(()) }
 //! ```
 
+pub mod cycles;
 mod error;
 mod export;
 mod project;
@@ -34,14 +35,14 @@ pub use export::{
     summary_line, text_field, DESIGN_AXIS_COLUMNS, RESIDUALS_COLUMNS, RESULTS_COLUMNS,
 };
 pub use project::{
-    CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson, DEFAULT_TOLERANCE_MM,
-    FORMAT,
+    CycleSplit, CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson,
+    DEFAULT_TOLERANCE_MM, FORMAT,
 };
 pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
 pub use report::{ReportCycle, ReportData, ReportOutcome, ReportSolved};
 pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
 pub use run::{DesignAxisSummary, FileSummary, Output, Pipeline, RunSummary, StreamOutputs};
-pub use segment::{segment, CycleDef, CycleObs, Segmenter};
+pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
 pub use solve::{
     solve, solve_keeping, AxisColumns, AxisDeviation, CycleResult, Outcome, Residual, RobustJson,
     Solved,

@@ -2,6 +2,7 @@
 //! `calibration` optional with the formats.md defaults, unknown keys an error.
 
 use super::error::PipelineError;
+use super::segment::SplitRule;
 use crate::cycle::{CycleOptions, Setup};
 use crate::inclinometer::Model;
 use crate::prism_covariance::PrismPrecision;
@@ -66,12 +67,21 @@ pub struct TotalStationJson {
     pub sigma_d_ppm: Option<f64>,
 }
 
-/// `cycles`: segmentation gap and window margin, seconds.
+/// `cycles`: segmentation gap and window margin, seconds; **(1.1)** the measuring order
+/// (`order`, prism names) and the split rule (`split`) of logs without a `cycle` column
+/// (formats.md "Observation cycles").
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct CyclesJson {
     pub max_gap_s: f64,
     pub margin_s: f64,
+    #[serde(
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "prism_names"
+    )]
+    pub order: Option<Vec<String>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub split: Option<CycleSplit>,
 }
 
 impl Default for CyclesJson {
@@ -79,8 +89,51 @@ impl Default for CyclesJson {
         CyclesJson {
             max_gap_s: 120.0,
             margin_s: 0.0,
+            order: None,
+            split: None,
         }
     }
+}
+
+/// `cycles.split`: `"order"` (default: the measuring order) or `"repeat"` (version 1's rule: a
+/// new cycle where a point repeats or at a gap).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CycleSplit {
+    #[default]
+    Order,
+    Repeat,
+}
+
+impl<'de> Deserialize<'de> for CycleSplit {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let v = serde_json::Value::deserialize(d)?;
+        match v.as_str() {
+            Some("order") => Ok(CycleSplit::Order),
+            Some("repeat") => Ok(CycleSplit::Repeat),
+            _ => Err(serde::de::Error::custom(format!(
+                "cycles.split must be \"order\" or \"repeat\" (got {v})"
+            ))),
+        }
+    }
+}
+
+/// `cycles.order`: a list of strings (`null` is no order).
+fn prism_names<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Vec<String>>, D::Error> {
+    let v = serde_json::Value::deserialize(d)?;
+    let names = match &v {
+        serde_json::Value::Null => return Ok(None),
+        serde_json::Value::Array(a) => a
+            .iter()
+            .map(|x| x.as_str().map(str::to_string))
+            .collect::<Option<Vec<String>>>(),
+        _ => None,
+    };
+    names.map(Some).ok_or_else(|| {
+        serde::de::Error::custom(format!(
+            "cycles.order must be a list of prism names (strings) (got {v})"
+        ))
+    })
 }
 
 /// `design_axis`: only the alarm tolerance lives in the project.
@@ -102,6 +155,8 @@ pub struct Project {
     pub station: Option<Vector3<f64>>,
     pub max_gap_ns: i64,
     pub margin_ns: i64,
+    /// How rows without a `cycle` column are split (`cycles.order`, `cycles.split`).
+    pub split_rule: SplitRule,
 }
 
 fn invalid(msg: impl Into<String>) -> PipelineError {
@@ -171,6 +226,37 @@ impl TotalStationJson {
     }
 }
 
+/// `cycles.order` and `cycles.split` as a [`SplitRule`]: the names must be distinct prisms of
+/// the calibration.
+fn split_rule(c: &CyclesJson, setup: &Setup) -> Result<SplitRule, PipelineError> {
+    let Some(names) = &c.order else {
+        return Ok(match c.split.unwrap_or_default() {
+            CycleSplit::Order => SplitRule::Learned,
+            CycleSplit::Repeat => SplitRule::Repeat,
+        });
+    };
+    let mut order = Vec::with_capacity(names.len());
+    for (i, name) in names.iter().enumerate() {
+        let Some(k) = setup.frame.prism_index(name) else {
+            let known: Vec<&str> = setup.frame.prisms.iter().map(|p| p.name.as_str()).collect();
+            return Err(invalid(format!(
+                "cycles.order[{i}]: \"{name}\" is not a prism of the calibration (prisms: {})",
+                known.join(", ")
+            )));
+        };
+        if order.contains(&k) {
+            return Err(invalid(format!(
+                "cycles.order[{i}]: \"{name}\" is listed twice"
+            )));
+        }
+        order.push(k);
+    }
+    Ok(match c.split.unwrap_or_default() {
+        CycleSplit::Order => SplitRule::Given(order),
+        CycleSplit::Repeat => SplitRule::Repeat,
+    })
+}
+
 impl Project {
     /// Parses and checks a project file.
     pub fn parse(text: &str) -> Result<Project, PipelineError> {
@@ -207,6 +293,7 @@ impl Project {
         }
         let max_gap_ns = seconds_ns("cycles.max_gap_s", json.cycles.max_gap_s, true)?;
         let margin_ns = seconds_ns("cycles.margin_s", json.cycles.margin_s, false)?;
+        let split_rule = split_rule(&json.cycles, &setup)?;
         Ok(Project {
             json,
             setup,
@@ -215,6 +302,7 @@ impl Project {
             station,
             max_gap_ns,
             margin_ns,
+            split_rule,
         })
     }
 

@@ -274,6 +274,8 @@ pub struct Pipeline {
     incl_reader: Option<InclRows>,
     incl: FileState,
     cycles: Vec<CycleDef>,
+    /// The measuring order the cycles were split by (see [`Pipeline::measuring_order`]).
+    measuring_order: Option<Vec<String>>,
     /// Cycle indices by window start; `cycles[by_start[next_open..]]` are not yet open.
     by_start: Vec<usize>,
     next_open: usize,
@@ -365,7 +367,11 @@ impl Solver {
 impl Pipeline {
     /// `ts_name`/`incl_name` are the paths printed in messages.
     pub fn new(project: Project, ts_name: &str, incl_name: &str) -> Pipeline {
-        let segmenter = Some(Segmenter::new(project.max_gap_ns, project.margin_ns));
+        let segmenter = Some(Segmenter::with_rule(
+            project.max_gap_ns,
+            project.margin_ns,
+            project.split_rule.clone(),
+        ));
         let project = Arc::new(project);
         let solved = Arc::new(AtomicUsize::new(0));
         Pipeline {
@@ -382,6 +388,7 @@ impl Pipeline {
             incl_reader: None,
             incl: FileState::default(),
             cycles: Vec::new(),
+            measuring_order: None,
             by_start: Vec::new(),
             next_open: 0,
             open: Vec::new(),
@@ -485,6 +492,14 @@ impl Pipeline {
         self.cycles.len()
     }
 
+    /// After `end_total_station`: the measuring order (prism names) the total-station rows were
+    /// split into cycles by — `cycles.order` completed by first appearance, or the order learned
+    /// from the log (formats.md 1.1 "Observation cycles"); `None` when version 1's rule applied
+    /// (`cycles.split: "repeat"`, or a log without a round) or the log has a `cycle` column.
+    pub fn measuring_order(&self) -> Option<&[String]> {
+        self.measuring_order.as_deref()
+    }
+
     pub fn cycles_solved(&self) -> usize {
         self.solved.load(Ordering::Relaxed)
     }
@@ -563,10 +578,13 @@ impl Pipeline {
             }
         }
         self.ts_csv = ChunkedCsv::new();
-        self.cycles = self
-            .segmenter
-            .take()
-            .map_or_else(Vec::new, Segmenter::finish);
+        if let Some(mut s) = self.segmenter.take() {
+            self.cycles = s.cycles();
+            let prisms = &self.project.setup.frame.prisms;
+            self.measuring_order = s
+                .measuring_order()
+                .map(|o| o.iter().map(|&k| prisms[k].name.clone()).collect());
+        }
         self.by_start = (0..self.cycles.len()).collect();
         self.by_start.sort_by_key(|&i| self.cycles[i].lo_ns);
         let axis: &[&str] = if self.axis.is_some() {

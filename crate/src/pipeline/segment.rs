@@ -1,9 +1,12 @@
 //! Observation cycles from the accepted total-station rows (formats.md "Observation cycles").
-//! The rows are grouped as they arrive ([`Segmenter`]); a cycle keeps only what its solve needs
-//! (prism index, xyz, station) plus its id and reference time.
+//! With a `cycle` column the rows are grouped as they arrive; without one they are kept (compact)
+//! until the log ends, since the measuring order is learned from the whole log, and then split
+//! by [`super::cycles`] ([`Segmenter`]). A cycle keeps only what its solve needs (prism index,
+//! xyz, station) plus its id and reference time.
 
+use super::cycles;
 use super::rows::TsRow;
-use super::time::Time;
+use super::time::{Time, TimeKind};
 use nalgebra::Vector3;
 
 /// One prism observation of a cycle (a compact accepted total-station row).
@@ -26,25 +29,73 @@ pub struct CycleDef {
     pub time: Time,
 }
 
+/// How rows without a `cycle` column are split (formats.md 1.1 "Observation cycles").
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub enum SplitRule {
+    /// The measuring order learned from the log ([`cycles::learn_order`]); version 1's rule
+    /// when the log has no round.
+    #[default]
+    Learned,
+    /// `cycles.order` (prism indices), completed by first appearance.
+    Given(Vec<usize>),
+    /// `"cycles": {"split": "repeat"}`: version 1's rule (a repeated point or a gap).
+    Repeat,
+}
+
+/// Rows without a `cycle` column, kept until the whole log is known (the measuring order is
+/// learned from all of it): observations, `(prism, ns)` keys, and the time texts end to end.
+#[derive(Debug, Clone, Default)]
+struct Pending {
+    obs: Vec<CycleObs>,
+    keys: Vec<(usize, i64)>,
+    kinds: Vec<TimeKind>,
+    text: String,
+    text_ends: Vec<usize>,
+}
+
+impl Pending {
+    fn time(&self, i: usize) -> Time {
+        let a = if i == 0 { 0 } else { self.text_ends[i - 1] };
+        Time {
+            ns: self.keys[i].1,
+            kind: self.kinds[i],
+            text: self.text[a..self.text_ends[i]].to_string(),
+        }
+    }
+}
+
 /// Groups rows as they come (see [`segment`]).
 #[derive(Debug, Clone)]
 pub struct Segmenter {
     max_gap_ns: i64,
     margin_ns: i64,
+    rule: SplitRule,
     explicit: Option<bool>,
     index: std::collections::HashMap<String, usize>,
-    /// (cycle, first row ns, last row ns).
+    /// (cycle, first row ns, last row ns), with a `cycle` column.
     groups: Vec<(CycleDef, i64, i64)>,
+    /// The rows, without one.
+    pending: Pending,
+    /// The measuring order used, after [`Segmenter::finish`] (prism indices).
+    order: Option<Vec<usize>>,
 }
 
 impl Segmenter {
+    /// The default rule ([`SplitRule::Learned`]).
     pub fn new(max_gap_ns: i64, margin_ns: i64) -> Segmenter {
+        Segmenter::with_rule(max_gap_ns, margin_ns, SplitRule::Learned)
+    }
+
+    pub fn with_rule(max_gap_ns: i64, margin_ns: i64, rule: SplitRule) -> Segmenter {
         Segmenter {
             max_gap_ns,
             margin_ns,
+            rule,
             explicit: None,
             index: Default::default(),
             groups: Vec::new(),
+            pending: Pending::default(),
+            order: None,
         }
     }
 
@@ -55,27 +106,21 @@ impl Segmenter {
             xyz: r.xyz,
             station: r.station,
         };
-        let k = if explicit {
-            let id = r.cycle.unwrap_or_default();
-            match self.index.get(&id) {
-                Some(&k) => k,
-                None => {
-                    self.index.insert(id.clone(), self.groups.len());
-                    self.new_group(id, &r.time)
-                }
-            }
-        } else {
-            let new = match self.groups.last() {
-                None => true,
-                Some((g, _, last)) => {
-                    g.rows.iter().any(|p| p.prism == obs.prism)
-                        || r.time.ns - last > self.max_gap_ns
-                }
-            };
-            if new {
-                self.new_group((self.groups.len() + 1).to_string(), &r.time)
-            } else {
-                self.groups.len() - 1
+        if !explicit {
+            let p = &mut self.pending;
+            p.obs.push(obs);
+            p.keys.push((r.prism, r.time.ns));
+            p.kinds.push(r.time.kind);
+            p.text.push_str(&r.time.text);
+            p.text_ends.push(p.text.len());
+            return;
+        }
+        let id = r.cycle.unwrap_or_default();
+        let k = match self.index.get(&id) {
+            Some(&k) => k,
+            None => {
+                self.index.insert(id.clone(), self.groups.len());
+                self.new_group(id, &r.time)
             }
         };
         let g = &mut self.groups[k];
@@ -96,9 +141,45 @@ impl Segmenter {
         self.groups.len() - 1
     }
 
-    pub fn finish(self) -> Vec<CycleDef> {
+    /// Splits the rows without a `cycle` column by the rule (formats.md 1.1).
+    fn split_pending(&mut self) {
+        let mut p = std::mem::take(&mut self.pending);
+        if p.keys.is_empty() {
+            return;
+        }
+        let (given, repeat) = match &self.rule {
+            SplitRule::Learned => (None, false),
+            SplitRule::Given(g) => (Some(g.as_slice()), false),
+            SplitRule::Repeat => (None, true),
+        };
+        self.order = cycles::measuring_order(&p.keys, self.max_gap_ns, given, repeat);
+        let mut starts = cycles::cycle_starts(&p.keys, self.max_gap_ns, self.order.as_deref());
+        starts.push(p.keys.len());
+        let mut obs = std::mem::take(&mut p.obs).into_iter();
+        for (n, w) in starts.windows(2).enumerate() {
+            let (a, b) = (w[0], w[1]);
+            let def = CycleDef {
+                id: (n + 1).to_string(),
+                rows: obs.by_ref().take(b - a).collect(),
+                lo_ns: 0,
+                hi_ns: 0,
+                time: p.time(b - 1),
+            };
+            self.groups.push((def, p.keys[a].1, p.keys[b - 1].1));
+        }
+    }
+
+    /// The measuring order the rows without a `cycle` column were split by (prism indices), once
+    /// [`Segmenter::cycles`] ran; `None` for version 1's rule or a log with a `cycle` column.
+    pub fn measuring_order(&self) -> Option<&[usize]> {
+        self.order.as_deref()
+    }
+
+    /// Ends the log: the cycles, with their windows. See also [`Segmenter::finish`].
+    pub fn cycles(&mut self) -> Vec<CycleDef> {
+        self.split_pending();
         let m = self.margin_ns;
-        self.groups
+        std::mem::take(&mut self.groups)
             .into_iter()
             .map(|(mut c, first, last)| {
                 c.lo_ns = first.saturating_sub(m);
@@ -108,10 +189,15 @@ impl Segmenter {
             })
             .collect()
     }
+
+    pub fn finish(mut self) -> Vec<CycleDef> {
+        self.cycles()
+    }
 }
 
 /// Groups rows by their explicit `cycle` value (in order of first appearance) when they have one;
-/// otherwise starts a new cycle at a repeated point or after a gap of more than `max_gap_ns`.
+/// otherwise splits them by the learned measuring order, or where a point repeats or after a gap
+/// of more than `max_gap_ns` when the log has no round (formats.md 1.1 "Observation cycles").
 pub fn segment(rows: Vec<TsRow>, max_gap_ns: i64, margin_ns: i64) -> Vec<CycleDef> {
     let mut s = Segmenter::new(max_gap_ns, margin_ns);
     for r in rows {
