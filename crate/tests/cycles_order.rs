@@ -358,7 +358,7 @@ fn tie_log(head: usize, n: usize) -> String {
     let xyz = |i: usize| log.rows[i].1.split_once(',').unwrap().1.to_string();
     let mut s = String::from("time,point,x,y,z\n");
     let mut t = 0;
-    let steps = |k: usize| [if k % 2 == 0 { 8 } else { 12 }, 2, 10, 2];
+    let steps = |k: usize| [if k.is_multiple_of(2) { 8 } else { 12 }, 2, 10, 2];
     for i in 4 - head..4 {
         s += &format!("{t},P{},{}\n", i + 1, xyz(i));
         t += steps(1)[i];
