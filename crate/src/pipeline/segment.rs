@@ -271,6 +271,53 @@ mod tests {
     }
 
     #[test]
+    fn rules_learned_given_repeat() {
+        // P1 P2 P3 twice, then a cycle without P1: learned P1 P2 P3.
+        let spec = [
+            ("0", "P1"),
+            ("4", "P2"),
+            ("8", "P3"),
+            ("30", "P1"),
+            ("34", "P2"),
+            ("38", "P3"),
+            ("64", "P2"),
+            ("68", "P3"),
+        ];
+        let run = |rule: SplitRule| {
+            let mut s = Segmenter::with_rule(120_000_000_000, 0, rule);
+            for (t, p) in spec {
+                s.push(row(t, p, None));
+            }
+            let c = s.cycles();
+            let times: Vec<String> = c.iter().map(|c| c.time.text.clone()).collect();
+            (s.measuring_order().map(<[usize]>::to_vec), ids(&c), times)
+        };
+        let (order, c, times) = run(SplitRule::Learned);
+        assert_eq!(order, Some(vec![0, 1, 2]));
+        assert_eq!(c.iter().map(|c| c.1.len()).collect::<Vec<_>>(), [3, 3, 2]);
+        assert_eq!(times, ["8", "38", "68"]);
+        // v1: the third cycle starts where P2 repeats.
+        let (order, c, _) = run(SplitRule::Repeat);
+        assert_eq!(order, None);
+        assert_eq!(c.iter().map(|c| c.1.len()).collect::<Vec<_>>(), [3, 3, 2]);
+        // Given P3 first (order P3 P1 P2): a new cycle at every P3; the P2 after the last but
+        // one P3 comes after it and joins it.
+        let (order, c, times) = run(SplitRule::Given(vec![2]));
+        assert_eq!(order, Some(vec![2, 0, 1]));
+        assert_eq!(
+            c.iter().map(|c| c.1.clone()).collect::<Vec<_>>(),
+            [
+                vec!["P1", "P2"],
+                vec!["P3", "P1", "P2"],
+                vec!["P3", "P2"],
+                vec!["P3"]
+            ]
+        );
+        assert_eq!(times, ["4", "34", "64", "68"]);
+        assert_eq!(c[3].0, "4");
+    }
+
+    #[test]
     fn explicit_ids_in_order_of_first_appearance() {
         let rows = vec![
             row("0", "P1", Some("a7")),
