@@ -411,15 +411,15 @@ fn project_keys_are_checked() {
     };
     let m = err("split", "repeats".into());
     assert!(
-        m.contains("cycles.split") && m.contains("\"repeats\""),
+        m.contains(r#"cycles.split: must be "order" or "repeat" (got "repeats")"#),
         "{m}"
     );
     let m = err("split", 1.into());
     assert!(m.contains("cycles.split"), "{m}");
     let m = err("order", serde_json::json!(["P1", 2]));
-    assert!(m.contains("cycles.order"), "{m}");
+    assert!(m.contains("cycles.order[1]: must be a prism name"), "{m}");
     let m = err("order", "P1".into());
-    assert!(m.contains("cycles.order"), "{m}");
+    assert!(m.contains("cycles.order: must be a list"), "{m}");
     let m = err("order", serde_json::json!(["P1", "P2", "P1"]));
     assert!(m.contains("cycles.order[2]") && m.contains("twice"), "{m}");
     let m = err("order", serde_json::json!(["P1", "P7"]));

@@ -112,7 +112,7 @@ impl<'de> Deserialize<'de> for CycleSplit {
             Some("order") => Ok(CycleSplit::Order),
             Some("repeat") => Ok(CycleSplit::Repeat),
             _ => Err(serde::de::Error::custom(format!(
-                "cycles.split must be \"order\" or \"repeat\" (got {v})"
+                "cycles.split: must be \"order\" or \"repeat\" (got {v})"
             ))),
         }
     }
@@ -120,20 +120,24 @@ impl<'de> Deserialize<'de> for CycleSplit {
 
 /// `cycles.order`: a list of strings (`null` is no order).
 fn prism_names<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Vec<String>>, D::Error> {
-    let v = serde_json::Value::deserialize(d)?;
-    let names = match &v {
-        serde_json::Value::Null => return Ok(None),
+    use serde::de::Error;
+    match serde_json::Value::deserialize(d)? {
+        serde_json::Value::Null => Ok(None),
         serde_json::Value::Array(a) => a
-            .iter()
-            .map(|x| x.as_str().map(str::to_string))
-            .collect::<Option<Vec<String>>>(),
-        _ => None,
-    };
-    names.map(Some).ok_or_else(|| {
-        serde::de::Error::custom(format!(
-            "cycles.order must be a list of prism names (strings) (got {v})"
-        ))
-    })
+            .into_iter()
+            .enumerate()
+            .map(|(i, x)| match x {
+                serde_json::Value::String(s) => Ok(s),
+                x => Err(D::Error::custom(format!(
+                    "cycles.order[{i}]: must be a prism name, a string (got {x})"
+                ))),
+            })
+            .collect::<Result<Vec<String>, _>>()
+            .map(Some),
+        v => Err(D::Error::custom(format!(
+            "cycles.order: must be a list of prism names (got {v})"
+        ))),
+    }
 }
 
 /// `design_axis`: only the alarm tolerance lives in the project.
