@@ -406,7 +406,7 @@ fn project_keys_are_checked() {
         "a",
         "b",
     ) {
-        Err(PipelineError::Project(m)) => m,
+        Err(e @ (PipelineError::Project(_) | PipelineError::ProjectSyntax { .. })) => e.to_string(),
         other => panic!("{other:?}"),
     };
     let m = err("split", "repeats".into());

@@ -267,10 +267,14 @@ impl Project {
         let mut de = serde_json::Deserializer::from_str(text);
         let json: ProjectJson = serde_path_to_error::deserialize(&mut de).map_err(|e| {
             let key = e.path().to_string();
-            PipelineError::ProjectSyntax {
-                key: if key == "." { String::new() } else { key },
-                message: e.into_inner().to_string(),
-            }
+            let key = if key == "." { String::new() } else { key };
+            let message = e.into_inner().to_string();
+            // A value's own check may already name its key.
+            let message = match message.strip_prefix(&format!("{key}: ")) {
+                Some(rest) if !key.is_empty() => rest.to_string(),
+                _ => message,
+            };
+            PipelineError::ProjectSyntax { key, message }
         })?;
         Project::from_json(json)
     }
