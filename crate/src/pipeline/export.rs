@@ -2,8 +2,10 @@
 //! residuals CSV, the stderr text, a JSON export of everything and a minimal HTML report.
 //! Floats are printed with Rust's shortest round-trip `Display` (full precision).
 
-use super::run::{DesignAxisSummary, FileSummary, Output};
-use super::solve::{AxisColumns, AxisDeviation, CycleResult, Outcome};
+use super::results::{
+    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, FileSummary, Outcome, Output,
+    RunSummary,
+};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -215,6 +217,34 @@ impl Output {
         }
         h.push_str("</tbody></table>\n</body></html>\n");
         h
+    }
+}
+
+impl RunSummary {
+    /// As [`Output::stderr_text`].
+    pub fn stderr_text(&self) -> String {
+        stderr_text(
+            &self.total_station,
+            &self.inclinometer,
+            self.errors.iter().map(|(a, b)| (a.as_str(), b.as_str())),
+        )
+    }
+
+    /// As [`Output::json`], with the cycle objects the run wrote to `json_cycles`.
+    pub fn write_json(
+        &self,
+        json_cycles: &mut dyn std::io::Read,
+        w: &mut dyn std::io::Write,
+    ) -> std::io::Result<()> {
+        let h = JsonHead {
+            project: &self.project,
+            total_station: &self.total_station,
+            inclinometer: &self.inclinometer,
+            design_axis: self.design_axis.as_ref(),
+            cycles: self.cycles,
+            by_status: &self.by_status,
+        };
+        write_json(&h, json_cycles, w)
     }
 }
 

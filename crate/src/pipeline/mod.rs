@@ -23,6 +23,7 @@ mod export;
 mod project;
 mod reader;
 mod report;
+mod results;
 mod rows;
 mod run;
 mod segment;
@@ -38,12 +39,13 @@ pub use project::{
     FORMAT,
 };
 pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
-pub use report::{ReportCycle, ReportData, ReportOutcome, ReportSolved};
-pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
-pub use run::{DesignAxisSummary, FileSummary, Output, Pipeline, RunSummary, StreamOutputs};
-pub use segment::{segment, CycleDef, CycleObs, Segmenter};
-pub use solve::{
-    solve, solve_keeping, AxisColumns, AxisDeviation, CycleResult, Outcome, Residual, RobustJson,
-    Solved,
+pub use report::ReportData;
+pub use results::{
+    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, FileSummary, Outcome, Output,
+    ReportCycle, ReportOutcome, ReportSolved, Residual, RobustJson, RunSummary, Solved,
 };
+pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
+pub use run::{Pipeline, StreamOutputs};
+pub use segment::{segment, CycleDef, CycleObs, Segmenter};
+pub use solve::{solve, solve_keeping};
 pub use time::{format_ns, parse_time, parse_time_ns, Time, TimeKind};

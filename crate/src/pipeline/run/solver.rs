@@ -1,0 +1,98 @@
+//! The solver: solves closed windows (here, or on a thread of its own when a native run
+//! streams) and emits the results in cycle order through a small reorder buffer.
+
+use super::streamer::Streamer;
+use crate::design_axis::DesignAxis;
+use crate::pipeline::project::Project;
+use crate::pipeline::results::{AxisColumns, CycleResult, Outcome};
+use crate::pipeline::segment::CycleDef;
+use crate::pipeline::solve::solve_keeping;
+use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
+
+/// Where solved cycles go: collected for [`crate::pipeline::Output`], or streamed.
+pub(super) enum Sink {
+    Collect(Vec<CycleResult>),
+    Stream(Box<Streamer>),
+}
+
+impl std::fmt::Debug for Sink {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Sink::Collect(c) => write!(f, "Collect({} cycles)", c.len()),
+            Sink::Stream(s) => write!(f, "Stream({} cycles)", s.count),
+        }
+    }
+}
+
+/// A closed window: the cycle, its definition and its samples.
+pub(super) type Job = (usize, CycleDef, Vec<[f64; 2]>);
+
+#[derive(Debug)]
+pub(super) struct Worker {
+    pub(super) tx: std::sync::mpsc::SyncSender<Vec<Job>>,
+    /// Jobs not yet sent (they go in batches: fewer wake-ups).
+    pub(super) batch: Vec<Job>,
+    pub(super) handle: std::thread::JoinHandle<Box<Solver>>,
+}
+
+/// Jobs per message to the solver thread.
+pub(super) const BATCH: usize = 16;
+
+impl Worker {
+    pub(super) fn send(&mut self) {
+        let jobs = std::mem::replace(&mut self.batch, Vec::with_capacity(BATCH));
+        // An error means the thread is gone (it panicked): `end` reports it.
+        let _ = self.tx.send(jobs);
+    }
+}
+
+/// Solves closed windows and emits the results in cycle order.
+#[derive(Debug)]
+pub(super) struct Solver {
+    pub(super) project: Arc<Project>,
+    pub(super) axis: Option<Arc<DesignAxis>>,
+    /// Solved cycles not yet emitted (the reorder buffer) and the next cycle to emit.
+    pub(super) pending: BTreeMap<usize, CycleResult>,
+    pub(super) next_emit: usize,
+    pub(super) sink: Sink,
+    /// `keep_samples`: (max total, kept so far, exhausted).
+    pub(super) keep: Option<(usize, usize, bool)>,
+    pub(super) solved: Arc<AtomicUsize>,
+}
+
+impl Solver {
+    pub(super) fn job(&mut self, (i, def, samples): Job) {
+        let keep = self.keep.is_some_and(|k| !k.2);
+        let mut r = solve_keeping(&self.project, &def, &samples, keep);
+        if let (Some(axis), Outcome::Solved(s)) = (&self.axis, &mut r.outcome) {
+            s.design_axis = Some(AxisColumns::compute(axis, self.project.tolerance_mm(), s));
+        }
+        self.pending.insert(i, r);
+        while let Some(r) = self.pending.remove(&self.next_emit) {
+            self.next_emit += 1;
+            self.emit(r);
+        }
+        self.solved.fetch_add(1, Ordering::Relaxed);
+    }
+
+    fn emit(&mut self, mut r: CycleResult) {
+        if let (Some(k), Outcome::Solved(s)) = (&mut self.keep, &mut r.outcome) {
+            if let Some(rb) = &mut s.robust {
+                let n = rb.samples_deg.as_ref().map_or(0, Vec::len);
+                if !k.2 && rb.samples_deg.is_some() && k.1 + n <= k.0 {
+                    k.1 += n;
+                } else {
+                    k.2 = true;
+                    rb.samples_deg = None;
+                    rb.weights = None;
+                }
+            }
+        }
+        match &mut self.sink {
+            Sink::Collect(v) => v.push(r),
+            Sink::Stream(s) => s.cycle(r),
+        }
+    }
+}
