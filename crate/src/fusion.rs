@@ -14,6 +14,7 @@ use crate::error::CoreError;
 #[allow(unused_imports)]
 use crate::fm::Libm;
 use crate::inclinometer::{eq7, Mounting};
+use crate::reliability::{block, ObsReliability};
 use crate::rotation::{drx, dry, drz, rx, ry, rz, Attitude};
 use nalgebra::{Matrix2, Matrix3, Matrix6, SMatrix, Vector2, Vector3, Vector6};
 
@@ -125,6 +126,8 @@ pub struct PriorStats {
     pub residual: Vector2<f64>,
     pub redundancy: Vector2<f64>,
     pub w: Vector2<f64>,
+    /// MDB and external reliability per unit δ0 ([`crate::reliability::block`]).
+    pub reliability: [Option<ObsReliability>; 2],
 }
 
 /// The same for one prism's three coordinates (metres).
@@ -134,6 +137,8 @@ pub struct PrismStats {
     pub residual: Vector3<f64>,
     pub redundancy: Vector3<f64>,
     pub w: Vector3<f64>,
+    /// MDB and external reliability per unit δ0 ([`crate::reliability::block`]).
+    pub reliability: [Option<ObsReliability>; 3],
 }
 
 /// Gauss–Newton stops when every angle update is below this (rad) ...
@@ -301,16 +306,26 @@ fn statistics(
         n.fixed_view_mut::<2, 2>(0, 0).add_assign(p1);
     }
     let dx = n.cholesky().ok_or(CoreError::Singular)?.inverse();
+    let head_shield = Vector3::new(frame.length, 0.0, 0.0);
+    let head_jac = rot.jacobian(&head_shield);
+    let mut tail_jac = Matrix3x6::zeros();
+    tail_jac
+        .fixed_view_mut::<3, 3>(0, 2)
+        .copy_from(&Matrix3::identity());
     let mut omega = 0.0;
     let prior_stats = match (prior, p1) {
         (Some(pr), Some(p1)) => {
             let v = Vector2::new(x.0[0] - pr.beta_ts, x.0[1] - pr.sin_alpha_ts);
             omega += (v.transpose() * p1 * v)[0];
             let qvv = pr.d1 - dx.fixed_view::<2, 2>(0, 0);
+            let mut a = SMatrix::<f64, 2, 6>::zeros();
+            a.fixed_view_mut::<2, 2>(0, 0)
+                .copy_from(&Matrix2::identity());
             Some(PriorStats {
                 residual: v,
                 redundancy: (qvv * p1).diagonal(),
                 w: w_test(&(p1 * v), &(p1 * qvv * p1)),
+                reliability: block(p1, &qvv, &a, &dx, &tail_jac, &head_jac),
             })
         }
         _ => None,
@@ -326,15 +341,13 @@ fn statistics(
             residual: v,
             redundancy: (qvv * w).diagonal(),
             w: w_test(&(w * v), &(w * qvv * w)),
+            reliability: block(w, &qvv, &jac[i], &dx, &tail_jac, &head_jac),
         });
     }
     let redundancy = 3 * prisms.len() + if prior.is_some() { 2 } else { 0 } - 6;
-    let head_shield = Vector3::new(frame.length, 0.0, 0.0);
     let mut jth = SMatrix::<f64, 6, 6>::zeros();
-    jth.fixed_view_mut::<3, 3>(0, 2)
-        .copy_from(&Matrix3::identity());
-    jth.fixed_view_mut::<3, 6>(3, 0)
-        .copy_from(&rot.jacobian(&head_shield));
+    jth.fixed_view_mut::<3, 6>(0, 0).copy_from(&tail_jac);
+    jth.fixed_view_mut::<3, 6>(3, 0).copy_from(&head_jac);
     let alpha = x.0[1].l_asin();
     let gamma = normalize_angle(x.0[5]);
     Ok(Fusion {

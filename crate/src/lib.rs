@@ -15,6 +15,7 @@
 //! | [`robust`] | §2, eqs. 8–11 | robust estimate of a cycle's samples, its covariance |
 //! | [`prism_covariance`] | §3 | D2: isotropic or polar |
 //! | [`fusion`] | §3, eqs. 12–19 | least-squares collocation, residuals, w-tests |
+//! | [`reliability`] | beyond | global test, MDB, external reliability, error ellipses |
 //! | [`cycle`] | beyond | a cycle's status, prisms-only, outlier exclusion |
 //! | [`design_axis`] | beyond | design tunnel axis: chainage and deviations |
 //!
@@ -69,6 +70,7 @@ pub mod fusion;
 pub mod inclinometer;
 pub mod pipeline;
 pub mod prism_covariance;
+pub mod reliability;
 pub mod robust;
 pub mod rotation;
 pub mod settings;

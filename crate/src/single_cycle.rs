@@ -181,6 +181,15 @@ pub struct CycleResultJson {
     pub sigma0_sq: f64,
     pub redundancy_numbers: Vec<f64>,
     pub w_test: Vec<f64>,
+    /// formats.md 1.1 ([`crate::reliability`]), in `observation_order`: Baarda's MDB in the
+    /// observation's own unit (rad, sin, m), and the tail's and head's shift it causes (m);
+    /// `null` where the redundancy number is below 1e-6.
+    pub delta0: f64,
+    pub mdb: Vec<Option<f64>>,
+    pub ext_tail_m: Vec<Option<f64>>,
+    pub ext_head_m: Vec<Option<f64>>,
+    /// The global test of `sigma0_sq` (`null` for redundancy 0).
+    pub global_test: Option<crate::reliability::GlobalTest>,
     pub iterations: usize,
 }
 
@@ -241,7 +250,10 @@ pub struct PrismResidualJson {
 /// Solves a single-cycle input.
 pub fn solve(input: &CycleInputJson) -> Result<CycleResultJson, CoreError> {
     let model = input.model;
-    solve_with_setup(input).map(|(setup, sol)| to_json(&setup, &sol, model))
+    let alpha = cycle_options(&input.options.inclinometer, &input.options.outliers)?
+        .outliers
+        .alpha;
+    solve_with_setup(input).map(|(setup, sol)| to_json(&setup, &sol, model, alpha))
 }
 
 /// Solves a single-cycle input and returns the core's solution (no JSON shaping).
@@ -312,8 +324,18 @@ pub fn solve_str(text: &str) -> Result<String, CoreError> {
     serde_json::to_string_pretty(&out).map_err(|e| CoreError::InvalidInput(e.to_string()))
 }
 
-fn to_json(setup: &Setup, sol: &CycleSolution, model: u8) -> CycleResultJson {
+fn to_json(setup: &Setup, sol: &CycleSolution, model: u8, alpha: f64) -> CycleResultJson {
     let f = &sol.fusion;
+    let d0 = crate::reliability::delta0(alpha);
+    let rel: Vec<_> = f
+        .prior
+        .iter()
+        .flat_map(|p| p.reliability)
+        .chain(f.prisms.iter().flat_map(|p| p.reliability))
+        .collect();
+    let scaled = |g: fn(&crate::reliability::ObsReliability) -> f64| -> Vec<Option<f64>> {
+        rel.iter().map(|r| r.as_ref().map(|r| g(r) * d0)).collect()
+    };
     let fr = &setup.frame;
     let name = |i: usize| fr.prisms[i].name.clone();
     let mut order = Vec::new();
@@ -421,6 +443,11 @@ fn to_json(setup: &Setup, sol: &CycleSolution, model: u8) -> CycleResultJson {
         sigma0_sq: f.sigma0_sq,
         redundancy_numbers: rn,
         w_test: w,
+        delta0: d0,
+        mdb: scaled(|r| r.mdb),
+        ext_tail_m: scaled(|r| r.ext_tail_m),
+        ext_head_m: scaled(|r| r.ext_head_m),
+        global_test: crate::reliability::global_test(f.sigma0_sq, f.redundancy, alpha),
         iterations: f.iterations,
     }
 }

@@ -1,4 +1,5 @@
-//! Small statistics helpers: the standard normal quantile for the w-test's critical value.
+//! Small statistics helpers: the standard normal quantile for the w-test's critical value, and
+//! the χ² quantile for the global test (formats.md 1.1 "HTML report").
 
 #[allow(unused_imports)]
 use crate::fm::Libm;
@@ -102,9 +103,148 @@ const F: [f64; 8] = [
     2.043_131_102_901_080_5e-15,
 ];
 
+/// The regularised incomplete gamma functions `(P(a, x), Q(a, x)) = (γ(a, x), Γ(a, x)) / Γ(a)`,
+/// `a > 0`, by the power series for `x < a + 1` and Legendre's continued fraction (modified
+/// Lentz) otherwise (Abramowitz & Stegun 6.5.29 and 6.5.31; Numerical Recipes §6.2). The tail
+/// that is computed directly keeps its full relative precision.
+pub fn gamma_pq(a: f64, x: f64) -> (f64, f64) {
+    if !(a > 0.0) || x.is_nan() {
+        return (f64::NAN, f64::NAN);
+    }
+    if x <= 0.0 {
+        return (0.0, 1.0);
+    }
+    if x == f64::INFINITY {
+        return (1.0, 0.0);
+    }
+    let front = (a * x.l_ln() - x - libm::lgamma(a)).l_exp();
+    if x < a + 1.0 {
+        let (mut term, mut sum, mut n) = (1.0 / a, 1.0 / a, a);
+        for _ in 0..10_000 {
+            n += 1.0;
+            term *= x / n;
+            sum += term;
+            if term < sum * 1e-17 {
+                break;
+            }
+        }
+        let p = sum * front;
+        (p, 1.0 - p)
+    } else {
+        const TINY: f64 = 1e-300;
+        let mut b = x + 1.0 - a;
+        let mut c = 1.0 / TINY;
+        let mut d = 1.0 / b;
+        let mut h = d;
+        for i in 1..10_000 {
+            let an = -(i as f64) * (i as f64 - a);
+            b += 2.0;
+            d = an * d + b;
+            if d.abs() < TINY {
+                d = TINY;
+            }
+            c = b + an / c;
+            if c.abs() < TINY {
+                c = TINY;
+            }
+            d = 1.0 / d;
+            let del = d * c;
+            h *= del;
+            if (del - 1.0).abs() < 1e-16 {
+                break;
+            }
+        }
+        let q = front * h;
+        (1.0 - q, q)
+    }
+}
+
+/// `χ²_p(k)`: the `p`-quantile of the χ² distribution with `k` degrees of freedom (the `x` with
+/// `P(k/2, x/2) = p`). Newton's method in `ln x` on the logarithm of the smaller tail (both tails
+/// are log-concave in `ln x`, so the damped iteration cannot cycle), started from the
+/// Wilson–Hilferty approximation. Accurate to about 1e-13 relative; checked against the
+/// closed forms for k = 1 (`Φ⁻¹((1+p)/2)²`) and k = 2 (`−2 ln(1−p)`) and against the NIST
+/// table (Engineering Statistics Handbook 1.3.6.7.4). NaN for p outside (0, 1) or k ≤ 0.
+pub fn chi2_quantile(p: f64, k: f64) -> f64 {
+    if !(p > 0.0 && p < 1.0 && k > 0.0) {
+        return f64::NAN;
+    }
+    let a = k / 2.0;
+    let lower = p <= 0.5;
+    let target = if lower { p.l_ln() } else { (1.0 - p).l_ln() };
+    // Wilson–Hilferty start (in units of x/2), or the lower tail's leading term x^a / Γ(a+1).
+    let z = normal_quantile(p);
+    let c = 2.0 / (9.0 * k);
+    let wh = 1.0 - c + z * c.sqrt();
+    let mut y = if wh > 0.0 {
+        (k * wh * wh * wh / 2.0).l_ln()
+    } else {
+        (p.l_ln() + libm::lgamma(a + 1.0)) / a
+    };
+    let lg = libm::lgamma(a);
+    for _ in 0..200 {
+        let x = y.l_exp();
+        let (pp, qq) = gamma_pq(a, x);
+        let tail = if lower { pp } else { qq };
+        if !(tail > 0.0) {
+            // Far out in the tail where it underflows: step back towards the centre.
+            y += if lower { 1.0 } else { -1.0 };
+            continue;
+        }
+        // d tail / d ln x = ± x f(x) with f the gamma(a) density.
+        let xf = (a * y - x - lg).l_exp();
+        let slope = if lower { xf / pp } else { -xf / qq };
+        let step = ((target - tail.l_ln()) / slope).clamp(-2.0, 2.0);
+        y += step;
+        if step.abs() < 1e-15 * y.abs().max(1.0) {
+            break;
+        }
+    }
+    2.0 * y.l_exp()
+}
+
 #[cfg(test)]
 mod tests {
-    use super::normal_quantile;
+    use super::{chi2_quantile, normal_quantile};
+
+    #[test]
+    fn chi2_against_closed_forms_and_the_nist_table() {
+        // k = 1: χ² = z² with z = Φ⁻¹((1+p)/2); k = 2: χ² = −2 ln(1−p) (exponential).
+        for p in [1e-4, 0.0005, 0.025, 0.3, 0.5, 0.9, 0.975, 0.9995, 0.999999] {
+            let z = normal_quantile((1.0 + p) / 2.0);
+            let rel = |a: f64, b: f64| ((a - b) / b).abs();
+            assert!(rel(chi2_quantile(p, 1.0), z * z) < 1e-11, "k=1 p={p}");
+            assert!(
+                rel(chi2_quantile(p, 2.0), -2.0 * (-p).ln_1p()) < 1e-12,
+                "k=2 p={p}"
+            );
+        }
+        // NIST/SEMATECH e-Handbook 1.3.6.7.4, 3 decimals: (p, k, value).
+        let table = [
+            (0.999, 1.0, 10.828),
+            (0.999, 2.0, 13.816),
+            (0.999, 5.0, 20.515),
+            (0.001, 5.0, 0.210),
+            (0.975, 5.0, 12.833),
+            (0.025, 5.0, 0.831),
+            (0.999, 10.0, 29.588),
+            (0.001, 10.0, 1.479),
+            (0.95, 10.0, 18.307),
+            (0.05, 10.0, 3.940),
+            (0.999, 30.0, 59.703),
+            (0.001, 30.0, 11.588),
+            (0.95, 100.0, 124.342),
+            (0.05, 100.0, 77.929),
+        ];
+        for (p, k, v) in table {
+            let got = chi2_quantile(p, k);
+            assert!(
+                (got - v).abs() <= 0.0005 + 1e-9,
+                "chi2({p}, {k}) = {got}, table {v}"
+            );
+        }
+        assert!(chi2_quantile(0.0, 3.0).is_nan() && chi2_quantile(0.5, 0.0).is_nan());
+    }
 
     #[test]
     fn known_quantiles() {

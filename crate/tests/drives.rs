@@ -110,10 +110,13 @@ fn compare_results_within(drive: &str, got: &str, want: &str, extra: [f64; 3]) {
     }
 }
 
+/// Compares the residuals CSV with `expected_residuals.csv` on its (version-1) columns; the
+/// columns that follow them (formats.md: "more may follow") are compared by
+/// [`compare_reliability`].
 fn compare_residuals(drive: &str, got: &str, want: &str) {
     let (gh, g) = table(got);
     let (wh, w) = table(want);
-    assert_eq!(gh, wh, "{drive}: residual columns");
+    assert_eq!(gh[..wh.len()], wh[..], "{drive}: residual columns");
     assert_eq!(g.len(), w.len(), "{drive}: residual rows");
     for (i, (gr, wr)) in g.iter().zip(&w).enumerate() {
         let what = format!("{drive} residuals row {} ({} {})", i + 1, wr[0], wr[1]);
@@ -123,6 +126,34 @@ fn compare_residuals(drive: &str, got: &str, want: &str) {
         close_field(&format!("{what} residual"), &gr[3], &wr[3], tol, false);
         close_field(&format!("{what} w"), &gr[4], &wr[4], 1e-4, false);
         close_field(&format!("{what} redundancy"), &gr[5], &wr[5], 1e-6, false);
+    }
+}
+
+/// Compares the 1.1 columns `mdb,ext_tail_mm,ext_head_mm` (after `flagged`) with
+/// `expected_reliability.csv`, keyed by cycle and observation, 1e-4 relative (README), empty
+/// where empty.
+fn compare_reliability(drive: &str, got: &str, want: &str) {
+    let (gh, g) = table(got);
+    let (wh, w) = table(want);
+    assert_eq!(
+        gh[6..10],
+        ["flagged", "mdb", "ext_tail_mm", "ext_head_mm"],
+        "{drive}: residual columns"
+    );
+    assert_eq!(
+        wh,
+        ["cycle", "observation", "mdb", "ext_tail_mm", "ext_head_mm"]
+    );
+    assert_eq!(g.len(), w.len(), "{drive}: reliability rows");
+    for (gr, wr) in g.iter().zip(&w) {
+        assert_eq!(gr[..2], wr[..2], "{drive}: reliability keys");
+        for k in 0..3 {
+            let what = format!("{drive} {} {} {}", wr[0], wr[1], wh[2 + k]);
+            close_field(&what, &gr[7 + k], &wr[2 + k], 1e-4, true);
+            if let Some(dot) = gr[7 + k].find('.') {
+                assert!(gr[7 + k].len() - dot > 4, "{what}: at least 4 decimals");
+            }
+        }
     }
 }
 
@@ -174,6 +205,7 @@ fn check(name: &str, results: &str, residuals: &str, stderr: &str) {
     let d = drive(name);
     compare_results(name, results, &read(&d.join("expected.csv")));
     compare_residuals(name, residuals, &read(&d.join("expected_residuals.csv")));
+    compare_reliability(name, residuals, &read(&d.join("expected_reliability.csv")));
     compare_stderr(name, stderr, &read(&d.join("expected_stderr.txt")));
 }
 

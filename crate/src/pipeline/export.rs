@@ -52,8 +52,8 @@ pub const DESIGN_AXIS_COLUMNS: [&str; 11] = [
     "sd_vdev_head_mm",
 ];
 
-/// The residuals CSV columns, in order.
-pub const RESIDUALS_COLUMNS: [&str; 7] = [
+/// The residuals CSV columns, in order (the last three: formats.md 1.1, [`crate::reliability`]).
+pub const RESIDUALS_COLUMNS: [&str; 10] = [
     "cycle",
     "observation",
     "unit",
@@ -61,6 +61,9 @@ pub const RESIDUALS_COLUMNS: [&str; 7] = [
     "w",
     "redundancy",
     "flagged",
+    "mdb",
+    "ext_tail_mm",
+    "ext_head_mm",
 ];
 
 fn is_number(s: &str) -> bool {
@@ -402,7 +405,13 @@ pub(crate) fn write_residual_rows(c: &CycleResult, out: &mut String) {
         push_opt(out, r.w);
         out.push(',');
         push_opt(out, r.redundancy);
-        let _ = writeln!(out, ",{}", r.flagged as u8);
+        let _ = write!(out, ",{},", r.flagged as u8);
+        push_opt(out, r.mdb);
+        out.push(',');
+        push_opt(out, r.ext_tail_mm);
+        out.push(',');
+        push_opt(out, r.ext_head_mm);
+        out.push('\n');
     }
 }
 

@@ -41,8 +41,8 @@ pub use project::{
 pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
 pub use report::ReportData;
 pub use results::{
-    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, FileSummary, Outcome, Output,
-    ReportCycle, ReportOutcome, ReportSolved, Residual, RobustJson, RunSummary, Solved,
+    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, Ellipses, FileSummary, Outcome,
+    Output, ReportCycle, ReportOutcome, ReportSolved, Residual, RobustJson, RunSummary, Solved,
 };
 pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
 pub use run::{Pipeline, StreamOutputs};

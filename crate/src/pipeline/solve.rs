@@ -2,11 +2,12 @@
 //! samples, and the flat result that the exports need (the core's solution is then dropped).
 
 use super::project::Project;
-use super::results::{m2, CycleResult, Outcome, Residual, RobustJson, Solved};
+use super::results::{m2, CycleResult, Ellipses, Outcome, Residual, RobustJson, Solved};
 use super::segment::CycleDef;
 use crate::cycle::{solve_cycle, CycleSolution, InclinometerInput};
 use crate::error::CoreError;
 use crate::fusion::PrismObservation;
+use crate::reliability::{delta0, ellipse, global_test, ObsReliability};
 
 /// Solves a cycle with its window's samples (degrees).
 pub fn solve(project: &Project, def: &CycleDef, samples: &[[f64; 2]]) -> CycleResult {
@@ -75,14 +76,29 @@ fn flatten(project: &Project, sol: &CycleSolution, keep: Option<&[[f64; 2]]>) ->
     let f = &sol.fusion;
     let prisms = &project.setup.frame.prisms;
     let c = sol.critical_value;
+    let alpha = project.options.outliers.alpha;
+    let d0 = delta0(alpha);
+    // (mdb, ext_tail_mm, ext_head_mm) of a block's observation; `to_unit` converts the MDB
+    // from the observation's own unit as its residual is converted.
+    let rel = |r: &Option<ObsReliability>, to_unit: &dyn Fn(f64) -> f64| {
+        r.map(|r| {
+            (
+                to_unit(r.mdb * d0),
+                r.ext_tail_m * d0 * 1e3,
+                r.ext_head_m * d0 * 1e3,
+            )
+        })
+    };
     let mut residuals = Vec::new();
     if let Some(p) = &f.prior {
         let cos_alpha = (1.0 - f.sin_alpha_ts * f.sin_alpha_ts).sqrt();
-        let v = [
-            p.residual[0].to_degrees(),
-            (p.residual[1] / cos_alpha).to_degrees(),
-        ];
+        // The sin-roll pseudo-observation is reported as roll: divided by cos(alpha_ts).
+        let pitch = |x: f64| x.to_degrees();
+        let roll = |x: f64| (x / cos_alpha).to_degrees();
+        let to_deg: [&dyn Fn(f64) -> f64; 2] = [&pitch, &roll];
+        let v = [to_deg[0](p.residual[0]), to_deg[1](p.residual[1])];
         for (k, name) in ["incl.pitch", "incl.roll"].into_iter().enumerate() {
+            let r = rel(&p.reliability[k], to_deg[k]);
             residuals.push(Residual {
                 observation: name.into(),
                 unit: "deg",
@@ -90,11 +106,15 @@ fn flatten(project: &Project, sol: &CycleSolution, keep: Option<&[[f64; 2]]>) ->
                 w: Some(p.w[k]),
                 redundancy: Some(p.redundancy[k]),
                 flagged: p.w[k].abs() > c,
+                mdb: r.map(|r| r.0),
+                ext_tail_mm: r.map(|r| r.1),
+                ext_head_mm: r.map(|r| r.2),
             });
         }
     }
     for p in &f.prisms {
         for (k, axis) in ["x", "y", "z"].into_iter().enumerate() {
+            let r = rel(&p.reliability[k], &|x| x * 1e3);
             residuals.push(Residual {
                 observation: format!("{}.{axis}", prisms[p.index].name),
                 unit: "mm",
@@ -102,6 +122,9 @@ fn flatten(project: &Project, sol: &CycleSolution, keep: Option<&[[f64; 2]]>) ->
                 w: Some(p.w[k]),
                 redundancy: Some(p.redundancy[k]),
                 flagged: p.w[k].abs() > c,
+                mdb: r.map(|r| r.0),
+                ext_tail_mm: r.map(|r| r.1),
+                ext_head_mm: r.map(|r| r.2),
             });
         }
     }
@@ -114,6 +137,9 @@ fn flatten(project: &Project, sol: &CycleSolution, keep: Option<&[[f64; 2]]>) ->
                 w: None,
                 redundancy: None,
                 flagged: true,
+                mdb: None,
+                ext_tail_mm: None,
+                ext_head_mm: None,
             });
         }
     }
@@ -150,6 +176,12 @@ fn flatten(project: &Project, sol: &CycleSolution, keep: Option<&[[f64; 2]]>) ->
         redundancy: f.redundancy,
         flagged: sol.flagged,
         critical_value: c,
+        delta0: d0,
+        global_test: global_test(f.sigma0_sq, f.redundancy, alpha),
+        ellipses: Ellipses {
+            tail: ellipse(d[(0, 0)], d[(0, 1)], d[(1, 1)]),
+            head: ellipse(d[(3, 3)], d[(3, 4)], d[(4, 4)]),
+        },
         incl_rejected: robust.as_ref().map(|r| r.n_rejected),
         robust,
         inclinometer_unusable: sol.inclinometer_unusable.as_ref().map(|e| e.to_string()),

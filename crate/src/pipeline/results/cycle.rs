@@ -2,9 +2,12 @@
 //! `cycles`): what `solve.rs` makes of the core's solution and every export reads.
 
 use crate::design_axis::{deviation_sigma, DesignAxis};
+use crate::reliability::{Ellipse, GlobalTest};
 use serde::Serialize;
 
 /// One residual row (formats.md "Residuals CSV"); `w`/`redundancy` are `None` for excluded prisms.
+/// `mdb` (in `unit`), `ext_tail_mm`, `ext_head_mm`: formats.md 1.1, [`crate::reliability`];
+/// `None` where the redundancy number is below 1e-6 and for excluded prisms.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Residual {
     pub observation: String,
@@ -13,6 +16,16 @@ pub struct Residual {
     pub w: Option<f64>,
     pub redundancy: Option<f64>,
     pub flagged: bool,
+    pub mdb: Option<f64>,
+    pub ext_tail_mm: Option<f64>,
+    pub ext_head_mm: Option<f64>,
+}
+
+/// The standard ellipses of tail and head in plan (formats.md 1.1 "HTML report").
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Ellipses {
+    pub tail: Ellipse,
+    pub head: Ellipse,
 }
 
 /// The robust estimate of the window's samples, for the JSON export.
@@ -55,6 +68,12 @@ pub struct Solved {
     pub redundancy: usize,
     pub flagged: usize,
     pub critical_value: f64,
+    /// `δ0 = Φ⁻¹(1 − α/2) + Φ⁻¹(0.80)` of the MDBs.
+    pub delta0: f64,
+    /// The global test of σ0² (`None` for redundancy 0).
+    pub global_test: Option<GlobalTest>,
+    /// The standard ellipses of tail and head in plan, from `D_tail_head`.
+    pub ellipses: Ellipses,
     /// Samples with weight 0 in the final robust estimate (`None`: no robust estimate).
     pub incl_rejected: Option<usize>,
     pub robust: Option<RobustJson>,

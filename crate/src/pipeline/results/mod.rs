@@ -8,7 +8,9 @@ mod cycle;
 
 pub use compact::{ReportCycle, ReportOutcome, ReportSolved};
 pub(crate) use cycle::m2;
-pub use cycle::{AxisColumns, AxisDeviation, CycleResult, Outcome, Residual, RobustJson, Solved};
+pub use cycle::{
+    AxisColumns, AxisDeviation, CycleResult, Ellipses, Outcome, Residual, RobustJson, Solved,
+};
 
 use super::project::Project;
 use super::rows::Rejection;
