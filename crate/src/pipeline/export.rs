@@ -2,8 +2,10 @@
 //! residuals CSV, the stderr text, a JSON export of everything and a minimal HTML report.
 //! Floats are printed with Rust's shortest round-trip `Display` (full precision).
 
-use super::run::{DesignAxisSummary, FileSummary, Output};
-use super::solve::{AxisColumns, AxisDeviation, CycleResult, Outcome};
+use super::results::{
+    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, FileSummary, Outcome, Output,
+    RunSummary,
+};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -50,8 +52,8 @@ pub const DESIGN_AXIS_COLUMNS: [&str; 11] = [
     "sd_vdev_head_mm",
 ];
 
-/// The residuals CSV columns, in order.
-pub const RESIDUALS_COLUMNS: [&str; 7] = [
+/// The residuals CSV columns, in order (the last three: formats.md 1.1, [`crate::reliability`]).
+pub const RESIDUALS_COLUMNS: [&str; 10] = [
     "cycle",
     "observation",
     "unit",
@@ -59,6 +61,9 @@ pub const RESIDUALS_COLUMNS: [&str; 7] = [
     "w",
     "redundancy",
     "flagged",
+    "mdb",
+    "ext_tail_mm",
+    "ext_head_mm",
 ];
 
 fn is_number(s: &str) -> bool {
@@ -218,6 +223,34 @@ impl Output {
     }
 }
 
+impl RunSummary {
+    /// As [`Output::stderr_text`].
+    pub fn stderr_text(&self) -> String {
+        stderr_text(
+            &self.total_station,
+            &self.inclinometer,
+            self.errors.iter().map(|(a, b)| (a.as_str(), b.as_str())),
+        )
+    }
+
+    /// As [`Output::json`], with the cycle objects the run wrote to `json_cycles`.
+    pub fn write_json(
+        &self,
+        json_cycles: &mut dyn std::io::Read,
+        w: &mut dyn std::io::Write,
+    ) -> std::io::Result<()> {
+        let h = JsonHead {
+            project: &self.project,
+            total_station: &self.total_station,
+            inclinometer: &self.inclinometer,
+            design_axis: self.design_axis.as_ref(),
+            cycles: self.cycles,
+            by_status: &self.by_status,
+        };
+        write_json(&h, json_cycles, w)
+    }
+}
+
 /// The `summary.by_status` key of a cycle.
 pub(crate) fn status_key(c: &CycleResult) -> &str {
     match &c.outcome {
@@ -372,7 +405,13 @@ pub(crate) fn write_residual_rows(c: &CycleResult, out: &mut String) {
         push_opt(out, r.w);
         out.push(',');
         push_opt(out, r.redundancy);
-        let _ = writeln!(out, ",{}", r.flagged as u8);
+        let _ = write!(out, ",{},", r.flagged as u8);
+        push_opt(out, r.mdb);
+        out.push(',');
+        push_opt(out, r.ext_tail_mm);
+        out.push(',');
+        push_opt(out, r.ext_head_mm);
+        out.push('\n');
     }
 }
 

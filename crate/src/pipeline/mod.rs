@@ -25,6 +25,7 @@ mod project;
 mod project_check;
 mod reader;
 mod report;
+mod results;
 mod rows;
 mod run;
 mod segment;
@@ -41,12 +42,13 @@ pub use project::{
 };
 pub use project_check::{Problem as ProjectProblemKind, ProjectProblem};
 pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
-pub use report::{ReportCycle, ReportData, ReportOutcome, ReportSolved};
-pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
-pub use run::{DesignAxisSummary, FileSummary, Output, Pipeline, RunSummary, StreamOutputs};
-pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
-pub use solve::{
-    solve, solve_keeping, AxisColumns, AxisDeviation, CycleResult, Outcome, Residual, RobustJson,
-    Solved,
+pub use report::ReportData;
+pub use results::{
+    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, Ellipses, FileSummary, Outcome,
+    Output, ReportCycle, ReportOutcome, ReportSolved, Residual, RobustJson, RunSummary, Solved,
 };
+pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
+pub use run::{Pipeline, StreamOutputs};
+pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
+pub use solve::{solve, solve_keeping};
 pub use time::{format_ns, parse_time, parse_time_ns, Time, TimeKind};
