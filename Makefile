@@ -18,6 +18,7 @@ help:
 	@echo "make setup   install the toolchain pieces (wasm target, wasm-bindgen CLI, npm, chromium)"
 	@echo "make bench   criterion benchmarks and the wasm benchmark under Node"
 	@echo "make bench-month  end-to-end throughput and peak RSS on a simulated 30-day drive"
+	@echo "make bench-web    browser timings (100 MB log, first result): printed and recorded, not asserted"
 	@echo "make fuzz    run each cargo-fuzz target for FUZZ_SECONDS (default 60)"
 
 Cargo.lock:

@@ -1,6 +1,6 @@
 # Web app (web/, static/, tests/e2e/). Included by the root Makefile; paths are relative to the
 # repository root. Needs web/pkg from `make wasm` (wasm-bindgen --target web output).
-.PHONY: web-setup web-build serve web-test web-unit web-e2e web-clean web-cli
+.PHONY: web-setup web-build serve web-test web-unit web-e2e web-clean web-cli bench-web
 
 WEB_NPM_STAMP := web/node_modules/.package-lock.json
 WEB_PORT ?= 8080
@@ -36,7 +36,7 @@ serve: web-build
 web-unit: web-setup
 	@bash -euo pipefail -c 'cd web && NO_COLOR=1 ./node_modules/.bin/vitest run'
 
-# The native CLI: tests/e2e/perf.spec.ts compares the app's downloads with its output.
+# The native CLI: tests/e2e/large.spec.ts compares the app's downloads with its output.
 web-cli:
 	$(CARGO) build --release -p shieldpose --bin shieldpose
 
@@ -46,6 +46,12 @@ web-e2e: web-build web-cli
 # Vitest unit tests, then Playwright (Debian chromium, /usr/bin/chromium) against dist/.
 web-test: web-build web-cli
 	@bash -euo pipefail -c 'cd web && NO_COLOR=1 ./node_modules/.bin/vitest run && NO_COLOR=1 ./node_modules/.bin/playwright test -c ../tests/e2e/playwright.config.ts'
+
+# The browser timings (tests/e2e/perf.bench.ts): a 100 MB inclinometer log (22000 cycles) and the
+# first result at first start. Prints `[perf]` lines and appends them to test-results/bench-web.json;
+# asserts no time.
+bench-web: web-build web-cli
+	@bash -euo pipefail -c 'cd web && NO_COLOR=1 ./node_modules/.bin/playwright test -c ../tests/e2e/playwright.bench.config.ts'
 
 web-clean:
 	rm -rf dist dist-single test-results

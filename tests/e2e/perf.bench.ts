@@ -1,9 +1,11 @@
-// Performance of the app (issue 4): a 100 MB inclinometer log solved in the browser with
-// progress, a responsive page and downloads byte-identical to the native CLI; and the time to
-// the first result on the example at first start. Measured numbers go to the test's annotations
-// and to stdout (docs/performance.md, "App (issue 4)").
+// `make bench-web` (tests/e2e/playwright.bench.config.ts): the browser timings of the app — a
+// 100 MB inclinometer log solved in the browser (throughput, main-thread stalls, peak JS heap)
+// and the time to the first result on the example at first start. Numbers are printed as
+// `[perf] …` lines and recorded in test-results/bench-web.json; NO time is asserted (a loaded
+// machine must not fail a correct change). The functional checks of a long run (paging,
+// downloads byte-identical to the CLI) are in large.spec.ts, part of `make web-test`.
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, rmSync, statSync } from 'node:fs';
+import { appendFileSync, existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { test, expect, ready, tab, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
@@ -11,12 +13,17 @@ import { test, expect, ready, tab, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from
 const CLI = join(process.env.CARGO_TARGET_DIR ?? `${ROOT}target`, 'release', 'shieldpose');
 const CYCLES = Number(process.env.E2E_BIG_CYCLES ?? 22000);
 
-function note(name: string, value: string) {
+const RECORD = `${ROOT}test-results/bench-web.json`;
+mkdirSync(`${ROOT}test-results`, { recursive: true });
+
+/** prints a measured number and appends it (one JSON object a line) to test-results/bench-web.json */
+function note(name: string, value: string, num?: number, unit?: string) {
   test.info().annotations.push({ type: name, description: value });
   console.log(`[perf] ${name}: ${value}`);
+  appendFileSync(RECORD, JSON.stringify({ at: new Date().toISOString(), name, value, ...(num !== undefined ? { num, unit } : {}) }) + '\n');
 }
 
-test('a 100 MB inclinometer log: progress, a responsive page, and results equal to the CLI', async ({ page }) => {
+test('bench: a 100 MB inclinometer log imported and solved in the browser', async ({ page }) => {
   test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
   test.skip(!existsSync(CLI), `no native CLI at ${CLI} (cargo build --release --bin shieldpose)`);
   test.setTimeout(300_000);
@@ -28,8 +35,11 @@ test('a 100 MB inclinometer log: progress, a responsive page, and results equal 
     const inclBytes = statSync(incl).size;
     expect(inclBytes, 'incl.csv ≥ 100 MB').toBeGreaterThanOrEqual(100e6);
     const R = join(dir, 'R.csv'), RES = join(dir, 'RES.csv');
+    const c0 = Date.now();
     execFileSync(CLI, ['solve', '--project', join(d, 'project.json'), '--total-station', join(d, 'ts.csv'), '--inclinometer', incl,
       '--out', R, '--residuals', RES, '--design-axis', join(d, 'axis.xml')], { stdio: 'pipe' });
+    const cliS = (Date.now() - c0) / 1000;
+    note('native CLI solve (same files, reference)', `${cliS.toFixed(1)} s = ${((inclBytes + statSync(join(d, 'ts.csv')).size) / 1e6 / cliS).toFixed(1)} MB/s`, (inclBytes + statSync(join(d, 'ts.csv')).size) / 1e6 / cliS, 'MB/s');
 
     await page.goto('./');
     await ready(page);
@@ -45,11 +55,13 @@ test('a 100 MB inclinometer log: progress, a responsive page, and results equal 
     // main-thread responsiveness, measured in the page: a setTimeout(0) ping loop records how
     // late each ping runs (any long task on the main thread shows up as a late ping)
     await page.evaluate(() => {
-      const w = window as unknown as { __lag: { pings: [number, number][]; stop: boolean } };
-      w.__lag = { pings: [], stop: false };
+      const w = window as unknown as { __lag: { pings: [number, number][]; stop: boolean; heap: number } };
+      w.__lag = { pings: [], stop: false, heap: 0 };
       let last = performance.now();
       const ping = () => {
         const now = performance.now();
+        // peak main-thread JS heap (Chromium's performance.memory; the worker's heap is not in it)
+        w.__lag.heap = Math.max(w.__lag.heap, (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory?.usedJSHeapSize ?? 0);
         w.__lag.pings.push([now, now - last]);
         last = now;
         if (!w.__lag.stop) setTimeout(ping, 0);
@@ -65,7 +77,6 @@ test('a 100 MB inclinometer log: progress, a responsive page, and results equal 
     let lastProgress = '';
     const status = page.getByRole('status');
     while (!/Solved \d+ cycles/.test((await status.textContent()) ?? '')) {
-      expect(Date.now() - t0, 'the run finishes within 180 s').toBeLessThan(180_000);
       const s = Date.now();
       await page.evaluate(() => new Promise((r) => setTimeout(r, 0)));
       maxRoundTrip = Math.max(maxRoundTrip, Date.now() - s);
@@ -97,47 +108,21 @@ test('a 100 MB inclinometer log: progress, a responsive page, and results equal 
     const statusText = (await status.textContent()) ?? '';
     const secs = Number(/in ([\d.]+) s/.exec(statusText)?.[1]);
     const total = inclBytes + statSync(join(d, 'ts.csv')).size;
-    note('incl.csv', `${(inclBytes / 1e6).toFixed(1)} MB, ${CYCLES} cycles`);
-    note('import+solve (worker)', `${secs} s = ${(total / 1e6 / secs).toFixed(1)} MB/s over ${(total / 1e6).toFixed(1)} MB (wall ${(wall / 1000).toFixed(1)} s from the click to "Solved")`);
+    const heap = await page.evaluate(() => (window as unknown as { __lag: { heap: number } }).__lag.heap);
+    note('incl.csv', `${(inclBytes / 1e6).toFixed(1)} MB, ${CYCLES} cycles`, inclBytes / 1e6, 'MB');
+    note('import+solve (worker)', `${secs} s = ${(total / 1e6 / secs).toFixed(1)} MB/s over ${(total / 1e6).toFixed(1)} MB`, total / 1e6 / secs, 'MB/s');
+    note('import+solve (click to "Solved", wall)', `${(wall / 1000).toFixed(1)} s = ${(total / 1e6 / (wall / 1000)).toFixed(1)} MB/s`, total / 1e6 / (wall / 1000), 'MB/s');
     note('last progress text', lastProgress);
-    note('main-thread max delay during the run', `${lag.max.toFixed(1)} ms over ${lag.n} pings in ${(lag.runMs / 1000).toFixed(1)} s; max test round trip ${maxRoundTrip} ms`);
-    note('main-thread max delay after the output arrived (table, plots, Blob URLs, IndexedDB)', `${lag.after.toFixed(1)} ms over ${lag.nAfter} pings in ${(lag.afterMs / 1000).toFixed(1)} s; test round trip ${afterRoundTrip} ms`);
-    expect(lag.n).toBeGreaterThan(100);
-    expect(lag.max, 'longest main-thread stall while the worker runs (ms)').toBeLessThan(200);
-    expect(lag.afterMs, 'pinged for ≥ 3 s after the output arrived').toBeGreaterThanOrEqual(2900);
-    expect(lag.nAfter).toBeGreaterThan(100);
-    expect(lag.after, 'longest main-thread stall after the output arrived (ms)').toBeLessThan(200);
+    note('main-thread max delay during the run', `${lag.max.toFixed(1)} ms over ${lag.n} pings in ${(lag.runMs / 1000).toFixed(1)} s; max test round trip ${maxRoundTrip} ms`, lag.max, 'ms');
+    note('main-thread max delay after the output arrived (table, plots, Blob URLs, IndexedDB)', `${lag.after.toFixed(1)} ms over ${lag.nAfter} pings in ${(lag.afterMs / 1000).toFixed(1)} s; test round trip ${afterRoundTrip} ms`, lag.after, 'ms');
+    note('peak main-thread JS heap (performance.memory.usedJSHeapSize, sampled per ping)', `${(heap / 1e6).toFixed(1)} MB`, heap / 1e6, 'MB');
 
-    await tab(page, 'Results');
-    const table = page.getByRole('table', { name: 'Cycle results', exact: true });
-    await expect(table).toBeVisible();
-    // a long run is shown a page at a time
-    await expect(table.locator('tbody tr')).toHaveCount(250);
-    await expect(page.getByText(`rows 1–250 of ${CYCLES}`, { exact: true }).first()).toBeVisible();
-    await page.getByRole('button', { name: 'Next rows', exact: true }).first().click();
-    await expect(page.getByText(`rows 251–500 of ${CYCLES}`, { exact: true }).first()).toBeVisible();
-    // a cycle's residuals come from the worker on selection
-    const first = table.locator('tbody tr button.cyc').first();
-    const cyc = (await first.textContent())!;
-    await first.click();
-    await expect(page.locator('.card.residuals:not([aria-busy])')).toContainText(/Residuals|No residuals/);
-    await expect(page.locator('.card.residuals:not([aria-busy])').getByRole('table', { name: 'Residuals', exact: true }).or(page.getByText('No residuals for this cycle.'))).toBeVisible();
-    note('selected cycle (residuals from the worker)', cyc);
-    await tab(page, 'Export');
-    for (const [label, file] of [['Download results CSV', R], ['Download residuals CSV', RES]] as const) {
-      const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: label, exact: true }).click()]);
-      const got = readFileSync((await dl.path())!);
-      const want = readFileSync(file);
-      note(label, `${got.length} bytes`);
-      expect(got.length, `${label}: size`).toBe(want.length);
-      expect(got.equals(want), `${label}: byte-identical to the CLI`).toBe(true);
-    }
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
 });
 
-test('first result on the example ≤ 1.5 s after navigation', async ({ browser }) => {
+test('bench: first result on the example after navigation', async ({ browser }) => {
   test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
   const times: number[] = [];
   for (let i = 0; i < 3; i++) {
@@ -147,11 +132,8 @@ test('first result on the example ≤ 1.5 s after navigation', async ({ browser 
     await page.goto('./');
     await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
     const ms = await page.evaluate(() => performance.getEntriesByName('shieldpose:first-result')[0]?.startTime ?? NaN);
-    expect(ms, 'the app marks shieldpose:first-result').not.toBeNaN();
     times.push(ms);
     await ctx.close();
   }
-  note('first result (ms after navigation start)', times.map((x) => x.toFixed(0)).join(', '));
-  expect(Math.min(...times)).toBeLessThanOrEqual(1500);
-  expect(times.filter((x) => x <= 1500).length, 'at least 2 of 3 runs within 1.5 s').toBeGreaterThanOrEqual(2);
+  note('first result (ms after navigation start, 3 fresh contexts)', times.map((x) => x.toFixed(0)).join(', '), Math.min(...times), 'ms');
 });

@@ -1,0 +1,58 @@
+// A long simulated drive (above the paging threshold of 2000 cycles) solved in the browser: the
+// table is paged, a cycle's residuals come from the worker on selection, and the downloads are
+// byte-identical to the native CLI's output of the same files. No time is asserted here: the
+// timings of the 100 MB log are `make bench-web` (perf.bench.ts).
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { test, expect, ready, tab, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+
+const CLI = join(process.env.CARGO_TARGET_DIR ?? `${ROOT}target`, 'release', 'shieldpose');
+const CYCLES = Number(process.env.E2E_LARGE_CYCLES ?? 2600);
+
+test('a long drive: paged table, residuals on selection, downloads byte-identical to the CLI', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  test.skip(!existsSync(CLI), `no native CLI at ${CLI} (cargo build --release --bin shieldpose)`);
+  test.setTimeout(300_000);
+  const dir = mkdtempSync(join(tmpdir(), 'sp-large-'));
+  try {
+    const d = join(dir, 'drive');
+    execFileSync(CLI, ['simulate', '--out', d, '--cycles', String(CYCLES), '--seed', '11', '--blunders', '5', '--dropouts', '0.01', '--bad-rows', '5'], { stdio: 'pipe' });
+    const R = join(dir, 'R.csv'), RES = join(dir, 'RES.csv');
+    execFileSync(CLI, ['solve', '--project', join(d, 'project.json'), '--total-station', join(d, 'ts.csv'), '--inclinometer', join(d, 'incl.csv'),
+      '--out', R, '--residuals', RES, '--design-axis', join(d, 'axis.xml')], { stdio: 'pipe' });
+    await page.goto('./');
+    await ready(page);
+    await page.getByRole('button', { name: 'New project', exact: true }).click();
+    await tab(page, 'Project');
+    await page.getByLabel('Project file', { exact: true }).setInputFiles(join(d, 'project.json'));
+    await expect(page.getByRole('tabpanel', { name: 'Project' }).getByText(/^Imported /)).toBeVisible();
+    await tab(page, 'Logs');
+    await page.getByLabel('Total station log', { exact: true }).setInputFiles(join(d, 'ts.csv'));
+    await page.getByLabel('Inclinometer log', { exact: true }).setInputFiles(join(d, 'incl.csv'));
+    await page.getByLabel('Design axis', { exact: true }).setInputFiles(join(d, 'axis.xml'));
+    await page.getByRole('button', { name: 'Solve', exact: true }).click();
+    await expect(page.getByRole('status')).toContainText(/Solved \d+ cycles/, { timeout: 240_000 });
+    await tab(page, 'Results');
+    const table = page.getByRole('table', { name: 'Cycle results', exact: true });
+    await expect(table).toBeVisible();
+    await expect(table.locator('tbody tr')).toHaveCount(250);
+    await expect(page.getByText(`rows 1–250 of ${CYCLES}`, { exact: true }).first()).toBeVisible();
+    await page.getByRole('button', { name: 'Next rows', exact: true }).first().click();
+    await expect(page.getByText(`rows 251–500 of ${CYCLES}`, { exact: true }).first()).toBeVisible();
+    const first = table.locator('tbody tr button.cyc').first();
+    await first.click();
+    await expect(page.locator('.card.residuals:not([aria-busy])').getByRole('table', { name: 'Residuals', exact: true }).or(page.getByText('No residuals for this cycle.'))).toBeVisible();
+    await tab(page, 'Export');
+    for (const [label, file] of [['Download results CSV', R], ['Download residuals CSV', RES]] as const) {
+      const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: label, exact: true }).click()]);
+      const got = readFileSync((await dl.path())!);
+      const want = readFileSync(file);
+      expect(got.length, `${label}: size`).toBe(want.length);
+      expect(got.equals(want), `${label}: byte-identical to the CLI`).toBe(true);
+    }
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
