@@ -32,10 +32,10 @@ export function renderCloud(cycle: string, r: RobustInfo | null): HTMLElement {
     ? t('cloud.aria', { c: cycle, n: samples.length, full: n.full, down: n.down, rej: n.rejected, p: r.estimate[0].toFixed(5), r: r.estimate[1].toFixed(5), a: (ell.semi[0] * 3600).toFixed(2), b: (ell.semi[1] * 3600).toFixed(2) })
     : t('cloud.ariaNoSamples', { c: cycle, p: r.estimate[0].toFixed(5), r: r.estimate[1].toFixed(5), a: (ell.semi[0] * 3600).toFixed(2), b: (ell.semi[1] * 3600).toFixed(2) });
   const svg = s('svg', { viewBox: `0 0 ${W} ${H}`, class: 'cloud-svg', role: 'img', 'aria-label': label, 'font-family': 'system-ui, sans-serif', 'font-size': 15 });
-  svg.append(s('rect', { x: L, y: T, width: pw, height: ph, fill: '#fff', stroke: '#94a3b8' }));
+  svg.append(s('rect', { x: L, y: T, width: pw, height: ph, fill: '#fff', stroke: '#94a3b8', class: 'g-bg' }));
   const xt = niceTicks(lo[0], hi[0], 4), yt = niceTicks(lo[1], hi[1], 4);
   const dx = tickDecimals(xt), dy = tickDecimals(yt);
-  const axes = s('g', { fill: '#334155' });
+  const axes = s('g', { fill: '#334155', class: 'g-muted' });
   for (const v of xt) axes.append(s('line', { x1: sx(v), x2: sx(v), y1: T, y2: T + ph, stroke: '#e2e8f0' }), s('text', { x: sx(v), y: T + ph + 17, 'text-anchor': 'middle' }, v.toFixed(dx)));
   for (const v of yt) axes.append(s('line', { x1: L, x2: L + pw, y1: sy(v), y2: sy(v), stroke: '#e2e8f0' }), s('text', { x: L - 5, y: sy(v) + 4, 'text-anchor': 'end' }, v.toFixed(dy)));
   axes.append(s('text', { x: L + pw / 2, y: H - 14, 'text-anchor': 'middle', 'font-weight': 600 }, t('cloud.x')));

@@ -39,7 +39,7 @@ function crosshair(c: CycleInfo, tol: number): SVGElement {
   const lo = cx - g.half_mm * scale, hi = cx + g.half_mm * scale;
   const alarm = a.alarm === true;
   const svg = s('svg', { viewBox: `0 0 ${size} ${size}`, class: 'guide-svg', role: 'img', 'aria-label': guidanceLabel(c, tol), 'font-family': 'system-ui, sans-serif' });
-  svg.append(s('rect', { x: 0, y: 0, width: size, height: size, fill: '#ffffff' }));
+  svg.append(s('rect', { x: 0, y: 0, width: size, height: size, fill: '#ffffff', class: 'g-bg' }));
   // tolerance square (the alarm criterion: |hdev| or |vdev| above the tolerance)
   svg.append(s('rect', { x: cx - g.tol_px, y: cy - g.tol_px, width: 2 * g.tol_px, height: 2 * g.tol_px, fill: alarm ? '#fee2e2' : '#dcfce7', stroke: alarm ? '#b91c1c' : '#047857', 'stroke-width': 3 }));
   // grid and axes
@@ -49,22 +49,22 @@ function crosshair(c: CycleInfo, tol: number): SVGElement {
     grid.append(s('line', { x1: cx + p, y1: lo, x2: cx + p, y2: hi, 'stroke-dasharray': '3 5' }), s('line', { x1: lo, y1: cy - p, x2: hi, y2: cy - p, 'stroke-dasharray': '3 5' }));
   }
   svg.append(grid,
-    s('line', { x1: lo, y1: cy, x2: hi, y2: cy, stroke: '#0f172a', 'stroke-width': 2 }),
-    s('line', { x1: cx, y1: lo, x2: cx, y2: hi, stroke: '#0f172a', 'stroke-width': 2 }));
-  const lab = s('g', { 'font-size': 14, fill: '#334155' });
+    s('line', { x1: lo, y1: cy, x2: hi, y2: cy, stroke: '#0f172a', 'stroke-width': 2, class: 'g-axis' }),
+    s('line', { x1: cx, y1: lo, x2: cx, y2: hi, stroke: '#0f172a', 'stroke-width': 2, class: 'g-axis' }));
+  const lab = s('g', { 'font-size': 14, fill: '#334155', class: 'g-muted' });
   for (const v of g.ticks_mm) {
     const p = v * scale, txt = signed(v, Number.isInteger(v) ? 0 : 1);
     lab.append(s('text', { x: cx + p, y: size - 24, 'text-anchor': 'middle' }, txt));
     lab.append(s('text', { x: lo - 4, y: cy - p + 5, 'text-anchor': 'end' }, txt));
   }
-  lab.append(s('text', { x: hi, y: cy - 8, 'text-anchor': 'end', 'font-weight': 700, fill: '#0f172a' }, t('guide.axisH')));
-  lab.append(s('text', { x: cx + 8, y: lo + 4, 'font-weight': 700, fill: '#0f172a' }, t('guide.axisV')));
+  lab.append(s('text', { x: hi, y: cy - 8, 'text-anchor': 'end', 'font-weight': 700, fill: '#0f172a', class: 'g-ink' }, t('guide.axisH')));
+  lab.append(s('text', { x: cx + 8, y: lo + 4, 'font-weight': 700, fill: '#0f172a', class: 'g-ink' }, t('guide.axisV')));
   lab.append(s('text', { x: cx + g.tol_px - 4, y: cy + g.tol_px - 6, 'text-anchor': 'end', fill: alarm ? '#b91c1c' : '#047857', 'font-weight': 700 }, `±${tol} mm`));
   lab.append(s('text', { x: size / 2, y: size - 4, 'text-anchor': 'middle', 'font-size': 13 }, t('guide.units')));
   svg.append(lab);
   const { tail, head } = g;
   if (tail && head) {
-    svg.append(s('line', { x1: tail.x, y1: tail.y, x2: head.x, y2: head.y, stroke: '#0f172a', 'stroke-width': 3 }));
+    svg.append(s('line', { x1: tail.x, y1: tail.y, x2: head.x, y2: head.y, stroke: '#0f172a', 'stroke-width': 3, class: 'g-axis' }));
   }
   if (tail) {
     const r = 11;
@@ -80,7 +80,7 @@ function crosshair(c: CycleInfo, tol: number): SVGElement {
     const dy = other ? (m.y >= other.y ? 1 : -1) : -1;
     const x = Math.max(60, Math.min(size - 60, m.x + dx * 16));
     const y = Math.max(22, Math.min(size - 40, m.y + dy * 22 + (dy > 0 ? 6 : 0)));
-    return s('text', { x, y, 'text-anchor': dx > 0 ? 'start' : 'end', 'font-size': 20, 'font-weight': 800, fill: color, stroke: '#fff', 'stroke-width': 4, 'paint-order': 'stroke' },
+    return s('text', { x, y, 'text-anchor': dx > 0 ? 'start' : 'end', 'font-size': 20, 'font-weight': 800, fill: color, stroke: '#fff', 'stroke-width': 4, 'paint-order': 'stroke', class: 'g-halo' },
       text + (m.offScale ? ' ⇥' : ''));
   };
   if (tail) svg.append(label(tail, head, t('guide.tail'), TAIL_COLOR));

@@ -116,8 +116,7 @@ const en = {
   'logs.noRejected': 'No rejected rows.',
   'logs.engineMain': 'Running on the main thread (no worker available here).',
   'results.table': 'Cycle results',
-  'results.nonOk': 'Only non-ok cycles',
-  'results.none': 'No results yet: choose logs and press Solve.',
+    'results.none': 'No results yet: choose logs and press Solve.',
   'results.shown': '{n} of {m} cycles',
   'results.pages': 'Result pages',
   'results.rowsOf': 'rows {a}–{b} of {n}',
@@ -218,6 +217,65 @@ const en = {
   'export.storage': 'The project, the logs and the last results are kept on this device and survive a reload.',
   'example.loaded': 'Paper example loaded and solved.',
   'offline.ready': 'Ready to work offline.',
+  'action.print': 'Print',
+  'action.undo': 'Undo',
+  'theme.label': 'Theme',
+  'theme.auto': 'Auto (system)',
+  'theme.light': 'Light',
+  'theme.dark': 'Dark',
+  'theme.contrast': 'High contrast',
+  'undo.newProject': 'New project started. The previous project, logs and results were set aside.',
+  'undo.example': 'The paper example replaced your project, logs and results.',
+  'undo.restored': 'The previous project, logs and results are back.',
+  'example.badge': 'Example data',
+  'example.note': 'These results come from the built-in paper example, not from your drive.',
+  'example.droppedOnImport': "The example's logs and design axis were removed: choose your own logs.",
+  'example.droppedAxis': "The example's design axis was removed: it does not belong to your logs.",
+  'project.start.hint': 'Enter the calibration survey, or import a project file.',
+  'project.tolerance': 'Alarm tolerance (mm)',
+  'project.help.k0': 'Huber weights: residuals up to k0·σ keep full weight (paper: 1.5).',
+  'project.help.k1': 'Residuals beyond k1·σ get weight 0; between k0 and k1 they are down-weighted (paper: 3.0).',
+  'project.help.alpha': 'Significance level of the w-test that flags a prism (0.001: 1 false alarm in 1000).',
+  'project.help.tolerance': 'A cycle is an alarm when the head or tail is more than this far from the design axis, horizontally or vertically.',
+  'logs.failedCleared': 'The run failed: {msg} The previous results were removed.',
+  'logs.workerStart': 'the worker did not start',
+  'logs.workerLoad': 'the worker failed to load',
+  'results.failed': 'No results: the last run failed ({msg}).',
+  'results.filter': 'Show cycles',
+  'results.filter.all': 'All cycles',
+  'results.filter.problem': 'Not ok or flagged',
+  'results.filter.alarm': 'Alarm (outside tolerance)',
+  'results.timeZone': 'Time ({zone})',
+  'results.cycleNav': 'Arrow keys move between cycles',
+  'guide.latest': 'Latest',
+  'guide.latestLabel': 'Show the latest cycle',
+  'guide.following': 'Following the latest cycle.',
+  'guide.notFollowing': 'Showing an earlier cycle.',
+  'guide.lastCycle': 'Last cycle {c}: {time}, {age}.',
+  'guide.time': 'Time: {time}',
+  'age.ago': '{d} ago',
+  'age.future': 'in the future',
+  'age.now': 'less than a minute ago',
+  'age.d': '{n} d',
+  'age.h': '{n} h',
+  'age.m': '{n} min',
+  'plot.pitch': 'pitch',
+  'plot.roll': 'roll',
+  'plot.yaw': 'yaw',
+  'plot.tail': 'tail',
+  'plot.head': 'head',
+  'plot.tailD': 'tail Δ{a}',
+  'plot.headD': 'head Δ{a}',
+  'plot.right': '(right axis)',
+  'plot.time': 'time ({zone})',
+  'plot.seconds': 'time (s)',
+  'plot.chainage': 'chainage (m)',
+  'plot.mm': 'mm',
+  'plot.deg': '°',
+  'plot.summary': '{title}: {n} cycles from {a} to {b}; {ranges}.',
+  'plot.range': '{s} from {lo} to {hi}',
+  'plot.canvas': 'Plot: {title}',
+  'err.cycle': 'cycle {c}: {reason}',
 } as const;
 
 export type Key = keyof typeof en;
@@ -336,8 +394,7 @@ const zh: Record<Key, string> = {
   'logs.noRejected': '没有拒绝的行。',
   'logs.engineMain': '在主线程上运行（此处无法使用 Worker）。',
   'results.table': '周期结果',
-  'results.nonOk': '只显示非正常周期',
-  'results.none': '暂无结果：请选择日志并点击解算。',
+    'results.none': '暂无结果：请选择日志并点击解算。',
   'results.shown': '显示 {n} / {m} 个周期',
   'results.pages': '结果分页',
   'results.rowsOf': '第 {a}–{b} 行，共 {n} 行',
@@ -438,6 +495,65 @@ const zh: Record<Key, string> = {
   'export.storage': '项目、日志和最近的结果保存在本设备上，重新加载后仍然存在。',
   'example.loaded': '论文示例已加载并解算。',
   'offline.ready': '可以离线使用。',
+  'action.print': '打印',
+  'action.undo': '撤销',
+  'theme.label': '主题',
+  'theme.auto': '自动（跟随系统）',
+  'theme.light': '浅色',
+  'theme.dark': '深色',
+  'theme.contrast': '高对比度',
+  'undo.newProject': '已新建项目。原来的项目、日志和结果已暂存。',
+  'undo.example': '论文示例已替换您的项目、日志和结果。',
+  'undo.restored': '原来的项目、日志和结果已恢复。',
+  'example.badge': '示例数据',
+  'example.note': '这些结果来自内置的论文示例，不是您的掘进数据。',
+  'example.droppedOnImport': '已移除示例的日志和设计轴线：请选择您自己的日志。',
+  'example.droppedAxis': '已移除示例的设计轴线：它不属于您的日志。',
+  'project.start.hint': '请输入标定测量数据，或导入项目文件。',
+  'project.tolerance': '报警容许偏差 (mm)',
+  'project.help.k0': 'Huber 权：残差不超过 k0·σ 时保持全权（论文：1.5）。',
+  'project.help.k1': '残差超过 k1·σ 时权为 0；介于 k0 与 k1 之间时降权（论文：3.0）。',
+  'project.help.alpha': '标记棱镜的 w 检验显著性水平（0.001：千分之一的误报）。',
+  'project.help.tolerance': '切口或盾尾在水平或竖向偏离设计轴线超过此值时，该周期报警。',
+  'logs.failedCleared': '运行失败：{msg} 之前的结果已移除。',
+  'logs.workerStart': '后台线程未能启动',
+  'logs.workerLoad': '后台线程加载失败',
+  'results.failed': '没有结果：上次运行失败（{msg}）。',
+  'results.filter': '显示周期',
+  'results.filter.all': '全部周期',
+  'results.filter.problem': '非正常或有标记',
+  'results.filter.alarm': '报警（超出容许偏差）',
+  'results.timeZone': '时间（{zone}）',
+  'results.cycleNav': '用方向键在周期之间移动',
+  'guide.latest': '最新',
+  'guide.latestLabel': '显示最新周期',
+  'guide.following': '正在跟随最新周期。',
+  'guide.notFollowing': '正在显示较早的周期。',
+  'guide.lastCycle': '最后周期 {c}：{time}，{age}。',
+  'guide.time': '时间：{time}',
+  'age.ago': '{d}前',
+  'age.future': '在将来',
+  'age.now': '不到一分钟前',
+  'age.d': '{n} 天',
+  'age.h': '{n} 小时',
+  'age.m': '{n} 分钟',
+  'plot.pitch': '俯仰',
+  'plot.roll': '横滚',
+  'plot.yaw': '方位',
+  'plot.tail': '盾尾',
+  'plot.head': '切口',
+  'plot.tailD': '盾尾 Δ{a}',
+  'plot.headD': '切口 Δ{a}',
+  'plot.right': '（右侧坐标轴）',
+  'plot.time': '时间（{zone}）',
+  'plot.seconds': '时间 (s)',
+  'plot.chainage': '里程 (m)',
+  'plot.mm': 'mm',
+  'plot.deg': '°',
+  'plot.summary': '{title}：{n} 个周期，从 {a} 到 {b}；{ranges}。',
+  'plot.range': '{s} 从 {lo} 到 {hi}',
+  'plot.canvas': '图：{title}',
+  'err.cycle': '周期 {c}：{reason}',
 };
 
 export const DICTS: Record<Lang, Record<Key, string>> = { en, zh };
@@ -465,4 +581,85 @@ export function detectLang(stored: string | null, navigatorLang: string | undefi
 /** Number formatting that does not depend on the UI language (decimal point always). */
 export function fmt(v: number | null | undefined, decimals: number): string {
   return v === null || v === undefined || !Number.isFinite(v) ? '' : v.toFixed(decimals);
+}
+
+// ---------------------------------------------------------------- the core's messages
+// The core (rows rejected, cycles that failed, run errors) speaks English text today; typed
+// reasons with parameters are pending in the core (issue 8). Until the binding hands them over,
+// the known message patterns are translated HERE, in one place: each pattern's captures ($1, $2 …)
+// are quoted values, names or numbers from the data and are kept as they are. An unknown
+// message is shown as the core wrote it.
+type Pattern = [RegExp, string];
+const CORE_ZH: Pattern[] = [
+  // row rejections (formats.md "What the CLI prints on stderr")
+  [/^unknown prism (.+)$/, '未知棱镜 $1'],
+  [/^non-finite value (.+)$/, '非有限数值 $1'],
+  [/^unparsable number (.+)$/, '无法解析的数字 $1'],
+  [/^unparsable time (.+)$/, '无法解析的时间 $1'],
+  [/^time (.+) is earlier than the previous accepted row$/, '时间 $1 早于上一条已接受的行'],
+  [/^(\S+) time (.+) in a log of (\S+) times$/, '在 $3 时间的日志中出现 $1 时间 $2'],
+  [/^missing field (.+) \(empty\)$/, '缺少字段 $1（为空）'],
+  [/^missing field (.+)$/, '缺少字段 $1'],
+  [/^row is not valid UTF-8$/, '该行不是有效的 UTF-8'],
+  [/^row has (\d+) fields, the header (\d+)$/, '该行有 $1 个字段，表头有 $2 个'],
+  [/^no time$/, '没有时间'],
+  [/^line longer than (.+)$/, '行长度超过 $1'],
+  [/^(.+) out of range (.+)$/, '$1 超出范围 $2'],
+  // cycle failures (crate/src/error.rs)
+  [/^non-finite value in (.+)$/, '$1 中有非有限数值'],
+  [/^zero-length shield: tail and head of the calibration survey coincide$/, '盾构长度为零：标定测量的盾尾与切口重合'],
+  [/^the shield axis is vertical: no heading can be defined$/, '盾构轴线竖直：无法确定方位'],
+  [/^(\d+) prism\(s\) observed, (\d+) needed$/, '观测到 $1 个棱镜，需要 $2 个'],
+  [/^prisms (.+) and (.+) coincide$/, '棱镜 $1 与 $2 重合'],
+  [/^prisms are collinear: (.+)$/, '棱镜共线：$1'],
+  [/^prism (.+) observed twice in one cycle$/, '棱镜 $1 在一个周期内被观测两次'],
+  [/^degenerate inclinometer samples: (.+)$/, '倾斜仪样本退化：$1'],
+  [/^(\d+) prism\(s\) and no usable inclinometer samples$/, '$1 个棱镜且没有可用的倾斜仪样本'],
+  [/^covariance matrix (.+) is not positive definite$/, '协方差矩阵 $1 不是正定的'],
+  [/^singular normal equations: the geometry does not determine the attitude$/, '法方程奇异：几何条件无法确定姿态'],
+  [/^Gauss-Newton did not converge in (\d+) iterations$/, '高斯-牛顿迭代 $1 次未收敛'],
+  [/^invalid input: (.+)$/, '无效输入：$1'],
+  // run errors (crate/src/pipeline/error.rs, design_axis)
+  [/^invalid project file: (.+)$/, '无效的项目文件：$1'],
+  [/^(.+): no header line$/, '$1：没有表头行'],
+  [/^(.+):(\d+): header has no (.+) column$/, '$1:$2：表头中没有 $3 列'],
+  [/^(.+) uses (\S+) times but (.+) uses (\S+) times: both logs must use the same kind$/, '$1 使用 $2 时间，而 $3 使用 $4 时间：两个日志必须使用同一种时间'],
+  [/^invalid XML: (.+)$/, '无效的 XML：$1'],
+  [/^no <Alignment> in <Alignments>$/, '<Alignments> 中没有 <Alignment>'],
+  [/^the alignment has no element$/, '线形没有任何元素'],
+  [/^the table needs at least two rows, found (\d+)$/, '点表至少需要两行，实际 $1 行'],
+  [/^missing column (.+) in the header$/, '表头中缺少列 $1'],
+  [/^chainage (.+) does not increase$/, '里程 $1 未递增'],
+  [/^the file is not valid UTF-8$/, '文件不是有效的 UTF-8'],
+  [/^(.+):(\d+): (.+)$/, '$1:$2：$3'],
+  // the app's own wrappers of core errors
+  [/^not valid JSON: (.+)$/, '不是有效的 JSON：$1'],
+  [/^the project file must be a JSON object$/, '项目文件必须是 JSON 对象'],
+  [/^unknown key (.+)$/, '未知的键 $1'],
+  [/^unsupported format (.+)$/, '不支持的格式 $1'],
+  [/^missing "calibration"$/, '缺少 "calibration"'],
+  [/^(.+) must be an object$/, '$1 必须是对象'],
+  [/^worker did not start$/, '后台线程未能启动'],
+  [/^worker failed to load$/, '后台线程加载失败'],
+  [/^cancelled$/, '已取消'],
+];
+
+/** A message of the core (or of the app about a core call) in the UI language. Recursive: a
+ * pattern's last capture may itself be a known message ("file:12: unparsable number 'x'"). */
+export function coreText(msg: string, lang: Lang = current, depth = 0): string {
+  if (lang === 'en' || depth > 3) return msg;
+  const m0 = msg.trim();
+  // a cycle's status in the results CSV: "error: <reason>"
+  const err = /^error: (.+)$/.exec(m0);
+  if (err) return `${t('status.error', undefined, lang)}：${coreText(err[1], lang, depth + 1)}`;
+  for (const [re, zh] of CORE_ZH) {
+    const m = re.exec(m0);
+    if (!m) continue;
+    return zh.replace(/\$(\d)/g, (_, i: string) => {
+      const v = m[Number(i)] ?? '';
+      // only the last capture of a pattern can be a nested message
+      return Number(i) === m.length - 1 ? coreText(v, lang, depth + 1) : v;
+    });
+  }
+  return msg;
 }

@@ -1,7 +1,7 @@
 import './style.css';
 import iconUrl from '../../static/icons/icon.svg?url';
 import { h, clear, download } from './dom';
-import { t, setLang, getLang, detectLang, fmt, type Key, type Lang } from './i18n';
+import { t, setLang, getLang, detectLang, fmt, coreText, type Key, type Lang } from './i18n';
 import {
   emptyProject, parseProject, serializeProject, validateProject, deriveFrame, isPolar,
   DEFAULT_INCLINOMETER, DEFAULT_OUTLIERS, DEFAULT_POLAR, PAPER_INCLINOMETER, PAPER_OUTLIERS,
@@ -11,13 +11,18 @@ import {
   parseStderr, rejectedByReason, statusCounts,
   type CycleRow, type StderrSummary,
 } from './csv';
-import { sortCycles, filterCycles, toggleSort, type SortKey, type SortState } from './table';
+import { sortCycles, toggleSort, type SortKey, type SortState } from './table';
+import {
+  EXAMPLE_NAMES, isExampleFile, afterProjectImport, afterLogChoice, latestCycle, age, filterRows, downloadStem,
+  readUi, chooseSelected, type FilterMode, type UiState,
+} from './state';
+import { displayTime, formatInstant, parseLogTime, runZone } from './timefmt';
 import { Engine, CancelledError } from './engine';
 import type { Progress } from './pipeline';
 import { storedOf, type CycleDetail, type RunSummary, type StoredOutput } from './results';
 import { store } from './store';
 import { loadExample } from './example';
-import { drawPlots, destroyPlots, setSelected, type AxisPlots } from './plots';
+import { drawPlots, destroyPlots, setSelected, type AxisPlots, type PlotText } from './plots';
 import { DEFAULT_TOLERANCE_MM, type Report } from './viz';
 import { renderGuidance } from './guidance';
 import { renderCloud } from './cloud';
@@ -30,7 +35,23 @@ interface Saved {
   output: StoredOutput;
   tsName: string;
   inclName: string;
+  /** the run used the built-in example's logs */
+  example?: boolean;
 }
+
+/** What "New project" and "Load paper example" set aside, for Undo. */
+interface Snapshot {
+  project: string;
+  ts: File | null;
+  incl: File | null;
+  axis: File | null;
+  out: RunSummary | null;
+  saved: Saved | null;
+  outExample: boolean;
+  failed: string | null;
+}
+
+type Theme = 'auto' | 'light' | 'dark' | 'contrast';
 
 const S = {
   project: emptyProject() as Project,
@@ -44,8 +65,21 @@ const S = {
   page: 0,
   stderr: null as StderrSummary | null,
   sort: { key: 'cycle', dir: 'asc' } as SortState,
-  nonOkOnly: false,
+  filter: 'all' as FilterMode,
   selected: null as string | null,
+  /** the guidance follows the latest cycle (until another cycle is chosen) */
+  follow: true,
+  /** the shown results come from the built-in example's logs */
+  outExample: false,
+  /** what made the last run fail (its results were removed) */
+  failed: null as string | null,
+  /** the project fields typed into since the form was (re)started; only those show errors … */
+  touched: new Set<string>(),
+  /** … until a Solve or an import asks for all of them */
+  showAllErrors: false,
+  undo: null as Snapshot | null,
+  undoMsg: '' as string,
+  theme: 'auto' as Theme,
   tab: 'project' as Tab,
   running: false,
   message: '' as string,
@@ -58,7 +92,11 @@ const S = {
 const engine = new Engine();
 const app = document.getElementById('app')!;
 const live = h('div', { class: 'live', 'aria-live': 'polite', role: 'status' });
+/** the Undo button of the last destructive action, beside the status line */
+const undoBar = h('div', { class: 'undo-bar', hidden: true });
 let urls: string[] = [];
+/** the results record last written to IndexedDB (for Undo) */
+let lastSaved: Saved | null = null;
 
 // ---------------------------------------------------------------- persistence
 
@@ -68,14 +106,15 @@ function saveProject() {
   saveTimer = setTimeout(() => void store.set('project', serializeProject(S.project)), 250);
 }
 
-function setOutput(out: RunSummary | null) {
+function setOutput(out: RunSummary | null, example = false) {
   S.out = out;
+  S.outExample = !!out && example;
   S.report = out ? { axis: out.axis, cycles: out.cycles, byCycle: out.byCycle } : null;
   S.rows = out ? out.rows : [];
   S.page = 0;
   S.stderr = out ? parseStderr(out.stderrText) : null;
-  if (S.selected && !S.rows.some((r) => r.cycle === S.selected)) S.selected = null;
-  if (!S.selected) S.selected = S.rows.find((r) => r.kind !== 'ok')?.cycle ?? S.rows[0]?.cycle ?? null;
+  S.selected = out ? chooseSelected(S.rows, S.selected, S.follow) : S.selected;
+  if (out) S.failed = null;
 }
 
 function announce(msg: string, kind: 'info' | 'error' = 'info') {
@@ -83,6 +122,91 @@ function announce(msg: string, kind: 'info' | 'error' = 'info') {
   S.messageKind = kind;
   live.textContent = msg;
   live.className = `live ${kind}`;
+}
+
+// ---------------------------------------------------------------- UI state over reloads
+
+function saveUi() {
+  const ui: UiState = { tab: S.tab, selected: S.selected, follow: S.follow, filter: S.filter };
+  try { localStorage.setItem('shieldpose.ui', JSON.stringify(ui)); } catch { /* storage blocked */ }
+}
+
+function applyTheme() {
+  if (S.theme === 'auto') delete document.documentElement.dataset.theme;
+  else document.documentElement.dataset.theme = S.theme;
+}
+
+function changeTheme(th: Theme) {
+  S.theme = th;
+  try { localStorage.setItem('shieldpose.theme', th); } catch { /* storage blocked */ }
+  applyTheme();
+  renderPlots(true);
+}
+
+/** Runs a re-render and gives the focus back to the element with the same id (a file input, a
+ * button) that had it: a redrawn panel must not throw the keyboard user back to the page top. */
+function keepFocus(f: () => void, fallbackId?: string) {
+  const a = document.activeElement as HTMLElement | null;
+  const id = a && a !== document.body ? a.id : '';
+  f();
+  const target = (id && document.getElementById(id)) || (fallbackId ? document.getElementById(fallbackId) : null);
+  if (target && document.activeElement !== target) target.focus();
+}
+
+// ---------------------------------------------------------------- undo of destructive actions
+
+function snapshot(): Snapshot {
+  return {
+    project: serializeProject(S.project), ts: S.ts, incl: S.incl, axis: S.axis,
+    out: S.out, saved: lastSaved, outExample: S.outExample, failed: S.failed,
+  };
+}
+
+function offerUndo(snap: Snapshot, msg: string) {
+  S.undo = snap;
+  S.undoMsg = msg;
+  announce(msg);
+  renderUndo();
+}
+
+function dropUndo() {
+  if (!S.undo) return;
+  S.undo = null;
+  renderUndo();
+}
+
+function renderUndo() {
+  if (!S.undo) {
+    undoBar.hidden = true;
+    undoBar.replaceChildren();
+    return;
+  }
+  undoBar.hidden = false;
+  undoBar.replaceChildren(h('button', { type: 'button', class: 'btn undo', id: 'undo', 'aria-describedby': 'status-line', onclick: () => void undo() }, t('action.undo')));
+}
+
+async function undo() {
+  const u = S.undo;
+  if (!u) return;
+  S.undo = null;
+  if (S.running) cancelRun();
+  try { S.project = parseProject(u.project); } catch { S.project = emptyProject(); }
+  S.ts = u.ts;
+  S.incl = u.incl;
+  S.axis = u.axis;
+  S.failed = u.failed;
+  S.showAllErrors = true;
+  setOutput(u.out, u.outExample);
+  lastSaved = u.saved;
+  void store.set('project', u.project);
+  void store.set('ts', u.ts);
+  void store.set('incl', u.incl);
+  void store.set('axis', u.axis);
+  void store.set('results', u.saved);
+  announce(t('undo.restored'));
+  render();
+  saveUi();
+  tabButtons[S.tab].focus();
 }
 
 // ---------------------------------------------------------------- skeleton
@@ -99,6 +223,7 @@ function selectTab(tab: Tab, focus = false) {
     panels[k].hidden = !on;
   }
   if (focus) tabButtons[tab].focus();
+  saveUi();
   if (tab === 'results') renderPlots();
   else {
     destroyPlots();
@@ -112,11 +237,16 @@ function render() {
   const langSel = h('select', { id: 'lang', 'aria-label': t('lang.label'), onchange: (e: Event) => changeLang((e.target as HTMLSelectElement).value as Lang) },
     h('option', { value: 'en' }, 'English'), h('option', { value: 'zh' }, '简体中文'));
   langSel.value = getLang();
+  const themeSel = h('select', { id: 'theme', 'aria-label': t('theme.label'), onchange: (e: Event) => changeTheme((e.target as HTMLSelectElement).value as Theme) },
+    ...(['auto', 'light', 'dark', 'contrast'] as const).map((k) => h('option', { value: k }, t(`theme.${k}` as Key))));
+  themeSel.value = S.theme;
   const header = h('header', { class: 'top' },
     h('div', { class: 'brand' }, h('img', { src: iconUrl, alt: '', width: 36, height: 36 }),
       h('div', {}, h('h1', {}, t('app.title')), h('span', { class: 'sub' }, S.project.name || t('app.subtitle')))),
     h('div', { class: 'top-actions' },
-      h('button', { type: 'button', class: 'btn', onclick: newProject }, t('action.newProject')),
+      h('button', { type: 'button', class: 'btn', id: 'new-project', onclick: newProject }, t('action.newProject')),
+      h('button', { type: 'button', class: 'btn', id: 'print', onclick: printResults }, t('action.print')),
+      themeSel,
       langSel));
   const tablist = h('div', { role: 'tablist', class: 'tabs', 'aria-label': t('app.title') });
   for (const k of TABS) {
@@ -137,13 +267,22 @@ function render() {
     tablist.append(b);
     panels[k] = h('section', { role: 'tabpanel', id: `panel-${k}`, 'aria-labelledby': `tab-${k}`, class: 'panel', tabindex: 0 });
   }
-  clear(app, header, tablist, live, h('main', {}, ...TABS.map((k) => panels[k])));
+  live.id = 'status-line';
+  clear(app, header, tablist, h('div', { class: 'statusbar' }, live, undoBar), h('main', {}, ...TABS.map((k) => panels[k])));
   live.textContent = S.message;
+  renderUndo();
   renderProject();
   renderLogs();
   renderResults();
   renderExport();
   selectTab(S.tab);
+}
+
+/** Print: the results (guidance, table, plots) on paper; the print stylesheet hides the controls. */
+function printResults() {
+  if (S.out && S.tab !== 'results') selectTab('results');
+  // the plots are drawn in the next frame: print after it
+  requestAnimationFrame(() => requestAnimationFrame(() => window.print()));
 }
 
 function changeLang(l: Lang) {
@@ -160,17 +299,19 @@ function changeLang(l: Lang) {
 
 // ---------------------------------------------------------------- project
 
-function numInput(id: string, label: string, value: number, set: (v: number) => void, extra: Record<string, string> = {}) {
+function numInput(id: string, label: string, value: number, set: (v: number) => void, help?: string) {
   const input = h('input', {
-    id, type: 'text', inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false', 'aria-describedby': `err-${id}`,
-    value: Number.isFinite(value) ? String(value) : '', ...extra,
+    id, type: 'text', inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false', 'aria-describedby': help ? `err-${id} help-${id}` : `err-${id}`,
+    value: Number.isFinite(value) ? String(value) : '',
     oninput: (e: Event) => {
       const s = (e.target as HTMLInputElement).value.trim().replace(',', '.');
       set(s === '' ? NaN : Number(s));
+      S.touched.add(id);
       projectChanged();
     },
   });
-  return h('div', { class: 'field' }, h('label', { for: id }, label), input, h('span', { class: 'err', id: `err-${id}` }));
+  return h('div', { class: 'field' }, h('label', { for: id }, label), input, h('span', { class: 'err', id: `err-${id}` }),
+    help ? h('span', { class: 'help', id: `help-${id}` }, help) : null);
 }
 
 function vecInputs(id: string, legend: string, v: Vec3, names = ['X', 'Y', 'Z']) {
@@ -204,8 +345,17 @@ function issueText(i: Issue) {
   return t(i.key as Key, i.args);
 }
 
+/** Is this problem shown? Only for fields typed into, until a Solve or an import asks for all
+ * (a fresh form is not a wall of red). A problem of a list (prisms) shows once one of its fields was typed. */
+function shown(i: Issue): boolean {
+  if (S.showAllErrors) return true;
+  for (const f of S.touched) if (f === i.field || f.startsWith(i.field + '.') || i.field.startsWith(f)) return true;
+  return false;
+}
+
 function updateValidation(): Issue[] {
-  const issues = validateProject(S.project);
+  const all = validateProject(S.project);
+  const issues = all.filter(shown);
   for (const el of panels.project.querySelectorAll<HTMLElement>('.err')) el.textContent = '';
   for (const el of panels.project.querySelectorAll('[aria-invalid]')) el.removeAttribute('aria-invalid');
   for (const i of issues) {
@@ -214,10 +364,15 @@ function updateValidation(): Issue[] {
     document.getElementById(i.field)?.setAttribute('aria-invalid', 'true');
   }
   if (validationBox) {
-    validationBox.className = issues.length ? 'note error' : 'note ok';
-    clear(validationBox, issues.length ? t('project.invalid', { n: issues.length }) : t('project.valid'));
-    const orphan = issues.filter((i) => !document.getElementById(`err-${i.field}`));
-    if (orphan.length) validationBox.append(h('ul', {}, ...orphan.map((i) => h('li', {}, issueText(i)))));
+    if (all.length && !issues.length) {
+      validationBox.className = 'note info';
+      clear(validationBox, t('project.start.hint'));
+    } else {
+      validationBox.className = issues.length ? 'note error' : 'note ok';
+      clear(validationBox, issues.length ? t('project.invalid', { n: issues.length }) : t('project.valid'));
+      const orphan = issues.filter((i) => !document.getElementById(`err-${i.field}`));
+      if (orphan.length) validationBox.append(h('ul', {}, ...orphan.map((i) => h('li', {}, issueText(i)))));
+    }
   }
   if (derivedBox) renderDerived(derivedBox);
   return issues;
@@ -242,17 +397,31 @@ function renderDerived(box: HTMLElement) {
 }
 
 async function importProjectFile(file: File) {
+  let dropped = false;
   try {
     S.project = parseProject(await file.text());
     S.importMsg = t('project.imported', { name: file.name });
     S.importErr = false;
+    S.showAllErrors = true;
+    dropUndo();
     saveProject();
+    // the user's project: the example's logs, axis and results must not be used with it
+    const r = afterProjectImport({ ts: S.ts, incl: S.incl, axis: S.axis });
+    if (r.dropped.length || S.outExample) {
+      dropped = r.dropped.length > 0;
+      for (const k of r.dropped) {
+        S[k] = null;
+        void store.set(k, null);
+      }
+      if (S.outExample) clearResults();
+      renderLogs();
+    }
   } catch (e) {
-    S.importMsg = t('project.importError', { msg: (e as Error).message });
+    S.importMsg = t('project.importError', { msg: coreText((e as Error).message) });
     S.importErr = true;
   }
-  renderProject();
-  announce(S.importMsg, S.importErr ? 'error' : 'info');
+  keepFocus(renderProject);
+  announce(S.importMsg + (dropped ? ' ' + t('example.droppedOnImport') : ''), S.importErr ? 'error' : 'info');
   const sub = app.querySelector('.brand .sub');
   if (sub) sub.textContent = S.project.name || t('app.subtitle');
 }
@@ -305,14 +474,16 @@ function renderProject() {
       h('button', { type: 'button', class: 'btn', onclick: () => { p.inclinometer = { ...PAPER_INCLINOMETER }; p.outliers = { ...PAPER_OUTLIERS }; projectChanged(true); } }, t('project.paperValues')),
       h('button', { type: 'button', class: 'btn secondary', onclick: () => { p.inclinometer = { ...DEFAULT_INCLINOMETER }; p.outliers = { ...DEFAULT_OUTLIERS }; projectChanged(true); } }, t('project.defaults'))),
     h('div', { class: 'grid4' },
-      numInput('inclinometer.k0', t('project.k0'), inc.k0, (v) => (inc.k0 = v)),
-      numInput('inclinometer.k1', t('project.k1'), inc.k1, (v) => (inc.k1 = v)),
+      numInput('inclinometer.k0', t('project.k0'), inc.k0, (v) => (inc.k0 = v), t('project.help.k0')),
+      numInput('inclinometer.k1', t('project.k1'), inc.k1, (v) => (inc.k1 = v), t('project.help.k1')),
       select('inclinometer.start', t('project.start'), inc.start, [['median', t('project.start.median')], ['mean', t('project.start.mean')]], (v) => (inc.start = v)),
       select('inclinometer.covariance', t('project.covariance'), inc.covariance, [['m-sandwich', t('project.cov.m')], ['paper', t('project.cov.paper')]], (v) => (inc.covariance = v)),
       numInput('inclinometer.min_samples', t('project.minSamples'), inc.min_samples, (v) => (inc.min_samples = v)),
       numInput('cycles.max_gap_s', t('project.maxGap'), p.cycles.max_gap_s, (v) => (p.cycles.max_gap_s = v)),
       numInput('cycles.margin_s', t('project.margin'), p.cycles.margin_s, (v) => (p.cycles.margin_s = v)),
-      numInput('outliers.alpha', t('project.alpha'), p.outliers.alpha, (v) => (p.outliers.alpha = v)),
+      numInput('outliers.alpha', t('project.alpha'), p.outliers.alpha, (v) => (p.outliers.alpha = v), t('project.help.alpha')),
+      numInput('design_axis.tolerance_mm', t('project.tolerance'), p.design_axis?.tolerance_mm ?? DEFAULT_TOLERANCE_MM,
+        (v) => (p.design_axis = { ...(p.design_axis ?? {}), tolerance_mm: v }), t('project.help.tolerance')),
       select('model', t('project.model'), p.model, [[2, t('project.model2')], [1, t('project.model1')]], (v) => (p.model = v))),
     h('label', { class: 'check' }, h('input', { type: 'checkbox', id: 'outliers.exclude', checked: p.outliers.exclude, onchange: (e: Event) => { p.outliers.exclude = (e.target as HTMLInputElement).checked; projectChanged(); } }), t('project.exclude')));
 
@@ -356,7 +527,7 @@ function fileZone(id: string, label: string, current: File | null, set: (f: File
   const zone = h('div', { class: 'drop' },
     h('label', { for: id, class: 'btn' }, label),
     input,
-    h('span', { class: 'fname' }, current ? `${current.name} (${(current.size / 1024).toFixed(1)} KiB)` : t('logs.none')),
+    current ? h('span', { class: 'fname' }, h('span', { translate: 'no' }, current.name), ` (${(current.size / 1024).toFixed(1)} KiB)`) : h('span', { class: 'fname' }, t('logs.none')),
     h('span', { class: 'hint' }, t('logs.drop')));
   zone.addEventListener('dragover', (e) => { e.preventDefault(); zone.classList.add('over'); });
   zone.addEventListener('dragleave', () => zone.classList.remove('over'));
@@ -372,11 +543,21 @@ function fileZone(id: string, label: string, current: File | null, set: (f: File
 function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
   if (engine.busy) {
     engine.cancel();
+    S.running = false;
     announce(t('logs.cancelled'));
   }
-  S[which] = f;
+  dropUndo();
+  const r = afterLogChoice({ ts: S.ts, incl: S.incl, axis: S.axis }, which, f);
+  S.ts = r.inputs.ts;
+  S.incl = r.inputs.incl;
+  S.axis = r.inputs.axis;
   void store.set(which, f);
-  renderLogs();
+  if (r.droppedAxis) {
+    void store.set('axis', null);
+    announce(t('example.droppedAxis'));
+  }
+  // the file input that was used keeps the focus (or, after "Remove design axis", the axis input)
+  keepFocus(renderLogs, which === 'axis' && !f ? 'axis-file' : undefined);
 }
 
 function renderLogs() {
@@ -407,21 +588,21 @@ function renderSummary(s: StderrSummary) {
     h('h2', {}, t('logs.summary')),
     h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('logs.summary') },
       h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.read', 'logs.accepted', 'logs.rejected', 'logs.outside'] as Key[]).map((k, i) => h('th', { scope: 'col', class: i ? 'num' : null }, t(k))))),
-      h('tbody', {}, ...s.files.map((f) => h('tr', {}, h('th', { scope: 'row' }, f.path), h('td', { class: 'num' }, String(f.read)), h('td', { class: 'num' }, String(f.accepted)), h('td', { class: 'num' }, String(f.rejected)), h('td', { class: 'num' }, f.outside === null ? '—' : String(f.outside))))))),
+      h('tbody', {}, ...s.files.map((f) => h('tr', {}, h('th', { scope: 'row', translate: 'no' }, f.path), h('td', { class: 'num' }, String(f.read)), h('td', { class: 'num' }, String(f.accepted)), h('td', { class: 'num' }, String(f.rejected)), h('td', { class: 'num' }, f.outside === null ? '—' : String(f.outside))))))),
     h('h3', {}, t('logs.cycles')),
     h('p', { class: 'chips' }, h('strong', {}, String(S.rows.length)), ' ',
       ...(['ok', 'prisms-only', 'prism-excluded', 'error'] as const).map((k) => h('span', { class: `chip ${k}` }, `${t(`status.${k}` as Key)}: ${counts[k]}`))),
-    s.cycleErrors.length ? h('div', {}, h('h3', {}, t('logs.cycleErrors')), h('ul', {}, ...s.cycleErrors.map((c) => h('li', {}, `cycle ${c.cycle}: ${c.reason}`)))) : null,
+    s.cycleErrors.length ? h('div', {}, h('h3', {}, t('logs.cycleErrors')), h('ul', {}, ...s.cycleErrors.map((c) => h('li', {}, t('err.cycle', { c: c.cycle, reason: coreText(c.reason) }))))) : null,
     h('h3', {}, t('logs.byReason')),
     byReason.length === 0 ? h('p', { class: 'muted' }, t('logs.noRejected')) :
       h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('logs.byReason') },
         h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.column', 'logs.reason', 'logs.count'] as Key[]).map((k) => h('th', { scope: 'col', class: k === 'logs.count' ? 'num' : null }, t(k))))),
-        h('tbody', {}, ...byReason.map((r) => h('tr', {}, h('td', {}, r.path), h('td', {}, r.column), h('td', {}, r.kind), h('td', { class: 'num' }, String(r.count))))))),
+        h('tbody', {}, ...byReason.map((r) => h('tr', {}, h('td', { translate: 'no' }, r.path), h('td', { translate: 'no' }, r.column), h('td', {}, coreText(r.kind)), h('td', { class: 'num' }, String(r.count))))))),
     s.rejected.length ? h('div', {}, h('h3', {}, t('logs.rejectedRows')),
       h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('logs.rejectedRows') },
         h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.line', 'logs.column', 'logs.reason'] as Key[]).map((k) => h('th', { scope: 'col', class: k === 'logs.line' ? 'num' : null }, t(k))))),
-        h('tbody', {}, ...s.rejected.map((r) => h('tr', { class: 'rejected' }, h('td', {}, r.path), h('td', { class: 'num' }, String(r.line)), h('td', {}, r.column), h('td', {}, r.reason))))))) : null,
-    s.other.length ? h('pre', { class: 'other' }, s.other.join('\n')) : null);
+        h('tbody', {}, ...s.rejected.map((r) => h('tr', { class: 'rejected' }, h('td', { translate: 'no' }, r.path), h('td', { class: 'num' }, String(r.line)), h('td', { translate: 'no' }, r.column), h('td', {}, coreText(r.reason)))))))) : null,
+    s.other.length ? h('pre', { class: 'other' }, s.other.map((l) => coreText(l)).join('\n')) : null);
 }
 
 function showProgress(p: Progress) {
@@ -439,20 +620,24 @@ function showProgress(p: Progress) {
   }
 }
 
-async function solve(opts: { quiet?: boolean; showResults?: boolean } = {}) {
+async function solve(opts: { quiet?: boolean; showResults?: boolean; example?: boolean } = {}) {
   const issues = validateProject(S.project);
   if (issues.length) {
+    S.showAllErrors = true;
     announce(t('logs.needProject'), 'error');
     selectTab('project');
+    renderProject();
     return;
   }
   if (!S.ts || !S.incl) {
     announce(t('logs.needFiles'), 'error');
     return;
   }
+  if (!opts.example) dropUndo();
+  const example = isExampleFile(S.ts) || isExampleFile(S.incl);
   const id = ++S.runId;
   S.running = true;
-  renderLogs();
+  keepFocus(renderLogs);
   const hideNote = panels.logs.querySelector<HTMLElement>('.progress');
   if (hideNote) hideNote.hidden = false;
   try {
@@ -461,17 +646,19 @@ async function solve(opts: { quiet?: boolean; showResults?: boolean } = {}) {
       (p) => { if (id === S.runId) showProgress(p); },
     );
     if (id !== S.runId) return;
-    setOutput(out);
-    const saved: Saved = { output: storedOf(out), tsName: S.ts.name, inclName: S.incl.name };
+    setOutput(out, example);
+    const saved: Saved = { output: storedOf(out), tsName: S.ts.name, inclName: S.incl.name, example };
     S.running = false;
-    announce(opts.quiet ? t('example.loaded') : t('logs.done', { n: out.cyclesSolved, s: (out.elapsedMs / 1000).toFixed(2) }));
-    renderLogs();
+    if (!opts.example || !S.undo) announce(opts.quiet ? t('example.loaded') : t('logs.done', { n: out.cyclesSolved, s: (out.elapsedMs / 1000).toFixed(2) }));
+    keepFocus(renderLogs);
+    renderHeader();
     await nextTask();
     if (id !== S.runId) return;
     renderResults();
     await nextTask();
     if (id !== S.runId) return;
     renderExport();
+    lastSaved = saved;
     void store.set('results', saved);
     if (opts.showResults) selectTab('results');
     markFirstResult();
@@ -479,9 +666,35 @@ async function solve(opts: { quiet?: boolean; showResults?: boolean } = {}) {
     if (id !== S.runId) return;
     S.running = false;
     if (e instanceof CancelledError) announce(t('logs.cancelled'));
-    else announce(t('logs.failed', { msg: (e as Error).message }), 'error');
-    renderLogs();
+    else {
+      // a failed run leaves no results of an earlier run on screen under the new inputs
+      const msg = coreText((e as Error).message);
+      clearResults(msg);
+      announce(t('logs.failedCleared', { msg }), 'error');
+    }
+    keepFocus(renderLogs);
   }
+}
+
+/** Removes the shown and stored results (a failed run, or the example's results under the
+ * user's project); `failed` says why on the Results tab. */
+function clearResults(failed: string | null = null) {
+  setOutput(null);
+  S.failed = failed;
+  lastSaved = null;
+  void store.set('results', null);
+  renderResults();
+  renderExport();
+  renderHeader();
+}
+
+/** the header's project name and the example badge (without redrawing the page) */
+function renderHeader() {
+  const sub = app.querySelector('.brand .sub');
+  if (sub) sub.textContent = S.project.name || t('app.subtitle');
+  const brand = app.querySelector('.brand > div');
+  brand?.querySelector('.badge.example')?.remove();
+  if (S.outExample && brand) brand.append(h('span', { class: 'badge example' }, t('example.badge')));
 }
 
 /** lets the event loop run between the steps of showing a long run */
@@ -525,12 +738,19 @@ const COLS: { key: SortKey | null; label: Key; cls?: string }[] = [
 
 let plotBox: HTMLElement | null = null;
 
+/** the column header of the time: the log's zone, when all ISO times share one */
+function timeLabel(): string {
+  const z = runZone(S.rows.map((r) => r.time));
+  return z && !z.mixed ? t('results.timeZone', { zone: z.zone }) : t('results.time');
+}
+
 function sortHeader(c: (typeof COLS)[number]) {
-  if (!c.key) return h('th', { scope: 'col', class: c.cls }, t(c.label));
+  const label = c.key === 'time' ? timeLabel() : t(c.label);
+  if (!c.key) return h('th', { scope: 'col', class: c.cls }, label);
   const on = S.sort.key === c.key;
   return h('th', { scope: 'col', class: c.cls, 'aria-sort': on ? (S.sort.dir === 'asc' ? 'ascending' : 'descending') : 'none' },
-    h('button', { type: 'button', class: 'sort', onclick: () => { S.sort = toggleSort(S.sort, c.key!); S.page = 0; rerenderTable(); } },
-      t(c.label), h('span', { class: 'arrow', 'aria-hidden': 'true' }, on ? (S.sort.dir === 'asc' ? '▲' : '▼') : '↕')));
+    h('button', { type: 'button', class: 'sort', id: `sort-${c.key}`, onclick: () => { S.sort = toggleSort(S.sort, c.key!); S.page = 0; keepFocus(rerenderTable); } },
+      label, h('span', { class: 'arrow', 'aria-hidden': 'true' }, on ? (S.sort.dir === 'asc' ? '▲' : '▼') : '↕')));
 }
 
 function axisCells(r: CycleRow) {
@@ -548,14 +768,16 @@ function axisCells(r: CycleRow) {
 }
 
 function chip(kind: string, status: string) {
-  return h('span', { class: `chip ${kind}`, title: status }, kind === 'error' ? status : t(`status.${kind}` as Key));
+  const text = kind === 'error' ? coreText(status) : t(`status.${kind}` as Key);
+  return h('span', { class: `chip ${kind}`, title: text }, text);
 }
 
 const stack = (v: [number, number, number] | null, d: number) => (v ? h('span', { class: 'stack' }, ...v.map((x) => h('span', {}, fmt(x, d)))) : '');
 
-function shortTime(s: string) {
-  const m = /[T ](\d\d:\d\d:\d\d(?:\.\d+)?)/.exec(s);
-  return m ? m[1] : s;
+/** the table's time: ISO-like in the log's zone (the zone in the header; after the time when
+ * the run mixes zones) */
+function cellTime(s: string, mixed: boolean) {
+  return displayTime(s, mixed);
 }
 
 /** Tables longer than this are shown a page at a time. */
@@ -563,10 +785,11 @@ const PAGE_ABOVE = 2000;
 const PAGE_ROWS = 250;
 let shownRows: CycleRow[] = [];
 
-function cycleRow(r: CycleRow, axis: boolean) {
+function cycleRow(r: CycleRow, axis: boolean, mixed: boolean, stop: boolean) {
+  // one tab stop for the whole table (roving tabindex): the arrow keys move between the cycles
   return h('tr', { class: `${r.kind}${r.cycle === S.selected ? ' selected' : ''}`, 'data-cycle': r.cycle },
-    h('td', {}, h('button', { type: 'button', class: 'cyc', 'aria-pressed': String(r.cycle === S.selected), onclick: () => selectCycle(r.cycle) }, r.cycle)),
-    h('td', { title: r.time, class: 'c-time' }, shortTime(r.time)),
+    h('td', {}, h('button', { type: 'button', class: 'cyc', tabindex: stop ? 0 : -1, 'aria-pressed': String(r.cycle === S.selected), onclick: () => selectCycle(r.cycle) }, r.cycle)),
+    h('td', { title: r.time, class: 'c-time' }, cellTime(r.time, mixed)),
     h('td', {}, chip(r.kind, r.status), r.excluded ? h('span', { class: 'excl' }, ` −${r.excluded}`) : null),
     h('td', { class: 'num' }, fmt(r.pitch, 5)),
     h('td', { class: 'num' }, fmt(r.roll, 5)),
@@ -583,8 +806,30 @@ function cycleRow(r: CycleRow, axis: boolean) {
 }
 
 /** The results table card (sorted, filtered, and paged when long). */
+/** Arrow keys, Home/End and Page Up/Down move the focus between the cycle buttons of the table. */
+function tableKeys(e: KeyboardEvent) {
+  const btn = (e.target as HTMLElement).closest?.('button.cyc') as HTMLButtonElement | null;
+  if (!btn) return;
+  const all = [...panels.results.querySelectorAll<HTMLButtonElement>('table.results tbody button.cyc')];
+  const i = all.indexOf(btn);
+  let j = -1;
+  if (e.key === 'ArrowDown') j = i + 1;
+  else if (e.key === 'ArrowUp') j = i - 1;
+  else if (e.key === 'Home') j = 0;
+  else if (e.key === 'End') j = all.length - 1;
+  else if (e.key === 'PageDown') j = i + 10;
+  else if (e.key === 'PageUp') j = i - 10;
+  else return;
+  e.preventDefault();
+  j = Math.max(0, Math.min(all.length - 1, j));
+  for (const b of all) b.tabIndex = -1;
+  all[j].tabIndex = 0;
+  all[j].focus();
+  all[j].scrollIntoView({ block: 'nearest' });
+}
+
 function renderTableCard() {
-  const shown = sortCycles(filterCycles(S.rows, { nonOkOnly: S.nonOkOnly }), S.sort);
+  const shown = sortCycles(filterRows(S.rows, S.filter), S.sort);
   shownRows = shown;
   const paged = shown.length > PAGE_ABOVE;
   if (!paged || S.page >= shown.length || S.page < 0) S.page = 0;
@@ -593,8 +838,10 @@ function renderTableCard() {
   const axis = S.rows.some((r) => 'alarm' in r.raw);
   const axisHead = axis ? (['results.chainage', 'results.devTail', 'results.devHead', 'results.alarm'] as Key[]).map((k) => h('th', { scope: 'col', class: 'num' }, t(k))) : [];
   const head = h('tr', {}, ...COLS.slice(0, 8).map(sortHeader), ...axisHead, ...COLS.slice(8).map(sortHeader));
-  const body = h('tbody', {});
-  for (let i = from; i < to; i++) body.append(cycleRow(shown[i], axis));
+  const body = h('tbody', { onkeydown: tableKeys as EventListener });
+  const mixed = runZone(S.rows.map((r) => r.time))?.mixed ?? false;
+  const stopAt = shown.slice(from, to).some((r) => r.cycle === S.selected) ? S.selected : shown[from]?.cycle;
+  for (let i = from; i < to; i++) body.append(cycleRow(shown[i], axis, mixed, shown[i].cycle === stopAt));
   const goPage = (p: number) => {
     S.page = Math.max(0, Math.min(p, Math.floor((shown.length - 1) / PAGE_ROWS) * PAGE_ROWS));
     rerenderTable();
@@ -608,11 +855,19 @@ function renderTableCard() {
     h('button', { type: 'button', class: 'btn secondary', disabled: to >= shown.length, onclick: () => goPage(shown.length) }, t('results.pageLast')));
   return h('div', { class: 'card table-card' },
     h('div', { class: 'toolbar' },
-      h('label', { class: 'check' }, h('input', { type: 'checkbox', id: 'nonok', checked: S.nonOkOnly, onchange: (e: Event) => { S.nonOkOnly = (e.target as HTMLInputElement).checked; S.page = 0; rerenderTable(); } }), t('results.nonOk')),
+      filterSelect(),
       h('span', { class: 'muted' }, t('results.shown', { n: shown.length, m: S.rows.length }))),
     paged ? pager() : null,
-    h('div', { class: 'scroll tablewrap' }, h('table', { class: 'results', 'aria-label': t('results.table') }, h('thead', {}, head), body)),
+    h('div', { class: 'scroll tablewrap' }, h('table', { class: 'results', 'aria-label': t('results.table'), 'aria-describedby': 'table-nav' }, h('thead', {}, head), body)),
+    h('p', { class: 'sr-only', id: 'table-nav' }, t('results.cycleNav')),
     paged ? pager() : null);
+}
+
+function filterSelect() {
+  const sel = h('select', { id: 'filter', onchange: (e: Event) => { S.filter = (e.target as HTMLSelectElement).value as FilterMode; S.page = 0; saveUi(); keepFocus(rerenderTable); } },
+    ...(['all', 'problem', 'alarm'] as const).map((k) => h('option', { value: k }, t(`results.filter.${k}` as Key))));
+  sel.value = S.filter;
+  return h('div', { class: 'field inline' }, h('label', { for: 'filter' }, t('results.filter')), sel);
 }
 
 /** only the table (sorting, filtering, paging): the plots stay */
@@ -624,11 +879,12 @@ function rerenderTable() {
 
 function renderResults() {
   if (!S.out) {
-    clear(panels.results, h('p', { class: 'card muted' }, t('results.none')));
+    clear(panels.results, S.failed ? h('p', { class: 'card note error' }, t('results.failed', { msg: S.failed })) : h('p', { class: 'card muted' }, t('results.none')));
     return;
   }
   plotBox = h('div', { class: 'plots' });
   clear(panels.results,
+    S.outExample ? h('p', { class: 'note example' }, h('span', { class: 'badge example' }, t('example.badge')), ' ', t('example.note')) : null,
     h('div', { class: 'guide-slot' }, renderGuidanceBox()),
     renderTableCard(),
     h('div', { class: 'residual-slot' }, renderResidualBox()),
@@ -636,8 +892,10 @@ function renderResults() {
   if (S.tab === 'results') renderPlots();
 }
 
-function selectCycle(c: string, focus = true) {
+function selectCycle(c: string, focus = true, follow = c === latestCycle(S.rows)?.cycle) {
   S.selected = c;
+  S.follow = follow;
+  saveUi();
   // a long table shows the page of the selected cycle
   if (shownRows.length > PAGE_ABOVE && !panels.results.querySelector(`table.results tr[data-cycle="${CSS.escape(c)}"]`)) {
     const i = shownRows.findIndex((r) => r.cycle === c);
@@ -656,6 +914,10 @@ function selectCycle(c: string, focus = true) {
   panels.results.querySelector('.guide-slot')?.replaceChildren(renderGuidanceBox());
   setSelected(S.rows.find((r) => r.cycle === c)?.t ?? null, c);
   const btn = panels.results.querySelector<HTMLButtonElement>(`tr[data-cycle="${CSS.escape(c)}"] button.cyc`);
+  if (btn) {
+    for (const b of panels.results.querySelectorAll<HTMLButtonElement>('table.results tbody button.cyc')) b.tabIndex = -1;
+    btn.tabIndex = 0;
+  }
   if (focus) btn?.focus();
   else if (btn) {
     // bring the row into view inside the table's own scroller only (the page stays put)
@@ -732,7 +994,31 @@ function tolerance(rep: Report | null): number | null {
 function renderGuidanceBox() {
   const rep = report();
   const info = S.selected ? rep?.byCycle.get(S.selected) ?? null : null;
-  return renderGuidance(info, tolerance(rep));
+  const card = renderGuidance(info, tolerance(rep));
+  card.querySelector('.guide-head')?.after(guideBar());
+  return card;
+}
+
+/** The guidance's time line: the selected cycle's time, the "Latest" button and the age of the
+ * last cycle (in the log's zone, against the device clock). */
+function guideBar() {
+  const last = latestCycle(S.rows);
+  const sel = S.rows.find((r) => r.cycle === S.selected) ?? null;
+  const when = (r: CycleRow) => {
+    const p = parseLogTime(r.time);
+    return p && r.t !== null ? formatInstant(r.t, p.offsetMin) : r.time;
+  };
+  const a = age(last?.t ?? null, Date.now() / 1000);
+  const ageText = !a ? t('age.future') : a.d + a.h + a.m === 0 ? t('age.now')
+    : t('age.ago', { d: [a.d ? t('age.d', { n: a.d }) : '', a.h ? t('age.h', { n: a.h }) : '', a.d ? '' : t('age.m', { n: a.m })].filter(Boolean).join(' ') });
+  const onLatest = !!last && S.selected === last.cycle;
+  return h('div', { class: 'guide-bar' },
+    h('button', { type: 'button', class: `btn ${onLatest ? 'secondary' : 'primary'}`, id: 'latest', 'aria-pressed': String(S.follow && onLatest), title: t('guide.latestLabel'),
+      onclick: () => { if (last) selectCycle(last.cycle, false, true); document.getElementById('latest')?.focus(); } }, t('guide.latest')),
+    h('div', { class: 'guide-times' },
+      sel ? h('span', { class: 'sel-time' }, t('guide.time', { time: when(sel) })) : null,
+      last && last.t !== null && parseLogTime(last.time) ? h('span', { class: 'muted last-cycle' }, t('guide.lastCycle', { c: last.cycle, time: when(last), age: ageText })) : null,
+      h('span', { class: 'muted' }, S.follow && onLatest ? t('guide.following') : t('guide.notFollowing'))));
 }
 
 function axisPlots(): AxisPlots | null {
@@ -749,6 +1035,21 @@ function axisPlots(): AxisPlots | null {
   };
 }
 
+/** Every text of the plots in the UI language, and the log's zone for the time axis. */
+function plotText(): PlotText {
+  const z = runZone(S.rows.map((r) => r.time));
+  return {
+    angles: t('results.plotAngles'), yaw: t('results.plotYaw'), pos: t('results.plotPos'),
+    pitch: t('plot.pitch'), roll: t('plot.roll'), yawS: t('plot.yaw'),
+    tailD: (a) => t('plot.tailD', { a }), headD: (a) => t('plot.headD', { a }), right: t('plot.right'),
+    time: z ? t('plot.time', { zone: z.zone }) : t('plot.seconds'), offsetMin: z?.offsetMin ?? 0,
+    chainage: t('plot.chainage'), tail: t('plot.tail'), head: t('plot.head'), mm: t('plot.mm'),
+    summary: (title, n, a, b, ranges) => t('plot.summary', { title, n, a, b, ranges: ranges.map((r) => t('plot.range', r)).join('; ') }),
+    canvas: (title) => t('plot.canvas', { title }),
+    instant: (v) => (z ? formatInstant(v, z.offsetMin) : `${fmt(v, 1)} s`),
+  };
+}
+
 let plotRaf = 0;
 /** the plot container last drawn into, and at what width: a tap on the selected tab or a
  * resize of a few pixels does not rebuild the plots */
@@ -761,7 +1062,7 @@ function renderPlots(force = false) {
     drawnBox = plotBox;
     lastW = app.clientWidth;
     const sel = S.rows.find((r) => r.cycle === S.selected)?.t ?? null;
-    drawPlots(plotBox, S.rows, { angles: t('results.plotAngles'), yaw: t('results.plotYaw'), pos: t('results.plotPos') }, sel, (c) => selectCycle(c, false), axisPlots(), S.selected);
+    drawPlots(plotBox, S.rows, plotText(), sel, (c) => selectCycle(c, false), axisPlots(), S.selected);
   });
 }
 let lastW = 0;
@@ -780,20 +1081,23 @@ function renderExport() {
     return h('a', { class: 'btn', href: u, download: name }, t(label));
   };
   const out = S.out;
-  const base = (S.project.name || 'shieldpose').replace(/[^\w.-]+/g, '_').slice(0, 40);
+  // the project's name (or paper-example) and the run's time span: shifts do not collide
+  const stem = downloadStem(S.project.name, S.rows, S.outExample);
+  const base = downloadStem(S.project.name, [], false);
   clear(panels.export,
     h('div', { class: 'card' },
       h('h2', {}, t('tab.export')),
+      out && S.outExample ? h('p', { class: 'note example' }, h('span', { class: 'badge example' }, t('example.badge')), ' ', t('example.note')) : null,
       out
         ? h('div', { class: 'btncol' },
-            link('export.results', out.files.resultsCsv, 'results.csv', 'text/csv'),
-            link('export.residuals', out.files.residualsCsv, 'residuals.csv', 'text/csv'),
+            link('export.results', out.files.resultsCsv, `${stem}.results.csv`, 'text/csv'),
+            link('export.residuals', out.files.residualsCsv, `${stem}.residuals.csv`, 'text/csv'),
             out.files.reportHtml !== undefined
-              ? link('export.report', out.files.reportHtml, 'report.html', 'text/html')
-              : link('export.report', out.files.json, 'report.json', 'application/json'),
-            out.files.reportHtml !== undefined ? link('export.json', out.files.json, 'results.json', 'application/json') : null,
-            link('export.messages', out.stderrText, 'messages.txt', 'text/plain'))
-        : h('p', { class: 'muted' }, t('export.noResults')),
+              ? link('export.report', out.files.reportHtml, `${stem}.report.html`, 'text/html')
+              : link('export.report', out.files.json, `${stem}.report.json`, 'application/json'),
+            out.files.reportHtml !== undefined ? link('export.json', out.files.json, `${stem}.results.json`, 'application/json') : null,
+            link('export.messages', out.stderrText, `${stem}.messages.txt`, 'text/plain'))
+        : h('p', { class: 'muted' }, S.failed ? t('results.failed', { msg: S.failed }) : t('export.noResults')),
       h('div', { class: 'btncol' },
         link('export.project', serializeProject(S.project), `${base}.project.json`, 'application/json'),
         location.protocol.startsWith('http') ? h('a', { class: 'btn secondary', href: './shieldpose-offline.html', download: 'shieldpose-offline.html' }, t('export.offline')) : null)),
@@ -811,6 +1115,11 @@ async function clearAll() {
   S.project = emptyProject();
   S.ts = S.incl = S.axis = null;
   setOutput(null);
+  lastSaved = null;
+  S.undo = null;
+  S.failed = null;
+  S.touched.clear();
+  S.showAllErrors = false;
   S.importMsg = '';
   render();
   announce(t('export.cleared'));
@@ -818,51 +1127,88 @@ async function clearAll() {
 
 // ---------------------------------------------------------------- lifecycle
 
+/** Is there anything a destructive action would lose? */
+function hasWork(): boolean {
+  return !!(S.out || S.ts || S.incl || S.axis || S.project.name || S.project.calibration.prisms.some((p) => p.xyz_m.some(Number.isFinite)));
+}
+
+/** "New project": a fresh form, no logs, no results, no example banner; Undo brings back what
+ * was there (it is set aside in memory, and written back to IndexedDB on Undo). */
 function newProject() {
   if (S.running) cancelRun();
+  const snap = hasWork() ? snapshot() : null;
   S.project = emptyProject();
   S.ts = S.incl = S.axis = null;
   S.importMsg = '';
+  S.failed = null;
+  S.touched.clear();
+  S.showAllErrors = false;
   setOutput(null);
+  lastSaved = null;
   void store.set('project', serializeProject(S.project));
   void store.set('ts', null);
   void store.set('incl', null);
   void store.set('axis', null);
   void store.set('results', null);
   S.tab = 'project';
+  S.message = '';
   render();
+  if (snap) offerUndo(snap, t('undo.newProject'));
+  else announce('');
+  saveUi();
   document.getElementById('calibration.tail_m.0')?.focus();
 }
 
-async function useExample(solveNow: boolean) {
+async function useExample(solveNow: boolean, offer = true) {
+  const snap = offer && hasWork() && !(isExampleFile(S.ts) && isExampleFile(S.incl)) ? snapshot() : null;
   const ex = await loadExample();
   S.project = parseProject(ex.project);
   S.ts = ex.ts;
   S.incl = ex.incl;
   S.axis = ex.axis;
   S.importMsg = '';
+  S.failed = null;
+  S.follow = true;
+  S.selected = null;
+  S.touched.clear();
+  S.showAllErrors = true;
   void store.set('project', serializeProject(S.project));
   void store.set('ts', ex.ts);
   void store.set('incl', ex.incl);
   void store.set('axis', ex.axis);
+  if (snap) {
+    // the example's results replace the user's: shown only once solved, Undo brings them back
+    setOutput(null);
+    offerUndo(snap, t('undo.example'));
+  }
   render();
-  if (solveNow) await solve({ quiet: true, showResults: true });
+  if (solveNow) await solve({ quiet: true, showResults: true, example: true });
 }
 
 async function boot() {
   let stored: string | null = null;
-  try { stored = localStorage.getItem('shieldpose.lang'); } catch { /* blocked */ }
+  let ui = readUi(null);
+  try {
+    stored = localStorage.getItem('shieldpose.lang');
+    ui = readUi(localStorage.getItem('shieldpose.ui'));
+    const th = localStorage.getItem('shieldpose.theme');
+    if (th === 'light' || th === 'dark' || th === 'contrast' || th === 'auto') S.theme = th;
+  } catch { /* blocked */ }
+  applyTheme();
   stored ??= (await store.get<string>('lang')) ?? null;
   setLang(detectLang(stored, navigator.language));
   void engine.prepare();
   const proj = await store.get<string>('project');
+  S.filter = ui.filter;
+  S.follow = ui.follow;
+  S.selected = ui.selected;
   if (proj === undefined) {
     S.tab = 'results';
     render();
     try {
-      await useExample(true);
+      await useExample(true, false);
     } catch (e) {
-      announce(String((e as Error).message), 'error');
+      announce(coreText(String((e as Error).message)), 'error');
     }
   } else {
     try { S.project = parseProject(proj); } catch { S.project = emptyProject(); }
@@ -870,15 +1216,18 @@ async function boot() {
     S.incl = (await store.get<File>('incl')) ?? null;
     S.axis = (await store.get<File>('axis')) ?? null;
     const saved = await store.get<Saved>('results');
+    // the tab and the selected cycle are those of before the reload
+    S.tab = ui.tab;
     if (saved?.output) {
       try {
-        setOutput(await engine.load(saved.output));
-        S.tab = 'results';
+        setOutput(await engine.load(saved.output), saved.example ?? (saved.tsName.startsWith(EXAMPLE_NAMES.ts) || saved.inclName === EXAMPLE_NAMES.incl));
+        lastSaved = saved;
       } catch (e) {
-        if (!(e instanceof CancelledError)) announce(String((e as Error).message), 'error');
+        if (!(e instanceof CancelledError)) announce(coreText(String((e as Error).message)), 'error');
       }
     }
     render();
+    renderHeader();
     markFirstResult();
   }
   document.body.dataset.ready = '1';

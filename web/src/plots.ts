@@ -3,6 +3,40 @@ import 'uplot/dist/uPlot.min.css';
 import type { CycleRow } from './csv';
 import { deviationData, type CycleAxis } from './viz';
 import { HEAD_COLOR, TAIL_COLOR } from './guidance';
+import { tickLabel } from './timefmt';
+
+/** Every text of the plots (legends, axis titles, the text alternative) in the UI language, and
+ * the log's zone for the time axis (24-hour, never the device zone). */
+export interface PlotText {
+  angles: string; yaw: string; pos: string;
+  pitch: string; roll: string; yawS: string;
+  tailD: (axis: string) => string; headD: (axis: string) => string; right: string;
+  /** the time axis title, e.g. "time (UTC+02:00)" */
+  time: string;
+  offsetMin: number;
+  chainage: string; tail: string; head: string; mm: string;
+  summary: (title: string, n: number, a: string, b: string, ranges: { s: string; lo: string; hi: string }[]) => string;
+  canvas: (title: string) => string;
+  /** an instant (or plain seconds) as shown in the legend and the text alternative */
+  instant: (v: number) => string;
+}
+
+/** colours of the current theme (CSS custom properties) for what uPlot draws on its canvas */
+function themeColors() {
+  const cs = getComputedStyle(document.documentElement);
+  const v = (k: string, d: string) => cs.getPropertyValue(k).trim() || d;
+  return { ink: v('--ink', '#0f172a'), grid: v('--plot-grid', 'rgba(0,0,0,0.12)') };
+}
+
+/** names the canvas (role img + label) and links it to the figure's text summary */
+function labelCanvas(box: HTMLElement, label: string, summaryId: string) {
+  for (const c of box.querySelectorAll('canvas')) {
+    c.setAttribute('role', 'img');
+    c.setAttribute('aria-label', label);
+    c.setAttribute('aria-describedby', summaryId);
+  }
+}
+let figSeq = 0;
 
 const COLORS = ['#1d4ed8', '#dc2626', '#059669', '#7c3aed', '#d97706', '#0891b2'];
 
@@ -11,11 +45,13 @@ export interface PlotSpec {
   series: { label: string; values: (number | null)[]; scale?: string }[];
 }
 
-export function plotSpecs(rows: CycleRow[], labels: { angles: string; yaw: string; pos: string }): { x: number[]; cycles: string[]; isTime: boolean; specs: PlotSpec[] } {
+export function plotSpecs(rows: CycleRow[], labels: Pick<PlotText, 'angles' | 'yaw' | 'pos'> & Partial<PlotText>): { x: number[]; cycles: string[]; isTime: boolean; specs: PlotSpec[] } {
   const withT = rows.filter((r) => r.t !== null).sort((a, b) => a.t! - b.t!);
   const isoTime = withT.some((r) => /[T ]/.test(r.time));
   const x = withT.map((r) => r.t!);
   const first = withT.find((r) => r.tail && r.head);
+  const tailD = labels.tailD ?? ((a: string) => `tail Δ${a}`);
+  const headD = labels.headD ?? ((a: string) => `head Δ${a}`);
   const d = (v: [number, number, number] | null, ref: [number, number, number] | null | undefined, i: number) =>
     v && ref ? (v[i] - ref[i]) * 1000 : null;
   return {
@@ -23,17 +59,17 @@ export function plotSpecs(rows: CycleRow[], labels: { angles: string; yaw: strin
     cycles: withT.map((r) => r.cycle),
     isTime: isoTime,
     specs: [
-      { title: labels.angles, series: [{ label: 'pitch', values: withT.map((r) => r.pitch) }, { label: 'roll', values: withT.map((r) => r.roll) }] },
-      { title: labels.yaw, series: [{ label: 'yaw', values: withT.map((r) => r.yaw) }] },
+      { title: labels.angles, series: [{ label: labels.pitch ?? 'pitch', values: withT.map((r) => r.pitch) }, { label: labels.roll ?? 'roll', values: withT.map((r) => r.roll) }] },
+      { title: labels.yaw, series: [{ label: labels.yawS ?? 'yaw', values: withT.map((r) => r.yaw) }] },
       {
         title: labels.pos,
         series: [
-          { label: 'tail ΔX', values: withT.map((r) => d(r.tail, first?.tail, 0)) },
-          { label: 'tail ΔY →', values: withT.map((r) => d(r.tail, first?.tail, 1)), scale: 'y2' },
-          { label: 'tail ΔZ', values: withT.map((r) => d(r.tail, first?.tail, 2)) },
-          { label: 'head ΔX', values: withT.map((r) => d(r.head, first?.head, 0)) },
-          { label: 'head ΔY →', values: withT.map((r) => d(r.head, first?.head, 1)), scale: 'y2' },
-          { label: 'head ΔZ', values: withT.map((r) => d(r.head, first?.head, 2)) },
+          { label: tailD('X'), values: withT.map((r) => d(r.tail, first?.tail, 0)) },
+          { label: `${tailD('Y')} →`, values: withT.map((r) => d(r.tail, first?.tail, 1)), scale: 'y2' },
+          { label: tailD('Z'), values: withT.map((r) => d(r.tail, first?.tail, 2)) },
+          { label: headD('X'), values: withT.map((r) => d(r.head, first?.head, 0)) },
+          { label: `${headD('Y')} →`, values: withT.map((r) => d(r.head, first?.head, 1)), scale: 'y2' },
+          { label: headD('Z'), values: withT.map((r) => d(r.head, first?.head, 2)) },
         ],
       },
     ],
@@ -63,7 +99,7 @@ export interface AxisPlots {
 
 /** Deviation along chainage (tail and head) with the ±tolerance band shaded, alarm cycles ringed
  * in red and the selected cycle's shield (tail to head chainage) shaded in amber. */
-function drawDeviation(container: HTMLElement, width: number, a: AxisPlots, which: 'h' | 'v', onPick?: (cycle: string) => void) {
+function drawDeviation(container: HTMLElement, width: number, a: AxisPlots, which: 'h' | 'v', text: PlotText, onPick?: (cycle: string) => void) {
   const d = deviationData(a.cycles, which, a.tolerance_mm);
   if (d.x.length === 0) return;
   const box = document.createElement('figure');
@@ -77,8 +113,10 @@ function drawDeviation(container: HTMLElement, width: number, a: AxisPlots, whic
   const alarms = [...new Set(d.alarmIdx.map((i) => d.cycleAt[i]))];
   const summary = document.createElement('p');
   summary.className = 'sr-only';
+  summary.id = `plot-sum-${++figSeq}`;
   summary.textContent = a.labels.summary(which, new Set(d.cycleAt).size, alarms);
   box.append(cap, legend, summary);
+  const col = themeColors();
   container.append(box);
   const chOf = (c: string | null) => {
     const ax = a.cycles.find((x) => x.cycle === c);
@@ -91,11 +129,11 @@ function drawDeviation(container: HTMLElement, width: number, a: AxisPlots, whic
     legend: { show: true },
     cursor: { drag: { x: true, y: false } },
     series: [
-      { label: 'chainage (m)', value: (_u, v) => (v === null || v === undefined ? '—' : v.toFixed(3)) },
-      { label: 'tail', stroke: TAIL_COLOR, width: 2, dash: [6, 4], spanGaps: true, points: { show: true, size: 6, fill: TAIL_COLOR }, value: (_u, v) => (v === null || v === undefined ? '—' : v.toFixed(1)) },
-      { label: 'head', stroke: HEAD_COLOR, width: 2, spanGaps: true, points: { show: true, size: 6, fill: HEAD_COLOR }, value: (_u, v) => (v === null || v === undefined ? '—' : v.toFixed(1)) },
+      { label: text.chainage, value: (_u, v) => (v === null || v === undefined ? '—' : v.toFixed(3)) },
+      { label: text.tail, stroke: TAIL_COLOR, width: 2, dash: [6, 4], spanGaps: true, points: { show: true, size: 6, fill: TAIL_COLOR }, value: (_u, v) => (v === null || v === undefined ? '—' : v.toFixed(1)) },
+      { label: text.head, stroke: HEAD_COLOR, width: 2, spanGaps: true, points: { show: true, size: 6, fill: HEAD_COLOR }, value: (_u, v) => (v === null || v === undefined ? '—' : v.toFixed(1)) },
     ],
-    axes: [{ label: 'chainage (m)', size: 44 }, { size: 56, label: 'mm' }],
+    axes: [{ label: text.chainage, size: 44, stroke: col.ink, grid: { stroke: col.grid } }, { size: 56, label: text.mm, stroke: col.ink, grid: { stroke: col.grid } }],
     hooks: {
       drawAxes: [
         (u: uPlot) => {
@@ -160,6 +198,7 @@ function drawDeviation(container: HTMLElement, width: number, a: AxisPlots, whic
     },
   };
   const u = new uPlot(opts, [d.x, d.tail, d.head] as uPlot.AlignedData, box);
+  labelCanvas(box, text.canvas(cap.textContent ?? ''), summary.id);
   if (onPick) {
     u.over.addEventListener('click', () => {
       const i = u.cursor.idx;
@@ -169,7 +208,7 @@ function drawDeviation(container: HTMLElement, width: number, a: AxisPlots, whic
   live.push(u);
 }
 
-export function drawPlots(container: HTMLElement, rows: CycleRow[], labels: { angles: string; yaw: string; pos: string }, selectedT: number | null, onPick?: (cycle: string) => void, axis?: AxisPlots | null, selectedCycle: string | null = null) {
+export function drawPlots(container: HTMLElement, rows: CycleRow[], labels: PlotText, selectedT: number | null, onPick?: (cycle: string) => void, axis?: AxisPlots | null, selectedCycle: string | null = null) {
   const width = Math.max(280, container.clientWidth - 8);
   destroyPlots();
   container.replaceChildren();
@@ -177,28 +216,52 @@ export function drawPlots(container: HTMLElement, rows: CycleRow[], labels: { an
   selCycle = selectedCycle;
   if (rows.length === 0) return;
   if (axis && axis.cycles.length) {
-    drawDeviation(container, width, axis, 'h', onPick);
-    drawDeviation(container, width, axis, 'v', onPick);
+    drawDeviation(container, width, axis, 'h', labels, onPick);
+    drawDeviation(container, width, axis, 'v', labels, onPick);
   }
   const { x, cycles, isTime, specs } = plotSpecs(rows, labels);
+  const col = themeColors();
+  const span = x.length ? x[x.length - 1] - x[0] : 0;
+  const off = labels.offsetMin;
+  // uPlot picks "nice" time ticks from the Date's local fields: a Date shifted so that its local
+  // fields are the log zone's wall clock (the labels themselves come from tickLabel, 24-hour)
+  const tzDate = (ts: number) => {
+    const d = new Date((ts + off * 60) * 1000);
+    return new Date(d.getTime() + d.getTimezoneOffset() * 60000);
+  };
   for (const spec of specs) {
     const box = document.createElement('figure');
     box.className = 'plot';
     const cap = document.createElement('figcaption');
     cap.textContent = spec.title;
-    box.append(cap);
+    const summary = document.createElement('p');
+    summary.className = 'sr-only';
+    summary.id = `plot-sum-${++figSeq}`;
+    const ranges = spec.series.map((s) => {
+      const v = s.values.filter((q): q is number => q !== null && Number.isFinite(q));
+      const dec = spec.title === labels.pos ? 1 : 4;
+      return { s: s.label.replace(/ →$/, ''), lo: v.length ? Math.min(...v).toFixed(dec) : '—', hi: v.length ? Math.max(...v).toFixed(dec) : '—' };
+    });
+    summary.textContent = labels.summary(spec.title, x.length, x.length ? labels.instant(x[0]) : '—', x.length ? labels.instant(x[x.length - 1]) : '—', ranges);
+    box.append(cap, summary);
     container.append(box);
+    const axisStyle = { stroke: col.ink, grid: { stroke: col.grid }, ticks: { stroke: col.grid } };
     const opts: uPlot.Options = {
       width,
       height: 200,
+      ...(isTime ? { tzDate } : {}),
       scales: { x: { time: isTime }, y: {}, y2: {} },
       legend: { show: true },
       cursor: { drag: { x: true, y: false } },
       series: [
-        { label: isTime ? 'time' : 't (s)' },
+        { label: labels.time, value: (_u: uPlot, v: number | null) => (v === null || v === undefined ? '—' : labels.instant(v)) },
         ...spec.series.map((s, i) => ({ label: s.label, stroke: COLORS[i % COLORS.length], width: 1.5, points: { show: true, size: 4 }, spanGaps: false, scale: s.scale ?? 'y' })),
       ],
-      axes: [{}, { size: 64, scale: 'y' }, ...(spec.series.some((s) => s.scale === 'y2') ? [{ side: 1, scale: 'y2', size: 64, grid: { show: false } }] : [])],
+      axes: [
+        { ...axisStyle, label: labels.time, ...(isTime ? { values: (_u: uPlot, splits: number[]) => splits.map((v) => tickLabel(v, off, span)) } : {}) },
+        { ...axisStyle, size: 64, scale: 'y' },
+        ...(spec.series.some((s) => s.scale === 'y2') ? [{ ...axisStyle, side: 1, scale: 'y2', size: 64, grid: { show: false } }] : []),
+      ],
       hooks: {
         draw: [
           (u: uPlot) => {
@@ -219,6 +282,7 @@ export function drawPlots(container: HTMLElement, rows: CycleRow[], labels: { an
     };
     const data = [x, ...spec.series.map((s) => s.values)] as uPlot.AlignedData;
     const u = new uPlot(opts, data, box);
+    labelCanvas(box, labels.canvas(spec.title), summary.id);
     if (onPick) {
       // a tap on a plot selects the nearest cycle
       u.over.addEventListener('click', () => {

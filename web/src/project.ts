@@ -195,6 +195,7 @@ export function validateProject(p: Project): Issue[] {
   need('cycles.max_gap_s', p.cycles.max_gap_s, pos, 'v.positive');
   need('cycles.margin_s', p.cycles.margin_s, nonneg, 'v.nonnegative');
   need('outliers.alpha', p.outliers.alpha, (x) => x > 0 && x < 1, 'v.alpha');
+  if (p.design_axis) need('design_axis.tolerance_mm', p.design_axis.tolerance_mm, pos, 'v.positive');
   return out;
 }
 

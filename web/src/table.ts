@@ -51,18 +51,7 @@ export function sortCycles(rows: readonly CycleRow[], s: SortState): CycleRow[] 
     .map((x) => x.r);
 }
 
-export interface FilterState {
-  nonOkOnly: boolean;
-}
-
-/** "Non-ok": any status but ok, an ok cycle with flagged observations, or a design-axis alarm. */
-export function isNonOk(r: CycleRow): boolean {
-  return r.kind !== 'ok' || (r.flagged ?? 0) > 0 || r.raw.alarm === '1';
-}
-
-export function filterCycles(rows: readonly CycleRow[], f: FilterState): CycleRow[] {
-  return f.nonOkOnly ? rows.filter(isNonOk) : rows.slice();
-}
+// Filters: state.ts (filterRows).
 
 export function toggleSort(s: SortState, key: SortKey): SortState {
   return s.key === key ? { key, dir: s.dir === 'asc' ? 'desc' : 'asc' } : { key, dir: 'asc' };

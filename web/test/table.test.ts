@@ -2,7 +2,8 @@ import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { PAPER } from './shared';
 import { parseResults } from '../src/csv';
-import { sortCycles, filterCycles, toggleSort, isNonOk } from '../src/table';
+import { sortCycles, toggleSort } from '../src/table';
+import { filterRows, isProblem } from '../src/state';
 
 const rows = parseResults(readFileSync(`${PAPER}expected.csv`, 'utf8'));
 const withError = parseResults(
@@ -33,17 +34,18 @@ describe('sorting', () => {
 });
 
 describe('filter', () => {
-  it('keeps non-ok cycles: any status but ok, or flagged observations', () => {
-    expect(filterCycles(withError, { nonOkOnly: true }).map((r) => r.cycle)).toEqual(['2', '3', '10']);
-    expect(filterCycles(withError, { nonOkOnly: false })).toHaveLength(4);
-    expect(filterCycles(rows, { nonOkOnly: true }).map((r) => r.cycle)).toEqual(['32', '47']);
-    expect(isNonOk(rows[0])).toBe(false);
+  it('"not ok or flagged": any status but ok, or flagged observations', () => {
+    expect(filterRows(withError, 'problem').map((r) => r.cycle)).toEqual(['2', '3', '10']);
+    expect(filterRows(withError, 'all')).toHaveLength(4);
+    expect(filterRows(rows, 'problem').map((r) => r.cycle)).toEqual(['32', '47']);
+    expect(isProblem(rows[0])).toBe(false);
   });
 });
 
 describe('design-axis alarm', () => {
-  it('counts an alarm as non-ok', () => {
+  it('an ok cycle with an alarm is listed by the alarm filter, not by "not ok or flagged"', () => {
     const r = parseResults('cycle,time,status,flagged,alarm\n1,1,ok,0,0\n2,2,ok,0,1\n');
-    expect(filterCycles(r, { nonOkOnly: true }).map((x) => x.cycle)).toEqual(['2']);
+    expect(filterRows(r, 'alarm').map((x) => x.cycle)).toEqual(['2']);
+    expect(filterRows(r, 'problem').map((x) => x.cycle)).toEqual([]);
   });
 });
