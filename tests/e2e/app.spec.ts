@@ -86,7 +86,7 @@ test('import the example through the labelled inputs, solve, download results CS
   await tab(page, 'Results');
   const table = page.getByRole('table', { name: 'Cycle results', exact: true });
   await expect(table.locator('tbody tr')).toHaveCount(60);
-  await page.getByLabel('Only non-ok cycles').check();
+  await page.getByLabel('Show cycles').selectOption('problem');
   await expect(table.locator('tbody tr')).toHaveCount(2); // 32 prism-excluded, 47 prisms-only
   await table.locator('tbody tr[data-cycle="32"] button').click();
   await expect(page.getByRole('table', { name: 'Residuals', exact: true }).locator('tr.flagged')).not.toHaveCount(0);
@@ -251,7 +251,8 @@ test('design_axis drive with its LandXML axis: deviations and alarms match expec
   await page.getByRole('button', { name: 'New project', exact: true }).click();
   await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
   await tab(page, 'Results');
-  await page.getByLabel('Only non-ok cycles').check();
+  await page.getByLabel('Show cycles').selectOption('alarm');
+  await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(7);
   await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).getByText('alarm', { exact: true })).toHaveCount(7);
   await page.screenshot({ path: `${SHOTS}1024x768-results-axis.png` });
   await tab(page, 'Export');

@@ -276,6 +276,8 @@ const en = {
   'plot.range': '{s} from {lo} to {hi}',
   'plot.canvas': 'Plot: {title}',
   'err.cycle': 'cycle {c}: {reason}',
+  'obs.inclPitch': 'inclinometer pitch',
+  'obs.inclRoll': 'inclinometer roll',
 } as const;
 
 export type Key = keyof typeof en;
@@ -392,7 +394,7 @@ const zh: Record<Key, string> = {
   'logs.cycles': '找到的周期',
   'logs.cycleErrors': '失败的周期',
   'logs.noRejected': '没有拒绝的行。',
-  'logs.engineMain': '在主线程上运行（此处无法使用 Worker）。',
+  'logs.engineMain': '在主线程上运行（此处无法使用后台线程）。',
   'results.table': '周期结果',
     'results.none': '暂无结果：请选择日志并点击解算。',
   'results.shown': '显示 {n} / {m} 个周期',
@@ -554,6 +556,8 @@ const zh: Record<Key, string> = {
   'plot.range': '{s} 从 {lo} 到 {hi}',
   'plot.canvas': '图：{title}',
   'err.cycle': '周期 {c}：{reason}',
+  'obs.inclPitch': '倾斜仪俯仰',
+  'obs.inclRoll': '倾斜仪横滚',
 };
 
 export const DICTS: Record<Lang, Record<Key, string>> = { en, zh };

@@ -961,6 +961,14 @@ function renderResidualBox() {
   return residualCard(c, d);
 }
 
+/** an observation of the residuals CSV: the inclinometer's in words, a prism's as name.axis
+ * (the name is data, not translated) */
+function obsText(o: string) {
+  const m = /^incl\.(pitch|roll)$/.exec(o);
+  if (m) return t(m[1] === 'pitch' ? 'obs.inclPitch' : 'obs.inclRoll');
+  return h('span', { translate: 'no' }, o);
+}
+
 function residualCard(c: string, d: CycleDetail | null) {
   const rows = d?.residuals ?? [];
   const box = h('div', { class: 'card residuals' }, h('h2', {}, t('results.residuals', { c })));
@@ -968,7 +976,7 @@ function residualCard(c: string, d: CycleDetail | null) {
   else box.append(h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('results.residualsTable') },
     h('thead', {}, h('tr', {}, ...(['results.observation', 'results.unit', 'results.residual', 'results.w', 'results.redundancy', 'results.flagged'] as Key[]).map((k, i) => h('th', { scope: 'col', class: i >= 2 && i <= 4 ? 'num' : null }, t(k))))),
     h('tbody', {}, ...rows.map((r) => h('tr', { class: r.flagged ? 'flagged' : '' },
-      h('th', { scope: 'row' }, r.observation), h('td', {}, r.unit),
+      h('th', { scope: 'row' }, obsText(r.observation)), h('td', {}, r.unit === 'deg' ? '°' : r.unit),
       h('td', { class: 'num' }, fmt(r.residual, r.unit === 'deg' ? 8 : 3)),
       h('td', { class: 'num' }, fmt(r.w, 3)),
       h('td', { class: 'num' }, fmt(r.redundancy, 4)),
