@@ -275,6 +275,7 @@ function render() {
   renderLogs();
   renderResults();
   renderExport();
+  renderHeader();
   selectTab(S.tab);
 }
 
@@ -349,7 +350,7 @@ function issueText(i: Issue) {
  * (a fresh form is not a wall of red). A problem of a list (prisms) shows once one of its fields was typed. */
 function shown(i: Issue): boolean {
   if (S.showAllErrors) return true;
-  for (const f of S.touched) if (f === i.field || f.startsWith(i.field + '.') || i.field.startsWith(f)) return true;
+  for (const f of S.touched) if (f === i.field || f.startsWith(i.field + '.')) return true;
   return false;
 }
 
@@ -442,7 +443,7 @@ function renderProject() {
     ...c.prisms.map((pr, i) => h('div', { class: 'prism-row' },
       h('div', { class: 'field name' }, h('label', { for: `calibration.prisms.${i}.name` }, t('project.prismName')),
         h('input', { id: `calibration.prisms.${i}.name`, type: 'text', value: pr.name, 'aria-describedby': `err-calibration.prisms.${i}.name`,
-          oninput: (e: Event) => { pr.name = (e.target as HTMLInputElement).value; projectChanged(); } }),
+          oninput: (e: Event) => { pr.name = (e.target as HTMLInputElement).value; S.touched.add(`calibration.prisms.${i}.name`); projectChanged(); } }),
         h('span', { class: 'err', id: `err-calibration.prisms.${i}.name` })),
       ...[0, 1, 2].map((k) => numInput(`calibration.prisms.${i}.xyz_m.${k}`, 'XYZ'[k], pr.xyz_m[k], (x) => (pr.xyz_m[k] = x))),
       h('button', { type: 'button', class: 'btn icon', 'aria-label': t('project.removePrism', { name: pr.name || String(i + 1) }),
@@ -692,9 +693,9 @@ function clearResults(failed: string | null = null) {
 function renderHeader() {
   const sub = app.querySelector('.brand .sub');
   if (sub) sub.textContent = S.project.name || t('app.subtitle');
-  const brand = app.querySelector('.brand > div');
+  const brand = app.querySelector('.brand h1');
   brand?.querySelector('.badge.example')?.remove();
-  if (S.outExample && brand) brand.append(h('span', { class: 'badge example' }, t('example.badge')));
+  if (S.outExample && brand) brand.append(' ', h('span', { class: 'badge example' }, t('example.badge')));
 }
 
 /** lets the event loop run between the steps of showing a long run */
@@ -1119,7 +1120,10 @@ async function clearAll() {
   if (!confirm(t('export.clearConfirm'))) return;
   cancelRun();
   await store.clear();
-  try { localStorage.removeItem('shieldpose.lang'); } catch { /* blocked */ }
+  try {
+    localStorage.removeItem('shieldpose.lang');
+    localStorage.removeItem('shieldpose.ui');
+  } catch { /* blocked */ }
   S.project = emptyProject();
   S.ts = S.incl = S.axis = null;
   setOutput(null);
