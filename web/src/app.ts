@@ -1,0 +1,136 @@
+// The app's shared state and DOM roots: the state object S, the engine, the panels, the status
+// line, and the small helpers every view uses (persistence, announcements, focus keeping, UI state).
+import { h } from './dom';
+import { emptyProject, serializeProject, type Project } from './project';
+import { parseStderr, type CycleRow, type StderrSummary } from './csv';
+import { type SortState } from './table';
+import { chooseSelected, type FilterMode, type UiState } from './state';
+import { Engine } from './engine';
+import { type RunSummary, type StoredOutput } from './results';
+import { store } from './store';
+import { type Report } from './viz';
+
+export type Tab = 'project' | 'logs' | 'results' | 'export';
+export const TABS: Tab[] = ['project', 'logs', 'results', 'export'];
+
+export interface Saved {
+  /** Blobs (strings from an older app are read too) */
+  output: StoredOutput;
+  tsName: string;
+  inclName: string;
+  /** the run used the built-in example's logs */
+  example?: boolean;
+}
+
+/** What "New project" and "Load paper example" set aside, for Undo. */
+export interface Snapshot {
+  project: string;
+  ts: File | null;
+  incl: File | null;
+  axis: File | null;
+  out: RunSummary | null;
+  saved: Saved | null;
+  outExample: boolean;
+  failed: string | null;
+}
+
+export type Theme = 'auto' | 'light' | 'dark' | 'contrast';
+
+export const S = {
+  project: emptyProject() as Project,
+  ts: null as File | null,
+  incl: null as File | null,
+  axis: null as File | null,
+  out: null as RunSummary | null,
+  report: null as Report | null,
+  rows: [] as CycleRow[],
+  /** first row shown when the results table is paged (long runs) */
+  page: 0,
+  stderr: null as StderrSummary | null,
+  sort: { key: 'cycle', dir: 'asc' } as SortState,
+  filter: 'all' as FilterMode,
+  selected: null as string | null,
+  /** the guidance follows the latest cycle (until another cycle is chosen) */
+  follow: true,
+  /** the shown results come from the built-in example's logs */
+  outExample: false,
+  /** what made the last run fail (its results were removed) */
+  failed: null as string | null,
+  /** the project fields typed into since the form was (re)started; only those show errors … */
+  touched: new Set<string>(),
+  /** … until a Solve or an import asks for all of them */
+  showAllErrors: false,
+  undo: null as Snapshot | null,
+  /** the results record last written to IndexedDB (for Undo) */
+  lastSaved: null as Saved | null,
+  undoMsg: '' as string,
+  theme: 'auto' as Theme,
+  tab: 'project' as Tab,
+  running: false,
+  message: '' as string,
+  messageKind: 'info' as 'info' | 'error',
+  importMsg: '' as string,
+  importErr: false,
+  runId: 0,
+};
+
+export const engine = new Engine();
+export const app = document.getElementById('app')!;
+export const live = h('div', { class: 'live', 'aria-live': 'polite', role: 'status' });
+/** the Undo button of the last destructive action, beside the status line */
+export const undoBar = h('div', { class: 'undo-bar', hidden: true });
+
+// ---------------------------------------------------------------- persistence
+
+export let saveTimer: ReturnType<typeof setTimeout> | null = null;
+export function saveProject() {
+  if (saveTimer) clearTimeout(saveTimer);
+  saveTimer = setTimeout(() => void store.set('project', serializeProject(S.project)), 250);
+}
+
+export function setOutput(out: RunSummary | null, example = false) {
+  S.out = out;
+  S.outExample = !!out && example;
+  S.report = out ? { axis: out.axis, cycles: out.cycles, byCycle: out.byCycle } : null;
+  S.rows = out ? out.rows : [];
+  S.page = 0;
+  S.stderr = out ? parseStderr(out.stderrText) : null;
+  S.selected = out ? chooseSelected(S.rows, S.selected, S.follow) : S.selected;
+  if (out) S.failed = null;
+}
+
+export function announce(msg: string, kind: 'info' | 'error' = 'info') {
+  S.message = msg;
+  S.messageKind = kind;
+  live.textContent = msg;
+  live.className = `live ${kind}`;
+}
+
+// ---------------------------------------------------------------- UI state over reloads
+
+export function saveUi() {
+  const ui: UiState = { tab: S.tab, selected: S.selected, follow: S.follow, filter: S.filter };
+  try { localStorage.setItem('shieldpose.ui', JSON.stringify(ui)); } catch { /* storage blocked */ }
+}
+
+export function applyTheme() {
+  if (S.theme === 'auto') delete document.documentElement.dataset.theme;
+  else document.documentElement.dataset.theme = S.theme;
+}
+
+
+/** Runs a re-render and gives the focus back to the element with the same id (a file input, a
+ * button) that had it: a redrawn panel must not throw the keyboard user back to the page top. */
+export function keepFocus(f: () => void, fallbackId?: string) {
+  const a = document.activeElement as HTMLElement | null;
+  const id = a && a !== document.body ? a.id : '';
+  f();
+  const target = (id && document.getElementById(id)) || (fallbackId ? document.getElementById(fallbackId) : null);
+  if (target && document.activeElement !== target) target.focus();
+}
+
+// ---------------------------------------------------------------- skeleton
+
+export const panels: Record<Tab, HTMLElement> = {} as Record<Tab, HTMLElement>;
+export const tabButtons: Record<Tab, HTMLButtonElement> = {} as Record<Tab, HTMLButtonElement>;
+

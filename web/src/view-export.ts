@@ -1,0 +1,70 @@
+// The Export tab: downloads named by project and time span, the project file, the offline app,
+// and clearing the data kept on this device.
+import { h, clear, download } from './dom';
+import { t, type Key } from './i18n';
+import { emptyProject, serializeProject } from './project';
+import { downloadStem } from './state';
+import { store } from './store';
+import { S, setOutput, announce, panels } from './app';
+import { render, cancelRun } from './main';
+
+// ---------------------------------------------------------------- export
+
+/** the Blob URLs of the current download links (revoked when the links are redrawn) */
+export let urls: string[] = [];
+
+export function renderExport() {
+  for (const u of urls) URL.revokeObjectURL(u);
+  urls = [];
+  const link = (label: Key, text: string | Blob, name: string, mime: string) => {
+    const u = typeof text === 'string' ? download(text, mime) : URL.createObjectURL(text);
+    urls.push(u);
+    return h('a', { class: 'btn', href: u, download: name }, t(label));
+  };
+  const out = S.out;
+  // the project's name (or paper-example) and the run's time span: shifts do not collide
+  const stem = downloadStem(S.project.name, S.rows, S.outExample);
+  const base = downloadStem(S.project.name, [], false);
+  clear(panels.export,
+    h('div', { class: 'card' },
+      h('h2', {}, t('tab.export')),
+      out && S.outExample ? h('p', { class: 'note example' }, h('span', { class: 'badge example' }, t('example.badge')), ' ', t('example.note')) : null,
+      out
+        ? h('div', { class: 'btncol' },
+            link('export.results', out.files.resultsCsv, `${stem}.results.csv`, 'text/csv'),
+            link('export.residuals', out.files.residualsCsv, `${stem}.residuals.csv`, 'text/csv'),
+            out.files.reportHtml !== undefined
+              ? link('export.report', out.files.reportHtml, `${stem}.report.html`, 'text/html')
+              : link('export.report', out.files.json, `${stem}.report.json`, 'application/json'),
+            out.files.reportHtml !== undefined ? link('export.json', out.files.json, `${stem}.results.json`, 'application/json') : null,
+            link('export.messages', out.stderrText, `${stem}.messages.txt`, 'text/plain'))
+        : h('p', { class: 'muted' }, S.failed ? t('results.failed', { msg: S.failed }) : t('export.noResults')),
+      h('div', { class: 'btncol' },
+        link('export.project', serializeProject(S.project), `${base}.project.json`, 'application/json'),
+        location.protocol.startsWith('http') ? h('a', { class: 'btn secondary', href: './shieldpose-offline.html', download: 'shieldpose-offline.html' }, t('export.offline')) : null)),
+    h('div', { class: 'card' },
+      h('h2', {}, t('export.data')),
+      h('p', { class: 'muted' }, t('export.storage')),
+      h('button', { type: 'button', class: 'btn danger', onclick: () => void clearAll() }, t('export.clear'))));
+}
+
+export async function clearAll() {
+  if (!confirm(t('export.clearConfirm'))) return;
+  cancelRun();
+  await store.clear();
+  try {
+    localStorage.removeItem('shieldpose.lang');
+    localStorage.removeItem('shieldpose.ui');
+  } catch { /* blocked */ }
+  S.project = emptyProject();
+  S.ts = S.incl = S.axis = null;
+  setOutput(null);
+  S.lastSaved = null;
+  S.undo = null;
+  S.failed = null;
+  S.touched.clear();
+  S.showAllErrors = false;
+  S.importMsg = '';
+  render();
+  announce(t('export.cleared'));
+}

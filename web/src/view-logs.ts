@@ -1,0 +1,118 @@
+// The Logs tab: the three file zones, Solve / Cancel with progress, and the import summary
+// (rows read / accepted / rejected, reasons, failed cycles) in the UI language.
+import { h, clear } from './dom';
+import { t, coreText, type Key } from './i18n';
+import { rejectedByReason, statusCounts, type StderrSummary } from './csv';
+import { afterLogChoice } from './state';
+import type { Progress } from './pipeline';
+import { store } from './store';
+import { S, engine, announce, keepFocus, panels } from './app';
+import { dropUndo, solve, cancelRun } from './main';
+
+// ---------------------------------------------------------------- logs
+
+export let progressEl: HTMLProgressElement | null = null;
+export let progressText: HTMLElement | null = null;
+
+export function fileZone(id: string, label: string, current: File | null, set: (f: File) => void, accept = '.csv,.txt,text/csv,text/plain') {
+  const input = h('input', { type: 'file', id, class: 'file', accept,
+    onchange: (e: Event) => {
+      const f = (e.target as HTMLInputElement).files?.[0];
+      if (f) set(f);
+    } });
+  const zone = h('div', { class: 'drop' },
+    h('label', { for: id, class: 'btn' }, label),
+    input,
+    current ? h('span', { class: 'fname' }, h('span', { translate: 'no' }, current.name), ` (${(current.size / 1024).toFixed(1)} KiB)`) : h('span', { class: 'fname' }, t('logs.none')),
+    h('span', { class: 'hint' }, t('logs.drop')));
+  zone.addEventListener('dragover', (e) => { e.preventDefault(); zone.classList.add('over'); });
+  zone.addEventListener('dragleave', () => zone.classList.remove('over'));
+  zone.addEventListener('drop', (e) => {
+    e.preventDefault();
+    zone.classList.remove('over');
+    const f = e.dataTransfer?.files?.[0];
+    if (f) set(f);
+  });
+  return zone;
+}
+
+export function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
+  if (engine.busy) {
+    engine.cancel();
+    S.running = false;
+    announce(t('logs.cancelled'));
+  }
+  dropUndo();
+  const r = afterLogChoice({ ts: S.ts, incl: S.incl, axis: S.axis }, which, f);
+  S.ts = r.inputs.ts;
+  S.incl = r.inputs.incl;
+  S.axis = r.inputs.axis;
+  void store.set(which, f);
+  if (r.droppedAxis) {
+    void store.set('axis', null);
+    announce(t('example.droppedAxis'));
+  }
+  // the file input that was used keeps the focus (or, after "Remove design axis", the axis input)
+  keepFocus(renderLogs, which === 'axis' && !f ? 'axis-file' : undefined);
+}
+
+export function renderLogs() {
+  progressEl = h('progress', { max: 1, value: 0, 'aria-label': t('logs.solve') });
+  progressText = h('span', { class: 'ptext' });
+  const running = S.running;
+  const summary = S.stderr ? renderSummary(S.stderr) : null;
+  clear(panels.logs,
+    h('div', { class: 'card' },
+      h('div', { class: 'drops' },
+        fileZone('ts-file', t('logs.ts'), S.ts, (f) => setLog('ts', f)),
+        fileZone('incl-file', t('logs.incl'), S.incl, (f) => setLog('incl', f))),
+      h('div', { class: 'drops axis' },
+        fileZone('axis-file', t('logs.axis'), S.axis, (f) => setLog('axis', f), '.xml,.csv,.txt,application/xml,text/xml,text/csv'),
+        S.axis ? h('div', { class: 'btnrow' }, h('button', { type: 'button', class: 'btn secondary', onclick: () => setLog('axis', null) }, t('logs.axisRemove'))) : h('p', { class: 'muted' }, t('logs.axisHint'))),
+      h('div', { class: 'btnrow' },
+        h('button', { type: 'button', class: 'btn primary', id: 'solve', onclick: () => void solve() }, t('logs.solve')),
+        running ? h('button', { type: 'button', class: 'btn danger', onclick: cancelRun }, t('logs.cancel')) : null),
+      h('div', { class: 'progress', hidden: !running }, progressEl, progressText),
+      engine.mode === 'main-thread' ? h('p', { class: 'muted', title: engine.fallbackReason }, t('logs.engineMain'), h('span', { class: 'why' }, ` (${engine.fallbackReason})`)) : null),
+    summary);
+}
+
+export function renderSummary(s: StderrSummary) {
+  const counts = statusCounts(S.rows);
+  const byReason = rejectedByReason(s.rejected);
+  return h('div', { class: 'card' },
+    h('h2', {}, t('logs.summary')),
+    h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('logs.summary') },
+      h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.read', 'logs.accepted', 'logs.rejected', 'logs.outside'] as Key[]).map((k, i) => h('th', { scope: 'col', class: i ? 'num' : null }, t(k))))),
+      h('tbody', {}, ...s.files.map((f) => h('tr', {}, h('th', { scope: 'row', translate: 'no' }, f.path), h('td', { class: 'num' }, String(f.read)), h('td', { class: 'num' }, String(f.accepted)), h('td', { class: 'num' }, String(f.rejected)), h('td', { class: 'num' }, f.outside === null ? '—' : String(f.outside))))))),
+    h('h3', {}, t('logs.cycles')),
+    h('p', { class: 'chips' }, h('strong', {}, String(S.rows.length)), ' ',
+      ...(['ok', 'prisms-only', 'prism-excluded', 'error'] as const).map((k) => h('span', { class: `chip ${k}` }, `${t(`status.${k}` as Key)}: ${counts[k]}`))),
+    s.cycleErrors.length ? h('div', {}, h('h3', {}, t('logs.cycleErrors')), h('ul', {}, ...s.cycleErrors.map((c) => h('li', {}, t('err.cycle', { c: c.cycle, reason: coreText(c.reason) }))))) : null,
+    h('h3', {}, t('logs.byReason')),
+    byReason.length === 0 ? h('p', { class: 'muted' }, t('logs.noRejected')) :
+      h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('logs.byReason') },
+        h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.column', 'logs.reason', 'logs.count'] as Key[]).map((k) => h('th', { scope: 'col', class: k === 'logs.count' ? 'num' : null }, t(k))))),
+        h('tbody', {}, ...byReason.map((r) => h('tr', {}, h('td', { translate: 'no' }, r.path), h('td', { translate: 'no' }, r.column), h('td', {}, coreText(r.kind)), h('td', { class: 'num' }, String(r.count))))))),
+    s.rejected.length ? h('div', {}, h('h3', {}, t('logs.rejectedRows')),
+      h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('logs.rejectedRows') },
+        h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.line', 'logs.column', 'logs.reason'] as Key[]).map((k) => h('th', { scope: 'col', class: k === 'logs.line' ? 'num' : null }, t(k))))),
+        h('tbody', {}, ...s.rejected.map((r) => h('tr', { class: 'rejected' }, h('td', { translate: 'no' }, r.path), h('td', { class: 'num' }, String(r.line)), h('td', { translate: 'no' }, r.column), h('td', {}, coreText(r.reason)))))))) : null,
+    s.other.length ? h('pre', { class: 'other' }, s.other.map((l) => coreText(l)).join('\n')) : null);
+}
+
+export function showProgress(p: Progress) {
+  if (!progressEl || !progressText) return;
+  const frac = p.totalBytes > 0 ? p.bytes / p.totalBytes : 0;
+  if (p.phase === 'solve') {
+    progressEl.removeAttribute('value');
+    progressText.textContent = t('logs.solving');
+  } else {
+    progressEl.value = frac;
+    progressText.textContent = t('logs.reading', {
+      phase: t(`logs.phase.${p.phase}` as Key), pct: (frac * 100).toFixed(0),
+      rows: Math.round(p.rowsPerSec).toLocaleString('en-US'), mb: p.mbPerSec.toFixed(1),
+    }) + (p.cycleCount ? ' — ' + t('logs.cyclesProgress', { n: p.cyclesSolved ?? 0, m: p.cycleCount }) : '');
+  }
+}
+
