@@ -89,7 +89,7 @@ export default defineConfig(({ mode }) => {
                 ],
               },
               workbox: {
-                globPatterns: ['**/*.{js,css,html,wasm,svg,png,webmanifest,json,csv}'],
+                globPatterns: ['**/*.{js,css,html,wasm,svg,png,webmanifest,json,csv,xml}'],
                 globIgnores: ['shieldpose-offline.html'],
                 maximumFileSizeToCacheInBytes: 8 * 1024 * 1024,
                 cleanupOutdatedCaches: true,

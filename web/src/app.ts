@@ -1,6 +1,7 @@
 // The app's shared state and DOM roots: the state object S, the engine, the panels, the status
 // line, and the small helpers every view uses (persistence, announcements, focus keeping, UI state).
 import { h } from './dom';
+import { t } from './i18n';
 import { emptyProject, serializeProject, type Project } from './project';
 import { parseStderr, type CycleRow, type StderrSummary } from './csv';
 import { type SortState } from './table';
@@ -113,9 +114,23 @@ export function saveUi() {
   try { localStorage.setItem('shieldpose.ui', JSON.stringify(ui)); } catch { /* storage blocked */ }
 }
 
+const darkMq = typeof matchMedia === 'function' ? matchMedia('(prefers-color-scheme: dark)') : null;
+const contrastMq = typeof matchMedia === 'function' ? matchMedia('(prefers-contrast: more)') : null;
+
+/** The theme in effect: the chosen one, or for Auto the system's (prefers-contrast: more → high
+ * contrast, prefers-color-scheme: dark → dark). */
 export function applyTheme() {
-  if (S.theme === 'auto') delete document.documentElement.dataset.theme;
-  else document.documentElement.dataset.theme = S.theme;
+  const th = S.theme !== 'auto' ? S.theme : contrastMq?.matches ? 'contrast' : darkMq?.matches ? 'dark' : 'light';
+  document.documentElement.dataset.theme = th;
+}
+
+/** follows the system's preference while the theme is Auto */
+export function watchSystemTheme(redraw: () => void) {
+  for (const mq of [darkMq, contrastMq]) mq?.addEventListener('change', () => {
+    if (S.theme !== 'auto') return;
+    applyTheme();
+    redraw();
+  });
 }
 
 
@@ -134,3 +149,12 @@ export function keepFocus(f: () => void, fallbackId?: string) {
 export const panels: Record<Tab, HTMLElement> = {} as Record<Tab, HTMLElement>;
 export const tabButtons: Record<Tab, HTMLButtonElement> = {} as Record<Tab, HTMLButtonElement>;
 
+
+/** the header's second line: the project's name (data: not translated) or the app's subtitle */
+export function setSubtitle() {
+  const sub = app.querySelector('.brand .sub');
+  if (!sub) return;
+  sub.textContent = S.project.name || t('app.subtitle');
+  if (S.project.name) sub.setAttribute('translate', 'no');
+  else sub.removeAttribute('translate');
+}

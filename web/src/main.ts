@@ -12,7 +12,7 @@ import { storedOf } from './results';
 import { store } from './store';
 import { loadExample } from './example';
 import { destroyPlots } from './plots';
-import { type Tab, TABS, type Saved, type Snapshot, type Theme, S, engine, app, live, undoBar, setOutput, announce, saveUi, applyTheme, keepFocus, panels, tabButtons } from './app';
+import { type Tab, TABS, type Saved, type Snapshot, type Theme, S, engine, app, live, undoBar, setOutput, announce, saveUi, applyTheme, keepFocus, panels, tabButtons, setSubtitle, watchSystemTheme } from './app';
 import { renderProject } from './view-project';
 import { renderLogs, showProgress } from './view-logs';
 import { renderResults, renderPlots, forgetPlots } from './view-results';
@@ -102,7 +102,7 @@ export function render() {
   themeSel.value = S.theme;
   const header = h('header', { class: 'top' },
     h('div', { class: 'brand' }, h('img', { src: iconUrl, alt: '', width: 36, height: 36 }),
-      h('div', {}, h('h1', {}, t('app.title')), h('span', { class: 'sub' }, S.project.name || t('app.subtitle')))),
+      h('div', {}, h('h1', {}, t('app.title')), h('span', { class: 'sub', translate: S.project.name ? 'no' : null }, S.project.name || t('app.subtitle')))),
     h('div', { class: 'top-actions' },
       h('button', { type: 'button', class: 'btn', id: 'new-project', onclick: newProject }, t('action.newProject')),
       h('button', { type: 'button', class: 'btn', id: 'print', onclick: printResults }, t('action.print')),
@@ -236,8 +236,7 @@ export function clearResults(failed: string | null = null) {
 
 /** the header's project name and the example badge (without redrawing the page) */
 export function renderHeader() {
-  const sub = app.querySelector('.brand .sub');
-  if (sub) sub.textContent = S.project.name || t('app.subtitle');
+  setSubtitle();
   const brand = app.querySelector('.brand h1');
   brand?.querySelector('.badge.example')?.remove();
   if (S.outExample && brand) brand.append(' ', h('span', { class: 'badge example' }, t('example.badge')));
@@ -333,6 +332,7 @@ export async function boot() {
     if (th === 'light' || th === 'dark' || th === 'contrast' || th === 'auto') S.theme = th;
   } catch { /* blocked */ }
   applyTheme();
+  watchSystemTheme(() => renderPlots(true));
   stored ??= (await store.get<string>('lang')) ?? null;
   setLang(detectLang(stored, navigator.language));
   void engine.prepare();

@@ -6,7 +6,7 @@ import { parseProject, validateProject, deriveFrame, isPolar, DEFAULT_INCLINOMET
 import { afterProjectImport } from './state';
 import { store } from './store';
 import { DEFAULT_TOLERANCE_MM } from './viz';
-import { S, app, saveProject, announce, keepFocus, panels } from './app';
+import { S, app, saveProject, announce, keepFocus, panels, setSubtitle } from './app';
 import { renderLogs } from './view-logs';
 import { dropUndo, clearResults, useExample } from './main';
 
@@ -47,8 +47,7 @@ export function projectChanged(rerender = false) {
   saveProject();
   if (rerender) renderProject();
   else updateValidation();
-  const sub = app.querySelector('.brand .sub');
-  if (sub) sub.textContent = S.project.name || t('app.subtitle');
+  setSubtitle();
 }
 
 export let validationBox: HTMLElement | null = null;
@@ -105,7 +104,7 @@ export function renderDerived(box: HTMLElement) {
       h('dt', {}, t('project.azimuth')), h('dd', {}, `${fmt(d.azimuth_deg, 4)}°`)),
     h('table', { class: 'mini' }, h('caption', {}, t('project.shieldCoords')),
       h('thead', {}, h('tr', {}, h('th', { scope: 'col' }, t('project.prismName')), h('th', { scope: 'col', class: 'num' }, 'x'), h('th', { scope: 'col', class: 'num' }, 'y'), h('th', { scope: 'col', class: 'num' }, 'z'))),
-      h('tbody', {}, ...d.prisms.map((p) => h('tr', {}, h('th', { scope: 'row' }, p.name), ...p.shield_m.map((v) => h('td', { class: 'num' }, fmt(v, 4))))))),
+      h('tbody', {}, ...d.prisms.map((p) => h('tr', {}, h('th', { scope: 'row', translate: 'no' }, p.name), ...p.shield_m.map((v) => h('td', { class: 'num' }, fmt(v, 4))))))),
     d.warnings.length ? h('ul', { class: 'warnings' }, ...d.warnings.map((w) => h('li', { class: 'warn' }, issueText(w)))) : null);
 }
 
@@ -135,8 +134,7 @@ export async function importProjectFile(file: File) {
   }
   keepFocus(renderProject);
   announce(S.importMsg + (dropped ? ' ' + t('example.droppedOnImport') : ''), S.importErr ? 'error' : 'info');
-  const sub = app.querySelector('.brand .sub');
-  if (sub) sub.textContent = S.project.name || t('app.subtitle');
+  setSubtitle();
 }
 
 export function renderProject() {
