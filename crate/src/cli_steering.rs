@@ -8,9 +8,6 @@ use shieldpose::steering::rings::Ring;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-/// Opens an output file for writing (the CLI's own writer).
-pub type Create = dyn Fn(&Path) -> Result<Box<dyn Write + Send>, String>;
-
 /// The steering outputs of `solve`.
 #[derive(Args, Debug, Clone, Default)]
 pub struct SteeringArgs {
@@ -48,24 +45,26 @@ impl SteeringArgs {
             .map_err(|e| e.to_string())
     }
 
-    /// Adds the steering CSV and the ring table to the run; `create` opens an output file.
+    /// Adds the steering CSV and the ring table to the run, written to the writers the CLI
+    /// opened for [`Self::outputs`] (in that order).
     pub fn attach(
         &self,
         p: &mut Pipeline,
         rings: Option<Vec<Ring>>,
-        create: &Create,
+        steering: Option<Box<dyn Write + Send>>,
+        ring_table: Option<Box<dyn Write + Send>>,
     ) -> Result<(), String> {
         let params = p.project().steering;
         let axis = p.design_axis();
         let need_axis = || "--steering and --rings need --design-axis".to_string();
-        if let Some(path) = &self.steering {
+        if let Some(out) = steering {
             let axis = axis.clone().ok_or_else(need_axis)?;
-            let o = SteeringCsv::new(axis, params, create(path)?);
+            let o = SteeringCsv::new(axis, params, out);
             p.observe(Box::new(o)).map_err(|e| e.to_string())?;
         }
-        if let (Some(path), Some(rings)) = (&self.ring_table, rings) {
+        if let (Some(out), Some(rings)) = (ring_table, rings) {
             let axis = axis.ok_or_else(need_axis)?;
-            let o = RingTableCsv::new(axis, params, rings, create(path)?);
+            let o = RingTableCsv::new(axis, params, rings, out);
             p.observe(Box::new(o)).map_err(|e| e.to_string())?;
         }
         Ok(())

@@ -433,6 +433,20 @@ fn usage_and_input_errors() {
         "{err}"
     );
     assert!(!table.exists() && !dir.join("results.csv").exists());
+    // The steering CSV is one of the run's planned outputs: naming another output is refused.
+    let same = dir.join("results.csv");
+    let out = solve(
+        &dir,
+        &d.join("project.json"),
+        &[
+            "--design-axis",
+            d.join("axis.xml").to_str().unwrap(),
+            "--steering",
+            same.to_str().unwrap(),
+        ],
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert!(!same.exists());
     // A steering key out of range names its key path.
     let mut project: Value =
         serde_json::from_str(&std::fs::read_to_string(d.join("project.json")).unwrap()).unwrap();

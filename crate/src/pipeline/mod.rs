@@ -18,12 +18,15 @@
 //! # Ok(()) }
 //! ```
 
+pub mod cycles;
 mod error;
 mod export;
 mod observer;
 mod project;
+mod project_check;
 mod reader;
 mod report;
+mod results;
 mod rings;
 mod rows;
 mod run;
@@ -39,19 +42,21 @@ pub use export::{
 pub use observer::CycleObserver;
 pub use project::SteeringJson;
 pub use project::{
-    CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson, DEFAULT_TOLERANCE_MM,
-    FORMAT,
+    CycleSplit, CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson,
+    DEFAULT_TOLERANCE_MM, FORMAT,
 };
+pub use project_check::{Problem as ProjectProblemKind, ProjectProblem};
 pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
-pub use report::{ReportCycle, ReportData, ReportOutcome, ReportSolved};
+pub use report::ReportData;
+pub use results::{
+    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, Ellipses, FileSummary, Outcome,
+    Output, ReportCycle, ReportOutcome, ReportSolved, Residual, RobustJson, RunSummary, Solved,
+};
 pub use rings::{parse_rings, RingsError};
 pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
-pub use run::{DesignAxisSummary, FileSummary, Output, Pipeline, RunSummary, StreamOutputs};
-pub use segment::{segment, CycleDef, CycleObs, Segmenter};
-pub use solve::{
-    solve, solve_keeping, AxisColumns, AxisDeviation, CycleResult, Outcome, Residual, RobustJson,
-    Solved,
-};
+pub use run::{Pipeline, StreamOutputs};
+pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
+pub use solve::{solve, solve_keeping};
 pub use steering::{
     ring_cycle, ring_table_csv, steering_csv, steering_rows, RingTableCsv, SteeringCsv,
     RING_TABLE_COLUMNS, STEERING_COLUMNS,

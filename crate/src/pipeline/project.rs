@@ -2,6 +2,7 @@
 //! `calibration` optional with the formats.md defaults, unknown keys an error.
 
 use super::error::PipelineError;
+use super::segment::SplitRule;
 use crate::cycle::{CycleOptions, Setup};
 use crate::inclinometer::Model;
 use crate::prism_covariance::PrismPrecision;
@@ -70,12 +71,21 @@ pub struct TotalStationJson {
     pub sigma_d_ppm: Option<f64>,
 }
 
-/// `cycles`: segmentation gap and window margin, seconds.
+/// `cycles`: segmentation gap and window margin, seconds; **(1.1)** the measuring order
+/// (`order`, prism names) and the split rule (`split`) of logs without a `cycle` column
+/// (formats.md "Observation cycles").
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct CyclesJson {
     pub max_gap_s: f64,
     pub margin_s: f64,
+    #[serde(
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "prism_names"
+    )]
+    pub order: Option<Vec<String>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub split: Option<CycleSplit>,
 }
 
 impl Default for CyclesJson {
@@ -83,7 +93,54 @@ impl Default for CyclesJson {
         CyclesJson {
             max_gap_s: 120.0,
             margin_s: 0.0,
+            order: None,
+            split: None,
         }
+    }
+}
+
+/// `cycles.split`: `"order"` (default: the measuring order) or `"repeat"` (version 1's rule: a
+/// new cycle where a point repeats or at a gap).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CycleSplit {
+    #[default]
+    Order,
+    Repeat,
+}
+
+impl<'de> Deserialize<'de> for CycleSplit {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let v = serde_json::Value::deserialize(d)?;
+        match v.as_str() {
+            Some("order") => Ok(CycleSplit::Order),
+            Some("repeat") => Ok(CycleSplit::Repeat),
+            _ => Err(serde::de::Error::custom(format!(
+                "cycles.split: must be \"order\" or \"repeat\" (got {v})"
+            ))),
+        }
+    }
+}
+
+/// `cycles.order`: a list of strings (`null` is no order).
+fn prism_names<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Vec<String>>, D::Error> {
+    use serde::de::Error;
+    match serde_json::Value::deserialize(d)? {
+        serde_json::Value::Null => Ok(None),
+        serde_json::Value::Array(a) => a
+            .into_iter()
+            .enumerate()
+            .map(|(i, x)| match x {
+                serde_json::Value::String(s) => Ok(s),
+                x => Err(D::Error::custom(format!(
+                    "cycles.order[{i}]: must be a prism name, a string (got {x})"
+                ))),
+            })
+            .collect::<Result<Vec<String>, _>>()
+            .map(Some),
+        v => Err(D::Error::custom(format!(
+            "cycles.order: must be a list of prism names (got {v})"
+        ))),
     }
 }
 
@@ -114,55 +171,81 @@ pub struct SteeringJson {
     pub trend_cycles: Option<f64>,
 }
 
+/// A `steering` key's rule: (key, value, admissible, what is expected).
+type SteeringRule = (&'static str, Option<f64>, fn(f64) -> bool, &'static str);
+
 impl SteeringJson {
-    /// Checks the values: ring length in (0, 10] m, ring counts integers in 1..=1000, the
-    /// limits > 0 (min radius ≥ 1 m, like a design radius).
-    pub fn params(&self) -> Result<SteeringParams, PipelineError> {
-        let range = |key: &str, v: Option<f64>, ok: fn(f64) -> bool, want: &str| match v {
-            Some(v) if !ok(v) => Err(invalid(format!("steering.{key}: must be {want} (got {v})"))),
-            _ => Ok(v),
-        };
-        let count = |key: &str, v: Option<f64>| {
-            range(
-                key,
-                v,
-                |v| v.fract() == 0.0 && (1.0..=1000.0).contains(&v),
-                "an integer from 1 to 1000",
-            )
-            .map(|v| v.map(|v| v as u32))
-        };
-        let trend_cycles = range(
-            "trend_cycles",
-            self.trend_cycles,
-            |v| v.fract() == 0.0 && (2.0..=1000.0).contains(&v),
-            "an integer from 2 to 1000",
-        )?
-        .map(|v| v as u32);
-        let d = SteeringParams::default();
-        let ahead_rings = count("ahead_rings", self.ahead_rings)?.unwrap_or(d.ahead_rings);
-        Ok(SteeringParams {
-            ring_length_m: range(
+    /// The rules of the keys: (key, value, admissible, what is expected). Ring length in
+    /// (0, 10] m, ring counts integers in 1..=1000 (the trend window 2..=1000), the limits > 0
+    /// (a min radius ≥ 1 m, like a design radius).
+    fn rules(&self) -> [SteeringRule; 6] {
+        let count: fn(f64) -> bool = |v| v.fract() == 0.0 && (1.0..=1000.0).contains(&v);
+        [
+            (
                 "ring_length_m",
                 self.ring_length_m,
                 |v| v > 0.0 && v <= 10.0,
                 "> 0 and <= 10",
-            )?
-            .unwrap_or(d.ring_length_m),
-            ahead_rings,
-            min_radius_m: range(
+            ),
+            (
+                "ahead_rings",
+                self.ahead_rings,
+                count,
+                "an integer from 1 to 1000",
+            ),
+            (
                 "min_radius_m",
                 self.min_radius_m,
                 |v| v >= 1.0 && v.is_finite(),
-                ">= 1 and finite",
-            )?,
-            max_mm_per_m: range(
+                ">= 1",
+            ),
+            (
                 "max_mm_per_m",
                 self.max_mm_per_m,
                 |v| v > 0.0 && v <= 1000.0,
                 "> 0 and <= 1000",
-            )?,
-            rejoin_rings: count("rejoin_rings", self.rejoin_rings)?.unwrap_or(ahead_rings),
-            trend_cycles,
+            ),
+            (
+                "rejoin_rings",
+                self.rejoin_rings,
+                count,
+                "an integer from 1 to 1000",
+            ),
+            (
+                "trend_cycles",
+                self.trend_cycles,
+                |v| v.fract() == 0.0 && (2.0..=1000.0).contains(&v),
+                "an integer from 2 to 1000",
+            ),
+        ]
+    }
+
+    /// The values out of range: (key path, value, what is expected), for the project check.
+    pub fn problems(&self) -> Vec<(String, f64, &'static str)> {
+        self.rules()
+            .into_iter()
+            .filter_map(|(key, v, ok, want)| {
+                v.filter(|&v| !ok(v))
+                    .map(|v| (format!("steering.{key}"), v, want))
+            })
+            .collect()
+    }
+
+    /// The checked settings, defaults for the keys not given (the first problem, if any, is
+    /// an error naming its key).
+    pub fn params(&self) -> Result<SteeringParams, PipelineError> {
+        if let Some((key, v, want)) = self.problems().into_iter().next() {
+            return Err(invalid(format!("{key}: must be {want} (got {v})")));
+        }
+        let d = SteeringParams::default();
+        let ahead_rings = self.ahead_rings.map_or(d.ahead_rings, |v| v as u32);
+        Ok(SteeringParams {
+            ring_length_m: self.ring_length_m.unwrap_or(d.ring_length_m),
+            ahead_rings,
+            min_radius_m: self.min_radius_m,
+            max_mm_per_m: self.max_mm_per_m,
+            rejoin_rings: self.rejoin_rings.map_or(ahead_rings, |v| v as u32),
+            trend_cycles: self.trend_cycles.map(|v| v as u32),
         })
     }
 }
@@ -180,6 +263,8 @@ pub struct Project {
     pub station: Option<Vector3<f64>>,
     pub max_gap_ns: i64,
     pub margin_ns: i64,
+    /// How rows without a `cycle` column are split (`cycles.order`, `cycles.split`).
+    pub split_rule: SplitRule,
 }
 
 fn invalid(msg: impl Into<String>) -> PipelineError {
@@ -249,14 +334,60 @@ impl TotalStationJson {
     }
 }
 
+/// `cycles.order` and `cycles.split` as a [`SplitRule`]: the names must be distinct prisms of
+/// the calibration.
+fn split_rule(c: &CyclesJson, setup: &Setup) -> Result<SplitRule, PipelineError> {
+    let Some(names) = &c.order else {
+        return Ok(match c.split.unwrap_or_default() {
+            CycleSplit::Order => SplitRule::Learned,
+            CycleSplit::Repeat => SplitRule::Repeat,
+        });
+    };
+    let mut order = Vec::with_capacity(names.len());
+    for (i, name) in names.iter().enumerate() {
+        let Some(k) = setup.frame.prism_index(name) else {
+            let known: Vec<&str> = setup.frame.prisms.iter().map(|p| p.name.as_str()).collect();
+            return Err(invalid(format!(
+                "cycles.order[{i}]: \"{name}\" is not a prism of the calibration (prisms: {})",
+                known.join(", ")
+            )));
+        };
+        if order.contains(&k) {
+            return Err(invalid(format!(
+                "cycles.order[{i}]: \"{name}\" is listed twice"
+            )));
+        }
+        order.push(k);
+    }
+    Ok(match c.split.unwrap_or_default() {
+        CycleSplit::Order => SplitRule::Given(order),
+        CycleSplit::Repeat => SplitRule::Repeat,
+    })
+}
+
 impl Project {
     /// Parses and checks a project file.
     pub fn parse(text: &str) -> Result<Project, PipelineError> {
-        let json: ProjectJson = serde_json::from_str(text).map_err(|e| invalid(e.to_string()))?;
+        let mut de = serde_json::Deserializer::from_str(text);
+        let json: ProjectJson = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+            let key = e.path().to_string();
+            let key = if key == "." { String::new() } else { key };
+            let message = e.into_inner().to_string();
+            // A value's own check may already name its key.
+            let message = match message.strip_prefix(&format!("{key}: ")) {
+                Some(rest) if !key.is_empty() => rest.to_string(),
+                _ => message,
+            };
+            PipelineError::ProjectSyntax { key, message }
+        })?;
         Project::from_json(json)
     }
 
     pub fn from_json(json: ProjectJson) -> Result<Project, PipelineError> {
+        let problems = super::project_check::check(&json);
+        if !problems.is_empty() {
+            return Err(PipelineError::InvalidProject(problems));
+        }
         if json.format != FORMAT {
             return Err(invalid(format!(
                 "format must be \"{FORMAT}\" (got \"{}\")",
@@ -289,6 +420,7 @@ impl Project {
         }
         let max_gap_ns = seconds_ns("cycles.max_gap_s", json.cycles.max_gap_s, true)?;
         let margin_ns = seconds_ns("cycles.margin_s", json.cycles.margin_s, false)?;
+        let split_rule = split_rule(&json.cycles, &setup)?;
         Ok(Project {
             steering,
             json,
@@ -298,6 +430,7 @@ impl Project {
             station,
             max_gap_ns,
             margin_ns,
+            split_rule,
         })
     }
 
@@ -360,7 +493,7 @@ mod tests {
         ] {
             let e = Project::parse(&bad).unwrap_err();
             assert!(
-                matches!(e, PipelineError::Project(ref m) if m.contains("unknown field")),
+                matches!(e, PipelineError::ProjectSyntax { ref message, .. } if message.contains("unknown field")),
                 "{e}"
             );
         }

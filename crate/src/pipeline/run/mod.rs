@@ -9,248 +9,25 @@
 //! a compact per-cycle summary for the HTML report (when asked) and the stderr text
 //! (`finish_streaming` gives a [`RunSummary`]).
 
+mod solver;
+mod streamer;
+mod windows;
+
+pub use streamer::StreamOutputs;
+
 use super::error::PipelineError;
-use super::export::{self, JsonHead};
-use super::observer::{CycleObserver, Observers};
+use super::export;
 use super::project::Project;
 use super::reader::{ChunkedCsv, Fields, Header};
-use super::report::{report, ReportCycle, ReportData};
-use super::rows::{FileState, InclRows, Rejection, TsRows};
+use super::results::{DesignAxisSummary, FileSummary, Output, RunSummary};
+use super::rows::{FileState, InclRows, TsRows};
 use super::segment::{CycleDef, Segmenter};
-use super::solve::{solve_keeping, AxisColumns, CycleResult, Outcome};
 use crate::design_axis::DesignAxis;
-use serde::Serialize;
+use solver::{Sink, Solver, Worker};
 use std::collections::BTreeMap;
-use std::io::Write;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
-
-/// Accounting of one log (formats.md): `read = accepted + rejected`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct FileSummary {
-    pub path: String,
-    pub rows_read: usize,
-    pub accepted: usize,
-    pub rejected: usize,
-    /// Accepted inclinometer rows in no cycle window (`None` for the total-station log).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub outside_any_cycle: Option<usize>,
-    pub time_kind: Option<&'static str>,
-    pub rejections: Vec<Rejection>,
-}
-
-/// The design axis a run used (for the exports).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct DesignAxisSummary {
-    /// `"landxml"` or `"point-table"`.
-    pub source: &'static str,
-    pub start_chainage_m: f64,
-    pub end_chainage_m: f64,
-    pub tolerance_mm: f64,
-}
-
-impl DesignAxisSummary {
-    fn new(axis: &DesignAxis, tolerance_mm: f64) -> DesignAxisSummary {
-        let source = match axis {
-            DesignAxis::Elements(_) => "landxml",
-            DesignAxis::Table(_) => "point-table",
-        };
-        DesignAxisSummary {
-            source,
-            start_chainage_m: axis.start_chainage(),
-            end_chainage_m: axis.end_chainage(),
-            tolerance_mm,
-        }
-    }
-}
-
-/// Everything a run produced; the exports are methods (see `export.rs`).
-#[derive(Debug, Clone)]
-pub struct Output {
-    pub project: Project,
-    pub total_station: FileSummary,
-    pub inclinometer: FileSummary,
-    /// The design axis, when the run had one: the results then carry the design-axis columns.
-    pub design_axis: Option<DesignAxisSummary>,
-    /// In cycle order.
-    pub cycles: Vec<CycleResult>,
-}
-
-/// Where a streaming run writes (see [`Pipeline::stream`]). The CSV headers are written at
-/// `end_total_station`, the rows as the cycles are solved.
-#[derive(Default)]
-pub struct StreamOutputs {
-    pub results: Option<Box<dyn Write + Send>>,
-    pub residuals: Option<Box<dyn Write + Send>>,
-    /// The JSON export's cycle objects, each with the separator before it; the whole document
-    /// is [`RunSummary::write_json`] with these bytes.
-    pub json_cycles: Option<Box<dyn Write + Send>>,
-    /// Keep the compact per-cycle summary of the HTML report ([`RunSummary::report_html`]).
-    pub report: bool,
-}
-
-/// What a streaming run keeps: everything of [`Output`] but the cycles themselves.
-#[derive(Debug, Clone)]
-pub struct RunSummary {
-    pub project: Project,
-    pub total_station: FileSummary,
-    pub inclinometer: FileSummary,
-    pub design_axis: Option<DesignAxisSummary>,
-    pub cycles: usize,
-    /// Cycles by status (`error` for error cycles).
-    pub by_status: BTreeMap<String, usize>,
-    /// The error cycles: (id, message).
-    pub errors: Vec<(String, String)>,
-    /// The report's per-cycle summary, when [`StreamOutputs::report`] was set.
-    pub report_cycles: Option<Vec<ReportCycle>>,
-}
-
-impl RunSummary {
-    /// As [`Output::stderr_text`].
-    pub fn stderr_text(&self) -> String {
-        export::stderr_text(
-            &self.total_station,
-            &self.inclinometer,
-            self.errors.iter().map(|(a, b)| (a.as_str(), b.as_str())),
-        )
-    }
-
-    /// As [`Output::json`], with the cycle objects the run wrote to `json_cycles`.
-    pub fn write_json(
-        &self,
-        json_cycles: &mut dyn std::io::Read,
-        w: &mut dyn Write,
-    ) -> std::io::Result<()> {
-        let h = JsonHead {
-            project: &self.project,
-            total_station: &self.total_station,
-            inclinometer: &self.inclinometer,
-            design_axis: self.design_axis.as_ref(),
-            cycles: self.cycles,
-            by_status: &self.by_status,
-        };
-        export::write_json(&h, json_cycles, w)
-    }
-
-    /// As [`Output::report_html`] (`None` unless the run kept the report summary).
-    pub fn report_html(&self) -> Option<String> {
-        let cycles = self.report_cycles.as_deref()?;
-        Some(report(&ReportData {
-            project: &self.project,
-            total_station: &self.total_station,
-            inclinometer: &self.inclinometer,
-            cycles,
-        }))
-    }
-}
-
-/// Writes cycles as they come, keeps the summary.
-struct Streamer {
-    out: StreamOutputs,
-    ncols: usize,
-    json_first: bool,
-    buf: String,
-    by_status: BTreeMap<String, usize>,
-    errors: Vec<(String, String)>,
-    report: Option<Vec<ReportCycle>>,
-    count: usize,
-    error: Option<std::io::Error>,
-}
-
-impl Streamer {
-    fn write(
-        w: &mut Option<Box<dyn Write + Send>>,
-        bytes: &[u8],
-        error: &mut Option<std::io::Error>,
-    ) {
-        if let (Some(w), None) = (w.as_mut(), error.as_ref()) {
-            if let Err(e) = w.write_all(bytes) {
-                *error = Some(e);
-            }
-        }
-    }
-
-    fn begin(&mut self, columns: &[&str]) {
-        self.ncols = columns.len();
-        let mut h = columns.join(",");
-        h.push('\n');
-        Self::write(&mut self.out.results, h.as_bytes(), &mut self.error);
-        let mut h = export::RESIDUALS_COLUMNS.join(",");
-        h.push('\n');
-        Self::write(&mut self.out.residuals, h.as_bytes(), &mut self.error);
-    }
-
-    fn cycle(&mut self, c: CycleResult) {
-        self.count += 1;
-        match self.by_status.get_mut(export::status_key(&c)) {
-            Some(n) => *n += 1,
-            None => {
-                self.by_status.insert(export::status_key(&c).to_string(), 1);
-            }
-        }
-        if let Outcome::Error(e) = &c.outcome {
-            self.errors.push((c.cycle.clone(), e.clone()));
-        }
-        if self.out.results.is_some() {
-            self.buf.clear();
-            export::write_results_row(&c, self.ncols, &mut self.buf);
-            Self::write(&mut self.out.results, self.buf.as_bytes(), &mut self.error);
-        }
-        if self.out.residuals.is_some() {
-            self.buf.clear();
-            export::write_residual_rows(&c, &mut self.buf);
-            Self::write(
-                &mut self.out.residuals,
-                self.buf.as_bytes(),
-                &mut self.error,
-            );
-        }
-        if self.out.json_cycles.is_some() {
-            self.buf.clear();
-            export::json_cycle(&c, self.json_first, &mut self.buf);
-            self.json_first = false;
-            Self::write(
-                &mut self.out.json_cycles,
-                self.buf.as_bytes(),
-                &mut self.error,
-            );
-        }
-        if let Some(r) = &mut self.report {
-            r.push(ReportCycle::new(&c));
-        }
-    }
-
-    fn flush(&mut self) -> std::io::Result<()> {
-        if let Some(e) = self.error.take() {
-            return Err(e);
-        }
-        for w in [
-            &mut self.out.results,
-            &mut self.out.residuals,
-            &mut self.out.json_cycles,
-        ]
-        .into_iter()
-        .flatten()
-        {
-            w.flush()?;
-        }
-        Ok(())
-    }
-}
-
-enum Sink {
-    Collect(Vec<CycleResult>),
-    Stream(Box<Streamer>),
-}
-
-impl std::fmt::Debug for Sink {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Sink::Collect(c) => write!(f, "Collect({} cycles)", c.len()),
-            Sink::Stream(s) => write!(f, "Stream({} cycles)", s.count),
-        }
-    }
-}
+use streamer::Streamer;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Stage {
@@ -275,6 +52,8 @@ pub struct Pipeline {
     incl_reader: Option<InclRows>,
     incl: FileState,
     cycles: Vec<CycleDef>,
+    /// The measuring order the cycles were split by (see [`Pipeline::measuring_order`]).
+    measuring_order: Option<Vec<String>>,
     /// Cycle indices by window start; `cycles[by_start[next_open..]]` are not yet open.
     by_start: Vec<usize>,
     next_open: usize,
@@ -292,84 +71,14 @@ pub struct Pipeline {
     error: Option<PipelineError>,
 }
 
-/// A closed window: the cycle, its definition and its samples.
-type Job = (usize, CycleDef, Vec<[f64; 2]>);
-
-#[derive(Debug)]
-struct Worker {
-    tx: std::sync::mpsc::SyncSender<Vec<Job>>,
-    /// Jobs not yet sent (they go in batches: fewer wake-ups).
-    batch: Vec<Job>,
-    handle: std::thread::JoinHandle<Box<Solver>>,
-}
-
-/// Jobs per message to the solver thread.
-const BATCH: usize = 16;
-
-impl Worker {
-    fn send(&mut self) {
-        let jobs = std::mem::replace(&mut self.batch, Vec::with_capacity(BATCH));
-        // An error means the thread is gone (it panicked): `end` reports it.
-        let _ = self.tx.send(jobs);
-    }
-}
-
-/// Solves closed windows and emits the results in cycle order.
-#[derive(Debug)]
-struct Solver {
-    project: Arc<Project>,
-    axis: Option<Arc<DesignAxis>>,
-    /// Solved cycles not yet emitted (the reorder buffer) and the next cycle to emit.
-    pending: BTreeMap<usize, CycleResult>,
-    next_emit: usize,
-    sink: Sink,
-    /// Extra per-cycle outputs ([`Pipeline::observe`]).
-    observers: Observers,
-    /// `keep_samples`: (max total, kept so far, exhausted).
-    keep: Option<(usize, usize, bool)>,
-    solved: Arc<AtomicUsize>,
-}
-
-impl Solver {
-    fn job(&mut self, (i, def, samples): Job) {
-        let keep = self.keep.is_some_and(|k| !k.2);
-        let mut r = solve_keeping(&self.project, &def, &samples, keep);
-        if let (Some(axis), Outcome::Solved(s)) = (&self.axis, &mut r.outcome) {
-            s.design_axis = Some(AxisColumns::compute(axis, self.project.tolerance_mm(), s));
-        }
-        self.pending.insert(i, r);
-        while let Some(r) = self.pending.remove(&self.next_emit) {
-            self.next_emit += 1;
-            self.emit(r);
-        }
-        self.solved.fetch_add(1, Ordering::Relaxed);
-    }
-
-    fn emit(&mut self, mut r: CycleResult) {
-        if let (Some(k), Outcome::Solved(s)) = (&mut self.keep, &mut r.outcome) {
-            if let Some(rb) = &mut s.robust {
-                let n = rb.samples_deg.as_ref().map_or(0, Vec::len);
-                if !k.2 && rb.samples_deg.is_some() && k.1 + n <= k.0 {
-                    k.1 += n;
-                } else {
-                    k.2 = true;
-                    rb.samples_deg = None;
-                    rb.weights = None;
-                }
-            }
-        }
-        self.observers.cycle(&r);
-        match &mut self.sink {
-            Sink::Collect(v) => v.push(r),
-            Sink::Stream(s) => s.cycle(r),
-        }
-    }
-}
-
 impl Pipeline {
     /// `ts_name`/`incl_name` are the paths printed in messages.
     pub fn new(project: Project, ts_name: &str, incl_name: &str) -> Pipeline {
-        let segmenter = Some(Segmenter::new(project.max_gap_ns, project.margin_ns));
+        let segmenter = Some(Segmenter::with_rule(
+            project.max_gap_ns,
+            project.margin_ns,
+            project.split_rule.clone(),
+        ));
         let project = Arc::new(project);
         let solved = Arc::new(AtomicUsize::new(0));
         Pipeline {
@@ -386,6 +95,7 @@ impl Pipeline {
             incl_reader: None,
             incl: FileState::default(),
             cycles: Vec::new(),
+            measuring_order: None,
             by_start: Vec::new(),
             next_open: 0,
             open: Vec::new(),
@@ -395,7 +105,7 @@ impl Pipeline {
                 pending: BTreeMap::new(),
                 next_emit: 0,
                 sink: Sink::Collect(Vec::new()),
-                observers: Observers::default(),
+                observers: Default::default(),
                 keep: None,
                 solved: solved.clone(),
             })),
@@ -438,16 +148,6 @@ impl Pipeline {
         Ok(())
     }
 
-    /// The run's design axis (shared), when it has one.
-    pub fn design_axis(&self) -> Option<Arc<DesignAxis>> {
-        self.axis.clone()
-    }
-
-    /// The run's project.
-    pub fn project(&self) -> &Project {
-        &self.project
-    }
-
     /// Streams the outputs instead of collecting the cycles: each solved cycle is written (in
     /// cycle order) to `outputs` and dropped. Call before `end_total_station`; end the run with
     /// `finish_streaming`.
@@ -479,7 +179,10 @@ impl Pipeline {
     /// Adds an extra per-cycle output (e.g. the steering CSV): it sees every cycle result in
     /// cycle order; its `finish` runs when the run ends, its errors end the run. Call before
     /// the inclinometer log.
-    pub fn observe(&mut self, o: Box<dyn CycleObserver>) -> Result<(), PipelineError> {
+    pub fn observe(
+        &mut self,
+        o: Box<dyn crate::pipeline::CycleObserver>,
+    ) -> Result<(), PipelineError> {
         match &mut self.solver {
             Some(s) if self.incl.read == 0 => {
                 s.observers.add(o);
@@ -487,6 +190,16 @@ impl Pipeline {
             }
             _ => Err(PipelineError::Order("observe after the solving started")),
         }
+    }
+
+    /// The run's design axis (shared), when it has one.
+    pub fn design_axis(&self) -> Option<Arc<DesignAxis>> {
+        self.axis.clone()
+    }
+
+    /// The run's project.
+    pub fn project(&self) -> &Project {
+        &self.project
     }
 
     /// The JSON export then carries, per cycle, `solved.robust.samples_deg` and
@@ -511,6 +224,14 @@ impl Pipeline {
     /// Cycles known (after `end_total_station`) and cycles solved so far, for progress.
     pub fn cycle_count(&self) -> usize {
         self.cycles.len()
+    }
+
+    /// After `end_total_station`: the measuring order (prism names) the total-station rows were
+    /// split into cycles by — `cycles.order` completed by first appearance, or the order learned
+    /// from the log (formats.md 1.1 "Observation cycles"); `None` when version 1's rule applied
+    /// (`cycles.split: "repeat"`, or a log without a round) or the log has a `cycle` column.
+    pub fn measuring_order(&self) -> Option<&[String]> {
+        self.measuring_order.as_deref()
     }
 
     pub fn cycles_solved(&self) -> usize {
@@ -591,10 +312,13 @@ impl Pipeline {
             }
         }
         self.ts_csv = ChunkedCsv::new();
-        self.cycles = self
-            .segmenter
-            .take()
-            .map_or_else(Vec::new, Segmenter::finish);
+        if let Some(mut s) = self.segmenter.take() {
+            self.cycles = s.cycles();
+            let prisms = &self.project.setup.frame.prisms;
+            self.measuring_order = s
+                .measuring_order()
+                .map(|o| o.iter().map(|&k| prisms[k].name.clone()).collect());
+        }
         self.by_start = (0..self.cycles.len()).collect();
         self.by_start.sort_by_key(|&i| self.cycles[i].lo_ns);
         let axis: &[&str] = if self.axis.is_some() {
@@ -683,83 +407,6 @@ impl Pipeline {
             }
         }
         self.sample(s.ns, s.reading);
-    }
-
-    fn close(&mut self, i: usize, samples: Vec<[f64; 2]>) {
-        // The cycle's definition goes to the solver; only its window stays.
-        let c = &mut self.cycles[i];
-        let empty = CycleDef {
-            id: String::new(),
-            rows: Vec::new(),
-            lo_ns: c.lo_ns,
-            hi_ns: c.hi_ns,
-            time: super::time::Time {
-                text: String::new(),
-                ..c.time
-            },
-        };
-        let def = std::mem::replace(c, empty);
-        let job = (i, def, samples);
-        if let Some(w) = &mut self.worker {
-            w.batch.push(job);
-            if w.batch.len() >= BATCH {
-                w.send();
-            }
-            return;
-        }
-        let Some(mut solver) = self.solver.take() else {
-            return;
-        };
-        if self.threaded {
-            let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<Job>>(8);
-            let handle = std::thread::spawn(move || {
-                solver.job(job);
-                while let Ok(jobs) = rx.recv() {
-                    for job in jobs {
-                        solver.job(job);
-                    }
-                }
-                solver
-            });
-            self.worker = Some(Worker {
-                tx,
-                batch: Vec::with_capacity(BATCH),
-                handle,
-            });
-        } else {
-            solver.job(job);
-            self.solver = Some(solver);
-        }
-    }
-
-    fn sample(&mut self, t: i64, reading: [f64; 2]) {
-        let mut k = 0;
-        while k < self.open.len() {
-            if self.cycles[self.open[k].0].hi_ns < t {
-                let (i, s) = self.open.swap_remove(k);
-                self.window_hint = s.len().next_power_of_two().min(1 << 16);
-                self.close(i, s);
-            } else {
-                k += 1;
-            }
-        }
-        while let Some(&i) = self.by_start.get(self.next_open) {
-            if self.cycles[i].lo_ns > t {
-                break;
-            }
-            self.next_open += 1;
-            if self.cycles[i].hi_ns < t {
-                self.close(i, Vec::new());
-            } else {
-                self.open.push((i, Vec::with_capacity(self.window_hint)));
-            }
-        }
-        if self.open.is_empty() {
-            self.outside += 1;
-        }
-        for (_, s) in &mut self.open {
-            s.push(reading);
-        }
     }
 
     /// Ends the inclinometer log and solves the remaining cycles.
