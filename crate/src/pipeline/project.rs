@@ -27,6 +27,9 @@ pub struct ProjectJson {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
     pub calibration: CalibrationJson,
+    /// `steering` (formats.md 1.1): prognosis and correction curve settings.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub steering: Option<SteeringJson>,
     #[serde(default)]
     pub total_station: TotalStationJson,
     #[serde(default)]
@@ -39,9 +42,6 @@ pub struct ProjectJson {
     pub design_axis: Option<DesignAxisJson>,
     #[serde(default = "default_model")]
     pub model: u8,
-    /// `steering` (formats.md 1.1): prognosis and correction curve settings.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub steering: Option<SteeringJson>,
 }
 
 fn default_format() -> String {
