@@ -42,9 +42,12 @@ enum Command {
         /// A JSON export of everything.
         #[arg(long)]
         json: Option<PathBuf>,
-        /// An HTML report (summary and results table).
+        /// The printable HTML report (formats.md "HTML report").
         #[arg(long)]
         report: Option<PathBuf>,
+        /// The report's language.
+        #[arg(long, default_value = "en", value_parser = ["en", "zh"])]
+        lang: String,
         /// The design axis (LandXML 1.2 or chainage,x,y,z CSV): adds the design-axis columns.
         #[arg(long)]
         design_axis: Option<PathBuf>,
@@ -92,6 +95,7 @@ fn main() -> ExitCode {
             residuals,
             json,
             report,
+            lang,
             design_axis,
             alignment,
         } => {
@@ -111,6 +115,11 @@ fn main() -> ExitCode {
                 residuals: residuals.as_deref(),
                 json: json.as_deref(),
                 report: report.as_deref(),
+                report_options: shieldpose::pipeline::ReportOptions {
+                    lang: lang.parse().unwrap_or_default(),
+                    axis_file: design_axis.as_deref().map(|p| p.display().to_string()),
+                    axis_unit: None,
+                },
             };
             match run(&project, &total_station, &inclinometer, axis, &files) {
                 Ok(()) => ExitCode::SUCCESS,
@@ -141,6 +150,7 @@ struct Files<'a> {
     residuals: Option<&'a Path>,
     json: Option<&'a Path>,
     report: Option<&'a Path>,
+    report_options: shieldpose::pipeline::ReportOptions,
 }
 
 /// Reads and parses the design axis; errors are `PATH:LINE: REASON` with PATH as given (a file
@@ -267,7 +277,13 @@ fn run_streaming(
         let _ = std::fs::remove_file(tmp);
     }
     if let Some(path) = files.report {
-        std::fs::write(path, summary.report_html().unwrap_or_default()).map_err(at(path))?;
+        std::fs::write(
+            path,
+            summary
+                .report_html_with(&files.report_options)
+                .unwrap_or_default(),
+        )
+        .map_err(at(path))?;
     }
     Ok(())
 }

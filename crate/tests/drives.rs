@@ -419,9 +419,9 @@ fn design_axis_xml_reproduces_every_column() {
         Some(col(&h, &rows[0], "sd_vdev_head_mm"))
     );
     assert_eq!(c0["alarm"], false);
-    let html = out.html();
+    let html = out.report_html();
     assert!(
-        html.contains("<th>hdev_tail_mm</th>") && html.contains("class=\"alarm\""),
+        html.contains("data-col=\"hdev_tail_mm\"") && html.contains("class=\"alarm\""),
         "report"
     );
     // The README's story: 7 alarms, cycles 19-23, 28 and 29.

@@ -1,15 +1,24 @@
-//! The HTML report (`Output::report_html`) for the shared paper example drive and a simulated
-//! drive: self-contained, escaped, with the table rows, the SVG plots, the flagged observations
-//! and the rejected input rows.
+//! The HTML report (formats.md 1.1 "HTML report"), parsed as HTML: the paper example and the
+//! design-axis drive checked against their results and residuals CSV (written by another code
+//! path), the χ² table, the trace identity Σ rᵢ = r; the Chinese report without English fixed
+//! text; self-contained; a long run summarised within bounds.
 
 mod common;
 
-use shieldpose::pipeline::{Output, Pipeline};
+use common::html::{parse, Element};
+use shieldpose::design_axis::DesignAxis;
+use shieldpose::pipeline::{Lang, Output, Pipeline, ReportOptions, ReportSummary, RunSummary};
+use std::collections::BTreeMap;
 
-fn paper_output(project: &str) -> Output {
-    let dir = common::shared().join("drives/paper_example");
+fn drive_output(name: &str, axis: bool) -> Output {
+    let dir = common::shared().join("drives").join(name);
     let read = |f: &str| std::fs::read(dir.join(f)).unwrap();
-    let mut p = Pipeline::from_project_json(project, "ts.csv", "incl.csv").unwrap();
+    let project = String::from_utf8(read("project.json")).unwrap();
+    let mut p = Pipeline::from_project_json(&project, "ts.csv", "incl.csv").unwrap();
+    if axis {
+        let a = DesignAxis::parse(&read("axis.xml"), "axis.xml", None).unwrap();
+        p.set_design_axis(a).unwrap();
+    }
     p.push_total_station(&read("ts.csv")).unwrap();
     p.end_total_station().unwrap();
     p.push_inclinometer(&read("incl.csv")).unwrap();
@@ -20,58 +29,120 @@ fn paper_project() -> String {
     std::fs::read_to_string(common::shared().join("drives/paper_example/project.json")).unwrap()
 }
 
-#[test]
-fn paper_example_report() {
-    let html = paper_output(&paper_project()).report_html();
-    assert!(html.starts_with("<!DOCTYPE html>"));
-    // One row per cycle in the cycles table (plus the header rows of the other tables).
-    let cycles_table = &html[html
-        .find("<section class=\"cycles\">")
-        .expect("cycles section")..];
-    assert_eq!(cycles_table.matches("<tr class=").count(), 60);
+/// A CSV as header + rows of fields.
+fn csv(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut r = csv::Reader::from_reader(text.as_bytes());
+    let h = r.headers().unwrap().iter().map(String::from).collect();
+    let rows = r
+        .records()
+        .map(|x| x.unwrap().iter().map(String::from).collect())
+        .collect();
+    (h, rows)
+}
+
+fn col<'a>(h: &[String], row: &'a [String], name: &str) -> &'a str {
+    &row[h.iter().position(|c| c == name).unwrap()]
+}
+
+/// A printed number against the CSV's: within half a unit of the last printed decimal.
+fn printed_close(what: &str, printed: &str, want: f64) {
+    let got: f64 = printed
+        .trim()
+        .parse()
+        .unwrap_or_else(|_| panic!("{what}: '{printed}'"));
+    let dec = printed.trim().split('.').nth(1).map_or(0, str::len);
+    let tol = 0.5 * 10f64.powi(-(dec as i32)) + 1e-9;
     assert!(
-        cycles_table.contains("<td>32</td>")
-            && cycles_table.contains("<tr class=\"prism-excluded\">")
+        (got - want).abs() <= tol,
+        "{what}: printed {printed}, CSV {want}"
     );
-    assert!(
-        cycles_table.contains("<tr class=\"prisms-only\">"),
-        "cycle 47"
-    );
-    assert!(html.contains("<span class=\"chip ok\""));
-    // Calibration summary: L, beta, gamma0 of the paper (model.md §5).
-    for s in ["6.88006 m", "0.058295°", "90.2249°", "P3"] {
-        assert!(html.contains(s), "{s}");
-    }
-    // Six inline SVG plots with polylines, no external resources.
-    assert_eq!(html.matches("<svg ").count(), 6);
-    assert!(html.matches("<polyline ").count() >= 10);
+}
+
+fn self_contained(html: &str) {
     for bad in [
-        "<script",
-        "<link",
-        "src=\"http",
-        "href=\"http",
-        "@import",
-        "url(",
+        "<script", "<link", "src=", "href=", "@import", "url(", "http://", "https://", "<iframe",
+        "<img",
     ] {
         assert!(!html.contains(bad), "external resource or script: {bad}");
     }
-    assert!(html.contains("@page{size:A4"));
-    // The rejected rows as file:line:column: reason.
+}
+
+fn rows_of<'a>(doc: &'a Element, table_class: &str) -> Vec<&'a Element> {
+    let tables = doc.all(&|e| e.name == "table" && e.has_class(table_class));
+    assert_eq!(tables.len(), 1, "{table_class} table");
+    tables[0].all(&|e| e.name == "tr" && e.attr("data-cycle").is_some())
+}
+
+fn cell<'a>(row: &'a Element, col: &str) -> &'a Element {
+    row.all(&|e| e.name == "td" && e.attr("data-col") == Some(col))
+        .first()
+        .copied()
+        .unwrap_or_else(|| panic!("no {col} cell"))
+}
+
+#[test]
+fn paper_example_report() {
+    let out = drive_output("paper_example", false);
+    let html = out.report_html();
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    self_contained(&html);
+    let doc = parse(&html);
+    let rows = rows_of(&doc, "cycles");
+    assert_eq!(rows.len(), 60);
+    let row = |id: &str| {
+        *rows
+            .iter()
+            .find(|r| r.attr("data-cycle") == Some(id))
+            .unwrap()
+    };
+    assert!(row("32").has_class("prism-excluded") && cell(row("32"), "excluded").text() == "P2");
+    assert!(row("47").has_class("prisms-only"));
+    let text = doc.text();
+    // Calibration summary: L, beta, gamma0 of the paper (model.md §5).
+    for s in ["6.88006 m", "0.058295°", "90.2249°", "P3"] {
+        assert!(text.contains(s), "{s}");
+    }
+    // Six time plots (no axis), inline SVG polylines.
+    assert_eq!(doc.all(&|e| e.name == "svg").len(), 6);
+    assert!(doc.all(&|e| e.name == "polyline").len() >= 10);
+    assert!(html.contains("@page{size:A4") && html.contains("counter(page)"));
+    // Every rejected row (file:line:column: reason), under a heading per reason.
     for s in [
-        "ts.csv:69:point: unknown prism &#39;P9&#39;",
-        "incl.csv:4325:roll: non-finite value &#39;NaN&#39;",
+        "ts.csv:69:point: unknown prism 'P9'",
+        "incl.csv:4325:roll: non-finite value 'NaN'",
         "incl.csv:12350:time: time",
     ] {
-        assert!(
-            html.contains(s) || html.contains(&s.replace("&#39;", "'")),
-            "{s}"
-        );
+        assert!(text.contains(s), "{s}");
     }
-    // The blunder's excluded prism is listed among the flagged observations.
-    assert!(html.contains("excluded prism"));
-    assert!(html.contains("<td class=\"l\">P2.x</td>"));
-    // Inclinometer statistics.
-    assert!(html.contains("Samples rejected (weight 0)") && html.contains("12647"));
+    let groups = doc.all(&|e| e.has_class("group"));
+    assert_eq!(groups.len(), 3, "three reasons");
+    // The blunder's excluded prism among the flagged observations.
+    assert!(text.contains("excluded prism") && text.contains("P2.x"));
+    assert!(text.contains("Samples rejected (weight 0)") && text.contains("12647"));
+    // Every cycle with an observation of redundancy < 0.01 in the residuals CSV carries a
+    // warning in the quality table, and no other.
+    let (h, res) = csv(&out.residuals_csv());
+    let mut low: Vec<&str> = res
+        .iter()
+        .filter(|r| {
+            col(&h, r, "redundancy")
+                .parse::<f64>()
+                .is_ok_and(|v| v < 0.01)
+        })
+        .map(|r| col(&h, r, "cycle"))
+        .collect();
+    low.dedup();
+    let warned: Vec<&str> = rows_of(&doc, "quality")
+        .iter()
+        .filter(|r| {
+            r.all(&|e| e.has_class("warn"))
+                .iter()
+                .any(|e| e.text().contains('⚠'))
+        })
+        .map(|r| r.attr("data-cycle").unwrap())
+        .collect();
+    assert!(!low.is_empty());
+    assert_eq!(warned, low);
 }
 
 #[test]
@@ -81,34 +152,227 @@ fn project_name_is_escaped() {
         "\"name\": \"<b>Drive</b> & \\\"A\\\" Paper example",
         1,
     );
-    let html = paper_output(&project).report_html();
+    let dir = common::shared().join("drives/paper_example");
+    let mut p2 = Pipeline::from_project_json(&project, "ts.csv", "incl.csv").unwrap();
+    p2.push_total_station(&std::fs::read(dir.join("ts.csv")).unwrap())
+        .unwrap();
+    p2.end_total_station().unwrap();
+    p2.push_inclinometer(&std::fs::read(dir.join("incl.csv")).unwrap())
+        .unwrap();
+    let html = p2.finish().unwrap().report_html();
     assert!(!html.contains("<b>Drive</b>"));
-    assert!(
-        html.contains("&lt;b&gt;Drive&lt;/b&gt; &amp; &quot;A&quot;")
-            || html.contains("&lt;b&gt;Drive&lt;/b&gt; &amp; \"A\"")
-    );
+    assert!(html.contains("&lt;b&gt;Drive&lt;/b&gt; &amp; &quot;A&quot;"));
+    // The page header's CSS string cannot end the style element or the string.
+    let style = &html[html.find("<style>").unwrap()..html.find("</style>").unwrap()];
+    assert!(!style.contains("<b>") && style.contains("\\3c b\\3e "));
 }
 
 #[test]
-fn month_scale_plots_are_reduced() {
-    let cfg = shieldpose::simulate::SimConfig {
-        cycles: 4000,
-        blunders: 3,
-        bad_rows: 3,
-        dropouts: 0.01,
+fn design_axis_report_holds_the_results_csv_numbers() {
+    let out = drive_output("design_axis", true);
+    let html = out.report_html_with(&ReportOptions {
+        axis_file: Some("axis.xml".into()),
         ..Default::default()
-    };
-    let d = shieldpose::simulate::simulate_to_strings(&cfg).unwrap();
-    let mut p = Pipeline::from_project_json(&d.project, "ts.csv", "incl.csv").unwrap();
-    p.push_total_station(d.ts.as_bytes()).unwrap();
-    p.end_total_station().unwrap();
-    p.push_inclinometer(d.incl.as_bytes()).unwrap();
-    let html = p.finish().unwrap().report_html();
-    for poly in html.split("<polyline points=\"").skip(1) {
-        let pts = poly[..poly.find('"').unwrap()].split(' ').count();
-        assert!(pts <= 1600, "{pts} points in one polyline");
+    });
+    self_contained(&html);
+    let doc = parse(&html);
+    let (h, results) = csv(&out.results_csv());
+    let rows = rows_of(&doc, "cycles");
+    assert_eq!(rows.len(), results.len());
+    let mut alarms = 0;
+    for (r, want) in rows.iter().zip(&results) {
+        let id = col(&h, want, "cycle");
+        assert_eq!(r.attr("data-cycle"), Some(id));
+        for c in [
+            "chainage_tail_m",
+            "hdev_tail_mm",
+            "vdev_tail_mm",
+            "chainage_head_m",
+            "hdev_head_mm",
+            "vdev_head_mm",
+        ] {
+            let w: f64 = col(&h, want, c).parse().unwrap();
+            printed_close(&format!("cycle {id} {c}"), &cell(r, c).text(), w);
+        }
+        let alarm = col(&h, want, "alarm") == "1";
+        alarms += usize::from(alarm);
+        assert_eq!(r.has_class("alarm"), alarm, "cycle {id}");
+        assert_eq!(cell(r, "alarm").text().contains('⚠'), alarm, "cycle {id}");
+        assert_eq!(
+            cell(r, "alarm").attr("data-alarm"),
+            Some(col(&h, want, "alarm"))
+        );
     }
-    assert!(
-        html.contains("days since the first cycle") || html.contains("hours since the first cycle")
+    assert_eq!(alarms, 7);
+    let text = doc.text();
+    assert!(text.contains("± 50 mm") && text.contains("axis.xml") && text.contains("7 / 60"));
+    // Two deviation-along-chainage plots with the tolerance band on top of the six time plots.
+    assert_eq!(doc.all(&|e| e.name == "svg").len(), 8);
+    assert_eq!(
+        doc.all(&|e| e.name == "rect" && e.has_class("band")).len(),
+        2
     );
+
+    // Quality per cycle against the residuals CSV: r = Σ redundancy numbers (trace of Q_v P),
+    // σ0² = sigma0², the global test against the χ² table (α = 0.001: χ²₀.₀₀₀₅(5) = 0.158,
+    // χ²₀.₉₉₉₅(5) = 22.105; r = 2: −2 ln(1 − p)).
+    let (rh, res) = csv(&out.residuals_csv());
+    let mut sum_r: BTreeMap<&str, f64> = BTreeMap::new();
+    for r in &res {
+        if let Ok(v) = col(&rh, r, "redundancy").parse::<f64>() {
+            *sum_r.entry(col(&rh, r, "cycle")).or_default() += v;
+        }
+    }
+    let q = rows_of(&doc, "quality");
+    assert_eq!(q.len(), 60);
+    for (row, want) in q.iter().zip(&results) {
+        let id = col(&h, want, "cycle");
+        let td: Vec<&Element> = row.all(&|e| e.name == "td");
+        let r: f64 = td[1].text().parse().unwrap();
+        assert!(
+            (r - sum_r[id]).abs() < 1e-9,
+            "cycle {id}: r {r} vs Σ {}",
+            sum_r[id]
+        );
+        let s0: f64 = col(&h, want, "sigma0").parse().unwrap();
+        printed_close(&format!("cycle {id} σ0²"), &td[2].text(), s0 * s0);
+        let (lo, hi) = if r == 5.0 {
+            (0.158 / 5.0, 22.105 / 5.0)
+        } else {
+            (-(1.0f64 - 0.0005).ln(), -(0.0005f64).ln())
+        };
+        assert!((s0 * s0 - lo).abs() > 2e-3 && (s0 * s0 - hi).abs() > 2e-3);
+        let passed = lo <= s0 * s0 && s0 * s0 <= hi;
+        let chip = td[3].text();
+        assert_eq!(chip == "passed", passed, "cycle {id}: {chip}");
+    }
+    // Per observation: the largest MDB and external reliability of the residuals CSV.
+    let obs_rows: Vec<&Element> = doc
+        .all(&|e| e.name == "table")
+        .into_iter()
+        .filter(|t| t.text().contains("MDB max (cycle)"))
+        .flat_map(|t| t.all(&|e| e.name == "tr"))
+        .skip(1)
+        .collect();
+    for name in ["P1.x", "P2.y", "P3.z", "incl.pitch"] {
+        let row = obs_rows
+            .iter()
+            .find(|r| r.all(&|e| e.name == "td")[0].text() == name)
+            .unwrap_or_else(|| panic!("{name} row"));
+        let td: Vec<&Element> = row.all(&|e| e.name == "td");
+        for (k, c) in [(7, "mdb"), (8, "ext_tail_mm"), (9, "ext_head_mm")] {
+            let (best, cycle) = res
+                .iter()
+                .filter(|r| col(&rh, r, "observation") == name)
+                .filter_map(|r| Some((col(&rh, r, c).parse::<f64>().ok()?, col(&rh, r, "cycle"))))
+                .fold(
+                    (f64::NEG_INFINITY, ""),
+                    |a, b| if b.0 > a.0 { b } else { a },
+                );
+            let printed = td[k].text();
+            let (v, at) = printed.split_once(' ').unwrap();
+            printed_close(&format!("{name} {c}"), v, best);
+            assert_eq!(at, format!("({cycle})"), "{name} {c}");
+        }
+    }
+}
+
+/// The ASCII words (2+ letters) of the page's text nodes.
+fn words(doc: &Element) -> Vec<String> {
+    let mut texts = Vec::new();
+    doc.texts(&mut texts);
+    texts
+        .iter()
+        .flat_map(|t| t.split(|c: char| !c.is_ascii_alphabetic()))
+        .filter(|w| w.len() >= 2)
+        .map(String::from)
+        .collect()
+}
+
+#[test]
+fn chinese_report_has_no_english_fixed_text() {
+    let out = drive_output("design_axis", true);
+    let opts = |lang| ReportOptions {
+        lang,
+        axis_file: Some("axis.xml".into()),
+        axis_unit: None,
+    };
+    let zh = out.report_html_with(&opts(Lang::Zh));
+    let en = out.report_html_with(&opts(Lang::En));
+    self_contained(&zh);
+    assert!(zh.contains("<html lang=\"zh-CN\">"));
+    // Data may be English: the project file (its name, keys and values, also the defaults the
+    // settings table shows), the file names, the prism names, the CSV column names the text
+    // refers to, names (ShieldPose, LandXML, ISO 8601, Pan & Fan, Baarda, MDB, CSV), units.
+    let data = format!(
+        "{} {} ts.csv incl.csv axis.xml mdb ext_tail_mm ext_head_mm ShieldPose LandXML ISO \
+         Pan Fan Baarda MDB CSV mm",
+        serde_json::to_string(&out.project.json).unwrap(),
+        std::fs::read_to_string(common::shared().join("drives/design_axis/project.json")).unwrap(),
+    );
+    let allowed: Vec<&str> = data
+        .split(|c: char| !c.is_ascii_alphabetic())
+        .filter(|w| w.len() >= 2)
+        .collect();
+    let zh_doc = parse(&zh);
+    let english: Vec<String> = words(&zh_doc)
+        .into_iter()
+        .filter(|w| !allowed.contains(&w.as_str()))
+        .collect();
+    assert!(english.is_empty(), "English in the zh report: {english:?}");
+    // The check can fail: the English report is full of such words.
+    let en_words: Vec<String> = words(&parse(&en))
+        .into_iter()
+        .filter(|w| !allowed.contains(&w.as_str()))
+        .collect();
+    assert!(en_words.len() > 200, "{}", en_words.len());
+    for s in ["整体检验", "超限循环", "设计轴线", "误差椭圆", "第 "] {
+        assert!(zh.contains(s), "{s}");
+    }
+}
+
+#[test]
+fn long_run_is_summarised_within_bounds() {
+    // 86 400 cycles (a day at 1 s): the design-axis drive's cycles repeated under new ids.
+    let out = drive_output("design_axis", true);
+    let mut summary = ReportSummary::default();
+    for k in 0..1440 {
+        for c in &out.cycles {
+            let mut c = c.clone();
+            c.cycle = format!("{}", k * 60 + c.cycle.parse::<usize>().unwrap());
+            summary.push(&c);
+        }
+    }
+    let run = RunSummary {
+        project: out.project.clone(),
+        total_station: out.total_station.clone(),
+        inclinometer: out.inclinometer.clone(),
+        design_axis: out.design_axis.clone(),
+        cycles: summary.cycles.len(),
+        by_status: BTreeMap::new(),
+        errors: Vec::new(),
+        report: Some(summary),
+    };
+    let html = run.report_html().unwrap();
+    assert!(html.len() < 40_000_000, "{} bytes", html.len());
+    let doc = parse(&html);
+    let text = doc.text();
+    assert!(
+        text.contains("This run has 86400 cycles"),
+        "the report says it summarises"
+    );
+    let listed = rows_of(&doc, "cycles");
+    assert_eq!(
+        listed.len(),
+        500,
+        "the cycles that need attention, at most 500"
+    );
+    // The alarm cycles come in full: 19 is the first.
+    assert_eq!(
+        listed[0].attr("data-cycle"),
+        Some("1"),
+        "every cycle has unchecked pitch"
+    );
+    let alarm_rows = listed.iter().filter(|r| r.has_class("alarm")).count();
+    assert!(alarm_rows >= 7 * 8, "{alarm_rows}");
 }

@@ -23,7 +23,11 @@ fn render(out: &Output) -> String {
     s.push_str(&out.residuals_csv());
     s.push_str(&out.stderr_text());
     s.push_str(&out.json());
-    s.push_str(&out.html());
+    s.push_str(&out.report_html());
+    s.push_str(&out.report_html_with(&shieldpose::pipeline::ReportOptions {
+        lang: shieldpose::pipeline::Lang::Zh,
+        ..Default::default()
+    }));
     s
 }
 

@@ -457,7 +457,7 @@ async function solve(opts: { quiet?: boolean; showResults?: boolean } = {}) {
   if (hideNote) hideNote.hidden = false;
   try {
     const out = await engine.run(
-      { projectJson: serializeProject(S.project), ts: S.ts, tsName: S.ts.name, incl: S.incl, inclName: S.incl.name, axis: S.axis, axisName: S.axis?.name },
+      { projectJson: serializeProject(S.project), ts: S.ts, tsName: S.ts.name, incl: S.incl, inclName: S.incl.name, axis: S.axis, axisName: S.axis?.name, lang: getLang() },
       (p) => { if (id === S.runId) showProgress(p); },
     );
     if (id !== S.runId) return;

@@ -14,7 +14,7 @@ export interface PipelineLike {
   /** cycles of the total-station log, known after endTotalStation (optional in the contract) */
   cycleCount?(): number;
   /** a small HTML report (optional in the contract) */
-  reportHtml?(): string;
+  reportHtml?(lang?: string): string;
   /** design axis file (LandXML or point-table CSV), before the logs */
   setDesignAxis?(fileName: string, bytes: Uint8Array, alignment?: string): void;
   /** keep the inclinometer samples and their robust weights in json() for cycles until
@@ -33,6 +33,8 @@ export interface RunInput {
   inclName: string;
   axis?: Blob | null;
   axisName?: string;
+  /** the report's language (the UI language: 'en' or 'zh') */
+  lang?: string;
   /** maximum number of inclinometer samples kept for the point cloud (default KEEP_SAMPLES) */
   keepSamples?: number;
 }
@@ -155,7 +157,7 @@ export async function runPipeline(
       residualsCsv: p.residualsCsv(),
       stderrText: p.stderrText(),
       json: p.json(),
-      ...(typeof p.reportHtml === 'function' ? { reportHtml: p.reportHtml() } : {}),
+      ...(typeof p.reportHtml === 'function' ? { reportHtml: p.reportHtml(input.lang) } : {}),
       cyclesSolved: p.cyclesSolved(),
       elapsedMs: now() - t0,
     };

@@ -3,7 +3,7 @@ import type { CycleDetail, RunFiles, RunHead, RunPart, StoredOutput } from './re
 
 export type ToWorker =
   | { type: 'init'; wasm: ArrayBuffer }
-  | { type: 'run'; id: number; key: string; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string; axis?: Blob | null; axisName?: string }
+  | { type: 'run'; id: number; key: string; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string; axis?: Blob | null; axisName?: string; lang?: string }
   /** a saved run: parse it (the summary comes back like a run's) and keep its detail */
   | { type: 'load'; id: number; key: string; output: StoredOutput }
   /** one cycle's detail of run `key`; the worker re-reads `files` when it holds another run */

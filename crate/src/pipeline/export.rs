@@ -1,5 +1,5 @@
 //! The written files (formats.md "Written files", "What the CLI prints on stderr"): results CSV,
-//! residuals CSV, the stderr text, a JSON export of everything and a minimal HTML report.
+//! residuals CSV, the stderr text and a JSON export of everything (the HTML report: `report/`).
 //! Floats are printed with Rust's shortest round-trip `Display` (full precision).
 
 use super::results::{
@@ -170,56 +170,6 @@ impl Output {
             by_status: &by_status,
         };
         json_doc(&h, &self.cycles)
-    }
-
-    /// A self-contained HTML page with the summary and the results table.
-    pub fn html(&self) -> String {
-        fn esc(s: &str) -> String {
-            s.replace('&', "&amp;")
-                .replace('<', "&lt;")
-                .replace('>', "&gt;")
-                .replace('"', "&quot;")
-        }
-        let title = esc(self
-            .project
-            .json
-            .name
-            .as_deref()
-            .unwrap_or("ShieldPose results"));
-        let mut h = format!(
-            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{title}</title>\n<style>body{{font-family:sans-serif}}table{{border-collapse:collapse;font-size:12px}}td,th{{border:1px solid #ccc;padding:2px 4px;text-align:right}}tr.error td{{background:#fdd}}tr.excl td{{background:#ffd}}tr.alarm td{{background:#fdb}}</style></head><body>\n<h1>{title}</h1>\n<ul>\n"
-        );
-        for f in [&self.total_station, &self.inclinometer] {
-            let _ = writeln!(h, "<li>{}</li>", esc(&summary_line(f)));
-        }
-        h.push_str("</ul>\n<table>\n<thead><tr>");
-        for c in self.results_columns() {
-            let _ = write!(h, "<th>{c}</th>");
-        }
-        h.push_str("</tr></thead>\n<tbody>\n");
-        let csv = self.results_csv();
-        for (row, c) in csv.lines().skip(1).zip(&self.cycles) {
-            let class = match &c.outcome {
-                Outcome::Error(_) => " class=\"error\"",
-                Outcome::Solved(s) if s.design_axis.is_some_and(|a| a.alarm == Some(true)) => {
-                    " class=\"alarm\""
-                }
-                Outcome::Solved(s) if !s.excluded.is_empty() => " class=\"excl\"",
-                _ => "",
-            };
-            let _ = write!(h, "<tr{class}>");
-            let mut rdr = csv::ReaderBuilder::new()
-                .has_headers(false)
-                .from_reader(row.as_bytes());
-            if let Some(Ok(rec)) = rdr.records().next() {
-                for f in rec.iter() {
-                    let _ = write!(h, "<td>{}</td>", esc(f));
-                }
-            }
-            h.push_str("</tr>\n");
-        }
-        h.push_str("</tbody></table>\n</body></html>\n");
-        h
     }
 }
 

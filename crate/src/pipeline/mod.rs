@@ -39,10 +39,11 @@ pub use project::{
     FORMAT,
 };
 pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
-pub use report::ReportData;
+pub use report::{Lang, ReportData, ReportOptions};
 pub use results::{
-    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, Ellipses, FileSummary, Outcome,
-    Output, ReportCycle, ReportOutcome, ReportSolved, Residual, RobustJson, RunSummary, Solved,
+    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, Ellipses, FileSummary,
+    ObservationSummary, Outcome, Output, ReportCycle, ReportOutcome, ReportSolved, ReportSummary,
+    Residual, RobustJson, RunSummary, Solved, Worst,
 };
 pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
 pub use run::{Pipeline, StreamOutputs};

@@ -11,7 +11,7 @@
 //! Every method throws an `Error` with the message on failure.
 
 use crate::design_axis::DesignAxis;
-use crate::pipeline::{Pipeline as Core, RunSummary, StreamOutputs};
+use crate::pipeline::{Lang, Pipeline as Core, ReportOptions, RunSummary, StreamOutputs};
 use std::sync::{Arc, Mutex};
 use wasm_bindgen::prelude::*;
 
@@ -67,6 +67,8 @@ pub struct Pipeline {
     residuals: Buf,
     json: Option<Buf>,
     report: bool,
+    /// The design-axis file's name, for the report.
+    axis_file: Option<String>,
 }
 
 fn err(e: impl std::fmt::Display) -> JsError {
@@ -86,6 +88,7 @@ impl Pipeline {
             residuals: Buf::default(),
             json: None,
             report: false,
+            axis_file: None,
         };
         p.set_outputs(true, true)?;
         Ok(p)
@@ -147,7 +150,9 @@ impl Pipeline {
     ) -> Result<(), JsError> {
         let core = self.running()?;
         let axis = DesignAxis::parse(bytes, file_name, alignment.as_deref()).map_err(err)?;
-        core.set_design_axis(axis).map_err(err)
+        core.set_design_axis(axis).map_err(err)?;
+        self.axis_file = Some(file_name.to_string());
+        Ok(())
     }
 
     /// A chunk of the total-station log.
@@ -250,11 +255,21 @@ impl Pipeline {
         String::from_utf8(doc).map_err(err)
     }
 
-    /// The HTML report (throws when `setOutputs` turned it off).
+    /// The HTML report (throws when `setOutputs` turned it off); `lang`: `"en"` (default) or
+    /// `"zh"` (a browser language such as `"zh-CN"` works too).
     #[wasm_bindgen(js_name = reportHtml)]
-    pub fn report_html(&self) -> Result<String, JsError> {
+    pub fn report_html(&self, lang: Option<String>) -> Result<String, JsError> {
+        let lang = match lang.as_deref() {
+            None | Some("") => Lang::En,
+            Some(l) => l.parse().map_err(err)?,
+        };
+        let opts = ReportOptions {
+            lang,
+            axis_file: self.axis_file.clone(),
+            axis_unit: None,
+        };
         self.output()?
-            .report_html()
+            .report_html_with(&opts)
             .ok_or_else(|| JsError::new("the report was turned off (setOutputs)"))
     }
 }

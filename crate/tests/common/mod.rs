@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests: locating `../shared/` and comparing numbers.
 #![allow(dead_code)]
 
+pub mod html;
+
 use serde_json::Value;
 use std::path::PathBuf;
 

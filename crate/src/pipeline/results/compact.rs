@@ -1,9 +1,10 @@
-//! The compact per-cycle summary the HTML report is drawn from (a streaming run keeps only this
-//! of each cycle).
+//! The compact summary the HTML report is drawn from: a few hundred bytes per cycle, and the
+//! per-observation reliability aggregated over the run (a streaming run keeps only this).
 
-use super::cycle::{CycleResult, Outcome, Residual};
+use super::cycle::{AxisColumns, CycleResult, Ellipses, Outcome, Residual};
+use crate::reliability::{GlobalTest, WARN_REDUNDANCY};
 
-/// What the report needs of one cycle (kept per cycle by a streaming run, about 250 bytes).
+/// What the report needs of one cycle.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ReportCycle {
     pub cycle: Box<str>,
@@ -15,7 +16,7 @@ pub struct ReportCycle {
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum ReportOutcome {
-    Solved(ReportSolved),
+    Solved(Box<ReportSolved>),
     Error(Box<str>),
 }
 
@@ -34,19 +35,28 @@ pub struct ReportSolved {
     /// The largest a-priori σ of the tail and of the head coordinates, mm.
     pub sd_max_mm: [f64; 2],
     pub sigma0: f64,
+    pub redundancy: u32,
     pub flagged: u32,
     /// `(n_rejected, n_downweighted, converged)` of the robust estimate.
     pub robust: Option<(u32, u32, bool)>,
     pub inclinometer_unusable: Option<Box<str>>,
     /// The flagged residuals only.
     pub flagged_residuals: Box<[Residual]>,
+    /// The design-axis fields, when the run has an axis.
+    pub axis: Option<AxisColumns>,
+    pub global_test: Option<GlobalTest>,
+    pub ellipses: Ellipses,
+    /// The observation of the largest |w| and its w.
+    pub max_w: Option<(Box<str>, f64)>,
+    /// Observations with a redundancy number below 0.01: (name, r).
+    pub unchecked: Box<[(Box<str>, f64)]>,
 }
 
 impl ReportCycle {
     pub fn new(c: &CycleResult) -> ReportCycle {
         let outcome = match &c.outcome {
             Outcome::Error(e) => ReportOutcome::Error(e.as_str().into()),
-            Outcome::Solved(s) => ReportOutcome::Solved(ReportSolved {
+            Outcome::Solved(s) => ReportOutcome::Solved(Box::new(ReportSolved {
                 status: s.status,
                 excluded: (!s.excluded.is_empty()).then(|| s.excluded.join(", ").into()),
                 incl_rejected: s.incl_rejected.map(|n| n as u32),
@@ -60,6 +70,7 @@ impl ReportCycle {
                     s.sd_mm[3..].iter().cloned().fold(0.0, f64::max),
                 ],
                 sigma0: s.sigma0,
+                redundancy: s.redundancy as u32,
                 flagged: s.flagged as u32,
                 robust: s
                     .robust
@@ -67,7 +78,23 @@ impl ReportCycle {
                     .map(|r| (r.n_rejected as u32, r.n_downweighted as u32, r.converged)),
                 inclinometer_unusable: s.inclinometer_unusable.as_deref().map(Into::into),
                 flagged_residuals: s.residuals.iter().filter(|r| r.flagged).cloned().collect(),
-            }),
+                axis: s.design_axis,
+                global_test: s.global_test,
+                ellipses: s.ellipses,
+                max_w: s
+                    .residuals
+                    .iter()
+                    .filter_map(|r| r.w.map(|w| (r, w)))
+                    .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+                    .map(|(r, w)| (r.observation.as_str().into(), w)),
+                unchecked: s
+                    .residuals
+                    .iter()
+                    .filter_map(|r| r.redundancy.map(|v| (r, v)))
+                    .filter(|(_, v)| *v < WARN_REDUNDANCY)
+                    .map(|(r, v)| (r.observation.as_str().into(), v))
+                    .collect(),
+            })),
         };
         ReportCycle {
             cycle: c.cycle.as_str().into(),
@@ -78,11 +105,124 @@ impl ReportCycle {
         }
     }
 
+    pub fn solved(&self) -> Option<&ReportSolved> {
+        match &self.outcome {
+            ReportOutcome::Solved(s) => Some(s),
+            ReportOutcome::Error(_) => None,
+        }
+    }
+
     /// The `status` column.
     pub(crate) fn status(&self) -> String {
         match &self.outcome {
             ReportOutcome::Solved(s) => s.status.to_string(),
             ReportOutcome::Error(e) => format!("error: {e}"),
+        }
+    }
+}
+
+/// A maximum over the run and the cycle where it occurred.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Worst {
+    pub value: f64,
+    pub cycle: Box<str>,
+}
+
+impl Worst {
+    fn update(w: &mut Option<Worst>, value: f64, cycle: &str, larger: bool) {
+        let better = match w {
+            None => true,
+            Some(w) => (larger && value > w.value) || (!larger && value < w.value),
+        };
+        if better && value.is_finite() {
+            *w = Some(Worst {
+                value,
+                cycle: cycle.into(),
+            });
+        }
+    }
+}
+
+/// One observation (`P1.x`, `incl.pitch`, ...) over the run's solved cycles: the residuals
+/// CSV's redundancy, MDB and external reliability, summarised.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObservationSummary {
+    pub observation: String,
+    pub unit: &'static str,
+    /// Cycles where it was in the solution.
+    pub cycles: usize,
+    /// Of these, cycles where its redundancy number was below 0.01.
+    pub unchecked: usize,
+    pub r_sum: f64,
+    pub r_min: Option<Worst>,
+    pub mdb_sum: f64,
+    pub mdb_count: usize,
+    pub mdb_max: Option<Worst>,
+    pub ext_tail_max: Option<Worst>,
+    pub ext_head_max: Option<Worst>,
+    pub w_max: Option<Worst>,
+}
+
+/// Everything the report is drawn from: the cycles and the per-observation summary.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ReportSummary {
+    pub cycles: Vec<ReportCycle>,
+    pub observations: Vec<ObservationSummary>,
+}
+
+impl ReportSummary {
+    pub fn push(&mut self, c: &CycleResult) {
+        self.cycles.push(ReportCycle::new(c));
+        let Outcome::Solved(s) = &c.outcome else {
+            return;
+        };
+        for r in &s.residuals {
+            let Some(red) = r.redundancy else {
+                continue;
+            };
+            let k = match self
+                .observations
+                .iter()
+                .position(|o| o.observation == r.observation)
+            {
+                Some(k) => k,
+                None => {
+                    self.observations.push(ObservationSummary {
+                        observation: r.observation.clone(),
+                        unit: r.unit,
+                        cycles: 0,
+                        unchecked: 0,
+                        r_sum: 0.0,
+                        r_min: None,
+                        mdb_sum: 0.0,
+                        mdb_count: 0,
+                        mdb_max: None,
+                        ext_tail_max: None,
+                        ext_head_max: None,
+                        w_max: None,
+                    });
+                    self.observations.len() - 1
+                }
+            };
+            let o = &mut self.observations[k];
+            o.cycles += 1;
+            o.unchecked += usize::from(red < WARN_REDUNDANCY);
+            o.r_sum += red;
+            Worst::update(&mut o.r_min, red, &c.cycle, false);
+            if let Some(m) = r.mdb {
+                o.mdb_sum += m;
+                o.mdb_count += 1;
+                Worst::update(&mut o.mdb_max, m, &c.cycle, true);
+            }
+            if let Some(e) = r.ext_tail_mm {
+                Worst::update(&mut o.ext_tail_max, e, &c.cycle, true);
+            }
+            if let Some(e) = r.ext_head_mm {
+                Worst::update(&mut o.ext_head_max, e, &c.cycle, true);
+            }
+            if let Some(w) = r.w {
+                Worst::update(&mut o.w_max, w.abs(), &c.cycle, true);
+            }
         }
     }
 }

@@ -6,7 +6,9 @@
 mod compact;
 mod cycle;
 
-pub use compact::{ReportCycle, ReportOutcome, ReportSolved};
+pub use compact::{
+    ObservationSummary, ReportCycle, ReportOutcome, ReportSolved, ReportSummary, Worst,
+};
 pub(crate) use cycle::m2;
 pub use cycle::{
     AxisColumns, AxisDeviation, CycleResult, Ellipses, Outcome, Residual, RobustJson, Solved,
@@ -81,6 +83,6 @@ pub struct RunSummary {
     pub by_status: BTreeMap<String, usize>,
     /// The error cycles: (id, message).
     pub errors: Vec<(String, String)>,
-    /// The report's per-cycle summary, when [`StreamOutputs::report`] was set.
-    pub report_cycles: Option<Vec<ReportCycle>>,
+    /// What the report is drawn from, when `StreamOutputs::report` was set.
+    pub report: Option<ReportSummary>,
 }

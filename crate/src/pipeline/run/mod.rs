@@ -19,7 +19,7 @@ use super::error::PipelineError;
 use super::export;
 use super::project::Project;
 use super::reader::{ChunkedCsv, Fields, Header};
-use super::results::{DesignAxisSummary, FileSummary, Output, RunSummary};
+use super::results::{DesignAxisSummary, FileSummary, Output, ReportSummary, RunSummary};
 use super::rows::{FileState, InclRows, TsRows};
 use super::segment::{CycleDef, Segmenter};
 use crate::design_axis::DesignAxis;
@@ -147,7 +147,7 @@ impl Pipeline {
         if self.stage != Stage::TotalStation {
             return Err(PipelineError::Order("stream after end_total_station"));
         }
-        let report = outputs.report.then(Vec::new);
+        let report = outputs.report.then(ReportSummary::default);
         let Some(solver) = &mut self.solver else {
             return Err(PipelineError::Order("stream after the solving started"));
         };
@@ -483,7 +483,7 @@ impl Pipeline {
             cycles: s.count,
             by_status: std::mem::take(&mut s.by_status),
             errors: std::mem::take(&mut s.errors),
-            report_cycles: s.report.take(),
+            report: s.report.take(),
         })
     }
 }

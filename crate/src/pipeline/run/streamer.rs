@@ -2,7 +2,7 @@
 //! as the cycles are solved, and the summary it keeps instead of the cycles.
 
 use crate::pipeline::export;
-use crate::pipeline::results::{CycleResult, Outcome, ReportCycle};
+use crate::pipeline::results::{CycleResult, Outcome, ReportSummary};
 use std::collections::BTreeMap;
 use std::io::Write;
 
@@ -27,7 +27,7 @@ pub(super) struct Streamer {
     pub(super) buf: String,
     pub(super) by_status: BTreeMap<String, usize>,
     pub(super) errors: Vec<(String, String)>,
-    pub(super) report: Option<Vec<ReportCycle>>,
+    pub(super) report: Option<ReportSummary>,
     pub(super) count: usize,
     pub(super) error: Option<std::io::Error>,
 }
@@ -91,7 +91,7 @@ impl Streamer {
             );
         }
         if let Some(r) = &mut self.report {
-            r.push(ReportCycle::new(&c));
+            r.push(&c);
         }
     }
 
