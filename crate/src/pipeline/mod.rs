@@ -18,9 +18,11 @@
 //! # Ok(()) }
 //! ```
 
+pub mod cycles;
 mod error;
 mod export;
 mod project;
+mod project_check;
 mod reader;
 mod report;
 mod results;
@@ -35,9 +37,10 @@ pub use export::{
     summary_line, text_field, DESIGN_AXIS_COLUMNS, RESIDUALS_COLUMNS, RESULTS_COLUMNS,
 };
 pub use project::{
-    CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson, DEFAULT_TOLERANCE_MM,
-    FORMAT,
+    CycleSplit, CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson,
+    DEFAULT_TOLERANCE_MM, FORMAT,
 };
+pub use project_check::{Problem as ProjectProblemKind, ProjectProblem};
 pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
 pub use report::{Lang, ReportData, ReportOptions};
 pub use results::{
@@ -47,6 +50,6 @@ pub use results::{
 };
 pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
 pub use run::{Pipeline, StreamOutputs};
-pub use segment::{segment, CycleDef, CycleObs, Segmenter};
+pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
 pub use solve::{solve, solve_keeping};
 pub use time::{format_ns, parse_time, parse_time_ns, Time, TimeKind};
