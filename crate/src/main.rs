@@ -15,6 +15,8 @@ struct Cli {
     command: Command,
 }
 
+// Parsed once per run: the size of `Solve`'s options does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Subcommand)]
 enum Command {
     /// Solve one cycle given as single-cycle JSON (formats.md) and print the result JSON.
@@ -42,9 +44,12 @@ enum Command {
         /// A JSON export of everything.
         #[arg(long)]
         json: Option<PathBuf>,
-        /// An HTML report (summary and results table).
+        /// The printable HTML report (formats.md "HTML report").
         #[arg(long)]
         report: Option<PathBuf>,
+        /// The report's language.
+        #[arg(long, default_value = "en", value_parser = ["en", "zh"])]
+        lang: String,
         /// The design axis (LandXML 1.2 or chainage,x,y,z CSV): adds the design-axis columns.
         #[arg(long)]
         design_axis: Option<PathBuf>,
@@ -85,6 +90,7 @@ fn main() -> ExitCode {
             residuals,
             json,
             report,
+            lang,
             design_axis,
             alignment,
             steering,
@@ -101,6 +107,11 @@ fn main() -> ExitCode {
                 residuals: residuals.as_deref(),
                 json: json.as_deref(),
                 report: report.as_deref(),
+                report_options: shieldpose::pipeline::ReportOptions {
+                    lang: lang.parse().unwrap_or_default(),
+                    axis_file: design_axis.as_deref().map(|p| p.display().to_string()),
+                    axis_unit: None,
+                },
                 steering: &steering,
             };
             solve(&inputs, &files)
@@ -136,6 +147,7 @@ struct Files<'a> {
     residuals: Option<&'a Path>,
     json: Option<&'a Path>,
     report: Option<&'a Path>,
+    report_options: shieldpose::pipeline::ReportOptions,
     steering: &'a cli_steering::SteeringArgs,
 }
 
@@ -305,7 +317,10 @@ fn run(inputs: &Inputs, files: &Files, set: &mut OutputSet) -> Result<String, St
     }
     if let (Some(i), Some(path)) = (i_report, files.report) {
         let mut w = set.open(i).map_err(|e| e.to_string())?;
-        w.write_all(summary.report_html().unwrap_or_default().as_bytes())
+        let html = summary
+            .report_html_with(&files.report_options)
+            .unwrap_or_default();
+        w.write_all(html.as_bytes())
             .and_then(|_| w.flush())
             .map_err(at(path))?;
     }
