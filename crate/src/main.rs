@@ -54,6 +54,8 @@ enum Command {
         /// The LandXML alignment to use (default: the first).
         #[arg(long, requires = "design_axis")]
         alignment: Option<String>,
+        #[command(flatten)]
+        steering: cli_steering::SteeringArgs,
     },
     /// Write a simulated drive (project.json, ts.csv, incl.csv, truth.csv) into a folder.
     Simulate(sim_cli::SimulateArgs),
@@ -66,6 +68,8 @@ mod cli_outputs;
 mod cli_signal;
 mod cli_stdio;
 mod sim_cli;
+// The steering outputs of `solve` (issue 13).
+mod cli_steering;
 
 use cli_outputs::OutputSet;
 use cli_stdio::{err_line, out_text};
@@ -87,6 +91,7 @@ fn main() -> ExitCode {
             lang,
             design_axis,
             alignment,
+            steering,
         } => {
             let inputs = Inputs {
                 project: &project,
@@ -105,6 +110,7 @@ fn main() -> ExitCode {
                     axis_file: design_axis.as_deref().map(|p| p.display().to_string()),
                     axis_unit: None,
                 },
+                steering: &steering,
             };
             solve(&inputs, &files)
         }
@@ -140,6 +146,7 @@ struct Files<'a> {
     json: Option<&'a Path>,
     report: Option<&'a Path>,
     report_options: shieldpose::pipeline::ReportOptions,
+    steering: &'a cli_steering::SteeringArgs,
 }
 
 /// `shieldpose solve`: every output is planned (an output naming an input or another output
@@ -151,6 +158,7 @@ fn solve(inputs: &Inputs, files: &Files) -> ExitCode {
         Some(inputs.ts),
         Some(inputs.incl),
         inputs.axis,
+        files.steering.rings.as_deref(),
     ]
     .into_iter()
     .flatten()
@@ -158,6 +166,7 @@ fn solve(inputs: &Inputs, files: &Files) -> ExitCode {
     let outs: Vec<&Path> = [Some(files.out), files.residuals, files.json, files.report]
         .into_iter()
         .flatten()
+        .chain(files.steering.outputs())
         .collect();
     let mut set = match OutputSet::plan(&ins, &outs) {
         Ok(s) => s,
@@ -255,6 +264,14 @@ fn run(inputs: &Inputs, files: &Files, set: &mut OutputSet) -> Result<String, St
         report: files.report.is_some(),
     };
     p.stream(outputs).map_err(|e| e.to_string())?;
+    let (i_steer, i_table) = (
+        index(files.steering.steering.is_some()),
+        index(files.steering.ring_table.is_some()),
+    );
+    let rings = files.steering.read_rings()?;
+    files
+        .steering
+        .attach(&mut p, rings, open(set, i_steer)?, open(set, i_table)?)?;
     let mut buf = vec![0u8; CHUNK];
     loop {
         let n = read_chunk(&mut ts_file, inputs.ts, &mut buf)?;

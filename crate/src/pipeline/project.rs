@@ -8,6 +8,7 @@ use crate::inclinometer::Model;
 use crate::prism_covariance::PrismPrecision;
 use crate::settings::{cycle_options, InclinometerSettings, OutlierSettings};
 use crate::single_cycle::CalibrationJson;
+use crate::steering::SteeringParams;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -26,6 +27,9 @@ pub struct ProjectJson {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
     pub calibration: CalibrationJson,
+    /// `steering` (formats.md 1.1): prognosis and correction curve settings.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub steering: Option<SteeringJson>,
     #[serde(default)]
     pub total_station: TotalStationJson,
     #[serde(default)]
@@ -148,10 +152,110 @@ pub struct DesignAxisJson {
     pub tolerance_mm: Option<f64>,
 }
 
+/// `steering`: ring length, rings ahead, the steering limits (`docs/steering.md`). Counts are
+/// read as numbers so that a non-integer is reported with its key path.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SteeringJson {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ring_length_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ahead_rings: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_radius_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_mm_per_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rejoin_rings: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trend_cycles: Option<f64>,
+}
+
+/// A `steering` key's rule: (key, value, admissible, what is expected).
+type SteeringRule = (&'static str, Option<f64>, fn(f64) -> bool, &'static str);
+
+impl SteeringJson {
+    /// The rules of the keys: (key, value, admissible, what is expected). Ring length in
+    /// (0, 10] m, ring counts integers in 1..=1000 (the trend window 2..=1000), the limits > 0
+    /// (a min radius ≥ 1 m, like a design radius).
+    fn rules(&self) -> [SteeringRule; 6] {
+        let count: fn(f64) -> bool = |v| v.fract() == 0.0 && (1.0..=1000.0).contains(&v);
+        [
+            (
+                "ring_length_m",
+                self.ring_length_m,
+                |v| v > 0.0 && v <= 10.0,
+                "> 0 and <= 10",
+            ),
+            (
+                "ahead_rings",
+                self.ahead_rings,
+                count,
+                "an integer from 1 to 1000",
+            ),
+            (
+                "min_radius_m",
+                self.min_radius_m,
+                |v| v >= 1.0 && v.is_finite(),
+                ">= 1",
+            ),
+            (
+                "max_mm_per_m",
+                self.max_mm_per_m,
+                |v| v > 0.0 && v <= 1000.0,
+                "> 0 and <= 1000",
+            ),
+            (
+                "rejoin_rings",
+                self.rejoin_rings,
+                count,
+                "an integer from 1 to 1000",
+            ),
+            (
+                "trend_cycles",
+                self.trend_cycles,
+                |v| v.fract() == 0.0 && (2.0..=1000.0).contains(&v),
+                "an integer from 2 to 1000",
+            ),
+        ]
+    }
+
+    /// The values out of range: (key path, value, what is expected), for the project check.
+    pub fn problems(&self) -> Vec<(String, f64, &'static str)> {
+        self.rules()
+            .into_iter()
+            .filter_map(|(key, v, ok, want)| {
+                v.filter(|&v| !ok(v))
+                    .map(|v| (format!("steering.{key}"), v, want))
+            })
+            .collect()
+    }
+
+    /// The checked settings, defaults for the keys not given (the first problem, if any, is
+    /// an error naming its key).
+    pub fn params(&self) -> Result<SteeringParams, PipelineError> {
+        if let Some((key, v, want)) = self.problems().into_iter().next() {
+            return Err(invalid(format!("{key}: must be {want} (got {v})")));
+        }
+        let d = SteeringParams::default();
+        let ahead_rings = self.ahead_rings.map_or(d.ahead_rings, |v| v as u32);
+        Ok(SteeringParams {
+            ring_length_m: self.ring_length_m.unwrap_or(d.ring_length_m),
+            ahead_rings,
+            min_radius_m: self.min_radius_m,
+            max_mm_per_m: self.max_mm_per_m,
+            rejoin_rings: self.rejoin_rings.map_or(ahead_rings, |v| v as u32),
+            trend_cycles: self.trend_cycles.map(|v| v as u32),
+        })
+    }
+}
+
 /// A checked project, ready for the pipeline.
 #[derive(Debug, Clone)]
 pub struct Project {
     pub json: ProjectJson,
+    /// The checked `steering` settings (defaults when absent).
+    pub steering: SteeringParams,
     pub setup: Setup,
     pub options: CycleOptions,
     pub precision: PrismPrecision,
@@ -290,6 +394,10 @@ impl Project {
                 json.format
             )));
         }
+        let steering = json
+            .steering
+            .as_ref()
+            .map_or(Ok(SteeringParams::default()), SteeringJson::params)?;
         let model = Model::from_number(json.model)
             .ok_or_else(|| invalid(format!("model must be 1 or 2 (got {})", json.model)))?;
         let setup = Setup::new(&json.calibration.to_calibration(), model)
@@ -314,6 +422,7 @@ impl Project {
         let margin_ns = seconds_ns("cycles.margin_s", json.cycles.margin_s, false)?;
         let split_rule = split_rule(&json.cycles, &setup)?;
         Ok(Project {
+            steering,
             json,
             setup,
             options,
@@ -388,6 +497,33 @@ mod tests {
                 "{e}"
             );
         }
+    }
+
+    #[test]
+    fn steering_keys() {
+        let p = Project::parse(&format!("{{{CAL}}}")).unwrap();
+        assert_eq!(p.steering, SteeringParams::default());
+        assert_eq!((p.steering.ring_length_m, p.steering.ahead_rings), (1.5, 5));
+        let p = Project::parse(&format!(
+            r#"{{{CAL}, "steering": {{"ring_length_m": 1.2, "ahead_rings": 8, "min_radius_m": 250, "max_mm_per_m": 3}}}}"#
+        ))
+        .unwrap();
+        assert_eq!(p.steering.ring_length_m, 1.2);
+        assert_eq!((p.steering.ahead_rings, p.steering.rejoin_rings), (8, 8));
+        assert_eq!(p.steering.max_curvature(), Some(0.003));
+        for (bad, key) in [
+            (r#"{"ring_length_m": 0}"#, "steering.ring_length_m"),
+            (r#"{"ahead_rings": 2.5}"#, "steering.ahead_rings"),
+            (r#"{"ahead_rings": 0}"#, "steering.ahead_rings"),
+            (r#"{"min_radius_m": 0.5}"#, "steering.min_radius_m"),
+            (r#"{"max_mm_per_m": -1}"#, "steering.max_mm_per_m"),
+            (r#"{"rejoin_rings": 1e9}"#, "steering.rejoin_rings"),
+            (r#"{"trend_cycles": 1}"#, "steering.trend_cycles"),
+        ] {
+            let e = Project::parse(&format!(r#"{{{CAL}, "steering": {bad}}}"#)).unwrap_err();
+            assert!(e.to_string().contains(key), "{bad}: {e}");
+        }
+        assert!(Project::parse(&format!(r#"{{{CAL}, "steering": {{"rings": 3}}}}"#)).is_err());
     }
 
     #[test]

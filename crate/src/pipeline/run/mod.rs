@@ -105,6 +105,7 @@ impl Pipeline {
                 pending: BTreeMap::new(),
                 next_emit: 0,
                 sink: Sink::Collect(Vec::new()),
+                observers: Default::default(),
                 keep: None,
                 solved: solved.clone(),
             })),
@@ -173,6 +174,32 @@ impl Pipeline {
             error: None,
         }));
         Ok(())
+    }
+
+    /// Adds an extra per-cycle output (e.g. the steering CSV): it sees every cycle result in
+    /// cycle order; its `finish` runs when the run ends, its errors end the run. Call before
+    /// the inclinometer log.
+    pub fn observe(
+        &mut self,
+        o: Box<dyn crate::pipeline::CycleObserver>,
+    ) -> Result<(), PipelineError> {
+        match &mut self.solver {
+            Some(s) if self.incl.read == 0 => {
+                s.observers.add(o);
+                Ok(())
+            }
+            _ => Err(PipelineError::Order("observe after the solving started")),
+        }
+    }
+
+    /// The run's design axis (shared), when it has one.
+    pub fn design_axis(&self) -> Option<Arc<DesignAxis>> {
+        self.axis.clone()
+    }
+
+    /// The run's project.
+    pub fn project(&self) -> &Project {
+        &self.project
     }
 
     /// The JSON export then carries, per cycle, `solved.robust.samples_deg` and
@@ -419,7 +446,14 @@ impl Pipeline {
                 .map_err(|_| PipelineError::Write("the solver thread panicked".into()))?;
             self.solver = Some(solver);
         }
-        self.take_error()
+        self.take_error()?;
+        match &mut self.solver {
+            Some(s) => s
+                .observers
+                .finish()
+                .map_err(|e| PipelineError::Write(e.to_string())),
+            None => Ok(()),
+        }
     }
 
     fn take_sink(&mut self) -> Sink {
