@@ -15,6 +15,7 @@
 //! | [`robust`] | §2, eqs. 8–11 | robust estimate of a cycle's samples, its covariance |
 //! | [`prism_covariance`] | §3 | D2: isotropic or polar |
 //! | [`fusion`] | §3, eqs. 12–19 | least-squares collocation, residuals, w-tests |
+//! | [`reliability`] | beyond | global test, MDB, external reliability, error ellipses |
 //! | [`cycle`] | beyond | a cycle's status, prisms-only, outlier exclusion |
 //! | [`design_axis`] | beyond | design tunnel axis: chainage and deviations |
 //!
@@ -69,12 +70,14 @@ pub mod fusion;
 pub mod inclinometer;
 pub mod pipeline;
 pub mod prism_covariance;
+pub mod reliability;
 pub mod robust;
 pub mod rotation;
 pub mod settings;
 pub mod simulate;
 pub mod single_cycle;
 pub mod stats;
+pub mod steering;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

@@ -161,7 +161,7 @@ fn project_linear_unit_is_checked_and_applied() {
     assert_eq!(code, 2);
     assert!(
         stderr
-            .contains("design_axis.linear_unit must be \"m\", \"ft\" or \"usft\" (got \"yards\")"),
+            .contains("design_axis.linear_unit: must be \"m\", \"ft\" or \"usft\" (got \"yards\")"),
         "{stderr}"
     );
     // "m" on a metre file: the drive's expected deviations.
