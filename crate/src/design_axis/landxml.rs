@@ -9,7 +9,9 @@
 //! are placed by their own points ([`super::landxml_geometry`]). Line numbers are counted as an
 //! editor counts them ([`LineIndex`]).
 
-use super::alignment::{Alignment, AlignmentError};
+use super::alignment::Alignment;
+use super::landxml_checks::{check_numbers, too_deep, MAX_DEPTH};
+pub use super::landxml_error::{AxisWarning, LandXmlError};
 use super::landxml_geometry::read_geometry;
 use super::lines::LineIndex;
 use super::profile::{Profile, ProfileError, Pvi, VerticalCurve};
@@ -17,211 +19,10 @@ use super::stations::StationEquations;
 use super::units::{LinearUnit, Station};
 use super::DesignAxisError;
 use roxmltree::{Document, Node};
-use std::fmt;
-use thiserror::Error;
 
 /// Largest accepted gap between an element's points and its own shape, or between an element
 /// and the one before it, metres.
 pub const CONTINUITY_TOLERANCE_M: f64 = 1e-3;
-
-/// Deepest element nesting accepted.
-pub const MAX_DEPTH: usize = 256;
-
-/// Byte offset of the first start tag nested deeper than `limit`, by a linear scan of the
-/// markup (comments, CDATA, processing instructions and declarations skipped; quotes inside
-/// tags respected). Exact for well-formed XML; for malformed XML the parser reports the error.
-fn too_deep(text: &str, limit: usize) -> Option<usize> {
-    let b = text.as_bytes();
-    let find = |from: usize, pat: &[u8]| {
-        b[from.min(b.len())..]
-            .windows(pat.len())
-            .position(|w| w == pat)
-            .map(|k| from + k + pat.len())
-    };
-    let (mut i, mut depth) = (0usize, 0usize);
-    while i < b.len() {
-        if b[i] != b'<' {
-            i += 1;
-            continue;
-        }
-        let at = i;
-        match b.get(i + 1) {
-            Some(b'/') => {
-                depth = depth.saturating_sub(1);
-                i = find(i, b">")?;
-            }
-            Some(b'?') => i = find(i, b"?>")?,
-            Some(b'!') if b[i..].starts_with(b"<!--") => i = find(i + 4, b"-->")?,
-            Some(b'!') if b[i..].starts_with(b"<![CDATA[") => i = find(i, b"]]>")?,
-            Some(b'!') => i = find(i, b">")?,
-            _ => {
-                // A start tag: to its '>' outside quotes.
-                let mut q = 0u8;
-                let mut j = i + 1;
-                while j < b.len() {
-                    match b[j] {
-                        c @ (b'"' | b'\'') if q == 0 => q = c,
-                        c if c == q => q = 0,
-                        b'>' if q == 0 => break,
-                        _ => {}
-                    }
-                    j += 1;
-                }
-                if j >= b.len() {
-                    return None;
-                }
-                if b[j - 1] != b'/' {
-                    depth += 1;
-                    if depth > limit {
-                        return Some(at);
-                    }
-                }
-                i = j + 1;
-            }
-        }
-    }
-    None
-}
-
-/// What is wrong with a LandXML axis (the location is added by [`DesignAxisError`]).
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum LandXmlError {
-    /// The XML is not well formed.
-    #[error("invalid XML: {0}")]
-    Xml(String),
-    /// Elements nested deeper than [`MAX_DEPTH`] (LandXML needs about ten levels; the XML
-    /// parser's recursion must stay bounded).
-    #[error("elements nested deeper than {0} levels")]
-    TooDeep(usize),
-    /// No `Alignments/Alignment`.
-    #[error("no <Alignment> in <Alignments>")]
-    NoAlignment,
-    /// The requested alignment name is absent.
-    #[error("no alignment named '{name}' (the file has {})", quoted_list(.names))]
-    AlignmentNotFound { name: String, names: Vec<String> },
-    /// A `linearUnit` that formats.md does not list.
-    #[error("unknown linear unit '{0}' (expected meter, millimeter, centimeter, kilometer, foot or USSurveyFoot)")]
-    UnknownUnit(String),
-    /// A required child element is absent.
-    #[error("<{parent}> has no <{child}>")]
-    MissingElement { parent: String, child: String },
-    /// A required attribute is absent.
-    #[error("<{element}> has no attribute '{attribute}'")]
-    MissingAttribute { element: String, attribute: String },
-    /// A number could not be read.
-    #[error("<{element}>: bad number '{text}' for {what}")]
-    BadNumber {
-        element: String,
-        what: String,
-        text: String,
-    },
-    /// A value is out of its range.
-    #[error("<{element}> at station {station}: {what} must be positive, found {value}")]
-    NotPositive {
-        element: String,
-        station: Station,
-        what: String,
-        value: Station,
-    },
-    /// A radius below 1 m.
-    #[error("<{element}> at station {station}: {what} {value} is below 1 m")]
-    RadiusTooSmall {
-        element: String,
-        station: Station,
-        what: String,
-        value: Station,
-    },
-    /// An element turning by more than a full circle.
-    #[error("<{element}> at station {station}: turns by {turn_deg:.1}°, more than a full circle")]
-    TooMuchTurning {
-        element: String,
-        station: Station,
-        turn_deg: f64,
-    },
-    /// `rot` is neither `cw` nor `ccw`.
-    #[error("<{element}>: rot '{value}' is neither 'cw' nor 'ccw'")]
-    BadRot { element: String, value: String },
-    /// A spiral type other than clothoid.
-    #[error("spiral type '{0}' is not supported (only clothoid)")]
-    UnsupportedSpiral(String),
-    /// An element this reader does not handle.
-    #[error("<{0}> is not supported")]
-    UnsupportedElement(String),
-    /// An element's point disagrees with the element's own shape.
-    #[error("<{element}> at station {station}: its {which} point is {gap_mm:.3} mm from where {basis} put it")]
-    Shape {
-        element: String,
-        station: Station,
-        which: &'static str,
-        basis: &'static str,
-        gap_mm: f64,
-    },
-    /// An element does not start where the one before it ends.
-    #[error("<{element}> at station {station}: starts {gap_mm:.3} mm from the end of the <{previous}> before it")]
-    Gap {
-        element: String,
-        station: Station,
-        previous: String,
-        gap_mm: f64,
-    },
-    /// The element's staStart differs from the chained stations.
-    #[error("<{element}>: staStart {given} differs from {computed} (the alignment's staStart plus the lengths before it)")]
-    StationMismatch {
-        element: String,
-        given: Station,
-        computed: Station,
-    },
-    /// Station equations out of order.
-    #[error("<StaEquation>: staInternal {0} is not after the previous equation's")]
-    StaEquationOrder(Station),
-    /// A CircCurve length that is neither its arc length nor its tangent-point distance.
-    #[error("<CircCurve> at station {station}: length {given} is neither its arc length {arc} nor the station difference of its tangent points {tangent} (within 10 mm)")]
-    CircLength {
-        station: Station,
-        given: Station,
-        arc: Station,
-        tangent: Station,
-    },
-    /// Invalid profile.
-    #[error("<{element}> at station {station}: {reason}")]
-    Profile {
-        element: String,
-        station: Station,
-        reason: ProfileError,
-    },
-    /// Invalid profile as a whole.
-    #[error("<ProfAlign>: {0}")]
-    ProfileWhole(ProfileError),
-    /// Invalid alignment.
-    #[error("{0}")]
-    Alignment(AlignmentError),
-}
-
-fn quoted_list(names: &[String]) -> String {
-    if names.is_empty() {
-        return "no named alignment".into();
-    }
-    names
-        .iter()
-        .map(|n| format!("'{n}'"))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
-/// A warning about an axis file that is nevertheless used (formats.md "What the CLI prints on
-/// stderr"): `PATH:LINE: warning: REASON`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct AxisWarning {
-    pub path: String,
-    pub line: usize,
-    pub reason: String,
-}
-
-impl fmt::Display for AxisWarning {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}:{}: warning: {}", self.path, self.line, self.reason)
-    }
-}
 
 /// How to read an axis file.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -417,7 +218,7 @@ fn cut(s: &str) -> String {
     }
 }
 
-fn is_inf(t: &str) -> bool {
+pub(super) fn is_inf(t: &str) -> bool {
     matches!(
         t.trim().to_ascii_lowercase().as_str(),
         "inf" | "+inf" | "infinity" | "+infinity"
@@ -430,81 +231,6 @@ pub(super) fn name<'a>(n: Node<'a, '_>) -> &'a str {
 
 pub(super) fn child<'a, 'i>(n: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> {
     n.children().find(|c| c.is_element() && name(*c) == tag)
-}
-
-/// Attributes that hold numbers (lengths, stations, radii, angles) wherever they appear.
-const NUMERIC_ATTRS: [&str; 23] = [
-    "length",
-    "dir",
-    "staEnd",
-    "staStart",
-    "radius",
-    "radiusStart",
-    "radiusEnd",
-    "staAhead",
-    "staBack",
-    "staInternal",
-    "chord",
-    "delta",
-    "tangent",
-    "midOrd",
-    "external",
-    "constant",
-    "dirStart",
-    "dirEnd",
-    "theta",
-    "totalX",
-    "totalY",
-    "tanLong",
-    "tanShort",
-];
-
-/// Elements whose text is a list of numbers.
-const NUMERIC_TEXT: [&str; 7] = [
-    "Start",
-    "End",
-    "Center",
-    "PI",
-    "PVI",
-    "ParaCurve",
-    "CircCurve",
-];
-
-/// Every number of the alignment `al` and its profile `pa` must parse: the first bad one (in
-/// document order) is an error at its line. `Feature` blocks and the other children of
-/// `Profile` (ground surfaces, other profiles) are not ours to check. Iterative (an explicit
-/// stack): any nesting depth costs no call stack.
-fn check_numbers(cx: &Ctx, al: Node, pa: Option<Node>) -> Result<(), DesignAxisError> {
-    let mut stack = vec![al];
-    while let Some(n) = stack.pop() {
-        for a in n.attributes() {
-            let an = a.name();
-            let inf_ok = an.starts_with("radius") || an == "constant";
-            if NUMERIC_ATTRS.contains(&an) && !(inf_ok && is_inf(a.value())) {
-                cx.number(n, an, a.value())?;
-            }
-        }
-        if NUMERIC_TEXT.contains(&name(n)) {
-            let text = n.text().unwrap_or("");
-            let names: &[&str] = if matches!(name(n), "PVI" | "ParaCurve" | "CircCurve") {
-                &["station", "elevation"]
-            } else {
-                &["northing", "easting", "elevation"]
-            };
-            for (k, t) in text.split_whitespace().enumerate() {
-                cx.number(n, names.get(k).copied().unwrap_or("coordinate"), t)?;
-            }
-        }
-        let in_profile = name(n) == "Profile" && n.parent() == Some(al);
-        // Children pushed in reverse: popped in document order.
-        let kids: Vec<Node> = n
-            .children()
-            .filter(|c| c.is_element() && name(*c) != "Feature")
-            .filter(|c| !in_profile || Some(*c) == pa)
-            .collect();
-        stack.extend(kids.into_iter().rev());
-    }
-    Ok(())
 }
 
 /// The file's linear unit (`Units/Metric` or `Units/Imperial` `linearUnit`), metres by default.
@@ -742,23 +468,4 @@ fn read_profile(cx: &Ctx, pa: Node) -> Result<Profile, DesignAxisError> {
         };
         cx.err(node, reason)
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn nesting_depth_scan() {
-        let ok = "<?xml version=\"1.0\"?><!-- <a><a> --><a x=\"&gt;/\" y='<'><b/><![CDATA[<c><c>]]><c></c></a>";
-        assert_eq!(too_deep(ok, 2), None);
-        assert_eq!(too_deep(ok, 1), Some(ok.rfind("<c>").unwrap()));
-        let deep = format!("<r>\n{}{}</r>", "<a>".repeat(300), "</a>".repeat(300));
-        assert_eq!(too_deep(&deep, MAX_DEPTH), Some(4 + 3 * 255));
-        let e = parse_landxml(&deep, "d.xml", None).unwrap_err();
-        assert_eq!(
-            e.to_string(),
-            "d.xml:2: elements nested deeper than 256 levels"
-        );
-    }
 }

@@ -6,7 +6,10 @@
 //! towards increasing chainage, vdev = Z − design elevation).
 
 pub mod alignment;
+mod bounds;
 pub mod landxml;
+mod landxml_checks;
+mod landxml_error;
 mod landxml_geometry;
 pub mod landxml_writer;
 pub mod lines;
