@@ -480,15 +480,9 @@ impl Alignment {
         }
     }
 
-    /// Closest point in plan. `None` when the closest point is an end of the alignment with
-    /// the perpendicular foot beyond it (the point lies outside the axis).
-    ///
-    /// Best-first search of the bounding-circle tree: nodes are opened in the order of their
-    /// distance lower bound until that bound exceeds the best distance found; each element
-    /// visited costs a bounded number of samples and Newton steps ([`closest_on_element`]).
-    /// Where the foot is an interior joint with a change of direction (a kink), the offset is
-    /// the distance to the joint, on the side of the bisector of the two normals.
-    pub fn closest(&self, p: [f64; 2]) -> Option<PlanFoot> {
+    /// The element nearest to `p` by best-first search of the bounding-circle tree: (distance,
+    /// element, distance along it) and the number of tree nodes opened.
+    fn nearest_element(&self, p: [f64; 2]) -> (Option<(f64, usize, f64)>, usize) {
         use std::cmp::Reverse;
         use std::collections::BinaryHeap;
         #[derive(PartialEq)]
@@ -508,12 +502,14 @@ impl Alignment {
         let mut heap = BinaryHeap::new();
         heap.push(Reverse((Key(self.tree.lower(root, p)), root)));
         let mut best: Option<(f64, usize, f64)> = None;
+        let mut opened = 0;
         while let Some(Reverse((Key(bound), k))) = heap.pop() {
             if let Some((bd, _, _)) = best {
                 if bound > bd + 1e-9 {
                     break;
                 }
             }
+            opened += 1;
             let (_, lo, _, children) = self.tree.nodes[k];
             match children {
                 None => {
@@ -530,6 +526,19 @@ impl Alignment {
                 }
             }
         }
+        (best, opened)
+    }
+
+    /// Closest point in plan. `None` when the closest point is an end of the alignment with
+    /// the perpendicular foot beyond it (the point lies outside the axis).
+    ///
+    /// Best-first search of the bounding-circle tree: nodes are opened in the order of their
+    /// distance lower bound until that bound exceeds the best distance found; each element
+    /// visited costs a bounded number of samples and Newton steps ([`closest_on_element`]).
+    /// Where the foot is an interior joint with a change of direction (a kink), the offset is
+    /// the distance to the joint, on the side of the bisector of the two normals.
+    pub fn closest(&self, p: [f64; 2]) -> Option<PlanFoot> {
+        let (best, _) = self.nearest_element(p);
         let (_, mut i, mut s) = best?;
         let last = self.elements.len() - 1;
         // A foot at a joint is taken on the later element (its start), so that a kink is seen
@@ -665,6 +674,43 @@ mod tests {
                 2.0 / (deg as f64 + 1.0)
             };
             assert!((q - exact).abs() < 1e-14, "deg {deg}: {q} vs {exact}");
+        }
+    }
+
+    #[test]
+    fn locating_opens_a_logarithmic_number_of_tree_nodes() {
+        // A winding alignment of 2^k elements (lines, spirals, arcs R 300 m to both sides):
+        // points near it open O(log N) nodes of the bounding-circle tree, whatever N.
+        for k in [8u32, 12, 15] {
+            let n = 1usize << k;
+            let mut b = AlignmentBuilder::new(0.0, [1e5, 2e5], 0.3);
+            for i in 0..n {
+                let c = if i % 8 < 4 { 1.0 / 300.0 } else { -1.0 / 300.0 };
+                b = match i % 4 {
+                    0 => b.line(20.0),
+                    1 => b.spiral(15.0, 0.0, c),
+                    2 => b.arc(30.0, c),
+                    _ => b.spiral(15.0, c, 0.0),
+                };
+            }
+            let al = b.build().unwrap();
+            let mut worst = 0;
+            for j in 0..500 {
+                let c = al.length() * (j as f64 + 0.5) / 500.0;
+                let q = al.point_at(c);
+                let (_, nrm) = frame(q.azimuth);
+                let p = [q.x + 1.5 * nrm[0], q.y + 1.5 * nrm[1]];
+                let (best, opened) = al.nearest_element(p);
+                let (d, _, _) = best.unwrap();
+                assert!((d - 1.5).abs() < 1e-6, "{d}");
+                worst = worst.max(opened);
+            }
+            // A root-to-leaf path has k + 1 nodes; about as many neighbours are opened too
+            // (measured: 15, 23 and 29 nodes for N = 256, 4096, 32768).
+            assert!(
+                worst <= 3 * (k as usize + 1),
+                "N = {n}: {worst} nodes opened"
+            );
         }
     }
 
