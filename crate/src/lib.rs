@@ -60,6 +60,7 @@
 // NaN must fail every range check on input-driven values: `!(x > 0.0)` is deliberate.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod calibrate;
 pub mod calibration;
 pub mod cycle;
 pub mod design_axis;

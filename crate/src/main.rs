@@ -54,17 +54,21 @@ enum Command {
     },
     /// Write a simulated drive (project.json, ts.csv, incl.csv, truth.csv) into a folder.
     Simulate(sim_cli::SimulateArgs),
+    /// Check the project's inclinometer installation against the drive (formats.md 1.1).
+    Calibrate(cli_calibrate::CalibrateArgs),
 }
 
 /// Bytes per inclinometer chunk.
 const CHUNK: usize = 1 << 20;
 
+mod cli_calibrate;
 mod sim_cli;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::Simulate(args) => sim_cli::run(&args),
+        Command::Calibrate(args) => cli_calibrate::run(&args),
         Command::Cycle { file } => {
             let text = match std::fs::read_to_string(&file) {
                 Ok(t) => t,

@@ -67,6 +67,31 @@ pub struct SimulateArgs {
     /// as axis.xml (solve with `--design-axis axis.xml`; alarm tolerance 50 mm).
     #[arg(long)]
     no_axis: bool,
+    /// The sensor's true calibration reading omega_p (degrees) apart from the project's 0.1°
+    /// (the project file keeps 0.1°: a wrong installation for `shieldpose calibrate` to find).
+    #[arg(long, allow_negative_numbers = true)]
+    true_omega_p_deg: Option<f64>,
+    /// The true omega_s (degrees), as above.
+    #[arg(long, allow_negative_numbers = true)]
+    true_omega_s_deg: Option<f64>,
+    /// The true theta (degrees), as above.
+    #[arg(long, allow_negative_numbers = true)]
+    true_theta_deg: Option<f64>,
+    /// A step in the true installation from this cycle (1-based) on: a knocked sensor.
+    #[arg(long)]
+    step_at_cycle: Option<usize>,
+    /// The step's change of omega_p (degrees).
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.0)]
+    step_omega_p_deg: f64,
+    /// The step's change of omega_s (degrees).
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.0)]
+    step_omega_s_deg: f64,
+    /// The step's change of theta (degrees).
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.0)]
+    step_theta_deg: f64,
+    /// Scale of the pitch/roll wander (1: about ±0.15°); larger ranges determine theta better.
+    #[arg(long, default_value_t = 1.0)]
+    attitude_wander: f64,
 }
 
 pub fn run(a: &SimulateArgs) -> ExitCode {
@@ -91,6 +116,20 @@ pub fn run(a: &SimulateArgs) -> ExitCode {
         },
         polar: a.polar,
         axis: !a.no_axis,
+        true_installation_deg: (a.true_omega_p_deg.is_some()
+            || a.true_omega_s_deg.is_some()
+            || a.true_theta_deg.is_some())
+        .then(|| {
+            let p = SimConfig::default().project_installation_deg();
+            [
+                a.true_omega_p_deg.unwrap_or(p[0]),
+                a.true_omega_s_deg.unwrap_or(p[1]),
+                a.true_theta_deg.unwrap_or(p[2]),
+            ]
+        }),
+        step_at_cycle: a.step_at_cycle,
+        step_deg: [a.step_omega_p_deg, a.step_omega_s_deg, a.step_theta_deg],
+        attitude_wander: a.attitude_wander,
         ..SimConfig::default()
     };
     match write_all(&cfg, &a.out) {

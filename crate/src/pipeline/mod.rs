@@ -40,10 +40,12 @@ pub use project::{
 pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
 pub use report::{ReportCycle, ReportData, ReportOutcome, ReportSolved};
 pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
-pub use run::{DesignAxisSummary, FileSummary, Output, Pipeline, RunSummary, StreamOutputs};
+pub use run::{
+    CycleTap, DesignAxisSummary, FileSummary, Output, Pipeline, RunSummary, StreamOutputs,
+};
 pub use segment::{segment, CycleDef, CycleObs, Segmenter};
 pub use solve::{
-    solve, solve_keeping, AxisColumns, AxisDeviation, CycleResult, Outcome, Residual, RobustJson,
-    Solved,
+    prism_observations, solve, solve_keeping, AxisColumns, AxisDeviation, CycleResult, Outcome,
+    Residual, RobustJson, Solved,
 };
 pub use time::{format_ns, parse_time, parse_time_ns, Time, TimeKind};

@@ -325,10 +325,26 @@ struct Solver {
     /// `keep_samples`: (max total, kept so far, exhausted).
     keep: Option<(usize, usize, bool)>,
     solved: Arc<AtomicUsize>,
+    tap: Option<Tap>,
+}
+
+/// Sees every closed cycle before it is solved: its 0-based index (cycle order; calls come in
+/// window order), its definition and its window's samples (degrees). See [`Pipeline::tap`].
+pub type CycleTap = Box<dyn FnMut(usize, &CycleDef, &[[f64; 2]]) + Send>;
+
+struct Tap(CycleTap);
+
+impl std::fmt::Debug for Tap {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Tap")
+    }
 }
 
 impl Solver {
     fn job(&mut self, (i, def, samples): Job) {
+        if let Some(t) = &mut self.tap {
+            (t.0)(i, &def, &samples);
+        }
         let keep = self.keep.is_some_and(|k| !k.2);
         let mut r = solve_keeping(&self.project, &def, &samples, keep);
         if let (Some(axis), Outcome::Solved(s)) = (&self.axis, &mut r.outcome) {
@@ -393,6 +409,7 @@ impl Pipeline {
                 sink: Sink::Collect(Vec::new()),
                 keep: None,
                 solved: solved.clone(),
+                tap: None,
             })),
             worker: None,
             threaded: false,
@@ -478,6 +495,19 @@ impl Pipeline {
             }
         }
         Ok(())
+    }
+
+    /// Calls `tap` with every cycle (definition and window samples) before it is solved, on
+    /// the thread that solves it (the calibration check collects its cycles this way). Call
+    /// before the inclinometer log.
+    pub fn tap(&mut self, tap: CycleTap) -> Result<(), PipelineError> {
+        match &mut self.solver {
+            Some(s) if self.incl.read == 0 => {
+                s.tap = Some(Tap(tap));
+                Ok(())
+            }
+            _ => Err(PipelineError::Order("tap after the solving started")),
+        }
     }
 
     /// Cycles known (after `end_total_station`) and cycles solved so far, for progress.

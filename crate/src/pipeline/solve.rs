@@ -181,6 +181,25 @@ fn solve_inner(
     samples: &[[f64; 2]],
     keep: bool,
 ) -> Result<Solved, String> {
+    let obs = prism_observations(project, def)?;
+    let sol = solve_cycle(
+        &project.setup,
+        &obs,
+        InclinometerInput::Samples(samples),
+        &project.options,
+    )
+    .map_err(|e| match e {
+        CoreError::InvalidInput(m) => m,
+        e => e.to_string(),
+    })?;
+    Ok(flatten(project, &sol, keep.then_some(samples)))
+}
+
+/// A cycle's prism observations with their covariance from the project's precision (D2).
+pub fn prism_observations(
+    project: &Project,
+    def: &CycleDef,
+) -> Result<Vec<PrismObservation>, String> {
     let mut obs = Vec::with_capacity(def.rows.len());
     for r in &def.rows {
         let station = r.station.as_ref().or(project.station.as_ref());
@@ -195,17 +214,7 @@ fn solve_inner(
             cov,
         });
     }
-    let sol = solve_cycle(
-        &project.setup,
-        &obs,
-        InclinometerInput::Samples(samples),
-        &project.options,
-    )
-    .map_err(|e| match e {
-        CoreError::InvalidInput(m) => m,
-        e => e.to_string(),
-    })?;
-    Ok(flatten(project, &sol, keep.then_some(samples)))
+    Ok(obs)
 }
 
 fn m2<const N: usize>(m: impl Fn(usize, usize) -> f64) -> [[f64; N]; N] {

@@ -112,6 +112,17 @@ pub struct SimConfig {
     /// Drive along a design axis ([`design_axis`]): axis.xml, `design_axis.tolerance_mm` in the
     /// project and the true deviations in truth.csv. `false`: the free curve of old.
     pub axis: bool,
+    /// The true installation `[omega_p_deg, omega_s_deg, theta_deg]` that makes the
+    /// inclinometer readings; `None`: the project's (Table 3 group 1, 0.1° each). The project
+    /// file always carries the project's values (the calibration check's test case).
+    pub true_installation_deg: Option<[f64; 3]>,
+    /// A step in the true installation: from this 1-based cycle on, `step_deg` is added to it
+    /// (a knocked sensor).
+    pub step_at_cycle: Option<usize>,
+    pub step_deg: [f64; 3],
+    /// Scale of the pitch and roll wander (1: amplitudes of ≈ 0.1°–0.15°); a larger attitude
+    /// range determines `theta` better (docs/calibration.md).
+    pub attitude_wander: f64,
 }
 
 impl Default for SimConfig {
@@ -132,6 +143,10 @@ impl Default for SimConfig {
             // 2025-09-16T07:45:00Z, the paper example's start.
             start_unix_s: 1_758_008_700,
             axis: true,
+            true_installation_deg: None,
+            step_at_cycle: None,
+            step_deg: [0.0; 3],
+            attitude_wander: 1.0,
         }
     }
 }
@@ -323,6 +338,25 @@ impl SimConfig {
                 )));
             }
         }
+        let mut installation = self
+            .true_installation_deg
+            .iter()
+            .flatten()
+            .chain(&self.step_deg);
+        if installation.any(|v| !(v.abs() < 10.0)) {
+            return Err(invalid(
+                "--true-*-deg and --step-*-deg must be finite and within ±10°".into(),
+            ));
+        }
+        if !(self.attitude_wander.is_finite() && (0.0..=50.0).contains(&self.attitude_wander)) {
+            return Err(invalid(format!(
+                "--attitude-wander must be in [0, 50] (got {})",
+                self.attitude_wander
+            )));
+        }
+        if self.step_at_cycle == Some(0) {
+            return Err(invalid("--step-at-cycle is 1-based".into()));
+        }
         if self.blunders + self.bad_rows > self.cycles.saturating_sub(1) {
             return Err(invalid(format!(
                 "--blunders + --bad-rows must be below --cycles ({})",
@@ -330,6 +364,11 @@ impl SimConfig {
             )));
         }
         Ok(())
+    }
+
+    /// The installation the project file carries `[omega_p_deg, omega_s_deg, theta_deg]`.
+    pub fn project_installation_deg(&self) -> [f64; 3] {
+        [PAPER_INCL_DEG; 3]
     }
 
     fn delimiter(&self) -> u8 {
@@ -791,8 +830,31 @@ pub fn simulate<T: Write, I: Write, U: Write>(
     let (events, bad) = plan(cfg);
     let mut traj_rng = StdRng::seed_from_u64(cfg.seed ^ 0x7AA1_0002);
     let mut noise = StdRng::seed_from_u64(cfg.seed ^ 0x4015_0003);
-    let pitch_w = Wander::new(&mut traj_rng, &[0.04, 0.025, 0.01], (300.0, 12.0));
-    let roll_w = Wander::new(&mut traj_rng, &[0.08, 0.04, 0.015], (250.0, 10.0));
+    let g = cfg.attitude_wander;
+    let pitch_w = Wander::new(
+        &mut traj_rng,
+        &[0.04 * g, 0.025 * g, 0.01 * g],
+        (300.0, 12.0),
+    );
+    let roll_w = Wander::new(
+        &mut traj_rng,
+        &[0.08 * g, 0.04 * g, 0.015 * g],
+        (250.0, 10.0),
+    );
+    // The sensor's true installation, before and after the step.
+    let truth_mounting = |add: [f64; 3]| {
+        let t = cfg.true_installation_deg.unwrap_or([PAPER_INCL_DEG; 3]);
+        crate::inclinometer::Mounting::new(
+            (t[0] + add[0]).to_radians(),
+            (t[1] + add[1]).to_radians(),
+            (t[2] + add[2]).to_radians(),
+            frame.beta,
+            Model::Rigorous,
+        )
+        .map_err(|e| invalid(format!("the true installation: {e}")))
+    };
+    let mounting_before = truth_mounting([0.0; 3])?;
+    let mounting_after = truth_mounting(cfg.step_deg)?;
     let yaw_w = Wander::new(&mut traj_rng, &[0.08, 0.04, 0.015], (400.0, 15.0));
     // A gentle curve: curvature k0 sin(2π s / LAMBDA + φ), radius ≥ 800 m.
     let (k0, lambda, phi) = (
@@ -889,7 +951,13 @@ pub fn simulate<T: Write, I: Write, U: Write>(
             station_n += 1;
             station = station_for(&tail, &axis_dir, station_n);
         }
-        let (wp, ws) = setup.mounting.forward_readings(&r);
+        let stepped = cfg.step_at_cycle.is_some_and(|n| k + 1 >= n);
+        let mounting = if stepped {
+            &mounting_after
+        } else {
+            &mounting_before
+        };
+        let (wp, ws) = mounting.forward_readings(&r);
         let event = events[k];
         if event != Event::None {
             sum.events.push((k + 1, event));

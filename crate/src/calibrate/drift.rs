@@ -1,0 +1,215 @@
+//! The drift check: the adjustment in windows of consecutive cycles, and a search for one step
+//! (a knocked or remounted sensor) between windows (docs/calibration.md "Drift").
+//!
+//! Each window is adjusted on its own ([`super::adjust::adjust`], no exclusion: the cycles are
+//! those the whole drive's adjustment kept). The step search splits the used cycles at every
+//! window boundary and compares the parameters before and after: each side is the linearised
+//! sub-adjustment at the whole drive's solution, `x_S = x̂ − N_S⁻¹ n_S` from the cycles' parts
+//! ([`super::adjust::Part`]), and `T = dᵀ (σ0² (N_b⁻¹ + N_a⁻¹))⁻¹ d` with `d = x_a − x_b` over
+//! the free parameters is χ²(u) without a step. The largest `T` is significant when it exceeds
+//! the χ²(u) quantile at `1 − alpha / (boundaries)` (Bonferroni over the boundaries tried;
+//! Wilson–Hilferty's approximation of the quantile).
+
+use super::adjust::{adjust, AdjustOptions, Adjustment, CycleObservation, Part};
+use super::model::Installation;
+use crate::stats::normal_quantile;
+use nalgebra::{Matrix3, RowVector3, Vector3};
+
+/// One window's adjustment (`estimate` is `None` when it failed, e.g. too few cycles).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Window {
+    /// Indices (into the observations) of the window's first and last cycle.
+    pub first: usize,
+    pub last: usize,
+    pub cycles: usize,
+    /// Estimate (rad), a-posteriori σ (rad) and sigma0 of the window's adjustment.
+    pub estimate: Option<(Installation, Vector3<f64>, f64)>,
+}
+
+/// The most significant split between windows.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Step {
+    /// Index of the last cycle before the split.
+    pub after: usize,
+    pub cycles_before: usize,
+    pub cycles_after: usize,
+    /// The jump `x_after − x_before` (rad) and its σ (rad).
+    pub jump: Vector3<f64>,
+    pub jump_sd: Vector3<f64>,
+    pub t: f64,
+    pub critical: f64,
+    pub significant: bool,
+}
+
+/// The windows and the step of a drive.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Drift {
+    pub window_cycles: usize,
+    pub windows: Vec<Window>,
+    pub step: Option<Step>,
+}
+
+/// The χ²(k) quantile by Wilson–Hilferty: `k (1 − 2/(9k) + z √(2/(9k)))³`, `z = Φ⁻¹(p)`.
+pub fn chi2_quantile(p: f64, k: usize) -> f64 {
+    let k = k as f64;
+    let z = normal_quantile(p);
+    let c = 2.0 / (9.0 * k);
+    k * (1.0 - c + z * c.sqrt()).powi(3)
+}
+
+fn fixed_inverse(n: &Matrix3<f64>, fixed: &[bool; 3]) -> Option<Matrix3<f64>> {
+    let mut m = *n;
+    for (j, f) in fixed.iter().enumerate() {
+        if *f {
+            m.set_row(j, &RowVector3::zeros());
+            m.set_column(j, &Vector3::zeros());
+            m[(j, j)] = 1.0;
+        }
+    }
+    let mut q = m.cholesky()?.inverse();
+    for (j, f) in fixed.iter().enumerate() {
+        if *f {
+            q.set_row(j, &RowVector3::zeros());
+            q.set_column(j, &Vector3::zeros());
+        }
+    }
+    Some(q)
+}
+
+/// The drift check over the cycles `adj` used (in input order), windows of `window` cycles (a
+/// last window of fewer than `window / 2` joins the one before), the parameters `fixed` held at
+/// `adj.x`, and significance `alpha` for the step.
+pub fn drift(
+    obs: &[CycleObservation],
+    beta: f64,
+    adj: &Adjustment,
+    fixed: &[bool; 3],
+    window: usize,
+    alpha: f64,
+) -> Drift {
+    let window = window.max(2);
+    let used: Vec<usize> = (0..obs.len()).filter(|&i| adj.w[i].is_some()).collect();
+    let mut bounds: Vec<(usize, usize)> = used
+        .chunks(window)
+        .map(|c| (c[0], c[c.len() - 1]))
+        .collect();
+    let sizes: Vec<usize> = used.chunks(window).map(<[usize]>::len).collect();
+    let mut counts = sizes.clone();
+    if bounds.len() >= 2 && sizes[sizes.len() - 1] < window / 2 {
+        let (_, last) = bounds.pop().unwrap_or_default();
+        let extra = counts.pop().unwrap_or_default();
+        if let (Some(b), Some(n)) = (bounds.last_mut(), counts.last_mut()) {
+            b.1 = last;
+            *n += extra;
+        }
+    }
+    let opts = AdjustOptions {
+        fixed: *fixed,
+        exclusion: None,
+    };
+    let windows: Vec<Window> = bounds
+        .iter()
+        .zip(&counts)
+        .map(|(&(first, last), &n)| {
+            let sub: Vec<CycleObservation> = (first..=last)
+                .filter(|&i| adj.w[i].is_some())
+                .map(|i| obs[i])
+                .collect();
+            let estimate = adjust(&sub, beta, &adj.x, &opts).ok().map(|a| {
+                let sd = Vector3::from_fn(|j, _| a.sigma0 * a.qxx[(j, j)].max(0.0).sqrt());
+                (a.x, sd, a.sigma0)
+            });
+            Window {
+                first,
+                last,
+                cycles: n,
+                estimate,
+            }
+        })
+        .collect();
+    let step = step_search(adj, &used, &counts, fixed, alpha);
+    Drift {
+        window_cycles: window,
+        windows,
+        step,
+    }
+}
+
+fn step_search(
+    adj: &Adjustment,
+    used: &[usize],
+    counts: &[usize],
+    fixed: &[bool; 3],
+    alpha: f64,
+) -> Option<Step> {
+    if counts.len() < 2 {
+        return None;
+    }
+    let parts: Vec<Part> = used.iter().filter_map(|&i| adj.parts[i]).collect();
+    let total = parts
+        .iter()
+        .fold((Matrix3::zeros(), Vector3::zeros()), |s, p| {
+            (s.0 + p.n, s.1 + p.u)
+        });
+    let free = fixed.iter().filter(|f| !**f).count();
+    if free == 0 {
+        return None;
+    }
+    let s0sq = adj.sigma0 * adj.sigma0;
+    let mut before = (Matrix3::zeros(), Vector3::zeros());
+    let mut k = 0;
+    let mut best: Option<Step> = None;
+    for &c in &counts[..counts.len() - 1] {
+        for p in &parts[k..k + c] {
+            before.0 += p.n;
+            before.1 += p.u;
+        }
+        k += c;
+        let after = (total.0 - before.0, total.1 - before.1);
+        let (Some(qb), Some(qa)) = (
+            fixed_inverse(&before.0, fixed),
+            fixed_inverse(&after.0, fixed),
+        ) else {
+            continue;
+        };
+        let xb = -(qb * before.1);
+        let xa = -(qa * after.1);
+        let d = xa - xb;
+        let cov = (qb + qa) * s0sq;
+        let Some(ci) = fixed_inverse(&cov, fixed) else {
+            continue;
+        };
+        let t = (d.transpose() * ci * d)[0];
+        if best.as_ref().is_none_or(|b| t > b.t) {
+            best = Some(Step {
+                after: used[k - 1],
+                cycles_before: k,
+                cycles_after: used.len() - k,
+                jump: d,
+                jump_sd: Vector3::from_fn(|j, _| cov[(j, j)].max(0.0).sqrt()),
+                t,
+                critical: 0.0,
+                significant: false,
+            });
+        }
+    }
+    let tries = (counts.len() - 1) as f64;
+    best.map(|mut b| {
+        b.critical = chi2_quantile(1.0 - alpha / tries, free);
+        b.significant = b.t > b.critical;
+        b
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn chi2_quantile_matches_tables() {
+        // χ²(3): 7.815 at 0.95, 16.266 at 0.999 (tables); Wilson–Hilferty is within 0.1 %.
+        assert!((chi2_quantile(0.95, 3) - 7.815).abs() < 0.01);
+        assert!((chi2_quantile(0.999, 3) - 16.266).abs() < 0.05);
+        assert!((chi2_quantile(0.95, 2) - 5.991).abs() < 0.02);
+    }
+}
