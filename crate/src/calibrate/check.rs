@@ -28,6 +28,9 @@ pub struct CheckOptions {
     pub drift_window: usize,
     /// How the cycles were solved (for the effect on tail and head).
     pub cycle: CycleOptions,
+    /// Compute `effect_mm` (two more solves per cycle; `false` gives zeros — for Monte-Carlo
+    /// runs that only need the tests).
+    pub effect: bool,
 }
 
 /// Default cycles per drift window.
@@ -47,6 +50,7 @@ impl CheckOptions {
             weak_sd_deg: WEAK_SD_DEG,
             drift_window: DEFAULT_DRIFT_WINDOW,
             cycle: *cycle,
+            effect: true,
         }
     }
 }
@@ -298,8 +302,23 @@ pub fn check(
         }
     }
 
-    let effect_mm = effect(cal, setup, &adj.x, cycles, &used, &opts.cycle)?;
-    let d: Drift = drift(&sub, beta, &wadj, &weak, opts.drift_window, opts.alpha);
+    let effect_mm = if opts.effect {
+        effect(cal, setup, &adj.x, cycles, &used, &opts.cycle)?
+    } else {
+        EffectMm {
+            tail: 0.0,
+            head: 0.0,
+        }
+    };
+    let d: Drift = drift(
+        &sub,
+        &used,
+        beta,
+        &wadj,
+        &weak,
+        opts.drift_window,
+        opts.alpha,
+    );
     let id = |k: usize| cycles[used[k]].id.clone();
     let drift_json = DriftJson {
         window_cycles: d.window_cycles,

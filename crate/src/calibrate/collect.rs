@@ -22,33 +22,37 @@ impl Collected {
     }
 }
 
-/// Makes `pipeline` (of `project`) collect its eligible cycles ([`observe_cycle`]) and write no
-/// outputs (a streaming run without writers: end it with `finish_streaming`). Call before
+/// Makes `pipeline` (of `project`) collect its eligible cycles ([`observe_cycle`]) instead of
+/// solving them, and write no outputs (a streaming run without writers: end it with
+/// `finish_streaming`; its stderr text has the logs' rejected rows and summaries). Call before
 /// `end_total_station`.
 pub fn collect(pipeline: &mut Pipeline, project: &Project) -> Result<Collected, PipelineError> {
     pipeline.stream(StreamOutputs::default())?;
     let out = Collected::default();
     let sink = out.0.clone();
     let project = project.clone();
-    pipeline.tap(Box::new(move |i, def, samples| {
-        let Ok(prisms) = prism_observations(&project, def) else {
-            return;
-        };
-        let c = observe_cycle(
-            &project.setup,
-            &def.id,
-            &def.time.text,
-            &prisms,
-            samples,
-            &project.options,
-        );
-        if let Some(c) = c {
-            match sink.lock() {
-                Ok(mut g) => g.push((i, c)),
-                Err(e) => e.into_inner().push((i, c)),
+    pipeline.tap(
+        Box::new(move |i, def, samples| {
+            let Ok(prisms) = prism_observations(&project, def) else {
+                return;
+            };
+            let c = observe_cycle(
+                &project.setup,
+                &def.id,
+                &def.time.text,
+                &prisms,
+                samples,
+                &project.options,
+            );
+            if let Some(c) = c {
+                match sink.lock() {
+                    Ok(mut g) => g.push((i, c)),
+                    Err(e) => e.into_inner().push((i, c)),
+                }
             }
-        }
-    }))?;
+        }),
+        true,
+    )?;
     Ok(out)
 }
 

@@ -76,11 +76,13 @@ fn fixed_inverse(n: &Matrix3<f64>, fixed: &[bool; 3]) -> Option<Matrix3<f64>> {
     Some(q)
 }
 
-/// The drift check over the cycles `adj` used (in input order), windows of `window` cycles (a
-/// last window of fewer than `window / 2` joins the one before), the parameters `fixed` held at
-/// `adj.x`, and significance `alpha` for the step.
+/// The drift check over the cycles `adj` used (in input order): windows of `window` eligible
+/// cycles by their position among the eligible ones (`positions[i]` for observation `i`, so a
+/// rejected cycle does not shift the windows; a last window of fewer than `window / 2` joins
+/// the one before), the parameters `fixed` held at `adj.x`, significance `alpha` for the step.
 pub fn drift(
     obs: &[CycleObservation],
+    positions: &[usize],
     beta: f64,
     adj: &Adjustment,
     fixed: &[bool; 3],
@@ -89,20 +91,24 @@ pub fn drift(
 ) -> Drift {
     let window = window.max(2);
     let used: Vec<usize> = (0..obs.len()).filter(|&i| adj.w[i].is_some()).collect();
-    let mut bounds: Vec<(usize, usize)> = used
-        .chunks(window)
-        .map(|c| (c[0], c[c.len() - 1]))
-        .collect();
-    let sizes: Vec<usize> = used.chunks(window).map(<[usize]>::len).collect();
-    let mut counts = sizes.clone();
-    if bounds.len() >= 2 && sizes[sizes.len() - 1] < window / 2 {
-        let (_, last) = bounds.pop().unwrap_or_default();
-        let extra = counts.pop().unwrap_or_default();
-        if let (Some(b), Some(n)) = (bounds.last_mut(), counts.last_mut()) {
-            b.1 = last;
-            *n += extra;
+    // Groups of used observations by window number.
+    let mut groups: Vec<(usize, Vec<usize>)> = Vec::new();
+    for &i in &used {
+        let k = positions.get(i).copied().unwrap_or(i) / window;
+        match groups.last_mut() {
+            Some((g, v)) if *g == k => v.push(i),
+            _ => groups.push((k, vec![i])),
         }
     }
+    if groups.len() >= 2 && groups[groups.len() - 1].1.len() < window / 2 {
+        if let Some((_, last)) = groups.pop() {
+            if let Some((_, v)) = groups.last_mut() {
+                v.extend(last);
+            }
+        }
+    }
+    let bounds: Vec<(usize, usize)> = groups.iter().map(|(_, v)| (v[0], v[v.len() - 1])).collect();
+    let counts: Vec<usize> = groups.iter().map(|(_, v)| v.len()).collect();
     let opts = AdjustOptions {
         fixed: *fixed,
         exclusion: None,

@@ -332,7 +332,8 @@ struct Solver {
 /// window order), its definition and its window's samples (degrees). See [`Pipeline::tap`].
 pub type CycleTap = Box<dyn FnMut(usize, &CycleDef, &[[f64; 2]]) + Send>;
 
-struct Tap(CycleTap);
+/// The tap, and whether the cycles are then left unsolved.
+struct Tap(CycleTap, bool);
 
 impl std::fmt::Debug for Tap {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -344,6 +345,10 @@ impl Solver {
     fn job(&mut self, (i, def, samples): Job) {
         if let Some(t) = &mut self.tap {
             (t.0)(i, &def, &samples);
+            if t.1 {
+                self.solved.fetch_add(1, Ordering::Relaxed);
+                return;
+            }
         }
         let keep = self.keep.is_some_and(|k| !k.2);
         let mut r = solve_keeping(&self.project, &def, &samples, keep);
@@ -498,12 +503,13 @@ impl Pipeline {
     }
 
     /// Calls `tap` with every cycle (definition and window samples) before it is solved, on
-    /// the thread that solves it (the calibration check collects its cycles this way). Call
-    /// before the inclinometer log.
-    pub fn tap(&mut self, tap: CycleTap) -> Result<(), PipelineError> {
+    /// the thread that solves it (the calibration check collects its cycles this way);
+    /// `tap_only`: the pipeline then does not solve the cycles itself (no cycle results, no
+    /// failed-cycle lines). Call before the inclinometer log.
+    pub fn tap(&mut self, tap: CycleTap, tap_only: bool) -> Result<(), PipelineError> {
         match &mut self.solver {
             Some(s) if self.incl.read == 0 => {
-                s.tap = Some(Tap(tap));
+                s.tap = Some(Tap(tap, tap_only));
                 Ok(())
             }
             _ => Err(PipelineError::Order("tap after the solving started")),
