@@ -1,9 +1,12 @@
 //! `shieldpose calibrate` (formats.md 1.1 "Calibration check"): reads the logs through the
 //! pipeline, runs the library's check (`shieldpose::calibrate`) and writes its JSON (stdout
 //! without `--json`), the project with the estimated calibration (`--write`) and the HTML
-//! report (`--report`). Outputs never name an input or each other; each is written to a
-//! temporary file in its folder and renamed over the target once everything succeeded.
+//! report (`--report`). The outputs go through [`OutputSet`] (formats.md 1.1 "Safe outputs"):
+//! none may name an input (so `--write` never replaces the project) or another output, and each
+//! is renamed over its target only when the whole run succeeded.
 
+use crate::cli_outputs::OutputSet;
+use crate::cli_stdio::{err_line, err_text, out_text};
 use clap::Args;
 use shieldpose::calibrate::{self, check, report::report_html, CheckOptions};
 use shieldpose::pipeline::{Pipeline, Project};
@@ -40,66 +43,36 @@ pub struct CalibrateArgs {
 const CHUNK: usize = 1 << 20;
 
 pub fn run(a: &CalibrateArgs) -> ExitCode {
-    match run_inner(a) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("{e}");
-            ExitCode::from(2)
-        }
-    }
-}
-
-/// The path as the file system names it: canonical when it exists, else its canonical folder
-/// joined with its name.
-fn identity(p: &Path) -> PathBuf {
-    if let Ok(c) = std::fs::canonicalize(p) {
-        return c;
-    }
-    let parent = match p.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
+    let inputs = [
+        a.project.as_path(),
+        a.total_station.as_path(),
+        a.inclinometer.as_path(),
+    ];
+    let outputs: Vec<&Path> = [&a.json, &a.write, &a.report]
+        .into_iter()
+        .flatten()
+        .map(PathBuf::as_path)
+        .collect();
+    // Before anything is read: no output may name an input or another output.
+    let mut set = match OutputSet::plan(&inputs, &outputs) {
+        Ok(s) => s,
+        Err(e) => return err_line(&format!("shieldpose calibrate: {e}")),
     };
-    match (std::fs::canonicalize(parent), p.file_name()) {
-        (Ok(d), Some(n)) => d.join(n),
-        _ => p.to_path_buf(),
+    match run_inner(a, &mut set) {
+        Ok(stdout) => match set.commit() {
+            Ok(()) => stdout.map_or(ExitCode::SUCCESS, |t| out_text(&t)),
+            Err(e) => err_line(&e.to_string()),
+        },
+        Err(e) => {
+            set.abort();
+            err_line(&e)
+        }
     }
 }
 
-fn check_paths(a: &CalibrateArgs) -> Result<(), String> {
-    let inputs = [&a.project, &a.total_station, &a.inclinometer];
-    let outputs: Vec<(&str, &PathBuf)> = [
-        ("--json", &a.json),
-        ("--write", &a.write),
-        ("--report", &a.report),
-    ]
-    .into_iter()
-    .filter_map(|(n, p)| p.as_ref().map(|p| (n, p)))
-    .collect();
-    for (k, (name, out)) in outputs.iter().enumerate() {
-        let id = identity(out);
-        for i in inputs {
-            if identity(i) == id {
-                return Err(format!(
-                    "shieldpose calibrate: {name} {} names an input file ({}): refusing to overwrite it",
-                    out.display(),
-                    i.display()
-                ));
-            }
-        }
-        for (other, p) in &outputs[..k] {
-            if identity(p) == id {
-                return Err(format!(
-                    "shieldpose calibrate: {name} and {other} name the same file {}",
-                    out.display()
-                ));
-            }
-        }
-    }
-    Ok(())
-}
-
-fn run_inner(a: &CalibrateArgs) -> Result<(), String> {
-    check_paths(a)?;
+/// Runs the check and writes the planned outputs (not yet committed); the JSON for stdout when
+/// there is no `--json`.
+fn run_inner(a: &CalibrateArgs, set: &mut OutputSet) -> Result<Option<String>, String> {
     let at = |p: &Path| {
         let p = p.display().to_string();
         move |e: std::io::Error| format!("{p}: {e}")
@@ -139,7 +112,9 @@ fn run_inner(a: &CalibrateArgs) -> Result<(), String> {
         p.push_inclinometer(&buf[..n]).map_err(|e| e.to_string())?;
     }
     let summary = p.finish_streaming().map_err(|e| e.to_string())?;
-    eprint!("{}", summary.stderr_text());
+    if err_text(&summary.stderr_text()) != ExitCode::SUCCESS {
+        return Err(String::new());
+    }
     let cycles = collected.into_cycles();
 
     let cal = project.json.calibration.to_calibration();
@@ -149,34 +124,53 @@ fn run_inner(a: &CalibrateArgs) -> Result<(), String> {
     };
     let result = check(&cal, &project.setup, &cycles, &opts)
         .map_err(|e| format!("shieldpose calibrate: {e}"))?;
-    for w in &result.warnings {
-        eprintln!("{}: warning: {w}", a.project.display());
+    let warnings: String = result
+        .warnings
+        .iter()
+        .map(|w| format!("{}: warning: {w}\n", a.project.display()))
+        .collect();
+    if err_text(&warnings) != ExitCode::SUCCESS {
+        return Err(String::new());
     }
     let mut json = serde_json::to_string_pretty(&result).map_err(|e| e.to_string())?;
     json.push('\n');
 
-    let mut outputs: Vec<(&Path, String)> = Vec::new();
-    match &a.json {
-        Some(p) => outputs.push((p, json)),
-        None => {
-            let mut out = std::io::stdout().lock();
-            out.write_all(json.as_bytes())
-                .and_then(|_| out.flush())
-                .map_err(|e| format!("stdout: {e}"))?;
+    // The planned outputs in the order of `run`: --json, --write, --report.
+    let mut texts: Vec<String> = Vec::new();
+    let stdout = match &a.json {
+        Some(_) => {
+            texts.push(json);
+            None
         }
+        None => Some(json),
+    };
+    if a.write.is_some() {
+        texts.push(written_project(&project_text, &result.written)?);
     }
-    if let Some(p) = &a.write {
-        outputs.push((p, written_project(&project_text, &result.written)?));
-    }
-    if let Some(p) = &a.report {
+    if a.report.is_some() {
         let title = project
             .json
             .name
             .clone()
             .unwrap_or_else(|| a.project.display().to_string());
-        outputs.push((p, report_html(&result, &title)));
+        texts.push(report_html(&result, &title));
     }
-    write_all(&outputs)
+    for (i, text) in texts.iter().enumerate() {
+        let mut w = set.open(i).map_err(|e| e.to_string())?;
+        w.write_all(text.as_bytes())
+            .and_then(|_| w.flush())
+            .map_err(|e| format!("{}: {e}", outputs_name(a, i)))?;
+    }
+    Ok(stdout)
+}
+
+/// The command-line name of the `i`-th planned output.
+fn outputs_name(a: &CalibrateArgs, i: usize) -> String {
+    [&a.json, &a.write, &a.report]
+        .into_iter()
+        .flatten()
+        .nth(i)
+        .map_or_else(String::new, |p| p.display().to_string())
 }
 
 /// The project text with the calibration's three installation parameters replaced (every
@@ -198,50 +192,4 @@ fn written_project(text: &str, w: &calibrate::check::Written) -> Result<String, 
     let mut s = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;
     s.push('\n');
     Ok(s)
-}
-
-/// Writes each output to a temporary file in its folder, then renames them all over their
-/// targets; a target that is not a regular file (a device, a FIFO) is written directly. On
-/// any failure the temporary files are removed and the targets keep their content.
-fn write_all(outputs: &[(&Path, String)]) -> Result<(), String> {
-    let mut temps: Vec<(PathBuf, PathBuf)> = Vec::new();
-    let cleanup = |temps: &[(PathBuf, PathBuf)]| {
-        for (t, _) in temps {
-            let _ = std::fs::remove_file(t);
-        }
-    };
-    for (target, text) in outputs {
-        let meta = std::fs::metadata(target);
-        if meta.as_ref().is_ok_and(|m| !m.is_file()) {
-            if let Err(e) = std::fs::OpenOptions::new()
-                .write(true)
-                .open(target)
-                .and_then(|mut f| f.write_all(text.as_bytes()))
-            {
-                cleanup(&temps);
-                return Err(format!("{}: {e}", target.display()));
-            }
-            continue;
-        }
-        // A link to a regular file: the file it names is replaced.
-        let real = std::fs::canonicalize(target).unwrap_or_else(|_| target.to_path_buf());
-        let name = real.file_name().unwrap_or_default().to_string_lossy();
-        let tmp = real.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
-        let res = std::fs::File::create(&tmp).and_then(|mut f| {
-            f.write_all(text.as_bytes())?;
-            f.sync_all()
-        });
-        temps.push((tmp, real));
-        if let Err(e) = res {
-            cleanup(&temps);
-            return Err(format!("{}: {e}", target.display()));
-        }
-    }
-    for (k, (tmp, real)) in temps.iter().enumerate() {
-        if let Err(e) = std::fs::rename(tmp, real) {
-            cleanup(&temps[k..]);
-            return Err(format!("{}: {e}", real.display()));
-        }
-    }
-    Ok(())
 }

@@ -1,9 +1,11 @@
 //! The written files (formats.md "Written files", "What the CLI prints on stderr"): results CSV,
-//! residuals CSV, the stderr text, a JSON export of everything and a minimal HTML report.
+//! residuals CSV, the stderr text and a JSON export of everything (the HTML report: `report/`).
 //! Floats are printed with Rust's shortest round-trip `Display` (full precision).
 
-use super::run::{DesignAxisSummary, FileSummary, Output};
-use super::solve::{AxisColumns, AxisDeviation, CycleResult, Outcome};
+use super::results::{
+    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, FileSummary, Outcome, Output,
+    RunSummary,
+};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -50,8 +52,8 @@ pub const DESIGN_AXIS_COLUMNS: [&str; 11] = [
     "sd_vdev_head_mm",
 ];
 
-/// The residuals CSV columns, in order.
-pub const RESIDUALS_COLUMNS: [&str; 7] = [
+/// The residuals CSV columns, in order (the last three: formats.md 1.1, [`crate::reliability`]).
+pub const RESIDUALS_COLUMNS: [&str; 10] = [
     "cycle",
     "observation",
     "unit",
@@ -59,6 +61,9 @@ pub const RESIDUALS_COLUMNS: [&str; 7] = [
     "w",
     "redundancy",
     "flagged",
+    "mdb",
+    "ext_tail_mm",
+    "ext_head_mm",
 ];
 
 fn is_number(s: &str) -> bool {
@@ -166,55 +171,33 @@ impl Output {
         };
         json_doc(&h, &self.cycles)
     }
+}
 
-    /// A self-contained HTML page with the summary and the results table.
-    pub fn html(&self) -> String {
-        fn esc(s: &str) -> String {
-            s.replace('&', "&amp;")
-                .replace('<', "&lt;")
-                .replace('>', "&gt;")
-                .replace('"', "&quot;")
-        }
-        let title = esc(self
-            .project
-            .json
-            .name
-            .as_deref()
-            .unwrap_or("ShieldPose results"));
-        let mut h = format!(
-            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{title}</title>\n<style>body{{font-family:sans-serif}}table{{border-collapse:collapse;font-size:12px}}td,th{{border:1px solid #ccc;padding:2px 4px;text-align:right}}tr.error td{{background:#fdd}}tr.excl td{{background:#ffd}}tr.alarm td{{background:#fdb}}</style></head><body>\n<h1>{title}</h1>\n<ul>\n"
-        );
-        for f in [&self.total_station, &self.inclinometer] {
-            let _ = writeln!(h, "<li>{}</li>", esc(&summary_line(f)));
-        }
-        h.push_str("</ul>\n<table>\n<thead><tr>");
-        for c in self.results_columns() {
-            let _ = write!(h, "<th>{c}</th>");
-        }
-        h.push_str("</tr></thead>\n<tbody>\n");
-        let csv = self.results_csv();
-        for (row, c) in csv.lines().skip(1).zip(&self.cycles) {
-            let class = match &c.outcome {
-                Outcome::Error(_) => " class=\"error\"",
-                Outcome::Solved(s) if s.design_axis.is_some_and(|a| a.alarm == Some(true)) => {
-                    " class=\"alarm\""
-                }
-                Outcome::Solved(s) if !s.excluded.is_empty() => " class=\"excl\"",
-                _ => "",
-            };
-            let _ = write!(h, "<tr{class}>");
-            let mut rdr = csv::ReaderBuilder::new()
-                .has_headers(false)
-                .from_reader(row.as_bytes());
-            if let Some(Ok(rec)) = rdr.records().next() {
-                for f in rec.iter() {
-                    let _ = write!(h, "<td>{}</td>", esc(f));
-                }
-            }
-            h.push_str("</tr>\n");
-        }
-        h.push_str("</tbody></table>\n</body></html>\n");
-        h
+impl RunSummary {
+    /// As [`Output::stderr_text`].
+    pub fn stderr_text(&self) -> String {
+        stderr_text(
+            &self.total_station,
+            &self.inclinometer,
+            self.errors.iter().map(|(a, b)| (a.as_str(), b.as_str())),
+        )
+    }
+
+    /// As [`Output::json`], with the cycle objects the run wrote to `json_cycles`.
+    pub fn write_json(
+        &self,
+        json_cycles: &mut dyn std::io::Read,
+        w: &mut dyn std::io::Write,
+    ) -> std::io::Result<()> {
+        let h = JsonHead {
+            project: &self.project,
+            total_station: &self.total_station,
+            inclinometer: &self.inclinometer,
+            design_axis: self.design_axis.as_ref(),
+            cycles: self.cycles,
+            by_status: &self.by_status,
+        };
+        write_json(&h, json_cycles, w)
     }
 }
 
@@ -372,7 +355,13 @@ pub(crate) fn write_residual_rows(c: &CycleResult, out: &mut String) {
         push_opt(out, r.w);
         out.push(',');
         push_opt(out, r.redundancy);
-        let _ = writeln!(out, ",{}", r.flagged as u8);
+        let _ = write!(out, ",{},", r.flagged as u8);
+        push_opt(out, r.mdb);
+        out.push(',');
+        push_opt(out, r.ext_tail_mm);
+        out.push(',');
+        push_opt(out, r.ext_head_mm);
+        out.push('\n');
     }
 }
 

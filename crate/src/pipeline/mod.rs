@@ -18,34 +18,48 @@
 //! # Ok(()) }
 //! ```
 
+pub mod cycles;
 mod error;
 mod export;
+mod observer;
 mod project;
+mod project_check;
 mod reader;
 mod report;
+mod results;
+mod rings;
 mod rows;
 mod run;
 mod segment;
 mod solve;
+mod steering;
 mod time;
 
 pub use error::PipelineError;
 pub use export::{
     summary_line, text_field, DESIGN_AXIS_COLUMNS, RESIDUALS_COLUMNS, RESULTS_COLUMNS,
 };
+pub use observer::CycleObserver;
+pub use project::SteeringJson;
 pub use project::{
-    CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson, DEFAULT_TOLERANCE_MM,
-    FORMAT,
+    CycleSplit, CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson,
+    DEFAULT_TOLERANCE_MM, FORMAT,
 };
+pub use project_check::{Problem as ProjectProblemKind, ProjectProblem};
 pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
-pub use report::{ReportCycle, ReportData, ReportOutcome, ReportSolved};
-pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
-pub use run::{
-    CycleTap, DesignAxisSummary, FileSummary, Output, Pipeline, RunSummary, StreamOutputs,
+pub use report::{Lang, ReportData, ReportOptions};
+pub use results::{
+    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, Ellipses, FileSummary,
+    ObservationSummary, Outcome, Output, ReportCycle, ReportOutcome, ReportSolved, ReportSummary,
+    Residual, RobustJson, RunSummary, Solved, Worst,
 };
-pub use segment::{segment, CycleDef, CycleObs, Segmenter};
-pub use solve::{
-    prism_observations, solve, solve_keeping, AxisColumns, AxisDeviation, CycleResult, Outcome,
-    Residual, RobustJson, Solved,
+pub use rings::{parse_rings, RingsError};
+pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
+pub use run::{CycleTap, Pipeline, StreamOutputs};
+pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
+pub use solve::{prism_observations, solve, solve_keeping};
+pub use steering::{
+    ring_cycle, ring_table_csv, steering_csv, steering_rows, RingTableCsv, SteeringCsv,
+    RING_TABLE_COLUMNS, STEERING_COLUMNS,
 };
 pub use time::{format_ns, parse_time, parse_time_ns, Time, TimeKind};
