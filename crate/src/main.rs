@@ -61,11 +61,14 @@ enum Command {
     },
     /// Write a simulated drive (project.json, ts.csv, incl.csv, truth.csv) into a folder.
     Simulate(sim_cli::SimulateArgs),
+    /// Check the project's inclinometer installation against the drive (formats.md 1.1).
+    Calibrate(cli_calibrate::CalibrateArgs),
 }
 
 /// Bytes per inclinometer chunk.
 const CHUNK: usize = 1 << 20;
 
+mod cli_calibrate;
 mod cli_outputs;
 mod cli_signal;
 mod cli_stdio;
@@ -81,6 +84,7 @@ fn main() -> ExitCode {
     cli_signal::install();
     match cli.command {
         Command::Simulate(args) => sim_cli::run(&args),
+        Command::Calibrate(args) => cli_calibrate::run(&args),
         Command::Cycle { file } => cycle(&file),
         Command::Solve {
             project,

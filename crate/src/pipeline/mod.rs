@@ -55,9 +55,9 @@ pub use results::{
 };
 pub use rings::{parse_rings, RingsError};
 pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
-pub use run::{Pipeline, StreamOutputs};
+pub use run::{CycleTap, Pipeline, StreamOutputs};
 pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
-pub use solve::{solve, solve_keeping};
+pub use solve::{prism_observations, solve, solve_keeping};
 pub use steering::{
     ring_cycle, ring_table_csv, steering_csv, steering_rows, RingTableCsv, SteeringCsv,
     RING_TABLE_COLUMNS, STEERING_COLUMNS,
