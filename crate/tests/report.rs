@@ -376,3 +376,48 @@ fn long_run_is_summarised_within_bounds() {
     let alarm_rows = listed.iter().filter(|r| r.has_class("alarm")).count();
     assert!(alarm_rows >= 7 * 8, "{alarm_rows}");
 }
+
+#[test]
+fn cli_writes_the_chinese_report() {
+    let exe = env!("CARGO_BIN_EXE_shieldpose");
+    let d = common::shared().join("drives/design_axis");
+    let tmp = std::env::temp_dir().join(format!("shieldpose-report-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp).unwrap();
+    let run = |lang: &str, html: &std::path::Path| {
+        std::process::Command::new(exe)
+            .current_dir(&d)
+            .args([
+                "solve",
+                "--project",
+                "project.json",
+                "--total-station",
+                "ts.csv",
+            ])
+            .args([
+                "--inclinometer",
+                "incl.csv",
+                "--design-axis",
+                "axis.xml",
+                "--out",
+            ])
+            .arg(tmp.join("results.csv"))
+            .arg("--report")
+            .arg(html)
+            .args(["--lang", lang])
+            .output()
+            .unwrap()
+    };
+    let zh = tmp.join("zh.html");
+    let o = run("zh", &zh);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let html = std::fs::read_to_string(&zh).unwrap();
+    let doc = parse(&html);
+    assert!(html.contains("<html lang=\"zh-CN\">"));
+    let text = doc.text();
+    assert!(text.contains("axis.xml") && text.contains("超限循环") && text.contains("7 / 60"));
+    // An unknown language is a usage error.
+    let o = run("fr", &tmp.join("fr.html"));
+    assert_eq!(o.status.code(), Some(2));
+    assert!(!tmp.join("fr.html").exists());
+    let _ = std::fs::remove_dir_all(&tmp);
+}

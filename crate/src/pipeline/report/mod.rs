@@ -175,6 +175,38 @@ pub(crate) fn f(v: f64, dec: usize) -> String {
     }
 }
 
+/// Cycle ids as a short list: runs of consecutive integers as `a–b`, at most `max` items, then
+/// `…` and how many ids were left out.
+pub(crate) fn id_list(ids: &[&str], max: usize) -> String {
+    let mut items: Vec<String> = Vec::new();
+    let mut shown = 0;
+    let mut k = 0;
+    while k < ids.len() && items.len() < max {
+        let mut j = k;
+        if let Ok(a) = ids[k].parse::<u64>() {
+            while j + 1 < ids.len()
+                && ids[j + 1].parse::<u64>().ok() == Some(a + (j + 1 - k) as u64)
+            {
+                j += 1;
+            }
+        }
+        items.push(if j > k + 1 {
+            format!("{}–{}", ids[k], ids[j])
+        } else if j == k + 1 {
+            format!("{}, {}", ids[k], ids[j])
+        } else {
+            ids[k].to_string()
+        });
+        shown += j + 1 - k;
+        k = j + 1;
+    }
+    let mut s = items.join(", ");
+    if shown < ids.len() {
+        s.push_str(&format!(", … (+{})", ids.len() - shown));
+    }
+    s
+}
+
 pub(crate) fn status_class(c: &ReportCycle) -> &'static str {
     match &c.outcome {
         ReportOutcome::Error(_) => "error",
@@ -276,4 +308,20 @@ pub fn report(out: &ReportData, opts: &ReportOptions) -> String {
         }
     };
     page.into_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::id_list;
+
+    #[test]
+    fn id_lists_are_short() {
+        let ids: Vec<String> = (1..=10)
+            .chain([12, 13, 20])
+            .map(|i| i.to_string())
+            .collect();
+        let ids: Vec<&str> = ids.iter().map(String::as_str).chain(["A7"]).collect();
+        assert_eq!(id_list(&ids, 100), "1–10, 12, 13, 20, A7");
+        assert_eq!(id_list(&ids, 2), "1–10, 12, 13, … (+2)");
+    }
 }

@@ -5,7 +5,7 @@
 
 use super::i18n::Texts;
 use super::sections::{listed, summarised_note};
-use super::{chip, f, ReportData};
+use super::{chip, f, id_list, ReportData};
 use crate::pipeline::results::{ReportCycle, ReportSolved};
 use crate::reliability::{delta0, POWER, WARN_REDUNDANCY};
 use crate::stats::chi2_quantile;
@@ -90,8 +90,7 @@ fn summary(t: &Texts, out: &ReportData) -> Markup {
             }
         }
         @if !failed.is_empty() {
-            p { b { (t.gt_failed_list) ": " } (failed.iter().take(500).copied().collect::<Vec<_>>().join(", "))
-                @if failed.len() > 500 { " " (t.and_more) " " (failed.len() - 500) } }
+            p { b { (t.gt_failed_list) ": " } (id_list(&failed, 300)) }
         }
     }
 }
@@ -165,7 +164,7 @@ fn unchecked(t: &Texts, out: &ReportData) -> Markup {
                         @if k > 0 { "; " }
                         b { (t.obs_name(o)) } " (r ≤ " (f(*r, 4)) ")"
                     }
-                    " — " (t.unchecked_what) ". " (t.cycles_in) " (" (ids.len()) "): " (ids.join(", "))
+                    " — " (t.unchecked_what) ". " (t.cycles_in) " (" (ids.len()) "): " (id_list(ids, 300))
                 }
             }
         }

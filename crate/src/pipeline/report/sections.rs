@@ -3,7 +3,7 @@
 
 use super::i18n::Texts;
 use super::svg::{chart, Chart, Series};
-use super::{chip, f, is_alarm, status_class, ReportData, ReportOptions};
+use super::{chip, f, id_list, is_alarm, status_class, ReportData, ReportOptions};
 use super::{BLOCK, FULL_TABLE_CYCLES, MAX_LISTED};
 use crate::pipeline::project::ProjectJson;
 use crate::pipeline::results::{
@@ -163,6 +163,9 @@ fn axis_source(t: &Texts, a: &DesignAxisSummary) -> &'static str {
     }
 }
 
+/// Rejected rows listed per reason (the stderr text has every one).
+const MAX_REJECTED_PER_REASON: usize = 2000;
+
 pub(super) fn rejected_rows(t: &Texts, out: &ReportData) -> Markup {
     let all: Vec<(&str, &Rejection)> = [out.total_station, out.inclinometer]
         .into_iter()
@@ -192,7 +195,8 @@ pub(super) fn rejected_rows(t: &Texts, out: &ReportData) -> Markup {
             @for (reason, rows) in &groups {
                 div.group {
                     b { (reason) } " (" (rows.len()) ")"
-                    ul.rej { @for (path, r) in rows { li { (path) ":" (r.line) ":" (r.column) ": " (r.reason) } } }
+                    ul.rej { @for (path, r) in rows.iter().take(MAX_REJECTED_PER_REASON) { li { (path) ":" (r.line) ":" (r.column) ": " (r.reason) } } }
+                    @if rows.len() > MAX_REJECTED_PER_REASON { p.muted { (t.and_more) " " (rows.len() - MAX_REJECTED_PER_REASON) " " (t.see_stderr) } }
                 }
             }
         }
@@ -362,7 +366,7 @@ pub(super) fn axis(
         }
         p.muted { (t.axis_note) }
         @if !alarm_ids.is_empty() {
-            p { b { (t.alarm_list) ": " } (alarm_ids.join(", ")) }
+            p { b { (t.alarm_list) ": " } (id_list(&alarm_ids, 300)) }
         }
         div.plots {
             (plot(t.dev_tail, false))
