@@ -80,13 +80,13 @@ fn summary(t: &Texts, out: &ReportData) -> Markup {
         .collect();
     let worst = solved
         .iter()
-        .filter_map(|(c, s)| s.max_w.as_ref().map(|m| (c, m)))
+        .filter_map(|(c, s)| s.max_w.map(|(k, w)| (c, (out.summary.observation(k), w))))
         .max_by(|a, b| a.1 .1.abs().total_cmp(&b.1 .1.abs()));
     html! {
         table.kv {
             tr { td { (t.gt_summary) } td.l { (tested - failed.len()) " / " (tested) " " (t.passed) ", " (failed.len()) " " (t.failed) } }
             @if let Some((c, (obs, w))) = worst {
-                tr { td { (t.largest_w) } td.l { (f(w.abs(), 2)) " (w = " (f(*w, 2)) ", " (t.obs_name(obs)) ", " (t.cycle) " " (c.cycle) ")" } }
+                tr { td { (t.largest_w) } td.l { (f(w.abs(), 2)) " (w = " (f(w, 2)) ", " (t.obs_name(obs)) ", " (t.cycle) " " (c.cycle) ")" } }
             }
         }
         @if !failed.is_empty() {
@@ -138,7 +138,11 @@ fn unchecked(t: &Texts, out: &ReportData) -> Markup {
     // Grouped by the set of unchecked observations: (names, largest r of each, cycles).
     let mut groups: Vec<(Vec<&str>, Vec<f64>, Vec<&str>)> = Vec::new();
     for (c, s) in &cycles {
-        let names: Vec<&str> = s.unchecked.iter().map(|(o, _)| &**o).collect();
+        let names: Vec<&str> = s
+            .unchecked
+            .iter()
+            .map(|(o, _)| out.summary.observation(*o))
+            .collect();
         let k = match groups.iter().position(|g| g.0 == names) {
             Some(k) => k,
             None => {
@@ -148,7 +152,7 @@ fn unchecked(t: &Texts, out: &ReportData) -> Markup {
         };
         let g = &mut groups[k];
         for (m, (_, r)) in g.1.iter_mut().zip(s.unchecked.iter()) {
-            *m = m.max(*r);
+            *m = m.max(f64::from(*r));
         }
         g.2.push(&c.cycle);
     }
@@ -230,14 +234,14 @@ fn per_cycle(t: &Texts, out: &ReportData) -> Markup {
                         Some(s) => {
                             tr data-cycle=(c.cycle) {
                                 td { (c.cycle) } td { (s.redundancy) } td { (f(s.sigma0 * s.sigma0, 3)) } td.l { (gt_chip(t, s)) }
-                                td { (s.max_w.as_ref().map_or(String::new(), |m| f(m.1.abs(), 2))) }
-                                td.l { (s.max_w.as_ref().map_or(String::new(), |m| t.obs_name(&m.0).to_string())) }
+                                td { (s.max_w.map_or(String::new(), |m| f(m.1.abs(), 2))) }
+                                td.l { (s.max_w.map_or(String::new(), |m| t.obs_name(out.summary.observation(m.0)).to_string())) }
                                 @for e in [s.ellipses.tail, s.ellipses.head] {
                                     td { (f(e.a_mm, 2)) } td { (f(e.b_mm, 2)) } td { (f(e.azimuth_deg, 1)) }
                                 }
                                 td.l.warn {
                                     @if !s.unchecked.is_empty() {
-                                        "⚠ " (s.unchecked.iter().map(|(o, _)| t.obs_name(o).to_string()).collect::<Vec<_>>().join(", ")) " " (t.unchecked_short)
+                                        "⚠ " (s.unchecked.iter().map(|(o, _)| t.obs_name(out.summary.observation(*o)).to_string()).collect::<Vec<_>>().join(", ")) " " (t.unchecked_short)
                                     }
                                 }
                             }

@@ -482,7 +482,7 @@ fn blocks_table(t: &Texts, out: &ReportData) -> Markup {
                         td { (b.len()) } td { (n("ok")) } td { (n("prisms-only")) } td { (n("prism-excluded")) } td { (n("error")) }
                         td { (f(solved.iter().map(|s| s.sigma0).filter(|v| v.is_finite()).fold(f64::NAN, f64::max), 3)) }
                         td { (solved.iter().filter(|s| s.global_test.is_some_and(|g| !g.passed)).count()) }
-                        td { (f(max_abs(solved.iter().filter_map(|s| s.max_w.as_ref().map(|m| m.1))).unwrap_or(f64::NAN), 2)) }
+                        td { (f(max_abs(solved.iter().filter_map(|s| s.max_w.map(|m| m.1))).unwrap_or(f64::NAN), 2)) }
                         @if axis {
                             td { (solved.iter().filter(|s| is_alarm(s)).count()) }
                             td { (f(devs(true).unwrap_or(f64::NAN), 1)) }

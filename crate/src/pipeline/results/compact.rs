@@ -46,14 +46,16 @@ pub struct ReportSolved {
     pub axis: Option<AxisColumns>,
     pub global_test: Option<GlobalTest>,
     pub ellipses: Ellipses,
-    /// The observation of the largest |w| and its w.
-    pub max_w: Option<(Box<str>, f64)>,
-    /// Observations with a redundancy number below 0.01: (name, r).
-    pub unchecked: Box<[(Box<str>, f64)]>,
+    /// The observation of the largest |w| (an index into [`ReportSummary::observations`]) and
+    /// its w.
+    pub max_w: Option<(u16, f64)>,
+    /// Observations with a redundancy number below 0.01: (index as for `max_w`, r).
+    pub unchecked: Box<[(u16, f32)]>,
 }
 
 impl ReportCycle {
-    pub fn new(c: &CycleResult) -> ReportCycle {
+    /// `index`: the observation's index in [`ReportSummary::observations`].
+    fn new(c: &CycleResult, index: &dyn Fn(&str) -> u16) -> ReportCycle {
         let outcome = match &c.outcome {
             Outcome::Error(e) => ReportOutcome::Error(e.as_str().into()),
             Outcome::Solved(s) => ReportOutcome::Solved(Box::new(ReportSolved {
@@ -86,13 +88,13 @@ impl ReportCycle {
                     .iter()
                     .filter_map(|r| r.w.map(|w| (r, w)))
                     .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
-                    .map(|(r, w)| (r.observation.as_str().into(), w)),
+                    .map(|(r, w)| (index(&r.observation), w)),
                 unchecked: s
                     .residuals
                     .iter()
                     .filter_map(|r| r.redundancy.map(|v| (r, v)))
                     .filter(|(_, v)| *v < WARN_REDUNDANCY)
-                    .map(|(r, v)| (r.observation.as_str().into(), v))
+                    .map(|(r, v)| (index(&r.observation), v as f32))
                     .collect(),
             })),
         };
@@ -172,7 +174,25 @@ pub struct ReportSummary {
 
 impl ReportSummary {
     pub fn push(&mut self, c: &CycleResult) {
-        self.cycles.push(ReportCycle::new(c));
+        self.add_observations(c);
+        let obs = &self.observations;
+        let index = |name: &str| {
+            obs.iter()
+                .position(|o| o.observation == name)
+                .map_or(u16::MAX, |k| k.min(u16::MAX as usize) as u16)
+        };
+        let rc = ReportCycle::new(c, &index);
+        self.cycles.push(rc);
+    }
+
+    /// The name of an observation index of [`ReportSolved::max_w`] / `unchecked`.
+    pub fn observation(&self, k: u16) -> &str {
+        self.observations
+            .get(usize::from(k))
+            .map_or("?", |o| o.observation.as_str())
+    }
+
+    fn add_observations(&mut self, c: &CycleResult) {
         let Outcome::Solved(s) = &c.outcome else {
             return;
         };
