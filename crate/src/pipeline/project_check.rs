@@ -284,5 +284,10 @@ pub fn check(json: &ProjectJson) -> Vec<ProjectProblem> {
             "> 0 mm",
         );
     }
+    if let Some(s) = &json.steering {
+        for (key, value, expected) in s.problems() {
+            c.push(key, Problem::OutOfRange { value, expected });
+        }
+    }
     c.problems
 }

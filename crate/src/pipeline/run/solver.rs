@@ -3,6 +3,7 @@
 
 use super::streamer::Streamer;
 use crate::design_axis::DesignAxis;
+use crate::pipeline::observer::Observers;
 use crate::pipeline::project::Project;
 use crate::pipeline::results::{AxisColumns, CycleResult, Outcome};
 use crate::pipeline::segment::CycleDef;
@@ -57,6 +58,8 @@ pub(super) struct Solver {
     pub(super) pending: BTreeMap<usize, CycleResult>,
     pub(super) next_emit: usize,
     pub(super) sink: Sink,
+    /// Extra per-cycle outputs ([`super::Pipeline::observe`]).
+    pub(super) observers: Observers,
     /// `keep_samples`: (max total, kept so far, exhausted).
     pub(super) keep: Option<(usize, usize, bool)>,
     pub(super) solved: Arc<AtomicUsize>,
@@ -90,6 +93,7 @@ impl Solver {
                 }
             }
         }
+        self.observers.cycle(&r);
         match &mut self.sink {
             Sink::Collect(v) => v.push(r),
             Sink::Stream(s) => s.cycle(r),
