@@ -163,6 +163,24 @@ fn axis_source(t: &Texts, a: &DesignAxisSummary) -> &'static str {
     }
 }
 
+/// The reason of a rejected row without its values (quoted text, numbers, times), so that rows
+/// rejected for the same reason form one group.
+pub(super) fn reason_key(reason: &str) -> String {
+    reason
+        .split(' ')
+        .map(|w| {
+            if w.len() >= 2 && w.starts_with('\'') && w.ends_with('\'') {
+                "'…'"
+            } else if w.bytes().any(|b| b.is_ascii_digit()) {
+                "…"
+            } else {
+                w
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
 /// Rejected rows listed per reason (the stderr text has every one).
 const MAX_REJECTED_PER_REASON: usize = 2000;
 
@@ -171,11 +189,12 @@ pub(super) fn rejected_rows(t: &Texts, out: &ReportData) -> Markup {
         .into_iter()
         .flat_map(|f| f.rejections.iter().map(move |r| (f.path.as_str(), r)))
         .collect();
-    let mut groups: Vec<(&str, Vec<(&str, &Rejection)>)> = Vec::new();
+    let mut groups: Vec<(String, Vec<(&str, &Rejection)>)> = Vec::new();
     for (path, r) in &all {
-        match groups.iter_mut().find(|g| g.0 == r.reason) {
+        let key = reason_key(&r.reason);
+        match groups.iter_mut().find(|g| g.0 == key) {
             Some(g) => g.1.push((path, r)),
-            None => groups.push((&r.reason, vec![(path, r)])),
+            None => groups.push((key, vec![(path, r)])),
         }
     }
     let errors: Vec<_> = out
@@ -565,5 +584,23 @@ pub(super) fn cycles_table(t: &Texts, out: &ReportData) -> Markup {
                 }
             }
         } }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::reason_key;
+
+    #[test]
+    fn reasons_group_without_their_values() {
+        assert_eq!(reason_key("unknown prism 'P9'"), "unknown prism '…'");
+        assert_eq!(
+            reason_key("time 2025-09-16T08:05:08.1Z is earlier than the previous accepted row"),
+            reason_key("time 53120,95 is earlier than the previous accepted row")
+        );
+        assert_ne!(
+            reason_key("missing field roll"),
+            reason_key("missing field roll (empty)")
+        );
     }
 }
