@@ -207,7 +207,9 @@ test('tabs follow the WAI-ARIA pattern and the results table sorts', async ({ pa
   const table = page.getByRole('table', { name: 'Cycle results', exact: true });
   await table.getByRole('button', { name: /^Yaw/ }).click();
   await expect(table.getByRole('columnheader', { name: /^Yaw/ })).toHaveAttribute('aria-sort', 'ascending');
-  const yaws = await table.locator('tbody tr td:nth-child(6)').allTextContents();
+  // the Yaw column wherever it is (the design-axis columns come before it when there is an axis)
+  const col = 1 + (await table.locator('thead th').allTextContents()).findIndex((x) => x.startsWith('Yaw'));
+  const yaws = await table.locator(`tbody tr td:nth-child(${col})`).allTextContents();
   const nums = yaws.map(Number);
   expect(nums).toEqual([...nums].sort((a, b) => a - b));
   await table.getByRole('button', { name: /^Yaw/ }).click();

@@ -20,6 +20,7 @@ export async function latinInZh(page: Page): Promise<string[]> {
       let r = s;
       for (const a of ALLOWED) r = r.split(a).join(' ');
       // numbers (also 1e-5, 2025-09-16T07:45:18Z-like stamps are data in quotes or file names)
+      r = r.replace(/\d{4}-\d\d-\d\d[T ]\d\d:\d\d(?::\d\d(?:\.\d+)?)?(?:Z|[+-]\d\d:?\d\d)?/g, ' ');
       r = r.replace(/'[^']*'/g, ' ').replace(/"[^"]*"/g, ' ').replace(/\bP\d+\b/g, ' ');
       r = r.replace(/[+\-−]?\d+(?:[.,]\d+)?(?:e[+-]?\d+)?/gi, ' ');
       return r.split(/[^A-Za-z]+/).filter((w) => w && !SINGLE.has(w));

@@ -291,7 +291,10 @@ test('portrait tablets, phones and landscape: no sideways scrolling, readouts fu
   }
 });
 
-test('the user\'s font size is respected (no root font-size override)', async ({ page }) => {
+test('the user\'s font size is respected (no root font-size override)', async ({ browser }) => {
+  // the injected style below is inline: this context bypasses the app's CSP for it
+  const ctx = await browser.newContext({ baseURL: test.info().project.use.baseURL, locale: 'en-US', bypassCSP: true });
+  const page = await ctx.newPage();
   await page.goto('./');
   await ready(page);
   const rootRules = await page.evaluate(() => {
@@ -313,6 +316,7 @@ test('the user\'s font size is respected (no root font-size override)', async ({
   await page.addStyleTag({ content: 'html { font-size: 24px !important; }' });
   const big = await page.locator('.tab').first().evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
   expect(big / base).toBeCloseTo(1.5, 1);
+  await ctx.close();
 });
 
 test('zh-CN: no Latin UI text outside numbers, units and file names, on every screen', async ({ page }) => {
@@ -402,8 +406,11 @@ test('keyboard: focus stays after file choice, import and Solve; the table is on
   expect(bare).toBe(0);
 });
 
-test('axe-core: no serious or critical violations on each screen, in en and zh, light and dark', async ({ page }) => {
-  test.setTimeout(180_000);
+test('axe-core: no serious or critical violations on each screen, in en and zh, light, dark and high contrast', async ({ browser }) => {
+  test.setTimeout(240_000);
+  // axe-core is injected as an inline script: this context bypasses the app's CSP for it
+  const ctx = await browser.newContext({ baseURL: test.info().project.use.baseURL, locale: 'en-US', bypassCSP: true, viewport: { width: 1024, height: 768 } });
+  const page = await ctx.newPage();
   await page.goto('./');
   await ready(page);
   await expect(table(page).locator('tbody tr')).toHaveCount(60);
@@ -419,6 +426,7 @@ test('axe-core: no serious or critical violations on each screen, in en and zh, 
       }
     }
   }
+  await ctx.close();
 });
 
 test('themes: dark follows the system, a switch overrides it and is remembered; high contrast; print layout and Print button', async ({ page }) => {

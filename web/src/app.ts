@@ -64,13 +64,12 @@ export const S = {
   undo: null as Snapshot | null,
   /** the results record last written to IndexedDB (for Undo) */
   lastSaved: null as Saved | null,
-  undoMsg: '' as string,
   theme: 'auto' as Theme,
   tab: 'project' as Tab,
   running: false,
-  message: '' as string,
+  message: (() => '') as () => string,
   messageKind: 'info' as 'info' | 'error',
-  importMsg: '' as string,
+  importMsg: null as (() => string) | null,
   importErr: false,
   runId: 0,
 };
@@ -100,10 +99,12 @@ export function setOutput(out: RunSummary | null, example = false) {
   if (out) S.failed = null;
 }
 
-export function announce(msg: string, kind: 'info' | 'error' = 'info') {
-  S.message = msg;
+/** Says something on the status line. The text is a function, called again when the language
+ * changes (the status line never stays in the language it was first said in). */
+export function announce(msg: string | (() => string), kind: 'info' | 'error' = 'info') {
+  S.message = typeof msg === 'string' ? () => msg : msg;
   S.messageKind = kind;
-  live.textContent = msg;
+  live.textContent = S.message();
   live.className = `live ${kind}`;
 }
 

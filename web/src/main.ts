@@ -27,9 +27,8 @@ export function snapshot(): Snapshot {
   };
 }
 
-export function offerUndo(snap: Snapshot, msg: string) {
+export function offerUndo(snap: Snapshot, msg: () => string) {
   S.undo = snap;
-  S.undoMsg = msg;
   announce(msg);
   renderUndo();
 }
@@ -68,7 +67,7 @@ export async function undo() {
   void store.set('incl', u.incl);
   void store.set('axis', u.axis);
   void store.set('results', u.saved);
-  announce(t('undo.restored'));
+  announce(() => t('undo.restored'));
   render();
   saveUi();
   tabButtons[S.tab].focus();
@@ -129,7 +128,7 @@ export function render() {
   }
   live.id = 'status-line';
   clear(app, header, tablist, h('div', { class: 'statusbar' }, live, undoBar), h('main', {}, ...TABS.map((k) => panels[k])));
-  live.textContent = S.message;
+  live.textContent = S.message();
   renderUndo();
   renderProject();
   renderLogs();
@@ -170,13 +169,13 @@ export async function solve(opts: { quiet?: boolean; showResults?: boolean; exam
   const issues = validateProject(S.project);
   if (issues.length) {
     S.showAllErrors = true;
-    announce(t('logs.needProject'), 'error');
+    announce(() => t('logs.needProject'), 'error');
     selectTab('project');
     renderProject();
     return;
   }
   if (!S.ts || !S.incl) {
-    announce(t('logs.needFiles'), 'error');
+    announce(() => t('logs.needFiles'), 'error');
     return;
   }
   if (!opts.example) dropUndo();
@@ -195,7 +194,7 @@ export async function solve(opts: { quiet?: boolean; showResults?: boolean; exam
     setOutput(out, example);
     const saved: Saved = { output: storedOf(out), tsName: S.ts.name, inclName: S.incl.name, example };
     S.running = false;
-    if (!opts.example || !S.undo) announce(opts.quiet ? t('example.loaded') : t('logs.done', { n: out.cyclesSolved, s: (out.elapsedMs / 1000).toFixed(2) }));
+    if (!opts.example || !S.undo) announce(() => (opts.quiet ? t('example.loaded') : t('logs.done', { n: out.cyclesSolved, s: (out.elapsedMs / 1000).toFixed(2) })));
     keepFocus(renderLogs);
     renderHeader();
     await nextTask();
@@ -211,12 +210,12 @@ export async function solve(opts: { quiet?: boolean; showResults?: boolean; exam
   } catch (e) {
     if (id !== S.runId) return;
     S.running = false;
-    if (e instanceof CancelledError) announce(t('logs.cancelled'));
+    if (e instanceof CancelledError) announce(() => t('logs.cancelled'));
     else {
       // a failed run leaves no results of an earlier run on screen under the new inputs
-      const msg = coreText((e as Error).message);
+      const msg = (e as Error).message;
       clearResults(msg);
-      announce(t('logs.failedCleared', { msg }), 'error');
+      announce(() => t('logs.failedCleared', { msg: coreText(msg) }), 'error');
     }
     keepFocus(renderLogs);
   }
@@ -258,7 +257,7 @@ export function cancelRun() {
   S.runId++;
   engine.cancel();
   S.running = false;
-  announce(t('logs.cancelled'));
+  announce(() => t('logs.cancelled'));
   renderLogs();
 }
 
@@ -276,7 +275,7 @@ export function newProject() {
   const snap = hasWork() ? snapshot() : null;
   S.project = emptyProject();
   S.ts = S.incl = S.axis = null;
-  S.importMsg = '';
+  S.importMsg = null;
   S.failed = null;
   S.touched.clear();
   S.showAllErrors = false;
@@ -288,9 +287,9 @@ export function newProject() {
   void store.set('axis', null);
   void store.set('results', null);
   S.tab = 'project';
-  S.message = '';
+  S.message = () => '';
   render();
-  if (snap) offerUndo(snap, t('undo.newProject'));
+  if (snap) offerUndo(snap, () => t('undo.newProject'));
   else announce('');
   saveUi();
   document.getElementById('calibration.tail_m.0')?.focus();
@@ -303,7 +302,7 @@ export async function useExample(solveNow: boolean, offer = true) {
   S.ts = ex.ts;
   S.incl = ex.incl;
   S.axis = ex.axis;
-  S.importMsg = '';
+  S.importMsg = null;
   S.failed = null;
   S.follow = true;
   S.selected = null;
@@ -316,7 +315,7 @@ export async function useExample(solveNow: boolean, offer = true) {
   if (snap) {
     // the example's results replace the user's: shown only once solved, Undo brings them back
     setOutput(null);
-    offerUndo(snap, t('undo.example'));
+    offerUndo(snap, () => t('undo.example'));
   }
   render();
   if (solveNow) await solve({ quiet: true, showResults: true, example: true });
@@ -346,7 +345,7 @@ export async function boot() {
     try {
       await useExample(true, false);
     } catch (e) {
-      announce(coreText(String((e as Error).message)), 'error');
+      announce(() => coreText(String((e as Error).message)), 'error');
     }
   } else {
     try { S.project = parseProject(proj); } catch { S.project = emptyProject(); }
@@ -361,7 +360,7 @@ export async function boot() {
         setOutput(await engine.load(saved.output), saved.example ?? (saved.tsName.startsWith(EXAMPLE_NAMES.ts) || saved.inclName === EXAMPLE_NAMES.incl));
         S.lastSaved = saved;
       } catch (e) {
-        if (!(e instanceof CancelledError)) announce(coreText(String((e as Error).message)), 'error');
+        if (!(e instanceof CancelledError)) announce(() => coreText(String((e as Error).message)), 'error');
       }
     }
     render();

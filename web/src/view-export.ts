@@ -1,7 +1,7 @@
 // The Export tab: downloads named by project and time span, the project file, the offline app,
 // and clearing the data kept on this device.
 import { h, clear, download } from './dom';
-import { t, type Key } from './i18n';
+import { t, coreText, type Key } from './i18n';
 import { emptyProject, serializeProject } from './project';
 import { downloadStem } from './state';
 import { store } from './store';
@@ -38,7 +38,7 @@ export function renderExport() {
               : link('export.report', out.files.json, `${stem}.report.json`, 'application/json'),
             out.files.reportHtml !== undefined ? link('export.json', out.files.json, `${stem}.results.json`, 'application/json') : null,
             link('export.messages', out.stderrText, `${stem}.messages.txt`, 'text/plain'))
-        : h('p', { class: 'muted' }, S.failed ? t('results.failed', { msg: S.failed }) : t('export.noResults')),
+        : h('p', { class: 'muted' }, S.failed ? t('results.failed', { msg: coreText(S.failed) }) : t('export.noResults')),
       h('div', { class: 'btncol' },
         link('export.project', serializeProject(S.project), `${base}.project.json`, 'application/json'),
         location.protocol.startsWith('http') ? h('a', { class: 'btn secondary', href: './shieldpose-offline.html', download: 'shieldpose-offline.html' }, t('export.offline')) : null)),
@@ -64,7 +64,7 @@ export async function clearAll() {
   S.failed = null;
   S.touched.clear();
   S.showAllErrors = false;
-  S.importMsg = '';
+  S.importMsg = null;
   render();
-  announce(t('export.cleared'));
+  announce(() => t('export.cleared'));
 }

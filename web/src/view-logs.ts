@@ -40,7 +40,7 @@ export function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
   if (engine.busy) {
     engine.cancel();
     S.running = false;
-    announce(t('logs.cancelled'));
+    announce(() => t('logs.cancelled'));
   }
   dropUndo();
   const r = afterLogChoice({ ts: S.ts, incl: S.incl, axis: S.axis }, which, f);
@@ -50,7 +50,7 @@ export function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
   void store.set(which, f);
   if (r.droppedAxis) {
     void store.set('axis', null);
-    announce(t('example.droppedAxis'));
+    announce(() => t('example.droppedAxis'));
   }
   // the file input that was used keeps the focus (or, after "Remove design axis", the axis input)
   keepFocus(renderLogs, which === 'axis' && !f ? 'axis-file' : undefined);

@@ -112,7 +112,7 @@ export async function importProjectFile(file: File) {
   let dropped = false;
   try {
     S.project = parseProject(await file.text());
-    S.importMsg = t('project.imported', { name: file.name });
+    S.importMsg = () => t('project.imported', { name: file.name });
     S.importErr = false;
     S.showAllErrors = true;
     dropUndo();
@@ -129,11 +129,13 @@ export async function importProjectFile(file: File) {
       renderLogs();
     }
   } catch (e) {
-    S.importMsg = t('project.importError', { msg: coreText((e as Error).message) });
+    const msg = (e as Error).message;
+    S.importMsg = () => t('project.importError', { msg: coreText(msg) });
     S.importErr = true;
   }
   keepFocus(renderProject);
-  announce(S.importMsg + (dropped ? ' ' + t('example.droppedOnImport') : ''), S.importErr ? 'error' : 'info');
+  const said = S.importMsg;
+  announce(() => (said ? said() : '') + (dropped ? ' ' + t('example.droppedOnImport') : ''), S.importErr ? 'error' : 'info');
   setSubtitle();
 }
 
@@ -204,7 +206,7 @@ export function renderProject() {
         h('div', { class: 'card' },
           h('h2', {}, t('project.import')),
           h('div', { class: 'filepick' }, h('label', { for: 'project-file', class: 'btn' }, t('project.file')), fileInput),
-          S.importMsg ? h('p', { class: S.importErr ? 'note error' : 'note ok' }, S.importMsg) : null,
+          S.importMsg ? h('p', { class: S.importErr ? 'note error' : 'note ok' }, S.importMsg()) : null,
           h('div', { class: 'btnrow' }, h('button', { type: 'button', class: 'btn secondary', onclick: () => void useExample(true) }, t('action.loadExample')))),
         h('div', { class: 'card' },
           h('div', { class: 'field wide' }, h('label', { for: 'name' }, t('project.name')),

@@ -5,7 +5,7 @@ import { t, fmt, coreText, type Key } from './i18n';
 import { type CycleRow } from './csv';
 import { sortCycles, toggleSort, type SortKey } from './table';
 import { latestCycle, age, filterRows, type FilterMode } from './state';
-import { displayTime, formatInstant, parseLogTime, runZone } from './timefmt';
+import { formatInstant, parseLogTime, runZone } from './timefmt';
 import { type CycleDetail } from './results';
 import { drawPlots, setSelected, type AxisPlots, type PlotText } from './plots';
 import { DEFAULT_TOLERANCE_MM, type Report } from './viz';
@@ -73,7 +73,10 @@ export const stack = (v: [number, number, number] | null, d: number) => (v ? h('
 /** the table's time: ISO-like in the log's zone (the zone in the header; after the time when
  * the run mixes zones) */
 export function cellTime(s: string, mixed: boolean) {
-  return displayTime(s, mixed);
+  const p = parseLogTime(s);
+  if (!p) return s;
+  // date above the time: a narrow column on portrait screens
+  return h('span', { class: 'stack' }, h('span', { class: 'date' }, p.date), ' ', h('span', {}, mixed ? `${p.time} ${p.zone}` : p.time));
 }
 
 /** Tables longer than this are shown a page at a time. */
@@ -85,14 +88,15 @@ export function cycleRow(r: CycleRow, axis: boolean, mixed: boolean, stop: boole
   // one tab stop for the whole table (roving tabindex): the arrow keys move between the cycles
   return h('tr', { class: `${r.kind}${r.cycle === S.selected ? ' selected' : ''}`, 'data-cycle': r.cycle },
     h('td', {}, h('button', { type: 'button', class: 'cyc', tabindex: stop ? 0 : -1, 'aria-pressed': String(r.cycle === S.selected), onclick: () => selectCycle(r.cycle) }, r.cycle)),
-    h('td', { title: r.time, class: 'c-time' }, cellTime(r.time, mixed)),
+    h('td', { title: r.time, class: 'c-time', translate: 'no' }, cellTime(r.time, mixed)),
     h('td', {}, chip(r.kind, r.status), r.excluded ? h('span', { class: 'excl' }, ` −${r.excluded}`) : null),
+    // with a design axis its columns come right after the status: what a crew steers by
+    ...(axis ? axisCells(r) : []),
     h('td', { class: 'num' }, fmt(r.pitch, 5)),
     h('td', { class: 'num' }, fmt(r.roll, 5)),
     h('td', { class: 'num' }, fmt(r.yaw, 5)),
     h('td', { class: 'num' }, fmt(r.sigma0, 3)),
     h('td', { class: `num${(r.flagged ?? 0) > 0 ? ' hot' : ''}` }, r.flagged === null ? '' : String(r.flagged)),
-    ...(axis ? axisCells(r) : []),
     h('td', { class: 'num' }, stack(r.tail, 4)),
     h('td', { class: 'num' }, stack(r.head, 4)),
     h('td', { class: 'num' }, stack(r.sdTail, 2)),
@@ -133,7 +137,7 @@ export function renderTableCard() {
   const to = paged ? Math.min(shown.length, from + PAGE_ROWS) : shown.length;
   const axis = S.rows.some((r) => 'alarm' in r.raw);
   const axisHead = axis ? (['results.chainage', 'results.devTail', 'results.devHead', 'results.alarm'] as Key[]).map((k) => h('th', { scope: 'col', class: 'num' }, t(k))) : [];
-  const head = h('tr', {}, ...COLS.slice(0, 8).map(sortHeader), ...axisHead, ...COLS.slice(8).map(sortHeader));
+  const head = h('tr', {}, ...COLS.slice(0, 3).map(sortHeader), ...axisHead, ...COLS.slice(3).map(sortHeader));
   const body = h('tbody', { onkeydown: tableKeys as EventListener });
   const mixed = runZone(S.rows.map((r) => r.time))?.mixed ?? false;
   const stopAt = shown.slice(from, to).some((r) => r.cycle === S.selected) ? S.selected : shown[from]?.cycle;
@@ -175,7 +179,7 @@ export function rerenderTable() {
 
 export function renderResults() {
   if (!S.out) {
-    clear(panels.results, S.failed ? h('p', { class: 'card note error' }, t('results.failed', { msg: S.failed })) : h('p', { class: 'card muted' }, t('results.none')));
+    clear(panels.results, S.failed ? h('p', { class: 'card note error' }, t('results.failed', { msg: coreText(S.failed) })) : h('p', { class: 'card muted' }, t('results.none')));
     return;
   }
   plotBox = h('div', { class: 'plots' });
