@@ -13,6 +13,8 @@ test('first start shows the app, tabs and screenshots at 1024x768 and 390x844', 
     await expect(page.getByRole('tablist')).toBeVisible();
     await expect(page.getByRole('tab')).toHaveCount(4);
     await expect(page.getByRole('button', { name: 'New project', exact: true })).toBeVisible();
+    // the tab is kept over reloads (the loop left the Export tab open)
+    await tab(page, 'Results');
     if (HAS_PIPELINE) await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
     for (const name of ['Results', 'Project', 'Logs', 'Export']) {
       await tab(page, name);
@@ -138,9 +140,11 @@ test('project and last results survive a reload; Clear all data empties them', a
   await page.waitForTimeout(500);
   await page.reload();
   await ready(page);
-  await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
-  await tab(page, 'Project');
+  // the tab is kept over a reload
+  await expect(page.getByRole('tab', { name: 'Project', exact: true })).toHaveAttribute('aria-selected', 'true');
   await expect(page.getByLabel('Project name')).toHaveValue('Reload test');
+  await tab(page, 'Results');
+  await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
   await tab(page, 'Export');
   page.once('dialog', (d) => d.accept());
   await page.getByRole('button', { name: 'Clear all data', exact: true }).click();
