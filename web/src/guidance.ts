@@ -41,7 +41,7 @@ function crosshair(c: CycleInfo, tol: number): SVGElement {
   const svg = s('svg', { viewBox: `0 0 ${size} ${size}`, class: 'guide-svg', role: 'img', 'aria-label': guidanceLabel(c, tol), 'font-family': 'system-ui, sans-serif' });
   svg.append(s('rect', { x: 0, y: 0, width: size, height: size, fill: '#ffffff', class: 'g-bg' }));
   // tolerance square (the alarm criterion: |hdev| or |vdev| above the tolerance)
-  svg.append(s('rect', { x: cx - g.tol_px, y: cy - g.tol_px, width: 2 * g.tol_px, height: 2 * g.tol_px, fill: alarm ? '#fee2e2' : '#dcfce7', stroke: alarm ? '#b91c1c' : '#047857', 'stroke-width': 3 }));
+  svg.append(s('rect', { x: cx - g.tol_px, y: cy - g.tol_px, width: 2 * g.tol_px, height: 2 * g.tol_px, fill: alarm ? '#fee2e2' : '#dcfce7', stroke: alarm ? '#b91c1c' : '#047857', 'stroke-width': 3, class: alarm ? 'g-tol alarm' : 'g-tol' }));
   // grid and axes
   const grid = s('g', { stroke: '#94a3b8', 'stroke-width': 1 });
   for (const v of g.ticks_mm) {
