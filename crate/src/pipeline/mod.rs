@@ -18,11 +18,14 @@
 //! # Ok(()) }
 //! ```
 
+pub mod cycles;
 mod error;
 mod export;
 mod project;
+mod project_check;
 mod reader;
 mod report;
+mod results;
 mod rows;
 mod run;
 mod segment;
@@ -34,16 +37,19 @@ pub use export::{
     summary_line, text_field, DESIGN_AXIS_COLUMNS, RESIDUALS_COLUMNS, RESULTS_COLUMNS,
 };
 pub use project::{
-    CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson, DEFAULT_TOLERANCE_MM,
-    FORMAT,
+    CycleSplit, CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson,
+    DEFAULT_TOLERANCE_MM, FORMAT,
 };
+pub use project_check::{Problem as ProjectProblemKind, ProjectProblem};
 pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
-pub use report::{ReportCycle, ReportData, ReportOutcome, ReportSolved};
-pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
-pub use run::{DesignAxisSummary, FileSummary, Output, Pipeline, RunSummary, StreamOutputs};
-pub use segment::{segment, CycleDef, CycleObs, Segmenter};
-pub use solve::{
-    solve, solve_keeping, AxisColumns, AxisDeviation, CycleResult, Outcome, Residual, RobustJson,
-    Solved,
+pub use report::{Lang, ReportData, ReportOptions};
+pub use results::{
+    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, Ellipses, FileSummary,
+    ObservationSummary, Outcome, Output, ReportCycle, ReportOutcome, ReportSolved, ReportSummary,
+    Residual, RobustJson, RunSummary, Solved, Worst,
 };
+pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
+pub use run::{Pipeline, StreamOutputs};
+pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
+pub use solve::{solve, solve_keeping};
 pub use time::{format_ns, parse_time, parse_time_ns, Time, TimeKind};
