@@ -68,9 +68,18 @@ export default defineConfig(({ mode }) => {
             VitePWA({
               injectRegister: false,
               registerType: 'autoUpdate',
-              filename: 'sw.js',
+              // a hand-written service worker (src/sw.ts, ~1 KB) with the precache list injected:
+              // no Workbox runtime in the bundle (it was 5.2 KB gzip of the budget)
+              strategies: 'injectManifest',
+              srcDir: 'src',
+              filename: 'sw.ts',
               manifestFilename: 'manifest.webmanifest',
               includeAssets: ['icons/*', 'example/*'],
+              injectManifest: {
+                globPatterns: ['**/*.{js,css,html,wasm,svg,png,webmanifest,json,csv,xml}'],
+                globIgnores: ['shieldpose-offline.html', 'sw.js'],
+                maximumFileSizeToCacheInBytes: 8 * 1024 * 1024,
+              },
               manifest: {
                 name: 'ShieldPose',
                 short_name: 'ShieldPose',
@@ -87,15 +96,6 @@ export default defineConfig(({ mode }) => {
                   { src: 'icons/icon-maskable-512.png', sizes: '512x512', type: 'image/png', purpose: 'maskable' },
                   { src: 'icons/icon.svg', sizes: 'any', type: 'image/svg+xml' },
                 ],
-              },
-              workbox: {
-                globPatterns: ['**/*.{js,css,html,wasm,svg,png,webmanifest,json,csv,xml}'],
-                globIgnores: ['shieldpose-offline.html'],
-                maximumFileSizeToCacheInBytes: 8 * 1024 * 1024,
-                cleanupOutdatedCaches: true,
-                clientsClaim: true,
-                skipWaiting: true,
-                navigateFallback: 'index.html',
               },
             }),
           ]),
