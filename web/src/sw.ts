@@ -8,7 +8,8 @@ declare const self: ServiceWorkerGlobalScope & { __WB_MANIFEST: { url: string; r
 const MANIFEST = self.__WB_MANIFEST;
 /** one cache per build: the revisions of all entries name it */
 const CACHE = 'shieldpose-' + hash(MANIFEST.map((e) => `${e.url}@${e.revision ?? ''}`).join('|'));
-const urls = MANIFEST.map((e) => new URL(e.url, self.registration.scope).href);
+/** each asset once (the injected list names includeAssets and the manifest's icons twice) */
+const urls = [...new Set(MANIFEST.map((e) => new URL(e.url, self.registration.scope).href))];
 
 function hash(s: string): string {
   let h = 2166136261;
