@@ -12,7 +12,6 @@
 
 use super::adjust::{adjust, AdjustOptions, Adjustment, CycleObservation, Part};
 use super::model::Installation;
-use crate::stats::normal_quantile;
 use nalgebra::{Matrix3, RowVector3, Vector3};
 
 /// One window's adjustment (`estimate` is `None` when it failed, e.g. too few cycles).
@@ -47,14 +46,6 @@ pub struct Drift {
     pub window_cycles: usize,
     pub windows: Vec<Window>,
     pub step: Option<Step>,
-}
-
-/// The χ²(k) quantile by Wilson–Hilferty: `k (1 − 2/(9k) + z √(2/(9k)))³`, `z = Φ⁻¹(p)`.
-pub fn chi2_quantile(p: f64, k: usize) -> f64 {
-    let k = k as f64;
-    let z = normal_quantile(p);
-    let c = 2.0 / (9.0 * k);
-    k * (1.0 - c + z * c.sqrt()).powi(3)
 }
 
 fn fixed_inverse(n: &Matrix3<f64>, fixed: &[bool; 3]) -> Option<Matrix3<f64>> {
@@ -201,21 +192,8 @@ fn step_search(
     }
     let tries = (counts.len() - 1) as f64;
     best.map(|mut b| {
-        b.critical = chi2_quantile(1.0 - alpha / tries, free);
+        b.critical = crate::stats::chi2_quantile(1.0 - alpha / tries, free as f64);
         b.significant = b.t > b.critical;
         b
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn chi2_quantile_matches_tables() {
-        // χ²(3): 7.815 at 0.95, 16.266 at 0.999 (tables); Wilson–Hilferty is within 0.1 %.
-        assert!((chi2_quantile(0.95, 3) - 7.815).abs() < 0.01);
-        assert!((chi2_quantile(0.999, 3) - 16.266).abs() < 0.05);
-        assert!((chi2_quantile(0.95, 2) - 5.991).abs() < 0.02);
-    }
 }

@@ -15,7 +15,7 @@ pub enum PipelineError {
     InvalidProject(Vec<ProjectProblem>),
     /// The project file is not valid JSON or has an unknown key, at a key path (empty: the
     /// document itself).
-    #[error("{}", if key.is_empty() { format!("invalid project file: {message}") } else { format!("{key}: {message}") })]
+    #[error("{}", if key.is_empty() { format!("invalid project file: {message}") } else { format!("invalid project file: {key}: {message}") })]
     ProjectSyntax { key: String, message: String },
     /// A log has no header line.
     #[error("{file}: no header line")]
@@ -61,6 +61,9 @@ impl PipelineError {
                 .map(|p| format!("{project_path}: {p}"))
                 .collect::<Vec<_>>()
                 .join("\n"),
+            PipelineError::ProjectSyntax { key, message } if !key.is_empty() => {
+                format!("{project_path}: {key}: {message}")
+            }
             PipelineError::ProjectSyntax { .. } | PipelineError::Project(_) => {
                 format!("{project_path}: {self}")
             }
