@@ -15,6 +15,8 @@ struct Cli {
     command: Command,
 }
 
+// Parsed once per run: the size of `Solve`'s options does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Subcommand)]
 enum Command {
     /// Solve one cycle given as single-cycle JSON (formats.md) and print the result JSON.
@@ -54,18 +56,25 @@ enum Command {
         /// The LandXML alignment to use (default: the first).
         #[arg(long, requires = "design_axis")]
         alignment: Option<String>,
+        #[command(flatten)]
+        steering: cli_steering::SteeringArgs,
     },
     /// Write a simulated drive (project.json, ts.csv, incl.csv, truth.csv) into a folder.
     Simulate(sim_cli::SimulateArgs),
+    /// Check the project's inclinometer installation against the drive (formats.md 1.1).
+    Calibrate(cli_calibrate::CalibrateArgs),
 }
 
 /// Bytes per inclinometer chunk.
 const CHUNK: usize = 1 << 20;
 
+mod cli_calibrate;
 mod cli_outputs;
 mod cli_signal;
 mod cli_stdio;
 mod sim_cli;
+// The steering outputs of `solve` (issue 13).
+mod cli_steering;
 
 use cli_outputs::OutputSet;
 use cli_stdio::{err_line, out_text};
@@ -75,6 +84,7 @@ fn main() -> ExitCode {
     cli_signal::install();
     match cli.command {
         Command::Simulate(args) => sim_cli::run(&args),
+        Command::Calibrate(args) => cli_calibrate::run(&args),
         Command::Cycle { file } => cycle(&file),
         Command::Solve {
             project,
@@ -87,6 +97,7 @@ fn main() -> ExitCode {
             lang,
             design_axis,
             alignment,
+            steering,
         } => {
             let inputs = Inputs {
                 project: &project,
@@ -105,6 +116,7 @@ fn main() -> ExitCode {
                     axis_file: design_axis.as_deref().map(|p| p.display().to_string()),
                     axis_unit: None,
                 },
+                steering: &steering,
             };
             solve(&inputs, &files)
         }
@@ -140,6 +152,7 @@ struct Files<'a> {
     json: Option<&'a Path>,
     report: Option<&'a Path>,
     report_options: shieldpose::pipeline::ReportOptions,
+    steering: &'a cli_steering::SteeringArgs,
 }
 
 /// `shieldpose solve`: every output is planned (an output naming an input or another output
@@ -151,6 +164,7 @@ fn solve(inputs: &Inputs, files: &Files) -> ExitCode {
         Some(inputs.ts),
         Some(inputs.incl),
         inputs.axis,
+        files.steering.rings.as_deref(),
     ]
     .into_iter()
     .flatten()
@@ -158,6 +172,7 @@ fn solve(inputs: &Inputs, files: &Files) -> ExitCode {
     let outs: Vec<&Path> = [Some(files.out), files.residuals, files.json, files.report]
         .into_iter()
         .flatten()
+        .chain(files.steering.outputs())
         .collect();
     let mut set = match OutputSet::plan(&ins, &outs) {
         Ok(s) => s,
@@ -182,11 +197,19 @@ fn solve(inputs: &Inputs, files: &Files) -> ExitCode {
 
 /// Reads and parses the design axis; errors are `PATH:LINE: REASON` with PATH as given (a file
 /// that cannot be read at all is reported at line 1).
-fn read_axis(path: &Path, alignment: Option<&str>) -> Result<DesignAxis, String> {
+fn read_axis(
+    path: &Path,
+    alignment: Option<&str>,
+    linear_unit: Option<shieldpose::design_axis::LinearUnit>,
+) -> Result<DesignAxis, String> {
     let name = path.display().to_string();
     let bytes =
         std::fs::read(path).map_err(|e| format!("{name}:1: cannot read the design axis: {e}"))?;
-    DesignAxis::parse(&bytes, &name, alignment).map_err(|e| e.to_string())
+    let opts = shieldpose::design_axis::AxisOptions {
+        alignment: alignment.map(str::to_string),
+        linear_unit,
+    };
+    DesignAxis::parse_with(&bytes, &name, &opts).map_err(|e| e.to_string())
 }
 
 fn at(p: &Path) -> impl Fn(std::io::Error) -> String + '_ {
@@ -216,7 +239,7 @@ fn run(inputs: &Inputs, files: &Files, set: &mut OutputSet) -> Result<String, St
     )
     .map_err(|e| e.located(&inputs.project.display().to_string()))?;
     if let Some(axis) = inputs.axis {
-        let a = read_axis(axis, inputs.alignment)?;
+        let a = read_axis(axis, inputs.alignment, p.linear_unit())?;
         p.set_design_axis(a).map_err(|e| e.to_string())?;
     }
     let mut ts_file = std::fs::File::open(inputs.ts).map_err(at(inputs.ts))?;
@@ -255,6 +278,14 @@ fn run(inputs: &Inputs, files: &Files, set: &mut OutputSet) -> Result<String, St
         report: files.report.is_some(),
     };
     p.stream(outputs).map_err(|e| e.to_string())?;
+    let (i_steer, i_table) = (
+        index(files.steering.steering.is_some()),
+        index(files.steering.ring_table.is_some()),
+    );
+    let rings = files.steering.read_rings()?;
+    files
+        .steering
+        .attach(&mut p, rings, open(set, i_steer)?, open(set, i_table)?)?;
     let mut buf = vec![0u8; CHUNK];
     loop {
         let n = read_chunk(&mut ts_file, inputs.ts, &mut buf)?;

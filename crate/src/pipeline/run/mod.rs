@@ -22,8 +22,9 @@ use super::reader::{ChunkedCsv, Fields, Header};
 use super::results::{DesignAxisSummary, FileSummary, Output, ReportSummary, RunSummary};
 use super::rows::{FileState, InclRows, TsRows};
 use super::segment::{CycleDef, Segmenter};
-use crate::design_axis::DesignAxis;
-use solver::{Sink, Solver, Worker};
+use crate::design_axis::{DesignAxis, LinearUnit};
+pub use solver::CycleTap;
+use solver::{Sink, Solver, Tap, Worker};
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
@@ -67,6 +68,8 @@ pub struct Pipeline {
     /// Capacity for a new window's samples (the size of the last one).
     window_hint: usize,
     solved: Arc<AtomicUsize>,
+    /// Solved cycles with a point outside the profile.
+    outside_profile: Arc<AtomicUsize>,
     outside: usize,
     error: Option<PipelineError>,
 }
@@ -81,6 +84,7 @@ impl Pipeline {
         ));
         let project = Arc::new(project);
         let solved = Arc::new(AtomicUsize::new(0));
+        let outside_profile = Arc::new(AtomicUsize::new(0));
         Pipeline {
             project: project.clone(),
             axis: None,
@@ -105,14 +109,18 @@ impl Pipeline {
                 pending: BTreeMap::new(),
                 next_emit: 0,
                 sink: Sink::Collect(Vec::new()),
+                observers: Default::default(),
                 keep: None,
                 solved: solved.clone(),
+                outside_profile: outside_profile.clone(),
+                tap: None,
             })),
             worker: None,
             threaded: false,
             streaming: false,
             window_hint: 0,
             solved,
+            outside_profile,
             outside: 0,
             error: None,
         }
@@ -129,6 +137,11 @@ impl Pipeline {
             ts_name,
             incl_name,
         ))
+    }
+
+    /// The project's `design_axis.linear_unit` (read axis files with it).
+    pub fn linear_unit(&self) -> Option<LinearUnit> {
+        self.project.linear_unit()
     }
 
     /// Gives the run a design axis: every solved cycle then gets its design-axis fields, with
@@ -175,6 +188,32 @@ impl Pipeline {
         Ok(())
     }
 
+    /// Adds an extra per-cycle output (e.g. the steering CSV): it sees every cycle result in
+    /// cycle order; its `finish` runs when the run ends, its errors end the run. Call before
+    /// the inclinometer log.
+    pub fn observe(
+        &mut self,
+        o: Box<dyn crate::pipeline::CycleObserver>,
+    ) -> Result<(), PipelineError> {
+        match &mut self.solver {
+            Some(s) if self.incl.read == 0 => {
+                s.observers.add(o);
+                Ok(())
+            }
+            _ => Err(PipelineError::Order("observe after the solving started")),
+        }
+    }
+
+    /// The run's design axis (shared), when it has one.
+    pub fn design_axis(&self) -> Option<Arc<DesignAxis>> {
+        self.axis.clone()
+    }
+
+    /// The run's project.
+    pub fn project(&self) -> &Project {
+        &self.project
+    }
+
     /// The JSON export then carries, per cycle, `solved.robust.samples_deg` and
     /// `solved.robust.weights` (the final robust weights), for cycles in order as long as the
     /// samples kept stay within `max_total` in all; later cycles omit both keys. Call before
@@ -192,6 +231,20 @@ impl Pipeline {
             }
         }
         Ok(())
+    }
+
+    /// Calls `tap` with every cycle (definition and window samples) before it is solved, on
+    /// the thread that solves it (the calibration check collects its cycles this way);
+    /// `tap_only`: the pipeline then does not solve the cycles itself (no cycle results, no
+    /// failed-cycle lines). Call before the inclinometer log.
+    pub fn tap(&mut self, tap: CycleTap, tap_only: bool) -> Result<(), PipelineError> {
+        match &mut self.solver {
+            Some(s) if self.incl.read == 0 => {
+                s.tap = Some(Tap(tap, tap_only));
+                Ok(())
+            }
+            _ => Err(PipelineError::Order("tap after the solving started")),
+        }
     }
 
     /// Cycles known (after `end_total_station`) and cycles solved so far, for progress.
@@ -419,7 +472,14 @@ impl Pipeline {
                 .map_err(|_| PipelineError::Write("the solver thread panicked".into()))?;
             self.solver = Some(solver);
         }
-        self.take_error()
+        self.take_error()?;
+        match &mut self.solver {
+            Some(s) => s
+                .observers
+                .finish()
+                .map_err(|e| PipelineError::Write(e.to_string())),
+            None => Ok(()),
+        }
     }
 
     fn take_sink(&mut self) -> Sink {
@@ -462,10 +522,10 @@ impl Pipeline {
             Sink::Collect(v) => v,
             Sink::Stream(_) => Vec::new(),
         };
-        let design_axis = self
-            .axis
-            .as_ref()
-            .map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm()));
+        let design_axis = self.axis.as_ref().map(|a| {
+            let n = self.outside_profile.load(Ordering::Relaxed);
+            DesignAxisSummary::new(a, self.project.tolerance_mm(), n)
+        });
         self.solver = None;
         Ok(Output {
             total_station,
@@ -484,10 +544,10 @@ impl Pipeline {
         }
         self.end()?;
         let (total_station, inclinometer) = self.summaries();
-        let design_axis = self
-            .axis
-            .as_ref()
-            .map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm()));
+        let design_axis = self.axis.as_ref().map(|a| {
+            let n = self.outside_profile.load(Ordering::Relaxed);
+            DesignAxisSummary::new(a, self.project.tolerance_mm(), n)
+        });
         let Sink::Stream(mut s) = self.take_sink() else {
             return Err(PipelineError::Order("finish_streaming without stream"));
         };
