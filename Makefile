@@ -49,8 +49,9 @@ wasm: setup-rust
 	  web/node_modules/.bin/wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals \
 	    web/pkg/shieldpose_bg.wasm -o web/pkg/shieldpose_bg.wasm; fi
 
+# The Node build adds the `bench` feature (the `benchmarkCycle` export); the web one has no such export.
 wasm-node: setup-rust
-	$(CARGO) build --lib --profile wasm --target $(WASM_TARGET) --no-default-features -p shieldpose
+	$(CARGO) build --lib --profile wasm --target $(WASM_TARGET) --no-default-features --features bench -p shieldpose
 	wasm-bindgen --target nodejs --out-dir target/wasm-node $(WASM_OUT)
 
 test-rust:

@@ -1,11 +1,13 @@
 //! WebAssembly bindings (wasm-bindgen): a thin layer over the core, one file per export.
 //! Compiled only for `wasm32`; errors become a JS `Error` carrying the core's message.
 
+#[cfg(feature = "bench")]
 mod benchmark;
 mod design_axis;
 mod pipeline;
 mod solve_cycle;
 
+#[cfg(feature = "bench")]
 pub use benchmark::benchmark_cycle;
 pub use design_axis::design_axis_info;
 pub use pipeline::Pipeline;
