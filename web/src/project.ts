@@ -71,17 +71,14 @@ export function emptyProject(): Project {
   };
 }
 
-const KEYS: Record<string, string[]> = {
-  '': ['format', 'name', 'calibration', 'total_station', 'inclinometer', 'cycles', 'outliers', 'design_axis', 'model'],
-  calibration: ['tail_m', 'head_m', 'prisms', 'omega_p_deg', 'omega_s_deg', 'theta_deg'],
-  inclinometer: ['k0', 'k1', 'start', 'covariance', 'min_samples'],
-  cycles: ['max_gap_s', 'margin_s'],
-  outliers: ['alpha', 'exclude'],
-  design_axis: ['tolerance_mm'],
-};
+/** The keys the form edits. Other keys of the file (formats.md 1.1: `import`, `steering`,
+ * `cycles.order`, `inclinometer.range_deg`, `design_axis.linear_unit`, polar `orientation_deg`, …)
+ * are kept as they are and written back: the core checks every key (unknown keys, ranges, with
+ * their key paths) when the run starts, one implementation of the rule. */
+const OBJECTS = ['calibration', 'inclinometer', 'cycles', 'outliers', 'design_axis'];
 
-/** Parses a project file; unknown keys are an error, as in the core. Missing optional parts take
- * the formats.md defaults. Throws Error with a readable message. */
+/** Parses a project file: missing optional parts take the formats.md defaults; keys the form
+ * does not edit are kept (the core checks them). Throws Error with a readable message. */
 export function parseProject(text: string): Project {
   let j: unknown;
   try {
@@ -91,34 +88,30 @@ export function parseProject(text: string): Project {
   }
   if (typeof j !== 'object' || j === null || Array.isArray(j)) throw new Error('the project file must be a JSON object');
   const o = j as Record<string, any>;
-  const unknown = (obj: Record<string, unknown>, path: string, allowed: string[]) => {
-    for (const k of Object.keys(obj)) if (!allowed.includes(k)) throw new Error(`unknown key "${path ? path + '.' : ''}${k}"`);
-  };
-  unknown(o, '', KEYS['']);
   if (o.format !== undefined && o.format !== 'shieldpose-project/1') throw new Error(`unsupported format "${o.format}"`);
   if (typeof o.calibration !== 'object' || o.calibration === null) throw new Error('missing "calibration"');
-  for (const k of ['calibration', 'inclinometer', 'cycles', 'outliers', 'design_axis']) {
-    if (o[k] !== undefined) {
-      if (typeof o[k] !== 'object' || o[k] === null) throw new Error(`"${k}" must be an object`);
-      unknown(o[k], k, KEYS[k]);
-    }
+  for (const k of OBJECTS) {
+    if (o[k] !== undefined && (typeof o[k] !== 'object' || o[k] === null)) throw new Error(`"${k}" must be an object`);
   }
   const c = o.calibration;
   const ts = o.total_station ?? { sigma_mm: 1 };
-  if ('station_m' in ts) unknown(ts, 'total_station', ['station_m', 'sigma_hz_arcsec', 'sigma_v_arcsec', 'sigma_d_mm', 'sigma_d_ppm']);
-  else unknown(ts, 'total_station', ['sigma_mm']);
   const p: Project = {
+    ...o,
     format: 'shieldpose-project/1',
     name: typeof o.name === 'string' ? o.name : '',
     calibration: {
       tail_m: c.tail_m,
       head_m: c.head_m,
-      prisms: Array.isArray(c.prisms) ? c.prisms.map((x: any) => ({ name: String(x?.name ?? ''), xyz_m: x?.xyz_m })) : [],
+      ...c,
+      prisms: Array.isArray(c.prisms) ? c.prisms.map((x: any) => ({ ...x, name: String(x?.name ?? ''), xyz_m: x?.xyz_m })) : [],
       omega_p_deg: c.omega_p_deg,
       omega_s_deg: c.omega_s_deg,
       theta_deg: c.theta_deg,
     },
-    total_station: 'station_m' in ts ? { ...DEFAULT_POLAR, ...ts } : { sigma_mm: ts.sigma_mm ?? 1 },
+    // Polar without `station_m` (the rows carry their station) stays as written.
+    total_station: 'station_m' in ts
+      ? { ...DEFAULT_POLAR, ...ts }
+      : Object.keys(DEFAULT_POLAR).some((k) => k in ts) ? ts : { ...ts, sigma_mm: ts.sigma_mm ?? 1 },
     inclinometer: { ...DEFAULT_INCLINOMETER, ...(o.inclinometer ?? {}) },
     cycles: { ...DEFAULT_CYCLES, ...(o.cycles ?? {}) },
     outliers: { ...DEFAULT_OUTLIERS, ...(o.outliers ?? {}) },

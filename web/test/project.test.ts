@@ -18,9 +18,10 @@ describe('project file', () => {
     expect(p.total_station).toEqual({ sigma_mm: 1 });
     expect(p.model).toBe(2);
   });
-  it('rejects unknown keys, like the core', () => {
-    expect(() => parseProject(JSON.stringify({ ...JSON.parse(text), oultiers: {} }))).toThrow(/unknown key "oultiers"/);
-    expect(() => parseProject(JSON.stringify({ ...JSON.parse(text), inclinometer: { k00: 1 } }))).toThrow(/inclinometer\.k00/);
+  it('leaves key checks to the core (one implementation) but refuses non-JSON', () => {
+    // A typo'd key is kept and reported by the core's project check when the run starts.
+    const p = parseProject(JSON.stringify({ ...JSON.parse(text), oultiers: {} })) as unknown as Record<string, unknown>;
+    expect(p.oultiers).toEqual({});
     expect(() => parseProject('{')).toThrow(/not valid JSON/);
   });
 });
@@ -83,5 +84,28 @@ describe('derived shield frame', () => {
   });
   it('is null while coordinates are missing', () => {
     expect(deriveFrame(emptyProject())).toBeNull();
+  });
+});
+
+describe('format 1.1 keys the form does not edit', () => {
+  it('are kept through parse and serialize (the core checks them)', () => {
+    const text = JSON.stringify({
+      calibration: {
+        tail_m: [0, 0, 0], head_m: [0, 6, 0], omega_p_deg: 0.1, omega_s_deg: 0.1, theta_deg: 0.1,
+        prisms: [{ name: 'P1', xyz_m: [1, 2, 3] }, { name: 'P2', xyz_m: [2, 3, 4] }],
+      },
+      import: { total_station: { columns: { x: 'Northing', y: 'Easting', z: 'Elevation' }, length_unit: 'ft' } },
+      cycles: { order: ['P2', 'P1'], split: 'order' },
+      inclinometer: { range_deg: 10 },
+      design_axis: { tolerance_mm: 40, linear_unit: 'usft' },
+      steering: { ring_length_m: 1.2 },
+    });
+    const back = JSON.parse(serializeProject(parseProject(text)));
+    expect(back.import.total_station.length_unit).toBe('ft');
+    expect(back.cycles).toEqual({ max_gap_s: 120, margin_s: 0, order: ['P2', 'P1'], split: 'order' });
+    expect(back.inclinometer.range_deg).toBe(10);
+    expect(back.inclinometer.k0).toBe(1.5);
+    expect(back.design_axis).toEqual({ tolerance_mm: 40, linear_unit: 'usft' });
+    expect(back.steering).toEqual({ ring_length_m: 1.2 });
   });
 });
