@@ -68,6 +68,7 @@ mod fm;
 pub mod fusion;
 pub mod inclinometer;
 pub mod pipeline;
+pub mod polar;
 pub mod prism_covariance;
 pub mod robust;
 pub mod rotation;

@@ -1,10 +1,13 @@
 //! Prism covariance D2 (model.md §4): isotropic, or propagated from the total station's polar
 //! measurement `Q = S + D (sin z cos a, sin z sin a, cos z)` with independent angle and distance
-//! errors (`sigma_D = a mm + b ppm · D`).
+//! errors (`sigma_D = a mm + b ppm · D`). When the log gave the polar observations themselves
+//! (formats.md "Import mapping"), they are propagated directly through the reduction's Jacobian
+//! ([`PrismPrecision::covariance_of`]) instead of being re-derived from the coordinates.
 
 use crate::error::CoreError;
 #[allow(unused_imports)]
 use crate::fm::Libm;
+use crate::polar::PolarObservation;
 use nalgebra::{Matrix3, Vector3};
 
 /// Arc-seconds to radians.
@@ -25,6 +28,30 @@ pub enum PrismPrecision {
 }
 
 impl PrismPrecision {
+    /// The covariance of a point reduced from the polar observation `o` (Hz, V, slope
+    /// distance): `J diag(σHz², σV², σd²) Jᵀ` with `J` of [`PolarObservation::jacobian`] and
+    /// `σd = a mm + b ppm · sd`; isotropic precision is the same as for coordinates.
+    pub fn covariance_of(&self, o: &PolarObservation) -> Result<Matrix3<f64>, CoreError> {
+        match *self {
+            PrismPrecision::Isotropic { .. } => self.covariance(&Vector3::zeros(), None),
+            PrismPrecision::Polar {
+                sigma_hz_arcsec,
+                sigma_v_arcsec,
+                sigma_d_mm,
+                sigma_d_ppm,
+            } => {
+                let sd = sigma_d_mm * 1e-3 + sigma_d_ppm * 1e-6 * o.slope_m;
+                let (sh, sv) = (sigma_hz_arcsec * ARCSEC, sigma_v_arcsec * ARCSEC);
+                if !(sh > 0.0 && sv > 0.0 && sd > 0.0 && sh.is_finite() && sv.is_finite()) {
+                    return Err(CoreError::InvalidInput("polar sigmas must be > 0".into()));
+                }
+                let j = o.jacobian();
+                let var = Matrix3::from_diagonal(&Vector3::new(sh * sh, sv * sv, sd * sd));
+                Ok(j * var * j.transpose())
+            }
+        }
+    }
+
     /// The 3×3 covariance (m²) of a prism at `prism`, measured from `station` (needed for polar).
     pub fn covariance(
         &self,

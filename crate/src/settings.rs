@@ -16,6 +16,23 @@ pub struct InclinometerSettings {
     pub start: StartName,
     pub covariance: CovarianceName,
     pub min_samples: usize,
+    /// Readings beyond ±`range_deg` are rejected (formats.md "Inclinometer log").
+    #[serde(
+        default = "default_range_deg",
+        skip_serializing_if = "is_default_range"
+    )]
+    pub range_deg: f64,
+}
+
+/// `inclinometer.range_deg` when not given.
+pub const DEFAULT_RANGE_DEG: f64 = 90.0;
+
+fn default_range_deg() -> f64 {
+    DEFAULT_RANGE_DEG
+}
+
+fn is_default_range(r: &f64) -> bool {
+    *r == DEFAULT_RANGE_DEG
 }
 
 /// The defaults are the core's ([`CycleOptions::default`]), so they are written down once.
@@ -34,6 +51,7 @@ impl Default for InclinometerSettings {
                 Covariance::Paper => CovarianceName::Paper,
             },
             min_samples: d.min_samples,
+            range_deg: DEFAULT_RANGE_DEG,
         }
     }
 }

@@ -309,6 +309,7 @@ fn decimal_comma_only_with_semicolon_or_tab() {
     assert_eq!(o.total_station.rejections[0].column, "x");
     assert!(o.total_station.rejections[0]
         .reason
+        .to_string()
         .contains("unparsable number"));
 }
 
@@ -374,7 +375,10 @@ fn run_stopping_errors() {
         usize::MAX,
     )
     .unwrap_err();
-    assert_eq!(e.to_string(), "ts.csv:1: header has no 'z' column");
+    assert_eq!(
+        e.to_string(),
+        "ts.csv:1: header has no 'z' column (its columns: time, point, x, y)"
+    );
     let e = run_with(
         &project(),
         b"# only a comment\n\n",

@@ -125,7 +125,7 @@ fn check(cfg: &SimConfig) {
         .map(|b| (b.kind.file(), b.line, b.kind.column(), b.kind))
         .collect();
     want.sort_by_key(|w| (w.0 == SimFile::Inclinometer, w.1));
-    let got: Vec<(SimFile, u64, &str, &str)> = [
+    let got: Vec<(SimFile, u64, &str, String)> = [
         (SimFile::TotalStation, &out.total_station),
         (SimFile::Inclinometer, &out.inclinometer),
     ]
@@ -133,7 +133,7 @@ fn check(cfg: &SimConfig) {
     .flat_map(|(f, fs)| {
         fs.rejections
             .iter()
-            .map(move |r| (f, r.line, r.column.as_str(), r.reason.as_str()))
+            .map(move |r| (f, r.line, r.column.as_str(), r.reason.to_string()))
     })
     .collect();
     assert_eq!(got.len(), want.len(), "rejections: {got:?}");

@@ -12,12 +12,36 @@ pub enum PipelineError {
     /// A log has no header line.
     #[error("{file}: no header line")]
     NoHeader { file: String },
-    /// A log's header lacks a required column.
-    #[error("{file}:{line}: header has no '{column}' column")]
+    /// A log's header lacks a required or mapped column (`role`: the role it is mapped to).
+    #[error("{file}:{line}: header has no '{column}' column{} (its columns: {})",
+        role.map(|r| format!(", mapped to {r}")).unwrap_or_default(), list(header))]
     MissingColumn {
         file: String,
         line: u64,
         column: String,
+        role: Option<&'static str>,
+        header: Vec<String>,
+    },
+    /// The header line cannot be read (too long, not UTF-8).
+    #[error("{file}:{line}: header: {reason}")]
+    BadHeader {
+        file: String,
+        line: u64,
+        reason: super::reader::LineError,
+    },
+    /// A polar log without a station: no `total_station.station_m`, no `station_x/y/z` columns.
+    #[error("{file}:{line}: polar observations need the station: total_station.station_m, or station_x, station_y, station_z columns (its columns: {})", list(header))]
+    NoStation {
+        file: String,
+        line: u64,
+        header: Vec<String>,
+    },
+    /// The mapped time pattern matched no row's time.
+    #[error("{file}: the time format '{format}' matches no row (first times: {})", samples.iter().map(|s| format!("'{s}'")).collect::<Vec<_>>().join(", "))]
+    TimeFormatMatchesNothing {
+        file: String,
+        format: String,
+        samples: Vec<String>,
     },
     /// One log uses ISO times, the other numeric seconds.
     #[error("{ts_file} uses {ts_kind} times but {incl_file} uses {incl_kind} times: both logs must use the same kind")]
@@ -33,4 +57,12 @@ pub enum PipelineError {
     /// A streaming run could not write an output.
     #[error("cannot write an output: {0}")]
     Write(String),
+}
+
+fn list(names: &[String]) -> String {
+    if names.is_empty() {
+        "none, no header line".to_string()
+    } else {
+        names.join(", ")
+    }
 }

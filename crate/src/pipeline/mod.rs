@@ -20,14 +20,19 @@
 
 mod error;
 mod export;
+pub mod import;
+mod nivel;
 mod project;
 mod reader;
+mod reason;
 mod report;
 mod rows;
 mod run;
 mod segment;
 mod solve;
 mod time;
+pub mod timefmt;
+pub mod units;
 
 pub use error::PipelineError;
 pub use export::{
@@ -37,9 +42,13 @@ pub use project::{
     CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson, DEFAULT_TOLERANCE_MM,
     FORMAT,
 };
-pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
+pub use reader::{
+    detect_delimiter, quote_field, ChunkedCsv, DecimalChoice, Delimiter, DelimiterChoice, Dialect,
+    Fields, Header, HeaderError, LineError, RawRow, ReadOptions, MAX_LINE,
+};
+pub use reason::Reason;
 pub use report::{ReportCycle, ReportData, ReportOutcome, ReportSolved};
-pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
+pub use rows::{FileState, InclRow, InclRows, PolarReading, Rejection, TsRow, TsRows};
 pub use run::{DesignAxisSummary, FileSummary, Output, Pipeline, RunSummary, StreamOutputs};
 pub use segment::{segment, CycleDef, CycleObs, Segmenter};
 pub use solve::{

@@ -2,8 +2,11 @@
 //! `calibration` optional with the formats.md defaults, unknown keys an error.
 
 use super::error::PipelineError;
+use super::import::{ImportJson, LogImportJson, LogKind, LogMapping};
+use super::rows::PolarReading;
 use crate::cycle::{CycleOptions, Setup};
 use crate::inclinometer::Model;
+use crate::polar::PolarSetup;
 use crate::prism_covariance::PrismPrecision;
 use crate::settings::{cycle_options, InclinometerSettings, OutlierSettings};
 use crate::single_cycle::CalibrationJson;
@@ -37,6 +40,9 @@ pub struct ProjectJson {
     pub design_axis: Option<DesignAxisJson>,
     #[serde(default = "default_model")]
     pub model: u8,
+    /// How the logs are read (formats.md "Import mapping").
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub import: Option<ImportJson>,
 }
 
 fn default_format() -> String {
@@ -64,7 +70,31 @@ pub struct TotalStationJson {
     pub sigma_d_mm: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sigma_d_ppm: Option<f64>,
+    /// Polar observations: grid azimuth of the Hz zero, degrees (required with `hz`, `v`, `sd`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub orientation_deg: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub instrument_height_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub target_height_m: Option<f64>,
+    /// `null`: no curvature and refraction term; absent: 0.13.
+    #[serde(
+        default,
+        deserialize_with = "some_option",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub refraction_k: Option<Option<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scale_factor: Option<f64>,
 }
+
+/// A present key (`null` included) is `Some`.
+fn some_option<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Option<f64>>, D::Error> {
+    Option::<f64>::deserialize(d).map(Some)
+}
+
+/// `total_station.refraction_k` when not given.
+pub const DEFAULT_REFRACTION_K: f64 = 0.13;
 
 /// `cycles`: segmentation gap and window margin, seconds.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -102,6 +132,11 @@ pub struct Project {
     pub station: Option<Vector3<f64>>,
     pub max_gap_ns: i64,
     pub margin_ns: i64,
+    /// The logs' mappings (defaults without `import`).
+    pub ts_map: LogMapping,
+    pub incl_map: LogMapping,
+    /// The reduction of a polar total-station log (`hz`, `v`, `sd` mapped).
+    pub polar: Option<PolarReading>,
 }
 
 fn invalid(msg: impl Into<String>) -> PipelineError {
@@ -207,6 +242,13 @@ impl Project {
         }
         let max_gap_ns = seconds_ns("cycles.max_gap_s", json.cycles.max_gap_s, true)?;
         let margin_ns = seconds_ns("cycles.margin_s", json.cycles.margin_s, false)?;
+        let r = json.inclinometer.range_deg;
+        if !(r > 0.0 && r <= 180.0) {
+            return Err(invalid(format!(
+                "inclinometer.range_deg: must be > 0 and <= 180 (got {r})"
+            )));
+        }
+        let (ts_map, incl_map, polar) = mappings(&json, station)?;
         Ok(Project {
             json,
             setup,
@@ -215,6 +257,9 @@ impl Project {
             station,
             max_gap_ns,
             margin_ns,
+            ts_map,
+            incl_map,
+            polar,
         })
     }
 
@@ -232,6 +277,71 @@ impl Project {
     pub fn is_polar(&self) -> bool {
         matches!(self.precision, PrismPrecision::Polar { .. })
     }
+}
+
+/// The two logs' mappings and the polar reduction, checked; every problem is named by its key.
+fn mappings(
+    json: &ProjectJson,
+    station: Option<Vector3<f64>>,
+) -> Result<(LogMapping, LogMapping, Option<PolarReading>), PipelineError> {
+    let mut errs = Vec::new();
+    let imp = json.import.clone().unwrap_or_default();
+    let mut get = |kind, j: &Option<LogImportJson>| match j {
+        None => LogMapping::default(),
+        Some(j) => LogMapping::from_json(kind, j).unwrap_or_else(|e| {
+            errs.extend(e);
+            LogMapping::default()
+        }),
+    };
+    let ts = get(LogKind::TotalStation, &imp.total_station);
+    let incl = get(LogKind::Inclinometer, &imp.inclinometer);
+    let t = &json.total_station;
+    let finite = |key: &str, v: Option<f64>, d: f64, errs: &mut Vec<String>| match v {
+        Some(v) if !v.is_finite() => {
+            errs.push(format!("total_station.{key}: must be finite (got {v})"));
+            d
+        }
+        Some(v) => v,
+        None => d,
+    };
+    let orientation = t.orientation_deg;
+    let setup = PolarSetup {
+        orientation_deg: finite("orientation_deg", orientation, 0.0, &mut errs),
+        instrument_height_m: finite("instrument_height_m", t.instrument_height_m, 0.0, &mut errs),
+        target_height_m: finite("target_height_m", t.target_height_m, 0.0, &mut errs),
+        refraction_k: match t.refraction_k {
+            None => Some(DEFAULT_REFRACTION_K),
+            Some(None) => None,
+            Some(Some(k)) if k.is_finite() && k.abs() <= 1.0 => Some(k),
+            Some(Some(k)) => {
+                errs.push(format!(
+                    "total_station.refraction_k: must be in [-1, 1] or null (got {k})"
+                ));
+                None
+            }
+        },
+        scale_factor: match t.scale_factor {
+            None => 1.0,
+            Some(s) if s.is_finite() && s > 0.5 && s < 2.0 => s,
+            Some(s) => {
+                errs.push(format!(
+                    "total_station.scale_factor: must be between 0.5 and 2 (got {s})"
+                ));
+                1.0
+            }
+        },
+    };
+    let polar = ts.polar().then_some(PolarReading { setup, station });
+    if polar.is_some() && orientation.is_none() {
+        errs.push(
+            "total_station.orientation_deg: required with polar observations (hz, v, sd mapped)"
+                .to_string(),
+        );
+    }
+    if !errs.is_empty() {
+        return Err(invalid(errs.join("; ")));
+    }
+    Ok((ts, incl, polar))
 }
 
 #[cfg(test)]

@@ -1,75 +1,211 @@
-//! Chunked CSV reading (formats.md "Reading rules for every CSV"): BOM, comment and blank lines,
-//! header detection, the delimiter taken from the header line, trimmed fields and physical
-//! 1-based line numbers. Bytes come in chunks of any size; complete lines are handed to the `csv`
-//! crate as they arrive, so memory holds at most one chunk plus one partial line. Comment and
-//! blank lines are dropped here (not by the csv crate), each kept line carrying its physical
-//! number, so numbering holds with CRLF, comments and blank lines anywhere.
+//! Chunked CSV reading (formats.md "Reading rules for every CSV" and, for `skip_lines`,
+//! `header`, `delimiter` and `decimal`, "Import mapping"): BOM, comment and blank lines, header
+//! detection, the delimiter taken from the header line, RFC 4180 quoting, trimmed fields and
+//! physical 1-based line numbers.
 //!
-//! Limitation: a quoted field spanning a line break is not supported (log files have none).
+//! Bytes come in chunks of any size. LF, CRLF and a lone CR each end a line (CR CR LF is a line
+//! and an empty line), also when the CR and the LF arrive in different chunks. Complete lines are
+//! handed to `csv-core`'s tokenizer straight from the chunk; only a line split across two chunks
+//! is copied, into a carry buffer that never holds more than [`MAX_LINE`] bytes: a longer line is
+//! dropped as it streams past and reported once its end arrives ([`LineError::TooLong`]), so a
+//! 300 MB line (or endless NULs) takes no more memory than a short one.
 
-use csv::{ByteRecord, ReaderBuilder, Trim};
+/// The longest line read (bytes, without its line end): 1 MiB.
+pub const MAX_LINE: usize = 1 << 20;
+
+/// Why a whole physical line cannot be read (a rejection with column `-`; on the header line
+/// the run stops).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum LineError {
+    /// Longer than [`MAX_LINE`] bytes.
+    TooLong,
+    /// Not valid UTF-8.
+    InvalidUtf8,
+    /// The line ends inside a quoted field.
+    OpenQuote,
+}
+
+impl std::fmt::Display for LineError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            LineError::TooLong => "line longer than 1 MiB",
+            LineError::InvalidUtf8 => "row is not valid UTF-8",
+            LineError::OpenQuote => "line ends inside a quoted field",
+        })
+    }
+}
+
+/// The field separator of a file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub enum Delimiter {
+    /// One byte: `,`, `;` or tab (RFC 4180 quoting).
+    Byte(u8),
+    /// Runs of spaces and tabs; leading and trailing spaces make no field; no quoting.
+    Whitespace,
+    /// The whole trimmed line is one field (the `nivel` inclinometer format).
+    Line,
+}
+
+/// `delimiter` of the import mapping: detected from the header line, or given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DelimiterChoice {
+    #[default]
+    Auto,
+    Fixed(Delimiter),
+}
+
+/// `decimal` of the import mapping.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DecimalChoice {
+    /// `0,6028` only with a `;`, tab or whitespace delimiter.
+    #[default]
+    Auto,
+    Dot,
+    Comma,
+}
+
+/// How a file is cut into lines, header and fields.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ReadOptions {
+    /// Physical lines skipped at the start (still counted in line numbers).
+    pub skip_lines: u64,
+    /// Whether the first kept line is a header.
+    pub header: bool,
+    pub delimiter: DelimiterChoice,
+    pub decimal: DecimalChoice,
+}
+
+impl Default for ReadOptions {
+    fn default() -> Self {
+        ReadOptions {
+            skip_lines: 0,
+            header: true,
+            delimiter: DelimiterChoice::Auto,
+            decimal: DecimalChoice::Auto,
+        }
+    }
+}
 
 /// Delimiter and decimal-separator rules of one file.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub struct Dialect {
-    pub delimiter: u8,
-    /// `0,6028` is a number: only with `;` or tab delimiters.
+    pub delimiter: Delimiter,
+    /// `0,6028` is a number.
     pub decimal_comma: bool,
 }
 
+/// The most frequent of tab, `;`, `,` outside quotes (ties in that order; `,` when none).
+pub fn detect_delimiter(line: &[u8]) -> u8 {
+    let (mut counts, mut quoted) = ([0usize; 3], false);
+    for &b in line {
+        match b {
+            b'"' => quoted = !quoted,
+            b'\t' if !quoted => counts[0] += 1,
+            b';' if !quoted => counts[1] += 1,
+            b',' if !quoted => counts[2] += 1,
+            _ => {}
+        }
+    }
+    let mut best = 2;
+    for k in [1, 0] {
+        if counts[k] >= counts[best] && counts[k] > 0 {
+            best = k;
+        }
+    }
+    [b'\t', b';', b','][best]
+}
+
 impl Dialect {
-    /// The delimiter is the most frequent of `,` `;` tab in the header line (`,` when none).
-    pub fn detect(header_line: &[u8]) -> Dialect {
-        let count = |c: u8| header_line.iter().filter(|&&b| b == c).count();
-        let delimiter = [b',', b';', b'\t']
-            .into_iter()
-            .max_by_key(|&c| (count(c), c == b','))
-            .filter(|&c| count(c) > 0)
-            .unwrap_or(b',');
+    /// The dialect of a file whose first kept line (header or, without one, first data line) is
+    /// `line`.
+    pub fn detect(line: &[u8]) -> Dialect {
+        Dialect::with(line, &ReadOptions::default())
+    }
+
+    fn with(line: &[u8], o: &ReadOptions) -> Dialect {
+        let delimiter = match o.delimiter {
+            DelimiterChoice::Auto => Delimiter::Byte(detect_delimiter(line)),
+            DelimiterChoice::Fixed(d) => d,
+        };
+        let decimal_comma = match o.decimal {
+            DecimalChoice::Dot => false,
+            DecimalChoice::Comma => true,
+            DecimalChoice::Auto => matches!(
+                delimiter,
+                Delimiter::Byte(b';' | b'\t') | Delimiter::Whitespace
+            ),
+        };
         Dialect {
             delimiter,
-            decimal_comma: delimiter != b',',
+            decimal_comma,
         }
     }
 }
 
 /// The header line: column names as spelled (trimmed), where it is, and the file's dialect.
+/// Without a header line (`header: false`), `names` is empty and `present` false.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Header {
     pub names: Vec<String>,
     pub line: u64,
     pub dialect: Dialect,
+    pub present: bool,
 }
 
 impl Header {
     /// Index of a column by case-insensitive trimmed name (the first one when repeated).
     pub fn find(&self, name: &str) -> Option<usize> {
-        self.names.iter().position(|n| n.eq_ignore_ascii_case(name))
+        let name = name.trim();
+        self.names
+            .iter()
+            .position(|n| n.to_lowercase() == name.to_lowercase())
+    }
+
+    /// The column's name as the file spells it: its header name, or without a header its
+    /// 1-based number.
+    pub fn column_name(&self, idx: usize) -> String {
+        match self.names.get(idx) {
+            Some(n) if self.present => n.clone(),
+            _ => (idx + 1).to_string(),
+        }
     }
 }
 
-/// One data row: its physical line and its trimmed fields (`None` when not valid UTF-8).
+/// One data row: its physical line and its trimmed fields.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RawRow {
     pub line: u64,
-    pub fields: Option<Vec<String>>,
+    pub fields: Result<Vec<String>, LineError>,
+}
+
+/// Fields lent to a callback, or why the line could not be split into fields.
+pub type Fields<'a> = Result<&'a [&'a str], LineError>;
+
+/// The header line could not be read: the run stops.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct HeaderError {
+    pub line: u64,
+    pub reason: LineError,
 }
 
 /// A push parser: feed chunks, get the header once and then the data rows.
-///
-/// Lines are cut at `\n` here (their physical number counted exactly); a line that is neither
-/// blank nor a comment goes through the `csv` crate's tokenizer (`csv_core`, reused for every
-/// line) straight from the caller's chunk. Only a line split across two chunks is copied (into
-/// a small carry buffer). The fields are lent to the callback as trimmed `&str`s, without
-/// allocating.
 #[derive(Debug)]
 pub struct ChunkedCsv {
-    /// The partial line at the end of the last chunk.
+    options: ReadOptions,
+    /// The partial line at the end of the last chunk (at most [`MAX_LINE`] bytes).
     carry: Vec<u8>,
+    /// The current line is longer than [`MAX_LINE`]: its bytes are being dropped.
+    overlong: bool,
+    /// The last line ended with a CR at the end of a chunk: a leading LF is its CRLF's.
+    after_cr: bool,
+    /// The first bytes, until they are known to be a BOM or not.
+    bom: Vec<u8>,
+    bom_checked: bool,
     /// Physical lines seen so far.
     lines_before: u64,
-    bom_checked: bool,
     header: Option<Header>,
+    header_error: Option<HeaderError>,
     core: csv_core::Reader,
     out: Vec<u8>,
     ends: Vec<usize>,
@@ -77,26 +213,32 @@ pub struct ChunkedCsv {
 
 impl Default for ChunkedCsv {
     fn default() -> Self {
-        ChunkedCsv {
-            carry: Vec::new(),
-            lines_before: 0,
-            bom_checked: false,
-            header: None,
-            core: csv_core::Reader::new(),
-            out: vec![0; 256],
-            ends: vec![0; 32],
-        }
+        ChunkedCsv::with_options(ReadOptions::default())
     }
 }
 
 const BOM: &[u8] = b"\xEF\xBB\xBF";
 
-/// Fields lent to a callback: `None` when the row is not valid UTF-8.
-pub type Fields<'a> = Option<&'a [&'a str]>;
-
 impl ChunkedCsv {
     pub fn new() -> Self {
         Self::default()
+    }
+
+    pub fn with_options(options: ReadOptions) -> Self {
+        ChunkedCsv {
+            options,
+            carry: Vec::new(),
+            overlong: false,
+            after_cr: false,
+            bom: Vec::new(),
+            bom_checked: false,
+            lines_before: 0,
+            header: None,
+            header_error: None,
+            core: csv_core::Reader::new(),
+            out: vec![0; 256],
+            ends: vec![0; 32],
+        }
     }
 
     /// The header, once its line has arrived.
@@ -104,129 +246,244 @@ impl ChunkedCsv {
         self.header.as_ref()
     }
 
+    /// Physical lines seen so far (complete ones).
+    pub fn lines(&self) -> u64 {
+        self.lines_before
+    }
+
     /// Adds bytes; calls `row` for every complete data row.
-    pub fn push(&mut self, chunk: &[u8], on_row: &mut dyn FnMut(&Header, RawRow)) {
-        self.push_records(chunk, &mut |h, line, f| on_row(h, raw_row(line, f)));
+    pub fn push(
+        &mut self,
+        chunk: &[u8],
+        on_row: &mut dyn FnMut(&Header, RawRow),
+    ) -> Result<(), HeaderError> {
+        self.push_records(chunk, &mut |h, line, f| on_row(h, raw_row(line, f)))
     }
 
     /// Processes the last, unterminated line.
-    pub fn finish(&mut self, on_row: &mut dyn FnMut(&Header, RawRow)) {
-        self.finish_records(&mut |h, line, f| on_row(h, raw_row(line, f)));
+    pub fn finish(&mut self, on_row: &mut dyn FnMut(&Header, RawRow)) -> Result<(), HeaderError> {
+        self.finish_records(&mut |h, line, f| on_row(h, raw_row(line, f)))
     }
 
     /// Adds bytes; lends every complete data row (its physical line and trimmed fields).
-    pub fn push_records(&mut self, chunk: &[u8], on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
+    pub fn push_records(
+        &mut self,
+        chunk: &[u8],
+        on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>),
+    ) -> Result<(), HeaderError> {
+        if let Some(e) = self.header_error {
+            return Err(e);
+        }
+        let mut chunk = chunk;
         if !self.bom_checked {
-            self.carry.extend_from_slice(chunk);
-            if self.carry.len() < BOM.len() && BOM.starts_with(&self.carry) {
-                return;
-            }
-            let mut start = std::mem::take(&mut self.carry);
-            if start.starts_with(BOM) {
-                start.drain(..BOM.len());
+            let need = (BOM.len() - self.bom.len()).min(chunk.len());
+            self.bom.extend_from_slice(&chunk[..need]);
+            chunk = &chunk[need..];
+            if self.bom.len() < BOM.len() && BOM.starts_with(&self.bom) {
+                return Ok(());
             }
             self.bom_checked = true;
-            self.feed(&start, on_rec);
-            return;
+            let head = std::mem::take(&mut self.bom);
+            if head != BOM {
+                self.feed(&head, on_rec);
+            }
         }
         self.feed(chunk, on_rec);
+        self.header_error.map_or(Ok(()), Err)
     }
 
     /// `finish` for `push_records`.
-    pub fn finish_records(&mut self, on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
+    pub fn finish_records(
+        &mut self,
+        on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>),
+    ) -> Result<(), HeaderError> {
+        if let Some(e) = self.header_error {
+            return Err(e);
+        }
         if !self.bom_checked {
-            if self.carry.starts_with(BOM) {
-                self.carry.drain(..BOM.len());
-            }
             self.bom_checked = true;
+            let head = std::mem::take(&mut self.bom);
+            self.feed(&head, on_rec);
         }
-        let last = std::mem::take(&mut self.carry);
-        if !last.is_empty() {
-            self.line(&last, on_rec);
+        if self.overlong || !self.carry.is_empty() {
+            self.end_line(b"", on_rec);
         }
+        self.header_error.map_or(Ok(()), Err)
     }
 
     fn feed(&mut self, mut data: &[u8], on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
-        if !self.carry.is_empty() {
-            let Some(i) = memchr::memchr(b'\n', data) else {
-                self.carry.extend_from_slice(data);
-                return;
-            };
-            let mut line = std::mem::take(&mut self.carry);
-            line.extend_from_slice(&data[..i]);
-            self.line(&line, on_rec);
-            line.clear();
-            self.carry = line;
-            data = &data[i + 1..];
-        }
-        while let Some(i) = memchr::memchr(b'\n', data) {
-            if i > 0 && data[i - 1] != b'\r' && self.header.is_some() {
-                self.line_nl(&data[..=i], on_rec);
-            } else {
-                self.line(&data[..i], on_rec);
+        if self.after_cr && !data.is_empty() {
+            self.after_cr = false;
+            if data[0] == b'\n' {
+                data = &data[1..];
             }
-            data = &data[i + 1..];
+        }
+        while let Some(i) = memchr::memchr2(b'\n', b'\r', data) {
+            if self.header_error.is_some() {
+                return;
+            }
+            self.end_line(&data[..i], on_rec);
+            let mut next = i + 1;
+            if data[i] == b'\r' {
+                match data.get(next) {
+                    Some(b'\n') => next += 1,
+                    Some(_) => {}
+                    None => self.after_cr = true,
+                }
+            }
+            data = &data[next..];
+        }
+        if self.overlong || data.is_empty() {
+            return;
+        }
+        if self.carry.len() + data.len() > MAX_LINE {
+            self.overlong = true;
+            self.carry = Vec::new();
+            if self.header.is_none() && self.options.header && self.past_skip() {
+                self.header_error = Some(HeaderError {
+                    line: self.lines_before + 1,
+                    reason: LineError::TooLong,
+                });
+            }
+            return;
         }
         self.carry.extend_from_slice(data);
     }
 
-    /// One physical data line ending in `\n` (not `\r\n`): tokenized with its terminator.
-    fn line_nl(&mut self, line: &[u8], on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
-        self.lines_before += 1;
-        if skip(&line[..line.len() - 1]) {
-            return;
-        }
-        self.tokenize(line, 1, on_rec);
+    /// Whether the next line is past the `skip_lines`.
+    fn past_skip(&self) -> bool {
+        self.lines_before >= self.options.skip_lines
     }
 
-    /// One physical line without its `\n`.
-    fn line(&mut self, line: &[u8], on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
+    /// A line end after `tail` (the line's bytes in this chunk).
+    fn end_line(&mut self, tail: &[u8], on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
+        if self.overlong || self.carry.len() + tail.len() > MAX_LINE {
+            self.overlong = false;
+            self.carry.clear();
+            self.lines_before += 1;
+            self.too_long(on_rec);
+            return;
+        }
+        if self.carry.is_empty() {
+            self.line(tail, on_rec);
+        } else {
+            let mut line = std::mem::take(&mut self.carry);
+            line.extend_from_slice(tail);
+            self.line(&line, on_rec);
+            line.clear();
+            self.carry = line;
+        }
+    }
+
+    fn too_long(&mut self, on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
+        if self.lines_before <= self.options.skip_lines {
+            return;
+        }
+        match &self.header {
+            Some(h) => on_rec(h, self.lines_before, Err(LineError::TooLong)),
+            None if self.options.header => {
+                self.header_error = Some(HeaderError {
+                    line: self.lines_before,
+                    reason: LineError::TooLong,
+                })
+            }
+            // Without a header line the dialect comes from the first data line: an overlong
+            // one is rejected against a provisional dialect that the next line replaces.
+            None => {
+                let h = Header {
+                    names: Vec::new(),
+                    line: self.lines_before,
+                    dialect: Dialect::with(b"", &self.options),
+                    present: false,
+                };
+                on_rec(&h, self.lines_before, Err(LineError::TooLong));
+            }
+        }
+    }
+
+    /// One physical line without its line end.
+    fn line(&mut self, text: &[u8], on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>)) {
         self.lines_before += 1;
-        let text = line.strip_suffix(b"\r").unwrap_or(line);
-        if skip(text) {
+        if self.lines_before <= self.options.skip_lines || skip(text) {
             return;
         }
         if self.header.is_none() {
-            let dialect = Dialect::detect(text);
-            let mut rows = ReaderBuilder::new()
-                .has_headers(false)
-                .flexible(true)
-                .delimiter(dialect.delimiter)
-                .trim(Trim::All)
-                .from_reader(text);
-            let mut rec = ByteRecord::new();
-            let names = match rows.read_byte_record(&mut rec) {
-                Ok(true) => rec
-                    .iter()
-                    .map(|f| String::from_utf8_lossy(f).trim().to_string())
-                    .collect(),
-                _ => Vec::new(),
-            };
+            let dialect = Dialect::with(text, &self.options);
             self.core = csv_core::ReaderBuilder::new()
-                .delimiter(dialect.delimiter)
+                .delimiter(match dialect.delimiter {
+                    Delimiter::Byte(b) => b,
+                    _ => b',',
+                })
                 .build();
-            self.header = Some(Header {
-                names,
+            let mut header = Header {
+                names: Vec::new(),
                 line: self.lines_before,
                 dialect,
-            });
-            return;
+                present: self.options.header,
+            };
+            if self.options.header {
+                let mut names = Vec::new();
+                self.tokenize(&header, text, &mut |_, _, f| match f {
+                    Ok(f) => names = f.iter().map(|s| s.to_string()).collect(),
+                    Err(e) => names.push(e.to_string()),
+                });
+                if std::str::from_utf8(text).is_err() {
+                    self.header_error = Some(HeaderError {
+                        line: self.lines_before,
+                        reason: LineError::InvalidUtf8,
+                    });
+                    return;
+                }
+                header.names = names;
+                self.header = Some(header);
+                return;
+            }
+            self.header = Some(header);
         }
-        self.tokenize(text, 0, on_rec);
+        let Some(header) = self.header.take() else {
+            return;
+        };
+        self.tokenize(&header, text, on_rec);
+        self.header = Some(header);
     }
 
-    /// Tokenizes one line's text (`stage` 0) or text and `\n` (`stage` 1). After the text, a
-    /// `\n` ends the record; a record still open then (in quotes) is ended by the end of input,
-    /// and the tokenizer is reset.
+    /// Splits one line's text into fields and lends them.
     fn tokenize(
         &mut self,
+        header: &Header,
         text: &[u8],
-        mut stage: u8,
         on_rec: &mut dyn FnMut(&Header, u64, Fields<'_>),
     ) {
-        let Some(header) = &self.header else { return };
         let line_no = self.lines_before;
+        match header.dialect.delimiter {
+            Delimiter::Byte(_) => {}
+            Delimiter::Whitespace | Delimiter::Line => {
+                let Ok(t) = std::str::from_utf8(text) else {
+                    return on_rec(header, line_no, Err(LineError::InvalidUtf8));
+                };
+                if header.dialect.delimiter == Delimiter::Line {
+                    return on_rec(header, line_no, Ok(&[t.trim()]));
+                }
+                let mut buf = [""; 32];
+                let mut n = 0;
+                let mut more = Vec::new();
+                for f in t.split([' ', '\t']).filter(|f| !f.is_empty()) {
+                    if n < buf.len() {
+                        buf[n] = f;
+                        n += 1;
+                    } else {
+                        if more.is_empty() {
+                            more.extend_from_slice(&buf);
+                        }
+                        more.push(f);
+                    }
+                }
+                let fields = if more.is_empty() { &buf[..n] } else { &more };
+                return on_rec(header, line_no, Ok(fields));
+            }
+        }
         let mut input = text;
+        let mut stage = 0u8;
         let (mut nout, mut nend) = (0usize, 0usize);
         loop {
             let (res, i, o, e) =
@@ -246,6 +503,12 @@ impl ChunkedCsv {
                     self.ends.resize(n, 0);
                 }
                 R::Record => {
+                    if stage == 2 {
+                        // The line ended inside quotes: the record was closed by the end of
+                        // the input.
+                        self.core.reset();
+                        return on_rec(header, line_no, Err(LineError::OpenQuote));
+                    }
                     emit(
                         header,
                         line_no,
@@ -253,13 +516,10 @@ impl ChunkedCsv {
                         &self.ends[..nend],
                         on_rec,
                     );
-                    (nout, nend) = (0, 0);
                     if input.is_empty() {
-                        if stage == 2 {
-                            self.core.reset();
-                        }
                         return;
                     }
+                    (nout, nend) = (0, 0);
                 }
                 R::InputEmpty if stage == 0 => {
                     stage = 1;
@@ -305,7 +565,7 @@ fn emit(
 ) {
     let text = match std::str::from_utf8(bytes) {
         Ok(t) if ends.iter().all(|&e| t.is_char_boundary(e)) => t,
-        _ => return on_rec(header, line, None),
+        _ => return on_rec(header, line, Err(LineError::InvalidUtf8)),
     };
     let field = |k: usize| trim(&text[if k == 0 { 0 } else { ends[k - 1] }..ends[k]]);
     if ends.len() <= 32 {
@@ -313,10 +573,10 @@ fn emit(
         for (k, b) in buf.iter_mut().enumerate().take(ends.len()) {
             *b = field(k);
         }
-        on_rec(header, line, Some(&buf[..ends.len()]));
+        on_rec(header, line, Ok(&buf[..ends.len()]));
     } else {
         let v: Vec<&str> = (0..ends.len()).map(field).collect();
-        on_rec(header, line, Some(&v));
+        on_rec(header, line, Ok(&v));
     }
 }
 
@@ -327,18 +587,30 @@ fn raw_row(line: u64, f: Fields<'_>) -> RawRow {
     }
 }
 
+/// At most 60 characters (Unicode scalar values) of a field for a message, then `…`.
+pub fn quote_field(s: &str) -> String {
+    match s.char_indices().nth(60) {
+        None => s.to_string(),
+        Some((i, _)) => format!("{}…", &s[..i]),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn rows(text: &[u8], chunk: usize) -> (Header, Vec<RawRow>) {
-        let mut c = ChunkedCsv::new();
+    fn rows_with(text: &[u8], chunk: usize, o: ReadOptions) -> (Header, Vec<RawRow>) {
+        let mut c = ChunkedCsv::with_options(o);
         let mut out = Vec::new();
         for part in text.chunks(chunk) {
-            c.push(part, &mut |_, r| out.push(r));
+            c.push(part, &mut |_, r| out.push(r)).expect("push");
         }
-        c.finish(&mut |_, r| out.push(r));
+        c.finish(&mut |_, r| out.push(r)).expect("finish");
         (c.header().cloned().expect("header"), out)
+    }
+
+    fn rows(text: &[u8], chunk: usize) -> (Header, Vec<RawRow>) {
+        rows_with(text, chunk, ReadOptions::default())
     }
 
     #[test]
@@ -351,7 +623,7 @@ mod tests {
             assert_eq!(
                 h.dialect,
                 Dialect {
-                    delimiter: b';',
+                    delimiter: Delimiter::Byte(b';'),
                     decimal_comma: true
                 }
             );
@@ -362,17 +634,54 @@ mod tests {
     }
 
     #[test]
+    fn lone_cr_and_cr_cr_lf() {
+        let text = b"a,b\r1,2\r\r\n3,4\n5,6\r";
+        for chunk in [1, 2, 3, 100] {
+            let (_, r) = rows(text, chunk);
+            let lines: Vec<u64> = r.iter().map(|r| r.line).collect();
+            assert_eq!(lines, [2, 4, 5], "chunk {chunk}");
+        }
+    }
+
+    #[test]
     fn delimiters() {
-        assert_eq!(Dialect::detect(b"time\tpitch\troll").delimiter, b'\t');
+        assert_eq!(detect_delimiter(b"time\tpitch\troll"), b'\t');
+        assert_eq!(detect_delimiter(b"a;b,c"), b';');
+        assert_eq!(detect_delimiter(b"a\tb,c"), b'\t');
+        assert_eq!(detect_delimiter(b"\"a,b,c\";d"), b';');
+        assert_eq!(detect_delimiter(b"abc"), b',');
         assert_eq!(
             Dialect::detect(b"time,pitch,roll"),
             Dialect {
-                delimiter: b',',
+                delimiter: Delimiter::Byte(b','),
                 decimal_comma: false
             }
         );
         let (h, r) = rows(b"time\tpitch\troll\n1\t0,5\t0,25\n", 4);
-        assert_eq!(h.dialect.delimiter, b'\t');
+        assert_eq!(h.dialect.delimiter, Delimiter::Byte(b'\t'));
         assert_eq!(r[0].fields.as_deref().unwrap(), ["1", "0,5", "0,25"]);
+    }
+
+    #[test]
+    fn whitespace_skip_and_no_header() {
+        let o = ReadOptions {
+            skip_lines: 2,
+            header: false,
+            delimiter: DelimiterChoice::Fixed(Delimiter::Whitespace),
+            decimal: DecimalChoice::Auto,
+        };
+        let (h, r) = rows_with(b"junk\nmore junk\n  1  2\t 3 \n4 5 6\n", 3, o);
+        assert!(!h.present);
+        assert_eq!(h.line, 3);
+        assert_eq!(r[0].fields.as_deref().unwrap(), ["1", "2", "3"]);
+        assert_eq!(r[1].line, 4);
+        assert_eq!(h.column_name(1), "2");
+    }
+
+    #[test]
+    fn quote_cut() {
+        let s: String = "é".repeat(61);
+        assert_eq!(quote_field(&s), format!("{}…", "é".repeat(60)));
+        assert_eq!(quote_field(&s[..120]), "é".repeat(60));
     }
 }

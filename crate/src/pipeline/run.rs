@@ -11,12 +11,14 @@
 
 use super::error::PipelineError;
 use super::export::{self, JsonHead};
+use super::import::LogMapping;
 use super::project::Project;
-use super::reader::{ChunkedCsv, Fields, Header};
+use super::reader::{ChunkedCsv, Fields, Header, HeaderError};
 use super::report::{report, ReportCycle, ReportData};
 use super::rows::{FileState, InclRows, Rejection, TsRows};
 use super::segment::{CycleDef, Segmenter};
 use super::solve::{solve_keeping, AxisColumns, CycleResult, Outcome};
+use super::timefmt::TimeFormat;
 use crate::design_axis::DesignAxis;
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -291,6 +293,29 @@ pub struct Pipeline {
     error: Option<PipelineError>,
 }
 
+fn header_error(file: &str, e: HeaderError) -> PipelineError {
+    PipelineError::BadHeader {
+        file: file.to_string(),
+        line: e.line,
+        reason: e.reason,
+    }
+}
+
+/// A time pattern that matched no row's time stops the run.
+fn nothing_matched(file: &str, map: &LogMapping, st: &FileState) -> Result<(), PipelineError> {
+    match &map.time.format {
+        TimeFormat::Auto => Ok(()),
+        f if !st.time_read && !st.time_failures.is_empty() => {
+            Err(PipelineError::TimeFormatMatchesNothing {
+                file: file.to_string(),
+                format: format!("{f}"),
+                samples: st.time_failures.clone(),
+            })
+        }
+        _ => Ok(()),
+    }
+}
+
 /// A closed window: the cycle, its definition and its samples.
 type Job = (usize, CycleDef, Vec<[f64; 2]>);
 
@@ -374,11 +399,11 @@ impl Pipeline {
             ts_name: ts_name.to_string(),
             incl_name: incl_name.to_string(),
             stage: Stage::TotalStation,
-            ts_csv: ChunkedCsv::new(),
+            ts_csv: ChunkedCsv::with_options(project.ts_map.read),
             ts_reader: None,
             ts: FileState::default(),
             segmenter,
-            incl_csv: ChunkedCsv::new(),
+            incl_csv: ChunkedCsv::with_options(project.incl_map.read),
             incl_reader: None,
             incl: FileState::default(),
             cycles: Vec::new(),
@@ -503,15 +528,33 @@ impl Pipeline {
             ));
         }
         let mut csv = std::mem::take(&mut self.ts_csv);
-        csv.push_records(chunk, &mut |h, line, f| self.ts_record(h, line, f));
+        let r = csv.push_records(chunk, &mut |h, line, f| self.ts_record(h, line, f));
         self.ts_csv = csv;
+        r.map_err(|e| header_error(&self.ts_name, e))?;
         if let Some(e) = self.error.take() {
             return Err(e);
         }
         if let (None, Some(h)) = (&self.ts_reader, self.ts_csv.header()) {
-            self.ts_reader = Some(TsRows::new(&self.ts_name, h, self.project.is_polar())?);
+            if h.present {
+                self.ts_reader = Some(self.ts_rows(h)?);
+            }
         }
         Ok(())
+    }
+
+    fn ts_rows(&self, h: &Header) -> Result<TsRows, PipelineError> {
+        let p = &self.project;
+        TsRows::new(&self.ts_name, h, &p.ts_map, p.is_polar(), p.polar)
+    }
+
+    fn incl_rows(&self, h: &Header) -> Result<InclRows, PipelineError> {
+        let p = &self.project;
+        InclRows::new(
+            &self.incl_name,
+            h,
+            &p.incl_map,
+            p.json.inclinometer.range_deg,
+        )
     }
 
     fn ts_record(&mut self, h: &Header, line: u64, fields: Fields<'_>) {
@@ -519,7 +562,7 @@ impl Pipeline {
             return;
         }
         if self.ts_reader.is_none() {
-            match TsRows::new(&self.ts_name, h, self.project.is_polar()) {
+            match self.ts_rows(h) {
                 Ok(r) => self.ts_reader = Some(r),
                 Err(e) => {
                     self.error = Some(e);
@@ -545,9 +588,10 @@ impl Pipeline {
             return Err(PipelineError::Order("end_total_station called twice"));
         }
         let mut csv = std::mem::take(&mut self.ts_csv);
-        csv.finish_records(&mut |h, line, f| self.ts_record(h, line, f));
+        let r = csv.finish_records(&mut |h, line, f| self.ts_record(h, line, f));
         let has_header = csv.header().is_some();
         self.ts_csv = csv;
+        r.map_err(|e| header_error(&self.ts_name, e))?;
         if let Some(e) = self.error.take() {
             return Err(e);
         }
@@ -559,9 +603,10 @@ impl Pipeline {
         // A header without data rows still needs its columns checked.
         if self.ts_reader.is_none() {
             if let Some(h) = self.ts_csv.header() {
-                self.ts_reader = Some(TsRows::new(&self.ts_name, h, self.project.is_polar())?);
+                self.ts_reader = Some(self.ts_rows(h)?);
             }
         }
+        nothing_matched(&self.ts_name, &self.project.ts_map, &self.ts)?;
         self.ts_csv = ChunkedCsv::new();
         self.cycles = self
             .segmenter
@@ -598,11 +643,14 @@ impl Pipeline {
             ));
         }
         let mut csv = std::mem::take(&mut self.incl_csv);
-        csv.push_records(chunk, &mut |h, line, f| self.incl_record(h, line, f));
+        let r = csv.push_records(chunk, &mut |h, line, f| self.incl_record(h, line, f));
         self.incl_csv = csv;
+        r.map_err(|e| header_error(&self.incl_name, e))?;
         self.take_error()?;
         if let (None, Some(h)) = (&self.incl_reader, self.incl_csv.header()) {
-            self.incl_reader = Some(InclRows::new(&self.incl_name, h)?);
+            if h.present {
+                self.incl_reader = Some(self.incl_rows(h)?);
+            }
         }
         Ok(())
     }
@@ -628,7 +676,7 @@ impl Pipeline {
             return;
         }
         if self.incl_reader.is_none() {
-            match InclRows::new(&self.incl_name, h) {
+            match self.incl_rows(h) {
                 Ok(r) => self.incl_reader = Some(r),
                 Err(e) => {
                     self.error = Some(e);
@@ -740,10 +788,11 @@ impl Pipeline {
             return Err(PipelineError::Order("finish before end_total_station"));
         }
         let mut csv = std::mem::take(&mut self.incl_csv);
-        csv.finish_records(&mut |h, line, f| self.incl_record(h, line, f));
+        let r = csv.finish_records(&mut |h, line, f| self.incl_record(h, line, f));
         let has_header = csv.header().is_some();
         let header = csv.header().cloned();
         self.incl_csv = csv;
+        r.map_err(|e| header_error(&self.incl_name, e))?;
         self.take_error()?;
         if !has_header {
             return Err(PipelineError::NoHeader {
@@ -752,9 +801,10 @@ impl Pipeline {
         }
         if self.incl_reader.is_none() {
             if let Some(h) = header {
-                self.incl_reader = Some(InclRows::new(&self.incl_name, &h)?);
+                self.incl_reader = Some(self.incl_rows(&h)?);
             }
         }
+        nothing_matched(&self.incl_name, &self.project.incl_map, &self.incl)?;
         for (i, s) in std::mem::take(&mut self.open) {
             self.close(i, s);
         }

@@ -13,6 +13,8 @@ pub struct CycleObs {
     pub prism: usize,
     pub xyz: Vector3<f64>,
     pub station: Option<Vector3<f64>>,
+    /// The polar observation of a polar log (its precision is propagated from it).
+    pub polar: Option<crate::polar::PolarObservation>,
 }
 
 /// A cycle: its id, observations, window `[lo, hi]` (ns, inclusive) and reference time (last
@@ -54,6 +56,7 @@ impl Segmenter {
             prism: r.prism,
             xyz: r.xyz,
             station: r.station,
+            polar: r.polar,
         };
         let k = if explicit {
             let id = r.cycle.unwrap_or_default();
@@ -135,6 +138,7 @@ mod tests {
             xyz: Vector3::zeros(),
             cycle: cycle.map(Into::into),
             station: None,
+            polar: None,
         }
     }
 

@@ -185,10 +185,11 @@ fn solve_inner(
     for r in &def.rows {
         let station = r.station.as_ref().or(project.station.as_ref());
         let point = &project.setup.frame.prisms[r.prism].name;
-        let cov = project
-            .precision
-            .covariance(&r.xyz, station)
-            .map_err(|e| format!("{point}: {e}"))?;
+        let cov = match &r.polar {
+            Some(o) => project.precision.covariance_of(o),
+            None => project.precision.covariance(&r.xyz, station),
+        }
+        .map_err(|e| format!("{point}: {e}"))?;
         obs.push(PrismObservation {
             index: r.prism,
             xyz: r.xyz,
