@@ -54,17 +54,21 @@ enum Command {
     },
     /// Write a simulated drive (project.json, ts.csv, incl.csv, truth.csv) into a folder.
     Simulate(sim_cli::SimulateArgs),
+    /// Show how a log is read: delimiter, header, columns and their roles, times, first rows.
+    Inspect(cli_inspect::InspectArgs),
 }
 
 /// Bytes per inclinometer chunk.
 const CHUNK: usize = 1 << 20;
 
+mod cli_inspect;
 mod sim_cli;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::Simulate(args) => sim_cli::run(&args),
+        Command::Inspect(args) => cli_inspect::run(&args),
         Command::Cycle { file } => {
             let text = match std::fs::read_to_string(&file) {
                 Ok(t) => t,

@@ -21,6 +21,7 @@
 mod error;
 mod export;
 pub mod import;
+pub mod inspect;
 mod nivel;
 mod project;
 mod reader;

@@ -2,9 +2,11 @@
 //! Compiled only for `wasm32`; errors become a JS `Error` carrying the core's message.
 
 mod benchmark;
+mod inspect;
 mod pipeline;
 mod solve_cycle;
 
 pub use benchmark::benchmark_cycle;
+pub use inspect::inspect_log;
 pub use pipeline::Pipeline;
 pub use solve_cycle::solve_cycle;
