@@ -1,10 +1,11 @@
 //! Numbers and units of the logs (formats.md "Reading rules", "Import mapping" units): a field
 //! is read in the file's unit and converted to metres or degrees on reading.
 //!
-//! A unit whose factor is a terminating decimal (`mm`, `ft` = 0.3048 m, `gon` = 0.9°) is
-//! converted exactly on the decimal text and rounded to `f64` once, so `28176007.7` mm reads as
-//! the very `f64` of `28176.0077` m; the other factors (`usft` = 1200/3937 m, radians, `dms`)
-//! are applied in floating point.
+//! A unit whose factor is rational (`mm`, `ft` = 0.3048 m, `usft` = 1200/3937 m, `gon` = 0.9°,
+//! and `dms` = (3600 d + 60 m + s)/3600) is converted on the decimal text with integer
+//! arithmetic to 40 significant digits and rounded to `f64` once, so `28176007.7` mm reads as
+//! the very `f64` of `28176.0077` m. Radian units (an irrational factor) are converted in
+//! floating point.
 
 use super::reason::Reason;
 
@@ -49,9 +50,9 @@ impl LengthUnit {
     pub fn read(self, s: &str, decimal_comma: bool) -> Result<f64, Reason> {
         match self {
             LengthUnit::M => parse_number(s, decimal_comma),
-            LengthUnit::Mm => scaled(s, decimal_comma, 1, -3),
-            LengthUnit::Ft => scaled(s, decimal_comma, 3048, -4),
-            LengthUnit::Usft => Ok(parse_number(s, decimal_comma)? * 1200.0 / 3937.0),
+            LengthUnit::Mm => scaled(s, decimal_comma, 1, 1000),
+            LengthUnit::Ft => scaled(s, decimal_comma, 3048, 10_000),
+            LengthUnit::Usft => scaled(s, decimal_comma, 1200, 3937),
         }
     }
 }
@@ -76,7 +77,7 @@ impl AngleUnit {
         let deg_per_rad = 180.0 / std::f64::consts::PI;
         match self {
             AngleUnit::Deg => parse_number(s, decimal_comma),
-            AngleUnit::Gon => scaled(s, decimal_comma, 9, -1),
+            AngleUnit::Gon => scaled(s, decimal_comma, 9, 10),
             AngleUnit::Rad => Ok(parse_number(s, decimal_comma)? * deg_per_rad),
             AngleUnit::Mrad => Ok(parse_number(s, decimal_comma)? * 1e-3 * deg_per_rad),
             AngleUnit::Urad => Ok(parse_number(s, decimal_comma)? * 1e-6 * deg_per_rad),
@@ -114,49 +115,76 @@ fn parse_plain(t: &str, s: &str) -> Result<f64, Reason> {
     }
 }
 
-/// `s · num · 10^exp`, exact on the decimal digits and rounded once (see the module doc).
-fn scaled(s: &str, decimal_comma: bool, num: u128, exp: i32) -> Result<f64, Reason> {
-    let v = parse_number(s, decimal_comma)?;
-    let t = s.trim_start_matches(['+', '-']);
+/// A decimal text as `(negative, mantissa, exponent)`: `-12.5e3` is `(true, 125, 2)`.
+fn decimal_parts(s: &str) -> Option<(bool, u128, i32)> {
     let neg = s.starts_with('-');
+    let t = s.trim_start_matches(['+', '-']);
     let (body, e) = match t.find(['e', 'E']) {
-        Some(i) => match t[i + 1..].parse::<i32>() {
-            Ok(e) => (&t[..i], e),
-            Err(_) => return Ok(v * num as f64 * 10f64.powi(exp)),
-        },
+        Some(i) => (&t[..i], t[i + 1..].parse::<i32>().ok()?),
         None => (t, 0),
     };
     let mut mant: u128 = 0;
     let mut frac_digits = 0i32;
     let mut seen_sep = false;
+    // Digits beyond the 30th significant one are dropped (a relative 1e-30, far below the
+    // f64 resolution).
+    let mut dropped = 0i32;
     for b in body.bytes() {
         match b {
             b'0'..=b'9' => {
-                match mant
-                    .checked_mul(10)
-                    .and_then(|m| m.checked_add((b - b'0') as u128))
-                {
-                    Some(m) if m < 1u128 << 100 => mant = m,
-                    _ => return Ok(v * num as f64 * 10f64.powi(exp)),
+                if mant >= 10u128.pow(29) {
+                    dropped += i32::from(!seen_sep);
+                    continue;
                 }
+                mant = mant * 10 + (b - b'0') as u128;
                 if seen_sep {
                     frac_digits += 1;
                 }
             }
             b'.' | b',' if !seen_sep => seen_sep = true,
-            _ => return Ok(v * num as f64 * 10f64.powi(exp)),
+            _ => return None,
         }
     }
-    let mant = mant * num;
-    let text = format!(
-        "{}{mant}e{}",
-        if neg { "-" } else { "" },
-        e - frac_digits + exp
-    );
-    text.parse::<f64>()
-        .ok()
-        .filter(|x| x.is_finite())
-        .ok_or_else(|| Reason::non_finite(s))
+    Some((neg, mant, e.checked_sub(frac_digits)?.checked_add(dropped)?))
+}
+
+/// `±mant · 10^exp · num / den` to 40 significant digits by long division, rounded to `f64`
+/// once (`None` on overflow).
+fn rational(neg: bool, mant: u128, exp: i32, num: u128, den: u128) -> Option<f64> {
+    let n = mant.checked_mul(num)?;
+    let (q, mut r) = (n / den, n % den);
+    let mut text = String::with_capacity(64);
+    if neg {
+        text.push('-');
+    }
+    text.push_str(&q.to_string());
+    text.push('.');
+    let mut sig = if q == 0 { 0 } else { text.len() };
+    let mut frac = 0;
+    while sig < 40 && r != 0 && frac < 400 {
+        r *= 10;
+        let d = r / den;
+        r %= den;
+        text.push((b'0' + d as u8) as char);
+        frac += 1;
+        if sig > 0 || d != 0 {
+            sig += 1;
+        }
+    }
+    text.push('e');
+    text.push_str(&exp.to_string());
+    text.parse::<f64>().ok()
+}
+
+/// `s · num / den`, exact on the decimal digits and rounded once (see the module doc).
+fn scaled(s: &str, decimal_comma: bool, num: u128, den: u128) -> Result<f64, Reason> {
+    let v = parse_number(s, decimal_comma)?;
+    let exact = decimal_parts(s).and_then(|(neg, m, e)| rational(neg, m, e, num, den));
+    match exact {
+        Some(x) if x.is_finite() => Ok(x),
+        Some(_) => Err(Reason::non_finite(s)),
+        None => Ok(v * num as f64 / den as f64),
+    }
 }
 
 /// Packed `[-]ddd.mmss[s…]`: degrees, two digits of minutes, two of seconds, then decimals of
@@ -176,26 +204,32 @@ fn dms(s: &str, decimal_comma: bool) -> Result<f64, Reason> {
     if !d.bytes().all(|b| b.is_ascii_digit()) || !f.bytes().all(|b| b.is_ascii_digit()) {
         return Err(bad());
     }
-    let two = |k: usize| -> f64 {
-        let digit = |i: usize| f.as_bytes().get(i).map_or(0.0, |b| (b - b'0') as f64);
-        digit(k) * 10.0 + digit(k + 1)
-    };
-    let (m, sec_int) = (two(0), two(2));
-    let sec_frac = if f.len() > 4 {
-        format!("0.{}", &f[4..]).parse::<f64>().map_err(|_| bad())?
-    } else {
-        0.0
-    };
-    if m >= 60.0 || sec_int >= 60.0 {
+    let digit = |i: usize| f.as_bytes().get(i).map_or(0, |b| (b - b'0') as u128);
+    let (m, sec) = (digit(0) * 10 + digit(1), digit(2) * 10 + digit(3));
+    if m >= 60 || sec >= 60 {
         return Err(bad());
     }
-    let deg = if d.is_empty() {
-        0.0
+    // (3600 d + 60 m + s.fff) / 3600, exactly on the digits.
+    let rest = f.get(4..).unwrap_or("");
+    let scale = 10u128.checked_pow(rest.len() as u32).ok_or_else(bad)?;
+    let deg: u128 = if d.is_empty() {
+        0
     } else {
-        d.parse::<f64>().map_err(|_| bad())?
+        d.parse().map_err(|_| bad())?
     };
-    let v = deg + m / 60.0 + (sec_int + sec_frac) / 3600.0;
-    Ok(if neg { -v } else { v })
+    let rest_v: u128 = if rest.is_empty() {
+        0
+    } else {
+        rest.parse().map_err(|_| bad())?
+    };
+    let numerator = deg
+        .checked_mul(3600)
+        .and_then(|x| x.checked_add(m * 60 + sec))
+        .and_then(|x| x.checked_mul(scale))
+        .and_then(|x| x.checked_add(rest_v))
+        .filter(|&x| x < 1u128 << 100)
+        .ok_or_else(bad)?;
+    rational(neg, numerator, -(rest.len() as i32), 1, 3600).ok_or_else(bad)
 }
 
 #[cfg(test)]
@@ -209,6 +243,14 @@ mod tests {
             28176.0077
         );
         assert_eq!(LengthUnit::Ft.read("10", false).unwrap(), 3.048);
+        let long = format!("28176007.7{}", "0".repeat(40));
+        assert_eq!(LengthUnit::Mm.read(&long, false).unwrap(), 28176.0077);
+        assert_eq!(
+            LengthUnit::Mm
+                .read("1234567890123456789012345678901234e-3", false)
+                .unwrap(),
+            1234567890123456789012345678.901234
+        );
         assert_eq!(LengthUnit::Mm.read("-1,5", true).unwrap(), -0.0015);
         assert_eq!(AngleUnit::Gon.read("100", false).unwrap(), 90.0);
         assert_eq!(AngleUnit::Gon.read("1.5e2", false).unwrap(), 135.0);
@@ -219,8 +261,10 @@ mod tests {
     fn dms_rules() {
         assert_eq!(AngleUnit::Dms.read("12.3000", false).unwrap(), 12.5);
         assert_eq!(AngleUnit::Dms.read("-0.3", false).unwrap(), -0.5);
+        assert_eq!(AngleUnit::Dms.read("0.361008", false).unwrap(), 0.6028);
         let v = AngleUnit::Dms.read("10.203045", false).unwrap();
         assert!((v - (10.0 + 20.0 / 60.0 + 30.45 / 3600.0)).abs() < 1e-12);
+        assert_eq!(LengthUnit::Usft.read("3937", false).unwrap(), 1200.0);
         assert!(matches!(
             AngleUnit::Dms.read("10.6000", false),
             Err(Reason::Dms(_))
