@@ -173,8 +173,8 @@ fn write_time(t: &str, style: TimeStyle) -> (Vec<String>, String) {
             };
         }
         let ml = [31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31];
-        for k in 0..(mo - 1) as usize {
-            days += ml[k] + i64::from(k == 1 && y % 4 == 0);
+        for (k, len) in ml.iter().enumerate().take((mo - 1) as usize) {
+            days += len + i64::from(k == 1 && y % 4 == 0);
         }
         (days + d - 1) * 86_400 + h * 3600 + mi * 60 + s
     };
