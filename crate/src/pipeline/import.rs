@@ -207,7 +207,9 @@ impl LogMapping {
             };
             let sels = match c {
                 ColumnJson::One(s) => vec![s.clone()],
-                ColumnJson::Joined(v) if r == "time" && (1..=2).contains(&v.len()) => v.clone(),
+                // Two columns (date, time of day) as formats.md says; three (e.g. hour,
+                // minute, second columns of a datalogger) are an extension.
+                ColumnJson::Joined(v) if r == "time" && (1..=3).contains(&v.len()) => v.clone(),
                 ColumnJson::Joined(_) => {
                     errs.push(format!(
                         "{}: a column name or number{}",
@@ -314,7 +316,7 @@ impl LogMapping {
                 )),
             }
         }
-        m.time.joined = m.columns.get("time").is_some_and(|c| c.len() == 2);
+        m.time.joined = m.columns.get("time").is_some_and(|c| c.len() > 1);
         for (key, v, field) in [
             ("pitch_sign", j.pitch_sign, &mut m.pitch_sign),
             ("roll_sign", j.roll_sign, &mut m.roll_sign),

@@ -152,7 +152,7 @@ impl Columns {
     /// The time field's text of a row whose fields were read (the joined text when joined).
     fn time_text<'a>(&self, fields: &'a [&'a str], joined: &'a str) -> &'a str {
         match self.required.iter().find(|c| c.role == "time") {
-            Some(c) if c.idx.len() == 2 => joined,
+            Some(c) if c.idx.len() > 1 => joined,
             Some(c) => fields.get(c.idx[0]).copied().unwrap_or(""),
             None => "",
         }
@@ -190,14 +190,15 @@ impl Columns {
         }
         for c in &self.required {
             let text = get(fields, c)?;
-            if c.idx.len() == 2 {
-                let second = get(fields, c)
-                    .and_then(|_| field(fields, c.idx[1], c.role, &c.name))
-                    .map_err(|r| reject_at(&c.name, r.reason))?;
+            if c.idx.len() > 1 {
                 joined.clear();
                 joined.push_str(text);
-                joined.push(' ');
-                joined.push_str(second);
+                for &i in &c.idx[1..] {
+                    let more = field(fields, i, c.role, &c.name)
+                        .map_err(|r| reject_at(&c.name, r.reason))?;
+                    joined.push(' ');
+                    joined.push_str(more);
+                }
                 parse(c.role, joined, &c.name)?;
             } else {
                 parse(c.role, text, &c.name)?;
