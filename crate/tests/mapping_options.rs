@@ -366,22 +366,16 @@ fn accelerations_radian_units_and_the_range() {
         "zero acceleration vector"
     );
     assert_eq!(st.rejections[0].column, "gx");
-    for (unit, f) in [("rad", 1.0), ("mrad", 1e-3), ("urad", 1e-6)] {
+    for (unit, f) in [("rad", 1.0f64), ("mrad", 1e-3), ("urad", 1e-6)] {
         let p = Project::parse(&with(
             serde_json::json!({"inclinometer": {"angle_unit": unit}}),
             None,
         ))
         .unwrap();
         let (_, rows) = read_incl(&p, "time,pitch,roll\n1,0.0123,-0.0456\n");
-        let want = [
-            (0.0123 * f as f64).to_degrees(),
-            (-0.0456 * f as f64).to_degrees(),
-        ];
-        for k in 0..2 {
-            assert!(
-                (rows[0].reading[k] - want[k]).abs() <= 1e-15 * want[k].abs(),
-                "{unit}"
-            );
+        let want = [(0.0123 * f).to_degrees(), (-0.0456 * f).to_degrees()];
+        for (got, want) in rows[0].reading.iter().zip(want) {
+            assert!((got - want).abs() <= 1e-15 * want.abs(), "{unit}");
         }
     }
     // The range: default ±90°, or inclinometer.range_deg.
