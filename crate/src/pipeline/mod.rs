@@ -18,12 +18,14 @@
 //! # Ok(()) }
 //! ```
 
+pub mod cycles;
 mod error;
 mod export;
 pub mod import;
 pub mod inspect;
 mod nivel;
 mod project;
+mod project_check;
 mod reader;
 mod reason;
 mod report;
@@ -40,9 +42,10 @@ pub use export::{
     summary_line, text_field, DESIGN_AXIS_COLUMNS, RESIDUALS_COLUMNS, RESULTS_COLUMNS,
 };
 pub use project::{
-    CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson, DEFAULT_TOLERANCE_MM,
-    FORMAT,
+    CycleSplit, CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson,
+    DEFAULT_TOLERANCE_MM, FORMAT,
 };
+pub use project_check::{Problem as ProjectProblemKind, ProjectProblem};
 pub use reader::{
     detect_delimiter, quote_field, ChunkedCsv, DecimalChoice, Delimiter, DelimiterChoice, Dialect,
     Fields, Header, HeaderError, LineError, RawRow, ReadOptions, MAX_LINE,
@@ -51,7 +54,7 @@ pub use reason::Reason;
 pub use report::{ReportCycle, ReportData, ReportOutcome, ReportSolved};
 pub use rows::{FileState, InclRow, InclRows, PolarReading, Rejection, TsRow, TsRows};
 pub use run::{DesignAxisSummary, FileSummary, Output, Pipeline, RunSummary, StreamOutputs};
-pub use segment::{segment, CycleDef, CycleObs, Segmenter};
+pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
 pub use solve::{
     solve, solve_keeping, AxisColumns, AxisDeviation, CycleResult, Outcome, Residual, RobustJson,
     Solved,
