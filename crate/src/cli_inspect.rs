@@ -132,6 +132,9 @@ fn text(name: &str, r: &Inspection) -> String {
         let _ = writeln!(s, "rows with an unreadable time: {}", r.unreadable_times);
     }
     let _ = writeln!(s, "rows: {}", r.rows);
+    if let Some(o) = &r.measuring_order {
+        let _ = writeln!(s, "measuring order: {}", o.join(" "));
+    }
     let _ = writeln!(s, "first rows:");
     for row in &r.first_rows {
         match (&row.fields, &row.problem) {

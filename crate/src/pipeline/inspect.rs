@@ -64,6 +64,11 @@ pub struct Inspection {
     /// The Nivel nodes seen (the `nivel` format).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub nodes: Vec<String>,
+    /// A total-station log's measuring order learned from its rows (formats.md "Observation
+    /// cycles", [`super::cycles::learn_order`] over the rows with a readable time and a point),
+    /// absent when the successors form no round.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub measuring_order: Option<Vec<String>>,
     pub first_rows: Vec<InspectRow>,
 }
 
@@ -132,6 +137,11 @@ pub struct Inspector {
     comma: bool,
     nodes: Vec<String>,
     width: usize,
+    /// Total-station logs: the point column and the (point, time) of the rows, for the
+    /// learned measuring order.
+    point_col: Option<Option<usize>>,
+    order_rows: Vec<(String, i64)>,
+    max_gap_ns: i64,
 }
 
 impl Inspector {
@@ -156,6 +166,9 @@ impl Inspector {
             comma: false,
             nodes: Vec::new(),
             width: 0,
+            point_col: None,
+            order_rows: Vec::new(),
+            max_gap_ns: 120_000_000_000,
         }
     }
 
@@ -224,6 +237,7 @@ impl Inspector {
         }
         let fields: Result<Vec<String>, LineError> =
             f.map(|f| f.iter().map(|s| s.to_string()).collect());
+        let mut point: Option<String> = None;
         let (time_text, fields) = match (&fields, self.map.nivel) {
             (Ok(v), true) => {
                 let text = v.first().cloned().unwrap_or_default();
@@ -271,6 +285,14 @@ impl Inspector {
                     }
                     c
                 });
+                if self.kind == Some(LogKind::TotalStation) {
+                    let (map, mapped, kind) = (&self.map, self.mapped, self.kind);
+                    let pc = *self.point_col.get_or_insert_with(|| {
+                        let roles = Inspector::roles_for(map, mapped, kind, h, v.len());
+                        roles.iter().position(|r| *r == Some("point"))
+                    });
+                    point = pc.and_then(|i| v.get(i)).filter(|p| !p.is_empty()).cloned();
+                }
                 let t: Vec<&str> = cols
                     .iter()
                     .filter_map(|&i| v.get(i).map(|s| s.as_str()))
@@ -292,6 +314,9 @@ impl Inspector {
                         _ => t.clone(),
                     };
                     self.time_kind.get_or_insert(p.kind.as_str());
+                    if let Some(pt) = point.take() {
+                        self.order_rows.push((pt, p.ns));
+                    }
                     if self.first_time.is_none() {
                         self.first_time = Some(text.clone());
                     }
@@ -385,6 +410,9 @@ impl Inspector {
             rows: self.rows,
             unreadable_times: self.unreadable,
             nodes: self.nodes,
+            measuring_order: (kind == LogKind::TotalStation && !self.order_rows.is_empty())
+                .then(|| super::cycles::learn_order(&self.order_rows, self.max_gap_ns))
+                .flatten(),
             first_rows: self.first,
         })
     }
@@ -433,5 +461,7 @@ pub fn inspector(
         Some(LogKind::Inclinometer) => p.incl_map,
         _ => p.ts_map,
     };
-    Ok(Inspector::new(kind, Some(map)))
+    let mut i = Inspector::new(kind, Some(map));
+    i.max_gap_ns = p.max_gap_ns;
+    Ok(i)
 }
