@@ -1,0 +1,113 @@
+//! The wasm bindings on mapped logs (run under Node by wasm-bindgen-test-runner): `inspectLog`
+//! gives the core's inspection as a plain JS object, and the JS `Pipeline` reads a log through
+//! the project's `import` mapping exactly as the native pipeline does.
+#![cfg(target_arch = "wasm32")]
+
+use serde_json::Value;
+use shieldpose::wasm::{inspect_log, Pipeline};
+use wasm_bindgen_test::*;
+
+const PROJECT: &str = include_str!("../../../shared/drives/paper_example/project.json");
+const TS: &str = include_str!("../../../shared/drives/paper_example/ts.csv");
+const INCL: &str = include_str!("../../../shared/drives/paper_example/incl.csv");
+
+fn ok<T>(r: Result<T, wasm_bindgen::JsError>) -> T {
+    match r {
+        Ok(v) => v,
+        Err(_) => panic!("the binding threw"),
+    }
+}
+
+fn from_js(v: &wasm_bindgen::JsValue) -> Value {
+    serde_json::from_str(&String::from(js_sys::JSON::stringify(v).unwrap())).unwrap()
+}
+
+#[wasm_bindgen_test]
+fn inspect_log_reports_the_dialect_and_roles() {
+    let log = "Date;Time;Pt ID;Northing;Easting;Elevation\n16.09.2025;08:45:10,05;P1;28176,0077;23360,7382;-6,1241\n";
+    let v = from_js(&ok(inspect_log(log.as_bytes(), None, None)));
+    assert_eq!(v["delimiter"], ";");
+    assert_eq!(v["decimal"], ",");
+    assert_eq!(v["rows"], 1);
+    let roles: Vec<Value> = v["columns"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["role"].clone())
+        .collect();
+    // One column per role: the second time-like name is left to the user (join them).
+    let want: Vec<Value> = vec![
+        "time".into(),
+        Value::Null,
+        "point".into(),
+        "x".into(),
+        "y".into(),
+        "z".into(),
+    ];
+    assert_eq!(roles, want);
+    assert!(inspect_log(b"a,b\n", None, Some("ts".into())).is_err());
+}
+
+/// Header plus the first three cycles, rewritten with `;`, decimal comma, northing/easting
+/// names and a date column beside a time-of-day column in +01:00.
+fn mapped_ts() -> String {
+    let mut s = String::from("Date;Time;Pt ID;Easting;Northing;Elevation\n");
+    for l in TS.lines().filter(|l| !l.starts_with('#')).skip(1).take(9) {
+        let f: Vec<&str> = l.split(',').collect();
+        let (h, rest) = (&f[0][11..13], &f[0][13..f[0].len() - 1]);
+        let hour: u32 = h.parse().unwrap();
+        s.push_str(&format!(
+            "16.09.2025;{:02}{};{};{};{};{}\n",
+            hour + 1,
+            rest.replace('.', ","),
+            f[1],
+            f[3].replace('.', ","),
+            f[2].replace('.', ","),
+            f[4].replace('.', ",")
+        ));
+    }
+    s
+}
+
+fn run(project: &str, ts: &str) -> String {
+    let mut p = ok(Pipeline::new(project, "ts.csv", "incl.csv"));
+    ok(p.push_total_station(ts.as_bytes()));
+    ok(p.end_total_station());
+    let incl: String = INCL.lines().take(742).map(|l| format!("{l}\n")).collect();
+    ok(p.push_inclinometer(incl.as_bytes()));
+    ok(p.finish());
+    ok(p.results_csv())
+}
+
+#[wasm_bindgen_test]
+fn the_js_pipeline_reads_through_the_mapping() {
+    let mut j: Value = serde_json::from_str(PROJECT).unwrap();
+    j["import"] = serde_json::json!({"total_station": {
+        "columns": {"time": ["Date", "Time"], "point": "Pt ID", "x": "Northing", "y": "Easting", "z": "Elevation"},
+        "time": {"format": "%d.%m.%Y %H:%M:%S%.f", "zone": "+01:00"}}});
+    let plain: String = TS
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .take(10)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let a = run(&j.to_string(), &mapped_ts());
+    let b = run(PROJECT, &plain);
+    let strip = |csv: &str| -> Vec<String> {
+        csv.lines()
+            .map(|l| {
+                let mut f: Vec<&str> = l.split(',').collect();
+                f.remove(1);
+                f.join(",")
+            })
+            .collect()
+    };
+    assert_eq!(strip(&a), strip(&b));
+    assert!(
+        a.lines()
+            .nth(1)
+            .unwrap()
+            .contains(",2025-09-16T08:45:18.85+01:00,"),
+        "{a}"
+    );
+}
