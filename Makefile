@@ -62,7 +62,7 @@ lint:
 	$(CARGO) clippy --workspace --all-targets -- -D warnings
 
 test-wasm: setup-rust wasm-node
-	$(CARGO) test -p shieldpose --target $(WASM_TARGET) --no-default-features --test wasm --test drives_wasm
+	$(CARGO) test -p shieldpose --target $(WASM_TARGET) --no-default-features --test wasm --test drives_wasm --test wasm_inspect
 	$(CARGO) build --release -p shieldpose --bin shieldpose
 	node --test tests/wasm_native.test.mjs
 	node --test tests/wasm_native_pipeline.test.mjs

@@ -507,6 +507,8 @@ pub struct InclRows {
     map: LogMapping,
     decimal_comma: bool,
     range_deg: f64,
+    /// `ax`, `ay`, `az` mapped instead of `pitch`, `roll`.
+    accelerations: bool,
     /// The Nivel node read (the first one seen when the mapping names none).
     node: std::cell::RefCell<Option<String>>,
     joined: std::cell::RefCell<String>,
@@ -529,6 +531,7 @@ impl InclRows {
             map: map.clone(),
             decimal_comma: h.dialect.decimal_comma,
             range_deg,
+            accelerations: map.accelerations(),
             node: std::cell::RefCell::new(map.node.clone()),
             joined: Default::default(),
         })
@@ -620,13 +623,13 @@ impl InclRows {
             Ok(())
         })?;
         let p = time.ok_or_else(|| reject_at("-", Reason::time("")))?;
-        let (first, second) = if self.map.accelerations() {
+        let (first, second) = if self.accelerations {
             ("ax", "ay")
         } else {
             ("pitch", "roll")
         };
         let mut names = [cols.role_name(first), cols.role_name(second)];
-        let reading = if self.map.accelerations() {
+        let reading = if self.accelerations {
             let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
             if !(n > 0.0 && n.is_finite()) {
                 return Err(reject_at(names[0], Reason::ZeroAcceleration));
