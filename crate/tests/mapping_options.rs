@@ -397,6 +397,19 @@ fn accelerations_radian_units_and_the_range() {
             (4, "roll", "outside ±90°".into())
         ]
     );
+    // Several bad fields: the first in header order is named.
+    let (st, _) = read_incl(&p, "time,pitch,roll\n2,0,0\n1,99,0\n");
+    assert_eq!(st.rejections[0].column, "time");
+    let (st, _) = read_incl(&p, "pitch,time,roll\n0,2,0\n99,1,0\n");
+    assert_eq!(
+        (
+            st.rejections[0].column.as_str(),
+            st.rejections[0].reason.code()
+        ),
+        ("pitch", "outside-range")
+    );
+    let (st, _) = read_incl(&p, "time,roll,pitch\n1,0,0\n2,-91,95\n");
+    assert_eq!(st.rejections[0].column, "roll");
     let mut j = base();
     j["inclinometer"]["range_deg"] = serde_json::json!(5);
     let p = Project::parse(&j.to_string()).unwrap();

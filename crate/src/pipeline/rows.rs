@@ -158,6 +158,28 @@ impl Columns {
         }
     }
 
+    /// The column index of a required role (`usize::MAX` when it has none).
+    fn index_of(&self, role: &str) -> usize {
+        self.required
+            .iter()
+            .find(|c| c.role == role)
+            .map_or(usize::MAX, |c| c.idx[0])
+    }
+
+    fn index_of_name(&self, name: &str) -> usize {
+        self.required
+            .iter()
+            .find(|c| c.name == name)
+            .map_or(usize::MAX, |c| c.idx[0])
+    }
+
+    fn role_of_name(&self, name: &str) -> &'static str {
+        self.required
+            .iter()
+            .find(|c| c.name == name)
+            .map_or("-", |c| c.role)
+    }
+
     fn optional(&self, role: &str) -> Option<&RoleCols> {
         self.optional.iter().find(|c| c.role == role)
     }
@@ -205,6 +227,15 @@ impl Columns {
             }
         }
         Ok(fields)
+    }
+}
+
+/// Of two rejections of one row, the one whose column comes first in the header.
+fn first_of(cols: &Columns, a: (&str, Rejection), b: (&str, Rejection)) -> Rejection {
+    if cols.index_of(a.0) <= cols.index_of(b.0) {
+        a.1
+    } else {
+        b.1
     }
 }
 
@@ -447,8 +478,16 @@ impl TsRows {
                 self.cols.role_name("point"),
                 Reason::UnknownPrism(super::reader::quote_field(&point)),
             )
-        })?;
-        state.check_time(&p, &raw, self.cols.role_name("time"))?;
+        });
+        let order = state.check_time(&p, &raw, self.cols.role_name("time"));
+        // Both bad: the first in header order is named.
+        let prism = match (prism, order) {
+            (Err(a), Err(b)) => {
+                return Err(first_of(&self.cols, ("point", a), ("time", b)));
+            }
+            (Err(a), _) | (_, Err(a)) => return Err(a),
+            (Ok(k), Ok(())) => k,
+        };
         let (xyz, polar) = match &self.polar {
             None => (Vector3::from(xyz), None),
             Some(pr) => {
@@ -642,10 +681,14 @@ impl InclRows {
             [v[0], v[1]]
         };
         let reading = self.adapt(reading, &mut names);
-        self.check_range(reading, names)?;
-        // The time's column: after the range check, so that the first bad field is named.
+        let range = self.check_range(reading, names);
         let raw = cols.time_text(fields, &joined);
-        state.check_time(&p, raw, cols.role_name("time"))?;
+        let order = state.check_time(&p, raw, cols.role_name("time"));
+        match (range, order) {
+            (Err((role, a)), Err(b)) => return Err(first_of(cols, (role, a), ("time", b))),
+            (Err((_, a)), _) | (_, Err(a)) => return Err(a),
+            _ => {}
+        }
         Ok((p, reading))
     }
 
@@ -662,7 +705,7 @@ impl InclRows {
         let x = angle(self.map.angle, x, false, "X")?;
         let y = angle(self.map.angle, y, false, "Y")?;
         let reading = self.adapt([x, y], &mut names);
-        self.check_range(reading, names)?;
+        self.check_range(reading, names).map_err(|e| e.1)?;
         state.check_time(&p, time, "1")?;
         Ok((p, reading))
     }
@@ -678,12 +721,21 @@ impl InclRows {
         [r[0] * self.map.pitch_sign, r[1] * self.map.roll_sign]
     }
 
-    fn check_range(&self, r: [f64; 2], names: [&str; 2]) -> Result<(), Rejection> {
-        for k in 0..2 {
-            if r[k].abs() > self.range_deg {
-                return Err(reject_at(names[k], Reason::OutsideRange(self.range_deg)));
-            }
+    /// The first reading beyond the range (with the role of its column).
+    fn check_range(&self, r: [f64; 2], names: [&str; 2]) -> Result<(), (&'static str, Rejection)> {
+        let mut bad: Vec<(usize, &str)> = (0..2)
+            .filter(|&k| r[k].abs() > self.range_deg)
+            .map(|k| (k, names[k]))
+            .collect();
+        if let Some(cols) = &self.cols {
+            bad.sort_by_key(|(_, n)| cols.index_of_name(n));
         }
-        Ok(())
+        match bad.first() {
+            Some(&(_, name)) => Err((
+                self.cols.as_ref().map_or("-", |c| c.role_of_name(name)),
+                reject_at(name, Reason::OutsideRange(self.range_deg)),
+            )),
+            None => Ok(()),
+        }
     }
 }
