@@ -15,6 +15,8 @@ struct Cli {
     command: Command,
 }
 
+// Parsed once per run: the size of `Solve`'s options does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Subcommand)]
 enum Command {
     /// Solve one cycle given as single-cycle JSON (formats.md) and print the result JSON.
@@ -42,15 +44,20 @@ enum Command {
         /// A JSON export of everything.
         #[arg(long)]
         json: Option<PathBuf>,
-        /// An HTML report (summary and results table).
+        /// The printable HTML report (formats.md "HTML report").
         #[arg(long)]
         report: Option<PathBuf>,
+        /// The report's language.
+        #[arg(long, default_value = "en", value_parser = ["en", "zh"])]
+        lang: String,
         /// The design axis (LandXML 1.2 or chainage,x,y,z CSV): adds the design-axis columns.
         #[arg(long)]
         design_axis: Option<PathBuf>,
         /// The LandXML alignment to use (default: the first).
         #[arg(long, requires = "design_axis")]
         alignment: Option<String>,
+        #[command(flatten)]
+        steering: cli_steering::SteeringArgs,
     },
     /// Write a simulated drive (project.json, ts.csv, incl.csv, truth.csv) into a folder.
     Simulate(sim_cli::SimulateArgs),
@@ -66,6 +73,8 @@ mod cli_outputs;
 mod cli_signal;
 mod cli_stdio;
 mod sim_cli;
+// The steering outputs of `solve` (issue 13).
+mod cli_steering;
 
 use cli_outputs::OutputSet;
 use cli_stdio::{err_line, out_text};
@@ -85,8 +94,10 @@ fn main() -> ExitCode {
             residuals,
             json,
             report,
+            lang,
             design_axis,
             alignment,
+            steering,
         } => {
             let inputs = Inputs {
                 project: &project,
@@ -100,6 +111,12 @@ fn main() -> ExitCode {
                 residuals: residuals.as_deref(),
                 json: json.as_deref(),
                 report: report.as_deref(),
+                report_options: shieldpose::pipeline::ReportOptions {
+                    lang: lang.parse().unwrap_or_default(),
+                    axis_file: design_axis.as_deref().map(|p| p.display().to_string()),
+                    axis_unit: None,
+                },
+                steering: &steering,
             };
             solve(&inputs, &files)
         }
@@ -134,6 +151,8 @@ struct Files<'a> {
     residuals: Option<&'a Path>,
     json: Option<&'a Path>,
     report: Option<&'a Path>,
+    report_options: shieldpose::pipeline::ReportOptions,
+    steering: &'a cli_steering::SteeringArgs,
 }
 
 /// `shieldpose solve`: every output is planned (an output naming an input or another output
@@ -145,6 +164,7 @@ fn solve(inputs: &Inputs, files: &Files) -> ExitCode {
         Some(inputs.ts),
         Some(inputs.incl),
         inputs.axis,
+        files.steering.rings.as_deref(),
     ]
     .into_iter()
     .flatten()
@@ -152,6 +172,7 @@ fn solve(inputs: &Inputs, files: &Files) -> ExitCode {
     let outs: Vec<&Path> = [Some(files.out), files.residuals, files.json, files.report]
         .into_iter()
         .flatten()
+        .chain(files.steering.outputs())
         .collect();
     let mut set = match OutputSet::plan(&ins, &outs) {
         Ok(s) => s,
@@ -176,11 +197,19 @@ fn solve(inputs: &Inputs, files: &Files) -> ExitCode {
 
 /// Reads and parses the design axis; errors are `PATH:LINE: REASON` with PATH as given (a file
 /// that cannot be read at all is reported at line 1).
-fn read_axis(path: &Path, alignment: Option<&str>) -> Result<DesignAxis, String> {
+fn read_axis(
+    path: &Path,
+    alignment: Option<&str>,
+    linear_unit: Option<shieldpose::design_axis::LinearUnit>,
+) -> Result<DesignAxis, String> {
     let name = path.display().to_string();
     let bytes =
         std::fs::read(path).map_err(|e| format!("{name}:1: cannot read the design axis: {e}"))?;
-    DesignAxis::parse(&bytes, &name, alignment).map_err(|e| e.to_string())
+    let opts = shieldpose::design_axis::AxisOptions {
+        alignment: alignment.map(str::to_string),
+        linear_unit,
+    };
+    DesignAxis::parse_with(&bytes, &name, &opts).map_err(|e| e.to_string())
 }
 
 fn at(p: &Path) -> impl Fn(std::io::Error) -> String + '_ {
@@ -210,7 +239,7 @@ fn run(inputs: &Inputs, files: &Files, set: &mut OutputSet) -> Result<String, St
     )
     .map_err(|e| e.located(&inputs.project.display().to_string()))?;
     if let Some(axis) = inputs.axis {
-        let a = read_axis(axis, inputs.alignment)?;
+        let a = read_axis(axis, inputs.alignment, p.linear_unit())?;
         p.set_design_axis(a).map_err(|e| e.to_string())?;
     }
     let mut ts_file = std::fs::File::open(inputs.ts).map_err(at(inputs.ts))?;
@@ -249,6 +278,14 @@ fn run(inputs: &Inputs, files: &Files, set: &mut OutputSet) -> Result<String, St
         report: files.report.is_some(),
     };
     p.stream(outputs).map_err(|e| e.to_string())?;
+    let (i_steer, i_table) = (
+        index(files.steering.steering.is_some()),
+        index(files.steering.ring_table.is_some()),
+    );
+    let rings = files.steering.read_rings()?;
+    files
+        .steering
+        .attach(&mut p, rings, open(set, i_steer)?, open(set, i_table)?)?;
     let mut buf = vec![0u8; CHUNK];
     loop {
         let n = read_chunk(&mut ts_file, inputs.ts, &mut buf)?;
@@ -292,7 +329,10 @@ fn run(inputs: &Inputs, files: &Files, set: &mut OutputSet) -> Result<String, St
     }
     if let (Some(i), Some(path)) = (i_report, files.report) {
         let mut w = set.open(i).map_err(|e| e.to_string())?;
-        w.write_all(summary.report_html().unwrap_or_default().as_bytes())
+        let html = summary
+            .report_html_with(&files.report_options)
+            .unwrap_or_default();
+        w.write_all(html.as_bytes())
             .and_then(|_| w.flush())
             .map_err(at(path))?;
     }

@@ -24,15 +24,19 @@ mod export;
 pub mod import;
 pub mod inspect;
 mod nivel;
+mod observer;
 mod project;
 mod project_check;
 mod reader;
 mod reason;
 mod report;
+mod results;
+mod rings;
 mod rows;
 mod run;
 mod segment;
 mod solve;
+mod steering;
 mod time;
 pub mod timefmt;
 pub mod units;
@@ -41,8 +45,10 @@ pub use error::PipelineError;
 pub use export::{
     summary_line, text_field, DESIGN_AXIS_COLUMNS, RESIDUALS_COLUMNS, RESULTS_COLUMNS,
 };
+pub use observer::CycleObserver;
+pub use project::SteeringJson;
 pub use project::{
-    CycleSplit, CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson,
+    linear_unit_of, CycleSplit, CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson,
     DEFAULT_TOLERANCE_MM, FORMAT,
 };
 pub use project_check::{Problem as ProjectProblemKind, ProjectProblem};
@@ -51,12 +57,19 @@ pub use reader::{
     Fields, Header, HeaderError, LineError, RawRow, ReadOptions, MAX_LINE,
 };
 pub use reason::Reason;
-pub use report::{ReportCycle, ReportData, ReportOutcome, ReportSolved};
+pub use report::{Lang, ReportData, ReportOptions};
+pub use results::{
+    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, Ellipses, FileSummary,
+    ObservationSummary, Outcome, Output, ReportCycle, ReportOutcome, ReportSolved, ReportSummary,
+    Residual, RobustJson, RunSummary, Solved, Worst,
+};
+pub use rings::{parse_rings, RingsError};
 pub use rows::{FileState, InclRow, InclRows, PolarReading, Rejection, TsRow, TsRows};
-pub use run::{DesignAxisSummary, FileSummary, Output, Pipeline, RunSummary, StreamOutputs};
+pub use run::{Pipeline, StreamOutputs};
 pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
-pub use solve::{
-    solve, solve_keeping, AxisColumns, AxisDeviation, CycleResult, Outcome, Residual, RobustJson,
-    Solved,
+pub use solve::{solve, solve_keeping};
+pub use steering::{
+    ring_cycle, ring_table_csv, steering_csv, steering_rows, RingTableCsv, SteeringCsv,
+    RING_TABLE_COLUMNS, STEERING_COLUMNS,
 };
 pub use time::{format_ns, parse_time, parse_time_ns, Time, TimeKind};

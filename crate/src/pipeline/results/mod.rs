@@ -1,0 +1,122 @@
+//! The typed results of a run (formats.md "Written files"): the per-log accounting, the design
+//! axis used, the cycles, and what a streaming run keeps instead of them. The exports
+//! (`export.rs`), the report (`report.rs`) and the run (`run/`) all read these; this module
+//! depends on none of them.
+
+mod compact;
+mod cycle;
+
+pub use compact::{
+    ObservationSummary, ReportCycle, ReportOutcome, ReportSolved, ReportSummary, Worst,
+};
+pub(crate) use cycle::m2;
+pub use cycle::{
+    AxisColumns, AxisDeviation, CycleResult, Ellipses, Outcome, Residual, RobustJson, Solved,
+};
+
+use super::project::Project;
+use super::rows::Rejection;
+use crate::design_axis::{DesignAxis, LinearUnit, Station};
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// Accounting of one log (formats.md): `read = accepted + rejected`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FileSummary {
+    pub path: String,
+    pub rows_read: usize,
+    pub accepted: usize,
+    pub rejected: usize,
+    /// Accepted inclinometer rows in no cycle window (`None` for the total-station log).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub outside_any_cycle: Option<usize>,
+    pub time_kind: Option<&'static str>,
+    pub rejections: Vec<Rejection>,
+}
+
+/// The design axis a run used (for the exports).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DesignAxisSummary {
+    /// `"landxml"` or `"point-table"`.
+    pub source: &'static str,
+    pub start_chainage_m: f64,
+    pub end_chainage_m: f64,
+    pub tolerance_mm: f64,
+    /// The LandXML alignment's name (empty for a point table).
+    pub name: String,
+    /// The unit the file was read in (`"m"`, `"ft"`, `"US ft"`, ...).
+    pub unit: &'static str,
+    /// The profile's first and last design stations, m (`None`: a plan-only axis).
+    pub profile_m: Option<(f64, f64)>,
+    /// Solved cycles with a point on the axis but outside the profile (vdev empty).
+    pub cycles_outside_profile: usize,
+    /// The warning lines for stderr (formats.md "What the CLI prints on stderr"): the file's
+    /// (kinks, ...) and the run's count of cycles outside the profile.
+    pub warnings: Vec<String>,
+}
+
+impl DesignAxisSummary {
+    pub(crate) fn new(
+        axis: &DesignAxis,
+        tolerance_mm: f64,
+        outside_profile: usize,
+    ) -> DesignAxisSummary {
+        let (source, name, unit) = match axis {
+            DesignAxis::Elements(a) => ("landxml", a.name.clone(), a.unit),
+            DesignAxis::Table(_) => ("point-table", String::new(), LinearUnit::Meter),
+        };
+        let mut warnings: Vec<String> = axis.warnings().iter().map(|w| w.to_string()).collect();
+        let profile_m = axis.profile_range();
+        if let (DesignAxis::Elements(a), Some((p0, p1))) = (axis, profile_m) {
+            if outside_profile > 0 {
+                let st = |m| Station { m, unit };
+                warnings.push(format!(
+                    "{}: warning: {outside_profile} cycle{} with a point outside the profile (stations {} to {}): vdev empty there",
+                    a.path,
+                    if outside_profile == 1 { "" } else { "s" },
+                    st(p0),
+                    st(p1)
+                ));
+            }
+        }
+        DesignAxisSummary {
+            source,
+            start_chainage_m: axis.start_chainage(),
+            end_chainage_m: axis.end_chainage(),
+            tolerance_mm,
+            name,
+            unit: unit.symbol(),
+            profile_m,
+            cycles_outside_profile: outside_profile,
+            warnings,
+        }
+    }
+}
+
+/// Everything a run produced; the exports are methods (see `export.rs`).
+#[derive(Debug, Clone)]
+pub struct Output {
+    pub project: Project,
+    pub total_station: FileSummary,
+    pub inclinometer: FileSummary,
+    /// The design axis, when the run had one: the results then carry the design-axis columns.
+    pub design_axis: Option<DesignAxisSummary>,
+    /// In cycle order.
+    pub cycles: Vec<CycleResult>,
+}
+
+/// What a streaming run keeps: everything of [`Output`] but the cycles themselves.
+#[derive(Debug, Clone)]
+pub struct RunSummary {
+    pub project: Project,
+    pub total_station: FileSummary,
+    pub inclinometer: FileSummary,
+    pub design_axis: Option<DesignAxisSummary>,
+    pub cycles: usize,
+    /// Cycles by status (`error` for error cycles).
+    pub by_status: BTreeMap<String, usize>,
+    /// The error cycles: (id, message).
+    pub errors: Vec<(String, String)>,
+    /// What the report is drawn from, when `StreamOutputs::report` was set.
+    pub report: Option<ReportSummary>,
+}
