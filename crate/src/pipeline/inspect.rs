@@ -465,3 +465,76 @@ pub fn inspector(
     i.max_gap_ns = p.max_gap_ns;
     Ok(i)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn role_guesses() {
+        let ts = |n| guess_role(n, LogKind::TotalStation);
+        assert_eq!(
+            [
+                "Pt ID",
+                "Northing",
+                "Easting",
+                "Elevation",
+                "E",
+                "N",
+                "Y",
+                "X",
+                "Hz",
+                "V",
+                "SD"
+            ]
+            .map(ts),
+            ["point", "x", "y", "z", "y", "x", "y", "x", "hz", "v", "sd"].map(Some)
+        );
+        assert_eq!(
+            ["点号", "东坐标", "北坐标", "高程", "时间", "Date"].map(ts),
+            ["point", "y", "x", "z", "time", "time"].map(Some)
+        );
+        let incl = |n| guess_role(n, LogKind::Inclinometer);
+        assert_eq!(
+            [
+                "X-Tilt",
+                "Y-Tilt",
+                "Pitch (deg)",
+                "roll_mrad",
+                "Time",
+                "Temp_C"
+            ]
+            .map(incl),
+            [
+                Some("pitch"),
+                Some("roll"),
+                Some("pitch"),
+                Some("roll"),
+                Some("time"),
+                None
+            ]
+        );
+    }
+
+    #[test]
+    fn header_less_log_through_a_mapping() {
+        let p = r#"{"calibration": {"tail_m": [0, 0, 0], "head_m": [0, 7, 0],
+            "prisms": [{"name": "P1", "xyz_m": [0, 3, 2]}, {"name": "P2", "xyz_m": [1, 3, 2]}],
+            "omega_p_deg": 0, "omega_s_deg": 0, "theta_deg": 0},
+            "import": {"inclinometer": {"header": false, "delimiter": "whitespace",
+              "columns": {"time": 1, "pitch": 3, "roll": 2}, "time": {"format": "unix_ms"}}}}"#;
+        let r = inspect(
+            b"1758008718850 0.1 0.2\n1758008719850 0.1 x\n",
+            Some(p),
+            None,
+        )
+        .unwrap();
+        assert_eq!((r.log, r.header, r.mapped), ("inclinometer", false, true));
+        assert_eq!(r.delimiter, "whitespace");
+        let roles: Vec<_> = r.columns.iter().map(|c| c.role).collect();
+        assert_eq!(roles, [Some("time"), Some("roll"), Some("pitch")]);
+        assert_eq!(r.first_time.as_deref(), Some("2025-09-16T07:45:18.850Z"));
+        assert_eq!(r.last_time.as_deref(), Some("2025-09-16T07:45:19.850Z"));
+        assert_eq!(r.rows, 2);
+    }
+}
