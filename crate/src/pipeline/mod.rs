@@ -18,10 +18,12 @@
 //! # Ok(()) }
 //! ```
 
+mod columns;
 pub mod cycles;
 mod error;
 mod export;
 pub mod import;
+mod incl_rows;
 pub mod inspect;
 mod nivel;
 mod observer;
