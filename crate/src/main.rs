@@ -63,11 +63,14 @@ enum Command {
     Simulate(sim_cli::SimulateArgs),
     /// Show how a log is read: delimiter, header, columns and their roles, times, first rows.
     Inspect(cli_inspect::InspectArgs),
+    /// Check the project's inclinometer installation against the drive (formats.md 1.1).
+    Calibrate(cli_calibrate::CalibrateArgs),
 }
 
 /// Bytes per inclinometer chunk.
 const CHUNK: usize = 1 << 20;
 
+mod cli_calibrate;
 mod cli_inspect;
 mod cli_outputs;
 mod cli_signal;
@@ -85,6 +88,7 @@ fn main() -> ExitCode {
     match cli.command {
         Command::Simulate(args) => sim_cli::run(&args),
         Command::Inspect(args) => cli_inspect::run(&args),
+        Command::Calibrate(args) => cli_calibrate::run(&args),
         Command::Cycle { file } => cycle(&file),
         Command::Solve {
             project,

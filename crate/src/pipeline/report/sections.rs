@@ -3,7 +3,7 @@
 
 use super::i18n::Texts;
 use super::svg::{chart, Chart, Series};
-use super::{chip, f, is_alarm, status_class, ReportData, ReportOptions};
+use super::{chip, f, id_list, is_alarm, status_class, ReportData, ReportOptions};
 use super::{BLOCK, FULL_TABLE_CYCLES, MAX_LISTED};
 use crate::pipeline::project::ProjectJson;
 use crate::pipeline::results::{
@@ -163,6 +163,27 @@ fn axis_source(t: &Texts, a: &DesignAxisSummary) -> &'static str {
     }
 }
 
+/// The reason of a rejected row without its values (quoted text, numbers, times), so that rows
+/// rejected for the same reason form one group.
+pub(super) fn reason_key(reason: &str) -> String {
+    reason
+        .split(' ')
+        .map(|w| {
+            if w.len() >= 2 && w.starts_with('\'') && w.ends_with('\'') {
+                "'…'"
+            } else if w.bytes().any(|b| b.is_ascii_digit()) {
+                "…"
+            } else {
+                w
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// Rejected rows listed per reason (the stderr text has every one).
+const MAX_REJECTED_PER_REASON: usize = 2000;
+
 pub(super) fn rejected_rows(t: &Texts, out: &ReportData) -> Markup {
     let all: Vec<(&str, &Rejection)> = [out.total_station, out.inclinometer]
         .into_iter()
@@ -170,10 +191,10 @@ pub(super) fn rejected_rows(t: &Texts, out: &ReportData) -> Markup {
         .collect();
     let mut groups: Vec<(String, Vec<(&str, &Rejection)>)> = Vec::new();
     for (path, r) in &all {
-        let reason = r.reason.to_string();
-        match groups.iter_mut().find(|g| g.0 == reason) {
+        let key = reason_key(&r.reason.to_string());
+        match groups.iter_mut().find(|g| g.0 == key) {
             Some(g) => g.1.push((path, r)),
-            None => groups.push((reason, vec![(path, r)])),
+            None => groups.push((key, vec![(path, r)])),
         }
     }
     let errors: Vec<_> = out
@@ -193,7 +214,8 @@ pub(super) fn rejected_rows(t: &Texts, out: &ReportData) -> Markup {
             @for (reason, rows) in &groups {
                 div.group {
                     b { (reason) } " (" (rows.len()) ")"
-                    ul.rej { @for (path, r) in rows { li { (path) ":" (r.line) ":" (r.column) ": " (r.reason) } } }
+                    ul.rej { @for (path, r) in rows.iter().take(MAX_REJECTED_PER_REASON) { li { (path) ":" (r.line) ":" (r.column) ": " (r.reason) } } }
+                    @if rows.len() > MAX_REJECTED_PER_REASON { p.muted { (t.and_more) " " (rows.len() - MAX_REJECTED_PER_REASON) " " (t.see_stderr) } }
                 }
             }
         }
@@ -363,7 +385,7 @@ pub(super) fn axis(
         }
         p.muted { (t.axis_note) }
         @if !alarm_ids.is_empty() {
-            p { b { (t.alarm_list) ": " } (alarm_ids.join(", ")) }
+            p { b { (t.alarm_list) ": " } (id_list(&alarm_ids, 300)) }
         }
         div.plots {
             (plot(t.dev_tail, false))
@@ -479,7 +501,7 @@ fn blocks_table(t: &Texts, out: &ReportData) -> Markup {
                         td { (b.len()) } td { (n("ok")) } td { (n("prisms-only")) } td { (n("prism-excluded")) } td { (n("error")) }
                         td { (f(solved.iter().map(|s| s.sigma0).filter(|v| v.is_finite()).fold(f64::NAN, f64::max), 3)) }
                         td { (solved.iter().filter(|s| s.global_test.is_some_and(|g| !g.passed)).count()) }
-                        td { (f(max_abs(solved.iter().filter_map(|s| s.max_w.as_ref().map(|m| m.1))).unwrap_or(f64::NAN), 2)) }
+                        td { (f(max_abs(solved.iter().filter_map(|s| s.max_w.map(|m| m.1))).unwrap_or(f64::NAN), 2)) }
                         @if axis {
                             td { (solved.iter().filter(|s| is_alarm(s)).count()) }
                             td { (f(devs(true).unwrap_or(f64::NAN), 1)) }
@@ -562,5 +584,23 @@ pub(super) fn cycles_table(t: &Texts, out: &ReportData) -> Markup {
                 }
             }
         } }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::reason_key;
+
+    #[test]
+    fn reasons_group_without_their_values() {
+        assert_eq!(reason_key("unknown prism 'P9'"), "unknown prism '…'");
+        assert_eq!(
+            reason_key("time 2025-09-16T08:05:08.1Z is earlier than the previous accepted row"),
+            reason_key("time 53120,95 is earlier than the previous accepted row")
+        );
+        assert_ne!(
+            reason_key("missing field roll"),
+            reason_key("missing field roll (empty)")
+        );
     }
 }

@@ -25,7 +25,8 @@ use super::rows::{FileState, InclRows, TsRows};
 use super::segment::{CycleDef, Segmenter};
 use super::timefmt::TimeFormat;
 use crate::design_axis::{DesignAxis, LinearUnit};
-use solver::{Sink, Solver, Worker};
+pub use solver::CycleTap;
+use solver::{Sink, Solver, Tap, Worker};
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
@@ -137,6 +138,7 @@ impl Pipeline {
                 keep: None,
                 solved: solved.clone(),
                 outside_profile: outside_profile.clone(),
+                tap: None,
             })),
             worker: None,
             threaded: false,
@@ -254,6 +256,20 @@ impl Pipeline {
             }
         }
         Ok(())
+    }
+
+    /// Calls `tap` with every cycle (definition and window samples) before it is solved, on
+    /// the thread that solves it (the calibration check collects its cycles this way);
+    /// `tap_only`: the pipeline then does not solve the cycles itself (no cycle results, no
+    /// failed-cycle lines). Call before the inclinometer log.
+    pub fn tap(&mut self, tap: CycleTap, tap_only: bool) -> Result<(), PipelineError> {
+        match &mut self.solver {
+            Some(s) if self.incl.read == 0 => {
+                s.tap = Some(Tap(tap, tap_only));
+                Ok(())
+            }
+            _ => Err(PipelineError::Order("tap after the solving started")),
+        }
     }
 
     /// Cycles known (after `end_total_station`) and cycles solved so far, for progress.
