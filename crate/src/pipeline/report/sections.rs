@@ -191,7 +191,7 @@ pub(super) fn rejected_rows(t: &Texts, out: &ReportData) -> Markup {
         .collect();
     let mut groups: Vec<(String, Vec<(&str, &Rejection)>)> = Vec::new();
     for (path, r) in &all {
-        let key = reason_key(&r.reason);
+        let key = reason_key(&r.reason.to_string());
         match groups.iter_mut().find(|g| g.0 == key) {
             Some(g) => g.1.push((path, r)),
             None => groups.push((key, vec![(path, r)])),
