@@ -246,6 +246,47 @@ fn design_axis_report_holds_the_results_csv_numbers() {
         let chip = td[3].text();
         assert_eq!(chip == "passed", passed, "cycle {id}: {chip}");
     }
+    // Every observation of every cycle as in the residuals CSV (excluded prisms have no row).
+    let detail: Vec<&Element> = doc
+        .all(&|e| e.name == "table" && e.has_class("detail"))
+        .into_iter()
+        .flat_map(|t| t.all(&|e| e.name == "tr" && e.attr("data-obs").is_some()))
+        .collect();
+    let with_r: Vec<&Vec<String>> = res
+        .iter()
+        .filter(|r| !col(&rh, r, "redundancy").is_empty())
+        .collect();
+    assert_eq!(detail.len(), with_r.len());
+    for (row, want) in detail.iter().zip(&with_r) {
+        let what = format!(
+            "{} {}",
+            col(&rh, want, "cycle"),
+            col(&rh, want, "observation")
+        );
+        assert_eq!(
+            row.attr("data-cycle"),
+            Some(col(&rh, want, "cycle")),
+            "{what}"
+        );
+        assert_eq!(
+            row.attr("data-obs"),
+            Some(col(&rh, want, "observation")),
+            "{what}"
+        );
+        for c in ["mdb", "ext_tail_mm", "ext_head_mm"] {
+            let printed = cell(row, c).text();
+            let w = col(&rh, want, c);
+            if w.is_empty() {
+                assert_eq!(printed, "–", "{what} {c}");
+            } else {
+                printed_close(
+                    &format!("{what} {c}"),
+                    printed.trim_end_matches('°'),
+                    w.parse().unwrap(),
+                );
+            }
+        }
+    }
     // Per observation: the largest MDB and external reliability of the residuals CSV.
     let obs_rows: Vec<&Element> = doc
         .all(&|e| e.name == "table")

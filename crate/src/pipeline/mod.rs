@@ -49,7 +49,7 @@ pub use project_check::{Problem as ProjectProblemKind, ProjectProblem};
 pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
 pub use report::{Lang, ReportData, ReportOptions};
 pub use results::{
-    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, Ellipses, FileSummary,
+    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, Ellipses, FileSummary, ObsDetail,
     ObservationSummary, Outcome, Output, ReportCycle, ReportOutcome, ReportSolved, ReportSummary,
     Residual, RobustJson, RunSummary, Solved, Worst,
 };

@@ -27,7 +27,7 @@ use i18n::Texts;
 use maud::{html, Markup, PreEscaped, DOCTYPE};
 
 /// Up to this many cycles the per-cycle tables list every cycle.
-pub const FULL_TABLE_CYCLES: usize = 2000;
+pub const FULL_TABLE_CYCLES: usize = crate::pipeline::results::DETAIL_CYCLES;
 /// The block size of the summarised per-cycle tables.
 pub const BLOCK: usize = 100;
 /// Most cycles listed in full in a summarised table (the worst first).
@@ -123,6 +123,7 @@ ul.rej{font:11px ui-monospace,Menlo,Consolas,"Droid Sans Fallback",monospace;pad
 .muted{color:#666}.note{background:#f6f6f6;border-left:3px solid #999;padding:4px 8px}
 .warnbox{background:#fdecea;border-left:3px solid var(--er);padding:4px 8px}
 .wide{overflow-x:auto}
+.detail{columns:2;column-gap:14px}.detail table{width:100%}
 @page{size:A4;margin:16mm 10mm 12mm}
 @page wide{size:A4 landscape;margin:16mm 10mm 12mm}
 @media print{

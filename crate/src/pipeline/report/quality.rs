@@ -5,7 +5,7 @@
 
 use super::i18n::Texts;
 use super::sections::{listed, summarised_note};
-use super::{chip, f, id_list, ReportData};
+use super::{chip, f, id_list, ReportData, FULL_TABLE_CYCLES};
 use crate::pipeline::results::{ReportCycle, ReportSolved};
 use crate::reliability::{delta0, POWER, WARN_REDUNDANCY};
 use crate::stats::chi2_quantile;
@@ -215,6 +215,44 @@ fn observations(t: &Texts, out: &ReportData) -> Markup {
     }
 }
 
+/// Every observation of every cycle: the residuals CSV's w, redundancy, MDB and external
+/// reliability (runs of at most [`FULL_TABLE_CYCLES`] cycles).
+fn detail(t: &Texts, out: &ReportData) -> Markup {
+    if out.summary.cycles.len() > FULL_TABLE_CYCLES {
+        return html! { p.muted { (t.detail_long) } };
+    }
+    let rows = out
+        .summary
+        .cycles
+        .iter()
+        .filter_map(|c| c.solved().map(|s| (c, s)))
+        .flat_map(|(c, s)| s.detail.iter().map(move |d| (c, d)));
+    let opt = |v: Option<f64>, dec: usize| v.map_or("–".to_string(), |v| f(v, dec));
+    html! {
+        p.muted { (t.detail_note) }
+        div.detail { table.detail {
+            thead { tr {
+                th { (t.cycle) } th.l { (t.observation) } th { "r" } th { "w" } th { "MDB" }
+                th { (t.ext_tail_mm) } th { (t.ext_head_mm) }
+            } }
+            tbody {
+                @for (c, d) in rows {
+                    @let name = out.summary.observation(d.obs);
+                    @let deg = out.summary.observations.get(usize::from(d.obs)).is_some_and(|o| o.unit == "deg");
+                    tr data-cycle=(c.cycle) data-obs=(name) class=[(d.redundancy < WARN_REDUNDANCY).then_some("low")] {
+                        td { (c.cycle) } td.l { (t.obs_name(name)) }
+                        td.warn[d.redundancy < WARN_REDUNDANCY] { (f(d.redundancy, 4)) }
+                        td { (f(d.w, 2)) }
+                        td data-col="mdb" { (opt(d.mdb, if deg { 6 } else { 4 })) (if deg { "°" } else { "" }) }
+                        td data-col="ext_tail_mm" { (opt(d.ext_tail_mm, 4)) }
+                        td data-col="ext_head_mm" { (opt(d.ext_head_mm, 4)) }
+                    }
+                }
+            }
+        } }
+    }
+}
+
 fn per_cycle(t: &Texts, out: &ReportData) -> Markup {
     let (rows, left) = listed(&out.summary.cycles);
     html! {
@@ -269,6 +307,8 @@ pub(super) fn quality(t: &Texts, out: &ReportData) -> Markup {
         (flagged(t, out))
         h3 { (t.h_reliability) }
         (observations(t, out))
+        h3 { (t.h_detail) }
+        (detail(t, out))
         h3 { (t.h_quality_cycles) }
         p.muted { (t.ellipse_note) }
         (per_cycle(t, out))

@@ -51,11 +51,29 @@ pub struct ReportSolved {
     pub max_w: Option<(u16, f64)>,
     /// Observations with a redundancy number below 0.01: (index as for `max_w`, r).
     pub unchecked: Box<[(u16, f32)]>,
+    /// Every observation of the solution as in the residuals CSV (empty in runs of more than
+    /// [`DETAIL_CYCLES`] cycles).
+    pub detail: Box<[ObsDetail]>,
+}
+
+/// Runs up to this many cycles keep every observation's figures per cycle for the report.
+pub const DETAIL_CYCLES: usize = 2000;
+
+/// One observation of one cycle (residuals CSV: w, redundancy, mdb, ext_tail_mm, ext_head_mm).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ObsDetail {
+    /// Index into [`ReportSummary::observations`].
+    pub obs: u16,
+    pub w: f64,
+    pub redundancy: f64,
+    pub mdb: Option<f64>,
+    pub ext_tail_mm: Option<f64>,
+    pub ext_head_mm: Option<f64>,
 }
 
 impl ReportCycle {
     /// `index`: the observation's index in [`ReportSummary::observations`].
-    fn new(c: &CycleResult, index: &dyn Fn(&str) -> u16) -> ReportCycle {
+    fn new(c: &CycleResult, index: &dyn Fn(&str) -> u16, detail: bool) -> ReportCycle {
         let outcome = match &c.outcome {
             Outcome::Error(e) => ReportOutcome::Error(e.as_str().into()),
             Outcome::Solved(s) => ReportOutcome::Solved(Box::new(ReportSolved {
@@ -96,6 +114,23 @@ impl ReportCycle {
                     .filter(|(_, v)| *v < WARN_REDUNDANCY)
                     .map(|(r, v)| (index(&r.observation), v as f32))
                     .collect(),
+                detail: if detail {
+                    s.residuals
+                        .iter()
+                        .filter_map(|r| {
+                            Some(ObsDetail {
+                                obs: index(&r.observation),
+                                w: r.w?,
+                                redundancy: r.redundancy?,
+                                mdb: r.mdb,
+                                ext_tail_mm: r.ext_tail_mm,
+                                ext_head_mm: r.ext_head_mm,
+                            })
+                        })
+                        .collect()
+                } else {
+                    Box::default()
+                },
             })),
         };
         ReportCycle {
@@ -181,7 +216,16 @@ impl ReportSummary {
                 .position(|o| o.observation == name)
                 .map_or(u16::MAX, |k| k.min(u16::MAX as usize) as u16)
         };
-        let rc = ReportCycle::new(c, &index);
+        let detail = self.cycles.len() < DETAIL_CYCLES;
+        let rc = ReportCycle::new(c, &index, detail);
+        if self.cycles.len() == DETAIL_CYCLES {
+            // A long run: the per-cycle figures are summarised; free what was kept.
+            for c in &mut self.cycles {
+                if let ReportOutcome::Solved(s) = &mut c.outcome {
+                    s.detail = Box::default();
+                }
+            }
+        }
         self.cycles.push(rc);
     }
 

@@ -7,7 +7,8 @@ mod compact;
 mod cycle;
 
 pub use compact::{
-    ObservationSummary, ReportCycle, ReportOutcome, ReportSolved, ReportSummary, Worst,
+    ObsDetail, ObservationSummary, ReportCycle, ReportOutcome, ReportSolved, ReportSummary, Worst,
+    DETAIL_CYCLES,
 };
 pub(crate) use cycle::m2;
 pub use cycle::{
