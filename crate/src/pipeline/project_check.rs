@@ -22,6 +22,11 @@ pub enum Problem {
     Coincident { other: &'static str },
     /// `k0` must be below `k1`.
     K0NotBelowK1 { k0: f64, k1: f64 },
+    /// A word that is not one of the accepted ones (`expected` lists them).
+    NotOneOf {
+        value: String,
+        expected: &'static str,
+    },
 }
 
 impl fmt::Display for Problem {
@@ -42,6 +47,9 @@ impl fmt::Display for Problem {
             Problem::Coincident { other } => write!(f, "must differ from {other}"),
             Problem::K0NotBelowK1 { k0, k1 } => {
                 write!(f, "k0 must be below k1 (got k0 {k0}, k1 {k1})")
+            }
+            Problem::NotOneOf { value, expected } => {
+                write!(f, "must be {expected} (got \"{value}\")")
             }
         }
     }
@@ -283,6 +291,21 @@ pub fn check(json: &ProjectJson) -> Vec<ProjectProblem> {
             Closed(1e6),
             "> 0 mm",
         );
+    }
+    if let Some(u) = json
+        .design_axis
+        .as_ref()
+        .and_then(|d| d.linear_unit.as_deref())
+    {
+        if crate::design_axis::LinearUnit::from_project(u).is_none() {
+            c.push(
+                "design_axis.linear_unit",
+                Problem::NotOneOf {
+                    value: u.chars().take(60).collect(),
+                    expected: "\"m\", \"ft\" or \"usft\"",
+                },
+            );
+        }
     }
     if let Some(s) = &json.steering {
         for (key, value, expected) in s.problems() {

@@ -39,7 +39,7 @@ pub struct ReportOptions {
     pub lang: Lang,
     /// The design-axis file as the user named it.
     pub axis_file: Option<String>,
-    /// Its linear unit as read (`None`: metres).
+    /// Its linear unit as read (`None`: the unit the reader found, `DesignAxisSummary::unit`).
     pub axis_unit: Option<String>,
 }
 

@@ -147,7 +147,7 @@ pub(super) fn inputs(t: &Texts, out: &ReportData, opts: &ReportOptions) -> Marku
                     tr {
                         td.l { (t.design_axis) }
                         td.l { (opts.axis_file.as_deref().unwrap_or("–")) }
-                        td.l colspan="5" { (axis_source(t, a)) ", " (t.unit) " " (opts.axis_unit.as_deref().unwrap_or("m")) }
+                        td.l colspan="5" { (axis_source(t, a)) ", " (t.unit) " " (opts.axis_unit.as_deref().unwrap_or(a.unit)) }
                     }
                 }
             }
@@ -322,7 +322,7 @@ pub(super) fn time_plots(t: &Texts, out: &ReportData) -> Markup {
     }
 }
 
-type Pick = fn(&AxisDeviation) -> f64;
+type Pick = fn(&AxisDeviation) -> Option<f64>;
 
 pub(super) fn axis(
     t: &Texts,
@@ -346,7 +346,7 @@ pub(super) fn axis(
         let y = |g: Pick| {
             cycles
                 .iter()
-                .map(|c| point(c, head).map(|p| g(&p)))
+                .map(|c| point(c, head).and_then(|p| g(&p)))
                 .collect()
         };
         chart(&Chart {
@@ -358,7 +358,7 @@ pub(super) fn axis(
                 Series {
                     name: t.hdev,
                     color: CX,
-                    y: y(|p| p.hdev_mm),
+                    y: y(|p| Some(p.hdev_mm)),
                 },
                 Series {
                     name: t.vdev,
@@ -378,7 +378,7 @@ pub(super) fn axis(
         table.kv {
             tr { td { (t.file) } td.l { (opts.axis_file.as_deref().unwrap_or("–")) } }
             tr { td { (t.source) } td.l { (axis_source(t, a)) } }
-            tr { td { (t.unit) } td.l { (opts.axis_unit.as_deref().unwrap_or("m")) " " (t.unit_note) } }
+            tr { td { (t.unit) } td.l { (opts.axis_unit.as_deref().unwrap_or(a.unit)) " " (t.unit_note) } }
             tr { td { (t.chainage_range) } td.l { (f(a.start_chainage_m, 3)) " – " (f(a.end_chainage_m, 3)) " m" } }
             tr { td { (t.tolerance) } td.l { "± " (tol) " mm" } }
             tr { td { (t.alarm_cycles) } td.l.mark { (alarms) " / " (cycles.len()) } }
@@ -495,7 +495,7 @@ fn blocks_table(t: &Texts, out: &ReportData) -> Markup {
                 @for b in out.summary.cycles.chunks(BLOCK) {
                     @let solved: Vec<&ReportSolved> = b.iter().filter_map(ReportCycle::solved).collect();
                     @let n = |k: &str| b.iter().filter(|c| status_class(c) == k).count();
-                    @let devs = |h: bool| max_abs(solved.iter().filter_map(|s| s.axis).flat_map(|a| [a.tail, a.head]).flatten().map(|p| if h { p.hdev_mm } else { p.vdev_mm }));
+                    @let devs = |h: bool| max_abs(solved.iter().filter_map(|s| s.axis).flat_map(|a| [a.tail, a.head]).flatten().filter_map(|p| if h { Some(p.hdev_mm) } else { p.vdev_mm }));
                     tr {
                         td.l { (b[0].cycle) " – " (b[b.len() - 1].cycle) } td.l { (b[0].time) }
                         td { (b.len()) } td { (n("ok")) } td { (n("prisms-only")) } td { (n("prism-excluded")) } td { (n("error")) }
@@ -566,10 +566,10 @@ pub(super) fn cycles_table(t: &Texts, out: &ReportData) -> Markup {
                                     @let a = s.axis.unwrap_or(crate::pipeline::results::AxisColumns { tail: None, head: None, alarm: None });
                                     td data-col="chainage_tail_m" { (a.tail.map_or(String::new(), |p| f(p.chainage_m, 6))) }
                                     (dev_cell("hdev_tail_mm", a.tail.map(|p| p.hdev_mm), tol))
-                                    (dev_cell("vdev_tail_mm", a.tail.map(|p| p.vdev_mm), tol))
+                                    (dev_cell("vdev_tail_mm", a.tail.and_then(|p| p.vdev_mm), tol))
                                     td data-col="chainage_head_m" { (a.head.map_or(String::new(), |p| f(p.chainage_m, 6))) }
                                     (dev_cell("hdev_head_mm", a.head.map(|p| p.hdev_mm), tol))
-                                    (dev_cell("vdev_head_mm", a.head.map(|p| p.vdev_mm), tol))
+                                    (dev_cell("vdev_head_mm", a.head.and_then(|p| p.vdev_mm), tol))
                                     td.l data-col="alarm" data-alarm=(opt(a.alarm.map(u8::from))) {
                                         @if a.alarm == Some(true) { span.mark { "⚠ " (t.alarm) } }
                                     }

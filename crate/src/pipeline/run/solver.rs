@@ -63,14 +63,48 @@ pub(super) struct Solver {
     /// `keep_samples`: (max total, kept so far, exhausted).
     pub(super) keep: Option<(usize, usize, bool)>,
     pub(super) solved: Arc<AtomicUsize>,
+    /// Solved cycles with a point on the axis but outside its profile.
+    pub(super) outside_profile: Arc<AtomicUsize>,
+    /// [`super::Pipeline::tap`].
+    pub(super) tap: Option<Tap>,
+}
+
+/// Sees every closed cycle before it is solved: its 0-based index (cycle order; calls come in
+/// window order), its definition and its window's samples (degrees). See
+/// [`super::Pipeline::tap`].
+pub type CycleTap = Box<dyn FnMut(usize, &CycleDef, &[[f64; 2]]) + Send>;
+
+/// The tap, and whether the cycles are then left unsolved.
+pub(super) struct Tap(pub(super) CycleTap, pub(super) bool);
+
+impl std::fmt::Debug for Tap {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Tap")
+    }
 }
 
 impl Solver {
     pub(super) fn job(&mut self, (i, def, samples): Job) {
+        if let Some(t) = &mut self.tap {
+            (t.0)(i, &def, &samples);
+            if t.1 {
+                self.solved.fetch_add(1, Ordering::Relaxed);
+                return;
+            }
+        }
         let keep = self.keep.is_some_and(|k| !k.2);
         let mut r = solve_keeping(&self.project, &def, &samples, keep);
         if let (Some(axis), Outcome::Solved(s)) = (&self.axis, &mut r.outcome) {
-            s.design_axis = Some(AxisColumns::compute(axis, self.project.tolerance_mm(), s));
+            let a = AxisColumns::compute(axis, self.project.tolerance_mm(), s);
+            if axis.profile_range().is_some()
+                && [a.tail, a.head]
+                    .iter()
+                    .flatten()
+                    .any(|d| d.vdev_mm.is_none())
+            {
+                self.outside_profile.fetch_add(1, Ordering::Relaxed);
+            }
+            s.design_axis = Some(a);
         }
         self.pending.insert(i, r);
         while let Some(r) = self.pending.remove(&self.next_emit) {
