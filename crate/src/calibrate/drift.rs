@@ -8,11 +8,10 @@
 //! ([`super::adjust::Part`]), and `T = dᵀ (σ0² (N_b⁻¹ + N_a⁻¹))⁻¹ d` with `d = x_a − x_b` over
 //! the free parameters is χ²(u) without a step. The largest `T` is significant when it exceeds
 //! the χ²(u) quantile at `1 − alpha / (boundaries)` (Bonferroni over the boundaries tried;
-//! Wilson–Hilferty's approximation of the quantile).
+//! the quantile of `crate::stats::chi2_quantile`).
 
 use super::adjust::{adjust, AdjustOptions, Adjustment, CycleObservation, Part};
 use super::model::Installation;
-use crate::stats::normal_quantile;
 use nalgebra::{Matrix3, RowVector3, Vector3};
 
 /// One window's adjustment (`estimate` is `None` when it failed, e.g. too few cycles).
@@ -49,12 +48,10 @@ pub struct Drift {
     pub step: Option<Step>,
 }
 
-/// The χ²(k) quantile by Wilson–Hilferty: `k (1 − 2/(9k) + z √(2/(9k)))³`, `z = Φ⁻¹(p)`.
+/// The χ²(k) quantile ([`crate::stats::chi2_quantile`]; Wilson–Hilferty alone is 0.5 % off at
+/// k = 3, more than the tables allow).
 pub fn chi2_quantile(p: f64, k: usize) -> f64 {
-    let k = k as f64;
-    let z = normal_quantile(p);
-    let c = 2.0 / (9.0 * k);
-    k * (1.0 - c + z * c.sqrt()).powi(3)
+    crate::stats::chi2_quantile(p, k as f64)
 }
 
 fn fixed_inverse(n: &Matrix3<f64>, fixed: &[bool; 3]) -> Option<Matrix3<f64>> {
