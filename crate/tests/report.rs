@@ -343,12 +343,14 @@ fn chinese_report_has_no_english_fixed_text() {
     self_contained(&zh);
     assert!(zh.contains("<html lang=\"zh-CN\">"));
     // Data may be English: the project file (its name, keys and values, also the defaults the
-    // settings table shows), the file names, the prism names, the CSV column names the text
-    // refers to, names (ShieldPose, LandXML, ISO 8601, Pan & Fan, Baarda, MDB, CSV), units.
+    // settings table shows), the file names, the alignment's name, the prism names, the CSV
+    // column names the text refers to, names (ShieldPose, LandXML, ISO 8601, Pan & Fan, Baarda,
+    // MDB, CSV), units.
     let data = format!(
-        "{} {} ts.csv incl.csv axis.xml mdb ext_tail_mm ext_head_mm ShieldPose LandXML ISO \
+        "{} {} {} ts.csv incl.csv axis.xml mdb ext_tail_mm ext_head_mm ShieldPose LandXML ISO \
          Pan Fan Baarda MDB CSV mm",
         serde_json::to_string(&out.project.json).unwrap(),
+        out.design_axis.as_ref().unwrap().name,
         std::fs::read_to_string(common::shared().join("drives/design_axis/project.json")).unwrap(),
     );
     let allowed: Vec<&str> = data

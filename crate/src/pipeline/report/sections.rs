@@ -378,8 +378,16 @@ pub(super) fn axis(
         table.kv {
             tr { td { (t.file) } td.l { (opts.axis_file.as_deref().unwrap_or("–")) } }
             tr { td { (t.source) } td.l { (axis_source(t, a)) } }
+            @if !a.name.is_empty() { tr { td { (t.alignment) } td.l { (a.name) } } }
             tr { td { (t.unit) } td.l { (opts.axis_unit.as_deref().unwrap_or(a.unit)) " " (t.unit_note) } }
             tr { td { (t.chainage_range) } td.l { (f(a.start_chainage_m, 3)) " – " (f(a.end_chainage_m, 3)) " m" } }
+            tr { td { (t.profile) } td.l {
+                @match a.profile_m {
+                    Some((p0, p1)) => { (f(p0, 3)) " – " (f(p1, 3)) " m" }
+                    None => { (t.plan_only) }
+                }
+                @if a.cycles_outside_profile > 0 { " (" (a.cycles_outside_profile) " " (t.outside_profile) ")" }
+            } }
             tr { td { (t.tolerance) } td.l { "± " (tol) " mm" } }
             tr { td { (t.alarm_cycles) } td.l.mark { (alarms) " / " (cycles.len()) } }
         }
