@@ -6,6 +6,7 @@
 //! in its length parameter, so one formula (heading `az0 + k0 s + (k1 - k0) s² / 2L`) covers
 //! lines, arcs and spirals from any radius to any other.
 
+use super::bounds::{Bound, BoundTree};
 #[allow(unused_imports)]
 use crate::fm::Libm;
 use std::f64::consts::TAU;
@@ -287,68 +288,6 @@ pub struct Alignment {
     tree: BoundTree,
 }
 
-/// A circle holding every point of some elements: (centre, radius).
-type Bound = ([f64; 2], f64);
-
-/// A tree node: its bound, its element range `lo..hi` and its children (leaf: `None`).
-type TreeNode = (Bound, usize, usize, Option<(usize, usize)>);
-
-/// A balanced binary tree of bounding circles over consecutive elements (O(N) to build), so
-/// that the closest element to a point near the axis is found by visiting O(log N) nodes.
-/// Node `k` covers elements `lo..hi`; a leaf's circle is centred on the element's middle point
-/// with radius length/2 (every point of an element lies within half its length of its middle).
-#[derive(Debug, Clone, PartialEq)]
-struct BoundTree {
-    /// Children are indices into `nodes`; the root is last.
-    nodes: Vec<TreeNode>,
-}
-
-impl BoundTree {
-    fn new(leaves: &[Bound]) -> BoundTree {
-        fn build(nodes: &mut Vec<TreeNode>, leaves: &[Bound], lo: usize, hi: usize) -> usize {
-            if hi - lo == 1 {
-                nodes.push((leaves[lo], lo, hi, None));
-                return nodes.len() - 1;
-            }
-            let mid = lo + (hi - lo) / 2;
-            let a = build(nodes, leaves, lo, mid);
-            let b = build(nodes, leaves, mid, hi);
-            let bound = enclose(nodes[a].0, nodes[b].0);
-            nodes.push((bound, lo, hi, Some((a, b))));
-            nodes.len() - 1
-        }
-        let mut nodes = Vec::with_capacity(2 * leaves.len());
-        build(&mut nodes, leaves, 0, leaves.len());
-        BoundTree { nodes }
-    }
-
-    /// Lower bound of the distance from `p` to anything inside node `k`.
-    fn lower(&self, k: usize, p: [f64; 2]) -> f64 {
-        let ((c, r), _, _, _) = self.nodes[k];
-        ((p[0] - c[0]).l_hypot(p[1] - c[1]) - r).max(0.0)
-    }
-}
-
-/// The smallest circle holding two circles.
-fn enclose(a: Bound, b: Bound) -> Bound {
-    let d = (b.0[0] - a.0[0]).l_hypot(b.0[1] - a.0[1]);
-    if d + b.1 <= a.1 {
-        return a;
-    }
-    if d + a.1 <= b.1 {
-        return b;
-    }
-    let r = 0.5 * (d + a.1 + b.1);
-    // Centre on the line of centres, at r − a.r from a's centre (d > 0 here).
-    let t = (r - a.1) / d;
-    let c = [
-        a.0[0] + t * (b.0[0] - a.0[0]),
-        a.0[1] + t * (b.0[1] - a.0[1]),
-    ];
-    // A little slack against rounding: the bound must never be too small.
-    (c, r * (1.0 + 1e-12) + 1e-9)
-}
-
 /// Builds an alignment element by element, each one starting where the previous one ends
 /// with the same azimuth.
 #[derive(Debug, Clone)]
@@ -541,15 +480,9 @@ impl Alignment {
         }
     }
 
-    /// Closest point in plan. `None` when the closest point is an end of the alignment with
-    /// the perpendicular foot beyond it (the point lies outside the axis).
-    ///
-    /// Best-first search of the bounding-circle tree: nodes are opened in the order of their
-    /// distance lower bound until that bound exceeds the best distance found; each element
-    /// visited costs a bounded number of samples and Newton steps ([`closest_on_element`]).
-    /// Where the foot is an interior joint with a change of direction (a kink), the offset is
-    /// the distance to the joint, on the side of the bisector of the two normals.
-    pub fn closest(&self, p: [f64; 2]) -> Option<PlanFoot> {
+    /// The element nearest to `p` by best-first search of the bounding-circle tree: (distance,
+    /// element, distance along it) and the number of tree nodes opened.
+    fn nearest_element(&self, p: [f64; 2]) -> (Option<(f64, usize, f64)>, usize) {
         use std::cmp::Reverse;
         use std::collections::BinaryHeap;
         #[derive(PartialEq)]
@@ -569,12 +502,14 @@ impl Alignment {
         let mut heap = BinaryHeap::new();
         heap.push(Reverse((Key(self.tree.lower(root, p)), root)));
         let mut best: Option<(f64, usize, f64)> = None;
+        let mut opened = 0;
         while let Some(Reverse((Key(bound), k))) = heap.pop() {
             if let Some((bd, _, _)) = best {
                 if bound > bd + 1e-9 {
                     break;
                 }
             }
+            opened += 1;
             let (_, lo, _, children) = self.tree.nodes[k];
             match children {
                 None => {
@@ -591,6 +526,19 @@ impl Alignment {
                 }
             }
         }
+        (best, opened)
+    }
+
+    /// Closest point in plan. `None` when the closest point is an end of the alignment with
+    /// the perpendicular foot beyond it (the point lies outside the axis).
+    ///
+    /// Best-first search of the bounding-circle tree: nodes are opened in the order of their
+    /// distance lower bound until that bound exceeds the best distance found; each element
+    /// visited costs a bounded number of samples and Newton steps ([`closest_on_element`]).
+    /// Where the foot is an interior joint with a change of direction (a kink), the offset is
+    /// the distance to the joint, on the side of the bisector of the two normals.
+    pub fn closest(&self, p: [f64; 2]) -> Option<PlanFoot> {
+        let (best, _) = self.nearest_element(p);
         let (_, mut i, mut s) = best?;
         let last = self.elements.len() - 1;
         // A foot at a joint is taken on the later element (its start), so that a kink is seen
@@ -726,6 +674,43 @@ mod tests {
                 2.0 / (deg as f64 + 1.0)
             };
             assert!((q - exact).abs() < 1e-14, "deg {deg}: {q} vs {exact}");
+        }
+    }
+
+    #[test]
+    fn locating_opens_a_logarithmic_number_of_tree_nodes() {
+        // A winding alignment of 2^k elements (lines, spirals, arcs R 300 m to both sides):
+        // points near it open O(log N) nodes of the bounding-circle tree, whatever N.
+        for k in [8u32, 12, 15] {
+            let n = 1usize << k;
+            let mut b = AlignmentBuilder::new(0.0, [1e5, 2e5], 0.3);
+            for i in 0..n {
+                let c = if i % 8 < 4 { 1.0 / 300.0 } else { -1.0 / 300.0 };
+                b = match i % 4 {
+                    0 => b.line(20.0),
+                    1 => b.spiral(15.0, 0.0, c),
+                    2 => b.arc(30.0, c),
+                    _ => b.spiral(15.0, c, 0.0),
+                };
+            }
+            let al = b.build().unwrap();
+            let mut worst = 0;
+            for j in 0..500 {
+                let c = al.length() * (j as f64 + 0.5) / 500.0;
+                let q = al.point_at(c);
+                let (_, nrm) = frame(q.azimuth);
+                let p = [q.x + 1.5 * nrm[0], q.y + 1.5 * nrm[1]];
+                let (best, opened) = al.nearest_element(p);
+                let (d, _, _) = best.unwrap();
+                assert!((d - 1.5).abs() < 1e-6, "{d}");
+                worst = worst.max(opened);
+            }
+            // A root-to-leaf path has k + 1 nodes; about as many neighbours are opened too
+            // (measured: 15, 23 and 29 nodes for N = 256, 4096, 32768).
+            assert!(
+                worst <= 3 * (k as usize + 1),
+                "N = {n}: {worst} nodes opened"
+            );
         }
     }
 
