@@ -11,6 +11,7 @@
 //! of [`BLOCK`] cycles, with the cycles that matter (alarms, errors, failed global tests,
 //! flagged or unchecked observations) listed in full, and the report says so.
 
+mod cycles;
 mod i18n;
 mod quality;
 mod sections;
@@ -303,7 +304,7 @@ pub fn report(out: &ReportData, opts: &ReportOptions) -> String {
                 }
                 section.landscape {
                     h2 { (t.h_cycles) }
-                    (sections::cycles_table(t, out))
+                    (cycles::cycles_table(t, out))
                 }
             }
         }

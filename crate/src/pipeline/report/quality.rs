@@ -3,8 +3,8 @@
 //! the flagged observations, the (almost) unchecked observations, the per-observation
 //! redundancy / MDB / external reliability, and the standard ellipses per cycle.
 
+use super::cycles::{listed, summarised_note};
 use super::i18n::Texts;
-use super::sections::{listed, summarised_note};
 use super::{chip, f, id_list, ReportData, FULL_TABLE_CYCLES};
 use crate::pipeline::results::{ReportCycle, ReportSolved};
 use crate::reliability::{delta0, POWER, WARN_REDUNDANCY};
