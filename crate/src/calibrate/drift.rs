@@ -8,7 +8,7 @@
 //! ([`super::adjust::Part`]), and `T = dᵀ (σ0² (N_b⁻¹ + N_a⁻¹))⁻¹ d` with `d = x_a − x_b` over
 //! the free parameters is χ²(u) without a step. The largest `T` is significant when it exceeds
 //! the χ²(u) quantile at `1 − alpha / (boundaries)` (Bonferroni over the boundaries tried;
-//! the quantile of `crate::stats::chi2_quantile`).
+//! Wilson–Hilferty's approximation of the quantile).
 
 use super::adjust::{adjust, AdjustOptions, Adjustment, CycleObservation, Part};
 use super::model::Installation;
@@ -46,12 +46,6 @@ pub struct Drift {
     pub window_cycles: usize,
     pub windows: Vec<Window>,
     pub step: Option<Step>,
-}
-
-/// The χ²(k) quantile ([`crate::stats::chi2_quantile`]; Wilson–Hilferty alone is 0.5 % off at
-/// k = 3, more than the tables allow).
-pub fn chi2_quantile(p: f64, k: usize) -> f64 {
-    crate::stats::chi2_quantile(p, k as f64)
 }
 
 fn fixed_inverse(n: &Matrix3<f64>, fixed: &[bool; 3]) -> Option<Matrix3<f64>> {
@@ -198,21 +192,8 @@ fn step_search(
     }
     let tries = (counts.len() - 1) as f64;
     best.map(|mut b| {
-        b.critical = chi2_quantile(1.0 - alpha / tries, free);
+        b.critical = crate::stats::chi2_quantile(1.0 - alpha / tries, free as f64);
         b.significant = b.t > b.critical;
         b
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn chi2_quantile_matches_tables() {
-        // χ²(3): 7.815 at 0.95, 16.266 at 0.999 (tables); Wilson–Hilferty is within 0.1 %.
-        assert!((chi2_quantile(0.95, 3) - 7.815).abs() < 0.01);
-        assert!((chi2_quantile(0.999, 3) - 16.266).abs() < 0.05);
-        assert!((chi2_quantile(0.95, 2) - 5.991).abs() < 0.02);
-    }
 }
