@@ -61,7 +61,7 @@ pub use reader::{
 pub use reason::Reason;
 pub use report::{Lang, ReportData, ReportOptions};
 pub use results::{
-    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, Ellipses, FileSummary,
+    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, Ellipses, FileSummary, ObsDetail,
     ObservationSummary, Outcome, Output, ReportCycle, ReportOutcome, ReportSolved, ReportSummary,
     Residual, RobustJson, RunSummary, Solved, Worst,
 };
