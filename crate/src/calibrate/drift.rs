@@ -7,12 +7,10 @@
 //! sub-adjustment at the whole drive's solution, `x_S = x̂ − N_S⁻¹ n_S` from the cycles' parts
 //! ([`super::adjust::Part`]), and `T = dᵀ (σ0² (N_b⁻¹ + N_a⁻¹))⁻¹ d` with `d = x_a − x_b` over
 //! the free parameters is χ²(u) without a step. The largest `T` is significant when it exceeds
-//! the χ²(u) quantile at `1 − alpha / (boundaries)` (Bonferroni over the boundaries tried;
-//! Wilson–Hilferty's approximation of the quantile).
+//! the χ²(u) quantile at `1 − alpha / (boundaries)` (Bonferroni over the boundaries tried).
 
 use super::adjust::{adjust, AdjustOptions, Adjustment, CycleObservation, Part};
 use super::model::Installation;
-use crate::stats::normal_quantile;
 use nalgebra::{Matrix3, RowVector3, Vector3};
 
 /// One window's adjustment (`estimate` is `None` when it failed, e.g. too few cycles).
@@ -49,12 +47,37 @@ pub struct Drift {
     pub step: Option<Step>,
 }
 
-/// The χ²(k) quantile by Wilson–Hilferty: `k (1 − 2/(9k) + z √(2/(9k)))³`, `z = Φ⁻¹(p)`.
+/// The upper tail `P(X > x)` of χ²(k) for k = 1, 2, 3 (closed forms: `erfc(√(x/2))`,
+/// `e^(−x/2)`, `erfc(√(x/2)) + √(2x/π) e^(−x/2)`).
+fn chi2_survival(x: f64, k: usize) -> f64 {
+    let h = (x / 2.0).sqrt();
+    match k {
+        1 => libm::erfc(h),
+        2 => libm::exp(-x / 2.0),
+        _ => libm::erfc(h) + (2.0 * x / std::f64::consts::PI).sqrt() * libm::exp(-x / 2.0),
+    }
+}
+
+/// The χ²(k) quantile at `p` (k = 1..3), by bisection on the upper tail `1 − p` (exact to
+/// 1e-12 relative, also for `p` near 1).
 pub fn chi2_quantile(p: f64, k: usize) -> f64 {
-    let k = k as f64;
-    let z = normal_quantile(p);
-    let c = 2.0 / (9.0 * k);
-    k * (1.0 - c + z * c.sqrt()).powi(3)
+    let q = 1.0 - p;
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    while chi2_survival(hi, k) > q && hi < 1e4 {
+        hi *= 2.0;
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if chi2_survival(mid, k) > q {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        if hi - lo < 1e-12 * hi {
+            break;
+        }
+    }
+    0.5 * (lo + hi)
 }
 
 fn fixed_inverse(n: &Matrix3<f64>, fixed: &[bool; 3]) -> Option<Matrix3<f64>> {
@@ -213,9 +236,11 @@ mod tests {
 
     #[test]
     fn chi2_quantile_matches_tables() {
-        // χ²(3): 7.815 at 0.95, 16.266 at 0.999 (tables); Wilson–Hilferty is within 0.1 %.
-        assert!((chi2_quantile(0.95, 3) - 7.815).abs() < 0.01);
-        assert!((chi2_quantile(0.999, 3) - 16.266).abs() < 0.05);
-        assert!((chi2_quantile(0.95, 2) - 5.991).abs() < 0.02);
+        // Tables: χ²(3) 7.8147 at 0.95, 16.2662 at 0.999; χ²(2) 5.9915 at 0.95; χ²(1) at 0.95
+        // is 1.95996² = 3.8415.
+        assert!((chi2_quantile(0.95, 3) - 7.8147).abs() < 1e-4);
+        assert!((chi2_quantile(0.999, 3) - 16.2662).abs() < 1e-4);
+        assert!((chi2_quantile(0.95, 2) - 5.9915).abs() < 1e-4);
+        assert!((chi2_quantile(0.95, 1) - 3.8415).abs() < 1e-4);
     }
 }

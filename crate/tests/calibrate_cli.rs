@@ -1,0 +1,190 @@
+//! `shieldpose calibrate` as a command (formats.md 1.1 "Calibration check"): a simulated drive
+//! with a wrong installation, its JSON on stdout or in a file, `--write` (never over the
+//! project) and `--report`.
+
+use std::path::Path;
+use std::process::Command;
+
+fn exe() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_shieldpose"))
+}
+
+fn simulate(dir: &Path, extra: &[&str]) {
+    let out = exe()
+        .args(["simulate", "--out"])
+        .arg(dir)
+        .args([
+            "--cycles",
+            "150",
+            "--seed",
+            "5",
+            "--prisms",
+            "5",
+            "--rate-hz",
+            "2",
+        ])
+        .args(["--attitude-wander", "12"])
+        .args(extra)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+fn calibrate(dir: &Path, extra: &[&str]) -> std::process::Output {
+    exe()
+        .arg("calibrate")
+        .arg("--project")
+        .arg(dir.join("project.json"))
+        .arg("--total-station")
+        .arg(dir.join("ts.csv"))
+        .arg("--inclinometer")
+        .arg(dir.join("incl.csv"))
+        .args(extra)
+        .output()
+        .unwrap()
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("shieldpose-calcli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn finds_the_wrong_offsets_and_writes_a_corrected_project() {
+    let dir = tmp("wrong");
+    simulate(
+        &dir,
+        &["--true-omega-p-deg", "0.15", "--true-omega-s-deg", "0.05"],
+    );
+    // JSON on stdout without --json.
+    let out = calibrate(&dir, &[]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for k in [
+        "cycles_used",
+        "cycles_rejected",
+        "sigma0",
+        "alpha",
+        "parameters",
+        "correlation",
+        "consistent",
+        "effect_mm",
+        "warnings",
+    ] {
+        assert!(j.get(k).is_some(), "{k} missing");
+    }
+    assert_eq!(j["alpha"], 0.001);
+    assert_eq!(j["consistent"], false);
+    let p = &j["parameters"];
+    for (k, truth) in [("omega_p_deg", 0.15), ("omega_s_deg", 0.05)] {
+        let (e, sd) = (
+            p[k]["estimate"].as_f64().unwrap(),
+            p[k]["sd"].as_f64().unwrap(),
+        );
+        assert!((e - truth).abs() < 3.0 * sd, "{k}: {e} ± {sd}");
+        assert_eq!(p[k]["consistent"], false);
+        assert_eq!(p[k]["weak"], false);
+    }
+    // 150 cycles leave theta weak (sd > 0.05°): weak, a warning, and --write keeps 0.1.
+    assert_eq!(p["theta_deg"]["weak"], true, "{}", p["theta_deg"]);
+    assert!(j["warnings"][0]
+        .as_str()
+        .unwrap()
+        .starts_with("theta_deg is weakly determined"));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("warning: theta_deg is weakly determined"),
+        "{stderr}"
+    );
+
+    // --write beside --json and --report.
+    let (json, new, report) = (
+        dir.join("check.json"),
+        dir.join("new.json"),
+        dir.join("r.html"),
+    );
+    let out = calibrate(
+        &dir,
+        &[
+            "--json",
+            json.to_str().unwrap(),
+            "--write",
+            new.to_str().unwrap(),
+            "--report",
+            report.to_str().unwrap(),
+        ],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(out.stdout.is_empty());
+    let j: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let w: serde_json::Value = serde_json::from_slice(&std::fs::read(&new).unwrap()).unwrap();
+    let cal = &w["calibration"];
+    assert_eq!(cal["theta_deg"], 0.1);
+    assert_eq!(cal["omega_p_deg"], j["written"]["omega_p_deg"]);
+    assert_eq!(cal["omega_s_deg"], j["written"]["omega_s_deg"]);
+    assert!((cal["omega_p_deg"].as_f64().unwrap() - 0.15).abs() < 0.01);
+    // Every other key as in the project.
+    let orig: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("project.json")).unwrap()).unwrap();
+    assert_eq!(w["calibration"]["prisms"], orig["calibration"]["prisms"]);
+    assert_eq!(w["outliers"], orig["outliers"]);
+    let html = std::fs::read_to_string(&report).unwrap();
+    assert!(html.contains("<svg") && html.contains("omega_p_deg"));
+
+    // The written project passes the check (its offsets are the drive's).
+    let again = exe()
+        .arg("calibrate")
+        .arg("--project")
+        .arg(&new)
+        .arg("--total-station")
+        .arg(dir.join("ts.csv"))
+        .arg("--inclinometer")
+        .arg(dir.join("incl.csv"))
+        .output()
+        .unwrap();
+    let j2: serde_json::Value = serde_json::from_slice(&again.stdout).unwrap();
+    for k in ["omega_p_deg", "omega_s_deg"] {
+        assert!(
+            j2["parameters"][k]["w"].as_f64().unwrap().abs() < 1.0,
+            "{}",
+            j2["parameters"]
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn never_writes_over_the_project() {
+    let dir = tmp("same");
+    simulate(&dir, &[]);
+    let project = dir.join("project.json");
+    let before = std::fs::read(&project).unwrap();
+    // The same file by another spelling.
+    let other = dir.join(".").join("project.json");
+    let out = calibrate(&dir, &["--write", other.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("project.json"));
+    assert_eq!(std::fs::read(&project).unwrap(), before);
+    // A correct project: exit 0, consistent (at alpha 0.001 a rejection is a 0.3 % event).
+    let out = calibrate(&dir, &[]);
+    assert!(out.status.success());
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(j["parameters"]["omega_p_deg"]["consistent"], true);
+    assert_eq!(j["parameters"]["omega_s_deg"]["consistent"], true);
+    let _ = std::fs::remove_dir_all(&dir);
+}
