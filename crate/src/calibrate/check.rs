@@ -297,7 +297,7 @@ pub fn check(
         if p.weak {
             warnings.push(format!(
                 "{} is weakly determined (sd {:.3}° > {}°): pitch varies by {:.2}° and roll by {:.2}° over the drive; --write keeps the project's value {} and estimates the other parameters with it fixed",
-                NAMES[j], p.sd, opts.weak_sd_deg, attitude_range_deg.pitch, attitude_range_deg.roll, p.project
+                NAMES[j], p.sd, opts.weak_sd_deg, attitude_range_deg.pitch, attitude_range_deg.roll, (p.project * 1e9).round() / 1e9
             ));
         }
     }

@@ -1,6 +1,6 @@
 //! The calibration check's HTML report: one self-contained printable page (inline CSS, inline
 //! SVG, no script) with the parameter table, the warnings and the drift plot (each window's
-//! estimate ± 2σ minus the whole drive's estimate, one panel per parameter).
+//! estimate ± 2σ minus the written value, one panel per parameter that is not held).
 
 use super::check::{CalibrationCheck, NAMES};
 use maud::{html, Markup, PreEscaped, DOCTYPE};
@@ -19,11 +19,21 @@ fn f(v: f64, d: usize) -> String {
     }
 }
 
-/// One panel of the drift plot: the window estimates of parameter `j` relative to the whole
-/// drive's estimate, with ±2σ bars, and the step when significant.
+/// One panel of the drift plot: the window estimates of parameter `j` relative to the written
+/// value, with ±2σ bars, and the step when significant (a held parameter: one line of text).
 fn panel(c: &CalibrationCheck, j: usize) -> Markup {
     let (w, h, ml, mr, mt, mb) = (640.0, 150.0, 60.0, 10.0, 18.0, 22.0);
-    let overall = c.parameters.all()[j].estimate;
+    // The windows are adjusted like the written calibration (weak parameters held).
+    let overall = [
+        c.written.omega_p_deg,
+        c.written.omega_s_deg,
+        c.written.theta_deg,
+    ][j];
+    if c.drift.fixed.contains(&NAMES[j]) {
+        return html! {
+            p { (NAMES[j]) ": weakly determined, held at " (f(overall, 4)) "° in the windows." }
+        };
+    }
     let pts: Vec<(usize, f64, f64)> = c
         .drift
         .windows
@@ -62,7 +72,7 @@ fn panel(c: &CalibrationCheck, j: usize) -> Markup {
     html! {
         svg xmlns="http://www.w3.org/2000/svg" viewBox=(format!("0 0 {w} {h}")) role="img"
             aria-label=(format!("{} per window minus the drive's estimate", NAMES[j])) {
-            text x="4" y="12" { (NAMES[j]) " − " (f(overall, 4)) "° (window estimate ± 2σ)" }
+            text x="4" y="12" { (NAMES[j]) " per window − " (f(overall, 4)) "° (the written value), ± 2σ" }
             line x1=(ml) x2=(w - mr) y1=(y(0.0)) y2=(y(0.0)) stroke="#999" stroke-dasharray="3 3" {}
             text x="4" y=(y(lim) + 8.0) { "+" (f(lim, 4)) }
             text x="4" y=(y(-lim)) { "−" (f(lim, 4)) }
