@@ -197,11 +197,19 @@ fn solve(inputs: &Inputs, files: &Files) -> ExitCode {
 
 /// Reads and parses the design axis; errors are `PATH:LINE: REASON` with PATH as given (a file
 /// that cannot be read at all is reported at line 1).
-fn read_axis(path: &Path, alignment: Option<&str>) -> Result<DesignAxis, String> {
+fn read_axis(
+    path: &Path,
+    alignment: Option<&str>,
+    linear_unit: Option<shieldpose::design_axis::LinearUnit>,
+) -> Result<DesignAxis, String> {
     let name = path.display().to_string();
     let bytes =
         std::fs::read(path).map_err(|e| format!("{name}:1: cannot read the design axis: {e}"))?;
-    DesignAxis::parse(&bytes, &name, alignment).map_err(|e| e.to_string())
+    let opts = shieldpose::design_axis::AxisOptions {
+        alignment: alignment.map(str::to_string),
+        linear_unit,
+    };
+    DesignAxis::parse_with(&bytes, &name, &opts).map_err(|e| e.to_string())
 }
 
 fn at(p: &Path) -> impl Fn(std::io::Error) -> String + '_ {
@@ -231,7 +239,7 @@ fn run(inputs: &Inputs, files: &Files, set: &mut OutputSet) -> Result<String, St
     )
     .map_err(|e| e.located(&inputs.project.display().to_string()))?;
     if let Some(axis) = inputs.axis {
-        let a = read_axis(axis, inputs.alignment)?;
+        let a = read_axis(axis, inputs.alignment, p.linear_unit())?;
         p.set_design_axis(a).map_err(|e| e.to_string())?;
     }
     let mut ts_file = std::fs::File::open(inputs.ts).map_err(at(inputs.ts))?;

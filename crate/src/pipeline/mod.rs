@@ -42,7 +42,7 @@ pub use export::{
 pub use observer::CycleObserver;
 pub use project::SteeringJson;
 pub use project::{
-    CycleSplit, CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson,
+    linear_unit_of, CycleSplit, CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson,
     DEFAULT_TOLERANCE_MM, FORMAT,
 };
 pub use project_check::{Problem as ProjectProblemKind, ProjectProblem};

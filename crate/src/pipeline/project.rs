@@ -4,6 +4,7 @@
 use super::error::PipelineError;
 use super::segment::SplitRule;
 use crate::cycle::{CycleOptions, Setup};
+use crate::design_axis::LinearUnit;
 use crate::inclinometer::Model;
 use crate::prism_covariance::PrismPrecision;
 use crate::settings::{cycle_options, InclinometerSettings, OutlierSettings};
@@ -144,12 +145,22 @@ fn prism_names<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Vec<Stri
     }
 }
 
-/// `design_axis`: only the alarm tolerance lives in the project.
+/// `design_axis`: the alarm tolerance and (1.1) the axis file's linear unit.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DesignAxisJson {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tolerance_mm: Option<f64>,
+    /// `"m"`, `"ft"` or `"usft"`: overrides the LandXML file's unit, gives the point table's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub linear_unit: Option<String>,
+}
+
+/// `design_axis.linear_unit` of a project file's text, without checking the rest (the CLI reads
+/// the axis before the project is checked; an invalid project is reported by the pipeline).
+pub fn linear_unit_of(project_json: &str) -> Option<LinearUnit> {
+    let v: serde_json::Value = serde_json::from_str(project_json).ok()?;
+    LinearUnit::from_project(v.get("design_axis")?.get("linear_unit")?.as_str()?)
 }
 
 /// `steering`: ring length, rings ahead, the steering limits (`docs/steering.md`). Counts are
@@ -442,6 +453,15 @@ impl Project {
             .as_ref()
             .and_then(|d| d.tolerance_mm)
             .unwrap_or(DEFAULT_TOLERANCE_MM)
+    }
+
+    /// The design axis file's unit from `design_axis.linear_unit` (`None`: the file's own).
+    pub fn linear_unit(&self) -> Option<LinearUnit> {
+        self.json
+            .design_axis
+            .as_ref()
+            .and_then(|d| d.linear_unit.as_deref())
+            .and_then(LinearUnit::from_project)
     }
 
     /// Whether rows' `station_*` columns are used.

@@ -3,7 +3,7 @@
 
 use super::i18n::Texts;
 use super::svg::{chart, Chart, Series};
-use super::{chip, f, is_alarm, status_class, ReportData, ReportOptions};
+use super::{chip, f, id_list, is_alarm, status_class, ReportData, ReportOptions};
 use super::{BLOCK, FULL_TABLE_CYCLES, MAX_LISTED};
 use crate::pipeline::project::ProjectJson;
 use crate::pipeline::results::{
@@ -147,7 +147,7 @@ pub(super) fn inputs(t: &Texts, out: &ReportData, opts: &ReportOptions) -> Marku
                     tr {
                         td.l { (t.design_axis) }
                         td.l { (opts.axis_file.as_deref().unwrap_or("–")) }
-                        td.l colspan="5" { (axis_source(t, a)) ", " (t.unit) " " (opts.axis_unit.as_deref().unwrap_or("m")) }
+                        td.l colspan="5" { (axis_source(t, a)) ", " (t.unit) " " (opts.axis_unit.as_deref().unwrap_or(a.unit)) }
                     }
                 }
             }
@@ -163,16 +163,38 @@ fn axis_source(t: &Texts, a: &DesignAxisSummary) -> &'static str {
     }
 }
 
+/// The reason of a rejected row without its values (quoted text, numbers, times), so that rows
+/// rejected for the same reason form one group.
+pub(super) fn reason_key(reason: &str) -> String {
+    reason
+        .split(' ')
+        .map(|w| {
+            if w.len() >= 2 && w.starts_with('\'') && w.ends_with('\'') {
+                "'…'"
+            } else if w.bytes().any(|b| b.is_ascii_digit()) {
+                "…"
+            } else {
+                w
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// Rejected rows listed per reason (the stderr text has every one).
+const MAX_REJECTED_PER_REASON: usize = 2000;
+
 pub(super) fn rejected_rows(t: &Texts, out: &ReportData) -> Markup {
     let all: Vec<(&str, &Rejection)> = [out.total_station, out.inclinometer]
         .into_iter()
         .flat_map(|f| f.rejections.iter().map(move |r| (f.path.as_str(), r)))
         .collect();
-    let mut groups: Vec<(&str, Vec<(&str, &Rejection)>)> = Vec::new();
+    let mut groups: Vec<(String, Vec<(&str, &Rejection)>)> = Vec::new();
     for (path, r) in &all {
-        match groups.iter_mut().find(|g| g.0 == r.reason) {
+        let key = reason_key(&r.reason);
+        match groups.iter_mut().find(|g| g.0 == key) {
             Some(g) => g.1.push((path, r)),
-            None => groups.push((&r.reason, vec![(path, r)])),
+            None => groups.push((key, vec![(path, r)])),
         }
     }
     let errors: Vec<_> = out
@@ -192,7 +214,8 @@ pub(super) fn rejected_rows(t: &Texts, out: &ReportData) -> Markup {
             @for (reason, rows) in &groups {
                 div.group {
                     b { (reason) } " (" (rows.len()) ")"
-                    ul.rej { @for (path, r) in rows { li { (path) ":" (r.line) ":" (r.column) ": " (r.reason) } } }
+                    ul.rej { @for (path, r) in rows.iter().take(MAX_REJECTED_PER_REASON) { li { (path) ":" (r.line) ":" (r.column) ": " (r.reason) } } }
+                    @if rows.len() > MAX_REJECTED_PER_REASON { p.muted { (t.and_more) " " (rows.len() - MAX_REJECTED_PER_REASON) " " (t.see_stderr) } }
                 }
             }
         }
@@ -299,7 +322,7 @@ pub(super) fn time_plots(t: &Texts, out: &ReportData) -> Markup {
     }
 }
 
-type Pick = fn(&AxisDeviation) -> f64;
+type Pick = fn(&AxisDeviation) -> Option<f64>;
 
 pub(super) fn axis(
     t: &Texts,
@@ -323,7 +346,7 @@ pub(super) fn axis(
         let y = |g: Pick| {
             cycles
                 .iter()
-                .map(|c| point(c, head).map(|p| g(&p)))
+                .map(|c| point(c, head).and_then(|p| g(&p)))
                 .collect()
         };
         chart(&Chart {
@@ -335,7 +358,7 @@ pub(super) fn axis(
                 Series {
                     name: t.hdev,
                     color: CX,
-                    y: y(|p| p.hdev_mm),
+                    y: y(|p| Some(p.hdev_mm)),
                 },
                 Series {
                     name: t.vdev,
@@ -355,14 +378,14 @@ pub(super) fn axis(
         table.kv {
             tr { td { (t.file) } td.l { (opts.axis_file.as_deref().unwrap_or("–")) } }
             tr { td { (t.source) } td.l { (axis_source(t, a)) } }
-            tr { td { (t.unit) } td.l { (opts.axis_unit.as_deref().unwrap_or("m")) " " (t.unit_note) } }
+            tr { td { (t.unit) } td.l { (opts.axis_unit.as_deref().unwrap_or(a.unit)) " " (t.unit_note) } }
             tr { td { (t.chainage_range) } td.l { (f(a.start_chainage_m, 3)) " – " (f(a.end_chainage_m, 3)) " m" } }
             tr { td { (t.tolerance) } td.l { "± " (tol) " mm" } }
             tr { td { (t.alarm_cycles) } td.l.mark { (alarms) " / " (cycles.len()) } }
         }
         p.muted { (t.axis_note) }
         @if !alarm_ids.is_empty() {
-            p { b { (t.alarm_list) ": " } (alarm_ids.join(", ")) }
+            p { b { (t.alarm_list) ": " } (id_list(&alarm_ids, 300)) }
         }
         div.plots {
             (plot(t.dev_tail, false))
@@ -472,13 +495,13 @@ fn blocks_table(t: &Texts, out: &ReportData) -> Markup {
                 @for b in out.summary.cycles.chunks(BLOCK) {
                     @let solved: Vec<&ReportSolved> = b.iter().filter_map(ReportCycle::solved).collect();
                     @let n = |k: &str| b.iter().filter(|c| status_class(c) == k).count();
-                    @let devs = |h: bool| max_abs(solved.iter().filter_map(|s| s.axis).flat_map(|a| [a.tail, a.head]).flatten().map(|p| if h { p.hdev_mm } else { p.vdev_mm }));
+                    @let devs = |h: bool| max_abs(solved.iter().filter_map(|s| s.axis).flat_map(|a| [a.tail, a.head]).flatten().filter_map(|p| if h { Some(p.hdev_mm) } else { p.vdev_mm }));
                     tr {
                         td.l { (b[0].cycle) " – " (b[b.len() - 1].cycle) } td.l { (b[0].time) }
                         td { (b.len()) } td { (n("ok")) } td { (n("prisms-only")) } td { (n("prism-excluded")) } td { (n("error")) }
                         td { (f(solved.iter().map(|s| s.sigma0).filter(|v| v.is_finite()).fold(f64::NAN, f64::max), 3)) }
                         td { (solved.iter().filter(|s| s.global_test.is_some_and(|g| !g.passed)).count()) }
-                        td { (f(max_abs(solved.iter().filter_map(|s| s.max_w.as_ref().map(|m| m.1))).unwrap_or(f64::NAN), 2)) }
+                        td { (f(max_abs(solved.iter().filter_map(|s| s.max_w.map(|m| m.1))).unwrap_or(f64::NAN), 2)) }
                         @if axis {
                             td { (solved.iter().filter(|s| is_alarm(s)).count()) }
                             td { (f(devs(true).unwrap_or(f64::NAN), 1)) }
@@ -543,10 +566,10 @@ pub(super) fn cycles_table(t: &Texts, out: &ReportData) -> Markup {
                                     @let a = s.axis.unwrap_or(crate::pipeline::results::AxisColumns { tail: None, head: None, alarm: None });
                                     td data-col="chainage_tail_m" { (a.tail.map_or(String::new(), |p| f(p.chainage_m, 6))) }
                                     (dev_cell("hdev_tail_mm", a.tail.map(|p| p.hdev_mm), tol))
-                                    (dev_cell("vdev_tail_mm", a.tail.map(|p| p.vdev_mm), tol))
+                                    (dev_cell("vdev_tail_mm", a.tail.and_then(|p| p.vdev_mm), tol))
                                     td data-col="chainage_head_m" { (a.head.map_or(String::new(), |p| f(p.chainage_m, 6))) }
                                     (dev_cell("hdev_head_mm", a.head.map(|p| p.hdev_mm), tol))
-                                    (dev_cell("vdev_head_mm", a.head.map(|p| p.vdev_mm), tol))
+                                    (dev_cell("vdev_head_mm", a.head.and_then(|p| p.vdev_mm), tol))
                                     td.l data-col="alarm" data-alarm=(opt(a.alarm.map(u8::from))) {
                                         @if a.alarm == Some(true) { span.mark { "⚠ " (t.alarm) } }
                                     }
@@ -561,5 +584,23 @@ pub(super) fn cycles_table(t: &Texts, out: &ReportData) -> Markup {
                 }
             }
         } }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::reason_key;
+
+    #[test]
+    fn reasons_group_without_their_values() {
+        assert_eq!(reason_key("unknown prism 'P9'"), "unknown prism '…'");
+        assert_eq!(
+            reason_key("time 2025-09-16T08:05:08.1Z is earlier than the previous accepted row"),
+            reason_key("time 53120,95 is earlier than the previous accepted row")
+        );
+        assert_ne!(
+            reason_key("missing field roll"),
+            reason_key("missing field roll (empty)")
+        );
     }
 }

@@ -16,7 +16,7 @@ pub use cycle::{
 
 use super::project::Project;
 use super::rows::Rejection;
-use crate::design_axis::DesignAxis;
+use crate::design_axis::{DesignAxis, LinearUnit, Station};
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -42,19 +42,53 @@ pub struct DesignAxisSummary {
     pub start_chainage_m: f64,
     pub end_chainage_m: f64,
     pub tolerance_mm: f64,
+    /// The LandXML alignment's name (empty for a point table).
+    pub name: String,
+    /// The unit the file was read in (`"m"`, `"ft"`, `"US ft"`, ...).
+    pub unit: &'static str,
+    /// The profile's first and last design stations, m (`None`: a plan-only axis).
+    pub profile_m: Option<(f64, f64)>,
+    /// Solved cycles with a point on the axis but outside the profile (vdev empty).
+    pub cycles_outside_profile: usize,
+    /// The warning lines for stderr (formats.md "What the CLI prints on stderr"): the file's
+    /// (kinks, ...) and the run's count of cycles outside the profile.
+    pub warnings: Vec<String>,
 }
 
 impl DesignAxisSummary {
-    pub(crate) fn new(axis: &DesignAxis, tolerance_mm: f64) -> DesignAxisSummary {
-        let source = match axis {
-            DesignAxis::Elements(_) => "landxml",
-            DesignAxis::Table(_) => "point-table",
+    pub(crate) fn new(
+        axis: &DesignAxis,
+        tolerance_mm: f64,
+        outside_profile: usize,
+    ) -> DesignAxisSummary {
+        let (source, name, unit) = match axis {
+            DesignAxis::Elements(a) => ("landxml", a.name.clone(), a.unit),
+            DesignAxis::Table(_) => ("point-table", String::new(), LinearUnit::Meter),
         };
+        let mut warnings: Vec<String> = axis.warnings().iter().map(|w| w.to_string()).collect();
+        let profile_m = axis.profile_range();
+        if let (DesignAxis::Elements(a), Some((p0, p1))) = (axis, profile_m) {
+            if outside_profile > 0 {
+                let st = |m| Station { m, unit };
+                warnings.push(format!(
+                    "{}: warning: {outside_profile} cycle{} with a point outside the profile (stations {} to {}): vdev empty there",
+                    a.path,
+                    if outside_profile == 1 { "" } else { "s" },
+                    st(p0),
+                    st(p1)
+                ));
+            }
+        }
         DesignAxisSummary {
             source,
             start_chainage_m: axis.start_chainage(),
             end_chainage_m: axis.end_chainage(),
             tolerance_mm,
+            name,
+            unit: unit.symbol(),
+            profile_m,
+            cycles_outside_profile: outside_profile,
+            warnings,
         }
     }
 }

@@ -22,7 +22,7 @@ use super::reader::{ChunkedCsv, Fields, Header};
 use super::results::{DesignAxisSummary, FileSummary, Output, ReportSummary, RunSummary};
 use super::rows::{FileState, InclRows, TsRows};
 use super::segment::{CycleDef, Segmenter};
-use crate::design_axis::DesignAxis;
+use crate::design_axis::{DesignAxis, LinearUnit};
 pub use solver::CycleTap;
 use solver::{Sink, Solver, Tap, Worker};
 use std::collections::BTreeMap;
@@ -68,6 +68,8 @@ pub struct Pipeline {
     /// Capacity for a new window's samples (the size of the last one).
     window_hint: usize,
     solved: Arc<AtomicUsize>,
+    /// Solved cycles with a point outside the profile.
+    outside_profile: Arc<AtomicUsize>,
     outside: usize,
     error: Option<PipelineError>,
 }
@@ -82,6 +84,7 @@ impl Pipeline {
         ));
         let project = Arc::new(project);
         let solved = Arc::new(AtomicUsize::new(0));
+        let outside_profile = Arc::new(AtomicUsize::new(0));
         Pipeline {
             project: project.clone(),
             axis: None,
@@ -109,6 +112,7 @@ impl Pipeline {
                 observers: Default::default(),
                 keep: None,
                 solved: solved.clone(),
+                outside_profile: outside_profile.clone(),
                 tap: None,
             })),
             worker: None,
@@ -116,6 +120,7 @@ impl Pipeline {
             streaming: false,
             window_hint: 0,
             solved,
+            outside_profile,
             outside: 0,
             error: None,
         }
@@ -132,6 +137,11 @@ impl Pipeline {
             ts_name,
             incl_name,
         ))
+    }
+
+    /// The project's `design_axis.linear_unit` (read axis files with it).
+    pub fn linear_unit(&self) -> Option<LinearUnit> {
+        self.project.linear_unit()
     }
 
     /// Gives the run a design axis: every solved cycle then gets its design-axis fields, with
@@ -512,10 +522,10 @@ impl Pipeline {
             Sink::Collect(v) => v,
             Sink::Stream(_) => Vec::new(),
         };
-        let design_axis = self
-            .axis
-            .as_ref()
-            .map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm()));
+        let design_axis = self.axis.as_ref().map(|a| {
+            let n = self.outside_profile.load(Ordering::Relaxed);
+            DesignAxisSummary::new(a, self.project.tolerance_mm(), n)
+        });
         self.solver = None;
         Ok(Output {
             total_station,
@@ -534,10 +544,10 @@ impl Pipeline {
         }
         self.end()?;
         let (total_station, inclinometer) = self.summaries();
-        let design_axis = self
-            .axis
-            .as_ref()
-            .map(|a| DesignAxisSummary::new(a, self.project.tolerance_mm()));
+        let design_axis = self.axis.as_ref().map(|a| {
+            let n = self.outside_profile.load(Ordering::Relaxed);
+            DesignAxisSummary::new(a, self.project.tolerance_mm(), n)
+        });
         let Sink::Stream(mut s) = self.take_sink() else {
             return Err(PipelineError::Order("finish_streaming without stream"));
         };

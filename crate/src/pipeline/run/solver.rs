@@ -63,6 +63,8 @@ pub(super) struct Solver {
     /// `keep_samples`: (max total, kept so far, exhausted).
     pub(super) keep: Option<(usize, usize, bool)>,
     pub(super) solved: Arc<AtomicUsize>,
+    /// Solved cycles with a point on the axis but outside its profile.
+    pub(super) outside_profile: Arc<AtomicUsize>,
     /// [`super::Pipeline::tap`].
     pub(super) tap: Option<Tap>,
 }
@@ -93,7 +95,16 @@ impl Solver {
         let keep = self.keep.is_some_and(|k| !k.2);
         let mut r = solve_keeping(&self.project, &def, &samples, keep);
         if let (Some(axis), Outcome::Solved(s)) = (&self.axis, &mut r.outcome) {
-            s.design_axis = Some(AxisColumns::compute(axis, self.project.tolerance_mm(), s));
+            let a = AxisColumns::compute(axis, self.project.tolerance_mm(), s);
+            if axis.profile_range().is_some()
+                && [a.tail, a.head]
+                    .iter()
+                    .flatten()
+                    .any(|d| d.vdev_mm.is_none())
+            {
+                self.outside_profile.fetch_add(1, Ordering::Relaxed);
+            }
+            s.design_axis = Some(a);
         }
         self.pending.insert(i, r);
         while let Some(r) = self.pending.remove(&self.next_emit) {
