@@ -464,3 +464,31 @@ fn cli_writes_the_chinese_report() {
     assert!(!tmp.join("fr.html").exists());
     let _ = std::fs::remove_dir_all(&tmp);
 }
+
+#[test]
+fn mixed_formats_report_error_cycle_and_groups() {
+    let out = drive_output("mixed_formats", false);
+    let html = out.report_html();
+    self_contained(&html);
+    let doc = parse(&html);
+    let rows = rows_of(&doc, "cycles");
+    assert_eq!(rows.len(), 80);
+    let e = rows
+        .iter()
+        .find(|r| r.attr("data-cycle") == Some("59"))
+        .unwrap();
+    assert!(e.has_class("error") && e.text().contains("no usable inclinometer"));
+    // Four rejected rows, four reasons (the two "missing field" ones differ).
+    assert_eq!(doc.all(&|g| g.has_class("group")).len(), 4);
+    // The flagged inclinometer pitch of cycle 37 (README: w = −3.72) is listed with its MDB.
+    let flagged: Vec<&Element> = doc
+        .all(&|t| t.name == "tr")
+        .into_iter()
+        .filter(|r| {
+            let td = r.all(&|c| c.name == "td");
+            td.len() > 3 && td[0].text() == "37" && td[2].text() == "incl.pitch"
+        })
+        .collect();
+    assert!(!flagged.is_empty(), "cycle 37 incl.pitch flagged");
+    assert!(flagged[0].text().contains("-3.72"));
+}
