@@ -132,6 +132,11 @@ export interface ResidualRow {
   flagged: boolean;
   /** excluded prism rows have w and redundancy empty */
   excluded: boolean;
+  /** formats.md 1.1: minimal detectable bias (in `unit`) and the tail/head shift it causes (mm);
+   * null where r < 1e-6, for excluded prisms and in files of an older core */
+  mdb: number | null;
+  extTail: number | null;
+  extHead: number | null;
 }
 
 export function parseResiduals(text: string): Map<string, ResidualRow[]> {
@@ -146,6 +151,9 @@ export function parseResiduals(text: string): Map<string, ResidualRow[]> {
       redundancy: num(r.redundancy),
       flagged: r.flagged === '1',
       excluded: (r.w ?? '') === '' && (r.redundancy ?? '') === '',
+      mdb: num(r.mdb),
+      extTail: num(r.ext_tail_mm),
+      extHead: num(r.ext_head_mm),
     };
     const list = m.get(row.cycle);
     if (list) list.push(row);

@@ -2,7 +2,7 @@
 // square, head and tail marks with their σ, the tail→head line, and a large attitude readout.
 import { h, s } from './dom';
 import { t, fmt } from './i18n';
-import { guidanceGeometry, signed, type CycleInfo, type Mark } from './viz';
+import { guidanceGeometry, niceCeil, pathOf, planEllipsePoints, signed, type CycleInfo, type Mark } from './viz';
 
 export const HEAD_COLOR = '#1d4ed8';
 export const TAIL_COLOR = '#7c3aed';
@@ -109,6 +109,50 @@ function devTable(c: CycleInfo) {
     h('tbody', {}, row('guide.head', a.head), row('guide.tail', a.tail)));
 }
 
+/** The standard ellipses of tail and head in plan (north up, east right) around their points,
+ * exaggerated by a stated factor (formats.md 1.1; `solved.ellipses`), with a text alternative. */
+export function planPanel(c: CycleInfo): HTMLElement {
+  const q = c.quality;
+  const box = h('div', { class: 'plan-ellipses' }, h('h3', {}, t('quality.planTitle')));
+  if (!q || !q.tail || !q.head || !q.tailXY || !q.headXY) {
+    box.append(h('p', { class: 'muted' }, t('quality.planNone')));
+    return box;
+  }
+  const W = 360, H = 220, M = 56;
+  const [tn, te] = q.tailXY, [hn, he] = q.headXY;
+  const dn = hn - tn, de = he - te;
+  // positions: px per m so that tail and head fit; ellipses: the largest semi-axis 40 px
+  const pos = Math.min((W - 2 * M) / Math.max(Math.abs(de), 1e-9), (H - 2 * M) / Math.max(Math.abs(dn), 1e-9));
+  const barMm = niceCeil(Math.max(q.tail.a_mm, q.head.a_mm));
+  const pxPerMm = 40 / barMm;
+  const k = (pxPerMm * 1000) / pos;
+  const at = (n: number, e: number): [number, number] => [W / 2 + (e - (te + de / 2)) * pos, H / 2 - (n - (tn + dn / 2)) * pos];
+  const T = at(tn, te), Hd = at(hn, he);
+  const item = (key: 'guide.tail' | 'guide.head', e: NonNullable<typeof q.tail>) =>
+    t('quality.planItem', { m: t(key), a: e.a_mm.toFixed(2), b: e.b_mm.toFixed(2), az: e.azimuth_deg.toFixed(1) });
+  const label = t('quality.planAria', { c: c.cycle, list: [item('guide.tail', q.tail), item('guide.head', q.head)].join('; ') });
+  const svg = s('svg', { viewBox: `0 0 ${W} ${H}`, class: 'plan-svg', role: 'img', 'aria-label': label, 'font-family': 'system-ui, sans-serif' },
+    s('rect', { x: 0, y: 0, width: W, height: H, fill: '#ffffff', class: 'g-bg' }),
+    s('line', { x1: T[0], y1: T[1], x2: Hd[0], y2: Hd[1], stroke: '#0f172a', 'stroke-width': 2, class: 'g-axis' }),
+    s('path', { d: pathOf(planEllipsePoints(T, q.tail.a_mm * pxPerMm, q.tail.b_mm * pxPerMm, q.tail.azimuth_deg)), fill: 'none', stroke: TAIL_COLOR, 'stroke-width': 2.5, class: 'ell-tail' }),
+    s('path', { d: pathOf(planEllipsePoints(Hd, q.head.a_mm * pxPerMm, q.head.b_mm * pxPerMm, q.head.azimuth_deg)), fill: 'none', stroke: HEAD_COLOR, 'stroke-width': 2.5, class: 'ell-head' }),
+    s('circle', { cx: T[0], cy: T[1], r: 4, fill: TAIL_COLOR }),
+    s('circle', { cx: Hd[0], cy: Hd[1], r: 4, fill: HEAD_COLOR }),
+    // north arrow and the ellipses' scale bar
+    s('g', { stroke: '#0f172a', 'stroke-width': 2, class: 'g-axis' },
+      s('line', { x1: 20, y1: 46, x2: 20, y2: 14 }), s('path', { d: 'M14 22L20 12L26 22', fill: 'none' }),
+      s('line', { x1: W - 56, y1: H - 16, x2: W - 16, y2: H - 16 }), s('line', { x1: W - 56, y1: H - 21, x2: W - 56, y2: H - 11 }), s('line', { x1: W - 16, y1: H - 21, x2: W - 16, y2: H - 11 })),
+    s('g', { 'font-size': 14, fill: '#0f172a', class: 'g-ink' },
+      s('text', { x: 30, y: 24 }, 'N'),
+      s('text', { x: W - 36, y: H - 26, 'text-anchor': 'middle' }, `${barMm} mm`),
+      s('text', { x: T[0], y: T[1] + (T[1] >= Hd[1] ? 24 : -14), 'text-anchor': 'middle', fill: TAIL_COLOR, 'font-weight': 700 }, t('guide.tail')),
+      s('text', { x: Hd[0], y: Hd[1] + (Hd[1] > T[1] ? 24 : -14), 'text-anchor': 'middle', fill: HEAD_COLOR, 'font-weight': 700 }, t('guide.head'))));
+  box.append(svg,
+    h('p', { class: 'legend muted plan-scale' }, t('quality.planScale', { k: k >= 10 ? String(Math.round(k)) : k.toPrecision(2), mm: String(barMm) })),
+    h('ul', { class: 'plan-text' }, h('li', {}, item('guide.tail', q.tail)), h('li', {}, item('guide.head', q.head))));
+  return box;
+}
+
 /** The guidance card of one cycle (or a note when there is nothing to show). */
 export function renderGuidance(c: CycleInfo | null, tol: number | null): HTMLElement {
   const box = h('section', { class: 'card guidance', 'aria-labelledby': 'guide-title' });
@@ -123,12 +167,12 @@ export function renderGuidance(c: CycleInfo | null, tol: number | null): HTMLEle
   if (tol === null || !c.axis) {
     box.append(h('div', { class: 'guide-body noaxis' },
       h('div', { class: 'guide-side' }, attitude(c),
-        h('p', { class: 'note' }, tol === null ? t('guide.noAxis') : t('guide.noAxisCycle')))));
+        h('p', { class: 'note' }, tol === null ? t('guide.noAxis') : t('guide.noAxisCycle')))), planPanel(c));
     return box;
   }
   box.append(h('div', { class: 'guide-body' },
     h('div', { class: 'guide-plot' }, crosshair(c, tol)),
     h('div', { class: 'guide-side' }, attitude(c), devTable(c),
-      h('p', { class: 'legend muted' }, t('guide.legend', { tol: String(tol) })))));
+      h('p', { class: 'legend muted' }, t('guide.legend', { tol: String(tol) })))), planPanel(c));
   return box;
 }

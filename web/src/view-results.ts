@@ -269,18 +269,47 @@ export function obsText(o: string) {
   return h('span', { translate: 'no' }, o);
 }
 
+/** redundancy numbers below this: the observation is hardly checked by the others (formats.md
+ * 1.1 "HTML report"; crate/src/reliability.rs WARN_REDUNDANCY) */
+export const WARN_REDUNDANCY = 0.01;
+
+/** decimals of an observation's residual and MDB in the residual table */
+export const obsDecimals = (unit: string) => (unit === 'deg' ? 8 : 3);
+export const mdbDecimals = (unit: string) => (unit === 'deg' ? 5 : 2);
+
+function globalLine(c: string) {
+  const g = report()?.byCycle.get(c)?.quality?.global;
+  if (!g) return null;
+  return h('p', { class: `global-test ${g.passed ? 'passed' : 'failed'}` },
+    t('quality.global', { s2: fmt(g.sigma0_sq, 3), lo: fmt(g.lower, 3), hi: fmt(g.upper, 3), r: String(g.redundancy) }), ' ',
+    h('span', { class: `chip ${g.passed ? 'ok' : 'error'}` }, t(g.passed ? 'quality.passed' : 'quality.failed')));
+}
+
 export function residualCard(c: string, d: CycleDetail | null) {
   const rows = d?.residuals ?? [];
   const box = h('div', { class: 'card residuals' }, h('h2', {}, t('results.residuals', { c })));
+  const gl = globalLine(c);
+  if (gl) box.append(gl);
+  const unchecked = rows.filter((r) => !r.excluded && r.redundancy !== null && r.redundancy < WARN_REDUNDANCY);
+  if (unchecked.length) {
+    box.append(h('p', { class: 'note error unchecked', role: 'note' }, t('quality.unchecked', { n: String(unchecked.length), r: String(WARN_REDUNDANCY) }), ' ',
+      ...unchecked.flatMap((r, i) => [i ? ', ' : '', obsText(r.observation)])));
+  }
+  const heads: [Key, boolean][] = [['results.observation', false], ['results.unit', false], ['results.residual', true], ['results.w', true], ['results.redundancy', true],
+    ['quality.mdb', true], ['quality.extTail', true], ['quality.extHead', true], ['results.flagged', false]];
   if (!rows.length) box.append(h('p', { class: 'muted' }, t('results.noResiduals')));
   else box.append(h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('results.residualsTable') },
-    h('thead', {}, h('tr', {}, ...(['results.observation', 'results.unit', 'results.residual', 'results.w', 'results.redundancy', 'results.flagged'] as Key[]).map((k, i) => h('th', { scope: 'col', class: i >= 2 && i <= 4 ? 'num' : null }, t(k))))),
+    h('thead', {}, h('tr', {}, ...heads.map(([k, num]) => h('th', { scope: 'col', class: num ? 'num' : null }, t(k))))),
     h('tbody', {}, ...rows.map((r) => h('tr', { class: r.flagged ? 'flagged' : '' },
       h('th', { scope: 'row' }, obsText(r.observation)), h('td', {}, r.unit === 'deg' ? '°' : r.unit),
-      h('td', { class: 'num' }, fmt(r.residual, r.unit === 'deg' ? 8 : 3)),
+      h('td', { class: 'num' }, fmt(r.residual, obsDecimals(r.unit))),
       h('td', { class: 'num' }, fmt(r.w, 3)),
-      h('td', { class: 'num' }, fmt(r.redundancy, 4)),
-      h('td', {}, r.excluded ? h('span', { class: 'chip error' }, t('results.excludedObs')) : r.flagged ? h('span', { class: 'chip prism-excluded' }, t('results.flaggedObs')) : '')))))));
+      h('td', { class: `num${unchecked.includes(r) ? ' low-r' : ''}` }, fmt(r.redundancy, 4)),
+      h('td', { class: 'num mdb' }, fmt(r.mdb, mdbDecimals(r.unit))),
+      h('td', { class: 'num' }, fmt(r.extTail, 2)),
+      h('td', { class: 'num' }, fmt(r.extHead, 2)),
+      h('td', {}, r.excluded ? h('span', { class: 'chip error' }, t('results.excludedObs')) : r.flagged ? h('span', { class: 'chip prism-excluded' }, t('results.flaggedObs'))
+        : unchecked.includes(r) ? h('span', { class: 'chip prism-excluded' }, t('quality.uncheckedChip')) : '')))))));
   const info = report()?.byCycle.get(c);
   if (info?.robust) box.append(renderCloud(c, { ...info.robust, samples: d?.samples ?? null, weights: d?.weights ?? null }));
   else if (info && info.status !== 'prisms-only' && !info.status.startsWith('error')) box.append(renderCloud(c, null));

@@ -23,8 +23,22 @@ export interface RobustInfo {
   /** set on a compact copy whose samples stay with the worker: whether the core kept any */
   hasSamples?: boolean;
 }
+/** The global test of a cycle's σ0² (formats.md 1.1; `solved.global_test`). */
+export interface GlobalTestInfo { redundancy: number; sigma0_sq: number; lower: number; upper: number; passed: boolean }
+/** A standard (1σ) ellipse in plan: semi-axes in mm, azimuth of the major axis in degrees from
+ * north (x) towards east (y) (`solved.ellipses.tail|head`). */
+export interface PlanEllipse { a_mm: number; b_mm: number; azimuth_deg: number }
+export interface CycleQuality {
+  global: GlobalTestInfo | null;
+  /** plan positions [x north, y east] (m) and standard ellipses of tail and head */
+  tailXY: [number, number] | null;
+  headXY: [number, number] | null;
+  tail: PlanEllipse | null;
+  head: PlanEllipse | null;
+}
 export interface CycleInfo {
   cycle: string;
+  quality?: CycleQuality | null;
   status: string;
   pitch: number | null;
   roll: number | null;
@@ -62,6 +76,24 @@ function robust(o: any): RobustInfo | null {
   };
 }
 
+function globalTest(o: any): GlobalTestInfo | null {
+  if (!o || typeof o !== 'object' || ![o.redundancy, o.sigma0_sq, o.lower, o.upper].every(isNum) || typeof o.passed !== 'boolean') return null;
+  return { redundancy: o.redundancy, sigma0_sq: o.sigma0_sq, lower: o.lower, upper: o.upper, passed: o.passed };
+}
+
+function planEllipse(o: any): PlanEllipse | null {
+  if (!o || typeof o !== 'object' || ![o.a_mm, o.b_mm, o.azimuth_deg].every(isNum)) return null;
+  return { a_mm: o.a_mm, b_mm: o.b_mm, azimuth_deg: o.azimuth_deg };
+}
+
+const xy = (v: unknown): [number, number] | null => (Array.isArray(v) && v.length >= 2 && isNum(v[0]) && isNum(v[1]) ? [v[0], v[1]] : null);
+
+function quality(s: any): CycleQuality | null {
+  if (!s) return null;
+  const q: CycleQuality = { global: globalTest(s.global_test), tailXY: xy(s.tail_m), headXY: xy(s.head_m), tail: planEllipse(s.ellipses?.tail), head: planEllipse(s.ellipses?.head) };
+  return q.global || q.tail || q.head ? q : null;
+}
+
 let cacheText: string | null = null;
 let cacheReport: Report = { axis: null, cycles: [], byCycle: new Map() };
 
@@ -81,6 +113,7 @@ export function readReport(jsonText: string): Report {
       pitch: numOr(s?.pitch_deg), roll: numOr(s?.roll_deg), yaw: numOr(s?.yaw_deg),
       axis: da && typeof da === 'object' ? { cycle: String(c.cycle), tail: dev(da.tail), head: dev(da.head), alarm: typeof da.alarm === 'boolean' ? da.alarm : null } : null,
       robust: robust(s?.robust),
+      quality: quality(s),
     });
   }
   const a = j?.design_axis;
@@ -120,6 +153,25 @@ export function confidenceEllipse(center: [number, number], D: [[number, number]
     points.push([center[0] + ca * u - sa * v, center[1] + sa * u + ca * v]);
   }
   return { center, semi: [s1, s2], angle, points };
+}
+
+/** The outline of a plan ellipse (semi-axes a ≥ b in px, major axis at `azimuth_deg` from north
+ * towards east) around `center` in SVG coordinates (north up = −y, east right = +x):
+ * p(f) = c + a·cos f·u + b·sin f·v with u = (sin az, −cos az), v = (cos az, sin az). */
+export function planEllipsePoints(center: [number, number], a: number, b: number, azimuth_deg: number, n = 72): [number, number][] {
+  const az = (azimuth_deg * Math.PI) / 180;
+  const u = [Math.sin(az), -Math.cos(az)], v = [Math.cos(az), Math.sin(az)];
+  const out: [number, number][] = [];
+  for (let i = 0; i <= n; i++) {
+    const f = (2 * Math.PI * i) / n, ca = a * Math.cos(f), sb = b * Math.sin(f);
+    out.push([center[0] + ca * u[0] + sb * v[0], center[1] + ca * u[1] + sb * v[1]]);
+  }
+  return out;
+}
+
+/** SVG path data of a closed polyline. */
+export function pathOf(points: [number, number][]): string {
+  return points.map(([x, y], i) => `${i ? 'L' : 'M'}${x.toFixed(2)} ${y.toFixed(2)}`).join('') + 'Z';
 }
 
 // ---------------------------------------------------------------- weights
