@@ -128,6 +128,8 @@ export function planPanel(c: CycleInfo): HTMLElement {
   const k = (pxPerMm * 1000) / pos;
   const at = (n: number, e: number): [number, number] => [W / 2 + (e - (te + de / 2)) * pos, H / 2 - (n - (tn + dn / 2)) * pos];
   const T = at(tn, te), Hd = at(hn, he);
+  // a point's label beyond its ellipse, below when the point is the lower one
+  const labelY = (y: number, below: boolean, r: number) => Math.max(14, Math.min(H - 6, below ? y + r + 16 : y - r - 6));
   const item = (key: 'guide.tail' | 'guide.head', e: NonNullable<typeof q.tail>) =>
     t('quality.planItem', { m: t(key), a: e.a_mm.toFixed(2), b: e.b_mm.toFixed(2), az: e.azimuth_deg.toFixed(1) });
   const label = t('quality.planAria', { c: c.cycle, list: [item('guide.tail', q.tail), item('guide.head', q.head)].join('; ') });
@@ -145,8 +147,8 @@ export function planPanel(c: CycleInfo): HTMLElement {
     s('g', { 'font-size': 14, fill: '#0f172a', class: 'g-ink' },
       s('text', { x: 30, y: 24 }, 'N'),
       s('text', { x: W - 36, y: H - 26, 'text-anchor': 'middle' }, `${barMm} mm`),
-      s('text', { x: T[0], y: T[1] + (T[1] >= Hd[1] ? 24 : -14), 'text-anchor': 'middle', fill: TAIL_COLOR, 'font-weight': 700 }, t('guide.tail')),
-      s('text', { x: Hd[0], y: Hd[1] + (Hd[1] > T[1] ? 24 : -14), 'text-anchor': 'middle', fill: HEAD_COLOR, 'font-weight': 700 }, t('guide.head'))));
+      s('text', { x: T[0], y: labelY(T[1], T[1] >= Hd[1], q.tail.a_mm * pxPerMm), 'text-anchor': 'middle', fill: TAIL_COLOR, 'font-weight': 700 }, t('guide.tail')),
+      s('text', { x: Hd[0], y: labelY(Hd[1], Hd[1] > T[1], q.head.a_mm * pxPerMm), 'text-anchor': 'middle', fill: HEAD_COLOR, 'font-weight': 700 }, t('guide.head'))));
   box.append(svg,
     h('p', { class: 'legend muted plan-scale' }, t('quality.planScale', { k: k >= 10 ? String(Math.round(k)) : k.toPrecision(2), mm: String(barMm) })),
     h('ul', { class: 'plan-text' }, h('li', {}, item('guide.tail', q.tail)), h('li', {}, item('guide.head', q.head))));
