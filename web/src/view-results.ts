@@ -293,7 +293,7 @@ export function residualCard(c: string, d: CycleDetail | null) {
   const unchecked = rows.filter((r) => !r.excluded && r.redundancy !== null && r.redundancy < WARN_REDUNDANCY);
   if (unchecked.length) {
     box.append(h('p', { class: 'note error unchecked', role: 'note' }, t('quality.unchecked', { n: String(unchecked.length), r: String(WARN_REDUNDANCY) }), ' ',
-      ...unchecked.flatMap((r, i) => [i ? ', ' : '', obsText(r.observation)])));
+      ...unchecked.flatMap((r, i) => [i ? t('quality.sep') : '', obsText(r.observation)])));
   }
   const heads: [Key, boolean][] = [['results.observation', false], ['results.unit', false], ['results.residual', true], ['results.w', true], ['results.redundancy', true],
     ['quality.mdb', true], ['quality.extTail', true], ['quality.extHead', true], ['results.flagged', false]];
