@@ -9,7 +9,7 @@ use crate::cli_outputs::OutputSet;
 use crate::cli_stdio::{err_line, err_text, out_text};
 use clap::Args;
 use shieldpose::calibrate::{self, check, report::report_html, CheckOptions};
-use shieldpose::pipeline::{Pipeline, Project};
+use shieldpose::pipeline::{summary_line, Pipeline, Project};
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -112,9 +112,6 @@ fn run_inner(a: &CalibrateArgs, set: &mut OutputSet) -> Result<Option<String>, S
         p.push_inclinometer(&buf[..n]).map_err(|e| e.to_string())?;
     }
     let summary = p.finish_streaming().map_err(|e| e.to_string())?;
-    if err_text(&summary.stderr_text()) != ExitCode::SUCCESS {
-        return Err(String::new());
-    }
     let cycles = collected.into_cycles();
 
     let cal = project.json.calibration.to_calibration();
@@ -122,14 +119,25 @@ fn run_inner(a: &CalibrateArgs, set: &mut OutputSet) -> Result<Option<String>, S
         drift_window: a.drift_window,
         ..CheckOptions::from_cycle_options(&project.options)
     };
-    let result = check(&cal, &project.setup, &cycles, &opts)
-        .map_err(|e| format!("shieldpose calibrate: {e}"))?;
+    let text = summary.stderr_text();
+    let result = match check(&cal, &project.setup, &cycles, &opts) {
+        Ok(r) => r,
+        Err(e) => {
+            let _ = err_text(&text);
+            return Err(format!("shieldpose calibrate: {e}"));
+        }
+    };
+    // stderr: rejected rows, then the warning lines, then the summary lines (formats.md).
     let warnings: String = result
         .warnings
         .iter()
         .map(|w| format!("{}: warning: {w}\n", a.project.display()))
         .collect();
-    if err_text(&warnings) != ExitCode::SUCCESS {
+    let first_summary = summary_line(&summary.total_station);
+    let (rows, summaries) = text
+        .rfind(first_summary.trim_end())
+        .map_or((text.as_str(), ""), |k| text.split_at(k));
+    if err_text(&format!("{rows}{warnings}{summaries}")) != ExitCode::SUCCESS {
         return Err(String::new());
     }
     let mut json = serde_json::to_string_pretty(&result).map_err(|e| e.to_string())?;

@@ -188,3 +188,24 @@ fn never_writes_over_the_project() {
     assert_eq!(j["parameters"]["omega_s_deg"]["consistent"], true);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn two_prisms_give_no_eligible_cycle() {
+    let dir = tmp("two");
+    let out = exe()
+        .args(["simulate", "--out"])
+        .arg(&dir)
+        .args(["--cycles", "20", "--prisms", "2"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let out = calibrate(&dir, &[]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("0 eligible cycle(s)") && err.contains("ts.csv: 40 rows read"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
