@@ -246,6 +246,47 @@ fn design_axis_report_holds_the_results_csv_numbers() {
         let chip = td[3].text();
         assert_eq!(chip == "passed", passed, "cycle {id}: {chip}");
     }
+    // Every observation of every cycle as in the residuals CSV (excluded prisms have no row).
+    let detail: Vec<&Element> = doc
+        .all(&|e| e.name == "table" && e.has_class("detail"))
+        .into_iter()
+        .flat_map(|t| t.all(&|e| e.name == "tr" && e.attr("data-obs").is_some()))
+        .collect();
+    let with_r: Vec<&Vec<String>> = res
+        .iter()
+        .filter(|r| !col(&rh, r, "redundancy").is_empty())
+        .collect();
+    assert_eq!(detail.len(), with_r.len());
+    for (row, want) in detail.iter().zip(&with_r) {
+        let what = format!(
+            "{} {}",
+            col(&rh, want, "cycle"),
+            col(&rh, want, "observation")
+        );
+        assert_eq!(
+            row.attr("data-cycle"),
+            Some(col(&rh, want, "cycle")),
+            "{what}"
+        );
+        assert_eq!(
+            row.attr("data-obs"),
+            Some(col(&rh, want, "observation")),
+            "{what}"
+        );
+        for c in ["mdb", "ext_tail_mm", "ext_head_mm"] {
+            let printed = cell(row, c).text();
+            let w = col(&rh, want, c);
+            if w.is_empty() {
+                assert_eq!(printed, "–", "{what} {c}");
+            } else {
+                printed_close(
+                    &format!("{what} {c}"),
+                    printed.trim_end_matches('°'),
+                    w.parse().unwrap(),
+                );
+            }
+        }
+    }
     // Per observation: the largest MDB and external reliability of the residuals CSV.
     let obs_rows: Vec<&Element> = doc
         .all(&|e| e.name == "table")
@@ -302,12 +343,14 @@ fn chinese_report_has_no_english_fixed_text() {
     self_contained(&zh);
     assert!(zh.contains("<html lang=\"zh-CN\">"));
     // Data may be English: the project file (its name, keys and values, also the defaults the
-    // settings table shows), the file names, the prism names, the CSV column names the text
-    // refers to, names (ShieldPose, LandXML, ISO 8601, Pan & Fan, Baarda, MDB, CSV), units.
+    // settings table shows), the file names, the alignment's name, the prism names, the CSV
+    // column names the text refers to, names (ShieldPose, LandXML, ISO 8601, Pan & Fan, Baarda,
+    // MDB, CSV), units.
     let data = format!(
-        "{} {} ts.csv incl.csv axis.xml mdb ext_tail_mm ext_head_mm ShieldPose LandXML ISO \
+        "{} {} {} ts.csv incl.csv axis.xml mdb ext_tail_mm ext_head_mm ShieldPose LandXML ISO \
          Pan Fan Baarda MDB CSV mm",
         serde_json::to_string(&out.project.json).unwrap(),
+        out.design_axis.as_ref().unwrap().name,
         std::fs::read_to_string(common::shared().join("drives/design_axis/project.json")).unwrap(),
     );
     let allowed: Vec<&str> = data
@@ -420,4 +463,32 @@ fn cli_writes_the_chinese_report() {
     assert_eq!(o.status.code(), Some(2));
     assert!(!tmp.join("fr.html").exists());
     let _ = std::fs::remove_dir_all(&tmp);
+}
+
+#[test]
+fn mixed_formats_report_error_cycle_and_groups() {
+    let out = drive_output("mixed_formats", false);
+    let html = out.report_html();
+    self_contained(&html);
+    let doc = parse(&html);
+    let rows = rows_of(&doc, "cycles");
+    assert_eq!(rows.len(), 80);
+    let e = rows
+        .iter()
+        .find(|r| r.attr("data-cycle") == Some("59"))
+        .unwrap();
+    assert!(e.has_class("error") && e.text().contains("no usable inclinometer"));
+    // Four rejected rows, four reasons (the two "missing field" ones differ).
+    assert_eq!(doc.all(&|g| g.has_class("group")).len(), 4);
+    // The flagged inclinometer pitch of cycle 37 (README: w = −3.72) is listed with its MDB.
+    let flagged: Vec<&Element> = doc
+        .all(&|t| t.name == "tr")
+        .into_iter()
+        .filter(|r| {
+            let td = r.all(&|c| c.name == "td");
+            td.len() > 3 && td[0].text() == "37" && td[2].text() == "incl.pitch"
+        })
+        .collect();
+    assert!(!flagged.is_empty(), "cycle 37 incl.pitch flagged");
+    assert!(flagged[0].text().contains("-3.72"));
 }

@@ -7,7 +7,8 @@
 //! sub-adjustment at the whole drive's solution, `x_S = x̂ − N_S⁻¹ n_S` from the cycles' parts
 //! ([`super::adjust::Part`]), and `T = dᵀ (σ0² (N_b⁻¹ + N_a⁻¹))⁻¹ d` with `d = x_a − x_b` over
 //! the free parameters is χ²(u) without a step. The largest `T` is significant when it exceeds
-//! the χ²(u) quantile at `1 − alpha / (boundaries)` (Bonferroni over the boundaries tried).
+//! the χ²(u) quantile at `1 − alpha / (boundaries)` (Bonferroni over the boundaries tried;
+//! Wilson–Hilferty's approximation of the quantile).
 
 use super::adjust::{adjust, AdjustOptions, Adjustment, CycleObservation, Part};
 use super::model::Installation;
@@ -45,39 +46,6 @@ pub struct Drift {
     pub window_cycles: usize,
     pub windows: Vec<Window>,
     pub step: Option<Step>,
-}
-
-/// The upper tail `P(X > x)` of χ²(k) for k = 1, 2, 3 (closed forms: `erfc(√(x/2))`,
-/// `e^(−x/2)`, `erfc(√(x/2)) + √(2x/π) e^(−x/2)`).
-fn chi2_survival(x: f64, k: usize) -> f64 {
-    let h = (x / 2.0).sqrt();
-    match k {
-        1 => libm::erfc(h),
-        2 => libm::exp(-x / 2.0),
-        _ => libm::erfc(h) + (2.0 * x / std::f64::consts::PI).sqrt() * libm::exp(-x / 2.0),
-    }
-}
-
-/// The χ²(k) quantile at `p` (k = 1..3), by bisection on the upper tail `1 − p` (exact to
-/// 1e-12 relative, also for `p` near 1).
-pub fn chi2_quantile(p: f64, k: usize) -> f64 {
-    let q = 1.0 - p;
-    let (mut lo, mut hi) = (0.0f64, 1.0f64);
-    while chi2_survival(hi, k) > q && hi < 1e4 {
-        hi *= 2.0;
-    }
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if chi2_survival(mid, k) > q {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-        if hi - lo < 1e-12 * hi {
-            break;
-        }
-    }
-    0.5 * (lo + hi)
 }
 
 fn fixed_inverse(n: &Matrix3<f64>, fixed: &[bool; 3]) -> Option<Matrix3<f64>> {
@@ -224,23 +192,8 @@ fn step_search(
     }
     let tries = (counts.len() - 1) as f64;
     best.map(|mut b| {
-        b.critical = chi2_quantile(1.0 - alpha / tries, free);
+        b.critical = crate::stats::chi2_quantile(1.0 - alpha / tries, free as f64);
         b.significant = b.t > b.critical;
         b
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn chi2_quantile_matches_tables() {
-        // Tables: χ²(3) 7.8147 at 0.95, 16.2662 at 0.999; χ²(2) 5.9915 at 0.95; χ²(1) at 0.95
-        // is 1.95996² = 3.8415.
-        assert!((chi2_quantile(0.95, 3) - 7.8147).abs() < 1e-4);
-        assert!((chi2_quantile(0.999, 3) - 16.2662).abs() < 1e-4);
-        assert!((chi2_quantile(0.95, 2) - 5.9915).abs() < 1e-4);
-        assert!((chi2_quantile(0.95, 1) - 3.8415).abs() < 1e-4);
-    }
 }

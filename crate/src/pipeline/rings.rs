@@ -85,9 +85,12 @@ pub fn parse_rings(bytes: &[u8], path: &str) -> Result<Vec<Ring>, RingsError> {
             column: column.into(),
             reason,
         };
-        let Some(fields) = fields else {
-            error = Some(row_err("-", "line is not valid UTF-8".into()));
-            return;
+        let fields = match fields {
+            Ok(f) => f,
+            Err(e) => {
+                error = Some(row_err("-", e.to_string()));
+                return;
+            }
         };
         let get = |i: usize| fields.get(i).copied().filter(|s| !s.is_empty());
         // The first bad field in header order is named.
@@ -128,10 +131,19 @@ pub fn parse_rings(bytes: &[u8], path: &str) -> Result<Vec<Ring>, RingsError> {
         }
         rings.push((line, Ring { name, chainage_m }));
     };
-    csv.push_records(bytes, &mut on);
-    csv.finish_records(&mut on);
+    let read = csv
+        .push_records(bytes, &mut on)
+        .and_then(|_| csv.finish_records(&mut on));
     if let Some(e) = error {
         return Err(e);
+    }
+    if let Err(e) = read {
+        return Err(RingsError::Row {
+            path: path.into(),
+            line: e.line,
+            column: "-".into(),
+            reason: format!("header: {}", e.reason),
+        });
     }
     match csv.header() {
         None => Err(RingsError::NoHeader { path: path.into() }),
