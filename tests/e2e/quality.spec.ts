@@ -36,6 +36,11 @@ test('residual view: MDB equals the residuals CSV, global test and ellipses show
   await expect(mdbCell(page, 'Residuals')).toHaveText(mdb.toFixed(2));
   const box = page.locator('.card.residuals');
   await expect(box.locator('.global-test')).toContainText(/Global test: σ0² = [\d.]+, bounds \[[\d.]+, [\d.]+\] \(redundancy \d+\): (passed|failed)/);
+  // δ0 = Φ⁻¹(1 − α/2) + Φ⁻¹(0.80) and c = Φ⁻¹(1 − α/2): their difference is Φ⁻¹(0.80) = 0.841621
+  const legend = (await box.locator('.mdb-legend').textContent()) ?? '';
+  const m = /\|w\| > ([\d.]+)\).*δ0 = ([\d.]+)/.exec(legend);
+  expect(m, legend).not.toBeNull();
+  expect(Math.abs(Number(m![2]) - Number(m![1]) - 0.841621)).toBeLessThan(1e-3);
   if (unchecked) await expect(box.getByRole('note')).toContainText(`Warning: ${unchecked} observation(s)`);
   else await expect(box.locator('.unchecked')).toHaveCount(0);
   const plan = page.locator('.guidance').getByRole('img', { name: new RegExp(`^Standard ellipses in plan of cycle ${CYCLE}: Tail: semi-axes [\\d.]+ mm`) });

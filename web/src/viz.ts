@@ -35,6 +35,9 @@ export interface CycleQuality {
   headXY: [number, number] | null;
   tail: PlanEllipse | null;
   head: PlanEllipse | null;
+  /** the w-test's critical value c and the MDB's non-centrality δ0 (`solved.critical_value`, `.delta0`) */
+  critical: number | null;
+  delta0: number | null;
 }
 export interface CycleInfo {
   cycle: string;
@@ -90,7 +93,8 @@ const xy = (v: unknown): [number, number] | null => (Array.isArray(v) && v.lengt
 
 function quality(s: any): CycleQuality | null {
   if (!s) return null;
-  const q: CycleQuality = { global: globalTest(s.global_test), tailXY: xy(s.tail_m), headXY: xy(s.head_m), tail: planEllipse(s.ellipses?.tail), head: planEllipse(s.ellipses?.head) };
+  const q: CycleQuality = { global: globalTest(s.global_test), tailXY: xy(s.tail_m), headXY: xy(s.head_m), tail: planEllipse(s.ellipses?.tail), head: planEllipse(s.ellipses?.head),
+    critical: numOr(s.critical_value), delta0: numOr(s.delta0) };
   return q.global || q.tail || q.head ? q : null;
 }
 
