@@ -61,6 +61,8 @@ enum Command {
     },
     /// Write a simulated drive (project.json, ts.csv, incl.csv, truth.csv) into a folder.
     Simulate(sim_cli::SimulateArgs),
+    /// Show how a log is read: delimiter, header, columns and their roles, times, first rows.
+    Inspect(cli_inspect::InspectArgs),
     /// Check the project's inclinometer installation against the drive (formats.md 1.1).
     Calibrate(cli_calibrate::CalibrateArgs),
 }
@@ -69,6 +71,7 @@ enum Command {
 const CHUNK: usize = 1 << 20;
 
 mod cli_calibrate;
+mod cli_inspect;
 mod cli_outputs;
 mod cli_signal;
 mod cli_stdio;
@@ -84,6 +87,7 @@ fn main() -> ExitCode {
     cli_signal::install();
     match cli.command {
         Command::Simulate(args) => sim_cli::run(&args),
+        Command::Inspect(args) => cli_inspect::run(&args),
         Command::Calibrate(args) => cli_calibrate::run(&args),
         Command::Cycle { file } => cycle(&file),
         Command::Solve {

@@ -18,13 +18,19 @@
 //! # Ok(()) }
 //! ```
 
+mod columns;
 pub mod cycles;
 mod error;
 mod export;
+pub mod import;
+mod incl_rows;
+pub mod inspect;
+mod nivel;
 mod observer;
 mod project;
 mod project_check;
 mod reader;
+mod reason;
 mod report;
 mod results;
 mod rings;
@@ -34,6 +40,8 @@ mod segment;
 mod solve;
 mod steering;
 mod time;
+pub mod timefmt;
+pub mod units;
 
 pub use error::PipelineError;
 pub use export::{
@@ -46,15 +54,19 @@ pub use project::{
     DEFAULT_TOLERANCE_MM, FORMAT,
 };
 pub use project_check::{Problem as ProjectProblemKind, ProjectProblem};
-pub use reader::{ChunkedCsv, Dialect, Fields, Header, RawRow};
+pub use reader::{
+    detect_delimiter, quote_field, ChunkedCsv, DecimalChoice, Delimiter, DelimiterChoice, Dialect,
+    Fields, Header, HeaderError, LineError, RawRow, ReadOptions, MAX_LINE,
+};
+pub use reason::Reason;
 pub use report::{Lang, ReportData, ReportOptions};
 pub use results::{
-    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, Ellipses, FileSummary,
+    AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, Ellipses, FileSummary, ObsDetail,
     ObservationSummary, Outcome, Output, ReportCycle, ReportOutcome, ReportSolved, ReportSummary,
     Residual, RobustJson, RunSummary, Solved, Worst,
 };
 pub use rings::{parse_rings, RingsError};
-pub use rows::{FileState, InclRow, InclRows, Rejection, TsRow, TsRows};
+pub use rows::{FileState, InclRow, InclRows, PolarReading, Rejection, TsRow, TsRows};
 pub use run::{CycleTap, Pipeline, StreamOutputs};
 pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
 pub use solve::{prism_observations, solve, solve_keeping};
