@@ -411,22 +411,38 @@ fn split_rule(c: &CyclesJson, setup: &Setup) -> Result<SplitRule, PipelineError>
     })
 }
 
+/// The project file's JSON, a syntax error or unknown key with its key path (natively, through
+/// `serde_path_to_error`). The wasm build leaves the key path out: its per-field monomorphisation
+/// is 59 KB of the app's wasm (docs/performance.md "Wasm size"), and serde_json's message still
+/// names the field and its line and column.
+#[cfg(not(target_arch = "wasm32"))]
+fn parse_json(text: &str) -> Result<ProjectJson, PipelineError> {
+    let mut de = serde_json::Deserializer::from_str(text);
+    serde_path_to_error::deserialize(&mut de).map_err(|e| {
+        let key = e.path().to_string();
+        let key = if key == "." { String::new() } else { key };
+        let message = e.into_inner().to_string();
+        // A value's own check may already name its key.
+        let message = match message.strip_prefix(&format!("{key}: ")) {
+            Some(rest) if !key.is_empty() => rest.to_string(),
+            _ => message,
+        };
+        PipelineError::ProjectSyntax { key, message }
+    })
+}
+
+#[cfg(target_arch = "wasm32")]
+fn parse_json(text: &str) -> Result<ProjectJson, PipelineError> {
+    serde_json::from_str(text).map_err(|e| PipelineError::ProjectSyntax {
+        key: String::new(),
+        message: e.to_string(),
+    })
+}
+
 impl Project {
     /// Parses and checks a project file.
     pub fn parse(text: &str) -> Result<Project, PipelineError> {
-        let mut de = serde_json::Deserializer::from_str(text);
-        let json: ProjectJson = serde_path_to_error::deserialize(&mut de).map_err(|e| {
-            let key = e.path().to_string();
-            let key = if key == "." { String::new() } else { key };
-            let message = e.into_inner().to_string();
-            // A value's own check may already name its key.
-            let message = match message.strip_prefix(&format!("{key}: ")) {
-                Some(rest) if !key.is_empty() => rest.to_string(),
-                _ => message,
-            };
-            PipelineError::ProjectSyntax { key, message }
-        })?;
-        Project::from_json(json)
+        Project::from_json(parse_json(text)?)
     }
 
     pub fn from_json(json: ProjectJson) -> Result<Project, PipelineError> {
