@@ -145,7 +145,7 @@ export function planPanel(c: CycleInfo): HTMLElement {
       s('line', { x1: 20, y1: 46, x2: 20, y2: 14 }), s('path', { d: 'M14 22L20 12L26 22', fill: 'none' }),
       s('line', { x1: W - 56, y1: H - 16, x2: W - 16, y2: H - 16 }), s('line', { x1: W - 56, y1: H - 21, x2: W - 56, y2: H - 11 }), s('line', { x1: W - 16, y1: H - 21, x2: W - 16, y2: H - 11 })),
     s('g', { 'font-size': 14, fill: '#0f172a', class: 'g-ink' },
-      s('text', { x: 30, y: 24 }, 'N'),
+      s('text', { x: 30, y: 24 }, t('quality.north')),
       s('text', { x: W - 36, y: H - 26, 'text-anchor': 'middle' }, `${barMm} mm`),
       s('text', { x: T[0], y: labelY(T[1], T[1] >= Hd[1], q.tail.a_mm * pxPerMm), 'text-anchor': 'middle', fill: TAIL_COLOR, 'font-weight': 700 }, t('guide.tail')),
       s('text', { x: Hd[0], y: labelY(Hd[1], Hd[1] > T[1], q.head.a_mm * pxPerMm), 'text-anchor': 'middle', fill: HEAD_COLOR, 'font-weight': 700 }, t('guide.head'))));
