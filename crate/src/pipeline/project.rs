@@ -467,19 +467,8 @@ impl Project {
         let options = cycle_options(&json.inclinometer, &json.outliers)
             .map_err(|e| invalid(e.to_string()))?;
         let precision = json.total_station.precision()?;
+        // Finite station and a positive tolerance: checked by `project_check::check` above.
         let station = json.total_station.station_m.map(Vector3::from);
-        if let Some(s) = station {
-            if !s.iter().all(|v| v.is_finite()) {
-                return Err(invalid("total_station.station_m must be finite"));
-            }
-        }
-        if let Some(t) = json.design_axis.as_ref().and_then(|d| d.tolerance_mm) {
-            if !(t.is_finite() && t > 0.0) {
-                return Err(invalid(format!(
-                    "design_axis.tolerance_mm must be > 0 (got {t})"
-                )));
-            }
-        }
         let max_gap_ns = seconds_ns("cycles.max_gap_s", json.cycles.max_gap_s, true)?;
         let margin_ns = seconds_ns("cycles.margin_s", json.cycles.margin_s, false)?;
         let r = json.inclinometer.range_deg;
