@@ -76,44 +76,9 @@ pub fn parse_time(s: &str, decimal_comma: bool) -> Option<Time> {
 }
 
 /// `[+-]digits[.digits]` (or `,` when allowed) as exact nanoseconds; digits past the ninth
-/// decimal are rounded half up.
+/// decimal are rounded half up (the import mapping's scaled reader, in seconds).
 fn parse_decimal_ns(s: &str, decimal_comma: bool) -> Option<i64> {
-    let (neg, body) = match s.as_bytes().first()? {
-        b'-' => (true, &s[1..]),
-        b'+' => (false, &s[1..]),
-        _ => (false, s),
-    };
-    let sep = body.find(|c| c == '.' || (decimal_comma && c == ','));
-    let (int, frac) = match sep {
-        Some(i) => (&body[..i], &body[i + 1..]),
-        None => (body, ""),
-    };
-    if int.is_empty() && frac.is_empty() {
-        return None;
-    }
-    if !int.bytes().all(|b| b.is_ascii_digit()) || !frac.bytes().all(|b| b.is_ascii_digit()) {
-        return None;
-    }
-    let mut ns: i64 = 0;
-    for b in int.bytes() {
-        ns = ns.checked_mul(10)?.checked_add((b - b'0') as i64)?;
-    }
-    ns = ns.checked_mul(1_000_000_000)?;
-    let mut scale = 100_000_000i64;
-    let mut round = false;
-    for (k, b) in frac.bytes().enumerate() {
-        if k < 9 {
-            ns = ns.checked_add((b - b'0') as i64 * scale)?;
-            scale /= 10;
-        } else {
-            round = k == 9 && b >= b'5';
-            break;
-        }
-    }
-    if round {
-        ns = ns.checked_add(1)?;
-    }
-    Some(if neg { -ns } else { ns })
+    super::timefmt::parse_decimal_scaled(s, decimal_comma, 9).map(|(ns, _)| ns)
 }
 
 /// Nanoseconds as the shortest exact decimal number of seconds (`52961.45`, `12`, `-0.5`).
