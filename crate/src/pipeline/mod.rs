@@ -65,6 +65,10 @@ pub use results::{
     ObservationSummary, Outcome, Output, ReportCycle, ReportOutcome, ReportSolved, ReportSummary,
     Residual, RobustJson, RunSummary, Solved, Worst,
 };
+pub use results::{
+    ResultTable, TableObserver, CYCLE_F64, RESIDUAL_F64, STATUS_ERROR, STATUS_OK,
+    STATUS_PRISMS_ONLY, STATUS_PRISM_EXCLUDED,
+};
 pub use rings::{parse_rings, RingsError};
 pub use rows::{FileState, InclRow, InclRows, PolarReading, Rejection, TsRow, TsRows};
 pub use run::{CycleTap, Pipeline, StreamOutputs};

@@ -97,6 +97,34 @@ impl Reason {
     }
 }
 
+impl Reason {
+    /// The reason's parameters by name, as they appear in its English text (for a translated
+    /// message: [`Reason::code`] picks the sentence, these fill it in).
+    pub fn params(&self) -> Vec<(&'static str, String)> {
+        match self {
+            Reason::Line(_) | Reason::NoStation | Reason::ZeroAcceleration => Vec::new(),
+            Reason::Missing(f) | Reason::Empty(f) => vec![("field", f.to_string())],
+            Reason::TooManyFields { got, header } => {
+                vec![("got", got.to_string()), ("header", header.to_string())]
+            }
+            Reason::Number(v)
+            | Reason::NonFinite(v)
+            | Reason::Time(v)
+            | Reason::Earlier(v)
+            | Reason::UnknownPrism(v)
+            | Reason::Dms(v)
+            | Reason::SensorRange(v)
+            | Reason::Nivel(v) => vec![("value", v.clone())],
+            Reason::TimeKind { kind, log, raw } => vec![
+                ("kind", kind.to_string()),
+                ("log", log.to_string()),
+                ("value", raw.clone()),
+            ],
+            Reason::OutsideRange(r) => vec![("range_deg", r.to_string())],
+        }
+    }
+}
+
 impl From<LineError> for Reason {
     fn from(e: LineError) -> Reason {
         Reason::Line(e)

@@ -7,6 +7,7 @@ mod design_axis;
 mod inspect;
 mod pipeline;
 mod solve_cycle;
+mod typed;
 
 #[cfg(feature = "bench")]
 pub use benchmark::benchmark_cycle;

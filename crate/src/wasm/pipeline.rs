@@ -10,8 +10,11 @@
 //! after `finish()`.
 //! Every method throws an `Error` with the message on failure.
 
+use super::typed;
 use crate::design_axis::{AxisOptions, DesignAxis};
-use crate::pipeline::{Lang, Pipeline as Core, ReportOptions, RunSummary, StreamOutputs};
+use crate::pipeline::{
+    Lang, Pipeline as Core, ReportOptions, RunSummary, StreamOutputs, TableObserver,
+};
 use std::sync::{Arc, Mutex};
 use wasm_bindgen::prelude::*;
 
@@ -56,6 +59,13 @@ impl Buf {
     fn bytes(&self) -> Vec<u8> {
         self.0.lock().map(|v| v.clone()).unwrap_or_default()
     }
+    /// The bytes, leaving the buffer empty.
+    fn take_bytes(&self) -> Vec<u8> {
+        self.0
+            .lock()
+            .map(|mut v| std::mem::take(&mut *v))
+            .unwrap_or_default()
+    }
 }
 
 /// The chunked pipeline (formats.md), as in `shieldpose solve`.
@@ -69,6 +79,8 @@ pub struct Pipeline {
     report: bool,
     /// The design-axis file's name, for the report.
     axis_file: Option<String>,
+    /// The typed results, filled as the cycles are solved.
+    table: TableObserver,
 }
 
 fn err(e: impl std::fmt::Display) -> JsError {
@@ -89,8 +101,11 @@ impl Pipeline {
             json: None,
             report: false,
             axis_file: None,
+            table: TableObserver::default(),
         };
         p.set_outputs(true, true)?;
+        let table = Box::new(p.table.clone());
+        p.running()?.observe(table).map_err(err)?;
         Ok(p)
     }
 
@@ -135,6 +150,13 @@ impl Pipeline {
     #[wasm_bindgen(js_name = keepSamples)]
     pub fn keep_samples(&mut self, max_total: usize) -> Result<(), JsError> {
         self.running()?.keep_samples(max_total).map_err(err)
+    }
+
+    /// With `false`, the samples kept by `keepSamples` go to the typed results (`table()`)
+    /// only, not into the JSON export (which then is the CLI's). Call before the inclinometer log.
+    #[wasm_bindgen(js_name = samplesInJson)]
+    pub fn samples_in_json(&mut self, on: bool) -> Result<(), JsError> {
+        self.running()?.samples_in_json(on).map_err(err)
     }
 
     /// The design axis (LandXML 1.2 or a `chainage,x,y,z` table; `fileName` is used in messages,
@@ -275,5 +297,60 @@ impl Pipeline {
         self.output()?
             .report_html_with(&opts)
             .ok_or_else(|| JsError::new("the report was turned off (setOutputs)"))
+    }
+
+    /// After `finish()`: the typed results (`ResultTable` in web/src/results.ts: per-cycle
+    /// columns as `Float64Array`s by name, residual rows and kept samples per cycle).
+    pub fn table(&self) -> Result<typed::JsResultTable, JsError> {
+        let run = self.output()?;
+        let t = self
+            .table
+            .0
+            .lock()
+            .map_err(|_| JsError::new("result table poisoned"))?;
+        typed::table(&t, run).map_err(|e| JsError::new(&format!("{e:?}")))
+    }
+
+    /// After `finish()`: the run's messages as data (`RunMessages` in web/src/results.ts):
+    /// per log its accounting and rejected rows `{code, params, file, line, column, text}`
+    /// (`code`: the core's stable reason code), the failed cycles and the warnings.
+    pub fn messages(&self) -> Result<typed::JsRunMessages, JsError> {
+        typed::messages(self.output()?).map_err(|e| JsError::new(&e.to_string()))
+    }
+
+    /// After `finish()`: the results CSV not yet taken, as bytes (UTF-8, for a download Blob),
+    /// and empties the buffer.
+    #[wasm_bindgen(js_name = resultsCsvBytes)]
+    pub fn results_csv_bytes(&self) -> Result<Vec<u8>, JsError> {
+        self.output()?;
+        Ok(self.results.take_bytes())
+    }
+
+    /// After `finish()`: the residuals CSV not yet taken, as bytes; empties the buffer.
+    #[wasm_bindgen(js_name = residualsCsvBytes)]
+    pub fn residuals_csv_bytes(&self) -> Result<Vec<u8>, JsError> {
+        self.output()?;
+        Ok(self.residuals.take_bytes())
+    }
+
+    /// `json()` as bytes.
+    #[wasm_bindgen(js_name = jsonBytes)]
+    pub fn json_bytes(&self) -> Result<Vec<u8>, JsError> {
+        let out = self.output()?;
+        let json = self
+            .json
+            .as_ref()
+            .ok_or_else(|| JsError::new("the JSON export was turned off (setOutputs)"))?;
+        let cycles = json.take_bytes();
+        let mut doc = Vec::new();
+        out.write_json(&mut cycles.as_slice(), &mut doc)
+            .map_err(err)?;
+        Ok(doc)
+    }
+
+    /// `reportHtml(lang)` as bytes.
+    #[wasm_bindgen(js_name = reportHtmlBytes)]
+    pub fn report_html_bytes(&self, lang: Option<String>) -> Result<Vec<u8>, JsError> {
+        Ok(self.report_html(lang)?.into_bytes())
     }
 }

@@ -5,6 +5,7 @@
 
 mod compact;
 mod cycle;
+mod table;
 
 pub use compact::{
     ObsDetail, ObservationSummary, ReportCycle, ReportOutcome, ReportSolved, ReportSummary, Worst,
@@ -13,6 +14,10 @@ pub use compact::{
 pub(crate) use cycle::m2;
 pub use cycle::{
     AxisColumns, AxisDeviation, CycleResult, Ellipses, Outcome, Residual, RobustJson, Solved,
+};
+pub use table::{
+    ResultTable, TableObserver, CYCLE_F64, RESIDUAL_F64, STATUS_ERROR, STATUS_OK,
+    STATUS_PRISMS_ONLY, STATUS_PRISM_EXCLUDED,
 };
 
 use super::project::Project;

@@ -136,6 +136,7 @@ impl Pipeline {
                 sink: Sink::Collect(Vec::new()),
                 observers: Default::default(),
                 keep: None,
+                samples_to_sink: true,
                 solved: solved.clone(),
                 outside_profile: outside_profile.clone(),
                 tap: None,
@@ -256,6 +257,21 @@ impl Pipeline {
             }
         }
         Ok(())
+    }
+
+    /// With `false`, the samples kept by [`Pipeline::keep_samples`] go to the observers only
+    /// (e.g. a [`crate::pipeline::TableObserver`]), not into the JSON export, which then is
+    /// the CLI's. Call before the inclinometer log.
+    pub fn samples_in_json(&mut self, on: bool) -> Result<(), PipelineError> {
+        match &mut self.solver {
+            Some(s) if self.incl.read == 0 => {
+                s.samples_to_sink = on;
+                Ok(())
+            }
+            _ => Err(PipelineError::Order(
+                "samples_in_json after the solving started",
+            )),
+        }
     }
 
     /// Calls `tap` with every cycle (definition and window samples) before it is solved, on

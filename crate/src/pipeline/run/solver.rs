@@ -62,6 +62,8 @@ pub(super) struct Solver {
     pub(super) observers: Observers,
     /// `keep_samples`: (max total, kept so far, exhausted).
     pub(super) keep: Option<(usize, usize, bool)>,
+    /// Whether the kept samples go to the sink (the JSON export) too, or only to the observers.
+    pub(super) samples_to_sink: bool,
     pub(super) solved: Arc<AtomicUsize>,
     /// Solved cycles with a point on the axis but outside its profile.
     pub(super) outside_profile: Arc<AtomicUsize>,
@@ -128,6 +130,12 @@ impl Solver {
             }
         }
         self.observers.cycle(&r);
+        if let (false, Outcome::Solved(s)) = (self.samples_to_sink, &mut r.outcome) {
+            if let Some(rb) = &mut s.robust {
+                rb.samples_deg = None;
+                rb.weights = None;
+            }
+        }
         match &mut self.sink {
             Sink::Collect(v) => v.push(r),
             Sink::Stream(s) => s.cycle(r),

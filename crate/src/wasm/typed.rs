@@ -1,0 +1,236 @@
+//! The typed results of `Pipeline` for JS (issue 12 "One typed contract"): the core's
+//! [`ResultTable`] as typed arrays (one copy out of wasm memory per column, no text) and the
+//! run's messages as plain objects. Transport only: what the fields mean is in the core
+//! (`crate/src/pipeline/results/table.rs`, `reason.rs`); the TypeScript types below go into the
+//! generated `shieldpose.d.ts`.
+
+use crate::pipeline::{ResultTable, RunSummary, CYCLE_F64, RESIDUAL_F64};
+use js_sys::{Array, Float64Array, Object, Reflect, Uint32Array, Uint8Array};
+use serde::Serialize;
+use std::collections::BTreeMap;
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen(typescript_custom_section)]
+const TS_TYPES: &'static str = r#"
+/** Per-cycle number columns by name (CYCLE_F64 of crate/src/pipeline/results/table.rs; NaN: empty). */
+export type NumberColumns = Record<string, Float64Array>;
+/** The typed results of a run (Pipeline.table()). */
+export interface ResultTable {
+  /** cycles */
+  n: number;
+  /** per cycle: the results CSV's cycle, time, status and excluded text */
+  cycle: string[];
+  time: string[];
+  status: string[];
+  excluded: string[];
+  /** per cycle: 0 ok, 1 prisms-only, 2 prism-excluded, 3 error */
+  statusCode: Uint8Array;
+  numbers: NumberColumns;
+  /** cycle i's residual rows are residualStart[i] .. residualStart[i + 1] */
+  residualStart: Uint32Array;
+  /** per residual row: index into names of its observation and unit; flagged 0/1 */
+  residualObservation: Uint32Array;
+  residualUnit: Uint32Array;
+  residualFlagged: Uint8Array;
+  /** per residual row: residual, w, redundancy, mdb, ext_tail_mm, ext_head_mm (NaN: empty) */
+  residualNumbers: NumberColumns;
+  names: string[];
+  /** cycle i's kept samples are sampleStart[i] .. sampleStart[i + 1]: pitch, roll interleaved in samplesDeg */
+  sampleStart: Uint32Array;
+  samplesDeg: Float64Array;
+  sampleWeights: Float64Array;
+  /** the design axis the run used (the JSON export's design_axis), or null */
+  axis: { source: string; start_chainage_m: number; end_chainage_m: number; tolerance_mm: number } | null;
+}
+/** A rejected row: code is the core's stable reason code, params its values by name. */
+export interface RejectedRow { code: string; params: Record<string, string>; file: string; line: number; column: string; text: string }
+export interface LogSummary { path: string; rowsRead: number; accepted: number; rejected: number; outsideAnyCycle: number | null; timeKind: string | null }
+/** The run's messages (Pipeline.messages()), as data. */
+export interface RunMessages { files: LogSummary[]; rejected: RejectedRow[]; cycleErrors: { cycle: string; message: string }[]; warnings: string[] }
+"#;
+
+#[wasm_bindgen]
+extern "C" {
+    #[wasm_bindgen(typescript_type = "ResultTable")]
+    pub type JsResultTable;
+    #[wasm_bindgen(typescript_type = "RunMessages")]
+    pub type JsRunMessages;
+}
+
+fn set(o: &Object, k: &str, v: &JsValue) -> Result<(), JsValue> {
+    Reflect::set(o, &JsValue::from_str(k), v).map(|_| ())
+}
+
+fn texts(v: &[String]) -> JsValue {
+    v.iter()
+        .map(|s| JsValue::from_str(s))
+        .collect::<Array>()
+        .into()
+}
+
+fn numbers(names: &[&str], cols: &[Vec<f64>]) -> Result<JsValue, JsValue> {
+    let o = Object::new();
+    for (n, c) in names.iter().zip(cols) {
+        set(&o, n, &Float64Array::from(c.as_slice()).into())?;
+    }
+    Ok(o.into())
+}
+
+fn serializer() -> serde_wasm_bindgen::Serializer {
+    serde_wasm_bindgen::Serializer::new()
+        .serialize_maps_as_objects(true)
+        .serialize_missing_as_null(true)
+}
+
+pub(super) fn table(t: &ResultTable, run: &RunSummary) -> Result<JsResultTable, JsValue> {
+    let o = Object::new();
+    set(&o, "n", &JsValue::from(t.len() as u32))?;
+    set(&o, "cycle", &texts(&t.cycle))?;
+    set(&o, "time", &texts(&t.time))?;
+    set(&o, "status", &texts(&t.status))?;
+    set(&o, "excluded", &texts(&t.excluded))?;
+    set(
+        &o,
+        "statusCode",
+        &Uint8Array::from(t.status_code.as_slice()).into(),
+    )?;
+    set(&o, "numbers", &numbers(&CYCLE_F64, &t.numbers)?)?;
+    set(
+        &o,
+        "residualStart",
+        &Uint32Array::from(t.residual_start.as_slice()).into(),
+    )?;
+    set(
+        &o,
+        "residualObservation",
+        &Uint32Array::from(t.residual_observation.as_slice()).into(),
+    )?;
+    set(
+        &o,
+        "residualUnit",
+        &Uint32Array::from(t.residual_unit.as_slice()).into(),
+    )?;
+    set(
+        &o,
+        "residualFlagged",
+        &Uint8Array::from(t.residual_flagged.as_slice()).into(),
+    )?;
+    set(
+        &o,
+        "residualNumbers",
+        &numbers(&RESIDUAL_F64, &t.residual_numbers)?,
+    )?;
+    set(&o, "names", &texts(&t.names))?;
+    set(
+        &o,
+        "sampleStart",
+        &Uint32Array::from(t.sample_start.as_slice()).into(),
+    )?;
+    set(
+        &o,
+        "samplesDeg",
+        &Float64Array::from(t.samples_deg.as_slice()).into(),
+    )?;
+    set(
+        &o,
+        "sampleWeights",
+        &Float64Array::from(t.sample_weights.as_slice()).into(),
+    )?;
+    let axis = run.design_axis.as_ref().map(|a| AxisOut {
+        source: a.source,
+        start_chainage_m: a.start_chainage_m,
+        end_chainage_m: a.end_chainage_m,
+        tolerance_mm: a.tolerance_mm,
+    });
+    set(&o, "axis", &axis.serialize(&serializer())?)?;
+    Ok(JsValue::from(o).unchecked_into())
+}
+
+#[derive(Serialize)]
+struct AxisOut {
+    source: &'static str,
+    start_chainage_m: f64,
+    end_chainage_m: f64,
+    tolerance_mm: f64,
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct Rejected<'a> {
+    code: &'static str,
+    params: BTreeMap<&'static str, String>,
+    file: &'a str,
+    line: u64,
+    column: &'a str,
+    text: String,
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct Log<'a> {
+    path: &'a str,
+    rows_read: usize,
+    accepted: usize,
+    rejected: usize,
+    outside_any_cycle: Option<usize>,
+    time_kind: Option<&'static str>,
+}
+
+#[derive(Serialize)]
+struct CycleError<'a> {
+    cycle: &'a str,
+    message: &'a str,
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct Messages<'a> {
+    files: Vec<Log<'a>>,
+    rejected: Vec<Rejected<'a>>,
+    cycle_errors: Vec<CycleError<'a>>,
+    warnings: Vec<&'a str>,
+}
+
+pub(super) fn messages(run: &RunSummary) -> Result<JsRunMessages, serde_wasm_bindgen::Error> {
+    let logs = [&run.total_station, &run.inclinometer];
+    let m = Messages {
+        files: logs
+            .iter()
+            .map(|f| Log {
+                path: &f.path,
+                rows_read: f.rows_read,
+                accepted: f.accepted,
+                rejected: f.rejected,
+                outside_any_cycle: f.outside_any_cycle,
+                time_kind: f.time_kind,
+            })
+            .collect(),
+        rejected: logs
+            .iter()
+            .flat_map(|f| {
+                f.rejections.iter().map(|r| Rejected {
+                    code: r.reason.code(),
+                    params: r.reason.params().into_iter().collect(),
+                    file: &f.path,
+                    line: r.line,
+                    column: &r.column,
+                    text: r.reason.to_string(),
+                })
+            })
+            .collect(),
+        cycle_errors: run
+            .errors
+            .iter()
+            .map(|(c, e)| CycleError {
+                cycle: c,
+                message: e,
+            })
+            .collect(),
+        warnings: run
+            .design_axis
+            .iter()
+            .flat_map(|a| a.warnings.iter().map(String::as_str))
+            .collect(),
+    };
+    Ok(m.serialize(&serializer())?.unchecked_into())
+}
