@@ -351,47 +351,19 @@ test('inclinometer cloud: kept samples coloured by weight, with the estimate and
   await ready(page);
   await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
   await page.waitForTimeout(300);
-  // what a core with keepSamples writes: samples_deg and weights on cycle 5 (added to the stored run)
-  await page.evaluate(async () => {
-    const db = await new Promise<IDBDatabase>((resolve, reject) => {
-      const req = indexedDB.open('shieldpose', 1);
-      req.onerror = () => reject(req.error);
-      req.onsuccess = () => resolve(req.result);
-    });
-    const saved = await new Promise<{ output: { json: Blob | string } }>((resolve, reject) => {
-      const g = db.transaction('kv', 'readonly').objectStore('kv').get('results');
-      g.onsuccess = () => resolve(g.result);
-      g.onerror = () => reject(g.error);
-    });
-    // the app keeps the run's downloads as Blobs
-    const j = JSON.parse(typeof saved.output.json === 'string' ? saved.output.json : await saved.output.json.text());
-    const c = j.cycles.find((x: { cycle: string }) => x.cycle === '5');
-    const [p0, r0] = c.solved.robust.estimate_deg;
-    const samples: number[][] = [], weights: number[] = [];
-    let seed = 7;
-    const rnd = () => ((seed = (seed * 16807) % 2147483647) / 2147483647 - 0.5) * 2;
-    for (let i = 0; i < 40; i++) {
-      const out = i >= 36 ? 0.03 : i >= 30 ? 0.012 : 0.006;
-      samples.push([p0 + rnd() * out, r0 + rnd() * out]);
-      weights.push(i >= 36 ? 0 : i >= 30 ? 0.2 + 0.1 * (i - 30) : 1);
-    }
-    c.solved.robust.samples_deg = samples;
-    c.solved.robust.weights = weights;
-    saved.output.json = new Blob([JSON.stringify(j)], { type: 'application/json' });
-    await new Promise<void>((resolve, reject) => {
-      const tx = db.transaction('kv', 'readwrite');
-      tx.objectStore('kv').put(saved, 'results');
-      tx.oncomplete = () => resolve();
-      tx.onerror = () => reject(tx.error);
-    });
-    db.close();
-  });
+  // the core keeps every sample of the example (keepSamples) in its typed results; cycle 5 of
+  // expected.csv has incl_samples 111 and incl_rejected 5 (weight 0); the cloud is also there
+  // after a reload (the typed results saved in IndexedDB)
   await page.reload();
   await ready(page);
   await page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr[data-cycle="5"] button.cyc').click();
-  const cloud = page.getByRole('img', { name: /^Inclinometer samples of cycle 5: 40 samples, 30 full weight, 6 down-weighted, 4 rejected; estimate pitch [\d.-]+°, roll [\d.-]+°; 95 % ellipse semi-axes [\d.]+″ and [\d.]+″$/ });
+  const cloud = page.getByRole('img', { name: /^Inclinometer samples of cycle 5: 111 samples, \d+ full weight, \d+ down-weighted, 5 rejected; estimate pitch [\d.-]+°, roll [\d.-]+°; 95 % ellipse semi-axes [\d.]+″ and [\d.]+″$/ });
   await expect(cloud).toBeVisible();
-  await expect(cloud.locator('circle')).toHaveCount(36);
+  const label = (await cloud.getAttribute('aria-label')) ?? '';
+  const [, full, down] = /(\d+) full weight, (\d+) down-weighted/.exec(label)!.map(Number);
+  expect(full + down + 5).toBe(111);
+  // the rejected samples are drawn as crosses, the others as circles
+  await expect(cloud.locator('circle')).toHaveCount(106);
   await expect(page.getByText('Samples not kept for this cycle.')).toHaveCount(0);
   for (const [w, hgt] of [[1024, 768], [390, 844]]) {
     await page.setViewportSize({ width: w, height: hgt });

@@ -55,8 +55,12 @@ test('bench: a 100 MB inclinometer log imported and solved in the browser', asyn
     // main-thread responsiveness, measured in the page: a setTimeout(0) ping loop records how
     // late each ping runs (any long task on the main thread shows up as a late ping)
     await page.evaluate(() => {
-      const w = window as unknown as { __lag: { pings: [number, number][]; stop: boolean; heap: number } };
-      w.__lag = { pings: [], stop: false, heap: 0 };
+      const w = window as unknown as { __lag: { pings: [number, number][]; stop: boolean; heap: number; long: [number, number][] } };
+      w.__lag = { pings: [], stop: false, heap: 0, long: [] };
+      // Chromium's long tasks (> 50 ms on the main thread): [start, duration]
+      try {
+        new PerformanceObserver((l) => { for (const e of l.getEntries()) w.__lag.long.push([e.startTime, e.duration]); }).observe({ type: 'longtask', buffered: true });
+      } catch { /* no long-task API */ }
       let last = performance.now();
       const ping = () => {
         const now = performance.now();
@@ -109,12 +113,19 @@ test('bench: a 100 MB inclinometer log imported and solved in the browser', asyn
     const secs = Number(/in ([\d.]+) s/.exec(statusText)?.[1]);
     const total = inclBytes + statSync(join(d, 'ts.csv')).size;
     const heap = await page.evaluate(() => (window as unknown as { __lag: { heap: number } }).__lag.heap);
+    const long = await page.evaluate(() => {
+      const w = window as unknown as { __lag: { long: [number, number][] } };
+      const click = performance.getEntriesByName('shieldpose:solve-click').at(-1)?.startTime ?? 0;
+      const l = w.__lag.long.filter(([t]) => t >= click);
+      return { n: l.length, over100: l.filter(([, d]) => d > 100).length, max: l.reduce((m, [, d]) => Math.max(m, d), 0) };
+    });
     note('incl.csv', `${(inclBytes / 1e6).toFixed(1)} MB, ${CYCLES} cycles`, inclBytes / 1e6, 'MB');
     note('import+solve (worker)', `${secs} s = ${(total / 1e6 / secs).toFixed(1)} MB/s over ${(total / 1e6).toFixed(1)} MB`, total / 1e6 / secs, 'MB/s');
     note('import+solve (click to "Solved", wall)', `${(wall / 1000).toFixed(1)} s = ${(total / 1e6 / (wall / 1000)).toFixed(1)} MB/s`, total / 1e6 / (wall / 1000), 'MB/s');
     note('last progress text', lastProgress);
     note('main-thread max delay during the run', `${lag.max.toFixed(1)} ms over ${lag.n} pings in ${(lag.runMs / 1000).toFixed(1)} s; max test round trip ${maxRoundTrip} ms`, lag.max, 'ms');
     note('main-thread max delay after the output arrived (table, plots, Blob URLs, IndexedDB)', `${lag.after.toFixed(1)} ms over ${lag.nAfter} pings in ${(lag.afterMs / 1000).toFixed(1)} s; test round trip ${afterRoundTrip} ms`, lag.after, 'ms');
+    note('main-thread long tasks from the click on (PerformanceObserver longtask, > 50 ms)', `${long.n} long tasks, ${long.over100} over 100 ms, longest ${long.max.toFixed(0)} ms`, long.max, 'ms');
     note('peak main-thread JS heap (performance.memory.usedJSHeapSize, sampled per ping)', `${(heap / 1e6).toFixed(1)} MB`, heap / 1e6, 'MB');
 
   } finally {

@@ -3,11 +3,11 @@
 import { h } from './dom';
 import { t } from './i18n';
 import { emptyProject, serializeProject, type Project } from './project';
-import { parseStderr, type CycleRow, type StderrSummary } from './csv';
+import type { CycleRow } from './cycles';
 import { type SortState } from './table';
 import { chooseSelected, type FilterMode, type UiState } from './state';
 import { Engine } from './engine';
-import { type RunSummary, type StoredOutput } from './results';
+import { type RunMessages, type RunSummary, type StoredOutput } from './results';
 import { store } from './store';
 import { type Report } from './viz';
 
@@ -47,7 +47,7 @@ export const S = {
   rows: [] as CycleRow[],
   /** first row shown when the results table is paged (long runs) */
   page: 0,
-  stderr: null as StderrSummary | null,
+  stderr: null as RunMessages | null,
   sort: { key: 'cycle', dir: 'asc' } as SortState,
   filter: 'all' as FilterMode,
   selected: null as string | null,
@@ -94,7 +94,7 @@ export function setOutput(out: RunSummary | null, example = false) {
   S.report = out ? { axis: out.axis, cycles: out.cycles, byCycle: out.byCycle } : null;
   S.rows = out ? out.rows : [];
   S.page = 0;
-  S.stderr = out ? parseStderr(out.stderrText) : null;
+  S.stderr = out ? out.messages : null;
   S.selected = out ? chooseSelected(S.rows, S.selected, S.follow) : S.selected;
   if (out) S.failed = null;
 }

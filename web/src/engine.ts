@@ -3,9 +3,9 @@
 // file://), the same chunked run happens on the main thread, yielding between chunks.
 import wasmUrl from '../pkg/shieldpose_bg.wasm?url';
 import CoreWorker from './worker?worker&inline';
-import { CancelledError, runPipeline, wasmFactory, type Progress, type RunInput, type RunOutput } from './pipeline';
+import { CancelledError, runPipeline, wasmFactory, type Progress, type RunInput } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
-import { assemble, prepareRun, prepareStored, type CycleDetail, type Prepared, type RunFiles, type RunPart, type RunSummary, type StoredOutput } from './results';
+import { assemble, detailByName, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunPart, type RunSummary, type StoredOutput } from './results';
 
 export { CancelledError };
 
@@ -53,7 +53,7 @@ export class Engine {
   private nextReq = 1;
   private reqs = new Map<number, { resolve: (d: CycleDetail | null) => void; reject: (e: Error) => void }>();
   /** main-thread fallback: the detail of the last run parsed here */
-  private local: { key: string; details: Promise<Map<string, CycleDetail>> } | null = null;
+  private local: { key: string; table: Promise<ResultTable> } | null = null;
   mode: EngineMode = 'worker';
   /** why the worker could not be used, when mode is main-thread */
   fallbackReason = '';
@@ -144,34 +144,38 @@ export class Engine {
     return this.start(onProgress, (id, key) => ({ type: 'run', id, key, ...input }), async (job, key) => {
       const core = await import('../pkg/shieldpose.js');
       await core.default({ module_or_path: await loadWasmBytes() });
-      const out: RunOutput = await runPipeline(wasmFactory(core as unknown as Record<string, unknown>), input, job.onProgress, {
+      const out = await runPipeline(wasmFactory(core.Pipeline), input, job.onProgress, {
         between: () => new Promise((r) => setTimeout(r, 0)),
         isCancelled: () => !!job.cancelled,
       });
-      return prepareRun(key, out);
+      this.local = { key, table: Promise.resolve(out.table) };
+      return prepare(key, out, packTable(out.table));
     });
   }
 
   /** Parses a saved run (where a run would be parsed) into its summary. */
   load(output: StoredOutput): Promise<RunSummary> {
-    return this.start(() => {}, (id, key) => ({ type: 'load', id, key, output }), (_job, key) => prepareStored(key, output));
+    if (!isStoredOutput(output)) return Promise.reject(new Error('The saved results are from an older version of the app: solve again.'));
+    return this.start(() => {}, (id, key) => ({ type: 'load', id, key, output }), async (_job, key) => {
+      const table = await unpackTable(output.table);
+      this.local = { key, table: Promise.resolve(table) };
+      return prepare(key, { ...output, table }, output.table);
+    });
   }
 
   /** One cycle's residuals and kept samples, from where run `key` was parsed. */
-  async detail(key: string, cycle: string, files: RunFiles): Promise<CycleDetail | null> {
+  async detail(key: string, cycle: string, table: Blob): Promise<CycleDetail | null> {
     if (this.mode === 'worker') await this.prepare();
     if (this.mode === 'worker' && this.worker) {
       const req = this.nextReq++;
       const w = this.worker;
       return new Promise((resolve, reject) => {
         this.reqs.set(req, { resolve, reject });
-        w.postMessage({ type: 'detail', req, key, cycle, files } satisfies ToWorker);
+        w.postMessage({ type: 'detail', req, key, cycle, table } satisfies ToWorker);
       });
     }
-    if (!this.local || this.local.key !== key) {
-      this.local = { key, details: prepareStored(key, { ...files, stderrText: '', cyclesSolved: 0, elapsedMs: 0 }).then((p) => p.details) };
-    }
-    return (await this.local.details).get(cycle) ?? null;
+    if (!this.local || this.local.key !== key) this.local = { key, table: unpackTable(table) };
+    return detailByName(await this.local.table, cycle);
   }
 
   private async start(onProgress: (p: Progress) => void, msg: (id: number, key: string) => ToWorker, here: (job: Job, key: string) => Promise<Prepared>): Promise<RunSummary> {
@@ -195,7 +199,6 @@ export class Engine {
     try {
       const p = await here(job, key);
       performance.mark('shieldpose:run-output');
-      this.local = { key, details: Promise.resolve(p.details) };
       if (this.job === job) this.job = null;
       job.resolve(assemble(p.head, p.parts));
     } catch (e) {

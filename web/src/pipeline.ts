@@ -1,27 +1,15 @@
-// The chunked pipeline contract of the wasm core, behind a small interface so that the run
-// logic can be exercised in Vitest with a mock. The real class is `Pipeline` of web/pkg.
+// The chunked pipeline contract of the wasm core, typed against the wasm-bindgen .d.ts
+// (web/pkg/shieldpose.d.ts), behind a small interface so that the run logic can be exercised in
+// Vitest with a mock. The real class is `Pipeline` of web/pkg.
+import type { Pipeline } from '../pkg/shieldpose.js';
+import type { RunFiles, RunOutput } from './results';
 
-export interface PipelineLike {
-  pushTotalStation(chunk: Uint8Array): void;
-  endTotalStation(): void;
-  pushInclinometer(chunk: Uint8Array): void;
-  finish(): void;
-  resultsCsv(): string;
-  residualsCsv(): string;
-  stderrText(): string;
-  json(): string;
-  cyclesSolved(): number;
-  /** cycles of the total-station log, known after endTotalStation (optional in the contract) */
-  cycleCount?(): number;
-  /** a small HTML report (optional in the contract) */
-  reportHtml?(lang?: string): string;
-  /** design axis file (LandXML or point-table CSV), before the logs */
-  setDesignAxis?(fileName: string, bytes: Uint8Array, alignment?: string): void;
-  /** keep the inclinometer samples and their robust weights in json() for cycles until
-   * maxTotal samples in all are kept; before pushInclinometer (optional in the contract) */
-  keepSamples?(maxTotal: number): void;
-  free?(): void;
-}
+/** What runPipeline uses of the wasm class: its exact signatures (the optional ones may be
+ * missing in a mock). */
+export type PipelineLike = Pick<Pipeline,
+  'pushTotalStation' | 'endTotalStation' | 'pushInclinometer' | 'finish' | 'cyclesSolved' | 'table' | 'messages'
+  | 'resultsCsvBytes' | 'residualsCsvBytes' | 'jsonBytes' | 'stderrText'>
+  & Partial<Pick<Pipeline, 'cycleCount' | 'reportHtmlBytes' | 'setDesignAxis' | 'keepSamples' | 'samplesInJson' | 'free'>>;
 
 export type PipelineFactory = (projectJson: string, tsName: string, inclName: string) => PipelineLike;
 
@@ -37,16 +25,6 @@ export interface RunInput {
   lang?: string;
   /** maximum number of inclinometer samples kept for the point cloud (default KEEP_SAMPLES) */
   keepSamples?: number;
-}
-
-export interface RunOutput {
-  resultsCsv: string;
-  residualsCsv: string;
-  stderrText: string;
-  json: string;
-  reportHtml?: string;
-  cyclesSolved: number;
-  elapsedMs: number;
 }
 
 export type Phase = 'ts' | 'incl' | 'solve';
@@ -65,15 +43,14 @@ export interface Progress {
   cycleCount?: number;
 }
 
-export const CHUNK_BYTES = 256 * 1024;
-/** Inclinometer samples kept for the point cloud, over all cycles. Each costs about 60 bytes of
- * JSON (pitch, roll, weight) in the worker's message, in JSON.parse and in IndexedDB: 500 k
- * ≈ 30 MB, which a tablet still handles (2 M would be ≈ 120 MB). */
+export const CHUNK_BYTES = 1024 * 1024;
+/** Inclinometer samples kept for the point cloud, over all cycles: 24 bytes each (pitch, roll,
+ * weight as f64) in the typed results: 500 k ≈ 12 MB. */
 export const KEEP_SAMPLES = 500_000;
 
 function countLines(chunk: Uint8Array): number {
   let n = 0;
-  for (let i = 0; i < chunk.length; i++) if (chunk[i] === 10) n++;
+  for (let i = chunk.indexOf(10); i >= 0; i = chunk.indexOf(10, i + 1)) n++;
   return n;
 }
 
@@ -95,7 +72,7 @@ export interface RunOptions {
 }
 
 /** Feeds both logs to a pipeline chunk by chunk (File.slice, so a large log is never read at
- * once) and returns the wasm's strings unchanged. */
+ * once) and returns the typed results, the messages and the download Blobs. */
 export async function runPipeline(
   factory: PipelineFactory,
   input: RunInput,
@@ -126,9 +103,13 @@ export async function runPipeline(
   const count = () => { try { return ended && p.cycleCount ? p.cycleCount() : undefined; } catch { return undefined; } };
   try {
     const feed = async (blob: Blob, phase: Phase, push: (c: Uint8Array) => void) => {
-      for (let off = 0; off < blob.size; off += chunkBytes) {
+      // the next chunk is read while the core works on this one
+      const read = (off: number) => (off < blob.size ? blob.slice(off, off + chunkBytes).arrayBuffer() : null);
+      let next = read(0);
+      for (let off = 0; next; off += chunkBytes) {
         check();
-        const chunk = new Uint8Array(await blob.slice(off, off + chunkBytes).arrayBuffer());
+        const chunk = new Uint8Array(await next);
+        next = read(off + chunkBytes);
         push(chunk);
         bytes += chunk.length;
         rows += countLines(chunk);
@@ -142,6 +123,8 @@ export async function runPipeline(
       p.setDesignAxis(input.axisName ?? 'axis', new Uint8Array(await input.axis.arrayBuffer()));
     }
     if (typeof p.keepSamples === 'function') p.keepSamples(input.keepSamples ?? KEEP_SAMPLES);
+    // the samples go to the typed results only: the JSON download stays the CLI's
+    if (typeof p.samplesInJson === 'function') p.samplesInJson(false);
     report('ts', true);
     await feed(input.ts, 'ts', (c) => p.pushTotalStation(c));
     check();
@@ -152,12 +135,19 @@ export async function runPipeline(
     report('solve', true);
     if (opts.between) await opts.between();
     p.finish();
+    // the downloads: Blobs of the wasm bytes (no text decoding), byte-identical to the CLI's files
+    const blob = (b: Uint8Array, type: string) => new Blob([b as Uint8Array<ArrayBuffer>], { type });
+    const files: RunFiles = {
+      resultsCsv: blob(p.resultsCsvBytes(), 'text/csv'),
+      residualsCsv: blob(p.residualsCsvBytes(), 'text/csv'),
+      json: blob(p.jsonBytes(), 'application/json'),
+      ...(typeof p.reportHtmlBytes === 'function' ? { reportHtml: blob(p.reportHtmlBytes(input.lang), 'text/html') } : {}),
+    };
     return {
-      resultsCsv: p.resultsCsv(),
-      residualsCsv: p.residualsCsv(),
+      table: p.table(),
+      messages: p.messages(),
+      files,
       stderrText: p.stderrText(),
-      json: p.json(),
-      ...(typeof p.reportHtml === 'function' ? { reportHtml: p.reportHtml(input.lang) } : {}),
       cyclesSolved: p.cyclesSolved(),
       elapsedMs: now() - t0,
     };
@@ -172,8 +162,7 @@ export async function runPipeline(
 
 /** Returns a factory for the wasm module's `Pipeline` class, or throws a clear error when the
  * core in this build has none. */
-export function wasmFactory(mod: Record<string, unknown>): PipelineFactory {
-  const Cls = mod['Pipeline'] as (new (a: string, b: string, c: string) => PipelineLike) | undefined;
+export function wasmFactory(Cls: (new (projectJson: string, tsName: string, inclName: string) => PipelineLike) | undefined): PipelineFactory {
   if (typeof Cls !== 'function') {
     throw new Error('This build of the core has no Pipeline class (the chunked log pipeline); rebuild the wasm from a newer main.');
   }

@@ -1,6 +1,6 @@
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
-import type { CycleRow } from './csv';
+import type { CycleRow } from './cycles';
 import { deviationData, type CycleAxis } from './viz';
 import { HEAD_COLOR, TAIL_COLOR } from './guidance';
 import { tickLabel } from './timefmt';

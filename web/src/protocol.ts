@@ -1,13 +1,13 @@
 import type { Progress } from './pipeline';
-import type { CycleDetail, RunFiles, RunHead, RunPart, StoredOutput } from './results';
+import type { CycleDetail, RunHead, RunPart, StoredOutput } from './results';
 
 export type ToWorker =
   | { type: 'init'; wasm: ArrayBuffer }
   | { type: 'run'; id: number; key: string; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string; axis?: Blob | null; axisName?: string; lang?: string }
   /** a saved run: parse it (the summary comes back like a run's) and keep its detail */
   | { type: 'load'; id: number; key: string; output: StoredOutput }
-  /** one cycle's detail of run `key`; the worker re-reads `files` when it holds another run */
-  | { type: 'detail'; req: number; key: string; cycle: string; files: RunFiles }
+  /** one cycle's detail of run `key`; the worker re-reads `table` (packTable) when it holds another run */
+  | { type: 'detail'; req: number; key: string; cycle: string; table: Blob }
   /** the main thread has taken a part (and let its event loop run): send the next one */
   | { type: 'ack'; id: number };
 

@@ -1,13 +1,17 @@
-// What the main thread gets of a run: compact per-cycle summaries (table, plots, guidance) and
-// the downloads as Blobs (byte-identical to the wasm strings). The heavy parsing (results and
-// residuals CSV, the JSON export with the kept samples) happens where the run happened (the
-// worker, or the main-thread fallback); per-cycle detail (residuals, robust samples) stays there
-// and is fetched on selection. docs/performance.md "App (issue 4)".
-import { parseResults, parseResiduals, type CycleRow, type ResidualRow } from './csv';
-import { readReport, type AxisInfo, type CycleInfo } from './viz';
-import type { RunOutput } from './pipeline';
+// What the main thread gets of a run: compact per-cycle rows (table, plots, guidance) built
+// from the core's typed results (`Pipeline.table()`: one typed array per field, no text to
+// parse), the run's messages as data (`Pipeline.messages()`), and the downloads as Blobs made
+// from the wasm bytes. Per-cycle detail (residuals, kept samples) stays where the run happened
+// (the worker, or the main-thread fallback) and is sliced out of the table on selection.
+// docs/performance.md "App".
+import type { ResultTable, RunMessages } from '../pkg/shieldpose.js';
+import type { AxisInfo, CycleInfo, RobustInfo, CycleQuality, Dev } from './viz';
+import { DEFAULT_TOLERANCE_MM } from './viz';
+import { statusKind, type AxisRow, type CycleRow, type ResidualRow } from './cycles';
 
-/** The downloads of a run (what IndexedDB keeps too). */
+export type { ResultTable, RunMessages };
+
+/** The downloads of a run (what IndexedDB keeps too), byte-identical to the CLI's files. */
 export interface RunFiles {
   resultsCsv: Blob;
   residualsCsv: Blob;
@@ -15,12 +19,21 @@ export interface RunFiles {
   reportHtml?: Blob;
 }
 
-/** A saved run: strings (an older app) or Blobs. */
+/** A saved run: the downloads, the typed results packed into a Blob (packTable) and a few numbers. */
 export interface StoredOutput {
-  resultsCsv: Blob | string;
-  residualsCsv: Blob | string;
-  json: Blob | string;
-  reportHtml?: Blob | string;
+  files: RunFiles;
+  table: Blob;
+  messages: RunMessages;
+  stderrText: string;
+  cyclesSolved: number;
+  elapsedMs: number;
+}
+
+/** What a run hands over (the worker's runPipeline), before it is cut into parts. */
+export interface RunOutput {
+  table: ResultTable;
+  messages: RunMessages;
+  files: RunFiles;
   stderrText: string;
   cyclesSolved: number;
   elapsedMs: number;
@@ -37,10 +50,13 @@ export interface CycleDetail {
 export interface RunHead {
   key: string;
   axis: AxisInfo | null;
+  messages: RunMessages;
   stderrText: string;
   cyclesSolved: number;
   elapsedMs: number;
   files: RunFiles;
+  /** the typed results packed (for IndexedDB and for re-reading the detail in a new worker) */
+  table: Blob;
 }
 
 export interface RunPart {
@@ -63,83 +79,178 @@ export const PART_ROWS = 1000;
 /** runs with at most this many cycles send every cycle's detail along */
 export const PRELOAD_CYCLES = 2000;
 
-/** result columns the UI reads from `raw` (design-axis columns) */
-const RAW_KEYS = ['chainage_tail_m', 'chainage_head_m', 'hdev_tail_mm', 'vdev_tail_mm', 'hdev_head_mm', 'vdev_head_mm', 'alarm'];
+const val = (a: Float64Array | undefined, i: number): number | null => {
+  const v = a?.[i];
+  return v === undefined || Number.isNaN(v) ? null : v;
+};
 
-export function toText(v: Blob | string | undefined): Promise<string | undefined> {
-  return v === undefined ? Promise.resolve(undefined) : typeof v === 'string' ? Promise.resolve(v) : v.text();
-}
-
-export function toBlob(v: Blob | string, type: string): Blob {
-  return typeof v === 'string' ? new Blob([v], { type }) : v;
-}
-
-export function filesOf(o: StoredOutput | RunOutput): RunFiles {
+/** The columns a view reads, looked up once per table. */
+function cols(t: ResultTable) {
+  const c = (name: string) => t.numbers[name];
   return {
-    resultsCsv: toBlob(o.resultsCsv, 'text/csv'),
-    residualsCsv: toBlob(o.residualsCsv, 'text/csv'),
-    json: toBlob(o.json, o.reportHtml !== undefined ? 'application/json' : 'application/json'),
-    ...(o.reportHtml !== undefined ? { reportHtml: toBlob(o.reportHtml, 'text/html') } : {}),
+    t: c('t_s'), prisms: c('prisms'), inclSamples: c('incl_samples'), inclRejected: c('incl_rejected'),
+    tail: [c('tail_x'), c('tail_y'), c('tail_z')], head: [c('head_x'), c('head_y'), c('head_z')],
+    pitch: c('pitch_deg'), roll: c('roll_deg'), yaw: c('yaw_deg'),
+    sdTail: [c('sd_tail_x_mm'), c('sd_tail_y_mm'), c('sd_tail_z_mm')], sdHead: [c('sd_head_x_mm'), c('sd_head_y_mm'), c('sd_head_z_mm')],
+    sigma0: c('sigma0'), flagged: c('flagged'),
+    axis: {
+      chainage_tail_m: c('chainage_tail_m'), hdev_tail_mm: c('hdev_tail_mm'), vdev_tail_mm: c('vdev_tail_mm'),
+      chainage_head_m: c('chainage_head_m'), hdev_head_mm: c('hdev_head_mm'), vdev_head_mm: c('vdev_head_mm'),
+      sd_hdev_tail_mm: c('sd_hdev_tail_mm'), sd_vdev_tail_mm: c('sd_vdev_tail_mm'), sd_hdev_head_mm: c('sd_hdev_head_mm'), sd_vdev_head_mm: c('sd_vdev_head_mm'),
+    },
+    alarm: c('alarm'),
+    global: [c('global_redundancy'), c('global_sigma0_sq'), c('global_lower'), c('global_upper'), c('global_passed')],
+    critical: c('critical_value'), delta0: c('delta0'),
+    ellTail: [c('ellipse_tail_a_mm'), c('ellipse_tail_b_mm'), c('ellipse_tail_azimuth_deg')],
+    ellHead: [c('ellipse_head_a_mm'), c('ellipse_head_b_mm'), c('ellipse_head_azimuth_deg')],
+    robust: [c('robust_pitch_deg'), c('robust_roll_deg'), c('robust_sigma_d_deg'), c('robust_d0_00'), c('robust_d0_01'), c('robust_d0_10'), c('robust_d0_11'), c('robust_n_rejected'), c('robust_n_downweighted')],
+    tailXY: [c('tail_x'), c('tail_y')], headXY: [c('head_x'), c('head_y')],
   };
+}
+type Cols = ReturnType<typeof cols>;
+
+function all<T extends (Float64Array | undefined)[]>(a: T, i: number): number[] | null {
+  const out: number[] = [];
+  for (const c of a) {
+    const v = val(c, i);
+    if (v === null) return null;
+    out.push(v);
+  }
+  return out;
+}
+const triple = (a: (Float64Array | undefined)[], i: number) => all(a, i) as [number, number, number] | null;
+
+/** Row i of the results table. */
+export function rowOf(t: ResultTable, c: Cols, i: number): CycleRow {
+  const hasAxis = t.axis !== null;
+  let axis: AxisRow | null = null;
+  if (hasAxis) {
+    const a = c.axis;
+    const alarm = val(c.alarm, i);
+    axis = {
+      chainage_tail_m: val(a.chainage_tail_m, i), hdev_tail_mm: val(a.hdev_tail_mm, i), vdev_tail_mm: val(a.vdev_tail_mm, i),
+      chainage_head_m: val(a.chainage_head_m, i), hdev_head_mm: val(a.hdev_head_mm, i), vdev_head_mm: val(a.vdev_head_mm, i),
+      alarm: alarm === null ? null : alarm === 1,
+    };
+  }
+  const status = t.status[i];
+  return {
+    cycle: t.cycle[i], time: t.time[i], t: val(c.t, i), status, kind: statusKind(status),
+    prisms: val(c.prisms, i), excluded: t.excluded[i], inclSamples: val(c.inclSamples, i), inclRejected: val(c.inclRejected, i),
+    tail: triple(c.tail, i), head: triple(c.head, i), pitch: val(c.pitch, i), roll: val(c.roll, i), yaw: val(c.yaw, i),
+    sdTail: triple(c.sdTail, i), sdHead: triple(c.sdHead, i), sigma0: val(c.sigma0, i), flagged: val(c.flagged, i),
+    index: i, axis,
+  };
+}
+
+function dev(c: Cols['axis'], which: 'tail' | 'head', i: number): Dev | null {
+  const ch = val(c[`chainage_${which}_m`], i), hd = val(c[`hdev_${which}_mm`], i), vd = val(c[`vdev_${which}_mm`], i);
+  if (ch === null || hd === null || vd === null) return null;
+  return { chainage_m: ch, hdev_mm: hd, vdev_mm: vd, sd_hdev_mm: val(c[`sd_hdev_${which}_mm`], i) ?? 0, sd_vdev_mm: val(c[`sd_vdev_${which}_mm`], i) ?? 0 };
+}
+
+/** Cycle i for the plots, the guidance and the quality view (the samples stay in the detail). */
+export function infoOf(t: ResultTable, c: Cols, i: number): CycleInfo {
+  const cycle = t.cycle[i];
+  const solved = t.statusCode[i] !== 3;
+  let robust: RobustInfo | null = null;
+  const r = all(c.robust, i);
+  if (solved && r) {
+    robust = {
+      estimate: [r[0], r[1]], D0: [[r[3], r[4]], [r[5], r[6]]], sigmaD: r[2], nRejected: r[7], nDown: r[8],
+      samples: null, weights: null, hasSamples: t.sampleStart[i + 1] > t.sampleStart[i],
+    };
+  }
+  let quality: CycleQuality | null = null;
+  if (solved) {
+    const g = all(c.global, i);
+    const el = (a: (Float64Array | undefined)[]) => {
+      const e = all(a, i);
+      return e ? { a_mm: e[0], b_mm: e[1], azimuth_deg: e[2] } : null;
+    };
+    const q: CycleQuality = {
+      global: g ? { redundancy: g[0], sigma0_sq: g[1], lower: g[2], upper: g[3], passed: g[4] === 1 } : null,
+      tailXY: all(c.tailXY, i) as [number, number] | null, headXY: all(c.headXY, i) as [number, number] | null,
+      tail: el(c.ellTail), head: el(c.ellHead), critical: val(c.critical, i), delta0: val(c.delta0, i),
+    };
+    quality = q.global || q.tail || q.head ? q : null;
+  }
+  const alarm = val(c.alarm, i);
+  return {
+    cycle, status: t.status[i], pitch: val(c.pitch, i), roll: val(c.roll, i), yaw: val(c.yaw, i),
+    axis: solved && t.axis ? { cycle, tail: dev(c.axis, 'tail', i), head: dev(c.axis, 'head', i), alarm: alarm === null ? null : alarm === 1 } : null,
+    robust, quality,
+  };
+}
+
+/** Cycle i's residual rows and kept samples. */
+export function detailOf(t: ResultTable, i: number): CycleDetail {
+  const residuals: ResidualRow[] = [];
+  const n = t.residualNumbers;
+  for (let j = t.residualStart[i]; j < t.residualStart[i + 1]; j++) {
+    const w = val(n.w, j), redundancy = val(n.redundancy, j);
+    residuals.push({
+      cycle: t.cycle[i], observation: t.names[t.residualObservation[j]], unit: t.names[t.residualUnit[j]],
+      residual: val(n.residual, j), w, redundancy, flagged: t.residualFlagged[j] === 1,
+      excluded: w === null && redundancy === null, mdb: val(n.mdb, j), extTail: val(n.ext_tail_mm, j), extHead: val(n.ext_head_mm, j),
+    });
+  }
+  const a = t.sampleStart[i], b = t.sampleStart[i + 1];
+  if (b <= a) return { residuals, samples: null, weights: null };
+  const samples: [number, number][] = [];
+  for (let k = a; k < b; k++) samples.push([t.samplesDeg[2 * k], t.samplesDeg[2 * k + 1]]);
+  return { residuals, samples, weights: Array.from(t.sampleWeights.subarray(a, b)) };
+}
+
+/** The detail of the cycle named `cycle` (first match), or null. */
+export function detailByName(t: ResultTable, cycle: string): CycleDetail | null {
+  const i = t.cycle.indexOf(cycle);
+  return i < 0 ? null : detailOf(t, i);
+}
+
+/** Every row of the table (tests, small runs). */
+export function rowsOfTable(t: ResultTable): CycleRow[] {
+  const c = cols(t);
+  return Array.from({ length: t.n }, (_, i) => rowOf(t, c, i));
+}
+
+/** Every cycle of the table for the plots (tests, small runs). */
+export function infosOfTable(t: ResultTable): CycleInfo[] {
+  const c = cols(t);
+  return Array.from({ length: t.n }, (_, i) => infoOf(t, c, i));
+}
+
+function axisOf(t: ResultTable): AxisInfo | null {
+  const a = t.axis;
+  if (!a) return null;
+  return { source: a.source, start_chainage_m: a.start_chainage_m, end_chainage_m: a.end_chainage_m, tolerance_mm: a.tolerance_mm > 0 ? a.tolerance_mm : DEFAULT_TOLERANCE_MM };
 }
 
 export interface Prepared {
   head: RunHead;
   parts: RunPart[];
-  details: Map<string, CycleDetail>;
 }
 
-/** Parses a run's strings into the head, the parts for the main thread and the detail store. */
-export function prepare(key: string, text: { resultsCsv: string; residualsCsv: string; json: string }, head: Omit<RunHead, 'key' | 'axis'>): Prepared {
-  const rows = parseResults(text.resultsCsv);
-  for (const r of rows) {
-    const raw: Record<string, string> = {};
-    for (const k of RAW_KEYS) if (k in r.raw) raw[k] = r.raw[k];
-    r.raw = raw;
-  }
-  const residuals = parseResiduals(text.residualsCsv);
-  const rep = readReport(text.json);
-  const details = new Map<string, CycleDetail>();
-  const cycles: CycleInfo[] = rep.cycles.map((c) => {
-    const d: CycleDetail = { residuals: residuals.get(c.cycle) ?? [], samples: c.robust?.samples ?? null, weights: c.robust?.weights ?? null };
-    details.set(c.cycle, d);
-    return c.robust ? { ...c, robust: { ...c.robust, samples: null, weights: null, hasSamples: !!c.robust.samples } } : c;
-  });
-  for (const [cycle, list] of residuals) if (!details.has(cycle)) details.set(cycle, { residuals: list, samples: null, weights: null });
-  const preload = rows.length <= PRELOAD_CYCLES;
+/** Cuts a run's typed results into the head and the parts for the main thread. */
+export function prepare(key: string, out: RunOutput, table: Blob): Prepared {
+  const t = out.table;
+  const c = cols(t);
+  const preload = t.n <= PRELOAD_CYCLES;
   const parts: RunPart[] = [];
-  const n = Math.max(rows.length, cycles.length);
-  for (let i = 0; i === 0 || i < n; i += PART_ROWS) {
-    const pr = rows.slice(i, i + PART_ROWS);
-    const pc = cycles.slice(i, i + PART_ROWS);
-    const part: RunPart = { rows: pr, cycles: pc };
-    if (preload) {
-      const names = new Set([...pr.map((r) => r.cycle), ...pc.map((c) => c.cycle)]);
-      part.details = [...names].flatMap((c) => (details.has(c) ? [[c, details.get(c)!] as [string, CycleDetail]] : []));
+  for (let i = 0; i === 0 || i < t.n; i += PART_ROWS) {
+    const part: RunPart = { rows: [], cycles: [] };
+    if (preload) part.details = [];
+    for (let k = i; k < Math.min(i + PART_ROWS, t.n); k++) {
+      part.rows.push(rowOf(t, c, k));
+      part.cycles.push(infoOf(t, c, k));
+      part.details?.push([t.cycle[k], detailOf(t, k)]);
     }
     parts.push(part);
   }
-  if (preload) {
-    // cycles only in the residuals (none expected): with the last part
-    const sent = new Set(parts.flatMap((p) => p.details!.map(([c]) => c)));
-    for (const [c, d] of details) if (!sent.has(c)) parts[parts.length - 1].details!.push([c, d]);
-  }
-  // the JSON text is not kept: readReport's cache would hold it
-  readReport('');
-  return { head: { key, axis: rep.axis, ...head }, parts, details };
-}
-
-/** prepare() from the Blobs (or strings) of a saved run. */
-export async function prepareStored(key: string, o: StoredOutput): Promise<Prepared> {
-  const [resultsCsv, residualsCsv, json] = await Promise.all([toText(o.resultsCsv), toText(o.residualsCsv), toText(o.json)]);
-  return prepare(key, { resultsCsv: resultsCsv!, residualsCsv: residualsCsv!, json: json! }, {
-    stderrText: o.stderrText, cyclesSolved: o.cyclesSolved, elapsedMs: o.elapsedMs, files: filesOf(o),
-  });
-}
-
-/** prepare() right after a run: the download Blobs are made from the wasm strings unchanged. */
-export function prepareRun(key: string, out: RunOutput): Prepared {
-  return prepare(key, out, { stderrText: out.stderrText, cyclesSolved: out.cyclesSolved, elapsedMs: out.elapsedMs, files: filesOf(out) });
+  const head: RunHead = {
+    key, axis: axisOf(t), messages: out.messages, stderrText: out.stderrText, cyclesSolved: out.cyclesSolved, elapsedMs: out.elapsedMs, files: out.files, table,
+  };
+  return { head, parts };
 }
 
 export function assemble(head: RunHead, parts: RunPart[]): RunSummary {
@@ -154,7 +265,64 @@ export function assemble(head: RunHead, parts: RunPart[]): RunSummary {
   return { ...head, rows, cycles, byCycle: new Map(cycles.map((c) => [c.cycle, c])), details };
 }
 
-/** What IndexedDB keeps of a run: the Blobs and a few numbers (no big strings, no objects). */
+/** What IndexedDB keeps of a run: Blobs and a few small values (no big strings, no objects). */
 export function storedOf(s: RunHead): StoredOutput {
-  return { ...s.files, stderrText: s.stderrText, cyclesSolved: s.cyclesSolved, elapsedMs: s.elapsedMs };
+  return { files: s.files, table: s.table, messages: s.messages, stderrText: s.stderrText, cyclesSolved: s.cyclesSolved, elapsedMs: s.elapsedMs };
+}
+
+/** Whether a saved value is a run this app can show (saved runs of older apps kept CSV text). */
+export function isStoredOutput(o: unknown): o is StoredOutput {
+  const s = o as StoredOutput | null;
+  return !!s && s.table instanceof Blob && !!s.files && s.files.resultsCsv instanceof Blob && !!s.messages && Array.isArray(s.messages.files);
+}
+
+// ------------------------------------------------------------------ packing for IndexedDB
+
+type Arr = Float64Array | Uint32Array | Uint8Array;
+const KINDS = { Float64Array, Uint32Array, Uint8Array } as const;
+type Kind = keyof typeof KINDS;
+const kindOf = (a: Arr): Kind => (a instanceof Float64Array ? 'Float64Array' : a instanceof Uint32Array ? 'Uint32Array' : 'Uint8Array');
+const NESTED = ['numbers', 'residualNumbers'] as const;
+
+/** The typed results as one Blob: a little-endian u32 header length, the header (JSON: the text
+ * fields and where each typed array lies), then the arrays, each at an offset a multiple of 8. */
+export function packTable(t: ResultTable): Blob {
+  const arrays: [string, Kind, number, number][] = [];
+  const body: BlobPart[] = [];
+  let off = 0;
+  const add = (path: string, a: Arr) => {
+    const pad = (8 - (off % 8)) % 8;
+    if (pad) body.push(new Uint8Array(pad));
+    off += pad;
+    arrays.push([path, kindOf(a), off, a.length]);
+    body.push(a as Uint8Array<ArrayBuffer>);
+    off += a.byteLength;
+  };
+  const plain: Record<string, unknown> = {};
+  for (const [k, v] of Object.entries(t)) {
+    if (ArrayBuffer.isView(v)) add(k, v as Arr);
+    else if ((NESTED as readonly string[]).includes(k)) for (const [c, a] of Object.entries(v as Record<string, Arr>)) add(`${k}.${c}`, a);
+    else plain[k] = v;
+  }
+  const head = new TextEncoder().encode(JSON.stringify({ format: 'shieldpose-table/1', plain, arrays }));
+  const pad = (8 - ((4 + head.length) % 8)) % 8;
+  return new Blob([new Uint32Array([head.length]), head, new Uint8Array(pad), ...body], { type: 'application/octet-stream' });
+}
+
+/** packTable's Blob back into the typed results. */
+export async function unpackTable(b: Blob): Promise<ResultTable> {
+  const buf = await b.arrayBuffer();
+  const len = new DataView(buf).getUint32(0, true);
+  const head = JSON.parse(new TextDecoder().decode(new Uint8Array(buf, 4, len))) as { format: string; plain: Record<string, unknown>; arrays: [string, Kind, number, number][] };
+  if (head.format !== 'shieldpose-table/1') throw new Error(`not a saved result table: ${head.format}`);
+  const base = 4 + len + ((8 - ((4 + len) % 8)) % 8);
+  const t: Record<string, unknown> = { ...head.plain };
+  for (const k of NESTED) t[k] = {};
+  for (const [path, kind, off, n] of head.arrays) {
+    const a = new KINDS[kind](buf, base + off, n);
+    const dot = path.indexOf('.');
+    if (dot < 0) t[path] = a;
+    else (t[path.slice(0, dot)] as Record<string, Arr>)[path.slice(dot + 1)] = a;
+  }
+  return t as unknown as ResultTable;
 }

@@ -1,7 +1,7 @@
 // The app's state rules that do not touch the DOM (unit-tested in test/state.test.ts): which cycle
 // the guidance follows, the age of the last cycle, the table's filters, the names of downloads,
 // which files belong to the built-in example, and what survives a reload.
-import type { CycleRow } from './csv';
+import type { CycleRow } from './cycles';
 import { fileStamp, parseLogTime } from './timefmt';
 
 /** File names of the built-in example's logs and axis: they say so, and they are how the app
@@ -63,7 +63,7 @@ export function isProblem(r: CycleRow): boolean {
 }
 /** A cycle outside the design-axis tolerance (the core's alarm column). */
 export function isAlarm(r: CycleRow): boolean {
-  return r.raw.alarm === '1';
+  return r.axis?.alarm === true;
 }
 
 export function filterRows(rows: readonly CycleRow[], mode: FilterMode): CycleRow[] {

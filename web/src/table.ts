@@ -1,4 +1,4 @@
-import type { CycleRow } from './csv';
+import type { CycleRow } from './cycles';
 
 export type SortKey =
   | 'cycle' | 'time' | 'status' | 'prisms' | 'pitch' | 'roll' | 'yaw' | 'sigma0' | 'flagged'

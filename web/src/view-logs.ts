@@ -2,7 +2,8 @@
 // (rows read / accepted / rejected, reasons, failed cycles) in the UI language.
 import { h, clear } from './dom';
 import { t, coreText, type Key } from './i18n';
-import { rejectedByReason, statusCounts, type StderrSummary } from './csv';
+import { rejectedByReason, statusCounts } from './cycles';
+import type { RunMessages } from './results';
 import { afterLogChoice } from './state';
 import type { Progress } from './pipeline';
 import { store } from './store';
@@ -77,18 +78,18 @@ export function renderLogs() {
     summary);
 }
 
-export function renderSummary(s: StderrSummary) {
+export function renderSummary(s: RunMessages) {
   const counts = statusCounts(S.rows);
   const byReason = rejectedByReason(s.rejected);
   return h('div', { class: 'card' },
     h('h2', {}, t('logs.summary')),
     h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('logs.summary') },
       h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.read', 'logs.accepted', 'logs.rejected', 'logs.outside'] as Key[]).map((k, i) => h('th', { scope: 'col', class: i ? 'num' : null }, t(k))))),
-      h('tbody', {}, ...s.files.map((f) => h('tr', {}, h('th', { scope: 'row', translate: 'no' }, f.path), h('td', { class: 'num' }, String(f.read)), h('td', { class: 'num' }, String(f.accepted)), h('td', { class: 'num' }, String(f.rejected)), h('td', { class: 'num' }, f.outside === null ? '—' : String(f.outside))))))),
+      h('tbody', {}, ...s.files.map((f) => h('tr', {}, h('th', { scope: 'row', translate: 'no' }, f.path), h('td', { class: 'num' }, String(f.rowsRead)), h('td', { class: 'num' }, String(f.accepted)), h('td', { class: 'num' }, String(f.rejected)), h('td', { class: 'num' }, f.outsideAnyCycle === null ? '—' : String(f.outsideAnyCycle))))))),
     h('h3', {}, t('logs.cycles')),
     h('p', { class: 'chips' }, h('strong', {}, String(S.rows.length)), ' ',
       ...(['ok', 'prisms-only', 'prism-excluded', 'error'] as const).map((k) => h('span', { class: `chip ${k}` }, `${t(`status.${k}` as Key)}: ${counts[k]}`))),
-    s.cycleErrors.length ? h('div', {}, h('h3', {}, t('logs.cycleErrors')), h('ul', {}, ...s.cycleErrors.map((c) => h('li', {}, t('err.cycle', { c: c.cycle, reason: coreText(c.reason) }))))) : null,
+    s.cycleErrors.length ? h('div', {}, h('h3', {}, t('logs.cycleErrors')), h('ul', {}, ...s.cycleErrors.map((c) => h('li', {}, t('err.cycle', { c: c.cycle, reason: coreText(c.message) }))))) : null,
     h('h3', {}, t('logs.byReason')),
     byReason.length === 0 ? h('p', { class: 'muted' }, t('logs.noRejected')) :
       h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('logs.byReason') },
@@ -97,8 +98,8 @@ export function renderSummary(s: StderrSummary) {
     s.rejected.length ? h('div', {}, h('h3', {}, t('logs.rejectedRows')),
       h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('logs.rejectedRows') },
         h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.line', 'logs.column', 'logs.reason'] as Key[]).map((k) => h('th', { scope: 'col', class: k === 'logs.line' ? 'num' : null }, t(k))))),
-        h('tbody', {}, ...s.rejected.map((r) => h('tr', { class: 'rejected' }, h('td', { translate: 'no' }, r.path), h('td', { class: 'num' }, String(r.line)), h('td', { translate: 'no' }, r.column), h('td', {}, coreText(r.reason)))))))) : null,
-    s.other.length ? h('pre', { class: 'other' }, s.other.map((l) => coreText(l)).join('\n')) : null);
+        h('tbody', {}, ...s.rejected.map((r) => h('tr', { class: 'rejected', 'data-code': r.code }, h('td', { translate: 'no' }, r.file), h('td', { class: 'num' }, String(r.line)), h('td', { translate: 'no' }, r.column), h('td', {}, coreText(r.text)))))))) : null,
+    s.warnings.length ? h('pre', { class: 'other' }, s.warnings.map((l) => coreText(l)).join('\n')) : null);
 }
 
 export function showProgress(p: Progress) {

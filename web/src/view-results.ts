@@ -2,7 +2,7 @@
 // stop with arrow keys), the residuals and inclinometer cloud of the selected cycle, and the plots.
 import { h, clear } from './dom';
 import { t, fmt, coreText, type Key } from './i18n';
-import { type CycleRow } from './csv';
+import { type AxisRow, type CycleRow } from './cycles';
 import { sortCycles, toggleSort, type SortKey } from './table';
 import { latestCycle, age, filterRows, type FilterMode } from './state';
 import { formatInstant, parseLogTime, runZone } from './timefmt';
@@ -50,16 +50,16 @@ export function sortHeader(c: (typeof COLS)[number]) {
 }
 
 export function axisCells(r: CycleRow) {
-  const n = (k: string, d: number) => {
-    const v = r.raw[k];
-    return v === undefined || v === '' ? '' : Number(v).toFixed(d);
+  const n = (k: Exclude<keyof AxisRow, 'alarm'>, d: number) => {
+    const v = r.axis?.[k];
+    return v === undefined || v === null ? '' : v.toFixed(d);
   };
-  const pair = (a: string, b: string) => h('span', { class: 'stack' }, h('span', {}, n(a, 1)), h('span', {}, n(b, 1)));
+  const pair = (a: Exclude<keyof AxisRow, 'alarm'>, b: Exclude<keyof AxisRow, 'alarm'>) => h('span', { class: 'stack' }, h('span', {}, n(a, 1)), h('span', {}, n(b, 1)));
   return [
     h('td', { class: 'num' }, h('span', { class: 'stack' }, h('span', {}, n('chainage_tail_m', 3)), h('span', {}, n('chainage_head_m', 3)))),
     h('td', { class: 'num' }, pair('hdev_tail_mm', 'vdev_tail_mm')),
     h('td', { class: 'num' }, pair('hdev_head_mm', 'vdev_head_mm')),
-    h('td', { class: 'num' }, r.raw.alarm === '1' ? h('span', { class: 'chip error' }, t('results.alarmOn')) : r.raw.alarm === '0' ? '0' : ''),
+    h('td', { class: 'num' }, r.axis?.alarm === true ? h('span', { class: 'chip error' }, t('results.alarmOn')) : r.axis?.alarm === false ? '0' : ''),
   ];
 }
 
@@ -135,7 +135,7 @@ export function renderTableCard() {
   if (!paged || S.page >= shown.length || S.page < 0) S.page = 0;
   const from = paged ? S.page : 0;
   const to = paged ? Math.min(shown.length, from + PAGE_ROWS) : shown.length;
-  const axis = S.rows.some((r) => 'alarm' in r.raw);
+  const axis = S.rows.some((r) => r.axis !== null);
   const axisHead = axis ? (['results.chainage', 'results.devTail', 'results.devHead', 'results.alarm'] as Key[]).map((k) => h('th', { scope: 'col', class: 'num' }, t(k))) : [];
   const head = h('tr', {}, ...COLS.slice(0, 3).map(sortHeader), ...axisHead, ...COLS.slice(3).map(sortHeader));
   const body = h('tbody', { onkeydown: tableKeys as EventListener });
@@ -235,7 +235,7 @@ export function cycleDetail(c: string): CycleDetail | Promise<CycleDetail | null
   if (!out) return null;
   const d = out.details.get(c);
   if (d) return d;
-  return engine.detail(out.key, c, out.files).then((x) => {
+  return engine.detail(out.key, c, out.table).then((x) => {
     if (x && S.out === out) {
       // a few recent cycles stay (a long run's details are not all kept here)
       if (out.details.size >= 64 && out.rows.length > 2000) out.details.delete(out.details.keys().next().value!);

@@ -1,5 +1,5 @@
-// Pure logic behind the design-axis plots, the guidance view and the inclinometer cloud: reading
-// the core's report JSON (formats.md; `cycles[i].solved.design_axis`, `.robust`), the 95 %
+// Pure logic behind the design-axis plots, the guidance view and the inclinometer cloud: the
+// per-cycle figures (built from the core's typed results in results.ts), the 95 %
 // ellipse of the robust estimate, the weight colours, the tolerance band data and the guidance
 // geometry. No DOM here, so that Vitest covers it in Node.
 
@@ -51,84 +51,6 @@ export interface CycleInfo {
 }
 export interface Report { axis: AxisInfo | null; cycles: CycleInfo[]; byCycle: Map<string, CycleInfo> }
 
-const isNum = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
-const numOr = (v: unknown): number | null => (isNum(v) ? v : null);
-
-function dev(o: any): Dev | null {
-  if (!o || typeof o !== 'object') return null;
-  if (![o.chainage_m, o.hdev_mm, o.vdev_mm].every(isNum)) return null;
-  return { chainage_m: o.chainage_m, hdev_mm: o.hdev_mm, vdev_mm: o.vdev_mm, sd_hdev_mm: isNum(o.sd_hdev_mm) ? o.sd_hdev_mm : 0, sd_vdev_mm: isNum(o.sd_vdev_mm) ? o.sd_vdev_mm : 0 };
-}
-
-function robust(o: any): RobustInfo | null {
-  if (!o || typeof o !== 'object') return null;
-  const e = o.estimate_deg, D = o.D0_deg2;
-  if (!Array.isArray(e) || e.length < 2 || !e.slice(0, 2).every(isNum)) return null;
-  if (!Array.isArray(D) || D.length < 2 || !D.every((r: unknown) => Array.isArray(r) && r.length >= 2 && r.slice(0, 2).every(isNum))) return null;
-  let samples: [number, number][] | null = null;
-  let weights: number[] | null = null;
-  if (Array.isArray(o.samples_deg)) {
-    samples = o.samples_deg.filter((s: unknown) => Array.isArray(s) && s.length >= 2 && isNum(s[0]) && isNum(s[1])).map((s: number[]) => [s[0], s[1]] as [number, number]);
-    if (Array.isArray(o.weights) && o.weights.length === o.samples_deg.length) weights = o.weights.map((w: unknown) => (isNum(w) ? w : 1));
-  }
-  return {
-    estimate: [e[0], e[1]],
-    D0: [[D[0][0], D[0][1]], [D[1][0], D[1][1]]],
-    sigmaD: numOr(o.sigma_d_deg), nRejected: numOr(o.n_rejected), nDown: numOr(o.n_downweighted),
-    samples, weights,
-  };
-}
-
-function globalTest(o: any): GlobalTestInfo | null {
-  if (!o || typeof o !== 'object' || ![o.redundancy, o.sigma0_sq, o.lower, o.upper].every(isNum) || typeof o.passed !== 'boolean') return null;
-  return { redundancy: o.redundancy, sigma0_sq: o.sigma0_sq, lower: o.lower, upper: o.upper, passed: o.passed };
-}
-
-function planEllipse(o: any): PlanEllipse | null {
-  if (!o || typeof o !== 'object' || ![o.a_mm, o.b_mm, o.azimuth_deg].every(isNum)) return null;
-  return { a_mm: o.a_mm, b_mm: o.b_mm, azimuth_deg: o.azimuth_deg };
-}
-
-const xy = (v: unknown): [number, number] | null => (Array.isArray(v) && v.length >= 2 && isNum(v[0]) && isNum(v[1]) ? [v[0], v[1]] : null);
-
-function quality(s: any): CycleQuality | null {
-  if (!s) return null;
-  const q: CycleQuality = { global: globalTest(s.global_test), tailXY: xy(s.tail_m), headXY: xy(s.head_m), tail: planEllipse(s.ellipses?.tail), head: planEllipse(s.ellipses?.head),
-    critical: numOr(s.critical_value), delta0: numOr(s.delta0) };
-  return q.global || q.tail || q.head ? q : null;
-}
-
-let cacheText: string | null = null;
-let cacheReport: Report = { axis: null, cycles: [], byCycle: new Map() };
-
-/** Reads the core's json() text (cached on the text: one parse per run). */
-export function readReport(jsonText: string): Report {
-  if (jsonText === cacheText) return cacheReport;
-  let j: any = null;
-  try { j = JSON.parse(jsonText); } catch { j = null; }
-  const cycles: CycleInfo[] = [];
-  for (const c of Array.isArray(j?.cycles) ? j.cycles : []) {
-    if (!c || typeof c !== 'object') continue;
-    const s = c.solved && typeof c.solved === 'object' ? c.solved : null;
-    const da = s?.design_axis;
-    cycles.push({
-      cycle: String(c.cycle),
-      status: String(s?.status ?? c.status ?? ''),
-      pitch: numOr(s?.pitch_deg), roll: numOr(s?.roll_deg), yaw: numOr(s?.yaw_deg),
-      axis: da && typeof da === 'object' ? { cycle: String(c.cycle), tail: dev(da.tail), head: dev(da.head), alarm: typeof da.alarm === 'boolean' ? da.alarm : null } : null,
-      robust: robust(s?.robust),
-      quality: quality(s),
-    });
-  }
-  const a = j?.design_axis;
-  const axis: AxisInfo | null = a && typeof a === 'object'
-    ? { source: String(a.source ?? ''), start_chainage_m: numOr(a.start_chainage_m) ?? undefined, end_chainage_m: numOr(a.end_chainage_m) ?? undefined,
-        tolerance_mm: isNum(a.tolerance_mm) && a.tolerance_mm > 0 ? a.tolerance_mm : isNum(j?.settings?.design_axis?.tolerance_mm) ? j.settings.design_axis.tolerance_mm : DEFAULT_TOLERANCE_MM }
-    : null;
-  cacheText = jsonText;
-  cacheReport = { axis, cycles, byCycle: new Map(cycles.map((c) => [c.cycle, c])) };
-  return cacheReport;
-}
 
 // ---------------------------------------------------------------- ellipse
 

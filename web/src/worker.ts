@@ -1,22 +1,24 @@
 /// <reference lib="webworker" />
 // Runs the wasm core's chunked pipeline off the main thread. The wasm bytes come from the main
 // thread (one copy in the bundle, and it works for the single-file build from file:// too).
-// The results are parsed here too: the main thread gets compact per-cycle parts, the downloads
-// as Blobs, and each cycle's detail on request.
-import init, * as core from '../pkg/shieldpose.js';
+// The core's typed results are cut into compact per-cycle parts for the main thread here; the
+// table stays here for each cycle's detail on request (and is packed into a Blob for IndexedDB).
+import init, { Pipeline } from '../pkg/shieldpose.js';
 import { runPipeline, wasmFactory } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
-import { prepareRun, prepareStored, type CycleDetail, type Prepared } from './results';
+import { detailByName, packTable, prepare, unpackTable, type Prepared, type ResultTable } from './results';
 
 declare const self: DedicatedWorkerGlobalScope;
 let ready: Promise<unknown> | null = null;
 const post = (m: FromWorker) => self.postMessage(m);
 
-/** the detail of the last run parsed here */
-let current: { key: string; details: Promise<Map<string, CycleDetail>> } | null = null;
+/** the typed results of the last run shown (for the detail of a cycle) */
+let current: { key: string; table: Promise<ResultTable> } | null = null;
 
 /** resolves the part being sent when the main thread acknowledges it */
 let acked: { id: number; resolve: () => void } | null = null;
+
+const message = (e: unknown) => String((e as Error)?.message ?? e);
 
 /** One part at a time: the next goes only when the main thread has taken the last one and run
  * its event loop, so that queued messages never add up to one long stretch there. */
@@ -38,7 +40,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       await ready;
       post({ type: 'ready' });
     } catch (e) {
-      post({ type: 'error', id: -1, message: String((e as Error)?.message ?? e) });
+      post({ type: 'error', id: -1, message: message(e) });
     }
     return;
   }
@@ -48,24 +50,21 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
   }
   if (msg.type === 'detail') {
     try {
-      if (!current || current.key !== msg.key) {
-        const { key, files } = msg;
-        current = { key, details: prepareStored(key, { ...files, stderrText: '', cyclesSolved: 0, elapsedMs: 0 }).then((p) => p.details) };
-      }
-      const d = (await current.details).get(msg.cycle) ?? null;
-      post({ type: 'detail', req: msg.req, detail: d });
+      if (!current || current.key !== msg.key) current = { key: msg.key, table: unpackTable(msg.table) };
+      post({ type: 'detail', req: msg.req, detail: detailByName(await current.table, msg.cycle) });
     } catch (e) {
-      post({ type: 'detail', req: msg.req, detail: null, message: String((e as Error)?.message ?? e) });
+      post({ type: 'detail', req: msg.req, detail: null, message: message(e) });
     }
     return;
   }
   if (msg.type === 'load') {
     try {
-      const p = await prepareStored(msg.key, msg.output);
-      current = { key: msg.key, details: Promise.resolve(p.details) };
-      await send(msg.id, p);
+      const o = msg.output;
+      const table = await unpackTable(o.table);
+      current = { key: msg.key, table: Promise.resolve(table) };
+      await send(msg.id, prepare(msg.key, { ...o, table }, o.table));
     } catch (e) {
-      post({ type: 'error', id: msg.id, message: String((e as Error)?.message ?? e) });
+      post({ type: 'error', id: msg.id, message: message(e) });
     }
     return;
   }
@@ -73,17 +72,11 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
     try {
       if (!ready) throw new Error('core not initialised');
       await ready;
-      const factory = wasmFactory(core as unknown as Record<string, unknown>);
-      const output = await runPipeline(
-        factory,
-        msg,
-        (progress) => post({ type: 'progress', id: msg.id, progress }),
-      );
-      const p = prepareRun(msg.key, output);
-      current = { key: msg.key, details: Promise.resolve(p.details) };
-      await send(msg.id, p);
+      const output = await runPipeline(wasmFactory(Pipeline), msg, (progress) => post({ type: 'progress', id: msg.id, progress }));
+      current = { key: msg.key, table: Promise.resolve(output.table) };
+      await send(msg.id, prepare(msg.key, output, packTable(output.table)));
     } catch (e) {
-      post({ type: 'error', id: msg.id, message: String((e as Error)?.message ?? e) });
+      post({ type: 'error', id: msg.id, message: message(e) });
     }
   }
 };

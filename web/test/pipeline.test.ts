@@ -1,5 +1,9 @@
 import { describe, it, expect } from 'vitest';
 import { runPipeline, wasmFactory, CancelledError, KEEP_SAMPLES, type PipelineLike, type Progress } from '../src/pipeline';
+import { tableFromCsv } from './table-from-csv';
+import type { ResultTable, RunMessages } from '../pkg/shieldpose.js';
+
+const enc = (s: string) => new TextEncoder().encode(s);
 
 class MockPipeline implements PipelineLike {
   calls: string[] = [];
@@ -11,10 +15,12 @@ class MockPipeline implements PipelineLike {
   endTotalStation() { this.calls.push('endTs'); }
   pushInclinometer(c: Uint8Array) { this.calls.push(`incl:${c.length}`); this.incl += new TextDecoder().decode(c); }
   finish() { this.calls.push('finish'); }
-  resultsCsv() { return 'cycle\n1\n'; }
-  residualsCsv() { return 'cycle,observation\n'; }
+  resultsCsvBytes() { return enc('cycle,time,status\n1,1,ok\n'); }
+  residualsCsvBytes() { return enc('cycle,observation\n'); }
+  jsonBytes() { return enc('{}'); }
+  table(): ResultTable { return tableFromCsv('cycle,time,status\n1,1,ok\n'); }
+  messages(): RunMessages { return { files: [{ path: this.tsName, rowsRead: 2, accepted: 2, rejected: 0, outsideAnyCycle: null, timeKind: null }], rejected: [], cycleErrors: [], warnings: [] }; }
   stderrText() { return `${this.tsName}: 2 rows read, 2 accepted, 0 rejected\n`; }
-  json() { return '{}'; }
   cyclesSolved() { return 1; }
   free() { this.freed = true; }
 }
@@ -23,9 +29,10 @@ const tsText = 'time,point,x,y,z\n' + 'a,P1,1,2,3\n'.repeat(50);
 const inclText = 'time,pitch,roll\n' + '1,0.1,0.2\n'.repeat(300);
 
 describe('runPipeline', () => {
-  it('asks a core that can keep the inclinometer samples to keep them, before the first inclinometer chunk', async () => {
+  it('asks a core that can keep the inclinometer samples to keep them (for the typed results only), before the first inclinometer chunk', async () => {
     class Keeping extends MockPipeline {
       keepSamples(n: number) { this.calls.push(`keep:${n}`); }
+      samplesInJson(on: boolean) { this.calls.push(`inJson:${on}`); }
     }
     let made: Keeping | null = null;
     const input = { projectJson: '{}', ts: new Blob([tsText]), tsName: 't', incl: new Blob([inclText]), inclName: 'i' };
@@ -33,6 +40,7 @@ describe('runPipeline', () => {
     const m = made as unknown as Keeping;
     expect(m.calls.filter((c) => c.startsWith('keep:'))).toEqual([`keep:${KEEP_SAMPLES}`]);
     expect(m.calls.indexOf(`keep:${KEEP_SAMPLES}`)).toBeLessThan(m.calls.findIndex((c) => c.startsWith('incl:')));
+    expect(m.calls.indexOf('inJson:false')).toBeLessThan(m.calls.findIndex((c) => c.startsWith('incl:')));
     await runPipeline((p, a, b) => (made = new Keeping(p, a, b)), { ...input, keepSamples: 1000 }, () => {}, { chunkBytes: 100 });
     expect((made as unknown as Keeping).calls[0]).toBe('keep:1000');
     // a core without the method runs as before
@@ -41,7 +49,7 @@ describe('runPipeline', () => {
     expect((plain as unknown as MockPipeline).calls.some((c) => c.startsWith('keep'))).toBe(false);
   });
 
-  it('pushes both files in chunks, in order, and returns the strings unchanged', async () => {
+  it('pushes both files in chunks, in order, and returns the typed results and the download bytes unchanged', async () => {
     let made: MockPipeline | null = null;
     const progress: Progress[] = [];
     const out = await runPipeline(
@@ -60,6 +68,11 @@ describe('runPipeline', () => {
     expect(m.calls.at(-1)).toBe('finish');
     expect(m.calls.filter((c) => c.startsWith('ts:')).length).toBe(Math.ceil(tsText.length / 100));
     expect(out.stderrText).toBe('ts.csv: 2 rows read, 2 accepted, 0 rejected\n');
+    expect(await out.files.resultsCsv.text()).toBe('cycle,time,status\n1,1,ok\n');
+    expect(out.files.resultsCsv.type).toBe('text/csv');
+    expect(await out.files.json.text()).toBe('{}');
+    expect(out.table.cycle).toEqual(['1']);
+    expect(out.messages.files[0].path).toBe('ts.csv');
     expect(out.cyclesSolved).toBe(1);
     expect(m.freed).toBe(true);
     const last = progress.filter((p) => p.phase === 'incl').at(-1)!;
@@ -93,8 +106,8 @@ describe('runPipeline', () => {
   });
 
   it('explains a core without Pipeline', () => {
-    expect(() => wasmFactory({ solveCycle() {} })).toThrow(/no Pipeline class/);
-    expect(typeof wasmFactory({ Pipeline: MockPipeline })).toBe('function');
+    expect(() => wasmFactory(undefined)).toThrow(/no Pipeline class/);
+    expect(typeof wasmFactory(MockPipeline)).toBe('function');
   });
 });
 

@@ -1,6 +1,7 @@
 import { describe, it, expect } from 'vitest';
-import { planEllipsePoints, pathOf, readReport } from '../src/viz';
-import { parseResiduals } from '../src/csv';
+import { planEllipsePoints, pathOf } from '../src/viz';
+import { detailOf } from '../src/results';
+import { tableFromCsv } from './table-from-csv';
 
 describe('plan ellipse outline', () => {
   it('lies on the 1σ ellipse of the covariance it was built from (x north, y east)', () => {
@@ -30,27 +31,11 @@ describe('plan ellipse outline', () => {
   });
 });
 
-describe('quality figures from the core', () => {
-  it('reads the global test, positions and ellipses of a cycle from the JSON export', () => {
-    const json = JSON.stringify({ cycles: [{ cycle: '7', solved: {
-      status: 'ok', pitch_deg: 1, roll_deg: 2, yaw_deg: 3, critical_value: 3.2905, delta0: 4.1321, tail_m: [10, 20, 30], head_m: [18, 21, 31],
-      global_test: { redundancy: 5, sigma0_sq: 0.8, lower: 0.0316, upper: 4.1031, passed: true },
-      ellipses: { tail: { a_mm: 2.5, b_mm: 1.2, azimuth_deg: 12 }, head: { a_mm: 3.1, b_mm: 0.9, azimuth_deg: 170 } },
-    } }, { cycle: '8', solved: { status: 'ok', global_test: null } }] });
-    const rep = readReport(json);
-    const q = rep.byCycle.get('7')!.quality!;
-    expect(q.global).toEqual({ redundancy: 5, sigma0_sq: 0.8, lower: 0.0316, upper: 4.1031, passed: true });
-    expect(q.tailXY).toEqual([10, 20]);
-    expect(q.headXY).toEqual([18, 21]);
-    expect(q.head).toEqual({ a_mm: 3.1, b_mm: 0.9, azimuth_deg: 170 });
-    expect([q.critical, q.delta0]).toEqual([3.2905, 4.1321]);
-    expect(rep.byCycle.get('8')!.quality).toBeNull();
-    readReport('');
-  });
+describe('quality figures from the core (the global test etc.: results.test.ts)', () => {
   it('reads mdb and the external reliability of the residuals CSV (formats.md 1.1), empty as null', () => {
     const csv = 'cycle,observation,unit,residual,w,redundancy,flagged,mdb,ext_tail_mm,ext_head_mm\n'
       + '1,P1.x,mm,0.5,0.2,0.4,0,5.7172,1.7439,4.6877\n1,P2.x,mm,0.1,,,1,,,\n';
-    const rows = parseResiduals(csv).get('1')!;
+    const rows = detailOf(tableFromCsv('cycle,time,status\n1,1,ok\n', csv), 0).residuals;
     expect([rows[0].mdb, rows[0].extTail, rows[0].extHead]).toEqual([5.7172, 1.7439, 4.6877]);
     expect([rows[1].mdb, rows[1].extTail, rows[1].extHead, rows[1].excluded]).toEqual([null, null, null, true]);
   });

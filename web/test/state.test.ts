@@ -1,7 +1,10 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { PAPER, SHARED } from './shared';
-import { parseResults } from '../src/csv';
+import { rowsOfTable } from '../src/results';
+import { tableFromCsv } from './table-from-csv';
+
+const parseResults = (csv: string) => rowsOfTable(tableFromCsv(csv));
 import {
   afterProjectImport, afterLogChoice, latestCycle, age, filterRows, downloadStem, readUi, chooseSelected,
   EXAMPLE_NAMES, isExampleFile,
@@ -55,7 +58,7 @@ describe('filters are named for what they do', () => {
   it('"not ok or flagged" lists no ok cycle with an alarm; "alarm" lists exactly the alarm cycles', () => {
     expect(filterRows(paper, 'problem').map((r) => r.cycle)).toEqual(['32', '47']);
     const alarms = filterRows(axis, 'alarm').map((r) => r.cycle);
-    const expected = axis.filter((r) => r.raw.alarm === '1').map((r) => r.cycle);
+    const expected = axis.filter((r) => r.axis?.alarm === true).map((r) => r.cycle);
     expect(alarms).toEqual(expected);
     expect(alarms).toEqual(['19', '20', '21', '22', '23', '28', '29']);
     for (const r of filterRows(axis, 'problem')) expect(r.kind !== 'ok' || (r.flagged ?? 0) > 0).toBe(true);

@@ -1,7 +1,10 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { PAPER } from './shared';
-import { parseResults } from '../src/csv';
+import { rowsOfTable } from '../src/results';
+import { tableFromCsv } from './table-from-csv';
+
+const parseResults = (csv: string) => rowsOfTable(tableFromCsv(csv));
 import { sortCycles, toggleSort } from '../src/table';
 import { filterRows, isProblem } from '../src/state';
 

@@ -1,7 +1,7 @@
 import { describe, it, expect } from 'vitest';
 import {
   CHI2_2_95, confidenceEllipse, weightClass, weightColor, weightCounts, WEIGHT_COLORS, deviationData, guidanceGeometry,
-  niceCeil, niceTicks, tickDecimals, readReport, signed, type CycleAxis, type Dev,
+  niceCeil, niceTicks, tickDecimals, signed, type CycleAxis, type Dev,
 } from '../src/viz';
 
 const dev = (chainage_m: number, hdev_mm: number, vdev_mm: number, sd = 1): Dev => ({ chainage_m, hdev_mm, vdev_mm, sd_hdev_mm: sd, sd_vdev_mm: sd });
@@ -144,39 +144,5 @@ describe('guidance geometry', () => {
     expect(signed(12.345)).toBe('+12.3');
     expect(signed(-4.56)).toBe('−4.6');
     expect(signed(-0.01)).toBe('0.0');
-  });
-});
-
-describe('reading the core report', () => {
-  it('takes the per-cycle design axis, the robust estimate and the tolerance', () => {
-    const j = {
-      design_axis: { source: 'landxml', start_chainage_m: 2000, end_chainage_m: 2270, tolerance_mm: 40 },
-      cycles: [
-        { cycle: '1', status: 'ok', solved: { status: 'ok', pitch_deg: 0.5, roll_deg: 0.1, yaw_deg: 207,
-          robust: { estimate_deg: [1, 2], D0_deg2: [[1e-6, 0], [0, 1e-6]], n_rejected: 1, n_downweighted: 2, samples_deg: [[1, 2], [1.1, 2.1]], weights: [1, 0] },
-          design_axis: { tail: { chainage_m: 2001, hdev_mm: 1, vdev_mm: 2, sd_hdev_mm: 0.8, sd_vdev_mm: 0.6 }, head: null, alarm: false } } },
-        { cycle: '2', status: 'error: too few prisms' },
-        { cycle: '3', solved: { status: 'prisms-only', pitch_deg: 0.4, roll_deg: 0, yaw_deg: 1, robust: null, design_axis: null } },
-      ],
-    };
-    const r = readReport(JSON.stringify(j));
-    expect(r.axis?.tolerance_mm).toBe(40);
-    expect(r.cycles.map((c) => c.cycle)).toEqual(['1', '2', '3']);
-    const c1 = r.byCycle.get('1')!;
-    expect(c1.axis).toEqual({ cycle: '1', tail: { chainage_m: 2001, hdev_mm: 1, vdev_mm: 2, sd_hdev_mm: 0.8, sd_vdev_mm: 0.6 }, head: null, alarm: false });
-    expect(c1.robust?.samples).toEqual([[1, 2], [1.1, 2.1]]);
-    expect(c1.robust?.weights).toEqual([1, 0]);
-    expect(r.byCycle.get('2')!.axis).toBeNull();
-    expect(r.byCycle.get('2')!.status).toBe('error: too few prisms');
-    expect(r.byCycle.get('3')!.robust).toBeNull();
-    // the later cycles of a run that kept only some samples lack the two keys
-    const j2 = { cycles: [{ cycle: '9', solved: { robust: { estimate_deg: [1, 2], D0_deg2: [[1, 0], [0, 1]] } } }] };
-    const r2 = readReport(JSON.stringify(j2));
-    expect(r2.axis).toBeNull();
-    expect(r2.byCycle.get('9')!.robust?.samples).toBeNull();
-    expect(readReport('not json').cycles).toEqual([]);
-  });
-  it('falls back to the default tolerance of 50 mm', () => {
-    expect(readReport(JSON.stringify({ design_axis: { source: 'csv' }, cycles: [] })).axis?.tolerance_mm).toBe(50);
   });
 });

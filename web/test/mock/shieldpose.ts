@@ -4,6 +4,9 @@
 import results from '../../../../shared/drives/paper_example/expected.csv?raw';
 import residuals from '../../../../shared/drives/paper_example/expected_residuals.csv?raw';
 import stderr from '../../../../shared/drives/paper_example/expected_stderr.txt?raw';
+import { tableFromCsv } from '../table-from-csv';
+
+const enc = (s: string) => new TextEncoder().encode(s);
 
 export default async function init(_: unknown) {
   return {};
@@ -21,10 +24,12 @@ export class Pipeline {
     const t0 = Date.now();
     while (Date.now() - t0 < 300) { /* pretend to work */ }
   }
-  resultsCsv() { return results; }
-  residualsCsv() { return residuals; }
+  resultsCsvBytes() { return enc(results); }
+  residualsCsvBytes() { return enc(residuals); }
+  table() { return tableFromCsv(results, residuals); }
+  messages() { return { files: [], rejected: [], cycleErrors: [], warnings: [] }; }
   stderrText() { return stderr.replaceAll('ts.csv', this.tsName).replaceAll('incl.csv', this.inclName); }
-  json() { return JSON.stringify({ mock: true, bytes: this.n }); }
+  jsonBytes() { return enc(JSON.stringify({ mock: true, bytes: this.n })); }
   cyclesSolved() { return 60; }
   free() {}
 }
