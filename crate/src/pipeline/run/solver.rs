@@ -3,6 +3,7 @@
 
 use super::streamer::Streamer;
 use crate::design_axis::DesignAxis;
+use crate::pipeline::error::PipelineError;
 use crate::pipeline::observer::Observers;
 use crate::pipeline::project::Project;
 use crate::pipeline::results::{AxisColumns, CycleResult, Outcome};
@@ -30,22 +31,61 @@ impl std::fmt::Debug for Sink {
 /// A closed window: the cycle, its definition and its samples.
 pub(super) type Job = (usize, CycleDef, Vec<[f64; 2]>);
 
+/// The solver on a thread of its own, fed closed windows in batches.
 #[derive(Debug)]
 pub(super) struct Worker {
-    pub(super) tx: std::sync::mpsc::SyncSender<Vec<Job>>,
+    tx: std::sync::mpsc::SyncSender<Vec<Job>>,
     /// Jobs not yet sent (they go in batches: fewer wake-ups).
-    pub(super) batch: Vec<Job>,
-    pub(super) handle: std::thread::JoinHandle<Box<Solver>>,
+    batch: Vec<Job>,
+    handle: std::thread::JoinHandle<Box<Solver>>,
+    /// Whether the solver streams its outputs.
+    pub(super) streams: bool,
 }
 
 /// Jobs per message to the solver thread.
-pub(super) const BATCH: usize = 16;
+const BATCH: usize = 16;
 
 impl Worker {
-    pub(super) fn send(&mut self) {
+    /// Starts the thread; it solves what it is sent until [`Worker::join`].
+    pub(super) fn spawn(mut solver: Box<Solver>) -> Worker {
+        let streams = matches!(solver.sink, Sink::Stream(_));
+        let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<Job>>(8);
+        let handle = std::thread::spawn(move || {
+            while let Ok(jobs) = rx.recv() {
+                for job in jobs {
+                    solver.job(job);
+                }
+            }
+            solver
+        });
+        Worker {
+            tx,
+            batch: Vec::with_capacity(BATCH),
+            handle,
+            streams,
+        }
+    }
+
+    pub(super) fn push(&mut self, job: Job) {
+        self.batch.push(job);
+        if self.batch.len() >= BATCH {
+            self.send();
+        }
+    }
+
+    fn send(&mut self) {
         let jobs = std::mem::replace(&mut self.batch, Vec::with_capacity(BATCH));
-        // An error means the thread is gone (it panicked): `end` reports it.
+        // An error means the thread is gone (it panicked): `join` reports it.
         let _ = self.tx.send(jobs);
+    }
+
+    /// Sends the last jobs, waits for the thread and gives the solver back.
+    pub(super) fn join(mut self) -> Result<Box<Solver>, PipelineError> {
+        self.send();
+        drop(self.tx);
+        self.handle
+            .join()
+            .map_err(|_| PipelineError::Write("the solver thread panicked".into()))
     }
 }
 

@@ -1,11 +1,10 @@
 //! The scheduler of a run: which cycle windows an inclinometer sample falls in, and when a
 //! window is closed and goes to the solver (here, or on the solver thread).
 
-use super::solver::{Job, Worker, BATCH};
-use super::Pipeline;
+use super::{InclStage, Solving};
 use crate::pipeline::segment::CycleDef;
 
-impl Pipeline {
+impl InclStage {
     pub(super) fn close(&mut self, i: usize, samples: Vec<[f64; 2]>) {
         // The cycle's definition goes to the solver; only its window stays.
         let c = &mut self.cycles[i];
@@ -21,35 +20,9 @@ impl Pipeline {
         };
         let def = std::mem::replace(c, empty);
         let job = (i, def, samples);
-        if let Some(w) = &mut self.worker {
-            w.batch.push(job);
-            if w.batch.len() >= BATCH {
-                w.send();
-            }
-            return;
-        }
-        let Some(mut solver) = self.solver.take() else {
-            return;
-        };
-        if self.threaded {
-            let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<Job>>(8);
-            let handle = std::thread::spawn(move || {
-                solver.job(job);
-                while let Ok(jobs) = rx.recv() {
-                    for job in jobs {
-                        solver.job(job);
-                    }
-                }
-                solver
-            });
-            self.worker = Some(Worker {
-                tx,
-                batch: Vec::with_capacity(BATCH),
-                handle,
-            });
-        } else {
-            solver.job(job);
-            self.solver = Some(solver);
+        match &mut self.solving {
+            Solving::Here(solver) => solver.job(job),
+            Solving::Thread(w) => w.push(job),
         }
     }
 
