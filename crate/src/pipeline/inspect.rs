@@ -72,50 +72,136 @@ pub struct Inspection {
     pub first_rows: Vec<InspectRow>,
 }
 
-/// A role guessed from a header name (formats.md roles; the names instruments and monitoring
-/// software use, Chinese included). Y is easting and X northing, as in the project frame.
-pub fn guess_role(name: &str, kind: LogKind) -> Option<&'static str> {
+/// How the names `X` and `Y` of a total-station log are read: X northing and Y easting (the
+/// project frame, and the Central-European geodetic convention, e.g. Gauss–Krüger and the
+/// Ulyxes exports), or X easting and Y northing (the mathematical convention).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum AxisNames {
+    #[default]
+    NorthEast,
+    EastNorth,
+}
+
+impl AxisNames {
+    /// `"north_east"` or `"east_north"`.
+    pub fn parse(s: &str) -> Option<AxisNames> {
+        match s {
+            "north_east" => Some(AxisNames::NorthEast),
+            "east_north" => Some(AxisNames::EastNorth),
+            _ => None,
+        }
+    }
+}
+
+/// A header name as compared: lower case, without spaces and `_-.()[]`; and the same without
+/// a trailing unit (`deg`, `mrad`, `gon`, `mm`, `m`) or `坐标`.
+fn normalized(name: &str) -> (String, String) {
     let n: String = name
         .trim()
         .to_lowercase()
         .chars()
         .filter(|c| !matches!(c, ' ' | '_' | '-' | '.' | '(' | ')' | '[' | ']'))
         .collect();
-    let n = n
+    let t = n
         .trim_end_matches("deg")
         .trim_end_matches("mrad")
+        .trim_end_matches("gon")
         .trim_end_matches("mm")
         .trim_end_matches('m');
+    let t = t.trim_end_matches("坐标").to_string();
+    (n, t)
+}
+
+/// Names of a date column (joined with a time-of-day column into the time).
+fn is_date_name(n: &str) -> bool {
+    matches!(n, "date" | "datum" | "日期" | "day")
+}
+
+/// A role guessed from a header name (formats.md roles; the names instruments and monitoring
+/// software use, Chinese included). Y is easting and X northing, as in the project frame (see
+/// [`guess_role_as`] for the other convention).
+pub fn guess_role(name: &str, kind: LogKind) -> Option<&'static str> {
+    guess_role_as(name, kind, AxisNames::NorthEast)
+}
+
+/// [`guess_role`] with the given reading of `X` and `Y`.
+pub fn guess_role_as(name: &str, kind: LogKind, axes: AxisNames) -> Option<&'static str> {
+    let (full, trimmed) = normalized(name);
+    lookup(&full, kind, axes).or_else(|| lookup(&trimmed, kind, axes))
+}
+
+fn lookup(n: &str, kind: LogKind, axes: AxisNames) -> Option<&'static str> {
+    let (x, y) = match axes {
+        AxisNames::NorthEast => ("x", "y"),
+        AxisNames::EastNorth => ("y", "x"),
+    };
     let ts = match n {
-        "time" | "timestamp" | "datetime" | "date" | "时间" | "日期" | "zeit" | "datum" => {
-            Some("time")
-        }
-        "point" | "pt" | "ptid" | "pointid" | "name" | "id" | "prism" | "点号" | "点名" => {
+        _ if is_date_name(n) => Some("time"),
+        "time" | "timestamp" | "datetime" | "dateandtime" | "zeit" | "uhrzeit" | "时间"
+        | "日期时间" | "观测时间" => Some("time"),
+        "point" | "pt" | "ptid" | "pointid" | "pointname" | "ptname" | "pointno" | "ptno"
+        | "pno" | "name" | "id" | "prism" | "target" | "点号" | "点名" | "测点" | "棱镜" => {
             Some("point")
         }
-        "x" | "n" | "north" | "northing" | "北坐标" | "北" => Some("x"),
-        "y" | "e" | "east" | "easting" | "东坐标" | "东" => Some("y"),
-        "z" | "h" | "elevation" | "height" | "elev" | "高程" => Some("z"),
-        "cycle" => Some("cycle"),
+        "x" => Some(x),
+        "y" => Some(y),
+        "n" | "north" | "northing" | "北坐标" | "北" => Some("x"),
+        "e" | "east" | "easting" | "东坐标" | "东" => Some("y"),
+        "z" | "h" | "elevation" | "height" | "elev" | "高程" | "高" => Some("z"),
+        "cycle" | "round" | "周期" | "测回" => Some("cycle"),
         "stationx" => Some("station_x"),
         "stationy" => Some("station_y"),
         "stationz" => Some("station_z"),
-        "hz" | "ha" | "hzangle" | "direction" => Some("hz"),
-        "v" | "va" | "zenith" | "vangle" => Some("v"),
-        "sd" | "slopedistance" | "dist" | "distance" => Some("sd"),
+        "hz" | "ha" | "hzangle" | "direction" | "水平角" | "方向" => Some("hz"),
+        "v" | "va" | "zenith" | "vangle" | "zenithangle" | "天顶距" | "竖直角" => Some("v"),
+        "sd" | "slopedistance" | "slope" | "dist" | "distance" | "斜距" => Some("sd"),
         _ => None,
     };
     match kind {
         LogKind::TotalStation => ts,
         LogKind::Inclinometer => match n {
-            "pitch" | "xtilt" | "tiltx" | "inclx" | "incx" | "x" => Some("pitch"),
-            "roll" | "ytilt" | "tilty" | "incly" | "incy" | "y" => Some("roll"),
+            "pitch" | "xtilt" | "tiltx" | "inclx" | "incx" | "x" | "俯仰" | "纵倾" => {
+                Some("pitch")
+            }
+            "roll" | "ytilt" | "tilty" | "incly" | "incy" | "y" | "横滚" | "横倾" => {
+                Some("roll")
+            }
             "ax" | "accx" => Some("ax"),
             "ay" | "accy" => Some("ay"),
             "az" | "accz" => Some("az"),
             _ => ts.filter(|r| *r == "time"),
         },
     }
+}
+
+/// The guessed role of each column of a header: the first column of a role gets it, except
+/// that a date column and a time-of-day column both get `time` (joined, in header order).
+pub fn guess_roles(names: &[String], kind: LogKind, axes: AxisNames) -> Vec<Option<&'static str>> {
+    let mut out: Vec<Option<&'static str>> = Vec::with_capacity(names.len());
+    let mut date = false;
+    let mut time = false;
+    for n in names {
+        let g = guess_role_as(n, kind, axes);
+        let g = match g {
+            Some("time") => {
+                let is_date = is_date_name(&normalized(n).0);
+                if (is_date && !date) || (!is_date && !time) {
+                    if is_date {
+                        date = true;
+                    } else {
+                        time = true;
+                    }
+                    Some("time")
+                } else {
+                    None
+                }
+            }
+            Some(r) if out.contains(&Some(r)) => None,
+            other => other,
+        };
+        out.push(g);
+    }
+    out
 }
 
 /// A streamed inspection of one log.
@@ -142,6 +228,8 @@ pub struct Inspector {
     point_col: Option<Option<usize>>,
     order_rows: Vec<(String, i64)>,
     max_gap_ns: i64,
+    /// How the names X and Y are guessed.
+    axes: AxisNames,
 }
 
 impl Inspector {
@@ -169,7 +257,18 @@ impl Inspector {
             point_col: None,
             order_rows: Vec::new(),
             max_gap_ns: 120_000_000_000,
+            axes: AxisNames::NorthEast,
         }
+    }
+
+    /// How the names X and Y are guessed (without a mapping).
+    pub fn set_axes(&mut self, axes: AxisNames) {
+        self.axes = axes;
+    }
+
+    /// The pause that ends a round, for the learned measuring order.
+    pub fn set_max_gap_ns(&mut self, ns: i64) {
+        self.max_gap_ns = ns;
     }
 
     pub fn push(&mut self, chunk: &[u8]) -> Result<(), PipelineError> {
@@ -194,18 +293,22 @@ impl Inspector {
                 }
             }
         }
-        if h.present {
+        if h.present && !self.mapped {
+            let guess = guess_roles(&h.names, kind, self.axes);
+            for (i, g) in guess.into_iter().enumerate() {
+                if roles[i].is_none() && g.is_some_and(|g| !self.map.columns.contains_key(g)) {
+                    roles[i] = g;
+                }
+            }
+        } else if h.present {
             for (i, n) in h.names.iter().enumerate() {
                 let mapped_elsewhere = |r: &str| self.map.columns.contains_key(r);
                 if roles[i].is_none() {
-                    let g = if self.mapped {
-                        kind.roles()
-                            .iter()
-                            .find(|r| r.eq_ignore_ascii_case(n.trim()))
-                            .copied()
-                    } else {
-                        guess_role(n, kind)
-                    };
+                    let g = kind
+                        .roles()
+                        .iter()
+                        .find(|r| r.eq_ignore_ascii_case(n.trim()))
+                        .copied();
                     if let Some(g) = g.filter(|g| !mapped_elsewhere(g)) {
                         if !roles.contains(&Some(g)) {
                             roles[i] = Some(g);
@@ -217,7 +320,8 @@ impl Inspector {
         roles
     }
 
-    fn record(&mut self, h: &Header, line: u64, f: Fields<'_>) {
+    /// One record of the log (the preview feeds the records of its own reader here).
+    pub(super) fn record(&mut self, h: &Header, line: u64, f: Fields<'_>) {
         self.rows += 1;
         if self.kind.is_none() {
             let incl = self.map.nivel
@@ -270,7 +374,14 @@ impl Inspector {
                     self.comma = true;
                 }
                 let cols = self.time_cols.get_or_insert_with(|| {
-                    let roles = Inspector::roles_for(&self.map, self.mapped, self.kind, h, v.len());
+                    let roles = Inspector::roles_for(
+                        &self.map,
+                        self.mapped,
+                        self.kind,
+                        self.axes,
+                        h,
+                        v.len(),
+                    );
                     let mut c: Vec<usize> = Vec::new();
                     if let Some(sels) = self.map.columns.get("time") {
                         for s in sels {
@@ -281,14 +392,15 @@ impl Inspector {
                             c.extend(i);
                         }
                     } else {
-                        c.extend(roles.iter().position(|r| *r == Some("time")));
+                        // a guessed date and time of day are joined, as a mapping would
+                        c.extend((0..roles.len()).filter(|&i| roles[i] == Some("time")));
                     }
                     c
                 });
                 if self.kind == Some(LogKind::TotalStation) {
-                    let (map, mapped, kind) = (&self.map, self.mapped, self.kind);
+                    let (map, mapped, kind, axes) = (&self.map, self.mapped, self.kind, self.axes);
                     let pc = *self.point_col.get_or_insert_with(|| {
-                        let roles = Inspector::roles_for(map, mapped, kind, h, v.len());
+                        let roles = Inspector::roles_for(map, mapped, kind, axes, h, v.len());
                         roles.iter().position(|r| *r == Some("point"))
                     });
                     point = pc.and_then(|i| v.get(i)).filter(|p| !p.is_empty()).cloned();
@@ -349,6 +461,7 @@ impl Inspector {
         map: &LogMapping,
         mapped: bool,
         kind: Option<LogKind>,
+        axes: AxisNames,
         h: &Header,
         width: usize,
     ) -> Vec<Option<&'static str>> {
@@ -356,6 +469,7 @@ impl Inspector {
             map: map.clone(),
             mapped,
             kind,
+            axes,
             width,
             ..Inspector::new(kind, None)
         };
@@ -372,12 +486,17 @@ impl Inspector {
                 file: "the log".into(),
             });
         };
+        Ok(self.findings(&h))
+    }
+
+    /// What was found in the records so far, under header `h`.
+    pub(super) fn findings(mut self, h: &Header) -> Inspection {
         let kind = self.kind.unwrap_or(LogKind::TotalStation);
         self.kind = Some(kind);
         let roles = if self.map.nivel {
             vec![Some("time"), None, Some("pitch"), Some("roll")]
         } else {
-            self.roles(&h)
+            self.roles(h)
         };
         let columns = roles
             .iter()
@@ -392,7 +511,7 @@ impl Inspector {
                 role: *r,
             })
             .collect();
-        Ok(Inspection {
+        Inspection {
             log: kind.key(),
             delimiter: match h.dialect.delimiter {
                 Delimiter::Byte(b) => (b as char).to_string(),
@@ -414,7 +533,7 @@ impl Inspector {
                 .then(|| super::cycles::learn_order(&self.order_rows, self.max_gap_ns))
                 .flatten(),
             first_rows: self.first,
-        })
+        }
     }
 }
 

@@ -27,6 +27,8 @@ mod incl_rows;
 pub mod inspect;
 mod nivel;
 mod observer;
+pub mod presets;
+pub mod preview;
 mod project;
 mod project_check;
 mod reader;

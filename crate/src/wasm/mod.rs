@@ -6,6 +6,7 @@ mod benchmark;
 mod design_axis;
 mod inspect;
 mod pipeline;
+mod preview;
 mod solve_cycle;
 
 #[cfg(feature = "bench")]
@@ -13,4 +14,5 @@ pub use benchmark::benchmark_cycle;
 pub use design_axis::design_axis_info;
 pub use inspect::inspect_log;
 pub use pipeline::Pipeline;
+pub use preview::{import_presets, preview_log};
 pub use solve_cycle::solve_cycle;

@@ -69,6 +69,8 @@ pub struct Pipeline {
     report: bool,
     /// The design-axis file's name, for the report.
     axis_file: Option<String>,
+    /// The measuring order the cycles were split by (after `endTotalStation`).
+    order: Option<Vec<String>>,
 }
 
 fn err(e: impl std::fmt::Display) -> JsError {
@@ -89,6 +91,7 @@ impl Pipeline {
             json: None,
             report: false,
             axis_file: None,
+            order: None,
         };
         p.set_outputs(true, true)?;
         Ok(p)
@@ -168,7 +171,19 @@ impl Pipeline {
     /// Ends the total-station log (fixes the cycles).
     #[wasm_bindgen(js_name = endTotalStation)]
     pub fn end_total_station(&mut self) -> Result<(), JsError> {
-        self.running()?.end_total_station().map_err(err)
+        let core = self.running()?;
+        core.end_total_station().map_err(err)?;
+        self.order = core.measuring_order().map(<[String]>::to_vec);
+        Ok(())
+    }
+
+    /// After `endTotalStation`: the measuring order the total-station rows were split into
+    /// cycles by (formats.md "Observation cycles": `cycles.order` completed, or the learned
+    /// order), or `undefined` when none applies (a `cycle` column, `cycles.split: "repeat"`,
+    /// or no round in the log: version 1's rule).
+    #[wasm_bindgen(js_name = measuringOrder)]
+    pub fn measuring_order(&self) -> Option<Vec<String>> {
+        self.order.clone()
     }
 
     /// A chunk of the inclinometer log; cycles whose window closed are solved (and their rows
