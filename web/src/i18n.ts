@@ -1,5 +1,7 @@
 // English and Simplified Chinese. Accessible names in the English UI are exact (tests use them).
 
+import { IMPORT_EN, IMPORT_ZH } from './i18n-import';
+
 export type Lang = 'en' | 'zh';
 
 const en = {
@@ -291,9 +293,10 @@ const en = {
   'obs.inclRoll': 'inclinometer roll',
 } as const;
 
-export type Key = keyof typeof en;
+type BaseKey = keyof typeof en;
+export type Key = BaseKey | keyof typeof IMPORT_EN;
 
-const zh: Record<Key, string> = {
+const zh: Record<BaseKey, string> = {
   'app.title': 'ShieldPose',
   'app.subtitle': '盾构姿态',
   'lang.label': '语言',
@@ -582,7 +585,7 @@ const zh: Record<Key, string> = {
   'obs.inclRoll': '倾斜仪横滚',
 };
 
-export const DICTS: Record<Lang, Record<Key, string>> = { en, zh };
+export const DICTS: Record<Lang, Record<Key, string>> = { en: { ...en, ...IMPORT_EN }, zh: { ...zh, ...IMPORT_ZH } };
 
 let current: Lang = 'en';
 

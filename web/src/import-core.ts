@@ -1,0 +1,69 @@
+// The wasm core on the main thread, for the import preview only (previewLog, importPresets):
+// small synchronous calls on the first rows of a log, loaded on first use from the same bytes
+// as the worker's (engine.ts loadWasmBytes). The rule is the core's (crate/src/pipeline/preview.rs).
+import { loadWasmBytes } from './engine';
+
+export type LogKey = 'total_station' | 'inclinometer';
+
+/** One rejected row (crate/src/pipeline/preview.rs PreviewProblem). */
+export interface PreviewProblem { line: number; column: string; code: string; reason: string; params: Record<string, string> }
+export interface PreviewRow {
+  line: number;
+  read?: { time: string; point?: string; xyz_m?: [number, number, number]; reading_deg?: [number, number] };
+  problem?: PreviewProblem;
+}
+export interface ColumnInfo { number: number; name: string | null; role: string | null }
+export interface Preview {
+  inspection: {
+    log: LogKey; delimiter: string; decimal: string; header: boolean; header_line?: number;
+    columns: ColumnInfo[]; rows: number; measuring_order?: string[];
+    first_rows: { line: number; fields?: string[]; problem?: string }[];
+  };
+  guess: (string | null)[];
+  rows_read: number;
+  rows_clean: number;
+  problems: PreviewProblem[];
+  rows: PreviewRow[];
+  mapping_errors: string[];
+  failure?: { code: string; message: string };
+  project_used: boolean;
+  project_error?: string;
+}
+export interface Preset { id: string; log: LogKey; name: { en: string; zh: string }; fixture: string | null; mapping: Record<string, unknown> }
+
+interface Core {
+  previewLog(bytes: Uint8Array, log: string, projectJson: string, axes?: string | null): Preview;
+  importPresets(): Preset[];
+}
+
+let core: Promise<Core> | null = null;
+
+function load(): Promise<Core> {
+  if (!core) {
+    core = (async () => {
+      const m = await import('../pkg/shieldpose.js');
+      await m.default({ module_or_path: await loadWasmBytes() });
+      return m as unknown as Core;
+    })();
+    core.catch(() => { core = null; });
+  }
+  return core;
+}
+
+export async function previewLog(bytes: Uint8Array, log: LogKey, projectJson: string, axes: 'north_east' | 'east_north'): Promise<Preview> {
+  return (await load()).previewLog(bytes, log, projectJson, axes);
+}
+
+export async function importPresets(): Promise<Preset[]> {
+  return (await load()).importPresets();
+}
+
+/** The first part of a log for the preview: up to 512 KiB, cut after its last full line. */
+export async function logHead(f: Blob): Promise<Uint8Array> {
+  const max = 512 * 1024;
+  const b = new Uint8Array(await f.slice(0, max).arrayBuffer());
+  if (f.size <= max) return b;
+  let end = b.length;
+  while (end > 0 && b[end - 1] !== 0x0a && b[end - 1] !== 0x0d) end--;
+  return end > 0 ? b.subarray(0, end) : b;
+}
