@@ -109,14 +109,14 @@ describe('rejected rows, typed', () => {
   const row = (file: string, line: number, column: string, code: string, params: Record<string, string>, text: string): RejectedRow => ({ file, line, column, code, params, text });
   it('groups by file, column and reason code, the values left out', () => {
     const rows = [
-      row('a.csv', 3, 'x', 'unparsable-number', { value: 'abc' }, "unparsable number 'abc'"),
-      row('a.csv', 9, 'x', 'unparsable-number', { value: '1..2' }, "unparsable number '1..2'"),
-      row('a.csv', 11, 'time', 'time-earlier', { value: '2025-01-01T00:00:00Z' }, 'time 2025-01-01T00:00:00Z is earlier than the previous accepted row'),
+      row('a.csv', 3, 'x', 'unparsable-number', { text: 'abc' }, "unparsable number 'abc'"),
+      row('a.csv', 9, 'x', 'unparsable-number', { text: '1..2' }, "unparsable number '1..2'"),
+      row('a.csv', 11, 'time', 'time-earlier', { text: '2025-01-01T00:00:00Z' }, 'time 2025-01-01T00:00:00Z is earlier than the previous accepted row'),
     ];
     expect(rejectedByReason(rows)).toEqual([
       { path: 'a.csv', column: 'x', code: 'unparsable-number', kind: "unparsable number '…'", count: 2 },
       { path: 'a.csv', column: 'time', code: 'time-earlier', kind: 'time … is earlier than the previous accepted row', count: 1 },
     ]);
-    expect(reasonKind(row('ts.csv', 69, 'point', 'unknown-prism', { value: 'P9' }, "unknown prism 'P9'"))).toBe("unknown prism '…'");
+    expect(reasonKind(row('ts.csv', 69, 'point', 'unknown-prism', { text: 'P9' }, "unknown prism 'P9'"))).toBe("unknown prism '…'");
   });
 });

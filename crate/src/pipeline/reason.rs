@@ -95,32 +95,30 @@ impl Reason {
             Reason::ZeroAcceleration => "zero-acceleration",
         }
     }
-}
 
-impl Reason {
-    /// The reason's parameters by name, as they appear in its English text (for a translated
-    /// message: [`Reason::code`] picks the sentence, these fill it in).
+    /// The values a translation of [`Reason::code`] puts into its text (field texts as cut,
+    /// roles, counts), by name.
     pub fn params(&self) -> Vec<(&'static str, String)> {
         match self {
-            Reason::Line(_) | Reason::NoStation | Reason::ZeroAcceleration => Vec::new(),
-            Reason::Missing(f) | Reason::Empty(f) => vec![("field", f.to_string())],
+            Reason::Missing(r) | Reason::Empty(r) => vec![("field", r.to_string())],
             Reason::TooManyFields { got, header } => {
                 vec![("got", got.to_string()), ("header", header.to_string())]
             }
-            Reason::Number(v)
-            | Reason::NonFinite(v)
-            | Reason::Time(v)
-            | Reason::Earlier(v)
-            | Reason::UnknownPrism(v)
-            | Reason::Dms(v)
-            | Reason::SensorRange(v)
-            | Reason::Nivel(v) => vec![("value", v.clone())],
+            Reason::Number(t)
+            | Reason::NonFinite(t)
+            | Reason::Time(t)
+            | Reason::Earlier(t)
+            | Reason::UnknownPrism(t)
+            | Reason::Dms(t)
+            | Reason::SensorRange(t)
+            | Reason::Nivel(t) => vec![("text", t.clone())],
             Reason::TimeKind { kind, log, raw } => vec![
                 ("kind", kind.to_string()),
                 ("log", log.to_string()),
-                ("value", raw.clone()),
+                ("text", raw.clone()),
             ],
-            Reason::OutsideRange(r) => vec![("range_deg", r.to_string())],
+            Reason::OutsideRange(d) => vec![("limit", d.to_string())],
+            Reason::Line(_) | Reason::NoStation | Reason::ZeroAcceleration => Vec::new(),
         }
     }
 }
