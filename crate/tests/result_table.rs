@@ -238,3 +238,38 @@ fn kept_samples_go_to_the_table_and_only_optionally_to_the_json() {
         assert_eq!(t.sample_weights[a + j], w[j].as_f64().unwrap());
     }
 }
+
+/// The JSON export's envelope around its cycle objects gives `write_json`'s document (the app
+/// passes the cycle objects on as they come and puts them between head and tail), also for a
+/// run without cycles.
+#[test]
+fn json_envelope_around_the_cycles_is_the_document() {
+    for (name, ts) in [("paper_example", true), ("paper_example", false)] {
+        let project = String::from_utf8(drive(name, "project.json")).unwrap();
+        let mut p = Pipeline::from_project_json(&project, "ts.csv", "incl.csv").unwrap();
+        let js = Buf::default();
+        p.stream(StreamOutputs {
+            json_cycles: Some(Box::new(js.clone())),
+            ..Default::default()
+        })
+        .unwrap();
+        // without total-station rows there is no cycle
+        let ts_bytes = if ts {
+            drive(name, "ts.csv")
+        } else {
+            b"time,point,x,y,z\n".to_vec()
+        };
+        p.push_total_station(&ts_bytes).unwrap();
+        p.end_total_station().unwrap();
+        p.push_inclinometer(&drive(name, "incl.csv")).unwrap();
+        let s = p.finish_streaming().unwrap();
+        let cycles = js.text();
+        let mut doc = Vec::new();
+        s.write_json(&mut cycles.as_bytes(), &mut doc).unwrap();
+        let (head, tail) = s.json_envelope();
+        assert_eq!(format!("{head}{cycles}{tail}").as_bytes(), doc.as_slice());
+        let v: serde_json::Value = serde_json::from_slice(&doc).unwrap();
+        assert_eq!(v["cycles"].as_array().unwrap().len(), s.cycles);
+        assert_eq!(s.cycles > 0, ts);
+    }
+}

@@ -113,6 +113,7 @@ test('bench: a 100 MB inclinometer log imported and solved in the browser', asyn
     const secs = Number(/in ([\d.]+) s/.exec(statusText)?.[1]);
     const total = inclBytes + statSync(join(d, 'ts.csv')).size;
     const heap = await page.evaluate(() => (window as unknown as { __lag: { heap: number } }).__lag.heap);
+    const timings = await page.evaluate(() => (performance.getEntriesByName('shieldpose:run-timings').at(-1) as PerformanceMark | undefined)?.detail as Record<string, number> | undefined);
     const long = await page.evaluate(() => {
       const w = window as unknown as { __lag: { long: [number, number][] } };
       const click = performance.getEntriesByName('shieldpose:solve-click').at(-1)?.startTime ?? 0;
@@ -125,6 +126,7 @@ test('bench: a 100 MB inclinometer log imported and solved in the browser', asyn
     note('last progress text', lastProgress);
     note('main-thread max delay during the run', `${lag.max.toFixed(1)} ms over ${lag.n} pings in ${(lag.runMs / 1000).toFixed(1)} s; max test round trip ${maxRoundTrip} ms`, lag.max, 'ms');
     note('main-thread max delay after the output arrived (table, plots, Blob URLs, IndexedDB)', `${lag.after.toFixed(1)} ms over ${lag.nAfter} pings in ${(lag.afterMs / 1000).toFixed(1)} s; test round trip ${afterRoundTrip} ms`, lag.after, 'ms');
+    if (timings) note('worker time split (ms)', Object.entries(timings).map(([k, v]) => `${k} ${Math.round(v)}`).join(', '));
     note('main-thread long tasks from the click on (PerformanceObserver longtask, > 50 ms)', `${long.n} long tasks, ${long.over100} over 100 ms, longest ${long.max.toFixed(0)} ms`, long.max, 'ms');
     note('peak main-thread JS heap (performance.memory.usedJSHeapSize, sampled per ping)', `${(heap / 1e6).toFixed(1)} MB`, heap / 1e6, 'MB');
 

@@ -3,7 +3,7 @@
 // file://), the same chunked run happens on the main thread, yielding between chunks.
 import wasmUrl from '../pkg/shieldpose_bg.wasm?url';
 import CoreWorker from './worker?worker&inline';
-import { CancelledError, runPipeline, wasmFactory, type Progress, type RunInput } from './pipeline';
+import { CancelledError, runJsonExport, runPipeline, wasmFactory, type Progress, type RunInput } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
 import { assemble, detailByName, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunPart, type RunSummary, type StoredOutput } from './results';
 
@@ -40,6 +40,8 @@ interface Job {
   resolve: (o: RunSummary) => void;
   reject: (e: Error) => void;
   onProgress: (p: Progress) => void;
+  /** the run's inputs (a saved run's come with it) */
+  input?: RunInput;
   cancelled?: boolean;
 }
 
@@ -52,6 +54,7 @@ export class Engine {
   private nextId = 1;
   private nextReq = 1;
   private reqs = new Map<number, { resolve: (d: CycleDetail | null) => void; reject: (e: Error) => void }>();
+  private jsonReqs = new Map<number, { resolve: (b: Blob) => void; reject: (e: Error) => void }>();
   /** main-thread fallback: the detail of the last run parsed here */
   private local: { key: string; table: Promise<ResultTable> } | null = null;
   mode: EngineMode = 'worker';
@@ -96,12 +99,23 @@ export class Engine {
   private dropWorker() {
     for (const r of this.reqs.values()) r.reject(new CancelledError());
     this.reqs.clear();
+    for (const r of this.jsonReqs.values()) r.reject(new CancelledError());
+    this.jsonReqs.clear();
     this.worker?.terminate();
     this.worker = null;
     this.workerReady = null;
   }
 
   private onMessage(m: FromWorker) {
+    if (m.type === 'json') {
+      const r = this.jsonReqs.get(m.req);
+      this.jsonReqs.delete(m.req);
+      if (r) {
+        if (m.blob) r.resolve(m.blob);
+        else r.reject(new Error(m.message ?? 'no JSON export'));
+      }
+      return;
+    }
     if (m.type === 'detail') {
       const r = this.reqs.get(m.req);
       this.reqs.delete(m.req);
@@ -121,7 +135,9 @@ export class Engine {
       }, 0);
     } else if (m.type === 'done') {
       this.job = null;
-      job.resolve(assemble(m.head, job.parts));
+      // for `make bench-web`: where the worker's time went
+      performance.mark('shieldpose:run-timings', { detail: { ...m.head.timings, prepare: m.head.prepareMs } });
+      job.resolve({ ...assemble(m.head, job.parts), ...(job.input ? { inputs: job.input } : {}) });
     } else if (m.type === 'error') {
       this.job = null;
       job.reject(new Error(m.message));
@@ -141,7 +157,7 @@ export class Engine {
 
   /** Starts a run; a run still in progress is cancelled first. */
   run(input: RunInput, onProgress: (p: Progress) => void): Promise<RunSummary> {
-    return this.start(onProgress, (id, key) => ({ type: 'run', id, key, ...input }), async (job, key) => {
+    return this.start(onProgress, (id, key) => ({ type: 'run', id, key, ...input }), input, async (job, key) => {
       const core = await import('../pkg/shieldpose.js');
       await core.default({ module_or_path: await loadWasmBytes() });
       const out = await runPipeline(wasmFactory(core.Pipeline), input, job.onProgress, {
@@ -156,11 +172,28 @@ export class Engine {
   /** Parses a saved run (where a run would be parsed) into its summary. */
   load(output: StoredOutput): Promise<RunSummary> {
     if (!isStoredOutput(output)) return Promise.reject(new Error('The saved results are from an older version of the app: solve again.'));
-    return this.start(() => {}, (id, key) => ({ type: 'load', id, key, output }), async (_job, key) => {
+    return this.start(() => {}, (id, key) => ({ type: 'load', id, key, output }), output.inputs, async (_job, key) => {
       const table = await unpackTable(output.table);
       this.local = { key, table: Promise.resolve(table) };
       return prepare(key, { ...output, table }, output.table);
     });
+  }
+
+  /** The JSON export of a run's inputs: the same run again, with only the JSON on (in the
+   * worker, or here when there is none). */
+  async json(input: RunInput): Promise<Blob> {
+    if (this.mode === 'worker') await this.prepare();
+    if (this.mode === 'worker' && this.worker) {
+      const req = this.nextReq++;
+      const w = this.worker;
+      return new Promise((resolve, reject) => {
+        this.jsonReqs.set(req, { resolve, reject });
+        w.postMessage({ type: 'json', req, input } satisfies ToWorker);
+      });
+    }
+    const core = await import('../pkg/shieldpose.js');
+    await core.default({ module_or_path: await loadWasmBytes() });
+    return runJsonExport(wasmFactory(core.Pipeline), input, () => {}, { between: () => new Promise((r) => setTimeout(r, 0)) });
   }
 
   /** One cycle's residuals and kept samples, from where run `key` was parsed. */
@@ -178,14 +211,14 @@ export class Engine {
     return detailByName(await this.local.table, cycle);
   }
 
-  private async start(onProgress: (p: Progress) => void, msg: (id: number, key: string) => ToWorker, here: (job: Job, key: string) => Promise<Prepared>): Promise<RunSummary> {
+  private async start(onProgress: (p: Progress) => void, msg: (id: number, key: string) => ToWorker, input: RunInput | undefined, here: (job: Job, key: string) => Promise<Prepared>): Promise<RunSummary> {
     this.cancel();
     const id = this.nextId++;
     await this.prepare();
     if (this.nextId - 1 !== id) throw new CancelledError();
     const key = newKey();
     return new Promise<RunSummary>((resolve, reject) => {
-      const job: Job = { id, parts: [], resolve, reject, onProgress };
+      const job: Job = { id, parts: [], resolve, reject, onProgress, ...(input ? { input } : {}) };
       this.job = job;
       if (this.mode === 'worker' && this.worker) {
         this.worker.postMessage(msg(id, key));
@@ -200,7 +233,7 @@ export class Engine {
       const p = await here(job, key);
       performance.mark('shieldpose:run-output');
       if (this.job === job) this.job = null;
-      job.resolve(assemble(p.head, p.parts));
+      job.resolve({ ...assemble(p.head, p.parts), ...(job.input ? { inputs: job.input } : {}) });
     } catch (e) {
       if (this.job === job) this.job = null;
       job.reject(e instanceof Error ? e : new Error(String(e)));

@@ -8,8 +8,9 @@ import type { RunFiles, RunOutput } from './results';
  * missing in a mock). */
 export type PipelineLike = Pick<Pipeline,
   'pushTotalStation' | 'endTotalStation' | 'pushInclinometer' | 'finish' | 'cyclesSolved' | 'table' | 'messages'
-  | 'resultsCsvBytes' | 'residualsCsvBytes' | 'jsonBytes' | 'stderrText'>
-  & Partial<Pick<Pipeline, 'cycleCount' | 'reportHtmlBytes' | 'setDesignAxis' | 'keepSamples' | 'samplesInJson' | 'free'>>;
+  | 'resultsCsvBytes' | 'residualsCsvBytes' | 'stderrText'>
+  & Partial<Pick<Pipeline, 'cycleCount' | 'reportHtmlBytes' | 'setDesignAxis' | 'keepSamples' | 'samplesInJson' | 'setOutputs'
+    | 'setJsonOnly' | 'takeJsonCycles' | 'jsonHead' | 'jsonTail' | 'free'>>;
 
 export type PipelineFactory = (projectJson: string, tsName: string, inclName: string) => PipelineLike;
 
@@ -28,6 +29,15 @@ export interface RunInput {
 }
 
 export type Phase = 'ts' | 'incl' | 'solve';
+
+/** Where a run's time went (ms): waiting for Blob chunks, in the core's push calls, in finish(),
+ * and making the outputs (download bytes, typed results). Printed by `make bench-web`. */
+export interface RunTimings {
+  wait: number;
+  push: number;
+  finish: number;
+  outputs: number;
+}
 
 export interface Progress {
   phase: Phase;
@@ -71,14 +81,22 @@ export interface RunOptions {
   progressEveryMs?: number;
 }
 
+/** What `drive` leaves to its callers: set the outputs up before the logs, take them after. */
+interface Stage {
+  setup(p: PipelineLike): void;
+  /** after each inclinometer chunk */
+  drain?(p: PipelineLike): void;
+}
+
 /** Feeds both logs to a pipeline chunk by chunk (File.slice, so a large log is never read at
- * once) and returns the typed results, the messages and the download Blobs. */
-export async function runPipeline(
-  factory: PipelineFactory,
+ * once), then finishes it; `stage` sets the outputs up and drains them. */
+async function drive(
+  p: PipelineLike,
   input: RunInput,
   onProgress: (p: Progress) => void,
-  opts: RunOptions = {},
-): Promise<RunOutput> {
+  opts: RunOptions,
+  stage: Stage,
+): Promise<{ timings: RunTimings; t0: number; now: () => number }> {
   const chunkBytes = opts.chunkBytes ?? CHUNK_BYTES;
   const now = opts.now ?? (() => performance.now());
   const every = opts.progressEveryMs ?? 100;
@@ -87,6 +105,10 @@ export async function runPipeline(
   let bytes = 0;
   let rows = 0;
   let lastReport = -Infinity;
+  let ended = false;
+  const timings: RunTimings = { wait: 0, push: 0, finish: 0, outputs: 0 };
+  const solved = () => { try { return p.cyclesSolved(); } catch { return undefined; } };
+  const count = () => { try { return ended && p.cycleCount ? p.cycleCount() : undefined; } catch { return undefined; } };
   const report = (phase: Phase, force = false) => {
     const t = now();
     if (!force && t - lastReport < every) return;
@@ -97,66 +119,116 @@ export async function runPipeline(
   const check = () => {
     if (opts.isCancelled?.()) throw new CancelledError();
   };
-  const p = factory(input.projectJson, input.tsName, input.inclName);
-  let ended = false;
-  const solved = () => { try { return p.cyclesSolved(); } catch { return undefined; } };
-  const count = () => { try { return ended && p.cycleCount ? p.cycleCount() : undefined; } catch { return undefined; } };
-  try {
-    const feed = async (blob: Blob, phase: Phase, push: (c: Uint8Array) => void) => {
-      // the next chunk is read while the core works on this one
-      const read = (off: number) => (off < blob.size ? blob.slice(off, off + chunkBytes).arrayBuffer() : null);
-      let next = read(0);
-      for (let off = 0; next; off += chunkBytes) {
-        check();
-        const chunk = new Uint8Array(await next);
-        next = read(off + chunkBytes);
-        push(chunk);
-        bytes += chunk.length;
-        rows += countLines(chunk);
-        report(phase);
-        if (opts.between) await opts.between();
-      }
-      report(phase, true);
-    };
-    if (input.axis) {
-      if (typeof p.setDesignAxis !== 'function') throw new Error('this build of the core cannot read a design axis');
-      p.setDesignAxis(input.axisName ?? 'axis', new Uint8Array(await input.axis.arrayBuffer()));
+  const feed = async (blob: Blob, phase: Phase, push: (c: Uint8Array) => void) => {
+    // the next chunk is read while the core works on this one
+    const read = (off: number) => (off < blob.size ? blob.slice(off, off + chunkBytes).arrayBuffer() : null);
+    let next = read(0);
+    for (let off = 0; next; off += chunkBytes) {
+      check();
+      const w0 = now();
+      const chunk = new Uint8Array(await next);
+      next = read(off + chunkBytes);
+      const w1 = now();
+      push(chunk);
+      timings.wait += w1 - w0;
+      timings.push += now() - w1;
+      bytes += chunk.length;
+      rows += countLines(chunk);
+      report(phase);
+      if (opts.between) await opts.between();
     }
-    if (typeof p.keepSamples === 'function') p.keepSamples(input.keepSamples ?? KEEP_SAMPLES);
-    // the samples go to the typed results only: the JSON download stays the CLI's
-    if (typeof p.samplesInJson === 'function') p.samplesInJson(false);
-    report('ts', true);
-    await feed(input.ts, 'ts', (c) => p.pushTotalStation(c));
-    check();
-    p.endTotalStation();
-    ended = true;
-    await feed(input.incl, 'incl', (c) => p.pushInclinometer(c));
-    check();
-    report('solve', true);
-    if (opts.between) await opts.between();
-    p.finish();
-    // the downloads: Blobs of the wasm bytes (no text decoding), byte-identical to the CLI's files
-    const blob = (b: Uint8Array, type: string) => new Blob([b as Uint8Array<ArrayBuffer>], { type });
+    report(phase, true);
+  };
+  if (input.axis) {
+    if (typeof p.setDesignAxis !== 'function') throw new Error('this build of the core cannot read a design axis');
+    p.setDesignAxis(input.axisName ?? 'axis', new Uint8Array(await input.axis.arrayBuffer()));
+  }
+  stage.setup(p);
+  report('ts', true);
+  await feed(input.ts, 'ts', (c) => p.pushTotalStation(c));
+  check();
+  p.endTotalStation();
+  ended = true;
+  await feed(input.incl, 'incl', (c) => {
+    p.pushInclinometer(c);
+    stage.drain?.(p);
+  });
+  check();
+  report('solve', true);
+  if (opts.between) await opts.between();
+  const f0 = now();
+  p.finish();
+  stage.drain?.(p);
+  timings.finish = now() - f0;
+  return { timings, t0, now };
+}
+
+function freed(p: PipelineLike) {
+  try {
+    p.free?.();
+  } catch {
+    /* already freed */
+  }
+}
+
+const blob = (b: Uint8Array | Uint8Array[], type: string) => new Blob((Array.isArray(b) ? b : [b]) as Uint8Array<ArrayBuffer>[], { type });
+
+/** Runs both logs through the core and returns its typed results, its messages and the
+ * downloads (Blobs of the wasm bytes, no text decoding: byte-identical to the CLI's files). The
+ * JSON export is not made here (it is as large as everything else together): runJsonExport
+ * makes it when it is asked for. */
+export async function runPipeline(
+  factory: PipelineFactory,
+  input: RunInput,
+  onProgress: (p: Progress) => void,
+  opts: RunOptions = {},
+): Promise<RunOutput> {
+  const p = factory(input.projectJson, input.tsName, input.inclName);
+  try {
+    const { timings, t0, now } = await drive(p, input, onProgress, opts, {
+      setup(p) {
+        // results, residuals and the report summary; no JSON
+        p.setOutputs?.(false, true);
+        if (typeof p.keepSamples === 'function') p.keepSamples(input.keepSamples ?? KEEP_SAMPLES);
+        // the samples go to the typed results only: the JSON export stays the CLI's
+        if (typeof p.samplesInJson === 'function') p.samplesInJson(false);
+      },
+    });
+    const f1 = now();
     const files: RunFiles = {
       resultsCsv: blob(p.resultsCsvBytes(), 'text/csv'),
       residualsCsv: blob(p.residualsCsvBytes(), 'text/csv'),
-      json: blob(p.jsonBytes(), 'application/json'),
       ...(typeof p.reportHtmlBytes === 'function' ? { reportHtml: blob(p.reportHtmlBytes(input.lang), 'text/html') } : {}),
     };
-    return {
-      table: p.table(),
-      messages: p.messages(),
-      files,
-      stderrText: p.stderrText(),
-      cyclesSolved: p.cyclesSolved(),
-      elapsedMs: now() - t0,
-    };
+    const table = p.table();
+    timings.outputs = now() - f1;
+    return { table, messages: p.messages(), timings, files, stderrText: p.stderrText(), cyclesSolved: p.cyclesSolved(), elapsedMs: now() - t0 };
   } finally {
-    try {
-      p.free?.();
-    } catch {
-      /* already freed */
-    }
+    freed(p);
+  }
+}
+
+/** The JSON export of a run (formats.md "JSON export"; the CLI's `--json` file), made by running
+ * the same inputs again with only the JSON on; its cycle objects are taken out of wasm memory as
+ * they are written. */
+export async function runJsonExport(factory: PipelineFactory, input: RunInput, onProgress: (p: Progress) => void = () => {}, opts: RunOptions = {}): Promise<Blob> {
+  const p = factory(input.projectJson, input.tsName, input.inclName);
+  const parts: Uint8Array[] = [];
+  try {
+    await drive(p, input, onProgress, opts, {
+      setup(p) {
+        if (typeof p.setJsonOnly !== 'function') throw new Error('this build of the core cannot make the JSON export');
+        p.setJsonOnly();
+      },
+      drain(p) {
+        const b = p.takeJsonCycles?.();
+        if (b && b.length) parts.push(b);
+      },
+    });
+    if (!p.jsonHead || !p.jsonTail) throw new Error('this build of the core cannot make the JSON export');
+    return blob([p.jsonHead(), ...parts, p.jsonTail()], 'application/json');
+  } finally {
+    freed(p);
   }
 }
 

@@ -1,4 +1,4 @@
-import type { Progress } from './pipeline';
+import type { Progress, RunInput } from './pipeline';
 import type { CycleDetail, RunHead, RunPart, StoredOutput } from './results';
 
 export type ToWorker =
@@ -8,6 +8,8 @@ export type ToWorker =
   | { type: 'load'; id: number; key: string; output: StoredOutput }
   /** one cycle's detail of run `key`; the worker re-reads `table` (packTable) when it holds another run */
   | { type: 'detail'; req: number; key: string; cycle: string; table: Blob }
+  /** the JSON export of a run's inputs (runJsonExport) */
+  | { type: 'json'; req: number; input: RunInput }
   /** the main thread has taken a part (and let its event loop run): send the next one */
   | { type: 'ack'; id: number };
 
@@ -17,4 +19,5 @@ export type FromWorker =
   | { type: 'part'; id: number; part: RunPart }
   | { type: 'done'; id: number; head: RunHead }
   | { type: 'detail'; req: number; detail: CycleDetail | null; message?: string }
+  | { type: 'json'; req: number; blob: Blob | null; message?: string }
   | { type: 'error'; id: number; message: string };

@@ -6,22 +6,25 @@
 // docs/performance.md "App".
 import type { ResultTable, RunMessages } from '../pkg/shieldpose.js';
 import type { AxisInfo, CycleInfo, RobustInfo, CycleQuality, Dev } from './viz';
+import type { RunInput, RunTimings } from './pipeline';
 import { DEFAULT_TOLERANCE_MM } from './viz';
 import { statusKind, type AxisRow, type CycleRow, type ResidualRow } from './cycles';
 
 export type { ResultTable, RunMessages };
 
-/** The downloads of a run (what IndexedDB keeps too), byte-identical to the CLI's files. */
+/** The downloads of a run (what IndexedDB keeps too), byte-identical to the CLI's files. The
+ * JSON export is made on request (runJsonExport: another run of `inputs`). */
 export interface RunFiles {
   resultsCsv: Blob;
   residualsCsv: Blob;
-  json: Blob;
   reportHtml?: Blob;
 }
 
 /** A saved run: the downloads, the typed results packed into a Blob (packTable) and a few numbers. */
 export interface StoredOutput {
   files: RunFiles;
+  /** the inputs of the run (for the JSON export on request) */
+  inputs?: RunInput;
   table: Blob;
   messages: RunMessages;
   stderrText: string;
@@ -32,6 +35,8 @@ export interface StoredOutput {
 /** What a run hands over (the worker's runPipeline), before it is cut into parts. */
 export interface RunOutput {
   table: ResultTable;
+  /** where the run's time went (a saved run has none) */
+  timings?: RunTimings;
   messages: RunMessages;
   files: RunFiles;
   stderrText: string;
@@ -57,6 +62,11 @@ export interface RunHead {
   files: RunFiles;
   /** the typed results packed (for IndexedDB and for re-reading the detail in a new worker) */
   table: Blob;
+  /** the inputs of the run (for the JSON export on request) */
+  inputs?: RunInput;
+  timings?: RunTimings;
+  /** ms the worker spent cutting the typed results into parts */
+  prepareMs?: number;
 }
 
 export interface RunPart {
@@ -233,6 +243,7 @@ export interface Prepared {
 
 /** Cuts a run's typed results into the head and the parts for the main thread. */
 export function prepare(key: string, out: RunOutput, table: Blob): Prepared {
+  const t0 = performance.now();
   const t = out.table;
   const c = cols(t);
   const preload = t.n <= PRELOAD_CYCLES;
@@ -249,7 +260,10 @@ export function prepare(key: string, out: RunOutput, table: Blob): Prepared {
   }
   const head: RunHead = {
     key, axis: axisOf(t), messages: out.messages, stderrText: out.stderrText, cyclesSolved: out.cyclesSolved, elapsedMs: out.elapsedMs, files: out.files, table,
+    ...(out.timings ? { timings: out.timings } : {}),
+    ...('inputs' in out && out.inputs ? { inputs: out.inputs as RunInput } : {}),
   };
+  head.prepareMs = performance.now() - t0;
   return { head, parts };
 }
 
@@ -267,7 +281,7 @@ export function assemble(head: RunHead, parts: RunPart[]): RunSummary {
 
 /** What IndexedDB keeps of a run: Blobs and a few small values (no big strings, no objects). */
 export function storedOf(s: RunHead): StoredOutput {
-  return { files: s.files, table: s.table, messages: s.messages, stderrText: s.stderrText, cyclesSolved: s.cyclesSolved, elapsedMs: s.elapsedMs };
+  return { files: s.files, ...(s.inputs ? { inputs: s.inputs } : {}), table: s.table, messages: s.messages, stderrText: s.stderrText, cyclesSolved: s.cyclesSolved, elapsedMs: s.elapsedMs };
 }
 
 /** Whether a saved value is a run this app can show (saved runs of older apps kept CSV text). */

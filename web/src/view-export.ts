@@ -5,8 +5,9 @@ import { t, coreText, type Key } from './i18n';
 import { emptyProject, serializeProject } from './project';
 import { downloadStem } from './state';
 import { store } from './store';
-import { S, setOutput, announce, panels } from './app';
+import { S, setOutput, announce, panels, engine } from './app';
 import { render, cancelRun } from './main';
+import type { RunInput } from './pipeline';
 
 // ---------------------------------------------------------------- export
 
@@ -33,10 +34,8 @@ export function renderExport() {
         ? h('div', { class: 'btncol' },
             link('export.results', out.files.resultsCsv, `${stem}.results.csv`, 'text/csv'),
             link('export.residuals', out.files.residualsCsv, `${stem}.residuals.csv`, 'text/csv'),
-            out.files.reportHtml !== undefined
-              ? link('export.report', out.files.reportHtml, `${stem}.report.html`, 'text/html')
-              : link('export.report', out.files.json, `${stem}.report.json`, 'application/json'),
-            out.files.reportHtml !== undefined ? link('export.json', out.files.json, `${stem}.results.json`, 'application/json') : null,
+            out.files.reportHtml !== undefined ? link('export.report', out.files.reportHtml, `${stem}.report.html`, 'text/html') : null,
+            out.inputs ? jsonButton(out.inputs, `${stem}.results.json`) : null,
             link('export.messages', out.stderrText, `${stem}.messages.txt`, 'text/plain'))
         : h('p', { class: 'muted' }, S.failed ? t('results.failed', { msg: coreText(S.failed) }) : t('export.noResults')),
       h('div', { class: 'btncol' },
@@ -46,6 +45,33 @@ export function renderExport() {
       h('h2', {}, t('export.data')),
       h('p', { class: 'muted' }, t('export.storage')),
       h('button', { type: 'button', class: 'btn danger', onclick: () => void clearAll() }, t('export.clear'))));
+}
+
+/** The JSON export is as large as all other downloads together (190 MB for a 100 MB log): it is
+ * made when asked for, by running the run's inputs again in the worker (a few seconds). */
+function jsonButton(input: RunInput, name: string) {
+  const b = h('button', { type: 'button', class: 'btn' }, t('export.json')) as HTMLButtonElement;
+  b.onclick = async () => {
+    b.disabled = true;
+    b.setAttribute('aria-busy', 'true');
+    b.textContent = t('export.jsonMaking');
+    try {
+      const blob = await engine.json(input);
+      const u = URL.createObjectURL(blob);
+      const a = h('a', { href: u, download: name, hidden: true });
+      document.body.append(a);
+      a.click();
+      a.remove();
+      setTimeout(() => URL.revokeObjectURL(u), 60_000);
+    } catch (e) {
+      announce(() => t('export.jsonFailed', { msg: coreText(String((e as Error)?.message ?? e)) }), 'error');
+    } finally {
+      b.disabled = false;
+      b.removeAttribute('aria-busy');
+      b.textContent = t('export.json');
+    }
+  };
+  return b;
 }
 
 export async function clearAll() {

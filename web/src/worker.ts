@@ -4,7 +4,7 @@
 // The core's typed results are cut into compact per-cycle parts for the main thread here; the
 // table stays here for each cycle's detail on request (and is packed into a Blob for IndexedDB).
 import init, { Pipeline } from '../pkg/shieldpose.js';
-import { runPipeline, wasmFactory } from './pipeline';
+import { runJsonExport, runPipeline, wasmFactory } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
 import { detailByName, packTable, prepare, unpackTable, type Prepared, type ResultTable } from './results';
 
@@ -54,6 +54,16 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       post({ type: 'detail', req: msg.req, detail: detailByName(await current.table, msg.cycle) });
     } catch (e) {
       post({ type: 'detail', req: msg.req, detail: null, message: message(e) });
+    }
+    return;
+  }
+  if (msg.type === 'json') {
+    try {
+      if (!ready) throw new Error('core not initialised');
+      await ready;
+      post({ type: 'json', req: msg.req, blob: await runJsonExport(wasmFactory(Pipeline), msg.input) });
+    } catch (e) {
+      post({ type: 'json', req: msg.req, blob: null, message: message(e) });
     }
     return;
   }

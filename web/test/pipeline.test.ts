@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { runPipeline, wasmFactory, CancelledError, KEEP_SAMPLES, type PipelineLike, type Progress } from '../src/pipeline';
+import { runJsonExport, runPipeline, wasmFactory, CancelledError, KEEP_SAMPLES, type PipelineLike, type Progress } from '../src/pipeline';
 import { tableFromCsv } from './table-from-csv';
 import type { ResultTable, RunMessages } from '../pkg/shieldpose.js';
 
@@ -17,7 +17,6 @@ class MockPipeline implements PipelineLike {
   finish() { this.calls.push('finish'); }
   resultsCsvBytes() { return enc('cycle,time,status\n1,1,ok\n'); }
   residualsCsvBytes() { return enc('cycle,observation\n'); }
-  jsonBytes() { return enc('{}'); }
   table(): ResultTable { return tableFromCsv('cycle,time,status\n1,1,ok\n'); }
   messages(): RunMessages { return { files: [{ path: this.tsName, rowsRead: 2, accepted: 2, rejected: 0, outsideAnyCycle: null, timeKind: null }], rejected: [], cycleErrors: [], warnings: [] }; }
   stderrText() { return `${this.tsName}: 2 rows read, 2 accepted, 0 rejected\n`; }
@@ -70,7 +69,6 @@ describe('runPipeline', () => {
     expect(out.stderrText).toBe('ts.csv: 2 rows read, 2 accepted, 0 rejected\n');
     expect(await out.files.resultsCsv.text()).toBe('cycle,time,status\n1,1,ok\n');
     expect(out.files.resultsCsv.type).toBe('text/csv');
-    expect(await out.files.json.text()).toBe('{}');
     expect(out.table.cycle).toEqual(['1']);
     expect(out.messages.files[0].path).toBe('ts.csv');
     expect(out.cyclesSolved).toBe(1);
@@ -108,6 +106,32 @@ describe('runPipeline', () => {
   it('explains a core without Pipeline', () => {
     expect(() => wasmFactory(undefined)).toThrow(/no Pipeline class/);
     expect(typeof wasmFactory(MockPipeline)).toBe('function');
+  });
+});
+
+describe('JSON export on request', () => {
+  it('runs the inputs again with only the JSON on and puts the cycle objects, taken as they come, between head and tail', async () => {
+    class J extends MockPipeline {
+      jsonOnly = false;
+      pending = '';
+      setJsonOnly() { this.jsonOnly = true; this.calls.push('jsonOnly'); }
+      pushInclinometer(c: Uint8Array) { super.pushInclinometer(c); this.pending += `{c${this.calls.length}}`; }
+      takeJsonCycles() { const b = enc(this.pending); this.pending = ''; return b; }
+      jsonHead() { return enc('{"cycles": ['); }
+      jsonTail() { return enc(']}'); }
+    }
+    let made: J | null = null;
+    const input = { projectJson: '{}', ts: new Blob([tsText]), tsName: 't', incl: new Blob([inclText]), inclName: 'i' };
+    const b = await runJsonExport((p, a, c) => (made = new J(p, a, c)), input, () => {}, { chunkBytes: 1000 });
+    const m = made as unknown as J;
+    expect(m.jsonOnly).toBe(true);
+    expect(m.calls.indexOf('jsonOnly')).toBeLessThan(m.calls.findIndex((c) => c.startsWith('ts:')));
+    const pushes = m.calls.map((c, i) => (c.startsWith('incl:') ? `{c${i + 1}}` : '')).join('');
+    expect(await b.text()).toBe(`{"cycles": [${pushes}]}`);
+    expect(b.type).toBe('application/json');
+    expect(m.freed).toBe(true);
+    // a core without it says so
+    await expect(runJsonExport((p, a, c) => new MockPipeline(p, a, c), input)).rejects.toThrow(/cannot make the JSON export/);
   });
 });
 

@@ -79,7 +79,7 @@ describe('cycle detail', () => {
 describe('parts and IndexedDB', () => {
   it('cuts a long run into parts and assembles them back', () => {
     const many = tableFromCsv('cycle,time,status\n' + Array.from({ length: 2500 }, (_, i) => `${i + 1},${i},ok`).join('\n') + '\n');
-    const out: RunOutput = { table: many, messages: { files: [], rejected: [], cycleErrors: [], warnings: [] }, files: { resultsCsv: new Blob([]), residualsCsv: new Blob([]), json: new Blob([]) }, stderrText: '', cyclesSolved: 2500, elapsedMs: 1 };
+    const out: RunOutput = { table: many, messages: { files: [], rejected: [], cycleErrors: [], warnings: [] }, files: { resultsCsv: new Blob([]), residualsCsv: new Blob([]) }, stderrText: '', cyclesSolved: 2500, elapsedMs: 1 };
     const p = prepare('k', out, new Blob([]));
     expect(p.parts.map((x) => x.rows.length)).toEqual([PART_ROWS, PART_ROWS, 500]);
     expect(p.parts[0].details).toBeUndefined(); // a long run keeps its detail in the worker

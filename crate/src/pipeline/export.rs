@@ -207,6 +207,20 @@ impl RunSummary {
         };
         write_json(&h, json_cycles, w)
     }
+
+    /// The JSON export's text before and after its cycle objects: `head`, the bytes the run
+    /// wrote to `json_cycles`, `tail` is [`RunSummary::write_json`]'s document (so the cycle
+    /// objects can be passed on while the run goes).
+    pub fn json_envelope(&self) -> (String, &'static str) {
+        json_envelope(&JsonHead {
+            project: &self.project,
+            total_station: &self.total_station,
+            inclinometer: &self.inclinometer,
+            design_axis: self.design_axis.as_ref(),
+            cycles: self.cycles,
+            by_status: &self.by_status,
+        })
+    }
 }
 
 /// The `summary.by_status` key of a cycle.
@@ -269,6 +283,18 @@ pub(crate) fn json_cycle(c: &CycleResult, first: bool, out: &mut String) {
     out.push_str(&text.replace('\n', "\n    "));
 }
 
+/// The JSON export around its cycle objects: `head`, the cycle objects (as written by
+/// [`json_cycle`]), `tail` is the document.
+pub(crate) fn json_envelope(h: &JsonHead<'_>) -> (String, &'static str) {
+    let doc = json_doc(h, &[]);
+    let head = doc.strip_suffix("[]\n}").unwrap_or(&doc);
+    if h.cycles == 0 {
+        (format!("{head}[]\n}}"), "")
+    } else {
+        (format!("{head}["), "\n  ]\n}")
+    }
+}
+
 /// Writes the JSON export: the document of `h` with the cycle objects `cycles` (as written by
 /// [`json_cycle`]) copied in.
 pub(crate) fn write_json(
@@ -276,16 +302,12 @@ pub(crate) fn write_json(
     cycles: &mut dyn std::io::Read,
     w: &mut dyn std::io::Write,
 ) -> std::io::Result<()> {
-    let doc = json_doc(h, &[]);
-    let head = doc.strip_suffix("[]\n}").unwrap_or(&doc);
+    let (head, tail) = json_envelope(h);
     w.write_all(head.as_bytes())?;
-    if h.cycles == 0 {
-        w.write_all(b"[]\n}")
-    } else {
-        w.write_all(b"[")?;
+    if h.cycles > 0 {
         std::io::copy(cycles, w)?;
-        w.write_all(b"\n  ]\n}")
     }
+    w.write_all(tail.as_bytes())
 }
 
 /// A text field appended to `out` (see [`text_field`]), without allocating in the usual case.

@@ -146,6 +146,42 @@ impl Pipeline {
         Ok(())
     }
 
+    /// Only the JSON export (for a download made after the run, as another run of the same
+    /// files): no results or residuals CSV, no report; drain the cycle objects with
+    /// `takeJsonCycles()` and put them between `jsonHead()` and `jsonTail()`. Call before
+    /// `endTotalStation`, instead of `setOutputs`.
+    #[wasm_bindgen(js_name = setJsonOnly)]
+    pub fn set_json_only(&mut self) -> Result<(), JsError> {
+        let json_buf = Buf::default();
+        let outputs = StreamOutputs {
+            results: None,
+            residuals: None,
+            json_cycles: Some(Box::new(json_buf.clone())),
+            report: false,
+        };
+        self.running()?.stream(outputs).map_err(err)?;
+        (self.json, self.report) = (Some(json_buf), false);
+        Ok(())
+    }
+
+    /// The JSON cycle objects written since the last take (see `setJsonOnly`).
+    #[wasm_bindgen(js_name = takeJsonCycles)]
+    pub fn take_json_cycles(&self) -> Vec<u8> {
+        self.json.as_ref().map(Buf::take_bytes).unwrap_or_default()
+    }
+
+    /// After `finish()`: the JSON export's text before its cycle objects.
+    #[wasm_bindgen(js_name = jsonHead)]
+    pub fn json_head(&self) -> Result<Vec<u8>, JsError> {
+        Ok(self.output()?.json_envelope().0.into_bytes())
+    }
+
+    /// After `finish()`: the JSON export's text after its cycle objects.
+    #[wasm_bindgen(js_name = jsonTail)]
+    pub fn json_tail(&self) -> Result<Vec<u8>, JsError> {
+        Ok(self.output()?.json_envelope().1.as_bytes().to_vec())
+    }
+
     /// The JSON export then carries per cycle `solved.robust.samples_deg` (`[[pitch, roll],
     /// ...]`, degrees) and `solved.robust.weights` (the final robust weights) until `maxTotal`
     /// samples in all have been kept; later cycles omit both keys. Off by default. Call before
