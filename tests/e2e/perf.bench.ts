@@ -118,7 +118,12 @@ test('bench: a 100 MB inclinometer log imported and solved in the browser', asyn
       const w = window as unknown as { __lag: { long: [number, number][] } };
       const click = performance.getEntriesByName('shieldpose:solve-click').at(-1)?.startTime ?? 0;
       const l = w.__lag.long.filter(([t]) => t >= click);
-      return { n: l.length, over100: l.filter(([, d]) => d > 100).length, max: l.reduce((m, [, d]) => Math.max(m, d), 0) };
+      // the app's steps of showing the run (performance.measure 'shieldpose:…') and its parts' arrivals
+      const steps = performance.getEntriesByType('measure').filter((e) => e.name.startsWith('shieldpose:') && e.startTime >= click)
+        .map((e) => `${e.name.slice(11)} ${e.duration.toFixed(0)} ms @${(e.startTime - click).toFixed(0)}`);
+      const parts = performance.getEntriesByName('shieldpose:part').filter((e) => e.startTime >= click).map((e) => (e.startTime - click).toFixed(0));
+      return { n: l.length, over100: l.filter(([, d]) => d > 100).length, max: l.reduce((m, [, d]) => Math.max(m, d), 0),
+        list: l.map(([t, d]) => `${d.toFixed(0)} ms @${(t - click).toFixed(0)}`).join(', '), steps: steps.join(', '), parts: `${parts.length} parts from @${parts[0]} to @${parts.at(-1)}` };
     });
     note('incl.csv', `${(inclBytes / 1e6).toFixed(1)} MB, ${CYCLES} cycles`, inclBytes / 1e6, 'MB');
     note('import+solve (worker)', `${secs} s = ${(total / 1e6 / secs).toFixed(1)} MB/s over ${(total / 1e6).toFixed(1)} MB`, total / 1e6 / secs, 'MB/s');
@@ -128,6 +133,8 @@ test('bench: a 100 MB inclinometer log imported and solved in the browser', asyn
     note('main-thread max delay after the output arrived (table, plots, Blob URLs, IndexedDB)', `${lag.after.toFixed(1)} ms over ${lag.nAfter} pings in ${(lag.afterMs / 1000).toFixed(1)} s; test round trip ${afterRoundTrip} ms`, lag.after, 'ms');
     if (timings) note('worker time split (ms)', Object.entries(timings).map(([k, v]) => `${k} ${Math.round(v)}`).join(', '));
     note('main-thread long tasks from the click on (PerformanceObserver longtask, > 50 ms)', `${long.n} long tasks, ${long.over100} over 100 ms, longest ${long.max.toFixed(0)} ms`, long.max, 'ms');
+    note('long tasks (duration @ ms after the click)', long.list);
+    note('showing the run (main-thread steps, duration @ ms after the click)', `${long.steps}; ${long.parts}`);
     note('peak main-thread JS heap (performance.memory.usedJSHeapSize, sampled per ping)', `${(heap / 1e6).toFixed(1)} MB`, heap / 1e6, 'MB');
 
   } finally {

@@ -129,6 +129,7 @@ export class Engine {
       // the worker's output is arriving (the e2e tests split main-thread stalls at this mark)
       if (!job.parts.length) performance.mark('shieldpose:run-output');
       job.parts.push(m.part);
+      performance.mark('shieldpose:part');
       const w = this.worker;
       setTimeout(() => {
         if (this.job === job && this.worker === w) w?.postMessage({ type: 'ack', id: job.id } satisfies ToWorker);
@@ -137,7 +138,9 @@ export class Engine {
       this.job = null;
       // for `make bench-web`: where the worker's time went
       performance.mark('shieldpose:run-timings', { detail: { ...m.head.timings, prepare: m.head.prepareMs } });
+      const t0 = performance.now();
       job.resolve({ ...assemble(m.head, job.parts), ...(job.input ? { inputs: job.input } : {}) });
+      performance.measure('shieldpose:assemble', { start: t0, end: performance.now() });
     } else if (m.type === 'error') {
       this.job = null;
       job.reject(new Error(m.message));

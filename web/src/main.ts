@@ -20,6 +20,14 @@ import { renderExport } from './view-export';
 
 // ---------------------------------------------------------------- undo of destructive actions
 
+/** Runs a step of showing a run, as a `shieldpose:NAME` performance measure (`make bench-web`
+ * prints the long ones). */
+function timed(name: string, f: () => void) {
+  const t0 = performance.now();
+  f();
+  performance.measure(`shieldpose:${name}`, { start: t0, end: performance.now() });
+}
+
 export function snapshot(): Snapshot {
   return {
     project: serializeProject(S.project), ts: S.ts, incl: S.incl, axis: S.axis,
@@ -191,20 +199,20 @@ export async function solve(opts: { quiet?: boolean; showResults?: boolean; exam
       (p) => { if (id === S.runId) showProgress(p); },
     );
     if (id !== S.runId) return;
-    setOutput(out, example);
+    timed('setOutput', () => setOutput(out, example));
     const saved: Saved = { output: storedOf(out), tsName: S.ts.name, inclName: S.incl.name, example };
     S.running = false;
     if (!opts.example || !S.undo) announce(() => (opts.quiet ? t('example.loaded') : t('logs.done', { n: out.cyclesSolved, s: (out.elapsedMs / 1000).toFixed(2) })));
-    keepFocus(renderLogs);
-    renderHeader();
+    timed('renderLogs', () => keepFocus(renderLogs));
+    timed('renderHeader', renderHeader);
     await nextTask();
     if (id !== S.runId) return;
-    renderResults();
+    timed('renderResults', renderResults);
     await nextTask();
     if (id !== S.runId) return;
-    renderExport();
+    timed('renderExport', renderExport);
     S.lastSaved = saved;
-    void store.set('results', saved);
+    timed('store', () => void store.set('results', saved));
     if (opts.showResults) selectTab('results');
     markFirstResult();
   } catch (e) {

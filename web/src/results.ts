@@ -85,7 +85,7 @@ export interface RunSummary extends RunHead {
 }
 
 /** cycles per message part: each part is deserialised in its own main-thread task */
-export const PART_ROWS = 1000;
+export const PART_ROWS = 500;
 /** runs with at most this many cycles send every cycle's detail along */
 export const PRELOAD_CYCLES = 2000;
 

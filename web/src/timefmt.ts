@@ -41,11 +41,22 @@ export function parseLogTime(text: string): LogTime | null {
 export function runZone(times: readonly string[]): { offsetMin: number; zone: string; mixed: boolean } | null {
   let first: LogTime | null = null;
   let mixed = false;
+  // a log repeats its zone: a time of the same length ending in the same zone text as the last
+  // one read has its offset (no regex per row)
+  let zone = '';
+  let len = -1;
+  let zoneOffset = 0;
   for (const s of times) {
-    const p = parseLogTime(s);
-    if (!p) continue;
+    if (first && zone !== '' && s.length === len && s.endsWith(zone)) {
+      if (zoneOffset !== first.offsetMin) mixed = true;
+      continue;
+    }
+    const m = ISO_RE.exec(s.trim());
+    const p = m ? parseLogTime(s) : null;
+    if (!p || !m) continue;
     if (!first) first = p;
     else if (p.offsetMin !== first.offsetMin) mixed = true;
+    [zone, len, zoneOffset] = [m[3] ?? '', s.length, p.offsetMin];
   }
   return first ? { offsetMin: first.offsetMin, zone: first.zone, mixed } : null;
 }

@@ -36,7 +36,7 @@ export let plotBox: HTMLElement | null = null;
 
 /** the column header of the time: the log's zone, when all ISO times share one */
 export function timeLabel(): string {
-  const z = runZone(S.rows.map((r) => r.time));
+  const z = rowsZone();
   return z && !z.mixed ? t('results.timeZone', { zone: z.zone }) : t('results.time');
 }
 
@@ -82,6 +82,8 @@ export function cellTime(s: string, mixed: boolean) {
 /** Tables longer than this are shown a page at a time. */
 export const PAGE_ABOVE = 2000;
 export const PAGE_ROWS = 250;
+/** rows built per main-thread task */
+const ROWS_PER_TASK = 50;
 export let shownRows: CycleRow[] = [];
 
 export function cycleRow(r: CycleRow, axis: boolean, mixed: boolean, stop: boolean) {
@@ -128,6 +130,13 @@ export function tableKeys(e: KeyboardEvent) {
   all[j].scrollIntoView({ block: 'nearest' });
 }
 
+/** The zone of the shown run's times (one scan of its rows, kept while the rows are the same). */
+let zoneCache: { rows: readonly CycleRow[]; zone: ReturnType<typeof runZone> } | null = null;
+function rowsZone() {
+  if (zoneCache?.rows !== S.rows) zoneCache = { rows: S.rows, zone: runZone(S.rows.map((r) => r.time)) };
+  return zoneCache.zone;
+}
+
 export function renderTableCard() {
   const shown = sortCycles(filterRows(S.rows, S.filter), S.sort);
   shownRows = shown;
@@ -139,9 +148,16 @@ export function renderTableCard() {
   const axisHead = axis ? (['results.chainage', 'results.devTail', 'results.devHead', 'results.alarm'] as Key[]).map((k) => h('th', { scope: 'col', class: 'num' }, t(k))) : [];
   const head = h('tr', {}, ...COLS.slice(0, 3).map(sortHeader), ...axisHead, ...COLS.slice(3).map(sortHeader));
   const body = h('tbody', { onkeydown: tableKeys as EventListener });
-  const mixed = runZone(S.rows.map((r) => r.time))?.mixed ?? false;
+  const mixed = rowsZone()?.mixed ?? false;
   const stopAt = shown.slice(from, to).some((r) => r.cycle === S.selected) ? S.selected : shown[from]?.cycle;
-  for (let i = from; i < to; i++) body.append(cycleRow(shown[i], axis, mixed, shown[i].cycle === stopAt));
+  // a page's rows in slices, each in its own task: a tablet's main thread is never blocked long
+  const slice = (a: number) => {
+    if (a > from && !body.isConnected) return; // the table was redrawn meanwhile
+    const b = Math.min(to, a + ROWS_PER_TASK);
+    for (let i = a; i < b; i++) body.append(cycleRow(shown[i], axis, mixed, shown[i].cycle === stopAt));
+    if (b < to) setTimeout(() => slice(b), 0);
+  };
+  slice(from);
   const goPage = (p: number) => {
     S.page = Math.max(0, Math.min(p, Math.floor((shown.length - 1) / PAGE_ROWS) * PAGE_ROWS));
     rerenderTable();
@@ -183,11 +199,17 @@ export function renderResults() {
     return;
   }
   plotBox = h('div', { class: 'plots' });
+  const m = (name: string, f: () => Node) => {
+    const t0 = performance.now();
+    const n = f();
+    performance.measure(`shieldpose:${name}`, { start: t0, end: performance.now() });
+    return n;
+  };
   clear(panels.results,
     S.outExample ? h('p', { class: 'note example' }, h('span', { class: 'badge example' }, t('example.badge')), ' ', t('example.note')) : null,
-    h('div', { class: 'guide-slot' }, renderGuidanceBox()),
-    renderTableCard(),
-    h('div', { class: 'residual-slot' }, renderResidualBox()),
+    h('div', { class: 'guide-slot' }, m('guidance', renderGuidanceBox)),
+    m('table', renderTableCard),
+    h('div', { class: 'residual-slot' }, m('residuals', renderResidualBox)),
     h('div', { class: 'card' }, plotBox));
   if (S.tab === 'results') renderPlots();
 }
@@ -376,7 +398,7 @@ export function axisPlots(): AxisPlots | null {
 
 /** Every text of the plots in the UI language, and the log's zone for the time axis. */
 export function plotText(): PlotText {
-  const z = runZone(S.rows.map((r) => r.time));
+  const z = rowsZone();
   return {
     angles: t('results.plotAngles'), yaw: t('results.plotYaw'), pos: t('results.plotPos'),
     pitch: t('plot.pitch'), roll: t('plot.roll'), yawS: t('plot.yaw'),

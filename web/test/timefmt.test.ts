@@ -28,6 +28,12 @@ describe('one time display: the log zone, 24-hour, ISO-like', () => {
   it('a run zone, the table text and file stamps', () => {
     expect(runZone(['', '2025-11-03T15:05:18+02:00', '2025-11-03T16:00:00+02:00'])).toEqual({ offsetMin: 120, zone: 'UTC+02:00', mixed: false });
     expect(runZone(['2025-11-03T15:05:18+02:00', '2025-11-03T16:00:00Z'])?.mixed).toBe(true);
+    // rows of the same zone text, then one of another zone of the same length, then back
+    const z = Array.from({ length: 50 }, (_, i) => `2025-11-03T15:${String(i).padStart(2, '0')}:18.45Z`);
+    expect(runZone(z)).toEqual({ offsetMin: 0, zone: 'UTC', mixed: false });
+    expect(runZone([...z, '2025-11-03T15:05:18+01:00', ...z])?.mixed).toBe(true);
+    expect(runZone([...z, '2025-11-03T16:05:18.4+00:00'])?.mixed).toBe(false);
+    expect(runZone(['2025-11-03T15:05:18-05:30', '2025-11-03T15:05:18+05:30'])?.mixed).toBe(true);
     expect(runZone(['12.5', '13'])).toBeNull();
     expect(displayTime('2025-11-03T15:05:18.45+02:00')).toBe('2025-11-03 15:05:18.45');
     expect(displayTime('2025-11-03T15:05:18.45+02:00', true)).toBe('2025-11-03 15:05:18.45 UTC+02:00');
