@@ -9,6 +9,14 @@ import { assemble, detailByName, isStoredOutput, packTable, prepare, unpackTable
 
 export { CancelledError };
 
+/** A saved run of an older app (CSV text instead of the typed results): it cannot be shown. */
+export class OldSavedRunError extends Error {
+  constructor() {
+    super('saved results of an older version of the app');
+    this.name = 'OldSavedRunError';
+  }
+}
+
 let wasmBytes: Promise<ArrayBuffer> | null = null;
 
 function decodeDataUrl(url: string): ArrayBuffer {
@@ -174,7 +182,7 @@ export class Engine {
 
   /** Parses a saved run (where a run would be parsed) into its summary. */
   load(output: StoredOutput): Promise<RunSummary> {
-    if (!isStoredOutput(output)) return Promise.reject(new Error('The saved results are from an older version of the app: solve again.'));
+    if (!isStoredOutput(output)) return Promise.reject(new OldSavedRunError());
     return this.start(() => {}, (id, key) => ({ type: 'load', id, key, output }), output.inputs, async (_job, key) => {
       const table = await unpackTable(output.table);
       this.local = { key, table: Promise.resolve(table) };

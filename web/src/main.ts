@@ -7,7 +7,7 @@ import { h, clear } from './dom';
 import { t, setLang, getLang, detectLang, coreText, type Key, type Lang } from './i18n';
 import { emptyProject, parseProject, serializeProject, validateProject } from './project';
 import { EXAMPLE_NAMES, isExampleFile, readUi } from './state';
-import { CancelledError } from './engine';
+import { CancelledError, OldSavedRunError } from './engine';
 import { storedOf } from './results';
 import { store } from './store';
 import { loadExample } from './example';
@@ -368,7 +368,8 @@ export async function boot() {
         setOutput(await engine.load(saved.output), saved.example ?? (saved.tsName.startsWith(EXAMPLE_NAMES.ts) || saved.inclName === EXAMPLE_NAMES.incl));
         S.lastSaved = saved;
       } catch (e) {
-        if (!(e instanceof CancelledError)) announce(() => coreText(String((e as Error).message)), 'error');
+        if (e instanceof OldSavedRunError) announce(() => t('results.oldSaved'));
+        else if (!(e instanceof CancelledError)) announce(() => coreText(String((e as Error).message)), 'error');
       }
     }
     render();

@@ -238,36 +238,40 @@ function axisOf(t: ResultTable): AxisInfo | null {
 
 export interface Prepared {
   head: RunHead;
-  parts: RunPart[];
+  /** made one at a time as they are taken: the worker cuts the next part while the main thread
+   * takes the last one */
+  parts: Iterable<RunPart>;
 }
 
 /** Cuts a run's typed results into the head and the parts for the main thread. */
 export function prepare(key: string, out: RunOutput, table: Blob): Prepared {
-  const t0 = performance.now();
   const t = out.table;
-  const c = cols(t);
-  const preload = t.n <= PRELOAD_CYCLES;
-  const parts: RunPart[] = [];
-  for (let i = 0; i === 0 || i < t.n; i += PART_ROWS) {
-    const part: RunPart = { rows: [], cycles: [] };
-    if (preload) part.details = [];
-    for (let k = i; k < Math.min(i + PART_ROWS, t.n); k++) {
-      part.rows.push(rowOf(t, c, k));
-      part.cycles.push(infoOf(t, c, k));
-      part.details?.push([t.cycle[k], detailOf(t, k)]);
-    }
-    parts.push(part);
-  }
   const head: RunHead = {
     key, axis: axisOf(t), messages: out.messages, stderrText: out.stderrText, cyclesSolved: out.cyclesSolved, elapsedMs: out.elapsedMs, files: out.files, table,
     ...(out.timings ? { timings: out.timings } : {}),
     ...('inputs' in out && out.inputs ? { inputs: out.inputs as RunInput } : {}),
+    prepareMs: 0,
   };
-  head.prepareMs = performance.now() - t0;
-  return { head, parts };
+  function* parts(): Generator<RunPart> {
+    const c = cols(t);
+    const preload = t.n <= PRELOAD_CYCLES;
+    for (let i = 0; i === 0 || i < t.n; i += PART_ROWS) {
+      const t0 = performance.now();
+      const part: RunPart = { rows: [], cycles: [] };
+      if (preload) part.details = [];
+      for (let k = i; k < Math.min(i + PART_ROWS, t.n); k++) {
+        part.rows.push(rowOf(t, c, k));
+        part.cycles.push(infoOf(t, c, k));
+        part.details?.push([t.cycle[k], detailOf(t, k)]);
+      }
+      head.prepareMs! += performance.now() - t0;
+      yield part;
+    }
+  }
+  return { head, parts: parts() };
 }
 
-export function assemble(head: RunHead, parts: RunPart[]): RunSummary {
+export function assemble(head: RunHead, parts: Iterable<RunPart>): RunSummary {
   const rows: CycleRow[] = [];
   const cycles: CycleInfo[] = [];
   const details = new Map<string, CycleDetail>();

@@ -81,11 +81,12 @@ describe('parts and IndexedDB', () => {
     const many = tableFromCsv('cycle,time,status\n' + Array.from({ length: 2500 }, (_, i) => `${i + 1},${i},ok`).join('\n') + '\n');
     const out: RunOutput = { table: many, messages: { files: [], rejected: [], cycleErrors: [], warnings: [] }, files: { resultsCsv: new Blob([]), residualsCsv: new Blob([]) }, stderrText: '', cyclesSolved: 2500, elapsedMs: 1 };
     const p = prepare('k', out, new Blob([]));
+    const parts = [...p.parts];
     const sizes = Array.from({ length: Math.ceil(2500 / PART_ROWS) }, (_, i) => Math.min(PART_ROWS, 2500 - i * PART_ROWS));
-    expect(p.parts.map((x) => x.rows.length)).toEqual(sizes);
+    expect(parts.map((x) => x.rows.length)).toEqual(sizes);
     expect(sizes.reduce((a, b) => a + b)).toBe(2500);
-    expect(p.parts[0].details).toBeUndefined(); // a long run keeps its detail in the worker
-    const s = assemble(p.head, p.parts);
+    expect(parts[0].details).toBeUndefined(); // a long run keeps its detail in the worker
+    const s = assemble(p.head, parts);
     expect(s.rows.map((r) => r.cycle)).toEqual(many.cycle);
     expect(s.byCycle.get('2500')?.status).toBe('ok');
     const small = assemble(...(() => { const q = prepare('s', { ...out, table }, new Blob([])); return [q.head, q.parts] as const; })());
