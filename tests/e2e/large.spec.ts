@@ -19,9 +19,9 @@ test('a long drive: paged table, residuals on selection, downloads byte-identica
   try {
     const d = join(dir, 'drive');
     execFileSync(CLI, ['simulate', '--out', d, '--cycles', String(CYCLES), '--seed', '11', '--blunders', '5', '--dropouts', '0.01', '--bad-rows', '5'], { stdio: 'pipe' });
-    const R = join(dir, 'R.csv'), RES = join(dir, 'RES.csv');
+    const R = join(dir, 'R.csv'), RES = join(dir, 'RES.csv'), JS = join(dir, 'R.json');
     execFileSync(CLI, ['solve', '--project', join(d, 'project.json'), '--total-station', join(d, 'ts.csv'), '--inclinometer', join(d, 'incl.csv'),
-      '--out', R, '--residuals', RES, '--design-axis', join(d, 'axis.xml')], { stdio: 'pipe' });
+      '--out', R, '--residuals', RES, '--json', JS, '--design-axis', join(d, 'axis.xml')], { stdio: 'pipe' });
     await page.goto('./');
     await ready(page);
     await page.getByRole('button', { name: 'New project', exact: true }).click();
@@ -52,6 +52,14 @@ test('a long drive: paged table, residuals on selection, downloads byte-identica
       expect(got.length, `${label}: size`).toBe(want.length);
       expect(got.equals(want), `${label}: byte-identical to the CLI`).toBe(true);
     }
+    // the JSON export is made on request (the same run again in the worker): the CLI's --json file
+    const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 120_000 }), page.getByRole('button', { name: 'Download results JSON', exact: true }).click()]);
+    const got = JSON.parse(readFileSync((await dl.path())!, 'utf8'));
+    // the CLI names the files by the paths it was given, the app by their names
+    const want = JSON.parse(readFileSync(JS, 'utf8').replaceAll(`${d}/`, ''));
+    expect(got.cycles.length).toBe(CYCLES);
+    expect(got).toEqual(want);
+    expect(dl.suggestedFilename()).toMatch(/\.results\.json$/);
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
