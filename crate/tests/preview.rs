@@ -142,6 +142,25 @@ fn ulyxes_preset_counts_what_the_cli_accepts() {
 }
 
 #[test]
+fn an_incomplete_mapping_still_splits_the_rows_as_it_says() {
+    let bytes = real("logs/ulyxes_monitoring.csv");
+    let p = serde_json::json!({"import": {"total_station": {"header": false, "columns": {"point": 1}}}});
+    let r = run(&bytes, LogKind::TotalStation, &p);
+    assert!(r
+        .mapping_errors
+        .iter()
+        .any(|e| e.starts_with("import.total_station.columns.time: without a header")));
+    assert_eq!((r.rows_read, r.rows_clean), (690, 0));
+    assert!(!r.inspection.header);
+    let first = r.inspection.first_rows[0].fields.as_ref().expect("fields");
+    assert_eq!(
+        (r.inspection.first_rows[0].line, first[0].as_str()),
+        (1, "0")
+    );
+    assert_eq!(r.inspection.columns.len(), 5);
+}
+
+#[test]
 fn without_a_valid_project_every_point_is_accepted() {
     let bytes = real("logs/ulyxes_monitoring.csv");
     let p = serde_json::json!({"import": {"total_station": preset("ulyxes")}});

@@ -179,6 +179,17 @@ impl LogMapping {
 
     /// Checks `import.<kind>`; each problem is `import.<kind>.<key>: REASON`.
     pub fn from_json(kind: LogKind, j: &LogImportJson) -> Result<LogMapping, Vec<String>> {
+        let (m, errs) = LogMapping::read_json(kind, j);
+        if errs.is_empty() {
+            Ok(m)
+        } else {
+            Err(errs)
+        }
+    }
+
+    /// [`LogMapping::from_json`] that also gives what could be read of an invalid mapping (the
+    /// import preview still shows the rows with its header, skip, delimiter and decimal).
+    pub fn read_json(kind: LogKind, j: &LogImportJson) -> (LogMapping, Vec<String>) {
         let mut errs = Vec::new();
         let path = |k: &str| format!("import.{}.{k}", kind.key());
         let mut m = LogMapping::default();
@@ -351,11 +362,7 @@ impl LogMapping {
         if !m.nivel {
             check_roles(kind, &m, &path, &mut errs);
         }
-        if errs.is_empty() {
-            Ok(m)
-        } else {
-            Err(errs)
-        }
+        (m, errs)
     }
 }
 

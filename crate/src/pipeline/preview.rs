@@ -343,10 +343,12 @@ fn context(kind: LogKind, project_json: &str) -> (Context, Vec<String>, Option<S
     let mut mapping_errors = Vec::new();
     if let Some(j) = value.get("import").and_then(|i| i.get(kind.key())) {
         match serde_json::from_value::<LogImportJson>(j.clone()) {
-            Ok(j) => match LogMapping::from_json(kind, &j) {
-                Ok(m) => ctx.map = m,
-                Err(e) => mapping_errors = e,
-            },
+            Ok(j) => {
+                // an invalid mapping still says how to split the rows for the table
+                let (m, e) = LogMapping::read_json(kind, &j);
+                ctx.map = m;
+                mapping_errors = e;
+            }
             Err(e) => mapping_errors.push(format!("import.{}: {e}", kind.key())),
         }
     }
