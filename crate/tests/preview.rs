@@ -149,7 +149,7 @@ fn an_incomplete_mapping_still_splits_the_rows_as_it_says() {
     assert!(r
         .mapping_errors
         .iter()
-        .any(|e| e.starts_with("import.total_station.columns.time: without a header")));
+        .any(|e| e.to_string() == "import.total_station.columns.time: without a header every required role is mapped by number"));
     assert_eq!((r.rows_read, r.rows_clean), (690, 0));
     assert!(!r.inspection.header);
     let first = r.inspection.first_rows[0].fields.as_ref().expect("fields");
@@ -349,7 +349,8 @@ fn a_guessed_mapping_reads_a_headered_export() {
     let r = run(log.as_bytes(), LogKind::TotalStation, &bad);
     assert_eq!(r.mapping_errors.len(), 1);
     assert!(
-        r.mapping_errors[0].starts_with("import.total_station.length_unit: unknown unit 'yd'"),
+        r.mapping_errors[0].to_string()
+            == "import.total_station.length_unit: unknown unit 'yd' (one of m, mm, ft, usft)",
         "{:?}",
         r.mapping_errors
     );

@@ -24,7 +24,8 @@ export interface Preview {
   rows_clean: number;
   problems: PreviewProblem[];
   rows: PreviewRow[];
-  mapping_errors: string[];
+  /** problems of the mapping itself, at their key paths (crate/src/pipeline/import.rs MappingError) */
+  mapping_errors: { key: string; code: string; reason: string }[];
   failure?: { code: string; message: string };
   project_used: boolean;
   project_error?: string;

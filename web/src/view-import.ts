@@ -320,7 +320,7 @@ function card(which: Which): HTMLElement {
 
   // the core's count and problems
   const status = h('div', { class: 'import-status', 'aria-live': 'polite' });
-  if (p.mapping_errors.length) status.append(h('div', { class: 'note error' }, t('imp.mappingErrors'), h('ul', {}, ...p.mapping_errors.map((m) => h('li', { translate: 'no' }, m)))));
+  if (p.mapping_errors.length) status.append(h('div', { class: 'note error' }, t('imp.mappingErrors'), h('ul', {}, ...p.mapping_errors.map((m) => h('li', { translate: 'no', 'data-code': m.code }, `${m.key}: ${m.reason}`)))));
   if (p.failure) status.append(h('div', { class: 'note error' }, `${t('imp.failure')} ${t(`fail.${p.failure.code}` as Key)}`, h('p', { translate: 'no', class: 'why' }, p.failure.message)));
   status.append(h('p', { class: 'import-count' }, p.rows_read ? t('imp.count', { clean: p.rows_clean, read: p.rows_read, max: 1000 }) : t('imp.countNone')));
   if (!p.project_used && !p.mapping_errors.length) status.append(h('p', { class: 'muted' }, t('imp.projectLenient')));

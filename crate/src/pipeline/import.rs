@@ -78,6 +78,116 @@ pub struct ImportJson {
     pub inclinometer: Option<LogImportJson>,
 }
 
+/// What is wrong with one key of `import.<log>` (formats.md "Import mapping"); reported at its
+/// key path in the project's problem list (`import.total_station.length_unit: REASON`).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MappingProblem {
+    /// A word that is not one of the accepted ones.
+    #[error("unknown {what} '{value}' (one of {expected})")]
+    Unknown {
+        what: &'static str,
+        value: String,
+        expected: &'static str,
+    },
+    #[error("unknown zone '{0}' (Z, +HH:MM or -HH:MM)")]
+    Zone(String),
+    #[error("unknown role (one of {0})")]
+    Role(&'static str),
+    /// A role's value is not a column (for `time`: nor a list of 2 or 3 columns).
+    #[error("a column name or number{}", if *.time { ", or [date, time] columns" } else { "" })]
+    NotAColumn { time: bool },
+    #[error("column numbers start at 1")]
+    ColumnZero,
+    #[error("a nivel log has no header")]
+    NivelHeader,
+    #[error("a nivel log has no columns or delimiter to map")]
+    NivelColumns,
+    /// An invalid `time.format` pattern.
+    #[error("{0}")]
+    TimeFormat(String),
+    #[error("only for a time-of-day pattern (%H %M %S %.f without %Y %m %d)")]
+    DateWithoutTimeOfDay,
+    #[error("a date YYYY-MM-DD (got '{0}')")]
+    Date(String),
+    /// An option of the other log.
+    #[error("{} option", if *.of == "total_station" { "a total-station" } else { "an inclinometer" })]
+    OtherLog { of: &'static str },
+    #[error("must be 1 or -1 (got {0})")]
+    Sign(f64),
+    #[error("only with format nivel")]
+    NodeWithoutNivel,
+    #[error("a node such as C1N1 (got '{0}')")]
+    Node(String),
+    #[error("map all of {0} (or none)")]
+    Partial(&'static str),
+    #[error("map either {0} or {1}")]
+    Mixed(&'static str, &'static str),
+    #[error("without a header every required role is mapped by number")]
+    Unmapped,
+    #[error("without a header, a column number")]
+    NameWithoutHeader,
+    /// The JSON of `import.<log>` does not have the shape of a mapping.
+    #[error("{0}")]
+    Json(String),
+}
+
+impl MappingProblem {
+    /// A stable identifier (for translations).
+    pub fn code(&self) -> &'static str {
+        match self {
+            MappingProblem::Unknown { .. } => "unknown-value",
+            MappingProblem::Zone(_) => "unknown-zone",
+            MappingProblem::Role(_) => "unknown-role",
+            MappingProblem::NotAColumn { .. } => "not-a-column",
+            MappingProblem::ColumnZero => "column-zero",
+            MappingProblem::NivelHeader => "nivel-header",
+            MappingProblem::NivelColumns => "nivel-columns",
+            MappingProblem::TimeFormat(_) => "time-format",
+            MappingProblem::DateWithoutTimeOfDay => "date-without-time-of-day",
+            MappingProblem::Date(_) => "not-a-date",
+            MappingProblem::OtherLog { .. } => "other-log-option",
+            MappingProblem::Sign(_) => "not-a-sign",
+            MappingProblem::NodeWithoutNivel => "node-without-nivel",
+            MappingProblem::Node(_) => "not-a-node",
+            MappingProblem::Partial(_) => "partial-roles",
+            MappingProblem::Mixed(..) => "mixed-roles",
+            MappingProblem::Unmapped => "unmapped-without-header",
+            MappingProblem::NameWithoutHeader => "name-without-header",
+            MappingProblem::Json(_) => "json",
+        }
+    }
+}
+
+/// A problem at a key path of `import` (e.g. `import.total_station.length_unit`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MappingError {
+    pub key: String,
+    pub problem: MappingProblem,
+}
+
+/// As JSON (the app's import preview): `{"key", "code", "reason": the English text}`.
+impl Serialize for MappingError {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut st = s.serialize_struct("MappingError", 3)?;
+        st.serialize_field("key", &self.key)?;
+        st.serialize_field("code", self.problem.code())?;
+        st.serialize_field("reason", &self.problem.to_string())?;
+        st.end()
+    }
+}
+
+impl std::fmt::Display for MappingError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {}", self.key, self.problem)
+    }
+}
+
+/// The role lists as text (for [`MappingProblem::Role`]).
+const TS_ROLE_LIST: &str =
+    "time, point, x, y, z, cycle, station_x, station_y, station_z, hz, v, sd";
+const INCL_ROLE_LIST: &str = "time, pitch, roll, ax, ay, az";
+
 /// Which log a mapping is for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LogKind {
@@ -178,7 +288,7 @@ impl LogMapping {
     }
 
     /// Checks `import.<kind>`; each problem is `import.<kind>.<key>: REASON`.
-    pub fn from_json(kind: LogKind, j: &LogImportJson) -> Result<LogMapping, Vec<String>> {
+    pub fn from_json(kind: LogKind, j: &LogImportJson) -> Result<LogMapping, Vec<MappingError>> {
         let (m, errs) = LogMapping::read_json(kind, j);
         if errs.is_empty() {
             Ok(m)
@@ -189,31 +299,42 @@ impl LogMapping {
 
     /// [`LogMapping::from_json`] that also gives what could be read of an invalid mapping (the
     /// import preview still shows the rows with its header, skip, delimiter and decimal).
-    pub fn read_json(kind: LogKind, j: &LogImportJson) -> (LogMapping, Vec<String>) {
+    pub fn read_json(kind: LogKind, j: &LogImportJson) -> (LogMapping, Vec<MappingError>) {
         let mut errs = Vec::new();
-        let path = |k: &str| format!("import.{}.{k}", kind.key());
+        let mut push = |k: &str, problem: MappingProblem| {
+            errs.push(MappingError {
+                key: format!("import.{}.{k}", kind.key()),
+                problem,
+            })
+        };
         let mut m = LogMapping::default();
         match j.format.as_deref() {
             None | Some("csv") => {}
             Some("nivel") if kind == LogKind::Inclinometer => m.nivel = true,
-            Some(f) => errs.push(format!(
-                "{}: unknown format '{f}' (one of {})",
-                path("format"),
-                if kind == LogKind::Inclinometer {
-                    "csv, nivel"
-                } else {
-                    "csv"
-                }
-            )),
+            Some(f) => push(
+                "format",
+                MappingProblem::Unknown {
+                    what: "format",
+                    value: f.to_string(),
+                    expected: if kind == LogKind::Inclinometer {
+                        "csv, nivel"
+                    } else {
+                        "csv"
+                    },
+                },
+            ),
         }
         let roles = kind.roles();
         for (role, c) in &j.columns {
+            let key = format!("columns.{role}");
             let Some(&r) = roles.iter().find(|r| r.eq_ignore_ascii_case(role)) else {
-                errs.push(format!(
-                    "{}: unknown role (one of {})",
-                    path(&format!("columns.{role}")),
-                    roles.join(", ")
-                ));
+                push(
+                    &key,
+                    MappingProblem::Role(match kind {
+                        LogKind::TotalStation => TS_ROLE_LIST,
+                        LogKind::Inclinometer => INCL_ROLE_LIST,
+                    }),
+                );
                 continue;
             };
             let sels = match c {
@@ -222,25 +343,12 @@ impl LogMapping {
                 // minute, second columns of a datalogger) are an extension.
                 ColumnJson::Joined(v) if r == "time" && (1..=3).contains(&v.len()) => v.clone(),
                 ColumnJson::Joined(_) => {
-                    errs.push(format!(
-                        "{}: a column name or number{}",
-                        path(&format!("columns.{role}")),
-                        if r == "time" {
-                            ", or [date, time] columns"
-                        } else {
-                            ""
-                        }
-                    ));
+                    push(&key, MappingProblem::NotAColumn { time: r == "time" });
                     continue;
                 }
             };
-            for s in &sels {
-                if *s == ColumnSel::Number(0) {
-                    errs.push(format!(
-                        "{}: column numbers start at 1",
-                        path(&format!("columns.{role}"))
-                    ));
-                }
+            if sels.contains(&ColumnSel::Number(0)) {
+                push(&key, MappingProblem::ColumnZero);
             }
             m.columns.insert(r, sels);
         }
@@ -248,83 +356,66 @@ impl LogMapping {
         m.read.skip_lines = j.skip_lines.unwrap_or(0);
         if m.nivel {
             if j.header == Some(true) {
-                errs.push(format!("{}: a nivel log has no header", path("header")));
+                push("header", MappingProblem::NivelHeader);
             }
             m.read.header = false;
             m.read.delimiter = DelimiterChoice::Fixed(Delimiter::Line);
             m.angle = AngleUnit::Mrad;
             if !j.columns.is_empty() || j.delimiter.is_some() {
-                errs.push(format!(
-                    "{}: a nivel log has no columns or delimiter to map",
-                    path("columns")
-                ));
+                push("columns", MappingProblem::NivelColumns);
             }
         }
+        let unknown =
+            |what: &'static str, value: &str, expected: &'static str| MappingProblem::Unknown {
+                what,
+                value: value.to_string(),
+                expected,
+            };
         match j.delimiter.as_deref() {
             None | Some("auto") => {}
             Some(",") => m.read.delimiter = DelimiterChoice::Fixed(Delimiter::Byte(b',')),
             Some(";") => m.read.delimiter = DelimiterChoice::Fixed(Delimiter::Byte(b';')),
             Some("\t") => m.read.delimiter = DelimiterChoice::Fixed(Delimiter::Byte(b'\t')),
             Some("whitespace") => m.read.delimiter = DelimiterChoice::Fixed(Delimiter::Whitespace),
-            Some(d) => errs.push(format!(
-                "{}: unknown delimiter '{d}' (one of auto, \",\", \";\", \"\\t\", whitespace)",
-                path("delimiter")
-            )),
+            Some(d) => push(
+                "delimiter",
+                unknown("delimiter", d, "auto, \",\", \";\", \"\\t\", whitespace"),
+            ),
         }
         match j.decimal.as_deref() {
             None | Some("auto") => {}
             Some(".") => m.read.decimal = DecimalChoice::Dot,
             Some(",") => m.read.decimal = DecimalChoice::Comma,
-            Some(d) => errs.push(format!(
-                "{}: unknown decimal '{d}' (one of auto, \".\", \",\")",
-                path("decimal")
-            )),
+            Some(d) => push("decimal", unknown("decimal", d, "auto, \".\", \",\"")),
         }
         if let Some(u) = &j.length_unit {
             match LengthUnit::parse(u) {
                 Some(l) => m.length = l,
-                None => errs.push(format!(
-                    "{}: unknown unit '{u}' (one of {})",
-                    path("length_unit"),
-                    LengthUnit::NAMES
-                )),
+                None => push("length_unit", unknown("unit", u, LengthUnit::NAMES)),
             }
         }
         if let Some(u) = &j.angle_unit {
             match AngleUnit::parse(u) {
                 Some(a) => m.angle = a,
-                None => errs.push(format!(
-                    "{}: unknown unit '{u}' (one of {})",
-                    path("angle_unit"),
-                    AngleUnit::NAMES
-                )),
+                None => push("angle_unit", unknown("unit", u, AngleUnit::NAMES)),
             }
         }
         let t = j.time.clone().unwrap_or_default();
         match TimeFormat::parse(t.format.as_deref().unwrap_or("auto")) {
             Ok(f) => m.time.format = f,
-            Err(e) => errs.push(format!("{}: {e}", path("time.format"))),
+            Err(e) => push("time.format", MappingProblem::TimeFormat(e)),
         }
         if let Some(z) = &t.zone {
             match parse_zone(z) {
                 Some(s) => m.time.zone_s = s,
-                None => errs.push(format!(
-                    "{}: unknown zone '{z}' (Z, +HH:MM or -HH:MM)",
-                    path("time.zone")
-                )),
+                None => push("time.zone", MappingProblem::Zone(z.clone())),
             }
         }
         if let Some(d) = &t.date {
             match parse_date(d) {
                 Some(days) if m.time.format.time_of_day() => m.time.date_days = Some(days),
-                Some(_) => errs.push(format!(
-                    "{}: only for a time-of-day pattern (%H %M %S %.f without %Y %m %d)",
-                    path("time.date")
-                )),
-                None => errs.push(format!(
-                    "{}: a date YYYY-MM-DD (got '{d}')",
-                    path("time.date")
-                )),
+                Some(_) => push("time.date", MappingProblem::DateWithoutTimeOfDay),
+                None => push("time.date", MappingProblem::Date(d.clone())),
             }
         }
         m.time.joined = m.columns.get("time").is_some_and(|c| c.len() > 1);
@@ -334,97 +425,82 @@ impl LogMapping {
         ] {
             if let Some(v) = v {
                 if kind == LogKind::TotalStation {
-                    errs.push(format!("{}: an inclinometer option", path(key)));
+                    push(key, MappingProblem::OtherLog { of: "inclinometer" });
                 } else if v == 1.0 || v == -1.0 {
                     *field = v;
                 } else {
-                    errs.push(format!("{}: must be 1 or -1 (got {v})", path(key)));
+                    push(key, MappingProblem::Sign(v));
                 }
             }
         }
         if let Some(s) = j.swap_axes {
             if kind == LogKind::TotalStation {
-                errs.push(format!("{}: an inclinometer option", path("swap_axes")));
+                push("swap_axes", MappingProblem::OtherLog { of: "inclinometer" });
             }
             m.swap_axes = s;
         }
         if let Some(n) = &j.node {
             if !m.nivel {
-                errs.push(format!("{}: only with format nivel", path("node")));
+                push("node", MappingProblem::NodeWithoutNivel);
             } else if !is_node(n) {
-                errs.push(format!("{}: a node such as C1N1 (got '{n}')", path("node")));
+                push("node", MappingProblem::Node(n.clone()));
             }
             m.node = Some(n.clone());
         }
         if kind == LogKind::Inclinometer && j.length_unit.is_some() {
-            errs.push(format!("{}: a total-station option", path("length_unit")));
+            push(
+                "length_unit",
+                MappingProblem::OtherLog {
+                    of: "total_station",
+                },
+            );
         }
         if !m.nivel {
-            check_roles(kind, &m, &path, &mut errs);
+            check_roles(kind, &m, &mut push);
         }
         (m, errs)
     }
 }
 
 /// Mixed or partial role sets, and names without a header.
-fn check_roles(
-    kind: LogKind,
-    m: &LogMapping,
-    path: &dyn Fn(&str) -> String,
-    errs: &mut Vec<String>,
-) {
-    let groups: &[[&str; 3]] = match kind {
-        LogKind::TotalStation => &[["hz", "v", "sd"]],
-        LogKind::Inclinometer => &[["ax", "ay", "az"]],
+fn check_roles(kind: LogKind, m: &LogMapping, push: &mut dyn FnMut(&str, MappingProblem)) {
+    let (group, list): (&[&str], &'static str) = match kind {
+        LogKind::TotalStation => (&["hz", "v", "sd"], "hz, v, sd"),
+        LogKind::Inclinometer => (&["ax", "ay", "az"], "ax, ay, az"),
     };
-    for g in groups {
-        let n = g.iter().filter(|r| m.columns.contains_key(*r)).count();
-        if n > 0 && n < 3 {
-            errs.push(format!(
-                "{}: map all of {} (or none)",
-                path("columns"),
-                g.join(", ")
-            ));
-        }
+    let n = group.iter().filter(|r| m.columns.contains_key(*r)).count();
+    if n > 0 && n < 3 {
+        push("columns", MappingProblem::Partial(list));
     }
     if kind == LogKind::TotalStation
         && m.polar()
         && ["x", "y", "z"].iter().any(|r| m.columns.contains_key(r))
     {
-        errs.push(format!(
-            "{}: map either x, y, z or hz, v, sd",
-            path("columns")
-        ));
+        push("columns", MappingProblem::Mixed("x, y, z", "hz, v, sd"));
     }
     if kind == LogKind::Inclinometer
         && m.accelerations()
         && ["pitch", "roll"].iter().any(|r| m.columns.contains_key(r))
     {
-        errs.push(format!(
-            "{}: map either pitch, roll or ax, ay, az",
-            path("columns")
-        ));
+        push(
+            "columns",
+            MappingProblem::Mixed("pitch, roll", "ax, ay, az"),
+        );
     }
     if !m.read.header {
+        let named = |s: &[ColumnSel]| s.iter().any(|s| matches!(s, ColumnSel::Name(_)));
         for r in m.required(kind) {
             match m.columns.get(r) {
-                None => errs.push(format!(
-                    "{}: without a header every required role is mapped by number",
-                    path(&format!("columns.{r}"))
-                )),
-                Some(s) if s.iter().any(|s| matches!(s, ColumnSel::Name(_))) => errs.push(format!(
-                    "{}: without a header, a column number",
-                    path(&format!("columns.{r}"))
-                )),
+                None => push(&format!("columns.{r}"), MappingProblem::Unmapped),
+                Some(s) if named(s) => {
+                    push(&format!("columns.{r}"), MappingProblem::NameWithoutHeader)
+                }
                 _ => {}
             }
         }
         for (r, s) in &m.columns {
-            if !m.required(kind).contains(r) && s.iter().any(|s| matches!(s, ColumnSel::Name(_))) {
-                errs.push(format!(
-                    "{}: without a header, a column number",
-                    path(&format!("columns.{r}"))
-                ));
+            if !m.required(kind).contains(r) && named(s) {
+                push(&format!("columns.{r}"), MappingProblem::NameWithoutHeader);
             }
         }
     }

@@ -6,7 +6,7 @@
 //! here is new: the rows go through [`TsRows`] / [`InclRows`] exactly as in a run, so what the
 //! preview counts clean is what `shieldpose solve` accepts with the same project file.
 
-use super::import::{LogImportJson, LogKind, LogMapping};
+use super::import::{LogImportJson, LogKind, LogMapping, MappingError, MappingProblem};
 use super::inspect::{guess_roles, AxisNames, Inspection, Inspector};
 use super::reader::{ChunkedCsv, Fields, Header};
 use super::reason::Rejection;
@@ -118,8 +118,8 @@ pub struct Preview {
     pub problems: Vec<PreviewProblem>,
     /// The first [`SHOWN_ROWS`] rows as read.
     pub rows: Vec<PreviewRow>,
-    /// Problems of the mapping itself (`import.<log>.<key>: REASON`): nothing is read then.
-    pub mapping_errors: Vec<String>,
+    /// Problems of the mapping itself (each at its key path): nothing is read then.
+    pub mapping_errors: Vec<MappingError>,
     /// Why reading stopped.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub failure: Option<PreviewFailure>,
@@ -327,7 +327,7 @@ impl Reader {
 
 /// The mapping of `kind` and the readers' settings: from the project when it is valid, else
 /// the mapping alone (with its problems) and lenient defaults.
-fn context(kind: LogKind, project_json: &str) -> (Context, Vec<String>, Option<String>) {
+fn context(kind: LogKind, project_json: &str) -> (Context, Vec<MappingError>, Option<String>) {
     let mut ctx = Context {
         map: LogMapping::default(),
         prisms: None,
@@ -349,7 +349,10 @@ fn context(kind: LogKind, project_json: &str) -> (Context, Vec<String>, Option<S
                 ctx.map = m;
                 mapping_errors = e;
             }
-            Err(e) => mapping_errors.push(format!("import.{}: {e}", kind.key())),
+            Err(e) => mapping_errors.push(MappingError {
+                key: format!("import.{}", kind.key()),
+                problem: MappingProblem::Json(e.to_string()),
+            }),
         }
     }
     match Project::parse(project_json) {

@@ -471,12 +471,7 @@ impl Project {
         let station = json.total_station.station_m.map(Vector3::from);
         let max_gap_ns = seconds_ns("cycles.max_gap_s", json.cycles.max_gap_s, true)?;
         let margin_ns = seconds_ns("cycles.margin_s", json.cycles.margin_s, false)?;
-        let r = json.inclinometer.range_deg;
-        if !(r > 0.0 && r <= 180.0) {
-            return Err(invalid(format!(
-                "inclinometer.range_deg: must be > 0 and <= 180 (got {r})"
-            )));
-        }
+        // `inclinometer.range_deg`, the mappings and the polar keys: `project_check::check`.
         let (ts_map, incl_map, polar) = mappings(&json, station)?;
         let split_rule = split_rule(&json.cycles, &setup)?;
         Ok(Project {
@@ -520,68 +515,42 @@ impl Project {
     }
 }
 
-/// The two logs' mappings and the polar reduction, checked; every problem is named by its key.
+/// The two logs' mappings and the polar reduction. Their keys were checked with the others
+/// (`project_check::check`, every problem at its key path); a value that slipped through still
+/// stops the run here, in the same typed list.
 fn mappings(
     json: &ProjectJson,
     station: Option<Vector3<f64>>,
 ) -> Result<(LogMapping, LogMapping, Option<PolarReading>), PipelineError> {
-    let mut errs = Vec::new();
+    let mut problems = Vec::new();
     let imp = json.import.clone().unwrap_or_default();
     let mut get = |kind, j: &Option<LogImportJson>| match j {
         None => LogMapping::default(),
         Some(j) => LogMapping::from_json(kind, j).unwrap_or_else(|e| {
-            errs.extend(e);
+            problems.extend(e.into_iter().map(|e| super::project_check::ProjectProblem {
+                key: e.key,
+                problem: super::project_check::Problem::Mapping(e.problem),
+            }));
             LogMapping::default()
         }),
     };
     let ts = get(LogKind::TotalStation, &imp.total_station);
     let incl = get(LogKind::Inclinometer, &imp.inclinometer);
+    if !problems.is_empty() {
+        return Err(PipelineError::InvalidProject(problems));
+    }
     let t = &json.total_station;
-    let finite = |key: &str, v: Option<f64>, d: f64, errs: &mut Vec<String>| match v {
-        Some(v) if !v.is_finite() => {
-            errs.push(format!("total_station.{key}: must be finite (got {v})"));
-            d
-        }
-        Some(v) => v,
-        None => d,
-    };
-    let orientation = t.orientation_deg;
     let setup = PolarSetup {
-        orientation_deg: finite("orientation_deg", orientation, 0.0, &mut errs),
-        instrument_height_m: finite("instrument_height_m", t.instrument_height_m, 0.0, &mut errs),
-        target_height_m: finite("target_height_m", t.target_height_m, 0.0, &mut errs),
+        orientation_deg: t.orientation_deg.unwrap_or(0.0),
+        instrument_height_m: t.instrument_height_m.unwrap_or(0.0),
+        target_height_m: t.target_height_m.unwrap_or(0.0),
         refraction_k: match t.refraction_k {
             None => Some(DEFAULT_REFRACTION_K),
-            Some(None) => None,
-            Some(Some(k)) if k.is_finite() && k.abs() <= 1.0 => Some(k),
-            Some(Some(k)) => {
-                errs.push(format!(
-                    "total_station.refraction_k: must be in [-1, 1] or null (got {k})"
-                ));
-                None
-            }
+            Some(k) => k,
         },
-        scale_factor: match t.scale_factor {
-            None => 1.0,
-            Some(s) if s.is_finite() && s > 0.5 && s < 2.0 => s,
-            Some(s) => {
-                errs.push(format!(
-                    "total_station.scale_factor: must be between 0.5 and 2 (got {s})"
-                ));
-                1.0
-            }
-        },
+        scale_factor: t.scale_factor.unwrap_or(1.0),
     };
     let polar = ts.polar().then_some(PolarReading { setup, station });
-    if polar.is_some() && orientation.is_none() {
-        errs.push(
-            "total_station.orientation_deg: required with polar observations (hz, v, sd mapped)"
-                .to_string(),
-        );
-    }
-    if !errs.is_empty() {
-        return Err(invalid(errs.join("; ")));
-    }
     Ok((ts, incl, polar))
 }
 

@@ -2,6 +2,7 @@
 //! every problem with its key path (`calibration.prisms[1].name: ...`), so that a project that
 //! cannot solve a single cycle is refused at once instead of failing every cycle.
 
+use super::import::{LogKind, LogMapping, MappingProblem};
 use super::project::ProjectJson;
 use std::fmt;
 
@@ -27,6 +28,10 @@ pub enum Problem {
         value: String,
         expected: &'static str,
     },
+    /// A key of the `import` mapping (formats.md "Import mapping").
+    Mapping(MappingProblem),
+    /// A key that another setting needs (`with` says which).
+    Required { with: &'static str },
 }
 
 impl fmt::Display for Problem {
@@ -51,6 +56,8 @@ impl fmt::Display for Problem {
             Problem::NotOneOf { value, expected } => {
                 write!(f, "must be {expected} (got \"{value}\")")
             }
+            Problem::Mapping(m) => write!(f, "{m}"),
+            Problem::Required { with } => write!(f, "required with {with}"),
         }
     }
 }
@@ -312,5 +319,68 @@ pub fn check(json: &ProjectJson) -> Vec<ProjectProblem> {
             c.push(key, Problem::OutOfRange { value, expected });
         }
     }
+    c.range(
+        "inclinometer.range_deg",
+        json.inclinometer.range_deg,
+        Open(0.0),
+        Closed(180.0),
+        "> 0 and <= 180",
+    );
+    import_problems(json, &mut c);
     c.problems
+}
+
+/// The `import` mappings (formats.md "Import mapping") and the polar reduction's keys.
+fn import_problems(json: &ProjectJson, c: &mut Checker) {
+    use Bound::{Closed, Open};
+    let imp = json.import.clone().unwrap_or_default();
+    let mut polar = false;
+    for (kind, j) in [
+        (LogKind::TotalStation, &imp.total_station),
+        (LogKind::Inclinometer, &imp.inclinometer),
+    ] {
+        if let Some(j) = j {
+            let (m, errs) = LogMapping::read_json(kind, j);
+            polar |= kind == LogKind::TotalStation && m.polar();
+            for e in errs {
+                c.push(e.key, Problem::Mapping(e.problem));
+            }
+        }
+    }
+    let t = &json.total_station;
+    for (key, v) in [
+        ("total_station.orientation_deg", t.orientation_deg),
+        ("total_station.instrument_height_m", t.instrument_height_m),
+        ("total_station.target_height_m", t.target_height_m),
+    ] {
+        if v.is_some_and(|v| !v.is_finite()) {
+            c.push(key, Problem::NotFinite);
+        }
+    }
+    if let Some(Some(k)) = t.refraction_k {
+        c.range(
+            "total_station.refraction_k",
+            k,
+            Closed(-1.0),
+            Closed(1.0),
+            "in [-1, 1] or null",
+        );
+    }
+    if let Some(s) = t.scale_factor {
+        c.range(
+            "total_station.scale_factor",
+            s,
+            Open(0.5),
+            Open(2.0),
+            "between 0.5 and 2",
+        );
+    }
+    if polar && t.orientation_deg.is_none() {
+        c.push(
+            "total_station.orientation_deg",
+            Problem::Required {
+                with: "polar observations (hz, v, sd mapped)",
+            },
+        );
+    }
 }
