@@ -8,11 +8,17 @@ import { readFileSync, writeFileSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { test, expect, ready, tab, EXAMPLE, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
-import { layoutProblems, axeSerious, latinInZh } from './checks';
+import { layoutProblems, axeSerious, latinInZh, AXE_PATH } from './checks';
 
 const ULYXES = `${ROOT}crate/tests/data/real/logs/ulyxes_monitoring.csv`;
 const PRESETS = JSON.parse(readFileSync(`${ROOT}crate/src/pipeline/presets.json`, 'utf8')) as { id: string; mapping: unknown }[];
 const PRISMS = ['0', '2', '4'];
+
+/** axe-core evaluated in the page (not an inline script tag: the app's CSP stays on). */
+async function axe(page: import('@playwright/test').Page): Promise<string[]> {
+  if (!(await page.evaluate(() => 'axe' in window))) await page.evaluate(readFileSync(AXE_PATH, 'utf8'));
+  return axeSerious(page);
+}
 
 test.beforeEach(() => {
   test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
@@ -59,6 +65,7 @@ test('a real total-station export: roles picked over the first rows, the core co
   for (const [n, role] of [[1, 'point'], [2, 'y (easting)'], [3, 'x (northing)'], [4, 'z (height)'], [5, 'time (or date, then time)']] as const) {
     await prev.getByLabel(`Role of column ${n}`, { exact: true }).selectOption({ label: role });
   }
+  await prev.getByLabel('Delimiter').selectOption({ label: 'semicolon ;' });
   await prev.getByLabel('Time zone of the log').fill('+02:00');
   await prev.getByLabel('Time zone of the log').press('Tab');
   // the core's count over the first 1 000 rows (the file has 690) equals the text's own
@@ -85,7 +92,7 @@ test('a real total-station export: roles picked over the first rows, the core co
       await page.locator(lang === 'en' ? '#imp-ts-open' : '#imp-ts-open').scrollIntoViewIfNeeded();
       expect(await layoutProblems(page), `${lang} ${w}x${hgt}`).toEqual([]);
       expect(await page.evaluate(() => document.documentElement.scrollWidth <= innerWidth)).toBe(true);
-      expect(await axeSerious(page), `${lang} ${w}x${hgt}`).toEqual([]);
+      expect(await axe(page), `${lang} ${w}x${hgt}`).toEqual([]);
       await page.screenshot({ path: `${SHOTS}import-${lang}-${w}x${hgt}.png`, fullPage: true });
     }
     if (lang === 'zh') {

@@ -339,7 +339,7 @@ function card(which: Which): HTMLElement {
   const rolesOf = ROLES[which];
   const roleSel = (i: number) => {
     const name = cols[i].name;
-    const sel = h('select', { id: id(which, `role-${i + 1}`), 'aria-label': `${t('imp.role', { n: i + 1 })}${name ? ` (${name})` : ''}`,
+    const sel = h('select', { id: id(which, `role-${i + 1}`), 'aria-label': `${t('imp.role', { n: i + 1 })}${name ? ` '${name}'` : ''}`,
       onchange: (e: Event) => change(which, (x) => { x.roles[i] = (e.target as HTMLSelectElement).value; }) },
     h('option', { value: '' }, t('imp.role.none')), ...rolesOf.map((r) => h('option', { value: r }, t(`imp.role.${r}` as Key))));
     sel.value = c.roles[i] ?? '';
