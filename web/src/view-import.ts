@@ -255,11 +255,11 @@ function selectField(which: Which, k: string, label: string, value: string, opti
   const sel = h('select', { id: id(which, k), translate: noTranslate ? 'no' : null, onchange: (e: Event) => set((e.target as HTMLSelectElement).value) },
     ...options.map(([v, l]) => h('option', { value: v }, l)));
   sel.value = value;
-  return h('div', { class: 'field' }, h('label', { for: id(which, k) }, label), sel);
+  return h('div', { class: `field f-${k}` }, h('label', { for: id(which, k) }, label), sel);
 }
 
 function textField(which: Which, k: string, label: string, value: string, set: (v: string) => void, help?: string, list?: string) {
-  return h('div', { class: 'field' }, h('label', { for: id(which, k) }, label),
+  return h('div', { class: `field f-${k}` }, h('label', { for: id(which, k) }, label),
     h('input', { id: id(which, k), type: 'text', value, autocomplete: 'off', spellcheck: 'false', list: list ?? null, translate: 'no',
       'aria-describedby': help ? id(which, `${k}-help`) : null,
       onchange: (e: Event) => set((e.target as HTMLInputElement).value) }),
