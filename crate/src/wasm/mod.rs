@@ -8,6 +8,7 @@ mod inspect;
 mod pipeline;
 mod preview;
 mod solve_cycle;
+mod typed;
 
 #[cfg(feature = "bench")]
 pub use benchmark::benchmark_cycle;
