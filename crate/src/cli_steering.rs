@@ -15,12 +15,14 @@ pub struct SteeringArgs {
     /// head and the correction curve back to the axis (needs --design-axis).
     #[arg(long, requires = "design_axis")]
     pub steering: Option<PathBuf>,
-    /// The rings file (`ring,chainage_m`) for the per-ring table (needs --design-axis and
-    /// --ring-table).
-    #[arg(long, requires_all = ["design_axis", "ring_table"])]
+    /// The rings file (`ring,chainage_m`) for the per-ring table of --ring-table, --json and
+    /// --report (needs --design-axis; a `ring` column in the total-station log also names
+    /// the rings).
+    #[arg(long, requires = "design_axis")]
     pub rings: Option<PathBuf>,
-    /// The per-ring table CSV to write (needs --rings).
-    #[arg(long, requires = "rings")]
+    /// The per-ring table CSV to write (needs --design-axis, and --rings or a `ring` column in
+    /// the total-station log; else it has the header only).
+    #[arg(long, requires = "design_axis")]
     pub ring_table: Option<PathBuf>,
 }
 
@@ -62,10 +64,15 @@ impl SteeringArgs {
             let o = SteeringCsv::new(axis, params, out);
             p.observe(Box::new(o)).map_err(|e| e.to_string())?;
         }
-        if let (Some(out), Some(rings)) = (ring_table, rings) {
-            let axis = axis.ok_or_else(need_axis)?;
-            let o = RingTableCsv::new(axis, params, rings, out);
-            p.observe(Box::new(o)).map_err(|e| e.to_string())?;
+        if rings.is_some() || ring_table.is_some() {
+            axis.ok_or_else(need_axis)?;
+            let table = p
+                .ring_table(rings.unwrap_or_default())
+                .map_err(|e| e.to_string())?;
+            if let Some(out) = ring_table {
+                let o = RingTableCsv::new(table, out);
+                p.observe(Box::new(o)).map_err(|e| e.to_string())?;
+            }
         }
         Ok(())
     }

@@ -395,6 +395,7 @@ fn long_run_is_summarised_within_bounds() {
         by_status: BTreeMap::new(),
         errors: Vec::new(),
         report: Some(summary),
+        rings: None,
     };
     let html = run.report_html().unwrap();
     assert!(html.len() < 40_000_000, "{} bytes", html.len());

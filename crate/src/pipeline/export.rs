@@ -175,6 +175,7 @@ impl Output {
             design_axis: self.design_axis.as_ref(),
             cycles: self.cycles.len(),
             by_status: &by_status,
+            rings: self.rings.as_deref(),
         };
         json_doc(&h, &self.cycles)
     }
@@ -204,6 +205,7 @@ impl RunSummary {
             design_axis: self.design_axis.as_ref(),
             cycles: self.cycles,
             by_status: &self.by_status,
+            rings: self.rings.as_deref(),
         };
         write_json(&h, json_cycles, w)
     }
@@ -225,6 +227,8 @@ pub(crate) struct JsonHead<'a> {
     pub design_axis: Option<&'a DesignAxisSummary>,
     pub cycles: usize,
     pub by_status: &'a std::collections::BTreeMap<String, usize>,
+    /// The ring table (`docs/steering.md` "Ring table").
+    pub rings: Option<&'a [super::steering::RingRecord]>,
 }
 
 /// The JSON export (pretty-printed) with the given cycles.
@@ -236,6 +240,8 @@ pub(crate) fn json_doc(h: &JsonHead<'_>, cycles: &[CycleResult]) -> String {
         settings: &'a super::project::ProjectJson,
         #[serde(skip_serializing_if = "Option::is_none")]
         design_axis: Option<&'a DesignAxisSummary>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        rings: Option<&'a [super::steering::RingRecord]>,
         cycles: &'a [CycleResult],
     }
     #[derive(Serialize)]
@@ -255,6 +261,7 @@ pub(crate) fn json_doc(h: &JsonHead<'_>, cycles: &[CycleResult]) -> String {
         },
         settings: &h.project.json,
         design_axis: h.design_axis,
+        rings: h.rings,
         cycles,
     };
     serde_json::to_string_pretty(&doc).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))

@@ -102,13 +102,14 @@ impl LogKind {
     }
 }
 
-pub const TS_ROLES: [&str; 12] = [
+pub const TS_ROLES: [&str; 13] = [
     "time",
     "point",
     "x",
     "y",
     "z",
     "cycle",
+    "ring",
     "station_x",
     "station_y",
     "station_z",

@@ -97,6 +97,7 @@ pub fn guess_role(name: &str, kind: LogKind) -> Option<&'static str> {
         "y" | "e" | "east" | "easting" | "东坐标" | "东" => Some("y"),
         "z" | "h" | "elevation" | "height" | "elev" | "高程" => Some("z"),
         "cycle" => Some("cycle"),
+        "ring" | "ringno" | "环号" => Some("ring"),
         "stationx" => Some("station_x"),
         "stationy" => Some("station_y"),
         "stationz" => Some("station_z"),

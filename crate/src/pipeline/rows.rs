@@ -103,6 +103,9 @@ pub struct TsRow {
     pub prism: usize,
     pub xyz: Vector3<f64>,
     pub cycle: Option<String>,
+    /// The optional `ring` column (`docs/steering.md` "Rings"): the ring being built; empty
+    /// when the field is empty or the log has no such column.
+    pub ring: Option<String>,
     pub station: Option<Vector3<f64>>,
     /// The polar observation the point was reduced from (polar logs).
     pub polar: Option<PolarObservation>,
@@ -134,7 +137,7 @@ impl TsRows {
             h,
             map,
             LogKind::TotalStation,
-            &["cycle", "station_x", "station_y", "station_z"],
+            &["cycle", "ring", "station_x", "station_y", "station_z"],
         )?;
         let stations = ["station_x", "station_y", "station_z"]
             .iter()
@@ -257,6 +260,13 @@ impl TsRows {
             Some(c) => Some(get(fields, c)?.to_string()),
             None => None,
         };
+        // An empty or absent ring field is no ring (the ring in progress carries on).
+        let ring = self
+            .cols
+            .optional("ring")
+            .and_then(|c| fields.get(c.idx[0]))
+            .filter(|f| !f.is_empty())
+            .map(|f| f.to_string());
         let (p, text, raw) = time.ok_or_else(|| reject_at("-", Reason::time("")))?;
         let prism = prism_index(&point).ok_or_else(|| {
             reject_at(
@@ -294,6 +304,7 @@ impl TsRows {
             prism,
             xyz,
             cycle,
+            ring,
             station,
             polar,
         })

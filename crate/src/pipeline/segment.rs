@@ -29,6 +29,9 @@ pub struct CycleDef {
     pub lo_ns: i64,
     pub hi_ns: i64,
     pub time: Time,
+    /// The ring in progress at the cycle's last row: the `ring` field of the last row up to
+    /// it that has one (`docs/steering.md` "Rings"); `None` without a `ring` column.
+    pub ring: Option<String>,
 }
 
 /// How rows without a `cycle` column are split (formats.md 1.1 "Observation cycles").
@@ -80,6 +83,11 @@ pub struct Segmenter {
     pending: Pending,
     /// The measuring order used, after [`Segmenter::finish`] (prism indices).
     order: Option<Vec<usize>>,
+    /// Rows pushed so far, and where the `ring` field changed: (row number, ring).
+    seq: usize,
+    ring_changes: Vec<(usize, String)>,
+    /// The last row number of each group (explicit cycles).
+    group_last: Vec<usize>,
 }
 
 impl Segmenter {
@@ -98,11 +106,21 @@ impl Segmenter {
             groups: Vec::new(),
             pending: Pending::default(),
             order: None,
+            seq: 0,
+            ring_changes: Vec::new(),
+            group_last: Vec::new(),
         }
     }
 
     pub fn push(&mut self, r: TsRow) {
         let explicit = *self.explicit.get_or_insert(r.cycle.is_some());
+        let seq = self.seq;
+        self.seq += 1;
+        if let Some(ring) = r.ring {
+            if self.ring_changes.last().map(|c| &c.1) != Some(&ring) {
+                self.ring_changes.push((seq, ring));
+            }
+        }
         let obs = CycleObs {
             prism: r.prism,
             xyz: r.xyz,
@@ -130,6 +148,7 @@ impl Segmenter {
         g.0.rows.push(obs);
         g.2 = r.time.ns;
         g.0.time = r.time;
+        self.group_last[k] = seq;
     }
 
     fn new_group(&mut self, id: String, t: &Time) -> usize {
@@ -139,8 +158,10 @@ impl Segmenter {
             lo_ns: 0,
             hi_ns: 0,
             time: t.clone(),
+            ring: None,
         };
         self.groups.push((def, t.ns, t.ns));
+        self.group_last.push(0);
         self.groups.len() - 1
     }
 
@@ -167,8 +188,11 @@ impl Segmenter {
                 lo_ns: 0,
                 hi_ns: 0,
                 time: p.time(b - 1),
+                ring: None,
             };
             self.groups.push((def, p.keys[a].1, p.keys[b - 1].1));
+            // Without a `cycle` column every row is pending: row numbers are pending indices.
+            self.group_last.push(b - 1);
         }
     }
 
@@ -182,12 +206,17 @@ impl Segmenter {
     pub fn cycles(&mut self) -> Vec<CycleDef> {
         self.split_pending();
         let m = self.margin_ns;
+        let changes = std::mem::take(&mut self.ring_changes);
+        let last = std::mem::take(&mut self.group_last);
         std::mem::take(&mut self.groups)
             .into_iter()
-            .map(|(mut c, first, last)| {
+            .zip(last)
+            .map(|((mut c, first, last), last_row)| {
                 c.lo_ns = first.saturating_sub(m);
                 c.hi_ns = last.saturating_add(m);
                 c.rows.shrink_to_fit();
+                let k = changes.partition_point(|(row, _)| *row <= last_row);
+                c.ring = k.checked_sub(1).map(|k| changes[k].1.clone());
                 c
             })
             .collect()
@@ -223,6 +252,7 @@ mod tests {
             prism: p[1..].parse::<usize>().unwrap() - 1,
             xyz: Vector3::zeros(),
             cycle: cycle.map(Into::into),
+            ring: None,
             station: None,
             polar: None,
         }

@@ -35,6 +35,7 @@ pub fn solve_keeping(
         status,
         prisms: def.rows.len(),
         incl_samples: samples.len(),
+        ring: def.ring.clone(),
         outcome,
     }
 }

@@ -5,13 +5,14 @@
 use super::observer::CycleObserver;
 use super::{text_field, AxisDeviation, CycleResult, Outcome, Solved};
 use crate::design_axis::DesignAxis;
-use crate::steering::rings::{Ring, RingCycle, RingDeviation, RingTable};
+use crate::steering::rings::{RingCycle, RingDeviation, RingRow, RingTable};
 use crate::steering::{
     advance_on_trend, correction, prognosis, Correction, Present, Prognosis, SteeringAxis,
     SteeringParams, Trend, TrendPoint, TrendWindow,
 };
+use serde::Serialize;
 use std::io::Write;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 /// The steering CSV columns: the formats.md ten, then the correction curve's, then the tail's σ.
 pub const STEERING_COLUMNS: [&str; 29] = [
@@ -264,8 +265,14 @@ impl CycleObserver for SteeringCsv {
     }
 }
 
-/// What the ring table keeps of a solved cycle.
-pub fn ring_cycle(cycle: &str, s: &Solved, axis: &DesignAxis, p: &SteeringParams) -> RingCycle {
+/// What the ring table keeps of a solved cycle (`ring`: the log's `ring` column, if any).
+pub fn ring_cycle(
+    cycle: &str,
+    ring: Option<&str>,
+    s: &Solved,
+    axis: &DesignAxis,
+    p: &SteeringParams,
+) -> RingCycle {
     let dev = |d: Option<&AxisDeviation>| {
         d.map(|d| RingDeviation {
             chainage_m: d.chainage_m,
@@ -277,6 +284,7 @@ pub fn ring_cycle(cycle: &str, s: &Solved, axis: &DesignAxis, p: &SteeringParams
     let ahead = p.ahead_m(p.ahead_rings);
     RingCycle {
         cycle: cycle.to_string(),
+        ring: ring.map(str::to_string),
         attitude_deg: [s.pitch_deg, s.roll_deg, s.yaw_deg],
         tail: dev(a.and_then(|a| a.tail.as_ref())),
         head: dev(a.and_then(|a| a.head.as_ref())),
@@ -286,69 +294,124 @@ pub fn ring_cycle(cycle: &str, s: &Solved, axis: &DesignAxis, p: &SteeringParams
     }
 }
 
-/// Writes the ring table at the end of the run ([`super::Pipeline::observe`]).
-pub struct RingTableCsv {
-    axis: Arc<DesignAxis>,
-    params: SteeringParams,
-    table: RingTable,
-    out: Box<dyn Write + Send>,
+/// The run's ring table, filled by [`RingCollector`] and read at the end of the run.
+pub type SharedRingTable = Arc<Mutex<RingTable>>;
+
+/// The rows of a shared table (a poisoned lock still has its rows).
+pub fn ring_rows(t: &SharedRingTable) -> Vec<RingRecord> {
+    let t = t.lock().unwrap_or_else(|e| e.into_inner());
+    t.rows().iter().map(RingRecord::from).collect()
 }
 
-impl RingTableCsv {
-    pub fn new(
-        axis: Arc<DesignAxis>,
-        params: SteeringParams,
-        rings: Vec<Ring>,
-        out: Box<dyn Write + Send>,
-    ) -> Self {
-        RingTableCsv {
-            axis,
-            params,
-            table: RingTable::new(rings, params.ring_length_m),
-            out,
+/// Adds every solved cycle to the run's ring table ([`super::Pipeline::ring_table`]).
+pub(crate) struct RingCollector {
+    pub(crate) axis: Arc<DesignAxis>,
+    pub(crate) params: SteeringParams,
+    pub(crate) table: SharedRingTable,
+}
+
+impl CycleObserver for RingCollector {
+    fn cycle(&mut self, c: &CycleResult) -> std::io::Result<()> {
+        if let Outcome::Solved(s) = &c.outcome {
+            let rc = ring_cycle(&c.cycle, c.ring.as_deref(), s, &self.axis, &self.params);
+            self.table
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .push(rc);
         }
-    }
-
-    /// The table as CSV (header included).
-    pub fn csv(&self) -> String {
-        ring_table_csv(&self.table)
+        Ok(())
     }
 }
 
-/// The ring table as CSV (header included).
-pub fn ring_table_csv(table: &RingTable) -> String {
-    let mut out = RING_TABLE_COLUMNS.join(",");
-    out.push('\n');
-    for r in table.rows() {
+/// One row of the ring table as the CSV, the JSON export, the report and the app give it
+/// (`docs/steering.md` "Ring table": the names are the CSV's columns).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RingRecord {
+    pub ring: String,
+    pub chainage_m: Option<f64>,
+    pub cycles: usize,
+    pub first_cycle: Option<String>,
+    pub last_cycle: Option<String>,
+    pub pitch_deg: Option<f64>,
+    pub roll_deg: Option<f64>,
+    pub yaw_deg: Option<f64>,
+    pub chainage_tail_m: Option<f64>,
+    pub hdev_tail_mm: Option<f64>,
+    pub vdev_tail_mm: Option<f64>,
+    pub chainage_head_m: Option<f64>,
+    pub hdev_head_mm: Option<f64>,
+    pub vdev_head_mm: Option<f64>,
+    pub alarms: usize,
+    pub prog_ahead_m: Option<f64>,
+    pub prog_hdev_head_mm: Option<f64>,
+    pub prog_vdev_head_mm: Option<f64>,
+    pub prog_sd_hdev_head_mm: Option<f64>,
+    pub rejoin_m: Option<f64>,
+    pub feasible: Option<bool>,
+}
+
+impl From<&RingRow> for RingRecord {
+    fn from(r: &RingRow) -> Self {
         let l = r.last.as_ref();
         let (t, h) = (l.and_then(|l| l.tail), l.and_then(|l| l.head));
         let m = r.median_attitude_deg;
         let g = l.and_then(|l| l.prognosis);
         let c = l.and_then(|l| l.correction);
+        RingRecord {
+            ring: r.ring.clone(),
+            chainage_m: r.chainage_m,
+            cycles: r.cycles,
+            first_cycle: r.first_cycle.clone(),
+            last_cycle: l.map(|l| l.cycle.clone()),
+            pitch_deg: m.map(|m| m[0]),
+            roll_deg: m.map(|m| m[1]),
+            yaw_deg: m.map(|m| m[2]),
+            chainage_tail_m: t.map(|t| t.chainage_m),
+            hdev_tail_mm: t.map(|t| t.hdev_mm),
+            vdev_tail_mm: t.and_then(|t| t.vdev_mm),
+            chainage_head_m: h.map(|h| h.chainage_m),
+            hdev_head_mm: h.map(|h| h.hdev_mm),
+            vdev_head_mm: h.and_then(|h| h.vdev_mm),
+            alarms: r.alarms,
+            prog_ahead_m: g.map(|g| g.0),
+            prog_hdev_head_mm: g.map(|g| g.1.hdev_mm),
+            prog_vdev_head_mm: g.and_then(|g| g.1.vdev_mm),
+            prog_sd_hdev_head_mm: g.map(|g| g.1.sd_hdev_mm),
+            rejoin_m: c.map(|c| c.0),
+            feasible: c.map(|c| c.1),
+        }
+    }
+}
+
+/// The ring table as CSV (header included).
+pub fn ring_table_csv(rows: &[RingRecord]) -> String {
+    let mut out = RING_TABLE_COLUMNS.join(",");
+    out.push('\n');
+    let t = |v: &Option<String>| v.as_deref().map_or_else(String::new, text_field);
+    for r in rows {
         let fields = [
             text_field(&r.ring),
-            r.chainage_m.to_string(),
+            f(r.chainage_m),
             r.cycles.to_string(),
-            r.first_cycle
-                .as_deref()
-                .map_or_else(String::new, text_field),
-            l.map_or_else(String::new, |l| text_field(&l.cycle)),
-            f(m.map(|m| m[0])),
-            f(m.map(|m| m[1])),
-            f(m.map(|m| m[2])),
-            f(t.map(|t| t.chainage_m)),
-            f(t.map(|t| t.hdev_mm)),
-            f(t.and_then(|t| t.vdev_mm)),
-            f(h.map(|h| h.chainage_m)),
-            f(h.map(|h| h.hdev_mm)),
-            f(h.and_then(|h| h.vdev_mm)),
+            t(&r.first_cycle),
+            t(&r.last_cycle),
+            f(r.pitch_deg),
+            f(r.roll_deg),
+            f(r.yaw_deg),
+            f(r.chainage_tail_m),
+            f(r.hdev_tail_mm),
+            f(r.vdev_tail_mm),
+            f(r.chainage_head_m),
+            f(r.hdev_head_mm),
+            f(r.vdev_head_mm),
             r.alarms.to_string(),
-            f(g.map(|g| g.0)),
-            f(g.map(|g| g.1.hdev_mm)),
-            f(g.and_then(|g| g.1.vdev_mm)),
-            f(g.map(|g| g.1.sd_hdev_mm)),
-            f(c.map(|c| c.0)),
-            c.map_or_else(String::new, |c| u8::from(c.1).to_string()),
+            f(r.prog_ahead_m),
+            f(r.prog_hdev_head_mm),
+            f(r.prog_vdev_head_mm),
+            f(r.prog_sd_hdev_head_mm),
+            f(r.rejoin_m),
+            r.feasible
+                .map_or_else(String::new, |c| u8::from(c).to_string()),
         ];
         out.push_str(&fields.join(","));
         out.push('\n');
@@ -356,17 +419,26 @@ pub fn ring_table_csv(table: &RingTable) -> String {
     out
 }
 
+/// Writes the run's ring table at the end of the run ([`super::Pipeline::observe`]; the
+/// table is filled by the run, see [`super::Pipeline::ring_table`]).
+pub struct RingTableCsv {
+    table: SharedRingTable,
+    out: Box<dyn Write + Send>,
+}
+
+impl RingTableCsv {
+    pub fn new(table: SharedRingTable, out: Box<dyn Write + Send>) -> Self {
+        RingTableCsv { table, out }
+    }
+}
+
 impl CycleObserver for RingTableCsv {
-    fn cycle(&mut self, c: &CycleResult) -> std::io::Result<()> {
-        if let Outcome::Solved(s) = &c.outcome {
-            let rc = ring_cycle(&c.cycle, s, &self.axis, &self.params);
-            self.table.push(rc);
-        }
+    fn cycle(&mut self, _: &CycleResult) -> std::io::Result<()> {
         Ok(())
     }
 
     fn finish(&mut self) -> std::io::Result<()> {
-        let csv = self.csv();
+        let csv = ring_table_csv(&ring_rows(&self.table));
         self.out.write_all(csv.as_bytes())?;
         self.out.flush()
     }

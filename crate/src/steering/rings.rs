@@ -1,11 +1,14 @@
 //! The per-ring table (`docs/steering.md` "Ring table"): which cycles belong to which ring, the
 //! ring's median attitude, the deviations at its end, its alarms and the prognosis there.
 //!
-//! Rings are given as (name, chainage) and sorted by chainage. A ring's chainage is where it is
-//! built, at the shield tail; the advance that makes room for ring k takes the tail from the
-//! previous ring's chainage to ring k's, so ring k's cycles are those whose tail chainage lies
-//! in (c_{k−1}, c_k] (the first ring: (c_1 − ring length, c_1]). "At the ring's end" is the
-//! ring's last cycle (in cycle order).
+//! Rings come from a rings file, as (name, chainage), sorted by chainage, and/or from the
+//! total-station log's `ring` column, by name. A ring's chainage is where it is built, at the
+//! shield tail; the advance that makes room for ring k takes the tail from the previous ring's
+//! chainage to ring k's, so with a rings file ring k's cycles are those whose tail chainage lies
+//! in (c_{k−1}, c_k] (the first ring: (c_1 − ring length, c_1]). A cycle that carries a ring
+//! name (the log's `ring` column) belongs to that ring instead; a name the rings file lacks
+//! adds a ring after the file's, in order of first appearance, whose chainage is its last
+//! cycle's tail chainage. "At the ring's end" is the ring's last cycle (in cycle order).
 
 use super::PointPrognosis;
 
@@ -28,6 +31,8 @@ pub struct RingDeviation {
 #[derive(Debug, Clone, PartialEq)]
 pub struct RingCycle {
     pub cycle: String,
+    /// The ring named by the log's `ring` column, if any (else the tail chainage decides).
+    pub ring: Option<String>,
     /// Pitch, roll, yaw in degrees.
     pub attitude_deg: [f64; 3],
     pub tail: Option<RingDeviation>,
@@ -52,7 +57,9 @@ struct Acc {
 #[derive(Debug, Clone, PartialEq)]
 pub struct RingRow {
     pub ring: String,
-    pub chainage_m: f64,
+    /// The rings file's chainage; for a ring known only from the log's `ring` column, the tail
+    /// chainage of its last cycle (`None`: no cycle with one).
+    pub chainage_m: Option<f64>,
     pub cycles: usize,
     pub first_cycle: Option<String>,
     /// The ring's last cycle (its deviations, prognosis, correction are the row's).
@@ -66,7 +73,11 @@ pub struct RingRow {
 /// Builds the ring table as the cycles come.
 #[derive(Debug, Clone)]
 pub struct RingTable {
+    /// The rings file's rings (sorted by chainage), then the rings named only in the log.
     rings: Vec<Ring>,
+    /// How many of `rings` come from the rings file.
+    from_file: usize,
+    by_name: std::collections::HashMap<String, usize>,
     ring_length_m: f64,
     acc: Vec<Acc>,
 }
@@ -76,29 +87,59 @@ impl RingTable {
     pub fn new(mut rings: Vec<Ring>, ring_length_m: f64) -> Self {
         rings.sort_by(|a, b| a.chainage_m.total_cmp(&b.chainage_m));
         let acc = vec![Acc::default(); rings.len()];
+        let mut by_name = std::collections::HashMap::new();
+        for (k, r) in rings.iter().enumerate() {
+            by_name.entry(r.name.clone()).or_insert(k);
+        }
         RingTable {
+            from_file: rings.len(),
             rings,
+            by_name,
             ring_length_m,
             acc,
         }
     }
 
+    /// A table of the rings the log's `ring` column names (no rings file).
+    pub fn from_log(ring_length_m: f64) -> Self {
+        RingTable::new(Vec::new(), ring_length_m)
+    }
+
+    /// The ring of a name (added after the others when new).
+    fn named(&mut self, name: &str) -> usize {
+        if let Some(&k) = self.by_name.get(name) {
+            return k;
+        }
+        let k = self.rings.len();
+        self.rings.push(Ring {
+            name: name.to_string(),
+            chainage_m: f64::NAN,
+        });
+        self.acc.push(Acc::default());
+        self.by_name.insert(name.to_string(), k);
+        k
+    }
+
     /// The ring a tail chainage belongs to.
     pub fn ring_of(&self, tail_chainage_m: f64) -> Option<usize> {
-        let k = self
-            .rings
-            .partition_point(|r| r.chainage_m < tail_chainage_m);
-        let r = self.rings.get(k)?;
+        let file = &self.rings[..self.from_file];
+        let k = file.partition_point(|r| r.chainage_m < tail_chainage_m);
+        let r = file.get(k)?;
         let lower = match k {
             0 => r.chainage_m - self.ring_length_m,
-            _ => self.rings[k - 1].chainage_m,
+            _ => file[k - 1].chainage_m,
         };
         (tail_chainage_m > lower).then_some(k)
     }
 
-    /// Adds a solved cycle (cycles without a tail chainage belong to no ring).
+    /// Adds a solved cycle: to the ring it names, else by its tail chainage (a cycle with
+    /// neither belongs to no ring).
     pub fn push(&mut self, c: RingCycle) {
-        let Some(k) = c.tail.and_then(|t| self.ring_of(t.chainage_m)) else {
+        let k = match &c.ring {
+            Some(name) => Some(self.named(name)),
+            None => c.tail.and_then(|t| self.ring_of(t.chainage_m)),
+        };
+        let Some(k) = k else {
             return;
         };
         let a = &mut self.acc[k];
@@ -111,14 +152,20 @@ impl RingTable {
         a.last = Some(c);
     }
 
-    /// One row per ring, in chainage order.
+    /// One row per ring: the rings file's in chainage order, then those named only in the log
+    /// in order of first appearance.
     pub fn rows(&self) -> Vec<RingRow> {
         self.rings
             .iter()
             .zip(&self.acc)
-            .map(|(r, a)| RingRow {
+            .enumerate()
+            .map(|(k, (r, a))| RingRow {
                 ring: r.name.clone(),
-                chainage_m: r.chainage_m,
+                chainage_m: if k < self.from_file {
+                    Some(r.chainage_m)
+                } else {
+                    a.last.as_ref().and_then(|l| l.tail).map(|t| t.chainage_m)
+                },
                 cycles: a.cycles,
                 first_cycle: a.first.clone(),
                 last: a.last.clone(),
@@ -177,5 +224,49 @@ mod tests {
         assert_eq!(t.ring_of(101.51), Some(1));
         assert_eq!(t.ring_of(103.0), Some(1));
         assert_eq!(t.ring_of(103.01), None);
+    }
+
+    fn cycle(id: &str, ring: Option<&str>, tail: f64) -> RingCycle {
+        RingCycle {
+            cycle: id.into(),
+            ring: ring.map(Into::into),
+            attitude_deg: [0.0; 3],
+            tail: Some(RingDeviation {
+                chainage_m: tail,
+                hdev_mm: 0.0,
+                vdev_mm: None,
+            }),
+            head: None,
+            alarm: None,
+            prognosis: None,
+            correction: None,
+        }
+    }
+
+    #[test]
+    fn named_rings_override_chainage() {
+        let ring = |n: &str, c| Ring {
+            name: n.into(),
+            chainage_m: c,
+        };
+        let mut t = RingTable::new(vec![ring("1", 101.5), ring("2", 103.0)], 1.5);
+        t.push(cycle("a", None, 101.0)); // ring 1 by chainage
+        t.push(cycle("b", Some("2"), 101.2)); // ring 2 by name, though at ring 1's chainage
+        t.push(cycle("c", Some("9"), 104.2)); // a ring the file lacks
+        t.push(cycle("d", Some("9"), 104.4));
+        let rows = t.rows();
+        let got: Vec<(&str, Option<f64>, usize)> = rows
+            .iter()
+            .map(|r| (r.ring.as_str(), r.chainage_m, r.cycles))
+            .collect();
+        assert_eq!(
+            got,
+            [
+                ("1", Some(101.5), 1),
+                ("2", Some(103.0), 1),
+                ("9", Some(104.4), 2)
+            ]
+        );
+        assert_eq!(rows[2].first_cycle.as_deref(), Some("c"));
     }
 }

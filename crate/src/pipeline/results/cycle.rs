@@ -144,6 +144,10 @@ pub struct CycleResult {
     pub status: String,
     pub prisms: usize,
     pub incl_samples: usize,
+    /// The ring the cycle belongs to by the log's `ring` column (`docs/steering.md` "Rings");
+    /// absent without one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ring: Option<String>,
     #[serde(flatten)]
     pub outcome: Outcome,
 }

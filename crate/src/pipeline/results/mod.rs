@@ -104,6 +104,8 @@ pub struct Output {
     pub design_axis: Option<DesignAxisSummary>,
     /// In cycle order.
     pub cycles: Vec<CycleResult>,
+    /// The per-ring table (`docs/steering.md` "Ring table"), when rings are known.
+    pub rings: Option<Vec<crate::pipeline::steering::RingRecord>>,
 }
 
 /// What a streaming run keeps: everything of [`Output`] but the cycles themselves.
@@ -120,4 +122,6 @@ pub struct RunSummary {
     pub errors: Vec<(String, String)>,
     /// What the report is drawn from, when `StreamOutputs::report` was set.
     pub report: Option<ReportSummary>,
+    /// As [`Output::rings`].
+    pub rings: Option<Vec<crate::pipeline::steering::RingRecord>>,
 }

@@ -9,6 +9,7 @@
 //! a compact per-cycle summary for the HTML report (when asked) and the stderr text
 //! (`finish_streaming` gives a [`RunSummary`]).
 
+mod rings;
 mod solver;
 mod streamer;
 mod windows;
@@ -74,6 +75,8 @@ pub struct Pipeline {
     outside_profile: Arc<AtomicUsize>,
     outside: usize,
     error: Option<PipelineError>,
+    /// The ring table (`rings.rs`), when rings are known.
+    ring_table: Option<crate::pipeline::steering::SharedRingTable>,
 }
 
 fn header_error(file: &str, e: HeaderError) -> PipelineError {
@@ -148,6 +151,7 @@ impl Pipeline {
             outside_profile,
             outside: 0,
             error: None,
+            ring_table: None,
         }
     }
 
@@ -390,6 +394,7 @@ impl Pipeline {
                 .measuring_order()
                 .map(|o| o.iter().map(|&k| prisms[k].name.clone()).collect());
         }
+        self.attach_rings();
         self.by_start = (0..self.cycles.len()).collect();
         self.by_start.sort_by_key(|&i| self.cycles[i].lo_ns);
         let axis: &[&str] = if self.axis.is_some() {
@@ -578,6 +583,7 @@ impl Pipeline {
         });
         self.solver = None;
         Ok(Output {
+            rings: self.ring_records(),
             total_station,
             inclinometer,
             design_axis,
@@ -604,6 +610,7 @@ impl Pipeline {
         s.flush().map_err(|e| PipelineError::Write(e.to_string()))?;
         self.solver = None;
         Ok(RunSummary {
+            rings: self.ring_records(),
             project: Arc::try_unwrap(self.project).unwrap_or_else(|p| (*p).clone()),
             total_station,
             inclinometer,

@@ -18,6 +18,7 @@ impl Pipeline {
                 text: String::new(),
                 ..c.time
             },
+            ring: None,
         };
         let def = std::mem::replace(c, empty);
         let job = (i, def, samples);
