@@ -228,3 +228,73 @@ fn ring_column_gives_the_rings_file_table() {
         serde_json::from_str(&std::fs::read_to_string(dir.join("run_file.json")).unwrap()).unwrap();
     assert!(plain["cycles"][0].get("ring").is_none());
 }
+
+#[test]
+fn report_ring_table_en_and_zh() {
+    use common::html::parse;
+    let dir = tmp("report");
+    let d = drive();
+    let mut rings = String::from("ring,chainage_m\n");
+    for k in 0..RINGS {
+        rings.push_str(&format!(
+            "{},{}\n",
+            ring_name(k),
+            FIRST + RING_LENGTH * k as f64
+        ));
+    }
+    let rings_path = dir.join("rings.csv");
+    std::fs::write(&rings_path, &rings).unwrap();
+    for lang in ["en", "zh"] {
+        let report = dir.join(format!("report_{lang}.html"));
+        ok(&solve(
+            &dir,
+            &d.join("project.json"),
+            &d.join("ts.csv"),
+            lang,
+            &[
+                "--rings",
+                rings_path.to_str().unwrap(),
+                "--report",
+                report.to_str().unwrap(),
+                "--lang",
+                lang,
+            ],
+        ));
+        let (h, rows) = table(&dir.join(format!("rings_{lang}.csv")));
+        let doc = parse(&std::fs::read_to_string(&report).unwrap());
+        let tables = doc.all(&|e| e.name == "table" && e.has_class("rings"));
+        assert_eq!(tables.len(), 1, "{lang}");
+        let trs = tables[0].all(&|e| e.name == "tr");
+        // Two header rows, then a row per ring of the CSV, in its order.
+        assert_eq!(trs.len(), 2 + rows.len(), "{lang}");
+        let heading = doc.all(&|e| e.name == "h2" && (e.text() == "Rings" || e.text() == "管片环"));
+        assert_eq!(heading.len(), 1, "{lang}");
+        let tol: f64 = 50.0; // the drive's project: design_axis.tolerance_mm
+        for (tr, r) in trs[2..].iter().zip(&rows) {
+            let tds = tr.all(&|e| e.name == "td");
+            assert_eq!(tds[0].text(), r[0]);
+            assert!(tds[2].text().starts_with(&r[col(&h, "cycles")]));
+            // Tail H/V and head H/V, rounded to 0.1 mm, bold beyond the tolerance.
+            for (k, name) in [
+                "hdev_tail_mm",
+                "vdev_tail_mm",
+                "hdev_head_mm",
+                "vdev_head_mm",
+            ]
+            .iter()
+            .enumerate()
+            {
+                let cell = tds[4 + k];
+                let v = &r[col(&h, name)];
+                if v.is_empty() {
+                    assert_eq!(cell.text(), "–");
+                } else {
+                    let v: f64 = v.parse().unwrap();
+                    assert_eq!(cell.text(), format!("{v:.1}"), "{name}");
+                    assert_eq!(cell.has_class("over"), v.abs() > tol, "{name} {v}");
+                }
+            }
+            assert_eq!(tds[8].text(), r[col(&h, "alarms")]);
+        }
+    }
+}

@@ -14,6 +14,7 @@
 mod cycles;
 mod i18n;
 mod quality;
+mod rings;
 mod sections;
 mod svg;
 
@@ -51,6 +52,8 @@ pub struct ReportData<'a> {
     pub inclinometer: &'a FileSummary,
     pub design_axis: Option<&'a DesignAxisSummary>,
     pub summary: &'a ReportSummary,
+    /// The per-ring table (`docs/steering.md` "Ring table"), when the run knew rings.
+    pub rings: Option<&'a [crate::pipeline::steering::RingRecord]>,
 }
 
 impl Output {
@@ -72,6 +75,7 @@ impl Output {
                 inclinometer: &self.inclinometer,
                 design_axis: self.design_axis.as_ref(),
                 summary: &summary,
+                rings: self.rings.as_deref(),
             },
             opts,
         )
@@ -94,6 +98,7 @@ impl RunSummary {
                 inclinometer: &self.inclinometer,
                 design_axis: self.design_axis.as_ref(),
                 summary,
+                rings: self.rings.as_deref(),
             },
             opts,
         ))
@@ -288,6 +293,11 @@ pub fn report(out: &ReportData, opts: &ReportOptions) -> String {
                     section {
                         h2 { (t.h_axis) }
                         (sections::axis(t, out, axis, opts, alarms))
+                    }
+                }
+                @if let Some(r) = out.rings {
+                    section.rings {
+                        (rings::rings(opts.lang, r, out.design_axis.map(|a| a.tolerance_mm)))
                     }
                 }
                 section {
