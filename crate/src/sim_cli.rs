@@ -92,6 +92,25 @@ pub struct SimulateArgs {
     /// Scale of the pitch/roll wander (1: about ±0.15°); larger ranges determine theta better.
     #[arg(long, default_value_t = 1.0)]
     attitude_wander: f64,
+    /// A steering manoeuvre with known truth (docs/steering.md): a straight axis, the shield
+    /// parallel to it at --manoeuvre-offset-mm until this cycle (1-based), where the head
+    /// starts to curve at --manoeuvre-mm-per-m relative to the axis.
+    #[arg(long)]
+    manoeuvre_at_cycle: Option<usize>,
+    /// The offsets before the manoeuvre, `H,V` in mm (right, up).
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true, default_values_t = [30.0, -20.0])]
+    manoeuvre_offset_mm: Vec<f64>,
+    /// The manoeuvre's curvature, `H,V` in mm/m per m (2 is a radius of 500 m; right, up).
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true, default_values_t = [2.0, -1.0])]
+    manoeuvre_mm_per_m: Vec<f64>,
+}
+
+/// The two values of a `H,V` option (NaN, refused by the check, unless there are two).
+fn pair(v: &[f64]) -> [f64; 2] {
+    match v {
+        [h, w] => [*h, *w],
+        _ => [f64::NAN; 2],
+    }
 }
 
 pub fn run(a: &SimulateArgs) -> ExitCode {
@@ -130,6 +149,13 @@ pub fn run(a: &SimulateArgs) -> ExitCode {
         step_at_cycle: a.step_at_cycle,
         step_deg: [a.step_omega_p_deg, a.step_omega_s_deg, a.step_theta_deg],
         attitude_wander: a.attitude_wander,
+        manoeuvre: a
+            .manoeuvre_at_cycle
+            .map(|at_cycle| shieldpose::simulate::Manoeuvre {
+                at_cycle,
+                offset_mm: pair(&a.manoeuvre_offset_mm),
+                mm_per_m_per_m: pair(&a.manoeuvre_mm_per_m),
+            }),
         ..SimConfig::default()
     };
     match write_all(&cfg, &a.out) {

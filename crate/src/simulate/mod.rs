@@ -28,6 +28,9 @@
 //! assert!(drive.ts.contains("P1") && drive.truth.lines().count() == 6);
 //! ```
 
+mod manoeuvre;
+pub use manoeuvre::Manoeuvre;
+
 use crate::calibration::{NamedPoint, ShieldFrame, Survey};
 use crate::cycle::{Calibration, Setup};
 use crate::design_axis::{
@@ -127,6 +130,9 @@ pub struct SimConfig {
     /// Scale of the pitch and roll wander (1: amplitudes of ≈ 0.1°–0.15°); a larger attitude
     /// range determines `theta` better (docs/calibration.md).
     pub attitude_wander: f64,
+    /// A steering manoeuvre on a straight axis instead of the wandering drive on the curved
+    /// one ([`Manoeuvre`]; needs `axis`).
+    pub manoeuvre: Option<Manoeuvre>,
 }
 
 impl Default for SimConfig {
@@ -151,6 +157,7 @@ impl Default for SimConfig {
             step_at_cycle: None,
             step_deg: [0.0; 3],
             attitude_wander: 1.0,
+            manoeuvre: None,
         }
     }
 }
@@ -318,6 +325,12 @@ fn invalid(msg: String) -> io::Error {
 impl SimConfig {
     /// The options' ranges, checked before anything is written.
     pub fn check(&self) -> io::Result<()> {
+        if let Some(m) = &self.manoeuvre {
+            if !self.axis {
+                return Err(invalid("a manoeuvre needs the design axis".into()));
+            }
+            m.check(self.cycles).map_err(invalid)?;
+        }
         if !(2..=8).contains(&self.prisms) {
             return Err(invalid(format!(
                 "--prisms must be 2..8 (got {})",
@@ -523,6 +536,21 @@ pub fn design_axis(cfg: &SimConfig) -> Option<LandXmlAxis> {
         s.tail.x - AXIS_MARGIN_M * cos,
         s.tail.y - AXIS_MARGIN_M * sin,
     ];
+    let (g1, g2) = (0.006, -0.011);
+    let z0 = s.tail.z - AXIS_MARGIN_M * g1;
+    if cfg.manoeuvre.is_some() {
+        // A straight line of constant grade g1: the manoeuvre's closed forms hold exactly.
+        let alignment = AlignmentBuilder::new(AXIS_STA_START, start, az)
+            .line(total)
+            .build()
+            .expect("simulated alignment");
+        let profile = Profile::new(vec![
+            Pvi::new(AXIS_STA_START, z0),
+            Pvi::new(AXIS_STA_START + total, z0 + g1 * total),
+        ])
+        .expect("simulated profile");
+        return Some(LandXmlAxis::new(AXIS_NAME, alignment, Some(profile)));
+    }
     let k = -1.0 / (600.0 * (total / 270.0).max(1.0));
     let e = total / 6.0;
     let alignment = AlignmentBuilder::new(AXIS_STA_START, start, az)
@@ -533,8 +561,6 @@ pub fn design_axis(cfg: &SimConfig) -> Option<LandXmlAxis> {
         .line(total - 5.0 * e)
         .build()
         .expect("simulated alignment");
-    let (g1, g2) = (0.006, -0.011);
-    let z0 = s.tail.z - AXIS_MARGIN_M * g1;
     let mut pvi = Pvi::new(AXIS_STA_START + 0.52 * total, z0 + g1 * 0.52 * total);
     pvi.curve = VerticalCurve::Parabola {
         length: 0.37 * total,
@@ -545,6 +571,13 @@ pub fn design_axis(cfg: &SimConfig) -> Option<LandXmlAxis> {
     Some(LandXmlAxis::new(AXIS_NAME, alignment, Some(profile)))
 }
 
+/// Where the manoeuvre's curve starts ([`Manoeuvre`]): the head's chainage at its cycle,
+/// taken as the tail's + `length` (the shield's length; parallel to the axis until then).
+pub fn manoeuvre_start_chainage(cfg: &SimConfig, length: f64) -> f64 {
+    let at = cfg.manoeuvre.map_or(1, |m| m.at_cycle);
+    AXIS_STA_START + AXIS_MARGIN_M + at.saturating_sub(1) as f64 * STEP_M + length
+}
+
 /// [`design_axis`] as LandXML 1.2 (axis.xml).
 pub fn axis_xml(cfg: &SimConfig) -> Option<String> {
     let axis = design_axis(cfg)?;
@@ -552,10 +585,13 @@ pub fn axis_xml(cfg: &SimConfig) -> Option<String> {
         date: "2025-09-16".into(),
         time: "07:45:00".into(),
         project: "ShieldPose simulated drive".into(),
-        desc: format!(
-            "Simulated design tunnel axis: L-S-C(R{:.0} left)-S-L, one ParaCurve",
-            1.0 / axis.alignment.elements()[2].k_start.abs()
-        ),
+        desc: match axis.alignment.elements().get(2) {
+            Some(arc) => format!(
+                "Simulated design tunnel axis: L-S-C(R{:.0} left)-S-L, one ParaCurve",
+                1.0 / arc.k_start.abs()
+            ),
+            None => "Simulated straight design tunnel axis, grade 0.6 %".into(),
+        },
         application: "shieldpose simulate".into(),
     };
     Some(axis.to_landxml(&meta))
@@ -607,16 +643,17 @@ fn off_axis(axis: &LandXmlAxis, c: f64, off: [f64; 2]) -> Vector3<f64> {
 }
 
 /// The shield on the axis: tail at chainage `c` with offsets `tail_off`, head at distance
-/// `length` from it with offsets `head_off`. Returns the tail and the unit tail→head vector.
+/// `length` from it with offsets `head_off(head chainage)`. Returns the tail and the unit
+/// tail→head vector.
 fn place_on_axis(
     axis: &LandXmlAxis,
     c: f64,
     tail_off: [f64; 2],
-    head_off: [f64; 2],
+    head_off: &dyn Fn(f64) -> [f64; 2],
     length: f64,
 ) -> (Vector3<f64>, Vector3<f64>) {
     let tail = off_axis(axis, c, tail_off);
-    let f = |ch: f64| (off_axis(axis, ch, head_off) - tail).norm() - length;
+    let f = |ch: f64| (off_axis(axis, ch, head_off(ch)) - tail).norm() - length;
     // Secant on the head chainage (f' ≈ 1).
     let (mut a, mut b) = (c + length - 0.01, c + length);
     let (mut fa, mut fb) = (f(a), f(b));
@@ -632,7 +669,7 @@ fn place_on_axis(
             break;
         }
     }
-    let dir = (off_axis(axis, b, head_off) - tail).normalize();
+    let dir = (off_axis(axis, b, head_off(b)) - tail).normalize();
     (tail, dir)
 }
 
@@ -941,9 +978,18 @@ pub fn simulate<T: Write, I: Write, U: Write>(
             Some(ax) => {
                 // The tail advances along the axis; yaw and pitch are those of the chord to
                 // the head, which has its own offsets.
-                let (tail_off, head_off) = axis_wander.at(kf);
                 let c = AXIS_STA_START + AXIS_MARGIN_M + kf * STEP_M;
-                let (t, dir) = place_on_axis(ax, c, tail_off, head_off, frame.length);
+                let (t, dir) = match &cfg.manoeuvre {
+                    None => {
+                        let (tail_off, head_off) = axis_wander.at(kf);
+                        place_on_axis(ax, c, tail_off, &|_| head_off, frame.length)
+                    }
+                    Some(m) => {
+                        let c_m = manoeuvre_start_chainage(cfg, frame.length);
+                        let path = |ch: f64| m.offsets_at(ch, c_m);
+                        place_on_axis(ax, c, path(c), &path, frame.length)
+                    }
+                };
                 tail = t;
                 let att = Attitude {
                     yaw: dir.y.atan2(dir.x),
