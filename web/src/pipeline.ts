@@ -1,6 +1,8 @@
 // The chunked pipeline contract of the wasm core, behind a small interface so that the run
 // logic can be exercised in Vitest with a mock. The real class is `Pipeline` of web/pkg.
 
+import type { CycleSteering, RingRecord } from './steering';
+
 export interface PipelineLike {
   pushTotalStation(chunk: Uint8Array): void;
   endTotalStation(): void;
@@ -20,6 +22,11 @@ export interface PipelineLike {
   /** keep the inclinometer samples and their robust weights in json() for cycles until
    * maxTotal samples in all are kept; before pushInclinometer (optional in the contract) */
   keepSamples?(maxTotal: number): void;
+  /** the steering of every solved cycle (needs the design axis; before pushInclinometer):
+   * a feed whose take() gives the rows since the last take (docs/steering.md) */
+  enableSteering?(): { take(): unknown; free?(): void };
+  /** after finish(): the ring table rows, or null */
+  rings?(): unknown;
   free?(): void;
 }
 
@@ -47,6 +54,10 @@ export interface RunOutput {
   reportHtml?: string;
   cyclesSolved: number;
   elapsedMs: number;
+  /** per solved cycle its steering rows (with a design axis and a core that has them) */
+  steering?: CycleSteering[];
+  /** the ring table, when the run knew rings */
+  rings?: RingRecord[] | null;
 }
 
 export type Phase = 'ts' | 'incl' | 'solve';
@@ -147,12 +158,20 @@ export async function runPipeline(
     check();
     p.endTotalStation();
     ended = true;
-    await feed(input.incl, 'incl', (c) => p.pushInclinometer(c));
+    const steerFeed = input.axis && typeof p.enableSteering === 'function' ? p.enableSteering() : null;
+    // the steering is drained as the cycles are solved (the core's buffer stays small)
+    const steering: CycleSteering[] = [];
+    const drain = () => { if (steerFeed) for (const x of steerFeed.take() as CycleSteering[]) steering.push(x); };
+    await feed(input.incl, 'incl', (c) => { p.pushInclinometer(c); drain(); });
     check();
     report('solve', true);
     if (opts.between) await opts.between();
     p.finish();
+    drain();
+    steerFeed?.free?.();
     return {
+      ...(steerFeed ? { steering } : {}),
+      ...(typeof p.rings === 'function' ? { rings: p.rings() as RingRecord[] | null } : {}),
       resultsCsv: p.resultsCsv(),
       residualsCsv: p.residualsCsv(),
       stderrText: p.stderrText(),

@@ -4,6 +4,7 @@ import type { CycleRow } from './csv';
 import { deviationData, type CycleAxis } from './viz';
 import { HEAD_COLOR, TAIL_COLOR } from './guidance';
 import { tickLabel } from './timefmt';
+import type { SteerCurve } from './steering';
 
 /** Every text of the plots (legends, axis titles, the text alternative) in the UI language, and
  * the log's zone for the time axis (24-hour, never the device zone). */
@@ -89,12 +90,74 @@ export function setSelected(t: number | null, cycle: string | null) {
 
 export function destroyPlots() {
   while (live.length) live.pop()!.destroy();
+  devLive.length = 0;
+}
+
+/** the deviation plots, for the steering curves */
+const devLive: { u: uPlot; which: 'h' | 'v' }[] = [];
+let selSteer: SteerCurve | null = null;
+
+/** The selected cycle's prognosis and correction curve (dashed) in the deviation plots;
+ * null removes them. The chainage axis is widened to show them. */
+export function setSteerCurve(c: SteerCurve | null) {
+  selSteer = c;
+  for (const { u } of devLive) {
+    const max = steerMax();
+    const sx = u.scales.x;
+    if (sx.min !== undefined && sx.max !== undefined && max > sx.max) u.setScale('x', { min: sx.min, max });
+    else u.redraw(false, false);
+  }
+}
+
+/** the farthest chainage of the steering curves (−∞ without) */
+function steerMax(): number {
+  const c = selSteer;
+  return c ? Math.max(...c.correction.map((p) => p.chainage_m), ...c.prognosis.map((p) => p.chainage_m)) : -Infinity;
+}
+
+/** Draws the steering curves of one plane: the correction curve dashed (amber), the
+ * prognosis dotted (head colour), both from the head's present position. */
+function drawSteer(u: uPlot, which: 'h' | 'v') {
+  const c = selSteer;
+  if (!c) {
+    const fig = u.root.parentElement;
+    if (fig) delete fig.dataset.steerCycle;
+    return;
+  }
+  const y0 = which === 'h' ? c.head.dev_mm.h : c.head.dev_mm.v;
+  if (y0 === null) return;
+  const ctx = u.ctx;
+  const line = (pts: [number, number | null][], color: string, dash: number[]) => {
+    ctx.strokeStyle = color;
+    ctx.lineWidth = 2.5 * devicePixelRatio;
+    ctx.setLineDash(dash.map((d) => d * devicePixelRatio));
+    ctx.beginPath();
+    let on = false;
+    for (const [x, y] of pts) {
+      if (y === null) { on = false; continue; }
+      const px = u.valToPos(x, 'x', true), py = u.valToPos(y, 'y', true);
+      if (on) ctx.lineTo(px, py); else ctx.moveTo(px, py);
+      on = true;
+    }
+    ctx.stroke();
+  };
+  // what is drawn, for tests and tools: the cycle and the correction curve's deviations (mm)
+  const fig = u.root.parentElement;
+  if (fig) {
+    fig.dataset.steerCycle = c.cycle;
+    fig.dataset.steerCorr = c.correction.map((p) => String(which === 'h' ? p.h : p.v)).join(' ');
+    fig.dataset.steerProg = c.prognosis.map((p) => String(which === 'h' ? p.h : p.v)).join(' ');
+  }
+  ctx.save();
+  line([[c.head.chainage_m, y0], ...c.prognosis.map((p): [number, number | null] => [p.chainage_m, which === 'h' ? p.h : p.v])], HEAD_COLOR, [2, 4]);
+  line([[c.head.chainage_m, y0], ...c.correction.map((p): [number, number | null] => [p.chainage_m, which === 'h' ? p.h : p.v])], '#b45309', [10, 6]);
+  ctx.restore();
 }
 
 export interface AxisPlots {
   cycles: CycleAxis[];
   tolerance_mm: number;
-  labels: { h: string; v: string; legend: string; summary: (which: 'h' | 'v', n: number, alarms: string[]) => string };
+  labels: { h: string; v: string; legend: string; summary: (which: 'h' | 'v', n: number, alarms: string[]) => string; steer?: string };
 }
 
 /** Deviation along chainage (tail and head) with the ±tolerance band shaded, alarm cycles ringed
@@ -125,7 +188,7 @@ function drawDeviation(container: HTMLElement, width: number, a: AxisPlots, whic
   const opts: uPlot.Options = {
     width,
     height: 220,
-    scales: { x: { time: false }, y: { range: () => d.range } },
+    scales: { x: { time: false, range: (_u, min, max) => [min, Math.max(max, steerMax())] }, y: { range: () => d.range } },
     legend: { show: true },
     cursor: { drag: { x: true, y: false } },
     series: [
@@ -193,11 +256,19 @@ function drawDeviation(container: HTMLElement, width: number, a: AxisPlots, whic
             ctx.stroke();
           }
           ctx.restore();
+          drawSteer(u, which);
         },
       ],
     },
   };
+  if (a.labels.steer) {
+    const sl = document.createElement('p');
+    sl.className = 'dev-legend steer-legend';
+    sl.textContent = a.labels.steer;
+    box.insertBefore(sl, summary);
+  }
   const u = new uPlot(opts, [d.x, d.tail, d.head] as uPlot.AlignedData, box);
+  devLive.push({ u, which });
   labelCanvas(box, text.canvas(cap.textContent ?? ''), summary.id);
   if (onPick) {
     u.over.addEventListener('click', () => {

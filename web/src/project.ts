@@ -30,7 +30,19 @@ export interface Project {
   cycles: { max_gap_s: number; margin_s: number };
   outliers: { alpha: number; exclude: boolean };
   design_axis?: { tolerance_mm: number };
+  /** docs/steering.md; the core checks the ranges */
+  steering?: SteeringKeys;
   model: 1 | 2;
+}
+
+/** The project's `steering` keys (formats.md 1.1; `rejoin_rings`, `trend_cycles`: ShieldPose's own). */
+export interface SteeringKeys {
+  ring_length_m?: number;
+  ahead_rings?: number;
+  min_radius_m?: number;
+  max_mm_per_m?: number;
+  rejoin_rings?: number;
+  trend_cycles?: number;
 }
 
 export const DEFAULT_INCLINOMETER: Project['inclinometer'] = { k0: 1.5, k1: 3.0, start: 'median', covariance: 'm-sandwich', min_samples: 5 };
@@ -118,6 +130,7 @@ export function parseProject(text: string): Project {
     model: o.model ?? 2,
   };
   if (o.design_axis) p.design_axis = { tolerance_mm: 50, ...o.design_axis };
+  if (o.steering && typeof o.steering === 'object') p.steering = { ...o.steering };
   return p;
 }
 

@@ -6,6 +6,7 @@
 import { parseResults, parseResiduals, type CycleRow, type ResidualRow } from './csv';
 import { readReport, type AxisInfo, type CycleInfo } from './viz';
 import type { RunOutput } from './pipeline';
+import type { CycleSteering, RingRecord, SteeringRow } from './steering';
 
 /** The downloads of a run (what IndexedDB keeps too). */
 export interface RunFiles {
@@ -31,6 +32,8 @@ export interface CycleDetail {
   /** [pitch, roll] of the kept samples and their weights, when the core kept them */
   samples: [number, number][] | null;
   weights: number[] | null;
+  /** the cycle's steering rows (k = 1 … ahead_rings), from a run with a design axis */
+  steering?: SteeringRow[];
 }
 
 /** Everything but the per-cycle lists (those come in parts of PART_ROWS). */
@@ -41,6 +44,8 @@ export interface RunHead {
   cyclesSolved: number;
   elapsedMs: number;
   files: RunFiles;
+  /** the ring table (docs/steering.md), when the run knew rings */
+  rings?: RingRecord[] | null;
 }
 
 export interface RunPart {
@@ -90,7 +95,7 @@ export interface Prepared {
 }
 
 /** Parses a run's strings into the head, the parts for the main thread and the detail store. */
-export function prepare(key: string, text: { resultsCsv: string; residualsCsv: string; json: string }, head: Omit<RunHead, 'key' | 'axis'>): Prepared {
+export function prepare(key: string, text: { resultsCsv: string; residualsCsv: string; json: string; steering?: CycleSteering[] }, head: Omit<RunHead, 'key' | 'axis'>): Prepared {
   const rows = parseResults(text.resultsCsv);
   for (const r of rows) {
     const raw: Record<string, string> = {};
@@ -106,6 +111,10 @@ export function prepare(key: string, text: { resultsCsv: string; residualsCsv: s
     return c.robust ? { ...c, robust: { ...c.robust, samples: null, weights: null, hasSamples: !!c.robust.samples } } : c;
   });
   for (const [cycle, list] of residuals) if (!details.has(cycle)) details.set(cycle, { residuals: list, samples: null, weights: null });
+  for (const st of text.steering ?? []) {
+    const d = details.get(st.cycle);
+    if (d) d.steering = st.rows;
+  }
   const preload = rows.length <= PRELOAD_CYCLES;
   const parts: RunPart[] = [];
   const n = Math.max(rows.length, cycles.length);
@@ -139,7 +148,7 @@ export async function prepareStored(key: string, o: StoredOutput): Promise<Prepa
 
 /** prepare() right after a run: the download Blobs are made from the wasm strings unchanged. */
 export function prepareRun(key: string, out: RunOutput): Prepared {
-  return prepare(key, out, { stderrText: out.stderrText, cyclesSolved: out.cyclesSolved, elapsedMs: out.elapsedMs, files: filesOf(out) });
+  return prepare(key, out, { stderrText: out.stderrText, cyclesSolved: out.cyclesSolved, elapsedMs: out.elapsedMs, files: filesOf(out), ...(out.rings !== undefined ? { rings: out.rings } : {}) });
 }
 
 export function assemble(head: RunHead, parts: RunPart[]): RunSummary {

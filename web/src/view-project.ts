@@ -9,6 +9,7 @@ import { DEFAULT_TOLERANCE_MM } from './viz';
 import { S, app, saveProject, announce, keepFocus, panels, setSubtitle } from './app';
 import { renderLogs } from './view-logs';
 import { dropUndo, clearResults, useExample } from './main';
+import { steeringFieldset } from './steering-settings';
 
 // ---------------------------------------------------------------- project
 
@@ -222,6 +223,6 @@ export function renderProject() {
       h('div', { class: 'col' },
         validationBox,
         derivedBox,
-        h('div', { class: 'card' }, tsBox, robust))));
+        h('div', { class: 'card' }, tsBox, robust, steeringFieldset(p, numInput)))));
   updateValidation();
 }

@@ -11,6 +11,7 @@ import { drawPlots, setSelected, type AxisPlots, type PlotText } from './plots';
 import { DEFAULT_TOLERANCE_MM, type Report } from './viz';
 import { renderGuidance } from './guidance';
 import { renderCloud } from './cloud';
+import { attachSteering, renderRingCard } from './view-steering';
 import { S, engine, app, live, saveUi, keepFocus, panels } from './app';
 
 // ---------------------------------------------------------------- results
@@ -188,7 +189,8 @@ export function renderResults() {
     h('div', { class: 'guide-slot' }, renderGuidanceBox()),
     renderTableCard(),
     h('div', { class: 'residual-slot' }, renderResidualBox()),
-    h('div', { class: 'card' }, plotBox));
+    h('div', { class: 'card' }, plotBox),
+    renderRingCard(S.out.rings, tolerance(report())));
   if (S.tab === 'results') renderPlots();
 }
 
@@ -335,6 +337,7 @@ export function renderGuidanceBox() {
   const info = S.selected ? rep?.byCycle.get(S.selected) ?? null : null;
   const card = renderGuidance(info, tolerance(rep));
   card.querySelector('.guide-head')?.after(guideBar());
+  attachSteering(card, info, tolerance(rep));
   return card;
 }
 
@@ -370,6 +373,7 @@ export function axisPlots(): AxisPlots | null {
     labels: {
       h: t('results.plotDevH'), v: t('results.plotDevV'), legend: t('results.devLegend', { tol: String(tol) }),
       summary: (w, n, a) => t('results.devSummary', { w: t(w === 'h' ? 'results.devSummaryH' : 'results.devSummaryV'), n, tol: String(tol), a: a.length ? a.join(', ') : t('results.devNone') }),
+      steer: t('steer.plotLegend'),
     },
   };
 }

@@ -71,7 +71,8 @@ pub use run::{CycleTap, Pipeline, StreamOutputs};
 pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
 pub use solve::{prism_observations, solve, solve_keeping};
 pub use steering::{
-    ring_cycle, ring_rows, ring_table_csv, steering_csv, steering_rows, RingRecord, RingTableCsv,
-    SharedRingTable, SteeringCsv, RING_TABLE_COLUMNS, STEERING_COLUMNS,
+    ring_cycle, ring_rows, ring_table_csv, steering_csv, steering_of, steering_rows, CycleSteering,
+    RingRecord, RingTableCsv, SharedRingTable, SteeringCollector, SteeringCsv, SteeringRow,
+    RING_TABLE_COLUMNS, STEERING_COLUMNS,
 };
 pub use time::{format_ns, parse_time, parse_time_ns, Time, TimeKind};

@@ -131,6 +131,99 @@ fn trend_head(
     })
 }
 
+/// One row of the steering CSV, typed (the CSV, the app's steering and the tests read the
+/// same numbers): the fields of [`STEERING_COLUMNS`] in that order, `None` where the CSV
+/// field is empty.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SteeringRow {
+    pub ahead_m: f64,
+    pub chainage_tail_m: Option<f64>,
+    pub hdev_tail_mm: Option<f64>,
+    pub vdev_tail_mm: Option<f64>,
+    pub chainage_head_m: Option<f64>,
+    pub hdev_head_mm: Option<f64>,
+    pub vdev_head_mm: Option<f64>,
+    pub sd_hdev_head_mm: Option<f64>,
+    pub sd_vdev_head_mm: Option<f64>,
+    pub rejoin_m: Option<f64>,
+    pub rejoin_rings: Option<u64>,
+    pub steer_h_mm_per_m: Option<f64>,
+    pub steer_v_mm_per_m: Option<f64>,
+    pub kappa_h_per_m: Option<f64>,
+    pub kappa_v_per_m: Option<f64>,
+    pub switch_h_m: Option<f64>,
+    pub switch_v_m: Option<f64>,
+    pub corr_hdev_head_mm: Option<f64>,
+    pub corr_vdev_head_mm: Option<f64>,
+    pub feasible: Option<bool>,
+    pub sd_hdev_tail_mm: Option<f64>,
+    pub sd_vdev_tail_mm: Option<f64>,
+    pub trend_kappa_h_per_m: Option<f64>,
+    pub trend_kappa_v_per_m: Option<f64>,
+    pub trend_hdev_head_mm: Option<f64>,
+    pub trend_vdev_head_mm: Option<f64>,
+    pub sd_trend_hdev_head_mm: Option<f64>,
+    pub sd_trend_vdev_head_mm: Option<f64>,
+}
+
+/// A solved cycle's steering rows, one per ring ahead; `trend` from the cycle's trend window.
+pub fn steering_of(
+    s: &Solved,
+    axis: &DesignAxis,
+    p: &SteeringParams,
+    trend: Option<&Trend>,
+) -> Vec<SteeringRow> {
+    let corr = cycle_correction(axis, s, p);
+    (1..=p.ahead_rings)
+        .map(|k| {
+            let a = p.ahead_m(k);
+            let g = cycle_prognosis(axis, s, a);
+            let (t, h) = (g.tail.as_ref(), g.head.as_ref());
+            let (s0, s1) = (p.ahead_m(k - 1), a);
+            let c = corr.as_ref();
+            let tr = trend.and_then(|t| {
+                trend_head(
+                    axis,
+                    s,
+                    t,
+                    a,
+                    (h.map(|h| h.sd_hdev_mm), h.and_then(|h| h.sd_vdev_mm)),
+                )
+            });
+            SteeringRow {
+                ahead_m: a,
+                chainage_tail_m: t.map(|t| t.chainage_m),
+                hdev_tail_mm: t.map(|t| t.hdev_mm),
+                vdev_tail_mm: t.and_then(|t| t.vdev_mm),
+                chainage_head_m: h.map(|h| h.chainage_m),
+                hdev_head_mm: h.map(|h| h.hdev_mm),
+                vdev_head_mm: h.and_then(|h| h.vdev_mm),
+                sd_hdev_head_mm: h.map(|h| h.sd_hdev_mm),
+                sd_vdev_head_mm: h.and_then(|h| h.sd_vdev_mm),
+                rejoin_m: c.map(|c| c.rejoin_m),
+                rejoin_rings: c.map(|c| c.rejoin_rings(p.ring_length_m)),
+                steer_h_mm_per_m: c.map(|c| c.h.mean_curvature(s0, s1) * 1e3),
+                steer_v_mm_per_m: c.and_then(|c| c.v).map(|v| v.mean_curvature(s0, s1) * 1e3),
+                kappa_h_per_m: c.map(|c| c.h.kappa),
+                kappa_v_per_m: c.and_then(|c| c.v).map(|v| v.kappa),
+                switch_h_m: c.map(|c| c.h.switch_m),
+                switch_v_m: c.and_then(|c| c.v).map(|v| v.switch_m),
+                corr_hdev_head_mm: c.map(|c| c.h.deviation_at(a) * 1e3),
+                corr_vdev_head_mm: c.and_then(|c| c.v).map(|v| v.deviation_at(a) * 1e3),
+                feasible: c.map(|c| c.feasible),
+                sd_hdev_tail_mm: t.map(|t| t.sd_hdev_mm),
+                sd_vdev_tail_mm: t.and_then(|t| t.sd_vdev_mm),
+                trend_kappa_h_per_m: trend.map(|t| t.kappa_h),
+                trend_kappa_v_per_m: trend.map(|t| t.kappa_v),
+                trend_hdev_head_mm: tr.map(|x| x.hdev_mm),
+                trend_vdev_head_mm: tr.and_then(|x| x.vdev_mm),
+                sd_trend_hdev_head_mm: tr.and_then(|x| x.sd_hdev_mm),
+                sd_trend_vdev_head_mm: tr.and_then(|x| x.sd_vdev_mm),
+            }
+        })
+        .collect()
+}
+
 /// Appends a solved cycle's steering rows (one per ring ahead) to `out`; `trend` from the
 /// cycle's trend window, if any.
 pub fn steering_rows(
@@ -142,55 +235,90 @@ pub fn steering_rows(
     out: &mut String,
 ) {
     use std::fmt::Write as _;
-    let corr = cycle_correction(axis, s, p);
     let id = text_field(cycle);
-    for k in 1..=p.ahead_rings {
-        let a = p.ahead_m(k);
-        let g = cycle_prognosis(axis, s, a);
-        let (t, h) = (g.tail.as_ref(), g.head.as_ref());
-        let (s0, s1) = (p.ahead_m(k - 1), a);
-        let c = corr.as_ref();
-        let tr = trend.and_then(|t| {
-            trend_head(
-                axis,
-                s,
-                t,
-                a,
-                (h.map(|h| h.sd_hdev_mm), h.and_then(|h| h.sd_vdev_mm)),
-            )
-        });
+    for r in steering_of(s, axis, p, trend) {
+        let u = |v: Option<u64>| v.map_or_else(String::new, |v| v.to_string());
         let fields = [
             id.clone(),
-            a.to_string(),
-            f(t.map(|t| t.chainage_m)),
-            f(t.map(|t| t.hdev_mm)),
-            f(t.and_then(|t| t.vdev_mm)),
-            f(h.map(|h| h.chainage_m)),
-            f(h.map(|h| h.hdev_mm)),
-            f(h.and_then(|h| h.vdev_mm)),
-            f(h.map(|h| h.sd_hdev_mm)),
-            f(h.and_then(|h| h.sd_vdev_mm)),
-            f(c.map(|c| c.rejoin_m)),
-            c.map_or_else(String::new, |c| c.rejoin_rings(p.ring_length_m).to_string()),
-            f(c.map(|c| c.h.mean_curvature(s0, s1) * 1e3)),
-            f(c.and_then(|c| c.v).map(|v| v.mean_curvature(s0, s1) * 1e3)),
-            f(c.map(|c| c.h.kappa)),
-            f(c.and_then(|c| c.v).map(|v| v.kappa)),
-            f(c.map(|c| c.h.switch_m)),
-            f(c.and_then(|c| c.v).map(|v| v.switch_m)),
-            f(c.map(|c| c.h.deviation_at(a) * 1e3)),
-            f(c.and_then(|c| c.v).map(|v| v.deviation_at(a) * 1e3)),
-            c.map_or_else(String::new, |c| u8::from(c.feasible).to_string()),
-            f(t.map(|t| t.sd_hdev_mm)),
-            f(t.and_then(|t| t.sd_vdev_mm)),
-            f(trend.map(|t| t.kappa_h)),
-            f(trend.map(|t| t.kappa_v)),
-            f(tr.map(|x| x.hdev_mm)),
-            f(tr.and_then(|x| x.vdev_mm)),
-            f(tr.and_then(|x| x.sd_hdev_mm)),
-            f(tr.and_then(|x| x.sd_vdev_mm)),
+            r.ahead_m.to_string(),
+            f(r.chainage_tail_m),
+            f(r.hdev_tail_mm),
+            f(r.vdev_tail_mm),
+            f(r.chainage_head_m),
+            f(r.hdev_head_mm),
+            f(r.vdev_head_mm),
+            f(r.sd_hdev_head_mm),
+            f(r.sd_vdev_head_mm),
+            f(r.rejoin_m),
+            u(r.rejoin_rings),
+            f(r.steer_h_mm_per_m),
+            f(r.steer_v_mm_per_m),
+            f(r.kappa_h_per_m),
+            f(r.kappa_v_per_m),
+            f(r.switch_h_m),
+            f(r.switch_v_m),
+            f(r.corr_hdev_head_mm),
+            f(r.corr_vdev_head_mm),
+            r.feasible
+                .map_or_else(String::new, |c| u8::from(c).to_string()),
+            f(r.sd_hdev_tail_mm),
+            f(r.sd_vdev_tail_mm),
+            f(r.trend_kappa_h_per_m),
+            f(r.trend_kappa_v_per_m),
+            f(r.trend_hdev_head_mm),
+            f(r.trend_vdev_head_mm),
+            f(r.sd_trend_hdev_head_mm),
+            f(r.sd_trend_vdev_head_mm),
         ];
         let _ = writeln!(out, "{}", fields.join(","));
+    }
+}
+
+/// A solved cycle's steering, as the app gets it ([`SteeringCollector`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CycleSteering {
+    pub cycle: String,
+    pub rows: Vec<SteeringRow>,
+}
+
+/// Collects every solved cycle's steering rows (with the project's trend window) into a
+/// shared list that the caller drains (the wasm binding's `takeSteering`).
+pub struct SteeringCollector {
+    axis: Arc<DesignAxis>,
+    params: SteeringParams,
+    window: Option<TrendWindow>,
+    out: Arc<Mutex<Vec<CycleSteering>>>,
+}
+
+impl SteeringCollector {
+    pub fn new(
+        axis: Arc<DesignAxis>,
+        params: SteeringParams,
+        out: Arc<Mutex<Vec<CycleSteering>>>,
+    ) -> Self {
+        SteeringCollector {
+            axis,
+            params,
+            window: params.trend_cycles.map(|n| TrendWindow::new(n as usize)),
+            out,
+        }
+    }
+}
+
+impl CycleObserver for SteeringCollector {
+    fn cycle(&mut self, c: &CycleResult) -> std::io::Result<()> {
+        if let Outcome::Solved(s) = &c.outcome {
+            let t = trend_of(&mut self.window, s);
+            let rows = steering_of(s, &self.axis, &self.params, t.as_ref());
+            self.out
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .push(CycleSteering {
+                    cycle: c.cycle.clone(),
+                    rows,
+                });
+        }
+        Ok(())
     }
 }
 

@@ -7,6 +7,7 @@ mod design_axis;
 mod inspect;
 mod pipeline;
 mod solve_cycle;
+mod steering;
 
 #[cfg(feature = "bench")]
 pub use benchmark::benchmark_cycle;
@@ -14,3 +15,4 @@ pub use design_axis::design_axis_info;
 pub use inspect::inspect_log;
 pub use pipeline::Pipeline;
 pub use solve_cycle::solve_cycle;
+pub use steering::SteeringFeed;

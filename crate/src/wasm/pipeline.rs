@@ -94,14 +94,14 @@ impl Pipeline {
         Ok(p)
     }
 
-    fn running(&mut self) -> Result<&mut Core, JsError> {
+    pub(super) fn running(&mut self) -> Result<&mut Core, JsError> {
         match &mut self.state {
             State::Running(c) => Ok(c),
             _ => Err(JsError::new("pipeline already finished")),
         }
     }
 
-    fn output(&self) -> Result<&RunSummary, JsError> {
+    pub(super) fn output(&self) -> Result<&RunSummary, JsError> {
         match &self.state {
             State::Done(o) => Ok(o),
             _ => Err(JsError::new("pipeline not finished: call finish() first")),

@@ -1,0 +1,126 @@
+// Steering in the app (issue 13, docs/steering.md): on the shared design-axis drive the
+// guidance crosshair carries the target arrows, the steering panel the prognosis and the
+// correction per ring, the deviation plots the selected cycle's dashed correction curve, and
+// the results a ring table (the log has no ring column: a project-free check of its absence).
+// Every number is compared with the native CLI's `solve --steering` CSV of the same drive (run
+// here, independent of the app code). Screenshots at 390x844, 768x1024, 1024x768, en and zh.
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { test, expect, ready, tab, importAndSolve, parseCsv, SHARED, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+
+const D = `${SHARED}drives/design_axis/`;
+const target = process.env.CARGO_TARGET_DIR ?? `${ROOT}target`;
+const CLI = [join(target, 'release', 'shieldpose'), join(target, 'debug', 'shieldpose')].find((p) => existsSync(p)) ?? '';
+
+function cliSteering() {
+  const d = mkdtempSync(join(tmpdir(), 'steer-e2e-'));
+  execFileSync(CLI, ['solve', '--project', `${D}project.json`, '--total-station', `${D}ts.csv`, '--inclinometer', `${D}incl.csv`,
+    '--design-axis', `${D}axis.xml`, '--out', join(d, 'results.csv'), '--steering', join(d, 'steer.csv')], { stdio: 'pipe' });
+  const t = parseCsv(readFileSync(join(d, 'steer.csv'), 'utf8'));
+  const col = (name: string) => t.header.indexOf(name);
+  return { rows: t.rows, col };
+}
+
+const num = (s: string | null | undefined) => (s === null || s === undefined || s === '' || s === 'null' ? null : Number(s));
+
+test('steering: target arrows, per-ring prognosis and correction, dashed curve equal the CLI steering CSV', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  test.skip(!CLI, `no native CLI in ${target} (cargo build --bin shieldpose)`);
+  const cli = cliSteering();
+  const rowsOf = (c: string) => cli.rows.filter((r) => r[0] === c);
+  await page.goto('./');
+  await ready(page);
+  await page.getByRole('button', { name: 'New project', exact: true }).click();
+  await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
+  await tab(page, 'Results');
+  for (const c of ['19', '4', '45']) {
+    await page.getByRole('table', { name: 'Cycle results', exact: true }).locator(`tbody tr[data-cycle="${c}"] button.cyc`).click();
+    const mine = rowsOf(c);
+    expect(mine.length).toBe(5);
+    const card = page.locator('.guidance');
+    // the arrows on the crosshair: the first ring's steering, as the CLI gives it
+    const arrows = card.locator('svg.guide-svg g.steer-arrows');
+    await expect(arrows).toHaveCount(1);
+    await expect(arrows).toHaveAttribute('data-cycle', c);
+    for (const [plane, name] of [['h', 'steer_h_mm_per_m'], ['v', 'steer_v_mm_per_m']] as const) {
+      const g = arrows.locator(`g.steer-${plane}`);
+      await expect(g).toHaveCount(1);
+      expect(num(await g.getAttribute('data-steer-mm-per-m'))).toBe(num(mine[0][cli.col(name)]));
+      const perRing = num(mine[0][cli.col(name)])! * num(mine[0][cli.col('ahead_m')])!;
+      await expect(g.locator('text')).toHaveText(Math.abs(perRing).toFixed(1));
+    }
+    // the panel: one row per ring ahead with the prognosis and the correction curve
+    const table = card.getByRole('region', { name: 'Prognosis and correction curve per ring ahead' }).locator('tbody tr');
+    await expect(table).toHaveCount(5);
+    for (let k = 0; k < 5; k++) {
+      const tr = table.nth(k);
+      await expect(tr).toHaveAttribute('data-ahead-m', String(num(mine[k][cli.col('ahead_m')])));
+      for (const [cls, name] of [['prog-h', 'hdev_head_mm'], ['prog-v', 'vdev_head_mm'], ['corr-h', 'corr_hdev_head_mm'], ['corr-v', 'corr_vdev_head_mm'], ['steer-h', 'steer_h_mm_per_m'], ['steer-v', 'steer_v_mm_per_m']]) {
+        const td = tr.locator(`td.${cls}`);
+        const want = num(mine[k][cli.col(name)]);
+        expect(num(await td.getAttribute('data-v')), `cycle ${c} ring ${k + 1} ${name}`).toBe(want);
+        // what the user reads: the CLI's number rounded
+        const shown = Number((await td.evaluate((e) => e.firstChild?.textContent ?? '')).replace('−', '-').replace('+', ''));
+        expect(Math.abs(shown - want!)).toBeLessThanOrEqual(cls.startsWith('steer') ? 0.005 + 1e-9 : 0.05 + 1e-9);
+      }
+    }
+    await expect(card.locator('.steer-text li').first()).toHaveText(/^Steer (right|left) [\d.]+ mm\/m over the next 1\.50 m ring/);
+    // the dashed curve and the prognosis in both deviation plots: the selected cycle's numbers
+    for (const [name, corr, prog] of [['Horizontal deviation along chainage (mm)', 'corr_hdev_head_mm', 'hdev_head_mm'], ['Vertical deviation along chainage (mm)', 'corr_vdev_head_mm', 'vdev_head_mm']]) {
+      const fig = page.getByRole('figure', { name, exact: true });
+      await expect(fig).toHaveAttribute('data-steer-cycle', c);
+      await expect(fig.locator('.steer-legend')).toHaveText(/amber dashed, the correction curve/);
+      const drawn = (await fig.getAttribute('data-steer-corr'))!.split(' ').map(num);
+      expect(drawn).toEqual(mine.map((r) => num(r[cli.col(corr)])));
+      const progDrawn = (await fig.getAttribute('data-steer-prog'))!.split(' ').map(num);
+      expect(progDrawn).toEqual(mine.filter((r) => r[cli.col(prog)] !== '').map((r) => num(r[cli.col(prog)])));
+    }
+  }
+  // no rings known: no ring table
+  await expect(page.locator('section.rings')).toHaveCount(0);
+  // keyboard: the steering table's region takes the focus (it scrolls on a narrow screen)
+  await page.locator('.steer-wrap').focus();
+  await expect(page.locator('.steer-wrap')).toBeFocused();
+
+  for (const lang of ['en', 'zh']) {
+    if (lang === 'zh') await page.getByLabel('Language').selectOption('zh');
+    for (const [w, hgt] of [[390, 844], [768, 1024], [1024, 768]]) {
+      await page.setViewportSize({ width: w, height: hgt });
+      await page.waitForTimeout(300);
+      await page.locator('.guidance').scrollIntoViewIfNeeded();
+      await page.screenshot({ path: `${SHOTS}${w}x${hgt}-steering-${lang}.png` });
+      await page.locator('figure.plot.dev').first().scrollIntoViewIfNeeded();
+      await page.screenshot({ path: `${SHOTS}${w}x${hgt}-steering-plot-${lang}.png` });
+      expect(await page.evaluate(() => document.documentElement.scrollWidth <= window.innerWidth + 1)).toBe(true);
+    }
+    if (lang === 'zh') {
+      await expect(page.locator('.steering h3')).toHaveText('纠偏：后续各环');
+      await expect(page.locator('.steer-text li').first()).toHaveText(/^下一环（1\.50 m）向(左|右)纠偏/);
+    }
+  }
+});
+
+test('steering settings in the project view reach the run: ring length and rings ahead', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  await page.goto('./');
+  await ready(page);
+  await page.getByRole('button', { name: 'New project', exact: true }).click();
+  await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
+  await tab(page, 'Project');
+  const ring = page.getByLabel('Ring length (m)', { exact: true });
+  await expect(ring).toBeVisible();
+  await expect(page.locator('#help-steering\\.ring_length_m')).toContainText('Length of one lining ring');
+  await ring.fill('1.2');
+  await page.getByLabel('Rings ahead (k)', { exact: true }).fill('3');
+  await page.screenshot({ path: `${SHOTS}1024x768-steering-settings.png` });
+  await tab(page, 'Logs');
+  await page.getByRole('button', { name: 'Solve', exact: true }).click();
+  await expect(page.getByRole('status')).toContainText(/Solved \d+ cycles/, { timeout: 60_000 });
+  await tab(page, 'Results');
+  await page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr[data-cycle="4"] button.cyc').click();
+  const rows = page.locator('.guidance .steer-table tbody tr');
+  await expect(rows).toHaveCount(3);
+  await expect(rows.nth(2)).toHaveAttribute('data-ahead-m', '3.6');
+});
