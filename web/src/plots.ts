@@ -149,6 +149,9 @@ function drawSteer(u: uPlot, which: 'h' | 'v') {
     fig.dataset.steerProg = c.prognosis.map((p) => String(which === 'h' ? p.h : p.v)).join(' ');
   }
   ctx.save();
+  ctx.beginPath();
+  ctx.rect(u.bbox.left, u.bbox.top, u.bbox.width, u.bbox.height);
+  ctx.clip();
   line([[c.head.chainage_m, y0], ...c.prognosis.map((p): [number, number | null] => [p.chainage_m, which === 'h' ? p.h : p.v])], HEAD_COLOR, [2, 4]);
   line([[c.head.chainage_m, y0], ...c.correction.map((p): [number, number | null] => [p.chainage_m, which === 'h' ? p.h : p.v])], '#b45309', [10, 6]);
   ctx.restore();
