@@ -1,5 +1,7 @@
 // English and Simplified Chinese. Accessible names in the English UI are exact (tests use them).
 
+import { IMPORT_EN, IMPORT_ZH } from './i18n-import';
+
 export type Lang = 'en' | 'zh';
 
 const en = {
@@ -334,9 +336,10 @@ const en = {
   'project.help.maxMmPerM': 'The largest change of direction per metre of advance (2 mm/m per m = radius 500 m); empty: no limit.',
 } as const;
 
-export type Key = keyof typeof en;
+type BaseKey = keyof typeof en;
+export type Key = BaseKey | keyof typeof IMPORT_EN;
 
-const zh: Record<Key, string> = {
+const zh: Record<BaseKey, string> = {
   'app.title': 'ShieldPose',
   'app.subtitle': '盾构姿态',
   'lang.label': '语言',
@@ -667,7 +670,7 @@ const zh: Record<Key, string> = {
   'project.help.maxMmPerM': '每推进一米方向的最大变化（每米 2 mm/m = 半径 500 m）；留空表示不限。',
 };
 
-export const DICTS: Record<Lang, Record<Key, string>> = { en, zh };
+export const DICTS: Record<Lang, Record<Key, string>> = { en: { ...en, ...IMPORT_EN }, zh: { ...zh, ...IMPORT_ZH } };
 
 let current: Lang = 'en';
 

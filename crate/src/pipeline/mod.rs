@@ -27,6 +27,8 @@ mod incl_rows;
 pub mod inspect;
 mod nivel;
 mod observer;
+pub mod presets;
+pub mod preview;
 mod project;
 mod project_check;
 mod reader;
@@ -64,6 +66,10 @@ pub use results::{
     AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, Ellipses, FileSummary, ObsDetail,
     ObservationSummary, Outcome, Output, ReportCycle, ReportOutcome, ReportSolved, ReportSummary,
     Residual, RobustJson, RunSummary, Solved, Worst,
+};
+pub use results::{
+    ResultTable, TableObserver, CYCLE_F64, RESIDUAL_F64, STATUS_ERROR, STATUS_OK,
+    STATUS_PRISMS_ONLY, STATUS_PRISM_EXCLUDED,
 };
 pub use rings::{parse_rings, RingsError};
 pub use rows::{FileState, InclRow, InclRows, PolarReading, Rejection, TsRow, TsRows};

@@ -6,13 +6,16 @@ mod benchmark;
 mod design_axis;
 mod inspect;
 mod pipeline;
+mod preview;
 mod solve_cycle;
 mod steering;
+mod typed;
 
 #[cfg(feature = "bench")]
 pub use benchmark::benchmark_cycle;
 pub use design_axis::design_axis_info;
 pub use inspect::inspect_log;
 pub use pipeline::Pipeline;
+pub use preview::{import_presets, preview_log};
 pub use solve_cycle::solve_cycle;
 pub use steering::SteeringFeed;

@@ -2,7 +2,9 @@
 //! rings the total-station log's `ring` column names, filled as the cycles are solved and
 //! handed out with the run's results ([`crate::pipeline::Output::rings`]).
 
+use super::solver::Solver;
 use super::Pipeline;
+use crate::pipeline::segment::CycleDef;
 use crate::pipeline::error::PipelineError;
 use crate::pipeline::steering::{ring_rows, RingCollector, RingRecord, SharedRingTable};
 use crate::steering::rings::{Ring, RingTable};
@@ -29,17 +31,17 @@ impl Pipeline {
     }
 
     /// At the end of the total-station log: a ring table when the log named rings, and the
-    /// observer that fills it.
-    pub(super) fn attach_rings(&mut self) {
+    /// observer (on `solver`) that fills it.
+    pub(super) fn attach_rings(&mut self, cycles: &[CycleDef], solver: &mut Solver) {
         let Some(axis) = self.axis.clone() else {
             return;
         };
-        if self.ring_table.is_none() && self.cycles.iter().any(|c| c.ring.is_some()) {
+        if self.ring_table.is_none() && cycles.iter().any(|c| c.ring.is_some()) {
             let t = RingTable::from_log(self.project.steering.ring_length_m);
             self.ring_table = Some(Arc::new(Mutex::new(t)));
         }
-        if let (Some(t), Some(s)) = (&self.ring_table, self.solver.as_mut()) {
-            s.observers.add(Box::new(RingCollector {
+        if let Some(t) = &self.ring_table {
+            solver.observers.add(Box::new(RingCollector {
                 axis,
                 params: self.project.steering,
                 table: t.clone(),
