@@ -3,13 +3,16 @@
 // Vitest with a mock. The real class is `Pipeline` of web/pkg.
 import type { Pipeline } from '../pkg/shieldpose.js';
 import type { RunFiles, RunOutput } from './results';
+import type { CycleSteering, RingRecord } from './steering';
 
 /** What runPipeline uses of the wasm class: its exact signatures (the optional ones may be
  * missing in a mock). */
 export type PipelineLike = Pick<Pipeline,
   'pushTotalStation' | 'endTotalStation' | 'pushInclinometer' | 'finish' | 'cyclesSolved' | 'table' | 'messages'
   | 'resultsCsvBytes' | 'residualsCsvBytes' | 'jsonBytes' | 'stderrText'>
-  & Partial<Pick<Pipeline, 'cycleCount' | 'reportHtmlBytes' | 'setDesignAxis' | 'keepSamples' | 'samplesInJson' | 'free'>>;
+  & Partial<Pick<Pipeline, 'cycleCount' | 'reportHtmlBytes' | 'setDesignAxis' | 'keepSamples' | 'samplesInJson' | 'free'>>
+  // the steering (docs/steering.md): a feed of each solved cycle's rows, and the ring table
+  & { enableSteering?(): { take(): unknown; free?(): void }; rings?(): unknown };
 
 export type PipelineFactory = (projectJson: string, tsName: string, inclName: string) => PipelineLike;
 
@@ -130,11 +133,17 @@ export async function runPipeline(
     check();
     p.endTotalStation();
     ended = true;
-    await feed(input.incl, 'incl', (c) => p.pushInclinometer(c));
+    const steerFeed = input.axis && typeof p.enableSteering === 'function' ? p.enableSteering() : null;
+    // the steering is drained as the cycles are solved (the core's buffer stays small)
+    const steering: CycleSteering[] = [];
+    const drain = () => { if (steerFeed) for (const x of steerFeed.take() as CycleSteering[]) steering.push(x); };
+    await feed(input.incl, 'incl', (c) => { p.pushInclinometer(c); drain(); });
     check();
     report('solve', true);
     if (opts.between) await opts.between();
     p.finish();
+    drain();
+    steerFeed?.free?.();
     // the downloads: Blobs of the wasm bytes (no text decoding), byte-identical to the CLI's files
     const blob = (b: Uint8Array, type: string) => new Blob([b as Uint8Array<ArrayBuffer>], { type });
     const files: RunFiles = {
@@ -144,6 +153,8 @@ export async function runPipeline(
       ...(typeof p.reportHtmlBytes === 'function' ? { reportHtml: blob(p.reportHtmlBytes(input.lang), 'text/html') } : {}),
     };
     return {
+      ...(steerFeed ? { steering } : {}),
+      ...(typeof p.rings === 'function' ? { rings: p.rings() as RingRecord[] | null } : {}),
       table: p.table(),
       messages: p.messages(),
       files,

@@ -8,6 +8,7 @@ import type { ResultTable, RunMessages } from '../pkg/shieldpose.js';
 import type { AxisInfo, CycleInfo, RobustInfo, CycleQuality, Dev } from './viz';
 import { DEFAULT_TOLERANCE_MM } from './viz';
 import { statusKind, type AxisRow, type CycleRow, type ResidualRow } from './cycles';
+import type { CycleSteering, RingRecord, SteeringRow } from './steering';
 
 export type { ResultTable, RunMessages };
 
@@ -37,6 +38,10 @@ export interface RunOutput {
   stderrText: string;
   cyclesSolved: number;
   elapsedMs: number;
+  /** per solved cycle its steering rows (with a design axis; docs/steering.md) */
+  steering?: CycleSteering[];
+  /** the ring table, when the run knew rings */
+  rings?: RingRecord[] | null;
 }
 
 export interface CycleDetail {
@@ -44,6 +49,8 @@ export interface CycleDetail {
   /** [pitch, roll] of the kept samples and their weights, when the core kept them */
   samples: [number, number][] | null;
   weights: number[] | null;
+  /** the cycle's steering rows (k = 1 … ahead_rings), from a run with a design axis */
+  steering?: SteeringRow[];
 }
 
 /** Everything but the per-cycle lists (those come in parts of PART_ROWS). */
@@ -57,6 +64,8 @@ export interface RunHead {
   files: RunFiles;
   /** the typed results packed (for IndexedDB and for re-reading the detail in a new worker) */
   table: Blob;
+  /** the ring table (docs/steering.md), when the run knew rings */
+  rings?: RingRecord[] | null;
 }
 
 export interface RunPart {
@@ -236,6 +245,7 @@ export function prepare(key: string, out: RunOutput, table: Blob): Prepared {
   const t = out.table;
   const c = cols(t);
   const preload = t.n <= PRELOAD_CYCLES;
+  const steering = steeringByCycle(out.steering);
   const parts: RunPart[] = [];
   for (let i = 0; i === 0 || i < t.n; i += PART_ROWS) {
     const part: RunPart = { rows: [], cycles: [] };
@@ -243,14 +253,26 @@ export function prepare(key: string, out: RunOutput, table: Blob): Prepared {
     for (let k = i; k < Math.min(i + PART_ROWS, t.n); k++) {
       part.rows.push(rowOf(t, c, k));
       part.cycles.push(infoOf(t, c, k));
-      part.details?.push([t.cycle[k], detailOf(t, k)]);
+      part.details?.push([t.cycle[k], withSteering(detailOf(t, k), steering.get(t.cycle[k]))]);
     }
     parts.push(part);
   }
   const head: RunHead = {
     key, axis: axisOf(t), messages: out.messages, stderrText: out.stderrText, cyclesSolved: out.cyclesSolved, elapsedMs: out.elapsedMs, files: out.files, table,
+    ...(out.rings !== undefined ? { rings: out.rings } : {}),
   };
   return { head, parts };
+}
+
+/** A run's steering rows by cycle (empty without). */
+export function steeringByCycle(s: CycleSteering[] | undefined): Map<string, SteeringRow[]> {
+  return new Map((s ?? []).map((x) => [x.cycle, x.rows]));
+}
+
+/** A detail with the cycle's steering rows, when there are any. */
+export function withSteering(d: CycleDetail, rows: SteeringRow[] | undefined): CycleDetail {
+  if (rows) d.steering = rows;
+  return d;
 }
 
 export function assemble(head: RunHead, parts: RunPart[]): RunSummary {

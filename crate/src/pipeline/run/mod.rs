@@ -10,6 +10,7 @@
 //! (`finish_streaming` gives a [`RunSummary`]).
 
 mod logs;
+mod rings;
 mod solver;
 mod streamer;
 mod windows;
@@ -98,6 +99,8 @@ pub struct Pipeline {
     outside_profile: Arc<AtomicUsize>,
     /// An error met while reading records (the reader's callback cannot return it).
     error: Option<PipelineError>,
+    /// The ring table (`rings.rs`), when rings are known.
+    ring_table: Option<crate::pipeline::steering::SharedRingTable>,
 }
 
 impl Pipeline {
@@ -141,6 +144,7 @@ impl Pipeline {
             solved,
             outside_profile,
             error: None,
+            ring_table: None,
         }
     }
 
@@ -368,6 +372,7 @@ impl Pipeline {
         };
         let design_axis = self.design_axis_summary();
         Ok(Output {
+            rings: self.ring_records(),
             total_station,
             inclinometer,
             design_axis,
@@ -390,6 +395,7 @@ impl Pipeline {
         };
         s.flush().map_err(|e| PipelineError::Write(e.to_string()))?;
         Ok(RunSummary {
+            rings: self.ring_records(),
             project: Arc::try_unwrap(self.project).unwrap_or_else(|p| (*p).clone()),
             total_station,
             inclinometer,
