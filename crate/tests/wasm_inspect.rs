@@ -4,7 +4,7 @@
 #![cfg(target_arch = "wasm32")]
 
 use serde_json::Value;
-use shieldpose::wasm::{inspect_log, Pipeline};
+use shieldpose::wasm::{import_presets, inspect_log, preview_log, Pipeline};
 use wasm_bindgen_test::*;
 
 const PROJECT: &str = include_str!("../../../shared/drives/paper_example/project.json");
@@ -35,10 +35,10 @@ fn inspect_log_reports_the_dialect_and_roles() {
         .iter()
         .map(|c| c["role"].clone())
         .collect();
-    // One column per role: the second time-like name is left to the user (join them).
+    // A date column beside a time-of-day column: both are the time (joined, as a mapping would).
     let want: Vec<Value> = vec![
         "time".into(),
-        Value::Null,
+        "time".into(),
         "point".into(),
         "x".into(),
         "y".into(),
@@ -110,4 +110,70 @@ fn the_js_pipeline_reads_through_the_mapping() {
             .contains(",2025-09-16T08:45:18.85+01:00,"),
         "{a}"
     );
+}
+
+#[wasm_bindgen_test]
+fn preview_log_counts_clean_rows_with_typed_problems() {
+    let mut j: Value = serde_json::from_str(PROJECT).unwrap();
+    j["import"] = serde_json::json!({"total_station": {
+        "columns": {"time": ["Date", "Time"], "point": "Pt ID", "x": "Northing", "y": "Easting", "z": "Elevation"},
+        "time": {"format": "%d.%m.%Y %H:%M:%S%.f", "zone": "+01:00"}}});
+    let mut log = mapped_ts();
+    log.push_str("16.09.2025;08:46:40,85;P1;x;28176,0197;-6,1205\n");
+    let v = from_js(&ok(preview_log(
+        log.as_bytes(),
+        "total_station",
+        &j.to_string(),
+        None,
+    )));
+    assert_eq!(
+        (v["rows_read"].clone(), v["rows_clean"].clone()),
+        (10.into(), 9.into())
+    );
+    assert_eq!(v["project_used"], true);
+    let p = &v["problems"][0];
+    assert_eq!(
+        (p["line"].clone(), p["column"].clone()),
+        (11.into(), "Easting".into())
+    );
+    assert_eq!(p["code"], "unparsable-number");
+    // params come as a plain object (not a JS Map)
+    assert_eq!(p["params"]["text"], "x");
+    assert_eq!(v["rows"][0]["read"]["time"], "2025-09-16T08:45:10.05+01:00");
+    assert_eq!(
+        v["inspection"]["measuring_order"],
+        serde_json::json!(["P1", "P2", "P3"])
+    );
+    assert!(preview_log(b"a\n", "ts", "{}", None).is_err());
+    let presets = from_js(&ok(import_presets()));
+    assert!(presets
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|p| p["id"] == "ulyxes" && p["mapping"]["columns"]["x"] == 3));
+}
+
+#[wasm_bindgen_test]
+fn the_pipeline_gives_its_measuring_order() {
+    let plain: String = TS
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .take(10)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let mut p = ok(Pipeline::new(PROJECT, "ts.csv", "incl.csv"));
+    assert_eq!(p.measuring_order(), None);
+    ok(p.push_total_station(plain.as_bytes()));
+    ok(p.end_total_station());
+    assert_eq!(
+        p.measuring_order(),
+        Some(vec!["P1".to_string(), "P2".to_string(), "P3".to_string()])
+    );
+    // with cycles.split "repeat": version 1's rule, no order
+    let mut j: Value = serde_json::from_str(PROJECT).unwrap();
+    j["cycles"]["split"] = "repeat".into();
+    let mut p = ok(Pipeline::new(&j.to_string(), "ts.csv", "incl.csv"));
+    ok(p.push_total_station(plain.as_bytes()));
+    ok(p.end_total_station());
+    assert_eq!(p.measuring_order(), None);
 }
