@@ -122,3 +122,32 @@ test('a real total-station export: roles picked over the first rows, the core co
   expect(stored.import.total_station).toEqual(PRESETS.find((p) => p.id === 'ulyxes')!.mapping);
   expect(stored.import.inclinometer).toBeUndefined();
 });
+
+test('a preset maps a real datalogger export: the Nivel220 CSV (hour, minute, second, X, Y in mrad) reads cleanly and is stored as the preset', async ({ page }) => {
+  const NIVEL = `${ROOT}crate/tests/data/real/logs/nivel220_170322_head1500.out`;
+  const lines = readFileSync(NIVEL, 'utf8').split('\n').filter((l) => l.length);
+  await page.goto('./');
+  await ready(page);
+  await tab(page, 'Logs');
+  await page.getByLabel('Inclinometer log', { exact: true }).setInputFiles(NIVEL);
+  await page.getByRole('button', { name: 'Preview import of Inclinometer log', exact: true }).click();
+  const prev = page.getByRole('region', { name: 'Import preview: Inclinometer log' });
+  await expect(prev.locator('.import-count')).toBeVisible();
+  await prev.getByLabel('Mapping preset').selectOption({ label: 'Leica Nivel220 datalogger CSV (hour, minute, second, X mrad, Y mrad, T)' });
+  // the preset's roles over the columns, as the core resolves them
+  for (const [n, role] of [[1, 'time'], [2, 'time'], [3, 'time'], [4, 'pitch'], [5, 'roll'], [6, '']] as const) {
+    await expect(prev.getByLabel(`Role of column ${n}`, { exact: true })).toHaveValue(role);
+  }
+  await expect(prev.locator('.import-count')).toHaveText(`1000 of 1000 rows read cleanly (the first 1000 rows of the file).`);
+  expect(lines.length).toBeGreaterThan(1000);
+  // 10,28,09,0.339,-1.575,10.5: mrad to degrees, on the day of the preset
+  const f = lines[0].split(',');
+  const deg = (m: string) => ((Number(m) * 1e-3 * 180) / Math.PI).toFixed(6);
+  await expect(prev.locator('tbody tr').first().locator('td.readas')).toHaveText(`${deg(f[3])}, ${deg(f[4])}°  2017-03-22T${f[0]}:${f[1]}:${f[2]}.000Z`);
+  await prev.getByRole('button', { name: 'Use this mapping', exact: true }).click();
+  await expect(page.getByRole('status')).toContainText('is stored in the project (import.inclinometer)');
+  await tab(page, 'Export');
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download project JSON', exact: true }).click()]);
+  const stored = JSON.parse(readFileSync((await dl.path())!, 'utf8'));
+  expect(stored.import.inclinometer).toEqual(PRESETS.find((p) => p.id === 'nivel220-datalogger')!.mapping);
+});

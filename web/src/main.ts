@@ -83,6 +83,8 @@ export function selectTab(tab: Tab, focus = false) {
   }
   if (focus) tabButtons[tab].focus();
   saveUi();
+  // the project download is built from the project as it is now (edited, or a mapping stored)
+  if (tab === 'export') renderExport();
   if (tab === 'results') renderPlots();
   else {
     destroyPlots();
