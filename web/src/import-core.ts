@@ -25,7 +25,7 @@ export interface Preview {
   problems: PreviewProblem[];
   rows: PreviewRow[];
   /** problems of the mapping itself, at their key paths (crate/src/pipeline/import.rs MappingError) */
-  mapping_errors: { key: string; code: string; reason: string }[];
+  mapping_errors: { key: string; code: string; reason: string; params: Record<string, string> }[];
   failure?: { code: string; message: string };
   project_used: boolean;
   project_error?: string;

@@ -160,6 +160,12 @@ function removeMapping(which: Which) {
   void open(which);
 }
 
+function mappingText(m: Preview['mapping_errors'][number]): string {
+  const key = `mapping.${m.code}` as Key;
+  const text = t(key, m.params);
+  return text === key ? m.reason : text;
+}
+
 export function problemText(p: PreviewProblem): string {
   const key = `reason.${p.code}` as Key;
   const text = t(key, p.params);
@@ -246,7 +252,7 @@ function card(which: Which): HTMLElement {
 
   // the core's count and problems
   const status = h('div', { class: 'import-status', 'aria-live': 'polite' });
-  if (p.mapping_errors.length) status.append(h('div', { class: 'note error' }, t('imp.mappingErrors'), h('ul', {}, ...p.mapping_errors.map((m) => h('li', { translate: 'no', 'data-code': m.code }, `${m.key}: ${m.reason}`)))));
+  if (p.mapping_errors.length) status.append(h('div', { class: 'note error' }, t('imp.mappingErrors'), h('ul', {}, ...p.mapping_errors.map((m) => h('li', { 'data-code': m.code }, h('span', { translate: 'no' }, m.key), `: ${mappingText(m)}`)))));
   if (p.failure) status.append(h('div', { class: 'note error' }, `${t('imp.failure')} ${t(`fail.${p.failure.code}` as Key)}`, h('p', { translate: 'no', class: 'why' }, p.failure.message)));
   status.append(h('p', { class: 'import-count' }, p.rows_read ? t('imp.count', { clean: p.rows_clean, read: p.rows_read, max: 1000 }) : t('imp.countNone')));
   if (!p.project_used && !p.mapping_errors.length) status.append(h('p', { class: 'muted' }, t('imp.projectLenient')));

@@ -156,6 +156,40 @@ impl MappingProblem {
             MappingProblem::Json(_) => "json",
         }
     }
+
+    /// The values a translation of [`MappingProblem::code`] puts into its text, by name.
+    pub fn params(&self) -> Vec<(&'static str, String)> {
+        match self {
+            MappingProblem::Unknown {
+                what,
+                value,
+                expected,
+            } => vec![
+                ("what", what.to_string()),
+                ("value", value.clone()),
+                ("expected", expected.to_string()),
+            ],
+            MappingProblem::Zone(v)
+            | MappingProblem::Date(v)
+            | MappingProblem::Node(v)
+            | MappingProblem::TimeFormat(v)
+            | MappingProblem::Json(v) => vec![("value", v.clone())],
+            MappingProblem::Role(l) | MappingProblem::Partial(l) => {
+                vec![("expected", l.to_string())]
+            }
+            MappingProblem::NotAColumn { time } => vec![("time", time.to_string())],
+            MappingProblem::OtherLog { of } => vec![("of", of.to_string())],
+            MappingProblem::Sign(v) => vec![("value", v.to_string())],
+            MappingProblem::Mixed(a, b) => vec![("a", a.to_string()), ("b", b.to_string())],
+            MappingProblem::ColumnZero
+            | MappingProblem::NivelHeader
+            | MappingProblem::NivelColumns
+            | MappingProblem::DateWithoutTimeOfDay
+            | MappingProblem::NodeWithoutNivel
+            | MappingProblem::Unmapped
+            | MappingProblem::NameWithoutHeader => Vec::new(),
+        }
+    }
 }
 
 /// A problem at a key path of `import` (e.g. `import.total_station.length_unit`).
@@ -165,14 +199,16 @@ pub struct MappingError {
     pub problem: MappingProblem,
 }
 
-/// As JSON (the app's import preview): `{"key", "code", "reason": the English text}`.
+/// As JSON (the app's import preview): `{"key", "code", "reason": the English text, "params"}`.
 impl Serialize for MappingError {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeStruct;
-        let mut st = s.serialize_struct("MappingError", 3)?;
+        let mut st = s.serialize_struct("MappingError", 4)?;
         st.serialize_field("key", &self.key)?;
         st.serialize_field("code", self.problem.code())?;
         st.serialize_field("reason", &self.problem.to_string())?;
+        let params: std::collections::BTreeMap<_, _> = self.problem.params().into_iter().collect();
+        st.serialize_field("params", &params)?;
         st.end()
     }
 }
