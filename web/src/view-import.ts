@@ -17,7 +17,7 @@ type Axes = 'north_east' | 'east_north';
 const KEY: Record<Which, LogKey> = { ts: 'total_station', incl: 'inclinometer' };
 const LOG_NAME: Record<Which, Key> = { ts: 'logs.ts', incl: 'logs.incl' };
 const ROLES: Record<Which, string[]> = {
-  ts: ['time', 'point', 'x', 'y', 'z', 'hz', 'v', 'sd', 'cycle', 'station_x', 'station_y', 'station_z'],
+  ts: ['time', 'point', 'x', 'y', 'z', 'hz', 'v', 'sd', 'cycle', 'ring', 'station_x', 'station_y', 'station_z'],
   incl: ['time', 'pitch', 'roll', 'ax', 'ay', 'az'],
 };
 const LENGTH_UNITS = ['m', 'mm', 'ft', 'usft'];

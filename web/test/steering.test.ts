@@ -1,6 +1,10 @@
 import { describe, it, expect } from 'vitest';
 import { runPipeline, type PipelineLike } from '../src/pipeline';
-import { prepareRun } from '../src/results';
+import { prepare } from '../src/results';
+import { tableFromCsv } from './table-from-csv';
+import type { ResultTable, RunMessages } from '../pkg/shieldpose.js';
+
+const enc = (x: string) => new TextEncoder().encode(x);
 import { steerCurve, type SteeringRow } from '../src/steering';
 
 const row = (k: number): SteeringRow => ({
@@ -17,10 +21,12 @@ class Mock implements PipelineLike {
   endTotalStation() { this.calls.push('endTs'); }
   pushInclinometer() { this.calls.push('incl'); }
   finish() { this.calls.push('finish'); }
-  resultsCsv() { return 'cycle,time,status\n7,1,ok\n'; }
-  residualsCsv() { return 'cycle,observation,unit,residual,w,redundancy,flagged\n'; }
+  resultsCsvBytes() { return enc('cycle,time,status\n7,1,ok\n'); }
+  residualsCsvBytes() { return enc('cycle,observation\n'); }
+  jsonBytes() { return enc('{}'); }
+  table(): ResultTable { return tableFromCsv('cycle,time,status\n7,1,ok\n'); }
+  messages(): RunMessages { return { files: [], rejected: [], cycleErrors: [], warnings: [] }; }
   stderrText() { return ''; }
-  json() { return '{"cycles":[]}'; }
   cyclesSolved() { return 1; }
   setDesignAxis() { this.calls.push('axis'); }
   enableSteering() {
@@ -47,8 +53,9 @@ describe('steering in the run', () => {
     expect(out.steering?.[0].rows.map((r) => r.ahead_m)).toEqual([1.5, 3]);
     expect(out.rings).toEqual([{ ring: 'R1' }]);
     // the rows go into the cycle's detail, the rings into the head
-    const p = prepareRun('k', out);
+    const p = prepare('k', out, new Blob([]));
     expect(p.head.rings).toEqual([{ ring: 'R1' }]);
+    expect(p.parts[0].details?.[0]).toEqual(['7', expect.objectContaining({ steering: [row(1), row(2)] })]);
     const plain = await runPipeline(() => (m = new Mock()), input, () => {});
     expect((m as unknown as Mock).calls).not.toContain('steer');
     expect(plain.steering).toBeUndefined();
