@@ -3,6 +3,7 @@
 // Vitest with a mock. The real class is `Pipeline` of web/pkg.
 import type { Pipeline } from '../pkg/shieldpose.js';
 import type { RunFiles, RunOutput } from './results';
+import type { CycleSteering, RingRecord } from './steering';
 
 /** What runPipeline uses of the wasm class: its exact signatures (the optional ones may be
  * missing in a mock). */
@@ -10,7 +11,9 @@ export type PipelineLike = Pick<Pipeline,
   'pushTotalStation' | 'endTotalStation' | 'pushInclinometer' | 'finish' | 'cyclesSolved' | 'table' | 'messages'
   | 'resultsCsvBytes' | 'residualsCsvBytes' | 'stderrText'>
   & Partial<Pick<Pipeline, 'cycleCount' | 'reportHtmlBytes' | 'setDesignAxis' | 'keepSamples' | 'samplesInJson' | 'setOutputs'
-    | 'setJsonOnly' | 'takeJsonCycles' | 'jsonHead' | 'jsonTail' | 'free'>>;
+    | 'setJsonOnly' | 'takeJsonCycles' | 'jsonHead' | 'jsonTail' | 'free'>>
+  // the steering (docs/steering.md): a feed of each solved cycle's rows, and the ring table
+  & { enableSteering?(): { take(): unknown; free?(): void }; rings?(): unknown };
 
 export type PipelineFactory = (projectJson: string, tsName: string, inclName: string) => PipelineLike;
 
@@ -84,7 +87,9 @@ export interface RunOptions {
 /** What `drive` leaves to its callers: set the outputs up before the logs, take them after. */
 interface Stage {
   setup(p: PipelineLike): void;
-  /** after each inclinometer chunk */
+  /** after the total-station log has ended */
+  afterTs?(p: PipelineLike): void;
+  /** after each inclinometer chunk, and after finish() */
   drain?(p: PipelineLike): void;
 }
 
@@ -149,6 +154,7 @@ async function drive(
   check();
   p.endTotalStation();
   ended = true;
+  stage.afterTs?.(p);
   await feed(input.incl, 'incl', (c) => {
     p.pushInclinometer(c);
     stage.drain?.(p);
@@ -184,8 +190,17 @@ export async function runPipeline(
   opts: RunOptions = {},
 ): Promise<RunOutput> {
   const p = factory(input.projectJson, input.tsName, input.inclName);
+  // the steering (with a design axis) is drained as the cycles are solved (the core's buffer stays small)
+  let steerFeed: { take(): unknown; free?(): void } | null = null;
+  const steering: CycleSteering[] = [];
   try {
     const { timings, t0, now } = await drive(p, input, onProgress, opts, {
+      afterTs(p) {
+        steerFeed = input.axis && typeof p.enableSteering === 'function' ? p.enableSteering() : null;
+      },
+      drain() {
+        if (steerFeed) for (const x of steerFeed.take() as CycleSteering[]) steering.push(x);
+      },
       setup(p) {
         // results, residuals and the report summary; no JSON
         p.setOutputs?.(false, true);
@@ -195,6 +210,7 @@ export async function runPipeline(
       },
     });
     const f1 = now();
+    (steerFeed as { free?(): void } | null)?.free?.();
     const files: RunFiles = {
       resultsCsv: blob(p.resultsCsvBytes(), 'text/csv'),
       residualsCsv: blob(p.residualsCsvBytes(), 'text/csv'),
@@ -202,7 +218,11 @@ export async function runPipeline(
     };
     const table = p.table();
     timings.outputs = now() - f1;
-    return { table, messages: p.messages(), timings, files, stderrText: p.stderrText(), cyclesSolved: p.cyclesSolved(), elapsedMs: now() - t0 };
+    return {
+      ...(steerFeed ? { steering } : {}),
+      ...(typeof p.rings === 'function' ? { rings: p.rings() as RingRecord[] | null } : {}),
+      table, messages: p.messages(), timings, files, stderrText: p.stderrText(), cyclesSolved: p.cyclesSolved(), elapsedMs: now() - t0,
+    };
   } finally {
     freed(p);
   }

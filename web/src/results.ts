@@ -9,6 +9,7 @@ import type { AxisInfo, CycleInfo, RobustInfo, CycleQuality, Dev } from './viz';
 import type { RunInput, RunTimings } from './pipeline';
 import { DEFAULT_TOLERANCE_MM } from './viz';
 import { statusKind, type AxisRow, type CycleRow, type ResidualRow } from './cycles';
+import type { CycleSteering, RingRecord, SteeringRow } from './steering';
 
 export type { ResultTable, RunMessages };
 
@@ -42,6 +43,10 @@ export interface RunOutput {
   stderrText: string;
   cyclesSolved: number;
   elapsedMs: number;
+  /** per solved cycle its steering rows (with a design axis; docs/steering.md) */
+  steering?: CycleSteering[];
+  /** the ring table, when the run knew rings */
+  rings?: RingRecord[] | null;
 }
 
 export interface CycleDetail {
@@ -49,6 +54,8 @@ export interface CycleDetail {
   /** [pitch, roll] of the kept samples and their weights, when the core kept them */
   samples: [number, number][] | null;
   weights: number[] | null;
+  /** the cycle's steering rows (k = 1 … ahead_rings), from a run with a design axis */
+  steering?: SteeringRow[];
 }
 
 /** Everything but the per-cycle lists (those come in parts of PART_ROWS). */
@@ -67,6 +74,8 @@ export interface RunHead {
   timings?: RunTimings;
   /** ms the worker spent cutting the typed results into parts */
   prepareMs?: number;
+  /** the ring table (docs/steering.md), when the run knew rings */
+  rings?: RingRecord[] | null;
 }
 
 export interface RunPart {
@@ -250,8 +259,10 @@ export function prepare(key: string, out: RunOutput, table: Blob): Prepared {
     key, axis: axisOf(t), messages: out.messages, stderrText: out.stderrText, cyclesSolved: out.cyclesSolved, elapsedMs: out.elapsedMs, files: out.files, table,
     ...(out.timings ? { timings: out.timings } : {}),
     ...('inputs' in out && out.inputs ? { inputs: out.inputs as RunInput } : {}),
+    ...(out.rings !== undefined ? { rings: out.rings } : {}),
     prepareMs: 0,
   };
+  const steering = steeringByCycle(out.steering);
   function* parts(): Generator<RunPart> {
     const c = cols(t);
     const preload = t.n <= PRELOAD_CYCLES;
@@ -262,13 +273,24 @@ export function prepare(key: string, out: RunOutput, table: Blob): Prepared {
       for (let k = i; k < Math.min(i + PART_ROWS, t.n); k++) {
         part.rows.push(rowOf(t, c, k));
         part.cycles.push(infoOf(t, c, k));
-        part.details?.push([t.cycle[k], detailOf(t, k)]);
+        part.details?.push([t.cycle[k], withSteering(detailOf(t, k), steering.get(t.cycle[k]))]);
       }
       head.prepareMs! += performance.now() - t0;
       yield part;
     }
   }
   return { head, parts: parts() };
+}
+
+/** A run's steering rows by cycle (empty without). */
+export function steeringByCycle(s: CycleSteering[] | undefined): Map<string, SteeringRow[]> {
+  return new Map((s ?? []).map((x) => [x.cycle, x.rows]));
+}
+
+/** A detail with the cycle's steering rows, when there are any. */
+export function withSteering(d: CycleDetail, rows: SteeringRow[] | undefined): CycleDetail {
+  if (rows) d.steering = rows;
+  return d;
 }
 
 export function assemble(head: RunHead, parts: Iterable<RunPart>): RunSummary {

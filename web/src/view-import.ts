@@ -10,38 +10,16 @@ import { t, coreText, getLang, type Key } from './i18n';
 import { serializeProject } from './project';
 import { S, announce, saveProject } from './app';
 import { importPresets, logHead, previewLog, type LogKey, type Preset, type Preview, type PreviewProblem } from './import-core';
+import { ROLES, fromMapping, toMapping, type Cand, type Which } from './import-mapping';
 
-export type Which = 'ts' | 'incl';
 type Axes = 'north_east' | 'east_north';
 
 const KEY: Record<Which, LogKey> = { ts: 'total_station', incl: 'inclinometer' };
 const LOG_NAME: Record<Which, Key> = { ts: 'logs.ts', incl: 'logs.incl' };
-const ROLES: Record<Which, string[]> = {
-  ts: ['time', 'point', 'x', 'y', 'z', 'hz', 'v', 'sd', 'cycle', 'station_x', 'station_y', 'station_z'],
-  incl: ['time', 'pitch', 'roll', 'ax', 'ay', 'az'],
-};
 const LENGTH_UNITS = ['m', 'mm', 'ft', 'usft'];
 const ANGLE_UNITS = ['deg', 'gon', 'rad', 'mrad', 'urad', 'dms'];
 const TIME_FORMATS = ['auto', 'unix_s', 'unix_ms', '%Y-%m-%d %H:%M:%S%.f', '%d.%m.%Y %H:%M:%S%.f', '%d/%m/%Y %H:%M:%S%.f', '%m/%d/%Y %H:%M:%S%.f', '%H:%M:%S%.f', '%H %M %S'];
 const SHOWN_PROBLEMS = 8;
-
-/** The picked values of one log's mapping. */
-interface Cand {
-  format: 'csv' | 'nivel';
-  header: boolean;
-  skip: number;
-  delimiter: string;
-  decimal: string;
-  /** per column: a role or '' */
-  roles: string[];
-  length: string;
-  angle: string;
-  timeFormat: string;
-  zone: string;
-  date: string;
-  /** keys the pickers do not edit (signs, swap, node), kept as given */
-  extra: Record<string, unknown>;
-}
 
 interface LogState {
   open: boolean;
@@ -67,58 +45,6 @@ const importOf = (): ImportSection => ((S.project as unknown as { import?: Impor
 
 function fileId(f: File | null): string {
   return f ? `${f.name}|${f.size}|${f.lastModified}` : '';
-}
-
-/** A stored or preset mapping as picked values (the roles come from the core's reading). */
-function fromMapping(m: Record<string, unknown>): Cand {
-  const time = (m.time ?? {}) as Record<string, string>;
-  const known = ['format', 'columns', 'header', 'skip_lines', 'delimiter', 'decimal', 'length_unit', 'angle_unit', 'time'];
-  const extra: Record<string, unknown> = {};
-  for (const [k, v] of Object.entries(m)) if (!known.includes(k)) extra[k] = v;
-  const nivel = m.format === 'nivel';
-  return {
-    format: nivel ? 'nivel' : 'csv',
-    header: m.header === undefined ? !nivel : !!m.header,
-    skip: typeof m.skip_lines === 'number' ? m.skip_lines : 0,
-    delimiter: typeof m.delimiter === 'string' ? m.delimiter : 'auto',
-    decimal: typeof m.decimal === 'string' ? m.decimal : 'auto',
-    roles: [],
-    length: typeof m.length_unit === 'string' ? m.length_unit : 'm',
-    angle: typeof m.angle_unit === 'string' ? m.angle_unit : nivel ? 'mrad' : 'deg',
-    timeFormat: time.format ?? 'auto',
-    zone: time.zone ?? '',
-    date: time.date ?? '',
-    extra,
-  };
-}
-
-/** The picked values as the `import.<log>` object of formats.md. */
-export function toMapping(which: Which, c: Cand, names: (string | null)[]): Record<string, unknown> {
-  const m: Record<string, unknown> = {};
-  if (c.format === 'nivel') m.format = 'nivel';
-  if (c.format === 'csv') {
-    if (!c.header) m.header = false;
-    if (c.delimiter !== 'auto') m.delimiter = c.delimiter;
-    if (c.decimal !== 'auto') m.decimal = c.decimal;
-  }
-  if (c.skip > 0) m.skip_lines = c.skip;
-  if (c.format === 'csv') {
-    const cols: Record<string, unknown> = {};
-    const sel = (i: number) => (c.header && names[i] ? names[i] : i + 1);
-    for (const role of ROLES[which]) {
-      const idx = c.roles.flatMap((r, i) => (r === role ? [i] : []));
-      if (idx.length) cols[role] = role === 'time' && idx.length > 1 ? idx.slice(0, 3).map(sel) : sel(idx[0]);
-    }
-    if (Object.keys(cols).length) m.columns = cols;
-  }
-  if (which === 'ts' && c.length !== 'm') m.length_unit = c.length;
-  if (c.angle !== (c.format === 'nivel' ? 'mrad' : 'deg')) m.angle_unit = c.angle;
-  const time: Record<string, string> = {};
-  if (c.timeFormat.trim() && c.timeFormat.trim() !== 'auto') time.format = c.timeFormat.trim();
-  if (c.zone.trim()) time.zone = c.zone.trim();
-  if (c.date.trim()) time.date = c.date.trim();
-  if (Object.keys(time).length) m.time = time;
-  return { ...m, ...c.extra };
 }
 
 /** The project file as it would be stored with `mapping` as `import.<log>`. */
@@ -234,6 +160,12 @@ function removeMapping(which: Which) {
   void open(which);
 }
 
+function mappingText(m: Preview['mapping_errors'][number]): string {
+  const key = `mapping.${m.code}` as Key;
+  const text = t(key, m.params);
+  return text === key ? m.reason : text;
+}
+
 export function problemText(p: PreviewProblem): string {
   const key = `reason.${p.code}` as Key;
   const text = t(key, p.params);
@@ -255,11 +187,11 @@ function selectField(which: Which, k: string, label: string, value: string, opti
   const sel = h('select', { id: id(which, k), translate: noTranslate ? 'no' : null, onchange: (e: Event) => set((e.target as HTMLSelectElement).value) },
     ...options.map(([v, l]) => h('option', { value: v }, l)));
   sel.value = value;
-  return h('div', { class: 'field' }, h('label', { for: id(which, k) }, label), sel);
+  return h('div', { class: `field f-${k}` }, h('label', { for: id(which, k) }, label), sel);
 }
 
 function textField(which: Which, k: string, label: string, value: string, set: (v: string) => void, help?: string, list?: string) {
-  return h('div', { class: 'field' }, h('label', { for: id(which, k) }, label),
+  return h('div', { class: `field f-${k}` }, h('label', { for: id(which, k) }, label),
     h('input', { id: id(which, k), type: 'text', value, autocomplete: 'off', spellcheck: 'false', list: list ?? null, translate: 'no',
       'aria-describedby': help ? id(which, `${k}-help`) : null,
       onchange: (e: Event) => set((e.target as HTMLInputElement).value) }),
@@ -320,7 +252,7 @@ function card(which: Which): HTMLElement {
 
   // the core's count and problems
   const status = h('div', { class: 'import-status', 'aria-live': 'polite' });
-  if (p.mapping_errors.length) status.append(h('div', { class: 'note error' }, t('imp.mappingErrors'), h('ul', {}, ...p.mapping_errors.map((m) => h('li', { translate: 'no' }, m)))));
+  if (p.mapping_errors.length) status.append(h('div', { class: 'note error' }, t('imp.mappingErrors'), h('ul', {}, ...p.mapping_errors.map((m) => h('li', { 'data-code': m.code }, h('span', { translate: 'no' }, m.key), `: ${mappingText(m)}`)))));
   if (p.failure) status.append(h('div', { class: 'note error' }, `${t('imp.failure')} ${t(`fail.${p.failure.code}` as Key)}`, h('p', { translate: 'no', class: 'why' }, p.failure.message)));
   status.append(h('p', { class: 'import-count' }, p.rows_read ? t('imp.count', { clean: p.rows_clean, read: p.rows_read, max: 1000 }) : t('imp.countNone')));
   if (!p.project_used && !p.mapping_errors.length) status.append(h('p', { class: 'muted' }, t('imp.projectLenient')));
@@ -339,7 +271,7 @@ function card(which: Which): HTMLElement {
   const rolesOf = ROLES[which];
   const roleSel = (i: number) => {
     const name = cols[i].name;
-    const sel = h('select', { id: id(which, `role-${i + 1}`), 'aria-label': `${t('imp.role', { n: i + 1 })}${name ? ` (${name})` : ''}`,
+    const sel = h('select', { id: id(which, `role-${i + 1}`), 'aria-label': `${t('imp.role', { n: i + 1 })}${name ? ` '${name}'` : ''}`,
       onchange: (e: Event) => change(which, (x) => { x.roles[i] = (e.target as HTMLSelectElement).value; }) },
     h('option', { value: '' }, t('imp.role.none')), ...rolesOf.map((r) => h('option', { value: r }, t(`imp.role.${r}` as Key))));
     sel.value = c.roles[i] ?? '';

@@ -6,14 +6,15 @@
 import init, { Pipeline } from '../pkg/shieldpose.js';
 import { runJsonExport, runPipeline, wasmFactory } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
-import { detailByName, packTable, prepare, unpackTable, type Prepared, type ResultTable } from './results';
+import { detailByName, packTable, prepare, steeringByCycle, unpackTable, withSteering, type Prepared, type ResultTable } from './results';
+import type { SteeringRow } from './steering';
 
 declare const self: DedicatedWorkerGlobalScope;
 let ready: Promise<unknown> | null = null;
 const post = (m: FromWorker) => self.postMessage(m);
 
 /** the typed results of the last run shown (for the detail of a cycle) */
-let current: { key: string; table: Promise<ResultTable> } | null = null;
+let current: { key: string; table: Promise<ResultTable>; steering?: Map<string, SteeringRow[]> } | null = null;
 
 /** resolves the part being sent when the main thread acknowledges it */
 let acked: { id: number; resolve: () => void } | null = null;
@@ -51,7 +52,8 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
   if (msg.type === 'detail') {
     try {
       if (!current || current.key !== msg.key) current = { key: msg.key, table: unpackTable(msg.table) };
-      post({ type: 'detail', req: msg.req, detail: detailByName(await current.table, msg.cycle) });
+      const d = detailByName(await current.table, msg.cycle);
+      post({ type: 'detail', req: msg.req, detail: d && withSteering(d, current.steering?.get(msg.cycle)) });
     } catch (e) {
       post({ type: 'detail', req: msg.req, detail: null, message: message(e) });
     }
@@ -83,7 +85,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       if (!ready) throw new Error('core not initialised');
       await ready;
       const output = await runPipeline(wasmFactory(Pipeline), msg, (progress) => post({ type: 'progress', id: msg.id, progress }));
-      current = { key: msg.key, table: Promise.resolve(output.table) };
+      current = { key: msg.key, table: Promise.resolve(output.table), steering: steeringByCycle(output.steering) };
       await send(msg.id, prepare(msg.key, output, packTable(output.table)));
     } catch (e) {
       post({ type: 'error', id: msg.id, message: message(e) });

@@ -8,6 +8,7 @@ mod inspect;
 mod pipeline;
 mod preview;
 mod solve_cycle;
+mod steering;
 mod typed;
 
 #[cfg(feature = "bench")]
@@ -17,3 +18,4 @@ pub use inspect::inspect_log;
 pub use pipeline::Pipeline;
 pub use preview::{import_presets, preview_log};
 pub use solve_cycle::solve_cycle;
+pub use steering::SteeringFeed;
