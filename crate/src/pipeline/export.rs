@@ -198,7 +198,18 @@ impl RunSummary {
         json_cycles: &mut dyn std::io::Read,
         w: &mut dyn std::io::Write,
     ) -> std::io::Result<()> {
-        let h = JsonHead {
+        write_json(&self.json_head(), json_cycles, w)
+    }
+
+    /// The JSON export's text before and after its cycle objects: `head`, the bytes the run
+    /// wrote to `json_cycles`, `tail` is [`RunSummary::write_json`]'s document (so the cycle
+    /// objects can be passed on while the run goes).
+    pub fn json_envelope(&self) -> (String, &'static str) {
+        json_envelope(&self.json_head())
+    }
+
+    fn json_head(&self) -> JsonHead<'_> {
+        JsonHead {
             project: &self.project,
             total_station: &self.total_station,
             inclinometer: &self.inclinometer,
@@ -206,22 +217,7 @@ impl RunSummary {
             cycles: self.cycles,
             by_status: &self.by_status,
             rings: self.rings.as_deref(),
-        };
-        write_json(&h, json_cycles, w)
-    }
-
-    /// The JSON export's text before and after its cycle objects: `head`, the bytes the run
-    /// wrote to `json_cycles`, `tail` is [`RunSummary::write_json`]'s document (so the cycle
-    /// objects can be passed on while the run goes).
-    pub fn json_envelope(&self) -> (String, &'static str) {
-        json_envelope(&JsonHead {
-            project: &self.project,
-            total_station: &self.total_station,
-            inclinometer: &self.inclinometer,
-            design_axis: self.design_axis.as_ref(),
-            cycles: self.cycles,
-            by_status: &self.by_status,
-        })
+        }
     }
 }
 
