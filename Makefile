@@ -8,7 +8,6 @@ export NO_COLOR := 1
 # Version of the wasm-bindgen crate in Cargo.lock: the CLI must be exactly this version.
 WASM_BINDGEN_VERSION = $(shell awk '/^name = "wasm-bindgen"$$/ {getline; gsub(/version = |"/, ""); print; exit}' Cargo.lock)
 WASM_TARGET := wasm32-unknown-unknown
-WASM_OUT := target/$(WASM_TARGET)/wasm/shieldpose.wasm
 
 .PHONY: help setup setup-rust setup-browser test test-rust test-wasm lint bench wasm wasm-node
 
@@ -24,12 +23,17 @@ help:
 Cargo.lock:
 	$(CARGO) generate-lockfile
 
-## Rust side: wasm target and the wasm-bindgen CLI of exactly the locked version.
+## Rust side: wasm target, the wasm-bindgen CLI of exactly the locked version, and wasm-pack
+## (which then finds that wasm-bindgen on PATH and downloads nothing: see WASM_PACK below).
 setup-rust: Cargo.lock
 	@rustup target list --installed | grep -qx $(WASM_TARGET) || rustup target add $(WASM_TARGET)
 	@if [ "$$(wasm-bindgen --version 2>/dev/null | awk '{print $$2}')" != "$(WASM_BINDGEN_VERSION)" ]; then \
 	  echo "installing wasm-bindgen-cli $(WASM_BINDGEN_VERSION) (about 4 min)"; \
 	  $(CARGO) install wasm-bindgen-cli --version $(WASM_BINDGEN_VERSION) --force; \
+	fi
+	@if ! wasm-pack --version >/dev/null 2>&1; then \
+	  echo "installing wasm-pack (about 4 min)"; \
+	  $(CARGO) install wasm-pack --locked; \
 	fi
 
 ## Debian's chromium for the browser tests (never a test tool's own browser download).
@@ -41,18 +45,27 @@ setup-browser:
 
 setup: setup-rust setup-browser $(if $(wildcard web/web.mk),web-setup)
 
-## The wasm module for the browser (web/pkg) and for Node (target/wasm-node).
-wasm: setup-rust
-	$(CARGO) build --lib --profile wasm --target $(WASM_TARGET) --no-default-features -p shieldpose
-	wasm-bindgen --target web --out-dir web/pkg $(WASM_OUT)
-	@if [ -x web/node_modules/.bin/wasm-opt ]; then \
-	  web/node_modules/.bin/wasm-opt -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals \
-	    web/pkg/shieldpose_bg.wasm -o web/pkg/shieldpose_bg.wasm; fi
+## The wasm module for the browser (web/pkg) and for Node (target/wasm-node), built by wasm-pack
+## offline: `--mode no-install` makes it use the wasm-bindgen on PATH (installed above, the
+## version of Cargo.lock) and never download one; `--no-opt` (and `wasm-opt = false` in
+## crate/Cargo.toml) skips its binaryen download: wasm-opt comes from npm's binaryen
+## (web/node_modules). Its own cache stays in target/ (WASM_PACK_CACHE). The `wasm` profile
+## (Cargo.toml) keeps the solver at opt-level 3 and panics aborting.
+WASM_PACK = WASM_PACK_CACHE=$(CURDIR)/target/wasm-pack-cache wasm-pack
+WASM_PACK_BUILD = $(WASM_PACK) build crate --mode no-install --no-opt --no-pack --profile wasm --out-name shieldpose
+WASM_OPT_FLAGS = -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals
 
-# The Node build adds the `bench` feature (the `benchmarkCycle` export); the web one has no such export.
+# The production module: no `dev-tools` feature (no `simulate`, no `benchmarkCycle`).
+wasm: setup-rust
+	$(WASM_PACK_BUILD) --target web --out-dir ../web/pkg -- --no-default-features
+	@rm -f web/pkg/.gitignore
+	@if [ -x web/node_modules/.bin/wasm-opt ]; then \
+	  web/node_modules/.bin/wasm-opt $(WASM_OPT_FLAGS) web/pkg/shieldpose_bg.wasm -o web/pkg/shieldpose_bg.wasm; fi
+
+# The Node module of the tests and benchmarks (tests/*.mjs): with the `dev-tools` feature.
 wasm-node: setup-rust
-	$(CARGO) build --lib --profile wasm --target $(WASM_TARGET) --no-default-features --features bench -p shieldpose
-	wasm-bindgen --target nodejs --out-dir target/wasm-node $(WASM_OUT)
+	$(WASM_PACK_BUILD) --target nodejs --out-dir ../target/wasm-node -- --no-default-features --features dev-tools
+	@rm -f target/wasm-node/.gitignore
 
 test-rust:
 	$(CARGO) test --workspace
@@ -63,8 +76,9 @@ lint:
 	cd fuzz && $(CARGO) fmt --check
 	$(CARGO) clippy --workspace --all-targets -- -D warnings
 
+# wasm-bindgen-test under Node (the runner from PATH, as wasm-bindgen).
 test-wasm: setup-rust wasm-node
-	$(CARGO) test -p shieldpose --target $(WASM_TARGET) --no-default-features --test wasm --test drives_wasm --test wasm_inspect
+	$(WASM_PACK) test --node --mode no-install crate --no-default-features --features dev-tools --test wasm --test drives_wasm --test wasm_inspect --test wasm_project
 	$(CARGO) build --release -p shieldpose --bin shieldpose
 	node --test tests/wasm_native.test.mjs
 	node --test tests/wasm_native_pipeline.test.mjs

@@ -81,6 +81,20 @@ test('native and wasm pipelines are byte-identical on a simulated drive', () => 
   // `--dropouts` is a probability: 3 % of the cycles.
   execFileSync(cli, ['simulate', '--out', dir, '--cycles', '300', '--seed', '3', '--blunders', '3', '--dropouts', '0.03', '--bad-rows', '5'], { stdio: 'pipe' });
   same('simulated', dir, false);
+  // The wasm `simulate` of the dev-tools build writes the CLI's logs, byte for byte; truth.csv's
+  // derived angles may differ in the last bit (std's trigonometry on wasm is not the host's).
+  const sim = wasm.simulate({ cycles: 300, seed: 3, blunders: 3, dropouts: 0.03, bad_rows: 5 });
+  for (const [k, f] of [['project', 'project.json'], ['axis', 'axis.xml'], ['ts', 'ts.csv'], ['incl', 'incl.csv']]) {
+    assert.equal(sim[k], readFileSync(join(dir, f), 'utf8'), f);
+  }
+  const rows = (t) => t.trim().split('\n').map((l) => l.split(','));
+  const [a, b] = [rows(sim.truth), rows(readFileSync(join(dir, 'truth.csv'), 'utf8'))];
+  assert.equal(a.length, b.length);
+  a.forEach((r, i) => r.forEach((x, j) => {
+    const [u, v] = [Number(x), Number(b[i][j])];
+    if (x === '' || Number.isNaN(u)) assert.equal(x, b[i][j], `truth ${i}:${j}`);
+    else assert.ok(Math.abs(u - v) <= 1e-12 * Math.max(1, Math.abs(v)), `truth ${i}:${j}: ${x} vs ${b[i][j]}`);
+  }));
 });
 
 test('keepSamples puts samples and weights into the JSON export within the budget', () => {

@@ -100,6 +100,114 @@ impl ShieldFrame {
     }
 }
 
+/// What makes a calibration survey weak though usable (shown with the derived frame).
+#[derive(Debug, Clone, PartialEq)]
+pub enum GeometryWarning {
+    /// Two prisms only: a cycle without inclinometer cannot be solved (model.md §2).
+    TwoPrisms,
+    /// The prisms lie nearly on a line: the largest distance of a prism from the line through
+    /// the farthest pair over that pair's distance is below [`COLLINEAR_RATIO`].
+    Collinear { ratio: f64 },
+    /// The largest prism spacing is below [`SHORT_BASELINE_M`].
+    ShortBaseline { baseline_m: f64 },
+    /// Tail and head closer than [`SHORT_SHIELD_M`].
+    ShortShield { length_m: f64 },
+}
+
+/// Below this offset/spacing ratio the prisms count as nearly collinear.
+pub const COLLINEAR_RATIO: f64 = 0.1;
+/// A prism baseline shorter than this (m) is weak.
+pub const SHORT_BASELINE_M: f64 = 1.0;
+/// A tail–head distance shorter than this (m) is weak.
+pub const SHORT_SHIELD_M: f64 = 2.0;
+
+impl GeometryWarning {
+    /// The key path of the project file it is about.
+    pub fn key(&self) -> &'static str {
+        match self {
+            GeometryWarning::ShortShield { .. } => "calibration.head_m",
+            _ => "calibration.prisms",
+        }
+    }
+
+    /// The typed message; the figures are rounded to the millimetre (or 0.001) shown.
+    pub fn message(&self) -> crate::messages::Message {
+        use crate::messages::Message;
+        let r3 = |v: f64| (v * 1e3).round() / 1e3;
+        match self {
+            GeometryWarning::TwoPrisms => Message::new("calibration.two-prisms"),
+            GeometryWarning::Collinear { ratio } => {
+                Message::new("calibration.collinear").with("ratio", r3(*ratio))
+            }
+            GeometryWarning::ShortBaseline { baseline_m } => {
+                Message::new("calibration.short-baseline").with("baseline", r3(*baseline_m))
+            }
+            GeometryWarning::ShortShield { length_m } => {
+                Message::new("calibration.short-shield").with("length", r3(*length_m))
+            }
+        }
+    }
+}
+
+/// The largest prism spacing of a survey, m.
+pub fn baseline_m(survey: &Survey) -> f64 {
+    let p = &survey.prisms;
+    let mut b: f64 = 0.0;
+    for (i, a) in p.iter().enumerate() {
+        for c in &p[i + 1..] {
+            b = b.max((a.xyz - c.xyz).norm());
+        }
+    }
+    b
+}
+
+/// The weaknesses of a survey whose frame could be derived.
+pub fn geometry_warnings(survey: &Survey) -> Vec<GeometryWarning> {
+    let p = &survey.prisms;
+    let mut out = Vec::new();
+    if p.len() == 2 {
+        out.push(GeometryWarning::TwoPrisms);
+    }
+    if p.len() >= 3 {
+        // the farthest pair (the last of equal distances, as the app showed it) ...
+        let (mut ia, mut ib, mut best) = (0, 1, -1.0);
+        for i in 0..p.len() {
+            for j in i + 1..p.len() {
+                let d = (p[i].xyz - p[j].xyz).norm();
+                if d >= best {
+                    (ia, ib, best) = (i, j, d);
+                }
+            }
+        }
+        // ... and every prism's distance from the line through it
+        let (a, u) = (p[ia].xyz, p[ib].xyz - p[ia].xyz);
+        let un = u.norm();
+        let off = p
+            .iter()
+            .map(|q| {
+                if un > 0.0 {
+                    u.cross(&(q.xyz - a)).norm() / un
+                } else {
+                    0.0
+                }
+            })
+            .fold(0.0, f64::max);
+        let ratio = if un > 0.0 { off / un } else { 0.0 };
+        if ratio < COLLINEAR_RATIO {
+            out.push(GeometryWarning::Collinear { ratio });
+        }
+    }
+    let b = baseline_m(survey);
+    if b < SHORT_BASELINE_M {
+        out.push(GeometryWarning::ShortBaseline { baseline_m: b });
+    }
+    let length = (survey.head - survey.tail).norm();
+    if length < SHORT_SHIELD_M {
+        out.push(GeometryWarning::ShortShield { length_m: length });
+    }
+    out
+}
+
 pub(crate) fn check_finite(v: &Vector3<f64>, what: &str) -> Result<(), CoreError> {
     if v.iter().all(|x| x.is_finite()) {
         Ok(())

@@ -1,5 +1,6 @@
 //! Typed errors of the numerical core.
 
+use crate::messages::Message;
 use thiserror::Error;
 
 /// Everything that can make a cycle (or a calibration) unsolvable. Each message names the
@@ -50,4 +51,74 @@ pub enum CoreError {
     /// A malformed single-cycle input.
     #[error("invalid input: {0}")]
     InvalidInput(String),
+}
+
+impl CoreError {
+    /// The typed message (`cycle.*` codes of the catalogue, `crate::messages`); its English is
+    /// the `Display` text.
+    pub fn message(&self) -> Message {
+        let m = |code: &str| Message::new(code);
+        match self {
+            CoreError::NonFinite(w) => m("cycle.non-finite").with("what", w.as_str()),
+            CoreError::ZeroLengthShield => m("cycle.zero-length-shield"),
+            CoreError::VerticalShield => m("cycle.vertical-shield"),
+            CoreError::TooFewPrisms { found, needed } => m("cycle.too-few-prisms")
+                .with("found", *found)
+                .with("needed", *needed),
+            CoreError::CoincidentPrisms(a, b) => m("cycle.coincident-prisms")
+                .with("a", a.as_str())
+                .with("b", b.as_str()),
+            CoreError::CollinearPrisms(d) => m("cycle.collinear-prisms").with("detail", d.as_str()),
+            CoreError::UnknownPrism(n) => m("cycle.unknown-prism").with("name", n.as_str()),
+            CoreError::DuplicatePrism(n) => m("cycle.duplicate-prism").with("name", n.as_str()),
+            CoreError::DegenerateSamples(d) => {
+                m("cycle.degenerate-samples").with("detail", d.as_str())
+            }
+            CoreError::NoUsableInclinometer { prisms, .. } => {
+                m("cycle.no-usable-inclinometer").with("prisms", *prisms)
+            }
+            CoreError::NotPositiveDefinite(w) => {
+                m("cycle.not-positive-definite").with("what", w.as_str())
+            }
+            CoreError::Singular => m("cycle.singular"),
+            CoreError::NotConverged(n) => m("cycle.not-converged").with("iterations", *n),
+            CoreError::InvalidInput(d) => m("cycle.invalid-input").with("detail", d.as_str()),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::messages::Lang;
+
+    #[test]
+    fn catalogue_english_is_the_display_text() {
+        let all = [
+            CoreError::NonFinite("prism P1".into()),
+            CoreError::ZeroLengthShield,
+            CoreError::VerticalShield,
+            CoreError::TooFewPrisms {
+                found: 1,
+                needed: 2,
+            },
+            CoreError::CoincidentPrisms("P1".into(), "P2".into()),
+            CoreError::CollinearPrisms("P1, P2, P3".into()),
+            CoreError::UnknownPrism("P9".into()),
+            CoreError::DuplicatePrism("P1".into()),
+            CoreError::DegenerateSamples("all samples are equal".into()),
+            CoreError::NoUsableInclinometer {
+                prisms: 2,
+                why: "none".into(),
+            },
+            CoreError::NotPositiveDefinite("D2".into()),
+            CoreError::Singular,
+            CoreError::NotConverged(50),
+            CoreError::InvalidInput("x".into()),
+        ];
+        for e in &all {
+            assert_eq!(e.message().render(Lang::En), e.to_string());
+            assert_ne!(e.message().render(Lang::Zh), e.to_string());
+        }
+    }
 }

@@ -69,6 +69,7 @@ pub mod error;
 mod fm;
 pub mod fusion;
 pub mod inclinometer;
+pub mod messages;
 pub mod pipeline;
 pub mod polar;
 pub mod prism_covariance;

@@ -3,6 +3,8 @@
 //! a cycle and a longer pause between cycles, from which at most one row per cycle is missing
 //! (in fewer than a third of the cycles), gives back exactly the cycles it was built from — the
 //! learned order is the true one and every cycle holds its own remaining rows, no more.
+// Host only (proptest is a host dev-dependency; `wasm-pack test` builds every test target).
+#![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
 use shieldpose::pipeline::cycles::{cycle_starts, learn_order};

@@ -7,6 +7,8 @@
 //!
 //! The unit conversions of the writer are exact decimal arithmetic done here (long division on
 //! integers), independent of the reader's.
+// Host only (proptest is a host dev-dependency; `wasm-pack test` builds every test target).
+#![cfg(not(target_arch = "wasm32"))]
 
 mod common;
 

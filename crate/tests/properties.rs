@@ -1,6 +1,8 @@
 //! Property tests on simulated cycles with known truth: random poses, headings in all quadrants,
 //! tilts to ±5°, 2–6 prisms. Noise-free data recover the truth to 1e-9 m; results are invariant
 //! to a 5e5 / 3e6 offset; redundancy numbers sum to r.
+// Host only (proptest is a host dev-dependency; `wasm-pack test` builds every test target).
+#![cfg(not(target_arch = "wasm32"))]
 
 mod sim;
 use nalgebra::Vector3;

@@ -492,3 +492,58 @@ fn mixed_formats_report_error_cycle_and_groups() {
     assert!(!flagged.is_empty(), "cycle 37 incl.pitch flagged");
     assert!(flagged[0].text().contains("-3.72"));
 }
+
+/// Issue 11/12: the core's own messages (rejected rows, failed cycles) in the zh report come from
+/// the message catalogue: no English word is left but data (the project file, file names, the
+/// rejected rows' values and field names) and the fixed names of the other zh test.
+#[test]
+fn chinese_report_translates_rejections_and_failed_cycles() {
+    use shieldpose::messages::{Lang as MsgLang, Param};
+    let out = drive_output("mixed_formats", false);
+    let zh = out.report_html_with(&ReportOptions {
+        lang: Lang::Zh,
+        axis_file: None,
+        axis_unit: None,
+    });
+    let rejections: Vec<_> = [&out.total_station, &out.inclinometer]
+        .into_iter()
+        .flat_map(|f| f.rejections.iter())
+        .collect();
+    assert_eq!(rejections.len(), 4);
+    let mut data = format!(
+        "{} {} ts.csv incl.csv mdb ext_tail_mm ext_head_mm ShieldPose LandXML ISO Pan Fan Baarda MDB CSV mm",
+        serde_json::to_string(&out.project.json).unwrap(),
+        std::fs::read_to_string(common::shared().join("drives/mixed_formats/project.json"))
+            .unwrap(),
+    );
+    for r in &rejections {
+        // the row as the zh report lists it, and its values as data
+        let m = r.reason.message();
+        assert!(
+            zh.contains(&m.render(MsgLang::Zh)),
+            "{}",
+            m.render(MsgLang::Zh)
+        );
+        assert_ne!(m.render(MsgLang::Zh), r.reason.to_string());
+        for p in m.params.values() {
+            if let Param::Text(t) = p {
+                data.push(' ');
+                data.push_str(t);
+            }
+        }
+        data.push(' ');
+        data.push_str(&r.column);
+    }
+    // cycle 59 failed: "2 prism(s) and no usable inclinometer samples" in Chinese
+    assert!(zh.contains("2 个棱镜且没有可用的倾斜仪样本"));
+    assert!(!zh.contains("no usable inclinometer"));
+    let allowed: Vec<&str> = data
+        .split(|c: char| !c.is_ascii_alphabetic())
+        .filter(|w| w.len() >= 2)
+        .collect();
+    let english: Vec<String> = words(&parse(&zh))
+        .into_iter()
+        .filter(|w| !allowed.contains(&w.as_str()))
+        .collect();
+    assert!(english.is_empty(), "English in the zh report: {english:?}");
+}

@@ -3,6 +3,8 @@
 //! renamed into place only when the whole run succeeded; a failing or interrupted run leaves
 //! every existing target as it was and no temporary file; FIFOs and links to them are streams,
 //! never removed. Everything happens in private temporary folders (never the machine's `/dev`).
+// Host only (proptest is a host dev-dependency; `wasm-pack test` builds every test target).
+#![cfg(not(target_arch = "wasm32"))]
 
 use std::io::Read;
 use std::path::{Path, PathBuf};

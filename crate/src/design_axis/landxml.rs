@@ -360,12 +360,11 @@ pub fn parse_landxml_with(
     let profile = match (prof, pa) {
         (_, Some(pa)) => Some(read_profile(&cx, pa)?),
         (Some(p), None) => {
-            warnings.push(AxisWarning {
-                path: path.to_string(),
-                line: cx.line(p),
-                reason: "<Profile> has no <ProfAlign>: a plan-only axis (no vertical deviations)"
-                    .into(),
-            });
+            warnings.push(AxisWarning::new(
+                path,
+                cx.line(p),
+                crate::messages::Message::new("axis.plan-only"),
+            ));
             None
         }
         (None, None) => None,

@@ -138,7 +138,21 @@ fn quoted_list(names: &[String]) -> String {
 pub struct AxisWarning {
     pub path: String,
     pub line: usize,
+    /// The English text (`message` rendered in English).
     pub reason: String,
+    /// The typed message (`axis.*` codes of `crate::messages`).
+    pub message: crate::messages::Message,
+}
+
+impl AxisWarning {
+    pub fn new(path: &str, line: usize, message: crate::messages::Message) -> AxisWarning {
+        AxisWarning {
+            path: path.to_string(),
+            line,
+            reason: message.to_string(),
+            message,
+        }
+    }
 }
 
 impl fmt::Display for AxisWarning {

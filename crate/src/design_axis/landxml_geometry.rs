@@ -287,14 +287,16 @@ pub(super) fn read_geometry(
             }
             let turn = (elem.azimuth - p.az + PI).rem_euclid(TAU) - PI;
             if turn.abs().to_degrees() > KINK_DEG {
-                warnings.push(AxisWarning {
-                    path: cx.path.to_string(),
-                    line: cx.line(e),
-                    reason: format!(
-                        "<{tag}> at station {st}: direction changes by {:.2}° (not tangent)",
-                        turn.abs().to_degrees()
-                    ),
-                });
+                // the turn as printed: 2 decimals
+                let turn = format!("{:.2}", turn.abs().to_degrees());
+                warnings.push(AxisWarning::new(
+                    cx.path,
+                    cx.line(e),
+                    crate::messages::Message::new("axis.not-tangent")
+                        .with("tag", tag)
+                        .with("station", st.to_string())
+                        .with("turn", turn),
+                ));
             }
         }
         prev = Some(Prev {

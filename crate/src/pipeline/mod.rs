@@ -29,6 +29,7 @@ mod nivel;
 mod observer;
 mod project;
 mod project_check;
+pub mod project_form;
 mod reader;
 mod reason;
 mod report;

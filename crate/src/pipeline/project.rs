@@ -450,12 +450,6 @@ impl Project {
         if !problems.is_empty() {
             return Err(PipelineError::InvalidProject(problems));
         }
-        if json.format != FORMAT {
-            return Err(invalid(format!(
-                "format must be \"{FORMAT}\" (got \"{}\")",
-                json.format
-            )));
-        }
         let steering = json
             .steering
             .as_ref()
@@ -471,12 +465,7 @@ impl Project {
         let station = json.total_station.station_m.map(Vector3::from);
         let max_gap_ns = seconds_ns("cycles.max_gap_s", json.cycles.max_gap_s, true)?;
         let margin_ns = seconds_ns("cycles.margin_s", json.cycles.margin_s, false)?;
-        let r = json.inclinometer.range_deg;
-        if !(r > 0.0 && r <= 180.0) {
-            return Err(invalid(format!(
-                "inclinometer.range_deg: must be > 0 and <= 180 (got {r})"
-            )));
-        }
+        // `format`, `model`, `inclinometer.range_deg` and the frame: checked above.
         let (ts_map, incl_map, polar) = mappings(&json, station)?;
         let split_rule = split_rule(&json.cycles, &setup)?;
         Ok(Project {

@@ -2,7 +2,8 @@
 //! every problem with its key path (`calibration.prisms[1].name: ...`), so that a project that
 //! cannot solve a single cycle is refused at once instead of failing every cycle.
 
-use super::project::ProjectJson;
+use super::project::{ProjectJson, FORMAT};
+use crate::messages::Message;
 use std::fmt;
 
 /// What is wrong with one value.
@@ -27,6 +28,48 @@ pub enum Problem {
         value: String,
         expected: &'static str,
     },
+    /// The tail–head direction is vertical: no heading (model.md §1).
+    VerticalShield,
+    /// Two calibration prisms at the same place.
+    CoincidentPrisms { a: String, b: String },
+    /// The file is no project JSON (serde's message with its line and column).
+    Syntax(String),
+    /// What only building the run's project finds (`Project::from_json`'s message).
+    Invalid(String),
+}
+
+impl Problem {
+    /// The typed message (without the key path), rendered by the catalogue (`crate::messages`).
+    pub fn message(&self) -> Message {
+        match self {
+            Problem::NotFinite => Message::new("project.not-finite"),
+            Problem::OutOfRange { value, expected } => Message::new("project.out-of-range")
+                .with("value", *value)
+                .with("expected", *expected),
+            Problem::TooFewPrisms { count, min } => Message::new("project.too-few-prisms")
+                .with("count", *count)
+                .with("min", *min),
+            Problem::DuplicateName { name, first } => Message::new("project.duplicate-name")
+                .with("name", name.as_str())
+                .with("first", *first),
+            Problem::EmptyName => Message::new("project.empty-name"),
+            Problem::Coincident { other } => {
+                Message::new("project.coincident").with("other", *other)
+            }
+            Problem::K0NotBelowK1 { k0, k1 } => Message::new("project.k0-not-below-k1")
+                .with("k0", *k0)
+                .with("k1", *k1),
+            Problem::NotOneOf { value, expected } => Message::new("project.not-one-of")
+                .with("value", value.as_str())
+                .with("expected", *expected),
+            Problem::VerticalShield => Message::new("project.vertical-shield"),
+            Problem::CoincidentPrisms { a, b } => Message::new("project.coincident-prisms")
+                .with("a", a.as_str())
+                .with("b", b.as_str()),
+            Problem::Syntax(d) => Message::new("project.syntax").with("detail", d.as_str()),
+            Problem::Invalid(d) => Message::new("project.invalid").with("detail", d.as_str()),
+        }
+    }
 }
 
 impl fmt::Display for Problem {
@@ -51,6 +94,11 @@ impl fmt::Display for Problem {
             Problem::NotOneOf { value, expected } => {
                 write!(f, "must be {expected} (got \"{value}\")")
             }
+            Problem::VerticalShield => {
+                write!(f, "the shield axis is vertical: no heading can be defined")
+            }
+            Problem::CoincidentPrisms { a, b } => write!(f, "prisms {a} and {b} coincide"),
+            Problem::Syntax(d) | Problem::Invalid(d) => f.write_str(d),
         }
     }
 }
@@ -60,6 +108,20 @@ impl fmt::Display for Problem {
 pub struct ProjectProblem {
     pub key: String,
     pub problem: Problem,
+}
+
+/// As JSON and in the wasm API: `{"key", "code", "params", "message": the English text}`.
+impl serde::Serialize for ProjectProblem {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let m = self.problem.message();
+        let mut st = s.serialize_struct("ProjectProblem", 4)?;
+        st.serialize_field("key", &self.key)?;
+        st.serialize_field("code", &m.code)?;
+        st.serialize_field("params", &m.params)?;
+        st.serialize_field("message", &self.problem.to_string())?;
+        st.end()
+    }
 }
 
 impl fmt::Display for ProjectProblem {
@@ -120,6 +182,42 @@ impl Checker {
             }
         }
         ok
+    }
+}
+
+/// The shield frame's own conditions (calibration.rs `ShieldFrame::from_survey`): not vertical,
+/// no two prisms at one place. Runs on finite, distinct tail and head; the prisms' finiteness
+/// and names are checked with their keys already.
+fn frame_problems(c: &mut Checker, json: &ProjectJson) {
+    use crate::calibration::ShieldFrame;
+    use crate::error::CoreError;
+    let cal = &json.calibration;
+    let finite = cal
+        .prisms
+        .iter()
+        .all(|p| p.xyz_m.iter().all(|x| x.is_finite()));
+    let mut survey = cal.to_calibration().survey;
+    if !finite {
+        survey.prisms.clear();
+    }
+    // Names are checked above: here only the geometry (distinct names for from_survey).
+    for (i, p) in survey.prisms.iter_mut().enumerate() {
+        p.name = format!("{i}");
+    }
+    match ShieldFrame::from_survey(&survey) {
+        Err(CoreError::VerticalShield) => c.push("calibration.head_m", Problem::VerticalShield),
+        Err(CoreError::CoincidentPrisms(a, b)) => {
+            let (i, j) = (a.parse().unwrap_or(0), b.parse().unwrap_or(0));
+            let name = |k: usize| cal.prisms.get(k).map_or(String::new(), |p| p.name.clone());
+            c.push(
+                format!("calibration.prisms[{j}].xyz_m"),
+                Problem::CoincidentPrisms {
+                    a: name(i),
+                    b: name(j),
+                },
+            );
+        }
+        _ => {}
     }
 }
 
@@ -184,6 +282,9 @@ pub fn check(json: &ProjectJson) -> Vec<ProjectProblem> {
             );
         }
         c.finite3(&format!("calibration.prisms[{i}].xyz_m"), &p.xyz_m);
+    }
+    if tail_ok && head_ok && cal.tail_m != cal.head_m {
+        frame_problems(&mut c, json);
     }
     for (key, v) in [
         ("calibration.omega_p_deg", cal.omega_p_deg),
@@ -306,6 +407,32 @@ pub fn check(json: &ProjectJson) -> Vec<ProjectProblem> {
                 },
             );
         }
+    }
+    let r = inc.range_deg;
+    c.range(
+        "inclinometer.range_deg",
+        r,
+        Open(0.0),
+        Closed(180.0),
+        "> 0 and <= 180",
+    );
+    if json.format != FORMAT {
+        c.push(
+            "format",
+            Problem::NotOneOf {
+                value: json.format.chars().take(60).collect(),
+                expected: "\"shieldpose-project/1\"",
+            },
+        );
+    }
+    if crate::inclinometer::Model::from_number(json.model).is_none() {
+        c.push(
+            "model",
+            Problem::NotOneOf {
+                value: json.model.to_string(),
+                expected: "1 or 2",
+            },
+        );
     }
     if let Some(s) = &json.steering {
         for (key, value, expected) in s.problems() {

@@ -4,6 +4,7 @@
 //! ([`quote_field`]) when the reason is made.
 
 use super::reader::{quote_field, LineError};
+use crate::messages::Message;
 use thiserror::Error;
 
 /// A rejected row's reason.
@@ -97,6 +98,32 @@ impl Reason {
     }
 }
 
+impl Reason {
+    /// The typed message (`code` as [`Reason::code`], the data as parameters): the app and the
+    /// report render it in their language through the one catalogue (`crate::messages`).
+    pub fn message(&self) -> Message {
+        let m = Message::new(self.code());
+        match self {
+            Reason::Line(_) | Reason::NoStation | Reason::ZeroAcceleration => m,
+            Reason::Missing(f) | Reason::Empty(f) => m.with("field", *f),
+            Reason::TooManyFields { got, header } => m.with("got", *got).with("header", *header),
+            Reason::Number(t)
+            | Reason::NonFinite(t)
+            | Reason::Time(t)
+            | Reason::Dms(t)
+            | Reason::SensorRange(t)
+            | Reason::Nivel(t) => m.with("text", t.as_str()),
+            Reason::TimeKind { kind, log, raw } => m
+                .with("kind", *kind)
+                .with("log", *log)
+                .with("raw", raw.as_str()),
+            Reason::Earlier(t) => m.with("time", t.as_str()),
+            Reason::UnknownPrism(n) => m.with("name", n.as_str()),
+            Reason::OutsideRange(r) => m.with("range", *r),
+        }
+    }
+}
+
 impl From<LineError> for Reason {
     fn from(e: LineError) -> Reason {
         Reason::Line(e)
@@ -113,15 +140,80 @@ pub struct Rejection {
     pub reason: Reason,
 }
 
-/// As JSON: `{"line", "column", "reason": the English text, "code": Reason::code}`.
+/// As JSON: `{"line", "column", "reason": the English text, "code": Reason::code, "params": the
+/// message's parameters}` (`{code, params}` is what the wasm `messageText` renders).
 impl serde::Serialize for Rejection {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeStruct;
-        let mut st = s.serialize_struct("Rejection", 4)?;
+        let mut st = s.serialize_struct("Rejection", 5)?;
         st.serialize_field("line", &self.line)?;
         st.serialize_field("column", &self.column)?;
         st.serialize_field("reason", &self.reason.to_string())?;
         st.serialize_field("code", self.reason.code())?;
+        st.serialize_field("params", &self.reason.message().params)?;
         st.end()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::messages::Lang;
+
+    /// One of each reason: the catalogue's English is the `Display` text (the stderr contract),
+    /// and its Chinese keeps no English word but the data.
+    #[test]
+    fn catalogue_english_is_the_display_text() {
+        let all = [
+            Reason::Line(LineError::TooLong),
+            Reason::Line(LineError::InvalidUtf8),
+            Reason::Line(LineError::OpenQuote),
+            Reason::Missing("roll"),
+            Reason::Empty("pitch"),
+            Reason::TooManyFields { got: 7, header: 5 },
+            Reason::number("abc"),
+            Reason::non_finite("NaN"),
+            Reason::time("yesterday"),
+            Reason::TimeKind {
+                kind: "ISO 8601",
+                log: "numeric",
+                raw: "2025-01-01T00:00:00Z".into(),
+            },
+            Reason::Earlier("53120.5".into()),
+            Reason::UnknownPrism("P9".into()),
+            Reason::OutsideRange(12.5),
+            Reason::Dms("10.6000".into()),
+            Reason::SensorRange("X".into()),
+            Reason::Nivel("?".into()),
+            Reason::NoStation,
+            Reason::ZeroAcceleration,
+        ];
+        // data (field text, names) and the format words a Chinese text keeps
+        let keep = [
+            "roll",
+            "pitch",
+            "abc",
+            "NaN",
+            "yesterday",
+            "P9",
+            "UTF",
+            "MiB",
+            "Nivel",
+            "ISO",
+            "total",
+            "station",
+        ];
+        for r in &all {
+            let m = r.message();
+            assert!(Message::is_known(&m.code), "{}", m.code);
+            assert_eq!(m.render(Lang::En), r.to_string());
+            let zh = m.render(Lang::Zh);
+            for w in zh
+                .split(|c: char| !c.is_ascii_alphabetic())
+                .filter(|w| w.len() > 1)
+            {
+                assert!(keep.contains(&w), "{zh}: {w}");
+            }
+        }
     }
 }

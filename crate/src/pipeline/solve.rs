@@ -2,11 +2,14 @@
 //! samples, and the flat result that the exports need (the core's solution is then dropped).
 
 use super::project::Project;
-use super::results::{m2, CycleResult, Ellipses, Outcome, Residual, RobustJson, Solved};
+use super::results::{
+    m2, CycleError, CycleResult, Ellipses, Outcome, Residual, RobustJson, Solved,
+};
 use super::segment::CycleDef;
 use crate::cycle::{solve_cycle, CycleSolution, InclinometerInput};
 use crate::error::CoreError;
 use crate::fusion::PrismObservation;
+use crate::messages::Message;
 use crate::reliability::{delta0, ellipse, global_test, ObsReliability};
 
 /// Solves a cycle with its window's samples (degrees).
@@ -44,8 +47,8 @@ fn solve_inner(
     def: &CycleDef,
     samples: &[[f64; 2]],
     keep: bool,
-) -> Result<Solved, String> {
-    let obs = prism_observations(project, def)?;
+) -> Result<Solved, CycleError> {
+    let obs = prism_observations_typed(project, def)?;
     let sol = solve_cycle(
         &project.setup,
         &obs,
@@ -53,8 +56,15 @@ fn solve_inner(
         &project.options,
     )
     .map_err(|e| match e {
-        CoreError::InvalidInput(m) => m,
-        e => e.to_string(),
+        // the core's own input message, without the `invalid input:` of the single-cycle API
+        CoreError::InvalidInput(m) => CycleError {
+            message: Message::new("cycle.input").with("detail", m.as_str()),
+            text: m,
+        },
+        e => CycleError {
+            text: e.to_string(),
+            message: e.message(),
+        },
     })?;
     Ok(flatten(project, &sol, keep.then_some(samples)))
 }
@@ -64,6 +74,13 @@ pub fn prism_observations(
     project: &Project,
     def: &CycleDef,
 ) -> Result<Vec<PrismObservation>, String> {
+    prism_observations_typed(project, def).map_err(|e| e.text)
+}
+
+fn prism_observations_typed(
+    project: &Project,
+    def: &CycleDef,
+) -> Result<Vec<PrismObservation>, CycleError> {
     let mut obs = Vec::with_capacity(def.rows.len());
     for r in &def.rows {
         let station = r.station.as_ref().or(project.station.as_ref());
@@ -72,7 +89,12 @@ pub fn prism_observations(
             Some(o) => project.precision.covariance_of(o),
             None => project.precision.covariance(&r.xyz, station),
         }
-        .map_err(|e| format!("{point}: {e}"))?;
+        .map_err(|e| CycleError {
+            text: format!("{point}: {e}"),
+            message: Message::new("cycle.prism")
+                .with("point", point.as_str())
+                .with("error", e.message()),
+        })?;
         obs.push(PrismObservation {
             index: r.prism,
             xyz: r.xyz,
@@ -195,6 +217,7 @@ fn flatten(project: &Project, sol: &CycleSolution, keep: Option<&[[f64; 2]]>) ->
         incl_rejected: robust.as_ref().map(|r| r.n_rejected),
         robust,
         inclinometer_unusable: sol.inclinometer_unusable.as_ref().map(|e| e.to_string()),
+        inclinometer_unusable_message: sol.inclinometer_unusable.as_ref().map(|e| e.message()),
         residuals,
         design_axis: None,
     }

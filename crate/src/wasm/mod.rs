@@ -1,16 +1,22 @@
 //! WebAssembly bindings (wasm-bindgen): a thin layer over the core, one file per export.
 //! Compiled only for `wasm32`; errors become a JS `Error` carrying the core's message.
 
-#[cfg(feature = "bench")]
+#[cfg(feature = "dev-tools")]
 mod benchmark;
 mod design_axis;
 mod inspect;
 mod pipeline;
+mod project;
+#[cfg(feature = "dev-tools")]
+mod simulate;
 mod solve_cycle;
 
-#[cfg(feature = "bench")]
+#[cfg(feature = "dev-tools")]
 pub use benchmark::benchmark_cycle;
 pub use design_axis::design_axis_info;
 pub use inspect::inspect_log;
 pub use pipeline::Pipeline;
+pub use project::{message_text, project_check, project_defaults, project_parse};
+#[cfg(feature = "dev-tools")]
+pub use simulate::simulate;
 pub use solve_cycle::solve_cycle;

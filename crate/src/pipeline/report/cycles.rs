@@ -136,7 +136,7 @@ pub(super) fn cycles_table(t: &Texts, out: &ReportData) -> Markup {
                                 }
                             }
                             None => {
-                                @let e = match &c.outcome { ReportOutcome::Error(e) => e.as_ref(), _ => "" };
+                                @let e = match &c.outcome { ReportOutcome::Error(e) => e.message.render(t.lang()), _ => String::new() };
                                 td {} td.l colspan="11" { (e) }
                             }
                         }

@@ -1,36 +1,22 @@
 //! The report's fixed texts in English and Chinese (`--lang en|zh`). Data (file names, prism
 //! names, the core's messages, the project's keys and values) is shown as it is.
 
-use std::str::FromStr;
-
-/// The report's language.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub enum Lang {
-    #[default]
-    En,
-    Zh,
-}
-
-impl FromStr for Lang {
-    type Err = String;
-    /// `en` or `zh` (also `zh-CN`, `zh-Hans`, ... as a browser names its language).
-    fn from_str(s: &str) -> Result<Lang, String> {
-        let s = s.trim().to_ascii_lowercase();
-        if s == "en" || s.starts_with("en-") {
-            Ok(Lang::En)
-        } else if s == "zh" || s.starts_with("zh-") {
-            Ok(Lang::Zh)
-        } else {
-            Err(format!("unknown report language '{s}' (expected en or zh)"))
-        }
-    }
-}
+pub use crate::messages::Lang;
 
 impl Texts {
     pub fn of(lang: Lang) -> &'static Texts {
         match lang {
             Lang::En => &EN,
             Lang::Zh => &ZH,
+        }
+    }
+
+    /// The language of these texts.
+    pub fn lang(&self) -> Lang {
+        if self.html_lang == "en" {
+            Lang::En
+        } else {
+            Lang::Zh
         }
     }
 

@@ -218,7 +218,14 @@ pub(crate) fn status_class(c: &ReportCycle) -> &'static str {
 
 pub(crate) fn chip(t: &Texts, c: &ReportCycle) -> Markup {
     let class = status_class(c);
-    html! { span class={ "chip " (class) } title=(c.status()) { (t.status(class)) } }
+    // the results CSV's status; a failure's reason in the report's language
+    let title = match &c.outcome {
+        ReportOutcome::Error(e) if t.lang() == Lang::Zh => {
+            format!("{}：{}", t.status_er, e.message.render(Lang::Zh))
+        }
+        _ => c.status(),
+    };
+    html! { span class={ "chip " (class) } title=(title) { (t.status(class)) } }
 }
 
 pub(crate) fn is_alarm(s: &ReportSolved) -> bool {

@@ -162,23 +162,8 @@ fn axis_source(t: &Texts, a: &DesignAxisSummary) -> &'static str {
     }
 }
 
-/// The reason of a rejected row without its values (quoted text, numbers, times), so that rows
-/// rejected for the same reason form one group.
-pub(super) fn reason_key(reason: &str) -> String {
-    reason
-        .split(' ')
-        .map(|w| {
-            if w.len() >= 2 && w.starts_with('\'') && w.ends_with('\'') {
-                "'…'"
-            } else if w.bytes().any(|b| b.is_ascii_digit()) {
-                "…"
-            } else {
-                w
-            }
-        })
-        .collect::<Vec<_>>()
-        .join(" ")
-}
+/// The parameters a group of rejected rows keeps (the others are the rows' values).
+const GROUP_KEEP: &[&str] = &["field", "kind", "log"];
 
 /// Rejected rows listed per reason (the stderr text has every one).
 const MAX_REJECTED_PER_REASON: usize = 2000;
@@ -190,7 +175,7 @@ pub(super) fn rejected_rows(t: &Texts, out: &ReportData) -> Markup {
         .collect();
     let mut groups: Vec<(String, Vec<(&str, &Rejection)>)> = Vec::new();
     for (path, r) in &all {
-        let key = reason_key(&r.reason.to_string());
+        let key = r.reason.message().blanked(GROUP_KEEP).render(t.lang());
         match groups.iter_mut().find(|g| g.0 == key) {
             Some(g) => g.1.push((path, r)),
             None => groups.push((key, vec![(path, r)])),
@@ -213,14 +198,14 @@ pub(super) fn rejected_rows(t: &Texts, out: &ReportData) -> Markup {
             @for (reason, rows) in &groups {
                 div.group {
                     b { (reason) } " (" (rows.len()) ")"
-                    ul.rej { @for (path, r) in rows.iter().take(MAX_REJECTED_PER_REASON) { li { (path) ":" (r.line) ":" (r.column) ": " (r.reason) } } }
+                    ul.rej { @for (path, r) in rows.iter().take(MAX_REJECTED_PER_REASON) { li { (path) ":" (r.line) ":" (r.column) ": " (r.reason.message().render(t.lang())) } } }
                     @if rows.len() > MAX_REJECTED_PER_REASON { p.muted { (t.and_more) " " (rows.len() - MAX_REJECTED_PER_REASON) " " (t.see_stderr) } }
                 }
             }
         }
         @if !errors.is_empty() {
             h3 { (t.h_errors) }
-            ul.rej { @for (c, e) in &errors { li { (t.cycle) " " (c.cycle) ": " (e) } } }
+            ul.rej { @for (c, e) in &errors { li { (t.cycle) " " (c.cycle) ": " (e.message.render(t.lang())) } } }
         }
     }
 }
@@ -452,7 +437,7 @@ pub(super) fn inclinometer(t: &Texts, out: &ReportData) -> Markup {
             h3 { (t.h_prisms_alone) }
             table {
                 thead { tr { th { (t.cycle) } th { (t.samples) } th.l { (t.reason) } } }
-                tbody { @for (c, s) in unusable.iter().take(200) { tr { td { (c.cycle) } td { (c.incl_samples) } td.l { (s.inclinometer_unusable.as_deref().unwrap_or("")) } } } }
+                tbody { @for (c, s) in unusable.iter().take(200) { tr { td { (c.cycle) } td { (c.incl_samples) } td.l { (s.inclinometer_unusable.as_ref().map_or(String::new(), |m| m.render(t.lang()))) } } } }
             }
             @if unusable.len() > 200 { p.muted { (t.and_more) " " (unusable.len() - 200) } }
         }
@@ -461,18 +446,22 @@ pub(super) fn inclinometer(t: &Texts, out: &ReportData) -> Markup {
 
 #[cfg(test)]
 mod tests {
-    use super::reason_key;
+    use super::GROUP_KEEP;
+    use crate::messages::Lang;
+    use crate::pipeline::Reason;
+
+    fn key(r: Reason) -> String {
+        r.message().blanked(GROUP_KEEP).render(Lang::En)
+    }
 
     #[test]
     fn reasons_group_without_their_values() {
-        assert_eq!(reason_key("unknown prism 'P9'"), "unknown prism '…'");
+        assert_eq!(key(Reason::UnknownPrism("P9".into())), "unknown prism '…'");
         assert_eq!(
-            reason_key("time 2025-09-16T08:05:08.1Z is earlier than the previous accepted row"),
-            reason_key("time 53120,95 is earlier than the previous accepted row")
+            key(Reason::Earlier("2025-09-16T08:05:08.1Z".into())),
+            key(Reason::Earlier("53120,95".into()))
         );
-        assert_ne!(
-            reason_key("missing field roll"),
-            reason_key("missing field roll (empty)")
-        );
+        assert_ne!(key(Reason::Missing("roll")), key(Reason::Empty("roll")));
+        assert_ne!(key(Reason::Missing("roll")), key(Reason::Missing("pitch")));
     }
 }

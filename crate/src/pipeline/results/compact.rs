@@ -17,7 +17,7 @@ pub struct ReportCycle {
 #[derive(Debug, Clone, PartialEq)]
 pub enum ReportOutcome {
     Solved(Box<ReportSolved>),
-    Error(Box<str>),
+    Error(Box<super::CycleError>),
 }
 
 /// The numbers of a solved cycle the report shows.
@@ -39,7 +39,7 @@ pub struct ReportSolved {
     pub flagged: u32,
     /// `(n_rejected, n_downweighted, converged)` of the robust estimate.
     pub robust: Option<(u32, u32, bool)>,
-    pub inclinometer_unusable: Option<Box<str>>,
+    pub inclinometer_unusable: Option<Box<crate::messages::Message>>,
     /// The flagged residuals only.
     pub flagged_residuals: Box<[Residual]>,
     /// The design-axis fields, when the run has an axis.
@@ -75,7 +75,7 @@ impl ReportCycle {
     /// `index`: the observation's index in [`ReportSummary::observations`].
     fn new(c: &CycleResult, index: &dyn Fn(&str) -> u16, detail: bool) -> ReportCycle {
         let outcome = match &c.outcome {
-            Outcome::Error(e) => ReportOutcome::Error(e.as_str().into()),
+            Outcome::Error(e) => ReportOutcome::Error(Box::new(e.clone())),
             Outcome::Solved(s) => ReportOutcome::Solved(Box::new(ReportSolved {
                 status: s.status,
                 excluded: (!s.excluded.is_empty()).then(|| s.excluded.join(", ").into()),
@@ -96,7 +96,7 @@ impl ReportCycle {
                     .robust
                     .as_ref()
                     .map(|r| (r.n_rejected as u32, r.n_downweighted as u32, r.converged)),
-                inclinometer_unusable: s.inclinometer_unusable.as_deref().map(Into::into),
+                inclinometer_unusable: s.inclinometer_unusable_message.clone().map(Box::new),
                 flagged_residuals: s.residuals.iter().filter(|r| r.flagged).cloned().collect(),
                 axis: s.design_axis,
                 global_test: s.global_test,

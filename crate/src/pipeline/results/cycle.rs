@@ -79,6 +79,9 @@ pub struct Solved {
     pub robust: Option<RobustJson>,
     /// Why the inclinometer was not used (prisms-only).
     pub inclinometer_unusable: Option<String>,
+    /// [`Solved::inclinometer_unusable`] as a typed message (the report translates it).
+    #[serde(skip)]
+    pub inclinometer_unusable_message: Option<crate::messages::Message>,
     pub residuals: Vec<Residual>,
     /// The design-axis fields (`None` when the run has no design axis).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -152,7 +155,33 @@ pub struct CycleResult {
 #[serde(rename_all = "snake_case")]
 pub enum Outcome {
     Solved(Box<Solved>),
-    Error(String),
+    Error(CycleError),
+}
+
+/// Why a cycle failed: the English text of the status (`error: <text>`) and the typed message
+/// the report and the app translate. Serialised as the text (the JSON export's `"error"`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CycleError {
+    pub text: String,
+    pub message: crate::messages::Message,
+}
+
+impl CycleError {
+    pub fn as_str(&self) -> &str {
+        &self.text
+    }
+}
+
+impl std::fmt::Display for CycleError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.text)
+    }
+}
+
+impl Serialize for CycleError {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&self.text)
+    }
 }
 
 impl CycleResult {

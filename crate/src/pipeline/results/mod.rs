@@ -12,7 +12,8 @@ pub use compact::{
 };
 pub(crate) use cycle::m2;
 pub use cycle::{
-    AxisColumns, AxisDeviation, CycleResult, Ellipses, Outcome, Residual, RobustJson, Solved,
+    AxisColumns, AxisDeviation, CycleError, CycleResult, Ellipses, Outcome, Residual, RobustJson,
+    Solved,
 };
 
 use super::project::Project;

@@ -64,7 +64,7 @@ impl Streamer {
             }
         }
         if let Outcome::Error(e) = &c.outcome {
-            self.errors.push((c.cycle.clone(), e.clone()));
+            self.errors.push((c.cycle.clone(), e.text.clone()));
         }
         if self.out.results.is_some() {
             self.buf.clear();

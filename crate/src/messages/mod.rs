@@ -1,0 +1,137 @@
+//! The core's messages as typed values: a stable `code` and named parameters, rendered in English
+//! or Chinese by the one catalogue ([`catalogue`]). Every typed message of the core goes through
+//! here: rejected rows (`pipeline::reason::Reason`), project problems
+//! (`pipeline::project_check::ProjectProblem`), cycle failures (`error::CoreError`), the
+//! calibration's geometry warnings (`calibration::GeometryWarning`) and the design axis's
+//! warnings. The English rendering is the text the CLI prints (formats.md "What the CLI prints on
+//! stderr"); the app and the report (`--lang zh`) render the same `{code, params}` in their
+//! language. Parameters are data (quoted field text, numbers, names) and are kept as they are,
+//! except the few enumerated words a template marks for translation.
+
+mod catalogue;
+
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::fmt;
+use std::str::FromStr;
+
+/// A language of the messages and the report.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum Lang {
+    #[default]
+    En,
+    Zh,
+}
+
+impl FromStr for Lang {
+    type Err = String;
+    /// `en` or `zh` (also `zh-CN`, `zh-Hans`, ... as a browser names its language).
+    fn from_str(s: &str) -> Result<Lang, String> {
+        let s = s.trim().to_ascii_lowercase();
+        if s == "en" || s.starts_with("en-") {
+            Ok(Lang::En)
+        } else if s == "zh" || s.starts_with("zh-") {
+            Ok(Lang::Zh)
+        } else {
+            Err(format!("unknown report language '{s}' (expected en or zh)"))
+        }
+    }
+}
+
+/// A parameter's value: a number, a text (data, shown as it is) or a nested message.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Param {
+    Num(f64),
+    Text(String),
+    Msg(Box<Message>),
+}
+
+impl From<f64> for Param {
+    fn from(v: f64) -> Param {
+        Param::Num(v)
+    }
+}
+impl From<usize> for Param {
+    fn from(v: usize) -> Param {
+        Param::Num(v as f64)
+    }
+}
+impl From<u64> for Param {
+    fn from(v: u64) -> Param {
+        Param::Num(v as f64)
+    }
+}
+impl From<&str> for Param {
+    fn from(v: &str) -> Param {
+        Param::Text(v.to_string())
+    }
+}
+impl From<String> for Param {
+    fn from(v: String) -> Param {
+        Param::Text(v)
+    }
+}
+impl From<Message> for Param {
+    fn from(v: Message) -> Param {
+        Param::Msg(Box::new(v))
+    }
+}
+
+/// A typed message: `{"code": "unparsable-number", "params": {"text": "abc"}}` as JSON (and in
+/// the wasm API).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Message {
+    pub code: String,
+    #[serde(default)]
+    pub params: BTreeMap<String, Param>,
+}
+
+impl Message {
+    pub fn new(code: &str) -> Message {
+        Message {
+            code: code.to_string(),
+            params: BTreeMap::new(),
+        }
+    }
+
+    /// Adds a parameter.
+    pub fn with(mut self, name: &str, value: impl Into<Param>) -> Message {
+        self.params.insert(name.to_string(), value.into());
+        self
+    }
+
+    /// The message in `lang`; an unknown code is shown as the code and its parameters.
+    pub fn render(&self, lang: Lang) -> String {
+        catalogue::render(self, lang)
+    }
+
+    /// The message with its data blanked (`…`): the parameters not in `keep` (rows rejected for
+    /// the same reason form one group in the report).
+    pub fn blanked(&self, keep: &[&str]) -> Message {
+        let mut m = self.clone();
+        for (k, v) in m.params.iter_mut() {
+            if !keep.contains(&k.as_str()) {
+                *v = Param::Text("…".into());
+            }
+        }
+        m
+    }
+
+    /// Whether the catalogue knows the code.
+    pub fn is_known(code: &str) -> bool {
+        catalogue::template(code, Lang::En).is_some()
+    }
+}
+
+/// The English text.
+impl fmt::Display for Message {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.render(Lang::En))
+    }
+}
+
+/// The text of `{code, params}` in `lang` (the wasm `messageText`).
+pub fn text(message: &Message, lang: Lang) -> String {
+    message.render(lang)
+}
