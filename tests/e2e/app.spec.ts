@@ -48,10 +48,31 @@ test('project form validates and derives the shield frame', async ({ page }) => 
   await expect(page.locator('.derived')).toContainText('0.058295');
   await expect(page.locator('.derived')).toContainText('90.2249');
   await page.locator('#calibration\\.tail_m\\.0').fill('abc');
-  await expect(page.locator('#err-calibration\\.tail_m\\.0')).toHaveText('Enter a number.');
+  // the core's message (crate/src/messages), at the core's key path calibration.tail_m[0]
+  await expect(page.locator('#err-calibration\\.tail_m\\.0')).toHaveText('must be a finite number');
   await page.getByRole('button', { name: 'Paper values', exact: true }).click();
   await expect(page.locator('#inclinometer\\.start')).toHaveValue('mean');
   await expect(page.locator('#inclinometer\\.covariance')).toHaveValue('paper');
+});
+
+test('a value the core refuses is refused in the form, at the core key path, in the UI language', async ({ page }) => {
+  await page.goto('./');
+  await ready(page);
+  await page.getByRole('button', { name: 'New project', exact: true }).click();
+  await tab(page, 'Project');
+  await page.getByLabel('Project file', { exact: true }).setInputFiles(files.project);
+  await expect(page.locator('.derived')).toContainText('6.88006 m');
+  // |theta| < 90 is the core's rule (project_check.rs); the app once allowed up to 180.
+  const theta = page.locator('#calibration\\.theta_deg');
+  await theta.fill('120');
+  await expect(theta).toHaveAttribute('aria-invalid', 'true');
+  await expect(page.locator('#err-calibration\\.theta_deg')).toHaveText('must be between -90 and 90 degrees (exclusive) (got 120)');
+  await page.getByLabel('Language').selectOption('zh');
+  await expect(page.locator('#err-calibration\\.theta_deg')).toHaveText('必须介于 -90° 与 90° 之间（不含端点）（实际为 120）');
+  await page.getByLabel('语言').selectOption('en');
+  await theta.fill('0.1');
+  await expect(theta).not.toHaveAttribute('aria-invalid', 'true');
+  await expect(page.locator('#err-calibration\\.theta_deg')).toHaveText('');
 });
 
 test('language switch to Simplified Chinese is remembered', async ({ page }) => {

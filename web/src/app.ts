@@ -2,7 +2,7 @@
 // line, and the small helpers every view uses (persistence, announcements, focus keeping, UI state).
 import { h } from './dom';
 import { t } from './i18n';
-import { emptyProject, serializeProject, type Project } from './project';
+import { serializeProject, type Project } from './project';
 import { parseStderr, type CycleRow, type StderrSummary } from './csv';
 import { type SortState } from './table';
 import { chooseSelected, type FilterMode, type UiState } from './state';
@@ -38,7 +38,8 @@ export interface Snapshot {
 export type Theme = 'auto' | 'light' | 'dark' | 'contrast';
 
 export const S = {
-  project: emptyProject() as Project,
+  /** set by boot() once the core (which gives the defaults) is loaded */
+  project: null as unknown as Project,
   ts: null as File | null,
   incl: null as File | null,
   axis: null as File | null,

@@ -1,5 +1,6 @@
 // English and Simplified Chinese. Accessible names in the English UI are exact (tests use them).
 
+import { core, coreLoaded, type CoreMessage } from './core';
 export type Lang = 'en' | 'zh';
 
 const en = {
@@ -64,22 +65,6 @@ const en = {
   'project.imported': 'Imported {name}.',
   'project.importError': 'Project file not loaded: {msg}',
   'project.noFrame': 'Enter tail, head and prism coordinates to see the shield frame.',
-  'v.number': 'Enter a number.',
-  'v.vec3': 'Enter three coordinates.',
-  'v.name': 'Enter a name.',
-  'v.dupName': 'The name {name} is used twice.',
-  'v.twoPrisms': 'At least 2 prisms are needed.',
-  'v.angle': 'Angle out of range.',
-  'v.sameTailHead': 'Tail and head must differ.',
-  'v.positive': 'Must be greater than 0.',
-  'v.nonnegative': 'Must be 0 or more.',
-  'v.k1': 'k1 must be greater than k0.',
-  'v.integer1': 'Whole number, at least 1.',
-  'v.alpha': 'Between 0 and 1.',
-  'w.twoPrisms': 'Only 2 prisms: a cycle without inclinometer cannot be solved.',
-  'w.collinear': 'Prisms nearly collinear (offset/spacing {ratio}): roll is weakly determined.',
-  'w.shortBaseline': 'Short prism baseline ({b} m).',
-  'w.shortShield': 'Short tail–head distance ({L} m).',
   'logs.ts': 'Total station log',
   'logs.incl': 'Inclinometer log',
   'logs.drop': 'Drop a file here or choose one',
@@ -355,22 +340,6 @@ const zh: Record<Key, string> = {
   'project.imported': '已导入 {name}。',
   'project.importError': '项目文件未加载：{msg}',
   'project.noFrame': '输入盾尾、切口和棱镜坐标后显示盾构坐标系。',
-  'v.number': '请输入数字。',
-  'v.vec3': '请输入三个坐标。',
-  'v.name': '请输入名称。',
-  'v.dupName': '名称 {name} 重复。',
-  'v.twoPrisms': '至少需要 2 个棱镜。',
-  'v.angle': '角度超出范围。',
-  'v.sameTailHead': '盾尾与切口不能相同。',
-  'v.positive': '必须大于 0。',
-  'v.nonnegative': '必须大于或等于 0。',
-  'v.k1': 'k1 必须大于 k0。',
-  'v.integer1': '至少为 1 的整数。',
-  'v.alpha': '介于 0 和 1 之间。',
-  'w.twoPrisms': '只有 2 个棱镜：没有倾斜仪数据的周期无法解算。',
-  'w.collinear': '棱镜近似共线（偏距/间距 {ratio}）：横滚角确定性差。',
-  'w.shortBaseline': '棱镜基线较短（{b} m）。',
-  'w.shortShield': '盾尾到切口距离较短（{L} m）。',
   'logs.ts': '全站仪日志',
   'logs.incl': '倾斜仪日志',
   'logs.drop': '将文件拖到此处或选择文件',
@@ -669,6 +638,13 @@ const CORE_ZH: Pattern[] = [
   [/^worker failed to load$/, '后台线程加载失败'],
   [/^cancelled$/, '已取消'],
 ];
+
+/** A typed core message in the UI language, from the core's one catalogue (crate/src/messages,
+ * wasm `messageText`); before the core is loaded, its code. */
+export function coreMessage(m: CoreMessage, lang: Lang = current): string {
+  if (!coreLoaded()) return m.code;
+  return core().messageText(m.code, m.params ?? {}, lang);
+}
 
 /** A message of the core (or of the app about a core call) in the UI language. Recursive: a
  * pattern's last capture may itself be a known message ("file:12: unparsable number 'x'"). */

@@ -7,7 +7,8 @@ import { h, clear } from './dom';
 import { t, setLang, getLang, detectLang, coreText, type Key, type Lang } from './i18n';
 import { emptyProject, parseProject, serializeProject, validateProject } from './project';
 import { EXAMPLE_NAMES, isExampleFile, readUi } from './state';
-import { CancelledError } from './engine';
+import { CancelledError, loadWasmBytes } from './engine';
+import { loadCore } from './core';
 import { storedOf } from './results';
 import { store } from './store';
 import { loadExample } from './example';
@@ -335,6 +336,9 @@ export async function boot() {
   stored ??= (await store.get<string>('lang')) ?? null;
   setLang(detectLang(stored, navigator.language));
   void engine.prepare();
+  // the project form's defaults, checks and frame, and the core's message texts
+  await loadCore(loadWasmBytes);
+  S.project = emptyProject();
   const proj = await store.get<string>('project');
   S.filter = ui.filter;
   S.follow = ui.follow;

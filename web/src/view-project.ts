@@ -1,11 +1,10 @@
 // The Project tab: the form (calibration survey, total station, robust estimate, outliers, alarm
 // tolerance) with its validation and the derived shield frame; importing a project file.
 import { h, clear } from './dom';
-import { t, fmt, coreText, type Key } from './i18n';
-import { parseProject, validateProject, deriveFrame, isPolar, DEFAULT_INCLINOMETER, DEFAULT_OUTLIERS, DEFAULT_POLAR, PAPER_INCLINOMETER, PAPER_OUTLIERS, type Issue, type Vec3 } from './project';
+import { t, fmt, coreText, coreMessage } from './i18n';
+import { parseProject, validateProject, deriveFrame, isPolar, defaults, ProjectFileError, type Issue } from './project';
 import { afterProjectImport } from './state';
 import { store } from './store';
-import { DEFAULT_TOLERANCE_MM } from './viz';
 import { S, app, saveProject, announce, keepFocus, panels, setSubtitle } from './app';
 import { renderLogs } from './view-logs';
 import { dropUndo, clearResults, useExample } from './main';
@@ -27,7 +26,7 @@ export function numInput(id: string, label: string, value: number, set: (v: numb
     help ? h('span', { class: 'help', id: `help-${id}` }, help) : null);
 }
 
-export function vecInputs(id: string, legend: string, v: Vec3, names = ['X', 'Y', 'Z']) {
+export function vecInputs(id: string, legend: string, v: number[], names = ['X', 'Y', 'Z']) {
   return h('fieldset', { class: 'vec' }, h('legend', {}, legend),
     ...[0, 1, 2].map((i) => numInput(`${id}.${i}`, names[i], v[i], (x) => (v[i] = x))));
 }
@@ -53,8 +52,9 @@ export function projectChanged(rerender = false) {
 export let validationBox: HTMLElement | null = null;
 export let derivedBox: HTMLElement | null = null;
 
+/** A problem's text: the core's message in the UI language. */
 export function issueText(i: Issue) {
-  return t(i.key as Key, i.args);
+  return coreMessage(i.msg);
 }
 
 /** Is this problem shown? Only for fields typed into, until a Solve or an import asks for all
@@ -105,7 +105,7 @@ export function renderDerived(box: HTMLElement) {
     h('table', { class: 'mini' }, h('caption', {}, t('project.shieldCoords')),
       h('thead', {}, h('tr', {}, h('th', { scope: 'col' }, t('project.prismName')), h('th', { scope: 'col', class: 'num' }, 'x'), h('th', { scope: 'col', class: 'num' }, 'y'), h('th', { scope: 'col', class: 'num' }, 'z'))),
       h('tbody', {}, ...d.prisms.map((p) => h('tr', {}, h('th', { scope: 'row', translate: 'no' }, p.name), ...p.shield_m.map((v) => h('td', { class: 'num' }, fmt(v, 4))))))),
-    d.warnings.length ? h('ul', { class: 'warnings' }, ...d.warnings.map((w) => h('li', { class: 'warn' }, issueText(w)))) : null);
+    d.warnings.length ? h('ul', { class: 'warnings' }, ...d.warnings.map((w) => h('li', { class: 'warn' }, coreMessage(w)))) : null);
 }
 
 export async function importProjectFile(file: File) {
@@ -130,7 +130,8 @@ export async function importProjectFile(file: File) {
     }
   } catch (e) {
     const msg = (e as Error).message;
-    S.importMsg = () => t('project.importError', { msg: coreText(msg) });
+    const problem = e instanceof ProjectFileError ? e.problem : null;
+    S.importMsg = () => t('project.importError', { msg: problem ? coreMessage(problem) : coreText(msg) });
     S.importErr = true;
   }
   keepFocus(renderProject);
@@ -170,8 +171,8 @@ export function renderProject() {
 
   const tsBox = h('fieldset', {}, h('legend', {}, t('project.ts')),
     h('div', { class: 'radios', role: 'radiogroup' },
-      h('label', { class: 'radio' }, h('input', { type: 'radio', name: 'tsmode', value: 'iso', checked: !polar, onchange: () => { p.total_station = { sigma_mm: 1 }; projectChanged(true); } }), t('project.isotropic')),
-      h('label', { class: 'radio' }, h('input', { type: 'radio', name: 'tsmode', value: 'polar', checked: polar, onchange: () => { p.total_station = { ...DEFAULT_POLAR, station_m: [...DEFAULT_POLAR.station_m] as Vec3 }; projectChanged(true); } }), t('project.polar'))),
+      h('label', { class: 'radio' }, h('input', { type: 'radio', name: 'tsmode', value: 'iso', checked: !polar, onchange: () => { p.total_station = { sigma_mm: defaults().sigma_mm }; projectChanged(true); } }), t('project.isotropic')),
+      h('label', { class: 'radio' }, h('input', { type: 'radio', name: 'tsmode', value: 'polar', checked: polar, onchange: () => { p.total_station = defaults().polar; projectChanged(true); } }), t('project.polar'))),
     polar
       ? h('div', {}, vecInputs('total_station.station_m', t('project.station'), ts.station_m),
           h('div', { class: 'grid4' },
@@ -179,13 +180,13 @@ export function renderProject() {
             numInput('total_station.sigma_v_arcsec', t('project.sigma_v'), ts.sigma_v_arcsec, (v) => (ts.sigma_v_arcsec = v)),
             numInput('total_station.sigma_d_mm', t('project.sigma_d'), ts.sigma_d_mm, (v) => (ts.sigma_d_mm = v)),
             numInput('total_station.sigma_d_ppm', t('project.sigma_ppm'), ts.sigma_d_ppm, (v) => (ts.sigma_d_ppm = v))))
-      : numInput('total_station.sigma_mm', t('project.sigma_mm'), ts.sigma_mm, (v) => ((ts as { sigma_mm: number }).sigma_mm = v)));
+      : numInput('total_station.sigma_mm', t('project.sigma_mm'), ts.sigma_mm ?? defaults().sigma_mm, (v) => ((ts as { sigma_mm: number }).sigma_mm = v)));
 
   const inc = p.inclinometer;
   const robust = h('fieldset', {}, h('legend', {}, t('project.robust')),
     h('div', { class: 'btnrow' },
-      h('button', { type: 'button', class: 'btn', onclick: () => { p.inclinometer = { ...PAPER_INCLINOMETER }; p.outliers = { ...PAPER_OUTLIERS }; projectChanged(true); } }, t('project.paperValues')),
-      h('button', { type: 'button', class: 'btn secondary', onclick: () => { p.inclinometer = { ...DEFAULT_INCLINOMETER }; p.outliers = { ...DEFAULT_OUTLIERS }; projectChanged(true); } }, t('project.defaults'))),
+      h('button', { type: 'button', class: 'btn', onclick: () => { const d = defaults(); p.inclinometer = { ...p.inclinometer, ...d.paper_inclinometer }; p.outliers = d.paper_outliers; projectChanged(true); } }, t('project.paperValues')),
+      h('button', { type: 'button', class: 'btn secondary', onclick: () => { const d = defaults(); p.inclinometer = { ...p.inclinometer, ...d.inclinometer }; p.outliers = d.outliers; projectChanged(true); } }, t('project.defaults'))),
     h('div', { class: 'grid4' },
       numInput('inclinometer.k0', t('project.k0'), inc.k0, (v) => (inc.k0 = v), t('project.help.k0')),
       numInput('inclinometer.k1', t('project.k1'), inc.k1, (v) => (inc.k1 = v), t('project.help.k1')),
@@ -195,7 +196,7 @@ export function renderProject() {
       numInput('cycles.max_gap_s', t('project.maxGap'), p.cycles.max_gap_s, (v) => (p.cycles.max_gap_s = v)),
       numInput('cycles.margin_s', t('project.margin'), p.cycles.margin_s, (v) => (p.cycles.margin_s = v)),
       numInput('outliers.alpha', t('project.alpha'), p.outliers.alpha, (v) => (p.outliers.alpha = v), t('project.help.alpha')),
-      numInput('design_axis.tolerance_mm', t('project.tolerance'), p.design_axis?.tolerance_mm ?? DEFAULT_TOLERANCE_MM,
+      numInput('design_axis.tolerance_mm', t('project.tolerance'), p.design_axis?.tolerance_mm ?? defaults().tolerance_mm,
         (v) => (p.design_axis = { ...(p.design_axis ?? {}), tolerance_mm: v }), t('project.help.tolerance')),
       select('model', t('project.model'), p.model, [[2, t('project.model2')], [1, t('project.model1')]], (v) => (p.model = v))),
     h('label', { class: 'check' }, h('input', { type: 'checkbox', id: 'outliers.exclude', checked: p.outliers.exclude, onchange: (e: Event) => { p.outliers.exclude = (e.target as HTMLInputElement).checked; projectChanged(); } }), t('project.exclude')));
