@@ -1,6 +1,8 @@
 // English and Simplified Chinese. Accessible names in the English UI are exact (tests use them).
 
 import { core, coreLoaded, type CoreMessage } from './core';
+import { IMPORT_EN, IMPORT_ZH } from './i18n-import';
+
 export type Lang = 'en' | 'zh';
 
 const en = {
@@ -274,11 +276,55 @@ const en = {
   'err.cycle': 'cycle {c}: {reason}',
   'obs.inclPitch': 'inclinometer pitch',
   'obs.inclRoll': 'inclinometer roll',
+  // steering (docs/steering.md)
+  'steer.title': 'Steering: the next rings',
+  'steer.right': 'Steer right {r} mm/m over the next {ring} m ring ({m} mm/m per m).',
+  'steer.left': 'Steer left {r} mm/m over the next {ring} m ring ({m} mm/m per m).',
+  'steer.up': 'Steer up {r} mm/m over the next {ring} m ring ({m} mm/m per m).',
+  'steer.down': 'Steer down {r} mm/m over the next {ring} m ring ({m} mm/m per m).',
+  'steer.hold': 'Hold the course during the next {ring} m ring.',
+  'steer.none': 'No correction in this plane (outside the axis or the profile).',
+  'steer.rejoin': 'Back on the axis after {m} m ({k} rings).',
+  'steer.noRejoin': 'No correction curve (the head is outside the axis).',
+  'steer.feasible': 'Within the project’s steering limits.',
+  'steer.infeasible': 'Not possible within the project’s steering limits in the set distance: the curve shown is the quickest at the limit.',
+  'steer.legend': 'Amber arrows on the crosshair: where to steer during the next ring (number: change of direction over the ring, mm/m). Prognosis: the head if the shield keeps its course (±1σ); correction: the head along the curve back to the axis. Deviations in mm, right and up positive.',
+  'steer.tableLabel': 'Prognosis and correction curve per ring ahead',
+  'steer.k': 'Ring',
+  'steer.ahead': 'Ahead m',
+  'steer.progH': 'Prognosis H',
+  'steer.progV': 'Prognosis V',
+  'steer.corrH': 'Correction H',
+  'steer.corrV': 'Correction V',
+  'steer.steerH': 'Steer H mm/m/m',
+  'steer.steerV': 'Steer V mm/m/m',
+  'steer.plotLegend': 'Selected cycle: dotted, the head’s prognosis keeping its course; amber dashed, the correction curve back to the axis.',
+  'rings.title': 'Rings ({n})',
+  'rings.legend': 'Per ring: its cycles, the deviations of tail and head at the ring’s end (H / V mm; beyond ±{tol} mm in bold), alarm cycles, the head’s prognosis at its last cycle and the distance back to the axis (! beyond the steering limits).',
+  'rings.none': 'No ring has a solved cycle.',
+  'rings.ring': 'Ring',
+  'rings.chainage': 'Chainage m',
+  'rings.cycles': 'Cycles',
+  'rings.tail': 'Tail H / V',
+  'rings.head': 'Head H / V',
+  'rings.alarms': 'Alarms',
+  'rings.prog': 'Prognosis H / V',
+  'rings.rejoin': 'Rejoin m',
+  'project.steering': 'Steering (with a design axis)',
+  'project.ringLength': 'Ring length (m)',
+  'project.aheadRings': 'Rings ahead (k)',
+  'project.minRadius': 'Minimum radius (m)',
+  'project.maxMmPerM': 'Maximum steering (mm/m per m)',
+  'project.help.ringLength': 'Length of one lining ring; the prognosis and the correction are given ring by ring. Default 1.5 m.',
+  'project.help.aheadRings': 'How many rings ahead the prognosis reaches, and within how many rings the correction should rejoin the axis. Default 5.',
+  'project.help.minRadius': 'The tightest curve the shield may steer; empty: no limit. The stricter of this and the maximum steering applies.',
+  'project.help.maxMmPerM': 'The largest change of direction per metre of advance (2 mm/m per m = radius 500 m); empty: no limit.',
 } as const;
 
-export type Key = keyof typeof en;
+type BaseKey = keyof typeof en;
+export type Key = BaseKey | keyof typeof IMPORT_EN;
 
-const zh: Record<Key, string> = {
+const zh: Record<BaseKey, string> = {
   'app.title': 'ShieldPose',
   'app.subtitle': '盾构姿态',
   'lang.label': '语言',
@@ -549,9 +595,51 @@ const zh: Record<Key, string> = {
   'err.cycle': '周期 {c}：{reason}',
   'obs.inclPitch': '倾斜仪俯仰',
   'obs.inclRoll': '倾斜仪横滚',
+  'steer.title': '纠偏：后续各环',
+  'steer.right': '下一环（{ring} m）向右纠偏 {r} mm/m（每米 {m} mm/m）。',
+  'steer.left': '下一环（{ring} m）向左纠偏 {r} mm/m（每米 {m} mm/m）。',
+  'steer.up': '下一环（{ring} m）向上纠偏 {r} mm/m（每米 {m} mm/m）。',
+  'steer.down': '下一环（{ring} m）向下纠偏 {r} mm/m（每米 {m} mm/m）。',
+  'steer.hold': '下一环（{ring} m）保持当前方向。',
+  'steer.none': '此方向无纠偏（超出轴线或纵断面范围）。',
+  'steer.rejoin': '{m} m（{k} 环）后回到设计轴线。',
+  'steer.noRejoin': '无纠偏曲线（切口超出轴线范围）。',
+  'steer.feasible': '在项目的纠偏限值内。',
+  'steer.infeasible': '在设定距离内无法满足项目的纠偏限值：所示曲线为限值下最快的回归曲线。',
+  'steer.legend': '十字线上的琥珀色箭头：下一环的纠偏方向（数字：该环内的方向变化，mm/m）。预测：保持当前方向时切口的位置（±1σ）；纠偏：沿回归曲线时切口的位置。偏差单位 mm，向右、向上为正。',
+  'steer.tableLabel': '各环的预测与纠偏曲线',
+  'steer.k': '环',
+  'steer.ahead': '前方 m',
+  'steer.progH': '预测 水平',
+  'steer.progV': '预测 竖直',
+  'steer.corrH': '纠偏 水平',
+  'steer.corrV': '纠偏 竖直',
+  'steer.steerH': '纠偏量 水平 mm/m/m',
+  'steer.steerV': '纠偏量 竖直 mm/m/m',
+  'steer.plotLegend': '所选周期：点线为保持当前方向时切口的预测；琥珀色虚线为回到轴线的纠偏曲线。',
+  'rings.title': '管片环（{n}）',
+  'rings.legend': '每环：所含周期、环末盾尾和切口的偏差（水平 / 竖直 mm；超过 ±{tol} mm 加粗）、报警周期数、最后一个周期的切口预测以及回到轴线的距离（! 表示超出纠偏限值）。',
+  'rings.none': '没有任何环含已解算的周期。',
+  'rings.ring': '环号',
+  'rings.chainage': '里程 m',
+  'rings.cycles': '周期',
+  'rings.tail': '盾尾 水平 / 竖直',
+  'rings.head': '切口 水平 / 竖直',
+  'rings.alarms': '报警',
+  'rings.prog': '预测 水平 / 竖直',
+  'rings.rejoin': '回归 m',
+  'project.steering': '纠偏（需设计轴线）',
+  'project.ringLength': '环宽 (m)',
+  'project.aheadRings': '预测环数 (k)',
+  'project.minRadius': '最小转弯半径 (m)',
+  'project.maxMmPerM': '最大纠偏量 (每米 mm/m)',
+  'project.help.ringLength': '一环管片的宽度；预测和纠偏按环给出。默认 1.5 m。',
+  'project.help.aheadRings': '预测向前的环数，以及纠偏曲线应在多少环内回到轴线。默认 5。',
+  'project.help.minRadius': '盾构允许的最小转弯半径；留空表示不限。与最大纠偏量取较严者。',
+  'project.help.maxMmPerM': '每推进一米方向的最大变化（每米 2 mm/m = 半径 500 m）；留空表示不限。',
 };
 
-export const DICTS: Record<Lang, Record<Key, string>> = { en, zh };
+export const DICTS: Record<Lang, Record<Key, string>> = { en: { ...en, ...IMPORT_EN }, zh: { ...zh, ...IMPORT_ZH } };
 
 let current: Lang = 'en';
 

@@ -38,7 +38,19 @@ export interface Project {
   cycles: { max_gap_s: number; margin_s: number };
   outliers: Outliers;
   design_axis?: { tolerance_mm?: number; linear_unit?: string };
+  /** docs/steering.md; the core checks the ranges */
+  steering?: SteeringKeys;
   model: 1 | 2;
+}
+
+/** The project's `steering` keys (formats.md 1.1; `rejoin_rings`, `trend_cycles`: ShieldPose's own). */
+export interface SteeringKeys {
+  ring_length_m?: number;
+  ahead_rings?: number;
+  min_radius_m?: number;
+  max_mm_per_m?: number;
+  rejoin_rings?: number;
+  trend_cycles?: number;
 }
 
 /** A problem of the project at a key path of the file (`calibration.prisms[1].name`). */

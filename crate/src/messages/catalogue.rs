@@ -139,6 +139,11 @@ const TEMPLATES: &[(&str, &str, &str)] = &[
     ),
     ("project.syntax", "{detail}", "项目文件无法读取：{detail}"),
     ("project.invalid", "{detail}", "{detail}"),
+    (
+        "project.required",
+        "required with {with}",
+        "与 {with} 一起时必须给出",
+    ),
     // Cycle failures (error::CoreError::message; status `error: <message>`).
     (
         "cycle.non-finite",

@@ -2,6 +2,7 @@
 //! every problem with its key path (`calibration.prisms[1].name: ...`), so that a project that
 //! cannot solve a single cycle is refused at once instead of failing every cycle.
 
+use super::import::{LogKind, LogMapping, MappingProblem};
 use super::project::{ProjectJson, FORMAT};
 use crate::messages::Message;
 use std::fmt;
@@ -36,6 +37,10 @@ pub enum Problem {
     Syntax(String),
     /// What only building the run's project finds (`Project::from_json`'s message).
     Invalid(String),
+    /// A key of the `import` mapping (formats.md "Import mapping").
+    Mapping(MappingProblem),
+    /// A key that another setting needs (`with` says which).
+    Required { with: &'static str },
 }
 
 impl Problem {
@@ -68,6 +73,10 @@ impl Problem {
                 .with("b", b.as_str()),
             Problem::Syntax(d) => Message::new("project.syntax").with("detail", d.as_str()),
             Problem::Invalid(d) => Message::new("project.invalid").with("detail", d.as_str()),
+            // the import mapping's problems: its own codes and parameters (translated by the
+            // app's import preview); here their English text
+            Problem::Mapping(m) => Message::new("project.invalid").with("detail", m.to_string()),
+            Problem::Required { with } => Message::new("project.required").with("with", *with),
         }
     }
 }
@@ -99,6 +108,8 @@ impl fmt::Display for Problem {
             }
             Problem::CoincidentPrisms { a, b } => write!(f, "prisms {a} and {b} coincide"),
             Problem::Syntax(d) | Problem::Invalid(d) => f.write_str(d),
+            Problem::Mapping(m) => write!(f, "{m}"),
+            Problem::Required { with } => write!(f, "required with {with}"),
         }
     }
 }
@@ -408,14 +419,6 @@ pub fn check(json: &ProjectJson) -> Vec<ProjectProblem> {
             );
         }
     }
-    let r = inc.range_deg;
-    c.range(
-        "inclinometer.range_deg",
-        r,
-        Open(0.0),
-        Closed(180.0),
-        "> 0 and <= 180",
-    );
     if json.format != FORMAT {
         c.push(
             "format",
@@ -439,5 +442,68 @@ pub fn check(json: &ProjectJson) -> Vec<ProjectProblem> {
             c.push(key, Problem::OutOfRange { value, expected });
         }
     }
+    c.range(
+        "inclinometer.range_deg",
+        json.inclinometer.range_deg,
+        Open(0.0),
+        Closed(180.0),
+        "> 0 and <= 180",
+    );
+    import_problems(json, &mut c);
     c.problems
+}
+
+/// The `import` mappings (formats.md "Import mapping") and the polar reduction's keys.
+fn import_problems(json: &ProjectJson, c: &mut Checker) {
+    use Bound::{Closed, Open};
+    let imp = json.import.clone().unwrap_or_default();
+    let mut polar = false;
+    for (kind, j) in [
+        (LogKind::TotalStation, &imp.total_station),
+        (LogKind::Inclinometer, &imp.inclinometer),
+    ] {
+        if let Some(j) = j {
+            let (m, errs) = LogMapping::read_json(kind, j);
+            polar |= kind == LogKind::TotalStation && m.polar();
+            for e in errs {
+                c.push(e.key, Problem::Mapping(e.problem));
+            }
+        }
+    }
+    let t = &json.total_station;
+    for (key, v) in [
+        ("total_station.orientation_deg", t.orientation_deg),
+        ("total_station.instrument_height_m", t.instrument_height_m),
+        ("total_station.target_height_m", t.target_height_m),
+    ] {
+        if v.is_some_and(|v| !v.is_finite()) {
+            c.push(key, Problem::NotFinite);
+        }
+    }
+    if let Some(Some(k)) = t.refraction_k {
+        c.range(
+            "total_station.refraction_k",
+            k,
+            Closed(-1.0),
+            Closed(1.0),
+            "in [-1, 1] or null",
+        );
+    }
+    if let Some(s) = t.scale_factor {
+        c.range(
+            "total_station.scale_factor",
+            s,
+            Open(0.5),
+            Open(2.0),
+            "between 0.5 and 2",
+        );
+    }
+    if polar && t.orientation_deg.is_none() {
+        c.push(
+            "total_station.orientation_deg",
+            Problem::Required {
+                with: "polar observations (hz, v, sd mapped)",
+            },
+        );
+    }
 }
