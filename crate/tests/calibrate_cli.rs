@@ -209,3 +209,83 @@ fn two_prisms_give_no_eligible_cycle() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Feeds the logs to the chunked check (the app's path) in `chunk`-byte pieces.
+fn log_check(
+    dir: &Path,
+    chunk: usize,
+    drift_window: Option<usize>,
+) -> Result<shieldpose::calibrate::LogCheckResult, shieldpose::calibrate::LogCheckError> {
+    let (ts_path, incl_path) = (dir.join("ts.csv"), dir.join("incl.csv"));
+    let project = std::fs::read_to_string(dir.join("project.json")).unwrap();
+    let mut c = shieldpose::calibrate::LogCheck::from_project_json(
+        &project,
+        ts_path.to_str().unwrap(),
+        incl_path.to_str().unwrap(),
+    )
+    .unwrap();
+    for part in std::fs::read(&ts_path).unwrap().chunks(chunk) {
+        c.push_total_station(part).unwrap();
+    }
+    c.end_total_station().unwrap();
+    for part in std::fs::read(&incl_path).unwrap().chunks(chunk) {
+        c.push_inclinometer(part).unwrap();
+    }
+    c.finish(drift_window)
+}
+
+#[test]
+fn the_chunked_check_of_the_app_equals_the_cli() {
+    let dir = tmp("chunked");
+    simulate(
+        &dir,
+        &[
+            "--true-theta-deg",
+            "0.35",
+            "--true-omega-p-deg",
+            "0.15",
+            "--true-omega-s-deg",
+            "0.05",
+        ],
+    );
+    let out = calibrate(&dir, &["--drift-window", "50"]);
+    assert!(out.status.success());
+    let cli: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let r = log_check(&dir, 997, Some(50)).unwrap();
+    // The same numbers (JSON prints each f64 so that it reads back exactly).
+    assert_eq!(serde_json::to_value(&r.check).unwrap(), cli);
+    assert_eq!(cli["consistent"], false);
+    assert_eq!(cli["drift"]["window_cycles"], 50);
+    // The same stderr text but for the warning lines the CLI adds.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let kept: String = stderr
+        .lines()
+        .filter(|l| !l.contains(": warning: "))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert_eq!(r.stderr, kept);
+    assert!(r.stderr.contains("ts.csv: 750 rows read"), "{}", r.stderr);
+    // The default drift window is the CLI's.
+    let d = log_check(&dir, 1 << 20, None).unwrap();
+    assert_eq!(d.check.drift.window_cycles, 100);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_chunked_check_says_why_it_did_not_run() {
+    let dir = tmp("chunked-two");
+    let out = exe()
+        .args(["simulate", "--out"])
+        .arg(&dir)
+        .args(["--cycles", "20", "--prisms", "2"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    match log_check(&dir, 4096, None) {
+        Err(shieldpose::calibrate::LogCheckError::Calibrate(
+            shieldpose::calibrate::CalibrateError::TooFewCycles { found: 0, needed },
+        )) => assert!(needed >= 3),
+        other => panic!("{other:?}"),
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

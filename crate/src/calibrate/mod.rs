@@ -12,6 +12,7 @@
 //! | [`collect`](mod@collect) | the eligible cycles of a log pipeline run |
 //! | [`drift`] | the adjustment in windows, and the search for a step |
 //! | [`check`](mod@check) | the whole check: tests against the project, effect in mm, `--write` values, JSON |
+//! | [`logs`] | the check of two logs fed in chunks (the app's binding) |
 //! | [`report`] | the HTML report (table and drift plot) |
 //!
 //! No I/O: cycles come in as prism observations and samples, the result goes out as a
@@ -21,12 +22,14 @@ pub mod adjust;
 pub mod check;
 pub mod collect;
 pub mod drift;
+pub mod logs;
 pub mod model;
 pub mod report;
 
 pub use adjust::{adjust, AdjustOptions, Adjustment, CycleObservation};
 pub use check::{check, CalibrationCheck, CheckOptions};
 pub use collect::{collect, collect_strings, Collected};
+pub use logs::{LogCheck, LogCheckError, LogCheckResult};
 
 use crate::cycle::{solve_cycle, CycleOptions, InclinometerInput, Setup, Status};
 use crate::error::CoreError;

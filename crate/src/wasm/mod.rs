@@ -3,6 +3,7 @@
 
 #[cfg(feature = "bench")]
 mod benchmark;
+mod calibrate;
 mod design_axis;
 mod inspect;
 mod pipeline;
@@ -10,6 +11,7 @@ mod solve_cycle;
 
 #[cfg(feature = "bench")]
 pub use benchmark::benchmark_cycle;
+pub use calibrate::CalibrationCheck;
 pub use design_axis::design_axis_info;
 pub use inspect::inspect_log;
 pub use pipeline::Pipeline;
