@@ -6,6 +6,7 @@ import CoreWorker from './worker?worker&inline';
 import { CancelledError, runPipeline, wasmFactory, type Progress, type RunInput, type RunOutput } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
 import { assemble, prepareRun, prepareStored, type CycleDetail, type Prepared, type RunFiles, type RunPart, type RunSummary, type StoredOutput } from './results';
+import { calibrationFactory, runCalibration, type CalibrationInput, type CalibrationProgress, type CalibrationResult } from './calibration';
 
 export { CancelledError };
 
@@ -52,6 +53,8 @@ export class Engine {
   private nextId = 1;
   private nextReq = 1;
   private reqs = new Map<number, { resolve: (d: CycleDetail | null) => void; reject: (e: Error) => void }>();
+  /** calibration checks in flight (one at a time from the view), by request number */
+  private cals = new Map<number, { resolve: (r: CalibrationResult) => void; reject: (e: Error) => void; onProgress: (p: CalibrationProgress) => void; cancelled?: boolean }>();
   /** main-thread fallback: the detail of the last run parsed here */
   private local: { key: string; details: Promise<Map<string, CycleDetail>> } | null = null;
   mode: EngineMode = 'worker';
@@ -96,12 +99,25 @@ export class Engine {
   private dropWorker() {
     for (const r of this.reqs.values()) r.reject(new CancelledError());
     this.reqs.clear();
+    for (const r of this.cals.values()) r.reject(new CancelledError());
+    this.cals.clear();
     this.worker?.terminate();
     this.worker = null;
     this.workerReady = null;
   }
 
   private onMessage(m: FromWorker) {
+    if (m.type === 'calibration' || m.type === 'calibration-progress') {
+      const c = this.cals.get(m.req);
+      if (!c) return;
+      if (m.type === 'calibration-progress') c.onProgress(m.progress);
+      else {
+        this.cals.delete(m.req);
+        if (m.result) c.resolve(m.result);
+        else c.reject(new Error(m.message ?? 'calibration check failed'));
+      }
+      return;
+    }
     if (m.type === 'detail') {
       const r = this.reqs.get(m.req);
       this.reqs.delete(m.req);
@@ -202,6 +218,58 @@ export class Engine {
       if (this.job === job) this.job = null;
       job.reject(e instanceof Error ? e : new Error(String(e)));
     }
+  }
+
+  /** The calibration check of the project and the two logs (calibration.ts), in the worker
+   * (heavy: it reads both logs and adjusts every eligible cycle), or here when there is none. */
+  async calibrate(input: CalibrationInput, onProgress: (p: CalibrationProgress) => void): Promise<CalibrationResult> {
+    await this.prepare();
+    const req = this.nextReq++;
+    return new Promise<CalibrationResult>((resolve, reject) => {
+      const entry = { resolve, reject, onProgress, cancelled: false };
+      this.cals.set(req, entry);
+      if (this.mode === 'worker' && this.worker) {
+        this.worker.postMessage({ type: 'calibrate', req, ...input } satisfies ToWorker);
+        return;
+      }
+      void (async () => {
+        try {
+          const core = await import('../pkg/shieldpose.js');
+          await core.default({ module_or_path: await loadWasmBytes() });
+          const r = await runCalibration(calibrationFactory(core as unknown as Record<string, unknown>), input, onProgress, {
+            between: () => new Promise((r) => setTimeout(r, 0)),
+            isCancelled: () => entry.cancelled,
+          });
+          if (this.cals.delete(req)) resolve(r);
+        } catch (e) {
+          if (this.cals.delete(req)) reject(e instanceof Error ? e : new Error(String(e)));
+        }
+      })();
+    });
+  }
+
+  /** Cancels the calibration checks in flight (the worker is re-created, so a run waiting
+   * behind one is cancelled too). */
+  cancelCalibration(): boolean {
+    if (!this.cals.size) return false;
+    if (this.mode !== 'worker') {
+      for (const c of this.cals.values()) {
+        c.cancelled = true;
+        c.reject(new CancelledError());
+      }
+      this.cals.clear();
+      return true;
+    }
+    if (this.job) this.cancel();
+    else {
+      this.dropWorker();
+      void this.prepare();
+    }
+    return true;
+  }
+
+  get calibrating(): boolean {
+    return this.cals.size > 0;
   }
 
   /** Cancels the current run: the worker is terminated and a fresh one started. */

@@ -1,5 +1,6 @@
 import type { Progress } from './pipeline';
 import type { CycleDetail, RunFiles, RunHead, RunPart, StoredOutput } from './results';
+import type { CalibrationInput, CalibrationProgress, CalibrationResult } from './calibration';
 
 export type ToWorker =
   | { type: 'init'; wasm: ArrayBuffer }
@@ -9,7 +10,9 @@ export type ToWorker =
   /** one cycle's detail of run `key`; the worker re-reads `files` when it holds another run */
   | { type: 'detail'; req: number; key: string; cycle: string; files: RunFiles }
   /** the main thread has taken a part (and let its event loop run): send the next one */
-  | { type: 'ack'; id: number };
+  | { type: 'ack'; id: number }
+  /** the calibration check (calibration.ts) of the project and the two logs */
+  | ({ type: 'calibrate'; req: number } & CalibrationInput);
 
 export type FromWorker =
   | { type: 'ready' }
@@ -17,4 +20,6 @@ export type FromWorker =
   | { type: 'part'; id: number; part: RunPart }
   | { type: 'done'; id: number; head: RunHead }
   | { type: 'detail'; req: number; detail: CycleDetail | null; message?: string }
-  | { type: 'error'; id: number; message: string };
+  | { type: 'error'; id: number; message: string }
+  | { type: 'calibration-progress'; req: number; progress: CalibrationProgress }
+  | { type: 'calibration'; req: number; result: CalibrationResult | null; message?: string };

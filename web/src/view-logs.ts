@@ -8,6 +8,7 @@ import type { Progress } from './pipeline';
 import { store } from './store';
 import { S, engine, announce, keepFocus, panels } from './app';
 import { dropUndo, solve, cancelRun } from './main';
+import { calibrationCard } from './view-calibration';
 
 // ---------------------------------------------------------------- logs
 
@@ -74,7 +75,8 @@ export function renderLogs() {
         running ? h('button', { type: 'button', class: 'btn danger', onclick: cancelRun }, t('logs.cancel')) : null),
       h('div', { class: 'progress', hidden: !running }, progressEl, progressText),
       engine.mode === 'main-thread' ? h('p', { class: 'muted', title: engine.fallbackReason }, t('logs.engineMain'), h('span', { class: 'why' }, ` (${engine.fallbackReason})`)) : null),
-    summary);
+    summary,
+    calibrationCard());
 }
 
 export function renderSummary(s: StderrSummary) {

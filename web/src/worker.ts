@@ -7,6 +7,7 @@ import init, * as core from '../pkg/shieldpose.js';
 import { runPipeline, wasmFactory } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
 import { prepareRun, prepareStored, type CycleDetail, type Prepared } from './results';
+import { calibrationFactory, runCalibration } from './calibration';
 
 declare const self: DedicatedWorkerGlobalScope;
 let ready: Promise<unknown> | null = null;
@@ -66,6 +67,19 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       await send(msg.id, p);
     } catch (e) {
       post({ type: 'error', id: msg.id, message: String((e as Error)?.message ?? e) });
+    }
+    return;
+  }
+  if (msg.type === 'calibrate') {
+    const { req } = msg;
+    try {
+      if (!ready) throw new Error('core not initialised');
+      await ready;
+      const factory = calibrationFactory(core as unknown as Record<string, unknown>);
+      const result = await runCalibration(factory, msg, (progress) => post({ type: 'calibration-progress', req, progress }));
+      post({ type: 'calibration', req, result });
+    } catch (e) {
+      post({ type: 'calibration', req, result: null, message: String((e as Error)?.message ?? e) });
     }
     return;
   }

@@ -131,6 +131,9 @@ pub struct Written {
 pub struct WindowJson {
     pub first_cycle: String,
     pub last_cycle: String,
+    /// The reference times of those cycles (as in the results CSV).
+    pub first_time: String,
+    pub last_time: String,
     pub cycles: usize,
     /// `None` when the window's adjustment failed.
     pub sigma0: Option<f64>,
@@ -141,6 +144,8 @@ pub struct WindowJson {
 pub struct StepJson {
     /// The last cycle before the split.
     pub after_cycle: String,
+    /// Its reference time (as in the results CSV).
+    pub after_time: String,
     pub cycles_before: usize,
     pub cycles_after: usize,
     /// `x_after − x_before` and its σ.
@@ -182,6 +187,8 @@ pub struct CalibrationCheck {
     pub cycles_eligible: usize,
     pub redundancy: usize,
     pub critical_value: f64,
+    /// The limit of `weak` (formats.md: 0.05°).
+    pub weak_sd_deg: f64,
     pub rejected_cycles: Vec<String>,
     pub attitude_range_deg: AttitudeRange,
     pub written: Written,
@@ -320,6 +327,7 @@ pub fn check(
         opts.alpha,
     );
     let id = |k: usize| cycles[used[k]].id.clone();
+    let time = |k: usize| cycles[used[k]].time.clone();
     let drift_json = DriftJson {
         window_cycles: d.window_cycles,
         fixed: fixed_names,
@@ -329,6 +337,8 @@ pub fn check(
             .map(|w| WindowJson {
                 first_cycle: id(w.first),
                 last_cycle: id(w.last),
+                first_time: time(w.first),
+                last_time: time(w.last),
                 cycles: w.cycles,
                 sigma0: w.estimate.map(|e| e.2),
                 parameters: w.estimate.map(|(x, sd, _)| ParameterSet::new(&x, &sd)),
@@ -336,6 +346,7 @@ pub fn check(
             .collect(),
         step: d.step.map(|s| StepJson {
             after_cycle: id(s.after),
+            after_time: time(s.after),
             cycles_before: s.cycles_before,
             cycles_after: s.cycles_after,
             jump: ParameterSet::new(&s.jump, &s.jump_sd),
@@ -363,6 +374,7 @@ pub fn check(
         cycles_eligible: cycles.len(),
         redundancy: adj.redundancy,
         critical_value: c,
+        weak_sd_deg: opts.weak_sd_deg,
         rejected_cycles: adj.rejected.iter().map(|&i| cycles[i].id.clone()).collect(),
         attitude_range_deg,
         written,
