@@ -3,7 +3,7 @@
 // the guidance view draws the tail/head standard ellipses in plan with a text alternative.
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
-import { test, expect, ready, tab, parseCsv, SHOTS, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+import { test, expect, ready, tab, parseCsv, EXAMPLE, SHOTS, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
 
 const CYCLE = '5';
 const OBS = 'P1.x';
@@ -41,6 +41,11 @@ test('residual view: MDB equals the residuals CSV, global test and ellipses show
   const m = /\|w\| > ([\d.]+)\).*δ0 = ([\d.]+)/.exec(legend);
   expect(m, legend).not.toBeNull();
   expect(Math.abs(Number(m![2]) - Number(m![1]) - 0.841621)).toBeLessThan(1e-3);
+  // α itself: the paper example's project has outliers.alpha 0.001, and c = Φ⁻¹(1 − α/2) = 3.291 (normal table)
+  const project = JSON.parse(readFileSync(`${EXAMPLE}project.json`, 'utf8')) as { outliers?: { alpha?: number } };
+  const alpha = project.outliers?.alpha ?? 0.001;
+  expect(legend).toContain(`at significance α = ${alpha} `);
+  if (alpha === 0.001) expect(Math.abs(Number(m![1]) - 3.291)).toBeLessThan(1e-3);
   if (unchecked) await expect(box.getByRole('note')).toContainText(`Warning: ${unchecked} observation(s)`);
   else await expect(box.locator('.unchecked')).toHaveCount(0);
   const plan = page.locator('.guidance').getByRole('img', { name: new RegExp(`^Standard ellipses in plan of cycle ${CYCLE}: Tail: semi-axes [\\d.]+ mm`) });

@@ -311,7 +311,7 @@ export function residualCard(c: string, d: CycleDetail | null) {
       h('td', {}, r.excluded ? h('span', { class: 'chip error' }, t('results.excludedObs')) : r.flagged ? h('span', { class: 'chip prism-excluded' }, t('results.flaggedObs'))
         : unchecked.includes(r) ? h('span', { class: 'chip prism-excluded' }, t('quality.uncheckedChip')) : '')))))));
   const q = report()?.byCycle.get(c)?.quality;
-  if (rows.length && q && q.critical !== null && q.delta0 !== null) box.append(h('p', { class: 'legend muted mdb-legend' }, t('quality.legend', { c: fmt(q.critical, 3), d0: fmt(q.delta0, 4) })));
+  if (rows.length && q && q.critical !== null && q.delta0 !== null) box.append(h('p', { class: 'legend muted mdb-legend' }, t('quality.legend', { c: fmt(q.critical, 3), d0: fmt(q.delta0, 4), alpha: q.alpha === null ? '—' : String(q.alpha) })));
   const info = report()?.byCycle.get(c);
   if (info?.robust) box.append(renderCloud(c, { ...info.robust, samples: d?.samples ?? null, weights: d?.weights ?? null }));
   else if (info && info.status !== 'prisms-only' && !info.status.startsWith('error')) box.append(renderCloud(c, null));

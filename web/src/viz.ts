@@ -38,6 +38,8 @@ export interface CycleQuality {
   /** the w-test's critical value c and the MDB's non-centrality δ0 (`solved.critical_value`, `.delta0`) */
   critical: number | null;
   delta0: number | null;
+  /** the significance α of those tests (`solved.alpha`) */
+  alpha: number | null;
 }
 export interface CycleInfo {
   cycle: string;
@@ -94,7 +96,7 @@ const xy = (v: unknown): [number, number] | null => (Array.isArray(v) && v.lengt
 function quality(s: any): CycleQuality | null {
   if (!s) return null;
   const q: CycleQuality = { global: globalTest(s.global_test), tailXY: xy(s.tail_m), headXY: xy(s.head_m), tail: planEllipse(s.ellipses?.tail), head: planEllipse(s.ellipses?.head),
-    critical: numOr(s.critical_value), delta0: numOr(s.delta0) };
+    critical: numOr(s.critical_value), delta0: numOr(s.delta0), alpha: numOr(s.alpha) };
   return q.global || q.tail || q.head ? q : null;
 }
 

@@ -33,7 +33,7 @@ describe('plan ellipse outline', () => {
 describe('quality figures from the core', () => {
   it('reads the global test, positions and ellipses of a cycle from the JSON export', () => {
     const json = JSON.stringify({ cycles: [{ cycle: '7', solved: {
-      status: 'ok', pitch_deg: 1, roll_deg: 2, yaw_deg: 3, critical_value: 3.2905, delta0: 4.1321, tail_m: [10, 20, 30], head_m: [18, 21, 31],
+      status: 'ok', pitch_deg: 1, roll_deg: 2, yaw_deg: 3, critical_value: 3.2905, delta0: 4.1321, alpha: 0.001, tail_m: [10, 20, 30], head_m: [18, 21, 31],
       global_test: { redundancy: 5, sigma0_sq: 0.8, lower: 0.0316, upper: 4.1031, passed: true },
       ellipses: { tail: { a_mm: 2.5, b_mm: 1.2, azimuth_deg: 12 }, head: { a_mm: 3.1, b_mm: 0.9, azimuth_deg: 170 } },
     } }, { cycle: '8', solved: { status: 'ok', global_test: null } }] });
@@ -43,7 +43,7 @@ describe('quality figures from the core', () => {
     expect(q.tailXY).toEqual([10, 20]);
     expect(q.headXY).toEqual([18, 21]);
     expect(q.head).toEqual({ a_mm: 3.1, b_mm: 0.9, azimuth_deg: 170 });
-    expect([q.critical, q.delta0]).toEqual([3.2905, 4.1321]);
+    expect([q.critical, q.delta0, q.alpha]).toEqual([3.2905, 4.1321, 0.001]);
     expect(rep.byCycle.get('8')!.quality).toBeNull();
     readReport('');
   });

@@ -186,6 +186,7 @@ fn flatten(project: &Project, sol: &CycleSolution, keep: Option<&[[f64; 2]]>) ->
         redundancy: f.redundancy,
         flagged: sol.flagged,
         critical_value: c,
+        alpha,
         delta0: d0,
         global_test: global_test(f.sigma0_sq, f.redundancy, alpha),
         ellipses: Ellipses {

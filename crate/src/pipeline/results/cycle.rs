@@ -68,6 +68,8 @@ pub struct Solved {
     pub redundancy: usize,
     pub flagged: usize,
     pub critical_value: f64,
+    /// The significance α of the w-tests and the global test (the project's `outliers.alpha`).
+    pub alpha: f64,
     /// `δ0 = Φ⁻¹(1 − α/2) + Φ⁻¹(0.80)` of the MDBs.
     pub delta0: f64,
     /// The global test of σ0² (`None` for redundancy 0).
