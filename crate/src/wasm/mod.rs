@@ -7,6 +7,7 @@ mod calibrate;
 mod design_axis;
 mod inspect;
 mod pipeline;
+mod preview;
 mod solve_cycle;
 
 #[cfg(feature = "bench")]
@@ -15,4 +16,5 @@ pub use calibrate::CalibrationCheck;
 pub use design_axis::design_axis_info;
 pub use inspect::inspect_log;
 pub use pipeline::Pipeline;
+pub use preview::{import_presets, preview_log};
 pub use solve_cycle::solve_cycle;
