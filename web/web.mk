@@ -1,6 +1,6 @@
 # Web app (web/, static/, tests/e2e/). Included by the root Makefile; paths are relative to the
 # repository root. Needs web/pkg from `make wasm` (wasm-bindgen --target web output).
-.PHONY: web-setup web-build serve web-test web-unit web-e2e web-clean web-cli bench-web
+.PHONY: web-setup web-build serve web-test web-unit web-e2e web-clean web-cli bench-web bench-report
 
 WEB_NPM_STAMP := web/node_modules/.package-lock.json
 WEB_PORT ?= 8080
@@ -52,6 +52,12 @@ web-test: web-build web-cli
 # asserts no time.
 bench-web: web-build web-cli
 	@bash -euo pipefail -c 'cd web && NO_COLOR=1 ./node_modules/.bin/playwright test -c ../tests/e2e/playwright.bench.config.ts'
+
+# The HTML report of an 86 400-cycle run (its size, the time Chromium takes to open it) and the
+# printed report at A4 in en and zh (screenshots under test-results/screenshots/); tests/e2e/report.bench.ts.
+# Prints `[perf]` lines (also into test-results/bench-web.json); asserts no time.
+bench-report: web-setup web-cli
+	@bash -euo pipefail -c 'cd web && NO_COLOR=1 ./node_modules/.bin/playwright test -c ../tests/e2e/playwright.bench.config.ts report.bench.ts'
 
 web-clean:
 	rm -rf dist dist-single test-results
