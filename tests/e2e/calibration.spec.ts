@@ -60,11 +60,16 @@ async function noSidewaysScroll(page: Page, what: string) {
     await page.waitForTimeout(150);
     await card(page).scrollIntoViewIfNeeded();
     await page.screenshot({ path: `${SHOTS}${w}x${hgt}-calibration-${what}.png`, fullPage: true });
+    await card(page).screenshot({ path: `${SHOTS}${w}x${hgt}-calibration-${what}-card.png` });
     expect(await page.evaluate(() => document.documentElement.scrollWidth <= window.innerWidth), `${what} at ${w}x${hgt}`).toBe(true);
   }
   await page.setViewportSize({ width: 1024, height: 768 });
 }
 
+test.describe(() => {
+// axe-core is injected as an inline script: this test's context bypasses the app's CSP for it
+// (the step test below runs under the CSP and checks that the view causes no violation)
+test.use({ bypassCSP: true });
 test('a wrong installation: the app\'s estimate equals the CLI\'s, the verdict says so, Use stores it (with Undo)', async ({ page }) => {
   test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
   test.skip(!existsSync(CLI), `no native CLI at ${CLI} (cargo build --release --bin shieldpose)`);
@@ -125,6 +130,7 @@ test('a wrong installation: the app\'s estimate equals the CLI\'s, the verdict s
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
+});
 });
 
 test('a knocked sensor: the drift check finds the CLI\'s step and the plot shows it', async ({ page }) => {

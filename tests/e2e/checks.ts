@@ -15,7 +15,7 @@ export async function latinInZh(page: Page): Promise<string[]> {
       'chainage,x,y,z', 'ShieldPose', 'LandXML', 'JSON', 'CSV', 'XML', 'UTF-8', 'UTC', 'English', 'Huber', 'KiB', 'MB',
       'ppm', 'mm', 'k0', 'k1', 'σ0', 'ω_p', 'ω_s', 'γ0', 'ΔX', 'ΔY', 'ΔZ',
     ];
-    const SINGLE = new Set(['m', 's', 'w', 'X', 'Y', 'Z', 'x', 'y', 'z', 'L', 'M']);
+    const SINGLE = new Set(['m', 's', 'w', 'X', 'Y', 'Z', 'x', 'y', 'z', 'L', 'M', 'T']);
     const clean = (s: string) => {
       let r = s;
       for (const a of ALLOWED) r = r.split(a).join(' ');

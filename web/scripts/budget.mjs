@@ -2,12 +2,15 @@
 // goal: round 2 (import mapping, inspect, reliability, the en/zh report, design-axis 1.1) took the
 // wasm from 275 KB to 445 KB gzip, so the limit was raised from 350 KB to 560 KB; issue 12's goal
 // of 330 KB stays open (docs/performance.md "Wasm size" has the breakdown and the options measured).
+// Round 2 session 2: 560 → 575 KB for issue 14's calibration check in the app (wasm `CalibrationCheck`
+// with the adjustment, drift check and its result ≈ 14–16 KB gzip, the view and its texts ≈ 3 KB;
+// the bundle was 569.0 KB with it after merging the import preview).
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const dir = process.argv[2] ?? '../dist';
-const limit = 560 * 1000;
+const limit = 575 * 1000;
 let total = 0;
 const rows = [];
 const walk = (d) => {

@@ -38,6 +38,18 @@ let progressText: HTMLElement | null = null;
 
 const CARD_ID = 'calibration-card';
 
+/** The drift plots' width in px: the card's width when drawn (SVG text stays at its size). */
+const plotWidth = () => Math.max(280, Math.min(900, (document.getElementById(CARD_ID)?.clientWidth || panels.logs.clientWidth || 640) - 30));
+let drawnWidth = 0;
+let resizeTimer: ReturnType<typeof setTimeout> | null = null;
+// a rotated tablet or a resized window redraws the plots at their new width
+if (typeof window !== 'undefined') window.addEventListener('resize', () => {
+  if (resizeTimer) clearTimeout(resizeTimer);
+  resizeTimer = setTimeout(() => {
+    if (state.status === 'done' && Math.abs(plotWidth() - drawnWidth) > 24) redraw();
+  }, 150);
+});
+
 /** Redraws the card in place (the rest of the Logs tab stays), keeping the focus. */
 function redraw(fallbackId?: string) {
   const old = document.getElementById(CARD_ID);
@@ -179,8 +191,9 @@ function verdict(c: CalibrationCheckJson): HTMLElement {
 }
 
 function paramTable(c: CalibrationCheckJson): HTMLElement {
-  const head = (['cal.param', 'cal.project', 'cal.estimate', 'cal.sd', 'cal.diff', 'cal.w'] as CalKey[]).map((k, i) => h('th', { scope: 'col', class: i ? 'num' : null }, tc(k)));
-  head.push(h('th', { scope: 'col' }, tc('cal.test', { c: f(c.critical_value, 2) })));
+  const col = (k: CalKey, num = true) => h('th', { scope: 'col', class: num ? 'num' : null }, tc(k));
+  const head = [col('cal.param', false), col('cal.project'), col('cal.estimate'), col('cal.sd'),
+    h('th', { scope: 'col' }, tc('cal.test', { c: f(c.critical_value, 2) })), col('cal.w'), col('cal.diff')];
   const rows = PARAMS.map((p) => {
     const q = c.parameters[p];
     return h('tr', { 'data-param': p },
@@ -188,11 +201,11 @@ function paramTable(c: CalibrationCheckJson): HTMLElement {
       h('td', { class: 'num', 'data-value': String(q.project) }, f(q.project, 4)),
       h('td', { class: 'num estimate', 'data-value': String(q.estimate) }, f(q.estimate, 4)),
       h('td', { class: 'num', 'data-value': String(q.sd) }, f(q.sd, 5)),
-      h('td', { class: 'num' }, signed(q.estimate - q.project, 4)),
-      h('td', { class: `num${q.consistent ? '' : ' hot'}` }, f(q.w, 2)),
-      h('td', { class: 'chips' },
+      h('td', { class: 'test' }, h('span', { class: 'chips' },
         h('span', { class: `chip ${q.consistent ? 'ok' : 'error'}` }, tc(q.consistent ? 'cal.consistent' : 'cal.differs')),
-        q.weak ? h('span', { class: 'chip weak' }, tc('cal.weakChip')) : null));
+        q.weak ? h('span', { class: 'chip weak' }, tc('cal.weakChip')) : null)),
+      h('td', { class: `num${q.consistent ? '' : ' hot'}` }, f(q.w, 2)),
+      h('td', { class: 'num' }, signed(q.estimate - q.project, 4)));
   });
   return h('div', { class: 'scroll' }, h('table', { class: 'mini cal-params', 'aria-label': tc('cal.table') },
     h('caption', {}, tc('cal.table')), h('thead', {}, h('tr', {}, ...head)), h('tbody', {}, ...rows)));
@@ -240,7 +253,8 @@ function driftView(c: CalibrationCheckJson): HTMLElement {
   const d = c.drift;
   const title = h('h3', { id: 'cal-drift-h' }, tc('cal.drift', { n: d.window_cycles }));
   if (d.windows.length < 2) return h('section', { class: 'drift', 'aria-labelledby': 'cal-drift-h' }, title, h('p', { class: 'muted' }, tc('cal.driftNone')));
-  const width = Math.max(300, Math.min(900, (panels.logs.clientWidth || 640) - 60));
+  const width = plotWidth();
+  drawnWidth = width;
   const panelsOut: Node[] = [];
   for (const p of PARAMS) {
     if (d.fixed.includes(p)) panelsOut.push(h('p', { class: 'muted' }, tc('cal.driftFixed', { name: SYMBOL[p] })));
