@@ -265,6 +265,13 @@ fn the_chunked_check_of_the_app_equals_the_cli() {
         .collect();
     assert_eq!(r.stderr, kept);
     assert!(r.stderr.contains("ts.csv: 750 rows read"), "{}", r.stderr);
+    // The windows' times in seconds: the simulator's cycles are 30 s apart.
+    for w in cli["drift"]["windows"].as_array().unwrap() {
+        let id = |k: &str| w[k].as_str().unwrap().parse::<f64>().unwrap();
+        let dt = w["last_t_s"].as_f64().unwrap() - w["first_t_s"].as_f64().unwrap();
+        let want = 30.0 * (id("last_cycle") - id("first_cycle"));
+        assert!((dt - want).abs() < 30.0, "{w}");
+    }
     // The default drift window is the CLI's.
     let d = log_check(&dir, 1 << 20, None).unwrap();
     assert_eq!(d.check.drift.window_cycles, 100);

@@ -5,7 +5,6 @@
 // cycles count, the adjustment, the tests, `weak`, the drift step) is the core's: nothing here
 // decides anything about the calibration, it only reads the core's flags and numbers.
 import { CancelledError } from './pipeline';
-import { parseTime } from './csv';
 
 /** The three installation parameters, in the order of the unknowns (the core's `NAMES`). */
 export const PARAMS = ['omega_p_deg', 'omega_s_deg', 'theta_deg'] as const;
@@ -17,10 +16,12 @@ export type ParameterSet = Record<Param, EstimateSd>;
 
 export interface DriftWindow {
   first_cycle: string; last_cycle: string; first_time: string; last_time: string;
+  /** the same times in seconds (since the epoch for ISO times), read by the core; null: no time */
+  first_t_s: number | null; last_t_s: number | null;
   cycles: number; sigma0: number | null; parameters: ParameterSet | null;
 }
 export interface DriftStep {
-  after_cycle: string; after_time: string; cycles_before: number; cycles_after: number;
+  after_cycle: string; after_time: string; after_t_s: number | null; cycles_before: number; cycles_after: number;
   jump: ParameterSet; t: number; critical: number; significant: boolean;
 }
 
@@ -120,10 +121,9 @@ export async function runCalibration(
   }
 }
 
-/** A factory for the wasm module's `CalibrationCheck` class, or a clear error when this build of
- * the core has none. */
-export function calibrationFactory(mod: Record<string, unknown>): CalibrationFactory {
-  const Cls = mod['CalibrationCheck'] as (new (a: string, b: string, c: string) => CalibrationCheckLike) | undefined;
+/** A factory for the wasm module's `CalibrationCheck` class (as `wasmFactory` for `Pipeline`), or a
+ * clear error when this build of the core has none. */
+export function calibrationFactory(Cls: (new (projectJson: string, tsName: string, inclName: string) => CalibrationCheckLike) | undefined): CalibrationFactory {
   if (typeof Cls !== 'function') throw new Error('This build of the core has no calibration check; rebuild the wasm from a newer main.');
   return (a, b, c) => new Cls(a, b, c);
 }
@@ -157,7 +157,7 @@ export function driftSeries(c: CalibrationCheckJson, p: Param): DriftPoint[] {
   const out: DriftPoint[] = [];
   for (const w of c.drift.windows) {
     const e = w.parameters?.[p];
-    const t0 = parseTime(w.first_time), t1 = parseTime(w.last_time);
+    const t0 = w.first_t_s, t1 = w.last_t_s;
     if (!e || t0 === null || t1 === null || !Number.isFinite(e.estimate)) continue;
     out.push({ t0, t1, estimate: e.estimate, sd: e.sd, first: w.first_cycle, last: w.last_cycle });
   }
@@ -167,5 +167,5 @@ export function driftSeries(c: CalibrationCheckJson, p: Param): DriftPoint[] {
 /** The step's instant (epoch seconds), when the core found one and its time reads. */
 export function stepInstant(c: CalibrationCheckJson): number | null {
   const s = c.drift.step;
-  return s ? parseTime(s.after_time) : null;
+  return s?.after_t_s ?? null;
 }

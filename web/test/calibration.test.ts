@@ -22,11 +22,11 @@ function check(over: Partial<CalibrationCheckJson> = {}): CalibrationCheckJson {
     drift: {
       window_cycles: 100, fixed: ['theta_deg'],
       windows: [
-        { first_cycle: '1', last_cycle: '100', first_time: '2025-11-03T08:00:00+02:00', last_time: '2025-11-03T08:49:30+02:00', cycles: 100, sigma0: 1, parameters: { omega_p_deg: est(0.15, 0.002), omega_s_deg: est(0.1, 0.002), theta_deg: est(0.1, 0) } },
-        { first_cycle: '101', last_cycle: '200', first_time: '2025-11-03T08:50:00+02:00', last_time: '2025-11-03T09:39:30+02:00', cycles: 100, sigma0: null, parameters: null },
-        { first_cycle: '201', last_cycle: '300', first_time: '2025-11-03T09:40:00+02:00', last_time: '2025-11-03T10:29:30+02:00', cycles: 100, sigma0: 1, parameters: { omega_p_deg: est(0.2, 0.002), omega_s_deg: est(0.1, 0.002), theta_deg: est(0.1, 0) } },
+        { first_cycle: '1', last_cycle: '100', first_time: '2025-11-03T08:00:00+02:00', last_time: '2025-11-03T08:49:30+02:00', first_t_s: 1762149600, last_t_s: 1762152570, cycles: 100, sigma0: 1, parameters: { omega_p_deg: est(0.15, 0.002), omega_s_deg: est(0.1, 0.002), theta_deg: est(0.1, 0) } },
+        { first_cycle: '101', last_cycle: '200', first_time: '2025-11-03T08:50:00+02:00', last_time: '2025-11-03T09:39:30+02:00', first_t_s: 1762152600, last_t_s: 1762155570, cycles: 100, sigma0: null, parameters: null },
+        { first_cycle: '201', last_cycle: '300', first_time: '2025-11-03T09:40:00+02:00', last_time: '2025-11-03T10:29:30+02:00', first_t_s: 1762155600, last_t_s: 1762158570, cycles: 100, sigma0: 1, parameters: { omega_p_deg: est(0.2, 0.002), omega_s_deg: est(0.1, 0.002), theta_deg: est(0.1, 0) } },
       ],
-      step: { after_cycle: '200', after_time: '2025-11-03T09:39:30+02:00', cycles_before: 200, cycles_after: 100, jump: { omega_p_deg: est(0.05, 0.003), omega_s_deg: est(0, 0.003), theta_deg: est(0, 0) }, t: 300, critical: 13.8, significant: true },
+      step: { after_cycle: '200', after_time: '2025-11-03T09:39:30+02:00', after_t_s: 1762155570, cycles_before: 200, cycles_after: 100, jump: { omega_p_deg: est(0.05, 0.003), omega_s_deg: est(0, 0.003), theta_deg: est(0, 0) }, t: 300, critical: 13.8, significant: true },
     },
     ...over,
   };
@@ -86,8 +86,8 @@ describe('runCalibration', () => {
   });
 
   it('says so when the core has no calibration check', () => {
-    expect(() => calibrationFactory({})).toThrow(/no calibration check/);
-    expect(typeof calibrationFactory({ CalibrationCheck: MockCheck })).toBe('function');
+    expect(() => calibrationFactory(undefined)).toThrow(/no calibration check/);
+    expect(calibrationFactory(MockCheck)('{}', 'a', 'b')).toBeInstanceOf(MockCheck);
   });
 });
 
@@ -106,7 +106,7 @@ describe('what the view reads', () => {
     expect(weakParams(check())).toEqual(['theta_deg']);
   });
 
-  it('places each window at its times (epoch seconds) and leaves out a failed window', () => {
+  it('places each window at the core\'s times (epoch seconds) and leaves out a failed window', () => {
     const c = check();
     const s = driftSeries(c, 'omega_p_deg');
     expect(s.map((p) => [p.first, p.last, p.estimate])).toEqual([['1', '100', 0.15], ['201', '300', 0.2]]);
@@ -114,10 +114,10 @@ describe('what the view reads', () => {
     expect(s[0].t0).toBe(Date.UTC(2025, 10, 3, 6, 0, 0) / 1000);
     expect(s[0].t1 - s[0].t0).toBe(49 * 60 + 30);
     expect(stepInstant(c)).toBe(Date.UTC(2025, 10, 3, 7, 39, 30) / 1000);
-    // numeric (seconds) times stay numbers
+    // a window whose time the core could not read is left out too
     const num = check();
-    num.drift.windows = num.drift.windows.map((w, i) => ({ ...w, first_time: String(1000 * i), last_time: String(1000 * i + 990) }));
-    expect(driftSeries(num, 'omega_p_deg').map((p) => p.t0)).toEqual([0, 2000]);
+    num.drift.windows[0].first_t_s = null;
+    expect(driftSeries(num, 'omega_p_deg').map((p) => p.first)).toEqual(['201']);
   });
 });
 

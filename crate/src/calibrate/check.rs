@@ -131,9 +131,12 @@ pub struct Written {
 pub struct WindowJson {
     pub first_cycle: String,
     pub last_cycle: String,
-    /// The reference times of those cycles (as in the results CSV).
+    /// The reference times of those cycles (as in the results CSV), and as seconds (since the
+    /// epoch for ISO times; `None` when the text is no time).
     pub first_time: String,
     pub last_time: String,
+    pub first_t_s: Option<f64>,
+    pub last_t_s: Option<f64>,
     pub cycles: usize,
     /// `None` when the window's adjustment failed.
     pub sigma0: Option<f64>,
@@ -144,8 +147,9 @@ pub struct WindowJson {
 pub struct StepJson {
     /// The last cycle before the split.
     pub after_cycle: String,
-    /// Its reference time (as in the results CSV).
+    /// Its reference time (as in the results CSV), and as seconds (as the windows').
     pub after_time: String,
+    pub after_t_s: Option<f64>,
     pub cycles_before: usize,
     pub cycles_after: usize,
     /// `x_after − x_before` and its σ.
@@ -328,6 +332,10 @@ pub fn check(
     );
     let id = |k: usize| cycles[used[k]].id.clone();
     let time = |k: usize| cycles[used[k]].time.clone();
+    let t_s = |k: usize| {
+        crate::pipeline::parse_time_ns(cycles[used[k]].time.trim(), false)
+            .map(|(ns, _)| ns as f64 / 1e9)
+    };
     let drift_json = DriftJson {
         window_cycles: d.window_cycles,
         fixed: fixed_names,
@@ -339,6 +347,8 @@ pub fn check(
                 last_cycle: id(w.last),
                 first_time: time(w.first),
                 last_time: time(w.last),
+                first_t_s: t_s(w.first),
+                last_t_s: t_s(w.last),
                 cycles: w.cycles,
                 sigma0: w.estimate.map(|e| e.2),
                 parameters: w.estimate.map(|(x, sd, _)| ParameterSet::new(&x, &sd)),
@@ -347,6 +357,7 @@ pub fn check(
         step: d.step.map(|s| StepJson {
             after_cycle: id(s.after),
             after_time: time(s.after),
+            after_t_s: t_s(s.after),
             cycles_before: s.cycles_before,
             cycles_after: s.cycles_after,
             jump: ParameterSet::new(&s.jump, &s.jump_sd),

@@ -149,6 +149,7 @@ fn lookup(n: &str, kind: LogKind, axes: AxisNames) -> Option<&'static str> {
         "e" | "east" | "easting" | "东坐标" | "东" => Some("y"),
         "z" | "h" | "elevation" | "height" | "elev" | "高程" | "高" => Some("z"),
         "cycle" | "round" | "周期" | "测回" => Some("cycle"),
+        "ring" | "ringno" | "环号" => Some("ring"),
         "stationx" => Some("station_x"),
         "stationy" => Some("station_y"),
         "stationz" => Some("station_z"),

@@ -67,13 +67,18 @@ pub use results::{
     ObservationSummary, Outcome, Output, ReportCycle, ReportOutcome, ReportSolved, ReportSummary,
     Residual, RobustJson, RunSummary, Solved, Worst,
 };
+pub use results::{
+    ResultTable, TableObserver, CYCLE_F64, RESIDUAL_F64, STATUS_ERROR, STATUS_OK,
+    STATUS_PRISMS_ONLY, STATUS_PRISM_EXCLUDED,
+};
 pub use rings::{parse_rings, RingsError};
 pub use rows::{FileState, InclRow, InclRows, PolarReading, Rejection, TsRow, TsRows};
 pub use run::{CycleTap, Pipeline, StreamOutputs};
 pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
 pub use solve::{prism_observations, solve, solve_keeping};
 pub use steering::{
-    ring_cycle, ring_table_csv, steering_csv, steering_rows, RingTableCsv, SteeringCsv,
+    ring_cycle, ring_rows, ring_table_csv, steering_csv, steering_of, steering_rows, CycleSteering,
+    RingRecord, RingTableCsv, SharedRingTable, SteeringCollector, SteeringCsv, SteeringRow,
     RING_TABLE_COLUMNS, STEERING_COLUMNS,
 };
 pub use time::{format_ns, parse_time, parse_time_ns, Time, TimeKind};

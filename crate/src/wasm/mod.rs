@@ -9,6 +9,8 @@ mod inspect;
 mod pipeline;
 mod preview;
 mod solve_cycle;
+mod steering;
+mod typed;
 
 #[cfg(feature = "bench")]
 pub use benchmark::benchmark_cycle;
@@ -18,3 +20,4 @@ pub use inspect::inspect_log;
 pub use pipeline::Pipeline;
 pub use preview::{import_presets, preview_log};
 pub use solve_cycle::solve_cycle;
+pub use steering::SteeringFeed;

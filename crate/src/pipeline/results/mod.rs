@@ -5,6 +5,7 @@
 
 mod compact;
 mod cycle;
+mod table;
 
 pub use compact::{
     ObsDetail, ObservationSummary, ReportCycle, ReportOutcome, ReportSolved, ReportSummary, Worst,
@@ -13,6 +14,10 @@ pub use compact::{
 pub(crate) use cycle::m2;
 pub use cycle::{
     AxisColumns, AxisDeviation, CycleResult, Ellipses, Outcome, Residual, RobustJson, Solved,
+};
+pub use table::{
+    ResultTable, TableObserver, CYCLE_F64, RESIDUAL_F64, STATUS_ERROR, STATUS_OK,
+    STATUS_PRISMS_ONLY, STATUS_PRISM_EXCLUDED,
 };
 
 use super::project::Project;
@@ -104,6 +109,8 @@ pub struct Output {
     pub design_axis: Option<DesignAxisSummary>,
     /// In cycle order.
     pub cycles: Vec<CycleResult>,
+    /// The per-ring table (`docs/steering.md` "Ring table"), when rings are known.
+    pub rings: Option<Vec<crate::pipeline::steering::RingRecord>>,
 }
 
 /// What a streaming run keeps: everything of [`Output`] but the cycles themselves.
@@ -120,4 +127,6 @@ pub struct RunSummary {
     pub errors: Vec<(String, String)>,
     /// What the report is drawn from, when `StreamOutputs::report` was set.
     pub report: Option<ReportSummary>,
+    /// As [`Output::rings`].
+    pub rings: Option<Vec<crate::pipeline::steering::RingRecord>>,
 }

@@ -146,6 +146,7 @@ impl Pipeline {
         let measuring_order = segmenter
             .measuring_order()
             .map(|o| o.iter().map(|&k| prisms[k].name.clone()).collect());
+        self.attach_rings(&cycles, &mut solver);
         let mut by_start: Vec<usize> = (0..cycles.len()).collect();
         by_start.sort_by_key(|&i| cycles[i].lo_ns);
         if let Sink::Stream(s) = &mut solver.sink {

@@ -10,6 +10,7 @@
 //! (`finish_streaming` gives a [`RunSummary`]).
 
 mod logs;
+mod rings;
 mod solver;
 mod streamer;
 mod windows;
@@ -98,6 +99,8 @@ pub struct Pipeline {
     outside_profile: Arc<AtomicUsize>,
     /// An error met while reading records (the reader's callback cannot return it).
     error: Option<PipelineError>,
+    /// The ring table (`rings.rs`), when rings are known.
+    ring_table: Option<crate::pipeline::steering::SharedRingTable>,
 }
 
 impl Pipeline {
@@ -119,6 +122,7 @@ impl Pipeline {
             sink: Sink::Collect(Vec::new()),
             observers: Default::default(),
             keep: None,
+            samples_to_sink: true,
             solved: solved.clone(),
             outside_profile: outside_profile.clone(),
             tap: None,
@@ -140,6 +144,7 @@ impl Pipeline {
             solved,
             outside_profile,
             error: None,
+            ring_table: None,
         }
     }
 
@@ -251,6 +256,22 @@ impl Pipeline {
         Ok(())
     }
 
+    /// With `false`, the samples kept by [`Pipeline::keep_samples`] go to the observers only
+    /// (e.g. a [`crate::pipeline::TableObserver`]), not into the JSON export, which then is
+    /// the CLI's. Call before the inclinometer log.
+    pub fn samples_in_json(&mut self, on: bool) -> Result<(), PipelineError> {
+        if self.incl.read > 0 {
+            return Err(PipelineError::Order(
+                "samples_in_json after inclinometer rows",
+            ));
+        }
+        let s = self.solver_to_set_up().ok_or(PipelineError::Order(
+            "samples_in_json after the solving started",
+        ))?;
+        s.samples_to_sink = on;
+        Ok(())
+    }
+
     /// Calls `tap` with every cycle (definition and window samples) before it is solved, on
     /// the thread that solves it (the calibration check collects its cycles this way);
     /// `tap_only`: the pipeline then does not solve the cycles itself (no cycle results, no
@@ -351,6 +372,7 @@ impl Pipeline {
         };
         let design_axis = self.design_axis_summary();
         Ok(Output {
+            rings: self.ring_records(),
             total_station,
             inclinometer,
             design_axis,
@@ -373,6 +395,7 @@ impl Pipeline {
         };
         s.flush().map_err(|e| PipelineError::Write(e.to_string()))?;
         Ok(RunSummary {
+            rings: self.ring_records(),
             project: Arc::try_unwrap(self.project).unwrap_or_else(|p| (*p).clone()),
             total_station,
             inclinometer,

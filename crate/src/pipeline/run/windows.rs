@@ -17,6 +17,7 @@ impl InclStage {
                 text: String::new(),
                 ..c.time
             },
+            ring: None,
         };
         let def = std::mem::replace(c, empty);
         let job = (i, def, samples);
