@@ -6,7 +6,7 @@
 export type Which = 'ts' | 'incl';
 
 export const ROLES: Record<Which, string[]> = {
-  ts: ['time', 'point', 'x', 'y', 'z', 'hz', 'v', 'sd', 'cycle', 'station_x', 'station_y', 'station_z'],
+  ts: ['time', 'point', 'x', 'y', 'z', 'hz', 'v', 'sd', 'cycle', 'ring', 'station_x', 'station_y', 'station_z'],
   incl: ['time', 'pitch', 'roll', 'ax', 'ay', 'az'],
 };
 
