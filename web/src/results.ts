@@ -119,7 +119,7 @@ function cols(t: ResultTable) {
     },
     alarm: c('alarm'),
     global: [c('global_redundancy'), c('global_sigma0_sq'), c('global_lower'), c('global_upper'), c('global_passed')],
-    critical: c('critical_value'), delta0: c('delta0'),
+    critical: c('critical_value'), delta0: c('delta0'), alpha: c('alpha'),
     ellTail: [c('ellipse_tail_a_mm'), c('ellipse_tail_b_mm'), c('ellipse_tail_azimuth_deg')],
     ellHead: [c('ellipse_head_a_mm'), c('ellipse_head_b_mm'), c('ellipse_head_azimuth_deg')],
     robust: [c('robust_pitch_deg'), c('robust_roll_deg'), c('robust_sigma_d_deg'), c('robust_d0_00'), c('robust_d0_01'), c('robust_d0_10'), c('robust_d0_11'), c('robust_n_rejected'), c('robust_n_downweighted')],
@@ -190,7 +190,7 @@ export function infoOf(t: ResultTable, c: Cols, i: number): CycleInfo {
     const q: CycleQuality = {
       global: g ? { redundancy: g[0], sigma0_sq: g[1], lower: g[2], upper: g[3], passed: g[4] === 1 } : null,
       tailXY: all(c.tailXY, i) as [number, number] | null, headXY: all(c.headXY, i) as [number, number] | null,
-      tail: el(c.ellTail), head: el(c.ellHead), critical: val(c.critical, i), delta0: val(c.delta0, i),
+      tail: el(c.ellTail), head: el(c.ellHead), critical: val(c.critical, i), delta0: val(c.delta0, i), alpha: val(c.alpha, i),
     };
     quality = q.global || q.tail || q.head ? q : null;
   }

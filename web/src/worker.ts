@@ -3,11 +3,12 @@
 // thread (one copy in the bundle, and it works for the single-file build from file:// too).
 // The core's typed results are cut into compact per-cycle parts for the main thread here; the
 // table stays here for each cycle's detail on request (and is packed into a Blob for IndexedDB).
-import init, { Pipeline } from '../pkg/shieldpose.js';
+import init, { CalibrationCheck, Pipeline } from '../pkg/shieldpose.js';
 import { runJsonExport, runPipeline, wasmFactory } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
 import { detailByName, packTable, prepare, steeringByCycle, unpackTable, withSteering, type Prepared, type ResultTable } from './results';
 import type { SteeringRow } from './steering';
+import { calibrationFactory, runCalibration } from './calibration';
 
 declare const self: DedicatedWorkerGlobalScope;
 let ready: Promise<unknown> | null = null;
@@ -77,6 +78,19 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       await send(msg.id, prepare(msg.key, { ...o, table }, o.table));
     } catch (e) {
       post({ type: 'error', id: msg.id, message: message(e) });
+    }
+    return;
+  }
+  if (msg.type === 'calibrate') {
+    const { req } = msg;
+    try {
+      if (!ready) throw new Error('core not initialised');
+      await ready;
+      const factory = calibrationFactory(CalibrationCheck);
+      const result = await runCalibration(factory, msg, (progress) => post({ type: 'calibration-progress', req, progress }));
+      post({ type: 'calibration', req, result });
+    } catch (e) {
+      post({ type: 'calibration', req, result: null, message: message(e) });
     }
     return;
   }

@@ -66,11 +66,11 @@ describe('cycle detail', () => {
     expect(infosOfTable(t)[0].robust).toBeNull(); // no robust numbers in the CSV
   });
   it('quality figures and the robust estimate of a cycle from their columns', () => {
-    const t = tableFromCsv('cycle,time,status,pitch_deg,global_redundancy,global_sigma0_sq,global_lower,global_upper,global_passed,tail_x,tail_y,head_x,head_y,ellipse_tail_a_mm,ellipse_tail_b_mm,ellipse_tail_azimuth_deg,critical_value,delta0,robust_pitch_deg,robust_roll_deg,robust_sigma_d_deg,robust_d0_00,robust_d0_01,robust_d0_10,robust_d0_11,robust_n_rejected,robust_n_downweighted\n'
-      + '7,1,ok,1,5,0.8,0.0316,4.1031,1,10,20,18,21,2.5,1.2,12,3.2905,4.1321,1,2,0.1,1e-6,0,0,2e-6,1,2\n8,2,ok,1,,,,,,,,,,,,,,,,,,,,,,,\n');
+    const t = tableFromCsv('cycle,time,status,pitch_deg,global_redundancy,global_sigma0_sq,global_lower,global_upper,global_passed,tail_x,tail_y,head_x,head_y,ellipse_tail_a_mm,ellipse_tail_b_mm,ellipse_tail_azimuth_deg,critical_value,delta0,robust_pitch_deg,robust_roll_deg,robust_sigma_d_deg,robust_d0_00,robust_d0_01,robust_d0_10,robust_d0_11,robust_n_rejected,robust_n_downweighted,alpha\n'
+      + '7,1,ok,1,5,0.8,0.0316,4.1031,1,10,20,18,21,2.5,1.2,12,3.2905,4.1321,1,2,0.1,1e-6,0,0,2e-6,1,2,0.001\n8,2,ok,1,,,,,,,,,,,,,,,,,,,,,,,,\n');
     const [c7, c8] = infosOfTable(t);
     expect(c7.quality).toEqual({ global: { redundancy: 5, sigma0_sq: 0.8, lower: 0.0316, upper: 4.1031, passed: true }, tailXY: [10, 20], headXY: [18, 21],
-      tail: { a_mm: 2.5, b_mm: 1.2, azimuth_deg: 12 }, head: null, critical: 3.2905, delta0: 4.1321 });
+      tail: { a_mm: 2.5, b_mm: 1.2, azimuth_deg: 12 }, head: null, critical: 3.2905, delta0: 4.1321, alpha: 0.001 });
     expect(c7.robust).toEqual({ estimate: [1, 2], D0: [[1e-6, 0], [0, 2e-6]], sigmaD: 0.1, nRejected: 1, nDown: 2, samples: null, weights: null, hasSamples: false });
     expect([c8.quality, c8.robust]).toEqual([null, null]);
   });
