@@ -31,7 +31,7 @@ fn every_problem_comes_together_at_its_key_path() {
         [
             "calibration.prisms[1].name: must not be empty",
             "inclinometer.range_deg: must be > 0 and <= 180 (got 200)",
-            "import.total_station.columns.bogus: unknown role (one of time, point, x, y, z, cycle, station_x, station_y, station_z, hz, v, sd)",
+            "import.total_station.columns.bogus: unknown role (one of time, point, x, y, z, cycle, ring, station_x, station_y, station_z, hz, v, sd)",
             "import.total_station.length_unit: unknown unit 'yd' (one of m, mm, ft, usft)",
             "import.total_station.time.zone: unknown zone 'CET' (Z, +HH:MM or -HH:MM)",
             "import.inclinometer.pitch_sign: must be 1 or -1 (got 2)",

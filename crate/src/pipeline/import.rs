@@ -219,9 +219,10 @@ impl std::fmt::Display for MappingError {
     }
 }
 
-/// The role lists as text (for [`MappingProblem::Role`]).
+/// The role lists as text (for [`MappingProblem::Role`]; a unit test keeps them equal to
+/// [`TS_ROLES`] and [`INCL_ROLES`]).
 const TS_ROLE_LIST: &str =
-    "time, point, x, y, z, cycle, station_x, station_y, station_z, hz, v, sd";
+    "time, point, x, y, z, cycle, ring, station_x, station_y, station_z, hz, v, sd";
 const INCL_ROLE_LIST: &str = "time, pitch, roll, ax, ay, az";
 
 /// Which log a mapping is for.
@@ -561,4 +562,13 @@ fn parse_date(s: &str) -> Option<i64> {
         return None;
     }
     Some(super::time::days_from_civil(y, m, d))
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_role_lists_name_every_role() {
+        assert_eq!(super::TS_ROLE_LIST, super::TS_ROLES.join(", "));
+        assert_eq!(super::INCL_ROLE_LIST, super::INCL_ROLES.join(", "));
+    }
 }
