@@ -5,14 +5,16 @@
 // Every number is compared with the native CLI's `solve --steering` CSV of the same drive (run
 // here, independent of the app code). Screenshots at 390x844, 768x1024, 1024x768, en and zh.
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { test, expect, ready, tab, importAndSolve, parseCsv, SHARED, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
 
 const D = `${SHARED}drives/design_axis/`;
 const target = process.env.CARGO_TARGET_DIR ?? `${ROOT}target`;
-const CLI = [join(target, 'release', 'shieldpose'), join(target, 'debug', 'shieldpose')].find((p) => existsSync(p)) ?? '';
+// the newer of the release and debug builds (a stale release binary may predate this code)
+const CLI = [join(target, 'release', 'shieldpose'), join(target, 'debug', 'shieldpose')]
+  .filter((p) => existsSync(p)).sort((a, b) => statSync(b).mtimeMs - statSync(a).mtimeMs)[0] ?? '';
 
 function cliSteering() {
   const d = mkdtempSync(join(tmpdir(), 'steer-e2e-'));
@@ -123,4 +125,72 @@ test('steering settings in the project view reach the run: ring length and rings
   const rows = page.locator('.guidance .steer-table tbody tr');
   await expect(rows).toHaveCount(3);
   await expect(rows.nth(2)).toHaveAttribute('data-ahead-m', '3.6');
+});
+
+test('ring table: a log with a ring column gives the CLI\'s --ring-table, keyboard-reachable', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  test.skip(!CLI, `no native CLI in ${target} (cargo build --bin shieldpose)`);
+  // the drive's log with a `ring` column: a new ring every 4 cycles (3 prisms a cycle), written
+  // only where it changes
+  const d = mkdtempSync(join(tmpdir(), 'rings-e2e-'));
+  const lines = readFileSync(`${D}ts.csv`, 'utf8').split('\n');
+  let row = -1, last = '';
+  const out = lines.map((l) => {
+    if (l.startsWith('#') || l.trim() === '') return l;
+    if (row < 0) {
+      row = 0;
+      return `${l},ring`;
+    }
+    const i = row++;
+    const r = `R${100 + Math.floor(Math.floor(i / 3) / 4)}`;
+    const f = r === last ? '' : r;
+    last = r;
+    return `${l},${f}`;
+  });
+  const ts = join(d, 'ts_ring.csv');
+  writeFileSync(ts, out.join('\n'));
+  execFileSync(CLI, ['solve', '--project', `${D}project.json`, '--total-station', ts, '--inclinometer', `${D}incl.csv`,
+    '--design-axis', `${D}axis.xml`, '--out', join(d, 'results.csv'), '--ring-table', join(d, 'rings.csv')], { stdio: 'pipe' });
+  const want = parseCsv(readFileSync(join(d, 'rings.csv'), 'utf8'));
+  const col = (name: string) => want.header.indexOf(name);
+  expect(want.rows.length).toBe(15);
+  await page.goto('./');
+  await ready(page);
+  await page.getByRole('button', { name: 'New project', exact: true }).click();
+  await importAndSolve(page, { project: `${D}project.json`, ts, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
+  await tab(page, 'Results');
+  const card = page.locator('section.rings');
+  await expect(card.getByRole('heading', { name: 'Rings (15)' })).toBeVisible();
+  const trs = card.locator('tbody tr');
+  await expect(trs).toHaveCount(15);
+  const sgn = (v: string, d = 0) => {
+    if (v === '') return '—';
+    const a = Math.abs(Number(v)).toFixed(d);
+    return Number(a) === 0 ? a : `${Number(v) > 0 ? '+' : '−'}${a}`;
+  };
+  for (let k = 0; k < 15; k++) {
+    const r = want.rows[k];
+    const tr = trs.nth(k);
+    await expect(tr.locator('th')).toHaveText(r[col('ring')]);
+    const tds = tr.locator('td');
+    await expect(tds.nth(0)).toHaveText(Number(r[col('chainage_m')]).toFixed(2));
+    await expect(tds.nth(1)).toHaveText(r[col('cycles')]);
+    await expect(tds.nth(2)).toHaveText(`${sgn(r[col('hdev_tail_mm')])} / ${sgn(r[col('vdev_tail_mm')])}`);
+    await expect(tds.nth(3)).toHaveText(`${sgn(r[col('hdev_head_mm')])} / ${sgn(r[col('vdev_head_mm')])}`);
+    await expect(tds.nth(4)).toHaveText(r[col('alarms')]);
+    await expect(tds.nth(5)).toHaveText(`${sgn(r[col('prog_hdev_head_mm')])} / ${sgn(r[col('prog_vdev_head_mm')])}`);
+  }
+  await card.locator('.rings-wrap').focus();
+  await expect(card.locator('.rings-wrap')).toBeFocused();
+  for (const lang of ['en', 'zh']) {
+    if (lang === 'zh') await page.getByLabel('Language').selectOption('zh');
+    for (const [w, hgt] of [[390, 844], [768, 1024], [1024, 768]]) {
+      await page.setViewportSize({ width: w, height: hgt });
+      await page.waitForTimeout(200);
+      await page.locator('section.rings').scrollIntoViewIfNeeded();
+      await page.screenshot({ path: `${SHOTS}${w}x${hgt}-rings-${lang}.png` });
+      expect(await page.evaluate(() => document.documentElement.scrollWidth <= window.innerWidth + 1)).toBe(true);
+    }
+  }
+  await expect(page.locator('section.rings h2')).toHaveText('管片环（15）');
 });

@@ -4,8 +4,8 @@
 
 use super::solver::Solver;
 use super::Pipeline;
-use crate::pipeline::segment::CycleDef;
 use crate::pipeline::error::PipelineError;
+use crate::pipeline::segment::CycleDef;
 use crate::pipeline::steering::{ring_rows, RingCollector, RingRecord, SharedRingTable};
 use crate::steering::rings::{Ring, RingTable};
 use std::sync::{Arc, Mutex};
