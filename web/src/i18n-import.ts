@@ -217,7 +217,7 @@ export const IMPORT_ZH: Record<ImportKey, string> = {
   'fail.no-header': '文件没有表头行。',
   'fail.bad-header': '无法读取表头行。',
   'fail.other': '无法读取该日志。',
-  'mapping.unknown-value': "未知的取值 '{value}'（可选：'{expected}'）",
+  'mapping.unknown-value': "未知的 {what} 取值 '{value}'（可选：{expected}）",
   'mapping.unknown-zone': "未知的时区 '{value}'（'Z'、'+HH:MM' 或 '-HH:MM'）",
   'mapping.unknown-role': "未知的作用（可选：'{expected}'）",
   'mapping.not-a-column': '应为列名或列号',
