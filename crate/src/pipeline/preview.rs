@@ -342,7 +342,14 @@ fn context(kind: LogKind, project_json: &str) -> (Context, Vec<MappingError>, Op
     };
     let mut mapping_errors = Vec::new();
     if let Some(j) = value.get("import").and_then(|i| i.get(kind.key())) {
-        match serde_json::from_value::<LogImportJson>(j.clone()) {
+        // parsed from its text (not `from_value`): the project reader's instantiation of the
+        // mapping's deserialisation, not a second one in the wasm (issue 12); the message
+        // without the position in that text, as `from_value` gives it
+        match serde_json::from_str::<LogImportJson>(&j.to_string()).map_err(|e| {
+            let m = e.to_string();
+            let at = format!(" at line {} column {}", e.line(), e.column());
+            m.strip_suffix(&at).map(str::to_string).unwrap_or(m)
+        }) {
             Ok(j) => {
                 // an invalid mapping still says how to split the rows for the table
                 let (m, e) = LogMapping::read_json(kind, &j);
@@ -351,7 +358,7 @@ fn context(kind: LogKind, project_json: &str) -> (Context, Vec<MappingError>, Op
             }
             Err(e) => mapping_errors.push(MappingError {
                 key: format!("import.{}", kind.key()),
-                problem: MappingProblem::Json(e.to_string()),
+                problem: MappingProblem::Json(e),
             }),
         }
     }
@@ -386,4 +393,35 @@ fn context(kind: LogKind, project_json: &str) -> (Context, Vec<MappingError>, Op
 /// `AxisNames` from its name (`north_east`, the default, or `east_north`).
 pub fn axes_of(name: Option<&str>) -> AxisNames {
     name.and_then(AxisNames::parse).unwrap_or_default()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The mapping read from its text gives the message `from_value` gives (no position).
+    #[test]
+    fn mapping_json_error_is_the_from_value_message() {
+        for bad in [
+            r#"{"header": "yes"}"#,
+            r#"{"skip_lines": -1}"#,
+            r#"{"colums": {}}"#,
+            r#"{"delimiter": 5}"#,
+        ] {
+            let project = format!(r#"{{"import": {{"total_station": {bad}}}}}"#);
+            let (_, errors, _) = context(LogKind::TotalStation, &project);
+            let v: serde_json::Value = serde_json::from_str(bad).unwrap();
+            let want = serde_json::from_value::<LogImportJson>(v).unwrap_err();
+            assert_eq!(want.line(), 0, "{bad}");
+            let got: Vec<_> = errors
+                .iter()
+                .filter_map(|e| match &e.problem {
+                    MappingProblem::Json(m) => Some(m.clone()),
+                    _ => None,
+                })
+                .collect();
+            assert_eq!(got, vec![want.to_string()], "{bad}");
+            assert!(!got[0].contains(" at line "), "{bad}: {}", got[0]);
+        }
+    }
 }

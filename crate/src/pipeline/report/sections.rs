@@ -69,6 +69,17 @@ fn flatten(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, String)>)
     }
 }
 
+/// `serde_json::to_value(v)`, through the JSON text: the same value (floats round-trip exactly,
+/// non-finite numbers are `null` either way) with the serialiser and parser that the export and
+/// the project reader already instantiate. `to_value`/`from_value` would compile a second copy of
+/// every project type's (de)serialisation into the wasm (issue 12, docs/performance.md).
+fn value_via_text<T: serde::Serialize>(v: &T) -> serde_json::Value {
+    serde_json::to_string_pretty(v)
+        .ok()
+        .and_then(|s| serde_json::from_str(&s).ok())
+        .unwrap_or_default()
+}
+
 /// The settings as `key = value`, each with whether it equals the default (the value a project
 /// with the same calibration and nothing else gets).
 fn settings_rows(json: &ProjectJson) -> Vec<(String, String, bool)> {
@@ -82,13 +93,13 @@ fn settings_rows(json: &ProjectJson) -> Vec<(String, String, bool)> {
         }
         rows
     };
-    let given = flat(serde_json::to_value(json).unwrap_or_default());
-    let defaults = serde_json::to_value(&json.calibration)
+    let given = flat(value_via_text(json));
+    let defaults = serde_json::to_string_pretty(&json.calibration)
         .ok()
         .and_then(|c| {
-            serde_json::from_value::<ProjectJson>(serde_json::json!({ "calibration": c })).ok()
+            serde_json::from_str::<ProjectJson>(&format!("{{\"calibration\": {c}}}")).ok()
         })
-        .map(|d| flat(serde_json::to_value(d).unwrap_or_default()))
+        .map(|d| flat(value_via_text(&d)))
         .unwrap_or_default();
     given
         .into_iter()
@@ -463,5 +474,49 @@ mod tests {
         );
         assert_ne!(key(Reason::Missing("roll")), key(Reason::Empty("roll")));
         assert_ne!(key(Reason::Missing("roll")), key(Reason::Missing("pitch")));
+    }
+
+    /// The rows through the JSON text equal those through `serde_json::to_value`/`from_value`
+    /// (the implementation before issue 12's size cut), on the shared drives' projects.
+    #[test]
+    fn settings_rows_equal_the_value_path() {
+        use super::{flatten, settings_rows};
+        use crate::pipeline::project::ProjectJson;
+        let by_value = |json: &ProjectJson| {
+            let flat = |v: serde_json::Value| {
+                let mut rows = Vec::new();
+                if let serde_json::Value::Object(mut m) = v {
+                    for k in ["calibration", "name", "format"] {
+                        m.remove(k);
+                    }
+                    flatten("", &serde_json::Value::Object(m), &mut rows);
+                }
+                rows
+            };
+            let c = serde_json::to_value(&json.calibration).unwrap();
+            let d: ProjectJson =
+                serde_json::from_value(serde_json::json!({ "calibration": c })).unwrap();
+            (
+                flat(serde_json::to_value(json).unwrap()),
+                flat(serde_json::to_value(d).unwrap()),
+            )
+        };
+        let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/drives");
+        for drive in ["paper_example", "mixed_formats", "design_axis"] {
+            let text = std::fs::read_to_string(format!("{root}/{drive}/project.json")).unwrap();
+            let json: ProjectJson = serde_json::from_str(&text).unwrap();
+            let rows = settings_rows(&json);
+            let (given, defaults) = by_value(&json);
+            assert!(!given.is_empty(), "{drive}");
+            assert_eq!(rows.len(), given.len(), "{drive}");
+            for ((k, v, is_default), (gk, gv)) in rows.iter().zip(&given) {
+                assert_eq!((k, v), (gk, gv), "{drive}");
+                let want = defaults.iter().any(|(dk, dv)| dk == k && dv == v)
+                    || (k == "design_axis.tolerance_mm"
+                        && v.parse::<f64>().ok() == Some(crate::pipeline::DEFAULT_TOLERANCE_MM));
+                assert_eq!(*is_default, want, "{drive}: {k}");
+            }
+            assert!(rows.iter().any(|r| r.2), "{drive}: some default");
+        }
     }
 }
