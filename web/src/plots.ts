@@ -98,21 +98,10 @@ const devLive: { u: uPlot; which: 'h' | 'v' }[] = [];
 let selSteer: SteerCurve | null = null;
 
 /** The selected cycle's prognosis and correction curve (dashed) in the deviation plots;
- * null removes them. The chainage axis is widened to show them. */
+ * null removes them. */
 export function setSteerCurve(c: SteerCurve | null) {
   selSteer = c;
-  for (const { u } of devLive) {
-    const max = steerMax();
-    const sx = u.scales.x;
-    if (sx.min !== undefined && sx.max !== undefined && max > sx.max) u.setScale('x', { min: sx.min, max });
-    else u.redraw(false, false);
-  }
-}
-
-/** the farthest chainage of the steering curves (−∞ without) */
-function steerMax(): number {
-  const c = selSteer;
-  return c ? Math.max(...c.correction.map((p) => p.chainage_m), ...c.prognosis.map((p) => p.chainage_m)) : -Infinity;
+  for (const { u } of devLive) u.redraw(false, false);
 }
 
 /** Draws the steering curves of one plane: the correction curve dashed (amber), the
@@ -161,6 +150,8 @@ export interface AxisPlots {
   cycles: CycleAxis[];
   tolerance_mm: number;
   labels: { h: string; v: string; legend: string; summary: (which: 'h' | 'v', n: number, alarms: string[]) => string; steer?: string };
+  /** the steering horizon (m): the chainage axis reaches this far beyond the last cycle */
+  horizon_m?: number;
 }
 
 /** Deviation along chainage (tail and head) with the ±tolerance band shaded, alarm cycles ringed
@@ -191,7 +182,14 @@ function drawDeviation(container: HTMLElement, width: number, a: AxisPlots, whic
   const opts: uPlot.Options = {
     width,
     height: 220,
-    scales: { x: { time: false, range: (_u, min, max) => [min, Math.max(max, steerMax())] }, y: { range: () => d.range } },
+    // the chainage axis reaches the steering horizon beyond the last cycle (auto-ranging only:
+    // a zoom keeps what the user chose)
+    // (and a 2 % margin on the left, so that the first cycle is not on the frame)
+    scales: { x: { time: false, range: (_u, min, max) => {
+      if (min !== d.x[0] || max !== d.x[d.x.length - 1] || !a.horizon_m) return [min, max];
+      const hi = max + a.horizon_m;
+      return [min - 0.02 * (hi - min), hi];
+    } }, y: { range: () => d.range } },
     legend: { show: true },
     cursor: { drag: { x: true, y: false } },
     series: [

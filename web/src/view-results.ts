@@ -375,6 +375,7 @@ export function axisPlots(): AxisPlots | null {
       summary: (w, n, a) => t('results.devSummary', { w: t(w === 'h' ? 'results.devSummaryH' : 'results.devSummaryV'), n, tol: String(tol), a: a.length ? a.join(', ') : t('results.devNone') }),
       steer: t('steer.plotLegend'),
     },
+    horizon_m: (S.project.steering?.ring_length_m ?? 1.5) * (S.project.steering?.ahead_rings ?? 5),
   };
 }
 
