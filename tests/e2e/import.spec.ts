@@ -8,11 +8,17 @@ import { readFileSync, writeFileSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { test, expect, ready, tab, EXAMPLE, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
-import { layoutProblems, axeSerious, latinInZh } from './checks';
+import { layoutProblems, axeSerious, latinInZh, AXE_PATH } from './checks';
 
 const ULYXES = `${ROOT}crate/tests/data/real/logs/ulyxes_monitoring.csv`;
 const PRESETS = JSON.parse(readFileSync(`${ROOT}crate/src/pipeline/presets.json`, 'utf8')) as { id: string; mapping: unknown }[];
 const PRISMS = ['0', '2', '4'];
+
+/** axe-core evaluated in the page (not an inline script tag: the app's CSP stays on). */
+async function axe(page: import('@playwright/test').Page): Promise<string[]> {
+  if (!(await page.evaluate(() => 'axe' in window))) await page.evaluate(readFileSync(AXE_PATH, 'utf8'));
+  return axeSerious(page);
+}
 
 test.beforeEach(() => {
   test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
@@ -59,6 +65,7 @@ test('a real total-station export: roles picked over the first rows, the core co
   for (const [n, role] of [[1, 'point'], [2, 'y (easting)'], [3, 'x (northing)'], [4, 'z (height)'], [5, 'time (or date, then time)']] as const) {
     await prev.getByLabel(`Role of column ${n}`, { exact: true }).selectOption({ label: role });
   }
+  await prev.getByLabel('Delimiter').selectOption({ label: 'semicolon ;' });
   await prev.getByLabel('Time zone of the log').fill('+02:00');
   await prev.getByLabel('Time zone of the log').press('Tab');
   // the core's count over the first 1 000 rows (the file has 690) equals the text's own
@@ -85,7 +92,7 @@ test('a real total-station export: roles picked over the first rows, the core co
       await page.locator(lang === 'en' ? '#imp-ts-open' : '#imp-ts-open').scrollIntoViewIfNeeded();
       expect(await layoutProblems(page), `${lang} ${w}x${hgt}`).toEqual([]);
       expect(await page.evaluate(() => document.documentElement.scrollWidth <= innerWidth)).toBe(true);
-      expect(await axeSerious(page), `${lang} ${w}x${hgt}`).toEqual([]);
+      expect(await axe(page), `${lang} ${w}x${hgt}`).toEqual([]);
       await page.screenshot({ path: `${SHOTS}import-${lang}-${w}x${hgt}.png`, fullPage: true });
     }
     if (lang === 'zh') {
@@ -114,4 +121,33 @@ test('a real total-station export: roles picked over the first rows, the core co
   const stored = JSON.parse(readFileSync((await dl.path())!, 'utf8'));
   expect(stored.import.total_station).toEqual(PRESETS.find((p) => p.id === 'ulyxes')!.mapping);
   expect(stored.import.inclinometer).toBeUndefined();
+});
+
+test('a preset maps a real datalogger export: the Nivel220 CSV (hour, minute, second, X, Y in mrad) reads cleanly and is stored as the preset', async ({ page }) => {
+  const NIVEL = `${ROOT}crate/tests/data/real/logs/nivel220_170322_head1500.out`;
+  const lines = readFileSync(NIVEL, 'utf8').split('\n').filter((l) => l.length);
+  await page.goto('./');
+  await ready(page);
+  await tab(page, 'Logs');
+  await page.getByLabel('Inclinometer log', { exact: true }).setInputFiles(NIVEL);
+  await page.getByRole('button', { name: 'Preview import of Inclinometer log', exact: true }).click();
+  const prev = page.getByRole('region', { name: 'Import preview: Inclinometer log' });
+  await expect(prev.locator('.import-count')).toBeVisible();
+  await prev.getByLabel('Mapping preset').selectOption({ label: 'Leica Nivel220 datalogger CSV (hour, minute, second, X mrad, Y mrad, T)' });
+  // the preset's roles over the columns, as the core resolves them
+  for (const [n, role] of [[1, 'time'], [2, 'time'], [3, 'time'], [4, 'pitch'], [5, 'roll'], [6, '']] as const) {
+    await expect(prev.getByLabel(`Role of column ${n}`, { exact: true })).toHaveValue(role);
+  }
+  await expect(prev.locator('.import-count')).toHaveText(`1000 of 1000 rows read cleanly (the first 1000 rows of the file).`);
+  expect(lines.length).toBeGreaterThan(1000);
+  // 10,28,09,0.339,-1.575,10.5: mrad to degrees, on the day of the preset
+  const f = lines[0].split(',');
+  const deg = (m: string) => ((Number(m) * 1e-3 * 180) / Math.PI).toFixed(6);
+  await expect(prev.locator('tbody tr').first().locator('td.readas')).toHaveText(`${deg(f[3])}, ${deg(f[4])}°  2017-03-22T${f[0]}:${f[1]}:${f[2]}.000Z`);
+  await prev.getByRole('button', { name: 'Use this mapping', exact: true }).click();
+  await expect(page.getByRole('status')).toContainText('is stored in the project (import.inclinometer)');
+  await tab(page, 'Export');
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download project JSON', exact: true }).click()]);
+  const stored = JSON.parse(readFileSync((await dl.path())!, 'utf8'));
+  expect(stored.import.inclinometer).toEqual(PRESETS.find((p) => p.id === 'nivel220-datalogger')!.mapping);
 });

@@ -31,6 +31,7 @@ pub mod presets;
 pub mod preview;
 mod project;
 mod project_check;
+pub mod project_form;
 mod reader;
 mod reason;
 mod report;

@@ -450,12 +450,6 @@ impl Project {
         if !problems.is_empty() {
             return Err(PipelineError::InvalidProject(problems));
         }
-        if json.format != FORMAT {
-            return Err(invalid(format!(
-                "format must be \"{FORMAT}\" (got \"{}\")",
-                json.format
-            )));
-        }
         let steering = json
             .steering
             .as_ref()
@@ -471,7 +465,8 @@ impl Project {
         let station = json.total_station.station_m.map(Vector3::from);
         let max_gap_ns = seconds_ns("cycles.max_gap_s", json.cycles.max_gap_s, true)?;
         let margin_ns = seconds_ns("cycles.margin_s", json.cycles.margin_s, false)?;
-        // `inclinometer.range_deg`, the mappings and the polar keys: `project_check::check`.
+        // `format`, `model`, the frame, `inclinometer.range_deg`, the mappings and the polar
+        // keys: `project_check::check`.
         let (ts_map, incl_map, polar) = mappings(&json, station)?;
         let split_rule = split_rule(&json.cycles, &setup)?;
         Ok(Project {
