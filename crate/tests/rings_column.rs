@@ -265,8 +265,19 @@ fn report_ring_table_en_and_zh() {
         let tables = doc.all(&|e| e.name == "table" && e.has_class("rings"));
         assert_eq!(tables.len(), 1, "{lang}");
         let trs = tables[0].all(&|e| e.name == "tr");
-        // Two header rows, then a row per ring of the CSV, in its order.
+        // Two header rows, then a row per ring of the CSV that has cycles, in its order; the
+        // others are counted after the table.
+        let rows: Vec<Vec<String>> = rows.into_iter().filter(|r| r[2] != "0").collect();
         assert_eq!(trs.len(), 2 + rows.len(), "{lang}");
+        let empty = doc.all(&|e| e.name == "p" && e.has_class("empty-rings"));
+        assert_eq!(empty.len(), 1, "{lang}");
+        assert!(
+            empty[0]
+                .text()
+                .contains(&format!("({}): R500", RINGS - rows.len())),
+            "{}",
+            empty[0].text()
+        );
         let heading = doc.all(&|e| e.name == "h2" && (e.text() == "Rings" || e.text() == "管片环"));
         assert_eq!(heading.len(), 1, "{lang}");
         let tol: f64 = 50.0; // the drive's project: design_axis.tolerance_mm

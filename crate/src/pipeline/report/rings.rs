@@ -1,6 +1,7 @@
 //! The report's per-ring table (`docs/steering.md` "Ring table"): per ring its chainage, its
 //! cycles, the median attitude, the tail and head deviations at the ring's end (its last cycle)
-//! with those beyond the tolerance marked, the ring's alarm cycles, and the last cycle's head
+//! with those beyond the tolerance marked (rings without a solved cycle are only named, in a
+//! short list after the table), the ring's alarm cycles, and the last cycle's head
 //! prognosis at `steering.ahead_rings` rings with the correction curve's rejoin distance.
 //! Its texts live here (en, zh) so the section is one module.
 
@@ -26,6 +27,7 @@ struct RingTexts {
     yes: &'static str,
     no: &'static str,
     none: &'static str,
+    empty: &'static str,
 }
 
 const EN: RingTexts = RingTexts {
@@ -45,6 +47,7 @@ const EN: RingTexts = RingTexts {
     yes: "yes",
     no: "no",
     none: "No ring has a solved cycle.",
+    empty: "Rings without a solved cycle (not listed)",
 };
 
 const ZH: RingTexts = RingTexts {
@@ -64,6 +67,7 @@ const ZH: RingTexts = RingTexts {
     yes: "是",
     no: "否",
     none: "没有任何环含已解算的周期。",
+    empty: "无已解算周期的环（未列出）",
 };
 
 fn o(v: Option<f64>, dec: usize) -> String {
@@ -83,6 +87,11 @@ pub(super) fn rings(lang: Lang, rows: &[RingRecord], tolerance_mm: Option<f64>) 
         Lang::Zh => &ZH,
     };
     let any = rows.iter().any(|r| r.cycles > 0);
+    let empty: Vec<&str> = rows
+        .iter()
+        .filter(|r| r.cycles == 0)
+        .map(|r| r.ring.as_str())
+        .collect();
     html! {
         h2 { (t.h) }
         p.note { (t.note) }
@@ -106,7 +115,7 @@ pub(super) fn rings(lang: Lang, rows: &[RingRecord], tolerance_mm: Option<f64>) 
                         tr { th colspan="2" { (t.tail) } th colspan="2" { (t.head) } }
                     }
                     tbody {
-                        @for r in rows {
+                        @for r in rows.iter().filter(|r| r.cycles > 0) {
                             tr class=[(r.alarms > 0).then_some("alarm")] {
                                 td.l { (r.ring) }
                                 td { (o(r.chainage_m, 3)) }
@@ -134,6 +143,9 @@ pub(super) fn rings(lang: Lang, rows: &[RingRecord], tolerance_mm: Option<f64>) 
                     }
                 }
             }
+        }
+        @if !empty.is_empty() {
+            p.muted.empty-rings { (t.empty) " (" (empty.len()) "): " (super::id_list(&empty, 40)) }
         }
     }
 }
