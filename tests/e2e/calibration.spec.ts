@@ -29,9 +29,9 @@ interface Check {
 }
 
 /** A drive made by the CLI and the CLI's check of it. */
-function drive(dir: string, name: string, extra: string[]): { d: string; check: Check } {
+function drive(dir: string, name: string, extra: string[], wander = '25', cycles = '500'): { d: string; check: Check } {
   const d = join(dir, name);
-  execFileSync(CLI, ['simulate', '--out', d, '--cycles', '500', '--prisms', '5', '--attitude-wander', '25', '--rate-hz', '1', '--no-axis', '--seed', '7', ...WRONG, ...extra], { stdio: 'pipe' });
+  execFileSync(CLI, ['simulate', '--out', d, '--cycles', cycles, '--prisms', '5', '--attitude-wander', wander, '--rate-hz', '1', '--no-axis', '--seed', '7', ...WRONG, ...extra], { stdio: 'pipe' });
   const json = join(d, 'check.json');
   execFileSync(CLI, ['calibrate', '--project', join(d, 'project.json'), '--total-station', join(d, 'ts.csv'), '--inclinometer', join(d, 'incl.csv'), '--json', json], { stdio: 'pipe' });
   return { d, check: JSON.parse(readFileSync(json, 'utf8')) as Check };
@@ -147,6 +147,31 @@ test('a knocked sensor: the drift check finds the CLI\'s step and the plot shows
     await expect(card(page).locator('svg.drift-plot[data-param="omega_p_deg"] line.step')).toHaveCount(1);
     await expect(card(page).getByRole('img', { name: new RegExp(`^ω_p \\(deg\\) in .* Step after cycle ${step.after_cycle}\\.$`) })).toBeVisible();
     await noSidewaysScroll(page, 'step');
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test('a drive that hardly varies its attitude: θ is weak, the app says so, and Use keeps the project\'s θ', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  test.skip(!existsSync(CLI), `no native CLI at ${CLI} (cargo build --release --bin shieldpose)`);
+  test.setTimeout(240_000);
+  const dir = mkdtempSync(join(tmpdir(), 'sp-cal-weak-'));
+  try {
+    // the simulator's default wander (±0.15°): θ is not determined (docs/calibration.md)
+    const { d, check } = drive(dir, 'weak', [], '1', '300');
+    expect(check.parameters.theta_deg.weak).toBe(true);
+    expect(check.written.fixed).toEqual(['theta_deg']);
+    await load(page, d);
+    await expect(row(page, 'theta_deg').locator('.chip.weak')).toHaveText('weakly determined');
+    await expect(row(page, 'omega_p_deg').locator('.chip.weak')).toHaveCount(0);
+    await expect(card(page).locator('.verdict')).toContainText(/θ is weakly determined \(σ [\d.]+° > 0\.05°\): over the drive the pitch varies by only [\d.]+°/);
+    await expect(card(page)).toContainText('θ: the project’s value is kept (weakly determined).');
+    await card(page).getByRole('button', { name: 'Use the estimated calibration', exact: true }).click();
+    await tab(page, 'Project');
+    await expect(page.getByLabel('θ (deg)', { exact: true })).toHaveValue('0.1');
+    const omegaP = Number(await page.getByLabel('ω_p (deg)', { exact: true }).inputValue());
+    expect(Math.abs(omegaP - check.written.omega_p_deg)).toBeLessThan(1e-12);
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
