@@ -176,3 +176,36 @@ test('a drive that hardly varies its attitude: θ is weak, the app says so, and 
     rmSync(dir, { recursive: true, force: true });
   }
 });
+
+test('Cancel stops a check in the worker; the next check runs', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  test.skip(!existsSync(CLI), `no native CLI at ${CLI} (cargo build --release --bin shieldpose)`);
+  test.setTimeout(240_000);
+  const dir = mkdtempSync(join(tmpdir(), 'sp-cal-cancel-'));
+  try {
+    // a longer drive at 10 Hz: reading it takes long enough to be cancelled
+    const d = join(dir, 'long');
+    execFileSync(CLI, ['simulate', '--out', d, '--cycles', '3000', '--prisms', '5', '--no-axis', '--seed', '3'], { stdio: 'pipe' });
+    await page.goto('./');
+    await ready(page);
+    await page.getByRole('button', { name: 'New project', exact: true }).click();
+    await tab(page, 'Project');
+    await page.getByLabel('Project file', { exact: true }).setInputFiles(join(d, 'project.json'));
+    await expect(page.getByRole('tabpanel', { name: 'Project' }).getByText(/^Imported /)).toBeVisible();
+    await tab(page, 'Logs');
+    await page.getByLabel('Total station log', { exact: true }).setInputFiles(join(d, 'ts.csv'));
+    await page.getByLabel('Inclinometer log', { exact: true }).setInputFiles(join(d, 'incl.csv'));
+    await page.getByRole('button', { name: 'Check the calibration', exact: true }).click();
+    await expect(card(page).getByRole('progressbar', { name: 'Progress of the calibration check' })).toBeVisible();
+    await expect(card(page).getByRole('button', { name: 'Check the calibration', exact: true })).toBeDisabled();
+    await card(page).getByRole('button', { name: 'Cancel the check', exact: true }).click();
+    await expect(page.getByRole('status')).toHaveText('Calibration check cancelled.');
+    await expect(card(page).locator('.cal-params')).toHaveCount(0);
+    // the worker was re-created: the next check runs to its end
+    await card(page).getByRole('button', { name: 'Check the calibration', exact: true }).click();
+    await expect(page.getByRole('status')).toContainText(/Calibration checked: \d+ cycles used/, { timeout: 180_000 });
+    await expect(card(page).locator('.cal-params tbody tr')).toHaveCount(3);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
