@@ -7,7 +7,8 @@ import { h, clear } from './dom';
 import { t, setLang, getLang, detectLang, coreText, type Key, type Lang } from './i18n';
 import { emptyProject, parseProject, serializeProject, validateProject } from './project';
 import { EXAMPLE_NAMES, isExampleFile, readUi } from './state';
-import { CancelledError } from './engine';
+import { CancelledError, OldSavedRunError, loadWasmBytes } from './engine';
+import { loadCore } from './core';
 import { storedOf } from './results';
 import { store } from './store';
 import { loadExample } from './example';
@@ -19,6 +20,14 @@ import { renderResults, renderPlots, forgetPlots } from './view-results';
 import { renderExport } from './view-export';
 
 // ---------------------------------------------------------------- undo of destructive actions
+
+/** Runs a step of showing a run, as a `shieldpose:NAME` performance measure (`make bench-web`
+ * prints the long ones). */
+function timed(name: string, f: () => void) {
+  const t0 = performance.now();
+  f();
+  performance.measure(`shieldpose:${name}`, { start: t0, end: performance.now() });
+}
 
 export function snapshot(): Snapshot {
   return {
@@ -193,20 +202,20 @@ export async function solve(opts: { quiet?: boolean; showResults?: boolean; exam
       (p) => { if (id === S.runId) showProgress(p); },
     );
     if (id !== S.runId) return;
-    setOutput(out, example);
+    timed('setOutput', () => setOutput(out, example));
     const saved: Saved = { output: storedOf(out), tsName: S.ts.name, inclName: S.incl.name, example };
     S.running = false;
     if (!opts.example || !S.undo) announce(() => (opts.quiet ? t('example.loaded') : t('logs.done', { n: out.cyclesSolved, s: (out.elapsedMs / 1000).toFixed(2) })));
-    keepFocus(renderLogs);
-    renderHeader();
+    timed('renderLogs', () => keepFocus(renderLogs));
+    timed('renderHeader', renderHeader);
     await nextTask();
     if (id !== S.runId) return;
-    renderResults();
+    timed('renderResults', renderResults);
     await nextTask();
     if (id !== S.runId) return;
-    renderExport();
+    timed('renderExport', renderExport);
     S.lastSaved = saved;
-    void store.set('results', saved);
+    timed('store', () => void store.set('results', saved));
     if (opts.showResults) selectTab('results');
     markFirstResult();
   } catch (e) {
@@ -337,6 +346,9 @@ export async function boot() {
   stored ??= (await store.get<string>('lang')) ?? null;
   setLang(detectLang(stored, navigator.language));
   void engine.prepare();
+  // the project form's defaults, checks and frame, and the core's message texts
+  await loadCore(loadWasmBytes);
+  S.project = emptyProject();
   const proj = await store.get<string>('project');
   S.filter = ui.filter;
   S.follow = ui.follow;
@@ -362,7 +374,8 @@ export async function boot() {
         setOutput(await engine.load(saved.output), saved.example ?? (saved.tsName.startsWith(EXAMPLE_NAMES.ts) || saved.inclName === EXAMPLE_NAMES.incl));
         S.lastSaved = saved;
       } catch (e) {
-        if (!(e instanceof CancelledError)) announce(() => coreText(String((e as Error).message)), 'error');
+        if (e instanceof OldSavedRunError) announce(() => t('results.oldSaved'));
+        else if (!(e instanceof CancelledError)) announce(() => coreText(String((e as Error).message)), 'error');
       }
     }
     render();

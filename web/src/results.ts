@@ -6,23 +6,26 @@
 // docs/performance.md "App".
 import type { ResultTable, RunMessages } from '../pkg/shieldpose.js';
 import type { AxisInfo, CycleInfo, RobustInfo, CycleQuality, Dev } from './viz';
+import type { RunInput, RunTimings } from './pipeline';
 import { DEFAULT_TOLERANCE_MM } from './viz';
 import { statusKind, type AxisRow, type CycleRow, type ResidualRow } from './cycles';
 import type { CycleSteering, RingRecord, SteeringRow } from './steering';
 
 export type { ResultTable, RunMessages };
 
-/** The downloads of a run (what IndexedDB keeps too), byte-identical to the CLI's files. */
+/** The downloads of a run (what IndexedDB keeps too), byte-identical to the CLI's files. The
+ * JSON export is made on request (runJsonExport: another run of `inputs`). */
 export interface RunFiles {
   resultsCsv: Blob;
   residualsCsv: Blob;
-  json: Blob;
   reportHtml?: Blob;
 }
 
 /** A saved run: the downloads, the typed results packed into a Blob (packTable) and a few numbers. */
 export interface StoredOutput {
   files: RunFiles;
+  /** the inputs of the run (for the JSON export on request) */
+  inputs?: RunInput;
   table: Blob;
   messages: RunMessages;
   stderrText: string;
@@ -33,6 +36,8 @@ export interface StoredOutput {
 /** What a run hands over (the worker's runPipeline), before it is cut into parts. */
 export interface RunOutput {
   table: ResultTable;
+  /** where the run's time went (a saved run has none) */
+  timings?: RunTimings;
   messages: RunMessages;
   files: RunFiles;
   stderrText: string;
@@ -64,6 +69,11 @@ export interface RunHead {
   files: RunFiles;
   /** the typed results packed (for IndexedDB and for re-reading the detail in a new worker) */
   table: Blob;
+  /** the inputs of the run (for the JSON export on request) */
+  inputs?: RunInput;
+  timings?: RunTimings;
+  /** ms the worker spent cutting the typed results into parts */
+  prepareMs?: number;
   /** the ring table (docs/steering.md), when the run knew rings */
   rings?: RingRecord[] | null;
 }
@@ -84,7 +94,7 @@ export interface RunSummary extends RunHead {
 }
 
 /** cycles per message part: each part is deserialised in its own main-thread task */
-export const PART_ROWS = 1000;
+export const PART_ROWS = 500;
 /** runs with at most this many cycles send every cycle's detail along */
 export const PRELOAD_CYCLES = 2000;
 
@@ -237,31 +247,39 @@ function axisOf(t: ResultTable): AxisInfo | null {
 
 export interface Prepared {
   head: RunHead;
-  parts: RunPart[];
+  /** made one at a time as they are taken: the worker cuts the next part while the main thread
+   * takes the last one */
+  parts: Iterable<RunPart>;
 }
 
 /** Cuts a run's typed results into the head and the parts for the main thread. */
 export function prepare(key: string, out: RunOutput, table: Blob): Prepared {
   const t = out.table;
-  const c = cols(t);
-  const preload = t.n <= PRELOAD_CYCLES;
-  const steering = steeringByCycle(out.steering);
-  const parts: RunPart[] = [];
-  for (let i = 0; i === 0 || i < t.n; i += PART_ROWS) {
-    const part: RunPart = { rows: [], cycles: [] };
-    if (preload) part.details = [];
-    for (let k = i; k < Math.min(i + PART_ROWS, t.n); k++) {
-      part.rows.push(rowOf(t, c, k));
-      part.cycles.push(infoOf(t, c, k));
-      part.details?.push([t.cycle[k], withSteering(detailOf(t, k), steering.get(t.cycle[k]))]);
-    }
-    parts.push(part);
-  }
   const head: RunHead = {
     key, axis: axisOf(t), messages: out.messages, stderrText: out.stderrText, cyclesSolved: out.cyclesSolved, elapsedMs: out.elapsedMs, files: out.files, table,
+    ...(out.timings ? { timings: out.timings } : {}),
+    ...('inputs' in out && out.inputs ? { inputs: out.inputs as RunInput } : {}),
     ...(out.rings !== undefined ? { rings: out.rings } : {}),
+    prepareMs: 0,
   };
-  return { head, parts };
+  const steering = steeringByCycle(out.steering);
+  function* parts(): Generator<RunPart> {
+    const c = cols(t);
+    const preload = t.n <= PRELOAD_CYCLES;
+    for (let i = 0; i === 0 || i < t.n; i += PART_ROWS) {
+      const t0 = performance.now();
+      const part: RunPart = { rows: [], cycles: [] };
+      if (preload) part.details = [];
+      for (let k = i; k < Math.min(i + PART_ROWS, t.n); k++) {
+        part.rows.push(rowOf(t, c, k));
+        part.cycles.push(infoOf(t, c, k));
+        part.details?.push([t.cycle[k], withSteering(detailOf(t, k), steering.get(t.cycle[k]))]);
+      }
+      head.prepareMs! += performance.now() - t0;
+      yield part;
+    }
+  }
+  return { head, parts: parts() };
 }
 
 /** A run's steering rows by cycle (empty without). */
@@ -275,7 +293,7 @@ export function withSteering(d: CycleDetail, rows: SteeringRow[] | undefined): C
   return d;
 }
 
-export function assemble(head: RunHead, parts: RunPart[]): RunSummary {
+export function assemble(head: RunHead, parts: Iterable<RunPart>): RunSummary {
   const rows: CycleRow[] = [];
   const cycles: CycleInfo[] = [];
   const details = new Map<string, CycleDetail>();
@@ -289,7 +307,7 @@ export function assemble(head: RunHead, parts: RunPart[]): RunSummary {
 
 /** What IndexedDB keeps of a run: Blobs and a few small values (no big strings, no objects). */
 export function storedOf(s: RunHead): StoredOutput {
-  return { files: s.files, table: s.table, messages: s.messages, stderrText: s.stderrText, cyclesSolved: s.cyclesSolved, elapsedMs: s.elapsedMs };
+  return { files: s.files, ...(s.inputs ? { inputs: s.inputs } : {}), table: s.table, messages: s.messages, stderrText: s.stderrText, cyclesSolved: s.cyclesSolved, elapsedMs: s.elapsedMs };
 }
 
 /** Whether a saved value is a run this app can show (saved runs of older apps kept CSV text). */

@@ -13,7 +13,8 @@ pub use compact::{
 };
 pub(crate) use cycle::m2;
 pub use cycle::{
-    AxisColumns, AxisDeviation, CycleResult, Ellipses, Outcome, Residual, RobustJson, Solved,
+    AxisColumns, AxisDeviation, CycleError, CycleResult, Ellipses, Outcome, Residual, RobustJson,
+    Solved,
 };
 pub use table::{
     ResultTable, TableObserver, CYCLE_F64, RESIDUAL_F64, STATUS_ERROR, STATUS_OK,
