@@ -636,7 +636,7 @@ const zh: Record<BaseKey, string> = {
   'rings.rejoin': '回归 m',
   'project.steering': '纠偏（需设计轴线）',
   'project.ringLength': '环宽 (m)',
-  'project.aheadRings': '预测环数 (k)',
+  'project.aheadRings': '预测环数',
   'project.minRadius': '最小转弯半径 (m)',
   'project.maxMmPerM': '最大纠偏量 (每米 mm/m)',
   'project.help.ringLength': '一环管片的宽度；预测和纠偏按环给出。默认 1.5 m。',
