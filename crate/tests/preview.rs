@@ -4,6 +4,7 @@
 
 mod common;
 
+use shieldpose::messages::Param;
 use shieldpose::pipeline::import::LogKind;
 use shieldpose::pipeline::inspect::{guess_roles, AxisNames};
 use shieldpose::pipeline::presets::presets;
@@ -100,7 +101,7 @@ fn ulyxes_preset_counts_what_the_cli_accepts() {
         (pr.line, pr.column.as_str(), pr.code),
         (first_other as u64 + 1, "1", "unknown-prism")
     );
-    assert_eq!(pr.params.get("text").map(String::as_str), Some("6"));
+    assert_eq!(pr.params.get("name"), Some(&Param::Text("6".into())));
     assert_eq!(pr.reason, "unknown prism '6'");
     assert_eq!(r.problems.len(), 20);
     // 0;-19.9386;528.9096;15.4809;2013-06-04 08:35:13 — Y east, X north
@@ -223,8 +224,8 @@ fn leica_polar_preset_needs_the_station_from_the_project() {
     assert!(r.project_used, "{:?}", r.project_error);
     assert_eq!((r.rows_read, r.rows_clean), (23, 2));
     assert_eq!(
-        r.problems[0].params.get("text").map(String::as_str),
-        Some("10002")
+        r.problems[0].params.get("name"),
+        Some(&Param::Text("10002".into()))
     );
     // 10001: E 450402.042, N 205885.618, H 61.309 in the same file (line 52)
     let a = r.rows[0].read.as_ref().expect("10001 read");
@@ -330,7 +331,7 @@ fn a_guessed_mapping_reads_a_headered_export() {
         (pr.line, pr.column.as_str(), pr.code),
         (3, "H", "unparsable-number")
     );
-    assert_eq!(pr.params.get("text").map(String::as_str), Some("x"));
+    assert_eq!(pr.params.get("text"), Some(&Param::Text("x".into())));
     // a pattern that matches no row stops the reading, quoting the first times
     let mut bad = p.clone();
     bad["import"]["total_station"]["time"]["format"] = serde_json::json!("%Y-%m-%d %H:%M:%S");

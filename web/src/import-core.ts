@@ -1,12 +1,12 @@
-// The wasm core on the main thread, for the import preview only (previewLog, importPresets):
-// small synchronous calls on the first rows of a log, loaded on first use from the same bytes
-// as the worker's (engine.ts loadWasmBytes). The rule is the core's (crate/src/pipeline/preview.rs).
+// The import preview's calls of the main-thread core (core.ts; previewLog, importPresets):
+// small synchronous calls on the first rows of a log. The rule is the core's (crate/src/pipeline/preview.rs).
 import { loadWasmBytes } from './engine';
+import { loadCore, type ParamValue } from './core';
 
 export type LogKey = 'total_station' | 'inclinometer';
 
 /** One rejected row (crate/src/pipeline/preview.rs PreviewProblem). */
-export interface PreviewProblem { line: number; column: string; code: string; reason: string; params: Record<string, string> }
+export interface PreviewProblem { line: number; column: string; code: string; reason: string; params: Record<string, ParamValue> }
 export interface PreviewRow {
   line: number;
   read?: { time: string; point?: string; xyz_m?: [number, number, number]; reading_deg?: [number, number] };
@@ -37,19 +37,8 @@ interface Core {
   importPresets(): Preset[];
 }
 
-let core: Promise<Core> | null = null;
-
-function load(): Promise<Core> {
-  if (!core) {
-    core = (async () => {
-      const m = await import('../pkg/shieldpose.js');
-      await m.default({ module_or_path: await loadWasmBytes() });
-      return m as unknown as Core;
-    })();
-    core.catch(() => { core = null; });
-  }
-  return core;
-}
+/** The one main-thread core (core.ts), with the preview's calls. */
+const load = async (): Promise<Core> => (await loadCore(loadWasmBytes)) as unknown as Core;
 
 export async function previewLog(bytes: Uint8Array, log: LogKey, projectJson: string, axes: 'north_east' | 'east_north'): Promise<Preview> {
   return (await load()).previewLog(bytes, log, projectJson, axes);

@@ -6,7 +6,8 @@
 // CLI reads the same way. Every rule is the core's (previewLog); this module only assembles
 // the picked values into the mapping object of formats.md.
 import { h } from './dom';
-import { t, coreText, getLang, type Key } from './i18n';
+import { t, coreText, coreMessage, getLang, type Key } from './i18n';
+import { coreLoaded } from './core';
 import { serializeProject } from './project';
 import { S, announce, saveProject } from './app';
 import { importPresets, logHead, previewLog, type LogKey, type Preset, type Preview, type PreviewProblem } from './import-core';
@@ -166,10 +167,9 @@ function mappingText(m: Preview['mapping_errors'][number]): string {
   return text === key ? m.reason : text;
 }
 
+/** A rejected row's reason in the UI language: the core's catalogue renders `{code, params}`. */
 export function problemText(p: PreviewProblem): string {
-  const key = `reason.${p.code}` as Key;
-  const text = t(key, p.params);
-  return text === key ? coreText(p.reason) : text;
+  return coreLoaded() ? coreMessage({ code: p.code, params: p.params }) : p.reason;
 }
 
 function rerender(which: Which) {

@@ -31,12 +31,13 @@ pub struct PreviewProblem {
     pub line: u64,
     /// As the file spells it (`-` for the whole row).
     pub column: String,
-    /// [`Reason::code`].
+    /// [`super::reason::Reason::code`].
     pub code: &'static str,
     /// The English text (formats.md's REASON).
     pub reason: String,
-    /// The values in the text, by name ([`Reason::params`]).
-    pub params: std::collections::BTreeMap<&'static str, String>,
+    /// The values in the text, by name: the catalogue's parameters of the code
+    /// ([`super::reason::Reason::message`]; the app renders `{code, params}` with `messageText`).
+    pub params: std::collections::BTreeMap<String, crate::messages::Param>,
 }
 
 impl From<&Rejection> for PreviewProblem {
@@ -46,7 +47,7 @@ impl From<&Rejection> for PreviewProblem {
             column: r.column.clone(),
             code: r.reason.code(),
             reason: r.reason.to_string(),
-            params: r.reason.params().into_iter().collect(),
+            params: r.reason.message().params,
         }
     }
 }
