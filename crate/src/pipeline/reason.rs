@@ -96,6 +96,32 @@ impl Reason {
             Reason::ZeroAcceleration => "zero-acceleration",
         }
     }
+
+    /// The data in the text, by name, as strings (the wasm results table's rejected rows blank
+    /// these out to group rows by reason); the catalogue's parameters are [`Reason::message`].
+    pub fn params(&self) -> Vec<(&'static str, String)> {
+        match self {
+            Reason::Missing(r) | Reason::Empty(r) => vec![("field", r.to_string())],
+            Reason::TooManyFields { got, header } => {
+                vec![("got", got.to_string()), ("header", header.to_string())]
+            }
+            Reason::Number(t)
+            | Reason::NonFinite(t)
+            | Reason::Time(t)
+            | Reason::Earlier(t)
+            | Reason::UnknownPrism(t)
+            | Reason::Dms(t)
+            | Reason::SensorRange(t)
+            | Reason::Nivel(t) => vec![("text", t.clone())],
+            Reason::TimeKind { kind, log, raw } => vec![
+                ("kind", kind.to_string()),
+                ("log", log.to_string()),
+                ("text", raw.clone()),
+            ],
+            Reason::OutsideRange(d) => vec![("limit", d.to_string())],
+            Reason::Line(_) | Reason::NoStation | Reason::ZeroAcceleration => Vec::new(),
+        }
+    }
 }
 
 impl Reason {
