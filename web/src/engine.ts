@@ -5,7 +5,7 @@ import wasmUrl from '../pkg/shieldpose_bg.wasm?url';
 import CoreWorker from './worker?worker&inline';
 import { CancelledError, runJsonExport, runPipeline, wasmFactory, type Progress, type RunInput } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
-import { assemble, detailByName, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunPart, type RunSummary, type StoredOutput } from './results';
+import { assemble, Assembly, detailByName, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunSummary, type StoredOutput } from './results';
 
 export { CancelledError };
 
@@ -44,7 +44,9 @@ const newKey = () => `${Date.now().toString(36)}-${++keySeq}`;
 
 interface Job {
   id: number;
-  parts: RunPart[];
+  /** the parts taken so far */
+  parts: Assembly;
+  nParts: number;
   resolve: (o: RunSummary) => void;
   reject: (e: Error) => void;
   onProgress: (p: Progress) => void;
@@ -135,8 +137,8 @@ export class Engine {
     if (m.type === 'progress') job.onProgress(m.progress);
     else if (m.type === 'part') {
       // the worker's output is arriving (the e2e tests split main-thread stalls at this mark)
-      if (!job.parts.length) performance.mark('shieldpose:run-output');
-      job.parts.push(m.part);
+      if (!job.nParts++) performance.mark('shieldpose:run-output');
+      job.parts.add(m.part);
       performance.mark('shieldpose:part');
       const w = this.worker;
       setTimeout(() => {
@@ -147,7 +149,7 @@ export class Engine {
       // for `make bench-web`: where the worker's time went
       performance.mark('shieldpose:run-timings', { detail: { ...m.head.timings, prepare: m.head.prepareMs } });
       const t0 = performance.now();
-      job.resolve({ ...assemble(m.head, job.parts), ...(job.input ? { inputs: job.input } : {}) });
+      job.resolve({ ...job.parts.done(m.head), ...(job.input ? { inputs: job.input } : {}) });
       performance.measure('shieldpose:assemble', { start: t0, end: performance.now() });
     } else if (m.type === 'error') {
       this.job = null;
@@ -229,7 +231,7 @@ export class Engine {
     if (this.nextId - 1 !== id) throw new CancelledError();
     const key = newKey();
     return new Promise<RunSummary>((resolve, reject) => {
-      const job: Job = { id, parts: [], resolve, reject, onProgress, ...(input ? { input } : {}) };
+      const job: Job = { id, parts: new Assembly(), nParts: 0, resolve, reject, onProgress, ...(input ? { input } : {}) };
       this.job = job;
       if (this.mode === 'worker' && this.worker) {
         this.worker.postMessage(msg(id, key));

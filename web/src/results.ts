@@ -293,16 +293,29 @@ export function withSteering(d: CycleDetail, rows: SteeringRow[] | undefined): C
   return d;
 }
 
-export function assemble(head: RunHead, parts: Iterable<RunPart>): RunSummary {
-  const rows: CycleRow[] = [];
-  const cycles: CycleInfo[] = [];
-  const details = new Map<string, CycleDetail>();
-  for (const p of parts) {
-    for (const r of p.rows) rows.push(r);
-    for (const c of p.cycles) cycles.push(c);
-    if (p.details) for (const [c, d] of p.details) details.set(c, d);
+/** The per-cycle lists of a run, filled part by part (each part in the task it arrives in). */
+export class Assembly {
+  rows: CycleRow[] = [];
+  cycles: CycleInfo[] = [];
+  byCycle = new Map<string, CycleInfo>();
+  details = new Map<string, CycleDetail>();
+  add(p: RunPart) {
+    for (const r of p.rows) this.rows.push(r);
+    for (const c of p.cycles) {
+      this.cycles.push(c);
+      this.byCycle.set(c.cycle, c);
+    }
+    if (p.details) for (const [c, d] of p.details) this.details.set(c, d);
   }
-  return { ...head, rows, cycles, byCycle: new Map(cycles.map((c) => [c.cycle, c])), details };
+  done(head: RunHead): RunSummary {
+    return { ...head, rows: this.rows, cycles: this.cycles, byCycle: this.byCycle, details: this.details };
+  }
+}
+
+export function assemble(head: RunHead, parts: Iterable<RunPart>): RunSummary {
+  const a = new Assembly();
+  for (const p of parts) a.add(p);
+  return a.done(head);
 }
 
 /** What IndexedDB keeps of a run: Blobs and a few small values (no big strings, no objects). */
