@@ -10,6 +10,7 @@ import { store } from './store';
 import { S, engine, announce, keepFocus, panels } from './app';
 import { dropUndo, solve, cancelRun } from './main';
 import { importSection } from './view-import';
+import { calibrationCard } from './view-calibration';
 
 // ---------------------------------------------------------------- logs
 
@@ -77,7 +78,8 @@ export function renderLogs() {
       h('div', { class: 'progress', hidden: !running }, progressEl, progressText),
       engine.mode === 'main-thread' ? h('p', { class: 'muted', title: engine.fallbackReason }, t('logs.engineMain'), h('span', { class: 'why' }, ` (${engine.fallbackReason})`)) : null),
     importSection(),
-    summary);
+    summary,
+    calibrationCard());
 }
 
 export function renderSummary(s: RunMessages) {
