@@ -50,7 +50,7 @@ setup: setup-rust setup-browser $(if $(wildcard web/web.mk),web-setup)
 ## version of Cargo.lock) and never download one; `--no-opt` (and `wasm-opt = false` in
 ## crate/Cargo.toml) skips its binaryen download: wasm-opt comes from npm's binaryen
 ## (web/node_modules). Its own cache stays in target/ (WASM_PACK_CACHE). The `wasm` profile
-## (Cargo.toml) keeps the solver at opt-level 3 and panics aborting.
+## (Cargo.toml) builds the crate at opt-level 2 (dependencies at "z") and panics aborting.
 WASM_PACK = WASM_PACK_CACHE=$(CURDIR)/target/wasm-pack-cache wasm-pack
 WASM_PACK_BUILD = $(WASM_PACK) build crate --mode no-install --no-opt --no-pack --profile wasm --out-name shieldpose
 WASM_OPT_FLAGS = -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals
