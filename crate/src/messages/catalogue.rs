@@ -51,20 +51,20 @@ const TEMPLATES: &[(&str, &str, &str)] = &[
     ),
     (
         "time-kind",
-        "{kind} time {raw} in a log of {log} times",
-        "{log:w}时间的日志中出现{kind:w}时间 {raw}",
+        "{kind} time {text} in a log of {log} times",
+        "{log:w}时间的日志中出现{kind:w}时间 {text}",
     ),
     (
         "time-earlier",
-        "time {time} is earlier than the previous accepted row",
-        "时间 {time} 早于上一条已接受的行",
+        "time {text} is earlier than the previous accepted row",
+        "时间 {text} 早于上一条已接受的行",
     ),
     (
         "unknown-prism",
-        "unknown prism '{name}'",
-        "未知棱镜 '{name}'",
+        "unknown prism '{text}'",
+        "未知棱镜 '{text}'",
     ),
-    ("outside-range", "outside ±{range}°", "超出 ±{range}°"),
+    ("outside-range", "outside ±{limit}°", "超出 ±{limit}°"),
     (
         "invalid-dms",
         "invalid dms angle '{text}' (minutes and seconds must be below 60)",
@@ -379,7 +379,7 @@ mod tests {
         let m = Message::new("time-kind")
             .with("kind", "ISO 8601")
             .with("log", "numeric")
-            .with("raw", "2025-09-16T08:05:08Z");
+            .with("text", "2025-09-16T08:05:08Z");
         assert_eq!(
             m.render(Lang::En),
             "ISO 8601 time 2025-09-16T08:05:08Z in a log of numeric times"
@@ -394,7 +394,7 @@ mod tests {
         assert_eq!(m.render(Lang::Zh), "P2：法方程奇异：几何条件无法确定姿态");
         assert_eq!(
             Message::new("outside-range")
-                .with("range", 90.0)
+                .with("limit", 90.0)
                 .render(Lang::En),
             "outside ±90°"
         );

@@ -128,25 +128,9 @@ impl Reason {
     /// The typed message (`code` as [`Reason::code`], the data as parameters): the app and the
     /// report render it in their language through the one catalogue (`crate::messages`).
     pub fn message(&self) -> Message {
-        let m = Message::new(self.code());
-        match self {
-            Reason::Line(_) | Reason::NoStation | Reason::ZeroAcceleration => m,
-            Reason::Missing(f) | Reason::Empty(f) => m.with("field", *f),
-            Reason::TooManyFields { got, header } => m.with("got", *got).with("header", *header),
-            Reason::Number(t)
-            | Reason::NonFinite(t)
-            | Reason::Time(t)
-            | Reason::Dms(t)
-            | Reason::SensorRange(t)
-            | Reason::Nivel(t) => m.with("text", t.as_str()),
-            Reason::TimeKind { kind, log, raw } => m
-                .with("kind", *kind)
-                .with("log", *log)
-                .with("raw", raw.as_str()),
-            Reason::Earlier(t) => m.with("time", t.as_str()),
-            Reason::UnknownPrism(n) => m.with("name", n.as_str()),
-            Reason::OutsideRange(r) => m.with("range", *r),
-        }
+        self.params()
+            .into_iter()
+            .fold(Message::new(self.code()), |m, (k, v)| m.with(k, v))
     }
 }
 

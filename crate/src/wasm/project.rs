@@ -15,11 +15,19 @@ fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsError> {
         .map_err(|e| JsError::new(&e.to_string()))
 }
 
+/// Through `serde_json::Value`: the project types' `Serialize` into a `Value` is already in the
+/// module (the report's settings table), so this costs no second instantiation of their
+/// serialisation (docs/performance.md "Session 3"). Non-finite numbers become `null`.
+fn to_js_via_value<T: Serialize>(v: &T) -> Result<JsValue, JsError> {
+    let v = serde_json::to_value(v).map_err(|e| JsError::new(&e.to_string()))?;
+    to_js(&v)
+}
+
 /// `{empty, inclinometer, outliers, cycles, tolerance_mm, sigma_mm, polar, paper_inclinometer,
-/// paper_outliers}` (`project_form::Defaults`).
+/// paper_outliers}` (`project_form::Defaults`; the empty project's unset coordinates are `null`).
 #[wasm_bindgen(js_name = projectDefaults)]
 pub fn project_defaults() -> Result<JsValue, JsError> {
-    to_js(&project_form::defaults())
+    to_js_via_value(&project_form::defaults())
 }
 
 #[derive(Serialize)]
@@ -42,7 +50,7 @@ pub fn project_parse(text: &str) -> Result<JsValue, JsError> {
             problems: vec![e],
         },
     };
-    to_js(&parsed)
+    to_js_via_value(&parsed)
 }
 
 #[derive(Serialize)]
@@ -71,14 +79,44 @@ pub fn project_check(text: &str) -> Result<JsValue, JsError> {
 /// `code` and `params`) in `lang` (`en`, `zh`, `zh-CN`…; other languages: English).
 #[wasm_bindgen(js_name = messageText)]
 pub fn message_text(code: &str, params: JsValue, lang: &str) -> Result<String, JsError> {
-    let params: BTreeMap<String, Param> = if params.is_undefined() || params.is_null() {
-        BTreeMap::new()
-    } else {
-        serde_wasm_bindgen::from_value(params).map_err(|e| JsError::new(&e.to_string()))?
-    };
     let m = Message {
         code: code.to_string(),
-        params,
+        params: params_of(&params),
     };
     Ok(m.render(lang.parse().unwrap_or(Lang::En)))
+}
+
+/// A JS `params` object: numbers, strings, nested `{code, params}` (read with js_sys: no serde
+/// deserialiser for it in the module); other values are left out.
+fn params_of(v: &JsValue) -> BTreeMap<String, Param> {
+    let mut out = BTreeMap::new();
+    if !v.is_object() {
+        return out;
+    }
+    for entry in js_sys::Object::entries(v.unchecked_ref()).iter() {
+        let pair: js_sys::Array = entry.unchecked_into();
+        let (Some(k), x) = (pair.get(0).as_string(), pair.get(1)) else {
+            continue;
+        };
+        let p = if let Some(n) = x.as_f64() {
+            Param::Num(n)
+        } else if let Some(s) = x.as_string() {
+            Param::Text(s)
+        } else if let Some(code) = x
+            .is_object()
+            .then(|| js_sys::Reflect::get(&x, &"code".into()))
+            .and_then(Result::ok)
+            .and_then(|c| c.as_string())
+        {
+            let inner = js_sys::Reflect::get(&x, &"params".into()).unwrap_or(JsValue::UNDEFINED);
+            Param::Msg(Box::new(Message {
+                code,
+                params: params_of(&inner),
+            }))
+        } else {
+            continue;
+        };
+        out.insert(k, p);
+    }
+    out
 }

@@ -46,7 +46,7 @@ export interface ResultTable {
 export interface RejectedRow { code: string; params: Record<string, string>; file: string; line: number; column: string; text: string }
 export interface LogSummary { path: string; rowsRead: number; accepted: number; rejected: number; outsideAnyCycle: number | null; timeKind: string | null }
 /** The run's messages (Pipeline.messages()), as data. */
-export interface RunMessages { files: LogSummary[]; rejected: RejectedRow[]; cycleErrors: { cycle: string; message: string }[]; warnings: string[] }
+export interface RunMessages { files: LogSummary[]; rejected: RejectedRow[]; cycleErrors: { cycle: string; message: string; code: string; params: Record<string, string | number | object> }[]; warnings: string[] }
 "#;
 
 #[wasm_bindgen]
@@ -176,10 +176,13 @@ struct Log<'a> {
     time_kind: Option<&'static str>,
 }
 
+/// A failed cycle: the English text and the typed message (`code`, `params`: `messageText`).
 #[derive(Serialize)]
 struct CycleError<'a> {
     cycle: &'a str,
     message: &'a str,
+    code: &'a str,
+    params: &'a BTreeMap<String, crate::messages::Param>,
 }
 
 #[derive(Serialize)]
@@ -223,7 +226,9 @@ pub(super) fn messages(run: &RunSummary) -> Result<JsRunMessages, serde_wasm_bin
             .iter()
             .map(|(c, e)| CycleError {
                 cycle: c,
-                message: e,
+                message: e.as_str(),
+                code: &e.message.code,
+                params: &e.message.params,
             })
             .collect(),
         warnings: run

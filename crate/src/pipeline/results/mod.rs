@@ -125,7 +125,7 @@ pub struct RunSummary {
     /// Cycles by status (`error` for error cycles).
     pub by_status: BTreeMap<String, usize>,
     /// The error cycles: (id, message).
-    pub errors: Vec<(String, String)>,
+    pub errors: Vec<(String, CycleError)>,
     /// What the report is drawn from, when `StreamOutputs::report` was set.
     pub report: Option<ReportSummary>,
     /// As [`Output::rings`].

@@ -26,7 +26,7 @@ pub(super) struct Streamer {
     pub(super) json_first: bool,
     pub(super) buf: String,
     pub(super) by_status: BTreeMap<String, usize>,
-    pub(super) errors: Vec<(String, String)>,
+    pub(super) errors: Vec<(String, crate::pipeline::results::CycleError)>,
     pub(super) report: Option<ReportSummary>,
     pub(super) count: usize,
     pub(super) error: Option<std::io::Error>,
@@ -64,7 +64,7 @@ impl Streamer {
             }
         }
         if let Outcome::Error(e) = &c.outcome {
-            self.errors.push((c.cycle.clone(), e.text.clone()));
+            self.errors.push((c.cycle.clone(), e.clone()));
         }
         if self.out.results.is_some() {
             self.buf.clear();
