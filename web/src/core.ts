@@ -6,7 +6,7 @@ import type * as Wasm from '../pkg/shieldpose.js';
 export type CoreModule = typeof Wasm;
 
 /** A parameter of a core message: data (a number or a text) or a nested message. */
-export type ParamValue = number | string | CoreMessage;
+export type ParamValue = number | string | CoreMessage | object;
 
 /** A typed core message, `{code, params}` as the core serialises it (crate/src/messages; a
  * rejected row's `code` and `params` in the JSON export). */

@@ -71,10 +71,15 @@ export interface ReasonCount {
   column: string;
   /** the core's reason code */
   code: string;
-  /** the reason's English text with its values left out (…), as coreText() translates it */
+  /** the reason's English text with its values left out (…) */
   kind: string;
+  /** the reason's parameters with the row's values left out (…): the group's message */
+  params: Record<string, string>;
   count: number;
 }
+
+/** The parameters a group of rejected rows keeps (as the report's groups, report/sections.rs). */
+const GROUP_KEEP = new Set(['field', 'kind', 'log']);
 
 /** The reason's text with each parameter value replaced by `…`. */
 export function reasonKind(r: RejectedRow): string {
@@ -90,7 +95,10 @@ export function rejectedByReason(rows: RejectedRow[]): ReasonCount[] {
     const key = `${r.file}\u0000${r.column}\u0000${r.code}`;
     const c = m.get(key);
     if (c) c.count++;
-    else m.set(key, { path: r.file, column: r.column, code: r.code, kind: reasonKind(r), count: 1 });
+    else {
+      const params = Object.fromEntries(Object.entries(r.params).map(([k, v]) => [k, GROUP_KEEP.has(k) ? v : '…']));
+      m.set(key, { path: r.file, column: r.column, code: r.code, kind: reasonKind(r), params, count: 1 });
+    }
   }
   return [...m.values()];
 }

@@ -73,7 +73,16 @@ let cachedDefaults: Defaults | null = null;
 
 /** The core's defaults and starting values (fresh copies). */
 export function defaults(): Defaults {
-  cachedDefaults ??= core().projectDefaults() as Defaults;
+  if (!cachedDefaults) {
+    const d = core().projectDefaults() as Defaults;
+    // the empty project's unset coordinates come as null (JSON has no NaN): the form's NaN
+    const unset = (v: (number | null)[]) => v.map((x) => x ?? NaN) as Vec3;
+    const c = d.empty.calibration;
+    c.tail_m = unset(c.tail_m);
+    c.head_m = unset(c.head_m);
+    for (const p of c.prisms) p.xyz_m = unset(p.xyz_m);
+    cachedDefaults = d;
+  }
   return structuredClone(cachedDefaults);
 }
 

@@ -1,7 +1,7 @@
 // The Logs tab: the three file zones, Solve / Cancel with progress, and the import summary
 // (rows read / accepted / rejected, reasons, failed cycles) in the UI language.
 import { h, clear } from './dom';
-import { t, coreText, type Key } from './i18n';
+import { t, coreText, coreMessage, type Key } from './i18n';
 import { rejectedByReason, statusCounts } from './cycles';
 import type { RunMessages } from './results';
 import { afterLogChoice } from './state';
@@ -91,16 +91,16 @@ export function renderSummary(s: RunMessages) {
     h('h3', {}, t('logs.cycles')),
     h('p', { class: 'chips' }, h('strong', {}, String(S.rows.length)), ' ',
       ...(['ok', 'prisms-only', 'prism-excluded', 'error'] as const).map((k) => h('span', { class: `chip ${k}` }, `${t(`status.${k}` as Key)}: ${counts[k]}`))),
-    s.cycleErrors.length ? h('div', {}, h('h3', {}, t('logs.cycleErrors')), h('ul', {}, ...s.cycleErrors.map((c) => h('li', {}, t('err.cycle', { c: c.cycle, reason: coreText(c.message) }))))) : null,
+    s.cycleErrors.length ? h('div', {}, h('h3', {}, t('logs.cycleErrors')), h('ul', {}, ...s.cycleErrors.map((c) => h('li', {}, t('err.cycle', { c: c.cycle, reason: coreMessage(c) }))))) : null,
     h('h3', {}, t('logs.byReason')),
     byReason.length === 0 ? h('p', { class: 'muted' }, t('logs.noRejected')) :
       h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('logs.byReason') },
         h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.column', 'logs.reason', 'logs.count'] as Key[]).map((k) => h('th', { scope: 'col', class: k === 'logs.count' ? 'num' : null }, t(k))))),
-        h('tbody', {}, ...byReason.map((r) => h('tr', {}, h('td', { translate: 'no' }, r.path), h('td', { translate: 'no' }, r.column), h('td', {}, coreText(r.kind)), h('td', { class: 'num' }, String(r.count))))))),
+        h('tbody', {}, ...byReason.map((r) => h('tr', {}, h('td', { translate: 'no' }, r.path), h('td', { translate: 'no' }, r.column), h('td', {}, coreMessage(r)), h('td', { class: 'num' }, String(r.count))))))),
     s.rejected.length ? h('div', {}, h('h3', {}, t('logs.rejectedRows')),
       h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('logs.rejectedRows') },
         h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.line', 'logs.column', 'logs.reason'] as Key[]).map((k) => h('th', { scope: 'col', class: k === 'logs.line' ? 'num' : null }, t(k))))),
-        h('tbody', {}, ...s.rejected.map((r) => h('tr', { class: 'rejected', 'data-code': r.code }, h('td', { translate: 'no' }, r.file), h('td', { class: 'num' }, String(r.line)), h('td', { translate: 'no' }, r.column), h('td', {}, coreText(r.text)))))))) : null,
+        h('tbody', {}, ...s.rejected.map((r) => h('tr', { class: 'rejected', 'data-code': r.code }, h('td', { translate: 'no' }, r.file), h('td', { class: 'num' }, String(r.line)), h('td', { translate: 'no' }, r.column), h('td', {}, coreMessage(r)))))))) : null,
     s.warnings.length ? h('pre', { class: 'other' }, s.warnings.map((l) => coreText(l)).join('\n')) : null);
 }
 

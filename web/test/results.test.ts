@@ -114,8 +114,8 @@ describe('rejected rows, typed', () => {
       row('a.csv', 11, 'time', 'time-earlier', { text: '2025-01-01T00:00:00Z' }, 'time 2025-01-01T00:00:00Z is earlier than the previous accepted row'),
     ];
     expect(rejectedByReason(rows)).toEqual([
-      { path: 'a.csv', column: 'x', code: 'unparsable-number', kind: "unparsable number '…'", count: 2 },
-      { path: 'a.csv', column: 'time', code: 'time-earlier', kind: 'time … is earlier than the previous accepted row', count: 1 },
+      { path: 'a.csv', column: 'x', code: 'unparsable-number', kind: "unparsable number '…'", params: { text: '…' }, count: 2 },
+      { path: 'a.csv', column: 'time', code: 'time-earlier', kind: 'time … is earlier than the previous accepted row', params: { text: '…' }, count: 1 },
     ]);
     expect(reasonKind(row('ts.csv', 69, 'point', 'unknown-prism', { text: 'P9' }, "unknown prism 'P9'"))).toBe("unknown prism '…'");
   });
