@@ -38,6 +38,8 @@ export interface CycleQuality {
   /** the w-test's critical value c and the MDB's non-centrality δ0 (`solved.critical_value`, `.delta0`) */
   critical: number | null;
   delta0: number | null;
+  /** the significance α of those tests (`solved.alpha`) */
+  alpha: number | null;
 }
 export interface CycleInfo {
   cycle: string;

@@ -55,7 +55,7 @@ describe('steering in the run', () => {
     // the rows go into the cycle's detail, the rings into the head
     const p = prepare('k', out, new Blob([]));
     expect(p.head.rings).toEqual([{ ring: 'R1' }]);
-    expect(p.parts[0].details?.[0]).toEqual(['7', expect.objectContaining({ steering: [row(1), row(2)] })]);
+    expect([...p.parts][0].details?.[0]).toEqual(['7', expect.objectContaining({ steering: [row(1), row(2)] })]);
     const plain = await runPipeline(() => (m = new Mock()), input, () => {});
     expect((m as unknown as Mock).calls).not.toContain('steer');
     expect(plain.steering).toBeUndefined();

@@ -97,8 +97,8 @@ impl Reason {
         }
     }
 
-    /// The values a translation of [`Reason::code`] puts into its text (field texts as cut,
-    /// roles, counts), by name.
+    /// The data in the text, by name, as strings (the wasm results table's rejected rows blank
+    /// these out to group rows by reason); the catalogue's parameters are [`Reason::message`].
     pub fn params(&self) -> Vec<(&'static str, String)> {
         match self {
             Reason::Missing(r) | Reason::Empty(r) => vec![("field", r.to_string())],

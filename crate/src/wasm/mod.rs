@@ -3,6 +3,7 @@
 
 #[cfg(feature = "dev-tools")]
 mod benchmark;
+mod calibrate;
 mod design_axis;
 mod inspect;
 mod pipeline;
@@ -16,6 +17,7 @@ mod typed;
 
 #[cfg(feature = "dev-tools")]
 pub use benchmark::benchmark_cycle;
+pub use calibrate::CalibrationCheck;
 pub use design_axis::design_axis_info;
 pub use inspect::inspect_log;
 pub use pipeline::Pipeline;

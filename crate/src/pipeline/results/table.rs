@@ -15,7 +15,7 @@ use std::sync::{Arc, Mutex};
 
 /// The per-cycle number columns, in the order of [`cycle_numbers`]. The results CSV's columns
 /// keep their CSV names; `alarm`, `global_passed`: 1/0 (`NaN`: empty).
-pub const CYCLE_F64: [&str; 59] = [
+pub const CYCLE_F64: [&str; 60] = [
     "t_s",
     "prisms",
     "incl_samples",
@@ -75,6 +75,7 @@ pub const CYCLE_F64: [&str; 59] = [
     "robust_converged",
     "residual_rows",
     "kept_samples",
+    "alpha",
 ];
 
 /// The residual row columns (formats.md "Residuals CSV"), `NaN` where the CSV field is empty.
@@ -179,6 +180,7 @@ pub fn cycle_numbers(c: &CycleResult) -> [f64; CYCLE_F64.len()] {
         .as_ref()
         .and_then(|r| r.samples_deg.as_ref())
         .map_or(0.0, |x| x.len() as f64);
+    v[59] = s.alpha;
     v
 }
 
