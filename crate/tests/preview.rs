@@ -101,7 +101,7 @@ fn ulyxes_preset_counts_what_the_cli_accepts() {
         (pr.line, pr.column.as_str(), pr.code),
         (first_other as u64 + 1, "1", "unknown-prism")
     );
-    assert_eq!(pr.params.get("name"), Some(&Param::Text("6".into())));
+    assert_eq!(pr.params.get("text"), Some(&Param::Text("6".into())));
     assert_eq!(pr.reason, "unknown prism '6'");
     assert_eq!(r.problems.len(), 20);
     // 0;-19.9386;528.9096;15.4809;2013-06-04 08:35:13 — Y east, X north
@@ -224,7 +224,7 @@ fn leica_polar_preset_needs_the_station_from_the_project() {
     assert!(r.project_used, "{:?}", r.project_error);
     assert_eq!((r.rows_read, r.rows_clean), (23, 2));
     assert_eq!(
-        r.problems[0].params.get("name"),
+        r.problems[0].params.get("text"),
         Some(&Param::Text("10002".into()))
     );
     // 10001: E 450402.042, N 205885.618, H 61.309 in the same file (line 52)

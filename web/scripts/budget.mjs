@@ -9,8 +9,9 @@
 // calibration check, import preview and presets) took the wasm to 529.4 KB gzip -9 and the bundle
 // to 632.2 KB; one (de)serialisation of the project and of the import mapping instead of two
 // brought them to 502.0 / 605.0 KB, the crate at opt-level 2 (8 % slower per cycle) to 495.4 /
-// 597.5 KB (after merging main at 21:04); main at 21:11 (project editor calls) 600.3 KB: the
-// limit is that rounded up to 5 KB. Issue 12's
+// 597.5 KB (after merging main at 21:04); main at 21:11 (project editor calls) 600.3 KB. The
+// crate went back to opt-level 3 (the solver's speed is issue 12's other goal): 607.3 KB, so the
+// limit is 612 KB. Issue 12's
 // target is 330 KB: not met, because no build flag closes a ~275 KB gap without slowing the
 // solver (crate opt-level "s": 2.1× slower per cycle; `wasm-opt --converge`: −0.25 KB); it needs
 // the structural cuts of docs/performance.md "Wasm size" (cold code in its own crate at
@@ -20,7 +21,7 @@ import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const dir = process.argv[2] ?? '../dist';
-const limit = 605 * 1000;
+const limit = 612 * 1000;
 let total = 0;
 const rows = [];
 const walk = (d) => {
