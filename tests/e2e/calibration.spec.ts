@@ -57,10 +57,14 @@ const row = (page: Page, p: string) => card(page).getByRole('table', { name: 'In
 async function noSidewaysScroll(page: Page, what: string) {
   for (const [w, hgt] of [[390, 844], [820, 1180], [1024, 768]]) {
     await page.setViewportSize({ width: w, height: hgt });
-    await page.waitForTimeout(150);
-    await card(page).scrollIntoViewIfNeeded();
-    await page.screenshot({ path: `${SHOTS}${w}x${hgt}-calibration-${what}.png`, fullPage: true });
-    await card(page).screenshot({ path: `${SHOTS}${w}x${hgt}-calibration-${what}-card.png` });
+    // the card redraws its plots at the new width 150 ms after the resize (replacing its
+    // element): wait past that, and retry an action that met the replacement
+    await page.waitForTimeout(400);
+    await expect(async () => {
+      await card(page).scrollIntoViewIfNeeded({ timeout: 2000 });
+      await page.screenshot({ path: `${SHOTS}${w}x${hgt}-calibration-${what}.png`, fullPage: true });
+      await card(page).screenshot({ path: `${SHOTS}${w}x${hgt}-calibration-${what}-card.png`, timeout: 2000 });
+    }).toPass({ timeout: 15_000 });
     expect(await page.evaluate(() => document.documentElement.scrollWidth <= window.innerWidth), `${what} at ${w}x${hgt}`).toBe(true);
   }
   await page.setViewportSize({ width: 1024, height: 768 });
