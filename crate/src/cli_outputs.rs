@@ -235,6 +235,9 @@ impl OutputSet {
             let _ = std::fs::remove_file(&s);
             reg.forget(&s);
         }
+        if first_err.is_none() {
+            reg.committed();
+        }
         drop(reg);
         first_err.map_or(Ok(()), Err)
     }

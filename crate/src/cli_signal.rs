@@ -1,12 +1,17 @@
 //! SIGINT and SIGTERM (formats.md 1.1 "Safe outputs"): the run's temporary files are removed and
 //! the process exits with 130 or 143. A thread of `signal-hook` waits for the signals; the files
 //! are listed in a registry that [`crate::cli_outputs`] keeps under a lock, so the handler never
-//! runs in the middle of a creation or of the final renames.
+//! runs in the middle of a creation or of the final renames; a signal after the renames (the run
+//! has succeeded) is ignored, so the status stays 0 and matches the complete files.
 
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Mutex, MutexGuard};
 
 static REGISTRY: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+/// Set (under the registry's lock) once the outputs were renamed into place: the run has
+/// succeeded, so a signal that arrives later changes nothing and the exit status stays 0.
+static COMMITTED: AtomicBool = AtomicBool::new(false);
 
 /// The registry of temporary files, locked.
 pub struct Registry(MutexGuard<'static, Vec<PathBuf>>);
@@ -18,6 +23,11 @@ impl Registry {
 
     pub fn forget(&mut self, path: &Path) {
         self.0.retain(|p| p != path);
+    }
+
+    /// The targets are in place (called with the lock held, after the renames).
+    pub fn committed(&mut self) {
+        COMMITTED.store(true, Ordering::SeqCst);
     }
 }
 
@@ -38,6 +48,10 @@ pub fn install() {
         .spawn(move || {
             if let Some(sig) = signals.forever().next() {
                 let reg = lock();
+                if COMMITTED.load(Ordering::SeqCst) {
+                    // the run has succeeded and its files are whole: let it end with 0
+                    return;
+                }
                 for p in reg.0.iter() {
                     let _ = std::fs::remove_file(p);
                 }
