@@ -6,35 +6,9 @@
 
 use shieldpose::design_axis::DesignAxis;
 use shieldpose::pipeline::{Output, Pipeline, RunSummary, StreamOutputs};
-use std::io::Write;
-use std::sync::{Arc, Mutex};
+mod common;
 
-fn drive(name: &str, file: &str) -> Vec<u8> {
-    let p = format!(
-        "{}/../../shared/drives/{name}/{file}",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    std::fs::read(&p).unwrap_or_else(|e| panic!("{p}: {e}"))
-}
-
-#[derive(Clone, Default)]
-struct Buf(Arc<Mutex<Vec<u8>>>);
-
-impl Write for Buf {
-    fn write(&mut self, b: &[u8]) -> std::io::Result<usize> {
-        self.0.lock().unwrap().extend_from_slice(b);
-        Ok(b.len())
-    }
-    fn flush(&mut self) -> std::io::Result<()> {
-        Ok(())
-    }
-}
-
-impl Buf {
-    fn text(&self) -> String {
-        String::from_utf8(self.0.lock().unwrap().clone()).unwrap()
-    }
-}
+use common::{drive_file as drive, Buf};
 
 fn pipeline(name: &str, axis: bool, keep: Option<usize>) -> Pipeline {
     let project = String::from_utf8(drive(name, "project.json")).unwrap();

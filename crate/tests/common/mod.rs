@@ -4,7 +4,9 @@
 pub mod html;
 
 use serde_json::Value;
+use std::io::Write;
 use std::path::PathBuf;
+use std::sync::{Arc, Mutex};
 
 /// The shared folder (`../shared` beside the repository), or `SHIELDPOSE_SHARED`. Panics loudly
 /// when it is missing: these tests must not pass vacuously.
@@ -18,6 +20,32 @@ pub fn shared() -> PathBuf {
         p.display()
     );
     p
+}
+
+/// The bytes of a shared drive's file (`../shared/drives/NAME/FILE`).
+pub fn drive_file(name: &str, file: &str) -> Vec<u8> {
+    let p = shared().join("drives").join(name).join(file);
+    std::fs::read(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+/// An in-memory writer that can be shared with a pipeline's stream outputs and read afterwards.
+#[derive(Clone, Default)]
+pub struct Buf(pub Arc<Mutex<Vec<u8>>>);
+
+impl Write for Buf {
+    fn write(&mut self, b: &[u8]) -> std::io::Result<usize> {
+        self.0.lock().unwrap().extend_from_slice(b);
+        Ok(b.len())
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+impl Buf {
+    pub fn text(&self) -> String {
+        String::from_utf8(self.0.lock().unwrap().clone()).unwrap()
+    }
 }
 
 pub fn load(rel: &str) -> Value {
