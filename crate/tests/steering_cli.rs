@@ -6,6 +6,8 @@
 
 mod common;
 
+use common::{col, table};
+
 use serde_json::Value;
 use shieldpose::design_axis::DesignAxis;
 use std::path::{Path, PathBuf};
@@ -37,23 +39,6 @@ fn solve(dir: &Path, project: &Path, extra: &[&str]) -> Output {
         .args(extra)
         .output()
         .expect("run shieldpose")
-}
-
-fn table(p: &Path) -> (Vec<String>, Vec<Vec<String>>) {
-    let text = std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
-    let mut r = csv::Reader::from_reader(text.as_bytes());
-    let head = r.headers().unwrap().iter().map(String::from).collect();
-    let rows = r
-        .records()
-        .map(|x| x.unwrap().iter().map(String::from).collect())
-        .collect();
-    (head, rows)
-}
-
-fn col(head: &[String], name: &str) -> usize {
-    head.iter()
-        .position(|h| h == name)
-        .unwrap_or_else(|| panic!("no column {name}"))
 }
 
 fn num(s: &str) -> f64 {
