@@ -7,6 +7,7 @@
 
 pub mod alignment;
 mod bounds;
+pub mod encoding;
 pub mod landxml;
 mod landxml_checks;
 mod landxml_error;
@@ -22,6 +23,7 @@ pub mod units;
 pub use alignment::{
     Alignment, AlignmentBuilder, AlignmentError, Element, ElementKind, PlanFoot, PlanPoint,
 };
+pub use encoding::GeometryError;
 pub use landxml::{
     alignment_names, parse_landxml, parse_landxml_with, AxisOptions, AxisWarning, LandXmlAxis,
     LandXmlError,
