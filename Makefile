@@ -56,11 +56,16 @@ WASM_PACK_BUILD = $(WASM_PACK) build crate --mode no-install --no-opt --no-pack 
 WASM_OPT_FLAGS = -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals
 
 # The production module: no `dev-tools` feature (no `simulate`, no `benchmarkCycle`).
+# Two modules from the same crate (docs/performance.md "the lazy module"): the hot one (web/pkg,
+# loaded at start: a run) and the cold one (web/pkg-cold, loaded on first need: report, JSON
+# export, axis readers, calibration check).
 wasm: setup-rust
-	$(WASM_PACK_BUILD) --target web --out-dir ../web/pkg -- --no-default-features
-	@rm -f web/pkg/.gitignore
+	$(WASM_PACK_BUILD) --target web --out-dir ../web/pkg -- --no-default-features --features hot
+	$(WASM_PACK) build crate --mode no-install --no-opt --no-pack --profile wasm --out-name shieldpose_cold --target web --out-dir ../web/pkg-cold -- --no-default-features --features cold
+	@rm -f web/pkg/.gitignore web/pkg-cold/.gitignore
 	@if [ -x web/node_modules/.bin/wasm-opt ]; then \
-	  web/node_modules/.bin/wasm-opt $(WASM_OPT_FLAGS) web/pkg/shieldpose_bg.wasm -o web/pkg/shieldpose_bg.wasm; fi
+	  web/node_modules/.bin/wasm-opt $(WASM_OPT_FLAGS) web/pkg/shieldpose_bg.wasm -o web/pkg/shieldpose_bg.wasm; \
+	  web/node_modules/.bin/wasm-opt $(WASM_OPT_FLAGS) web/pkg-cold/shieldpose_cold_bg.wasm -o web/pkg-cold/shieldpose_cold_bg.wasm; fi
 
 # The Node module of the tests and benchmarks (tests/*.mjs): with the `dev-tools` feature.
 wasm-node: setup-rust

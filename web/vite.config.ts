@@ -21,7 +21,7 @@ const CSP_WEB = [
   "frame-src 'none'",
 ].join('; ');
 
-/** The wasm-bindgen glue falls back to `new URL('shieldpose_bg.wasm', import.meta.url)`; Vite
+/** The wasm-bindgen glue (of the hot module, web/pkg, and of the cold one, web/pkg-cold) falls back to `new URL('shieldpose_bg.wasm', import.meta.url)`; Vite
  * would bundle the wasm a second time for it (into the worker). The app always passes the
  * bytes, so the fallback is cut out. */
 function noGlueWasmUrl(): Plugin {
@@ -29,8 +29,8 @@ function noGlueWasmUrl(): Plugin {
     name: 'shieldpose-no-glue-wasm-url',
     enforce: 'pre',
     transform(code, id) {
-      if (!id.includes('/pkg/shieldpose.js')) return null;
-      const out = code.replace(/new URL\(['"]shieldpose_bg\.wasm['"],\s*import\.meta\.url\)/g, 'undefined');
+      if (!id.includes('/pkg/shieldpose.js') && !id.includes('/pkg-cold/shieldpose_cold.js')) return null;
+      const out = code.replace(/new URL\(['"]shieldpose(_cold)?_bg\.wasm['"],\s*import\.meta\.url\)/g, 'undefined');
       return out === code ? null : { code: out, map: null };
     },
   };
@@ -76,7 +76,8 @@ export default defineConfig(({ mode }) => {
               manifestFilename: 'manifest.webmanifest',
               includeAssets: ['icons/*', 'example/*'],
               injectManifest: {
-                globPatterns: ['**/*.{js,css,html,wasm,svg,png,webmanifest,json,csv,xml}'],
+                // every chunk, the cold module's too (cold.ts: loaded on first need, offline after the first visit)
+                globPatterns: ['**/*.{js,css,html,wasm,svg,png,webmanifest,json,csv,xml,spax}'],
                 globIgnores: ['shieldpose-offline.html', 'sw.js'],
                 maximumFileSizeToCacheInBytes: 8 * 1024 * 1024,
               },
@@ -109,6 +110,8 @@ export default defineConfig(({ mode }) => {
       assetsInlineLimit: single ? 100_000_000 : 0,
       chunkSizeWarningLimit: 2000,
       reportCompressedSize: false,
+      // which files the first page load fetches (scripts/budget.mjs: initial vs total)
+      manifest: !single,
     },
     test: {
       include: ['test/**/*.test.ts'],

@@ -163,3 +163,30 @@ fn the_design_axis_drive_gives_the_same_deviations_through_the_bytes() {
         assert!(compared > 100, "{compared}");
     }
 }
+
+/// static/example/axis.spax (the first-start example's axis as the web app's hot module takes
+/// it, so that the example needs no cold module) is what the reader makes of static/example/axis.xml
+/// with the example project's options (as the cold module's `designAxisGeometry` reads it).
+/// `SHIELDPOSE_WRITE_EXAMPLE_AXIS=1` rewrites it.
+#[test]
+fn the_example_axis_bytes_are_the_readers() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../static/example");
+    let project = String::from_utf8(read(&root.join("project.json"))).expect("utf8");
+    let opts = AxisOptions {
+        alignment: None,
+        linear_unit: shieldpose::pipeline::linear_unit_of(&project),
+    };
+    let name = "paper-example-axis.xml";
+    let axis = DesignAxis::parse_with(&read(&root.join("axis.xml")), name, &opts).expect("axis");
+    let want = encoding::encode(&axis);
+    let path = root.join("axis.spax");
+    if std::env::var_os("SHIELDPOSE_WRITE_EXAMPLE_AXIS").is_some() {
+        std::fs::write(&path, &want).expect("write axis.spax");
+    }
+    assert!(
+        read(&path) == want,
+        "{} is stale: run SHIELDPOSE_WRITE_EXAMPLE_AXIS=1 cargo test --test axis_encoding",
+        path.display()
+    );
+    assert_eq!(encoding::decode(&want).expect("decode"), axis);
+}

@@ -125,7 +125,7 @@ test('import the example through the labelled inputs, solve, download results CS
   expect(res.split('\n').filter(Boolean).length).toBe(readFileSync(`${EXAMPLE}expected_residuals.csv`, 'utf8').split('\n').filter(Boolean).length);
   const [dl4] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download log messages', exact: true }).click()]);
   expect(readFileSync((await dl4.path())!, 'utf8')).toBe(readFileSync(`${EXAMPLE}expected_stderr.txt`, 'utf8'));
-  const [dl3] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download report', exact: true }).click()]);
+  const [dl3] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download report', exact: true }).click()]); // made on request by the cold module
   const report = readFileSync((await dl3.path())!, 'utf8');
   // the core's HTML report when it has one, else its JSON
   if (dl3.suggestedFilename().endsWith('.html')) expect(report).toMatch(/^<!DOCTYPE html>/i);

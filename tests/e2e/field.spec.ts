@@ -77,7 +77,9 @@ test('download names carry the project and the time span (shifts do not collide)
   await tab(page, 'Export');
   const names: string[] = [];
   for (const l of ['Download results CSV', 'Download residuals CSV', 'Download report', 'Download log messages']) {
-    const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: l, exact: true }).click()]);
+    // the report is made on request (a button: the cold module runs the inputs again)
+    const el = l === 'Download report' ? page.getByRole('button', { name: l, exact: true }) : page.getByRole('link', { name: l, exact: true });
+    const [dl] = await Promise.all([page.waitForEvent('download'), el.click()]);
     names.push(dl.suggestedFilename());
   }
   // the project's name made file-safe (':' and blanks → '_', at most 60 characters), then the first

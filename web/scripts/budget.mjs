@@ -1,44 +1,75 @@
-// Bundle budget: JS + CSS + wasm of dist/ (the served app), gzip. A guard against growth, not the
-// goal: round 2 (import mapping, inspect, reliability, the en/zh report, design-axis 1.1) took the
-// wasm from 275 KB to 445 KB gzip, so the limit was raised from 350 KB to 560 KB; issue 12's goal
-// of 330 KB stays open (docs/performance.md "Wasm size" has the breakdown and the options measured).
-// Round 2 session 2: 560 → 575 KB for issue 14's calibration check in the app (wasm `CalibrationCheck`
-// with the adjustment, drift check and its result ≈ 14–16 KB gzip, the view and its texts ≈ 3 KB;
-// the bundle was 569.0 KB with it after merging the import preview).
-// Round 2 session 2, end: 575 → 605 KB. The merges of this session (typed results, steering,
-// calibration check, import preview and presets) took the wasm to 529.4 KB gzip -9 and the bundle
-// to 632.2 KB; one (de)serialisation of the project and of the import mapping instead of two
-// brought them to 502.0 / 605.0 KB, the crate at opt-level 2 (8 % slower per cycle) to 495.4 /
-// 597.5 KB (after merging main at 21:04); main at 21:11 (project editor calls) 600.3 KB. The
-// crate went back to opt-level 3 (the solver's speed is issue 12's other goal): 607.3 KB, so the
-// limit is 612 KB. Issue 12's
-// target is 330 KB: not met, because no build flag closes a ~275 KB gap without slowing the
-// solver (crate opt-level "s": 2.1× slower per cycle; `wasm-opt --converge`: −0.25 KB); it needs
-// the structural cuts of docs/performance.md "Wasm size" (cold code in its own crate at
-// opt-level z, the report as a lazily loaded second module).
-import { readdirSync, readFileSync, statSync } from 'node:fs';
-import { join } from 'node:path';
+// Bundle budget: JS + CSS + wasm of dist/ (the served app), gzip -9, in two sums.
+// - initial: what the first page load fetches — the entry chunk and its static imports (Vite's
+//   manifest, dist/.vite/manifest.json), their CSS, the service worker and the hot wasm module
+//   (web/pkg); tests/e2e/lazy.spec.ts checks in the browser that the page fetches no other script
+//   or wasm until the cold module is needed. Issue 12's goal: ≤ 330 KB.
+// - total: every JS/CSS/wasm file, with the lazily loaded cold module (web/pkg-cold: report, JSON
+//   export, design-axis readers, calibration check, import preview; cold.ts) and its chunks,
+//   which the service worker precaches after the first visit. A guard against growth.
+// History: round 2 took the single module from 275 KB to 445 KB gzip (limit 350 → 560 KB); round
+// 2 session 2 to 607.3 KB (limit 612 KB, docs/performance.md "Wasm size"). Round 2 session 3
+// (branch lazy, docs/performance.md "the lazy module"): the hot/cold split.
+import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
+import { join, relative } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const dir = process.argv[2] ?? '../dist';
-const limit = 612 * 1000;
-let total = 0;
-const rows = [];
+const LIMIT_INITIAL = 430 * 1000;
+const LIMIT_TOTAL = 930 * 1000;
+
+const files = [];
 const walk = (d) => {
   for (const f of readdirSync(d)) {
     const p = join(d, f);
     if (statSync(p).isDirectory()) walk(p);
-    else if (/\.(js|css|wasm)$/.test(f)) {
-      const g = gzipSync(readFileSync(p), { level: 9 }).length;
-      total += g;
-      rows.push(`${(g / 1000).toFixed(1).padStart(8)} KB  ${p}`);
-    }
+    else if (/\.(js|css|wasm)$/.test(f)) files.push(relative(dir, p));
   }
 };
 walk(dir);
-console.log(rows.join('\n'));
-console.log(`bundle (js+css+wasm, gzip): ${(total / 1000).toFixed(1)} KB of ${limit / 1000} KB`);
-if (total > limit) {
-  console.error('bundle budget exceeded');
+
+// the static-import closure of the entry chunks
+const manifestPath = join(dir, '.vite', 'manifest.json');
+if (!existsSync(manifestPath)) {
+  console.error(`${manifestPath} missing: build with build.manifest (vite.config.ts)`);
   process.exit(1);
 }
+const manifest = JSON.parse(readFileSync(manifestPath, 'utf8'));
+const initial = new Set(['sw.js']);
+const seen = new Set();
+const visit = (key) => {
+  if (seen.has(key) || !manifest[key]) return;
+  seen.add(key);
+  const c = manifest[key];
+  initial.add(c.file);
+  for (const css of c.css ?? []) initial.add(css);
+  // the hot wasm is fetched at start; the cold one's URL is only a string until first need
+  for (const a of c.assets ?? []) if (/\.wasm$/.test(a) && !/_cold_bg/.test(a)) initial.add(a);
+  for (const k of c.imports ?? []) visit(k);
+};
+for (const [k, c] of Object.entries(manifest)) if (c.isEntry) visit(k);
+// the hot module's glue is a dynamic import that the boot makes at once (core.ts loadCore)
+for (const [k, c] of Object.entries(manifest)) if (/(^|\/)pkg\/shieldpose\.js$/.test(c.src ?? k)) visit(k);
+
+let sumInitial = 0;
+let sumTotal = 0;
+const rows = [];
+for (const f of files.sort()) {
+  const g = gzipSync(readFileSync(join(dir, f)), { level: 9 }).length;
+  const first = initial.has(f);
+  sumTotal += g;
+  if (first) sumInitial += g;
+  rows.push(`${(g / 1000).toFixed(1).padStart(8)} KB  ${first ? 'initial' : 'lazy   '}  ${f}`);
+}
+console.log(rows.join('\n'));
+console.log(`bundle initial (first page load: js+css+wasm, gzip): ${(sumInitial / 1000).toFixed(1)} KB of ${LIMIT_INITIAL / 1000} KB`);
+console.log(`bundle total (with the lazily loaded cold module): ${(sumTotal / 1000).toFixed(1)} KB of ${LIMIT_TOTAL / 1000} KB`);
+let bad = false;
+if (sumInitial > LIMIT_INITIAL) {
+  console.error('bundle budget exceeded: initial');
+  bad = true;
+}
+if (sumTotal > LIMIT_TOTAL) {
+  console.error('bundle budget exceeded: total');
+  bad = true;
+}
+if (bad) process.exit(1);

@@ -3,10 +3,10 @@
 // file://), the same chunked run happens on the main thread, yielding between chunks.
 import wasmUrl from '../pkg/shieldpose_bg.wasm?url';
 import CoreWorker from './worker?worker&inline';
-import { CancelledError, runJsonExport, runPipeline, wasmFactory, type Progress, type RunInput } from './pipeline';
+import { CancelledError, runPipeline, wasmFactory, type Progress, type RunInput } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
 import { assemble, Assembly, detailByName, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunSummary, type StoredOutput } from './results';
-import { calibrationFactory, runCalibration, type CalibrationInput, type CalibrationProgress, type CalibrationResult } from './calibration';
+import { withAxisGeometry } from './cold';
 
 export { CancelledError };
 
@@ -64,10 +64,9 @@ export class Engine {
   private job: Job | null = null;
   private nextId = 1;
   private nextReq = 1;
+  /** runs asked for (a later one wins over one still reading its axis) */
+  private runSeq = 0;
   private reqs = new Map<number, { resolve: (d: CycleDetail | null) => void; reject: (e: Error) => void }>();
-  private jsonReqs = new Map<number, { resolve: (b: Blob) => void; reject: (e: Error) => void }>();
-  /** calibration checks in flight (one at a time from the view), by request number */
-  private cals = new Map<number, { resolve: (r: CalibrationResult) => void; reject: (e: Error) => void; onProgress: (p: CalibrationProgress) => void; cancelled?: boolean }>();
   /** main-thread fallback: the detail of the last run parsed here */
   private local: { key: string; table: Promise<ResultTable> } | null = null;
   mode: EngineMode = 'worker';
@@ -112,36 +111,12 @@ export class Engine {
   private dropWorker() {
     for (const r of this.reqs.values()) r.reject(new CancelledError());
     this.reqs.clear();
-    for (const r of this.jsonReqs.values()) r.reject(new CancelledError());
-    this.jsonReqs.clear();
-    for (const r of this.cals.values()) r.reject(new CancelledError());
-    this.cals.clear();
     this.worker?.terminate();
     this.worker = null;
     this.workerReady = null;
   }
 
   private onMessage(m: FromWorker) {
-    if (m.type === 'json') {
-      const r = this.jsonReqs.get(m.req);
-      this.jsonReqs.delete(m.req);
-      if (r) {
-        if (m.blob) r.resolve(m.blob);
-        else r.reject(new Error(m.message ?? 'no JSON export'));
-      }
-      return;
-    }
-    if (m.type === 'calibration' || m.type === 'calibration-progress') {
-      const c = this.cals.get(m.req);
-      if (!c) return;
-      if (m.type === 'calibration-progress') c.onProgress(m.progress);
-      else {
-        this.cals.delete(m.req);
-        if (m.result) c.resolve(m.result);
-        else c.reject(new Error(m.message ?? 'calibration check failed'));
-      }
-      return;
-    }
     if (m.type === 'detail') {
       const r = this.reqs.get(m.req);
       this.reqs.delete(m.req);
@@ -185,7 +160,11 @@ export class Engine {
   }
 
   /** Starts a run; a run still in progress is cancelled first. */
-  run(input: RunInput, onProgress: (p: Progress) => void): Promise<RunSummary> {
+  async run(input: RunInput, onProgress: (p: Progress) => void): Promise<RunSummary> {
+    // a design axis is read by the cold module (cold.ts) into the bytes the hot one takes
+    const seq = ++this.runSeq;
+    input = await withAxisGeometry(input);
+    if (seq !== this.runSeq) throw new CancelledError();
     return this.start(onProgress, (id, key) => ({ type: 'run', id, key, ...input }), input, async (job, key) => {
       const core = await import('../pkg/shieldpose.js');
       await core.default({ module_or_path: await loadWasmBytes() });
@@ -206,23 +185,6 @@ export class Engine {
       this.local = { key, table: Promise.resolve(table) };
       return prepare(key, { ...output, table }, output.table);
     });
-  }
-
-  /** The JSON export of a run's inputs: the same run again, with only the JSON on (in the
-   * worker, or here when there is none). */
-  async json(input: RunInput): Promise<Blob> {
-    if (this.mode === 'worker') await this.prepare();
-    if (this.mode === 'worker' && this.worker) {
-      const req = this.nextReq++;
-      const w = this.worker;
-      return new Promise((resolve, reject) => {
-        this.jsonReqs.set(req, { resolve, reject });
-        w.postMessage({ type: 'json', req, input } satisfies ToWorker);
-      });
-    }
-    const core = await import('../pkg/shieldpose.js');
-    await core.default({ module_or_path: await loadWasmBytes() });
-    return runJsonExport(wasmFactory(core.Pipeline), input, () => {}, { between: () => new Promise((r) => setTimeout(r, 0)) });
   }
 
   /** One cycle's residuals and kept samples, from where run `key` was parsed. */
@@ -267,58 +229,6 @@ export class Engine {
       if (this.job === job) this.job = null;
       job.reject(e instanceof Error ? e : new Error(String(e)));
     }
-  }
-
-  /** The calibration check of the project and the two logs (calibration.ts), in the worker
-   * (heavy: it reads both logs and adjusts every eligible cycle), or here when there is none. */
-  async calibrate(input: CalibrationInput, onProgress: (p: CalibrationProgress) => void): Promise<CalibrationResult> {
-    await this.prepare();
-    const req = this.nextReq++;
-    return new Promise<CalibrationResult>((resolve, reject) => {
-      const entry = { resolve, reject, onProgress, cancelled: false };
-      this.cals.set(req, entry);
-      if (this.mode === 'worker' && this.worker) {
-        this.worker.postMessage({ type: 'calibrate', req, ...input } satisfies ToWorker);
-        return;
-      }
-      void (async () => {
-        try {
-          const core = await import('../pkg/shieldpose.js');
-          await core.default({ module_or_path: await loadWasmBytes() });
-          const r = await runCalibration(calibrationFactory(core.CalibrationCheck), input, onProgress, {
-            between: () => new Promise((r) => setTimeout(r, 0)),
-            isCancelled: () => entry.cancelled,
-          });
-          if (this.cals.delete(req)) resolve(r);
-        } catch (e) {
-          if (this.cals.delete(req)) reject(e instanceof Error ? e : new Error(String(e)));
-        }
-      })();
-    });
-  }
-
-  /** Cancels the calibration checks in flight (the worker is re-created, so a run waiting
-   * behind one is cancelled too). */
-  cancelCalibration(): boolean {
-    if (!this.cals.size) return false;
-    if (this.mode !== 'worker') {
-      for (const c of this.cals.values()) {
-        c.cancelled = true;
-        c.reject(new CancelledError());
-      }
-      this.cals.clear();
-      return true;
-    }
-    if (this.job) this.cancel();
-    else {
-      this.dropWorker();
-      void this.prepare();
-    }
-    return true;
-  }
-
-  get calibrating(): boolean {
-    return this.cals.size > 0;
   }
 
   /** Cancels the current run: the worker is terminated and a fresh one started. */

@@ -1,7 +1,8 @@
-// The import preview's calls of the main-thread core (core.ts; previewLog, importPresets):
-// small synchronous calls on the first rows of a log. The rule is the core's (crate/src/pipeline/preview.rs).
-import { loadWasmBytes } from './engine';
-import { loadCore, type ParamValue } from './core';
+// The import preview's calls of the cold module on the main thread (cold.ts, loaded when a preview
+// is first opened; previewLog, importPresets): small synchronous calls on the first rows of a log.
+// The rule is the core's (crate/src/pipeline/preview.rs).
+import { loadColdModule } from './cold';
+import type { ParamValue } from './core';
 
 export type LogKey = 'total_station' | 'inclinometer';
 
@@ -37,8 +38,8 @@ interface Core {
   importPresets(): Preset[];
 }
 
-/** The one main-thread core (core.ts), with the preview's calls. */
-const load = async (): Promise<Core> => (await loadCore(loadWasmBytes)) as unknown as Core;
+/** The cold module on the main thread, with the preview's calls. */
+const load = async (): Promise<Core> => (await loadColdModule()) as unknown as Core;
 
 export async function previewLog(bytes: Uint8Array, log: LogKey, projectJson: string, axes: 'north_east' | 'east_north'): Promise<Preview> {
   return (await load()).previewLog(bytes, log, projectJson, axes);

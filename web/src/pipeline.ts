@@ -2,20 +2,25 @@
 // (web/pkg/shieldpose.d.ts), behind a small interface so that the run logic can be exercised in
 // Vitest with a mock. The real class is `Pipeline` of web/pkg.
 import type { Pipeline } from '../pkg/shieldpose.js';
+import type { Pipeline as ColdPipeline } from '../pkg-cold/shieldpose_cold.js';
 import type { RunFiles, RunOutput } from './results';
 import type { CycleSteering, RingRecord } from './steering';
 
-/** What runPipeline uses of the wasm class: its exact signatures (the optional ones may be
- * missing in a mock). */
-export type PipelineLike = Pick<Pipeline,
-  'pushTotalStation' | 'endTotalStation' | 'pushInclinometer' | 'finish' | 'cyclesSolved' | 'table' | 'messages'
-  | 'resultsCsvBytes' | 'residualsCsvBytes' | 'stderrText'>
-  & Partial<Pick<Pipeline, 'cycleCount' | 'reportHtmlBytes' | 'setDesignAxis' | 'keepSamples' | 'samplesInJson' | 'setOutputs'
-    | 'setJsonOnly' | 'takeJsonCycles' | 'jsonHead' | 'jsonTail' | 'free'>>
+/** What every run through a core uses (the hot module's `Pipeline`, web/pkg, and the cold
+ * module's, web/pkg-cold): their exact signatures (the optional ones may be missing in a mock or in
+ * one of the two modules). */
+export type DriveLike = Pick<Pipeline, 'pushTotalStation' | 'endTotalStation' | 'pushInclinometer' | 'finish' | 'cyclesSolved'>
+  & Partial<Pick<Pipeline, 'cycleCount' | 'takeResultsCsv' | 'takeResidualsCsv' | 'setDesignAxisGeometry' | 'keepSamples' | 'samplesInJson' | 'setOutputs' | 'free'>>
+  // the cold module's: the axis readers, the JSON export and the report
+  & Partial<Pick<ColdPipeline, 'setDesignAxis' | 'reportHtmlBytes' | 'setJsonOnly' | 'takeJsonCycles' | 'jsonHead' | 'jsonTail'>>;
+
+/** What runPipeline uses of the hot module's class. */
+export type PipelineLike = DriveLike & Pick<Pipeline, 'table' | 'messages' | 'resultsCsvBytes' | 'residualsCsvBytes' | 'stderrText'>
   // the steering (docs/steering.md): a feed of each solved cycle's rows, and the ring table
   & { enableSteering?(): { take(): unknown; free?(): void }; rings?(): unknown };
 
-export type PipelineFactory = (projectJson: string, tsName: string, inclName: string) => PipelineLike;
+export type Factory<P> = (projectJson: string, tsName: string, inclName: string) => P;
+export type PipelineFactory = Factory<PipelineLike>;
 
 export interface RunInput {
   projectJson: string;
@@ -25,6 +30,8 @@ export interface RunInput {
   inclName: string;
   axis?: Blob | null;
   axisName?: string;
+  /** the axis read by the cold module (cold.ts withAxisGeometry): what the hot module takes */
+  axisGeometry?: Uint8Array;
   /** the report's language (the UI language: 'en' or 'zh') */
   lang?: string;
   /** maximum number of inclinometer samples kept for the point cloud (default KEEP_SAMPLES) */
@@ -86,17 +93,17 @@ export interface RunOptions {
 
 /** What `drive` leaves to its callers: set the outputs up before the logs, take them after. */
 interface Stage {
-  setup(p: PipelineLike): void;
+  setup(p: DriveLike): void;
   /** after the total-station log has ended */
-  afterTs?(p: PipelineLike): void;
+  afterTs?(p: DriveLike): void;
   /** after each inclinometer chunk, and after finish() */
-  drain?(p: PipelineLike): void;
+  drain?(p: DriveLike): void;
 }
 
 /** Feeds both logs to a pipeline chunk by chunk (File.slice, so a large log is never read at
  * once), then finishes it; `stage` sets the outputs up and drains them. */
 async function drive(
-  p: PipelineLike,
+  p: DriveLike,
   input: RunInput,
   onProgress: (p: Progress) => void,
   opts: RunOptions,
@@ -145,8 +152,9 @@ async function drive(
     report(phase, true);
   };
   if (input.axis) {
-    if (typeof p.setDesignAxis !== 'function') throw new Error('this build of the core cannot read a design axis');
-    p.setDesignAxis(input.axisName ?? 'axis', new Uint8Array(await input.axis.arrayBuffer()));
+    if (input.axisGeometry && typeof p.setDesignAxisGeometry === 'function') p.setDesignAxisGeometry(input.axisName ?? 'axis', input.axisGeometry);
+    else if (typeof p.setDesignAxis === 'function') p.setDesignAxis(input.axisName ?? 'axis', new Uint8Array(await input.axis.arrayBuffer()));
+    else throw new Error('this build of the core cannot read a design axis');
   }
   stage.setup(p);
   report('ts', true);
@@ -169,7 +177,7 @@ async function drive(
   return { timings, t0, now };
 }
 
-function freed(p: PipelineLike) {
+function freed(p: DriveLike) {
   try {
     p.free?.();
   } catch {
@@ -195,15 +203,15 @@ export async function runPipeline(
   const steering: CycleSteering[] = [];
   try {
     const { timings, t0, now } = await drive(p, input, onProgress, opts, {
-      afterTs(p) {
+      afterTs() {
         steerFeed = input.axis && typeof p.enableSteering === 'function' ? p.enableSteering() : null;
       },
       drain() {
         if (steerFeed) for (const x of steerFeed.take() as CycleSteering[]) steering.push(x);
       },
       setup(p) {
-        // results, residuals and the report summary; no JSON
-        p.setOutputs?.(false, true);
+        // results and residuals (and the report summary, in a core that makes the report); no JSON
+        p.setOutputs?.(false, typeof p.reportHtmlBytes === 'function');
         if (typeof p.keepSamples === 'function') p.keepSamples(input.keepSamples ?? KEEP_SAMPLES);
         // the samples go to the typed results only: the JSON export stays the CLI's
         if (typeof p.samplesInJson === 'function') p.samplesInJson(false);
@@ -231,7 +239,7 @@ export async function runPipeline(
 /** The JSON export of a run (formats.md "JSON export"; the CLI's `--json` file), made by running
  * the same inputs again with only the JSON on; its cycle objects are taken out of wasm memory as
  * they are written. */
-export async function runJsonExport(factory: PipelineFactory, input: RunInput, onProgress: (p: Progress) => void = () => {}, opts: RunOptions = {}): Promise<Blob> {
+export async function runJsonExport(factory: Factory<DriveLike>, input: RunInput, onProgress: (p: Progress) => void = () => {}, opts: RunOptions = {}): Promise<Blob> {
   const p = factory(input.projectJson, input.tsName, input.inclName);
   const parts: Uint8Array[] = [];
   try {
@@ -252,9 +260,31 @@ export async function runJsonExport(factory: PipelineFactory, input: RunInput, o
   }
 }
 
+/** The HTML report of a run (the CLI's `--report` file, in `lang`), made by running the same
+ * inputs again with only the report's summary kept (the cold module: web/pkg-cold). */
+export async function runReport(factory: Factory<DriveLike>, input: RunInput, lang?: string, opts: RunOptions = {}): Promise<Blob> {
+  const p = factory(input.projectJson, input.tsName, input.inclName);
+  try {
+    await drive(p, input, () => {}, opts, {
+      setup(p) {
+        if (typeof p.reportHtmlBytes !== 'function' || typeof p.setOutputs !== 'function') throw new Error('this build of the core cannot make the report');
+        p.setOutputs(false, true);
+      },
+      drain(p) {
+        // the CSVs are not kept (they were downloaded from the run itself)
+        p.takeResultsCsv?.();
+        p.takeResidualsCsv?.();
+      },
+    });
+    return blob(p.reportHtmlBytes!(lang ?? input.lang), 'text/html');
+  } finally {
+    freed(p);
+  }
+}
+
 /** Returns a factory for the wasm module's `Pipeline` class, or throws a clear error when the
  * core in this build has none. */
-export function wasmFactory(Cls: (new (projectJson: string, tsName: string, inclName: string) => PipelineLike) | undefined): PipelineFactory {
+export function wasmFactory<P extends DriveLike>(Cls: (new (projectJson: string, tsName: string, inclName: string) => P) | undefined): Factory<P> {
   if (typeof Cls !== 'function') {
     throw new Error('This build of the core has no Pipeline class (the chunked log pipeline); rebuild the wasm from a newer main.');
   }

@@ -1,20 +1,15 @@
-import type { Progress, RunInput } from './pipeline';
+import type { Progress } from './pipeline';
 import type { CycleDetail, RunHead, RunPart, StoredOutput } from './results';
-import type { CalibrationInput, CalibrationProgress, CalibrationResult } from './calibration';
 
 export type ToWorker =
   | { type: 'init'; wasm: ArrayBuffer }
-  | { type: 'run'; id: number; key: string; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string; axis?: Blob | null; axisName?: string; lang?: string }
+  | { type: 'run'; id: number; key: string; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string; axis?: Blob | null; axisName?: string; axisGeometry?: Uint8Array; lang?: string }
   /** a saved run: parse it (the summary comes back like a run's) and keep its detail */
   | { type: 'load'; id: number; key: string; output: StoredOutput }
   /** one cycle's detail of run `key`; the worker re-reads `table` (packTable) when it holds another run */
   | { type: 'detail'; req: number; key: string; cycle: string; table: Blob }
-  /** the JSON export of a run's inputs (runJsonExport) */
-  | { type: 'json'; req: number; input: RunInput }
   /** the main thread has taken a part (and let its event loop run): send the next one */
-  | { type: 'ack'; id: number }
-  /** the calibration check (calibration.ts) of the project and the two logs */
-  | ({ type: 'calibrate'; req: number } & CalibrationInput);
+  | { type: 'ack'; id: number };
 
 export type FromWorker =
   | { type: 'ready' }
@@ -22,7 +17,4 @@ export type FromWorker =
   | { type: 'part'; id: number; part: RunPart }
   | { type: 'done'; id: number; head: RunHead }
   | { type: 'detail'; req: number; detail: CycleDetail | null; message?: string }
-  | { type: 'json'; req: number; blob: Blob | null; message?: string }
-  | { type: 'error'; id: number; message: string }
-  | { type: 'calibration-progress'; req: number; progress: CalibrationProgress }
-  | { type: 'calibration'; req: number; result: CalibrationResult | null; message?: string };
+  | { type: 'error'; id: number; message: string };

@@ -1,5 +1,5 @@
 // "Check the calibration" (issue 14): a card on the Logs tab. It runs the core's calibration
-// check of the project and the two logs in the worker (engine.calibrate), then shows the table
+// check of the project and the two logs in the cold module's worker (cold.calibrate), then shows the table
 // of the installation parameters (project, estimate, σ, difference, w-test), the adjustment's
 // figures, the correlations, the verdict in plain words, the warnings, and the drift check as a
 // plot over time (one panel per free parameter, a step shows). "Use the estimated calibration"
@@ -13,7 +13,8 @@ import { PARAMS, driftSeries, inconsistentParams, stepInstant, weakParams, writt
 import { CancelledError } from './pipeline';
 import { serializeProject } from './project';
 import { parseLogTime, tickLabel, displayTime } from './timefmt';
-import { S, engine, announce, keepFocus, panels, saveProject } from './app';
+import { S, announce, keepFocus, panels, saveProject } from './app';
+import { cold } from './cold';
 import { offerUndo, snapshot } from './main';
 import { renderProject } from './view-project';
 
@@ -67,7 +68,7 @@ async function runCheck() {
   redraw('cal-cancel');
   announce(() => tc('cal.busy'));
   try {
-    const r = await engine.calibrate({ projectJson: project, ts, tsName: ts.name, incl, inclName: incl.name }, showProgress);
+    const r = await cold.calibrate({ projectJson: project, ts, tsName: ts.name, incl, inclName: incl.name }, showProgress);
     state = { status: 'done', check: r.check, ts, incl, project, applied: null };
     const n = r.check.cycles_used;
     announce(() => tc('cal.done', { n }));
@@ -97,7 +98,7 @@ function showProgress(p: CalibrationProgress) {
 }
 
 function cancelCheck() {
-  engine.cancelCalibration();
+  cold.cancelCalibration();
 }
 
 /** "Use the estimated calibration": the core's `written` values into the project, with Undo. */

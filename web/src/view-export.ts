@@ -1,13 +1,13 @@
 // The Export tab: downloads named by project and time span, the project file, the offline app,
 // and clearing the data kept on this device.
 import { h, clear, download } from './dom';
-import { t, coreText, type Key } from './i18n';
+import { t, coreText, getLang, type Key } from './i18n';
+import { cold } from './cold';
 import { emptyProject, serializeProject } from './project';
 import { downloadStem } from './state';
 import { store } from './store';
-import { S, setOutput, announce, panels, engine } from './app';
+import { S, setOutput, announce, panels } from './app';
 import { render, cancelRun } from './main';
-import type { RunInput } from './pipeline';
 
 // ---------------------------------------------------------------- export
 
@@ -34,8 +34,10 @@ export function renderExport() {
         ? h('div', { class: 'btncol' },
             link('export.results', out.files.resultsCsv, `${stem}.results.csv`, 'text/csv'),
             link('export.residuals', out.files.residualsCsv, `${stem}.residuals.csv`, 'text/csv'),
-            out.files.reportHtml !== undefined ? link('export.report', out.files.reportHtml, `${stem}.report.html`, 'text/html') : null,
-            out.inputs ? jsonButton(out.inputs, `${stem}.results.json`) : null,
+            // a saved run of an older app has its report; else it is made on request (cold module)
+            out.files.reportHtml !== undefined ? link('export.report', out.files.reportHtml, `${stem}.report.html`, 'text/html')
+              : out.inputs ? onRequest('export.report', 'export.reportMaking', 'export.reportFailed', () => cold.report(out.inputs!, getLang()), `${stem}.report.html`) : null,
+            out.inputs ? onRequest('export.json', 'export.jsonMaking', 'export.jsonFailed', () => cold.json(out.inputs!), `${stem}.results.json`) : null,
             link('export.messages', out.stderrText, `${stem}.messages.txt`, 'text/plain'))
         : h('p', { class: 'muted' }, S.failed ? t('results.failed', { msg: coreText(S.failed) }) : t('export.noResults')),
       h('div', { class: 'btncol' },
@@ -47,16 +49,17 @@ export function renderExport() {
       h('button', { type: 'button', class: 'btn danger', onclick: () => void clearAll() }, t('export.clear'))));
 }
 
-/** The JSON export is as large as all other downloads together (190 MB for a 100 MB log): it is
- * made when asked for, by running the run's inputs again in the worker (a few seconds). */
-function jsonButton(input: RunInput, name: string) {
-  const b = h('button', { type: 'button', class: 'btn' }, t('export.json')) as HTMLButtonElement;
+/** The JSON export (as large as all other downloads together: 190 MB for a 100 MB log) and the
+ * HTML report are made when asked for, by the cold module (cold.ts, loaded on first need) running
+ * the run's inputs again in its worker (a few seconds). */
+function onRequest(label: Key, making: Key, failed: Key, make: () => Promise<Blob>, name: string) {
+  const b = h('button', { type: 'button', class: 'btn' }, t(label)) as HTMLButtonElement;
   b.onclick = async () => {
     b.disabled = true;
     b.setAttribute('aria-busy', 'true');
-    b.textContent = t('export.jsonMaking');
+    b.textContent = t(making);
     try {
-      const blob = await engine.json(input);
+      const blob = await make();
       const u = URL.createObjectURL(blob);
       const a = h('a', { href: u, download: name, hidden: true });
       document.body.append(a);
@@ -64,11 +67,11 @@ function jsonButton(input: RunInput, name: string) {
       a.remove();
       setTimeout(() => URL.revokeObjectURL(u), 60_000);
     } catch (e) {
-      announce(() => t('export.jsonFailed', { msg: coreText(String((e as Error)?.message ?? e)) }), 'error');
+      announce(() => t(failed, { msg: coreText(String((e as Error)?.message ?? e)) }), 'error');
     } finally {
       b.disabled = false;
       b.removeAttribute('aria-busy');
-      b.textContent = t('export.json');
+      b.textContent = t(label);
     }
   };
   return b;

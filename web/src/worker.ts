@@ -3,12 +3,11 @@
 // thread (one copy in the bundle, and it works for the single-file build from file:// too).
 // The core's typed results are cut into compact per-cycle parts for the main thread here; the
 // table stays here for each cycle's detail on request (and is packed into a Blob for IndexedDB).
-import init, { CalibrationCheck, Pipeline } from '../pkg/shieldpose.js';
-import { runJsonExport, runPipeline, wasmFactory } from './pipeline';
+import init, { Pipeline } from '../pkg/shieldpose.js';
+import { runPipeline, wasmFactory } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
 import { detailByName, packTable, prepare, steeringByCycle, unpackTable, withSteering, type Prepared, type ResultTable } from './results';
 import type { SteeringRow } from './steering';
-import { calibrationFactory, runCalibration } from './calibration';
 
 declare const self: DedicatedWorkerGlobalScope;
 let ready: Promise<unknown> | null = null;
@@ -60,16 +59,6 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
     }
     return;
   }
-  if (msg.type === 'json') {
-    try {
-      if (!ready) throw new Error('core not initialised');
-      await ready;
-      post({ type: 'json', req: msg.req, blob: await runJsonExport(wasmFactory(Pipeline), msg.input) });
-    } catch (e) {
-      post({ type: 'json', req: msg.req, blob: null, message: message(e) });
-    }
-    return;
-  }
   if (msg.type === 'load') {
     try {
       const o = msg.output;
@@ -78,19 +67,6 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       await send(msg.id, prepare(msg.key, { ...o, table }, o.table));
     } catch (e) {
       post({ type: 'error', id: msg.id, message: message(e) });
-    }
-    return;
-  }
-  if (msg.type === 'calibrate') {
-    const { req } = msg;
-    try {
-      if (!ready) throw new Error('core not initialised');
-      await ready;
-      const factory = calibrationFactory(CalibrationCheck);
-      const result = await runCalibration(factory, msg, (progress) => post({ type: 'calibration-progress', req, progress }));
-      post({ type: 'calibration', req, result });
-    } catch (e) {
-      post({ type: 'calibration', req, result: null, message: message(e) });
     }
     return;
   }

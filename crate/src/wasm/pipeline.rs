@@ -10,11 +10,13 @@
 //! after `finish()`.
 //! Every method throws an `Error` with the message on failure.
 
+#[cfg(any(feature = "hot", not(feature = "cold")))]
 use super::typed;
+#[cfg(any(feature = "cold", not(feature = "hot")))]
 use crate::design_axis::{AxisOptions, DesignAxis};
-use crate::pipeline::{
-    Lang, Pipeline as Core, ReportOptions, RunSummary, StreamOutputs, TableObserver,
-};
+#[cfg(any(feature = "cold", not(feature = "hot")))]
+use crate::pipeline::{Lang, ReportOptions};
+use crate::pipeline::{Pipeline as Core, RunSummary, StreamOutputs, TableObserver};
 use std::sync::{Arc, Mutex};
 use wasm_bindgen::prelude::*;
 
@@ -56,6 +58,7 @@ impl Buf {
             .map(|v| String::from_utf8_lossy(&v).into_owned())
             .unwrap_or_default()
     }
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     fn bytes(&self) -> Vec<u8> {
         self.0.lock().map(|v| v.clone()).unwrap_or_default()
     }
@@ -106,7 +109,9 @@ impl Pipeline {
             table: TableObserver::default(),
             order: None,
         };
-        p.set_outputs(true, true)?;
+        // the hot module (web app) has neither the JSON export nor the report: both off there
+        let cold = cfg!(any(feature = "cold", not(feature = "hot")));
+        p.set_outputs(cold, cold)?;
         let table = Box::new(p.table.clone());
         p.running()?.observe(table).map_err(err)?;
         Ok(p)
@@ -146,6 +151,7 @@ impl Pipeline {
         Ok(())
     }
 
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// Only the JSON export (for a download made after the run, as another run of the same
     /// files): no results or residuals CSV, no report; drain the cycle objects with
     /// `takeJsonCycles()` and put them between `jsonHead()` and `jsonTail()`. Call before
@@ -164,18 +170,21 @@ impl Pipeline {
         Ok(())
     }
 
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// The JSON cycle objects written since the last take (see `setJsonOnly`).
     #[wasm_bindgen(js_name = takeJsonCycles)]
     pub fn take_json_cycles(&self) -> Vec<u8> {
         self.json.as_ref().map(Buf::take_bytes).unwrap_or_default()
     }
 
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// After `finish()`: the JSON export's text before its cycle objects.
     #[wasm_bindgen(js_name = jsonHead)]
     pub fn json_head(&self) -> Result<Vec<u8>, JsError> {
         Ok(self.output()?.json_envelope().0.into_bytes())
     }
 
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// After `finish()`: the JSON export's text after its cycle objects.
     #[wasm_bindgen(js_name = jsonTail)]
     pub fn json_tail(&self) -> Result<Vec<u8>, JsError> {
@@ -198,6 +207,7 @@ impl Pipeline {
         self.running()?.samples_in_json(on).map_err(err)
     }
 
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// The design axis (LandXML 1.2 or a `chainage,x,y,z` table; `fileName` is used in messages,
     /// `alignment` picks a LandXML alignment, default the first). Call before
     /// `pushTotalStation` (at the latest before `endTotalStation`); throws `PATH:LINE: REASON`
@@ -216,6 +226,22 @@ impl Pipeline {
         };
         let axis = DesignAxis::parse_with(bytes, file_name, &opts).map_err(err)?;
         core.set_design_axis(axis).map_err(err)?;
+        self.axis_file = Some(file_name.to_string());
+        Ok(())
+    }
+
+    #[cfg(any(feature = "hot", not(feature = "cold")))]
+    /// The design axis as the bytes of `designAxisGeometry` (the cold module's reader,
+    /// `design_axis::encoding`); `fileName` is the axis file's, for the report. Call before
+    /// `endTotalStation`; throws when the bytes are not an encoded axis.
+    #[wasm_bindgen(js_name = setDesignAxisGeometry)]
+    pub fn set_design_axis_geometry(
+        &mut self,
+        file_name: &str,
+        bytes: &[u8],
+    ) -> Result<(), JsError> {
+        let axis = crate::design_axis::encoding::decode(bytes).map_err(err)?;
+        self.running()?.set_design_axis(axis).map_err(err)?;
         self.axis_file = Some(file_name.to_string());
         Ok(())
     }
@@ -318,6 +344,7 @@ impl Pipeline {
         Ok(self.output()?.stderr_text())
     }
 
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// The JSON export (throws when `setOutputs` turned it off).
     pub fn json(&self) -> Result<String, JsError> {
         let out = self.output()?;
@@ -332,6 +359,7 @@ impl Pipeline {
         String::from_utf8(doc).map_err(err)
     }
 
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// The HTML report (throws when `setOutputs` turned it off); `lang`: `"en"` (default) or
     /// `"zh"` (a browser language such as `"zh-CN"` works too).
     #[wasm_bindgen(js_name = reportHtml)]
@@ -350,6 +378,7 @@ impl Pipeline {
             .ok_or_else(|| JsError::new("the report was turned off (setOutputs)"))
     }
 
+    #[cfg(any(feature = "hot", not(feature = "cold")))]
     /// After `finish()`: the typed results (`ResultTable` in web/src/results.ts: per-cycle
     /// columns as `Float64Array`s by name, residual rows and kept samples per cycle).
     pub fn table(&self) -> Result<typed::JsResultTable, JsError> {
@@ -362,6 +391,7 @@ impl Pipeline {
         typed::table(&t, run).map_err(|e| JsError::new(&format!("{e:?}")))
     }
 
+    #[cfg(any(feature = "hot", not(feature = "cold")))]
     /// After `finish()`: the run's messages as data (`RunMessages` in web/src/results.ts):
     /// per log its accounting and rejected rows `{code, params, file, line, column, text}`
     /// (`code`: the core's stable reason code), the failed cycles and the warnings.
@@ -384,6 +414,7 @@ impl Pipeline {
         Ok(self.residuals.take_bytes())
     }
 
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// `json()` as bytes.
     #[wasm_bindgen(js_name = jsonBytes)]
     pub fn json_bytes(&self) -> Result<Vec<u8>, JsError> {
@@ -399,6 +430,7 @@ impl Pipeline {
         Ok(doc)
     }
 
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// `reportHtml(lang)` as bytes.
     #[wasm_bindgen(js_name = reportHtmlBytes)]
     pub fn report_html_bytes(&self, lang: Option<String>) -> Result<Vec<u8>, JsError> {
