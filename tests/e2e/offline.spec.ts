@@ -1,7 +1,10 @@
 import type { Server } from 'node:http';
-import { test, expect, ready, tab, importAndSolve, EXAMPLE, ROOT, HAS_PIPELINE } from './fixtures';
+import { readFileSync } from 'node:fs';
+import { test, expect, ready, tab, importAndSolve, EXAMPLE, ROOT, SHARED, HAS_PIPELINE } from './fixtures';
 // @ts-expect-error plain ESM helper
 import { startServer } from './server.mjs';
+
+const D = `${SHARED}drives/design_axis/`;
 
 test('offline: after the service worker cached the app, a reload without network still solves', async ({ page, context }) => {
   const server: Server = await startServer(0);
@@ -25,6 +28,10 @@ test('offline: after the service worker cached the app, a reload without network
     await importAndSolve(page, { ts: `${EXAMPLE}ts.csv`, incl: `${EXAMPLE}incl.csv` });
     await tab(page, 'Results');
     await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
+    // the lazily loaded cold module (web/src/cold.ts) was precached too: the report works offline
+    await tab(page, 'Export');
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download report', exact: true }).click()]);
+    expect(readFileSync((await dl.path())!, 'utf8')).toMatch(/^<!DOCTYPE html>/i);
   } else {
     // the wasm itself still loads offline (from the precache)
     const ok = await page.evaluate(async () => {
@@ -50,6 +57,13 @@ test('file:// single-file build opens, imports and solves', async ({ page }) => 
     await tab(page, 'Results');
     await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
     await expect(page.getByText('Running on the main thread')).toHaveCount(0);
+    // the cold module is inlined too: a design axis of the user's and the report
+    await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
+    await tab(page, 'Export');
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download report', exact: true }).click()]);
+    const html = readFileSync((await dl.path())!, 'utf8');
+    expect(html).toMatch(/^<!DOCTYPE html>/i);
+    expect(html).toContain('axis.xml');
   } else {
     // the core loads in the worker from the inlined bytes; only the missing Pipeline stops it
     await expect(page.getByRole('status')).toContainText('no Pipeline class');

@@ -9,7 +9,7 @@
 // History: round 2 took the single module from 275 KB to 445 KB gzip (limit 350 → 560 KB); round
 // 2 session 2 to 607.3 KB (limit 612 KB, docs/performance.md "Wasm size"). Round 2 session 3
 // (branch lazy, docs/performance.md "the lazy module"): the hot/cold split.
-import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
@@ -61,6 +61,8 @@ for (const f of files.sort()) {
   rows.push(`${(g / 1000).toFixed(1).padStart(8)} KB  ${first ? 'initial' : 'lazy   '}  ${f}`);
 }
 console.log(rows.join('\n'));
+// for tests/e2e/lazy.spec.ts: the files the first page load must fetch, and the others
+writeFileSync(join(dir, '.vite', 'budget.json'), JSON.stringify({ initial: files.filter((f) => initial.has(f)), lazy: files.filter((f) => !initial.has(f)) }, null, 1));
 console.log(`bundle initial (first page load: js+css+wasm, gzip): ${(sumInitial / 1000).toFixed(1)} KB of ${LIMIT_INITIAL / 1000} KB`);
 console.log(`bundle total (with the lazily loaded cold module): ${(sumTotal / 1000).toFixed(1)} KB of ${LIMIT_TOTAL / 1000} KB`);
 let bad = false;

@@ -1,0 +1,108 @@
+// The lazily loaded cold module (docs/performance.md "the lazy module"; web/src/cold.ts): the first
+// page load fetches exactly the files web/scripts/budget.mjs counts as initial (the hot wasm, no
+// cold chunk), the first start solves the example with its design axis without the cold module,
+// and the cold module arrives on first need — the report, a design axis of the user's, the import
+// preview — with a visible loading state, giving the same results as the CLI's expected files.
+import { readFileSync } from 'node:fs';
+import type { Page } from '@playwright/test';
+import { test, expect, ready, tab, importAndSolve, parseCsv, ROOT, SHARED } from './fixtures';
+
+// the page's own fetches only (the service worker would precache the cold module in the background)
+test.use({ serviceWorkers: 'block' });
+
+const budget = () => JSON.parse(readFileSync(`${ROOT}dist/.vite/budget.json`, 'utf8')) as { initial: string[]; lazy: string[] };
+const D = `${SHARED}drives/design_axis/`;
+
+/** The app's JS/CSS/wasm files the page fetched, relative to dist/ (the service worker is not there). */
+function assets(requests: string[]): string[] {
+  return [...new Set(requests.filter((u) => /^http:/.test(u)).map((u) => new URL(u).pathname.replace(/^\//, '')).filter((p) => /\.(js|css|wasm)$/.test(p)))].sort();
+}
+
+/** Records every cold-loading status line shown (it can be brief). */
+async function watchLoading(page: Page) {
+  await page.addInitScript(() => {
+    const w = window as unknown as { coldShown: string[] };
+    w.coldShown = [];
+    new MutationObserver((ms) => {
+      for (const m of ms) for (const n of m.addedNodes) if (n instanceof HTMLElement && n.classList.contains('cold-loading')) w.coldShown.push(n.textContent ?? '');
+    }).observe(document, { childList: true, subtree: true });
+  });
+}
+const shown = (page: Page) => page.evaluate(() => (window as unknown as { coldShown: string[] }).coldShown);
+
+test('the first load fetches only the hot module; the report brings the cold one', async ({ page, requests }) => {
+  const b = budget();
+  expect(b.initial.some((f) => /shieldpose_bg-.*\.wasm$/.test(f))).toBe(true);
+  expect(b.lazy.some((f) => /shieldpose_cold_bg-.*\.wasm$/.test(f))).toBe(true);
+  await watchLoading(page);
+  await page.goto('./');
+  await ready(page);
+  // the first-start example, solved with its design axis (pre-encoded: no cold module)
+  const table = page.getByRole('table', { name: 'Cycle results', exact: true });
+  await expect(table.locator('tbody tr')).toHaveCount(60);
+  await page.waitForLoadState('networkidle');
+  expect(assets(requests)).toEqual(b.initial.filter((f) => f !== 'sw.js').sort());
+  expect(await page.evaluate(() => document.documentElement.dataset.coldLoaded)).toBeUndefined();
+  expect(await shown(page)).toEqual([]);
+  await tab(page, 'Export');
+  const [dc] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download results CSV', exact: true }).click()]);
+  const csv = parseCsv(readFileSync((await dc.path())!, 'utf8'));
+  const k = csv.header.indexOf('hdev_tail_mm');
+  expect(k).toBeGreaterThan(0);
+  expect(csv.rows.filter((r) => r[k] !== '').length).toBe(60);
+
+  // first need: the report
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download report', exact: true }).click()]);
+  expect(dl.suggestedFilename()).toMatch(/\.report\.html$/);
+  const html = readFileSync((await dl.path())!, 'utf8');
+  expect(html).toMatch(/^<!DOCTYPE html>/i);
+  // the example's 60 cycles and its axis are in it
+  expect(html).toContain('paper-example-axis.xml');
+  expect(await shown(page)).toEqual(['Loading the report and design-axis module…']);
+  const after = assets(requests);
+  const cold = after.filter((f) => !b.initial.includes(f));
+  expect(cold.some((f) => /shieldpose_cold_bg-.*\.wasm$/.test(f))).toBe(true);
+  expect(cold.every((f) => b.lazy.includes(f))).toBe(true);
+  // the JSON export: the cold module is there already (no second loading line)
+  const [dj] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download results JSON', exact: true }).click()]);
+  const json = JSON.parse(readFileSync((await dj.path())!, 'utf8'));
+  expect(json.cycles.length).toBe(60);
+  expect(await shown(page)).toHaveLength(1);
+});
+
+test("a design axis of the user's brings the cold module; the deviations are expected.csv's", async ({ page, requests }) => {
+  const b = budget();
+  await watchLoading(page);
+  await page.goto('./');
+  await ready(page);
+  await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
+  expect(assets(requests).some((f) => b.lazy.includes(f))).toBe(false);
+  await page.getByRole('button', { name: 'New project', exact: true }).click();
+  await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
+  expect(await shown(page)).toEqual(['Loading the report and design-axis module…']);
+  expect(assets(requests).some((f) => /shieldpose_cold_bg-.*\.wasm$/.test(f))).toBe(true);
+  await tab(page, 'Export');
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download results CSV', exact: true }).click()]);
+  const got = parseCsv(readFileSync((await dl.path())!, 'utf8'));
+  const want = parseCsv(readFileSync(`${D}expected.csv`, 'utf8'));
+  expect(got.header).toEqual(want.header);
+  expect(got.rows.length).toBe(want.rows.length);
+  for (const name of ['chainage_tail_m', 'hdev_tail_mm', 'vdev_tail_mm', 'hdev_head_mm', 'vdev_head_mm', 'alarm']) {
+    const k = want.header.indexOf(name);
+    for (let i = 0; i < want.rows.length; i++) {
+      const [g, w] = [got.rows[i][k], want.rows[i][k]];
+      if (w === '') expect(g).toBe('');
+      else expect(Math.abs(Number(g) - Number(w))).toBeLessThanOrEqual(1e-6 * Math.max(1, Math.abs(Number(w))));
+    }
+  }
+});
+
+test('a broken axis file is refused by the cold reader with its line, before the run', async ({ page }) => {
+  await page.goto('./');
+  await ready(page);
+  await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
+  await tab(page, 'Logs');
+  await page.getByLabel('Design axis', { exact: true }).setInputFiles({ name: 'broken.xml', mimeType: 'application/xml', buffer: Buffer.from('<?xml version="1.0"?>\n<LandXML>\n<Alignments>\n</LandXML>\n') });
+  await page.getByRole('button', { name: 'Solve', exact: true }).click();
+  await expect(page.getByRole('status')).toContainText('broken.xml:', { timeout: 60_000 });
+});
