@@ -1,5 +1,5 @@
 # Web app (web/, static/, tests/e2e/). Included by the root Makefile; paths are relative to the
-# repository root. Needs web/pkg from `make wasm` (wasm-bindgen --target web output).
+# repository root. Needs web/pkg and web/pkg-cold from `make wasm` (wasm-pack --target web output).
 .PHONY: web-setup web-build serve web-test web-unit web-e2e web-clean web-cli bench-web bench-report
 
 WEB_NPM_STAMP := web/node_modules/.package-lock.json
@@ -21,12 +21,19 @@ tests/e2e/node_modules:
 WEB_CRATE_SOURCES := $(shell find crate/src -name '*.rs' 2>/dev/null) crate/Cargo.toml Cargo.lock
 web/pkg/shieldpose_bg.wasm: $(WEB_CRATE_SOURCES) | web-setup
 	$(MAKE) wasm
-	@touch web/pkg/shieldpose_bg.wasm web/pkg/shieldpose.js
+	@touch web/pkg/shieldpose_bg.wasm web/pkg/shieldpose.js web/pkg-cold/shieldpose_cold_bg.wasm
 web/pkg/shieldpose.js: web/pkg/shieldpose_bg.wasm
+# the cold module comes from the same `make wasm` (rebuilt here only when it is missing or older)
+web/pkg-cold/shieldpose_cold_bg.wasm: $(WEB_CRATE_SOURCES) | web-setup
+	$(MAKE) wasm
+	@touch web/pkg/shieldpose_bg.wasm web/pkg/shieldpose.js web/pkg-cold/shieldpose_cold_bg.wasm
 
-# dist/ (the PWA) and dist/shieldpose-offline.html (single file, wasm inlined); checks the
-# bundle budget (JS+CSS+wasm gzip <= 612 KB, issue 12's target 330 KB; see web/scripts/budget.mjs).
-web-build: web-setup web/pkg/shieldpose_bg.wasm web/pkg/shieldpose.js
+# dist/ (the PWA) and dist/shieldpose-offline.html (single file, both wasm modules inlined); checks
+# the bundle budget (web/scripts/budget.mjs, gzip): the first page load (JS+CSS+hot wasm) <= 430 KB,
+# issue 12's target 330 KB not met (427.0 KB); everything with the lazily loaded cold module
+# (web/pkg-cold: report, JSON export, axis readers, calibration, import preview) <= 930 KB
+# (docs/performance.md "the lazy module").
+web-build: web-setup web/pkg/shieldpose_bg.wasm web/pkg/shieldpose.js web/pkg-cold/shieldpose_cold_bg.wasm
 	@bash -euo pipefail -c 'cd web && NO_COLOR=1 npm run --silent build'
 
 serve: web-build

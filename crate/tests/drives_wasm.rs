@@ -2,7 +2,8 @@
 //! wasm-bindgen-test-runner: `cargo test --target wasm32-unknown-unknown --no-default-features
 //! --test drives_wasm`): chunked input, the exact-match fields of the expected files, and
 //! errors thrown as JS `Error`s.
-#![cfg(target_arch = "wasm32")]
+// The cold module's exports (`--features cold`, or neither feature).
+#![cfg(all(target_arch = "wasm32", any(feature = "cold", not(feature = "hot"))))]
 
 use shieldpose::wasm::Pipeline;
 use wasm_bindgen::JsValue;

@@ -1,7 +1,8 @@
 //! The fusion vectors through the wasm export `solveCycle` with plain JS values (run under
 //! Node by wasm-bindgen-test-runner): the JS path agrees with the in-crate Rust path to 1e-12
 //! relative and with the vectors' expected values; a bad input throws an `Error`.
-#![cfg(target_arch = "wasm32")]
+// The cold module's exports (`--features cold`, or neither feature).
+#![cfg(all(target_arch = "wasm32", any(feature = "cold", not(feature = "hot"))))]
 
 use serde_json::{json, Value};
 use shieldpose::single_cycle;

@@ -1,7 +1,8 @@
 //! The wasm bindings on mapped logs (run under Node by wasm-bindgen-test-runner): `inspectLog`
 //! gives the core's inspection as a plain JS object, and the JS `Pipeline` reads a log through
 //! the project's `import` mapping exactly as the native pipeline does.
-#![cfg(target_arch = "wasm32")]
+// The cold module's exports (`--features cold`, or neither feature).
+#![cfg(all(target_arch = "wasm32", any(feature = "cold", not(feature = "hot"))))]
 
 use serde_json::Value;
 use shieldpose::wasm::{import_presets, inspect_log, preview_log, Pipeline};

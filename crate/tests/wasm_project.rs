@@ -1,7 +1,8 @@
 //! The project editor's bindings and the message catalogue under wasm (wasm-bindgen-test-runner
 //! under Node): typed JS objects with the core's key paths and codes, and `messageText` giving
 //! the catalogue's English and Chinese.
-#![cfg(target_arch = "wasm32")]
+// The hot module's exports (`--features hot`, or neither feature).
+#![cfg(all(target_arch = "wasm32", any(feature = "hot", not(feature = "cold"))))]
 
 use serde_json::Value;
 use shieldpose::wasm::{message_text, project_check, project_defaults, project_parse};

@@ -1,0 +1,171 @@
+//! The web app's two wasm modules (crate features `hot` / `cold`, docs/performance.md "the lazy
+//! module"), run under Node by wasm-bindgen-test-runner for each build: `make test-wasm` runs this
+//! file with `--features hot`, with `--features cold` and with neither (both modules' exports).
+//! The hot `Pipeline` takes the design axis as the bytes the cold `designAxisGeometry` makes
+//! (`design_axis::encoding`); the design_axis drive's deviations then match its expected.csv,
+//! and through both modules the outputs are byte-identical to the one-module path.
+#![cfg(target_arch = "wasm32")]
+
+use shieldpose::wasm::Pipeline;
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::*;
+
+macro_rules! drive {
+    ($f:literal) => {
+        include_str!(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../shared/drives/design_axis/",
+            $f
+        ))
+    };
+}
+
+fn message(e: wasm_bindgen::JsError) -> String {
+    let v: JsValue = e.into();
+    js_sys::Error::from(v).message().into()
+}
+
+fn new_pipeline() -> Pipeline {
+    Pipeline::new(drive!("project.json"), "ts.csv", "incl.csv")
+        .map_err(message)
+        .expect("project")
+}
+
+fn run(mut p: Pipeline) -> Pipeline {
+    for c in drive!("ts.csv").as_bytes().chunks(1 << 16) {
+        p.push_total_station(c).map_err(message).expect("ts");
+    }
+    p.end_total_station().map_err(message).expect("end ts");
+    for c in drive!("incl.csv").as_bytes().chunks(1 << 16) {
+        p.push_inclinometer(c).map_err(message).expect("incl");
+    }
+    p.finish().map_err(message).expect("finish");
+    p
+}
+
+/// The deviations of a results CSV against expected.csv (the drive author's computation).
+#[allow(dead_code)]
+fn check_deviations(got: &str) {
+    let want = drive!("expected.csv");
+    let head: Vec<&str> = want.lines().next().unwrap_or_default().split(',').collect();
+    assert_eq!(got.lines().next(), want.lines().next(), "header");
+    assert_eq!(got.lines().count(), want.lines().count());
+    let mut n = 0;
+    for name in [
+        "chainage_tail_m",
+        "hdev_tail_mm",
+        "vdev_tail_mm",
+        "hdev_head_mm",
+        "vdev_head_mm",
+        "alarm",
+    ] {
+        let k = head.iter().position(|h| *h == name).expect(name);
+        for (g, w) in got.lines().zip(want.lines()).skip(1) {
+            let (g, w) = (
+                g.split(',').nth(k).unwrap_or_default(),
+                w.split(',').nth(k).unwrap_or_default(),
+            );
+            let (a, b): (f64, f64) = (g.parse().unwrap_or(f64::NAN), w.parse().unwrap_or(f64::NAN));
+            assert!(
+                (a - b).abs() <= 1e-6 * b.abs().max(1.0),
+                "{name}: {g} vs {w}"
+            );
+            n += 1;
+        }
+    }
+    assert!(n > 100);
+}
+
+/// The hot module alone: the axis bytes made by the core's reader and encoder (linked into
+/// this test natively as Rust, as the cold module's `designAxisGeometry` makes them).
+#[cfg(any(feature = "hot", not(feature = "cold")))]
+#[wasm_bindgen_test]
+fn the_hot_pipeline_takes_the_axis_as_bytes() {
+    use shieldpose::design_axis::{encoding, DesignAxis};
+    let axis = DesignAxis::parse(drive!("axis.xml").as_bytes(), "axis.xml", None).expect("axis");
+    let mut p = new_pipeline();
+    p.set_design_axis_geometry("axis.xml", &encoding::encode(&axis))
+        .map_err(message)
+        .expect("geometry");
+    let p = run(p);
+    check_deviations(&p.results_csv().unwrap_or_default());
+    // the typed results are there, with the axis columns
+    assert!(p.table().is_ok());
+    // bytes that are not an axis: a JS Error naming the encoding
+    let e = new_pipeline()
+        .set_design_axis_geometry("axis.xml", b"<LandXML/>")
+        .map_err(message)
+        .expect_err("not an axis");
+    assert!(e.contains("encoded design axis"), "{e}");
+}
+
+/// The cold module alone: its reader's bytes decode to the file's axis; a broken file is a
+/// located error; its `Pipeline` makes the report with the axis.
+#[cfg(any(feature = "cold", not(feature = "hot")))]
+#[wasm_bindgen_test]
+fn the_cold_reader_and_report() {
+    use shieldpose::design_axis::{encoding, DesignAxis};
+    let g = shieldpose::wasm::design_axis_geometry(
+        drive!("project.json"),
+        "axis.xml",
+        drive!("axis.xml").as_bytes(),
+        None,
+    )
+    .map_err(message)
+    .expect("geometry");
+    let axis = DesignAxis::parse(drive!("axis.xml").as_bytes(), "axis.xml", None).expect("axis");
+    assert_eq!(encoding::decode(&g), Ok(axis));
+    let e = shieldpose::wasm::design_axis_geometry(
+        drive!("project.json"),
+        "broken.xml",
+        b"<?xml version=\"1.0\"?>\n<LandXML>\n</LandXML>\n",
+        None,
+    )
+    .map_err(message)
+    .expect_err("broken");
+    assert!(e.starts_with("broken.xml:"), "{e}");
+    let mut p = new_pipeline();
+    p.set_design_axis("axis.xml", drive!("axis.xml").as_bytes(), None)
+        .map_err(message)
+        .expect("axis");
+    let p = run(p);
+    check_deviations(&p.results_csv().unwrap_or_default());
+    let html = p.report_html(None).map_err(message).expect("report");
+    assert!(html.starts_with("<!DOCTYPE html>") && html.contains("axis.xml"));
+}
+
+/// Both modules' exports (the Node build): the cold reader's bytes in the hot `Pipeline` give
+/// byte-identical outputs to the one-module path (`setDesignAxis` on the file).
+#[cfg(not(any(feature = "hot", feature = "cold")))]
+#[wasm_bindgen_test]
+fn through_both_modules_the_outputs_are_byte_identical() {
+    let g = shieldpose::wasm::design_axis_geometry(
+        drive!("project.json"),
+        "axis.xml",
+        drive!("axis.xml").as_bytes(),
+        None,
+    )
+    .map_err(message)
+    .expect("geometry");
+    let mut a = new_pipeline();
+    a.set_design_axis_geometry("axis.xml", &g)
+        .map_err(message)
+        .expect("geometry");
+    let mut b = new_pipeline();
+    b.set_design_axis("axis.xml", drive!("axis.xml").as_bytes(), None)
+        .map_err(message)
+        .expect("axis");
+    let (a, b) = (run(a), run(b));
+    let out = |p: &Pipeline| {
+        (
+            p.results_csv().unwrap_or_default(),
+            p.residuals_csv().unwrap_or_default(),
+            p.stderr_text().unwrap_or_default(),
+            p.json().unwrap_or_default(),
+            p.report_html(None).unwrap_or_default(),
+        )
+    };
+    let (oa, ob) = (out(&a), out(&b));
+    assert!(!oa.0.is_empty() && !oa.4.is_empty());
+    assert_eq!(oa, ob);
+}
