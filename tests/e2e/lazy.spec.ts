@@ -3,7 +3,10 @@
 // cold chunk), the first start solves the example with its design axis without the cold module,
 // and the cold module arrives on first need — the report, a design axis of the user's, the import
 // preview — with a visible loading state, giving the same results as the CLI's expected files.
-import { readFileSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import type { Page } from '@playwright/test';
 import { test, expect, ready, tab, importAndSolve, parseCsv, ROOT, SHARED } from './fixtures';
 
@@ -12,6 +15,7 @@ test.use({ serviceWorkers: 'block' });
 
 const budget = () => JSON.parse(readFileSync(`${ROOT}dist/.vite/budget.json`, 'utf8')) as { initial: string[]; lazy: string[] };
 const D = `${SHARED}drives/design_axis/`;
+const CLI = join(process.env.CARGO_TARGET_DIR ?? `${ROOT}target`, 'release', 'shieldpose');
 
 /** The app's JS/CSS/wasm files the page fetched, relative to dist/ (the service worker is not there). */
 function assets(requests: string[]): string[] {
@@ -94,6 +98,14 @@ test("a design axis of the user's brings the cold module; the deviations are exp
       if (w === '') expect(g).toBe('');
       else expect(Math.abs(Number(g) - Number(w))).toBeLessThanOrEqual(1e-6 * Math.max(1, Math.abs(Number(w))));
     }
+  }
+  // the report, made by the cold module on request, is the CLI's file byte for byte
+  if (existsSync(CLI)) {
+    const out = join(mkdtempSync(join(tmpdir(), 'sp-lazy-')), 'report.html');
+    execFileSync(CLI, ['solve', '--project', 'project.json', '--total-station', 'ts.csv', '--inclinometer', 'incl.csv', '--design-axis', 'axis.xml',
+      '--out', join(out, '..', 'r.csv'), '--residuals', join(out, '..', 'res.csv'), '--report', out], { cwd: D, stdio: 'pipe' });
+    const [dr] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download report', exact: true }).click()]);
+    expect(readFileSync((await dr.path())!, 'utf8')).toBe(readFileSync(out, 'utf8'));
   }
 });
 
