@@ -8,7 +8,7 @@ import { existsSync, mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from '@playwright/test';
-import { test, expect, ready, tab, importAndSolve, parseCsv, ROOT, SHARED } from './fixtures';
+import { test, expect, ready, tab, importAndSolve, parseCsv, ROOT, SHARED, SHOTS } from './fixtures';
 
 // the page's own fetches only (the service worker would precache the cold module in the background)
 test.use({ serviceWorkers: 'block' });
@@ -55,8 +55,27 @@ test('the first load fetches only the hot module; the report brings the cold one
   expect(k).toBeGreaterThan(0);
   expect(csv.rows.filter((r) => r[k] !== '').length).toBe(60);
 
-  // first need: the report
-  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download report', exact: true }).click()]);
+  // first need: the report. The cold wasm is held back until the loading line has been seen
+  // (and photographed at phone width: no sideways scrolling).
+  let release: () => void = () => {};
+  const held = new Promise<void>((r) => (release = r));
+  await page.route(/_cold_bg-.*\.wasm$/, async (route) => {
+    await held;
+    await route.continue();
+  });
+  await page.setViewportSize({ width: 390, height: 844 });
+  const download = page.waitForEvent('download');
+  await page.getByRole('button', { name: 'Download report', exact: true }).click();
+  const line = page.locator('.cold-loading');
+  await expect(line).toBeVisible();
+  await expect(line).toHaveText('Loading the report and design-axis module…');
+  await expect(page.getByRole('button', { name: 'Making the report…', exact: true })).toBeDisabled();
+  expect(await page.evaluate(() => document.documentElement.scrollWidth <= window.innerWidth)).toBe(true);
+  await page.screenshot({ path: `${SHOTS}390x844-cold-loading.png` });
+  release();
+  const dl = await download;
+  await expect(line).toHaveCount(0);
+  await page.setViewportSize({ width: 1024, height: 768 });
   expect(dl.suggestedFilename()).toMatch(/\.report\.html$/);
   const html = readFileSync((await dl.path())!, 'utf8');
   expect(html).toMatch(/^<!DOCTYPE html>/i);
