@@ -20,7 +20,7 @@ macro_rules! drive {
     };
 }
 
-fn message(e: wasm_bindgen::JsError) -> String {
+fn message(e: impl Into<JsValue>) -> String {
     let v: JsValue = e.into();
     js_sys::Error::from(v).message().into()
 }
@@ -196,4 +196,102 @@ fn bad_design_axis_is_a_located_js_error() {
         .map(message)
         .unwrap_or_default();
     assert!(e.starts_with("axis.xml:") && e.contains("NOPE"), "{e}");
+}
+
+fn prop(e: &JsValue, k: &str) -> JsValue {
+    js_sys::Reflect::get(e, &JsValue::from_str(k)).unwrap_or(JsValue::UNDEFINED)
+}
+
+/// `messageText(code, params, lang)` of a thrown error's typed message.
+fn text_of(e: &JsValue, lang: &str) -> String {
+    let code = prop(e, "code").as_string().unwrap_or_default();
+    shieldpose::wasm::message_text(&code, prop(e, "params"), lang).unwrap_or_default()
+}
+
+#[wasm_bindgen_test]
+fn run_errors_carry_their_code_and_params() {
+    // Logs of two time kinds: the run stops with `run.mixed-time-kinds`.
+    let mut p = Pipeline::new(
+        drive!("paper_example", "project.json"),
+        "ts.csv",
+        "incl.csv",
+    )
+    .map_err(message)
+    .expect("project");
+    p.push_total_station(drive!("paper_example", "ts.csv").as_bytes())
+        .map_err(message)
+        .expect("ts");
+    p.end_total_station().map_err(message).expect("end");
+    let e: JsValue = p
+        .push_inclinometer(drive!("mixed_formats", "incl.csv").as_bytes())
+        .err()
+        .map(JsValue::from)
+        .unwrap_or(JsValue::UNDEFINED);
+    assert_eq!(
+        prop(&e, "code").as_string().as_deref(),
+        Some("run.mixed-time-kinds")
+    );
+    let params = prop(&e, "params");
+    assert_eq!(
+        prop(&params, "ts_file").as_string().as_deref(),
+        Some("ts.csv")
+    );
+    assert_eq!(
+        prop(&params, "incl_file").as_string().as_deref(),
+        Some("incl.csv")
+    );
+    // the English message is the catalogue's English of the code and params
+    assert_eq!(text_of(&e, "en"), message(e.clone()));
+    let zh = text_of(&e, "zh");
+    assert!(zh.ends_with("两个日志必须使用同一种时间"), "{zh}");
+
+    // An empty inclinometer log: no header line, the file named.
+    let mut p = Pipeline::new(
+        drive!("paper_example", "project.json"),
+        "ts.csv",
+        "incl.csv",
+    )
+    .map_err(message)
+    .expect("project");
+    p.push_total_station(drive!("paper_example", "ts.csv").as_bytes())
+        .map_err(message)
+        .expect("ts");
+    p.end_total_station().map_err(message).expect("end");
+    let e: JsValue = p
+        .push_inclinometer(b"")
+        .and_then(|_| p.finish())
+        .err()
+        .map(JsValue::from)
+        .unwrap_or(JsValue::UNDEFINED);
+    assert_eq!(
+        prop(&e, "code").as_string().as_deref(),
+        Some("run.no-header")
+    );
+    assert_eq!(prop(&e, "file").as_string().as_deref(), Some("incl.csv"));
+    assert_eq!(text_of(&e, "zh"), "incl.csv：没有表头行");
+}
+
+#[wasm_bindgen_test]
+fn design_axis_errors_carry_the_location_and_the_reason() {
+    let mut p = Pipeline::new(drive!("design_axis", "project.json"), "ts.csv", "incl.csv")
+        .map_err(message)
+        .expect("project");
+    let bad = "chainage,x,y,z\n0,0,0,0\n1,1,x,0\n";
+    let e: JsValue = p
+        .set_design_axis("axis.csv", bad.as_bytes(), None)
+        .err()
+        .map(JsValue::from)
+        .unwrap_or(JsValue::UNDEFINED);
+    assert_eq!(
+        prop(&e, "code").as_string().as_deref(),
+        Some("axis.error-at")
+    );
+    assert_eq!(prop(&e, "file").as_string().as_deref(), Some("axis.csv"));
+    assert_eq!(prop(&e, "line").as_f64(), Some(3.0));
+    let reason = prop(&prop(&e, "params"), "reason");
+    assert_eq!(
+        prop(&reason, "code").as_string().as_deref(),
+        Some("axis-table.bad-number")
+    );
+    assert_eq!(text_of(&e, "zh"), "axis.csv:3：字段 'y'：无效的数值 'x'");
 }

@@ -11,7 +11,7 @@ const PROJECT: &str = include_str!("../../../shared/drives/paper_example/project
 const TS: &str = include_str!("../../../shared/drives/paper_example/ts.csv");
 const INCL: &str = include_str!("../../../shared/drives/paper_example/incl.csv");
 
-fn ok<T>(r: Result<T, wasm_bindgen::JsError>) -> T {
+fn ok<T, E>(r: Result<T, E>) -> T {
     match r {
         Ok(v) => v,
         Err(_) => panic!("the binding threw"),

@@ -288,6 +288,7 @@ const WORDS: &[(&str, &str)] = &[
 pub(super) fn template(code: &str, lang: Lang) -> Option<&'static str> {
     TEMPLATES
         .iter()
+        .chain(super::catalogue_errors::TEMPLATES)
         .find(|t| t.0 == code)
         .map(|t| if lang == Lang::Zh { t.2 } else { t.1 })
 }
@@ -298,6 +299,7 @@ fn word(w: &str, lang: Lang) -> String {
         Lang::En => w.to_string(),
         Lang::Zh => WORDS
             .iter()
+            .chain(super::catalogue_errors::WORDS)
             .find(|x| x.0 == w)
             .map_or_else(|| w.to_string(), |x| x.1.to_string()),
     }
@@ -310,6 +312,11 @@ fn param_text(p: &Param, lang: Lang, translate: bool) -> String {
         Param::Text(s) if translate => word(s, lang),
         Param::Text(s) => s.clone(),
         Param::Msg(m) => render(m, lang),
+        Param::List(ms) => ms
+            .iter()
+            .map(|m| render(m, lang))
+            .collect::<Vec<_>>()
+            .join("\n"),
     }
 }
 
@@ -368,8 +375,12 @@ mod tests {
             v.sort();
             v
         };
-        for (i, (code, en, zh)) in TEMPLATES.iter().enumerate() {
-            assert!(TEMPLATES[..i].iter().all(|t| t.0 != *code), "{code} twice");
+        let all: Vec<_> = TEMPLATES
+            .iter()
+            .chain(super::super::catalogue_errors::TEMPLATES)
+            .collect();
+        for (i, (code, en, zh)) in all.iter().enumerate() {
+            assert!(all[..i].iter().all(|t| t.0 != *code), "{code} twice");
             assert_eq!(names(en), names(zh), "{code}");
         }
     }

@@ -9,6 +9,8 @@
 //! except the few enumerated words a template marks for translation.
 
 mod catalogue;
+mod catalogue_errors;
+mod errors;
 
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -38,13 +40,15 @@ impl FromStr for Lang {
     }
 }
 
-/// A parameter's value: a number, a text (data, shown as it is) or a nested message.
+/// A parameter's value: a number, a text (data, shown as it is), a nested message or a list of
+/// messages (rendered one per line).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum Param {
     Num(f64),
     Text(String),
     Msg(Box<Message>),
+    List(Vec<Message>),
 }
 
 impl From<f64> for Param {

@@ -85,6 +85,8 @@ pub struct PreviewFailure {
     /// `bad-header` or `other`.
     pub code: &'static str,
     pub message: String,
+    /// The error typed (`run.*` of `crate::messages`: the app shows it in its language).
+    pub detail: crate::messages::Message,
 }
 
 impl From<&PipelineError> for PreviewFailure {
@@ -100,6 +102,7 @@ impl From<&PipelineError> for PreviewFailure {
         PreviewFailure {
             code,
             message: e.to_string(),
+            detail: e.message(),
         }
     }
 }

@@ -5,13 +5,10 @@
 //! core's [`crate::calibrate::LogCheck`] does it all. Every method throws an `Error` with the
 //! core's message on failure.
 
+use super::error::{err, JsError};
 use crate::calibrate::LogCheck;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
-
-fn err(e: impl std::fmt::Display) -> JsError {
-    JsError::new(&e.to_string())
-}
 
 /// What `finish` returns.
 #[derive(Serialize)]

@@ -2,6 +2,7 @@
 //! file before a run (its unit, the alignment read and the others to pick from, the stations
 //! covered, the warnings), as JSON ([`AxisInfo`]); throws `PATH:LINE: REASON`.
 
+use super::error::{err, JsError};
 use crate::design_axis::{AxisInfo, AxisOptions, LinearUnit};
 use wasm_bindgen::prelude::*;
 
@@ -25,6 +26,6 @@ pub fn design_axis_info(
         alignment,
         linear_unit,
     };
-    let info = AxisInfo::read(bytes, file_name, &opts).map_err(|e| JsError::new(&e.to_string()))?;
+    let info = AxisInfo::read(bytes, file_name, &opts).map_err(err)?;
     serde_json::to_string(&info).map_err(|e| JsError::new(&e.to_string()))
 }

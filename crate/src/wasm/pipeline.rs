@@ -10,6 +10,7 @@
 //! after `finish()`.
 //! Every method throws an `Error` with the message on failure.
 
+use super::error::{err, JsError};
 use super::typed;
 use crate::design_axis::{AxisOptions, DesignAxis};
 use crate::pipeline::{
@@ -83,10 +84,6 @@ pub struct Pipeline {
     table: TableObserver,
     /// The measuring order the cycles were split by (after `endTotalStation`).
     order: Option<Vec<String>>,
-}
-
-fn err(e: impl std::fmt::Display) -> JsError {
-    JsError::new(&e.to_string())
 }
 
 #[wasm_bindgen]

@@ -102,21 +102,29 @@ fn params_of(v: &JsValue) -> BTreeMap<String, Param> {
             Param::Num(n)
         } else if let Some(s) = x.as_string() {
             Param::Text(s)
-        } else if let Some(code) = x
-            .is_object()
-            .then(|| js_sys::Reflect::get(&x, &"code".into()))
-            .and_then(Result::ok)
-            .and_then(|c| c.as_string())
-        {
-            let inner = js_sys::Reflect::get(&x, &"params".into()).unwrap_or(JsValue::UNDEFINED);
-            Param::Msg(Box::new(Message {
-                code,
-                params: params_of(&inner),
-            }))
+        } else if js_sys::Array::is_array(&x) {
+            let items: js_sys::Array = x.unchecked_into();
+            Param::List(items.iter().filter_map(|i| message_of(&i)).collect())
+        } else if let Some(m) = message_of(&x) {
+            Param::Msg(Box::new(m))
         } else {
             continue;
         };
         out.insert(k, p);
     }
     out
+}
+
+/// `{code, params}` as a message.
+fn message_of(x: &JsValue) -> Option<Message> {
+    let code = x
+        .is_object()
+        .then(|| js_sys::Reflect::get(x, &"code".into()))
+        .and_then(Result::ok)
+        .and_then(|c| c.as_string())?;
+    let inner = js_sys::Reflect::get(x, &"params".into()).unwrap_or(JsValue::UNDEFINED);
+    Some(Message {
+        code,
+        params: params_of(&inner),
+    })
 }

@@ -6,6 +6,7 @@
 //! `pipeline.rings()` gives the ring table (`null` when the run knew no rings). No logic here:
 //! the rows are the core's `SteeringRow`s, the same numbers `solve --steering` writes.
 
+use super::error::JsError;
 use super::pipeline::Pipeline;
 use crate::pipeline::{CycleSteering, SteeringCollector};
 use serde::Serialize;

@@ -25,6 +25,8 @@ export interface ResultTable {
   excluded: string[];
   /** per cycle: 0 ok, 1 prisms-only, 2 prism-excluded, 3 error */
   statusCode: Uint8Array;
+  /** per cycle: why it failed, typed (the status is `error: ` and its English), null when solved */
+  statusMessage: (CoreMessage | null)[];
   numbers: NumberColumns;
   /** cycle i's residual rows are residualStart[i] .. residualStart[i + 1] */
   residualStart: Uint32Array;
@@ -42,11 +44,13 @@ export interface ResultTable {
   /** the design axis the run used (the JSON export's design_axis), or null */
   axis: { source: string; start_chainage_m: number; end_chainage_m: number; tolerance_mm: number } | null;
 }
+/** A typed core message (crate/src/messages): rendered in a language by messageText(code, params, lang). */
+export interface CoreMessage { code: string; params: Record<string, unknown> }
 /** A rejected row: code is the core's stable reason code, params its values by name. */
 export interface RejectedRow { code: string; params: Record<string, string>; file: string; line: number; column: string; text: string }
 export interface LogSummary { path: string; rowsRead: number; accepted: number; rejected: number; outsideAnyCycle: number | null; timeKind: string | null }
 /** The run's messages (Pipeline.messages()), as data. */
-export interface RunMessages { files: LogSummary[]; rejected: RejectedRow[]; cycleErrors: { cycle: string; message: string; code: string; params: Record<string, string | number | object> }[]; warnings: string[] }
+export interface RunMessages { files: LogSummary[]; rejected: RejectedRow[]; cycleErrors: { cycle: string; message: string; code: string; params: Record<string, string | number | object> }[]; warnings: CoreMessage[] }
 "#;
 
 #[wasm_bindgen]
@@ -93,6 +97,11 @@ pub(super) fn table(t: &ResultTable, run: &RunSummary) -> Result<JsResultTable, 
         &o,
         "statusCode",
         &Uint8Array::from(t.status_code.as_slice()).into(),
+    )?;
+    set(
+        &o,
+        "statusMessage",
+        &t.status_message.serialize(&serializer())?,
     )?;
     set(&o, "numbers", &numbers(&CYCLE_F64, &t.numbers)?)?;
     set(
@@ -191,7 +200,7 @@ struct Messages<'a> {
     files: Vec<Log<'a>>,
     rejected: Vec<Rejected<'a>>,
     cycle_errors: Vec<CycleError<'a>>,
-    warnings: Vec<&'a str>,
+    warnings: Vec<&'a crate::messages::Message>,
 }
 
 pub(super) fn messages(run: &RunSummary) -> Result<JsRunMessages, serde_wasm_bindgen::Error> {
@@ -234,7 +243,7 @@ pub(super) fn messages(run: &RunSummary) -> Result<JsRunMessages, serde_wasm_bin
         warnings: run
             .design_axis
             .iter()
-            .flat_map(|a| a.warnings.iter().map(String::as_str))
+            .flat_map(|a| a.messages.iter())
             .collect(),
     };
     Ok(m.serialize(&serializer())?.unchecked_into())

@@ -23,7 +23,8 @@ pub use table::{
 
 use super::project::Project;
 use super::rows::Rejection;
-use crate::design_axis::{DesignAxis, LinearUnit, Station};
+use crate::design_axis::{AxisWarning, DesignAxis, LinearUnit, Station};
+use crate::messages::Message;
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -60,6 +61,9 @@ pub struct DesignAxisSummary {
     /// The warning lines for stderr (formats.md "What the CLI prints on stderr"): the file's
     /// (kinks, ...) and the run's count of cycles outside the profile.
     pub warnings: Vec<String>,
+    /// The same warnings typed (`axis.warning-at`, `axis.outside-profile*`), for the app.
+    #[serde(skip)]
+    pub messages: Vec<Message>,
 }
 
 impl DesignAxisSummary {
@@ -72,20 +76,30 @@ impl DesignAxisSummary {
             DesignAxis::Elements(a) => ("landxml", a.name.clone(), a.unit),
             DesignAxis::Table(_) => ("point-table", String::new(), LinearUnit::Meter),
         };
-        let mut warnings: Vec<String> = axis.warnings().iter().map(|w| w.to_string()).collect();
+        let mut messages: Vec<Message> = axis
+            .warnings()
+            .iter()
+            .map(AxisWarning::located_message)
+            .collect();
         let profile_m = axis.profile_range();
         if let (DesignAxis::Elements(a), Some((p0, p1))) = (axis, profile_m) {
             if outside_profile > 0 {
-                let st = |m| Station { m, unit };
-                warnings.push(format!(
-                    "{}: warning: {outside_profile} cycle{} with a point outside the profile (stations {} to {}): vdev empty there",
-                    a.path,
-                    if outside_profile == 1 { "" } else { "s" },
-                    st(p0),
-                    st(p1)
-                ));
+                let st = |m| Station { m, unit }.to_string();
+                let code = if outside_profile == 1 {
+                    "axis.outside-profile-1"
+                } else {
+                    "axis.outside-profile"
+                };
+                messages.push(
+                    Message::new(code)
+                        .with("file", a.path.as_str())
+                        .with("count", outside_profile)
+                        .with("first", st(p0))
+                        .with("last", st(p1)),
+                );
             }
         }
+        let warnings = messages.iter().map(Message::to_string).collect();
         DesignAxisSummary {
             source,
             start_chainage_m: axis.start_chainage(),
@@ -96,6 +110,7 @@ impl DesignAxisSummary {
             profile_m,
             cycles_outside_profile: outside_profile,
             warnings,
+            messages,
         }
     }
 }

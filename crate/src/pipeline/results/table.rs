@@ -194,6 +194,9 @@ pub struct ResultTable {
     pub excluded: Vec<String>,
     /// Per cycle: [`STATUS_OK`], [`STATUS_PRISMS_ONLY`], [`STATUS_PRISM_EXCLUDED`], [`STATUS_ERROR`].
     pub status_code: Vec<u8>,
+    /// Per cycle: why it failed, typed (`cycle.*` of `crate::messages`; the status is
+    /// `error: ` and its English text), `None` for a solved cycle.
+    pub status_message: Vec<Option<crate::messages::Message>>,
     /// Per cycle, one column per name of [`CYCLE_F64`].
     pub numbers: Vec<Vec<f64>>,
     /// Cycle `i`'s residual rows are `residual_start[i]..residual_start[i + 1]` (length cycles + 1).
@@ -264,6 +267,10 @@ impl ResultTable {
         self.time.push(c.time.clone());
         self.status.push(c.status.clone());
         self.status_code.push(status_code(c));
+        self.status_message.push(match &c.outcome {
+            Outcome::Error(e) => Some(e.message.clone()),
+            Outcome::Solved(_) => None,
+        });
         for (col, v) in self.numbers.iter_mut().zip(cycle_numbers(c)) {
             col.push(v);
         }
