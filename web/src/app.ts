@@ -10,6 +10,7 @@ import { Engine } from './engine';
 import { type RunMessages, type RunSummary, type StoredOutput } from './results';
 import { store } from './store';
 import { type Report } from './viz';
+import type { Failure } from './core-error';
 
 export type Tab = 'project' | 'logs' | 'results' | 'export';
 export const TABS: Tab[] = ['project', 'logs', 'results', 'export'];
@@ -32,7 +33,7 @@ export interface Snapshot {
   out: RunSummary | null;
   saved: Saved | null;
   outExample: boolean;
-  failed: string | null;
+  failed: Failure | null;
 }
 
 export type Theme = 'auto' | 'light' | 'dark' | 'contrast';
@@ -57,7 +58,7 @@ export const S = {
   /** the shown results come from the built-in example's logs */
   outExample: false,
   /** what made the last run fail (its results were removed) */
-  failed: null as string | null,
+  failed: null as Failure | null,
   /** the project fields typed into since the form was (re)started; only those show errors … */
   touched: new Set<string>(),
   /** … until a Solve or an import asks for all of them */

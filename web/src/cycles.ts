@@ -2,6 +2,7 @@
 // status kinds and the counts the Logs view shows. No parsing here: the core hands numbers and
 // typed messages over (crate/src/wasm/typed.rs).
 import type { RejectedRow } from '../pkg/shieldpose.js';
+import type { CoreMessage } from './core';
 
 export type StatusKind = 'ok' | 'prisms-only' | 'prism-excluded' | 'error';
 
@@ -30,6 +31,8 @@ export interface CycleRow {
   t: number | null;
   status: string;
   kind: StatusKind;
+  /** a failed cycle's typed reason (the core's `cycle.*` message), null when solved */
+  reason: CoreMessage | null;
   prisms: number | null;
   excluded: string;
   inclSamples: number | null;

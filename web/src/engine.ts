@@ -7,6 +7,7 @@ import { CancelledError, runJsonExport, runPipeline, wasmFactory, type Progress,
 import type { FromWorker, ToWorker } from './protocol';
 import { assemble, Assembly, detailByName, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunSummary, type StoredOutput } from './results';
 import { calibrationFactory, runCalibration, type CalibrationInput, type CalibrationProgress, type CalibrationResult } from './calibration';
+import { fromWire } from './core-error';
 
 export { CancelledError };
 
@@ -90,7 +91,7 @@ export class Engine {
             resolve();
           } else if (m.type === 'error') {
             clearTimeout(timer);
-            reject(new Error(m.message));
+            reject(fromWire(m));
           }
         };
         w.onerror = (e) => {
@@ -127,7 +128,7 @@ export class Engine {
       this.jsonReqs.delete(m.req);
       if (r) {
         if (m.blob) r.resolve(m.blob);
-        else r.reject(new Error(m.message ?? 'no JSON export'));
+        else r.reject(fromWire(m, 'no JSON export'));
       }
       return;
     }
@@ -138,7 +139,7 @@ export class Engine {
       else {
         this.cals.delete(m.req);
         if (m.result) c.resolve(m.result);
-        else c.reject(new Error(m.message ?? 'calibration check failed'));
+        else c.reject(fromWire(m, 'calibration check failed'));
       }
       return;
     }
@@ -169,7 +170,7 @@ export class Engine {
       performance.measure('shieldpose:assemble', { start: t0, end: performance.now() });
     } else if (m.type === 'error') {
       this.job = null;
-      job.reject(new Error(m.message));
+      job.reject(fromWire(m));
     }
   }
 

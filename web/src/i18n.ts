@@ -1,6 +1,7 @@
 // English and Simplified Chinese. Accessible names in the English UI are exact (tests use them).
 
 import { core, coreLoaded, type CoreMessage } from './core';
+import { messageOf, type Failure } from './core-error';
 import { IMPORT_EN, IMPORT_ZH } from './i18n-import';
 
 export type Lang = 'en' | 'zh';
@@ -204,6 +205,7 @@ const en = {
   'status.prisms-only': 'prisms only',
   'status.prism-excluded': 'prism excluded',
   'status.error': 'error',
+  'status.errorReason': 'error: {reason}',
   'export.results': 'Download results CSV',
   'export.residuals': 'Download residuals CSV',
   'export.report': 'Download report',
@@ -526,6 +528,7 @@ const zh: Record<BaseKey, string> = {
   'status.prisms-only': '仅棱镜',
   'status.prism-excluded': '剔除棱镜',
   'status.error': '错误',
+  'status.errorReason': '错误：{reason}',
   'export.results': '下载结果 CSV',
   'export.residuals': '下载残差 CSV',
   'export.report': '下载报告',
@@ -673,65 +676,10 @@ export function fmt(v: number | null | undefined, decimals: number): string {
 }
 
 // ---------------------------------------------------------------- the core's messages
-// The core (rows rejected, cycles that failed, run errors) speaks English text today; typed
-// reasons with parameters are pending in the core (issue 8). Until the binding hands them over,
-// the known message patterns are translated HERE, in one place: each pattern's captures ($1, $2 …)
-// are quoted values, names or numbers from the data and are kept as they are. An unknown
-// message is shown as the core wrote it.
-type Pattern = [RegExp, string];
-const CORE_ZH: Pattern[] = [
-  // row rejections (formats.md "What the CLI prints on stderr")
-  [/^unknown prism (.+)$/, '未知棱镜 $1'],
-  [/^non-finite value (.+)$/, '非有限数值 $1'],
-  [/^unparsable number (.+)$/, '无法解析的数字 $1'],
-  [/^unparsable time (.+)$/, '无法解析的时间 $1'],
-  [/^time (.+) is earlier than the previous accepted row$/, '时间 $1 早于上一条已接受的行'],
-  [/^(\S+) time (.+) in a log of (\S+) times$/, '在 $3 时间的日志中出现 $1 时间 $2'],
-  [/^missing field (.+) \(empty\)$/, '缺少字段 $1（为空）'],
-  [/^missing field (.+)$/, '缺少字段 $1'],
-  [/^row is not valid UTF-8$/, '该行不是有效的 UTF-8'],
-  [/^row has (\d+) fields, the header (\d+)$/, '该行有 $1 个字段，表头有 $2 个'],
-  [/^no time$/, '没有时间'],
-  [/^line longer than (.+)$/, '行长度超过 $1'],
-  [/^(.+) out of range (.+)$/, '$1 超出范围 $2'],
-  // cycle failures (crate/src/error.rs)
-  [/^non-finite value in (.+)$/, '$1 中有非有限数值'],
-  [/^zero-length shield: tail and head of the calibration survey coincide$/, '盾构长度为零：标定测量的盾尾与切口重合'],
-  [/^the shield axis is vertical: no heading can be defined$/, '盾构轴线竖直：无法确定方位'],
-  [/^(\d+) prism\(s\) observed, (\d+) needed$/, '观测到 $1 个棱镜，需要 $2 个'],
-  [/^prisms (.+) and (.+) coincide$/, '棱镜 $1 与 $2 重合'],
-  [/^prisms are collinear: (.+)$/, '棱镜共线：$1'],
-  [/^prism (.+) observed twice in one cycle$/, '棱镜 $1 在一个周期内被观测两次'],
-  [/^degenerate inclinometer samples: (.+)$/, '倾斜仪样本退化：$1'],
-  [/^(\d+) prism\(s\) and no usable inclinometer samples$/, '$1 个棱镜且没有可用的倾斜仪样本'],
-  [/^covariance matrix (.+) is not positive definite$/, '协方差矩阵 $1 不是正定的'],
-  [/^singular normal equations: the geometry does not determine the attitude$/, '法方程奇异：几何条件无法确定姿态'],
-  [/^Gauss-Newton did not converge in (\d+) iterations$/, '高斯-牛顿迭代 $1 次未收敛'],
-  [/^invalid input: (.+)$/, '无效输入：$1'],
-  // run errors (crate/src/pipeline/error.rs, design_axis)
-  [/^invalid project file: (.+)$/, '无效的项目文件：$1'],
-  [/^(.+): no header line$/, '$1：没有表头行'],
-  [/^(.+):(\d+): header has no (.+) column$/, '$1:$2：表头中没有 $3 列'],
-  [/^(.+) uses (\S+) times but (.+) uses (\S+) times: both logs must use the same kind$/, '$1 使用 $2 时间，而 $3 使用 $4 时间：两个日志必须使用同一种时间'],
-  [/^invalid XML: (.+)$/, '无效的 XML：$1'],
-  [/^no <Alignment> in <Alignments>$/, '<Alignments> 中没有 <Alignment>'],
-  [/^the alignment has no element$/, '线形没有任何元素'],
-  [/^the table needs at least two rows, found (\d+)$/, '点表至少需要两行，实际 $1 行'],
-  [/^missing column (.+) in the header$/, '表头中缺少列 $1'],
-  [/^chainage (.+) does not increase$/, '里程 $1 未递增'],
-  [/^the file is not valid UTF-8$/, '文件不是有效的 UTF-8'],
-  [/^(.+):(\d+): (.+)$/, '$1:$2：$3'],
-  // the app's own wrappers of core errors
-  [/^not valid JSON: (.+)$/, '不是有效的 JSON：$1'],
-  [/^the project file must be a JSON object$/, '项目文件必须是 JSON 对象'],
-  [/^unknown key (.+)$/, '未知的键 $1'],
-  [/^unsupported format (.+)$/, '不支持的格式 $1'],
-  [/^missing "calibration"$/, '缺少 "calibration"'],
-  [/^(.+) must be an object$/, '$1 必须是对象'],
-  [/^worker did not start$/, '后台线程未能启动'],
-  [/^worker failed to load$/, '后台线程加载失败'],
-  [/^cancelled$/, '已取消'],
-];
+// Every message of the core crosses typed, `{code, params}` (rejected rows, failed cycles, run
+// errors thrown by the wasm: crate/src/messages, crate/src/wasm/error.rs) and is rendered here by
+// the core's one catalogue. A failure that is not the core's (a browser exception) has only its
+// text: it is shown as it is, as data.
 
 /** A typed core message in the UI language, from the core's one catalogue (crate/src/messages,
  * wasm `messageText`); before the core is loaded, its code. */
@@ -740,22 +688,15 @@ export function coreMessage(m: CoreMessage, lang: Lang = current): string {
   return core().messageText(m.code, m.params ?? {}, lang);
 }
 
-/** A message of the core (or of the app about a core call) in the UI language. Recursive: a
- * pattern's last capture may itself be a known message ("file:12: unparsable number 'x'"). */
-export function coreText(msg: string, lang: Lang = current, depth = 0): string {
-  if (lang === 'en' || depth > 3) return msg;
-  const m0 = msg.trim();
-  // a cycle's status in the results CSV: "error: <reason>"
-  const err = /^error: (.+)$/.exec(m0);
-  if (err) return `${t('status.error', undefined, lang)}：${coreText(err[1], lang, depth + 1)}`;
-  for (const [re, zh] of CORE_ZH) {
-    const m = re.exec(m0);
-    if (!m) continue;
-    return zh.replace(/\$(\d)/g, (_, i: string) => {
-      const v = m[Number(i)] ?? '';
-      // only the last capture of a pattern can be a nested message
-      return Number(i) === m.length - 1 ? coreText(v, lang, depth + 1) : v;
-    });
-  }
-  return msg;
+/** Why something failed, in the UI language: the core's typed message through the catalogue;
+ * a failure with only text (not from the core) as that text. */
+export function failureText(f: Failure, lang: Lang = current): string {
+  const m = messageOf(f);
+  return m ? coreMessage(m, lang) : f.text;
+}
+
+/** A failed cycle's status: `error: <reason>` in the UI language (`reason`: the core's typed
+ * reason; without one, e.g. a run saved by an older app, the status text as it is). */
+export function errorStatus(status: string, reason: CoreMessage | null | undefined, lang: Lang = current): string {
+  return reason ? t('status.errorReason', { reason: coreMessage(reason, lang) }, lang) : status;
 }

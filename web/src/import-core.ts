@@ -1,7 +1,7 @@
 // The import preview's calls of the main-thread core (core.ts; previewLog, importPresets):
 // small synchronous calls on the first rows of a log. The rule is the core's (crate/src/pipeline/preview.rs).
 import { loadWasmBytes } from './engine';
-import { loadCore, type ParamValue } from './core';
+import { loadCore, type CoreMessage, type ParamValue } from './core';
 
 export type LogKey = 'total_station' | 'inclinometer';
 
@@ -26,7 +26,8 @@ export interface Preview {
   rows: PreviewRow[];
   /** problems of the mapping itself, at their key paths (crate/src/pipeline/import.rs MappingError) */
   mapping_errors: { key: string; code: string; reason: string; params: Record<string, string> }[];
-  failure?: { code: string; message: string };
+  /** why reading stopped: `detail` is the core's typed message (run.*) */
+  failure?: { code: string; message: string; detail?: CoreMessage };
   project_used: boolean;
   project_error?: string;
 }

@@ -4,7 +4,8 @@
 import './style.css';
 import iconUrl from '../../static/icons/icon.svg?url';
 import { h, clear } from './dom';
-import { t, setLang, getLang, detectLang, coreText, type Key, type Lang } from './i18n';
+import { t, setLang, getLang, detectLang, failureText, type Key, type Lang } from './i18n';
+import { failureOf, type Failure } from './core-error';
 import { emptyProject, parseProject, serializeProject, validateProject } from './project';
 import { EXAMPLE_NAMES, isExampleFile, readUi } from './state';
 import { CancelledError, OldSavedRunError, loadWasmBytes } from './engine';
@@ -224,9 +225,9 @@ export async function solve(opts: { quiet?: boolean; showResults?: boolean; exam
     if (e instanceof CancelledError) announce(() => t('logs.cancelled'));
     else {
       // a failed run leaves no results of an earlier run on screen under the new inputs
-      const msg = (e as Error).message;
-      clearResults(msg);
-      announce(() => t('logs.failedCleared', { msg: coreText(msg) }), 'error');
+      const f = failureOf(e);
+      clearResults(f);
+      announce(() => t('logs.failedCleared', { msg: failureText(f) }), 'error');
     }
     keepFocus(renderLogs);
   }
@@ -234,7 +235,7 @@ export async function solve(opts: { quiet?: boolean; showResults?: boolean; exam
 
 /** Removes the shown and stored results (a failed run, or the example's results under the
  * user's project); `failed` says why on the Results tab. */
-export function clearResults(failed: string | null = null) {
+export function clearResults(failed: Failure | null = null) {
   setOutput(null);
   S.failed = failed;
   S.lastSaved = null;
@@ -359,7 +360,7 @@ export async function boot() {
     try {
       await useExample(true, false);
     } catch (e) {
-      announce(() => coreText(String((e as Error).message)), 'error');
+      announce(() => failureText(failureOf(e)), 'error');
     }
   } else {
     try { S.project = parseProject(proj); } catch { S.project = emptyProject(); }
@@ -375,7 +376,7 @@ export async function boot() {
         S.lastSaved = saved;
       } catch (e) {
         if (e instanceof OldSavedRunError) announce(() => t('results.oldSaved'));
-        else if (!(e instanceof CancelledError)) announce(() => coreText(String((e as Error).message)), 'error');
+        else if (!(e instanceof CancelledError)) announce(() => failureText(failureOf(e)), 'error');
       }
     }
     render();

@@ -1,6 +1,7 @@
 import type { Progress, RunInput } from './pipeline';
 import type { CycleDetail, RunHead, RunPart, StoredOutput } from './results';
 import type { CalibrationInput, CalibrationProgress, CalibrationResult } from './calibration';
+import type { WireError } from './core-error';
 
 export type ToWorker =
   | { type: 'init'; wasm: ArrayBuffer }
@@ -21,8 +22,8 @@ export type FromWorker =
   | { type: 'progress'; id: number; progress: Progress }
   | { type: 'part'; id: number; part: RunPart }
   | { type: 'done'; id: number; head: RunHead }
-  | { type: 'detail'; req: number; detail: CycleDetail | null; message?: string }
-  | { type: 'json'; req: number; blob: Blob | null; message?: string }
-  | { type: 'error'; id: number; message: string }
+  | ({ type: 'detail'; req: number; detail: CycleDetail | null } & Partial<WireError>)
+  | ({ type: 'json'; req: number; blob: Blob | null } & Partial<WireError>)
+  | ({ type: 'error'; id: number } & WireError)
   | { type: 'calibration-progress'; req: number; progress: CalibrationProgress }
-  | { type: 'calibration'; req: number; result: CalibrationResult | null; message?: string };
+  | ({ type: 'calibration'; req: number; result: CalibrationResult | null } & Partial<WireError>);

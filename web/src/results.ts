@@ -7,7 +7,6 @@
 import type { ResultTable, RunMessages } from '../pkg/shieldpose.js';
 import type { AxisInfo, CycleInfo, RobustInfo, CycleQuality, Dev } from './viz';
 import type { RunInput, RunTimings } from './pipeline';
-import { DEFAULT_TOLERANCE_MM } from './viz';
 import { statusKind, type AxisRow, type CycleRow, type ResidualRow } from './cycles';
 import type { CycleSteering, RingRecord, SteeringRow } from './steering';
 
@@ -154,7 +153,7 @@ export function rowOf(t: ResultTable, c: Cols, i: number): CycleRow {
   }
   const status = t.status[i];
   return {
-    cycle: t.cycle[i], time: t.time[i], t: val(c.t, i), status, kind: statusKind(status),
+    cycle: t.cycle[i], time: t.time[i], t: val(c.t, i), status, kind: statusKind(status), reason: t.statusMessage?.[i] ?? null,
     prisms: val(c.prisms, i), excluded: t.excluded[i], inclSamples: val(c.inclSamples, i), inclRejected: val(c.inclRejected, i),
     tail: triple(c.tail, i), head: triple(c.head, i), pitch: val(c.pitch, i), roll: val(c.roll, i), yaw: val(c.yaw, i),
     sdTail: triple(c.sdTail, i), sdHead: triple(c.sdHead, i), sigma0: val(c.sigma0, i), flagged: val(c.flagged, i),
@@ -242,7 +241,7 @@ export function infosOfTable(t: ResultTable): CycleInfo[] {
 function axisOf(t: ResultTable): AxisInfo | null {
   const a = t.axis;
   if (!a) return null;
-  return { source: a.source, start_chainage_m: a.start_chainage_m, end_chainage_m: a.end_chainage_m, tolerance_mm: a.tolerance_mm > 0 ? a.tolerance_mm : DEFAULT_TOLERANCE_MM };
+  return { source: a.source, start_chainage_m: a.start_chainage_m, end_chainage_m: a.end_chainage_m, tolerance_mm: a.tolerance_mm };
 }
 
 export interface Prepared {

@@ -7,7 +7,8 @@
 // actions. Texts: i18n-calibration.ts; data and helpers: calibration.ts.
 import './calibration.css';
 import { h, s } from './dom';
-import { coreText } from './i18n';
+import { failureText } from './i18n';
+import { failureOf, type Failure } from './core-error';
 import { tc, type CalKey } from './i18n-calibration';
 import { PARAMS, driftSeries, inconsistentParams, stepInstant, weakParams, writtenValues, type CalibrationCheckJson, type CalibrationProgress, type Param } from './calibration';
 import { CancelledError } from './pipeline';
@@ -22,7 +23,7 @@ const SYMBOL: Record<Param, string> = { omega_p_deg: 'ω_p', omega_s_deg: 'ω_s'
 type CalState =
   | { status: 'idle' }
   | { status: 'busy'; progress: CalibrationProgress | null }
-  | { status: 'failed'; message: string }
+  | { status: 'failed'; failure: Failure }
   | {
       status: 'done';
       check: CalibrationCheckJson;
@@ -76,9 +77,9 @@ async function runCheck() {
       state = { status: 'idle' };
       announce(() => tc('cal.cancelled'));
     } else {
-      const message = String((e as Error)?.message ?? e);
-      state = { status: 'failed', message };
-      announce(() => tc('cal.failed', { msg: coreText(message) }), 'error');
+      const failure = failureOf(e);
+      state = { status: 'failed', failure };
+      announce(() => tc('cal.failed', { msg: failureText(failure) }), 'error');
     }
   }
   redraw('cal-run');
@@ -130,7 +131,7 @@ export function calibrationCard(): HTMLElement {
     body.push(h('div', { class: 'progress', role: 'group', 'aria-busy': 'true' }, progressEl, progressText));
     if (state.status === 'busy' && state.progress) queueMicrotask(() => state.status === 'busy' && state.progress && showProgress(state.progress));
   } else if (state.status === 'failed') {
-    body.push(h('p', { class: 'note error', role: 'alert' }, tc('cal.failed', { msg: coreText(state.message) })));
+    body.push(h('p', { class: 'note error', role: 'alert' }, tc('cal.failed', { msg: failureText(state.failure) })));
   } else if (state.status === 'done') {
     body.push(...resultView(state));
   }

@@ -1,7 +1,8 @@
 // The Export tab: downloads named by project and time span, the project file, the offline app,
 // and clearing the data kept on this device.
 import { h, clear, download } from './dom';
-import { t, coreText, type Key } from './i18n';
+import { t, failureText, type Key } from './i18n';
+import { failureOf } from './core-error';
 import { emptyProject, serializeProject } from './project';
 import { downloadStem } from './state';
 import { store } from './store';
@@ -37,7 +38,7 @@ export function renderExport() {
             out.files.reportHtml !== undefined ? link('export.report', out.files.reportHtml, `${stem}.report.html`, 'text/html') : null,
             out.inputs ? jsonButton(out.inputs, `${stem}.results.json`) : null,
             link('export.messages', out.stderrText, `${stem}.messages.txt`, 'text/plain'))
-        : h('p', { class: 'muted' }, S.failed ? t('results.failed', { msg: coreText(S.failed) }) : t('export.noResults')),
+        : h('p', { class: 'muted' }, S.failed ? t('results.failed', { msg: failureText(S.failed) }) : t('export.noResults')),
       h('div', { class: 'btncol' },
         link('export.project', serializeProject(S.project), `${base}.project.json`, 'application/json'),
         location.protocol.startsWith('http') ? h('a', { class: 'btn secondary', href: './shieldpose-offline.html', download: 'shieldpose-offline.html' }, t('export.offline')) : null)),
@@ -64,7 +65,7 @@ function jsonButton(input: RunInput, name: string) {
       a.remove();
       setTimeout(() => URL.revokeObjectURL(u), 60_000);
     } catch (e) {
-      announce(() => t('export.jsonFailed', { msg: coreText(String((e as Error)?.message ?? e)) }), 'error');
+      announce(() => t('export.jsonFailed', { msg: failureText(failureOf(e)) }), 'error');
     } finally {
       b.disabled = false;
       b.removeAttribute('aria-busy');

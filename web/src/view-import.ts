@@ -6,7 +6,8 @@
 // CLI reads the same way. Every rule is the core's (previewLog); this module only assembles
 // the picked values into the mapping object of formats.md.
 import { h } from './dom';
-import { t, coreText, coreMessage, getLang, type Key } from './i18n';
+import { t, coreMessage, failureText, getLang, type Key } from './i18n';
+import { failureOf, type Failure } from './core-error';
 import { coreLoaded } from './core';
 import { serializeProject } from './project';
 import { S, announce, saveProject } from './app';
@@ -31,7 +32,7 @@ interface LogState {
   preview: Preview | null;
   axes: Axes;
   preset: string;
-  error: string | null;
+  error: Failure | null;
   seq: number;
 }
 
@@ -87,7 +88,7 @@ async function open(which: Which) {
     s.preview = first;
     await refresh(which, seq);
   } catch (e) {
-    s.error = String((e as Error)?.message ?? e);
+    s.error = failureOf(e);
     rerender(which);
   }
 }
@@ -110,7 +111,7 @@ async function refresh(which: Which, seq = ++state[which].seq) {
     s.preview = p;
     s.error = null;
   } catch (e) {
-    s.error = String((e as Error)?.message ?? e);
+    s.error = failureOf(e);
   }
   rerender(which);
 }
@@ -213,7 +214,7 @@ function card(which: Which): HTMLElement {
   if (!s.open) return root;
   root.append(h('h2', {}, t('imp.title', { log: logName }), ' ', h('span', { class: 'fname', translate: 'no' }, (s.file as File | null)?.name ?? '')));
   const c = s.cand, p = s.preview;
-  if (s.error) root.append(h('p', { class: 'note error' }, coreText(s.error)));
+  if (s.error) root.append(h('p', { class: 'note error' }, failureText(s.error)));
   if (!c || !p) {
     root.append(h('p', { class: 'muted' }, t('imp.loading')));
     return root;
@@ -253,7 +254,7 @@ function card(which: Which): HTMLElement {
   // the core's count and problems
   const status = h('div', { class: 'import-status', 'aria-live': 'polite' });
   if (p.mapping_errors.length) status.append(h('div', { class: 'note error' }, t('imp.mappingErrors'), h('ul', {}, ...p.mapping_errors.map((m) => h('li', { 'data-code': m.code }, h('span', { translate: 'no' }, m.key), `: ${mappingText(m)}`)))));
-  if (p.failure) status.append(h('div', { class: 'note error' }, `${t('imp.failure')} ${t(`fail.${p.failure.code}` as Key)}`, h('p', { translate: 'no', class: 'why' }, p.failure.message)));
+  if (p.failure) status.append(h('div', { class: 'note error' }, `${t('imp.failure')} ${t(`fail.${p.failure.code}` as Key)}`, h('p', { class: 'why' }, p.failure.detail ? coreMessage(p.failure.detail) : p.failure.message)));
   status.append(h('p', { class: 'import-count' }, p.rows_read ? t('imp.count', { clean: p.rows_clean, read: p.rows_read, max: 1000 }) : t('imp.countNone')));
   if (!p.project_used && !p.mapping_errors.length) status.append(h('p', { class: 'muted' }, t('imp.projectLenient')));
   if (p.problems.length && !p.failure) {

@@ -1,7 +1,7 @@
 // The Logs tab: the three file zones, Solve / Cancel with progress, and the import summary
 // (rows read / accepted / rejected, reasons, failed cycles) in the UI language.
 import { h, clear } from './dom';
-import { t, coreText, coreMessage, type Key } from './i18n';
+import { t, coreMessage, type Key } from './i18n';
 import { rejectedByReason, statusCounts } from './cycles';
 import type { RunMessages } from './results';
 import { afterLogChoice } from './state';
@@ -103,7 +103,7 @@ export function renderSummary(s: RunMessages) {
       h('div', { class: 'scroll' }, h('table', { class: 'mini', 'aria-label': t('logs.rejectedRows') },
         h('thead', {}, h('tr', {}, ...(['logs.file', 'logs.line', 'logs.column', 'logs.reason'] as Key[]).map((k) => h('th', { scope: 'col', class: k === 'logs.line' ? 'num' : null }, t(k))))),
         h('tbody', {}, ...s.rejected.map((r) => h('tr', { class: 'rejected', 'data-code': r.code }, h('td', { translate: 'no' }, r.file), h('td', { class: 'num' }, String(r.line)), h('td', { translate: 'no' }, r.column), h('td', {}, coreMessage(r)))))))) : null,
-    s.warnings.length ? h('pre', { class: 'other' }, s.warnings.map((l) => coreText(l)).join('\n')) : null);
+    s.warnings.length ? h('pre', { class: 'other' }, s.warnings.map((w) => (typeof w === 'string' ? w : coreMessage(w))).join('\n')) : null);
 }
 
 export function showProgress(p: Progress) {

@@ -1,7 +1,8 @@
 // The Project tab: the form (calibration survey, total station, robust estimate, outliers, alarm
 // tolerance) with its validation and the derived shield frame; importing a project file.
 import { h, clear } from './dom';
-import { t, fmt, coreText, coreMessage } from './i18n';
+import { t, fmt, coreMessage, failureText } from './i18n';
+import { failureOf } from './core-error';
 import { parseProject, validateProject, deriveFrame, isPolar, defaults, ProjectFileError, type Issue } from './project';
 import { afterProjectImport } from './state';
 import { store } from './store';
@@ -130,9 +131,9 @@ export async function importProjectFile(file: File) {
       renderLogs();
     }
   } catch (e) {
-    const msg = (e as Error).message;
     const problem = e instanceof ProjectFileError ? e.problem : null;
-    S.importMsg = () => t('project.importError', { msg: problem ? coreMessage(problem) : coreText(msg) });
+    const failure = failureOf(e);
+    S.importMsg = () => t('project.importError', { msg: problem ? coreMessage(problem) : failureText(failure) });
     S.importErr = true;
   }
   keepFocus(renderProject);

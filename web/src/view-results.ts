@@ -1,14 +1,16 @@
 // The Results tab: guidance (latest cycle, age), the cycle table (filters, sorting, paging, one tab
 // stop with arrow keys), the residuals and inclinometer cloud of the selected cycle, and the plots.
 import { h, clear } from './dom';
-import { t, fmt, coreText, type Key } from './i18n';
+import { t, fmt, errorStatus, failureText, type Key } from './i18n';
+import type { CoreMessage } from './core';
 import { type AxisRow, type CycleRow } from './cycles';
 import { sortCycles, toggleSort, type SortKey } from './table';
 import { latestCycle, age, filterRows, type FilterMode } from './state';
 import { formatInstant, parseLogTime, runZone } from './timefmt';
 import { type CycleDetail } from './results';
 import { drawPlots, setSelected, type AxisPlots, type PlotText } from './plots';
-import { DEFAULT_TOLERANCE_MM, type Report } from './viz';
+import { type Report } from './viz';
+import { defaults } from './project';
 import { renderGuidance } from './guidance';
 import { renderCloud } from './cloud';
 import { attachSteering, renderRingCard } from './view-steering';
@@ -64,8 +66,8 @@ export function axisCells(r: CycleRow) {
   ];
 }
 
-export function chip(kind: string, status: string) {
-  const text = kind === 'error' ? coreText(status) : t(`status.${kind}` as Key);
+export function chip(kind: string, status: string, reason: CoreMessage | null = null) {
+  const text = kind === 'error' ? errorStatus(status, reason) : t(`status.${kind}` as Key);
   return h('span', { class: `chip ${kind}`, title: text }, text);
 }
 
@@ -92,7 +94,7 @@ export function cycleRow(r: CycleRow, axis: boolean, mixed: boolean, stop: boole
   return h('tr', { class: `${r.kind}${r.cycle === S.selected ? ' selected' : ''}`, 'data-cycle': r.cycle },
     h('td', {}, h('button', { type: 'button', class: 'cyc', tabindex: stop ? 0 : -1, 'aria-pressed': String(r.cycle === S.selected), onclick: () => selectCycle(r.cycle) }, r.cycle)),
     h('td', { title: r.time, class: 'c-time', translate: 'no' }, cellTime(r.time, mixed)),
-    h('td', {}, chip(r.kind, r.status), r.excluded ? h('span', { class: 'excl' }, ` −${r.excluded}`) : null),
+    h('td', {}, chip(r.kind, r.status, r.reason), r.excluded ? h('span', { class: 'excl' }, ` −${r.excluded}`) : null),
     // with a design axis its columns come right after the status: what a crew steers by
     ...(axis ? axisCells(r) : []),
     h('td', { class: 'num' }, fmt(r.pitch, 5)),
@@ -196,7 +198,7 @@ export function rerenderTable() {
 
 export function renderResults() {
   if (!S.out) {
-    clear(panels.results, S.failed ? h('p', { class: 'card note error' }, t('results.failed', { msg: coreText(S.failed) })) : h('p', { class: 'card muted' }, t('results.none')));
+    clear(panels.results, S.failed ? h('p', { class: 'card note error' }, t('results.failed', { msg: failureText(S.failed) })) : h('p', { class: 'card muted' }, t('results.none')));
     return;
   }
   plotBox = h('div', { class: 'plots' });
@@ -351,7 +353,7 @@ export function tolerance(rep: Report | null): number | null {
   if (!rep) return null;
   if (rep.axis) return rep.axis.tolerance_mm;
   // an older core without the design_axis summary: the cycles still tell
-  return rep.cycles.some((c) => c.axis) ? S.project.design_axis?.tolerance_mm ?? DEFAULT_TOLERANCE_MM : null;
+  return rep.cycles.some((c) => c.axis) ? S.project.design_axis?.tolerance_mm ?? defaults().tolerance_mm : null;
 }
 
 export function renderGuidanceBox() {

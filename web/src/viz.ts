@@ -5,8 +5,6 @@
 
 /** χ²(2) 95 % quantile: the 95 % confidence ellipse of a 2-D normal estimate. */
 export const CHI2_2_95 = 5.991;
-/** The project's default alarm tolerance (formats.md "Design axis"). */
-export const DEFAULT_TOLERANCE_MM = 50;
 
 export interface Dev { chainage_m: number; hdev_mm: number; vdev_mm: number; sd_hdev_mm: number; sd_vdev_mm: number }
 export interface CycleAxis { cycle: string; tail: Dev | null; head: Dev | null; alarm: boolean | null }
@@ -205,7 +203,8 @@ export interface Guidance {
  * the tolerance square and both marks (never more than 4× the tolerance: a mark beyond that is
  * pinned to the edge and flagged off-scale). hdev is to the right, vdev up (SVG y grows down). */
 export function guidanceGeometry(tail: Dev | null, head: Dev | null, tolerance_mm: number, size = 400, margin = 46): Guidance {
-  const tol = Math.abs(tolerance_mm) || DEFAULT_TOLERANCE_MM;
+  // the run's tolerance (the core checks it is > 0)
+  const tol = Math.abs(tolerance_mm);
   let need = tol * 1.25;
   for (const d of [tail, head]) if (d) need = Math.max(need, (Math.max(Math.abs(d.hdev_mm) + d.sd_hdev_mm, Math.abs(d.vdev_mm) + d.sd_vdev_mm)) * 1.12);
   const half_mm = niceCeil(Math.min(need, tol * 4));

@@ -9,6 +9,7 @@ import type { FromWorker, ToWorker } from './protocol';
 import { detailByName, packTable, prepare, steeringByCycle, unpackTable, withSteering, type Prepared, type ResultTable } from './results';
 import type { SteeringRow } from './steering';
 import { calibrationFactory, runCalibration } from './calibration';
+import { wire } from './core-error';
 
 declare const self: DedicatedWorkerGlobalScope;
 let ready: Promise<unknown> | null = null;
@@ -20,7 +21,6 @@ let current: { key: string; table: Promise<ResultTable>; steering?: Map<string, 
 /** resolves the part being sent when the main thread acknowledges it */
 let acked: { id: number; resolve: () => void } | null = null;
 
-const message = (e: unknown) => String((e as Error)?.message ?? e);
 
 /** One part at a time: the next goes only when the main thread has taken the last one and run
  * its event loop, so that queued messages never add up to one long stretch there. */
@@ -42,7 +42,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       await ready;
       post({ type: 'ready' });
     } catch (e) {
-      post({ type: 'error', id: -1, message: message(e) });
+      post({ type: 'error', id: -1, ...wire(e) });
     }
     return;
   }
@@ -56,7 +56,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       const d = detailByName(await current.table, msg.cycle);
       post({ type: 'detail', req: msg.req, detail: d && withSteering(d, current.steering?.get(msg.cycle)) });
     } catch (e) {
-      post({ type: 'detail', req: msg.req, detail: null, message: message(e) });
+      post({ type: 'detail', req: msg.req, detail: null, ...wire(e) });
     }
     return;
   }
@@ -66,7 +66,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       await ready;
       post({ type: 'json', req: msg.req, blob: await runJsonExport(wasmFactory(Pipeline), msg.input) });
     } catch (e) {
-      post({ type: 'json', req: msg.req, blob: null, message: message(e) });
+      post({ type: 'json', req: msg.req, blob: null, ...wire(e) });
     }
     return;
   }
@@ -77,7 +77,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       current = { key: msg.key, table: Promise.resolve(table) };
       await send(msg.id, prepare(msg.key, { ...o, table }, o.table));
     } catch (e) {
-      post({ type: 'error', id: msg.id, message: message(e) });
+      post({ type: 'error', id: msg.id, ...wire(e) });
     }
     return;
   }
@@ -90,7 +90,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       const result = await runCalibration(factory, msg, (progress) => post({ type: 'calibration-progress', req, progress }));
       post({ type: 'calibration', req, result });
     } catch (e) {
-      post({ type: 'calibration', req, result: null, message: message(e) });
+      post({ type: 'calibration', req, result: null, ...wire(e) });
     }
     return;
   }
@@ -102,7 +102,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       current = { key: msg.key, table: Promise.resolve(output.table), steering: steeringByCycle(output.steering) };
       await send(msg.id, prepare(msg.key, output, packTable(output.table)));
     } catch (e) {
-      post({ type: 'error', id: msg.id, message: message(e) });
+      post({ type: 'error', id: msg.id, ...wire(e) });
     }
   }
 };

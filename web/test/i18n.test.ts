@@ -43,22 +43,3 @@ describe('i18n', () => {
     expect(fmt(NaN, 2)).toBe('');
   });
 });
-
-import { coreText } from '../src/i18n';
-describe('core messages in zh (one place, typed reasons pending)', () => {
-  it('translates the paper example\'s rejection reasons and keeps the data', () => {
-    expect(coreText("unknown prism 'P9'", 'zh')).toBe("未知棱镜 'P9'");
-    expect(coreText("non-finite value 'NaN'", 'zh')).toBe("非有限数值 'NaN'");
-    expect(coreText('time 2025-09-16T08:05:08.1Z is earlier than the previous accepted row', 'zh')).toBe('时间 2025-09-16T08:05:08.1Z 早于上一条已接受的行');
-    expect(coreText("unparsable number 'abc'", 'zh')).toBe("无法解析的数字 'abc'");
-  });
-  it('nested messages and cycle statuses', () => {
-    expect(coreText('error: 1 prism(s) and no usable inclinometer samples', 'zh')).toBe('错误：1 个棱镜且没有可用的倾斜仪样本');
-    expect(coreText("axis.xml:3: invalid XML: unexpected end", 'zh')).toBe('axis.xml:3：无效的 XML：unexpected end');
-    expect(coreText('Gauss-Newton did not converge in 0 iterations', 'zh')).toBe('高斯-牛顿迭代 0 次未收敛');
-  });
-  it('English stays as the core wrote it; unknown text passes through', () => {
-    expect(coreText("unknown prism 'P9'", 'en')).toBe("unknown prism 'P9'");
-    expect(coreText('something new', 'zh')).toBe('something new');
-  });
-});

@@ -45,7 +45,7 @@ export interface ResultTable {
   axis: { source: string; start_chainage_m: number; end_chainage_m: number; tolerance_mm: number } | null;
 }
 /** A typed core message (crate/src/messages): rendered in a language by messageText(code, params, lang). */
-export interface CoreMessage { code: string; params: Record<string, unknown> }
+export interface CoreMessage { code: string; params: Record<string, string | number | object> }
 /** A rejected row: code is the core's stable reason code, params its values by name. */
 export interface RejectedRow { code: string; params: Record<string, string>; file: string; line: number; column: string; text: string }
 export interface LogSummary { path: string; rowsRead: number; accepted: number; rejected: number; outsideAnyCycle: number | null; timeKind: string | null }
