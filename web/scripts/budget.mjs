@@ -16,12 +16,17 @@
 // solver (crate opt-level "s": 2.1× slower per cycle; `wasm-opt --converge`: −0.25 KB); it needs
 // the structural cuts of docs/performance.md "Wasm size" (cold code in its own crate at
 // opt-level z, the report as a lazily loaded second module).
+// Round 2 session 3: 612 → 614 KB for issue 12's typed errors (every run, design-axis and
+// calibration error as `{code, params}` with its en and zh text in the core's catalogue, the wasm
+// Error carrying them): 607.3 → 612.9 KB, the wasm +6.7 KB (its 75 templates ≈ 3.5 KB, the
+// conversions the rest with the message constructors kept out of line), the app's JS −1.1 KB
+// (its regex table of English messages gone).
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const dir = process.argv[2] ?? '../dist';
-const limit = 612 * 1000;
+const limit = 614 * 1000;
 let total = 0;
 const rows = [];
 const walk = (d) => {

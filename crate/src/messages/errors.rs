@@ -13,6 +13,8 @@ use crate::design_axis::{
 };
 use crate::pipeline::{LineError, PipelineError, ProjectProblem};
 
+/// One copy of the construction for the few hundred messages below (keeps the wasm small).
+#[inline(never)]
 fn m(code: &str) -> Message {
     Message::new(code)
 }

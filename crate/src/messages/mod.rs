@@ -67,6 +67,7 @@ impl From<u64> for Param {
     }
 }
 impl From<&str> for Param {
+    #[inline(never)]
     fn from(v: &str) -> Param {
         Param::Text(v.to_string())
     }
@@ -77,6 +78,7 @@ impl From<String> for Param {
     }
 }
 impl From<Message> for Param {
+    #[inline(never)]
     fn from(v: Message) -> Param {
         Param::Msg(Box::new(v))
     }
@@ -92,6 +94,7 @@ pub struct Message {
 }
 
 impl Message {
+    #[inline(never)]
     pub fn new(code: &str) -> Message {
         Message {
             code: code.to_string(),
@@ -100,8 +103,15 @@ impl Message {
     }
 
     /// Adds a parameter.
-    pub fn with(mut self, name: &str, value: impl Into<Param>) -> Message {
-        self.params.insert(name.to_string(), value.into());
+    pub fn with(self, name: &str, value: impl Into<Param>) -> Message {
+        self.with_param(name, value.into())
+    }
+
+    /// One copy of the insertion for every `with` (the typed errors make a few hundred calls:
+    /// inlined, the map's insertion would add kilobytes to the wasm).
+    #[inline(never)]
+    fn with_param(mut self, name: &str, value: Param) -> Message {
+        self.params.insert(name.to_string(), value);
         self
     }
 

@@ -99,10 +99,12 @@ impl From<&PipelineError> for PreviewFailure {
             PipelineError::BadHeader { .. } => "bad-header",
             _ => "other",
         };
+        let detail = e.message();
         PreviewFailure {
             code,
-            message: e.to_string(),
-            detail: e.message(),
+            // the catalogue's English is the `Display` text (tested in `messages::errors`)
+            message: detail.to_string(),
+            detail,
         }
     }
 }
