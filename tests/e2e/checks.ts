@@ -9,8 +9,9 @@ export const AXE_PATH: string = require.resolve('axe-core/axe.min.js');
 /** Text of the UI (visible text nodes, aria-label, title, alt) that contains Latin letters
  * after removing what is allowed: numbers, units, symbols of the method (k0, k1, w, X/Y/Z …),
  * format names and data (elements marked translate="no": file names, column names, prism names). */
-export async function latinInZh(page: Page): Promise<string[]> {
-  return page.evaluate(() => {
+export async function latinInZh(page: Page, data: string[] = []): Promise<string[]> {
+  // `data`: text the test put into its input files (column names of a log): data inside a message
+  return page.evaluate((data) => {
     const ALLOWED = [
       'chainage,x,y,z', 'ShieldPose', 'LandXML', 'JSON', 'CSV', 'XML', 'UTF-8', 'UTC', 'English', 'Huber', 'KiB', 'MB',
       'ppm', 'mm', 'k0', 'k1', 'σ0', 'ω_p', 'ω_s', 'γ0', 'ΔX', 'ΔY', 'ΔZ',
@@ -18,7 +19,10 @@ export async function latinInZh(page: Page): Promise<string[]> {
     const SINGLE = new Set(['m', 's', 'w', 'X', 'Y', 'Z', 'x', 'y', 'z', 'L', 'M', 'T']);
     const clean = (s: string) => {
       let r = s;
-      for (const a of ALLOWED) r = r.split(a).join(' ');
+      for (const a of [...ALLOWED, ...data]) r = r.split(a).join(' ');
+      // file names (data inside a core message: "incl.csv:1：…") and XML element names (the
+      // LandXML format's words, like the format's own name: "<Profile>")
+      r = r.replace(/[\w.\-]+\.(?:csv|xml|json|txt)\b/gi, ' ').replace(/<\/?[A-Za-z]+>/g, ' ');
       // numbers (also 1e-5, 2025-09-16T07:45:18Z-like stamps are data in quotes or file names)
       r = r.replace(/\d{4}-\d\d-\d\d[T ]\d\d:\d\d(?::\d\d(?:\.\d+)?)?(?:Z|[+-]\d\d:?\d\d)?/g, ' ');
       r = r.replace(/'[^']*'/g, ' ').replace(/"[^"]*"/g, ' ').replace(/\bP\d+\b/g, ' ');
@@ -51,7 +55,7 @@ export async function latinInZh(page: Page): Promise<string[]> {
     }
     document.title && clean(document.title).length && out.push(`title: ${document.title}`);
     return out;
-  });
+  }, data);
 }
 
 /** No sideways scrolling of the page, and every attitude readout's text fully visible. */

@@ -8,7 +8,7 @@
 import { h } from './dom';
 import { t, coreMessage, failureText, getLang, type Key } from './i18n';
 import { failureOf, type Failure } from './core-error';
-import { coreLoaded } from './core';
+import { coreLoaded, type CoreMessage } from './core';
 import { serializeProject } from './project';
 import { S, announce, saveProject } from './app';
 import { importPresets, logHead, previewLog, type LogKey, type Preset, type Preview, type PreviewProblem } from './import-core';
@@ -168,6 +168,12 @@ function mappingText(m: Preview['mapping_errors'][number]): string {
   return text === key ? m.reason : text;
 }
 
+/** The preview reads bytes without a name: its messages' `file` parameter is the core's
+ * placeholder; the chosen file's name goes in its place (a parameter, the text is the core's). */
+function named(m: CoreMessage, file: string | undefined): CoreMessage {
+  return file && m.params && 'file' in m.params ? { ...m, params: { ...m.params, file } } : m;
+}
+
 /** A rejected row's reason in the UI language: the core's catalogue renders `{code, params}`. */
 export function problemText(p: PreviewProblem): string {
   return coreLoaded() ? coreMessage({ code: p.code, params: p.params }) : p.reason;
@@ -254,7 +260,7 @@ function card(which: Which): HTMLElement {
   // the core's count and problems
   const status = h('div', { class: 'import-status', 'aria-live': 'polite' });
   if (p.mapping_errors.length) status.append(h('div', { class: 'note error' }, t('imp.mappingErrors'), h('ul', {}, ...p.mapping_errors.map((m) => h('li', { 'data-code': m.code }, h('span', { translate: 'no' }, m.key), `: ${mappingText(m)}`)))));
-  if (p.failure) status.append(h('div', { class: 'note error' }, `${t('imp.failure')} ${t(`fail.${p.failure.code}` as Key)}`, h('p', { class: 'why' }, p.failure.detail ? coreMessage(p.failure.detail) : p.failure.message)));
+  if (p.failure) status.append(h('div', { class: 'note error' }, `${t('imp.failure')} ${t(`fail.${p.failure.code}` as Key)}`, h('p', { class: 'why' }, p.failure.detail ? coreMessage(named(p.failure.detail, (which === 'ts' ? S.ts : S.incl)?.name)) : p.failure.message)));
   status.append(h('p', { class: 'import-count' }, p.rows_read ? t('imp.count', { clean: p.rows_clean, read: p.rows_read, max: 1000 }) : t('imp.countNone')));
   if (!p.project_used && !p.mapping_errors.length) status.append(h('p', { class: 'muted' }, t('imp.projectLenient')));
   if (p.problems.length && !p.failure) {
