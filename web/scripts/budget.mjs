@@ -7,15 +7,16 @@
 //   export, design-axis readers, calibration check, import preview; cold.ts) and its chunks,
 //   which the service worker precaches after the first visit. A guard against growth.
 // History: round 2 took the single module from 275 KB to 445 KB gzip (limit 350 → 560 KB); round
-// 2 session 2 to 607.3 KB (limit 612 KB, docs/performance.md "Wasm size"). Round 2 session 3
-// (branch lazy, docs/performance.md "the lazy module"): the hot/cold split.
+// 2 session 2 to 607.3 KB (limit 612 KB, docs/performance.md "Wasm size"); round 2 session 3 614 KB
+// for issue 12's typed errors (+5.6 KB). Round 2 session 3 (branch lazy, docs/performance.md "the
+// lazy module"): the hot/cold split, initial and total guarded separately.
 import { existsSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const dir = process.argv[2] ?? '../dist';
-const LIMIT_INITIAL = 430 * 1000;
-const LIMIT_TOTAL = 930 * 1000;
+const LIMIT_INITIAL = 440 * 1000;
+const LIMIT_TOTAL = 945 * 1000;
 
 const files = [];
 const walk = (d) => {

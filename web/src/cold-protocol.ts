@@ -1,6 +1,7 @@
 // Messages between cold.ts and the cold module's worker (cold-worker.ts).
 import type { RunInput } from './pipeline';
 import type { CalibrationInput, CalibrationProgress, CalibrationResult } from './calibration';
+import type { WireError } from './core-error';
 
 export type ColdToWorker =
   | { type: 'init'; wasm: ArrayBuffer }
@@ -13,8 +14,8 @@ export type ColdToWorker =
 
 export type ColdFromWorker =
   | { type: 'ready' }
-  | { type: 'failed'; message: string }
+  | ({ type: 'failed' } & WireError)
   | { type: 'blob'; req: number; blob: Blob }
   | { type: 'calibration-progress'; req: number; progress: CalibrationProgress }
   | { type: 'calibration'; req: number; result: CalibrationResult }
-  | { type: 'error'; req: number; message: string };
+  | ({ type: 'error'; req: number } & WireError);

@@ -7,11 +7,11 @@ import init, { CalibrationCheck, Pipeline } from '../pkg-cold/shieldpose_cold.js
 import { runJsonExport, runReport, wasmFactory } from './pipeline';
 import { calibrationFactory, runCalibration } from './calibration';
 import type { ColdFromWorker, ColdToWorker } from './cold-protocol';
+import { wire } from './core-error';
 
 declare const self: DedicatedWorkerGlobalScope;
 let ready: Promise<unknown> | null = null;
 const post = (m: ColdFromWorker) => self.postMessage(m);
-const message = (e: unknown) => String((e as Error)?.message ?? e);
 
 self.onmessage = async (ev: MessageEvent<ColdToWorker>) => {
   const msg = ev.data;
@@ -21,7 +21,7 @@ self.onmessage = async (ev: MessageEvent<ColdToWorker>) => {
       await ready;
       post({ type: 'ready' });
     } catch (e) {
-      post({ type: 'failed', message: message(e) });
+      post({ type: 'failed', ...wire(e) });
     }
     return;
   }
@@ -36,6 +36,6 @@ self.onmessage = async (ev: MessageEvent<ColdToWorker>) => {
       post({ type: 'calibration', req, result: r });
     }
   } catch (e) {
-    post({ type: 'error', req, message: message(e) });
+    post({ type: 'error', req, ...wire(e) });
   }
 };

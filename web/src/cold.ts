@@ -9,6 +9,7 @@ import { CancelledError, runJsonExport, runReport, wasmFactory, type RunInput } 
 import { runCalibration as runCalibrationHere, calibrationFactory, type CalibrationInput, type CalibrationProgress, type CalibrationResult } from './calibration';
 import type { ColdFromWorker, ColdToWorker } from './cold-protocol';
 import { t } from './i18n';
+import { fromWire } from './core-error';
 
 export type ColdModule = typeof import('../pkg-cold/shieldpose_cold.js');
 
@@ -138,7 +139,7 @@ class ColdEngine {
           w.onmessage = (ev: MessageEvent<ColdFromWorker>) => {
             clearTimeout(timer);
             if (ev.data.type === 'ready') resolve();
-            else reject(new Error(ev.data.type === 'failed' ? ev.data.message : 'cold worker failed'));
+            else reject(ev.data.type === 'failed' ? fromWire(ev.data) : new Error('cold worker failed'));
           };
           w.onerror = (e) => {
             clearTimeout(timer);
@@ -168,7 +169,7 @@ class ColdEngine {
       return;
     }
     this.reqs.delete(m.req);
-    if (m.type === 'error') r.reject(new Error(m.message));
+    if (m.type === 'error') r.reject(fromWire(m));
     else r.resolve((m.type === 'blob' ? m.blob : m.result) as never);
   }
 

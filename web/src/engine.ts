@@ -7,6 +7,7 @@ import { CancelledError, runPipeline, wasmFactory, type Progress, type RunInput 
 import type { FromWorker, ToWorker } from './protocol';
 import { assemble, Assembly, detailByName, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunSummary, type StoredOutput } from './results';
 import { withAxisGeometry } from './cold';
+import { fromWire } from './core-error';
 
 export { CancelledError };
 
@@ -89,7 +90,7 @@ export class Engine {
             resolve();
           } else if (m.type === 'error') {
             clearTimeout(timer);
-            reject(new Error(m.message));
+            reject(fromWire(m));
           }
         };
         w.onerror = (e) => {
@@ -144,7 +145,7 @@ export class Engine {
       performance.measure('shieldpose:assemble', { start: t0, end: performance.now() });
     } else if (m.type === 'error') {
       this.job = null;
-      job.reject(new Error(m.message));
+      job.reject(fromWire(m));
     }
   }
 

@@ -2,7 +2,7 @@
 // is first opened; previewLog, importPresets): small synchronous calls on the first rows of a log.
 // The rule is the core's (crate/src/pipeline/preview.rs).
 import { loadColdModule } from './cold';
-import type { ParamValue } from './core';
+import type { CoreMessage, ParamValue } from './core';
 
 export type LogKey = 'total_station' | 'inclinometer';
 
@@ -27,7 +27,8 @@ export interface Preview {
   rows: PreviewRow[];
   /** problems of the mapping itself, at their key paths (crate/src/pipeline/import.rs MappingError) */
   mapping_errors: { key: string; code: string; reason: string; params: Record<string, string> }[];
-  failure?: { code: string; message: string };
+  /** why reading stopped: `detail` is the core's typed message (run.*) */
+  failure?: { code: string; message: string; detail?: CoreMessage };
   project_used: boolean;
   project_error?: string;
 }

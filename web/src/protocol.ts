@@ -1,5 +1,6 @@
 import type { Progress } from './pipeline';
 import type { CycleDetail, RunHead, RunPart, StoredOutput } from './results';
+import type { WireError } from './core-error';
 
 export type ToWorker =
   | { type: 'init'; wasm: ArrayBuffer }
@@ -16,5 +17,5 @@ export type FromWorker =
   | { type: 'progress'; id: number; progress: Progress }
   | { type: 'part'; id: number; part: RunPart }
   | { type: 'done'; id: number; head: RunHead }
-  | { type: 'detail'; req: number; detail: CycleDetail | null; message?: string }
-  | { type: 'error'; id: number; message: string };
+  | ({ type: 'detail'; req: number; detail: CycleDetail | null } & Partial<WireError>)
+  | ({ type: 'error'; id: number } & WireError);

@@ -1,7 +1,8 @@
 // The Export tab: downloads named by project and time span, the project file, the offline app,
 // and clearing the data kept on this device.
 import { h, clear, download } from './dom';
-import { t, coreText, getLang, type Key } from './i18n';
+import { t, failureText, getLang, type Key } from './i18n';
+import { failureOf } from './core-error';
 import { cold } from './cold';
 import { emptyProject, serializeProject } from './project';
 import { downloadStem } from './state';
@@ -39,7 +40,7 @@ export function renderExport() {
               : out.inputs ? onRequest('export.report', 'export.reportMaking', 'export.reportFailed', () => cold.report(out.inputs!, getLang()), `${stem}.report.html`) : null,
             out.inputs ? onRequest('export.json', 'export.jsonMaking', 'export.jsonFailed', () => cold.json(out.inputs!), `${stem}.results.json`) : null,
             link('export.messages', out.stderrText, `${stem}.messages.txt`, 'text/plain'))
-        : h('p', { class: 'muted' }, S.failed ? t('results.failed', { msg: coreText(S.failed) }) : t('export.noResults')),
+        : h('p', { class: 'muted' }, S.failed ? t('results.failed', { msg: failureText(S.failed) }) : t('export.noResults')),
       h('div', { class: 'btncol' },
         link('export.project', serializeProject(S.project), `${base}.project.json`, 'application/json'),
         location.protocol.startsWith('http') ? h('a', { class: 'btn secondary', href: './shieldpose-offline.html', download: 'shieldpose-offline.html' }, t('export.offline')) : null)),
@@ -67,7 +68,7 @@ function onRequest(label: Key, making: Key, failed: Key, make: () => Promise<Blo
       a.remove();
       setTimeout(() => URL.revokeObjectURL(u), 60_000);
     } catch (e) {
-      announce(() => t(failed, { msg: coreText(String((e as Error)?.message ?? e)) }), 'error');
+      announce(() => t(failed, { msg: failureText(failureOf(e)) }), 'error');
     } finally {
       b.disabled = false;
       b.removeAttribute('aria-busy');

@@ -8,6 +8,7 @@ import { runPipeline, wasmFactory } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
 import { detailByName, packTable, prepare, steeringByCycle, unpackTable, withSteering, type Prepared, type ResultTable } from './results';
 import type { SteeringRow } from './steering';
+import { wire } from './core-error';
 
 declare const self: DedicatedWorkerGlobalScope;
 let ready: Promise<unknown> | null = null;
@@ -19,7 +20,6 @@ let current: { key: string; table: Promise<ResultTable>; steering?: Map<string, 
 /** resolves the part being sent when the main thread acknowledges it */
 let acked: { id: number; resolve: () => void } | null = null;
 
-const message = (e: unknown) => String((e as Error)?.message ?? e);
 
 /** One part at a time: the next goes only when the main thread has taken the last one and run
  * its event loop, so that queued messages never add up to one long stretch there. */
@@ -41,7 +41,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       await ready;
       post({ type: 'ready' });
     } catch (e) {
-      post({ type: 'error', id: -1, message: message(e) });
+      post({ type: 'error', id: -1, ...wire(e) });
     }
     return;
   }
@@ -55,7 +55,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       const d = detailByName(await current.table, msg.cycle);
       post({ type: 'detail', req: msg.req, detail: d && withSteering(d, current.steering?.get(msg.cycle)) });
     } catch (e) {
-      post({ type: 'detail', req: msg.req, detail: null, message: message(e) });
+      post({ type: 'detail', req: msg.req, detail: null, ...wire(e) });
     }
     return;
   }
@@ -66,7 +66,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       current = { key: msg.key, table: Promise.resolve(table) };
       await send(msg.id, prepare(msg.key, { ...o, table }, o.table));
     } catch (e) {
-      post({ type: 'error', id: msg.id, message: message(e) });
+      post({ type: 'error', id: msg.id, ...wire(e) });
     }
     return;
   }
@@ -78,7 +78,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       current = { key: msg.key, table: Promise.resolve(output.table), steering: steeringByCycle(output.steering) };
       await send(msg.id, prepare(msg.key, output, packTable(output.table)));
     } catch (e) {
-      post({ type: 'error', id: msg.id, message: message(e) });
+      post({ type: 'error', id: msg.id, ...wire(e) });
     }
   }
 };

@@ -327,6 +327,13 @@ impl Writer {
                     self.u8(2);
                     self.message(m);
                 }
+                Param::List(ms) => {
+                    self.u8(3);
+                    self.len(ms.len());
+                    for m in ms {
+                        self.message(m);
+                    }
+                }
             }
         }
     }
@@ -409,6 +416,14 @@ impl<'a> Reader<'a> {
                 0 => Param::Num(self.f64()?),
                 1 => Param::Text(self.str()?),
                 2 => Param::Msg(Box::new(self.message(depth + 1)?)),
+                3 => {
+                    let n = self.len(8)?;
+                    let mut ms = Vec::with_capacity(n);
+                    for _ in 0..n {
+                        ms.push(self.message(depth + 1)?);
+                    }
+                    Param::List(ms)
+                }
                 tag => {
                     return Err(GeometryError::Tag {
                         what: "parameter",
@@ -443,6 +458,25 @@ mod tests {
         extra.push(0);
         assert_eq!(decode(&extra), Err(GeometryError::Trailing(1)));
         let mut bad = b;
+        bad[5] = 9;
+        assert!(matches!(
+            decode(&bad),
+            Err(GeometryError::Tag { tag: 9, .. })
+        ));
+        // a warning's message with every kind of parameter survives the trip
+        let m = Message::new("axis.kink")
+            .with("deg", 12.5)
+            .with("file", "a.xml")
+            .with("why", Message::new("x").with("n", 1.0))
+            .with(
+                "list",
+                Param::List(vec![Message::new("a"), Message::new("b").with("t", "u")]),
+            );
+        let mut w = Writer(Vec::new());
+        w.message(&m);
+        let mut r = Reader { b: &w.0, at: 0 };
+        assert_eq!(r.message(0), Ok(m));
+        assert_eq!(r.at, w.0.len());
         bad[5] = 9;
         assert!(matches!(
             decode(&bad),

@@ -3,9 +3,10 @@
 //! alignment read and the others to pick from, the stations covered, the warnings), as JSON
 //! ([`AxisInfo`]); `designAxisGeometry(projectJson, fileName, bytes, alignment?)`, the axis read
 //! with the project's `design_axis.linear_unit` as the bytes of `design_axis::encoding`, for the
-//! hot module's `Pipeline.setDesignAxisGeometry`. Both throw `PATH:LINE: REASON`.
+//! hot module's `Pipeline.setDesignAxisGeometry`. Both throw `PATH:LINE: REASON` (typed).
 
 in_cold! {
+    use super::error::{err, JsError};
     use crate::design_axis::{encoding, AxisInfo, AxisOptions, DesignAxis, LinearUnit};
     use wasm_bindgen::prelude::*;
 
@@ -29,8 +30,7 @@ in_cold! {
             alignment,
             linear_unit,
         };
-        let info =
-            AxisInfo::read(bytes, file_name, &opts).map_err(|e| JsError::new(&e.to_string()))?;
+        let info = AxisInfo::read(bytes, file_name, &opts).map_err(err)?;
         serde_json::to_string(&info).map_err(|e| JsError::new(&e.to_string()))
     }
 
@@ -47,8 +47,7 @@ in_cold! {
             alignment,
             linear_unit: crate::pipeline::linear_unit_of(project_json),
         };
-        let axis = DesignAxis::parse_with(bytes, file_name, &opts)
-            .map_err(|e| JsError::new(&e.to_string()))?;
+        let axis = DesignAxis::parse_with(bytes, file_name, &opts).map_err(err)?;
         Ok(encoding::encode(&axis))
     }
 }

@@ -1,13 +1,14 @@
 //! WebAssembly bindings (wasm-bindgen): a thin layer over the core, one file per export.
-//! Compiled only for `wasm32`; errors become a JS `Error` carrying the core's message.
+//! Compiled only for `wasm32`; errors become a JS `Error` carrying the core's message, typed
+//! (`code`, `params`: [`error`]).
 //!
 //! The web app loads two modules built from this crate (docs/performance.md "the lazy
 //! module"): `--features hot` has what a run needs (the `Pipeline` with the typed results and
 //! the CSVs, a design axis given as the bytes of `design_axis::encoding`, steering, the project
-//! editor's calls); `--features cold` has what is loaded on first need (the
-//! HTML report and the JSON export as another run of the inputs, the LandXML and point-table
-//! readers giving those bytes, the calibration check, the import preview and `inspectLog`). With neither feature (the
-//! Node module of the tests) or both, every export is there.
+//! editor's calls); `--features cold` has what is loaded on first need (the HTML report and the
+//! JSON export as another run of the inputs, the LandXML and point-table readers giving those
+//! bytes, the calibration check, the import preview and `inspectLog`). With neither feature
+//! (the Node module of the tests) or both, every export is there.
 
 /// The hot module's exports: `hot`, or neither feature.
 macro_rules! in_hot {
@@ -21,6 +22,7 @@ macro_rules! in_cold {
 #[cfg(feature = "dev-tools")]
 mod benchmark;
 mod design_axis;
+mod error;
 mod pipeline;
 #[cfg(feature = "dev-tools")]
 mod simulate;
@@ -47,6 +49,7 @@ in_cold! {
 pub use benchmark::benchmark_cycle;
 #[cfg(any(feature = "cold", not(feature = "hot")))]
 pub use design_axis::*;
+pub use error::JsError;
 pub use pipeline::Pipeline;
 #[cfg(feature = "dev-tools")]
 pub use simulate::simulate;

@@ -10,6 +10,7 @@
 //! after `finish()`.
 //! Every method throws an `Error` with the message on failure.
 
+use super::error::{err, JsError};
 #[cfg(any(feature = "hot", not(feature = "cold")))]
 use super::typed;
 #[cfg(any(feature = "cold", not(feature = "hot")))]
@@ -86,10 +87,6 @@ pub struct Pipeline {
     table: TableObserver,
     /// The measuring order the cycles were split by (after `endTotalStation`).
     order: Option<Vec<String>>,
-}
-
-fn err(e: impl std::fmt::Display) -> JsError {
-    JsError::new(&e.to_string())
 }
 
 #[wasm_bindgen]
@@ -240,7 +237,9 @@ impl Pipeline {
         file_name: &str,
         bytes: &[u8],
     ) -> Result<(), JsError> {
-        let axis = crate::design_axis::encoding::decode(bytes).map_err(err)?;
+        // bytes that are not an encoded axis: a programming error between the modules (untyped)
+        let axis = crate::design_axis::encoding::decode(bytes)
+            .map_err(|e| JsError::new(&e.to_string()))?;
         self.running()?.set_design_axis(axis).map_err(err)?;
         self.axis_file = Some(file_name.to_string());
         Ok(())
