@@ -2,7 +2,8 @@
 // - initial: what the first page load fetches — the entry chunk and its static imports (Vite's
 //   manifest, dist/.vite/manifest.json), their CSS, the service worker and the hot wasm module
 //   (web/pkg); tests/e2e/lazy.spec.ts checks in the browser that the page fetches no other script
-//   or wasm until the cold module is needed. Issue 12's goal: ≤ 330 KB.
+//   or wasm until the cold module is needed. Issue 12's goal is 330 KB: not met (433.5 KB after
+//   the split, docs/performance.md "the lazy module"), so the guard is 440 KB.
 // - total: every JS/CSS/wasm file, with the lazily loaded cold module (web/pkg-cold: report, JSON
 //   export, design-axis readers, calibration check, import preview; cold.ts) and its chunks,
 //   which the service worker precaches after the first visit. A guard against growth.
@@ -64,7 +65,7 @@ for (const f of files.sort()) {
 console.log(rows.join('\n'));
 // for tests/e2e/lazy.spec.ts: the files the first page load must fetch, and the others
 writeFileSync(join(dir, '.vite', 'budget.json'), JSON.stringify({ initial: files.filter((f) => initial.has(f)), lazy: files.filter((f) => !initial.has(f)) }, null, 1));
-console.log(`bundle initial (first page load: js+css+wasm, gzip): ${(sumInitial / 1000).toFixed(1)} KB of ${LIMIT_INITIAL / 1000} KB`);
+console.log(`bundle initial (first page load: js+css+wasm, gzip): ${(sumInitial / 1000).toFixed(1)} KB of ${LIMIT_INITIAL / 1000} KB (issue 12's goal: 330 KB)`);
 console.log(`bundle total (with the lazily loaded cold module): ${(sumTotal / 1000).toFixed(1)} KB of ${LIMIT_TOTAL / 1000} KB`);
 let bad = false;
 if (sumInitial > LIMIT_INITIAL) {
