@@ -20,7 +20,7 @@ macro_rules! drive {
     };
 }
 
-fn message(e: wasm_bindgen::JsError) -> String {
+fn message(e: impl Into<JsValue>) -> String {
     let v: JsValue = e.into();
     js_sys::Error::from(v).message().into()
 }
