@@ -85,7 +85,7 @@ lint:
 test-wasm: setup-rust wasm-node
 	$(WASM_PACK) test --node --mode no-install crate --no-default-features --features dev-tools --test wasm --test drives_wasm --test wasm_inspect --test wasm_project --test wasm_split
 	$(WASM_PACK) test --node --mode no-install crate --no-default-features --features hot --test wasm_split --test wasm_project
-	$(WASM_PACK) test --node --mode no-install crate --no-default-features --features cold --test wasm_split --test drives_wasm
+	$(WASM_PACK) test --node --mode no-install crate --no-default-features --features cold --test wasm_split --test wasm_inspect
 	$(CARGO) build --release -p shieldpose --bin shieldpose
 	node --test tests/wasm_native.test.mjs
 	node --test tests/wasm_native_pipeline.test.mjs

@@ -2,8 +2,13 @@
 //! wasm-bindgen-test-runner: `cargo test --target wasm32-unknown-unknown --no-default-features
 //! --test drives_wasm`): chunked input, the exact-match fields of the expected files, and
 //! errors thrown as JS `Error`s.
-// The cold module's exports (`--features cold`, or neither feature).
-#![cfg(all(target_arch = "wasm32", any(feature = "cold", not(feature = "hot"))))]
+// Both modules' exports (the reports and the axis of the cold one, `messageText` of the hot one):
+// neither feature (or both).
+#![cfg(all(
+    target_arch = "wasm32",
+    any(feature = "cold", not(feature = "hot")),
+    any(feature = "hot", not(feature = "cold"))
+))]
 
 use shieldpose::wasm::Pipeline;
 use wasm_bindgen::JsValue;
