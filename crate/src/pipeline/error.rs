@@ -65,6 +65,9 @@ pub enum PipelineError {
     /// A streaming run could not write an output.
     #[error("cannot write an output: {0}")]
     Write(String),
+    /// A run split over two workers got a malformed job message (`Pipeline::push_jobs`).
+    #[error("{0}")]
+    Jobs(super::run::JobCodecError),
 }
 
 fn list(names: &[String]) -> String {

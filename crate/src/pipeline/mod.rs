@@ -74,7 +74,7 @@ pub use results::{
 };
 pub use rings::{parse_rings, RingsError};
 pub use rows::{FileState, InclRow, InclRows, PolarReading, Rejection, TsRow, TsRows};
-pub use run::{CycleTap, Pipeline, StreamOutputs};
+pub use run::{CycleTap, JobCodecError, Pipeline, StreamOutputs};
 pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
 pub use solve::{prism_observations, solve, solve_keeping};
 pub use steering::{

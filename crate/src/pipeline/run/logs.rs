@@ -137,8 +137,9 @@ impl Pipeline {
         };
         let TsStage {
             mut segmenter,
-            mut solver,
+            solver,
             thread,
+            emit,
             ..
         } = *t;
         let cycles = segmenter.cycles();
@@ -146,9 +147,41 @@ impl Pipeline {
         let measuring_order = segmenter
             .measuring_order()
             .map(|o| o.iter().map(|&k| prisms[k].name.clone()).collect());
-        self.attach_rings(&cycles, &mut solver);
+        let rings = cycles.iter().any(|c| c.ring.is_some());
+        let solving = if emit {
+            let mut w = super::job_codec::JobWriter::default();
+            w.begin(cycles.len(), rings);
+            Solving::Encode(w)
+        } else {
+            self.start_solving(solver, rings, thread)
+        };
         let mut by_start: Vec<usize> = (0..cycles.len()).collect();
         by_start.sort_by_key(|&i| cycles[i].lo_ns);
+        self.state = State::Inclinometer(Box::new(InclStage {
+            csv: ChunkedCsv::with_options(self.project.incl_map.read),
+            reader: None,
+            cycles,
+            measuring_order,
+            by_start,
+            next_open: 0,
+            open: Vec::new(),
+            window_hint: 0,
+            outside: 0,
+            solving,
+            fed: None,
+        }));
+        Ok(())
+    }
+
+    /// The cycles are fixed (`rings`: whether they name rings): the solver's ring table and
+    /// the streamed outputs' header, and where the solving happens.
+    pub(super) fn start_solving(
+        &mut self,
+        mut solver: Box<Solver>,
+        rings: bool,
+        thread: bool,
+    ) -> Solving {
+        self.attach_rings(rings, &mut solver);
         if let Sink::Stream(s) = &mut solver.sink {
             let axis: &[&str] = if self.axis.is_some() {
                 &export::DESIGN_AXIS_COLUMNS
@@ -162,24 +195,11 @@ impl Pipeline {
                 .collect();
             s.begin(&columns);
         }
-        let solving = if thread {
+        if thread {
             Solving::Thread(Worker::spawn(solver))
         } else {
             Solving::Here(solver)
-        };
-        self.state = State::Inclinometer(Box::new(InclStage {
-            csv: ChunkedCsv::with_options(self.project.incl_map.read),
-            reader: None,
-            cycles,
-            measuring_order,
-            by_start,
-            next_open: 0,
-            open: Vec::new(),
-            window_hint: 0,
-            outside: 0,
-            solving,
-        }));
-        Ok(())
+        }
     }
 
     /// Inclinometer bytes.
@@ -214,7 +234,7 @@ impl Pipeline {
         match &mut self.state {
             State::Inclinometer(i) => match &mut i.solving {
                 Solving::Here(s) => write_error(s),
-                Solving::Thread(_) => Ok(()),
+                Solving::Thread(_) | Solving::Encode(_) => Ok(()),
             },
             _ => Ok(()),
         }
@@ -260,9 +280,41 @@ impl Pipeline {
     /// Ends the inclinometer log and solves the remaining cycles: the solver (back from its
     /// thread) and the count of samples outside every window.
     pub(super) fn end(&mut self) -> Result<(Box<Solver>, usize), PipelineError> {
+        let (solving, outside) = self.end_reading()?;
+        let mut solver = match solving {
+            Solving::Here(s) => s,
+            Solving::Thread(w) => w.join()?,
+            Solving::Encode(_) => {
+                return Err(PipelineError::Order(
+                    "finish on a run that emits jobs (use finish_jobs)",
+                ))
+            }
+        };
+        write_error(&mut solver)?;
+        solver
+            .observers
+            .finish()
+            .map_err(|e| PipelineError::Write(e.to_string()))?;
+        Ok((solver, outside))
+    }
+
+    /// Ends the inclinometer log (a run fed jobs: checks that the reader's end came) and closes
+    /// the remaining windows: where they went, and the count of samples outside every window.
+    pub(super) fn end_reading(&mut self) -> Result<(Solving, usize), PipelineError> {
         let State::Inclinometer(i) = &mut self.state else {
             return Err(PipelineError::Order("finish before end_total_station"));
         };
+        if let Some((_, end)) = &mut i.fed {
+            let end = end.take().ok_or(PipelineError::Order(
+                "finish before the reader's end record (push_jobs)",
+            ))?;
+            self.ts = end.ts.into_state();
+            self.incl = end.incl.into_state();
+            let State::Inclinometer(i) = std::mem::replace(&mut self.state, State::Ended) else {
+                return Err(PipelineError::Order("the inclinometer stage ended"));
+            };
+            return Ok((i.solving, end.outside));
+        }
         let mut csv = std::mem::take(&mut i.csv);
         let r = csv.finish_records(&mut |h, line, f| self.incl_record(h, line, f));
         r.map_err(|e| header_error(&self.incl_name, e))?;
@@ -289,18 +341,6 @@ impl Pipeline {
             i.next_open += 1;
             i.close(c, Vec::new());
         }
-        let InclStage {
-            solving, outside, ..
-        } = *i;
-        let mut solver = match solving {
-            Solving::Here(s) => s,
-            Solving::Thread(w) => w.join()?,
-        };
-        write_error(&mut solver)?;
-        solver
-            .observers
-            .finish()
-            .map_err(|e| PipelineError::Write(e.to_string()))?;
-        Ok((solver, outside))
+        Ok((i.solving, i.outside))
     }
 }

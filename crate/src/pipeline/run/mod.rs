@@ -9,12 +9,16 @@
 //! a compact per-cycle summary for the HTML report (when asked) and the stderr text
 //! (`finish_streaming` gives a [`RunSummary`]).
 
+mod job_codec;
+mod jobs;
 mod logs;
 mod rings;
 mod solver;
 mod streamer;
 mod windows;
 
+pub use job_codec::JobCodecError;
+use job_codec::{ReadEnd, Tally};
 pub use streamer::StreamOutputs;
 
 use super::error::PipelineError;
@@ -52,6 +56,8 @@ struct TsStage {
     solver: Box<Solver>,
     /// Solve on a thread of its own (natively): the thread starts at `end_total_station`.
     thread: bool,
+    /// Hand the closed windows out as encoded jobs ([`Pipeline::emit_jobs`]) instead.
+    emit: bool,
 }
 
 /// After `end_total_station`.
@@ -72,6 +78,9 @@ struct InclStage {
     /// Accepted samples outside every cycle window.
     outside: usize,
     solving: Solving,
+    /// A run fed encoded jobs ([`Pipeline::push_jobs`]): the cycle count announced, and the
+    /// reader's end record once it came.
+    fed: Option<(usize, Option<ReadEnd>)>,
 }
 
 /// Where closed windows are solved.
@@ -81,6 +90,8 @@ enum Solving {
     Here(Box<Solver>),
     /// On the solver thread (natively, when streaming).
     Thread(Worker),
+    /// Elsewhere: encoded as jobs for another run's [`Pipeline::push_jobs`] (a second worker).
+    Encode(job_codec::JobWriter),
 }
 
 /// A chunked run. Call order: `push_total_station`*, `end_total_station`,
@@ -140,6 +151,7 @@ impl Pipeline {
                 segmenter,
                 solver,
                 thread: false,
+                emit: false,
             })),
             solved,
             outside_profile,
@@ -211,7 +223,7 @@ impl Pipeline {
             State::TotalStation(t) => Some(&mut t.solver),
             State::Inclinometer(i) if self.incl.read == 0 => match &mut i.solving {
                 Solving::Here(s) => Some(s),
-                Solving::Thread(_) => None,
+                Solving::Thread(_) | Solving::Encode(_) => None,
             },
             _ => None,
         }
@@ -288,7 +300,7 @@ impl Pipeline {
     /// Cycles known (after `end_total_station`) and cycles solved so far, for progress.
     pub fn cycle_count(&self) -> usize {
         match &self.state {
-            State::Inclinometer(i) => i.cycles.len(),
+            State::Inclinometer(i) => i.fed.as_ref().map_or(i.cycles.len(), |f| f.0),
             _ => 0,
         }
     }
@@ -324,6 +336,7 @@ impl Pipeline {
             State::Inclinometer(i) => match &i.solving {
                 Solving::Here(s) => streams(s),
                 Solving::Thread(w) => w.streams,
+                Solving::Encode(_) => false,
             },
             State::Ended => false,
         }

@@ -5,7 +5,6 @@
 use super::solver::Solver;
 use super::Pipeline;
 use crate::pipeline::error::PipelineError;
-use crate::pipeline::segment::CycleDef;
 use crate::pipeline::steering::{ring_rows, RingCollector, RingRecord, SharedRingTable};
 use crate::steering::rings::{Ring, RingTable};
 use std::sync::{Arc, Mutex};
@@ -30,13 +29,13 @@ impl Pipeline {
         Ok(t.clone())
     }
 
-    /// At the end of the total-station log: a ring table when the log named rings, and the
-    /// observer (on `solver`) that fills it.
-    pub(super) fn attach_rings(&mut self, cycles: &[CycleDef], solver: &mut Solver) {
+    /// At the end of the total-station log: a ring table when the log named rings (`named`:
+    /// a cycle has a ring), and the observer (on `solver`) that fills it.
+    pub(super) fn attach_rings(&mut self, named: bool, solver: &mut Solver) {
         let Some(axis) = self.axis.clone() else {
             return;
         };
-        if self.ring_table.is_none() && cycles.iter().any(|c| c.ring.is_some()) {
+        if self.ring_table.is_none() && named {
             let t = RingTable::from_log(self.project.steering.ring_length_m);
             self.ring_table = Some(Arc::new(Mutex::new(t)));
         }

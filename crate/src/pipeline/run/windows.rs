@@ -24,6 +24,7 @@ impl InclStage {
         match &mut self.solving {
             Solving::Here(solver) => solver.job(job),
             Solving::Thread(w) => w.push(job),
+            Solving::Encode(w) => w.job(&job),
         }
     }
 
