@@ -11,7 +11,9 @@ export type PipelineLike = Pick<Pipeline,
   'pushTotalStation' | 'endTotalStation' | 'pushInclinometer' | 'finish' | 'cyclesSolved' | 'table' | 'messages'
   | 'resultsCsvBytes' | 'residualsCsvBytes' | 'stderrText'>
   & Partial<Pick<Pipeline, 'cycleCount' | 'reportHtmlBytes' | 'setDesignAxis' | 'keepSamples' | 'samplesInJson' | 'setOutputs'
-    | 'setJsonOnly' | 'takeJsonCycles' | 'jsonHead' | 'jsonTail' | 'free'>>
+    | 'setJsonOnly' | 'takeJsonCycles' | 'jsonHead' | 'jsonTail' | 'free'
+    // a run over two workers: the reader's and the solver's side (jobs.ts)
+    | 'emitJobs' | 'takeJobs' | 'finishJobs' | 'pushJobs'>>
   // the steering (docs/steering.md): a feed of each solved cycle's rows, and the ring table
   & { enableSteering?(): { take(): unknown; free?(): void }; rings?(): unknown };
 
@@ -40,6 +42,20 @@ export interface RunTimings {
   push: number;
   finish: number;
   outputs: number;
+  /** a run over two workers (jobs.ts): the other worker's timings, as it reported them */
+  reader?: ReaderTimings;
+  /** the solver: ms waiting for the reader's next jobs */
+  idle?: number;
+}
+
+/** The reader worker's time (ms): waiting for Blob chunks, in its push calls (parsing, cycle
+ * windows, encoding the jobs), and waiting for the solver to take its jobs (flow control). */
+export interface ReaderTimings {
+  wait: number;
+  push: number;
+  blocked: number;
+  finish: number;
+  elapsed: number;
 }
 
 export interface Progress {
@@ -85,17 +101,21 @@ export interface RunOptions {
 }
 
 /** What `drive` leaves to its callers: set the outputs up before the logs, take them after. */
-interface Stage {
+export interface Stage {
   setup(p: PipelineLike): void;
   /** after the total-station log has ended */
   afterTs?(p: PipelineLike): void;
-  /** after each inclinometer chunk, and after finish() */
-  drain?(p: PipelineLike): void;
+  /** after each inclinometer chunk, and after finish() (awaited outside the push timing) */
+  drain?(p: PipelineLike): void | Promise<void>;
+  /** ends the logs instead of p.finish() */
+  finish?(p: PipelineLike): void | Promise<void>;
+  /** cycles solved so far, when not the pipeline's own count */
+  solved?(): number | undefined;
 }
 
 /** Feeds both logs to a pipeline chunk by chunk (File.slice, so a large log is never read at
  * once), then finishes it; `stage` sets the outputs up and drains them. */
-async function drive(
+export async function drive(
   p: PipelineLike,
   input: RunInput,
   onProgress: (p: Progress) => void,
@@ -112,7 +132,7 @@ async function drive(
   let lastReport = -Infinity;
   let ended = false;
   const timings: RunTimings = { wait: 0, push: 0, finish: 0, outputs: 0 };
-  const solved = () => { try { return p.cyclesSolved(); } catch { return undefined; } };
+  const solved = () => { try { return stage.solved ? stage.solved() : p.cyclesSolved(); } catch { return undefined; } };
   const count = () => { try { return ended && p.cycleCount ? p.cycleCount() : undefined; } catch { return undefined; } };
   const report = (phase: Phase, force = false) => {
     const t = now();
@@ -124,7 +144,7 @@ async function drive(
   const check = () => {
     if (opts.isCancelled?.()) throw new CancelledError();
   };
-  const feed = async (blob: Blob, phase: Phase, push: (c: Uint8Array) => void) => {
+  const feed = async (blob: Blob, phase: Phase, push: (c: Uint8Array) => void, after?: () => void | Promise<void>) => {
     // the next chunk is read while the core works on this one
     const read = (off: number) => (off < blob.size ? blob.slice(off, off + chunkBytes).arrayBuffer() : null);
     let next = read(0);
@@ -137,6 +157,8 @@ async function drive(
       push(chunk);
       timings.wait += w1 - w0;
       timings.push += now() - w1;
+      const d = after?.();
+      if (d) await d;
       bytes += chunk.length;
       rows += countLines(chunk);
       report(phase);
@@ -155,16 +177,16 @@ async function drive(
   p.endTotalStation();
   ended = true;
   stage.afterTs?.(p);
-  await feed(input.incl, 'incl', (c) => {
-    p.pushInclinometer(c);
-    stage.drain?.(p);
-  });
+  await feed(input.incl, 'incl', (c) => p.pushInclinometer(c), stage.drain && (() => stage.drain!(p)));
   check();
   report('solve', true);
   if (opts.between) await opts.between();
   const f0 = now();
-  p.finish();
-  stage.drain?.(p);
+  if (stage.finish) await stage.finish(p);
+  else {
+    p.finish();
+    await stage.drain?.(p);
+  }
   timings.finish = now() - f0;
   return { timings, t0, now };
 }
@@ -202,30 +224,44 @@ export async function runPipeline(
         if (steerFeed) for (const x of steerFeed.take() as CycleSteering[]) steering.push(x);
       },
       setup(p) {
-        // results, residuals and the report summary; no JSON
-        p.setOutputs?.(false, true);
-        if (typeof p.keepSamples === 'function') p.keepSamples(input.keepSamples ?? KEEP_SAMPLES);
-        // the samples go to the typed results only: the JSON export stays the CLI's
-        if (typeof p.samplesInJson === 'function') p.samplesInJson(false);
+        setupOutputs(p, input);
       },
     });
-    const f1 = now();
-    (steerFeed as { free?(): void } | null)?.free?.();
-    const files: RunFiles = {
-      resultsCsv: blob(p.resultsCsvBytes(), 'text/csv'),
-      residualsCsv: blob(p.residualsCsvBytes(), 'text/csv'),
-      ...(typeof p.reportHtmlBytes === 'function' ? { reportHtml: blob(p.reportHtmlBytes(input.lang), 'text/html') } : {}),
-    };
-    const table = p.table();
-    timings.outputs = now() - f1;
-    return {
-      ...(steerFeed ? { steering } : {}),
-      ...(typeof p.rings === 'function' ? { rings: p.rings() as RingRecord[] | null } : {}),
-      table, messages: p.messages(), timings, files, stderrText: p.stderrText(), cyclesSolved: p.cyclesSolved(), elapsedMs: now() - t0,
-    };
+    return outputsOf(p, input, steerFeed as { take(): unknown; free?(): void } | null, steering, timings, t0, now);
   } finally {
     freed(p);
   }
+}
+
+/** The outputs of a finished run (the one worker's or the solver's): the downloads as Blobs of
+ * the wasm bytes, the typed results, the messages, the ring table. */
+export function outputsOf(
+  p: PipelineLike, input: RunInput, steerFeed: { take(): unknown; free?(): void } | null, steering: CycleSteering[],
+  timings: RunTimings, t0: number, now: () => number,
+): RunOutput {
+  const f1 = now();
+  steerFeed?.free?.();
+  const files: RunFiles = {
+    resultsCsv: blob(p.resultsCsvBytes(), 'text/csv'),
+    residualsCsv: blob(p.residualsCsvBytes(), 'text/csv'),
+    ...(typeof p.reportHtmlBytes === 'function' ? { reportHtml: blob(p.reportHtmlBytes(input.lang), 'text/html') } : {}),
+  };
+  const table = p.table();
+  timings.outputs = now() - f1;
+  return {
+    ...(steerFeed ? { steering } : {}),
+    ...(typeof p.rings === 'function' ? { rings: p.rings() as RingRecord[] | null } : {}),
+    table, messages: p.messages(), timings, files, stderrText: p.stderrText(), cyclesSolved: p.cyclesSolved(), elapsedMs: now() - t0,
+  };
+}
+
+/** The solver's side of setting up a run (one worker, or the solver of two): results, residuals
+ * and the report summary, no JSON; the kept samples for the typed results only. */
+export function setupOutputs(p: PipelineLike, input: RunInput) {
+  p.setOutputs?.(false, true);
+  if (typeof p.keepSamples === 'function') p.keepSamples(input.keepSamples ?? KEEP_SAMPLES);
+  // the samples go to the typed results only: the JSON export stays the CLI's
+  if (typeof p.samplesInJson === 'function') p.samplesInJson(false);
 }
 
 /** The JSON export of a run (formats.md "JSON export"; the CLI's `--json` file), made by running
