@@ -1,6 +1,9 @@
 // Owns the worker: hands it the wasm bytes, runs one job at a time, and cancels by terminating
-// and re-creating it. When a worker cannot be had (e.g. a browser that blocks Blob workers on
-// file://), the same chunked run happens on the main thread, yielding between chunks.
+// and re-creating it. A run of the logs goes over two workers when a second can be had (jobs.ts:
+// a reader worker sends the cycle jobs to this one over a MessageChannel, like the native run's
+// reader and solver threads); else over the one worker as before. When no worker can be had
+// (e.g. a browser that blocks Blob workers on file://), the same chunked run happens on the main
+// thread, yielding between chunks.
 import wasmUrl from '../pkg/shieldpose_bg.wasm?url';
 import CoreWorker from './worker?worker&inline';
 import { CancelledError, runJsonExport, runPipeline, wasmFactory, type Progress, type RunInput } from './pipeline';
@@ -58,9 +61,22 @@ interface Job {
 
 export type EngineMode = 'worker' | 'main-thread';
 
+/** Workers a run of the logs uses: 2 unless the page's URL says `?workers=1` (`make bench-web`
+ * measures both) or there is no MessageChannel. */
+function workersWanted(): 1 | 2 {
+  if (typeof MessageChannel !== 'function') return 1;
+  const q = typeof location === 'object' ? new URLSearchParams(location.search).get('workers') : null;
+  return q === '1' ? 1 : 2;
+}
+
 export class Engine {
   private worker: Worker | null = null;
   private workerReady: Promise<void> | null = null;
+  /** the second worker of a run over two (it reads the logs); null when it could not start */
+  private reader: Worker | null = null;
+  private readerReady: Promise<void> | null = null;
+  /** workers a run of the logs uses (2: the reader and this.worker solving) */
+  workers: 1 | 2 = workersWanted();
   private job: Job | null = null;
   private nextId = 1;
   private nextReq = 1;
@@ -74,19 +90,18 @@ export class Engine {
   /** why the worker could not be used, when mode is main-thread */
   fallbackReason = '';
 
-  private startWorker(): Promise<void> {
-    if (this.workerReady) return this.workerReady;
-    this.workerReady = (async () => {
-      const bytes = await loadWasmBytes();
-      const w = new CoreWorker();
-      this.worker = w;
+  /** A worker with the core initialised (its messages go to `onMessage` once it is ready). */
+  private async spawn(onMessage: (m: FromWorker) => void): Promise<Worker> {
+    const bytes = await loadWasmBytes();
+    const w = new CoreWorker();
+    try {
       await new Promise<void>((resolve, reject) => {
         const timer = setTimeout(() => reject(new Error('worker did not start')), 10000);
         w.onmessage = (ev: MessageEvent<FromWorker>) => {
           const m = ev.data;
           if (m.type === 'ready') {
             clearTimeout(timer);
-            w.onmessage = (e2: MessageEvent<FromWorker>) => this.onMessage(e2.data);
+            w.onmessage = (e2: MessageEvent<FromWorker>) => onMessage(e2.data);
             resolve();
           } else if (m.type === 'error') {
             clearTimeout(timer);
@@ -102,11 +117,66 @@ export class Engine {
         const copy = bytes.slice(0);
         w.postMessage({ type: 'init', wasm: copy } satisfies ToWorker, [copy]);
       });
-    })();
+    } catch (e) {
+      w.terminate();
+      throw e;
+    }
+    return w;
+  }
+
+  private startWorker(): Promise<void> {
+    if (this.workerReady) return this.workerReady;
+    this.workerReady = this.spawn((m) => this.onMessage(m)).then((w) => {
+      this.worker = w;
+    });
     this.workerReady.catch(() => {
       this.dropWorker();
     });
     return this.workerReady;
+  }
+
+  /** The reader worker; a failure only means runs use one worker. */
+  private startReader(): Promise<void> {
+    if (this.readerReady) return this.readerReady;
+    this.readerReady = this.spawn((m) => this.onReaderMessage(m)).then(
+      (w) => {
+        this.reader = w;
+        // a reader that dies fails its run (the solver would wait for its jobs)
+        w.onerror = (e) => {
+          e.preventDefault?.();
+          this.readerFailed(e.message || 'the reader worker failed');
+        };
+      },
+      () => {
+        this.reader = null;
+      },
+    );
+    return this.readerReady;
+  }
+
+  private dropReader() {
+    this.reader?.terminate();
+    this.reader = null;
+    this.readerReady = null;
+  }
+
+  /** The reader's progress is the run's; its error ends the run (the solver is told too). */
+  private onReaderMessage(m: FromWorker) {
+    const job = this.job;
+    if (!job || !('id' in m) || m.id !== job.id) return;
+    if (m.type === 'progress') job.onProgress(m.progress);
+    else if (m.type === 'error') this.readerFailed(m.message);
+  }
+
+  private readerFailed(message: string) {
+    const job = this.job;
+    this.dropReader();
+    if (!job) return;
+    // the solver is waiting for jobs that will not come: start it afresh
+    this.job = null;
+    this.dropWorker();
+    void this.prepare();
+    job.reject(new Error(message));
   }
 
   private dropWorker() {
@@ -119,6 +189,7 @@ export class Engine {
     this.worker?.terminate();
     this.worker = null;
     this.workerReady = null;
+    this.dropReader();
   }
 
   private onMessage(m: FromWorker) {
@@ -162,8 +233,10 @@ export class Engine {
       }, 0);
     } else if (m.type === 'done') {
       this.job = null;
-      // for `make bench-web`: where the worker's time went
-      performance.mark('shieldpose:run-timings', { detail: { ...m.head.timings, prepare: m.head.prepareMs } });
+      // for `make bench-web`: where the worker's time went (a run over two: the reader's too)
+      const { reader, ...solver } = m.head.timings ?? { wait: 0, push: 0, finish: 0, outputs: 0 };
+      const readerTimes = Object.fromEntries(Object.entries(reader ?? {}).map(([k, v]) => [`reader_${k}`, v]));
+      performance.mark('shieldpose:run-timings', { detail: { workers: reader ? 2 : 1, ...solver, prepare: m.head.prepareMs, ...readerTimes } });
       const t0 = performance.now();
       job.resolve({ ...job.parts.done(m.head), ...(job.input ? { inputs: job.input } : {}) });
       performance.measure('shieldpose:assemble', { start: t0, end: performance.now() });
@@ -181,7 +254,9 @@ export class Engine {
     } catch (e) {
       this.mode = 'main-thread';
       this.fallbackReason = String((e as Error)?.message ?? e);
+      return;
     }
+    if (this.workers === 2) await this.startReader();
   }
 
   /** Starts a run; a run still in progress is cancelled first. */
@@ -250,11 +325,22 @@ export class Engine {
       const job: Job = { id, parts: new Assembly(), nParts: 0, resolve, reject, onProgress, ...(input ? { input } : {}) };
       this.job = job;
       if (this.mode === 'worker' && this.worker) {
-        this.worker.postMessage(msg(id, key));
+        const m = msg(id, key);
+        if (!(m.type === 'run' && input && this.overTwo(id, key, input))) this.worker.postMessage(m);
       } else {
         void this.runHere(job, key, here);
       }
     });
+  }
+
+  /** Starts a run over the reader worker and this.worker; false when there is no reader. */
+  private overTwo(id: number, key: string, input: RunInput): boolean {
+    if (this.workers !== 2 || !this.reader || !this.worker) return false;
+    const { port1, port2 } = new MessageChannel();
+    const { projectJson, ts, tsName, incl, inclName } = input;
+    this.worker.postMessage({ type: 'solve', id, key, port: port1, ...input } satisfies ToWorker, [port1]);
+    this.reader.postMessage({ type: 'read', id, port: port2, projectJson, ts, tsName, incl, inclName } satisfies ToWorker, [port2]);
+    return true;
   }
 
   private async runHere(job: Job, key: string, here: (job: Job, key: string) => Promise<Prepared>) {

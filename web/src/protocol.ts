@@ -13,6 +13,10 @@ export type ToWorker =
   | { type: 'json'; req: number; input: RunInput }
   /** the main thread has taken a part (and let its event loop run): send the next one */
   | { type: 'ack'; id: number }
+  /** a run over two workers (jobs.ts): this worker reads both logs and sends the cycle jobs on `port` */
+  | { type: 'read'; id: number; port: MessagePort; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string }
+  /** a run over two workers: this worker solves the jobs from `port` and gives the run's output like 'run' */
+  | { type: 'solve'; id: number; key: string; port: MessagePort; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string; axis?: Blob | null; axisName?: string; lang?: string }
   /** the calibration check (calibration.ts) of the project and the two logs */
   | ({ type: 'calibrate'; req: number } & CalibrationInput);
 

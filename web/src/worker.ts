@@ -3,12 +3,14 @@
 // thread (one copy in the bundle, and it works for the single-file build from file:// too).
 // The core's typed results are cut into compact per-cycle parts for the main thread here; the
 // table stays here for each cycle's detail on request (and is packed into a Blob for IndexedDB).
+// A run over two workers (jobs.ts) has two instances of this worker: one 'read's, one 'solve's.
 import init, { CalibrationCheck, Pipeline } from '../pkg/shieldpose.js';
 import { runJsonExport, runPipeline, wasmFactory } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
 import { detailByName, packTable, prepare, steeringByCycle, unpackTable, withSteering, type Prepared, type ResultTable } from './results';
 import type { SteeringRow } from './steering';
 import { calibrationFactory, runCalibration } from './calibration';
+import { runReader, runSolver } from './jobs';
 
 declare const self: DedicatedWorkerGlobalScope;
 let ready: Promise<unknown> | null = null;
@@ -91,6 +93,34 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       post({ type: 'calibration', req, result });
     } catch (e) {
       post({ type: 'calibration', req, result: null, message: message(e) });
+    }
+    return;
+  }
+  if (msg.type === 'read') {
+    const { id, port, ...input } = msg;
+    try {
+      if (!ready) throw new Error('core not initialised');
+      await ready;
+      await runReader(wasmFactory(Pipeline), input, port, (progress) => post({ type: 'progress', id, progress }));
+    } catch (e) {
+      post({ type: 'error', id, message: message(e) });
+    } finally {
+      port.close();
+    }
+    return;
+  }
+  if (msg.type === 'solve') {
+    const { id, key, port, ...input } = msg;
+    try {
+      if (!ready) throw new Error('core not initialised');
+      await ready;
+      const output = await runSolver(wasmFactory(Pipeline), input, port);
+      port.close();
+      current = { key, table: Promise.resolve(output.table), steering: steeringByCycle(output.steering) };
+      await send(id, prepare(key, output, packTable(output.table)));
+    } catch (e) {
+      port.close();
+      post({ type: 'error', id, message: message(e) });
     }
     return;
   }

@@ -21,7 +21,7 @@ function input(d: string, axis: boolean, incl?: Uint8Array): RunInput {
   return {
     projectJson: file(d, 'project.json').toString('utf8'),
     ts: new Blob([file(d, 'ts.csv')]), tsName: 'ts.csv',
-    incl: new Blob([incl ?? file(d, 'incl.csv')]), inclName: 'incl.csv',
+    incl: new Blob([(incl ?? file(d, 'incl.csv')) as Uint8Array<ArrayBuffer>]), inclName: 'incl.csv',
     ...(axis ? { axis: new Blob([file(d, 'axis.xml')]), axisName: 'axis.xml' } : {}),
     lang: 'en',
   };
