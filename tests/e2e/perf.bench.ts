@@ -6,12 +6,15 @@
 // downloads byte-identical to the CLI) are in large.spec.ts, part of `make web-test`.
 import { execFileSync } from 'node:child_process';
 import { appendFileSync, existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, statSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { loadavg, tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { test, expect, ready, tab, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
 
 const CLI = join(process.env.CARGO_TARGET_DIR ?? `${ROOT}target`, 'release', 'shieldpose');
 const CYCLES = Number(process.env.E2E_BIG_CYCLES ?? 22000);
+/** the app's run over two workers (reader + solver, the default) and over one (`?workers=1`) */
+const WORKERS = (process.env.E2E_BENCH_WORKERS ?? '2,1').split(',').map(Number);
+const load = () => `load average ${loadavg().map((x) => x.toFixed(2)).join(', ')} (uptime)`;
 
 const RECORD = `${ROOT}test-results/bench-web.json`;
 mkdirSync(`${ROOT}test-results`, { recursive: true });
@@ -23,7 +26,7 @@ function note(name: string, value: string, num?: number, unit?: string) {
   appendFileSync(RECORD, JSON.stringify({ at: new Date().toISOString(), name, value, ...(num !== undefined ? { num, unit } : {}) }) + '\n');
 }
 
-test('bench: a 100 MB inclinometer log imported and solved in the browser', async ({ page }) => {
+test('bench: a 100 MB inclinometer log imported and solved in the browser', async ({ browser }) => {
   test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
   test.skip(!existsSync(CLI), `no native CLI at ${CLI} (cargo build --release --bin shieldpose)`);
   test.setTimeout(300_000);
@@ -39,9 +42,12 @@ test('bench: a 100 MB inclinometer log imported and solved in the browser', asyn
     execFileSync(CLI, ['solve', '--project', join(d, 'project.json'), '--total-station', join(d, 'ts.csv'), '--inclinometer', incl,
       '--out', R, '--residuals', RES, '--design-axis', join(d, 'axis.xml')], { stdio: 'pipe' });
     const cliS = (Date.now() - c0) / 1000;
-    note('native CLI solve (same files, reference)', `${cliS.toFixed(1)} s = ${((inclBytes + statSync(join(d, 'ts.csv')).size) / 1e6 / cliS).toFixed(1)} MB/s`, (inclBytes + statSync(join(d, 'ts.csv')).size) / 1e6 / cliS, 'MB/s');
-
-    await page.goto('./');
+    note('native CLI solve (same files, reference)', `${cliS.toFixed(1)} s = ${((inclBytes + statSync(join(d, 'ts.csv')).size) / 1e6 / cliS).toFixed(1)} MB/s; ${load()}`, (inclBytes + statSync(join(d, 'ts.csv')).size) / 1e6 / cliS, 'MB/s');
+    for (const workers of WORKERS) {
+    const ctx = await browser.newContext({ baseURL: test.info().project.use.baseURL, locale: 'en-US', viewport: { width: 1024, height: 768 } });
+    const page = await ctx.newPage();
+    note('run', `${workers} worker(s)${workers === 1 ? ' (?workers=1)' : ''}; ${load()}`);
+    await page.goto(workers === 1 ? './?workers=1' : './');
     await ready(page);
     await page.getByRole('button', { name: 'New project', exact: true }).click();
     await tab(page, 'Project');
@@ -136,6 +142,18 @@ test('bench: a 100 MB inclinometer log imported and solved in the browser', asyn
     note('long tasks (duration @ ms after the click)', long.list);
     note('showing the run (main-thread steps, duration @ ms after the click)', `${long.steps}; ${long.parts}`);
     note('peak main-thread JS heap (performance.memory.usedJSHeapSize, sampled per ping)', `${(heap / 1e6).toFixed(1)} MB`, heap / 1e6, 'MB');
+    if (timings) {
+      // CPU work per worker: the performance.now() sums inside each worker (load-independent
+      // only as far as the worker was not descheduled; quote with the load)
+      const t = timings;
+      const solver = (t.push ?? 0) + (t.finish ?? 0) + (t.outputs ?? 0) + (t.prepare ?? 0);
+      const reader = t.workers === 2 ? (t.reader_push ?? 0) + (t.reader_finish ?? 0) : NaN;
+      note('busy per worker (ms)', t.workers === 2
+        ? `reader ${Math.round(reader)} (push ${Math.round(t.reader_push)}, Blob wait ${Math.round(t.reader_wait)}, blocked by the solver ${Math.round(t.reader_blocked)}), solver ${Math.round(solver)} (jobs ${Math.round(t.push)}, idle waiting for jobs ${Math.round(t.idle ?? 0)}, outputs ${Math.round(t.outputs)}, parts ${Math.round(t.prepare ?? 0)})`
+        : `one worker ${Math.round(solver)} (push ${Math.round(t.push)}, Blob wait ${Math.round(t.wait)}, finish ${Math.round(t.finish)}, outputs ${Math.round(t.outputs)}, parts ${Math.round(t.prepare ?? 0)})`);
+    }
+    await ctx.close();
+    }
 
   } finally {
     rmSync(dir, { recursive: true, force: true });

@@ -42,6 +42,7 @@ mod run;
 mod segment;
 mod solve;
 mod steering;
+mod steering_log;
 mod time;
 pub mod timefmt;
 pub mod units;
@@ -82,4 +83,5 @@ pub use steering::{
     RingRecord, RingTableCsv, SharedRingTable, SteeringCollector, SteeringCsv, SteeringRow,
     RING_TABLE_COLUMNS, STEERING_COLUMNS,
 };
+pub use steering_log::{SharedSteeringLog, SteeringLog, SteeringLogger};
 pub use time::{format_ns, parse_time, parse_time_ns, Time, TimeKind};

@@ -7,7 +7,9 @@
 //! the rows are the core's `SteeringRow`s, the same numbers `solve --steering` writes.
 
 use super::pipeline::Pipeline;
-use crate::pipeline::{CycleSteering, SteeringCollector};
+use crate::pipeline::{
+    CycleSteering, SharedSteeringLog, SteeringCollector, SteeringLog, SteeringLogger,
+};
 use serde::Serialize;
 use std::sync::{Arc, Mutex};
 use wasm_bindgen::prelude::*;
@@ -32,8 +34,42 @@ impl SteeringFeed {
     }
 }
 
+/// The steering on request (`pipeline.keepSteering()`): the run keeps what each solved
+/// cycle's steering is made from; `rows(cycle)` computes that cycle's rows (the steering CSV's,
+/// as `take()` gives them) when it is looked at, or `null` for no such solved cycle.
+#[wasm_bindgen]
+pub struct SteeringLogJs {
+    log: SharedSteeringLog,
+}
+
+#[wasm_bindgen]
+impl SteeringLogJs {
+    pub fn rows(&self, cycle: &str) -> Result<JsValue, JsError> {
+        let log = self.log.lock().unwrap_or_else(|e| e.into_inner());
+        match log.of(cycle) {
+            Some(c) => js(&c.rows),
+            None => Ok(JsValue::NULL),
+        }
+    }
+}
+
 #[wasm_bindgen]
 impl Pipeline {
+    /// Keeps every solved cycle's steering inputs for `SteeringLogJs.rows` (needs the design
+    /// axis; call before the inclinometer log or the jobs). Instead of `enableSteering`: no
+    /// per-cycle prognosis during the run.
+    #[wasm_bindgen(js_name = keepSteering)]
+    pub fn keep_steering(&mut self) -> Result<SteeringLogJs, JsError> {
+        let core = self.running()?;
+        let axis = core
+            .design_axis()
+            .ok_or_else(|| JsError::new("steering needs a design axis (setDesignAxis first)"))?;
+        let log = SteeringLog::new(axis, core.project().steering);
+        core.observe(Box::new(SteeringLogger(log.clone())))
+            .map_err(|e| JsError::new(&e.to_string()))?;
+        Ok(SteeringLogJs { log })
+    }
+
     /// Starts collecting the steering of every solved cycle (needs the design axis; call before
     /// `pushInclinometer`).
     #[wasm_bindgen(js_name = enableSteering)]

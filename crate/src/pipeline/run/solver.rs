@@ -126,6 +126,9 @@ impl std::fmt::Debug for Tap {
 }
 
 impl Solver {
+    /// Not inlined: it is called from the scheduler and from a run fed jobs, and inlining the
+    /// whole solve into both would double its code in the wasm.
+    #[inline(never)]
     pub(super) fn job(&mut self, (i, def, samples): Job) {
         if let Some(t) = &mut self.tap {
             (t.0)(i, &def, &samples);

@@ -1,0 +1,65 @@
+// The CPU work of the app's run parts on the wasm core under Node, for `perf stat -e
+// instructions:u` (docs/performance.md "two workers"): `node web/scripts/split-cost.mjs MODE DIR`
+// with MODE `one` (one pipeline reads and solves, with the per-cycle steering feed like the
+// one-worker app), `one-nosteer` (the same without the feed), `encode` (the reader's side only:
+// reads both logs and encodes the cycle jobs, written to DIR/jobs.bin), `solve` (the solver's
+// side only: the jobs of DIR/jobs.bin, with the steering feed) and `solve-nosteer`. Prints the
+// cycles solved and the ms of the part.
+import { readFileSync, writeFileSync } from 'node:fs';
+import init, { Pipeline } from '../pkg/shieldpose.js';
+
+const [mode, dir] = process.argv.slice(2);
+await init({ module_or_path: readFileSync(new URL('../pkg/shieldpose_bg.wasm', import.meta.url)) });
+const project = readFileSync(`${dir}/project.json`, 'utf8');
+const axis = readFileSync(`${dir}/axis.xml`);
+const CHUNK = 1 << 20;
+const chunks = (b, f) => { for (let o = 0; o < b.length; o += CHUNK) f(b.subarray(o, o + CHUNK)); };
+
+function solver(steer) {
+  const p = new Pipeline(project, 'ts.csv', 'incl.csv');
+  p.setDesignAxis('axis.xml', axis);
+  p.setOutputs(false, true);
+  p.keepSamples(500000);
+  p.samplesInJson(false);
+  const feed = steer ? p.enableSteering() : null;
+  return { p, drain: () => feed && feed.take() };
+}
+
+const t0 = performance.now();
+let solved = 0;
+if (mode === 'one' || mode === 'one-nosteer') {
+  const ts = readFileSync(`${dir}/ts.csv`), incl = readFileSync(`${dir}/incl.csv`);
+  const { p, drain } = solver(mode === 'one');
+  chunks(ts, (c) => p.pushTotalStation(c));
+  p.endTotalStation();
+  chunks(incl, (c) => { p.pushInclinometer(c); drain(); });
+  p.finish(); drain();
+  p.table(); p.resultsCsvBytes(); p.residualsCsvBytes(); p.reportHtmlBytes('en');
+  solved = p.cyclesSolved();
+} else if (mode === 'encode') {
+  const ts = readFileSync(`${dir}/ts.csv`), incl = readFileSync(`${dir}/incl.csv`);
+  const p = new Pipeline(project, 'ts.csv', 'incl.csv');
+  p.emitJobs();
+  chunks(ts, (c) => p.pushTotalStation(c));
+  p.endTotalStation();
+  const out = [p.takeJobs()];
+  chunks(incl, (c) => { p.pushInclinometer(c); out.push(p.takeJobs()); });
+  out.push(p.finishJobs());
+  const n = out.reduce((a, b) => a + b.length, 0);
+  const all = new Uint8Array(n);
+  let o = 0;
+  for (const b of out) { all.set(b, o); o += b.length; }
+  writeFileSync(`${dir}/jobs.bin`, all);
+  solved = p.cycleCount();
+} else if (mode === 'solve' || mode === 'solve-nosteer') {
+  const jobs = readFileSync(`${dir}/jobs.bin`);
+  const { p, drain } = solver(mode === 'solve');
+  // in messages of about the size the reader sends (one per MB of log)
+  chunks(jobs, () => {});
+  p.pushJobs(jobs);
+  drain();
+  p.finish(); drain();
+  p.table(); p.resultsCsvBytes(); p.residualsCsvBytes(); p.reportHtmlBytes('en');
+  solved = p.cyclesSolved();
+} else throw new Error(`mode? ${mode}`);
+console.log(`${mode}: ${solved} cycles, ${(performance.now() - t0).toFixed(0)} ms`);
