@@ -8,7 +8,8 @@ import wasmUrl from '../pkg/shieldpose_bg.wasm?url';
 import CoreWorker from './worker?worker&inline';
 import { CancelledError, runJsonExport, runPipeline, wasmFactory, type Progress, type RunInput } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
-import { assemble, Assembly, detailByName, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunSummary, type StoredOutput } from './results';
+import type { SteeringRow } from './steering';
+import { assemble, Assembly, detailByName, steeringLookup, withSteering, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunSummary, type StoredOutput } from './results';
 import { calibrationFactory, runCalibration, type CalibrationInput, type CalibrationProgress, type CalibrationResult } from './calibration';
 
 export { CancelledError };
@@ -85,7 +86,7 @@ export class Engine {
   /** calibration checks in flight (one at a time from the view), by request number */
   private cals = new Map<number, { resolve: (r: CalibrationResult) => void; reject: (e: Error) => void; onProgress: (p: CalibrationProgress) => void; cancelled?: boolean }>();
   /** main-thread fallback: the detail of the last run parsed here */
-  private local: { key: string; table: Promise<ResultTable> } | null = null;
+  private local: { key: string; table: Promise<ResultTable>; steerOf?: (cycle: string) => SteeringRow[] | undefined; free?: () => void } | null = null;
   mode: EngineMode = 'worker';
   /** why the worker could not be used, when mode is main-thread */
   fallbackReason = '';
@@ -268,7 +269,8 @@ export class Engine {
         between: () => new Promise((r) => setTimeout(r, 0)),
         isCancelled: () => !!job.cancelled,
       });
-      this.local = { key, table: Promise.resolve(out.table) };
+      this.local?.free?.();
+      this.local = { key, table: Promise.resolve(out.table), steerOf: steeringLookup(out), ...(out.steerFree ? { free: out.steerFree } : {}) };
       return prepare(key, out, packTable(out.table));
     });
   }
@@ -278,6 +280,7 @@ export class Engine {
     if (!isStoredOutput(output)) return Promise.reject(new OldSavedRunError());
     return this.start(() => {}, (id, key) => ({ type: 'load', id, key, output }), output.inputs, async (_job, key) => {
       const table = await unpackTable(output.table);
+      this.local?.free?.();
       this.local = { key, table: Promise.resolve(table) };
       return prepare(key, { ...output, table }, output.table);
     });
@@ -311,8 +314,13 @@ export class Engine {
         w.postMessage({ type: 'detail', req, key, cycle, table } satisfies ToWorker);
       });
     }
-    if (!this.local || this.local.key !== key) this.local = { key, table: unpackTable(table) };
-    return detailByName(await this.local.table, cycle);
+    if (!this.local || this.local.key !== key) {
+      this.local?.free?.();
+      this.local = { key, table: unpackTable(table) };
+    }
+    const local = this.local;
+    const d = detailByName(await local.table, cycle);
+    return d && withSteering(d, local.steerOf?.(cycle));
   }
 
   private async start(onProgress: (p: Progress) => void, msg: (id: number, key: string) => ToWorker, input: RunInput | undefined, here: (job: Job, key: string) => Promise<Prepared>): Promise<RunSummary> {

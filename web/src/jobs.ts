@@ -5,9 +5,8 @@
 // (crate/src/pipeline/run/job_codec.rs); nothing here reads them. The solver acknowledges each
 // message with its count of solved cycles: the reader keeps at most MAX_IN_FLIGHT messages
 // unacknowledged (bounded memory when the solver is the slower one) and reports that count.
-import { drive, outputsOf, setupOutputs, type PipelineFactory, type PipelineLike, type Progress, type ReaderTimings, type RunInput, type RunOptions } from './pipeline';
+import { drive, outputsOf, setupOutputs, steeringSource, type PipelineFactory, type PipelineLike, type Progress, type ReaderTimings, type RunInput, type RunOptions } from './pipeline';
 import type { RunOutput } from './results';
-import type { CycleSteering } from './steering';
 
 /** reader → solver */
 export type ToSolver =
@@ -117,11 +116,8 @@ export async function runSolver(
       p.setDesignAxis(input.axisName ?? 'axis', new Uint8Array(await input.axis.arrayBuffer()));
     }
     setupOutputs(p, input);
-    const steerFeed = input.axis && typeof p.enableSteering === 'function' ? p.enableSteering() : null;
-    const steering: CycleSteering[] = [];
-    const drain = () => {
-      if (steerFeed) for (const x of steerFeed.take() as CycleSteering[]) steering.push(x);
-    };
+    const steer = steeringSource(p, input);
+    const drain = () => steer?.drain();
     const timings = { wait: 0, push: 0, finish: 0, outputs: 0, idle: 0 } as RunOutput['timings'] & { idle: number };
     let ready = now();
     await new Promise<void>((resolve, reject) => {
@@ -152,7 +148,7 @@ export async function runSolver(
         ready = now();
       };
     });
-    return outputsOf(p, input, steerFeed, steering, timings, t0, now);
+    return outputsOf(p, input, steer, timings, t0, now);
   } finally {
     try {
       p.free?.();

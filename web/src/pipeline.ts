@@ -3,7 +3,7 @@
 // Vitest with a mock. The real class is `Pipeline` of web/pkg.
 import type { Pipeline } from '../pkg/shieldpose.js';
 import type { RunFiles, RunOutput } from './results';
-import type { CycleSteering, RingRecord } from './steering';
+import type { CycleSteering, RingRecord, SteeringRow } from './steering';
 
 /** What runPipeline uses of the wasm class: its exact signatures (the optional ones may be
  * missing in a mock). */
@@ -15,7 +15,9 @@ export type PipelineLike = Pick<Pipeline,
     // a run over two workers: the reader's and the solver's side (jobs.ts)
     | 'emitJobs' | 'takeJobs' | 'finishJobs' | 'pushJobs'>>
   // the steering (docs/steering.md): a feed of each solved cycle's rows, and the ring table
-  & { enableSteering?(): { take(): unknown; free?(): void }; rings?(): unknown };
+  & { enableSteering?(): { take(): unknown; free?(): void }; rings?(): unknown }
+  // the steering on request: a cycle's rows computed when it is looked at
+  & { keepSteering?(): { rows(cycle: string): unknown; free?(): void } };
 
 export type PipelineFactory = (projectJson: string, tsName: string, inclName: string) => PipelineLike;
 
@@ -212,22 +214,20 @@ export async function runPipeline(
   opts: RunOptions = {},
 ): Promise<RunOutput> {
   const p = factory(input.projectJson, input.tsName, input.inclName);
-  // the steering (with a design axis) is drained as the cycles are solved (the core's buffer stays small)
-  let steerFeed: { take(): unknown; free?(): void } | null = null;
-  const steering: CycleSteering[] = [];
+  let steer: SteeringSource | null = null;
   try {
     const { timings, t0, now } = await drive(p, input, onProgress, opts, {
       afterTs(p) {
-        steerFeed = input.axis && typeof p.enableSteering === 'function' ? p.enableSteering() : null;
+        steer = steeringSource(p, input);
       },
       drain() {
-        if (steerFeed) for (const x of steerFeed.take() as CycleSteering[]) steering.push(x);
+        steer?.drain();
       },
       setup(p) {
         setupOutputs(p, input);
       },
     });
-    return outputsOf(p, input, steerFeed as { take(): unknown; free?(): void } | null, steering, timings, t0, now);
+    return outputsOf(p, input, steer as SteeringSource | null, timings, t0, now);
   } finally {
     freed(p);
   }
@@ -235,12 +235,8 @@ export async function runPipeline(
 
 /** The outputs of a finished run (the one worker's or the solver's): the downloads as Blobs of
  * the wasm bytes, the typed results, the messages, the ring table. */
-export function outputsOf(
-  p: PipelineLike, input: RunInput, steerFeed: { take(): unknown; free?(): void } | null, steering: CycleSteering[],
-  timings: RunTimings, t0: number, now: () => number,
-): RunOutput {
+export function outputsOf(p: PipelineLike, input: RunInput, steer: SteeringSource | null, timings: RunTimings, t0: number, now: () => number): RunOutput {
   const f1 = now();
-  steerFeed?.free?.();
   const files: RunFiles = {
     resultsCsv: blob(p.resultsCsvBytes(), 'text/csv'),
     residualsCsv: blob(p.residualsCsvBytes(), 'text/csv'),
@@ -249,9 +245,40 @@ export function outputsOf(
   const table = p.table();
   timings.outputs = now() - f1;
   return {
-    ...(steerFeed ? { steering } : {}),
+    ...(steer ? steer.output() : {}),
     ...(typeof p.rings === 'function' ? { rings: p.rings() as RingRecord[] | null } : {}),
     table, messages: p.messages(), timings, files, stderrText: p.stderrText(), cyclesSolved: p.cyclesSolved(), elapsedMs: now() - t0,
+  };
+}
+
+/** A run's steering (with a design axis; docs/steering.md): on request when the core can keep
+ * the cycles' steering inputs (keepSteering: a cycle's rows are computed when it is looked at),
+ * else every solved cycle's rows drained during the run (enableSteering). */
+export interface SteeringSource {
+  drain(): void;
+  output(): Pick<RunOutput, 'steering' | 'steerOf' | 'steerFree'>;
+}
+
+export function steeringSource(p: PipelineLike, input: RunInput): SteeringSource | null {
+  if (!input.axis) return null;
+  if (typeof p.keepSteering === 'function') {
+    const log = p.keepSteering();
+    return {
+      drain() {},
+      output: () => ({ steerOf: (c: string) => (log.rows(c) as SteeringRow[] | null) ?? undefined, steerFree: () => log.free?.() }),
+    };
+  }
+  if (typeof p.enableSteering !== 'function') return null;
+  const feed = p.enableSteering();
+  const steering: CycleSteering[] = [];
+  return {
+    drain() {
+      for (const x of feed.take() as CycleSteering[]) steering.push(x);
+    },
+    output() {
+      feed.free?.();
+      return { steering };
+    },
   };
 }
 

@@ -45,6 +45,10 @@ export interface RunOutput {
   elapsedMs: number;
   /** per solved cycle its steering rows (with a design axis; docs/steering.md) */
   steering?: CycleSteering[];
+  /** or, computed on request by the core, a cycle's steering rows (undefined: none) */
+  steerOf?: (cycle: string) => SteeringRow[] | undefined;
+  /** frees what steerOf needs (the core's steering log) */
+  steerFree?: () => void;
   /** the ring table, when the run knew rings */
   rings?: RingRecord[] | null;
 }
@@ -262,7 +266,7 @@ export function prepare(key: string, out: RunOutput, table: Blob): Prepared {
     ...(out.rings !== undefined ? { rings: out.rings } : {}),
     prepareMs: 0,
   };
-  const steering = steeringByCycle(out.steering);
+  const steerOf = steeringLookup(out);
   function* parts(): Generator<RunPart> {
     const c = cols(t);
     const preload = t.n <= PRELOAD_CYCLES;
@@ -273,13 +277,20 @@ export function prepare(key: string, out: RunOutput, table: Blob): Prepared {
       for (let k = i; k < Math.min(i + PART_ROWS, t.n); k++) {
         part.rows.push(rowOf(t, c, k));
         part.cycles.push(infoOf(t, c, k));
-        part.details?.push([t.cycle[k], withSteering(detailOf(t, k), steering.get(t.cycle[k]))]);
+        part.details?.push([t.cycle[k], withSteering(detailOf(t, k), steerOf(t.cycle[k]))]);
       }
       head.prepareMs! += performance.now() - t0;
       yield part;
     }
   }
   return { head, parts: parts() };
+}
+
+/** A run's steering rows of a cycle: on request, or from the rows of every cycle. */
+export function steeringLookup(out: Pick<RunOutput, 'steering' | 'steerOf'>): (cycle: string) => SteeringRow[] | undefined {
+  if (out.steerOf) return out.steerOf;
+  const m = steeringByCycle(out.steering);
+  return (c) => m.get(c);
 }
 
 /** A run's steering rows by cycle (empty without). */

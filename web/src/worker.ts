@@ -7,7 +7,7 @@
 import init, { CalibrationCheck, Pipeline } from '../pkg/shieldpose.js';
 import { runJsonExport, runPipeline, wasmFactory } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
-import { detailByName, packTable, prepare, steeringByCycle, unpackTable, withSteering, type Prepared, type ResultTable } from './results';
+import { detailByName, packTable, prepare, steeringLookup, unpackTable, withSteering, type Prepared, type ResultTable, type RunOutput } from './results';
 import type { SteeringRow } from './steering';
 import { calibrationFactory, runCalibration } from './calibration';
 import { runReader, runSolver } from './jobs';
@@ -17,7 +17,13 @@ let ready: Promise<unknown> | null = null;
 const post = (m: FromWorker) => self.postMessage(m);
 
 /** the typed results of the last run shown (for the detail of a cycle) */
-let current: { key: string; table: Promise<ResultTable>; steering?: Map<string, SteeringRow[]> } | null = null;
+let current: { key: string; table: Promise<ResultTable>; steerOf?: (cycle: string) => SteeringRow[] | undefined; free?: () => void } | null = null;
+
+/** The run shown now (the last one's steering log is freed). */
+function show(key: string, table: Promise<ResultTable>, out?: RunOutput) {
+  current?.free?.();
+  current = { key, table, ...(out ? { steerOf: steeringLookup(out), ...(out.steerFree ? { free: out.steerFree } : {}) } : {}) };
+}
 
 /** resolves the part being sent when the main thread acknowledges it */
 let acked: { id: number; resolve: () => void } | null = null;
@@ -54,9 +60,10 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
   }
   if (msg.type === 'detail') {
     try {
-      if (!current || current.key !== msg.key) current = { key: msg.key, table: unpackTable(msg.table) };
-      const d = detailByName(await current.table, msg.cycle);
-      post({ type: 'detail', req: msg.req, detail: d && withSteering(d, current.steering?.get(msg.cycle)) });
+      if (!current || current.key !== msg.key) show(msg.key, unpackTable(msg.table));
+      const cur = current!;
+      const d = detailByName(await cur.table, msg.cycle);
+      post({ type: 'detail', req: msg.req, detail: d && withSteering(d, cur.steerOf?.(msg.cycle)) });
     } catch (e) {
       post({ type: 'detail', req: msg.req, detail: null, message: message(e) });
     }
@@ -76,7 +83,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
     try {
       const o = msg.output;
       const table = await unpackTable(o.table);
-      current = { key: msg.key, table: Promise.resolve(table) };
+      show(msg.key, Promise.resolve(table));
       await send(msg.id, prepare(msg.key, { ...o, table }, o.table));
     } catch (e) {
       post({ type: 'error', id: msg.id, message: message(e) });
@@ -116,7 +123,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       await ready;
       const output = await runSolver(wasmFactory(Pipeline), input, port);
       port.close();
-      current = { key, table: Promise.resolve(output.table), steering: steeringByCycle(output.steering) };
+      show(key, Promise.resolve(output.table), output);
       await send(id, prepare(key, output, packTable(output.table)));
     } catch (e) {
       port.close();
@@ -129,7 +136,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       if (!ready) throw new Error('core not initialised');
       await ready;
       const output = await runPipeline(wasmFactory(Pipeline), msg, (progress) => post({ type: 'progress', id: msg.id, progress }));
-      current = { key: msg.key, table: Promise.resolve(output.table), steering: steeringByCycle(output.steering) };
+      show(msg.key, Promise.resolve(output.table), output);
       await send(msg.id, prepare(msg.key, output, packTable(output.table)));
     } catch (e) {
       post({ type: 'error', id: msg.id, message: message(e) });

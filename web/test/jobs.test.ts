@@ -55,6 +55,7 @@ async function same(got: RunOutput, want: RunOutput) {
   expect(got.messages).toEqual(want.messages);
   expect(got.table).toEqual(want.table);
   expect(got.steering).toEqual(want.steering);
+  for (const c of got.table.cycle) expect(got.steerOf?.(c)).toEqual(want.steerOf?.(c));
   expect(got.rings).toEqual(want.rings);
   expect(got.cyclesSolved).toBe(want.cyclesSolved);
 }
@@ -68,7 +69,21 @@ describe('a run over two workers', () => {
       const expected = file(d, 'expected.csv').toString('utf8').trim().split('\n').length - 1;
       expect(want.cyclesSolved).toBe(expected);
       expect(want.stderrText).toBe(file(d, 'expected_stderr.txt').toString('utf8'));
-      if (axis) expect(want.steering!.length).toBeGreaterThan(0);
+      if (axis) {
+        // the steering on request equals the per-cycle feed of a core run without it (every
+        // solved cycle, every row), and only solved cycles have rows
+        const noLog = (...a: [string, string, string]) => {
+          const p = new Pipeline(...a);
+          return new Proxy(p, { get: (t, k) => (k === 'keepSteering' ? undefined : Reflect.get(t, k, t)) as unknown }) as unknown as Pipeline;
+        };
+        const fed = await runPipeline((a, b, c) => noLog(a, b, c), input(d, axis), () => {}, { chunkBytes: 1 << 16 });
+        expect(fed.steerOf).toBeUndefined();
+        expect(fed.steering!.length).toBeGreaterThan(10);
+        const two = await both(input(d, axis), 1 << 16);
+        for (const s of fed.steering!) expect(two.steerOf!(s.cycle)).toEqual(s.rows);
+        expect(want.table.cycle.filter((c) => want.steerOf!(c)).length).toBe(fed.steering!.length);
+        expect(two.steerOf!('no such cycle')).toBeUndefined();
+      }
     });
   }
 
