@@ -242,5 +242,7 @@ fn out_of_order_and_cut_messages_are_typed_errors() {
         r.push_jobs(&msgs[0]),
         Err(PipelineError::Order(_))
     ));
+    r.push_inclinometer(&drive("paper_example", "incl.csv"))
+        .unwrap();
     assert!(matches!(r.finish(), Err(PipelineError::Order(_))));
 }

@@ -1,10 +1,10 @@
 // The CPU work of the app's run parts on the wasm core under Node, for `perf stat -e
 // instructions:u` (docs/performance.md "two workers"): `node web/scripts/split-cost.mjs MODE DIR`
-// with MODE `one` (one pipeline reads and solves, with the per-cycle steering feed like the
-// one-worker app), `one-nosteer` (the same without the feed), `encode` (the reader's side only:
-// reads both logs and encodes the cycle jobs, written to DIR/jobs.bin), `solve` (the solver's
-// side only: the jobs of DIR/jobs.bin, with the steering feed) and `solve-nosteer`. Prints the
-// cycles solved and the ms of the part.
+// with MODE `one` (one pipeline reads and solves, the steering kept for on request like the
+// app: keepSteering), `one-feed` (the same with the per-cycle steering feed instead, the app
+// before: enableSteering), `encode` (the reader's side only: reads both logs and encodes the cycle
+// jobs, written to DIR/jobs.bin), `solve` (the solver's side only: the jobs of DIR/jobs.bin,
+// keepSteering) and `solve-feed`. Prints the cycles solved and the ms of the part.
 import { readFileSync, writeFileSync } from 'node:fs';
 import init, { Pipeline } from '../pkg/shieldpose.js';
 
@@ -15,21 +15,22 @@ const axis = readFileSync(`${dir}/axis.xml`);
 const CHUNK = 1 << 20;
 const chunks = (b, f) => { for (let o = 0; o < b.length; o += CHUNK) f(b.subarray(o, o + CHUNK)); };
 
-function solver(steer) {
+function solver(feedIt) {
   const p = new Pipeline(project, 'ts.csv', 'incl.csv');
   p.setDesignAxis('axis.xml', axis);
   p.setOutputs(false, true);
   p.keepSamples(500000);
   p.samplesInJson(false);
-  const feed = steer ? p.enableSteering() : null;
+  const feed = feedIt ? p.enableSteering() : null;
+  if (!feedIt) p.keepSteering();
   return { p, drain: () => feed && feed.take() };
 }
 
 const t0 = performance.now();
 let solved = 0;
-if (mode === 'one' || mode === 'one-nosteer') {
+if (mode === 'one' || mode === 'one-feed') {
   const ts = readFileSync(`${dir}/ts.csv`), incl = readFileSync(`${dir}/incl.csv`);
-  const { p, drain } = solver(mode === 'one');
+  const { p, drain } = solver(mode === 'one-feed');
   chunks(ts, (c) => p.pushTotalStation(c));
   p.endTotalStation();
   chunks(incl, (c) => { p.pushInclinometer(c); drain(); });
@@ -51,11 +52,9 @@ if (mode === 'one' || mode === 'one-nosteer') {
   for (const b of out) { all.set(b, o); o += b.length; }
   writeFileSync(`${dir}/jobs.bin`, all);
   solved = p.cycleCount();
-} else if (mode === 'solve' || mode === 'solve-nosteer') {
+} else if (mode === 'solve' || mode === 'solve-feed') {
   const jobs = readFileSync(`${dir}/jobs.bin`);
-  const { p, drain } = solver(mode === 'solve');
-  // in messages of about the size the reader sends (one per MB of log)
-  chunks(jobs, () => {});
+  const { p, drain } = solver(mode === 'solve-feed');
   p.pushJobs(jobs);
   drain();
   p.finish(); drain();

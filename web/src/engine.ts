@@ -58,6 +58,8 @@ interface Job {
   /** the run's inputs (a saved run's come with it) */
   input?: RunInput;
   cancelled?: boolean;
+  /** run over two workers (the reader is dropped when the run fails: it may wait for the solver) */
+  overTwo?: boolean;
 }
 
 export type EngineMode = 'worker' | 'main-thread';
@@ -243,6 +245,7 @@ export class Engine {
       performance.measure('shieldpose:assemble', { start: t0, end: performance.now() });
     } else if (m.type === 'error') {
       this.job = null;
+      if (job.overTwo) this.dropReader();
       job.reject(new Error(m.message));
     }
   }
@@ -334,7 +337,8 @@ export class Engine {
       this.job = job;
       if (this.mode === 'worker' && this.worker) {
         const m = msg(id, key);
-        if (!(m.type === 'run' && input && this.overTwo(id, key, input))) this.worker.postMessage(m);
+        job.overTwo = m.type === 'run' && !!input && this.overTwo(id, key, input);
+        if (!job.overTwo) this.worker.postMessage(m);
       } else {
         void this.runHere(job, key, here);
       }

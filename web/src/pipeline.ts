@@ -3,7 +3,7 @@
 // Vitest with a mock. The real class is `Pipeline` of web/pkg.
 import type { Pipeline } from '../pkg/shieldpose.js';
 import type { RunFiles, RunOutput } from './results';
-import type { CycleSteering, RingRecord, SteeringRow } from './steering';
+import type { RingRecord, SteeringRow } from './steering';
 
 /** What runPipeline uses of the wasm class: its exact signatures (the optional ones may be
  * missing in a mock). */
@@ -14,10 +14,8 @@ export type PipelineLike = Pick<Pipeline,
     | 'setJsonOnly' | 'takeJsonCycles' | 'jsonHead' | 'jsonTail' | 'free'
     // a run over two workers: the reader's and the solver's side (jobs.ts)
     | 'emitJobs' | 'takeJobs' | 'finishJobs' | 'pushJobs'>>
-  // the steering (docs/steering.md): a feed of each solved cycle's rows, and the ring table
-  & { enableSteering?(): { take(): unknown; free?(): void }; rings?(): unknown }
-  // the steering on request: a cycle's rows computed when it is looked at
-  & { keepSteering?(): { rows(cycle: string): unknown; free?(): void } };
+  // the steering (docs/steering.md): a cycle's rows computed when it is looked at, and the ring table
+  & { keepSteering?(): { rows(cycle: string): unknown; free?(): void }; rings?(): unknown };
 
 export type PipelineFactory = (projectJson: string, tsName: string, inclName: string) => PipelineLike;
 
@@ -251,34 +249,19 @@ export function outputsOf(p: PipelineLike, input: RunInput, steer: SteeringSourc
   };
 }
 
-/** A run's steering (with a design axis; docs/steering.md): on request when the core can keep
- * the cycles' steering inputs (keepSteering: a cycle's rows are computed when it is looked at),
- * else every solved cycle's rows drained during the run (enableSteering). */
+/** A run's steering (with a design axis; docs/steering.md), on request: the core keeps the
+ * cycles' steering inputs (keepSteering) and computes a cycle's rows when it is looked at. */
 export interface SteeringSource {
   drain(): void;
-  output(): Pick<RunOutput, 'steering' | 'steerOf' | 'steerFree'>;
+  output(): Pick<RunOutput, 'steerOf' | 'steerFree'>;
 }
 
 export function steeringSource(p: PipelineLike, input: RunInput): SteeringSource | null {
-  if (!input.axis) return null;
-  if (typeof p.keepSteering === 'function') {
-    const log = p.keepSteering();
-    return {
-      drain() {},
-      output: () => ({ steerOf: (c: string) => (log.rows(c) as SteeringRow[] | null) ?? undefined, steerFree: () => log.free?.() }),
-    };
-  }
-  if (typeof p.enableSteering !== 'function') return null;
-  const feed = p.enableSteering();
-  const steering: CycleSteering[] = [];
+  if (!input.axis || typeof p.keepSteering !== 'function') return null;
+  const log = p.keepSteering();
   return {
-    drain() {
-      for (const x of feed.take() as CycleSteering[]) steering.push(x);
-    },
-    output() {
-      feed.free?.();
-      return { steering };
-    },
+    drain() {},
+    output: () => ({ steerOf: (c: string) => (log.rows(c) as SteeringRow[] | null) ?? undefined, steerFree: () => log.free?.() }),
   };
 }
 

@@ -70,19 +70,12 @@ describe('a run over two workers', () => {
       expect(want.cyclesSolved).toBe(expected);
       expect(want.stderrText).toBe(file(d, 'expected_stderr.txt').toString('utf8'));
       if (axis) {
-        // the steering on request equals the per-cycle feed of a core run without it (every
-        // solved cycle, every row), and only solved cycles have rows
-        const noLog = (...a: [string, string, string]) => {
-          const p = new Pipeline(...a);
-          return new Proxy(p, { get: (t, k) => (k === 'keepSteering' ? undefined : Reflect.get(t, k, t)) as unknown }) as unknown as Pipeline;
-        };
-        const fed = await runPipeline((a, b, c) => noLog(a, b, c), input(d, axis), () => {}, { chunkBytes: 1 << 16 });
-        expect(fed.steerOf).toBeUndefined();
-        expect(fed.steering!.length).toBeGreaterThan(10);
-        const two = await both(input(d, axis), 1 << 16);
-        for (const s of fed.steering!) expect(two.steerOf!(s.cycle)).toEqual(s.rows);
-        expect(want.table.cycle.filter((c) => want.steerOf!(c)).length).toBe(fed.steering!.length);
-        expect(two.steerOf!('no such cycle')).toBeUndefined();
+        // the steering of every solved cycle (the Rust test steering_log.rs compares the rows
+        // with the per-cycle collector's bit for bit, steering.spec.ts with the CLI's CSV)
+        const solved = want.table.cycle.filter((_, i) => want.table.statusCode[i] !== 3);
+        expect(solved.length).toBeGreaterThan(10);
+        for (const c of solved) expect(want.steerOf!(c)?.length).toBe(5);
+        expect(want.steerOf!('no such cycle')).toBeUndefined();
       }
     });
   }

@@ -29,36 +29,35 @@ class Mock implements PipelineLike {
   stderrText() { return ''; }
   cyclesSolved() { return 1; }
   setDesignAxis() { this.calls.push('axis'); }
-  enableSteering() {
+  keepSteering() {
     this.calls.push('steer');
-    let first = true;
-    return {
-      take: () => { this.calls.push('take'); const r = first ? [{ cycle: '7', rows: [row(1), row(2)] }] : []; first = false; return r; },
-      free: () => this.calls.push('freeFeed'),
-    };
+    return { rows: (c: string) => { this.calls.push(`rows:${c}`); return c === '7' ? [row(1), row(2)] : null; }, free: () => this.calls.push('freeLog') };
   }
   rings() { return [{ ring: 'R1' }]; }
 }
 
 describe('steering in the run', () => {
-  it('asks for the steering after the total-station log and before the inclinometer log, only with an axis', async () => {
+  it('keeps the steering for on request after the total-station log and before the inclinometer log, only with an axis', async () => {
     let m: Mock | null = null;
     const input = { projectJson: '{}', ts: new Blob(['time,point,x,y,z\n']), tsName: 't', incl: new Blob(['time,pitch,roll\n']), inclName: 'i' };
     const out = await runPipeline(() => (m = new Mock()), { ...input, axis: new Blob(['x']), axisName: 'a.xml' }, () => {});
     const calls = (m as unknown as Mock).calls;
     expect(calls.indexOf('steer')).toBeGreaterThan(calls.indexOf('endTs'));
     expect(calls.indexOf('steer')).toBeLessThan(calls.indexOf('incl'));
-    expect(calls.slice(-2)).toEqual(['take', 'freeFeed']);
-    expect(out.steering?.length).toBe(1);
-    expect(out.steering?.[0].rows.map((r) => r.ahead_m)).toEqual([1.5, 3]);
+    // nothing is computed during the run: a cycle's rows when asked for
+    expect(calls.filter((c) => c.startsWith('rows:'))).toEqual([]);
+    expect(out.steerOf?.('7')?.map((r) => r.ahead_m)).toEqual([1.5, 3]);
+    expect(out.steerOf?.('8')).toBeUndefined();
     expect(out.rings).toEqual([{ ring: 'R1' }]);
+    out.steerFree?.();
+    expect(calls.at(-1)).toBe('freeLog');
     // the rows go into the cycle's detail, the rings into the head
     const p = prepare('k', out, new Blob([]));
     expect(p.head.rings).toEqual([{ ring: 'R1' }]);
     expect([...p.parts][0].details?.[0]).toEqual(['7', expect.objectContaining({ steering: [row(1), row(2)] })]);
     const plain = await runPipeline(() => (m = new Mock()), input, () => {});
     expect((m as unknown as Mock).calls).not.toContain('steer');
-    expect(plain.steering).toBeUndefined();
+    expect(plain.steerOf).toBeUndefined();
   });
 
   it('places the core\'s numbers on the plot: correction at head + ahead, prognosis where predicted', () => {

@@ -26,4 +26,4 @@ pub use project::{message_text, project_check, project_defaults, project_parse};
 #[cfg(feature = "dev-tools")]
 pub use simulate::simulate;
 pub use solve_cycle::solve_cycle;
-pub use steering::SteeringFeed;
+pub use steering::SteeringLogJs;

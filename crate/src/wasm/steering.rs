@@ -1,17 +1,14 @@
-//! Steering for the app (`docs/steering.md`): `pipeline.enableSteering()` (after
-//! `setDesignAxis`, before the inclinometer log) returns a `SteeringFeed` whose `take()` gives
-//! the steering of the cycles solved since the last take, as plain objects
-//! `{cycle, rows: [{ahead_m, hdev_head_mm, …, corr_hdev_head_mm, steer_h_mm_per_m, …}]}` (the
-//! steering CSV's columns, `null` where the CSV field is empty); after `finish()`,
+//! Steering for the app (`docs/steering.md`): `pipeline.keepSteering()` (after
+//! `setDesignAxis`, before the inclinometer log) returns a `SteeringLogJs` whose `rows(cycle)`
+//! gives that cycle's steering when it is looked at, as plain objects
+//! `[{ahead_m, hdev_head_mm, …, corr_hdev_head_mm, steer_h_mm_per_m, …}]` (the steering CSV's
+//! columns, `null` where the CSV field is empty); after `finish()`,
 //! `pipeline.rings()` gives the ring table (`null` when the run knew no rings). No logic here:
 //! the rows are the core's `SteeringRow`s, the same numbers `solve --steering` writes.
 
 use super::pipeline::Pipeline;
-use crate::pipeline::{
-    CycleSteering, SharedSteeringLog, SteeringCollector, SteeringLog, SteeringLogger,
-};
+use crate::pipeline::{SharedSteeringLog, SteeringLog, SteeringLogger};
 use serde::Serialize;
-use std::sync::{Arc, Mutex};
 use wasm_bindgen::prelude::*;
 
 fn js(v: &impl Serialize) -> Result<JsValue, JsError> {
@@ -19,24 +16,9 @@ fn js(v: &impl Serialize) -> Result<JsValue, JsError> {
         .map_err(|e| JsError::new(&e.to_string()))
 }
 
-/// The steering of the solved cycles, drained by `take()`.
-#[wasm_bindgen]
-pub struct SteeringFeed {
-    buf: Arc<Mutex<Vec<CycleSteering>>>,
-}
-
-#[wasm_bindgen]
-impl SteeringFeed {
-    /// The cycles' steering since the last take, in cycle order.
-    pub fn take(&self) -> Result<JsValue, JsError> {
-        let v = std::mem::take(&mut *self.buf.lock().unwrap_or_else(|e| e.into_inner()));
-        js(&v)
-    }
-}
-
 /// The steering on request (`pipeline.keepSteering()`): the run keeps what each solved
-/// cycle's steering is made from; `rows(cycle)` computes that cycle's rows (the steering CSV's,
-/// as `take()` gives them) when it is looked at, or `null` for no such solved cycle.
+/// cycle's steering is made from; `rows(cycle)` computes that cycle's rows (the steering CSV's
+/// numbers, `crate::pipeline::SteeringRow`) when it is looked at, or `null` for no such solved cycle.
 #[wasm_bindgen]
 pub struct SteeringLogJs {
     log: SharedSteeringLog,
@@ -56,8 +38,8 @@ impl SteeringLogJs {
 #[wasm_bindgen]
 impl Pipeline {
     /// Keeps every solved cycle's steering inputs for `SteeringLogJs.rows` (needs the design
-    /// axis; call before the inclinometer log or the jobs). Instead of `enableSteering`: no
-    /// per-cycle prognosis during the run.
+    /// axis; call before the inclinometer log or the jobs): no prognosis or correction curve
+    /// is computed during the run, only for the cycles looked at.
     #[wasm_bindgen(js_name = keepSteering)]
     pub fn keep_steering(&mut self) -> Result<SteeringLogJs, JsError> {
         let core = self.running()?;
@@ -68,21 +50,6 @@ impl Pipeline {
         core.observe(Box::new(SteeringLogger(log.clone())))
             .map_err(|e| JsError::new(&e.to_string()))?;
         Ok(SteeringLogJs { log })
-    }
-
-    /// Starts collecting the steering of every solved cycle (needs the design axis; call before
-    /// `pushInclinometer`).
-    #[wasm_bindgen(js_name = enableSteering)]
-    pub fn enable_steering(&mut self) -> Result<SteeringFeed, JsError> {
-        let core = self.running()?;
-        let axis = core
-            .design_axis()
-            .ok_or_else(|| JsError::new("steering needs a design axis (setDesignAxis first)"))?;
-        let buf = Arc::new(Mutex::new(Vec::new()));
-        let o = SteeringCollector::new(axis, core.project().steering, buf.clone());
-        core.observe(Box::new(o))
-            .map_err(|e| JsError::new(&e.to_string()))?;
-        Ok(SteeringFeed { buf })
     }
 
     /// After `finish()`: the ring table rows (the `--ring-table` columns), or `null`.

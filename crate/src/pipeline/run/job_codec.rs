@@ -13,7 +13,8 @@
 //!   read and accepted, the rejected rows with line, column and typed reason) and the count of
 //!   samples outside every window.
 //!
-//! A string is its u32 byte length and its UTF-8 bytes; an option a 0/1 byte and the value.
+//! A string is its u32 byte length and its UTF-8 bytes; an option a 0/1 byte and the value; a
+//! field role (of a missing or empty field) its index in the import mapping's role lists.
 
 use super::solver::Job;
 use crate::pipeline::import::{INCL_ROLES, TS_ROLES};
@@ -42,8 +43,6 @@ pub enum JobCodecError {
     },
     #[error("cycle job message: a text at byte {at} is not UTF-8")]
     Utf8 { at: usize },
-    #[error("cycle job message: unknown field role '{0}'")]
-    Role(String),
 }
 
 /// One decoded record.
@@ -213,11 +212,11 @@ impl JobWriter {
             }
             Reason::Missing(role) => {
                 self.u8(1);
-                self.str(role);
+                self.role(role);
             }
             Reason::Empty(role) => {
                 self.u8(2);
-                self.str(role);
+                self.role(role);
             }
             Reason::TooManyFields { got, header } => {
                 self.u8(3);
@@ -245,6 +244,16 @@ impl JobWriter {
             Reason::NoStation => self.u8(14),
             Reason::ZeroAcceleration => self.u8(15),
         }
+    }
+
+    /// A role as its index in [`TS_ROLES`] then [`INCL_ROLES`] (255: not a role, an error
+    /// when read).
+    fn role(&mut self, role: &str) {
+        let i = TS_ROLES
+            .iter()
+            .chain(INCL_ROLES.iter())
+            .position(|r| *r == role);
+        self.u8(i.and_then(|i| u8::try_from(i).ok()).unwrap_or(u8::MAX));
     }
 
     fn tagged_str(&mut self, tag: u8, s: &str) {
@@ -476,13 +485,18 @@ impl<'a> JobReader<'a> {
     }
 
     fn role(&mut self) -> Result<&'static str, JobCodecError> {
-        let s = self.str()?;
+        let at = self.at;
+        let tag = self.u8()?;
         TS_ROLES
             .iter()
             .chain(INCL_ROLES.iter())
+            .nth(usize::from(tag))
             .copied()
-            .find(|r| *r == s)
-            .ok_or(JobCodecError::Role(s))
+            .ok_or(JobCodecError::Tag {
+                what: "field role",
+                tag,
+                at,
+            })
     }
 
     fn reason(&mut self) -> Result<Reason, JobCodecError> {

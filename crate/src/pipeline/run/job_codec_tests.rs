@@ -236,8 +236,17 @@ fn a_cut_or_corrupted_message_is_a_typed_error() {
         reason: Reason::Missing("no-such-role"),
     }];
     w.end(&e);
-    assert_eq!(
-        records(&w.take()),
-        Err(JobCodecError::Role("no-such-role".into()))
+    let m = w.take();
+    assert!(
+        matches!(
+            records(&m),
+            Err(JobCodecError::Tag {
+                what: "field role",
+                tag: 255,
+                ..
+            })
+        ),
+        "{:?}",
+        records(&m)
     );
 }
