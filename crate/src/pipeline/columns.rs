@@ -120,6 +120,19 @@ impl Columns {
         joined: &mut String,
         mut parse: impl FnMut(&'static str, &str, &str) -> Result<(), Rejection>,
     ) -> Result<&'b [&'b str], Rejection> {
+        self.fields_at(fields, joined, |k, text, col| {
+            parse(self.required[k].role, text, col)
+        })
+    }
+
+    /// [`Columns::fields`] naming the role by its index `k` in [`Columns::required`]:
+    /// `parse(k, text, column)`.
+    pub(super) fn fields_at<'b>(
+        &self,
+        fields: Fields<'b>,
+        joined: &mut String,
+        mut parse: impl FnMut(usize, &str, &str) -> Result<(), Rejection>,
+    ) -> Result<&'b [&'b str], Rejection> {
         let fields = fields.map_err(|e| reject_at("-", e.into()))?;
         if let Some(w) = self.width {
             if fields.len() > w {
@@ -132,7 +145,7 @@ impl Columns {
                 ));
             }
         }
-        for c in &self.required {
+        for (k, c) in self.required.iter().enumerate() {
             let text = get(fields, c)?;
             if c.idx.len() > 1 {
                 joined.clear();
@@ -143,9 +156,9 @@ impl Columns {
                     joined.push(' ');
                     joined.push_str(more);
                 }
-                parse(c.role, joined, &c.name)?;
+                parse(k, joined, &c.name)?;
             } else {
-                parse(c.role, text, &c.name)?;
+                parse(k, text, &c.name)?;
             }
         }
         Ok(fields)

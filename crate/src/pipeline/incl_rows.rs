@@ -25,10 +25,25 @@ pub struct InclRow {
     pub reading: [f64; 2],
 }
 
+/// What a required column of an inclinometer row holds (its role, resolved once).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Slot {
+    Time,
+    /// `pitch`, `roll`, or `ax`, `ay`, `az`: the index into the row's values.
+    Angle(usize),
+    Acceleration(usize),
+}
+
 /// Reads inclinometer rows against a header.
 #[derive(Debug, Clone)]
 pub struct InclRows {
     cols: Option<Columns>,
+    /// The slot of each of `cols.required`.
+    slots: Vec<Slot>,
+    /// The column names of the two readings' roles (`pitch`, `roll` or `ax`, `ay`) and of
+    /// the time.
+    names: [String; 2],
+    time_name: String,
     map: LogMapping,
     decimal_comma: bool,
     range_deg: f64,
@@ -51,7 +66,29 @@ impl InclRows {
         } else {
             Some(Columns::new(file, h, map, LogKind::Inclinometer, &[])?)
         };
+        let slots = cols.as_ref().map_or(Vec::new(), |c| {
+            c.required
+                .iter()
+                .map(|r| match r.role {
+                    "time" => Slot::Time,
+                    "pitch" => Slot::Angle(0),
+                    "roll" => Slot::Angle(1),
+                    "ax" => Slot::Acceleration(0),
+                    "ay" => Slot::Acceleration(1),
+                    _ => Slot::Acceleration(2),
+                })
+                .collect()
+        });
+        let roles = if map.accelerations() {
+            ["ax", "ay"]
+        } else {
+            ["pitch", "roll"]
+        };
+        let name = |role| cols.as_ref().map_or("-", |c| c.role_name(role)).to_string();
         Ok(InclRows {
+            names: roles.map(name),
+            time_name: name("time"),
+            slots,
             cols,
             map: map.clone(),
             decimal_comma: h.dialect.decimal_comma,
@@ -136,24 +173,18 @@ impl InclRows {
         let mut time = None;
         let mut v = [0.0; 3];
         let mut joined = self.joined.borrow_mut();
-        let fields = cols.fields(fields, &mut joined, |role, text, col| {
-            match role {
-                "time" => time = Some(state.read_time(&self.map, text, dc, col)?),
-                "pitch" => v[0] = angle(self.map.angle, text, dc, col)?,
-                "roll" => v[1] = angle(self.map.angle, text, dc, col)?,
-                "ax" => v[0] = parse_number(text, dc).map_err(|e| reject_at(col, e))?,
-                "ay" => v[1] = parse_number(text, dc).map_err(|e| reject_at(col, e))?,
-                _ => v[2] = parse_number(text, dc).map_err(|e| reject_at(col, e))?,
+        let fields = cols.fields_at(fields, &mut joined, |k, text, col| {
+            match self.slots[k] {
+                Slot::Time => time = Some(state.read_time(&self.map, text, dc, col)?),
+                Slot::Angle(i) => v[i] = angle(self.map.angle, text, dc, col)?,
+                Slot::Acceleration(i) => {
+                    v[i] = parse_number(text, dc).map_err(|e| reject_at(col, e))?
+                }
             }
             Ok(())
         })?;
         let p = time.ok_or_else(|| reject_at("-", Reason::time("")))?;
-        let (first, second) = if self.accelerations {
-            ("ax", "ay")
-        } else {
-            ("pitch", "roll")
-        };
-        let mut names = [cols.role_name(first), cols.role_name(second)];
+        let mut names = [self.names[0].as_str(), self.names[1].as_str()];
         let reading = if self.accelerations {
             let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
             if !(n > 0.0 && n.is_finite()) {
@@ -169,7 +200,7 @@ impl InclRows {
         let reading = self.adapt(reading, &mut names);
         let range = self.check_range(reading, names);
         let raw = cols.time_text(fields, &joined);
-        let order = state.check_time(&p, raw, cols.role_name("time"));
+        let order = state.check_time(&p, raw, &self.time_name);
         match (range, order) {
             (Err((role, a)), Err(b)) => return Err(first_of(cols, (role, a), ("time", b))),
             (Err((_, a)), _) | (_, Err(a)) => return Err(a),

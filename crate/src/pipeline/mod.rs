@@ -82,4 +82,4 @@ pub use steering::{
     RingRecord, RingTableCsv, SharedRingTable, SteeringCollector, SteeringCsv, SteeringRow,
     RING_TABLE_COLUMNS, STEERING_COLUMNS,
 };
-pub use time::{format_ns, parse_time, parse_time_ns, Time, TimeKind};
+pub use time::{format_ns, parse_time, parse_time_ns, IsoCache, Time, TimeKind};

@@ -31,27 +31,38 @@ pub fn parse_time_ns(s: &str, decimal_comma: bool) -> Option<(i64, TimeKind)> {
     parse_time_cached(s, decimal_comma, &mut None)
 }
 
-/// [`parse_time_ns`] with the day of the last ISO date remembered (`cache`: the date bytes
-/// and their days since the epoch), which a log repeats on row after row.
+/// The last ISO date and time to the second read (`YYYY-MM-DDTHH:MM:SS`, the first 19 bytes),
+/// which a log repeats on row after row (a 10 Hz log ten times): its seconds since the epoch
+/// (before the zone) and the days of its date. Both are functions of those bytes alone, so a
+/// row that repeats them reads only its fraction and zone, with the very same result.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct IsoCache {
+    prefix: [u8; 19],
+    days: i64,
+    secs: i64,
+}
+
+/// [`parse_time_ns`] with the last ISO prefix remembered (see [`IsoCache`]).
 pub fn parse_time_cached(
     s: &str,
     decimal_comma: bool,
-    cache: &mut Option<([u8; 10], i64)>,
+    cache: &mut Option<IsoCache>,
 ) -> Option<(i64, TimeKind)> {
     let b = s.as_bytes();
     // An ISO time has `-` at index 4, which no decimal number has: try it first.
     if b.len() >= 19 && b[4] == b'-' {
-        let days = match cache {
-            Some((d, days)) if b[..10] == d[..] => Some(*days),
-            _ => None,
+        let secs = match cache {
+            Some(c) if b[..19] == c.prefix => c.secs,
+            _ => {
+                let days = cache.filter(|c| b[..10] == c.prefix[..10]).map(|c| c.days);
+                let (secs, days) = iso_prefix(b, days)?;
+                let mut prefix = [0u8; 19];
+                prefix.copy_from_slice(&b[..19]);
+                *cache = Some(IsoCache { prefix, days, secs });
+                secs
+            }
         };
-        let r = parse_iso_with(s, days);
-        if let (Some((_, days)), None) = (r, days) {
-            let mut d = [0u8; 10];
-            d.copy_from_slice(&b[..10]);
-            *cache = Some((d, days));
-        }
-        return r.map(|(ns, _)| (ns, TimeKind::Iso));
+        return iso_instant(secs, &b[19..]).map(|ns| (ns, TimeKind::Iso));
     }
     if let Some(ns) = parse_decimal_ns(s, decimal_comma) {
         return Some((ns, TimeKind::Numeric));
@@ -141,13 +152,15 @@ pub(super) fn civil_from_days(z: i64) -> (i64, i64, i64) {
 
 /// `YYYY-MM-DD[T| ]HH:MM:SS[.fraction][Z|±HH:MM|±HHMM|±HH]`; zone-less is UTC.
 fn parse_iso(s: &str) -> Option<i64> {
-    parse_iso_with(s, None).map(|r| r.0)
+    let b = s.as_bytes();
+    let (secs, _) = iso_prefix(b, None)?;
+    iso_instant(secs, &b[19..])
 }
 
-/// [`parse_iso`] and the days of its date; `days`: those of the date (its first 10 bytes),
+/// The first 19 bytes of an ISO time, `YYYY-MM-DD[T| ]HH:MM:SS`, as seconds since the epoch
+/// before the zone, and the days of the date; `days`: those of the date (its first 10 bytes),
 /// already known valid.
-fn parse_iso_with(s: &str, days: Option<i64>) -> Option<(i64, i64)> {
-    let b = s.as_bytes();
+fn iso_prefix(b: &[u8], days: Option<i64>) -> Option<(i64, i64)> {
     if b.len() < 19
         || b[4] != b'-'
         || b[7] != b'-'
@@ -176,7 +189,13 @@ fn parse_iso_with(s: &str, days: Option<i64>) -> Option<(i64, i64)> {
     if hour > 23 || minute > 59 || second > 59 {
         return None;
     }
-    let mut i = 19;
+    Some((days * 86_400 + hour * 3600 + minute * 60 + second, days))
+}
+
+/// The instant (ns) of an ISO time from the seconds of its first 19 bytes and the rest
+/// (`[.fraction][Z|±HH:MM|±HHMM|±HH]`).
+fn iso_instant(secs: i64, b: &[u8]) -> Option<i64> {
+    let mut i = 0;
     let mut frac_ns = 0i64;
     if i < b.len() && (b[i] == b'.' || b[i] == b',') {
         i += 1;
@@ -213,8 +232,9 @@ fn parse_iso_with(s: &str, days: Option<i64>) -> Option<(i64, i64)> {
         }
         _ => return None,
     };
-    let secs = days * 86_400 + hour * 3600 + minute * 60 + second - offset_s;
-    Some((secs.checked_mul(1_000_000_000)?.checked_add(frac_ns)?, days))
+    (secs - offset_s)
+        .checked_mul(1_000_000_000)?
+        .checked_add(frac_ns)
 }
 
 #[cfg(test)]

@@ -8,7 +8,7 @@
 //! (numbers with optional leading zeros, an optional `.` or `,` fraction, the rollover) are
 //! ShieldPose's, and the calendar arithmetic is two small functions of `time.rs`.
 
-use super::time::{days_from_civil, days_in_month, parse_time_cached, TimeKind};
+use super::time::{days_from_civil, days_in_month, parse_time_cached, IsoCache, TimeKind};
 
 /// One element of a time pattern.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -175,7 +175,7 @@ impl TimeRules {
 /// The per-file state of time reading: the ISO date cache and the rollover of time-of-day logs.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct TimeState {
-    pub iso_date: Option<([u8; 10], i64)>,
+    pub iso_date: Option<IsoCache>,
     /// The previous time of day read (ns) and the days added so far.
     pub tod: Option<i64>,
     pub day: i64,

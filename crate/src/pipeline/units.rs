@@ -88,6 +88,62 @@ impl AngleUnit {
 
 /// A number field: `f64` syntax (`,` for `.` when the decimal comma is allowed), finite.
 pub fn parse_number(s: &str, decimal_comma: bool) -> Result<f64, Reason> {
+    match fast_decimal(s.as_bytes(), decimal_comma) {
+        Some(v) => Ok(v),
+        None => parse_number_general(s, decimal_comma),
+    }
+}
+
+/// `10^k` for `k <= 22`: all exact in `f64`.
+const POW10: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
+    1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+];
+
+/// The common case of a log's number, `[+-]digits[.digits]` (`,` too with the decimal comma)
+/// with at most 19 digits whose value is at most 2^53 (so at most 19 decimals), by Clinger's
+/// fast path: the integer of the digits and `10^decimals` are both exact `f64`s, so their
+/// IEEE quotient is the correctly rounded value of the text, as `str::parse` gives it (which
+/// rounds correctly too). `None` for anything else ([`parse_number_general`] reads it).
+pub fn fast_decimal(s: &[u8], decimal_comma: bool) -> Option<f64> {
+    let (neg, digits) = match s.first()? {
+        b'-' => (true, &s[1..]),
+        b'+' => (false, &s[1..]),
+        _ => (false, s),
+    };
+    if digits.len() > 20 {
+        return None;
+    }
+    let (mut mant, mut sep) = (0u64, None);
+    for (i, &b) in digits.iter().enumerate() {
+        let v = b.wrapping_sub(b'0');
+        if v < 10 {
+            mant = mant.wrapping_mul(10).wrapping_add(u64::from(v));
+        } else if sep.is_none() && (b == b'.' || (decimal_comma && b == b',')) {
+            sep = Some(i);
+        } else {
+            return None;
+        }
+    }
+    let decimals = match sep {
+        // At most 19 digits: no overflow (< 10^19 < 2^64).
+        None if digits.is_empty() || digits.len() > 19 => return None,
+        None => 0,
+        // Digits on both sides of the separator.
+        Some(i) if i == 0 || i + 1 == digits.len() => return None,
+        Some(i) => digits.len() - i - 1,
+    };
+    if mant > 1 << 53 {
+        return None;
+    }
+    // At most 19 decimals, so `POW10` has it.
+    let v = mant as f64 / POW10[decimals];
+    Some(if neg { -v } else { v })
+}
+
+/// [`parse_number`] without the fast path: `str::parse` on the text (its decimal comma
+/// replaced).
+pub fn parse_number_general(s: &str, decimal_comma: bool) -> Result<f64, Reason> {
     let mut fixed = [0u8; 64];
     let t = if decimal_comma && s.contains(',') && !s.contains('.') {
         if s.len() <= fixed.len() {

@@ -1,0 +1,103 @@
+//! The number fast path (`units::fast_decimal`, Clinger's exact case) against the general
+//! reader (`str::parse` after the decimal-comma rule) and against `str::parse` itself: the same
+//! `f64` bit for bit (negative zero included) and the same rejection, for texts of the log
+//! grammar and near it (signs, long digit runs, both separators, exponents, junk).
+
+use proptest::prelude::*;
+use shieldpose::pipeline::units::{fast_decimal, parse_number, parse_number_general};
+
+/// A text near the number grammar: sign, integer digits, separator, decimals, exponent, junk.
+fn number_text() -> impl Strategy<Value = String> {
+    (
+        prop::sample::select(vec!["", "-", "+", "--", " "]),
+        "[0-9]{0,24}",
+        prop::sample::select(vec!["", ".", ",", ".", "..", ",."]),
+        "[0-9]{0,24}",
+        prop::sample::select(vec!["", "", "", "e5", "E-3", "e", "x", "NaN", "inf"]),
+    )
+        .prop_map(|(s, i, sep, f, e)| format!("{s}{i}{sep}{f}{e}"))
+}
+
+fn same(
+    a: &Result<f64, impl PartialEq + std::fmt::Debug>,
+    b: &Result<f64, impl PartialEq + std::fmt::Debug>,
+) -> bool {
+    match (a, b) {
+        (Ok(x), Ok(y)) => x.to_bits() == y.to_bits(),
+        (Err(x), Err(y)) => format!("{x:?}") == format!("{y:?}"),
+        _ => false,
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(5000))]
+
+    #[test]
+    fn fast_path_is_the_general_reader(s in number_text(), dc in any::<bool>()) {
+        let (a, b) = (parse_number(&s, dc), parse_number_general(&s, dc));
+        prop_assert!(same(&a, &b), "{s:?} dc={dc}: {a:?} vs {b:?}");
+    }
+
+    #[test]
+    fn fast_path_is_str_parse(s in number_text()) {
+        if let Some(v) = fast_decimal(s.as_bytes(), false) {
+            let want: f64 = s.parse().expect("the fast path takes only f64 syntax");
+            prop_assert_eq!(v.to_bits(), want.to_bits(), "{}", s);
+        }
+    }
+
+    /// Any `f64` written with 1 to 17 significant digits in plain notation (as logs do).
+    #[test]
+    fn written_floats_read_back(
+        x in prop_oneof![
+            -1e15f64..1e15,
+            -1.0f64..1.0,
+            (any::<i32>(), -30i32..5).prop_map(|(m, e)| f64::from(m) * 10f64.powi(e)),
+        ],
+        digits in 1usize..18,
+        dc in any::<bool>(),
+    ) {
+        let s = format!("{:.*}", digits, x);
+        let (a, b) = (parse_number(&s, dc), parse_number_general(&s, dc));
+        prop_assert!(same(&a, &b), "{s:?}: {a:?} vs {b:?}");
+        let s = s.replace('.', ",");
+        let (a, b) = (parse_number(&s, dc), parse_number_general(&s, dc));
+        prop_assert!(same(&a, &b), "{s:?} dc={dc}: {a:?} vs {b:?}");
+    }
+}
+
+#[test]
+fn edge_cases() {
+    for (s, dc) in [
+        ("-0.0", false),
+        ("-0", false),
+        ("+0,000", true),
+        ("9007199254740992", false),
+        ("9007199254740993", false),
+        ("0.9007199254740993", false),
+        ("1234567890123456789", false),
+        ("1.0000000000000000000000", false),
+        ("0.0000000000000000000001", false),
+        ("1.", false),
+        (".5", false),
+        ("1,5", false),
+        ("1,5", true),
+        ("1.5", true),
+        ("1,5,5", true),
+        ("", false),
+        ("-", false),
+        ("0x10", false),
+    ] {
+        let (a, b) = (parse_number(s, dc), parse_number_general(s, dc));
+        assert!(same(&a, &b), "{s:?} dc={dc}: {a:?} vs {b:?}");
+    }
+    assert_eq!(
+        fast_decimal(b"-0.0", false).map(f64::to_bits),
+        Some((-0.0f64).to_bits())
+    );
+    assert_eq!(fast_decimal(b"0.580235", false), Some(0.580235));
+    assert_eq!(fast_decimal(b"-6,1527", true), Some(-6.1527));
+    // Past the exact case: left to the general reader.
+    assert_eq!(fast_decimal(b"9007199254740993", false), None);
+    assert_eq!(fast_decimal(b"1e5", false), None);
+}
