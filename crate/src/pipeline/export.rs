@@ -2,6 +2,7 @@
 //! residuals CSV, the stderr text and a JSON export of everything (the HTML report: `report/`).
 //! Floats are printed with Rust's shortest round-trip `Display` (full precision).
 
+use super::float_text::push_f64;
 use super::results::{
     AxisColumns, AxisDeviation, CycleResult, DesignAxisSummary, FileSummary, Outcome, Output,
     RunSummary,
@@ -91,12 +92,20 @@ fn opt<T: ToString>(v: Option<T>) -> String {
     v.map_or_else(String::new, |v| v.to_string())
 }
 
+/// [`opt`] of a number, written by [`push_f64`] (the same text).
+fn opt_f64(v: Option<f64>) -> String {
+    let mut s = String::new();
+    push_opt_f64(&mut s, v);
+    s
+}
+
 /// The [`DESIGN_AXIS_COLUMNS`] fields; a point outside the axis leaves its five empty.
 fn axis_fields(a: &AxisColumns) -> [String; 11] {
     let (t, h) = (a.tail.as_ref(), a.head.as_ref());
-    let f = |p: Option<&AxisDeviation>, v: fn(&AxisDeviation) -> f64| opt(p.map(v));
+    let f = |p: Option<&AxisDeviation>, v: fn(&AxisDeviation) -> f64| opt_f64(p.map(v));
     // vdev and its σ are empty also where the chainage lies outside the profile.
-    let g = |p: Option<&AxisDeviation>, v: fn(&AxisDeviation) -> Option<f64>| opt(p.and_then(v));
+    let g =
+        |p: Option<&AxisDeviation>, v: fn(&AxisDeviation) -> Option<f64>| opt_f64(p.and_then(v));
     [
         f(t, |p| p.chainage_m),
         f(t, |p| p.hdev_mm),
@@ -329,6 +338,13 @@ fn push_opt<T: std::fmt::Display>(out: &mut String, v: Option<T>) {
     }
 }
 
+/// [`push_opt`] of a number: the text of `{}`, by [`push_f64`].
+fn push_opt_f64(out: &mut String, v: Option<f64>) {
+    if let Some(v) = v {
+        push_f64(out, v);
+    }
+}
+
 /// Appends the results CSV row of a cycle (`ncols` columns, see [`Output::results_columns`]).
 pub(crate) fn write_results_row(c: &CycleResult, ncols: usize, out: &mut String) {
     push_text(out, &c.cycle);
@@ -351,7 +367,8 @@ pub(crate) fn write_results_row(c: &CycleResult, ncols: usize, out: &mut String)
                 .chain(&s.sd_mm)
                 .chain(&[s.sigma0])
             {
-                let _ = write!(out, ",{v}");
+                out.push(',');
+                push_f64(out, *v);
             }
             let _ = write!(out, ",{}", s.flagged);
             let mut m = 24;
@@ -384,16 +401,20 @@ pub(crate) fn write_residual_rows(c: &CycleResult, out: &mut String) {
         push_text(out, &c.cycle);
         out.push(',');
         push_text(out, &r.observation);
-        let _ = write!(out, ",{},{},", r.unit, r.residual);
-        push_opt(out, r.w);
         out.push(',');
-        push_opt(out, r.redundancy);
-        let _ = write!(out, ",{},", r.flagged as u8);
-        push_opt(out, r.mdb);
+        out.push_str(r.unit);
         out.push(',');
-        push_opt(out, r.ext_tail_mm);
+        push_f64(out, r.residual);
         out.push(',');
-        push_opt(out, r.ext_head_mm);
+        push_opt_f64(out, r.w);
+        out.push(',');
+        push_opt_f64(out, r.redundancy);
+        out.push_str(if r.flagged { ",1," } else { ",0," });
+        push_opt_f64(out, r.mdb);
+        out.push(',');
+        push_opt_f64(out, r.ext_tail_mm);
+        out.push(',');
+        push_opt_f64(out, r.ext_head_mm);
         out.push('\n');
     }
 }
