@@ -4,20 +4,22 @@
 import type { Pipeline } from '../pkg/shieldpose.js';
 import type { Pipeline as ColdPipeline } from '../pkg-cold/shieldpose_cold.js';
 import type { RunFiles, RunOutput } from './results';
-import type { CycleSteering, RingRecord } from './steering';
+import type { RingRecord, SteeringRow } from './steering';
 
 /** What every run through a core uses (the hot module's `Pipeline`, web/pkg, and the cold
  * module's, web/pkg-cold): their exact signatures (the optional ones may be missing in a mock or in
  * one of the two modules). */
 export type DriveLike = Pick<Pipeline, 'pushTotalStation' | 'endTotalStation' | 'pushInclinometer' | 'finish' | 'cyclesSolved'>
-  & Partial<Pick<Pipeline, 'cycleCount' | 'takeResultsCsv' | 'takeResidualsCsv' | 'setDesignAxisGeometry' | 'keepSamples' | 'samplesInJson' | 'setOutputs' | 'free'>>
+  & Partial<Pick<Pipeline, 'cycleCount' | 'takeResultsCsv' | 'takeResidualsCsv' | 'setDesignAxisGeometry' | 'keepSamples' | 'samplesInJson' | 'setOutputs' | 'free'
+    // a run over two workers: the reader's and the solver's side (jobs.ts)
+    | 'emitJobs' | 'takeJobs' | 'finishJobs' | 'pushJobs'>>
   // the cold module's: the axis readers, the JSON export and the report
   & Partial<Pick<ColdPipeline, 'setDesignAxis' | 'reportHtmlBytes' | 'setJsonOnly' | 'takeJsonCycles' | 'jsonHead' | 'jsonTail'>>;
 
 /** What runPipeline uses of the hot module's class. */
 export type PipelineLike = DriveLike & Pick<Pipeline, 'table' | 'messages' | 'resultsCsvBytes' | 'residualsCsvBytes' | 'stderrText'>
-  // the steering (docs/steering.md): a feed of each solved cycle's rows, and the ring table
-  & { enableSteering?(): { take(): unknown; free?(): void }; rings?(): unknown };
+  // the steering (docs/steering.md): a cycle's rows computed when it is looked at, and the ring table
+  & { keepSteering?(): { rows(cycle: string): unknown; free?(): void }; rings?(): unknown };
 
 export type Factory<P> = (projectJson: string, tsName: string, inclName: string) => P;
 export type PipelineFactory = Factory<PipelineLike>;
@@ -47,6 +49,20 @@ export interface RunTimings {
   push: number;
   finish: number;
   outputs: number;
+  /** a run over two workers (jobs.ts): the other worker's timings, as it reported them */
+  reader?: ReaderTimings;
+  /** the solver: ms waiting for the reader's next jobs */
+  idle?: number;
+}
+
+/** The reader worker's time (ms): waiting for Blob chunks, in its push calls (parsing, cycle
+ * windows, encoding the jobs), and waiting for the solver to take its jobs (flow control). */
+export interface ReaderTimings {
+  wait: number;
+  push: number;
+  blocked: number;
+  finish: number;
+  elapsed: number;
 }
 
 export interface Progress {
@@ -92,22 +108,26 @@ export interface RunOptions {
 }
 
 /** What `drive` leaves to its callers: set the outputs up before the logs, take them after. */
-interface Stage {
-  setup(p: DriveLike): void;
+export interface Stage<P extends DriveLike = PipelineLike> {
+  setup(p: P): void;
   /** after the total-station log has ended */
-  afterTs?(p: DriveLike): void;
-  /** after each inclinometer chunk, and after finish() */
-  drain?(p: DriveLike): void;
+  afterTs?(p: P): void;
+  /** after each inclinometer chunk, and after finish() (awaited outside the push timing) */
+  drain?(p: P): void | Promise<void>;
+  /** ends the logs instead of p.finish() */
+  finish?(p: P): void | Promise<void>;
+  /** cycles solved so far, when not the pipeline's own count */
+  solved?(): number | undefined;
 }
 
 /** Feeds both logs to a pipeline chunk by chunk (File.slice, so a large log is never read at
  * once), then finishes it; `stage` sets the outputs up and drains them. */
-async function drive(
-  p: DriveLike,
+export async function drive<P extends DriveLike>(
+  p: P,
   input: RunInput,
   onProgress: (p: Progress) => void,
   opts: RunOptions,
-  stage: Stage,
+  stage: Stage<P>,
 ): Promise<{ timings: RunTimings; t0: number; now: () => number }> {
   const chunkBytes = opts.chunkBytes ?? CHUNK_BYTES;
   const now = opts.now ?? (() => performance.now());
@@ -119,7 +139,7 @@ async function drive(
   let lastReport = -Infinity;
   let ended = false;
   const timings: RunTimings = { wait: 0, push: 0, finish: 0, outputs: 0 };
-  const solved = () => { try { return p.cyclesSolved(); } catch { return undefined; } };
+  const solved = () => { try { return stage.solved ? stage.solved() : p.cyclesSolved(); } catch { return undefined; } };
   const count = () => { try { return ended && p.cycleCount ? p.cycleCount() : undefined; } catch { return undefined; } };
   const report = (phase: Phase, force = false) => {
     const t = now();
@@ -131,7 +151,7 @@ async function drive(
   const check = () => {
     if (opts.isCancelled?.()) throw new CancelledError();
   };
-  const feed = async (blob: Blob, phase: Phase, push: (c: Uint8Array) => void) => {
+  const feed = async (blob: Blob, phase: Phase, push: (c: Uint8Array) => void, after?: () => void | Promise<void>) => {
     // the next chunk is read while the core works on this one
     const read = (off: number) => (off < blob.size ? blob.slice(off, off + chunkBytes).arrayBuffer() : null);
     let next = read(0);
@@ -144,6 +164,8 @@ async function drive(
       push(chunk);
       timings.wait += w1 - w0;
       timings.push += now() - w1;
+      const d = after?.();
+      if (d) await d;
       bytes += chunk.length;
       rows += countLines(chunk);
       report(phase);
@@ -151,11 +173,7 @@ async function drive(
     }
     report(phase, true);
   };
-  if (input.axis) {
-    if (input.axisGeometry && typeof p.setDesignAxisGeometry === 'function') p.setDesignAxisGeometry(input.axisName ?? 'axis', input.axisGeometry);
-    else if (typeof p.setDesignAxis === 'function') p.setDesignAxis(input.axisName ?? 'axis', new Uint8Array(await input.axis.arrayBuffer()));
-    else throw new Error('this build of the core cannot read a design axis');
-  }
+  await setAxis(p, input);
   stage.setup(p);
   report('ts', true);
   await feed(input.ts, 'ts', (c) => p.pushTotalStation(c));
@@ -163,18 +181,27 @@ async function drive(
   p.endTotalStation();
   ended = true;
   stage.afterTs?.(p);
-  await feed(input.incl, 'incl', (c) => {
-    p.pushInclinometer(c);
-    stage.drain?.(p);
-  });
+  await feed(input.incl, 'incl', (c) => p.pushInclinometer(c), stage.drain && (() => stage.drain!(p)));
   check();
   report('solve', true);
   if (opts.between) await opts.between();
   const f0 = now();
-  p.finish();
-  stage.drain?.(p);
+  if (stage.finish) await stage.finish(p);
+  else {
+    p.finish();
+    await stage.drain?.(p);
+  }
   timings.finish = now() - f0;
   return { timings, t0, now };
+}
+
+/** The run's design axis: the bytes the cold module read it into (hot module), else the file
+ * (the cold module's own reader). */
+export async function setAxis(p: DriveLike, input: RunInput) {
+  if (!input.axis) return;
+  if (input.axisGeometry && typeof p.setDesignAxisGeometry === 'function') p.setDesignAxisGeometry(input.axisName ?? 'axis', input.axisGeometry);
+  else if (typeof p.setDesignAxis === 'function') p.setDesignAxis(input.axisName ?? 'axis', new Uint8Array(await input.axis.arrayBuffer()));
+  else throw new Error('this build of the core cannot read a design axis');
 }
 
 function freed(p: DriveLike) {
@@ -198,42 +225,67 @@ export async function runPipeline(
   opts: RunOptions = {},
 ): Promise<RunOutput> {
   const p = factory(input.projectJson, input.tsName, input.inclName);
-  // the steering (with a design axis) is drained as the cycles are solved (the core's buffer stays small)
-  let steerFeed: { take(): unknown; free?(): void } | null = null;
-  const steering: CycleSteering[] = [];
+  let steer: SteeringSource | null = null;
   try {
     const { timings, t0, now } = await drive(p, input, onProgress, opts, {
-      afterTs() {
-        steerFeed = input.axis && typeof p.enableSteering === 'function' ? p.enableSteering() : null;
+      afterTs(p) {
+        steer = steeringSource(p, input);
       },
       drain() {
-        if (steerFeed) for (const x of steerFeed.take() as CycleSteering[]) steering.push(x);
+        steer?.drain();
       },
       setup(p) {
-        // results and residuals (and the report summary, in a core that makes the report); no JSON
-        p.setOutputs?.(false, typeof p.reportHtmlBytes === 'function');
-        if (typeof p.keepSamples === 'function') p.keepSamples(input.keepSamples ?? KEEP_SAMPLES);
-        // the samples go to the typed results only: the JSON export stays the CLI's
-        if (typeof p.samplesInJson === 'function') p.samplesInJson(false);
+        setupOutputs(p, input);
       },
     });
-    const f1 = now();
-    (steerFeed as { free?(): void } | null)?.free?.();
-    const files: RunFiles = {
-      resultsCsv: blob(p.resultsCsvBytes(), 'text/csv'),
-      residualsCsv: blob(p.residualsCsvBytes(), 'text/csv'),
-      ...(typeof p.reportHtmlBytes === 'function' ? { reportHtml: blob(p.reportHtmlBytes(input.lang), 'text/html') } : {}),
-    };
-    const table = p.table();
-    timings.outputs = now() - f1;
-    return {
-      ...(steerFeed ? { steering } : {}),
-      ...(typeof p.rings === 'function' ? { rings: p.rings() as RingRecord[] | null } : {}),
-      table, messages: p.messages(), timings, files, stderrText: p.stderrText(), cyclesSolved: p.cyclesSolved(), elapsedMs: now() - t0,
-    };
+    return outputsOf(p, input, steer as SteeringSource | null, timings, t0, now);
   } finally {
     freed(p);
   }
+}
+
+/** The outputs of a finished run (the one worker's or the solver's): the downloads as Blobs of
+ * the wasm bytes, the typed results, the messages, the ring table. */
+export function outputsOf(p: PipelineLike, input: RunInput, steer: SteeringSource | null, timings: RunTimings, t0: number, now: () => number): RunOutput {
+  const f1 = now();
+  const files: RunFiles = {
+    resultsCsv: blob(p.resultsCsvBytes(), 'text/csv'),
+    residualsCsv: blob(p.residualsCsvBytes(), 'text/csv'),
+    ...(typeof p.reportHtmlBytes === 'function' ? { reportHtml: blob(p.reportHtmlBytes(input.lang), 'text/html') } : {}),
+  };
+  const table = p.table();
+  timings.outputs = now() - f1;
+  return {
+    ...(steer ? steer.output() : {}),
+    ...(typeof p.rings === 'function' ? { rings: p.rings() as RingRecord[] | null } : {}),
+    table, messages: p.messages(), timings, files, stderrText: p.stderrText(), cyclesSolved: p.cyclesSolved(), elapsedMs: now() - t0,
+  };
+}
+
+/** A run's steering (with a design axis; docs/steering.md), on request: the core keeps the
+ * cycles' steering inputs (keepSteering) and computes a cycle's rows when it is looked at. */
+export interface SteeringSource {
+  drain(): void;
+  output(): Pick<RunOutput, 'steerOf' | 'steerFree'>;
+}
+
+export function steeringSource(p: PipelineLike, input: RunInput): SteeringSource | null {
+  if (!input.axis || typeof p.keepSteering !== 'function') return null;
+  const log = p.keepSteering();
+  return {
+    drain() {},
+    output: () => ({ steerOf: (c: string) => (log.rows(c) as SteeringRow[] | null) ?? undefined, steerFree: () => log.free?.() }),
+  };
+}
+
+/** The solver's side of setting up a run (one worker, or the solver of two): results, residuals
+ * and the report summary, no JSON; the kept samples for the typed results only. */
+export function setupOutputs(p: PipelineLike, input: RunInput) {
+  // the report's summary only in a core that makes the report (the hot module does not: cold.ts)
+  p.setOutputs?.(false, typeof p.reportHtmlBytes === 'function');
+  if (typeof p.keepSamples === 'function') p.keepSamples(input.keepSamples ?? KEEP_SAMPLES);
+  // the samples go to the typed results only: the JSON export stays the CLI's
+  if (typeof p.samplesInJson === 'function') p.samplesInJson(false);
 }
 
 /** The JSON export of a run (formats.md "JSON export"; the CLI's `--json` file), made by running

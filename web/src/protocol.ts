@@ -10,7 +10,11 @@ export type ToWorker =
   /** one cycle's detail of run `key`; the worker re-reads `table` (packTable) when it holds another run */
   | { type: 'detail'; req: number; key: string; cycle: string; table: Blob }
   /** the main thread has taken a part (and let its event loop run): send the next one */
-  | { type: 'ack'; id: number };
+  | { type: 'ack'; id: number }
+  /** a run over two workers (jobs.ts): this worker reads both logs and sends the cycle jobs on `port` */
+  | { type: 'read'; id: number; port: MessagePort; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string }
+  /** a run over two workers: this worker solves the jobs from `port` and gives the run's output like 'run' */
+  | { type: 'solve'; id: number; key: string; port: MessagePort; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string; axis?: Blob | null; axisName?: string; axisGeometry?: Uint8Array; lang?: string };
 
 export type FromWorker =
   | { type: 'ready' }

@@ -3,19 +3,27 @@
 // thread (one copy in the bundle, and it works for the single-file build from file:// too).
 // The core's typed results are cut into compact per-cycle parts for the main thread here; the
 // table stays here for each cycle's detail on request (and is packed into a Blob for IndexedDB).
+// A run over two workers (jobs.ts) has two instances of this worker: one 'read's, one 'solve's.
 import init, { Pipeline } from '../pkg/shieldpose.js';
 import { runPipeline, wasmFactory } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
-import { detailByName, packTable, prepare, steeringByCycle, unpackTable, withSteering, type Prepared, type ResultTable } from './results';
+import { detailByName, packTable, prepare, steeringLookup, unpackTable, withSteering, type Prepared, type ResultTable, type RunOutput } from './results';
 import type { SteeringRow } from './steering';
 import { wire } from './core-error';
+import { runReader, runSolver } from './jobs';
 
 declare const self: DedicatedWorkerGlobalScope;
 let ready: Promise<unknown> | null = null;
 const post = (m: FromWorker) => self.postMessage(m);
 
 /** the typed results of the last run shown (for the detail of a cycle) */
-let current: { key: string; table: Promise<ResultTable>; steering?: Map<string, SteeringRow[]> } | null = null;
+let current: { key: string; table: Promise<ResultTable>; steerOf?: (cycle: string) => SteeringRow[] | undefined; free?: () => void } | null = null;
+
+/** The run shown now (the last one's steering log is freed). */
+function show(key: string, table: Promise<ResultTable>, out?: RunOutput) {
+  current?.free?.();
+  current = { key, table, ...(out ? { steerOf: steeringLookup(out), ...(out.steerFree ? { free: out.steerFree } : {}) } : {}) };
+}
 
 /** resolves the part being sent when the main thread acknowledges it */
 let acked: { id: number; resolve: () => void } | null = null;
@@ -51,9 +59,10 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
   }
   if (msg.type === 'detail') {
     try {
-      if (!current || current.key !== msg.key) current = { key: msg.key, table: unpackTable(msg.table) };
-      const d = detailByName(await current.table, msg.cycle);
-      post({ type: 'detail', req: msg.req, detail: d && withSteering(d, current.steering?.get(msg.cycle)) });
+      if (!current || current.key !== msg.key) show(msg.key, unpackTable(msg.table));
+      const cur = current!;
+      const d = detailByName(await cur.table, msg.cycle);
+      post({ type: 'detail', req: msg.req, detail: d && withSteering(d, cur.steerOf?.(msg.cycle)) });
     } catch (e) {
       post({ type: 'detail', req: msg.req, detail: null, ...wire(e) });
     }
@@ -63,10 +72,38 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
     try {
       const o = msg.output;
       const table = await unpackTable(o.table);
-      current = { key: msg.key, table: Promise.resolve(table) };
+      show(msg.key, Promise.resolve(table));
       await send(msg.id, prepare(msg.key, { ...o, table }, o.table));
     } catch (e) {
       post({ type: 'error', id: msg.id, ...wire(e) });
+    }
+    return;
+  }
+  if (msg.type === 'read') {
+    const { id, port, ...input } = msg;
+    try {
+      if (!ready) throw new Error('core not initialised');
+      await ready;
+      await runReader(wasmFactory(Pipeline), input, port, (progress) => post({ type: 'progress', id, progress }));
+    } catch (e) {
+      post({ type: 'error', id, ...wire(e) });
+    } finally {
+      port.close();
+    }
+    return;
+  }
+  if (msg.type === 'solve') {
+    const { id, key, port, ...input } = msg;
+    try {
+      if (!ready) throw new Error('core not initialised');
+      await ready;
+      const output = await runSolver(wasmFactory(Pipeline), input, port);
+      port.close();
+      show(key, Promise.resolve(output.table), output);
+      await send(id, prepare(key, output, packTable(output.table)));
+    } catch (e) {
+      port.close();
+      post({ type: 'error', id, ...wire(e) });
     }
     return;
   }
@@ -75,7 +112,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       if (!ready) throw new Error('core not initialised');
       await ready;
       const output = await runPipeline(wasmFactory(Pipeline), msg, (progress) => post({ type: 'progress', id: msg.id, progress }));
-      current = { key: msg.key, table: Promise.resolve(output.table), steering: steeringByCycle(output.steering) };
+      show(msg.key, Promise.resolve(output.table), output);
       await send(msg.id, prepare(msg.key, output, packTable(output.table)));
     } catch (e) {
       post({ type: 'error', id: msg.id, ...wire(e) });

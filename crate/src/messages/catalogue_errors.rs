@@ -75,6 +75,21 @@ pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
         "无法写入输出：{detail}",
     ),
     (
+        "run.jobs-truncated",
+        "cycle job message cut short at byte {at}",
+        "周期任务消息在第 {at} 字节处被截断",
+    ),
+    (
+        "run.jobs-tag",
+        "cycle job message: unknown {what} tag {tag} at byte {at}",
+        "周期任务消息：第 {at} 字节处的 {what} 标记 {tag} 未知",
+    ),
+    (
+        "run.jobs-utf8",
+        "cycle job message: a text at byte {at} is not UTF-8",
+        "周期任务消息：第 {at} 字节处的文本不是 UTF-8",
+    ),
+    (
         "axis.error-at",
         "{file}:{line}: {reason}",
         "{file}:{line}：{reason}",

@@ -113,6 +113,22 @@ impl PipelineError {
                 .with("incl_kind", *incl_kind),
             PipelineError::Order(d) => m("run.order").with("detail", *d),
             PipelineError::Write(d) => m("run.write").with("detail", d.as_str()),
+            PipelineError::Jobs(e) => e.message(),
+        }
+    }
+}
+
+impl crate::pipeline::JobCodecError {
+    /// The typed message (`run.jobs-*`).
+    pub fn message(&self) -> Message {
+        use crate::pipeline::JobCodecError as E;
+        match self {
+            E::Truncated { at } => m("run.jobs-truncated").with("at", *at),
+            E::Tag { what, tag, at } => m("run.jobs-tag")
+                .with("what", *what)
+                .with("tag", u64::from(*tag))
+                .with("at", *at),
+            E::Utf8 { at } => m("run.jobs-utf8").with("at", *at),
         }
     }
 }
@@ -459,6 +475,13 @@ mod tests {
             },
             PipelineError::Order("inclinometer before the total station"),
             PipelineError::Write(s("disk full")),
+            PipelineError::Jobs(crate::pipeline::JobCodecError::Truncated { at: 17 }),
+            PipelineError::Jobs(crate::pipeline::JobCodecError::Tag {
+                what: "record",
+                tag: 9,
+                at: 0,
+            }),
+            PipelineError::Jobs(crate::pipeline::JobCodecError::Utf8 { at: 40 }),
         ];
         for e in all {
             check(e.message(), e.to_string());

@@ -32,7 +32,7 @@ in_hot! {
     mod steering;
     mod typed;
     pub use project::{message_text, project_check, project_defaults, project_parse};
-    pub use steering::SteeringFeed;
+    pub use steering::SteeringLogJs;
 }
 in_cold! {
     mod calibrate;
