@@ -2,6 +2,8 @@
 //! byte for byte: random bit patterns (so every exponent, subnormals included), values of the
 //! sizes the results have (coordinates, millimetres, degrees, tiny sigmas), integers, powers of
 //! ten and the edges (±0, the smallest subnormal, `MIN_POSITIVE`, `MAX`, NaN, ±inf).
+// proptest is a native-only dev-dependency: not under wasm-pack test.
+#![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
 use shieldpose::pipeline::float_text::push_f64;

@@ -2,6 +2,8 @@
 //! reader (`str::parse` after the decimal-comma rule) and against `str::parse` itself: the same
 //! `f64` bit for bit (negative zero included) and the same rejection, for texts of the log
 //! grammar and near it (signs, long digit runs, both separators, exponents, junk).
+// proptest is a native-only dev-dependency: not under wasm-pack test.
+#![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
 use shieldpose::pipeline::units::{fast_decimal, parse_number, parse_number_general};

@@ -3,6 +3,8 @@
 //! csv-core, and RFC 4180 says both are the same record. Fields, their count (also past the 32
 //! lent without allocation), trimming and the invalid-UTF-8 rejection must agree for every
 //! delimiter and chunk size.
+// proptest is a native-only dev-dependency: not under wasm-pack test.
+#![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
 use shieldpose::pipeline::{ChunkedCsv, Delimiter, DelimiterChoice, LineError, ReadOptions};

@@ -3,6 +3,8 @@
 //! here verbatim as the reference: for sequences of times that share dates and seconds, with
 //! fractions, zones, invalid dates and junk, the cached reader (through `TimeRules::read`, as
 //! the logs use it) and the uncached one give what the old reader gives.
+// proptest is a native-only dev-dependency: not under wasm-pack test.
+#![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
 use shieldpose::pipeline::parse_time_ns;
