@@ -392,3 +392,36 @@ test('inclinometer cloud: kept samples coloured by weight, with the estimate and
     await page.screenshot({ path: `${SHOTS}${w}x${hgt}-cloud-samples.png` });
   }
 });
+
+test('a run over two workers (reader + solver) and over one (?workers=1) give the same downloads and rejected rows', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  const axisFiles = { project: `${SHARED}drives/design_axis/project.json`, ts: `${SHARED}drives/design_axis/ts.csv`, incl: `${SHARED}drives/design_axis/incl.csv`, axis: `${SHARED}drives/design_axis/axis.xml` };
+  const got: Record<number, { workers: number; csv: string; rejected: string; steer: string }[]> = {};
+  for (const workers of [2, 1]) {
+    await page.goto(workers === 1 ? './?workers=1' : './');
+    await ready(page);
+    got[workers] = [];
+    for (const f of [files, axisFiles]) {
+      await page.getByRole('button', { name: 'New project', exact: true }).click();
+      await importAndSolve(page, f);
+      const w = await page.evaluate(() => (performance.getEntriesByName('shieldpose:run-timings').at(-1) as PerformanceMark | undefined)?.detail?.workers as number);
+      const rejected = (await page.getByRole('table', { name: 'Import summary', exact: true }).textContent()) ?? '';
+      await tab(page, 'Results');
+      // the latest cycle's guidance, with its steering (computed on request) when there is an axis
+      const steer = f === axisFiles ? ((await page.locator('section.steering').first().textContent()) ?? '') : '';
+      await tab(page, 'Export');
+      const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download results CSV', exact: true }).click()]);
+      got[workers].push({ workers: w, csv: readFileSync((await dl.path())!, 'utf8'), rejected, steer });
+    }
+  }
+  expect(got[2].map((r) => r.workers)).toEqual([2, 2]);
+  expect(got[1].map((r) => r.workers)).toEqual([1, 1]);
+  compareResults(got[2][0].csv, readFileSync(`${EXAMPLE}expected.csv`, 'utf8'));
+  for (const k of [0, 1]) {
+    expect(got[2][k].csv).toBe(got[1][k].csv);
+    expect(got[2][k].rejected).toBe(got[1][k].rejected);
+    expect(got[2][k].steer).toBe(got[1][k].steer);
+  }
+  expect(got[2][0].rejected).toContain('17868');
+  expect(got[2][1].steer).toMatch(/\d/);
+});

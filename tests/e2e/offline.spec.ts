@@ -50,6 +50,8 @@ test('file:// single-file build opens, imports and solves', async ({ page }) => 
     await tab(page, 'Results');
     await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
     await expect(page.getByText('Running on the main thread')).toHaveCount(0);
+    // the run went over the two workers (reader and solver, web/src/jobs.ts), from file:// too
+    expect(await page.evaluate(() => (performance.getEntriesByName('shieldpose:run-timings').at(-1) as PerformanceMark | undefined)?.detail?.workers)).toBe(2);
   } else {
     // the core loads in the worker from the inlined bytes; only the missing Pipeline stops it
     await expect(page.getByRole('status')).toContainText('no Pipeline class');
