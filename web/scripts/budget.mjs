@@ -12,6 +12,12 @@
 // 597.5 KB (after merging main at 21:04); main at 21:11 (project editor calls) 600.3 KB. The
 // crate went back to opt-level 3 (the solver's speed is issue 12's other goal): 607.3 KB, so the
 // limit is 612 KB. Issue 12's
+// Round 2 session 3 (branch `workers`): 612 → 620 KB for the run over two workers (issue 12's
+// speed): the core's job codec (cycle jobs and the reader's accounting with every rejection reason,
+// crate/src/pipeline/run/job_codec.rs), the split run (jobs.rs) and the steering on request
+// (pipeline/steering_log.rs) add 10.5 KB gzip to the wasm, net of the per-cycle steering feed they
+// replace (enableSteering, removed); web/src/jobs.ts and the engine's routing 1.5 KB of JS. The
+// bundle was 607.3 KB before, 619.4 KB after. Issue 12's
 // target is 330 KB: not met, because no build flag closes a ~275 KB gap without slowing the
 // solver (crate opt-level "s": 2.1× slower per cycle; `wasm-opt --converge`: −0.25 KB); it needs
 // the structural cuts of docs/performance.md "Wasm size" (cold code in its own crate at
@@ -21,7 +27,7 @@ import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const dir = process.argv[2] ?? '../dist';
-const limit = 612 * 1000;
+const limit = 620 * 1000;
 let total = 0;
 const rows = [];
 const walk = (d) => {
