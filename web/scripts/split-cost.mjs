@@ -1,10 +1,11 @@
 // The CPU work of the app's run parts on the wasm core under Node, for `perf stat -e
 // instructions:u` (docs/performance.md "two workers"): `node web/scripts/split-cost.mjs MODE DIR`
 // with MODE `one` (one pipeline reads and solves, the steering kept for on request like the
-// app: keepSteering), `one-feed` (the same with the per-cycle steering feed instead, the app
-// before: enableSteering), `encode` (the reader's side only: reads both logs and encodes the cycle
-// jobs, written to DIR/jobs.bin), `solve` (the solver's side only: the jobs of DIR/jobs.bin,
-// keepSteering) and `solve-feed`. Prints the cycles solved and the ms of the part.
+// app: keepSteering), `encode` (the reader's side only: reads both logs and encodes the cycle
+// jobs, written to DIR/jobs.bin) and `solve` (the solver's side only: the jobs of DIR/jobs.bin,
+// keepSteering). Prints the cycles solved and the ms of the part. (The per-cycle steering feed
+// the app used before, `enableSteering`, is gone from the wasm; its cost is in
+// docs/performance.md.)
 import { readFileSync, writeFileSync } from 'node:fs';
 import init, { Pipeline } from '../pkg/shieldpose.js';
 
@@ -15,26 +16,25 @@ const axis = readFileSync(`${dir}/axis.xml`);
 const CHUNK = 1 << 20;
 const chunks = (b, f) => { for (let o = 0; o < b.length; o += CHUNK) f(b.subarray(o, o + CHUNK)); };
 
-function solver(feedIt) {
+function solver() {
   const p = new Pipeline(project, 'ts.csv', 'incl.csv');
   p.setDesignAxis('axis.xml', axis);
   p.setOutputs(false, true);
   p.keepSamples(500000);
   p.samplesInJson(false);
-  const feed = feedIt ? p.enableSteering() : null;
-  if (!feedIt) p.keepSteering();
-  return { p, drain: () => feed && feed.take() };
+  p.keepSteering();
+  return { p };
 }
 
 const t0 = performance.now();
 let solved = 0;
-if (mode === 'one' || mode === 'one-feed') {
+if (mode === 'one') {
   const ts = readFileSync(`${dir}/ts.csv`), incl = readFileSync(`${dir}/incl.csv`);
-  const { p, drain } = solver(mode === 'one-feed');
+  const { p } = solver();
   chunks(ts, (c) => p.pushTotalStation(c));
   p.endTotalStation();
-  chunks(incl, (c) => { p.pushInclinometer(c); drain(); });
-  p.finish(); drain();
+  chunks(incl, (c) => p.pushInclinometer(c));
+  p.finish();
   p.table(); p.resultsCsvBytes(); p.residualsCsvBytes(); p.reportHtmlBytes('en');
   solved = p.cyclesSolved();
 } else if (mode === 'encode') {
@@ -52,12 +52,11 @@ if (mode === 'one' || mode === 'one-feed') {
   for (const b of out) { all.set(b, o); o += b.length; }
   writeFileSync(`${dir}/jobs.bin`, all);
   solved = p.cycleCount();
-} else if (mode === 'solve' || mode === 'solve-feed') {
+} else if (mode === 'solve') {
   const jobs = readFileSync(`${dir}/jobs.bin`);
-  const { p, drain } = solver(mode === 'solve-feed');
+  const { p } = solver();
   p.pushJobs(jobs);
-  drain();
-  p.finish(); drain();
+  p.finish();
   p.table(); p.resultsCsvBytes(); p.residualsCsvBytes(); p.reportHtmlBytes('en');
   solved = p.cyclesSolved();
 } else throw new Error(`mode? ${mode}`);
