@@ -12,16 +12,21 @@
 // 597.5 KB (after merging main at 21:04); main at 21:11 (project editor calls) 600.3 KB. The
 // crate went back to opt-level 3 (the solver's speed is issue 12's other goal): 607.3 KB, so the
 // limit is 612 KB. Issue 12's
+// target is 330 KB: not met, because no build flag closes a ~275 KB gap without slowing the
+// solver (crate opt-level "s": 2.1× slower per cycle; `wasm-opt --converge`: −0.25 KB); it needs
+// the structural cuts of docs/performance.md "Wasm size" (cold code in its own crate at
+// opt-level z, the report as a lazily loaded second module).
+// Round 2 session 3: 612 → 614 KB for issue 12's typed errors (every run, design-axis and
+// calibration error as `{code, params}` with its en and zh text in the core's catalogue, the wasm
+// Error carrying them): 607.3 → 612.9 KB, the wasm +6.7 KB (its 75 templates ≈ 3.5 KB, the
+// conversions the rest with the message constructors kept out of line), the app's JS −1.1 KB
+// (its regex table of English messages gone).
 // Round 2 session 3 (branch `workers`): 612 → 620 KB for the run over two workers (issue 12's
 // speed): the core's job codec (cycle jobs and the reader's accounting with every rejection reason,
 // crate/src/pipeline/run/job_codec.rs), the split run (jobs.rs) and the steering on request
 // (pipeline/steering_log.rs) add 10.5 KB gzip to the wasm, net of the per-cycle steering feed they
 // replace (enableSteering, removed); web/src/jobs.ts and the engine's routing 1.5 KB of JS. The
-// bundle was 607.3 KB before, 619.4 KB after. Issue 12's
-// target is 330 KB: not met, because no build flag closes a ~275 KB gap without slowing the
-// solver (crate opt-level "s": 2.1× slower per cycle; `wasm-opt --converge`: −0.25 KB); it needs
-// the structural cuts of docs/performance.md "Wasm size" (cold code in its own crate at
-// opt-level z, the report as a lazily loaded second module).
+// bundle was 607.3 KB before, 619.4 KB after (measured on the branch before merging the typed errors).
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';

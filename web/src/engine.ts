@@ -11,6 +11,7 @@ import type { FromWorker, ToWorker } from './protocol';
 import type { SteeringRow } from './steering';
 import { assemble, Assembly, detailByName, steeringLookup, withSteering, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunSummary, type StoredOutput } from './results';
 import { calibrationFactory, runCalibration, type CalibrationInput, type CalibrationProgress, type CalibrationResult } from './calibration';
+import { fromWire } from './core-error';
 
 export { CancelledError };
 
@@ -108,7 +109,7 @@ export class Engine {
             resolve();
           } else if (m.type === 'error') {
             clearTimeout(timer);
-            reject(new Error(m.message));
+            reject(fromWire(m));
           }
         };
         w.onerror = (e) => {
@@ -147,7 +148,7 @@ export class Engine {
         // a reader that dies fails its run (the solver would wait for its jobs)
         w.onerror = (e) => {
           e.preventDefault?.();
-          this.readerFailed(e.message || 'the reader worker failed');
+          this.readerFailed(new Error(e.message || 'the reader worker failed'));
         };
       },
       () => {
@@ -168,10 +169,10 @@ export class Engine {
     const job = this.job;
     if (!job || !('id' in m) || m.id !== job.id) return;
     if (m.type === 'progress') job.onProgress(m.progress);
-    else if (m.type === 'error') this.readerFailed(m.message);
+    else if (m.type === 'error') this.readerFailed(fromWire(m));
   }
 
-  private readerFailed(message: string) {
+  private readerFailed(err: Error) {
     const job = this.job;
     this.dropReader();
     if (!job) return;
@@ -179,7 +180,7 @@ export class Engine {
     this.job = null;
     this.dropWorker();
     void this.prepare();
-    job.reject(new Error(message));
+    job.reject(err);
   }
 
   private dropWorker() {
@@ -201,7 +202,7 @@ export class Engine {
       this.jsonReqs.delete(m.req);
       if (r) {
         if (m.blob) r.resolve(m.blob);
-        else r.reject(new Error(m.message ?? 'no JSON export'));
+        else r.reject(fromWire(m, 'no JSON export'));
       }
       return;
     }
@@ -212,7 +213,7 @@ export class Engine {
       else {
         this.cals.delete(m.req);
         if (m.result) c.resolve(m.result);
-        else c.reject(new Error(m.message ?? 'calibration check failed'));
+        else c.reject(fromWire(m, 'calibration check failed'));
       }
       return;
     }
@@ -246,7 +247,7 @@ export class Engine {
     } else if (m.type === 'error') {
       this.job = null;
       if (job.overTwo) this.dropReader();
-      job.reject(new Error(m.message));
+      job.reject(fromWire(m));
     }
   }
 

@@ -7,6 +7,7 @@
 // unacknowledged (bounded memory when the solver is the slower one) and reports that count.
 import { drive, outputsOf, setupOutputs, steeringSource, type PipelineFactory, type PipelineLike, type Progress, type ReaderTimings, type RunInput, type RunOptions } from './pipeline';
 import type { RunOutput } from './results';
+import { fromWire, wire, type WireError } from './core-error';
 
 /** reader → solver */
 export type ToSolver =
@@ -14,7 +15,7 @@ export type ToSolver =
   /** the last jobs and the reader's accounting of the logs, and the reader's timings */
   | { type: 'end'; bytes: ArrayBuffer; timings: ReaderTimings }
   /** the reader failed (its message is the run's error) */
-  | { type: 'fail'; message: string };
+  | ({ type: 'fail' } & WireError);
 
 /** solver → reader: a message was taken; cycles solved so far */
 export interface ToReader { type: 'took'; solved: number }
@@ -88,7 +89,7 @@ export async function runReader(
     port.postMessage({ type: 'end', bytes: buf, timings: rt }, [buf]);
     return rt;
   } catch (e) {
-    port.postMessage({ type: 'fail', message: String((e as Error)?.message ?? e) }, []);
+    port.postMessage({ type: 'fail', ...wire(e) }, []);
     throw e;
   } finally {
     try {
@@ -126,7 +127,7 @@ export async function runSolver(
         const t = now();
         timings.idle += t - ready;
         try {
-          if (m.type === 'fail') throw new Error(m.message);
+          if (m.type === 'fail') throw fromWire(m);
           pushJobs(new Uint8Array(m.bytes));
           drain();
           const t1 = now();

@@ -10,6 +10,7 @@ import type { FromWorker, ToWorker } from './protocol';
 import { detailByName, packTable, prepare, steeringLookup, unpackTable, withSteering, type Prepared, type ResultTable, type RunOutput } from './results';
 import type { SteeringRow } from './steering';
 import { calibrationFactory, runCalibration } from './calibration';
+import { wire } from './core-error';
 import { runReader, runSolver } from './jobs';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -28,7 +29,6 @@ function show(key: string, table: Promise<ResultTable>, out?: RunOutput) {
 /** resolves the part being sent when the main thread acknowledges it */
 let acked: { id: number; resolve: () => void } | null = null;
 
-const message = (e: unknown) => String((e as Error)?.message ?? e);
 
 /** One part at a time: the next goes only when the main thread has taken the last one and run
  * its event loop, so that queued messages never add up to one long stretch there. */
@@ -50,7 +50,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       await ready;
       post({ type: 'ready' });
     } catch (e) {
-      post({ type: 'error', id: -1, message: message(e) });
+      post({ type: 'error', id: -1, ...wire(e) });
     }
     return;
   }
@@ -65,7 +65,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       const d = detailByName(await cur.table, msg.cycle);
       post({ type: 'detail', req: msg.req, detail: d && withSteering(d, cur.steerOf?.(msg.cycle)) });
     } catch (e) {
-      post({ type: 'detail', req: msg.req, detail: null, message: message(e) });
+      post({ type: 'detail', req: msg.req, detail: null, ...wire(e) });
     }
     return;
   }
@@ -75,7 +75,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       await ready;
       post({ type: 'json', req: msg.req, blob: await runJsonExport(wasmFactory(Pipeline), msg.input) });
     } catch (e) {
-      post({ type: 'json', req: msg.req, blob: null, message: message(e) });
+      post({ type: 'json', req: msg.req, blob: null, ...wire(e) });
     }
     return;
   }
@@ -86,7 +86,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       show(msg.key, Promise.resolve(table));
       await send(msg.id, prepare(msg.key, { ...o, table }, o.table));
     } catch (e) {
-      post({ type: 'error', id: msg.id, message: message(e) });
+      post({ type: 'error', id: msg.id, ...wire(e) });
     }
     return;
   }
@@ -99,7 +99,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       const result = await runCalibration(factory, msg, (progress) => post({ type: 'calibration-progress', req, progress }));
       post({ type: 'calibration', req, result });
     } catch (e) {
-      post({ type: 'calibration', req, result: null, message: message(e) });
+      post({ type: 'calibration', req, result: null, ...wire(e) });
     }
     return;
   }
@@ -110,7 +110,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       await ready;
       await runReader(wasmFactory(Pipeline), input, port, (progress) => post({ type: 'progress', id, progress }));
     } catch (e) {
-      post({ type: 'error', id, message: message(e) });
+      post({ type: 'error', id, ...wire(e) });
     } finally {
       port.close();
     }
@@ -127,7 +127,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       await send(id, prepare(key, output, packTable(output.table)));
     } catch (e) {
       port.close();
-      post({ type: 'error', id, message: message(e) });
+      post({ type: 'error', id, ...wire(e) });
     }
     return;
   }
@@ -139,7 +139,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       show(msg.key, Promise.resolve(output.table), output);
       await send(msg.id, prepare(msg.key, output, packTable(output.table)));
     } catch (e) {
-      post({ type: 'error', id: msg.id, message: message(e) });
+      post({ type: 'error', id: msg.id, ...wire(e) });
     }
   }
 };

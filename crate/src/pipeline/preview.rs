@@ -85,6 +85,8 @@ pub struct PreviewFailure {
     /// `bad-header` or `other`.
     pub code: &'static str,
     pub message: String,
+    /// The error typed (`run.*` of `crate::messages`: the app shows it in its language).
+    pub detail: crate::messages::Message,
 }
 
 impl From<&PipelineError> for PreviewFailure {
@@ -97,9 +99,12 @@ impl From<&PipelineError> for PreviewFailure {
             PipelineError::BadHeader { .. } => "bad-header",
             _ => "other",
         };
+        let detail = e.message();
         PreviewFailure {
             code,
-            message: e.to_string(),
+            // the catalogue's English is the `Display` text (tested in `messages::errors`)
+            message: detail.to_string(),
+            detail,
         }
     }
 }
