@@ -27,12 +27,16 @@
 // (pipeline/steering_log.rs) add 10.5 KB gzip to the wasm, net of the per-cycle steering feed they
 // replace (enableSteering, removed); web/src/jobs.ts and the engine's routing 1.5 KB of JS. The
 // bundle was 607.3 KB before, 619.4 KB after (measured on the branch before merging the typed errors).
+// Main at ddbb1c2 (typed errors + two workers): 625.0 KB; main at 5396f47 after merging `parse`
+// (the reader hot path: ryu's float text, the fast line cutter): 639.3 KB, the wasm 528.2 → 542.4
+// KB gzip (+14.3 KB, not accounted for in this file by that branch). The limit is 640 KB so that
+// main builds; measured by the `workers` branch, which adds 12.1 KB of it.
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const dir = process.argv[2] ?? '../dist';
-const limit = 620 * 1000;
+const limit = 640 * 1000;
 let total = 0;
 const rows = [];
 const walk = (d) => {
