@@ -33,6 +33,15 @@ function decodeDataUrl(url: string): ArrayBuffer {
   return out.buffer;
 }
 
+let wasmModule: Promise<WebAssembly.Module | null> | null = null;
+
+/** The core compiled once (off the main thread's event loop), for every worker; null where it
+ * cannot be compiled here (the workers then compile the bytes themselves). */
+function compiledModule(): Promise<WebAssembly.Module | null> {
+  wasmModule ??= loadWasmBytes().then((b) => WebAssembly.compile(b)).catch(() => null);
+  return wasmModule;
+}
+
 export function loadWasmBytes(): Promise<ArrayBuffer> {
   if (!wasmBytes) {
     wasmBytes = wasmUrl.startsWith('data:')
@@ -97,6 +106,7 @@ export class Engine {
   /** A worker with the core initialised (its messages go to `onMessage` once it is ready). */
   private async spawn(onMessage: (m: FromWorker) => void): Promise<Worker> {
     const bytes = await loadWasmBytes();
+    const mod = await compiledModule();
     const w = new CoreWorker();
     try {
       await new Promise<void>((resolve, reject) => {
@@ -118,8 +128,19 @@ export class Engine {
           reject(new Error(e.message || 'worker failed to load'));
         };
         // a copy: the cached bytes stay usable for the next worker
-        const copy = bytes.slice(0);
-        w.postMessage({ type: 'init', wasm: copy } satisfies ToWorker, [copy]);
+        let sent = false;
+        if (mod) {
+          try {
+            w.postMessage({ type: 'init', wasm: mod } satisfies ToWorker);
+            sent = true;
+          } catch {
+            /* a module that cannot be posted: the bytes */
+          }
+        }
+        if (!sent) {
+          const copy = bytes.slice(0);
+          w.postMessage({ type: 'init', wasm: copy } satisfies ToWorker, [copy]);
+        }
       });
     } catch (e) {
       w.terminate();

@@ -4,7 +4,9 @@ import type { CalibrationInput, CalibrationProgress, CalibrationResult } from '.
 import type { WireError } from './core-error';
 
 export type ToWorker =
-  | { type: 'init'; wasm: ArrayBuffer }
+  /** the core: compiled once on the main thread and shared by the workers (their instances share
+   * its code and its tier-up), or its bytes where a module cannot be posted */
+  | { type: 'init'; wasm: ArrayBuffer | WebAssembly.Module }
   | { type: 'run'; id: number; key: string; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string; axis?: Blob | null; axisName?: string; lang?: string }
   /** a saved run: parse it (the summary comes back like a run's) and keep its detail */
   | { type: 'load'; id: number; key: string; output: StoredOutput }
