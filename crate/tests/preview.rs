@@ -359,7 +359,9 @@ fn a_guessed_mapping_reads_a_headered_export() {
         serde_json::to_value(&r.mapping_errors[0]).expect("json"),
         serde_json::json!({"key": "import.total_station.length_unit", "code": "unknown-value",
             "reason": "unknown unit 'yd' (one of m, mm, ft, usft)",
-            "params": {"what": "unit", "value": "yd", "expected": "m, mm, ft, usft"}})
+            "params": {"what": "unit", "value": "yd", "expected": "m, mm, ft, usft"},
+            "message": {"code": "mapping.unknown-value",
+                "params": {"what": "unit", "value": "yd", "expected": "m, mm, ft, usft"}}})
     );
     assert_eq!((r.rows_read, r.rows_clean), (3, 0));
     assert_eq!(r.inspection.first_rows.len(), 3);

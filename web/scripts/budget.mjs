@@ -16,11 +16,11 @@
 // solver (crate opt-level "s": 2.1× slower per cycle; `wasm-opt --converge`: −0.25 KB); it needs
 // the structural cuts of docs/performance.md "Wasm size" (cold code in its own crate at
 // opt-level z, the report as a lazily loaded second module).
-// Round 2 session 3: 612 → 614 KB for issue 12's typed errors (every run, design-axis and
-// calibration error as `{code, params}` with its en and zh text in the core's catalogue, the wasm
-// Error carrying them): 607.3 → 612.9 KB, the wasm +6.7 KB (its 75 templates ≈ 3.5 KB, the
-// conversions the rest with the message constructors kept out of line), the app's JS −1.1 KB
-// (its regex table of English messages gone).
+// Round 2 session 3: 612 → 614 KB for issue 12's typed errors (every run, design-axis,
+// calibration and import-mapping error as `{code, params}` with its en and zh text in the core's
+// catalogue, the wasm Error carrying them): 607.3 → 613.6 KB, the wasm +8.2 KB (its ~95 templates
+// ≈ 4.3 KB, the conversions the rest with the message constructors kept out of line), the app's JS
+// −1.8 KB (its regex table of English messages and its own mapping-problem texts gone).
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';

@@ -25,7 +25,7 @@ export interface Preview {
   problems: PreviewProblem[];
   rows: PreviewRow[];
   /** problems of the mapping itself, at their key paths (crate/src/pipeline/import.rs MappingError) */
-  mapping_errors: { key: string; code: string; reason: string; params: Record<string, string> }[];
+  mapping_errors: { key: string; code: string; reason: string; params: Record<string, string>; message?: CoreMessage }[];
   /** why reading stopped: `detail` is the core's typed message (run.*) */
   failure?: { code: string; message: string; detail?: CoreMessage };
   project_used: boolean;

@@ -162,10 +162,9 @@ function removeMapping(which: Which) {
   void open(which);
 }
 
+/** A mapping problem in the UI language: the core's typed message (`mapping.*`). */
 function mappingText(m: Preview['mapping_errors'][number]): string {
-  const key = `mapping.${m.code}` as Key;
-  const text = t(key, m.params);
-  return text === key ? m.reason : text;
+  return m.message && coreLoaded() ? coreMessage(m.message) : m.reason;
 }
 
 /** The preview reads bytes without a name: its messages' `file` parameter is the core's

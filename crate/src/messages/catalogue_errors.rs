@@ -349,6 +349,112 @@ pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
         "the adjustment did not converge in {iterations} iterations",
         "平差迭代 {iterations} 次未收敛",
     ),
+    // The import mapping's problems (pipeline::import::MappingProblem).
+    (
+        "mapping.unknown-value",
+        "unknown {what} '{value}' (one of {expected})",
+        "未知的{what:w}取值 '{value}'（可选：{expected}）",
+    ),
+    (
+        "mapping.unknown-zone",
+        "unknown zone '{value}' (Z, +HH:MM or -HH:MM)",
+        "未知的时区 '{value}'（Z、+HH:MM 或 -HH:MM）",
+    ),
+    (
+        "mapping.unknown-role",
+        "unknown role (one of {expected})",
+        "未知的作用（可选：{expected}）",
+    ),
+    (
+        "mapping.not-a-column",
+        "a column name or number",
+        "应为列名或列号",
+    ),
+    (
+        "mapping.not-a-time-column",
+        "a column name or number, or [date, time] columns",
+        "应为列名或列号，或 [日期, 时刻] 两列",
+    ),
+    (
+        "mapping.column-zero",
+        "column numbers start at 1",
+        "列号从 1 开始",
+    ),
+    (
+        "mapping.nivel-header",
+        "a nivel log has no header",
+        "应答格式的日志没有表头",
+    ),
+    (
+        "mapping.nivel-columns",
+        "a nivel log has no columns or delimiter to map",
+        "应答格式的日志没有可映射的列或分隔符",
+    ),
+    (
+        "mapping.time-format",
+        "{value}",
+        "无效的时间模式：{value}",
+    ),
+    (
+        "mapping.date-without-time-of-day",
+        "only for a time-of-day pattern (%H %M %S %.f without %Y %m %d)",
+        "日期仅用于只含时刻的模式（%H %M %S %.f，不含 %Y %m %d）",
+    ),
+    (
+        "mapping.not-a-date",
+        "a date YYYY-MM-DD (got '{value}')",
+        "应为 年-月-日 格式的日期（实际为 '{value}'）",
+    ),
+    (
+        "mapping.total-station-option",
+        "a total-station option",
+        "这是全站仪日志的选项",
+    ),
+    (
+        "mapping.inclinometer-option",
+        "an inclinometer option",
+        "这是倾斜仪日志的选项",
+    ),
+    (
+        "mapping.not-a-sign",
+        "must be 1 or -1 (got {value})",
+        "必须为 1 或 -1（实际为 {value}）",
+    ),
+    (
+        "mapping.node-without-nivel",
+        "only with format nivel",
+        "仅用于应答格式（nivel）",
+    ),
+    (
+        "mapping.not-a-node",
+        "a node such as C1N1 (got '{value}')",
+        "应为类似 C1N1 的节点（实际为 '{value}'）",
+    ),
+    (
+        "mapping.partial-roles",
+        "map all of {expected} (or none)",
+        "须全部映射 {expected}（或都不映射）",
+    ),
+    (
+        "mapping.mixed-roles",
+        "map either {a} or {b}",
+        "只能映射 {a} 或 {b} 其中一组",
+    ),
+    (
+        "mapping.unmapped-without-header",
+        "without a header every required role is mapped by number",
+        "没有表头时，每个必需的作用都要按列号映射",
+    ),
+    (
+        "mapping.name-without-header",
+        "without a header, a column number",
+        "没有表头时，应为列号",
+    ),
+    (
+        "mapping.json",
+        "{value}",
+        "不是映射：{value}",
+    ),
 ];
 
 /// Enumerated words of the errors (the points a LandXML element's shape is checked from, the
@@ -373,4 +479,8 @@ pub(super) const WORDS: &[(&str, &str)] = &[
     ("start point", "起点"),
     ("azimuth", "方位角"),
     ("curvature", "曲率"),
+    ("format", "格式"),
+    ("delimiter", "分隔符"),
+    ("decimal", "小数点"),
+    ("unit", "单位"),
 ];

@@ -11,6 +11,7 @@ use crate::calibrate::{CalibrateError, LogCheckError};
 use crate::design_axis::{
     AlignmentError, AxisWarning, DesignAxisError, LandXmlError, PointTableError, ProfileError,
 };
+use crate::pipeline::import::MappingProblem;
 use crate::pipeline::{LineError, PipelineError, ProjectProblem};
 
 /// One copy of the construction for the few hundred messages below (keeps the wasm small).
@@ -334,6 +335,31 @@ impl PointTableError {
     }
 }
 
+impl MappingProblem {
+    /// The typed message (`mapping.*`: `mapping.` and [`MappingProblem::code`], the two
+    /// wordings of `not-a-column` and of `other-log-option` apart).
+    pub fn message(&self) -> Message {
+        let mut msg = match self {
+            MappingProblem::NotAColumn { time: true } => m("mapping.not-a-time-column"),
+            MappingProblem::OtherLog { of } if *of == "total_station" => {
+                m("mapping.total-station-option")
+            }
+            MappingProblem::OtherLog { .. } => m("mapping.inclinometer-option"),
+            MappingProblem::Sign(v) => return m("mapping.not-a-sign").with("value", *v),
+            other => m(&format!("mapping.{}", other.code())),
+        };
+        if !matches!(
+            self,
+            MappingProblem::NotAColumn { .. } | MappingProblem::OtherLog { .. }
+        ) {
+            for (k, v) in self.params() {
+                msg = msg.with(k, v);
+            }
+        }
+        msg
+    }
+}
+
 impl CalibrateError {
     /// The typed message (`calibrate.*`, or the cycle's `cycle.*`).
     pub fn message(&self) -> Message {
@@ -650,6 +676,61 @@ mod tests {
             };
             check(located.message(), located.to_string());
         }
+    }
+
+    #[test]
+    fn mapping_problems_render_their_display_text() {
+        let s = |v: &str| v.to_string();
+        let all = [
+            MappingProblem::Unknown {
+                what: "length_unit",
+                value: s("yd"),
+                expected: "m, mm, ft",
+            },
+            MappingProblem::Zone(s("CET")),
+            MappingProblem::Role("time, point"),
+            MappingProblem::NotAColumn { time: false },
+            MappingProblem::NotAColumn { time: true },
+            MappingProblem::ColumnZero,
+            MappingProblem::NivelHeader,
+            MappingProblem::NivelColumns,
+            MappingProblem::TimeFormat(s("invalid time pattern '%Q'")),
+            MappingProblem::DateWithoutTimeOfDay,
+            MappingProblem::Date(s("16.09.2025")),
+            MappingProblem::OtherLog {
+                of: "total_station",
+            },
+            MappingProblem::OtherLog { of: "inclinometer" },
+            MappingProblem::Sign(2.0),
+            MappingProblem::NodeWithoutNivel,
+            MappingProblem::Node(s("X9")),
+            MappingProblem::Partial("x, y, z"),
+            MappingProblem::Mixed("x, y, z", "hz, v, sd"),
+            MappingProblem::Unmapped,
+            MappingProblem::NameWithoutHeader,
+            MappingProblem::Json(s("invalid type: integer `1`, expected a string")),
+        ];
+        for e in all {
+            check(e.message(), e.to_string());
+        }
+        let problem = ProjectProblem {
+            key: s("import.inclinometer.pitch_sign"),
+            problem: ProjectProblemKind::Mapping(MappingProblem::Sign(2.0)),
+        };
+        check(problem.message(), problem.to_string());
+        assert_eq!(
+            problem.message().render(Lang::Zh),
+            "import.inclinometer.pitch_sign：必须为 1 或 -1（实际为 2）"
+        );
+        let e = MappingProblem::Unknown {
+            what: "unit",
+            value: s("yd"),
+            expected: "m, mm, ft, usft",
+        };
+        assert_eq!(
+            e.message().render(Lang::Zh),
+            "未知的单位取值 'yd'（可选：m, mm, ft, usft）"
+        );
     }
 
     #[test]

@@ -199,16 +199,18 @@ pub struct MappingError {
     pub problem: MappingProblem,
 }
 
-/// As JSON (the app's import preview): `{"key", "code", "reason": the English text, "params"}`.
+/// As JSON (the app's import preview): `{"key", "code", "reason": the English text, "params",
+/// "message": the typed message (`mapping.*` of `crate::messages`)}`.
 impl Serialize for MappingError {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeStruct;
-        let mut st = s.serialize_struct("MappingError", 4)?;
+        let mut st = s.serialize_struct("MappingError", 5)?;
         st.serialize_field("key", &self.key)?;
         st.serialize_field("code", self.problem.code())?;
         st.serialize_field("reason", &self.problem.to_string())?;
         let params: std::collections::BTreeMap<_, _> = self.problem.params().into_iter().collect();
         st.serialize_field("params", &params)?;
+        st.serialize_field("message", &self.problem.message())?;
         st.end()
     }
 }

@@ -73,9 +73,8 @@ impl Problem {
                 .with("b", b.as_str()),
             Problem::Syntax(d) => Message::new("project.syntax").with("detail", d.as_str()),
             Problem::Invalid(d) => Message::new("project.invalid").with("detail", d.as_str()),
-            // the import mapping's problems: its own codes and parameters (translated by the
-            // app's import preview); here their English text
-            Problem::Mapping(m) => Message::new("project.invalid").with("detail", m.to_string()),
+            // the import mapping's problems: `mapping.*` (crate::messages::errors)
+            Problem::Mapping(m) => m.message(),
             Problem::Required { with } => Message::new("project.required").with("with", *with),
         }
     }
