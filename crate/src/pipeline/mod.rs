@@ -42,6 +42,7 @@ mod run;
 mod segment;
 mod solve;
 mod steering;
+mod steering_log;
 mod time;
 pub mod timefmt;
 pub mod units;
@@ -74,7 +75,7 @@ pub use results::{
 };
 pub use rings::{parse_rings, RingsError};
 pub use rows::{FileState, InclRow, InclRows, PolarReading, Rejection, TsRow, TsRows};
-pub use run::{CycleTap, Pipeline, StreamOutputs};
+pub use run::{CycleTap, JobCodecError, Pipeline, StreamOutputs};
 pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
 pub use solve::{prism_observations, solve, solve_keeping};
 pub use steering::{
@@ -82,4 +83,5 @@ pub use steering::{
     RingRecord, RingTableCsv, SharedRingTable, SteeringCollector, SteeringCsv, SteeringRow,
     RING_TABLE_COLUMNS, STEERING_COLUMNS,
 };
+pub use steering_log::{SharedSteeringLog, SteeringLog, SteeringLogger};
 pub use time::{format_ns, parse_time, parse_time_ns, Time, TimeKind};
