@@ -11,7 +11,7 @@ import type { FromWorker, ToWorker } from './protocol';
 import type { SteeringRow } from './steering';
 import { assemble, Assembly, detailByName, steeringLookup, withSteering, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunSummary, type StoredOutput } from './results';
 import { calibrationFactory, runCalibration, type CalibrationInput, type CalibrationProgress, type CalibrationResult } from './calibration';
-import { fromWire } from './core-error';
+import { fromWire, type WireError } from './core-error';
 
 export { CancelledError };
 
@@ -148,7 +148,7 @@ export class Engine {
         // a reader that dies fails its run (the solver would wait for its jobs)
         w.onerror = (e) => {
           e.preventDefault?.();
-          this.readerFailed(e.message || 'the reader worker failed');
+          this.readerFailed({ message: e.message || 'the reader worker failed' });
         };
       },
       () => {
@@ -169,10 +169,11 @@ export class Engine {
     const job = this.job;
     if (!job || !('id' in m) || m.id !== job.id) return;
     if (m.type === 'progress') job.onProgress(m.progress);
-    else if (m.type === 'error') this.readerFailed(m.message);
+    else if (m.type === 'error') this.readerFailed(m);
   }
 
-  private readerFailed(message: string) {
+  /** `m`: the reader's failure, typed when it is the core's (core-error.ts). */
+  private readerFailed(m: WireError) {
     const job = this.job;
     this.dropReader();
     if (!job) return;
@@ -180,7 +181,7 @@ export class Engine {
     this.job = null;
     this.dropWorker();
     void this.prepare();
-    job.reject(new Error(message));
+    job.reject(fromWire(m));
   }
 
   private dropWorker() {
