@@ -24,16 +24,31 @@ export interface Cand {
   timeFormat: string;
   zone: string;
   date: string;
-  /** keys the pickers do not edit (signs, swap, node), kept as given */
+  /** inclinometer: the sensor's axes adapted to the shield's (formats.md: first the swap, then
+   * the signs); null: not given (the core's default, +1 and no swap) */
+  pitchSign: 1 | -1 | null;
+  rollSign: 1 | -1 | null;
+  swapAxes: boolean | null;
+  /** a Nivel log's sensor node ('': the first in the file) */
+  node: string;
+  /** keys the pickers do not edit, kept as given */
   extra: Record<string, unknown>;
 }
+
+const sign = (v: unknown): 1 | -1 | null => (v === 1 || v === -1 ? v : null);
 
 /** A stored or preset mapping as picked values (the roles come from the core's reading). */
 export function fromMapping(m: Record<string, unknown>): Cand {
   const time = (m.time ?? {}) as Record<string, string>;
   const known = ['format', 'columns', 'header', 'skip_lines', 'delimiter', 'decimal', 'length_unit', 'angle_unit', 'time'];
+  // a sign, swap or node the pickers cannot show (not ±1, not a boolean, not a text) stays as
+  // given: the core says what is wrong with it
+  const pickable: Record<string, (v: unknown) => boolean> = {
+    pitch_sign: (v) => sign(v) !== null, roll_sign: (v) => sign(v) !== null,
+    swap_axes: (v) => typeof v === 'boolean', node: (v) => typeof v === 'string',
+  };
   const extra: Record<string, unknown> = {};
-  for (const [k, v] of Object.entries(m)) if (!known.includes(k)) extra[k] = v;
+  for (const [k, v] of Object.entries(m)) if (!known.includes(k) && !pickable[k]?.(v)) extra[k] = v;
   const nivel = m.format === 'nivel';
   return {
     format: nivel ? 'nivel' : 'csv',
@@ -47,6 +62,10 @@ export function fromMapping(m: Record<string, unknown>): Cand {
     timeFormat: time.format ?? 'auto',
     zone: time.zone ?? '',
     date: time.date ?? '',
+    pitchSign: sign(m.pitch_sign),
+    rollSign: sign(m.roll_sign),
+    swapAxes: typeof m.swap_axes === 'boolean' ? m.swap_axes : null,
+    node: typeof m.node === 'string' ? m.node : '',
     extra,
   };
 }
@@ -77,6 +96,12 @@ export function toMapping(which: Which, c: Cand, names: (string | null)[]): Reco
   if (c.zone.trim()) time.zone = c.zone.trim();
   if (c.date.trim()) time.date = c.date.trim();
   if (Object.keys(time).length) m.time = time;
+  if (which === 'incl') {
+    if (c.pitchSign !== null) m.pitch_sign = c.pitchSign;
+    if (c.rollSign !== null) m.roll_sign = c.rollSign;
+    if (c.swapAxes !== null) m.swap_axes = c.swapAxes;
+    if (c.node.trim()) m.node = c.node.trim();
+  }
   return { ...m, ...c.extra };
 }
 

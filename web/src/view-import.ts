@@ -189,11 +189,26 @@ function rerender(which: Which) {
 
 const id = (which: Which, k: string) => `imp-${which}-${k}`;
 
-function selectField(which: Which, k: string, label: string, value: string, options: [string, string][], set: (v: string) => void, noTranslate = false) {
-  const sel = h('select', { id: id(which, k), translate: noTranslate ? 'no' : null, onchange: (e: Event) => set((e.target as HTMLSelectElement).value) },
+function selectField(which: Which, k: string, label: string, value: string, options: [string, string][], set: (v: string) => void, noTranslate = false, help?: string) {
+  const sel = h('select', { id: id(which, k), translate: noTranslate ? 'no' : null, 'aria-describedby': help ? id(which, `${k}-help`) : null, onchange: (e: Event) => set((e.target as HTMLSelectElement).value) },
     ...options.map(([v, l]) => h('option', { value: v }, l)));
   sel.value = value;
-  return h('div', { class: `field f-${k}` }, h('label', { for: id(which, k) }, label), sel);
+  return h('div', { class: `field f-${k}` }, h('label', { for: id(which, k) }, label), sel,
+    help ? h('span', { class: 'help', id: id(which, `${k}-help`) }, help) : null);
+}
+
+/** The inclinometer's axes (formats.md "Import mapping": first the swap, then the signs) and a
+ * Nivel log's node. */
+function sensorFields(which: Which, c: Cand) {
+  if (which !== 'incl') return [];
+  const signs: [string, string][] = [['1', t('imp.sign.plus')], ['-1', t('imp.sign.minus')]];
+  const toSign = (v: string): 1 | -1 => (v === '-1' ? -1 : 1);
+  return [
+    h('label', { class: 'check f-swap' }, h('input', { type: 'checkbox', id: id(which, 'swap'), checked: c.swapAxes ?? false, onchange: (e: Event) => change(which, (x) => { x.swapAxes = (e.target as HTMLInputElement).checked; }) }), t('imp.swapAxes')),
+    selectField(which, 'pitchsign', t('imp.pitchSign'), String(c.pitchSign ?? 1), signs, (v) => change(which, (x) => { x.pitchSign = toSign(v); }), false, t('imp.sign.help')),
+    selectField(which, 'rollsign', t('imp.rollSign'), String(c.rollSign ?? 1), signs, (v) => change(which, (x) => { x.rollSign = toSign(v); })),
+    c.format === 'nivel' ? textField(which, 'node', t('imp.node'), c.node, (v) => change(which, (x) => { x.node = v; }), t('imp.node.help')) : null,
+  ];
 }
 
 function textField(which: Which, k: string, label: string, value: string, set: (v: string) => void, help?: string, list?: string) {
@@ -231,6 +246,8 @@ function card(which: Which): HTMLElement {
     which === 'incl' ? selectField(which, 'format', t('imp.format'), c.format, [['csv', t('imp.format.csv')], ['nivel', t('imp.format.nivel')]], (v) => change(which, (x) => {
       x.format = v as Cand['format'];
       x.header = v !== 'nivel';
+      // a node is a Nivel log's only
+      if (v !== 'nivel') x.node = '';
       x.angle = v === 'nivel' ? 'mrad' : 'deg';
     }), true) : null,
     which === 'ts' ? selectField(which, 'axes', t('imp.axes'), s.axes, [['north_east', t('imp.axes.ne')], ['east_north', t('imp.axes.en')]], (v) => {
@@ -250,6 +267,7 @@ function card(which: Which): HTMLElement {
     c.format === 'csv' ? selectField(which, 'decimal', t('imp.decimal'), c.decimal, [['auto', t('imp.dec.auto')], ['.', t('imp.dec.dot')], [',', t('imp.dec.comma')]], (v) => change(which, (x) => { x.decimal = v; })) : null,
     which === 'ts' ? selectField(which, 'length', t('imp.lengthUnit'), c.length, LENGTH_UNITS.map((u) => [u, u]), (v) => change(which, (x) => { x.length = v; }), true) : null,
     selectField(which, 'angle', t('imp.angleUnit'), c.angle, ANGLE_UNITS.map((u) => [u, u]), (v) => change(which, (x) => { x.angle = v; }), true),
+    ...sensorFields(which, c),
     textField(which, 'timefmt', t('imp.timeFormat'), c.timeFormat, (v) => change(which, (x) => { x.timeFormat = v; }), t('imp.timeFormat.help'), id(which, 'timefmts')),
     h('datalist', { id: id(which, 'timefmts') }, ...TIME_FORMATS.map((f) => h('option', { value: f }))),
     textField(which, 'zone', t('imp.zone'), c.zone, (v) => change(which, (x) => { x.zone = v; }), t('imp.zone.help')),

@@ -76,7 +76,7 @@ export function renderLogs() {
         h('button', { type: 'button', class: 'btn primary', id: 'solve', onclick: () => void solve() }, t('logs.solve')),
         running ? h('button', { type: 'button', class: 'btn danger', onclick: cancelRun }, t('logs.cancel')) : null),
       h('div', { class: 'progress', hidden: !running }, progressEl, progressText),
-      engine.mode === 'main-thread' ? h('p', { class: 'muted', title: engine.fallbackReason }, t('logs.engineMain'), h('span', { class: 'why' }, ` (${engine.fallbackReason})`)) : null),
+      engine.mode === 'main-thread' ? h('p', { class: 'muted', title: engine.fallbackReason }, t('logs.engineMain'), h('span', { class: 'why', translate: 'no' }, ` (${engine.fallbackReason})`)) : null),
     importSection(),
     summary,
     calibrationCard());

@@ -46,3 +46,30 @@ describe('the picked values as the import mapping object', () => {
     expect(toMapping('incl', c, ['t', 'X', 'Y'])).toEqual({ columns: { time: 't', pitch: 'X', roll: 'Y' }, angle_unit: 'mrad', pitch_sign: -1, swap_axes: true });
   });
 });
+
+describe("the inclinometer's sensor keys", () => {
+  it('picked signs, swap and node go into the mapping; unset ones stay out', () => {
+    const c = fromMapping({});
+    expect([c.pitchSign, c.rollSign, c.swapAxes, c.node]).toEqual([null, null, null, '']);
+    expect(toMapping('incl', c, [])).toEqual({});
+    c.swapAxes = true;
+    c.rollSign = -1;
+    expect(toMapping('incl', c, [])).toEqual({ swap_axes: true, roll_sign: -1 });
+    // picked back to +1 / no swap: stored as picked
+    c.rollSign = 1;
+    c.swapAxes = false;
+    c.pitchSign = -1;
+    expect(toMapping('incl', c, [])).toEqual({ swap_axes: false, roll_sign: 1, pitch_sign: -1 });
+    // never on the total-station log (an inclinometer option there is a core error)
+    expect(toMapping('ts', c, [])).toEqual({});
+  });
+  it('reads them back from a stored mapping; values the pickers cannot show are kept as given', () => {
+    const m = { format: 'nivel', node: 'C1N2', pitch_sign: -1, roll_sign: 1, swap_axes: true };
+    const c = fromMapping(m);
+    expect([c.pitchSign, c.rollSign, c.swapAxes, c.node]).toEqual([-1, 1, true, 'C1N2']);
+    expect(toMapping('incl', c, [])).toEqual(m);
+    const odd = fromMapping({ pitch_sign: 2, swap_axes: 'yes' });
+    expect([odd.pitchSign, odd.swapAxes]).toEqual([null, null]);
+    expect(toMapping('incl', odd, [])).toEqual({ pitch_sign: 2, swap_axes: 'yes' });
+  });
+});
