@@ -22,6 +22,7 @@ mod columns;
 pub mod cycles;
 mod error;
 mod export;
+pub mod float_text;
 pub mod import;
 mod incl_rows;
 pub mod inspect;
@@ -84,4 +85,4 @@ pub use steering::{
     RING_TABLE_COLUMNS, STEERING_COLUMNS,
 };
 pub use steering_log::{SharedSteeringLog, SteeringLog, SteeringLogger};
-pub use time::{format_ns, parse_time, parse_time_ns, Time, TimeKind};
+pub use time::{format_ns, parse_time, parse_time_ns, IsoCache, Time, TimeKind};
