@@ -11,7 +11,7 @@ import type { FromWorker, ToWorker } from './protocol';
 import type { SteeringRow } from './steering';
 import { assemble, Assembly, detailByName, steeringLookup, withSteering, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunSummary, type StoredOutput } from './results';
 import { calibrationFactory, runCalibration, type CalibrationInput, type CalibrationProgress, type CalibrationResult } from './calibration';
-import { fromWire } from './core-error';
+import { fromWire, type WireError } from './core-error';
 
 export { CancelledError };
 
@@ -169,7 +169,7 @@ export class Engine {
         // a reader that dies fails its run (the solver would wait for its jobs)
         w.onerror = (e) => {
           e.preventDefault?.();
-          this.readerFailed(new Error(e.message || 'the reader worker failed'));
+          this.readerFailed({ message: e.message || 'the reader worker failed' });
         };
       },
       () => {
@@ -190,10 +190,11 @@ export class Engine {
     const job = this.job;
     if (!job || !('id' in m) || m.id !== job.id) return;
     if (m.type === 'progress') job.onProgress(m.progress);
-    else if (m.type === 'error') this.readerFailed(fromWire(m));
+    else if (m.type === 'error') this.readerFailed(m);
   }
 
-  private readerFailed(err: Error) {
+  /** `m`: the reader's failure, typed when it is the core's (core-error.ts). */
+  private readerFailed(m: WireError) {
     const job = this.job;
     this.dropReader();
     if (!job) return;
@@ -201,7 +202,7 @@ export class Engine {
     this.job = null;
     this.dropWorker();
     void this.prepare();
-    job.reject(err);
+    job.reject(fromWire(m));
   }
 
   private dropWorker() {
