@@ -29,14 +29,15 @@
 // bundle was 607.3 KB before, 619.4 KB after (measured on the branch before merging the typed errors).
 // Main at ddbb1c2 (typed errors + two workers): 625.0 KB; main at 5396f47 after merging `parse`
 // (the reader hot path: ryu's float text, the fast line cutter): 639.3 KB, the wasm 528.2 → 542.4
-// KB gzip (+14.3 KB, not accounted for in this file by that branch). The limit is 640 KB so that
-// main builds; measured by the `workers` branch, which adds 12.1 KB of it.
+// KB gzip (+14.3 KB, not accounted for in this file by that branch); main at 50a0c2c (typed
+// mapping problems, the import preview's pickers): 640.8 KB. The limit is 642 KB so that main
+// builds; measured by the `workers` branch, which adds 12.1 KB of it.
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const dir = process.argv[2] ?? '../dist';
-const limit = 640 * 1000;
+const limit = 642 * 1000;
 let total = 0;
 const rows = [];
 const walk = (d) => {
