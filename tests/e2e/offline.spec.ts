@@ -57,6 +57,8 @@ test('file:// single-file build opens, imports and solves', async ({ page }) => 
     await tab(page, 'Results');
     await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
     await expect(page.getByText('Running on the main thread')).toHaveCount(0);
+    // the run went over the two workers (reader and solver, web/src/jobs.ts), from file:// too
+    expect(await page.evaluate(() => (performance.getEntriesByName('shieldpose:run-timings').at(-1) as PerformanceMark | undefined)?.detail?.workers)).toBe(2);
     // the cold module is inlined too: a design axis of the user's and the report
     await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
     await tab(page, 'Export');

@@ -11,7 +11,19 @@
 // History: round 2 took the single module from 275 KB to 445 KB gzip (limit 350 → 560 KB); round
 // 2 session 2 to 607.3 KB (limit 612 KB, docs/performance.md "Wasm size"); round 2 session 3 614 KB
 // for issue 12's typed errors (+5.6 KB). Round 2 session 3 (branch lazy, docs/performance.md "the
-// lazy module"): the hot/cold split, initial and total guarded separately.
+// lazy module"): the hot/cold split, initial and total guarded separately. Main's own history of
+// the single-module limit (before the split was merged):
+// Round 2 session 3 (branch `workers`): 612 → 620 KB for the run over two workers (issue 12's
+// speed): the core's job codec (cycle jobs and the reader's accounting with every rejection reason,
+// crate/src/pipeline/run/job_codec.rs), the split run (jobs.rs) and the steering on request
+// (pipeline/steering_log.rs) add 10.5 KB gzip to the wasm, net of the per-cycle steering feed they
+// replace (enableSteering, removed); web/src/jobs.ts and the engine's routing 1.5 KB of JS. The
+// bundle was 607.3 KB before, 619.4 KB after (measured on the branch before merging the typed errors).
+// Main at ddbb1c2 (typed errors + two workers): 625.0 KB; main at 5396f47 after merging `parse`
+// (the reader hot path: ryu's float text, the fast line cutter): 639.3 KB, the wasm 528.2 → 542.4
+// KB gzip (+14.3 KB, not accounted for in this file by that branch); main at 50a0c2c (typed
+// mapping problems, the import preview's pickers): 640.8 KB. The limit is 642 KB so that main
+// builds; measured by the `workers` branch, which adds 12.1 KB of it.
 import { existsSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { gzipSync } from 'node:zlib';

@@ -11,7 +11,7 @@ import type { FromWorker, ToWorker } from './protocol';
 import type { SteeringRow } from './steering';
 import { assemble, Assembly, detailByName, steeringLookup, withSteering, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunSummary, type StoredOutput } from './results';
 import { withAxisGeometry } from './cold';
-import { fromWire } from './core-error';
+import { fromWire, type WireError } from './core-error';
 
 export { CancelledError };
 
@@ -31,6 +31,15 @@ function decodeDataUrl(url: string): ArrayBuffer {
   const out = new Uint8Array(bin.length);
   for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
   return out.buffer;
+}
+
+let wasmModule: Promise<WebAssembly.Module | null> | null = null;
+
+/** The core compiled once (off the main thread's event loop), for every worker; null where it
+ * cannot be compiled here (the workers then compile the bytes themselves). */
+function compiledModule(): Promise<WebAssembly.Module | null> {
+  wasmModule ??= loadWasmBytes().then((b) => WebAssembly.compile(b)).catch(() => null);
+  return wasmModule;
 }
 
 export function loadWasmBytes(): Promise<ArrayBuffer> {
@@ -96,6 +105,7 @@ export class Engine {
   /** A worker with the core initialised (its messages go to `onMessage` once it is ready). */
   private async spawn(onMessage: (m: FromWorker) => void): Promise<Worker> {
     const bytes = await loadWasmBytes();
+    const mod = await compiledModule();
     const w = new CoreWorker();
     try {
       await new Promise<void>((resolve, reject) => {
@@ -117,8 +127,19 @@ export class Engine {
           reject(new Error(e.message || 'worker failed to load'));
         };
         // a copy: the cached bytes stay usable for the next worker
-        const copy = bytes.slice(0);
-        w.postMessage({ type: 'init', wasm: copy } satisfies ToWorker, [copy]);
+        let sent = false;
+        if (mod) {
+          try {
+            w.postMessage({ type: 'init', wasm: mod } satisfies ToWorker);
+            sent = true;
+          } catch {
+            /* a module that cannot be posted: the bytes */
+          }
+        }
+        if (!sent) {
+          const copy = bytes.slice(0);
+          w.postMessage({ type: 'init', wasm: copy } satisfies ToWorker, [copy]);
+        }
       });
     } catch (e) {
       w.terminate();
@@ -147,7 +168,7 @@ export class Engine {
         // a reader that dies fails its run (the solver would wait for its jobs)
         w.onerror = (e) => {
           e.preventDefault?.();
-          this.readerFailed(e.message || 'the reader worker failed');
+          this.readerFailed({ message: e.message || 'the reader worker failed' });
         };
       },
       () => {
@@ -168,10 +189,11 @@ export class Engine {
     const job = this.job;
     if (!job || !('id' in m) || m.id !== job.id) return;
     if (m.type === 'progress') job.onProgress(m.progress);
-    else if (m.type === 'error') this.readerFailed(m.message);
+    else if (m.type === 'error') this.readerFailed(m);
   }
 
-  private readerFailed(message: string) {
+  /** `m`: the reader's failure, typed when it is the core's (core-error.ts). */
+  private readerFailed(m: WireError) {
     const job = this.job;
     this.dropReader();
     if (!job) return;
@@ -179,7 +201,7 @@ export class Engine {
     this.job = null;
     this.dropWorker();
     void this.prepare();
-    job.reject(new Error(message));
+    job.reject(fromWire(m));
   }
 
   private dropWorker() {
