@@ -286,6 +286,9 @@ pub struct Alignment {
     offsets: Vec<f64>,
     /// Bounding circles over ranges of consecutive elements (see [`BoundTree`]).
     tree: BoundTree,
+    /// Per element, the offsets of the samples of [`closest_on_element`]: they do not depend
+    /// on the point located, so they are computed once.
+    samples: Vec<Vec<[f64; 2]>>,
 }
 
 /// Builds an alignment element by element, each one starting where the previous one ends
@@ -418,11 +421,13 @@ impl Alignment {
                 )
             })
             .collect();
+        let samples = elements.iter().map(element_samples).collect();
         Ok(Alignment {
             sta_start,
             elements,
             offsets,
             tree: BoundTree::new(&leaves),
+            samples,
         })
     }
 
@@ -513,7 +518,7 @@ impl Alignment {
             let (_, lo, _, children) = self.tree.nodes[k];
             match children {
                 None => {
-                    let (s, d) = closest_on_element(&self.elements[lo], p);
+                    let (s, d) = closest_on_element(&self.elements[lo], &self.samples[lo], p);
                     let better = best.is_none_or(|(bd, bi, _)| d < bd || (d == bd && lo < bi));
                     if better {
                         best = Some((d, lo, s));
@@ -592,16 +597,23 @@ fn foot_fn(e: &Element, s: f64, p: [f64; 2]) -> (f64, f64, f64) {
     (g, dg, dx * dx + dy * dy)
 }
 
-/// Distance along `e` of its point closest to `p`, and that distance.
-fn closest_on_element(e: &Element, p: [f64; 2]) -> (f64, f64) {
-    // At most 63 samples: the turning is at most a full circle (`MAX_TURN_RAD`).
+/// The offsets of the `n + 1` samples of `e` that [`closest_on_element`] starts from, `n` one
+/// per 0.1 rad of turning (2 to 64: the turning is at most a full circle, `MAX_TURN_RAD`).
+fn element_samples(e: &Element) -> Vec<[f64; 2]> {
     let n = ((e.turn() / 0.1).ceil() as usize).clamp(2, 64);
+    let step = e.length / n as f64;
+    (0..=n).map(|j| e.offset(j as f64 * step)).collect()
+}
+
+/// Distance along `e` of its point closest to `p`, and that distance; `samples`: the
+/// element's [`element_samples`].
+fn closest_on_element(e: &Element, samples: &[[f64; 2]], p: [f64; 2]) -> (f64, f64) {
+    let n = samples.len() - 1;
     let step = e.length / n as f64;
     let mut jbest = 0;
     let mut fbest = f64::INFINITY;
     let (bx, by) = (e.start[0] - p[0], e.start[1] - p[1]);
-    for j in 0..=n {
-        let q = e.offset(j as f64 * step);
+    for (j, q) in samples.iter().enumerate() {
         let f = (bx + q[0]).powi(2) + (by + q[1]).powi(2);
         if f < fbest {
             fbest = f;

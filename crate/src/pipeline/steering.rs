@@ -2,6 +2,7 @@
 //! written as the cycles are solved through a `std::io::Write` the caller gives (the CLI's
 //! output files, a buffer in tests).
 
+use super::float_text::push_f64;
 use super::observer::CycleObserver;
 use super::{text_field, AxisDeviation, CycleResult, Outcome, Solved};
 use crate::design_axis::DesignAxis;
@@ -234,43 +235,68 @@ pub fn steering_rows(
     trend: Option<&Trend>,
     out: &mut String,
 ) {
-    use std::fmt::Write as _;
     let id = text_field(cycle);
     for r in steering_of(s, axis, p, trend) {
-        let u = |v: Option<u64>| v.map_or_else(String::new, |v| v.to_string());
-        let fields = [
-            id.clone(),
-            r.ahead_m.to_string(),
-            f(r.chainage_tail_m),
-            f(r.hdev_tail_mm),
-            f(r.vdev_tail_mm),
-            f(r.chainage_head_m),
-            f(r.hdev_head_mm),
-            f(r.vdev_head_mm),
-            f(r.sd_hdev_head_mm),
-            f(r.sd_vdev_head_mm),
-            f(r.rejoin_m),
-            u(r.rejoin_rings),
-            f(r.steer_h_mm_per_m),
-            f(r.steer_v_mm_per_m),
-            f(r.kappa_h_per_m),
-            f(r.kappa_v_per_m),
-            f(r.switch_h_m),
-            f(r.switch_v_m),
-            f(r.corr_hdev_head_mm),
-            f(r.corr_vdev_head_mm),
-            r.feasible
-                .map_or_else(String::new, |c| u8::from(c).to_string()),
-            f(r.sd_hdev_tail_mm),
-            f(r.sd_vdev_tail_mm),
-            f(r.trend_kappa_h_per_m),
-            f(r.trend_kappa_v_per_m),
-            f(r.trend_hdev_head_mm),
-            f(r.trend_vdev_head_mm),
-            f(r.sd_trend_hdev_head_mm),
-            f(r.sd_trend_vdev_head_mm),
-        ];
-        let _ = writeln!(out, "{}", fields.join(","));
+        // The fields of STEERING_COLUMNS, each number as `{}` writes it (`push_f64`), an empty
+        // field for `None`.
+        out.push_str(&id);
+        out.push(',');
+        push_f64(out, r.ahead_m);
+        for v in [
+            r.chainage_tail_m,
+            r.hdev_tail_mm,
+            r.vdev_tail_mm,
+            r.chainage_head_m,
+            r.hdev_head_mm,
+            r.vdev_head_mm,
+            r.sd_hdev_head_mm,
+            r.sd_vdev_head_mm,
+            r.rejoin_m,
+        ] {
+            push_opt(out, v);
+        }
+        out.push(',');
+        if let Some(n) = r.rejoin_rings {
+            out.push_str(&n.to_string());
+        }
+        for v in [
+            r.steer_h_mm_per_m,
+            r.steer_v_mm_per_m,
+            r.kappa_h_per_m,
+            r.kappa_v_per_m,
+            r.switch_h_m,
+            r.switch_v_m,
+            r.corr_hdev_head_mm,
+            r.corr_vdev_head_mm,
+        ] {
+            push_opt(out, v);
+        }
+        out.push_str(match r.feasible {
+            Some(true) => ",1",
+            Some(false) => ",0",
+            None => ",",
+        });
+        for v in [
+            r.sd_hdev_tail_mm,
+            r.sd_vdev_tail_mm,
+            r.trend_kappa_h_per_m,
+            r.trend_kappa_v_per_m,
+            r.trend_hdev_head_mm,
+            r.trend_vdev_head_mm,
+            r.sd_trend_hdev_head_mm,
+            r.sd_trend_vdev_head_mm,
+        ] {
+            push_opt(out, v);
+        }
+        out.push('\n');
+    }
+}
+
+/// `,` and the number, if any.
+fn push_opt(out: &mut String, v: Option<f64>) {
+    out.push(',');
+    if let Some(v) = v {
+        push_f64(out, v);
     }
 }
 
