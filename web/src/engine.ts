@@ -1,12 +1,17 @@
 // Owns the worker: hands it the wasm bytes, runs one job at a time, and cancels by terminating
-// and re-creating it. When a worker cannot be had (e.g. a browser that blocks Blob workers on
-// file://), the same chunked run happens on the main thread, yielding between chunks.
+// and re-creating it. A run of the logs goes over two workers when a second can be had (jobs.ts:
+// a reader worker sends the cycle jobs to this one over a MessageChannel, like the native run's
+// reader and solver threads); else over the one worker as before. When no worker can be had
+// (e.g. a browser that blocks Blob workers on file://), the same chunked run happens on the main
+// thread, yielding between chunks.
 import wasmUrl from '../pkg/shieldpose_bg.wasm?url';
 import CoreWorker from './worker?worker&inline';
 import { CancelledError, runJsonExport, runPipeline, wasmFactory, type Progress, type RunInput } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
-import { assemble, Assembly, detailByName, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunSummary, type StoredOutput } from './results';
+import type { SteeringRow } from './steering';
+import { assemble, Assembly, detailByName, steeringLookup, withSteering, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunSummary, type StoredOutput } from './results';
 import { calibrationFactory, runCalibration, type CalibrationInput, type CalibrationProgress, type CalibrationResult } from './calibration';
+import { fromWire } from './core-error';
 
 export { CancelledError };
 
@@ -54,13 +59,28 @@ interface Job {
   /** the run's inputs (a saved run's come with it) */
   input?: RunInput;
   cancelled?: boolean;
+  /** run over two workers (the reader is dropped when the run fails: it may wait for the solver) */
+  overTwo?: boolean;
 }
 
 export type EngineMode = 'worker' | 'main-thread';
 
+/** Workers a run of the logs uses: 2 unless the page's URL says `?workers=1` (`make bench-web`
+ * measures both) or there is no MessageChannel. */
+function workersWanted(): 1 | 2 {
+  if (typeof MessageChannel !== 'function') return 1;
+  const q = typeof location === 'object' ? new URLSearchParams(location.search).get('workers') : null;
+  return q === '1' ? 1 : 2;
+}
+
 export class Engine {
   private worker: Worker | null = null;
   private workerReady: Promise<void> | null = null;
+  /** the second worker of a run over two (it reads the logs); null when it could not start */
+  private reader: Worker | null = null;
+  private readerReady: Promise<void> | null = null;
+  /** workers a run of the logs uses (2: the reader and this.worker solving) */
+  workers: 1 | 2 = workersWanted();
   private job: Job | null = null;
   private nextId = 1;
   private nextReq = 1;
@@ -69,28 +89,27 @@ export class Engine {
   /** calibration checks in flight (one at a time from the view), by request number */
   private cals = new Map<number, { resolve: (r: CalibrationResult) => void; reject: (e: Error) => void; onProgress: (p: CalibrationProgress) => void; cancelled?: boolean }>();
   /** main-thread fallback: the detail of the last run parsed here */
-  private local: { key: string; table: Promise<ResultTable> } | null = null;
+  private local: { key: string; table: Promise<ResultTable>; steerOf?: (cycle: string) => SteeringRow[] | undefined; free?: () => void } | null = null;
   mode: EngineMode = 'worker';
   /** why the worker could not be used, when mode is main-thread */
   fallbackReason = '';
 
-  private startWorker(): Promise<void> {
-    if (this.workerReady) return this.workerReady;
-    this.workerReady = (async () => {
-      const bytes = await loadWasmBytes();
-      const w = new CoreWorker();
-      this.worker = w;
+  /** A worker with the core initialised (its messages go to `onMessage` once it is ready). */
+  private async spawn(onMessage: (m: FromWorker) => void): Promise<Worker> {
+    const bytes = await loadWasmBytes();
+    const w = new CoreWorker();
+    try {
       await new Promise<void>((resolve, reject) => {
         const timer = setTimeout(() => reject(new Error('worker did not start')), 10000);
         w.onmessage = (ev: MessageEvent<FromWorker>) => {
           const m = ev.data;
           if (m.type === 'ready') {
             clearTimeout(timer);
-            w.onmessage = (e2: MessageEvent<FromWorker>) => this.onMessage(e2.data);
+            w.onmessage = (e2: MessageEvent<FromWorker>) => onMessage(e2.data);
             resolve();
           } else if (m.type === 'error') {
             clearTimeout(timer);
-            reject(new Error(m.message));
+            reject(fromWire(m));
           }
         };
         w.onerror = (e) => {
@@ -102,11 +121,66 @@ export class Engine {
         const copy = bytes.slice(0);
         w.postMessage({ type: 'init', wasm: copy } satisfies ToWorker, [copy]);
       });
-    })();
+    } catch (e) {
+      w.terminate();
+      throw e;
+    }
+    return w;
+  }
+
+  private startWorker(): Promise<void> {
+    if (this.workerReady) return this.workerReady;
+    this.workerReady = this.spawn((m) => this.onMessage(m)).then((w) => {
+      this.worker = w;
+    });
     this.workerReady.catch(() => {
       this.dropWorker();
     });
     return this.workerReady;
+  }
+
+  /** The reader worker; a failure only means runs use one worker. */
+  private startReader(): Promise<void> {
+    if (this.readerReady) return this.readerReady;
+    this.readerReady = this.spawn((m) => this.onReaderMessage(m)).then(
+      (w) => {
+        this.reader = w;
+        // a reader that dies fails its run (the solver would wait for its jobs)
+        w.onerror = (e) => {
+          e.preventDefault?.();
+          this.readerFailed(e.message || 'the reader worker failed');
+        };
+      },
+      () => {
+        this.reader = null;
+      },
+    );
+    return this.readerReady;
+  }
+
+  private dropReader() {
+    this.reader?.terminate();
+    this.reader = null;
+    this.readerReady = null;
+  }
+
+  /** The reader's progress is the run's; its error ends the run (the solver is told too). */
+  private onReaderMessage(m: FromWorker) {
+    const job = this.job;
+    if (!job || !('id' in m) || m.id !== job.id) return;
+    if (m.type === 'progress') job.onProgress(m.progress);
+    else if (m.type === 'error') this.readerFailed(m.message);
+  }
+
+  private readerFailed(message: string) {
+    const job = this.job;
+    this.dropReader();
+    if (!job) return;
+    // the solver is waiting for jobs that will not come: start it afresh
+    this.job = null;
+    this.dropWorker();
+    void this.prepare();
+    job.reject(new Error(message));
   }
 
   private dropWorker() {
@@ -119,6 +193,7 @@ export class Engine {
     this.worker?.terminate();
     this.worker = null;
     this.workerReady = null;
+    this.dropReader();
   }
 
   private onMessage(m: FromWorker) {
@@ -127,7 +202,7 @@ export class Engine {
       this.jsonReqs.delete(m.req);
       if (r) {
         if (m.blob) r.resolve(m.blob);
-        else r.reject(new Error(m.message ?? 'no JSON export'));
+        else r.reject(fromWire(m, 'no JSON export'));
       }
       return;
     }
@@ -138,7 +213,7 @@ export class Engine {
       else {
         this.cals.delete(m.req);
         if (m.result) c.resolve(m.result);
-        else c.reject(new Error(m.message ?? 'calibration check failed'));
+        else c.reject(fromWire(m, 'calibration check failed'));
       }
       return;
     }
@@ -162,14 +237,17 @@ export class Engine {
       }, 0);
     } else if (m.type === 'done') {
       this.job = null;
-      // for `make bench-web`: where the worker's time went
-      performance.mark('shieldpose:run-timings', { detail: { ...m.head.timings, prepare: m.head.prepareMs } });
+      // for `make bench-web`: where the worker's time went (a run over two: the reader's too)
+      const { reader, ...solver } = m.head.timings ?? { wait: 0, push: 0, finish: 0, outputs: 0 };
+      const readerTimes = Object.fromEntries(Object.entries(reader ?? {}).map(([k, v]) => [`reader_${k}`, v]));
+      performance.mark('shieldpose:run-timings', { detail: { workers: reader ? 2 : 1, ...solver, prepare: m.head.prepareMs, ...readerTimes } });
       const t0 = performance.now();
       job.resolve({ ...job.parts.done(m.head), ...(job.input ? { inputs: job.input } : {}) });
       performance.measure('shieldpose:assemble', { start: t0, end: performance.now() });
     } else if (m.type === 'error') {
       this.job = null;
-      job.reject(new Error(m.message));
+      if (job.overTwo) this.dropReader();
+      job.reject(fromWire(m));
     }
   }
 
@@ -181,7 +259,9 @@ export class Engine {
     } catch (e) {
       this.mode = 'main-thread';
       this.fallbackReason = String((e as Error)?.message ?? e);
+      return;
     }
+    if (this.workers === 2) await this.startReader();
   }
 
   /** Starts a run; a run still in progress is cancelled first. */
@@ -193,7 +273,8 @@ export class Engine {
         between: () => new Promise((r) => setTimeout(r, 0)),
         isCancelled: () => !!job.cancelled,
       });
-      this.local = { key, table: Promise.resolve(out.table) };
+      this.local?.free?.();
+      this.local = { key, table: Promise.resolve(out.table), steerOf: steeringLookup(out), ...(out.steerFree ? { free: out.steerFree } : {}) };
       return prepare(key, out, packTable(out.table));
     });
   }
@@ -203,6 +284,7 @@ export class Engine {
     if (!isStoredOutput(output)) return Promise.reject(new OldSavedRunError());
     return this.start(() => {}, (id, key) => ({ type: 'load', id, key, output }), output.inputs, async (_job, key) => {
       const table = await unpackTable(output.table);
+      this.local?.free?.();
       this.local = { key, table: Promise.resolve(table) };
       return prepare(key, { ...output, table }, output.table);
     });
@@ -236,8 +318,13 @@ export class Engine {
         w.postMessage({ type: 'detail', req, key, cycle, table } satisfies ToWorker);
       });
     }
-    if (!this.local || this.local.key !== key) this.local = { key, table: unpackTable(table) };
-    return detailByName(await this.local.table, cycle);
+    if (!this.local || this.local.key !== key) {
+      this.local?.free?.();
+      this.local = { key, table: unpackTable(table) };
+    }
+    const local = this.local;
+    const d = detailByName(await local.table, cycle);
+    return d && withSteering(d, local.steerOf?.(cycle));
   }
 
   private async start(onProgress: (p: Progress) => void, msg: (id: number, key: string) => ToWorker, input: RunInput | undefined, here: (job: Job, key: string) => Promise<Prepared>): Promise<RunSummary> {
@@ -250,11 +337,23 @@ export class Engine {
       const job: Job = { id, parts: new Assembly(), nParts: 0, resolve, reject, onProgress, ...(input ? { input } : {}) };
       this.job = job;
       if (this.mode === 'worker' && this.worker) {
-        this.worker.postMessage(msg(id, key));
+        const m = msg(id, key);
+        job.overTwo = m.type === 'run' && !!input && this.overTwo(id, key, input);
+        if (!job.overTwo) this.worker.postMessage(m);
       } else {
         void this.runHere(job, key, here);
       }
     });
+  }
+
+  /** Starts a run over the reader worker and this.worker; false when there is no reader. */
+  private overTwo(id: number, key: string, input: RunInput): boolean {
+    if (this.workers !== 2 || !this.reader || !this.worker) return false;
+    const { port1, port2 } = new MessageChannel();
+    const { projectJson, ts, tsName, incl, inclName } = input;
+    this.worker.postMessage({ type: 'solve', id, key, port: port1, ...input } satisfies ToWorker, [port1]);
+    this.reader.postMessage({ type: 'read', id, port: port2, projectJson, ts, tsName, incl, inclName } satisfies ToWorker, [port2]);
+    return true;
   }
 
   private async runHere(job: Job, key: string, here: (job: Job, key: string) => Promise<Prepared>) {

@@ -1,6 +1,7 @@
 import type { Progress, RunInput } from './pipeline';
 import type { CycleDetail, RunHead, RunPart, StoredOutput } from './results';
 import type { CalibrationInput, CalibrationProgress, CalibrationResult } from './calibration';
+import type { WireError } from './core-error';
 
 export type ToWorker =
   | { type: 'init'; wasm: ArrayBuffer }
@@ -13,6 +14,10 @@ export type ToWorker =
   | { type: 'json'; req: number; input: RunInput }
   /** the main thread has taken a part (and let its event loop run): send the next one */
   | { type: 'ack'; id: number }
+  /** a run over two workers (jobs.ts): this worker reads both logs and sends the cycle jobs on `port` */
+  | { type: 'read'; id: number; port: MessagePort; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string }
+  /** a run over two workers: this worker solves the jobs from `port` and gives the run's output like 'run' */
+  | { type: 'solve'; id: number; key: string; port: MessagePort; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string; axis?: Blob | null; axisName?: string; lang?: string }
   /** the calibration check (calibration.ts) of the project and the two logs */
   | ({ type: 'calibrate'; req: number } & CalibrationInput);
 
@@ -21,8 +26,8 @@ export type FromWorker =
   | { type: 'progress'; id: number; progress: Progress }
   | { type: 'part'; id: number; part: RunPart }
   | { type: 'done'; id: number; head: RunHead }
-  | { type: 'detail'; req: number; detail: CycleDetail | null; message?: string }
-  | { type: 'json'; req: number; blob: Blob | null; message?: string }
-  | { type: 'error'; id: number; message: string }
+  | ({ type: 'detail'; req: number; detail: CycleDetail | null } & Partial<WireError>)
+  | ({ type: 'json'; req: number; blob: Blob | null } & Partial<WireError>)
+  | ({ type: 'error'; id: number } & WireError)
   | { type: 'calibration-progress'; req: number; progress: CalibrationProgress }
-  | { type: 'calibration'; req: number; result: CalibrationResult | null; message?: string };
+  | ({ type: 'calibration'; req: number; result: CalibrationResult | null } & Partial<WireError>);

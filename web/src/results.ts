@@ -7,7 +7,6 @@
 import type { ResultTable, RunMessages } from '../pkg/shieldpose.js';
 import type { AxisInfo, CycleInfo, RobustInfo, CycleQuality, Dev } from './viz';
 import type { RunInput, RunTimings } from './pipeline';
-import { DEFAULT_TOLERANCE_MM } from './viz';
 import { statusKind, type AxisRow, type CycleRow, type ResidualRow } from './cycles';
 import type { CycleSteering, RingRecord, SteeringRow } from './steering';
 
@@ -45,6 +44,10 @@ export interface RunOutput {
   elapsedMs: number;
   /** per solved cycle its steering rows (with a design axis; docs/steering.md) */
   steering?: CycleSteering[];
+  /** or, computed on request by the core, a cycle's steering rows (undefined: none) */
+  steerOf?: (cycle: string) => SteeringRow[] | undefined;
+  /** frees what steerOf needs (the core's steering log) */
+  steerFree?: () => void;
   /** the ring table, when the run knew rings */
   rings?: RingRecord[] | null;
 }
@@ -154,7 +157,7 @@ export function rowOf(t: ResultTable, c: Cols, i: number): CycleRow {
   }
   const status = t.status[i];
   return {
-    cycle: t.cycle[i], time: t.time[i], t: val(c.t, i), status, kind: statusKind(status),
+    cycle: t.cycle[i], time: t.time[i], t: val(c.t, i), status, kind: statusKind(status), reason: t.statusMessage?.[i] ?? null,
     prisms: val(c.prisms, i), excluded: t.excluded[i], inclSamples: val(c.inclSamples, i), inclRejected: val(c.inclRejected, i),
     tail: triple(c.tail, i), head: triple(c.head, i), pitch: val(c.pitch, i), roll: val(c.roll, i), yaw: val(c.yaw, i),
     sdTail: triple(c.sdTail, i), sdHead: triple(c.sdHead, i), sigma0: val(c.sigma0, i), flagged: val(c.flagged, i),
@@ -242,7 +245,7 @@ export function infosOfTable(t: ResultTable): CycleInfo[] {
 function axisOf(t: ResultTable): AxisInfo | null {
   const a = t.axis;
   if (!a) return null;
-  return { source: a.source, start_chainage_m: a.start_chainage_m, end_chainage_m: a.end_chainage_m, tolerance_mm: a.tolerance_mm > 0 ? a.tolerance_mm : DEFAULT_TOLERANCE_MM };
+  return { source: a.source, start_chainage_m: a.start_chainage_m, end_chainage_m: a.end_chainage_m, tolerance_mm: a.tolerance_mm };
 }
 
 export interface Prepared {
@@ -262,7 +265,7 @@ export function prepare(key: string, out: RunOutput, table: Blob): Prepared {
     ...(out.rings !== undefined ? { rings: out.rings } : {}),
     prepareMs: 0,
   };
-  const steering = steeringByCycle(out.steering);
+  const steerOf = steeringLookup(out);
   function* parts(): Generator<RunPart> {
     const c = cols(t);
     const preload = t.n <= PRELOAD_CYCLES;
@@ -273,13 +276,20 @@ export function prepare(key: string, out: RunOutput, table: Blob): Prepared {
       for (let k = i; k < Math.min(i + PART_ROWS, t.n); k++) {
         part.rows.push(rowOf(t, c, k));
         part.cycles.push(infoOf(t, c, k));
-        part.details?.push([t.cycle[k], withSteering(detailOf(t, k), steering.get(t.cycle[k]))]);
+        part.details?.push([t.cycle[k], withSteering(detailOf(t, k), steerOf(t.cycle[k]))]);
       }
       head.prepareMs! += performance.now() - t0;
       yield part;
     }
   }
   return { head, parts: parts() };
+}
+
+/** A run's steering rows of a cycle: on request, or from the rows of every cycle. */
+export function steeringLookup(out: Pick<RunOutput, 'steering' | 'steerOf'>): (cycle: string) => SteeringRow[] | undefined {
+  if (out.steerOf) return out.steerOf;
+  const m = steeringByCycle(out.steering);
+  return (c) => m.get(c);
 }
 
 /** A run's steering rows by cycle (empty without). */

@@ -3,24 +3,32 @@
 // thread (one copy in the bundle, and it works for the single-file build from file:// too).
 // The core's typed results are cut into compact per-cycle parts for the main thread here; the
 // table stays here for each cycle's detail on request (and is packed into a Blob for IndexedDB).
+// A run over two workers (jobs.ts) has two instances of this worker: one 'read's, one 'solve's.
 import init, { CalibrationCheck, Pipeline } from '../pkg/shieldpose.js';
 import { runJsonExport, runPipeline, wasmFactory } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
-import { detailByName, packTable, prepare, steeringByCycle, unpackTable, withSteering, type Prepared, type ResultTable } from './results';
+import { detailByName, packTable, prepare, steeringLookup, unpackTable, withSteering, type Prepared, type ResultTable, type RunOutput } from './results';
 import type { SteeringRow } from './steering';
 import { calibrationFactory, runCalibration } from './calibration';
+import { wire } from './core-error';
+import { runReader, runSolver } from './jobs';
 
 declare const self: DedicatedWorkerGlobalScope;
 let ready: Promise<unknown> | null = null;
 const post = (m: FromWorker) => self.postMessage(m);
 
 /** the typed results of the last run shown (for the detail of a cycle) */
-let current: { key: string; table: Promise<ResultTable>; steering?: Map<string, SteeringRow[]> } | null = null;
+let current: { key: string; table: Promise<ResultTable>; steerOf?: (cycle: string) => SteeringRow[] | undefined; free?: () => void } | null = null;
+
+/** The run shown now (the last one's steering log is freed). */
+function show(key: string, table: Promise<ResultTable>, out?: RunOutput) {
+  current?.free?.();
+  current = { key, table, ...(out ? { steerOf: steeringLookup(out), ...(out.steerFree ? { free: out.steerFree } : {}) } : {}) };
+}
 
 /** resolves the part being sent when the main thread acknowledges it */
 let acked: { id: number; resolve: () => void } | null = null;
 
-const message = (e: unknown) => String((e as Error)?.message ?? e);
 
 /** One part at a time: the next goes only when the main thread has taken the last one and run
  * its event loop, so that queued messages never add up to one long stretch there. */
@@ -42,7 +50,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       await ready;
       post({ type: 'ready' });
     } catch (e) {
-      post({ type: 'error', id: -1, message: message(e) });
+      post({ type: 'error', id: -1, ...wire(e) });
     }
     return;
   }
@@ -52,11 +60,12 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
   }
   if (msg.type === 'detail') {
     try {
-      if (!current || current.key !== msg.key) current = { key: msg.key, table: unpackTable(msg.table) };
-      const d = detailByName(await current.table, msg.cycle);
-      post({ type: 'detail', req: msg.req, detail: d && withSteering(d, current.steering?.get(msg.cycle)) });
+      if (!current || current.key !== msg.key) show(msg.key, unpackTable(msg.table));
+      const cur = current!;
+      const d = detailByName(await cur.table, msg.cycle);
+      post({ type: 'detail', req: msg.req, detail: d && withSteering(d, cur.steerOf?.(msg.cycle)) });
     } catch (e) {
-      post({ type: 'detail', req: msg.req, detail: null, message: message(e) });
+      post({ type: 'detail', req: msg.req, detail: null, ...wire(e) });
     }
     return;
   }
@@ -66,7 +75,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       await ready;
       post({ type: 'json', req: msg.req, blob: await runJsonExport(wasmFactory(Pipeline), msg.input) });
     } catch (e) {
-      post({ type: 'json', req: msg.req, blob: null, message: message(e) });
+      post({ type: 'json', req: msg.req, blob: null, ...wire(e) });
     }
     return;
   }
@@ -74,10 +83,10 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
     try {
       const o = msg.output;
       const table = await unpackTable(o.table);
-      current = { key: msg.key, table: Promise.resolve(table) };
+      show(msg.key, Promise.resolve(table));
       await send(msg.id, prepare(msg.key, { ...o, table }, o.table));
     } catch (e) {
-      post({ type: 'error', id: msg.id, message: message(e) });
+      post({ type: 'error', id: msg.id, ...wire(e) });
     }
     return;
   }
@@ -90,7 +99,35 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       const result = await runCalibration(factory, msg, (progress) => post({ type: 'calibration-progress', req, progress }));
       post({ type: 'calibration', req, result });
     } catch (e) {
-      post({ type: 'calibration', req, result: null, message: message(e) });
+      post({ type: 'calibration', req, result: null, ...wire(e) });
+    }
+    return;
+  }
+  if (msg.type === 'read') {
+    const { id, port, ...input } = msg;
+    try {
+      if (!ready) throw new Error('core not initialised');
+      await ready;
+      await runReader(wasmFactory(Pipeline), input, port, (progress) => post({ type: 'progress', id, progress }));
+    } catch (e) {
+      post({ type: 'error', id, ...wire(e) });
+    } finally {
+      port.close();
+    }
+    return;
+  }
+  if (msg.type === 'solve') {
+    const { id, key, port, ...input } = msg;
+    try {
+      if (!ready) throw new Error('core not initialised');
+      await ready;
+      const output = await runSolver(wasmFactory(Pipeline), input, port);
+      port.close();
+      show(key, Promise.resolve(output.table), output);
+      await send(id, prepare(key, output, packTable(output.table)));
+    } catch (e) {
+      port.close();
+      post({ type: 'error', id, ...wire(e) });
     }
     return;
   }
@@ -99,10 +136,10 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       if (!ready) throw new Error('core not initialised');
       await ready;
       const output = await runPipeline(wasmFactory(Pipeline), msg, (progress) => post({ type: 'progress', id: msg.id, progress }));
-      current = { key: msg.key, table: Promise.resolve(output.table), steering: steeringByCycle(output.steering) };
+      show(msg.key, Promise.resolve(output.table), output);
       await send(msg.id, prepare(msg.key, output, packTable(output.table)));
     } catch (e) {
-      post({ type: 'error', id: msg.id, message: message(e) });
+      post({ type: 'error', id: msg.id, ...wire(e) });
     }
   }
 };

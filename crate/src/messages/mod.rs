@@ -9,6 +9,8 @@
 //! except the few enumerated words a template marks for translation.
 
 mod catalogue;
+mod catalogue_errors;
+mod errors;
 
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -38,13 +40,15 @@ impl FromStr for Lang {
     }
 }
 
-/// A parameter's value: a number, a text (data, shown as it is) or a nested message.
+/// A parameter's value: a number, a text (data, shown as it is), a nested message or a list of
+/// messages (rendered one per line).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum Param {
     Num(f64),
     Text(String),
     Msg(Box<Message>),
+    List(Vec<Message>),
 }
 
 impl From<f64> for Param {
@@ -63,6 +67,7 @@ impl From<u64> for Param {
     }
 }
 impl From<&str> for Param {
+    #[inline(never)]
     fn from(v: &str) -> Param {
         Param::Text(v.to_string())
     }
@@ -73,6 +78,7 @@ impl From<String> for Param {
     }
 }
 impl From<Message> for Param {
+    #[inline(never)]
     fn from(v: Message) -> Param {
         Param::Msg(Box::new(v))
     }
@@ -88,6 +94,7 @@ pub struct Message {
 }
 
 impl Message {
+    #[inline(never)]
     pub fn new(code: &str) -> Message {
         Message {
             code: code.to_string(),
@@ -96,8 +103,15 @@ impl Message {
     }
 
     /// Adds a parameter.
-    pub fn with(mut self, name: &str, value: impl Into<Param>) -> Message {
-        self.params.insert(name.to_string(), value.into());
+    pub fn with(self, name: &str, value: impl Into<Param>) -> Message {
+        self.with_param(name, value.into())
+    }
+
+    /// One copy of the insertion for every `with` (the typed errors make a few hundred calls:
+    /// inlined, the map's insertion would add kilobytes to the wasm).
+    #[inline(never)]
+    fn with_param(mut self, name: &str, value: Param) -> Message {
+        self.params.insert(name.to_string(), value);
         self
     }
 
