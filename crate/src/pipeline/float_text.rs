@@ -1,7 +1,7 @@
 //! Numbers in the written CSVs (formats.md "Written files": the shortest decimal text that
 //! reads back as the same `f64`, never in exponent notation), as `{}` writes them, but with
-//! `ryu` finding the digits (several times faster than `core::fmt`'s Grisu with its Dragon4
-//! fallback, in wasm too). Both find the shortest digits that round-trip, closest to the value
+//! `ryu` finding the digits natively (several times faster than `core::fmt`'s Grisu with its
+//! Dragon4 fallback; the wasm build keeps `{}`, see [`push_f64`]). Both find the shortest digits that round-trip, closest to the value
 //! when several are that short; only the layout differs: `ryu` writes `1e-7`, `1.0` and
 //! `-0.0` where `{}` writes `0.0000001`, `1` and `-0`, so the digits and the decimal point's
 //! position are taken from `ryu`'s text and laid out as `{}` does
@@ -15,6 +15,7 @@ use std::fmt::Write;
 /// `{}` writes it. With `|v| = m · 2^e`, `m` odd, `|v| · 10^decimals = m · 5^decimals ·
 /// 2^(e + decimals)` is odd only when `e + decimals = 0`: that test lets no tie through, and
 /// it holds only for values with few binary fraction digits (`0.625`, `2^-25`), rarely.
+#[cfg(not(target_arch = "wasm32"))]
 fn may_be_tie(v: f64, decimals: i32) -> bool {
     let bits = v.to_bits();
     let (field, frac) = ((bits >> 52) & 0x7ff, bits & ((1 << 52) - 1));
@@ -29,7 +30,16 @@ fn may_be_tie(v: f64, decimals: i32) -> bool {
     e + m.trailing_zeros() as i32 + decimals == 0
 }
 
+/// Appends `v` exactly as `write!(out, "{v}")` does: in the wasm build by `{}` itself (`ryu`
+/// would add 13 KB gzip to the app's module, whose results are typed arrays; the CSVs are
+/// made for the downloads only).
+#[cfg(target_arch = "wasm32")]
+pub fn push_f64(out: &mut String, v: f64) {
+    let _ = write!(out, "{v}");
+}
+
 /// Appends `v` exactly as `write!(out, "{v}")` does.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn push_f64(out: &mut String, v: f64) {
     if v == 0.0 || !v.is_finite() {
         let _ = write!(out, "{v}");
