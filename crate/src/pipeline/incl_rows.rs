@@ -240,6 +240,10 @@ impl InclRows {
 
     /// The first reading beyond the range (with the role of its column).
     fn check_range(&self, r: [f64; 2], names: [&str; 2]) -> Result<(), (&'static str, Rejection)> {
+        // The usual row: both within (a NaN is not beyond it either, below).
+        if r[0].abs() <= self.range_deg && r[1].abs() <= self.range_deg {
+            return Ok(());
+        }
         let mut bad: Vec<(usize, &str)> = (0..2)
             .filter(|&k| r[k].abs() > self.range_deg)
             .map(|k| (k, names[k]))
