@@ -3,6 +3,8 @@
 //! sizes the results have (coordinates, millimetres, degrees, tiny sigmas), integers, powers of
 //! ten and the edges (±0, the smallest subnormal, `MIN_POSITIVE`, `MAX`, NaN, ±inf).
 
+#![cfg(not(target_arch = "wasm32"))]
+
 use proptest::prelude::*;
 use shieldpose::pipeline::float_text::push_f64;
 

@@ -3,6 +3,8 @@
 //! `f64` bit for bit (negative zero included) and the same rejection, for texts of the log
 //! grammar and near it (signs, long digit runs, both separators, exponents, junk).
 
+#![cfg(not(target_arch = "wasm32"))]
+
 use proptest::prelude::*;
 use shieldpose::pipeline::units::{fast_decimal, parse_number, parse_number_general};
 

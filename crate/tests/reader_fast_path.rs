@@ -4,6 +4,8 @@
 //! lent without allocation), trimming and the invalid-UTF-8 rejection must agree for every
 //! delimiter and chunk size.
 
+#![cfg(not(target_arch = "wasm32"))]
+
 use proptest::prelude::*;
 use shieldpose::pipeline::{ChunkedCsv, Delimiter, DelimiterChoice, LineError, ReadOptions};
 

@@ -4,6 +4,8 @@
 //! fractions, zones, invalid dates and junk, the cached reader (through `TimeRules::read`, as
 //! the logs use it) and the uncached one give what the old reader gives.
 
+#![cfg(not(target_arch = "wasm32"))]
+
 use proptest::prelude::*;
 use shieldpose::pipeline::parse_time_ns;
 use shieldpose::pipeline::timefmt::{parse_decimal_scaled, TimeRules, TimeState};
