@@ -21,12 +21,23 @@
 // catalogue, the wasm Error carrying them): 607.3 → 613.6 KB, the wasm +8.2 KB (its ~95 templates
 // ≈ 4.3 KB, the conversions the rest with the message constructors kept out of line), the app's JS
 // −1.8 KB (its regex table of English messages and its own mapping-problem texts gone).
+// Round 2 session 3 (branch `workers`): 612 → 620 KB for the run over two workers (issue 12's
+// speed): the core's job codec (cycle jobs and the reader's accounting with every rejection reason,
+// crate/src/pipeline/run/job_codec.rs), the split run (jobs.rs) and the steering on request
+// (pipeline/steering_log.rs) add 10.5 KB gzip to the wasm, net of the per-cycle steering feed they
+// replace (enableSteering, removed); web/src/jobs.ts and the engine's routing 1.5 KB of JS. The
+// bundle was 607.3 KB before, 619.4 KB after (measured on the branch before merging the typed errors).
+// Main at ddbb1c2 (typed errors + two workers): 625.0 KB; main at 5396f47 after merging `parse`
+// (the reader hot path: ryu's float text, the fast line cutter): 639.3 KB, the wasm 528.2 → 542.4
+// KB gzip (+14.3 KB, not accounted for in this file by that branch); main at 50a0c2c (typed
+// mapping problems, the import preview's pickers): 640.8 KB. The limit is 642 KB so that main
+// builds; measured by the `workers` branch, which adds 12.1 KB of it.
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const dir = process.argv[2] ?? '../dist';
-const limit = 614 * 1000;
+const limit = 642 * 1000;
 let total = 0;
 const rows = [];
 const walk = (d) => {
