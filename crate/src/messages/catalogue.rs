@@ -289,6 +289,7 @@ pub(super) fn template(code: &str, lang: Lang) -> Option<&'static str> {
     TEMPLATES
         .iter()
         .chain(super::catalogue_errors::TEMPLATES)
+        .chain(super::catalogue_project::TEMPLATES)
         .find(|t| t.0 == code)
         .map(|t| if lang == Lang::Zh { t.2 } else { t.1 })
 }
@@ -300,6 +301,7 @@ fn word(w: &str, lang: Lang) -> String {
         Lang::Zh => WORDS
             .iter()
             .chain(super::catalogue_errors::WORDS)
+            .chain(super::catalogue_project::WORDS)
             .find(|x| x.0 == w)
             .map_or_else(|| w.to_string(), |x| x.1.to_string()),
     }
@@ -378,6 +380,7 @@ mod tests {
         let all: Vec<_> = TEMPLATES
             .iter()
             .chain(super::super::catalogue_errors::TEMPLATES)
+            .chain(super::super::catalogue_project::TEMPLATES)
             .collect();
         for (i, (code, en, zh)) in all.iter().enumerate() {
             assert!(all[..i].iter().all(|t| t.0 != *code), "{code} twice");

@@ -53,7 +53,7 @@ impl PipelineError {
     /// The typed message (`run.*`).
     pub fn message(&self) -> Message {
         match self {
-            PipelineError::Project(d) => m("run.project").with("detail", d.as_str()),
+            PipelineError::Project(d) => m("run.project").with("detail", d.message()),
             PipelineError::InvalidProject(ps) => m("run.invalid-project").with(
                 "problems",
                 Param::List(ps.iter().map(ProjectProblem::message).collect()),
@@ -408,7 +408,7 @@ mod tests {
     use super::*;
     use crate::design_axis::{LinearUnit, Station};
     use crate::messages::Lang;
-    use crate::pipeline::ProjectProblemKind;
+    use crate::pipeline::{ProjectInvalid, ProjectProblemKind};
 
     /// Every code in the message (nested ones too) has a template.
     fn assert_known(m: &Message) {
@@ -444,7 +444,36 @@ mod tests {
             problem,
         };
         let all = [
-            PipelineError::Project(s("model must be 1 or 2 (got 3)")),
+            PipelineError::Project(ProjectInvalid::Model(3)),
+            PipelineError::Project(ProjectInvalid::Steering {
+                key: s("steering.ahead_rings"),
+                value: 2.5,
+                expected: "an integer from 1 to 1000",
+            }),
+            PipelineError::Project(ProjectInvalid::MustBe {
+                key: s("cycles.margin_s"),
+                value: -1.0,
+                expected: ">= 0",
+            }),
+            PipelineError::Project(ProjectInvalid::BothPrecisions),
+            PipelineError::Project(ProjectInvalid::PolarNeeds { key: "sigma_d_mm" }),
+            PipelineError::Project(ProjectInvalid::NotAPrism {
+                index: 1,
+                name: s("P9"),
+                prisms: vec![s("P1"), s("P2")],
+            }),
+            PipelineError::Project(ProjectInvalid::ListedTwice {
+                index: 2,
+                name: s("P1"),
+            }),
+            PipelineError::Project(ProjectInvalid::Calibration(
+                crate::error::CoreError::ZeroLengthShield,
+            )),
+            PipelineError::Project(ProjectInvalid::Options(
+                crate::error::CoreError::InvalidInput(s(
+                    "outliers.alpha must be in (0, 1) (got 2)",
+                )),
+            )),
             PipelineError::InvalidProject(vec![
                 problem(
                     "robust.k0",
@@ -512,6 +541,15 @@ mod tests {
         for e in all {
             check(e.message(), e.to_string());
         }
+        let e = PipelineError::Project(ProjectInvalid::NotAPrism {
+            index: 1,
+            name: s("P9"),
+            prisms: vec![s("P1"), s("P2")],
+        });
+        assert_eq!(
+            e.message().render(Lang::Zh),
+            "无效的项目文件：cycles.order[1]：\"P9\" 不是标定中的棱镜（棱镜：P1, P2）"
+        );
         // the typed parameters are the data, as they are
         let e = PipelineError::MissingColumn {
             file: s("ts.csv"),

@@ -10,6 +10,7 @@
 
 mod catalogue;
 mod catalogue_errors;
+mod catalogue_project;
 mod errors;
 
 use serde::{Deserialize, Serialize};

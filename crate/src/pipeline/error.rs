@@ -2,14 +2,15 @@
 //! reported in the output (formats.md) and the run goes on.
 
 use super::project_check::ProjectProblem;
+use super::project_invalid::ProjectInvalid;
 use thiserror::Error;
 
 /// Why a run cannot go on.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum PipelineError {
-    /// The project file is not valid JSON, has an unknown key, or an invalid value.
+    /// The project file has a value that only building the run's project refuses.
     #[error("invalid project file: {0}")]
-    Project(String),
+    Project(ProjectInvalid),
     /// The project file has values out of their range: every problem, with its key path.
     #[error("{}", lines(.0))]
     InvalidProject(Vec<ProjectProblem>),

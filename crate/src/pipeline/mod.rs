@@ -33,6 +33,7 @@ pub mod preview;
 mod project;
 mod project_check;
 pub mod project_form;
+mod project_invalid;
 mod reader;
 mod reason;
 mod report;
@@ -59,6 +60,7 @@ pub use project::{
     DEFAULT_TOLERANCE_MM, FORMAT,
 };
 pub use project_check::{Problem as ProjectProblemKind, ProjectProblem};
+pub use project_invalid::ProjectInvalid;
 pub use reader::{
     detect_delimiter, quote_field, ChunkedCsv, DecimalChoice, Delimiter, DelimiterChoice, Dialect,
     Fields, Header, HeaderError, LineError, RawRow, ReadOptions, MAX_LINE,

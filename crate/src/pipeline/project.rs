@@ -3,6 +3,7 @@
 
 use super::error::PipelineError;
 use super::import::{ImportJson, LogImportJson, LogKind, LogMapping};
+use super::project_invalid::ProjectInvalid;
 use super::rows::PolarReading;
 use super::segment::SplitRule;
 use crate::cycle::{CycleOptions, Setup};
@@ -276,7 +277,11 @@ impl SteeringJson {
     /// an error naming its key).
     pub fn params(&self) -> Result<SteeringParams, PipelineError> {
         if let Some((key, v, want)) = self.problems().into_iter().next() {
-            return Err(invalid(format!("{key}: must be {want} (got {v})")));
+            return Err(invalid(ProjectInvalid::Steering {
+                key,
+                value: v,
+                expected: want,
+            }));
         }
         let d = SteeringParams::default();
         let ahead_rings = self.ahead_rings.map_or(d.ahead_rings, |v| v as u32);
@@ -313,17 +318,18 @@ pub struct Project {
     pub split_rule: SplitRule,
 }
 
-fn invalid(msg: impl Into<String>) -> PipelineError {
-    PipelineError::Project(msg.into())
+fn invalid(reason: ProjectInvalid) -> PipelineError {
+    PipelineError::Project(reason)
 }
 
 fn seconds_ns(what: &str, s: f64, min_exclusive: bool) -> Result<i64, PipelineError> {
     let ok = s.is_finite() && if min_exclusive { s > 0.0 } else { s >= 0.0 } && s < 9.0e9;
     if !ok {
-        return Err(invalid(format!(
-            "{what} must be {} (got {s})",
-            if min_exclusive { "> 0" } else { ">= 0" }
-        )));
+        return Err(invalid(ProjectInvalid::MustBe {
+            key: what.to_string(),
+            value: s,
+            expected: if min_exclusive { "> 0" } else { ">= 0" },
+        }));
     }
     Ok((s * 1e9).round() as i64)
 }
@@ -341,27 +347,29 @@ impl TotalStationJson {
             if v.is_finite() && v > 0.0 {
                 Ok(v)
             } else {
-                Err(invalid(format!(
-                    "total_station.{what} must be > 0 (got {v})"
-                )))
+                Err(invalid(ProjectInvalid::MustBe {
+                    key: format!("total_station.{what}"),
+                    value: v,
+                    expected: "> 0",
+                }))
             }
         };
         match (self.sigma_mm, any_polar) {
-            (Some(_), true) => Err(invalid(
-                "total_station: give either sigma_mm (isotropic) or the polar sigmas, not both",
-            )),
+            (Some(_), true) => Err(invalid(ProjectInvalid::BothPrecisions)),
             (s, false) => Ok(PrismPrecision::Isotropic {
                 sigma_m: positive("sigma_mm", s.unwrap_or(1.0))? * 1e-3,
             }),
             (None, true) => {
-                let need = |what: &str, v: Option<f64>| {
-                    v.ok_or_else(|| invalid(format!("total_station: polar precision needs {what}")))
+                let need = |key: &'static str, v: Option<f64>| {
+                    v.ok_or_else(|| invalid(ProjectInvalid::PolarNeeds { key }))
                 };
                 let ppm = self.sigma_d_ppm.unwrap_or(0.0);
                 if !(ppm.is_finite() && ppm >= 0.0) {
-                    return Err(invalid(format!(
-                        "total_station.sigma_d_ppm must be >= 0 (got {ppm})"
-                    )));
+                    return Err(invalid(ProjectInvalid::MustBe {
+                        key: "total_station.sigma_d_ppm".into(),
+                        value: ppm,
+                        expected: ">= 0",
+                    }));
                 }
                 Ok(PrismPrecision::Polar {
                     sigma_hz_arcsec: positive(
@@ -392,16 +400,18 @@ fn split_rule(c: &CyclesJson, setup: &Setup) -> Result<SplitRule, PipelineError>
     let mut order = Vec::with_capacity(names.len());
     for (i, name) in names.iter().enumerate() {
         let Some(k) = setup.frame.prism_index(name) else {
-            let known: Vec<&str> = setup.frame.prisms.iter().map(|p| p.name.as_str()).collect();
-            return Err(invalid(format!(
-                "cycles.order[{i}]: \"{name}\" is not a prism of the calibration (prisms: {})",
-                known.join(", ")
-            )));
+            let prisms = setup.frame.prisms.iter().map(|p| p.name.clone()).collect();
+            return Err(invalid(ProjectInvalid::NotAPrism {
+                index: i,
+                name: name.clone(),
+                prisms,
+            }));
         };
         if order.contains(&k) {
-            return Err(invalid(format!(
-                "cycles.order[{i}]: \"{name}\" is listed twice"
-            )));
+            return Err(invalid(ProjectInvalid::ListedTwice {
+                index: i,
+                name: name.clone(),
+            }));
         }
         order.push(k);
     }
@@ -455,11 +465,11 @@ impl Project {
             .as_ref()
             .map_or(Ok(SteeringParams::default()), SteeringJson::params)?;
         let model = Model::from_number(json.model)
-            .ok_or_else(|| invalid(format!("model must be 1 or 2 (got {})", json.model)))?;
+            .ok_or_else(|| invalid(ProjectInvalid::Model(json.model)))?;
         let setup = Setup::new(&json.calibration.to_calibration(), model)
-            .map_err(|e| invalid(format!("calibration: {e}")))?;
+            .map_err(|e| invalid(ProjectInvalid::Calibration(e)))?;
         let options = cycle_options(&json.inclinometer, &json.outliers)
-            .map_err(|e| invalid(e.to_string()))?;
+            .map_err(|e| invalid(ProjectInvalid::Options(e)))?;
         let precision = json.total_station.precision()?;
         // Finite station and a positive tolerance: checked by `project_check::check` above.
         let station = json.total_station.station_m.map(Vector3::from);

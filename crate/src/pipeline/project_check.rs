@@ -35,8 +35,8 @@ pub enum Problem {
     CoincidentPrisms { a: String, b: String },
     /// The file is no project JSON (serde's message with its line and column).
     Syntax(String),
-    /// What only building the run's project finds (`Project::from_json`'s message).
-    Invalid(String),
+    /// What only building the run's project finds (`Project::from_json`'s reason).
+    Invalid(super::project_invalid::ProjectInvalid),
     /// A key of the `import` mapping (formats.md "Import mapping").
     Mapping(MappingProblem),
     /// A key that another setting needs (`with` says which).
@@ -72,7 +72,7 @@ impl Problem {
                 .with("a", a.as_str())
                 .with("b", b.as_str()),
             Problem::Syntax(d) => Message::new("project.syntax").with("detail", d.as_str()),
-            Problem::Invalid(d) => Message::new("project.invalid").with("detail", d.as_str()),
+            Problem::Invalid(d) => d.message(),
             // the import mapping's problems: `mapping.*` (crate::messages::errors)
             Problem::Mapping(m) => m.message(),
             Problem::Required { with } => Message::new("project.required").with("with", *with),
@@ -106,7 +106,8 @@ impl fmt::Display for Problem {
                 write!(f, "the shield axis is vertical: no heading can be defined")
             }
             Problem::CoincidentPrisms { a, b } => write!(f, "prisms {a} and {b} coincide"),
-            Problem::Syntax(d) | Problem::Invalid(d) => f.write_str(d),
+            Problem::Syntax(d) => f.write_str(d),
+            Problem::Invalid(d) => write!(f, "{d}"),
             Problem::Mapping(m) => write!(f, "{m}"),
             Problem::Required { with } => write!(f, "required with {with}"),
         }

@@ -111,9 +111,14 @@ pub fn problems(json: &ProjectJson) -> Vec<ProjectProblem> {
     match Project::from_json(json.clone()) {
         Ok(_) => Vec::new(),
         Err(PipelineError::InvalidProject(p)) => p,
+        Err(PipelineError::Project(reason)) => vec![ProjectProblem {
+            key: String::new(),
+            problem: Problem::Invalid(reason),
+        }],
+        // `from_json` gives no other error; shown as its text should that change.
         Err(e) => vec![ProjectProblem {
             key: String::new(),
-            problem: Problem::Invalid(strip_prefix(e)),
+            problem: Problem::Syntax(e.to_string()),
         }],
     }
 }
@@ -124,13 +129,6 @@ pub fn parse(text: &str) -> Result<ProjectJson, ProjectProblem> {
         key: String::new(),
         problem: Problem::Syntax(e.to_string()),
     })
-}
-
-fn strip_prefix(e: PipelineError) -> String {
-    match e {
-        PipelineError::Project(m) => m,
-        e => e.to_string(),
-    }
 }
 
 /// A prism in the shield frame.

@@ -1,0 +1,50 @@
+//! The texts of the project file's build problems and syntax errors (`project.invalid.*`,
+//! `project.serde.*`), English and Chinese: `(code, English, Chinese)` as in
+//! [`super::catalogue`], whose rules they follow. The English is the `Display` text of the typed
+//! error (checked by the tests of `errors.rs`).
+
+pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
+    (
+        "project.invalid.steering",
+        "{key}: must be {expected} (got {value})",
+        "{key}：必须{expected:w}（实际为 {value}）",
+    ),
+    (
+        "project.invalid.must-be",
+        "{key} must be {expected} (got {value})",
+        "{key} 必须{expected:w}（实际为 {value}）",
+    ),
+    (
+        "project.invalid.both-precisions",
+        "total_station: give either sigma_mm (isotropic) or the polar sigmas, not both",
+        "total_station：sigma_mm（各向同性）与极坐标中误差只能给出其一，不能同时给出",
+    ),
+    (
+        "project.invalid.polar-needs",
+        "total_station: polar precision needs {key}",
+        "total_station：极坐标精度需要 {key}",
+    ),
+    (
+        "project.invalid.not-a-prism",
+        "cycles.order[{index}]: \"{name}\" is not a prism of the calibration (prisms: {prisms})",
+        "cycles.order[{index}]：\"{name}\" 不是标定中的棱镜（棱镜：{prisms}）",
+    ),
+    (
+        "project.invalid.listed-twice",
+        "cycles.order[{index}]: \"{name}\" is listed twice",
+        "cycles.order[{index}]：\"{name}\" 被列出两次",
+    ),
+    (
+        "project.invalid.model",
+        "model must be 1 or 2 (got {value})",
+        "model 必须为 1 或 2（实际为 {value}）",
+    ),
+    (
+        "project.invalid.calibration",
+        "calibration: {reason}",
+        "标定：{reason}",
+    ),
+];
+
+/// Enumerated words of these messages.
+pub(super) const WORDS: &[(&str, &str)] = &[(">= 0", "≥ 0")];
