@@ -13,6 +13,9 @@ pub enum LandXmlError {
     /// The XML is not well formed.
     #[error("invalid XML: {0}")]
     Xml(String),
+    /// The file's bytes are not UTF-8 (formats.md 1.1 "Design axis": LandXML is read as UTF-8).
+    #[error("invalid XML: the file is not valid UTF-8")]
+    NotUtf8,
     /// Elements nested deeper than the limit (`MAX_DEPTH`, 256) (LandXML needs about ten levels; the XML
     /// parser's recursion must stay bounded).
     #[error("elements nested deeper than {0} levels")]

@@ -29,7 +29,7 @@ pub use landxml::{
 pub use landxml_geometry::KINK_DEG;
 pub use landxml_writer::{write_landxml, LandXmlMeta};
 pub use point_table::{PointTable, PointTableError};
-pub use profile::{Profile, ProfileError, Pvi, VerticalCurve};
+pub use profile::{CurveProblem, Profile, ProfileError, Pvi, VerticalCurve};
 pub use projection::{hdev_gradient, project, project_with, vdev_gradient, AxisPoint};
 pub use stations::StationEquations;
 pub use units::{LinearUnit, Station};
@@ -178,7 +178,7 @@ impl DesignAxis {
             let text = std::str::from_utf8(body).map_err(|e| DesignAxisError::LandXml {
                 path: path.into(),
                 line: lines::LineIndex::new(body).line(e.valid_up_to()),
-                reason: LandXmlError::Xml("the file is not valid UTF-8".into()),
+                reason: LandXmlError::NotUtf8,
             })?;
             parse_landxml_with(text, path, opts).map(DesignAxis::Elements)
         } else {

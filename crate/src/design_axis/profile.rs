@@ -13,6 +13,19 @@ use thiserror::Error;
 /// Tolerance between a given circular-curve length and the one its radius implies, metres.
 pub const CIRC_LENGTH_TOLERANCE_M: f64 = 0.01;
 
+/// What is wrong with a vertical curve's parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Error)]
+pub enum CurveProblem {
+    #[error("ParaCurve length must be a non-negative number")]
+    ParaLength,
+    #[error("CircCurve radius must be a non-zero number")]
+    CircRadius,
+    #[error("CircCurve length must be positive")]
+    CircLength,
+    #[error("CircCurve needs a radius or a length")]
+    CircNeither,
+}
+
 /// Invalid profile.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ProfileError {
@@ -30,7 +43,7 @@ pub enum ProfileError {
     CurveAtEnd { index: usize },
     /// A curve parameter is invalid.
     #[error("{reason}")]
-    BadCurve { index: usize, reason: String },
+    BadCurve { index: usize, reason: CurveProblem },
     /// A vertical curve reaches past a neighbouring PVI or into the next curve.
     #[error("the vertical curve reaches past the next point of the profile or into its curve")]
     Overlap { index: usize },
@@ -135,10 +148,7 @@ impl Profile {
         let mut curves = Vec::new();
         let mut spans = vec![(0.0, 0.0); n];
         for (index, p) in pvis.iter().enumerate() {
-            let bad = |reason: &str| ProfileError::BadCurve {
-                index,
-                reason: reason.to_string(),
-            };
+            let bad = |reason| ProfileError::BadCurve { index, reason };
             if matches!(p.curve, VerticalCurve::None) {
                 continue;
             }
@@ -150,7 +160,7 @@ impl Profile {
                 VerticalCurve::None => continue,
                 VerticalCurve::Parabola { length } => {
                     if !(length.is_finite() && length >= 0.0) {
-                        return Err(bad("ParaCurve length must be a non-negative number"));
+                        return Err(bad(CurveProblem::ParaLength));
                     }
                     if length == 0.0 {
                         continue;
@@ -173,20 +183,20 @@ impl Profile {
                     let r = match (radius, length) {
                         (Some(r), _) => {
                             if !(r.is_finite() && r != 0.0) {
-                                return Err(bad("CircCurve radius must be a non-zero number"));
+                                return Err(bad(CurveProblem::CircRadius));
                             }
                             r.abs()
                         }
                         (None, Some(l)) => {
                             if !(l.is_finite() && l > 0.0) {
-                                return Err(bad("CircCurve length must be positive"));
+                                return Err(bad(CurveProblem::CircLength));
                             }
                             if delta == 0.0 {
                                 continue;
                             }
                             l / (t2.l_sin() - t1.l_sin()).abs()
                         }
-                        (None, None) => return Err(bad("CircCurve needs a radius or a length")),
+                        (None, None) => return Err(bad(CurveProblem::CircNeither)),
                     };
                     if delta == 0.0 {
                         continue;

@@ -138,7 +138,6 @@ const TEMPLATES: &[(&str, &str, &str)] = &[
         "棱镜 {a} 与 {b} 重合",
     ),
     ("project.syntax", "{detail}", "项目文件无法读取：{detail}"),
-    ("project.invalid", "{detail}", "{detail}"),
     (
         "project.required",
         "required with {with}",

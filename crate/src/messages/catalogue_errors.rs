@@ -240,11 +240,6 @@ pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
         "纵断面的第一个或最后一个点上有竖曲线",
     ),
     (
-        "profile.bad-curve",
-        "{detail}",
-        "竖曲线无效：{detail}",
-    ),
-    (
         "profile.overlap",
         "the vertical curve reaches past the next point of the profile or into its curve",
         "竖曲线超出纵断面的下一个点或与其竖曲线重叠",

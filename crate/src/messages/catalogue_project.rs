@@ -1,5 +1,5 @@
 //! The texts of the project file's build problems and syntax errors (`project.invalid.*`,
-//! `project.serde.*`), English and Chinese: `(code, English, Chinese)` as in
+//! `project.serde.*`), a vertical curve's and a file's encoding problems, English and Chinese: `(code, English, Chinese)` as in
 //! [`super::catalogue`], whose rules they follow. The English is the `Display` text of the typed
 //! error (checked by the tests of `errors.rs`).
 
@@ -43,6 +43,32 @@ pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
         "project.invalid.calibration",
         "calibration: {reason}",
         "标定：{reason}",
+    ),
+    // A vertical curve's parameters (design_axis::CurveProblem).
+    (
+        "profile.bad-curve.para-length",
+        "ParaCurve length must be a non-negative number",
+        "竖曲线无效：ParaCurve 的长度必须为非负数",
+    ),
+    (
+        "profile.bad-curve.circ-radius",
+        "CircCurve radius must be a non-zero number",
+        "竖曲线无效：CircCurve 的半径必须为非零数",
+    ),
+    (
+        "profile.bad-curve.circ-length",
+        "CircCurve length must be positive",
+        "竖曲线无效：CircCurve 的长度必须为正数",
+    ),
+    (
+        "profile.bad-curve.circ-neither",
+        "CircCurve needs a radius or a length",
+        "竖曲线无效：CircCurve 需要半径或长度",
+    ),
+    (
+        "landxml.not-utf8",
+        "invalid XML: the file is not valid UTF-8",
+        "无效的 XML：文件不是有效的 UTF-8",
     ),
 ];
 

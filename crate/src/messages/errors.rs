@@ -9,7 +9,8 @@
 use super::{Message, Param};
 use crate::calibrate::{CalibrateError, LogCheckError};
 use crate::design_axis::{
-    AlignmentError, AxisWarning, DesignAxisError, LandXmlError, PointTableError, ProfileError,
+    AlignmentError, AxisWarning, CurveProblem, DesignAxisError, LandXmlError, PointTableError,
+    ProfileError,
 };
 use crate::pipeline::import::MappingProblem;
 use crate::pipeline::{LineError, PipelineError, ProjectProblem};
@@ -169,6 +170,7 @@ impl LandXmlError {
         };
         match self {
             E::Xml(d) => m("landxml.xml").with("detail", d.as_str()),
+            E::NotUtf8 => m("landxml.not-utf8"),
             E::TooDeep(n) => m("landxml.too-deep").with("levels", *n),
             E::NoAlignment => m("landxml.no-alignment"),
             E::AlignmentNotFound { name, names } => {
@@ -290,9 +292,12 @@ impl ProfileError {
                 m("profile.not-increasing").with("point", index + 1)
             }
             ProfileError::CurveAtEnd { .. } => m("profile.curve-at-end"),
-            ProfileError::BadCurve { reason, .. } => {
-                m("profile.bad-curve").with("detail", reason.as_str())
-            }
+            ProfileError::BadCurve { reason, .. } => m(match reason {
+                CurveProblem::ParaLength => "profile.bad-curve.para-length",
+                CurveProblem::CircRadius => "profile.bad-curve.circ-radius",
+                CurveProblem::CircLength => "profile.bad-curve.circ-length",
+                CurveProblem::CircNeither => "profile.bad-curve.circ-neither",
+            }),
             ProfileError::Overlap { .. } => m("profile.overlap"),
             ProfileError::LengthMismatch {
                 given,
@@ -578,6 +583,7 @@ mod tests {
         };
         let landxml = [
             LandXmlError::Xml(s("unexpected end of stream")),
+            LandXmlError::NotUtf8,
             LandXmlError::TooDeep(256),
             LandXmlError::NoAlignment,
             LandXmlError::AlignmentNotFound {
@@ -681,7 +687,19 @@ mod tests {
             ProfileError::CurveAtEnd { index: 0 },
             ProfileError::BadCurve {
                 index: 1,
-                reason: s("non-positive length"),
+                reason: CurveProblem::ParaLength,
+            },
+            ProfileError::BadCurve {
+                index: 1,
+                reason: CurveProblem::CircRadius,
+            },
+            ProfileError::BadCurve {
+                index: 1,
+                reason: CurveProblem::CircLength,
+            },
+            ProfileError::BadCurve {
+                index: 1,
+                reason: CurveProblem::CircNeither,
             },
             ProfileError::Overlap { index: 1 },
             pe,
