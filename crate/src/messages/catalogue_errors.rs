@@ -401,11 +401,6 @@ pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
         "应答格式的日志没有可映射的列或分隔符",
     ),
     (
-        "mapping.time-format",
-        "{value}",
-        "无效的时间模式：{value}",
-    ),
-    (
         "mapping.date-without-time-of-day",
         "only for a time-of-day pattern (%H %M %S %.f without %Y %m %d)",
         "日期仅用于只含时刻的模式（%H %M %S %.f，不含 %Y %m %d）",

@@ -70,6 +70,22 @@ pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
         "invalid XML: the file is not valid UTF-8",
         "无效的 XML：文件不是有效的 UTF-8",
     ),
+    // A `time.format` pattern (pipeline::timefmt::TimeFormatError).
+    (
+        "mapping.time-format.unknown",
+        "unknown time format '{format}': '%{directive}' is not one of %Y %m %d %H %M %S %.f %z %% (or auto, unix_s, unix_ms)",
+        "未知的时间格式 '{format}'：'%{directive}' 不是 %Y %m %d %H %M %S %.f %z %% 之一（或 auto、unix_s、unix_ms）",
+    ),
+    (
+        "mapping.time-format.partial-date",
+        "time format '{format}': a date needs all of %Y, %m and %d",
+        "时间格式 '{format}'：日期需要 %Y、%m 和 %d 全部给出",
+    ),
+    (
+        "mapping.time-format.no-date-or-hour",
+        "time format '{format}': needs a date (%Y %m %d) or a time of day (%H)",
+        "时间格式 '{format}'：需要日期（%Y %m %d）或一天中的时间（%H）",
+    ),
 ];
 
 /// Enumerated words of these messages.

@@ -13,6 +13,7 @@ use crate::design_axis::{
     ProfileError,
 };
 use crate::pipeline::import::MappingProblem;
+use crate::pipeline::timefmt::TimeFormatError;
 use crate::pipeline::{LineError, PipelineError, ProjectProblem};
 
 /// One copy of the construction for the few hundred messages below (keeps the wasm small).
@@ -356,6 +357,25 @@ impl PointTableError {
     }
 }
 
+impl TimeFormatError {
+    /// The typed message (`mapping.time-format.*`).
+    pub fn message(&self) -> Message {
+        match self {
+            TimeFormatError::UnknownDirective { format, directive } => {
+                m("mapping.time-format.unknown")
+                    .with("format", format.as_str())
+                    .with("directive", directive.as_str())
+            }
+            TimeFormatError::PartialDate { format } => {
+                m("mapping.time-format.partial-date").with("format", format.as_str())
+            }
+            TimeFormatError::NoDateOrHour { format } => {
+                m("mapping.time-format.no-date-or-hour").with("format", format.as_str())
+            }
+        }
+    }
+}
+
 impl MappingProblem {
     /// The typed message (`mapping.*`: `mapping.` and [`MappingProblem::code`], the two
     /// wordings of `not-a-column` and of `other-log-option` apart).
@@ -367,6 +387,7 @@ impl MappingProblem {
             }
             MappingProblem::OtherLog { .. } => m("mapping.inclinometer-option"),
             MappingProblem::Sign(v) => return m("mapping.not-a-sign").with("value", *v),
+            MappingProblem::TimeFormat(e) => return e.message(),
             other => m(&format!("mapping.{}", other.code())),
         };
         if !matches!(
@@ -773,7 +794,12 @@ mod tests {
             MappingProblem::ColumnZero,
             MappingProblem::NivelHeader,
             MappingProblem::NivelColumns,
-            MappingProblem::TimeFormat(s("invalid time pattern '%Q'")),
+            MappingProblem::TimeFormat(TimeFormatError::UnknownDirective {
+                format: s("%d.%m.%Y %Q"),
+                directive: s("Q"),
+            }),
+            MappingProblem::TimeFormat(TimeFormatError::PartialDate { format: s("%Y-%m") }),
+            MappingProblem::TimeFormat(TimeFormatError::NoDateOrHour { format: s("%M:%S") }),
             MappingProblem::DateWithoutTimeOfDay,
             MappingProblem::Date(s("16.09.2025")),
             MappingProblem::OtherLog {
@@ -792,6 +818,12 @@ mod tests {
         for e in all {
             check(e.message(), e.to_string());
         }
+        assert_eq!(
+            MappingProblem::TimeFormat(TimeFormatError::PartialDate { format: s("%Y-%m") })
+                .message()
+                .render(Lang::Zh),
+            "时间格式 '%Y-%m'：日期需要 %Y、%m 和 %d 全部给出"
+        );
         let problem = ProjectProblem {
             key: s("import.inclinometer.pitch_sign"),
             problem: ProjectProblemKind::Mapping(MappingProblem::Sign(2.0)),

@@ -104,7 +104,7 @@ pub enum MappingProblem {
     NivelColumns,
     /// An invalid `time.format` pattern.
     #[error("{0}")]
-    TimeFormat(String),
+    TimeFormat(super::timefmt::TimeFormatError),
     #[error("only for a time-of-day pattern (%H %M %S %.f without %Y %m %d)")]
     DateWithoutTimeOfDay,
     #[error("a date YYYY-MM-DD (got '{0}')")]
@@ -172,8 +172,8 @@ impl MappingProblem {
             MappingProblem::Zone(v)
             | MappingProblem::Date(v)
             | MappingProblem::Node(v)
-            | MappingProblem::TimeFormat(v)
             | MappingProblem::Json(v) => vec![("value", v.clone())],
+            MappingProblem::TimeFormat(e) => vec![("value", e.to_string())],
             MappingProblem::Role(l) | MappingProblem::Partial(l) => {
                 vec![("expected", l.to_string())]
             }

@@ -36,9 +36,24 @@ pub enum TimeFormat {
     Pattern(Vec<Tok>),
 }
 
+/// What is wrong with a `time.format` pattern (formats.md "Import mapping"); `format` is the
+/// pattern as given.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum TimeFormatError {
+    /// A `%` directive that is not one of the accepted ones (`directive` without its `%`).
+    #[error("unknown time format '{format}': '%{directive}' is not one of %Y %m %d %H %M %S %.f %z %% (or auto, unix_s, unix_ms)")]
+    UnknownDirective { format: String, directive: String },
+    /// A date with only some of `%Y %m %d`.
+    #[error("time format '{format}': a date needs all of %Y, %m and %d")]
+    PartialDate { format: String },
+    /// Neither a date nor an hour.
+    #[error("time format '{format}': needs a date (%Y %m %d) or a time of day (%H)")]
+    NoDateOrHour { format: String },
+}
+
 impl TimeFormat {
     /// Parses `time.format`; the error says what is wrong.
-    pub fn parse(s: &str) -> Result<TimeFormat, String> {
+    pub fn parse(s: &str) -> Result<TimeFormat, TimeFormatError> {
         match s {
             "auto" => return Ok(TimeFormat::Auto),
             "unix_s" => return Ok(TimeFormat::UnixS),
@@ -63,24 +78,24 @@ impl TimeFormat {
                 Some('%') => Tok::Lit('%'),
                 Some('.') if it.next() == Some('f') => Tok::Frac,
                 other => {
-                    return Err(format!(
-                        "unknown time format '{s}': '%{}' is not one of %Y %m %d %H %M %S %.f %z %% (or auto, unix_s, unix_ms)",
-                        other.map(String::from).unwrap_or_default()
-                    ))
+                    return Err(TimeFormatError::UnknownDirective {
+                        format: s.to_string(),
+                        directive: other.map(String::from).unwrap_or_default(),
+                    })
                 }
             });
         }
         let has = |t: Tok| toks.contains(&t);
         let date = [Tok::Year, Tok::Month, Tok::Day].map(has);
         if date.iter().any(|&d| d) && !date.iter().all(|&d| d) {
-            return Err(format!(
-                "time format '{s}': a date needs all of %Y, %m and %d"
-            ));
+            return Err(TimeFormatError::PartialDate {
+                format: s.to_string(),
+            });
         }
         if !date[0] && !has(Tok::Hour) {
-            return Err(format!(
-                "time format '{s}': needs a date (%Y %m %d) or a time of day (%H)"
-            ));
+            return Err(TimeFormatError::NoDateOrHour {
+                format: s.to_string(),
+            });
         }
         Ok(TimeFormat::Pattern(toks))
     }
