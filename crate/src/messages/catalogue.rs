@@ -137,7 +137,7 @@ const TEMPLATES: &[(&str, &str, &str)] = &[
         "prisms {a} and {b} coincide",
         "棱镜 {a} 与 {b} 重合",
     ),
-    ("project.syntax", "{detail}", "项目文件无法读取：{detail}"),
+    ("project.syntax", "{error}", "项目文件无法读取：{error}"),
     (
         "project.required",
         "required with {with}",

@@ -86,6 +86,33 @@ pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
         "time format '{format}': needs a date (%Y %m %d) or a time of day (%H)",
         "时间格式 '{format}'：需要日期（%Y %m %d）或一天中的时间（%H）",
     ),
+    // serde_json's error of a project file (pipeline::SyntaxError); `detail` is serde's text.
+    (
+        "project.serde.syntax",
+        "{detail} at line {line} column {column}",
+        "JSON 语法错误，位于第 {line} 行第 {column} 列（{detail}）",
+    ),
+    (
+        "project.serde.eof",
+        "{detail} at line {line} column {column}",
+        "文件在第 {line} 行第 {column} 列意外结束（{detail}）",
+    ),
+    (
+        "project.serde.unknown-field",
+        "{detail} at line {line} column {column}",
+        "未知的键，位于第 {line} 行第 {column} 列（{detail}）",
+    ),
+    (
+        "project.serde.data",
+        "{detail} at line {line} column {column}",
+        "值的类型不对或缺少键，位于第 {line} 行第 {column} 列（{detail}）",
+    ),
+    (
+        "project.serde.io",
+        "{detail} at line {line} column {column}",
+        "读取失败，位于第 {line} 行第 {column} 列（{detail}）",
+    ),
+    ("project.serde.text", "{detail}", "项目文件无法读取（{detail}）"),
 ];
 
 /// Enumerated words of these messages.

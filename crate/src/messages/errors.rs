@@ -61,11 +61,11 @@ impl PipelineError {
                 Param::List(ps.iter().map(ProjectProblem::message).collect()),
             ),
             PipelineError::ProjectSyntax { key, message } if key.is_empty() => {
-                m("run.project").with("detail", message.as_str())
+                m("run.project").with("detail", message.message())
             }
             PipelineError::ProjectSyntax { key, message } => m("run.project-key")
                 .with("key", key.as_str())
-                .with("detail", message.as_str()),
+                .with("detail", message.message()),
             PipelineError::NoHeader { file } => m("run.no-header").with("file", file.as_str()),
             PipelineError::MissingColumn {
                 file,
@@ -434,7 +434,7 @@ mod tests {
     use super::*;
     use crate::design_axis::{LinearUnit, Station};
     use crate::messages::Lang;
-    use crate::pipeline::{ProjectInvalid, ProjectProblemKind};
+    use crate::pipeline::{ProjectInvalid, ProjectProblemKind, SyntaxError, SyntaxKind};
 
     /// Every code in the message (nested ones too) has a template.
     fn assert_known(m: &Message) {
@@ -512,11 +512,21 @@ mod tests {
             ]),
             PipelineError::ProjectSyntax {
                 key: String::new(),
-                message: s("EOF while parsing at line 1 column 1"),
+                message: SyntaxError {
+                    kind: SyntaxKind::Eof,
+                    detail: s("EOF while parsing an object"),
+                    line: 1,
+                    column: 1,
+                },
             },
             PipelineError::ProjectSyntax {
                 key: s("robust.k0"),
-                message: s("invalid type: string \"a\", expected f64"),
+                message: SyntaxError {
+                    kind: SyntaxKind::Data,
+                    detail: s("invalid type: string \"a\", expected f64"),
+                    line: 0,
+                    column: 0,
+                },
             },
             PipelineError::NoHeader { file: s("ts.csv") },
             PipelineError::MissingColumn {
@@ -567,6 +577,31 @@ mod tests {
         for e in all {
             check(e.message(), e.to_string());
         }
+        // serde's own errors, one of each kind: the typed frame gives serde's text in English
+        for (text, kind, line, column) in [
+            ("{\"model\": 2,,}", SyntaxKind::Syntax, 1, 13),
+            ("{\"model\": 2", SyntaxKind::Eof, 1, 11),
+            ("{\"modell\": 2}", SyntaxKind::UnknownField, 1, 9),
+            ("{\n\"model\": \"two\"}", SyntaxKind::Data, 2, 14),
+        ] {
+            let serde = serde_json::from_str::<crate::pipeline::ProjectJson>(text).unwrap_err();
+            let e = SyntaxError::from_serde(&serde, "");
+            assert_eq!((e.kind, e.line, e.column), (kind, line, column), "{text}");
+            assert_eq!(e.to_string(), serde.to_string());
+            let run = PipelineError::ProjectSyntax {
+                key: String::new(),
+                message: e,
+            };
+            check(run.message(), run.to_string());
+        }
+        let serde =
+            serde_json::from_str::<crate::pipeline::ProjectJson>("{\"model\": 2").unwrap_err();
+        assert_eq!(
+            SyntaxError::from_serde(&serde, "")
+                .message()
+                .render(Lang::Zh),
+            "文件在第 1 行第 11 列意外结束（EOF while parsing an object）"
+        );
         let e = PipelineError::Project(ProjectInvalid::NotAPrism {
             index: 1,
             name: s("P9"),

@@ -3,6 +3,7 @@
 
 use super::project_check::ProjectProblem;
 use super::project_invalid::ProjectInvalid;
+use super::project_syntax::SyntaxError;
 use thiserror::Error;
 
 /// Why a run cannot go on.
@@ -17,7 +18,7 @@ pub enum PipelineError {
     /// The project file is not valid JSON or has an unknown key, at a key path (empty: the
     /// document itself).
     #[error("{}", if key.is_empty() { format!("invalid project file: {message}") } else { format!("invalid project file: {key}: {message}") })]
-    ProjectSyntax { key: String, message: String },
+    ProjectSyntax { key: String, message: SyntaxError },
     /// A log has no header line.
     #[error("{file}: no header line")]
     NoHeader { file: String },

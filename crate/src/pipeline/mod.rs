@@ -34,6 +34,7 @@ mod project;
 mod project_check;
 pub mod project_form;
 mod project_invalid;
+mod project_syntax;
 mod reader;
 mod reason;
 mod report;
@@ -61,6 +62,7 @@ pub use project::{
 };
 pub use project_check::{Problem as ProjectProblemKind, ProjectProblem};
 pub use project_invalid::ProjectInvalid;
+pub use project_syntax::{SyntaxError, SyntaxKind};
 pub use reader::{
     detect_delimiter, quote_field, ChunkedCsv, DecimalChoice, Delimiter, DelimiterChoice, Dialect,
     Fields, Header, HeaderError, LineError, RawRow, ReadOptions, MAX_LINE,

@@ -4,6 +4,7 @@
 use super::error::PipelineError;
 use super::import::{ImportJson, LogImportJson, LogKind, LogMapping};
 use super::project_invalid::ProjectInvalid;
+use super::project_syntax::SyntaxError;
 use super::rows::PolarReading;
 use super::segment::SplitRule;
 use crate::cycle::{CycleOptions, Setup};
@@ -431,12 +432,8 @@ fn parse_json(text: &str) -> Result<ProjectJson, PipelineError> {
     serde_path_to_error::deserialize(&mut de).map_err(|e| {
         let key = e.path().to_string();
         let key = if key == "." { String::new() } else { key };
-        let message = e.into_inner().to_string();
         // A value's own check may already name its key.
-        let message = match message.strip_prefix(&format!("{key}: ")) {
-            Some(rest) if !key.is_empty() => rest.to_string(),
-            _ => message,
-        };
+        let message = SyntaxError::from_serde(e.inner(), &key);
         PipelineError::ProjectSyntax { key, message }
     })
 }
@@ -445,7 +442,7 @@ fn parse_json(text: &str) -> Result<ProjectJson, PipelineError> {
 fn parse_json(text: &str) -> Result<ProjectJson, PipelineError> {
     serde_json::from_str(text).map_err(|e| PipelineError::ProjectSyntax {
         key: String::new(),
-        message: e.to_string(),
+        message: SyntaxError::from_serde(&e, ""),
     })
 }
 
@@ -602,7 +599,7 @@ mod tests {
         ] {
             let e = Project::parse(&bad).unwrap_err();
             assert!(
-                matches!(e, PipelineError::ProjectSyntax { ref message, .. } if message.contains("unknown field")),
+                matches!(e, PipelineError::ProjectSyntax { ref message, .. } if message.kind == crate::pipeline::SyntaxKind::UnknownField && message.detail.starts_with("unknown field")),
                 "{e}"
             );
         }

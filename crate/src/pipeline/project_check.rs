@@ -33,8 +33,8 @@ pub enum Problem {
     VerticalShield,
     /// Two calibration prisms at the same place.
     CoincidentPrisms { a: String, b: String },
-    /// The file is no project JSON (serde's message with its line and column).
-    Syntax(String),
+    /// The file is no project JSON (serde's error, typed, with its line and column).
+    Syntax(super::project_syntax::SyntaxError),
     /// What only building the run's project finds (`Project::from_json`'s reason).
     Invalid(super::project_invalid::ProjectInvalid),
     /// A key of the `import` mapping (formats.md "Import mapping").
@@ -71,7 +71,7 @@ impl Problem {
             Problem::CoincidentPrisms { a, b } => Message::new("project.coincident-prisms")
                 .with("a", a.as_str())
                 .with("b", b.as_str()),
-            Problem::Syntax(d) => Message::new("project.syntax").with("detail", d.as_str()),
+            Problem::Syntax(d) => Message::new("project.syntax").with("error", d.message()),
             Problem::Invalid(d) => d.message(),
             // the import mapping's problems: `mapping.*` (crate::messages::errors)
             Problem::Mapping(m) => m.message(),
@@ -106,7 +106,7 @@ impl fmt::Display for Problem {
                 write!(f, "the shield axis is vertical: no heading can be defined")
             }
             Problem::CoincidentPrisms { a, b } => write!(f, "prisms {a} and {b} coincide"),
-            Problem::Syntax(d) => f.write_str(d),
+            Problem::Syntax(d) => write!(f, "{d}"),
             Problem::Invalid(d) => write!(f, "{d}"),
             Problem::Mapping(m) => write!(f, "{m}"),
             Problem::Required { with } => write!(f, "required with {with}"),

@@ -8,7 +8,7 @@ use super::project::{
     FORMAT,
 };
 use super::project_check::{check, Problem, ProjectProblem};
-use super::PipelineError;
+use super::{PipelineError, ProjectInvalid, SyntaxError};
 use crate::calibration::{baseline_m, geometry_warnings, ShieldFrame};
 use crate::messages::Message;
 use crate::settings::{CovarianceName, InclinometerSettings, OutlierSettings, StartName};
@@ -115,10 +115,10 @@ pub fn problems(json: &ProjectJson) -> Vec<ProjectProblem> {
             key: String::new(),
             problem: Problem::Invalid(reason),
         }],
-        // `from_json` gives no other error; shown as its text should that change.
+        // `from_json` gives no other error; kept typed should that change.
         Err(e) => vec![ProjectProblem {
             key: String::new(),
-            problem: Problem::Syntax(e.to_string()),
+            problem: Problem::Invalid(ProjectInvalid::Pipeline(Box::new(e))),
         }],
     }
 }
@@ -127,7 +127,7 @@ pub fn problems(json: &ProjectJson) -> Vec<ProjectProblem> {
 pub fn parse(text: &str) -> Result<ProjectJson, ProjectProblem> {
     serde_json::from_str(text).map_err(|e| ProjectProblem {
         key: String::new(),
-        problem: Problem::Syntax(e.to_string()),
+        problem: Problem::Syntax(SyntaxError::from_serde(&e, "")),
     })
 }
 

@@ -49,6 +49,9 @@ pub enum ProjectInvalid {
     /// The inclinometer or outlier settings are refused.
     #[error("{0}")]
     Options(CoreError),
+    /// Any other run-stopping error (not given by `Project::from_json` today).
+    #[error("{0}")]
+    Pipeline(Box<super::PipelineError>),
 }
 
 impl ProjectInvalid {
@@ -92,6 +95,7 @@ impl ProjectInvalid {
                 m("project.invalid.calibration").with("reason", e.message())
             }
             ProjectInvalid::Options(e) => e.message(),
+            ProjectInvalid::Pipeline(e) => e.message(),
         }
     }
 }
