@@ -124,3 +124,16 @@ test('zh: the import preview of a log it cannot read says why in Chinese', async
   await tabZh(page, '日志');
   expect(await latinInZh(page, ['Datum', 'Wert']), 'import preview').toEqual([]);
 });
+
+test('zh: a project file that is no JSON says where and what in Chinese (serde\'s text as data)', async ({ page }) => {
+  // `{"model": 2` ends inside the object: serde_json's EOF error at line 1, column 11 (the last
+  // character), its own English text kept as data in the translated frame
+  const serde = 'EOF while parsing an object';
+  await inZh(page);
+  await tabZh(page, '项目');
+  await page.getByLabel('项目文件', { exact: true }).setInputFiles(temp('broken.json', '{"model": 2'));
+  await expect(page.getByRole('tabpanel', { name: '项目' }).getByText(/^项目文件未加载：/))
+    .toHaveText(`项目文件未加载：项目文件无法读取：文件在第 1 行第 11 列意外结束（${serde}）`);
+  await page.screenshot({ path: `${SHOTS}messages-zh-project-syntax.png`, fullPage: true });
+  expect(await latinInZh(page, [serde]), 'project syntax').toEqual([]);
+});
