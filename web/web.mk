@@ -25,7 +25,7 @@ web/pkg/shieldpose_bg.wasm: $(WEB_CRATE_SOURCES) | web-setup
 web/pkg/shieldpose.js: web/pkg/shieldpose_bg.wasm
 
 # dist/ (the PWA) and dist/shieldpose-offline.html (single file, wasm inlined); checks the
-# bundle budget (JS+CSS+wasm gzip <= 642 KB, issue 12's target 330 KB; see web/scripts/budget.mjs).
+# bundle budget (JS+CSS+wasm gzip <= 645 KB, issue 12's target 330 KB; see web/scripts/budget.mjs).
 web-build: web-setup web/pkg/shieldpose_bg.wasm web/pkg/shieldpose.js
 	@bash -euo pipefail -c 'cd web && NO_COLOR=1 npm run --silent build'
 

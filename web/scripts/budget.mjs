@@ -32,12 +32,16 @@
 // KB gzip (+14.3 KB, not accounted for in this file by that branch); main at 50a0c2c (typed
 // mapping problems, the import preview's pickers): 640.8 KB. The limit is 642 KB so that main
 // builds; measured by the `workers` branch, which adds 12.1 KB of it.
+// Branch `msgs2` (issue 12: no English detail left in the project's, the profile's, the LandXML's and
+// the time pattern's messages — typed ProjectInvalid, SyntaxError, CurveProblem, TimeFormatError and
+// 26 en+zh templates): main's crate at 9003b9d 640.8 KB (wasm 543.9), this branch 644.3 KB (wasm
+// 547.4, +3.5 KB gzip; the JS unchanged). The limit is 645 KB.
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const dir = process.argv[2] ?? '../dist';
-const limit = 642 * 1000;
+const limit = 645 * 1000;
 let total = 0;
 const rows = [];
 const walk = (d) => {
