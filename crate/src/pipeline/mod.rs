@@ -33,6 +33,8 @@ pub mod preview;
 mod project;
 mod project_check;
 pub mod project_form;
+mod project_invalid;
+mod project_syntax;
 mod reader;
 mod reason;
 mod report;
@@ -59,6 +61,8 @@ pub use project::{
     DEFAULT_TOLERANCE_MM, FORMAT,
 };
 pub use project_check::{Problem as ProjectProblemKind, ProjectProblem};
+pub use project_invalid::ProjectInvalid;
+pub use project_syntax::{SyntaxError, SyntaxKind};
 pub use reader::{
     detect_delimiter, quote_field, ChunkedCsv, DecimalChoice, Delimiter, DelimiterChoice, Dialect,
     Fields, Header, HeaderError, LineError, RawRow, ReadOptions, MAX_LINE,

@@ -8,7 +8,7 @@ use super::project::{
     FORMAT,
 };
 use super::project_check::{check, Problem, ProjectProblem};
-use super::PipelineError;
+use super::{PipelineError, ProjectInvalid, SyntaxError};
 use crate::calibration::{baseline_m, geometry_warnings, ShieldFrame};
 use crate::messages::Message;
 use crate::settings::{CovarianceName, InclinometerSettings, OutlierSettings, StartName};
@@ -111,9 +111,14 @@ pub fn problems(json: &ProjectJson) -> Vec<ProjectProblem> {
     match Project::from_json(json.clone()) {
         Ok(_) => Vec::new(),
         Err(PipelineError::InvalidProject(p)) => p,
+        Err(PipelineError::Project(reason)) => vec![ProjectProblem {
+            key: String::new(),
+            problem: Problem::Invalid(reason),
+        }],
+        // `from_json` gives no other error; kept typed should that change.
         Err(e) => vec![ProjectProblem {
             key: String::new(),
-            problem: Problem::Invalid(strip_prefix(e)),
+            problem: Problem::Invalid(ProjectInvalid::Pipeline(Box::new(e))),
         }],
     }
 }
@@ -122,15 +127,8 @@ pub fn problems(json: &ProjectJson) -> Vec<ProjectProblem> {
 pub fn parse(text: &str) -> Result<ProjectJson, ProjectProblem> {
     serde_json::from_str(text).map_err(|e| ProjectProblem {
         key: String::new(),
-        problem: Problem::Syntax(e.to_string()),
+        problem: Problem::Syntax(SyntaxError::from_serde(&e, "")),
     })
-}
-
-fn strip_prefix(e: PipelineError) -> String {
-    match e {
-        PipelineError::Project(m) => m,
-        e => e.to_string(),
-    }
 }
 
 /// A prism in the shield frame.
