@@ -240,11 +240,6 @@ pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
         "纵断面的第一个或最后一个点上有竖曲线",
     ),
     (
-        "profile.bad-curve",
-        "{detail}",
-        "竖曲线无效：{detail}",
-    ),
-    (
         "profile.overlap",
         "the vertical curve reaches past the next point of the profile or into its curve",
         "竖曲线超出纵断面的下一个点或与其竖曲线重叠",
@@ -404,11 +399,6 @@ pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
         "mapping.nivel-columns",
         "a nivel log has no columns or delimiter to map",
         "应答格式的日志没有可映射的列或分隔符",
-    ),
-    (
-        "mapping.time-format",
-        "{value}",
-        "无效的时间模式：{value}",
     ),
     (
         "mapping.date-without-time-of-day",

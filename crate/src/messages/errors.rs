@@ -9,9 +9,11 @@
 use super::{Message, Param};
 use crate::calibrate::{CalibrateError, LogCheckError};
 use crate::design_axis::{
-    AlignmentError, AxisWarning, DesignAxisError, LandXmlError, PointTableError, ProfileError,
+    AlignmentError, AxisWarning, CurveProblem, DesignAxisError, LandXmlError, PointTableError,
+    ProfileError,
 };
 use crate::pipeline::import::MappingProblem;
+use crate::pipeline::timefmt::TimeFormatError;
 use crate::pipeline::{LineError, PipelineError, ProjectProblem};
 
 /// One copy of the construction for the few hundred messages below (keeps the wasm small).
@@ -53,17 +55,17 @@ impl PipelineError {
     /// The typed message (`run.*`).
     pub fn message(&self) -> Message {
         match self {
-            PipelineError::Project(d) => m("run.project").with("detail", d.as_str()),
+            PipelineError::Project(d) => m("run.project").with("detail", d.message()),
             PipelineError::InvalidProject(ps) => m("run.invalid-project").with(
                 "problems",
                 Param::List(ps.iter().map(ProjectProblem::message).collect()),
             ),
             PipelineError::ProjectSyntax { key, message } if key.is_empty() => {
-                m("run.project").with("detail", message.as_str())
+                m("run.project").with("detail", message.message())
             }
             PipelineError::ProjectSyntax { key, message } => m("run.project-key")
                 .with("key", key.as_str())
-                .with("detail", message.as_str()),
+                .with("detail", message.message()),
             PipelineError::NoHeader { file } => m("run.no-header").with("file", file.as_str()),
             PipelineError::MissingColumn {
                 file,
@@ -169,6 +171,7 @@ impl LandXmlError {
         };
         match self {
             E::Xml(d) => m("landxml.xml").with("detail", d.as_str()),
+            E::NotUtf8 => m("landxml.not-utf8"),
             E::TooDeep(n) => m("landxml.too-deep").with("levels", *n),
             E::NoAlignment => m("landxml.no-alignment"),
             E::AlignmentNotFound { name, names } => {
@@ -290,9 +293,12 @@ impl ProfileError {
                 m("profile.not-increasing").with("point", index + 1)
             }
             ProfileError::CurveAtEnd { .. } => m("profile.curve-at-end"),
-            ProfileError::BadCurve { reason, .. } => {
-                m("profile.bad-curve").with("detail", reason.as_str())
-            }
+            ProfileError::BadCurve { reason, .. } => m(match reason {
+                CurveProblem::ParaLength => "profile.bad-curve.para-length",
+                CurveProblem::CircRadius => "profile.bad-curve.circ-radius",
+                CurveProblem::CircLength => "profile.bad-curve.circ-length",
+                CurveProblem::CircNeither => "profile.bad-curve.circ-neither",
+            }),
             ProfileError::Overlap { .. } => m("profile.overlap"),
             ProfileError::LengthMismatch {
                 given,
@@ -351,6 +357,25 @@ impl PointTableError {
     }
 }
 
+impl TimeFormatError {
+    /// The typed message (`mapping.time-format.*`).
+    pub fn message(&self) -> Message {
+        match self {
+            TimeFormatError::UnknownDirective { format, directive } => {
+                m("mapping.time-format.unknown")
+                    .with("format", format.as_str())
+                    .with("directive", directive.as_str())
+            }
+            TimeFormatError::PartialDate { format } => {
+                m("mapping.time-format.partial-date").with("format", format.as_str())
+            }
+            TimeFormatError::NoDateOrHour { format } => {
+                m("mapping.time-format.no-date-or-hour").with("format", format.as_str())
+            }
+        }
+    }
+}
+
 impl MappingProblem {
     /// The typed message (`mapping.*`: `mapping.` and [`MappingProblem::code`], the two
     /// wordings of `not-a-column` and of `other-log-option` apart).
@@ -362,6 +387,7 @@ impl MappingProblem {
             }
             MappingProblem::OtherLog { .. } => m("mapping.inclinometer-option"),
             MappingProblem::Sign(v) => return m("mapping.not-a-sign").with("value", *v),
+            MappingProblem::TimeFormat(e) => return e.message(),
             other => m(&format!("mapping.{}", other.code())),
         };
         if !matches!(
@@ -408,7 +434,7 @@ mod tests {
     use super::*;
     use crate::design_axis::{LinearUnit, Station};
     use crate::messages::Lang;
-    use crate::pipeline::ProjectProblemKind;
+    use crate::pipeline::{ProjectInvalid, ProjectProblemKind, SyntaxError, SyntaxKind};
 
     /// Every code in the message (nested ones too) has a template.
     fn assert_known(m: &Message) {
@@ -444,7 +470,36 @@ mod tests {
             problem,
         };
         let all = [
-            PipelineError::Project(s("model must be 1 or 2 (got 3)")),
+            PipelineError::Project(ProjectInvalid::Model(3)),
+            PipelineError::Project(ProjectInvalid::Steering {
+                key: s("steering.ahead_rings"),
+                value: 2.5,
+                expected: "an integer from 1 to 1000",
+            }),
+            PipelineError::Project(ProjectInvalid::MustBe {
+                key: s("cycles.margin_s"),
+                value: -1.0,
+                expected: ">= 0",
+            }),
+            PipelineError::Project(ProjectInvalid::BothPrecisions),
+            PipelineError::Project(ProjectInvalid::PolarNeeds { key: "sigma_d_mm" }),
+            PipelineError::Project(ProjectInvalid::NotAPrism {
+                index: 1,
+                name: s("P9"),
+                prisms: vec![s("P1"), s("P2")],
+            }),
+            PipelineError::Project(ProjectInvalid::ListedTwice {
+                index: 2,
+                name: s("P1"),
+            }),
+            PipelineError::Project(ProjectInvalid::Calibration(
+                crate::error::CoreError::ZeroLengthShield,
+            )),
+            PipelineError::Project(ProjectInvalid::Options(
+                crate::error::CoreError::InvalidInput(s(
+                    "outliers.alpha must be in (0, 1) (got 2)",
+                )),
+            )),
             PipelineError::InvalidProject(vec![
                 problem(
                     "robust.k0",
@@ -457,11 +512,21 @@ mod tests {
             ]),
             PipelineError::ProjectSyntax {
                 key: String::new(),
-                message: s("EOF while parsing at line 1 column 1"),
+                message: SyntaxError {
+                    kind: SyntaxKind::Eof,
+                    detail: s("EOF while parsing an object"),
+                    line: 1,
+                    column: 1,
+                },
             },
             PipelineError::ProjectSyntax {
                 key: s("robust.k0"),
-                message: s("invalid type: string \"a\", expected f64"),
+                message: SyntaxError {
+                    kind: SyntaxKind::Data,
+                    detail: s("invalid type: string \"a\", expected f64"),
+                    line: 0,
+                    column: 0,
+                },
             },
             PipelineError::NoHeader { file: s("ts.csv") },
             PipelineError::MissingColumn {
@@ -512,6 +577,40 @@ mod tests {
         for e in all {
             check(e.message(), e.to_string());
         }
+        // serde's own errors, one of each kind: the typed frame gives serde's text in English
+        for (text, kind, line, column) in [
+            ("{\"model\": 2,,}", SyntaxKind::Syntax, 1, 13),
+            ("{\"model\": 2", SyntaxKind::Eof, 1, 11),
+            ("{\"modell\": 2}", SyntaxKind::UnknownField, 1, 9),
+            ("{\n\"model\": \"two\"}", SyntaxKind::Data, 2, 14),
+        ] {
+            let serde = serde_json::from_str::<crate::pipeline::ProjectJson>(text).unwrap_err();
+            let e = SyntaxError::from_serde(&serde, "");
+            assert_eq!((e.kind, e.line, e.column), (kind, line, column), "{text}");
+            assert_eq!(e.to_string(), serde.to_string());
+            let run = PipelineError::ProjectSyntax {
+                key: String::new(),
+                message: e,
+            };
+            check(run.message(), run.to_string());
+        }
+        let serde =
+            serde_json::from_str::<crate::pipeline::ProjectJson>("{\"model\": 2").unwrap_err();
+        assert_eq!(
+            SyntaxError::from_serde(&serde, "")
+                .message()
+                .render(Lang::Zh),
+            "文件在第 1 行第 11 列意外结束（EOF while parsing an object）"
+        );
+        let e = PipelineError::Project(ProjectInvalid::NotAPrism {
+            index: 1,
+            name: s("P9"),
+            prisms: vec![s("P1"), s("P2")],
+        });
+        assert_eq!(
+            e.message().render(Lang::Zh),
+            "无效的项目文件：cycles.order[1]：\"P9\" 不是标定中的棱镜（棱镜：P1, P2）"
+        );
         // the typed parameters are the data, as they are
         let e = PipelineError::MissingColumn {
             file: s("ts.csv"),
@@ -540,6 +639,7 @@ mod tests {
         };
         let landxml = [
             LandXmlError::Xml(s("unexpected end of stream")),
+            LandXmlError::NotUtf8,
             LandXmlError::TooDeep(256),
             LandXmlError::NoAlignment,
             LandXmlError::AlignmentNotFound {
@@ -643,7 +743,19 @@ mod tests {
             ProfileError::CurveAtEnd { index: 0 },
             ProfileError::BadCurve {
                 index: 1,
-                reason: s("non-positive length"),
+                reason: CurveProblem::ParaLength,
+            },
+            ProfileError::BadCurve {
+                index: 1,
+                reason: CurveProblem::CircRadius,
+            },
+            ProfileError::BadCurve {
+                index: 1,
+                reason: CurveProblem::CircLength,
+            },
+            ProfileError::BadCurve {
+                index: 1,
+                reason: CurveProblem::CircNeither,
             },
             ProfileError::Overlap { index: 1 },
             pe,
@@ -717,7 +829,12 @@ mod tests {
             MappingProblem::ColumnZero,
             MappingProblem::NivelHeader,
             MappingProblem::NivelColumns,
-            MappingProblem::TimeFormat(s("invalid time pattern '%Q'")),
+            MappingProblem::TimeFormat(TimeFormatError::UnknownDirective {
+                format: s("%d.%m.%Y %Q"),
+                directive: s("Q"),
+            }),
+            MappingProblem::TimeFormat(TimeFormatError::PartialDate { format: s("%Y-%m") }),
+            MappingProblem::TimeFormat(TimeFormatError::NoDateOrHour { format: s("%M:%S") }),
             MappingProblem::DateWithoutTimeOfDay,
             MappingProblem::Date(s("16.09.2025")),
             MappingProblem::OtherLog {
@@ -736,6 +853,12 @@ mod tests {
         for e in all {
             check(e.message(), e.to_string());
         }
+        assert_eq!(
+            MappingProblem::TimeFormat(TimeFormatError::PartialDate { format: s("%Y-%m") })
+                .message()
+                .render(Lang::Zh),
+            "时间格式 '%Y-%m'：日期需要 %Y、%m 和 %d 全部给出"
+        );
         let problem = ProjectProblem {
             key: s("import.inclinometer.pitch_sign"),
             problem: ProjectProblemKind::Mapping(MappingProblem::Sign(2.0)),

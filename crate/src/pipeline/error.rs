@@ -2,21 +2,23 @@
 //! reported in the output (formats.md) and the run goes on.
 
 use super::project_check::ProjectProblem;
+use super::project_invalid::ProjectInvalid;
+use super::project_syntax::SyntaxError;
 use thiserror::Error;
 
 /// Why a run cannot go on.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum PipelineError {
-    /// The project file is not valid JSON, has an unknown key, or an invalid value.
+    /// The project file has a value that only building the run's project refuses.
     #[error("invalid project file: {0}")]
-    Project(String),
+    Project(ProjectInvalid),
     /// The project file has values out of their range: every problem, with its key path.
     #[error("{}", lines(.0))]
     InvalidProject(Vec<ProjectProblem>),
     /// The project file is not valid JSON or has an unknown key, at a key path (empty: the
     /// document itself).
     #[error("{}", if key.is_empty() { format!("invalid project file: {message}") } else { format!("invalid project file: {key}: {message}") })]
-    ProjectSyntax { key: String, message: String },
+    ProjectSyntax { key: String, message: SyntaxError },
     /// A log has no header line.
     #[error("{file}: no header line")]
     NoHeader { file: String },
