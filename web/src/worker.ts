@@ -25,18 +25,25 @@ function show(key: string, table: Promise<ResultTable>, out?: RunOutput) {
   current = { key, table, ...(out ? { steerOf: steeringLookup(out), ...(out.steerFree ? { free: out.steerFree } : {}) } : {}) };
 }
 
-/** resolves the part being sent when the main thread acknowledges it */
+/** counts the main thread's acknowledgements of the parts being sent */
 let acked: { id: number; resolve: () => void } | null = null;
 
+/** Parts the main thread has not acknowledged yet, at most: the next part is cut while the main
+ * thread takes the last one, and each part is still its own message (its own short task there),
+ * so queued messages never add up to one long stretch. */
+const PARTS_IN_FLIGHT = 3;
 
-/** One part at a time: the next goes only when the main thread has taken the last one and run
- * its event loop, so that queued messages never add up to one long stretch there. */
 async function send(id: number, p: Prepared) {
+  let out = 0;
+  let wake: (() => void) | null = null;
+  const taken = () => new Promise<void>((resolve) => (wake = resolve));
+  acked = { id, resolve: () => { out--; const w = wake; wake = null; w?.(); } };
   for (const part of p.parts) {
-    const ack = new Promise<void>((resolve) => (acked = { id, resolve }));
+    while (out >= PARTS_IN_FLIGHT) await taken();
+    out++;
     post({ type: 'part', id, part });
-    await ack;
   }
+  while (out > 0) await taken();
   acked = null;
   post({ type: 'done', id, head: p.head });
 }
