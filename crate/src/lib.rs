@@ -69,6 +69,7 @@ pub mod error;
 mod fm;
 pub mod fusion;
 pub mod inclinometer;
+pub(crate) mod le_bytes;
 pub mod messages;
 pub mod pipeline;
 pub mod polar;

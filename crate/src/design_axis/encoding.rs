@@ -20,6 +20,7 @@ use super::profile::{Profile, Pvi, VerticalCurve};
 use super::stations::StationEquations;
 use super::units::LinearUnit;
 use super::DesignAxis;
+use crate::le_bytes::{ByteError, ByteReader, ByteWriter};
 use crate::messages::{Message, Param};
 use thiserror::Error;
 
@@ -50,10 +51,20 @@ pub enum GeometryError {
     Invalid(String),
 }
 
+impl From<ByteError> for GeometryError {
+    fn from(e: ByteError) -> Self {
+        match e {
+            ByteError::Truncated { at } => GeometryError::Truncated(at),
+            ByteError::Tag { what, tag, at } => GeometryError::Tag { what, tag, at },
+            ByteError::Utf8 { at } => GeometryError::Utf8(at),
+        }
+    }
+}
+
 /// The axis as bytes (see the module doc).
 pub fn encode(axis: &DesignAxis) -> Vec<u8> {
-    let mut w = Writer(Vec::with_capacity(256));
-    w.0.extend_from_slice(MAGIC);
+    let mut w = Writer(ByteWriter::with_capacity(256));
+    w.buf.extend_from_slice(MAGIC);
     w.u8(VERSION);
     match axis {
         DesignAxis::Elements(a) => {
@@ -62,7 +73,7 @@ pub fn encode(axis: &DesignAxis) -> Vec<u8> {
             w.str(&a.name);
             w.u8(unit_tag(a.unit));
             w.f64(a.alignment.start_station());
-            w.len(a.alignment.elements().len());
+            w.u32(a.alignment.elements().len());
             for e in a.alignment.elements() {
                 w.u8(match e.kind {
                     ElementKind::Line => 0,
@@ -79,7 +90,7 @@ pub fn encode(axis: &DesignAxis) -> Vec<u8> {
                 None => w.u8(0),
                 Some(p) => {
                     w.u8(1);
-                    w.len(p.pvis().len());
+                    w.u32(p.pvis().len());
                     for v in p.pvis() {
                         w.f64(v.station);
                         w.f64(v.elevation);
@@ -98,12 +109,12 @@ pub fn encode(axis: &DesignAxis) -> Vec<u8> {
                     }
                 }
             }
-            w.len(a.stations.equations().len());
+            w.u32(a.stations.equations().len());
             for &(si, sa) in a.stations.equations() {
                 w.f64(si);
                 w.f64(sa);
             }
-            w.len(a.warnings.len());
+            w.u32(a.warnings.len());
             for x in &a.warnings {
                 w.str(&x.path);
                 w.u64(x.line as u64);
@@ -113,7 +124,7 @@ pub fn encode(axis: &DesignAxis) -> Vec<u8> {
         }
         DesignAxis::Table(t) => {
             w.u8(2);
-            w.len(t.rows().len());
+            w.u32(t.rows().len());
             for r in t.rows() {
                 for v in r {
                     w.f64(*v);
@@ -121,12 +132,12 @@ pub fn encode(axis: &DesignAxis) -> Vec<u8> {
             }
         }
     }
-    w.0
+    w.0.buf
 }
 
 /// The axis back from [`encode`]'s bytes.
 pub fn decode(bytes: &[u8]) -> Result<DesignAxis, GeometryError> {
-    let mut r = Reader { b: bytes, at: 0 };
+    let mut r = Reader(ByteReader::new(bytes));
     if r.take(4).ok() != Some(MAGIC.as_slice()) {
         return Err(GeometryError::Magic);
     }
@@ -141,7 +152,7 @@ pub fn decode(bytes: &[u8]) -> Result<DesignAxis, GeometryError> {
             let name = r.str()?;
             let unit = unit_of(&mut r)?;
             let sta_start = r.f64()?;
-            let n = r.len(49)?;
+            let n = r.count(49)?;
             let mut elements = Vec::with_capacity(n);
             for _ in 0..n {
                 let at = r.at;
@@ -170,10 +181,10 @@ pub fn decode(bytes: &[u8]) -> Result<DesignAxis, GeometryError> {
             }
             let alignment = Alignment::new(sta_start, elements)
                 .map_err(|e| GeometryError::Invalid(e.to_string()))?;
-            let profile = match r.flag()? {
+            let profile = match r.flag("option")? {
                 false => None,
                 true => {
-                    let n = r.len(17)?;
+                    let n = r.count(17)?;
                     let mut pvis = Vec::with_capacity(n);
                     for _ in 0..n {
                         let (station, elevation) = (r.f64()?, r.f64()?);
@@ -182,8 +193,8 @@ pub fn decode(bytes: &[u8]) -> Result<DesignAxis, GeometryError> {
                             0 => VerticalCurve::None,
                             1 => VerticalCurve::Parabola { length: r.f64()? },
                             2 => VerticalCurve::Circle {
-                                radius: r.opt_f64()?,
-                                length: r.opt_f64()?,
+                                radius: r.opt_f64("option")?,
+                                length: r.opt_f64("option")?,
                             },
                             tag => {
                                 return Err(GeometryError::Tag {
@@ -202,7 +213,7 @@ pub fn decode(bytes: &[u8]) -> Result<DesignAxis, GeometryError> {
                     Some(Profile::new(pvis).map_err(|e| GeometryError::Invalid(e.to_string()))?)
                 }
             };
-            let n = r.len(16)?;
+            let n = r.count(16)?;
             let mut eqs = Vec::with_capacity(n);
             for _ in 0..n {
                 eqs.push((r.f64()?, r.f64()?));
@@ -210,7 +221,7 @@ pub fn decode(bytes: &[u8]) -> Result<DesignAxis, GeometryError> {
             let stations = StationEquations::new(eqs).map_err(|i| {
                 GeometryError::Invalid(format!("station equation {i} not increasing"))
             })?;
-            let n = r.len(17)?;
+            let n = r.count(17)?;
             let mut warnings = Vec::with_capacity(n);
             for _ in 0..n {
                 let path = r.str()?;
@@ -235,7 +246,7 @@ pub fn decode(bytes: &[u8]) -> Result<DesignAxis, GeometryError> {
             })
         }
         2 => {
-            let n = r.len(32)?;
+            let n = r.count(32)?;
             let mut rows = Vec::with_capacity(n);
             for _ in 0..n {
                 rows.push([r.f64()?, r.f64()?, r.f64()?, r.f64()?]);
@@ -252,7 +263,7 @@ pub fn decode(bytes: &[u8]) -> Result<DesignAxis, GeometryError> {
             })
         }
     };
-    match r.b.len() - r.at {
+    match r.left() {
         0 => Ok(axis),
         n => Err(GeometryError::Trailing(n)),
     }
@@ -281,37 +292,25 @@ fn unit_of(r: &mut Reader) -> Result<LinearUnit, GeometryError> {
     })
 }
 
-struct Writer(Vec<u8>);
+/// [`ByteWriter`] with this format's messages.
+struct Writer(ByteWriter);
+
+impl std::ops::Deref for Writer {
+    type Target = ByteWriter;
+    fn deref(&self) -> &ByteWriter {
+        &self.0
+    }
+}
+impl std::ops::DerefMut for Writer {
+    fn deref_mut(&mut self) -> &mut ByteWriter {
+        &mut self.0
+    }
+}
 
 impl Writer {
-    fn u8(&mut self, v: u8) {
-        self.0.push(v);
-    }
-    fn u64(&mut self, v: u64) {
-        self.0.extend_from_slice(&v.to_le_bytes());
-    }
-    fn len(&mut self, n: usize) {
-        self.0.extend_from_slice(&(n as u32).to_le_bytes());
-    }
-    fn f64(&mut self, v: f64) {
-        self.0.extend_from_slice(&v.to_le_bytes());
-    }
-    fn opt_f64(&mut self, v: Option<f64>) {
-        match v {
-            None => self.u8(0),
-            Some(v) => {
-                self.u8(1);
-                self.f64(v);
-            }
-        }
-    }
-    fn str(&mut self, s: &str) {
-        self.len(s.len());
-        self.0.extend_from_slice(s.as_bytes());
-    }
     fn message(&mut self, m: &Message) {
         self.str(&m.code);
-        self.len(m.params.len());
+        self.u32(m.params.len());
         for (k, v) in &m.params {
             self.str(k);
             match v {
@@ -329,7 +328,7 @@ impl Writer {
                 }
                 Param::List(ms) => {
                     self.u8(3);
-                    self.len(ms.len());
+                    self.u32(ms.len());
                     for m in ms {
                         self.message(m);
                     }
@@ -339,76 +338,31 @@ impl Writer {
     }
 }
 
-struct Reader<'a> {
-    b: &'a [u8],
-    at: usize,
+/// [`ByteReader`] with this format's messages.
+struct Reader<'a>(ByteReader<'a>);
+
+impl<'a> std::ops::Deref for Reader<'a> {
+    type Target = ByteReader<'a>;
+    fn deref(&self) -> &ByteReader<'a> {
+        &self.0
+    }
+}
+impl std::ops::DerefMut for Reader<'_> {
+    fn deref_mut(&mut self) -> &mut Self::Target {
+        &mut self.0
+    }
 }
 
 /// Deepest nesting of messages in a warning's parameters.
 const MAX_DEPTH: usize = 16;
 
-impl<'a> Reader<'a> {
-    fn take(&mut self, n: usize) -> Result<&'a [u8], GeometryError> {
-        let end = self.at.checked_add(n).filter(|&e| e <= self.b.len());
-        let end = end.ok_or(GeometryError::Truncated(self.b.len()))?;
-        let s = &self.b[self.at..end];
-        self.at = end;
-        Ok(s)
-    }
-    fn arr<const N: usize>(&mut self) -> Result<[u8; N], GeometryError> {
-        let mut a = [0; N];
-        a.copy_from_slice(self.take(N)?);
-        Ok(a)
-    }
-    fn u8(&mut self) -> Result<u8, GeometryError> {
-        Ok(self.take(1)?[0])
-    }
-    fn flag(&mut self) -> Result<bool, GeometryError> {
-        let at = self.at;
-        match self.u8()? {
-            0 => Ok(false),
-            1 => Ok(true),
-            tag => Err(GeometryError::Tag {
-                what: "option",
-                tag,
-                at,
-            }),
-        }
-    }
-    fn u64(&mut self) -> Result<u64, GeometryError> {
-        Ok(u64::from_le_bytes(self.arr()?))
-    }
-    /// A count of items of at least `min_bytes` each (bounded by what is left, so that a bad
-    /// count cannot ask for a huge allocation).
-    fn len(&mut self, min_bytes: usize) -> Result<usize, GeometryError> {
-        let n = u32::from_le_bytes(self.arr()?) as usize;
-        if n.saturating_mul(min_bytes) > self.b.len() - self.at {
-            return Err(GeometryError::Truncated(self.b.len()));
-        }
-        Ok(n)
-    }
-    fn f64(&mut self) -> Result<f64, GeometryError> {
-        Ok(f64::from_le_bytes(self.arr()?))
-    }
-    fn opt_f64(&mut self) -> Result<Option<f64>, GeometryError> {
-        Ok(if self.flag()? {
-            Some(self.f64()?)
-        } else {
-            None
-        })
-    }
-    fn str(&mut self) -> Result<String, GeometryError> {
-        let n = self.len(1)?;
-        let at = self.at;
-        let s = self.take(n)?;
-        String::from_utf8(s.to_vec()).map_err(|_| GeometryError::Utf8(at))
-    }
+impl Reader<'_> {
     fn message(&mut self, depth: usize) -> Result<Message, GeometryError> {
         if depth > MAX_DEPTH {
             return Err(GeometryError::Invalid("messages nested too deep".into()));
         }
         let mut m = Message::new(&self.str()?);
-        let n = self.len(6)?;
+        let n = self.count(6)?;
         for _ in 0..n {
             let k = self.str()?;
             let at = self.at;
@@ -417,7 +371,7 @@ impl<'a> Reader<'a> {
                 1 => Param::Text(self.str()?),
                 2 => Param::Msg(Box::new(self.message(depth + 1)?)),
                 3 => {
-                    let n = self.len(8)?;
+                    let n = self.count(8)?;
                     let mut ms = Vec::with_capacity(n);
                     for _ in 0..n {
                         ms.push(self.message(depth + 1)?);
@@ -472,11 +426,11 @@ mod tests {
                 "list",
                 Param::List(vec![Message::new("a"), Message::new("b").with("t", "u")]),
             );
-        let mut w = Writer(Vec::new());
+        let mut w = Writer(ByteWriter::default());
         w.message(&m);
-        let mut r = Reader { b: &w.0, at: 0 };
+        let mut r = Reader(ByteReader::new(&w.buf));
         assert_eq!(r.message(0), Ok(m));
-        assert_eq!(r.at, w.0.len());
+        assert_eq!(r.at, w.buf.len());
         bad[5] = 9;
         assert!(matches!(
             decode(&bad),

@@ -17,6 +17,7 @@
 //! field role (of a missing or empty field) its index in the import mapping's role lists.
 
 use super::solver::Job;
+use crate::le_bytes::{ByteError, ByteReader, ByteWriter};
 use crate::pipeline::import::{INCL_ROLES, TS_ROLES};
 use crate::pipeline::reader::LineError;
 use crate::pipeline::reason::{Reason, Rejection};
@@ -43,6 +44,16 @@ pub enum JobCodecError {
     },
     #[error("cycle job message: a text at byte {at} is not UTF-8")]
     Utf8 { at: usize },
+}
+
+impl From<ByteError> for JobCodecError {
+    fn from(e: ByteError) -> Self {
+        match e {
+            ByteError::Truncated { at } => JobCodecError::Truncated { at },
+            ByteError::Tag { what, tag, at } => JobCodecError::Tag { what, tag, at },
+            ByteError::Utf8 { at } => JobCodecError::Utf8 { at },
+        }
+    }
 }
 
 /// One decoded record.
@@ -95,37 +106,21 @@ impl Tally {
 
 /// Writes records into a growing buffer, taken with [`JobWriter::take`].
 #[derive(Debug, Default)]
-pub struct JobWriter {
-    buf: Vec<u8>,
+pub struct JobWriter(ByteWriter);
+
+impl std::ops::Deref for JobWriter {
+    type Target = ByteWriter;
+    fn deref(&self) -> &ByteWriter {
+        &self.0
+    }
+}
+impl std::ops::DerefMut for JobWriter {
+    fn deref_mut(&mut self) -> &mut ByteWriter {
+        &mut self.0
+    }
 }
 
 impl JobWriter {
-    fn u8(&mut self, v: u8) {
-        self.buf.push(v);
-    }
-    fn u32(&mut self, v: usize) {
-        self.buf
-            .extend_from_slice(&u32::try_from(v).unwrap_or(u32::MAX).to_le_bytes());
-    }
-    fn u64(&mut self, v: u64) {
-        self.buf.extend_from_slice(&v.to_le_bytes());
-    }
-    fn i64(&mut self, v: i64) {
-        self.buf.extend_from_slice(&v.to_le_bytes());
-    }
-    fn f64(&mut self, v: f64) {
-        self.buf.extend_from_slice(&v.to_le_bytes());
-    }
-    fn str(&mut self, s: &str) {
-        self.u32(s.len());
-        self.buf.extend_from_slice(s.as_bytes());
-    }
-    fn opt_str(&mut self, s: Option<&str>) {
-        self.u8(u8::from(s.is_some()));
-        if let Some(s) = s {
-            self.str(s);
-        }
-    }
     fn kind(&mut self, k: Option<TimeKind>) {
         self.u8(match k {
             None => 0,
@@ -278,76 +273,30 @@ impl JobWriter {
 
 /// Reads the records of one message in order.
 #[derive(Debug)]
-pub struct JobReader<'a> {
-    b: &'a [u8],
-    at: usize,
+pub struct JobReader<'a>(ByteReader<'a>);
+
+impl<'a> std::ops::Deref for JobReader<'a> {
+    type Target = ByteReader<'a>;
+    fn deref(&self) -> &ByteReader<'a> {
+        &self.0
+    }
+}
+impl std::ops::DerefMut for JobReader<'_> {
+    fn deref_mut(&mut self) -> &mut Self::Target {
+        &mut self.0
+    }
 }
 
 impl<'a> JobReader<'a> {
     pub fn new(b: &'a [u8]) -> Self {
-        JobReader { b, at: 0 }
+        JobReader(ByteReader::new(b))
     }
 
-    fn bytes(&mut self, n: usize) -> Result<&'a [u8], JobCodecError> {
-        let end = self
-            .at
-            .checked_add(n)
-            .filter(|&e| e <= self.b.len())
-            .ok_or(JobCodecError::Truncated { at: self.b.len() })?;
-        let s = &self.b[self.at..end];
-        self.at = end;
-        Ok(s)
-    }
-    fn arr<const N: usize>(&mut self) -> Result<[u8; N], JobCodecError> {
-        let mut a = [0; N];
-        a.copy_from_slice(self.bytes(N)?);
-        Ok(a)
-    }
-    fn u8(&mut self) -> Result<u8, JobCodecError> {
-        Ok(self.arr::<1>()?[0])
-    }
-    fn bool(&mut self) -> Result<bool, JobCodecError> {
-        let at = self.at;
-        match self.u8()? {
-            0 => Ok(false),
-            1 => Ok(true),
-            tag => Err(JobCodecError::Tag {
-                what: "flag",
-                tag,
-                at,
-            }),
-        }
-    }
-    fn u32(&mut self) -> Result<usize, JobCodecError> {
-        Ok(u32::from_le_bytes(self.arr()?) as usize)
-    }
-    fn u64(&mut self) -> Result<u64, JobCodecError> {
-        Ok(u64::from_le_bytes(self.arr()?))
-    }
     fn usize(&mut self) -> Result<usize, JobCodecError> {
         Ok(usize::try_from(self.u64()?).unwrap_or(usize::MAX))
     }
-    fn i64(&mut self) -> Result<i64, JobCodecError> {
-        Ok(i64::from_le_bytes(self.arr()?))
-    }
-    fn f64(&mut self) -> Result<f64, JobCodecError> {
-        Ok(f64::from_le_bytes(self.arr()?))
-    }
     fn vec3(&mut self) -> Result<Vector3<f64>, JobCodecError> {
         Ok(Vector3::new(self.f64()?, self.f64()?, self.f64()?))
-    }
-    fn str(&mut self) -> Result<String, JobCodecError> {
-        let n = self.u32()?;
-        let at = self.at;
-        let b = self.bytes(n)?;
-        String::from_utf8(b.to_vec()).map_err(|_| JobCodecError::Utf8 { at })
-    }
-    fn opt_str(&mut self) -> Result<Option<String>, JobCodecError> {
-        Ok(if self.bool()? {
-            Some(self.str()?)
-        } else {
-            None
-        })
     }
     fn kind(&mut self) -> Result<Option<TimeKind>, JobCodecError> {
         let at = self.at;
@@ -380,7 +329,7 @@ impl<'a> JobReader<'a> {
         Ok(Some(match self.u8()? {
             BEGIN => Record::Begin {
                 cycles: self.u32()?,
-                rings: self.bool()?,
+                rings: self.flag("flag")?,
             },
             JOB => Record::Job(self.job()?),
             END => Record::End(Box::new(ReadEnd {
@@ -406,12 +355,12 @@ impl<'a> JobReader<'a> {
         for _ in 0..n {
             let prism = self.u32()?;
             let xyz = self.vec3()?;
-            let station = if self.bool()? {
+            let station = if self.flag("flag")? {
                 Some(self.vec3()?)
             } else {
                 None
             };
-            let polar = if self.bool()? {
+            let polar = if self.flag("flag")? {
                 Some(PolarObservation {
                     azimuth_rad: self.f64()?,
                     zenith_rad: self.f64()?,
@@ -434,11 +383,12 @@ impl<'a> JobReader<'a> {
         let ns = self.i64()?;
         let kind = self.some_kind()?;
         let text = self.str()?;
-        let ring = self.opt_str()?;
+        let ring = self.opt_str("flag")?;
         let n = self.u32()?;
-        let raw = self.bytes(
+        let len = self.b.len();
+        let raw = self.take(
             n.checked_mul(16)
-                .ok_or(JobCodecError::Truncated { at: self.b.len() })?,
+                .ok_or(JobCodecError::Truncated { at: len })?,
         )?;
         let samples = raw
             .chunks_exact(16)
