@@ -28,6 +28,7 @@ mod incl_rows;
 pub mod inspect;
 mod nivel;
 mod observer;
+mod plain_line;
 pub mod presets;
 pub mod preview;
 mod project;
