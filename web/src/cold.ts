@@ -174,13 +174,24 @@ class ColdEngine {
   }
 
   private async ask<T>(msg: (req: number) => ColdToWorker, here: (m: ColdModule) => Promise<T>, extra: Partial<Pending> = {}): Promise<T> {
-    const w = await this.start();
-    if (!w) return here(await loadColdModule());
+    // The request is pending from the call on, also while the cold module is still loading,
+    // so that a Cancel in that time is not lost (it is then never posted).
     const req = this.nextReq++;
-    return new Promise<T>((resolve, reject) => {
-      this.reqs.set(req, { resolve: resolve as (v: never) => void, reject, ...extra });
-      w.postMessage(msg(req));
+    let cancelled = false;
+    const pending = new Promise<T>((resolve, reject) => {
+      this.reqs.set(req, { ...extra, resolve: resolve as (v: never) => void, reject: (e) => { cancelled = true; reject(e); } });
     });
+    const w = await this.start();
+    if (cancelled) {
+      this.reqs.delete(req);
+      return pending;
+    }
+    if (!w) {
+      this.reqs.delete(req);
+      return here(await loadColdModule());
+    }
+    w.postMessage(msg(req));
+    return pending;
   }
 
   /** The JSON export of a run's inputs (formats.md "JSON export"). */
