@@ -214,9 +214,8 @@ fn text_of(e: &JsValue, lang: &str) -> String {
     shieldpose::wasm::message_text(&code, prop(e, "params"), lang).unwrap_or_default()
 }
 
-#[wasm_bindgen_test]
-fn run_errors_carry_their_code_and_params() {
-    // Logs of two time kinds: the run stops with `run.mixed-time-kinds`.
+/// The paper example's pipeline with its total-station log read and ended.
+fn paper_after_total_station() -> Pipeline {
     let mut p = Pipeline::new(
         drive!("paper_example", "project.json"),
         "ts.csv",
@@ -228,6 +227,13 @@ fn run_errors_carry_their_code_and_params() {
         .map_err(message)
         .expect("ts");
     p.end_total_station().map_err(message).expect("end");
+    p
+}
+
+#[wasm_bindgen_test]
+fn run_errors_carry_their_code_and_params() {
+    // Logs of two time kinds: the run stops with `run.mixed-time-kinds`.
+    let mut p = paper_after_total_station();
     let e: JsValue = p
         .push_inclinometer(drive!("mixed_formats", "incl.csv").as_bytes())
         .err()
@@ -252,17 +258,7 @@ fn run_errors_carry_their_code_and_params() {
     assert!(zh.ends_with("两个日志必须使用同一种时间"), "{zh}");
 
     // An empty inclinometer log: no header line, the file named.
-    let mut p = Pipeline::new(
-        drive!("paper_example", "project.json"),
-        "ts.csv",
-        "incl.csv",
-    )
-    .map_err(message)
-    .expect("project");
-    p.push_total_station(drive!("paper_example", "ts.csv").as_bytes())
-        .map_err(message)
-        .expect("ts");
-    p.end_total_station().map_err(message).expect("end");
+    let mut p = paper_after_total_station();
     let e: JsValue = p
         .push_inclinometer(b"")
         .and_then(|_| p.finish())
