@@ -69,8 +69,17 @@ fn cli_ts_summary(project: &serde_json::Value, ts: &str) -> String {
         .to_string()
 }
 
+/// The log's name in the preview's messages.
+const LOG_NAME: &str = "export 07.csv";
+
 fn run(bytes: &[u8], kind: LogKind, project: &serde_json::Value) -> Preview {
-    preview(bytes, kind, &project.to_string(), AxisNames::NorthEast)
+    preview(
+        bytes,
+        LOG_NAME,
+        kind,
+        &project.to_string(),
+        AxisNames::NorthEast,
+    )
 }
 
 #[test]
@@ -298,6 +307,19 @@ fn a_guessed_mapping_reads_a_headered_export() {
     // the default mapping: the header has no 'time' column
     let r = run(log.as_bytes(), LogKind::TotalStation, &base);
     assert_eq!(r.failure.as_ref().map(|f| f.code), Some("missing-column"));
+    // the typed error names the previewed file (as a run of that file would), at the header line
+    let f = r.failure.as_ref().expect("failure");
+    assert_eq!(
+        f.detail.params.get("file"),
+        Some(&Param::Text(LOG_NAME.into()))
+    );
+    assert_eq!(f.detail.params.get("line"), Some(&Param::Num(1.0)));
+    assert!(
+        f.message
+            .starts_with("export 07.csv:1: header has no 'point' column"),
+        "{}",
+        f.message
+    );
     assert_eq!(r.rows_clean, 0);
     assert_eq!(
         r.guess,
@@ -338,6 +360,10 @@ fn a_guessed_mapping_reads_a_headered_export() {
     let r = run(log.as_bytes(), LogKind::TotalStation, &bad);
     let f = r.failure.expect("failure");
     assert_eq!(f.code, "time-format-matches-nothing");
+    assert_eq!(
+        f.detail.params.get("file"),
+        Some(&Param::Text(LOG_NAME.into()))
+    );
     assert!(
         f.message.contains("'16.09.2025 08:45:18,5'"),
         "{}",

@@ -123,6 +123,7 @@ fn preview_log_counts_clean_rows_with_typed_problems() {
     log.push_str("16.09.2025;08:46:40,85;P1;x;28176,0197;-6,1205\n");
     let v = from_js(&ok(preview_log(
         log.as_bytes(),
+        "ts.csv",
         "total_station",
         &j.to_string(),
         None,
@@ -145,7 +146,7 @@ fn preview_log_counts_clean_rows_with_typed_problems() {
         v["inspection"]["measuring_order"],
         serde_json::json!(["P1", "P2", "P3"])
     );
-    assert!(preview_log(b"a\n", "ts", "{}", None).is_err());
+    assert!(preview_log(b"a\n", "a.csv", "ts", "{}", None).is_err());
     let presets = from_js(&ok(import_presets()));
     assert!(presets
         .as_array()

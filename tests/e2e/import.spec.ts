@@ -58,6 +58,8 @@ test('a real total-station export: roles picked over the first rows, the core co
   const prev = page.getByRole('region', { name: 'Import preview: Total station log' });
   // read with the default mapping, the first data line is taken for the header: nothing reads
   await expect(prev.locator('.note.error')).toContainText('a mapped or required column is not in the header');
+  // the core's typed error names the chosen file (the preview passes its name to the core)
+  await expect(prev.locator('.note.error .why')).toHaveText(/^ulyxes_monitoring\.csv:1: header has no '\w+' column \(its columns: /);
   await prev.getByLabel('The first line is a header').uncheck();
   const table = prev.getByRole('table');
   await expect(table.locator('tbody tr')).toHaveCount(20);

@@ -35,15 +35,16 @@ export interface Preview {
 export interface Preset { id: string; log: LogKey; name: { en: string; zh: string }; fixture: string | null; mapping: Record<string, unknown> }
 
 interface Core {
-  previewLog(bytes: Uint8Array, log: string, projectJson: string, axes?: string | null): Preview;
+  previewLog(bytes: Uint8Array, file: string, log: string, projectJson: string, axes?: string | null): Preview;
   importPresets(): Preset[];
 }
 
 /** The cold module on the main thread, with the preview's calls. */
 const load = async (): Promise<Core> => (await loadColdModule()) as unknown as Core;
 
-export async function previewLog(bytes: Uint8Array, log: LogKey, projectJson: string, axes: 'north_east' | 'east_north'): Promise<Preview> {
-  return (await load()).previewLog(bytes, log, projectJson, axes);
+/** `file`: the log's name, as the core's messages name it. */
+export async function previewLog(bytes: Uint8Array, file: string, log: LogKey, projectJson: string, axes: 'north_east' | 'east_north'): Promise<Preview> {
+  return (await load()).previewLog(bytes, file, log, projectJson, axes);
 }
 
 export async function importPresets(): Promise<Preset[]> {

@@ -81,7 +81,7 @@ async function open(which: Which) {
     s.bytes = await logHead(f);
     const stored = importOf()[KEY[which]];
     s.cand = fromMapping(stored ?? {});
-    const first = await previewLog(s.bytes, KEY[which], projectWith(which, stored), s.axes);
+    const first = await previewLog(s.bytes, fileName(s), KEY[which], projectWith(which, stored), s.axes);
     if (seq !== s.seq) return;
     const mapped = first.inspection.columns.map((c) => c.role ?? '');
     s.cand.roles = !stored && first.guess.some(Boolean) ? first.guess.map((g) => g ?? '') : mapped;
@@ -99,7 +99,7 @@ async function refresh(which: Which, seq = ++state[which].seq) {
   if (!s.bytes || !s.cand) return;
   try {
     const m = currentMapping(which);
-    const p = await previewLog(s.bytes, KEY[which], projectWith(which, m), s.axes);
+    const p = await previewLog(s.bytes, fileName(s), KEY[which], projectWith(which, m), s.axes);
     if (seq !== s.seq) return;
     const cols = p.inspection.columns;
     if (cols.length !== s.cand.roles.length) {
@@ -132,7 +132,7 @@ function applyPreset(which: Which, id: string) {
   s.cand = fromMapping(p.mapping);
   const seq = ++s.seq;
   // the preset's columns: as the core resolves them
-  void previewLog(s.bytes, KEY[which], projectWith(which, p.mapping), s.axes).then((r) => {
+  void previewLog(s.bytes, fileName(s), KEY[which], projectWith(which, p.mapping), s.axes).then((r) => {
     if (seq !== s.seq || !s.cand) return;
     s.cand.roles = r.inspection.columns.map((c) => c.role ?? '');
     s.preview = r;
@@ -167,11 +167,8 @@ function mappingText(m: Preview['mapping_errors'][number]): string {
   return m.message && coreLoaded() ? coreMessage(m.message) : m.reason;
 }
 
-/** The preview reads bytes without a name: its messages' `file` parameter is the core's
- * placeholder; the chosen file's name goes in its place (a parameter, the text is the core's). */
-function named(m: CoreMessage, file: string | undefined): CoreMessage {
-  return file && m.params && 'file' in m.params ? { ...m, params: { ...m.params, file } } : m;
-}
+/** The chosen log's name: the core's messages name it (`FILE:LINE: …`). */
+const fileName = (s: { file: Blob | null }) => (s.file as File | null)?.name ?? '';
 
 /** A rejected row's reason in the UI language: the core's catalogue renders `{code, params}`. */
 export function problemText(p: PreviewProblem): string {
@@ -255,7 +252,7 @@ function card(which: Which): HTMLElement {
       if (!s.bytes || !s.cand) return;
       const seq = ++s.seq;
       // the guesses under the other reading of X and Y
-      void previewLog(s.bytes, KEY[which], projectWith(which, currentMapping(which)), s.axes).then((r) => {
+      void previewLog(s.bytes, fileName(s), KEY[which], projectWith(which, currentMapping(which)), s.axes).then((r) => {
         if (seq !== s.seq || !s.cand) return;
         if (r.guess.some(Boolean)) s.cand.roles = r.guess.map((g) => g ?? '');
         return refresh(which, seq);
@@ -277,7 +274,7 @@ function card(which: Which): HTMLElement {
   // the core's count and problems
   const status = h('div', { class: 'import-status', 'aria-live': 'polite' });
   if (p.mapping_errors.length) status.append(h('div', { class: 'note error' }, t('imp.mappingErrors'), h('ul', {}, ...p.mapping_errors.map((m) => h('li', { 'data-code': m.code }, h('span', { translate: 'no' }, m.key), `: ${mappingText(m)}`)))));
-  if (p.failure) status.append(h('div', { class: 'note error' }, `${t('imp.failure')} ${t(`fail.${p.failure.code}` as Key)}`, h('p', { class: 'why' }, p.failure.detail ? coreMessage(named(p.failure.detail, (which === 'ts' ? S.ts : S.incl)?.name)) : p.failure.message)));
+  if (p.failure) status.append(h('div', { class: 'note error' }, `${t('imp.failure')} ${t(`fail.${p.failure.code}` as Key)}`, h('p', { class: 'why' }, p.failure.detail ? coreMessage(p.failure.detail) : p.failure.message)));
   status.append(h('p', { class: 'import-count' }, p.rows_read ? t('imp.count', { clean: p.rows_clean, read: p.rows_read, max: 1000 }) : t('imp.countNone')));
   if (!p.project_used && !p.mapping_errors.length) status.append(h('p', { class: 'muted' }, t('imp.projectLenient')));
   if (p.problems.length && !p.failure) {
@@ -303,7 +300,7 @@ function card(which: Which): HTMLElement {
   };
   const rows = p.inspection.first_rows;
   const readBy = new Map(p.rows.map((r) => [r.line, r]));
-  const table = h('table', { class: 'mini import-table', 'aria-label': t('imp.table', { n: rows.length, file: (s.file as File | null)?.name ?? '' }) },
+  const table = h('table', { class: 'mini import-table', 'aria-label': t('imp.table', { n: rows.length, file: fileName(s) }) },
     h('thead', {},
       c.format === 'csv' ? h('tr', { class: 'roles' }, h('td', {}), ...cols.map((_, i) => h('th', { scope: 'col' }, roleSel(i))), h('td', {})) : null,
       h('tr', {}, h('th', { scope: 'col', class: 'num' }, t('imp.line')),

@@ -150,8 +150,15 @@ struct Context {
 }
 
 /// Previews `import.<kind>` of `project_json` (the project file as the app would store it)
-/// on the head of a log. `axes` is how the name guesses read X and Y.
-pub fn preview(bytes: &[u8], kind: LogKind, project_json: &str, axes: AxisNames) -> Preview {
+/// on the head of a log. `file` is the log's name, as the messages name it (`FILE:LINE: …`,
+/// as a run names it); `axes` is how the name guesses read X and Y.
+pub fn preview(
+    bytes: &[u8],
+    file: &str,
+    kind: LogKind,
+    project_json: &str,
+    axes: AxisNames,
+) -> Preview {
     let (ctx, mapping_errors, project_error) = context(kind, project_json);
     let project_used = project_error.is_none() && mapping_errors.is_empty();
     let mut inspector = Inspector::new(Some(kind), Some(ctx.map.clone()));
@@ -173,7 +180,7 @@ pub fn preview(bytes: &[u8], kind: LogKind, project_json: &str, axes: AxisNames)
         let before = st.read;
         if ok {
             if let Reader::None = reader {
-                match Reader::new(kind, h, &ctx) {
+                match Reader::new(kind, file, h, &ctx) {
                     Ok(r) => reader = r,
                     Err(e) => {
                         failure = Some(e);
@@ -229,16 +236,14 @@ pub fn preview(bytes: &[u8], kind: LogKind, project_json: &str, axes: AxisNames)
     let mut failure = match (r, failure) {
         (_, Some(e)) => Some(e),
         (Err(e), None) => Some(PipelineError::BadHeader {
-            file: "the log".into(),
+            file: file.into(),
             line: e.line,
             reason: e.reason,
         }),
         _ => None,
     };
     let Some(h) = header else {
-        let e = PipelineError::NoHeader {
-            file: "the log".into(),
-        };
+        let e = PipelineError::NoHeader { file: file.into() };
         return Preview {
             inspection: Inspector::new(Some(kind), None).findings(&Header {
                 names: Vec::new(),
@@ -264,7 +269,7 @@ pub fn preview(bytes: &[u8], kind: LogKind, project_json: &str, axes: AxisNames)
         // a header without data rows still has its columns checked; a pattern that matches
         // no row stops a run
         if let Reader::None = reader {
-            if let Err(e) = Reader::new(kind, &h, &ctx) {
+            if let Err(e) = Reader::new(kind, file, &h, &ctx) {
                 failure = Some(e);
             }
         }
@@ -273,7 +278,7 @@ pub fn preview(bytes: &[u8], kind: LogKind, project_json: &str, axes: AxisNames)
             && !st.time_failures.is_empty()
         {
             failure = Some(PipelineError::TimeFormatMatchesNothing {
-                file: "the log".into(),
+                file: file.into(),
                 format: format!("{}", ctx.map.time.format),
                 samples: st.time_failures.clone(),
             });
@@ -315,18 +320,12 @@ enum Reader {
 }
 
 impl Reader {
-    fn new(kind: LogKind, h: &Header, ctx: &Context) -> Result<Reader, PipelineError> {
+    fn new(kind: LogKind, file: &str, h: &Header, ctx: &Context) -> Result<Reader, PipelineError> {
         Ok(match kind {
-            LogKind::TotalStation => Reader::Ts(TsRows::new(
-                "the log",
-                h,
-                &ctx.map,
-                ctx.use_station,
-                ctx.polar,
-            )?),
-            LogKind::Inclinometer => {
-                Reader::Incl(InclRows::new("the log", h, &ctx.map, ctx.range_deg)?)
+            LogKind::TotalStation => {
+                Reader::Ts(TsRows::new(file, h, &ctx.map, ctx.use_station, ctx.polar)?)
             }
+            LogKind::Inclinometer => Reader::Incl(InclRows::new(file, h, &ctx.map, ctx.range_deg)?),
         })
     }
 }

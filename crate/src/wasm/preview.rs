@@ -1,5 +1,5 @@
-//! `previewLog(bytes, log, projectJson, axes?)`: the core's import preview of one log's head
-//! with the project's candidate `import.<log>` mapping (`crate::pipeline::preview`), and
+//! `previewLog(bytes, file, log, projectJson, axes?)`: the core's import preview of one log's
+//! head (`file`: its name, as the messages name it) with the project's candidate `import.<log>` mapping (`crate::pipeline::preview`), and
 //! `importPresets()`: the mapping presets. Plain JS objects (maps as objects).
 
 use crate::pipeline::import::LogKind;
@@ -17,6 +17,7 @@ fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsError> {
 #[wasm_bindgen(js_name = previewLog)]
 pub fn preview_log(
     bytes: &[u8],
+    file: &str,
     log: &str,
     project_json: &str,
     axes: Option<String>,
@@ -28,6 +29,7 @@ pub fn preview_log(
     };
     to_js(&preview(
         bytes,
+        file,
         kind,
         project_json,
         axes_of(axes.as_deref()),
