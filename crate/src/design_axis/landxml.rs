@@ -306,7 +306,7 @@ pub fn parse_landxml_with(
     let doc = Document::parse(text).map_err(|e| DesignAxisError::LandXml {
         path: path.to_string(),
         line: lines.line_of_text_pos(text, e.pos().row, e.pos().col),
-        reason: LandXmlError::Xml(e.to_string()),
+        reason: LandXmlError::Xml(super::xml_error::XmlError::new(&e, text, &lines)),
     })?;
     let mut cx = Ctx {
         path,

@@ -12,7 +12,7 @@ use thiserror::Error;
 pub enum LandXmlError {
     /// The XML is not well formed.
     #[error("invalid XML: {0}")]
-    Xml(String),
+    Xml(super::xml_error::XmlError),
     /// The file's bytes are not UTF-8 (formats.md 1.1 "Design axis": LandXML is read as UTF-8).
     #[error("invalid XML: the file is not valid UTF-8")]
     NotUtf8,

@@ -36,6 +36,11 @@ impl LineIndex {
     /// 1-based line of roxmltree's `TextPos` (its rows count `\n` only, its columns are
     /// characters from 1).
     pub fn line_of_text_pos(&self, text: &str, row: u32, col: u32) -> usize {
+        self.line(self.offset_of_text_pos(text, row, col))
+    }
+
+    /// The byte offset of roxmltree's `TextPos` in `text`.
+    pub fn offset_of_text_pos(&self, text: &str, row: u32, col: u32) -> usize {
         let mut at = 0;
         for _ in 1..row {
             match text[at..].find('\n') {
@@ -48,7 +53,14 @@ impl LineIndex {
             .char_indices()
             .nth(col.saturating_sub(1) as usize)
             .map_or(rest.len(), |(k, _)| k);
-        self.line(at + off)
+        at + off
+    }
+
+    /// 1-based column, in characters, of a byte offset of `text` in its (editor's) line.
+    pub fn column(&self, text: &str, byte: usize) -> usize {
+        let start = self.starts[self.line(byte) - 1];
+        let end = byte.min(text.len());
+        text.get(start..end).map_or(1, |s| s.chars().count() + 1)
     }
 }
 

@@ -19,6 +19,7 @@ pub mod profile;
 pub mod projection;
 pub mod stations;
 pub mod units;
+mod xml_error;
 
 pub use alignment::{
     Alignment, AlignmentBuilder, AlignmentError, Element, ElementKind, PlanFoot, PlanPoint,
@@ -35,6 +36,7 @@ pub use profile::{CurveProblem, Profile, ProfileError, Pvi, VerticalCurve};
 pub use projection::{hdev_gradient, project, project_with, vdev_gradient, AxisPoint};
 pub use stations::StationEquations;
 pub use units::{LinearUnit, Station};
+pub use xml_error::{XmlError, XmlProblem};
 
 use serde::Serialize;
 use thiserror::Error;

@@ -1,6 +1,7 @@
 //! The texts of every typed core message, English and Chinese, in one table. A template names its
 //! parameters `{name}`; `{name:w}` translates an enumerated word of the core (a time kind, an
-//! expected range) through [`word`]. The English templates give exactly the `Display` text of
+//! expected range) through [`word`]; `{name:l}` puts a list's items on one line (`, ` in
+//! English, `、` in Chinese) instead of one per line. The English templates give exactly the `Display` text of
 //! the typed errors (checked by the tests of `reason.rs`, `project_check.rs`, `error.rs`).
 
 use super::{Lang, Message, Param};
@@ -289,6 +290,7 @@ pub(super) fn template(code: &str, lang: Lang) -> Option<&'static str> {
         .iter()
         .chain(super::catalogue_errors::TEMPLATES)
         .chain(super::catalogue_project::TEMPLATES)
+        .chain(super::catalogue_syntax::TEMPLATES)
         .find(|t| t.0 == code)
         .map(|t| if lang == Lang::Zh { t.2 } else { t.1 })
 }
@@ -301,12 +303,17 @@ fn word(w: &str, lang: Lang) -> String {
             .iter()
             .chain(super::catalogue_errors::WORDS)
             .chain(super::catalogue_project::WORDS)
+            .chain(super::catalogue_syntax::WORDS)
             .find(|x| x.0 == w)
             .map_or_else(|| w.to_string(), |x| x.1.to_string()),
     }
 }
 
 fn param_text(p: &Param, lang: Lang, translate: bool) -> String {
+    param_list_text(p, lang, translate, "\n")
+}
+
+fn param_list_text(p: &Param, lang: Lang, translate: bool, sep: &str) -> String {
     match p {
         // f64's shortest round-trip text, as the typed errors' `Display` prints numbers.
         Param::Num(v) => v.to_string(),
@@ -317,7 +324,7 @@ fn param_text(p: &Param, lang: Lang, translate: bool) -> String {
             .iter()
             .map(|m| render(m, lang))
             .collect::<Vec<_>>()
-            .join("\n"),
+            .join(sep),
     }
 }
 
@@ -350,8 +357,12 @@ pub(super) fn render(m: &Message, lang: Lang) -> String {
             Some(n) => (n, true),
             None => (spec, false),
         };
+        let (name, sep) = match name.strip_suffix(":l") {
+            Some(n) => (n, if lang == Lang::Zh { "、" } else { ", " }),
+            None => (name, "\n"),
+        };
         match m.params.get(name) {
-            Some(p) => out.push_str(&param_text(p, lang, translate)),
+            Some(p) => out.push_str(&param_list_text(p, lang, translate, sep)),
             None => out.push_str(&format!("{{{name}}}")),
         }
         rest = &after[close + 1..];
@@ -371,7 +382,7 @@ mod tests {
                 .split('{')
                 .skip(1)
                 .filter_map(|s| s.split_once('}'))
-                .map(|(n, _)| n.trim_end_matches(":w").to_string())
+                .map(|(n, _)| n.trim_end_matches(":w").trim_end_matches(":l").to_string())
                 .collect();
             v.sort();
             v
@@ -380,6 +391,7 @@ mod tests {
             .iter()
             .chain(super::super::catalogue_errors::TEMPLATES)
             .chain(super::super::catalogue_project::TEMPLATES)
+            .chain(super::super::catalogue_syntax::TEMPLATES)
             .collect();
         for (i, (code, en, zh)) in all.iter().enumerate() {
             assert!(all[..i].iter().all(|t| t.0 != *code), "{code} twice");

@@ -170,7 +170,7 @@ impl LandXmlError {
                 .with("station", station.to_string())
         };
         match self {
-            E::Xml(d) => m("landxml.xml").with("detail", d.as_str()),
+            E::Xml(d) => m("landxml.xml").with("detail", d.message()),
             E::NotUtf8 => m("landxml.not-utf8"),
             E::TooDeep(n) => m("landxml.too-deep").with("levels", *n),
             E::NoAlignment => m("landxml.no-alignment"),
@@ -388,6 +388,7 @@ impl MappingProblem {
             MappingProblem::OtherLog { .. } => m("mapping.inclinometer-option"),
             MappingProblem::Sign(v) => return m("mapping.not-a-sign").with("value", *v),
             MappingProblem::TimeFormat(e) => return e.message(),
+            MappingProblem::Json(t) => return m("mapping.json").with("value", t.message()),
             other => m(&format!("mapping.{}", other.code())),
         };
         if !matches!(

@@ -82,7 +82,9 @@ fn pipeline_errors_render_their_display_text() {
             key: String::new(),
             message: SyntaxError {
                 kind: SyntaxKind::Eof,
-                detail: s("EOF while parsing an object"),
+                detail: Box::new(crate::pipeline::SerdeText::parse(
+                    "EOF while parsing an object",
+                )),
                 line: 1,
                 column: 1,
             },
@@ -91,7 +93,9 @@ fn pipeline_errors_render_their_display_text() {
             key: s("robust.k0"),
             message: SyntaxError {
                 kind: SyntaxKind::Data,
-                detail: s("invalid type: string \"a\", expected f64"),
+                detail: Box::new(crate::pipeline::SerdeText::parse(
+                    "invalid type: string \"a\", expected f64",
+                )),
                 line: 0,
                 column: 0,
             },
@@ -167,7 +171,7 @@ fn pipeline_errors_render_their_display_text() {
         SyntaxError::from_serde(&serde, "")
             .message()
             .render(Lang::Zh),
-        "文件在第 1 行第 11 列意外结束（EOF while parsing an object）"
+        "文件在第 1 行第 11 列意外结束（对象未结束）"
     );
     let e = PipelineError::Project(ProjectInvalid::NotAPrism {
         index: 1,
@@ -205,7 +209,14 @@ fn design_axis_errors_render_their_display_text() {
         tangent: 9.5,
     };
     let landxml = [
-        LandXmlError::Xml(s("unexpected end of stream")),
+        LandXmlError::Xml(crate::design_axis::XmlError {
+            problem: crate::design_axis::XmlProblem::CloseTag {
+                expected: s("Line"),
+                found: s("Curve"),
+            },
+            line: 7,
+            column: 3,
+        }),
         LandXmlError::NotUtf8,
         LandXmlError::TooDeep(256),
         LandXmlError::NoAlignment,
@@ -415,7 +426,9 @@ fn mapping_problems_render_their_display_text() {
         MappingProblem::Mixed("x, y, z", "hz, v, sd"),
         MappingProblem::Unmapped,
         MappingProblem::NameWithoutHeader,
-        MappingProblem::Json(s("invalid type: integer `1`, expected a string")),
+        MappingProblem::Json(crate::pipeline::SerdeText::parse(
+            "invalid type: integer `1`, expected a string",
+        )),
     ];
     for e in all {
         check(e.message(), e.to_string());

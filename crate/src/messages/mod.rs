@@ -11,6 +11,7 @@
 mod catalogue;
 mod catalogue_errors;
 mod catalogue_project;
+mod catalogue_syntax;
 mod errors;
 
 use serde::{Deserialize, Serialize};

@@ -126,9 +126,9 @@ pub enum MappingProblem {
     Unmapped,
     #[error("without a header, a column number")]
     NameWithoutHeader,
-    /// The JSON of `import.<log>` does not have the shape of a mapping.
+    /// The JSON of `import.<log>` does not have the shape of a mapping (serde's text, typed).
     #[error("{0}")]
-    Json(String),
+    Json(super::serde_text::SerdeText),
 }
 
 impl MappingProblem {
@@ -169,10 +169,10 @@ impl MappingProblem {
                 ("value", value.clone()),
                 ("expected", expected.to_string()),
             ],
-            MappingProblem::Zone(v)
-            | MappingProblem::Date(v)
-            | MappingProblem::Node(v)
-            | MappingProblem::Json(v) => vec![("value", v.clone())],
+            MappingProblem::Zone(v) | MappingProblem::Date(v) | MappingProblem::Node(v) => {
+                vec![("value", v.clone())]
+            }
+            MappingProblem::Json(t) => vec![("value", t.to_string())],
             MappingProblem::TimeFormat(e) => vec![("value", e.to_string())],
             MappingProblem::Role(l) | MappingProblem::Partial(l) => {
                 vec![("expected", l.to_string())]

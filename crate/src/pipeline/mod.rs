@@ -44,6 +44,7 @@ mod rings;
 mod rows;
 mod run;
 mod segment;
+mod serde_text;
 mod solve;
 mod steering;
 mod steering_log;
@@ -83,6 +84,7 @@ pub use rings::{parse_rings, RingsError};
 pub use rows::{FileState, InclRow, InclRows, PolarReading, Rejection, TsRow, TsRows};
 pub use run::{CycleTap, JobCodecError, Pipeline, StreamOutputs};
 pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
+pub use serde_text::{key_path_at, Found, SerdeText};
 pub use solve::{prism_observations, solve, solve_keeping};
 pub use steering::{
     ring_cycle, ring_rows, ring_table_csv, steering_csv, steering_of, steering_rows, CycleSteering,

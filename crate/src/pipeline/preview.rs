@@ -11,6 +11,7 @@ use super::inspect::{guess_roles, AxisNames, Inspection, Inspector};
 use super::reader::{ChunkedCsv, Fields, Header};
 use super::reason::Rejection;
 use super::rows::{FileState, InclRows, PolarReading, TsRows};
+use super::serde_text::{key_path_at, SerdeText};
 use super::time::{format_ns, TimeKind};
 use super::timefmt::{format_iso, TimeFormat};
 use super::{PipelineError, Project};
@@ -348,23 +349,32 @@ fn context(kind: LogKind, project_json: &str) -> (Context, Vec<MappingError>, Op
     let mut mapping_errors = Vec::new();
     if let Some(j) = value.get("import").and_then(|i| i.get(kind.key())) {
         // parsed from its text (not `from_value`): the project reader's instantiation of the
-        // mapping's deserialisation, not a second one in the wasm (issue 12); the message
-        // without the position in that text, as `from_value` gives it
-        match serde_json::from_str::<LogImportJson>(&j.to_string()).map_err(|e| {
-            let m = e.to_string();
-            let at = format!(" at line {} column {}", e.line(), e.column());
-            m.strip_suffix(&at).map(str::to_string).unwrap_or(m)
-        }) {
+        // mapping's deserialisation, not a second one in the wasm (issue 12); serde's message
+        // typed, without the position in that text (as `from_value` gives it), at the key path
+        // of that position
+        let text = j.to_string();
+        match serde_json::from_str::<LogImportJson>(&text) {
             Ok(j) => {
                 // an invalid mapping still says how to split the rows for the table
                 let (m, e) = LogMapping::read_json(kind, &j);
                 ctx.map = m;
                 mapping_errors = e;
             }
-            Err(e) => mapping_errors.push(MappingError {
-                key: format!("import.{}", kind.key()),
-                problem: MappingProblem::Json(e),
-            }),
+            Err(e) => {
+                let m = e.to_string();
+                let at = format!(" at line {} column {}", e.line(), e.column());
+                let m = m.strip_suffix(&at).map(str::to_string).unwrap_or(m);
+                let detail = SerdeText::parse(&m);
+                let mut key = format!("import.{}", kind.key());
+                let inner = key_path_at(&text, e.line(), e.column(), &detail);
+                if !inner.is_empty() {
+                    key = format!("{key}.{inner}");
+                }
+                mapping_errors.push(MappingError {
+                    key,
+                    problem: MappingProblem::Json(detail),
+                });
+            }
         }
     }
     match Project::parse(project_json) {
@@ -421,12 +431,51 @@ mod tests {
             let got: Vec<_> = errors
                 .iter()
                 .filter_map(|e| match &e.problem {
-                    MappingProblem::Json(m) => Some(m.clone()),
+                    MappingProblem::Json(m) => Some(m.to_string()),
                     _ => None,
                 })
                 .collect();
             assert_eq!(got, vec![want.to_string()], "{bad}");
             assert!(!got[0].contains(" at line "), "{bad}: {}", got[0]);
         }
+    }
+
+    /// A malformed block is typed (serde's English read back as data) at its key path.
+    #[test]
+    fn mapping_json_error_is_typed_at_its_key_path() {
+        let one = |block: &str| {
+            let project = format!(r#"{{"import": {{"inclinometer": {block}}}}}"#);
+            let (_, mut errors, _) = context(LogKind::Inclinometer, &project);
+            assert_eq!(errors.len(), 1, "{block}");
+            let e = errors.remove(0);
+            match e.problem {
+                MappingProblem::Json(t) => (e.key, t),
+                p => panic!("{block}: {p:?}"),
+            }
+        };
+        let (key, t) = one(r#"{"header": "yes"}"#);
+        assert_eq!(key, "import.inclinometer.header");
+        assert_eq!(
+            t,
+            SerdeText::InvalidType {
+                found: crate::pipeline::Found {
+                    kind: "string".into(),
+                    value: Some("\"yes\"".into())
+                },
+                expected: "a boolean".into()
+            }
+        );
+        let (key, t) = one(r#"{"time": {"zone": "+01:00", "fromat": "%H"}}"#);
+        assert_eq!(key, "import.inclinometer.time.fromat");
+        assert_eq!(
+            t,
+            SerdeText::UnknownField {
+                field: "fromat".into(),
+                known: vec!["format".into(), "zone".into(), "date".into()]
+            }
+        );
+        let (key, t) = one(r#"{"skip_lines": -1}"#);
+        assert_eq!(key, "import.inclinometer.skip_lines");
+        assert!(matches!(t, SerdeText::InvalidValue { ref expected, .. } if expected == "u64"));
     }
 }

@@ -438,11 +438,14 @@ fn parse_json(text: &str) -> Result<ProjectJson, PipelineError> {
     })
 }
 
+/// The key path here is the one at serde's position in the text (`pipeline::key_path_at`).
 #[cfg(target_arch = "wasm32")]
 fn parse_json(text: &str) -> Result<ProjectJson, PipelineError> {
-    serde_json::from_str(text).map_err(|e| PipelineError::ProjectSyntax {
-        key: String::new(),
-        message: SyntaxError::from_serde(&e, ""),
+    serde_json::from_str(text).map_err(|e| {
+        let m = SyntaxError::from_serde(&e, "");
+        let key = super::key_path_at(text, m.line, m.column, &m.detail);
+        let message = SyntaxError::from_serde(&e, &key);
+        PipelineError::ProjectSyntax { key, message }
     })
 }
 
@@ -599,7 +602,7 @@ mod tests {
         ] {
             let e = Project::parse(&bad).unwrap_err();
             assert!(
-                matches!(e, PipelineError::ProjectSyntax { ref message, .. } if message.kind == crate::pipeline::SyntaxKind::UnknownField && message.detail.starts_with("unknown field")),
+                matches!(e, PipelineError::ProjectSyntax { ref message, .. } if message.kind == crate::pipeline::SyntaxKind::UnknownField && message.detail.to_string().starts_with("unknown field")),
                 "{e}"
             );
         }

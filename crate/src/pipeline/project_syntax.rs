@@ -1,8 +1,10 @@
 //! A project file that is no project JSON (formats.md "Project file"): serde_json's error as a
-//! typed frame — its kind, line and column — with serde's own English text kept as data, so
-//! that the app words the frame in its language (`project.serde.*` codes of
+//! typed frame — its kind, line and column — around serde's text read back as typed data
+//! ([`SerdeText`]: the unknown key and the known ones, the type found and expected), so that
+//! the app words all of it in its language (`project.serde.*` and `serde.*` codes of
 //! `crate::messages`). `Display` is serde_json's text, as the CLI has always printed it.
 
+use super::serde_text::SerdeText;
 use crate::messages::Message;
 use std::fmt;
 
@@ -25,7 +27,8 @@ pub enum SyntaxKind {
 #[derive(Debug, Clone, PartialEq)]
 pub struct SyntaxError {
     pub kind: SyntaxKind,
-    pub detail: String,
+    /// Boxed: the error stays small in the `Result`s that carry it.
+    pub detail: Box<SerdeText>,
     /// 1-based; 0: serde gave no position.
     pub line: usize,
     pub column: usize,
@@ -55,7 +58,7 @@ impl SyntaxError {
         };
         SyntaxError {
             kind,
-            detail: detail.to_string(),
+            detail: Box::new(SerdeText::parse(detail)),
             line,
             column,
         }
@@ -64,7 +67,7 @@ impl SyntaxError {
     /// The typed message: `project.serde.<kind>` (`project.serde.text` without a position).
     pub fn message(&self) -> Message {
         if self.line == 0 {
-            return Message::new("project.serde.text").with("detail", self.detail.as_str());
+            return Message::new("project.serde.text").with("detail", self.detail.message());
         }
         Message::new(match self.kind {
             SyntaxKind::Syntax => "project.serde.syntax",
@@ -73,7 +76,7 @@ impl SyntaxError {
             SyntaxKind::Data => "project.serde.data",
             SyntaxKind::Io => "project.serde.io",
         })
-        .with("detail", self.detail.as_str())
+        .with("detail", self.detail.message())
         .with("line", self.line)
         .with("column", self.column)
     }
@@ -83,7 +86,7 @@ impl SyntaxError {
 impl fmt::Display for SyntaxError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         if self.line == 0 {
-            f.write_str(&self.detail)
+            write!(f, "{}", self.detail)
         } else {
             write!(
                 f,
