@@ -371,6 +371,13 @@ fn project_steering_keys_and_ring_table() {
                 r[col(&th, "prog_hdev_head_mm")],
                 row[col(&sh, "hdev_head_mm")]
             );
+            // and its correction curve the last cycle's (computed for that cycle only, when the
+            // table is read: the same text as the steering CSV's, computed for every cycle)
+            assert_eq!(r[col(&th, "rejoin_m")], row[col(&sh, "rejoin_m")]);
+            assert_eq!(
+                r[col(&th, "prog_vdev_head_mm")],
+                row[col(&sh, "vdev_head_mm")]
+            );
         } else {
             assert_eq!(r[col(&th, "pitch_deg")], "");
         }

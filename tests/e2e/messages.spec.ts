@@ -125,15 +125,76 @@ test('zh: the import preview of a log it cannot read says why in Chinese', async
   expect(await latinInZh(page, ['Datum', 'Wert']), 'import preview').toEqual([]);
 });
 
-test('zh: a project file that is no JSON says where and what in Chinese (serde\'s text as data)', async ({ page }) => {
+test('zh: a project file that is no JSON says where and what in Chinese (serde\'s syntax code typed)', async ({ page }) => {
   // `{"model": 2` ends inside the object: serde_json's EOF error at line 1, column 11 (the last
-  // character), its own English text kept as data in the translated frame
-  const serde = 'EOF while parsing an object';
+  // character), its own text ("EOF while parsing an object") typed and worded in Chinese
   await inZh(page);
   await tabZh(page, '项目');
   await page.getByLabel('项目文件', { exact: true }).setInputFiles(temp('broken.json', '{"model": 2'));
   await expect(page.getByRole('tabpanel', { name: '项目' }).getByText(/^项目文件未加载：/))
-    .toHaveText(`项目文件未加载：项目文件无法读取：文件在第 1 行第 11 列意外结束（${serde}）`);
+    .toHaveText('项目文件未加载：项目文件无法读取：文件在第 1 行第 11 列意外结束（对象未结束）');
   await page.screenshot({ path: `${SHOTS}messages-zh-project-syntax.png`, fullPage: true });
-  expect(await latinInZh(page, [serde]), 'project syntax').toEqual([]);
+  expect(await latinInZh(page), 'project syntax').toEqual([]);
+});
+
+/** The paper example's project file with `edit` applied, as text. */
+function exampleProject(edit: (p: Record<string, unknown>) => void): string {
+  const p = JSON.parse(readFileSync(`${EXAMPLE}project.json`, 'utf8')) as Record<string, unknown>;
+  edit(p);
+  return JSON.stringify(p, null, 2);
+}
+
+test('zh: an unknown key of the project file is named with the keys the file may have', async ({ page }) => {
+  const text = exampleProject((p) => { p.oultiers = { alpha: 0.01 }; });
+  // serde_json's position: the end of the key's name, an editor's line and column of the text
+  const lines = text.split('\n');
+  const line = lines.findIndex((l) => l.includes('"oultiers"')) + 1;
+  const column = lines[line - 1].indexOf('"oultiers"') + '"oultiers"'.length;
+  // the project file's top-level keys (formats.md "Project file"), in serde's order
+  const known = ['format', 'name', 'calibration', 'steering', 'total_station', 'inclinometer', 'cycles', 'outliers', 'design_axis', 'model', 'import'];
+  await inZh(page);
+  await tabZh(page, '项目');
+  await page.getByLabel('项目文件', { exact: true }).setInputFiles(temp('unknown-key.json', text));
+  await expect(page.getByRole('tabpanel', { name: '项目' }).getByText(/^项目文件未加载：/)).toHaveText(
+    `项目文件未加载：oultiers：项目文件无法读取：第 ${line} 行第 ${column} 列：未知的键 'oultiers'（应为以下之一：${known.map((k) => `'${k}'`).join('、\u200b')}）`);
+  await page.screenshot({ path: `${SHOTS}messages-zh-project-unknown-key.png`, fullPage: true });
+  // the list of keys wraps (no sideways scrolling)
+  expect(await page.evaluate(() => document.documentElement.scrollWidth <= innerWidth)).toBe(true);
+  // the key path is the file's own name (data)
+  expect(await latinInZh(page, ['oultiers']), 'unknown key').toEqual([]);
+});
+
+test('zh: a malformed import block of the project file says where and what type it wants', async ({ page }) => {
+  const text = exampleProject((p) => { p.import = { inclinometer: { header: 'yes' } }; });
+  const lines = text.split('\n');
+  const line = lines.findIndex((l) => l.includes('"header": "yes"')) + 1;
+  const column = lines[line - 1].indexOf('"yes"') + '"yes"'.length;
+  await inZh(page);
+  await tabZh(page, '项目');
+  await page.getByLabel('项目文件', { exact: true }).setInputFiles(temp('bad-import.json', text));
+  await expect(page.getByRole('tabpanel', { name: '项目' }).getByText(/^项目文件未加载：/)).toHaveText(
+    `项目文件未加载：import.inclinometer.header：项目文件无法读取：第 ${line} 行第 ${column} 列：类型不对：字符串 "yes"，应为布尔值`);
+  await page.screenshot({ path: `${SHOTS}messages-zh-project-import-block.png`, fullPage: true });
+  expect(await latinInZh(page, ['import.inclinometer.header']), 'import block').toEqual([]);
+});
+
+test('zh: a design axis that is no well-formed XML says where and what in Chinese', async ({ page }) => {
+  // the design_axis drive's axis with one closing tag misspelt: roxmltree's error, typed, at the
+  // editor's line and column of that tag
+  const xml = readFileSync(`${AXIS}axis.xml`, 'utf8');
+  const bad = xml.replace('</Alignments>', '</Alignment>');
+  expect(bad).not.toBe(xml);
+  const lines = xml.split(/\r\n|\r|\n/);
+  const line = lines.findIndex((l) => l.includes('</Alignments>')) + 1;
+  const column = lines[line - 1].indexOf('</Alignments>') + 1;
+  await inZh(page);
+  await importProject(page, `${AXIS}project.json`);
+  await chooseLogs(page, `${AXIS}ts.csv`, `${AXIS}incl.csv`, temp('axis-bad.xml', bad));
+  const zh = `axis-bad.xml:${line}：无效的 XML：第 ${line} 行第 ${column} 列：应为 'Alignments' 的结束标签，而不是 'Alignment'`;
+  // said when the file is chosen (the cold module reads it at once), and by the run
+  await expect(page.locator('#axis-info .why')).toHaveText(zh);
+  await page.getByRole('button', { name: '解算', exact: true }).click();
+  await expect(page.getByRole('status')).toContainText(`运行失败：${zh}`, { timeout: 60_000 });
+  await page.screenshot({ path: `${SHOTS}messages-zh-axis-xml.png`, fullPage: true });
+  await noLatin(page, 'axis xml');
 });

@@ -11,6 +11,7 @@ import { S, engine, announce, keepFocus, panels } from './app';
 import { dropUndo, solve, cancelRun } from './main';
 import { importSection } from './view-import';
 import { calibrationCard } from './view-calibration';
+import { axisInfoView, startAxisInfo } from './axis-info';
 
 // ---------------------------------------------------------------- logs
 
@@ -51,6 +52,8 @@ export function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
   S.incl = r.inputs.incl;
   S.axis = r.inputs.axis;
   void store.set(which, f);
+  // an axis file: the cold module (which reads it for the run) loads now, and says what it holds
+  if (which === 'axis' && f) startAxisInfo(f, axisUnit());
   if (r.droppedAxis) {
     void store.set('axis', null);
     announce(() => t('example.droppedAxis'));
@@ -58,6 +61,9 @@ export function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
   // the file input that was used keeps the focus (or, after "Remove design axis", the axis input)
   keepFocus(renderLogs, which === 'axis' && !f ? 'axis-file' : undefined);
 }
+
+/** The project's `design_axis.linear_unit` (how the core reads the axis file). */
+const axisUnit = () => (S.project as { design_axis?: { linear_unit?: string } }).design_axis?.linear_unit;
 
 export function renderLogs() {
   progressEl = h('progress', { max: 1, value: 0, 'aria-label': t('logs.solve') });
@@ -71,7 +77,8 @@ export function renderLogs() {
         fileZone('incl-file', t('logs.incl'), S.incl, (f) => setLog('incl', f))),
       h('div', { class: 'drops axis' },
         fileZone('axis-file', t('logs.axis'), S.axis, (f) => setLog('axis', f), '.xml,.csv,.txt,application/xml,text/xml,text/csv'),
-        S.axis ? h('div', { class: 'btnrow' }, h('button', { type: 'button', class: 'btn secondary', onclick: () => setLog('axis', null) }, t('logs.axisRemove'))) : h('p', { class: 'muted' }, t('logs.axisHint'))),
+        S.axis ? h('div', { class: 'btnrow' }, h('button', { type: 'button', class: 'btn secondary', onclick: () => setLog('axis', null) }, t('logs.axisRemove'))) : h('p', { class: 'muted' }, t('logs.axisHint')),
+        axisInfoView(S.axis, axisUnit())),
       h('div', { class: 'btnrow' },
         h('button', { type: 'button', class: 'btn primary', id: 'solve', onclick: () => void solve() }, t('logs.solve')),
         running ? h('button', { type: 'button', class: 'btn danger', onclick: cancelRun }, t('logs.cancel')) : null),

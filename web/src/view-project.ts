@@ -133,7 +133,10 @@ export async function importProjectFile(file: File) {
   } catch (e) {
     const problem = e instanceof ProjectFileError ? e.problem : null;
     const failure = failureOf(e);
-    S.importMsg = () => t('project.importError', { msg: problem ? coreMessage(problem) : failureText(failure) });
+    // the core's problem at its key path (a wrong type, an unknown key: where in the file)
+    S.importMsg = () => problem?.key
+      ? t('project.importErrorAt', { key: problem.key, msg: coreMessage(problem) })
+      : t('project.importError', { msg: problem ? coreMessage(problem) : failureText(failure) });
     S.importErr = true;
   }
   keepFocus(renderProject);

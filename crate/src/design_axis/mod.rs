@@ -59,6 +59,8 @@ pub struct AxisInfo {
     pub profile_m: Option<(f64, f64)>,
     /// `PATH:LINE: warning: REASON` lines.
     pub warnings: Vec<String>,
+    /// The same warnings typed (`axis.warning-at`: the app shows them in its language).
+    pub warning_messages: Vec<crate::messages::Message>,
 }
 
 impl AxisInfo {
@@ -88,6 +90,11 @@ impl AxisInfo {
             end_chainage_m: axis.end_chainage(),
             profile_m: axis.profile_range(),
             warnings: axis.warnings().iter().map(|w| w.to_string()).collect(),
+            warning_messages: axis
+                .warnings()
+                .iter()
+                .map(|w| w.located_message())
+                .collect(),
         })
     }
 }

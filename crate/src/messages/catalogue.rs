@@ -295,6 +295,17 @@ pub(super) fn template(code: &str, lang: Lang) -> Option<&'static str> {
         .map(|t| if lang == Lang::Zh { t.2 } else { t.1 })
 }
 
+/// The code under `prefix` whose English template (without parameters) is `english`.
+pub(super) fn code_of(prefix: &str, english: &str) -> Option<&'static str> {
+    TEMPLATES
+        .iter()
+        .chain(super::catalogue_errors::TEMPLATES)
+        .chain(super::catalogue_project::TEMPLATES)
+        .chain(super::catalogue_syntax::TEMPLATES)
+        .find(|t| t.1 == english && t.0.starts_with(prefix))
+        .map(|t| t.0)
+}
+
 /// An enumerated word in `lang` (unknown words as they are).
 fn word(w: &str, lang: Lang) -> String {
     match lang {
@@ -358,7 +369,16 @@ pub(super) fn render(m: &Message, lang: Lang) -> String {
             None => (spec, false),
         };
         let (name, sep) = match name.strip_suffix(":l") {
-            Some(n) => (n, if lang == Lang::Zh { "、" } else { ", " }),
+            // a zero-width space after the Chinese comma: a line may break there (no break
+            // opportunity between `、` and a quote otherwise, UAX #14)
+            Some(n) => (
+                n,
+                if lang == Lang::Zh {
+                    "、\u{200B}"
+                } else {
+                    ", "
+                },
+            ),
             None => (name, "\n"),
         };
         match m.params.get(name) {

@@ -86,7 +86,8 @@ pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
         "time format '{format}': needs a date (%Y %m %d) or a time of day (%H)",
         "时间格式 '{format}'：需要日期（%Y %m %d）或一天中的时间（%H）",
     ),
-    // serde_json's error of a project file (pipeline::SyntaxError); `detail` is serde's text.
+    // serde_json's error of a project file (pipeline::SyntaxError); `detail` is serde's text,
+    // typed (`serde.*`, catalogue_syntax.rs).
     (
         "project.serde.syntax",
         "{detail} at line {line} column {column}",
@@ -100,12 +101,12 @@ pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
     (
         "project.serde.unknown-field",
         "{detail} at line {line} column {column}",
-        "未知的键，位于第 {line} 行第 {column} 列（{detail}）",
+        "第 {line} 行第 {column} 列：{detail}",
     ),
     (
         "project.serde.data",
         "{detail} at line {line} column {column}",
-        "值的类型不对或缺少键，位于第 {line} 行第 {column} 列（{detail}）",
+        "第 {line} 行第 {column} 列：{detail}",
     ),
     (
         "project.serde.io",

@@ -147,6 +147,12 @@ impl fmt::Display for Message {
     }
 }
 
+/// The code under `prefix` whose English text, without parameters, is `english` (a parser's
+/// fixed texts read back as codes: serde_json's syntax problems, `serde.syntax.*`).
+pub fn code_of(prefix: &str, english: &str) -> Option<&'static str> {
+    catalogue::code_of(prefix, english)
+}
+
 /// The text of `{code, params}` in `lang` (the wasm `messageText`).
 pub fn text(message: &Message, lang: Lang) -> String {
     message.render(lang)

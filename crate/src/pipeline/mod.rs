@@ -40,6 +40,7 @@ mod reader;
 mod reason;
 mod report;
 mod results;
+mod ring_log;
 mod rings;
 mod rows;
 mod run;

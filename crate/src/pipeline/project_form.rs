@@ -123,11 +123,16 @@ pub fn problems(json: &ProjectJson) -> Vec<ProjectProblem> {
     }
 }
 
-/// A project file's text: the project with every default filled in, or the syntax problem.
+/// A project file's text: the project with every default filled in, or the syntax problem at
+/// its key path (the one at serde's position, `super::key_path_at`).
 pub fn parse(text: &str) -> Result<ProjectJson, ProjectProblem> {
-    serde_json::from_str(text).map_err(|e| ProjectProblem {
-        key: String::new(),
-        problem: Problem::Syntax(SyntaxError::from_serde(&e, "")),
+    serde_json::from_str(text).map_err(|e| {
+        let m = SyntaxError::from_serde(&e, "");
+        let key = super::key_path_at(text, m.line, m.column, &m.detail);
+        ProjectProblem {
+            problem: Problem::Syntax(SyntaxError::from_serde(&e, &key)),
+            key,
+        }
     })
 }
 

@@ -6,36 +6,8 @@
 //! module does not know stays as it is ([`SerdeText::Other`]); a text is only typed when the
 //! typed form gives it back exactly, so `Display` is always serde's own text.
 
-use crate::messages::{Message, Param};
+use crate::messages::{Lang, Message, Param};
 use std::fmt;
-
-/// serde_json's syntax problems (its `ErrorCode` texts).
-const SYNTAX: &[(&str, &str)] = &[
-    ("EOF while parsing a list", "eof-list"),
-    ("EOF while parsing an object", "eof-object"),
-    ("EOF while parsing a string", "eof-string"),
-    ("EOF while parsing a value", "eof-value"),
-    ("expected `:`", "expected-colon"),
-    ("expected `,` or `]`", "expected-comma-or-bracket"),
-    ("expected `,` or `}`", "expected-comma-or-brace"),
-    ("expected ident", "expected-ident"),
-    ("expected value", "expected-value"),
-    ("expected `\"`", "expected-quote"),
-    ("invalid escape", "invalid-escape"),
-    ("invalid number", "invalid-number"),
-    ("number out of range", "number-out-of-range"),
-    ("invalid unicode code point", "invalid-unicode"),
-    (
-        "control character (\\u0000-\\u001F) found while parsing a string",
-        "control-character",
-    ),
-    ("key must be a string", "key-not-string"),
-    ("lone leading surrogate in hex escape", "lone-surrogate"),
-    ("trailing comma", "trailing-comma"),
-    ("trailing characters", "trailing-characters"),
-    ("unexpected end of hex escape", "hex-escape-end"),
-    ("recursion limit exceeded", "recursion-limit"),
-];
 
 /// A value serde found where another was expected (serde's `Unexpected`): its kind
 /// (`boolean`, `integer`, `floating point`, `string`, `map`, `sequence`, `null`, ...) and
@@ -45,15 +17,6 @@ pub struct Found {
     pub kind: String,
     /// As serde writes it: `` `5` `` or `"yes"` (quotes included).
     pub value: Option<String>,
-}
-
-impl fmt::Display for Found {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match &self.value {
-            Some(v) => write!(f, "{} {v}", self.kind),
-            None => f.write_str(&self.kind),
-        }
-    }
 }
 
 impl Found {
@@ -94,7 +57,8 @@ impl Found {
 /// serde's text of a JSON error, without its position.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SerdeText {
-    /// serde_json's syntax problem: `code` of [`SYNTAX`].
+    /// serde_json's syntax problem (its `ErrorCode` text): the `serde.syntax.*` code whose
+    /// English is that text.
     Syntax(&'static str),
     /// `` unknown field `f`, expected one of `a`, `b` `` (`known` empty: "there are no fields").
     UnknownField { field: String, known: Vec<String> },
@@ -133,13 +97,14 @@ fn one_of(s: &str) -> Option<Vec<String>> {
     Some(names)
 }
 
-/// `NAME`, ``, expected ALTERNATIVES`` or `, there are no fields|variants`.
-fn name_and_known(rest: &str, none: &str) -> Option<(String, Vec<String>)> {
-    if let Some(name) = rest.strip_suffix(&format!("`, {none}")) {
-        return Some((name.to_string(), Vec::new()));
-    }
-    let (name, alts) = rest.split_once("`, expected ")?;
-    Some((name.to_string(), one_of(alts)?))
+/// `` NAME`, expected ALTERNATIVES `` or `` NAME`, there are no … `` (`known` empty).
+fn name_and_known(rest: &str) -> Option<(String, Vec<String>)> {
+    let (name, tail) = rest.split_once("`, ")?;
+    let known = match tail.strip_prefix("expected ") {
+        Some(alts) => one_of(alts)?,
+        None => Vec::new(),
+    };
+    Some((name.to_string(), known))
 }
 
 fn keys(names: &[String]) -> Param {
@@ -168,7 +133,7 @@ impl SerdeText {
     pub fn parse(text: &str) -> SerdeText {
         let typed = Self::read(text);
         // typed only when it gives the text back exactly
-        if typed.to_string() == text {
+        if typed.message().render(Lang::En) == text {
             typed
         } else {
             SerdeText::Other(text.to_string())
@@ -177,20 +142,19 @@ impl SerdeText {
 
     fn read(text: &str) -> SerdeText {
         let other = || SerdeText::Other(text.to_string());
-        if let Some(&(_, code)) = SYNTAX.iter().find(|s| s.0 == text) {
+        if let Some(code) = crate::messages::code_of("serde.syntax.", text) {
             return SerdeText::Syntax(code);
         }
         if let Some(rest) = text.strip_prefix("unknown field `") {
-            return name_and_known(rest, "there are no fields").map_or_else(other, |(f, k)| {
-                SerdeText::UnknownField { field: f, known: k }
+            return name_and_known(rest).map_or_else(other, |(f, k)| SerdeText::UnknownField {
+                field: f,
+                known: k,
             });
         }
         if let Some(rest) = text.strip_prefix("unknown variant `") {
-            return name_and_known(rest, "there are no variants").map_or_else(other, |(v, k)| {
-                SerdeText::UnknownVariant {
-                    variant: v,
-                    known: k,
-                }
+            return name_and_known(rest).map_or_else(other, |(v, k)| SerdeText::UnknownVariant {
+                variant: v,
+                known: k,
             });
         }
         let field = |p: &str| {
@@ -207,7 +171,7 @@ impl SerdeText {
         for (prefix, value) in [("invalid type: ", false), ("invalid value: ", true)] {
             if let Some((found, expected)) = text
                 .strip_prefix(prefix)
-                .and_then(|r| r.rsplit_once(", expected "))
+                .and_then(|r| r.split_once(", expected "))
             {
                 let (found, expected) = (Found::parse(found), expected.to_string());
                 return if value {
@@ -236,7 +200,7 @@ impl SerdeText {
     pub fn message(&self) -> Message {
         let m = Message::new;
         match self {
-            SerdeText::Syntax(code) => m(&format!("serde.{code}")),
+            SerdeText::Syntax(code) => m(code),
             SerdeText::UnknownField { field, known } => m("serde.unknown-field")
                 .with("key", field.as_str())
                 .with("expected", alternatives(known, "serde.no-fields")),
@@ -260,54 +224,10 @@ impl SerdeText {
     }
 }
 
-/// serde's text.
+/// serde's text: the message's English (its templates are serde's wording).
 impl fmt::Display for SerdeText {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let known = |k: &[String], none: &str| -> String {
-            match k {
-                [] => none.to_string(),
-                [a] => format!("expected `{a}`"),
-                [a, b] => format!("expected `{a}` or `{b}`"),
-                _ => format!(
-                    "expected one of {}",
-                    k.iter()
-                        .map(|n| format!("`{n}`"))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ),
-            }
-        };
-        match self {
-            SerdeText::Syntax(code) => {
-                let text = SYNTAX.iter().find(|s| s.1 == *code).map_or(*code, |s| s.0);
-                f.write_str(text)
-            }
-            SerdeText::UnknownField { field, known: k } => write!(
-                f,
-                "unknown field `{field}`, {}",
-                known(k, "there are no fields")
-            ),
-            SerdeText::UnknownVariant { variant, known: k } => write!(
-                f,
-                "unknown variant `{variant}`, {}",
-                known(k, "there are no variants")
-            ),
-            SerdeText::MissingField(k) => write!(f, "missing field `{k}`"),
-            SerdeText::DuplicateField(k) => write!(f, "duplicate field `{k}`"),
-            SerdeText::InvalidType { found, expected } => {
-                write!(f, "invalid type: {found}, expected {expected}")
-            }
-            SerdeText::InvalidValue { found, expected } => {
-                write!(f, "invalid value: {found}, expected {expected}")
-            }
-            SerdeText::InvalidLength { length, expected } => {
-                write!(f, "invalid length {length}, expected {expected}")
-            }
-            SerdeText::NoVariant(name) => {
-                write!(f, "data did not match any variant of untagged enum {name}")
-            }
-            SerdeText::Other(text) => f.write_str(text),
-        }
+        f.write_str(&self.message().render(Lang::En))
     }
 }
 
@@ -317,8 +237,12 @@ impl fmt::Display for SerdeText {
 /// end of its value, so an unknown key's path ends with that key and a missing key's is the
 /// object's). Empty at the top level. The same path `serde_path_to_error` tracks, without its
 /// per-field code in the wasm. `detail` is serde's error there: a missing key and a wrong
-/// length are the container's (serde stops at its closing bracket).
+/// length are the container's (serde stops at its closing bracket); a syntax error has no key
+/// path (it is the text's: its line and column say where).
 pub fn key_path_at(text: &str, line: usize, column: usize, detail: &SerdeText) -> String {
+    if matches!(detail, SerdeText::Syntax(_)) {
+        return String::new();
+    }
     let container = matches!(
         detail,
         SerdeText::MissingField(_) | SerdeText::InvalidLength { .. }

@@ -104,7 +104,7 @@ fn known_keys_render_in_the_language() {
     let t = SerdeText::parse("unknown field `fromat`, expected one of `format`, `zone`, `date`");
     assert_eq!(
         t.message().render(Lang::Zh),
-        "未知的键 'fromat'（应为以下之一：'format'、'zone'、'date'）"
+        "未知的键 'fromat'（应为以下之一：'format'、\u{200B}'zone'、\u{200B}'date'）"
     );
     let t = SerdeText::parse("unknown field `x`, expected `a` or `b`");
     assert_eq!(
@@ -148,9 +148,19 @@ fn syntax_errors_are_typed() {
             .strip_suffix(&format!(" at line {} column {}", e.line(), e.column()))
             .unwrap();
         let typed = SerdeText::parse(text);
-        assert_eq!(typed, SerdeText::Syntax(code), "{json}");
+        assert_eq!(
+            typed,
+            SerdeText::Syntax(format!("serde.syntax.{code}").leak()),
+            "{json}"
+        );
         assert_eq!(typed.message().render(Lang::En), text);
         assert_eq!(latin(&typed.message().render(Lang::Zh)), "", "{json}");
+        // the text's problem, at its line and column: no key path
+        assert_eq!(
+            key_path_at(json, e.line(), e.column(), &typed),
+            "",
+            "{json}"
+        );
     }
     // a text the grammar does not know stays as it is
     let t = SerdeText::parse("cycles.split: must be \"order\" or \"repeat\" (got 5)");

@@ -6,7 +6,7 @@ use super::float_text::push_f64;
 use super::observer::CycleObserver;
 use super::{text_field, AxisDeviation, CycleResult, Outcome, Solved};
 use crate::design_axis::DesignAxis;
-use crate::steering::rings::{RingCycle, RingDeviation, RingRow, RingTable};
+use crate::steering::rings::{RingCycle, RingDeviation, RingRow};
 use crate::steering::{
     advance_on_trend, correction, prognosis, Correction, Present, Prognosis, SteeringAxis,
     SteeringParams, Trend, TrendPoint, TrendWindow,
@@ -419,14 +419,10 @@ impl CycleObserver for SteeringCsv {
     }
 }
 
-/// What the ring table keeps of a solved cycle (`ring`: the log's `ring` column, if any).
-pub fn ring_cycle(
-    cycle: &str,
-    ring: Option<&str>,
-    s: &Solved,
-    axis: &DesignAxis,
-    p: &SteeringParams,
-) -> RingCycle {
+/// What the ring table keeps of a solved cycle (`ring`: the log's `ring` column, if any); its
+/// prognosis and correction curve are the ring log's to add, for a ring's last cycle only
+/// ([`super::ring_log::RingLog::records`]).
+pub fn ring_cycle(cycle: &str, ring: Option<&str>, s: &Solved) -> RingCycle {
     let dev = |d: Option<&AxisDeviation>| {
         d.map(|d| RingDeviation {
             chainage_m: d.chainage_m,
@@ -435,7 +431,6 @@ pub fn ring_cycle(
         })
     };
     let a = s.design_axis.as_ref();
-    let ahead = p.ahead_m(p.ahead_rings);
     RingCycle {
         cycle: cycle.to_string(),
         ring: ring.map(str::to_string),
@@ -443,18 +438,17 @@ pub fn ring_cycle(
         tail: dev(a.and_then(|a| a.tail.as_ref())),
         head: dev(a.and_then(|a| a.head.as_ref())),
         alarm: a.and_then(|a| a.alarm),
-        prognosis: cycle_prognosis(axis, s, ahead).head.map(|h| (ahead, h)),
-        correction: cycle_correction(axis, s, p).map(|c| (c.rejoin_m, c.feasible)),
+        prognosis: None,
+        correction: None,
     }
 }
 
 /// The run's ring table, filled by [`RingCollector`] and read at the end of the run.
-pub type SharedRingTable = Arc<Mutex<RingTable>>;
+pub type SharedRingTable = Arc<Mutex<super::ring_log::RingLog>>;
 
 /// The rows of a shared table (a poisoned lock still has its rows).
 pub fn ring_rows(t: &SharedRingTable) -> Vec<RingRecord> {
-    let t = t.lock().unwrap_or_else(|e| e.into_inner());
-    t.rows().iter().map(RingRecord::from).collect()
+    t.lock().unwrap_or_else(|e| e.into_inner()).records()
 }
 
 /// Adds every solved cycle to the run's ring table ([`super::Pipeline::ring_table`]).
@@ -467,11 +461,13 @@ pub(crate) struct RingCollector {
 impl CycleObserver for RingCollector {
     fn cycle(&mut self, c: &CycleResult) -> std::io::Result<()> {
         if let Outcome::Solved(s) = &c.outcome {
-            let rc = ring_cycle(&c.cycle, c.ring.as_deref(), s, &self.axis, &self.params);
-            self.table
-                .lock()
-                .unwrap_or_else(|e| e.into_inner())
-                .push(rc);
+            self.table.lock().unwrap_or_else(|e| e.into_inner()).push(
+                &c.cycle,
+                c.ring.as_deref(),
+                s,
+                &self.axis,
+                &self.params,
+            );
         }
         Ok(())
     }

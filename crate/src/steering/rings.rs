@@ -133,14 +133,15 @@ impl RingTable {
     }
 
     /// Adds a solved cycle: to the ring it names, else by its tail chainage (a cycle with
-    /// neither belongs to no ring).
-    pub fn push(&mut self, c: RingCycle) {
+    /// neither belongs to no ring). Gives the cycle that is no ring's last cycle now: the one
+    /// `c` follows in its ring, or `c` itself when it belongs to no ring.
+    pub fn push(&mut self, c: RingCycle) -> Option<String> {
         let k = match &c.ring {
             Some(name) => Some(self.named(name)),
             None => c.tail.and_then(|t| self.ring_of(t.chainage_m)),
         };
         let Some(k) = k else {
-            return;
+            return Some(c.cycle);
         };
         let a = &mut self.acc[k];
         a.cycles += 1;
@@ -149,7 +150,7 @@ impl RingTable {
         }
         a.attitudes.push(c.attitude_deg);
         a.alarms += usize::from(c.alarm == Some(true));
-        a.last = Some(c);
+        a.last.replace(c).map(|old| old.cycle)
     }
 
     /// One row per ring: the rings file's in chainage order, then those named only in the log

@@ -1,7 +1,7 @@
 //! The design-axis readers for the app (cold module): `designAxisInfo(fileName, bytes,
 //! alignment?, linearUnit?)`, what the app shows about an axis file before a run (its unit, the
-//! alignment read and the others to pick from, the stations covered, the warnings), as JSON
-//! ([`AxisInfo`]); `designAxisGeometry(projectJson, fileName, bytes, alignment?)`, the axis read
+//! alignment read and the others to pick from, the stations covered, the warnings, typed), a
+//! plain JS object ([`AxisInfo`]); `designAxisGeometry(projectJson, fileName, bytes, alignment?)`, the axis read
 //! with the project's `design_axis.linear_unit` as the bytes of `design_axis::encoding`, for the
 //! hot module's `Pipeline.setDesignAxisGeometry`. Both throw `PATH:LINE: REASON` (typed).
 
@@ -17,7 +17,7 @@ in_cold! {
         bytes: &[u8],
         alignment: Option<String>,
         linear_unit: Option<String>,
-    ) -> Result<String, JsError> {
+    ) -> Result<JsValue, JsError> {
         let linear_unit = match linear_unit.as_deref() {
             None => None,
             Some(u) => Some(LinearUnit::from_project(u).ok_or_else(|| {
@@ -31,7 +31,8 @@ in_cold! {
             linear_unit,
         };
         let info = AxisInfo::read(bytes, file_name, &opts).map_err(err)?;
-        serde_json::to_string(&info).map_err(|e| JsError::new(&e.to_string()))
+        serde::Serialize::serialize(&info, &serde_wasm_bindgen::Serializer::json_compatible())
+            .map_err(|e| JsError::new(&e.to_string()))
     }
 
     /// The axis file read as `new Pipeline(projectJson, …).setDesignAxis(fileName, bytes,

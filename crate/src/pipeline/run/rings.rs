@@ -5,6 +5,7 @@
 use super::solver::Solver;
 use super::Pipeline;
 use crate::pipeline::error::PipelineError;
+use crate::pipeline::ring_log::RingLog;
 use crate::pipeline::steering::{ring_rows, RingCollector, RingRecord, SharedRingTable};
 use crate::steering::rings::{Ring, RingTable};
 use std::sync::{Arc, Mutex};
@@ -22,10 +23,11 @@ impl Pipeline {
             return Err(PipelineError::Order("ring_table after the solving started"));
         }
         let ring_length = self.project.steering.ring_length_m;
-        let t = self
-            .ring_table
-            .get_or_insert_with(|| Arc::new(Mutex::new(RingTable::from_log(ring_length))));
-        *t.lock().unwrap_or_else(|e| e.into_inner()) = RingTable::new(rings, ring_length);
+        let t = self.ring_table.get_or_insert_with(|| {
+            Arc::new(Mutex::new(RingLog::new(RingTable::from_log(ring_length))))
+        });
+        *t.lock().unwrap_or_else(|e| e.into_inner()) =
+            RingLog::new(RingTable::new(rings, ring_length));
         Ok(t.clone())
     }
 
@@ -37,7 +39,7 @@ impl Pipeline {
         };
         if self.ring_table.is_none() && named {
             let t = RingTable::from_log(self.project.steering.ring_length_m);
-            self.ring_table = Some(Arc::new(Mutex::new(t)));
+            self.ring_table = Some(Arc::new(Mutex::new(RingLog::new(t))));
         }
         if let Some(t) = &self.ring_table {
             solver.observers.add(Box::new(RingCollector {
