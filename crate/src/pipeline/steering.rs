@@ -440,6 +440,11 @@ pub fn ring_cycle(cycle: &str, ring: Option<&str>, s: &Solved) -> RingCycle {
         alarm: a.and_then(|a| a.alarm),
         prognosis: None,
         correction: None,
+        steering_input: Some(crate::steering::SteeringInput {
+            tail_m: s.tail_m,
+            head_m: s.head_m,
+            d_tail_head_m2: s.d_tail_head_m2,
+        }),
     }
 }
 

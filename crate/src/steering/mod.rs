@@ -19,7 +19,7 @@ pub mod trend;
 
 pub use correction::{correction, Correction, PlaneCurve};
 pub use prognosis::{advance, prognosis, Advanced, PointPrognosis, Prognosis};
-pub use rings::{RingCycle, RingRow, RingTable};
+pub use rings::{RingCycle, RingRow, RingTable, SteeringInput};
 pub use trend::{advance_on_trend, Trend, TrendPoint, TrendWindow};
 
 use crate::design_axis::{deviation_sigma, DesignAxis};

@@ -42,6 +42,17 @@ pub struct RingCycle {
     pub prognosis: Option<(f64, PointPrognosis)>,
     /// The correction curve's rejoin distance (m) and feasibility.
     pub correction: Option<(f64, bool)>,
+    /// What the prognosis and the correction curve are made from, when they are computed
+    /// later (for a ring's last cycle only): tail, head (m) and their covariance (m²).
+    pub steering_input: Option<SteeringInput>,
+}
+
+/// A solved cycle's tail, head (m) and their 6×6 covariance (m²).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SteeringInput {
+    pub tail_m: [f64; 3],
+    pub head_m: [f64; 3],
+    pub d_tail_head_m2: [[f64; 6]; 6],
 }
 
 #[derive(Debug, Clone, Default)]
@@ -133,15 +144,14 @@ impl RingTable {
     }
 
     /// Adds a solved cycle: to the ring it names, else by its tail chainage (a cycle with
-    /// neither belongs to no ring). Gives the cycle that is no ring's last cycle now: the one
-    /// `c` follows in its ring, or `c` itself when it belongs to no ring.
-    pub fn push(&mut self, c: RingCycle) -> Option<String> {
+    /// neither belongs to no ring).
+    pub fn push(&mut self, c: RingCycle) {
         let k = match &c.ring {
             Some(name) => Some(self.named(name)),
             None => c.tail.and_then(|t| self.ring_of(t.chainage_m)),
         };
         let Some(k) = k else {
-            return Some(c.cycle);
+            return;
         };
         let a = &mut self.acc[k];
         a.cycles += 1;
@@ -150,7 +160,7 @@ impl RingTable {
         }
         a.attitudes.push(c.attitude_deg);
         a.alarms += usize::from(c.alarm == Some(true));
-        a.last.replace(c).map(|old| old.cycle)
+        a.last = Some(c);
     }
 
     /// One row per ring: the rings file's in chainage order, then those named only in the log
@@ -241,6 +251,7 @@ mod tests {
             alarm: None,
             prognosis: None,
             correction: None,
+            steering_input: None,
         }
     }
 
