@@ -103,6 +103,9 @@ test("a design axis of the user's brings the cold module; the deviations are exp
   await page.getByRole('button', { name: 'New project', exact: true }).click();
   await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
   expect(await shown(page)).toEqual(['Loading the report and design-axis module…']);
+  // the chosen axis is read at once and described: the file's <Alignment> (staStart 2000,
+  // length 270) and its profile's first and last <PVI> (2000, 2270)
+  await expect(page.locator('#axis-info')).toHaveText("LandXML alignment 'DEMO-TBM-AXIS': chainage 2000.000 to 2270.000 m (file unit m). Profile from chainage 2000.000 to 2270.000 m.");
   expect(assets(requests).some((f) => /shieldpose_cold_bg-.*\.wasm$/.test(f))).toBe(true);
   await tab(page, 'Export');
   const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download results CSV', exact: true }).click()]);

@@ -90,7 +90,8 @@ function render(r: Read, file: string): HTMLElement {
   const profile = i.profile_m ? t('axisInfo.profile', { from: km(i.profile_m[0]), to: km(i.profile_m[1]) }) : t('axisInfo.planOnly');
   const others = i.alignments.filter((a) => a !== i.name);
   return h('div', { id: ID, class: 'axis-info', 'data-file': file, 'aria-live': 'polite' },
-    h('p', {}, what, t('axisInfo.sep'), profile),
-    others.length ? h('p', { class: 'muted' }, t('axisInfo.others', { n: others.length }), t('axisInfo.sep'), h('span', { translate: 'no' }, others.join(', '))) : null,
+    // (the English texts carry the space between the sentences; Chinese needs none)
+    h('p', {}, what, profile),
+    others.length ? h('p', { class: 'muted' }, t('axisInfo.others', { n: others.length }), h('span', { translate: 'no' }, others.join(', '))) : null,
     i.warning_messages.length ? h('ul', { class: 'axis-warnings' }, ...i.warning_messages.map((w) => h('li', {}, coreMessage(w)))) : null);
 }
