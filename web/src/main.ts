@@ -16,7 +16,7 @@ import { loadExample } from './example';
 import { destroyPlots } from './plots';
 import { type Tab, TABS, type Saved, type Snapshot, type Theme, S, engine, app, live, undoBar, setOutput, announce, saveUi, applyTheme, keepFocus, panels, tabButtons, setSubtitle, watchSystemTheme } from './app';
 import { renderProject } from './view-project';
-import { renderLogs, showProgress } from './view-logs';
+import { renderLogs, showProgress, loadLogParts } from './view-logs';
 import { renderResults, renderPlots, forgetPlots } from './view-results';
 import { renderExport } from './view-export';
 
@@ -95,6 +95,7 @@ export function selectTab(tab: Tab, focus = false) {
   saveUi();
   // the project download is built from the project as it is now (edited, or a mapping stored)
   if (tab === 'export') renderExport();
+  if (tab === 'logs') void loadLogParts().catch(() => { /* the next showing tries again */ });
   if (tab === 'results') renderPlots();
   else {
     destroyPlots();

@@ -9,8 +9,32 @@ import type { Progress } from './pipeline';
 import { store } from './store';
 import { S, engine, announce, keepFocus, panels } from './app';
 import { dropUndo, solve, cancelRun } from './main';
-import { importSection } from './view-import';
-import { calibrationCard } from './view-calibration';
+
+// ---------------------------------------------------------------- the parts loaded on first need
+
+type Parts = typeof import('./view-logs-parts');
+let parts: Parts | null = null;
+let partsLoading: Promise<void> | null = null;
+
+/** Loads the import preview and the calibration check (view-logs-parts.ts, a chunk of its own:
+ * not part of the first page load) and puts them in the Logs tab; called when the tab is shown. */
+export function loadLogParts(): Promise<void> {
+  partsLoading ??= import('./view-logs-parts').then((m) => {
+    parts = m;
+    for (const el of panels.logs.querySelectorAll<HTMLElement>('.lazy-part')) el.replaceWith(part(el.dataset.part === 'import' ? 'import' : 'calibration'));
+  }, (e: unknown) => {
+    // tried again the next time the tab is shown
+    partsLoading = null;
+    throw e;
+  });
+  return partsLoading;
+}
+
+/** A part, or its empty place until its chunk is there. */
+function part(name: 'import' | 'calibration'): HTMLElement {
+  if (parts) return name === 'import' ? parts.importSection() : parts.calibrationCard();
+  return h('div', { class: 'lazy-part', 'data-part': name, 'aria-busy': 'true' });
+}
 
 // ---------------------------------------------------------------- logs
 
@@ -77,9 +101,10 @@ export function renderLogs() {
         running ? h('button', { type: 'button', class: 'btn danger', onclick: cancelRun }, t('logs.cancel')) : null),
       h('div', { class: 'progress', hidden: !running }, progressEl, progressText),
       engine.mode === 'main-thread' ? h('p', { class: 'muted', title: engine.fallbackReason }, t('logs.engineMain'), h('span', { class: 'why', translate: 'no' }, ` (${engine.fallbackReason})`)) : null),
-    importSection(),
+    part('import'),
     summary,
-    calibrationCard());
+    part('calibration'));
+  if (!parts && S.tab === 'logs') void loadLogParts().catch(() => { /* the next showing tries again */ });
 }
 
 export function renderSummary(s: RunMessages) {

@@ -1,0 +1,7 @@
+// The Logs tab's parts that the first screen does not need: the import preview (view-import.ts)
+// and the calibration check (view-calibration.ts), with their texts and styles. A chunk of its
+// own, loaded when the Logs tab is first shown (view-logs.ts `loadLogParts`), precached by the
+// service worker and inlined in the single-file build (docs/performance.md "Round 2 session 4:
+// the first load").
+export { importSection } from './view-import';
+export { calibrationCard } from './view-calibration';
