@@ -71,6 +71,7 @@ pub mod fusion;
 pub mod inclinometer;
 pub(crate) mod le_bytes;
 pub mod messages;
+pub mod order;
 pub mod pipeline;
 pub mod polar;
 pub mod prism_covariance;

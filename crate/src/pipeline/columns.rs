@@ -57,7 +57,7 @@ impl Columns {
                 }
             }
         }
-        required.sort_by_key(|c| c.idx[0]);
+        let required = crate::order::sorted_by_key(required, |c| c.idx[0] as u64);
         let mut opt = Vec::new();
         for &role in optional {
             if let Some(c) = resolve(file, h, m, role)? {

@@ -38,13 +38,13 @@ fn pair_counts<P: Eq + Hash>(
 }
 
 /// Twice the median (exact: the median of an even count is the mean of the two middle values).
-fn twice_median(v: &mut [i64]) -> i128 {
-    v.sort_unstable();
+fn twice_median(v: &[i64]) -> i128 {
+    let o = crate::order::order_by(v.len(), |i| crate::order::i64_key(v[i]));
     let n = v.len();
     if n % 2 == 1 {
-        2 * i128::from(v[n / 2])
+        2 * i128::from(v[o[n / 2]])
     } else {
-        i128::from(v[n / 2 - 1]) + i128::from(v[n / 2])
+        i128::from(v[o[n / 2 - 1]]) + i128::from(v[o[n / 2]])
     }
 }
 
@@ -111,7 +111,7 @@ pub fn learn_order<P: Clone + Eq + Hash>(rows: &[(P, i64)], max_gap_ns: i64) -> 
         }
     }
     let mut best: Option<(usize, i128)> = None;
-    for (i, g) in gaps.iter_mut().enumerate() {
+    for (i, g) in gaps.iter().enumerate() {
         let m = twice_median(g);
         if best.is_none_or(|(_, b)| m > b) {
             best = Some((i, m));
@@ -206,10 +206,10 @@ mod tests {
 
     #[test]
     fn twice_median_exact() {
-        assert_eq!(twice_median(&mut [5, 1, 3]), 6);
-        assert_eq!(twice_median(&mut [4, 1, 3, 10]), 7);
+        assert_eq!(twice_median(&[5, 1, 3]), 6);
+        assert_eq!(twice_median(&[4, 1, 3, 10]), 7);
         assert_eq!(
-            twice_median(&mut [i64::MAX, i64::MAX]),
+            twice_median(&[i64::MAX, i64::MAX]),
             2 * i128::from(i64::MAX)
         );
     }

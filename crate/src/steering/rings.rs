@@ -84,8 +84,8 @@ pub struct RingTable {
 
 impl RingTable {
     /// `rings` in any order (sorted here by chainage; the caller rejects equal chainages).
-    pub fn new(mut rings: Vec<Ring>, ring_length_m: f64) -> Self {
-        rings.sort_by(|a, b| a.chainage_m.total_cmp(&b.chainage_m));
+    pub fn new(rings: Vec<Ring>, ring_length_m: f64) -> Self {
+        let rings = crate::order::sorted_by_key(rings, |r| crate::order::f64_key(r.chainage_m));
         let acc = vec![Acc::default(); rings.len()];
         let mut by_name = std::collections::HashMap::new();
         for (k, r) in rings.iter().enumerate() {
@@ -176,13 +176,13 @@ impl RingTable {
     }
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
+fn median(v: Vec<f64>) -> f64 {
+    let o = crate::order::order_by(v.len(), |i| crate::order::f64_key(v[i]));
     let n = v.len();
     if n % 2 == 1 {
-        v[n / 2]
+        v[o[n / 2]]
     } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
+        0.5 * (v[o[n / 2 - 1]] + v[o[n / 2]])
     }
 }
 

@@ -203,6 +203,16 @@ struct Messages<'a> {
     warnings: Vec<&'a crate::messages::Message>,
 }
 
+/// A rejection's params as a map, by insertion (`collect` into a `BTreeMap` sorts the pairs
+/// first: one more sort instance in the wasm; the same map, a repeated key keeps its last value).
+fn param_map(params: Vec<(&'static str, String)>) -> BTreeMap<&'static str, String> {
+    let mut m = BTreeMap::new();
+    for (k, v) in params {
+        m.insert(k, v);
+    }
+    m
+}
+
 pub(super) fn messages(run: &RunSummary) -> Result<JsRunMessages, serde_wasm_bindgen::Error> {
     let logs = [&run.total_station, &run.inclinometer];
     let m = Messages {
@@ -222,7 +232,7 @@ pub(super) fn messages(run: &RunSummary) -> Result<JsRunMessages, serde_wasm_bin
             .flat_map(|f| {
                 f.rejections.iter().map(|r| Rejected {
                     code: r.reason.code(),
-                    params: r.reason.params().into_iter().collect(),
+                    params: param_map(r.reason.params()),
                     file: &f.path,
                     line: r.line,
                     column: &r.column,

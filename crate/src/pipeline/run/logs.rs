@@ -2,7 +2,9 @@
 //! `end_total_station`, the state's first transition), then the inclinometer log chunk by chunk
 //! until `end` (the second).
 
-use super::solver::{Solver, Worker};
+use super::solver::Solver;
+#[cfg(not(target_arch = "wasm32"))]
+use super::solver::Worker;
 use super::{InclStage, Pipeline, Sink, Solving, State, TsStage};
 use crate::pipeline::error::PipelineError;
 use crate::pipeline::export;
@@ -155,8 +157,8 @@ impl Pipeline {
         } else {
             self.start_solving(solver, rings, thread)
         };
-        let mut by_start: Vec<usize> = (0..cycles.len()).collect();
-        by_start.sort_by_key(|&i| cycles[i].lo_ns);
+        let by_start =
+            crate::order::order_by(cycles.len(), |i| crate::order::i64_key(cycles[i].lo_ns));
         self.state = State::Inclinometer(Box::new(InclStage {
             csv: ChunkedCsv::with_options(self.project.incl_map.read),
             reader: None,
@@ -195,11 +197,12 @@ impl Pipeline {
                 .collect();
             s.begin(&columns);
         }
+        #[cfg(not(target_arch = "wasm32"))]
         if thread {
-            Solving::Thread(Worker::spawn(solver))
-        } else {
-            Solving::Here(solver)
+            return Solving::Thread(Worker::spawn(solver));
         }
+        let _ = thread;
+        Solving::Here(solver)
     }
 
     /// Inclinometer bytes.

@@ -88,7 +88,8 @@ struct InclStage {
 enum Solving {
     /// Here, on the caller's thread.
     Here(Box<Solver>),
-    /// On the solver thread (natively, when streaming).
+    /// On the solver thread (natively, when streaming; never in the wasm build).
+    #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
     Thread(Worker),
     /// Elsewhere: encoded as jobs for another run's [`Pipeline::push_jobs`] (a second worker).
     Encode(job_codec::JobWriter),

@@ -32,6 +32,7 @@ impl std::fmt::Debug for Sink {
 pub(super) type Job = (usize, CycleDef, Vec<[f64; 2]>);
 
 /// The solver on a thread of its own, fed closed windows in batches.
+#[cfg(not(target_arch = "wasm32"))]
 #[derive(Debug)]
 pub(super) struct Worker {
     tx: std::sync::mpsc::SyncSender<Vec<Job>>,
@@ -43,8 +44,10 @@ pub(super) struct Worker {
 }
 
 /// Jobs per message to the solver thread.
+#[cfg(not(target_arch = "wasm32"))]
 const BATCH: usize = 16;
 
+#[cfg(not(target_arch = "wasm32"))]
 impl Worker {
     /// Starts the thread; it solves what it is sent until [`Worker::join`].
     pub(super) fn spawn(mut solver: Box<Solver>) -> Worker {
@@ -86,6 +89,27 @@ impl Worker {
         self.handle
             .join()
             .map_err(|_| PipelineError::Write("the solver thread panicked".into()))
+    }
+}
+
+/// In the wasm build there is no solver thread (a run is never streamed on one there): the type
+/// has no value, so the thread's code (std's channels, the thread start) is not compiled in
+/// (docs/performance.md "Round 2 session 4: the first load").
+#[cfg(target_arch = "wasm32")]
+#[derive(Debug)]
+pub(super) struct Worker {
+    never: std::convert::Infallible,
+    pub(super) streams: bool,
+}
+
+#[cfg(target_arch = "wasm32")]
+impl Worker {
+    pub(super) fn push(&mut self, _job: Job) {
+        match self.never {}
+    }
+
+    pub(super) fn join(self) -> Result<Box<Solver>, PipelineError> {
+        match self.never {}
     }
 }
 
