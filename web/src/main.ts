@@ -4,7 +4,7 @@
 import './style.css';
 import iconUrl from '../../static/icons/icon.svg?url';
 import { h, clear } from './dom';
-import { t, setLang, getLang, detectLang, failureText, type Key, type Lang } from './i18n';
+import { t, setLang, loadLang, getLang, detectLang, failureText, type Key, type Lang } from './i18n';
 import { failureOf, type Failure } from './core-error';
 import { emptyProject, parseProject, serializeProject, validateProject } from './project';
 import { EXAMPLE_NAMES, isExampleFile, readUi } from './state';
@@ -106,7 +106,7 @@ export function selectTab(tab: Tab, focus = false) {
 export function render() {
   document.documentElement.lang = getLang() === 'zh' ? 'zh-Hans' : 'en';
   document.title = `${t('app.title')} — ${t('app.subtitle')}`;
-  const langSel = h('select', { id: 'lang', 'aria-label': t('lang.label'), onchange: (e: Event) => changeLang((e.target as HTMLSelectElement).value as Lang) },
+  const langSel = h('select', { id: 'lang', 'aria-label': t('lang.label'), onchange: (e: Event) => void changeLang((e.target as HTMLSelectElement).value as Lang) },
     h('option', { value: 'en' }, 'English'), h('option', { value: 'zh' }, '简体中文'));
   langSel.value = getLang();
   const themeSel = h('select', { id: 'theme', 'aria-label': t('theme.label'), onchange: (e: Event) => changeTheme((e.target as HTMLSelectElement).value as Theme) },
@@ -158,7 +158,9 @@ export function printResults() {
   requestAnimationFrame(() => requestAnimationFrame(() => window.print()));
 }
 
-export function changeLang(l: Lang) {
+export async function changeLang(l: Lang) {
+  // Chinese texts are a chunk of their own (i18n-zh.ts); without them, English
+  await loadLang(l).catch(() => { /* English texts */ });
   setLang(l);
   try {
     localStorage.setItem('shieldpose.lang', l);
@@ -346,7 +348,9 @@ export async function boot() {
   applyTheme();
   watchSystemTheme(() => renderPlots(true));
   stored ??= (await store.get<string>('lang')) ?? null;
-  setLang(detectLang(stored, navigator.language));
+  const lang = detectLang(stored, navigator.language);
+  await loadLang(lang).catch(() => { /* English texts */ });
+  setLang(lang);
   void engine.prepare();
   // the project form's defaults, checks and frame, and the core's message texts
   await loadCore(loadWasmBytes);

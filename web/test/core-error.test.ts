@@ -7,12 +7,13 @@ import { readFileSync } from 'node:fs';
 import init, * as wasm from '../pkg/shieldpose.js';
 import { setCore } from '../src/core';
 import { failureOf, fromWire, messageOf, wire, CoreError } from '../src/core-error';
-import { errorStatus, failureText } from '../src/i18n';
+import { errorStatus, failureText, loadLang } from '../src/i18n';
 import { SHARED, PAPER } from './shared';
 
 beforeAll(async () => {
   await init({ module_or_path: readFileSync(new URL('../pkg/shieldpose_bg.wasm', import.meta.url)) });
   setCore(wasm);
+  await loadLang('zh');
 });
 
 const project = readFileSync(`${PAPER}project.json`, 'utf8');

@@ -1,7 +1,22 @@
-import { describe, it, expect } from 'vitest';
-import { DICTS, t, setLang, detectLang, fmt, type Key } from '../src/i18n';
+import { describe, it, expect, beforeAll } from 'vitest';
+import { DICTS, t, setLang, loadLang, detectLang, fmt, type Key } from '../src/i18n';
+import { ZH } from '../src/i18n-zh';
+
+// first: the Chinese base texts are a chunk of their own (i18n-zh.ts), there once loaded
+it('gives the Chinese texts once loadLang has loaded them, English before', async () => {
+  expect(t('tab.logs', undefined, 'zh')).toBe('Logs');
+  expect(DICTS.zh['tab.logs']).toBeUndefined();
+  await loadLang('en');
+  expect(t('tab.logs', undefined, 'zh')).toBe('Logs');
+  await loadLang('zh');
+  expect(t('tab.logs', undefined, 'zh')).toBe('日志');
+  // every base text arrived, and the import preview's Chinese (loaded with i18n.ts) is kept
+  for (const [k, v] of Object.entries(ZH)) expect(DICTS.zh[k as Key]).toBe(v);
+  expect(t('imp.close', undefined, 'zh')).not.toBe(t('imp.close', undefined, 'en'));
+});
 
 describe('i18n', () => {
+  beforeAll(() => loadLang('zh'));
   it('has every key in both languages, with the same placeholders', () => {
     const en = Object.keys(DICTS.en) as Key[];
     expect(Object.keys(DICTS.zh).sort()).toEqual([...en].sort());
