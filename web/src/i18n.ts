@@ -2,7 +2,7 @@
 
 import { core, coreLoaded, type CoreMessage } from './core';
 import { messageOf, type Failure } from './core-error';
-import { IMPORT_EN, IMPORT_ZH } from './i18n-import';
+import type { IMPORT_EN } from './i18n-import';
 
 export type Lang = 'en' | 'zh';
 
@@ -334,9 +334,16 @@ export type Key = BaseKey | keyof typeof IMPORT_EN;
 
 
 /** The texts by language. Chinese is filled in by `loadLang` (its base texts are a chunk of
- * their own, i18n-zh.ts: an English first load does not fetch them); until then, and for a key
- * it lacks, `t` gives the English text. */
-export const DICTS: Record<Lang, Record<Key, string>> = { en: { ...en, ...IMPORT_EN }, zh: { ...IMPORT_ZH } as Record<Key, string> };
+ * their own, i18n-zh.ts: an English first load does not fetch them), the import preview's texts
+ * (i18n-import.ts, both languages) by `addTexts` when its chunk arrives (view-logs-parts.ts);
+ * until then, and for a key it lacks, `t` gives the English text, or the key. */
+export const DICTS: Record<Lang, Record<Key, string>> = { en: { ...en } as Record<Key, string>, zh: {} as Record<Key, string> };
+
+/** Adds a lazily loaded view's texts (e.g. the import preview's, i18n-import.ts). */
+export function addTexts(texts: Record<Lang, Partial<Record<Key, string>>>) {
+  Object.assign(DICTS.en, texts.en);
+  Object.assign(DICTS.zh, texts.zh);
+}
 
 let zhLoading: Promise<void> | null = null;
 

@@ -1,6 +1,7 @@
 import { describe, it, expect, beforeAll } from 'vitest';
-import { DICTS, t, setLang, loadLang, detectLang, fmt, type Key } from '../src/i18n';
+import { DICTS, t, setLang, loadLang, addTexts, detectLang, fmt, type Key } from '../src/i18n';
 import { ZH } from '../src/i18n-zh';
+import { IMPORT_EN, IMPORT_ZH } from '../src/i18n-import';
 
 // first: the Chinese base texts are a chunk of their own (i18n-zh.ts), there once loaded
 it('gives the Chinese texts once loadLang has loaded them, English before', async () => {
@@ -10,13 +11,20 @@ it('gives the Chinese texts once loadLang has loaded them, English before', asyn
   expect(t('tab.logs', undefined, 'zh')).toBe('Logs');
   await loadLang('zh');
   expect(t('tab.logs', undefined, 'zh')).toBe('日志');
-  // every base text arrived, and the import preview's Chinese (loaded with i18n.ts) is kept
+  // every base text arrived
   for (const [k, v] of Object.entries(ZH)) expect(DICTS.zh[k as Key]).toBe(v);
-  expect(t('imp.close', undefined, 'zh')).not.toBe(t('imp.close', undefined, 'en'));
+  // the import preview's texts come with its chunk (view-logs-parts.ts calls addTexts)
+  expect(t('imp.close', undefined, 'en')).toBe('imp.close');
+  addTexts({ en: IMPORT_EN, zh: IMPORT_ZH });
+  expect(t('imp.close', undefined, 'en')).toBe('Close the preview');
+  expect(t('imp.close', undefined, 'zh')).toBe('关闭预览');
 });
 
 describe('i18n', () => {
-  beforeAll(() => loadLang('zh'));
+  beforeAll(async () => {
+    await loadLang('zh');
+    addTexts({ en: IMPORT_EN, zh: IMPORT_ZH });
+  });
   it('has every key in both languages, with the same placeholders', () => {
     const en = Object.keys(DICTS.en) as Key[];
     expect(Object.keys(DICTS.zh).sort()).toEqual([...en].sort());
