@@ -75,7 +75,7 @@ let cachedDefaults: Defaults | null = null;
 export function defaults(): Defaults {
   if (!cachedDefaults) {
     const d = core().projectDefaults() as Defaults;
-    // the empty project's unset coordinates come as null (JSON has no NaN): the form's NaN
+    // the empty project's unset coordinates come as NaN (null in a JSON text): the form's NaN
     const unset = (v: (number | null)[]) => v.map((x) => x ?? NaN) as Vec3;
     const c = d.empty.calibration;
     c.tail_m = unset(c.tail_m);

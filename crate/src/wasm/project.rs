@@ -15,19 +15,25 @@ fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsError> {
         .map_err(|e| JsError::new(&e.to_string()))
 }
 
-/// Through `serde_json::Value`: the project types' `Serialize` into a `Value` is already in the
-/// module (the report's settings table), so this costs no second instantiation of their
-/// serialisation (docs/performance.md "Session 3"). Non-finite numbers become `null`.
-fn to_js_via_value<T: Serialize>(v: &T) -> Result<JsValue, JsError> {
-    let v = serde_json::to_value(v).map_err(|e| JsError::new(&e.to_string()))?;
-    to_js(&v)
+/// The project types straight to JS objects, `None` as `null` (as the editor reads them). Not
+/// through `serde_json::Value` (what the report's settings table shared when it was in this
+/// module: −16.6 KB of code in the hot module, docs/performance.md "Round 2 session 4: the first
+/// load"); the objects' keys now come in the struct's order, and the empty project's unset
+/// coordinates are `NaN` rather than `null` (the editor's NaN either way).
+fn to_js_nulls<T: Serialize>(v: &T) -> Result<JsValue, JsError> {
+    v.serialize(
+        &serde_wasm_bindgen::Serializer::new()
+            .serialize_maps_as_objects(true)
+            .serialize_missing_as_null(true),
+    )
+    .map_err(|e| JsError::new(&e.to_string()))
 }
 
 /// `{empty, inclinometer, outliers, cycles, tolerance_mm, sigma_mm, polar, paper_inclinometer,
-/// paper_outliers}` (`project_form::Defaults`; the empty project's unset coordinates are `null`).
+/// paper_outliers}` (`project_form::Defaults`; the empty project's unset coordinates are `NaN`).
 #[wasm_bindgen(js_name = projectDefaults)]
 pub fn project_defaults() -> Result<JsValue, JsError> {
-    to_js_via_value(&project_form::defaults())
+    to_js_nulls(&project_form::defaults())
 }
 
 #[derive(Serialize)]
@@ -50,7 +56,7 @@ pub fn project_parse(text: &str) -> Result<JsValue, JsError> {
             problems: vec![e],
         },
     };
-    to_js_via_value(&parsed)
+    to_js_nulls(&parsed)
 }
 
 #[derive(Serialize)]
