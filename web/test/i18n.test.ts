@@ -1,7 +1,30 @@
-import { describe, it, expect } from 'vitest';
-import { DICTS, t, setLang, detectLang, fmt, type Key } from '../src/i18n';
+import { describe, it, expect, beforeAll } from 'vitest';
+import { DICTS, t, setLang, loadLang, addTexts, detectLang, fmt, type Key } from '../src/i18n';
+import { ZH } from '../src/i18n-zh';
+import { IMPORT_EN, IMPORT_ZH } from '../src/i18n-import';
+
+// first: the Chinese base texts are a chunk of their own (i18n-zh.ts), there once loaded
+it('gives the Chinese texts once loadLang has loaded them, English before', async () => {
+  expect(t('tab.logs', undefined, 'zh')).toBe('Logs');
+  expect(DICTS.zh['tab.logs']).toBeUndefined();
+  await loadLang('en');
+  expect(t('tab.logs', undefined, 'zh')).toBe('Logs');
+  await loadLang('zh');
+  expect(t('tab.logs', undefined, 'zh')).toBe('日志');
+  // every base text arrived
+  for (const [k, v] of Object.entries(ZH)) expect(DICTS.zh[k as Key]).toBe(v);
+  // the import preview's texts come with its chunk (view-logs-parts.ts calls addTexts)
+  expect(t('imp.close', undefined, 'en')).toBe('imp.close');
+  addTexts({ en: IMPORT_EN, zh: IMPORT_ZH });
+  expect(t('imp.close', undefined, 'en')).toBe('Close the preview');
+  expect(t('imp.close', undefined, 'zh')).toBe('关闭预览');
+});
 
 describe('i18n', () => {
+  beforeAll(async () => {
+    await loadLang('zh');
+    addTexts({ en: IMPORT_EN, zh: IMPORT_ZH });
+  });
   it('has every key in both languages, with the same placeholders', () => {
     const en = Object.keys(DICTS.en) as Key[];
     expect(Object.keys(DICTS.zh).sort()).toEqual([...en].sort());
