@@ -3,7 +3,8 @@
 // results CSV, residuals CSV and stderr text on the three shared drives (design_axis with its
 // axis.xml too) and on a simulated drive with blunders, dropouts and bad rows. Both logs go
 // to wasm in 64 KiB chunks; the CSVs are drained with takeResultsCsv()/takeResidualsCsv()
-// while the inclinometer log is pushed, and the rest is read after finish().
+// while the inclinometer log is pushed, and the rest is read after finish(). The CSVs as the app
+// makes them on request (`setCsvOnly`, bytes taken after every chunk) are the CLI's files too.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync, spawnSync } from 'node:child_process';
@@ -54,9 +55,38 @@ function viaWasm(dir, axis) {
   }
 }
 
+/** The CSVs as the app's Export tab makes them (a run with only the two CSVs on, their bytes
+ * taken after every chunk). */
+function csvOnly(dir, axis) {
+  const p = new wasm.Pipeline(readFileSync(join(dir, 'project.json'), 'utf8'), 'ts.csv', 'incl.csv');
+  try {
+    if (axis) p.setDesignAxis('axis.xml', readFileSync(join(dir, 'axis.xml')), undefined);
+    p.setCsvOnly();
+    const results = [];
+    const residuals = [];
+    const take = () => { results.push(p.takeResultsCsvBytes()); residuals.push(p.takeResidualsCsvBytes()); };
+    const ts = readFileSync(join(dir, 'ts.csv'));
+    for (let i = 0; i < ts.length; i += CHUNK) p.pushTotalStation(ts.subarray(i, i + CHUNK));
+    p.endTotalStation();
+    const incl = readFileSync(join(dir, 'incl.csv'));
+    for (let i = 0; i < incl.length; i += CHUNK) {
+      p.pushInclinometer(incl.subarray(i, i + CHUNK));
+      take();
+    }
+    p.finish();
+    take();
+    return { results: Buffer.concat(results), residuals: Buffer.concat(residuals) };
+  } finally {
+    p.free();
+  }
+}
+
 function same(name, dir, axis) {
   const n = native(dir, axis);
   const w = viaWasm(dir, axis);
+  const c = csvOnly(dir, axis);
+  assert.ok(c.results.equals(Buffer.from(n.results)), `${name}: results CSV on request`);
+  assert.ok(c.residuals.equals(Buffer.from(n.residuals)), `${name}: residuals CSV on request`);
   assert.ok(n.results.split('\n').length > 3, `${name}: results`);
   assert.equal(w.results, n.results, `${name}: results CSV`);
   assert.equal(w.residuals, n.residuals, `${name}: residuals CSV`);

@@ -50,14 +50,43 @@ pub struct GlobalTest {
     pub passed: bool,
 }
 
+/// `(χ²_{α/2}(r)/r, χ²_{1−α/2}(r)/r)`. Every cycle of a run asks for one of a few `(r, α)`
+/// (its redundancy varies with the prisms seen), and the quantiles' iterations were a twentieth
+/// of solving a cycle in the wasm: the last few pairs are remembered per thread. A remembered
+/// value is the one the computation gives (the same function of the same inputs).
+fn chi2_bounds(r: usize, alpha: f64) -> (f64, f64) {
+    use std::cell::RefCell;
+    const KEEP: usize = 16;
+    /// `r`, the bits of `α`, and the bounds.
+    type Known = (usize, u64, (f64, f64));
+    thread_local! {
+        static LAST: RefCell<Vec<Known>> = const { RefCell::new(Vec::new()) };
+    }
+    let key = (r, alpha.to_bits());
+    let known = LAST.with(|l| l.borrow().iter().find(|e| (e.0, e.1) == key).map(|e| e.2));
+    known.unwrap_or_else(|| {
+        let k = r as f64;
+        let b = (
+            chi2_quantile(alpha / 2.0, k) / k,
+            chi2_quantile(1.0 - alpha / 2.0, k) / k,
+        );
+        LAST.with(|l| {
+            let mut l = l.borrow_mut();
+            if l.len() == KEEP {
+                l.remove(0);
+            }
+            l.push((key.0, key.1, b));
+        });
+        b
+    })
+}
+
 /// The global test of `sigma0_sq` with `r` degrees of freedom at `alpha`; `None` for r = 0.
 pub fn global_test(sigma0_sq: f64, r: usize, alpha: f64) -> Option<GlobalTest> {
     if r == 0 {
         return None;
     }
-    let k = r as f64;
-    let lower = chi2_quantile(alpha / 2.0, k) / k;
-    let upper = chi2_quantile(1.0 - alpha / 2.0, k) / k;
+    let (lower, upper) = chi2_bounds(r, alpha);
     Some(GlobalTest {
         redundancy: r,
         sigma0_sq,
@@ -136,6 +165,36 @@ pub fn ellipse(qxx: f64, qxy: f64, qyy: f64) -> Ellipse {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn remembered_global_test_bounds_are_the_computed_ones() {
+        // more (r, α) pairs than are remembered, twice over, in an order that evicts them
+        for round in 0..2 {
+            for alpha in [0.001, 0.05] {
+                for r in (1..=40).rev() {
+                    let g = global_test(1.0, r, alpha).unwrap();
+                    let k = r as f64;
+                    let lo = chi2_quantile(alpha / 2.0, k) / k;
+                    let hi = chi2_quantile(1.0 - alpha / 2.0, k) / k;
+                    assert_eq!(
+                        g.lower.to_bits(),
+                        lo.to_bits(),
+                        "r {r} α {alpha} round {round}"
+                    );
+                    assert_eq!(
+                        g.upper.to_bits(),
+                        hi.to_bits(),
+                        "r {r} α {alpha} round {round}"
+                    );
+                }
+            }
+        }
+        // k = 2: χ²_p(2) = −2 ln(1 − p)
+        let g = global_test(1.0, 2, 0.05).unwrap();
+        assert!((g.lower - -(1.0f64 - 0.025).ln()).abs() < 1e-12);
+        assert!((g.upper - -(0.025f64).ln()).abs() < 1e-12);
+        assert!(global_test(1.0, 0, 0.05).is_none());
+    }
 
     #[test]
     fn delta0_for_the_default_alpha() {

@@ -233,7 +233,16 @@ pub fn robust_estimate(
         ));
     }
     let v: Vec<f64> = samples.iter().map(|x| dist(x, &est) / sd).collect();
-    let cov = Covariances::compute(samples, &prior, &p, &v, &est, sd, opts)?;
+    let cov = Covariances::compute(
+        samples,
+        &prior,
+        &p,
+        &v,
+        &est,
+        sd,
+        opts,
+        Some(opts.covariance),
+    )?;
     let d0_deg2 = match opts.covariance {
         Covariance::MSandwich => cov.m_sandwich,
         Covariance::Paper => cov.paper,
@@ -274,6 +283,10 @@ pub struct Covariances {
 }
 
 impl Covariances {
+    /// `only`: compute just that variant (the others are NaN): the estimate reports one, and
+    /// the sums of the others are a third of its work. Each variant's sums are the same
+    /// operations in the same order either way, so its value does not depend on `only`.
+    #[allow(clippy::too_many_arguments)]
     fn compute(
         x: &[[f64; 2]],
         prior: &[f64],
@@ -282,7 +295,11 @@ impl Covariances {
         est: &Vector2<f64>,
         sd: f64,
         opts: &RobustOptions,
+        only: Option<Covariance>,
     ) -> Result<Self, CoreError> {
+        let paper_on = only != Some(Covariance::MSandwich);
+        let m_on = only != Some(Covariance::Paper);
+        let rest_on = only.is_none();
         let n_eff = p.iter().filter(|&&w| w > 0.0).count() as f64;
         if n_eff < 2.0 {
             return Err(CoreError::DegenerateSamples(
@@ -300,27 +317,46 @@ impl Covariances {
             let r = Vector2::new(x[i][0] - est.x, x[i][1] - est.y);
             let d = r.norm();
             let rrt = r * r.transpose();
-            sp += p[i];
-            rr += p[i] * rrt;
-            rr2 += p[i] * p[i] * rrt;
+            if rest_on {
+                sp += p[i];
+                rr += p[i] * rrt;
+            }
+            if rest_on || m_on {
+                rr2 += p[i] * p[i] * rrt;
+            }
             if d > 0.0 {
                 let u = r / d;
-                atpa += p[i] * u * u.transpose();
-                if v[i] >= opts.k0 && v[i] < opts.k1 {
+                if paper_on {
+                    atpa += p[i] * u * u.transpose();
+                }
+                if m_on && v[i] >= opts.k0 && v[i] < opts.k1 {
                     b += p[i] * (Matrix2::identity() - u * u.transpose());
                 }
             }
-            if v[i] < opts.k0 {
+            if m_on && v[i] < opts.k0 {
                 b += prior[i] * Matrix2::identity();
             }
         }
         let nan = Matrix2::from_element(f64::NAN);
-        let paper = atpa.try_inverse().map_or(nan, |m| m * (sd * sd));
-        let alt = rr / ((n_eff - 1.0) * sp);
-        let sandwich = rr2 * (n_eff / (n_eff - 1.0)) / (sp * sp);
-        let m_sandwich = b
-            .try_inverse()
-            .map_or(nan, |binv| binv * (rr2 * (n_eff / (n_eff - 1.0))) * binv);
+        let paper = if paper_on {
+            atpa.try_inverse().map_or(nan, |m| m * (sd * sd))
+        } else {
+            nan
+        };
+        let (alt, sandwich) = if rest_on {
+            (
+                rr / ((n_eff - 1.0) * sp),
+                rr2 * (n_eff / (n_eff - 1.0)) / (sp * sp),
+            )
+        } else {
+            (nan, nan)
+        };
+        let m_sandwich = if m_on {
+            b.try_inverse()
+                .map_or(nan, |binv| binv * (rr2 * (n_eff / (n_eff - 1.0))) * binv)
+        } else {
+            nan
+        };
         Ok(Covariances {
             paper,
             alt,
@@ -346,6 +382,7 @@ impl Covariances {
             &est,
             r.sigma_d_deg,
             opts,
+            None,
         )
     }
 }
@@ -378,6 +415,39 @@ mod tests {
             Err(CoreError::NonFinite(_))
         ));
         assert!(robust_estimate(&[[0.1, 0.2]; 5], Some(&[1.0]), &o).is_err());
+    }
+
+    #[test]
+    fn the_reported_covariance_is_that_variant_of_all_four_bit_for_bit() {
+        // a cloud with outliers in both weight zones (some down-weighted, some rejected)
+        let mut s: Vec<[f64; 2]> = (0..97)
+            .map(|i| {
+                let t = i as f64;
+                [0.5 + 1e-3 * (t * 0.7).sin(), -0.2 + 1e-3 * (t * 1.3).cos()]
+            })
+            .collect();
+        s.extend([[0.5035, -0.2], [0.5, -0.1], [0.498, -0.2022]]);
+        let prior: Vec<f64> = (0..s.len()).map(|i| 1.0 + (i % 3) as f64 * 0.5).collect();
+        for cov in [Covariance::MSandwich, Covariance::Paper] {
+            let o = RobustOptions {
+                covariance: cov,
+                ..RobustOptions::default()
+            };
+            let r = robust_estimate(&s, Some(&prior), &o).unwrap();
+            assert!(r.n_rejected > 0 && r.n_downweighted > 0, "{r:?}");
+            let all = Covariances::of(&s, Some(&prior), &r, &o).unwrap();
+            let want = match cov {
+                Covariance::MSandwich => all.m_sandwich,
+                Covariance::Paper => all.paper,
+            };
+            let bits = |m: Matrix2<f64>| m.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(r.d0_deg2), bits(want), "{cov:?}");
+            assert!(all
+                .alt
+                .iter()
+                .chain(all.sandwich.iter())
+                .all(|v| v.is_finite()));
+        }
     }
 
     #[test]

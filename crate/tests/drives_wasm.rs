@@ -297,3 +297,123 @@ fn design_axis_errors_carry_the_location_and_the_reason() {
     );
     assert_eq!(text_of(&e, "zh"), "axis.csv:3：字段 'y'：无效的数值 'x'");
 }
+
+/// A run of `d` (with its axis when `axis`), set up by `setup`, drained after every chunk by
+/// `take`; `chunk` bytes at a time.
+fn run_taking(
+    d: (&str, &str, &str, Option<&str>),
+    chunk: usize,
+    setup: impl Fn(&mut Pipeline),
+    mut take: impl FnMut(&Pipeline),
+) -> Pipeline {
+    let (project, ts, incl, axis) = d;
+    let mut p = Pipeline::new(project, "ts.csv", "incl.csv")
+        .map_err(message)
+        .expect("project");
+    if let Some(a) = axis {
+        p.set_design_axis("axis.xml", a.as_bytes(), None)
+            .map_err(message)
+            .expect("axis");
+    }
+    setup(&mut p);
+    for c in ts.as_bytes().chunks(chunk) {
+        p.push_total_station(c).map_err(message).expect("ts");
+    }
+    p.end_total_station().map_err(message).expect("end ts");
+    take(&p);
+    for c in incl.as_bytes().chunks(chunk) {
+        p.push_inclinometer(c).map_err(message).expect("incl");
+        take(&p);
+    }
+    p.finish().map_err(message).expect("finish");
+    take(&p);
+    p
+}
+
+/// The CSVs on request (`setCsvOnly`, drained with `takeResultsCsvBytes` /
+/// `takeResidualsCsvBytes` after every chunk: what the app's Export tab does) are the files of a
+/// run with every output on (`resultsCsv()`, the CLI's bytes: tests/wasm_native_pipeline.test.mjs),
+/// byte for byte, whatever the chunking; the app's run (`setOutputs(false, false, false)`)
+/// writes no CSV text but has the same typed results and messages.
+#[wasm_bindgen_test]
+fn the_csvs_on_request_are_the_full_runs_files() {
+    for d in [
+        (
+            drive!("paper_example", "project.json"),
+            drive!("paper_example", "ts.csv"),
+            drive!("paper_example", "incl.csv"),
+            None,
+        ),
+        (
+            drive!("mixed_formats", "project.json"),
+            drive!("mixed_formats", "ts.csv"),
+            drive!("mixed_formats", "incl.csv"),
+            None,
+        ),
+        (
+            drive!("design_axis", "project.json"),
+            drive!("design_axis", "ts.csv"),
+            drive!("design_axis", "incl.csv"),
+            Some(drive!("design_axis", "axis.xml")),
+        ),
+    ] {
+        let full = run_taking(d, 65536, |_| {}, |_| {});
+        let (want_r, want_s) = (
+            full.results_csv().map_err(message).expect("output"),
+            full.residuals_csv().map_err(message).expect("output"),
+        );
+        assert!(want_r.lines().count() > 50 && want_s.lines().count() > 50);
+        for chunk in [997, 65536] {
+            let (mut r, mut s) = (Vec::new(), Vec::new());
+            let p = run_taking(
+                d,
+                chunk,
+                |p| p.set_csv_only().map_err(message).expect("csv only"),
+                |p| {
+                    r.extend(p.take_results_csv_bytes());
+                    s.extend(p.take_residuals_csv_bytes());
+                },
+            );
+            assert_eq!(
+                String::from_utf8(r).expect("utf-8"),
+                want_r,
+                "results, chunk {chunk}"
+            );
+            assert_eq!(
+                String::from_utf8(s).expect("utf-8"),
+                want_s,
+                "residuals, chunk {chunk}"
+            );
+            assert_eq!(
+                p.stderr_text().map_err(message).expect("output"),
+                full.stderr_text().map_err(message).expect("output")
+            );
+            assert!(p.json().is_err(), "no JSON export in a CSV-only run");
+        }
+        let app = run_taking(
+            d,
+            4099,
+            |p| {
+                p.set_outputs(false, false, Some(false))
+                    .map_err(message)
+                    .expect("output")
+            },
+            |_| {},
+        );
+        assert!(app
+            .results_csv_bytes()
+            .map_err(message)
+            .expect("output")
+            .is_empty());
+        assert!(app
+            .residuals_csv_bytes()
+            .map_err(message)
+            .expect("output")
+            .is_empty());
+        assert_eq!(app.cycles_solved(), full.cycles_solved());
+        assert_eq!(
+            app.stderr_text().map_err(message).expect("output"),
+            full.stderr_text().map_err(message).expect("output")
+        );
+    }
+}

@@ -115,12 +115,12 @@ test('import the example through the labelled inputs, solve, download results CS
   await expect(page.getByRole('table', { name: 'Residuals', exact: true }).locator('tr.flagged')).not.toHaveCount(0);
   await page.screenshot({ path: `${SHOTS}1024x768-results-cycle32.png`, fullPage: true });
   await tab(page, 'Export');
-  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download results CSV', exact: true }).click()]);
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download results CSV', exact: true }).click()]);
   const text = readFileSync((await dl.path())!, 'utf8');
   expect(text.includes('\r')).toBe(false);
   expect(text.charCodeAt(0)).not.toBe(0xfeff);
   compareResults(text, readFileSync(`${EXAMPLE}expected.csv`, 'utf8'));
-  const [dl2] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download residuals CSV', exact: true }).click()]);
+  const [dl2] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download residuals CSV', exact: true }).click()]);
   const res = readFileSync((await dl2.path())!, 'utf8');
   expect(res.split('\n').filter(Boolean).length).toBe(readFileSync(`${EXAMPLE}expected_residuals.csv`, 'utf8').split('\n').filter(Boolean).length);
   const [dl4] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download log messages', exact: true }).click()]);
@@ -283,7 +283,7 @@ test('design_axis drive with its LandXML axis: deviations and alarms match expec
   await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).getByText('alarm', { exact: true })).toHaveCount(7);
   await page.screenshot({ path: `${SHOTS}1024x768-results-axis.png` });
   await tab(page, 'Export');
-  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download results CSV', exact: true }).click()]);
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download results CSV', exact: true }).click()]);
   compareResults(readFileSync((await dl.path())!, 'utf8'), readFileSync(`${D}expected.csv`, 'utf8'));
 });
 
@@ -410,7 +410,7 @@ test('a run over two workers (reader + solver) and over one (?workers=1) give th
       // the latest cycle's guidance, with its steering (computed on request) when there is an axis
       const steer = f === axisFiles ? ((await page.locator('section.steering').first().textContent()) ?? '') : '';
       await tab(page, 'Export');
-      const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download results CSV', exact: true }).click()]);
+      const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download results CSV', exact: true }).click()]);
       got[workers].push({ workers: w, csv: readFileSync((await dl.path())!, 'utf8'), rejected, steer });
     }
   }

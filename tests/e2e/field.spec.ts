@@ -42,7 +42,7 @@ test('importing a project after the example drops its logs and axis: the user\'s
   await expect(page.locator('.guidance')).toContainText('No design axis loaded');
   await expect(page.locator('.badge.example')).toHaveCount(0);
   await tab(page, 'Export');
-  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download results CSV', exact: true }).click()]);
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download results CSV', exact: true }).click()]);
   const got = parseCsv(readFileSync((await dl.path())!, 'utf8'));
   expect(got.header).not.toContain('chainage_tail_m');
   // the attitude equals the drive's expected results (axis columns aside)
@@ -60,7 +60,7 @@ test('the example\'s results carry an "Example data" badge and file names that s
   await tab(page, 'Logs');
   await expect(page.locator('.drop').first()).toContainText('paper-example-ts.csv');
   await tab(page, 'Export');
-  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download results CSV', exact: true }).click()]);
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download results CSV', exact: true }).click()]);
   // the example's time span: first and last cycle of expected.csv
   expect(dl.suggestedFilename()).toBe('paper-example_20250916T074518-20250916T081454.results.csv');
   // the user's run is not badged
@@ -77,8 +77,8 @@ test('download names carry the project and the time span (shifts do not collide)
   await tab(page, 'Export');
   const names: string[] = [];
   for (const l of ['Download results CSV', 'Download residuals CSV', 'Download report', 'Download log messages']) {
-    // the report is made on request (a button: the cold module runs the inputs again)
-    const el = l === 'Download report' ? page.getByRole('button', { name: l, exact: true }) : page.getByRole('link', { name: l, exact: true });
+    // the CSVs and the report are made on request (buttons: the cold module runs the inputs again)
+    const el = l === 'Download log messages' ? page.getByRole('link', { name: l, exact: true }) : page.getByRole('button', { name: l, exact: true });
     const [dl] = await Promise.all([page.waitForEvent('download'), el.click()]);
     names.push(dl.suggestedFilename());
   }
@@ -109,7 +109,7 @@ test('a failed run clears the old results and says what failed', async ({ page }
   await expect(table(page)).toHaveCount(0);
   await expect(page.getByRole('tabpanel', { name: 'Results' })).toContainText('No results: the last run failed');
   await tab(page, 'Export');
-  await expect(page.getByRole('link', { name: 'Download results CSV', exact: true })).toHaveCount(0);
+  await expect(page.getByRole('button', { name: 'Download results CSV', exact: true })).toHaveCount(0);
   // and after a reload the old results do not come back
   await page.reload();
   await ready(page);

@@ -45,8 +45,9 @@ test('a long drive: paged table, residuals on selection, downloads byte-identica
     await first.click();
     await expect(page.locator('.card.residuals:not([aria-busy])').getByRole('table', { name: 'Residuals', exact: true }).or(page.getByText('No residuals for this cycle.'))).toBeVisible();
     await tab(page, 'Export');
+    // the CSVs are made on request (the same run again in the cold module's worker, both at once)
     for (const [label, file] of [['Download results CSV', R], ['Download residuals CSV', RES]] as const) {
-      const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: label, exact: true }).click()]);
+      const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 120_000 }), page.getByRole('button', { name: label, exact: true }).click()]);
       const got = readFileSync((await dl.path())!);
       const want = readFileSync(file);
       expect(got.length, `${label}: size`).toBe(want.length);

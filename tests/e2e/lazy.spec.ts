@@ -49,13 +49,8 @@ test('the first load fetches only the hot module; the report brings the cold one
   expect(await page.evaluate(() => document.documentElement.dataset.coldLoaded)).toBeUndefined();
   expect(await shown(page)).toEqual([]);
   await tab(page, 'Export');
-  const [dc] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download results CSV', exact: true }).click()]);
-  const csv = parseCsv(readFileSync((await dc.path())!, 'utf8'));
-  const k = csv.header.indexOf('hdev_tail_mm');
-  expect(k).toBeGreaterThan(0);
-  expect(csv.rows.filter((r) => r[k] !== '').length).toBe(60);
 
-  // first need: the report. The cold wasm is held back until the loading line has been seen
+  // first need: the report (the CSVs too: made on request by the cold module, below). The cold wasm is held back until the loading line has been seen
   // (and photographed at phone width: no sideways scrolling).
   let release: () => void = () => {};
   const held = new Promise<void>((r) => (release = r));
@@ -90,6 +85,12 @@ test('the first load fetches only the hot module; the report brings the cold one
   const [dj] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download results JSON', exact: true }).click()]);
   const json = JSON.parse(readFileSync((await dj.path())!, 'utf8'));
   expect(json.cycles.length).toBe(60);
+  // the results CSV of the example with its design axis (the same cold module)
+  const [dc] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download results CSV', exact: true }).click()]);
+  const csv = parseCsv(readFileSync((await dc.path())!, 'utf8'));
+  const k = csv.header.indexOf('hdev_tail_mm');
+  expect(k).toBeGreaterThan(0);
+  expect(csv.rows.filter((r) => r[k] !== '').length).toBe(60);
   expect(await shown(page)).toHaveLength(1);
 });
 
@@ -105,7 +106,7 @@ test("a design axis of the user's brings the cold module; the deviations are exp
   expect(await shown(page)).toEqual(['Loading the report and design-axis module…']);
   expect(assets(requests).some((f) => /shieldpose_cold_bg-.*\.wasm$/.test(f))).toBe(true);
   await tab(page, 'Export');
-  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download results CSV', exact: true }).click()]);
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download results CSV', exact: true }).click()]);
   const got = parseCsv(readFileSync((await dl.path())!, 'utf8'));
   const want = parseCsv(readFileSync(`${D}expected.csv`, 'utf8'));
   expect(got.header).toEqual(want.header);

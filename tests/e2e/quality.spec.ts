@@ -21,7 +21,7 @@ test('residual view: MDB equals the residuals CSV, global test and ellipses show
   const table = page.getByRole('table', { name: 'Cycle results', exact: true });
   await expect(table.locator('tbody tr')).toHaveCount(60);
   await tab(page, 'Export');
-  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: 'Download residuals CSV', exact: true }).click()]);
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download residuals CSV', exact: true }).click()]);
   const csv = parseCsv(readFileSync((await dl.path())!, 'utf8'));
   const col = (n: string) => csv.header.indexOf(n);
   expect(col('mdb')).toBe(col('flagged') + 1);

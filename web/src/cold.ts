@@ -5,7 +5,7 @@
 // its worker and its wasm are separate chunks of the web build (precached by the service worker
 // for offline use); the single-file build inlines them. While it loads, a status line says so.
 import coldWasmUrl from '../pkg-cold/shieldpose_cold_bg.wasm?url';
-import { CancelledError, runJsonExport, runReport, wasmFactory, type RunInput } from './pipeline';
+import { CancelledError, runCsvExport, runJsonExport, runReport, wasmFactory, type CsvFiles, type RunInput } from './pipeline';
 import { runCalibration as runCalibrationHere, calibrationFactory, type CalibrationInput, type CalibrationProgress, type CalibrationResult } from './calibration';
 import type { ColdFromWorker, ColdToWorker } from './cold-protocol';
 import { t } from './i18n';
@@ -170,7 +170,7 @@ class ColdEngine {
     }
     this.reqs.delete(m.req);
     if (m.type === 'error') r.reject(fromWire(m));
-    else r.resolve((m.type === 'blob' ? m.blob : m.result) as never);
+    else r.resolve((m.type === 'blob' ? m.blob : m.type === 'csv' ? m.files : m.result) as never);
   }
 
   private async ask<T>(msg: (req: number) => ColdToWorker, here: (m: ColdModule) => Promise<T>, extra: Partial<Pending> = {}): Promise<T> {
@@ -197,6 +197,11 @@ class ColdEngine {
   /** The JSON export of a run's inputs (formats.md "JSON export"). */
   async json(input: RunInput): Promise<Blob> {
     return this.ask((req) => ({ type: 'json', req, input }), (m) => runJsonExport(wasmFactory(m.Pipeline), input, () => {}, { between: yieldNow }));
+  }
+
+  /** The results and residuals CSVs of a run's inputs (the CLI's `--out` and `--residuals` files). */
+  async csv(input: RunInput): Promise<CsvFiles> {
+    return this.ask((req) => ({ type: 'csv', req, input }), (m) => runCsvExport(wasmFactory(m.Pipeline), input, { between: yieldNow }));
   }
 
   /** The HTML report of a run's inputs in `lang` (the CLI's `--report` file). */

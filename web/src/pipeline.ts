@@ -14,10 +14,12 @@ export type DriveLike = Pick<Pipeline, 'pushTotalStation' | 'endTotalStation' | 
     // a run over two workers: the reader's and the solver's side (jobs.ts)
     | 'emitJobs' | 'takeJobs' | 'finishJobs' | 'pushJobs'>>
   // the cold module's: the axis readers, the JSON export and the report
-  & Partial<Pick<ColdPipeline, 'setDesignAxis' | 'reportHtmlBytes' | 'setJsonOnly' | 'takeJsonCycles' | 'jsonHead' | 'jsonTail'>>;
+  & Partial<Pick<ColdPipeline, 'setDesignAxis' | 'reportHtmlBytes' | 'setJsonOnly' | 'takeJsonCycles' | 'jsonHead' | 'jsonTail'
+    // the CSVs on request (runCsvExport)
+    | 'setCsvOnly' | 'takeResultsCsvBytes' | 'takeResidualsCsvBytes'>>;
 
 /** What runPipeline uses of the hot module's class. */
-export type PipelineLike = DriveLike & Pick<Pipeline, 'table' | 'messages' | 'resultsCsvBytes' | 'residualsCsvBytes' | 'stderrText'>
+export type PipelineLike = DriveLike & Pick<Pipeline, 'table' | 'messages' | 'stderrText'>
   // the steering (docs/steering.md): a cycle's rows computed when it is looked at, and the ring table
   & { keepSteering?(): { rows(cycle: string): unknown; free?(): void }; rings?(): unknown };
 
@@ -214,10 +216,9 @@ function freed(p: DriveLike) {
 
 const blob = (b: Uint8Array | Uint8Array[], type: string) => new Blob((Array.isArray(b) ? b : [b]) as Uint8Array<ArrayBuffer>[], { type });
 
-/** Runs both logs through the core and returns its typed results, its messages and the
- * downloads (Blobs of the wasm bytes, no text decoding: byte-identical to the CLI's files). The
- * JSON export is not made here (it is as large as everything else together): runJsonExport
- * makes it when it is asked for. */
+/** Runs both logs through the core and returns its typed results and its messages. The
+ * downloads are not made here: the results and residuals CSVs (runCsvExport) and the JSON export
+ * (runJsonExport) are made when they are asked for, by another run of the same inputs. */
 export async function runPipeline(
   factory: PipelineFactory,
   input: RunInput,
@@ -244,15 +245,11 @@ export async function runPipeline(
   }
 }
 
-/** The outputs of a finished run (the one worker's or the solver's): the downloads as Blobs of
- * the wasm bytes, the typed results, the messages, the ring table. */
+/** The outputs of a finished run (the one worker's or the solver's): the typed results, the
+ * messages, the ring table (and the report, from a core that makes it during the run). */
 export function outputsOf(p: PipelineLike, input: RunInput, steer: SteeringSource | null, timings: RunTimings, t0: number, now: () => number): RunOutput {
   const f1 = now();
-  const files: RunFiles = {
-    resultsCsv: blob(p.resultsCsvBytes(), 'text/csv'),
-    residualsCsv: blob(p.residualsCsvBytes(), 'text/csv'),
-    ...(typeof p.reportHtmlBytes === 'function' ? { reportHtml: blob(p.reportHtmlBytes(input.lang), 'text/html') } : {}),
-  };
+  const files: RunFiles = typeof p.reportHtmlBytes === 'function' ? { reportHtml: blob(p.reportHtmlBytes(input.lang), 'text/html') } : {};
   const table = p.table();
   timings.outputs = now() - f1;
   return {
@@ -278,11 +275,12 @@ export function steeringSource(p: PipelineLike, input: RunInput): SteeringSource
   };
 }
 
-/** The solver's side of setting up a run (one worker, or the solver of two): results, residuals
- * and the report summary, no JSON; the kept samples for the typed results only. */
+/** The solver's side of setting up a run (one worker, or the solver of two): the typed results
+ * and the report summary, no CSV text (made on request: runCsvExport), no JSON; the kept samples
+ * for the typed results only. */
 export function setupOutputs(p: PipelineLike, input: RunInput) {
   // the report's summary only in a core that makes the report (the hot module does not: cold.ts)
-  p.setOutputs?.(false, typeof p.reportHtmlBytes === 'function');
+  p.setOutputs?.(false, typeof p.reportHtmlBytes === 'function', false);
   if (typeof p.keepSamples === 'function') p.keepSamples(input.keepSamples ?? KEEP_SAMPLES);
   // the samples go to the typed results only: the JSON export stays the CLI's
   if (typeof p.samplesInJson === 'function') p.samplesInJson(false);
@@ -312,6 +310,41 @@ export async function runJsonExport(factory: Factory<DriveLike>, input: RunInput
   }
 }
 
+/** The results and residuals CSVs of a run (the CLI's `--out` and `--residuals` files, byte for
+ * byte), made by running the same inputs again with only the two CSVs on; their bytes are taken
+ * out of wasm memory after each chunk (no text decoding) into the Blobs. */
+export async function runCsvExport(factory: Factory<DriveLike>, input: RunInput, opts: RunOptions = {}): Promise<CsvFiles> {
+  const p = factory(input.projectJson, input.tsName, input.inclName);
+  const results: Uint8Array[] = [];
+  const residuals: Uint8Array[] = [];
+  const take = (p: DriveLike) => {
+    const r = p.takeResultsCsvBytes!();
+    if (r.length) results.push(r);
+    const s = p.takeResidualsCsvBytes!();
+    if (s.length) residuals.push(s);
+  };
+  try {
+    await drive(p, input, () => {}, opts, {
+      setup(p) {
+        if (typeof p.setCsvOnly !== 'function' || typeof p.takeResultsCsvBytes !== 'function' || typeof p.takeResidualsCsvBytes !== 'function') throw new Error('this build of the core cannot make the CSV files');
+        p.setCsvOnly();
+      },
+      // the headers are written when the total-station log ends
+      afterTs: take,
+      drain: take,
+    });
+    return { resultsCsv: blob(results, 'text/csv'), residualsCsv: blob(residuals, 'text/csv') };
+  } finally {
+    freed(p);
+  }
+}
+
+/** The two CSV downloads of a run. */
+export interface CsvFiles {
+  resultsCsv: Blob;
+  residualsCsv: Blob;
+}
+
 /** The HTML report of a run (the CLI's `--report` file, in `lang`), made by running the same
  * inputs again with only the report's summary kept (the cold module: web/pkg-cold). */
 export async function runReport(factory: Factory<DriveLike>, input: RunInput, lang?: string, opts: RunOptions = {}): Promise<Blob> {
@@ -320,12 +353,8 @@ export async function runReport(factory: Factory<DriveLike>, input: RunInput, la
     await drive(p, input, () => {}, opts, {
       setup(p) {
         if (typeof p.reportHtmlBytes !== 'function' || typeof p.setOutputs !== 'function') throw new Error('this build of the core cannot make the report');
-        p.setOutputs(false, true);
-      },
-      drain(p) {
-        // the CSVs are not kept (they were downloaded from the run itself)
-        p.takeResultsCsv?.();
-        p.takeResidualsCsv?.();
+        // the report's summary only, no CSV text
+        p.setOutputs(false, true, false);
       },
     });
     return blob(p.reportHtmlBytes!(lang ?? input.lang), 'text/html');

@@ -12,11 +12,12 @@ import type { CycleSteering, RingRecord, SteeringRow } from './steering';
 
 export type { ResultTable, RunMessages };
 
-/** The downloads of a run (what IndexedDB keeps too), byte-identical to the CLI's files. The
- * JSON export is made on request (runJsonExport: another run of `inputs`). */
+/** The downloads a run made itself (what IndexedDB keeps too), byte-identical to the CLI's files:
+ * none in this app's runs (the CSVs, the JSON export and the report are made on request by another
+ * run of `inputs`: runCsvExport, runJsonExport, runReport); saved runs of older apps have them. */
 export interface RunFiles {
-  resultsCsv: Blob;
-  residualsCsv: Blob;
+  resultsCsv?: Blob;
+  residualsCsv?: Blob;
   reportHtml?: Blob;
 }
 
@@ -336,7 +337,7 @@ export function storedOf(s: RunHead): StoredOutput {
 /** Whether a saved value is a run this app can show (saved runs of older apps kept CSV text). */
 export function isStoredOutput(o: unknown): o is StoredOutput {
   const s = o as StoredOutput | null;
-  return !!s && s.table instanceof Blob && !!s.files && s.files.resultsCsv instanceof Blob && !!s.messages && Array.isArray(s.messages.files);
+  return !!s && s.table instanceof Blob && !!s.files && (s.files.resultsCsv instanceof Blob || !!s.inputs) && !!s.messages && Array.isArray(s.messages.files);
 }
 
 // ------------------------------------------------------------------ packing for IndexedDB

@@ -8,6 +8,7 @@ import { emptyProject, serializeProject } from './project';
 import { downloadStem } from './state';
 import { store } from './store';
 import { S, setOutput, announce, panels } from './app';
+import type { CsvFiles, RunInput } from './pipeline';
 import { render, cancelRun } from './main';
 
 // ---------------------------------------------------------------- export
@@ -33,8 +34,11 @@ export function renderExport() {
       out && S.outExample ? h('p', { class: 'note example' }, h('span', { class: 'badge example' }, t('example.badge')), ' ', t('example.note')) : null,
       out
         ? h('div', { class: 'btncol' },
-            link('export.results', out.files.resultsCsv, `${stem}.results.csv`, 'text/csv'),
-            link('export.residuals', out.files.residualsCsv, `${stem}.residuals.csv`, 'text/csv'),
+            // a saved run of an older app has its CSVs; else they are made on request (cold module)
+            out.files.resultsCsv ? link('export.results', out.files.resultsCsv, `${stem}.results.csv`, 'text/csv')
+              : out.inputs ? onRequest('export.results', 'export.csvMaking', 'export.csvFailed', () => csvOf(out.inputs!).then((f) => f.resultsCsv), `${stem}.results.csv`) : null,
+            out.files.residualsCsv ? link('export.residuals', out.files.residualsCsv, `${stem}.residuals.csv`, 'text/csv')
+              : out.inputs ? onRequest('export.residuals', 'export.csvMaking', 'export.csvFailed', () => csvOf(out.inputs!).then((f) => f.residualsCsv), `${stem}.residuals.csv`) : null,
             // a saved run of an older app has its report; else it is made on request (cold module)
             out.files.reportHtml !== undefined ? link('export.report', out.files.reportHtml, `${stem}.report.html`, 'text/html')
               : out.inputs ? onRequest('export.report', 'export.reportMaking', 'export.reportFailed', () => cold.report(out.inputs!, getLang()), `${stem}.report.html`) : null,
@@ -50,9 +54,23 @@ export function renderExport() {
       h('button', { type: 'button', class: 'btn danger', onclick: () => void clearAll() }, t('export.clear'))));
 }
 
-/** The JSON export (as large as all other downloads together: 190 MB for a 100 MB log) and the
- * HTML report are made when asked for, by the cold module (cold.ts, loaded on first need) running
- * the run's inputs again in its worker (a few seconds). */
+/** The two CSVs of a run's inputs, made once by one run for both downloads (kept while the inputs
+ * are those of the run shown; a failure is not kept). */
+const csvs = new WeakMap<RunInput, Promise<CsvFiles>>();
+function csvOf(input: RunInput): Promise<CsvFiles> {
+  let p = csvs.get(input);
+  if (!p) {
+    p = cold.csv(input);
+    csvs.set(input, p);
+    p.catch(() => csvs.delete(input));
+  }
+  return p;
+}
+
+/** The results and residuals CSVs (the app shows the typed results; writing the CSV text was
+ * 15–20 % of a run's solving), the JSON export (as large as all other downloads together: 190 MB
+ * for a 100 MB log) and the HTML report are made when asked for, by the cold module (cold.ts,
+ * loaded on first need) running the run's inputs again in its worker (a few seconds). */
 function onRequest(label: Key, making: Key, failed: Key, make: () => Promise<Blob>, name: string) {
   const b = h('button', { type: 'button', class: 'btn' }, t(label)) as HTMLButtonElement;
   b.onclick = async () => {

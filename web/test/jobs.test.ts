@@ -48,14 +48,11 @@ async function both(inp: RunInput, chunkBytes: number): Promise<RunOutput> {
   }
 }
 
-const text = (b: Blob | undefined) => b!.text();
-
-async function same(got: RunOutput, want: RunOutput) {
-  expect(await text(got.files.resultsCsv)).toBe(await text(want.files.resultsCsv));
-  expect(await text(got.files.residualsCsv)).toBe(await text(want.files.residualsCsv));
-  // the hot module makes no report (the cold one does, on request)
-  expect(got.files.reportHtml === undefined).toBe(want.files.reportHtml === undefined);
-  if (want.files.reportHtml) expect(await text(got.files.reportHtml)).toBe(await text(want.files.reportHtml));
+function same(got: RunOutput, want: RunOutput) {
+  // the CSVs are made on request (csv-export.test.ts; crate/tests/job_codec.rs checks the split
+  // run's CSVs against the one run's), the report by the cold module
+  expect(got.files).toEqual({});
+  expect(want.files).toEqual({});
   expect(got.stderrText).toBe(want.stderrText);
   expect(got.messages).toEqual(want.messages);
   expect(got.table).toEqual(want.table);
@@ -69,7 +66,7 @@ describe('a run over two workers', () => {
   for (const [d, axis] of [['paper_example', false], ['mixed_formats', false], ['design_axis', true]] as const) {
     it(`gives the one-worker run's outputs: ${d}`, async () => {
       const want = await runPipeline(wasmFactory(Pipeline), input(d, axis), () => {}, { chunkBytes: 1 << 16 });
-      for (const chunk of [1 << 16, 4099]) await same(await both(input(d, axis), chunk), want);
+      for (const chunk of [1 << 16, 4099]) same(await both(input(d, axis), chunk), want);
       // the run is the drive's: its expected results CSV's cycles, its stderr's rejected rows
       const expected = file(d, 'expected.csv').toString('utf8').trim().split('\n').length - 1;
       expect(want.cyclesSolved).toBe(expected);

@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { runJsonExport, runPipeline, wasmFactory, CancelledError, KEEP_SAMPLES, type PipelineLike, type Progress } from '../src/pipeline';
+import { runCsvExport, runJsonExport, runPipeline, wasmFactory, CancelledError, KEEP_SAMPLES, type PipelineLike, type Progress } from '../src/pipeline';
 import { tableFromCsv } from './table-from-csv';
 import type { ResultTable, RunMessages } from '../pkg/shieldpose.js';
 
@@ -48,7 +48,7 @@ describe('runPipeline', () => {
     expect((plain as unknown as MockPipeline).calls.some((c) => c.startsWith('keep'))).toBe(false);
   });
 
-  it('pushes both files in chunks, in order, and returns the typed results and the download bytes unchanged', async () => {
+  it('pushes both files in chunks, in order, and returns the typed results (no CSV text: made on request)', async () => {
     let made: MockPipeline | null = null;
     const progress: Progress[] = [];
     const out = await runPipeline(
@@ -67,8 +67,7 @@ describe('runPipeline', () => {
     expect(m.calls.at(-1)).toBe('finish');
     expect(m.calls.filter((c) => c.startsWith('ts:')).length).toBe(Math.ceil(tsText.length / 100));
     expect(out.stderrText).toBe('ts.csv: 2 rows read, 2 accepted, 0 rejected\n');
-    expect(await out.files.resultsCsv.text()).toBe('cycle,time,status\n1,1,ok\n');
-    expect(out.files.resultsCsv.type).toBe('text/csv');
+    expect(out.files).toEqual({});
     expect(out.table.cycle).toEqual(['1']);
     expect(out.messages.files[0].path).toBe('ts.csv');
     expect(out.cyclesSolved).toBe(1);
@@ -132,6 +131,42 @@ describe('JSON export on request', () => {
     expect(m.freed).toBe(true);
     // a core without it says so
     await expect(runJsonExport((p, a, c) => new MockPipeline(p, a, c), input)).rejects.toThrow(/cannot make the JSON export/);
+  });
+});
+
+describe('CSVs on request', () => {
+  it('the run asks the core for no CSV text', async () => {
+    const args: unknown[][] = [];
+    class O extends MockPipeline {
+      setOutputs(...a: unknown[]) { args.push(a); }
+    }
+    await runPipeline((p, a, c) => new O(p, a, c), { projectJson: '{}', ts: new Blob([tsText]), tsName: 't', incl: new Blob([inclText]), inclName: 'i' }, () => {});
+    expect(args).toEqual([[false, false, false]]);
+  });
+
+  it('runs the inputs again with only the CSVs on and takes their bytes as they come, headers first', async () => {
+    class C extends MockPipeline {
+      res = '';
+      resid = '';
+      setCsvOnly() { this.calls.push('csvOnly'); }
+      endTotalStation() { super.endTotalStation(); this.res += 'H1\n'; this.resid += 'H2\n'; }
+      pushInclinometer(c: Uint8Array) { super.pushInclinometer(c); this.res += `r${this.calls.length}\n`; this.resid += `s${this.calls.length}\n`; }
+      finish() { super.finish(); this.res += 'last\n'; }
+      takeResultsCsvBytes() { const b = enc(this.res); this.res = ''; return b; }
+      takeResidualsCsvBytes() { const b = enc(this.resid); this.resid = ''; return b; }
+    }
+    let made: C | null = null;
+    const input = { projectJson: '{}', ts: new Blob([tsText]), tsName: 't', incl: new Blob([inclText]), inclName: 'i' };
+    const f = await runCsvExport((p, a, c) => (made = new C(p, a, c)), input, { chunkBytes: 1000 });
+    const m = made as unknown as C;
+    expect(m.calls.indexOf('csvOnly')).toBeLessThan(m.calls.findIndex((c) => c.startsWith('ts:')));
+    const pushes = m.calls.map((c, i) => (c.startsWith('incl:') ? i + 1 : 0)).filter((i) => i);
+    expect(pushes.length).toBe(Math.ceil(inclText.length / 1000));
+    expect(await f.resultsCsv.text()).toBe(`H1\n${pushes.map((i) => `r${i}\n`).join('')}last\n`);
+    expect(await f.residualsCsv.text()).toBe(`H2\n${pushes.map((i) => `s${i}\n`).join('')}`);
+    expect(f.resultsCsv.type).toBe('text/csv');
+    expect(m.freed).toBe(true);
+    await expect(runCsvExport((p, a, c) => new MockPipeline(p, a, c), input)).rejects.toThrow(/cannot make the CSV files/);
   });
 });
 

@@ -55,7 +55,7 @@ pub use error::PipelineError;
 pub use export::{
     summary_line, text_field, DESIGN_AXIS_COLUMNS, RESIDUALS_COLUMNS, RESULTS_COLUMNS,
 };
-pub use observer::CycleObserver;
+pub use observer::{CycleObserver, RunSize};
 pub use project::SteeringJson;
 pub use project::{
     linear_unit_of, CycleSplit, CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson,

@@ -3,8 +3,21 @@
 
 use super::CycleResult;
 
+/// What a run knows of its size when its cycles are fixed, before the first cycle result: for
+/// an observer to reserve its memory at once (in the wasm, growing dozens of vectors by doubling
+/// was a tenth of the solver's time). No output may depend on it.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct RunSize {
+    /// Cycles of the total-station log (each gives one cycle result).
+    pub cycles: usize,
+    /// At most this many inclinometer samples are kept in all (`Pipeline::keep_samples`).
+    pub kept_samples: usize,
+}
+
 /// Takes each cycle result in cycle order; `finish` after the last one.
 pub trait CycleObserver: Send {
+    /// The run's size, once, before the first cycle (default: nothing to reserve).
+    fn begin(&mut self, _size: RunSize) {}
     fn cycle(&mut self, c: &CycleResult) -> std::io::Result<()>;
     fn finish(&mut self) -> std::io::Result<()> {
         Ok(())
@@ -27,6 +40,12 @@ impl std::fmt::Debug for Observers {
 impl Observers {
     pub(crate) fn add(&mut self, o: Box<dyn CycleObserver>) {
         self.list.push(o);
+    }
+
+    pub(crate) fn begin(&mut self, size: RunSize) {
+        for o in &mut self.list {
+            o.begin(size);
+        }
     }
 
     pub(crate) fn cycle(&mut self, c: &CycleResult) {

@@ -6,7 +6,7 @@
 //! for bit: the same [`steering_of`] on the same numbers, the trend from the same
 //! `trend_cycles` cycles before it ([`TrendWindow`] depends on its last points only).
 
-use super::observer::CycleObserver;
+use super::observer::{CycleObserver, RunSize};
 use super::results::{AxisColumns, CycleResult, Outcome, Solved};
 use super::steering::{steering_of, CycleSteering};
 use crate::design_axis::DesignAxis;
@@ -118,6 +118,13 @@ impl SteeringLog {
 pub struct SteeringLogger(pub SharedSteeringLog);
 
 impl CycleObserver for SteeringLogger {
+    fn begin(&mut self, size: RunSize) {
+        let mut log = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        let more = size.cycles.saturating_sub(log.kept.len());
+        log.kept.reserve(more);
+        log.by_name.reserve(more);
+    }
+
     fn cycle(&mut self, c: &CycleResult) -> std::io::Result<()> {
         if let Outcome::Solved(s) = &c.outcome {
             let mut log = self.0.lock().unwrap_or_else(|e| e.into_inner());

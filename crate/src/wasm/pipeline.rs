@@ -108,7 +108,7 @@ impl Pipeline {
         };
         // the hot module (web app) has neither the JSON export nor the report: both off there
         let cold = cfg!(any(feature = "cold", not(feature = "hot")));
-        p.set_outputs(cold, cold)?;
+        p.set_outputs(cold, cold, None)?;
         let table = Box::new(p.table.clone());
         p.running()?.observe(table).map_err(err)?;
         Ok(p)
@@ -130,14 +130,23 @@ impl Pipeline {
 
     /// Whether the run keeps the JSON export's cycles (`json()`) and the report's per-cycle
     /// summary (`reportHtml()`); both on by default. Turn them off for a long log whose results
-    /// are drained with `takeResultsCsv()`. Call before `endTotalStation`.
+    /// are drained with `takeResultsCsv()`. `csv` (default on): whether the run writes the
+    /// results and residuals CSVs at all; the app's run does not (its results are `table()`,
+    /// the CSVs are made for a download by another run, `setCsvOnly`). Call before
+    /// `endTotalStation`.
     #[wasm_bindgen(js_name = setOutputs)]
-    pub fn set_outputs(&mut self, json: bool, report: bool) -> Result<(), JsError> {
+    pub fn set_outputs(
+        &mut self,
+        json: bool,
+        report: bool,
+        csv: Option<bool>,
+    ) -> Result<(), JsError> {
+        let csv = csv.unwrap_or(true);
         let (results, residuals) = (self.results.clone(), self.residuals.clone());
         let json_buf = json.then(Buf::default);
         let outputs = StreamOutputs {
-            results: Some(Box::new(results)),
-            residuals: Some(Box::new(residuals)),
+            results: csv.then(|| Box::new(results) as Box<dyn std::io::Write + Send>),
+            residuals: csv.then(|| Box::new(residuals) as Box<dyn std::io::Write + Send>),
             json_cycles: json_buf
                 .clone()
                 .map(|b| Box::new(b) as Box<dyn std::io::Write + Send>),
@@ -165,6 +174,40 @@ impl Pipeline {
         self.running()?.stream(outputs).map_err(err)?;
         (self.json, self.report) = (Some(json_buf), false);
         Ok(())
+    }
+
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
+    /// Only the results and residuals CSVs (for a download made after the run, as another run
+    /// of the same files: the app's run writes neither, `setOutputs(.., .., false)`): no JSON
+    /// export, no report. Drain them with `takeResultsCsvBytes()` / `takeResidualsCsvBytes()`
+    /// after each chunk and after `finish()`; together the takes are the CLI's `--out` and
+    /// `--residuals` files byte for byte. Call before `endTotalStation`, instead of `setOutputs`.
+    #[wasm_bindgen(js_name = setCsvOnly)]
+    pub fn set_csv_only(&mut self) -> Result<(), JsError> {
+        let outputs = StreamOutputs {
+            results: Some(Box::new(self.results.clone())),
+            residuals: Some(Box::new(self.residuals.clone())),
+            json_cycles: None,
+            report: false,
+        };
+        self.running()?.stream(outputs).map_err(err)?;
+        (self.json, self.report) = (None, false);
+        Ok(())
+    }
+
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
+    /// The results CSV's bytes written since the last take (the header comes with the first),
+    /// emptying the buffer; at any time (see `setCsvOnly`).
+    #[wasm_bindgen(js_name = takeResultsCsvBytes)]
+    pub fn take_results_csv_bytes(&self) -> Vec<u8> {
+        self.results.take_bytes()
+    }
+
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
+    /// The residuals CSV's bytes written since the last take, emptying the buffer.
+    #[wasm_bindgen(js_name = takeResidualsCsvBytes)]
+    pub fn take_residuals_csv_bytes(&self) -> Vec<u8> {
+        self.residuals.take_bytes()
     }
 
     #[cfg(any(feature = "cold", not(feature = "hot")))]

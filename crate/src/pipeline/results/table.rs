@@ -10,7 +10,7 @@
 
 use super::{CycleResult, Outcome};
 use crate::pipeline::time::parse_time_ns;
-use crate::pipeline::CycleObserver;
+use crate::pipeline::{CycleObserver, RunSize};
 use std::sync::{Arc, Mutex};
 
 /// The per-cycle number columns, in the order of [`cycle_numbers`]. The results CSV's columns
@@ -214,6 +214,8 @@ pub struct ResultTable {
     /// Per kept sample: pitch, roll (degrees), interleaved; and its final robust weight.
     pub samples_deg: Vec<f64>,
     pub sample_weights: Vec<f64>,
+    /// The cycles and kept samples announced by [`Self::reserve`] (0: none).
+    expected: (usize, usize),
 }
 
 impl ResultTable {
@@ -258,10 +260,56 @@ impl ResultTable {
         }
     }
 
+    /// Reserves room for `size.cycles` more cycles; the residual rows and kept samples are
+    /// reserved at the first cycle that has some, for as many in each cycle still to come
+    /// (the samples within `size.kept_samples`), see [`Self::push`].
+    pub fn reserve(&mut self, size: RunSize) {
+        if self.numbers.len() != CYCLE_F64.len() {
+            *self = ResultTable::new();
+        }
+        let n = size.cycles;
+        self.cycle.reserve(n);
+        self.time.reserve(n);
+        self.status.reserve(n);
+        self.excluded.reserve(n);
+        self.status_code.reserve(n);
+        self.status_message.reserve(n);
+        for col in &mut self.numbers {
+            col.reserve(n);
+        }
+        self.residual_start.reserve(n);
+        self.sample_start.reserve(n);
+        self.expected = (self.len() + n, size.kept_samples);
+    }
+
+    /// At the first cycle with residual rows (kept samples): room for as many in each cycle
+    /// still to come.
+    fn reserve_rows(&mut self, s: &super::Solved) {
+        let left = self.expected.0.saturating_sub(self.len());
+        if self.residual_observation.capacity() == 0 {
+            let n = s.residuals.len() * left;
+            self.residual_observation.reserve(n);
+            self.residual_unit.reserve(n);
+            self.residual_flagged.reserve(n);
+            for col in &mut self.residual_numbers {
+                col.reserve(n);
+            }
+        }
+        let kept = s.robust.as_ref().and_then(|r| r.samples_deg.as_ref());
+        if let (Some(x), 0) = (kept, self.sample_weights.capacity()) {
+            let n = (x.len() * left).min(self.expected.1);
+            self.samples_deg.reserve(2 * n);
+            self.sample_weights.reserve(n);
+        }
+    }
+
     /// Appends a cycle.
     pub fn push(&mut self, c: &CycleResult) {
         if self.numbers.len() != CYCLE_F64.len() {
             *self = ResultTable::new();
+        }
+        if let Outcome::Solved(s) = &c.outcome {
+            self.reserve_rows(s);
         }
         self.cycle.push(c.cycle.clone());
         self.time.push(c.time.clone());
@@ -316,6 +364,12 @@ impl ResultTable {
 pub struct TableObserver(pub Arc<Mutex<ResultTable>>);
 
 impl CycleObserver for TableObserver {
+    fn begin(&mut self, size: RunSize) {
+        if let Ok(mut t) = self.0.lock() {
+            t.reserve(size);
+        }
+    }
+
     fn cycle(&mut self, c: &CycleResult) -> std::io::Result<()> {
         self.0
             .lock()

@@ -94,7 +94,7 @@ impl Pipeline {
         let State::TotalStation(t) = std::mem::replace(&mut self.state, State::Ended) else {
             return Err(PipelineError::Order("the total-station stage ended"));
         };
-        let solving = self.start_solving(t.solver, rings, t.thread);
+        let solving = self.start_solving(t.solver, cycles, rings, t.thread);
         self.state = State::Inclinometer(Box::new(InclStage {
             csv: ChunkedCsv::default(),
             reader: None,

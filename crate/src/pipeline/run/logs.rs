@@ -153,7 +153,7 @@ impl Pipeline {
             w.begin(cycles.len(), rings);
             Solving::Encode(w)
         } else {
-            self.start_solving(solver, rings, thread)
+            self.start_solving(solver, cycles.len(), rings, thread)
         };
         let mut by_start: Vec<usize> = (0..cycles.len()).collect();
         by_start.sort_by_key(|&i| cycles[i].lo_ns);
@@ -178,10 +178,15 @@ impl Pipeline {
     pub(super) fn start_solving(
         &mut self,
         mut solver: Box<Solver>,
+        cycles: usize,
         rings: bool,
         thread: bool,
     ) -> Solving {
         self.attach_rings(rings, &mut solver);
+        solver.observers.begin(crate::pipeline::RunSize {
+            cycles,
+            kept_samples: solver.keep.map_or(0, |k| k.0),
+        });
         if let Sink::Stream(s) = &mut solver.sink {
             let axis: &[&str] = if self.axis.is_some() {
                 &export::DESIGN_AXIS_COLUMNS
