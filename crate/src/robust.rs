@@ -107,7 +107,8 @@ fn weighted_mean(x: &[[f64; 2]], p: &[f64]) -> Option<Vector2<f64>> {
 }
 
 /// Median by selection (linear time); the mean of the two middle values for even counts.
-fn median(mut v: Vec<f64>) -> f64 {
+/// Reorders `v`.
+fn median(v: &mut [f64]) -> f64 {
     let n = v.len();
     let (left, mid, _) = v.select_nth_unstable_by(n / 2, f64::total_cmp);
     let mid = *mid;
@@ -172,10 +173,18 @@ pub fn robust_estimate(
     let mut est = weighted_mean(samples, &p).ok_or_else(degenerate)?;
     let mut first_scale = None;
     if opts.start == Start::Median {
-        let mp = median(samples.iter().map(|x| x[0]).collect());
-        let ms = median(samples.iter().map(|x| x[1]).collect());
-        let sp = MAD_SCALE * median(samples.iter().map(|x| (x[0] - mp).abs()).collect());
-        let ss = MAD_SCALE * median(samples.iter().map(|x| (x[1] - ms).abs()).collect());
+        // one buffer for the four medians (each filled in sample order, as a fresh one)
+        let mut buf = vec![0.0; n];
+        let mut median_of = |f: &dyn Fn(&[f64; 2]) -> f64| {
+            for (b, x) in buf.iter_mut().zip(samples) {
+                *b = f(x);
+            }
+            median(&mut buf)
+        };
+        let mp = median_of(&|x| x[0]);
+        let ms = median_of(&|x| x[1]);
+        let sp = MAD_SCALE * median_of(&|x| (x[0] - mp).abs());
+        let ss = MAD_SCALE * median_of(&|x| (x[1] - ms).abs());
         est = Vector2::new(mp, ms);
         // More than half of the samples on one value gives MAD = 0: fall back to the RMS scale
         // about the median (a quantised sensor at rest), which is > 0 as not all are equal.
@@ -190,12 +199,25 @@ pub fn robust_estimate(
     let mut d2 = vec![0.0; n];
     while iterations < opts.max_iter {
         iterations += 1;
-        for (di, xi) in d2.iter_mut().zip(samples) {
-            *di = dist2(xi, &est);
-        }
-        let sd = first_scale.take().unwrap_or_else(|| {
-            (d2.iter().zip(&p).map(|(d, w)| w * d).sum::<f64>() / (n as f64 - 1.0)).sqrt()
-        });
+        // The distances and, after the first pass, the weighted sum of their squares in one
+        // loop: the terms in sample order from −0.0 (the identity of `+`, as `Sum` starts),
+        // so the sum is the one of a separate pass bit for bit.
+        let sd = match first_scale.take() {
+            Some(s) => {
+                for (di, xi) in d2.iter_mut().zip(samples) {
+                    *di = dist2(xi, &est);
+                }
+                s
+            }
+            None => {
+                let mut s = -0.0;
+                for ((di, xi), w) in d2.iter_mut().zip(samples).zip(&p) {
+                    *di = dist2(xi, &est);
+                    s += w * *di;
+                }
+                (s / (n as f64 - 1.0)).sqrt()
+            }
+        };
         if !(sd > 0.0) {
             return Err(CoreError::DegenerateSamples(
                 "zero spread of the weighted samples".into(),

@@ -122,7 +122,7 @@ fn flatten(project: &Project, sol: &CycleSolution, keep: Option<&[[f64; 2]]>) ->
             )
         })
     };
-    let mut residuals = Vec::new();
+    let mut residuals = Vec::with_capacity(2 + 3 * (f.prisms.len() + sol.excluded.len()));
     if let Some(p) = &f.prior {
         let cos_alpha = (1.0 - f.sin_alpha_ts * f.sin_alpha_ts).sqrt();
         // The sin-roll pseudo-observation is reported as roll: divided by cos(alpha_ts).
