@@ -220,6 +220,8 @@ export const ZH: Record<BaseKey, string> = {
   'export.json': '下载结果 JSON',
   'results.oldSaved': '旧版本应用保存的结果无法显示：请重新点击“解算”。',
   'export.jsonMaking': '正在生成 JSON 导出…',
+  'export.csvMaking': '正在生成 CSV 文件…',
+  'export.csvFailed': 'CSV 文件生成失败：{msg}',
   'export.jsonFailed': 'JSON 导出失败：{msg}',
   'export.reportMaking': '正在生成报告…',
   'export.reportFailed': '报告生成失败：{msg}',

@@ -221,6 +221,8 @@ const en = {
   'export.json': 'Download results JSON',
   'results.oldSaved': 'The results saved by an older version of the app cannot be shown: press Solve again.',
   'export.jsonMaking': 'Making the JSON export…',
+  'export.csvMaking': 'Making the CSV file…',
+  'export.csvFailed': 'The CSV file failed: {msg}',
   'export.jsonFailed': 'The JSON export failed: {msg}',
   'export.reportMaking': 'Making the report…',
   'export.reportFailed': 'The report failed: {msg}',
