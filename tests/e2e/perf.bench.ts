@@ -14,6 +14,10 @@ const CLI = join(process.env.CARGO_TARGET_DIR ?? `${ROOT}target`, 'release', 'sh
 const CYCLES = Number(process.env.E2E_BIG_CYCLES ?? 22000);
 /** the app's run over two workers (reader + solver, the default) and over one (`?workers=1`) */
 const WORKERS = (process.env.E2E_BENCH_WORKERS ?? '2,1').split(',').map(Number);
+/** runs per worker count (the machine is shared: a few runs show the spread) */
+const REPEAT = Math.max(1, Number(process.env.E2E_BENCH_REPEAT ?? 1));
+/** an existing drive of `simulate` (project.json, ts.csv, incl.csv, axis.xml) instead of a new one */
+const BIG_DIR = process.env.E2E_BIG_DIR;
 const load = () => `load average ${loadavg().map((x) => x.toFixed(2)).join(', ')} (uptime)`;
 
 const RECORD = `${ROOT}test-results/bench-web.json`;
@@ -26,14 +30,16 @@ function note(name: string, value: string, num?: number, unit?: string) {
   appendFileSync(RECORD, JSON.stringify({ at: new Date().toISOString(), name, value, ...(num !== undefined ? { num, unit } : {}) }) + '\n');
 }
 
+const t2 = (t: Record<string, number> | undefined) => t?.workers === 2;
+
 test('bench: a 100 MB inclinometer log imported and solved in the browser', async ({ browser }) => {
   test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
   test.skip(!existsSync(CLI), `no native CLI at ${CLI} (cargo build --release --bin shieldpose)`);
   test.setTimeout(300_000);
   const dir = mkdtempSync(join(tmpdir(), 'sp-big-'));
   try {
-    const d = join(dir, 'drive');
-    execFileSync(CLI, ['simulate', '--out', d, '--cycles', String(CYCLES), '--seed', '11', '--blunders', '5', '--dropouts', '0.01', '--bad-rows', '5'], { stdio: 'pipe' });
+    const d = BIG_DIR ?? join(dir, 'drive');
+    if (!BIG_DIR) execFileSync(CLI, ['simulate', '--out', d, '--cycles', String(CYCLES), '--seed', '11', '--blunders', '5', '--dropouts', '0.01', '--bad-rows', '5'], { stdio: 'pipe' });
     const incl = join(d, 'incl.csv');
     const inclBytes = statSync(incl).size;
     expect(inclBytes, 'incl.csv ≥ 100 MB').toBeGreaterThanOrEqual(100e6);
@@ -43,7 +49,7 @@ test('bench: a 100 MB inclinometer log imported and solved in the browser', asyn
       '--out', R, '--residuals', RES, '--design-axis', join(d, 'axis.xml')], { stdio: 'pipe' });
     const cliS = (Date.now() - c0) / 1000;
     note('native CLI solve (same files, reference)', `${cliS.toFixed(1)} s = ${((inclBytes + statSync(join(d, 'ts.csv')).size) / 1e6 / cliS).toFixed(1)} MB/s; ${load()}`, (inclBytes + statSync(join(d, 'ts.csv')).size) / 1e6 / cliS, 'MB/s');
-    for (const workers of WORKERS) {
+    for (const workers of WORKERS.flatMap((w) => Array<number>(REPEAT).fill(w))) {
     const ctx = await browser.newContext({ baseURL: test.info().project.use.baseURL, locale: 'en-US', viewport: { width: 1024, height: 768 } });
     const page = await ctx.newPage();
     note('run', `${workers} worker(s)${workers === 1 ? ' (?workers=1)' : ''}; ${load()}`);
@@ -63,6 +69,11 @@ test('bench: a 100 MB inclinometer log imported and solved in the browser', asyn
     await page.evaluate(() => {
       const w = window as unknown as { __lag: { pings: [number, number][]; stop: boolean; heap: number; long: [number, number][] } };
       w.__lag = { pings: [], stop: false, heap: 0, long: [] };
+      // the moment the status line says "Solved" (the end of the wall time, in the page's clock)
+      const live = document.querySelector('[role=status]')!;
+      new MutationObserver(() => {
+        if (/Solved \d+ cycles/.test(live.textContent ?? '') && !performance.getEntriesByName('bench:solved').length) performance.mark('bench:solved');
+      }).observe(live, { childList: true, characterData: true, subtree: true });
       // Chromium's long tasks (> 50 ms on the main thread): [start, duration]
       try {
         new PerformanceObserver((l) => { for (const e of l.getEntries()) w.__lag.long.push([e.startTime, e.duration]); }).observe({ type: 'longtask', buffered: true });
@@ -131,13 +142,32 @@ test('bench: a 100 MB inclinometer log imported and solved in the browser', asyn
       return { n: l.length, over100: l.filter(([, d]) => d > 100).length, max: l.reduce((m, [, d]) => Math.max(m, d), 0),
         list: l.map(([t, d]) => `${d.toFixed(0)} ms @${(t - click).toFixed(0)}`).join(', '), steps: steps.join(', '), parts: `${parts.length} parts from @${parts[0]} to @${parts.at(-1)}` };
     });
+    // the run's flow in the page's clock, from the click: when the workers started (their own
+    // clocks, as epoch ms, mapped onto the page's), when the solver had solved the last cycle,
+    // when the result parts and the final message arrived, when the status said "Solved"
+    const flow = await page.evaluate(() => {
+      const click = performance.getEntriesByName('shieldpose:solve-click').at(-1)?.startTime ?? 0;
+      const at = (n: string) => performance.getEntriesByName(n).filter((e) => e.startTime >= click).map((e) => e.startTime - click);
+      const t = (performance.getEntriesByName('shieldpose:run-timings').at(-1) as PerformanceMark | undefined)?.detail as Record<string, number> | undefined;
+      const rel = (abs: number | undefined) => (typeof abs === 'number' ? abs - performance.timeOrigin - click : NaN);
+      const parts = at('shieldpose:part');
+      return { start: rel(t?.startAt), reader: rel(t?.reader_startAt), solved: rel(t?.solvedAt), done: at('shieldpose:run-done')[0] ?? NaN,
+        shown: at('bench:solved')[0] ?? NaN, n: parts.length, first: parts[0] ?? NaN, last: parts.at(-1) ?? NaN };
+    });
+    const ms = (x: number) => (Number.isFinite(x) ? `${x.toFixed(0)}` : 'n/a');
+    const vsEnd = (x: number) => (Number.isFinite(x) && Number.isFinite(flow.solved) ? `${x - flow.solved >= 0 ? '+' : ''}${(x - flow.solved).toFixed(0)}` : 'n/a');
+    note('run flow (ms after the click; [±ms] against the solver\'s end)', `solver worker start @${ms(flow.start)}${t2(timings) ? `, reader start @${ms(flow.reader)}` : ''}, solver end @${ms(flow.solved)}; `
+      + `${flow.n} parts, first @${ms(flow.first)} [${vsEnd(flow.first)}], last @${ms(flow.last)} [${vsEnd(flow.last)}]; final message @${ms(flow.done)} [${vsEnd(flow.done)}]; "Solved" shown @${ms(flow.shown)} [${vsEnd(flow.shown)}]`,
+      flow.shown - flow.solved, 'ms');
     note('incl.csv', `${(inclBytes / 1e6).toFixed(1)} MB, ${CYCLES} cycles`, inclBytes / 1e6, 'MB');
     note('import+solve (worker)', `${secs} s = ${(total / 1e6 / secs).toFixed(1)} MB/s over ${(total / 1e6).toFixed(1)} MB`, total / 1e6 / secs, 'MB/s');
-    note('import+solve (click to "Solved", wall)', `${(wall / 1000).toFixed(1)} s = ${(total / 1e6 / (wall / 1000)).toFixed(1)} MB/s`, total / 1e6 / (wall / 1000), 'MB/s');
+    // the page's own clock (click mark to the status line's change); the test's polled time as a check
+    const shownS = Number.isFinite(flow.shown) ? flow.shown / 1000 : wall / 1000;
+    note('import+solve (click to "Solved", wall)', `${shownS.toFixed(2)} s = ${(total / 1e6 / shownS).toFixed(1)} MB/s (polled by the test: ${(wall / 1000).toFixed(1)} s)`, total / 1e6 / shownS, 'MB/s');
     note('last progress text', lastProgress);
     note('main-thread max delay during the run', `${lag.max.toFixed(1)} ms over ${lag.n} pings in ${(lag.runMs / 1000).toFixed(1)} s; max test round trip ${maxRoundTrip} ms`, lag.max, 'ms');
     note('main-thread max delay after the output arrived (table, plots, Blob URLs, IndexedDB)', `${lag.after.toFixed(1)} ms over ${lag.nAfter} pings in ${(lag.afterMs / 1000).toFixed(1)} s; test round trip ${afterRoundTrip} ms`, lag.after, 'ms');
-    if (timings) note('worker time split (ms)', Object.entries(timings).map(([k, v]) => `${k} ${Math.round(v)}`).join(', '));
+    if (timings) note('worker time split (ms)', Object.entries(timings).filter(([k]) => !k.endsWith('At')).map(([k, v]) => `${k} ${Math.round(v)}`).join(', '));
     note('main-thread long tasks from the click on (PerformanceObserver longtask, > 50 ms)', `${long.n} long tasks, ${long.over100} over 100 ms, longest ${long.max.toFixed(0)} ms`, long.max, 'ms');
     note('long tasks (duration @ ms after the click)', long.list);
     note('showing the run (main-thread steps, duration @ ms after the click)', `${long.steps}; ${long.parts}`);

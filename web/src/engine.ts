@@ -233,6 +233,7 @@ export class Engine {
         if (this.job === job && this.worker === w) w?.postMessage({ type: 'ack', id: job.id } satisfies ToWorker);
       }, 0);
     } else if (m.type === 'done') {
+      performance.mark('shieldpose:run-done');
       this.job = null;
       // for `make bench-web`: where the worker's time went (a run over two: the reader's too)
       const { reader, ...solver } = m.head.timings ?? { wait: 0, push: 0, finish: 0, outputs: 0 };

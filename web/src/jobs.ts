@@ -5,7 +5,7 @@
 // (crate/src/pipeline/run/job_codec.rs); nothing here reads them. The solver acknowledges each
 // message with its count of solved cycles: the reader keeps at most MAX_IN_FLIGHT messages
 // unacknowledged (bounded memory when the solver is the slower one) and reports that count.
-import { drive, outputsOf, setAxis, setupOutputs, steeringSource, type PipelineFactory, type PipelineLike, type Progress, type ReaderTimings, type RunInput, type RunOptions } from './pipeline';
+import { drive, epochNow, outputsOf, setAxis, setupOutputs, steeringSource, type PipelineFactory, type PipelineLike, type Progress, type ReaderTimings, type RunInput, type RunOptions } from './pipeline';
 import type { RunOutput } from './results';
 import { fromWire, wire, type WireError } from './core-error';
 
@@ -51,6 +51,7 @@ export async function runReader(
 ): Promise<ReaderTimings> {
   const now = opts.now ?? (() => performance.now());
   const t0 = now();
+  const startAt = epochNow();
   let solved = 0;
   let inFlight = 0;
   let wake: (() => void) | null = null;
@@ -84,7 +85,7 @@ export async function runReader(
       },
       solved: () => solved,
     });
-    const rt: ReaderTimings = { wait: timings.wait, push: timings.push, blocked, finish: timings.finish, elapsed: now() - t0 };
+    const rt: ReaderTimings = { wait: timings.wait, push: timings.push, blocked, finish: timings.finish, elapsed: now() - t0, startAt };
     const buf = own(last ?? new Uint8Array());
     port.postMessage({ type: 'end', bytes: buf, timings: rt }, [buf]);
     return rt;
@@ -109,6 +110,7 @@ export async function runSolver(
 ): Promise<RunOutput> {
   const now = opts.now ?? (() => performance.now());
   const t0 = now();
+  const startAt = epochNow();
   const p = factory(input.projectJson, input.tsName, input.inclName);
   try {
     const pushJobs = need(p, 'pushJobs');
@@ -116,7 +118,7 @@ export async function runSolver(
     setupOutputs(p, input);
     const steer = steeringSource(p, input);
     const drain = () => steer?.drain();
-    const timings = { wait: 0, push: 0, finish: 0, outputs: 0, idle: 0 } as RunOutput['timings'] & { idle: number };
+    const timings = { wait: 0, push: 0, finish: 0, outputs: 0, idle: 0, startAt } as RunOutput['timings'] & { idle: number };
     let ready = now();
     await new Promise<void>((resolve, reject) => {
       port.onmessage = (e) => {
@@ -133,6 +135,7 @@ export async function runSolver(
             p.finish();
             drain();
             timings.finish = now() - t1;
+            timings.solvedAt = epochNow();
             timings.reader = m.timings;
             port.onmessage = null;
             resolve();

@@ -53,7 +53,14 @@ export interface RunTimings {
   reader?: ReaderTimings;
   /** the solver: ms waiting for the reader's next jobs */
   idle?: number;
+  /** when the run started and when its last cycle was solved (epoch ms, `epochNow`: comparable
+   * across the page and its workers; `make bench-web` maps them onto the page's clock) */
+  startAt?: number;
+  solvedAt?: number;
 }
+
+/** Now in epoch ms (performance.timeOrigin + now: the same clock in the page and its workers). */
+export const epochNow = () => performance.timeOrigin + performance.now();
 
 /** The reader worker's time (ms): waiting for Blob chunks, in its push calls (parsing, cycle
  * windows, encoding the jobs), and waiting for the solver to take its jobs (flow control). */
@@ -63,6 +70,8 @@ export interface ReaderTimings {
   blocked: number;
   finish: number;
   elapsed: number;
+  /** epoch ms (epochNow) */
+  startAt?: number;
 }
 
 export interface Progress {
@@ -138,7 +147,7 @@ export async function drive<P extends DriveLike>(
   let rows = 0;
   let lastReport = -Infinity;
   let ended = false;
-  const timings: RunTimings = { wait: 0, push: 0, finish: 0, outputs: 0 };
+  const timings: RunTimings = { wait: 0, push: 0, finish: 0, outputs: 0, startAt: epochNow() };
   const solved = () => { try { return stage.solved ? stage.solved() : p.cyclesSolved(); } catch { return undefined; } };
   const count = () => { try { return ended && p.cycleCount ? p.cycleCount() : undefined; } catch { return undefined; } };
   const report = (phase: Phase, force = false) => {
@@ -192,6 +201,7 @@ export async function drive<P extends DriveLike>(
     await stage.drain?.(p);
   }
   timings.finish = now() - f0;
+  timings.solvedAt = epochNow();
   return { timings, t0, now };
 }
 
