@@ -112,13 +112,14 @@ test('bench: a 100 MB inclinometer log imported and solved in the browser', asyn
     const roundTrip = Date.now();
     await page.evaluate(() => new Promise((r) => setTimeout(r, 0)));
     const afterRoundTrip = Date.now() - roundTrip;
-    // split at the mark the app sets when the worker's output arrives: pings that ended before
+    // split at the mark the app sets when the worker's last message arrives: pings that ended before
     // it measure the run (reading and solving in the worker), later ones the rendering of the
     // results on the main thread
     const lag = await page.evaluate(() => {
       const w = window as unknown as { __lag: { pings: [number, number][]; stop: boolean } };
       w.__lag.stop = true;
-      const start = performance.getEntriesByName('shieldpose:run-output').at(-1)!.startTime;
+      // (the parts arrive while the run goes: the run ends with its last message)
+      const start = (performance.getEntriesByName('shieldpose:run-done').at(-1) ?? performance.getEntriesByName('shieldpose:run-output').at(-1)!).startTime;
       const click = performance.getEntriesByName('shieldpose:solve-click').at(-1)?.startTime ?? 0;
       const run = w.__lag.pings.filter(([t]) => t > click && t <= start);
       const after = w.__lag.pings.filter(([t]) => t > start);

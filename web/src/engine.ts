@@ -9,7 +9,8 @@ import CoreWorker from './worker?worker&inline';
 import { CancelledError, runPipeline, wasmFactory, type Progress, type RunInput } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
 import type { SteeringRow } from './steering';
-import { assemble, Assembly, detailByName, steeringLookup, withSteering, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunSummary, type StoredOutput } from './results';
+import { detailByName, steeringLookup, withSteering, isStoredOutput, packTable, unpackTable, type CycleDetail, type ResultTable, type RunSummary, type StoredOutput } from './results';
+import { assemble, Assembly, prepare, type Prepared } from './parts';
 import { withAxisGeometry } from './cold';
 import { fromWire, type WireError } from './core-error';
 
@@ -226,12 +227,16 @@ export class Engine {
     else if (m.type === 'part') {
       // the worker's output is arriving (the e2e tests split main-thread stalls at this mark)
       if (!job.nParts++) performance.mark('shieldpose:run-output');
-      job.parts.add(m.part);
+      try {
+        job.parts.add(m.part);
+      } catch (e) {
+        this.job = null;
+        this.dropWorker();
+        void this.prepare();
+        job.reject(e instanceof Error ? e : new Error(String(e)));
+        return;
+      }
       performance.mark('shieldpose:part');
-      const w = this.worker;
-      setTimeout(() => {
-        if (this.job === job && this.worker === w) w?.postMessage({ type: 'ack', id: job.id } satisfies ToWorker);
-      }, 0);
     } else if (m.type === 'done') {
       performance.mark('shieldpose:run-done');
       this.job = null;

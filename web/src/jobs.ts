@@ -106,7 +106,7 @@ export async function runSolver(
   factory: PipelineFactory,
   input: RunInput,
   port: Port<ToSolver, ToReader>,
-  opts: { now?: () => number } = {},
+  opts: Pick<RunOptions, 'now' | 'onCycles'> = {},
 ): Promise<RunOutput> {
   const now = opts.now ?? (() => performance.now());
   const t0 = now();
@@ -138,10 +138,12 @@ export async function runSolver(
             timings.solvedAt = epochNow();
             timings.reader = m.timings;
             port.onmessage = null;
+            opts.onCycles?.(p, true);
             resolve();
             return;
           }
           port.postMessage({ type: 'took', solved: p.cyclesSolved() }, []);
+          opts.onCycles?.(p, false);
         } catch (err) {
           port.onmessage = null;
           reject(err instanceof Error ? err : new Error(String(err)));

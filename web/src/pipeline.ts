@@ -18,6 +18,8 @@ export type DriveLike = Pick<Pipeline, 'pushTotalStation' | 'endTotalStation' | 
 
 /** What runPipeline uses of the hot module's class. */
 export type PipelineLike = DriveLike & Pick<Pipeline, 'table' | 'messages' | 'resultsCsvBytes' | 'residualsCsvBytes' | 'stderrText'>
+  // the cycles solved so far, while the run goes (parts.ts PartStream)
+  & Partial<Pick<Pipeline, 'tablePart'>>
   // the steering (docs/steering.md): a cycle's rows computed when it is looked at, and the ring table
   & { keepSteering?(): { rows(cycle: string): unknown; free?(): void }; rings?(): unknown };
 
@@ -114,6 +116,9 @@ export interface RunOptions {
   now?: () => number;
   /** Minimum milliseconds between two progress reports (the last one is always sent). */
   progressEveryMs?: number;
+  /** After each push that may have solved cycles, and once after finish() (`end`), before the
+   * outputs are made: the worker sends the cycles solved so far (parts.ts PartStream). */
+  onCycles?: (p: PipelineLike, end: boolean) => void;
 }
 
 /** What `drive` leaves to its callers: set the outputs up before the logs, take them after. */
@@ -241,13 +246,15 @@ export async function runPipeline(
       afterTs(p) {
         steer = steeringSource(p, input);
       },
-      drain() {
+      drain(p) {
         steer?.drain();
+        opts.onCycles?.(p, false);
       },
       setup(p) {
         setupOutputs(p, input);
       },
     });
+    opts.onCycles?.(p, true);
     return outputsOf(p, input, steer as SteeringSource | null, timings, t0, now);
   } finally {
     freed(p);

@@ -1,5 +1,6 @@
 import type { Progress } from './pipeline';
-import type { CycleDetail, RunHead, RunPart, StoredOutput } from './results';
+import type { CycleDetail, RunHead, StoredOutput } from './results';
+import type { RunPart } from './parts';
 import type { WireError } from './core-error';
 
 export type ToWorker =
@@ -11,8 +12,6 @@ export type ToWorker =
   | { type: 'load'; id: number; key: string; output: StoredOutput }
   /** one cycle's detail of run `key`; the worker re-reads `table` (packTable) when it holds another run */
   | { type: 'detail'; req: number; key: string; cycle: string; table: Blob }
-  /** the main thread has taken a part (and let its event loop run): send the next one */
-  | { type: 'ack'; id: number }
   /** a run over two workers (jobs.ts): this worker reads both logs and sends the cycle jobs on `port` */
   | { type: 'read'; id: number; port: MessagePort; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string }
   /** a run over two workers: this worker solves the jobs from `port` and gives the run's output like 'run' */
@@ -21,6 +20,7 @@ export type ToWorker =
 export type FromWorker =
   | { type: 'ready' }
   | { type: 'progress'; id: number; progress: Progress }
+  /** cycles part.table.from … of the run, in cycle order (while the run goes, and at its end) */
   | { type: 'part'; id: number; part: RunPart }
   | { type: 'done'; id: number; head: RunHead }
   | ({ type: 'detail'; req: number; detail: CycleDetail | null } & Partial<WireError>)

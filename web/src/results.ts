@@ -4,13 +4,13 @@
 // from the wasm bytes. Per-cycle detail (residuals, kept samples) stays where the run happened
 // (the worker, or the main-thread fallback) and is sliced out of the table on selection.
 // docs/performance.md "App".
-import type { ResultTable, RunMessages } from '../pkg/shieldpose.js';
+import type { ResultTable, RunMessages, TablePart } from '../pkg/shieldpose.js';
 import type { AxisInfo, CycleInfo, RobustInfo, CycleQuality, Dev } from './viz';
 import type { RunInput, RunTimings } from './pipeline';
 import { statusKind, type AxisRow, type CycleRow, type ResidualRow } from './cycles';
 import type { CycleSteering, RingRecord, SteeringRow } from './steering';
 
-export type { ResultTable, RunMessages };
+export type { ResultTable, RunMessages, TablePart };
 
 /** The downloads of a run (what IndexedDB keeps too), byte-identical to the CLI's files. The
  * JSON export is made on request (runJsonExport: another run of `inputs`). */
@@ -81,14 +81,6 @@ export interface RunHead {
   rings?: RingRecord[] | null;
 }
 
-export interface RunPart {
-  rows: CycleRow[];
-  /** report cycles without samples (robust.samples/weights null; hasSamples tells) */
-  cycles: CycleInfo[];
-  /** detail of these rows' cycles, sent along for small runs */
-  details?: [string, CycleDetail][];
-}
-
 export interface RunSummary extends RunHead {
   rows: CycleRow[];
   cycles: CycleInfo[];
@@ -96,18 +88,13 @@ export interface RunSummary extends RunHead {
   details: Map<string, CycleDetail>;
 }
 
-/** cycles per message part: each part is deserialised in its own main-thread task */
-export const PART_ROWS = 500;
-/** runs with at most this many cycles send every cycle's detail along */
-export const PRELOAD_CYCLES = 2000;
-
 const val = (a: Float64Array | undefined, i: number): number | null => {
   const v = a?.[i];
   return v === undefined || Number.isNaN(v) ? null : v;
 };
 
-/** The columns a view reads, looked up once per table. */
-function cols(t: ResultTable) {
+/** The columns a view reads, looked up once per table or part. */
+export function cols(t: Pick<TablePart, 'numbers'>) {
   const c = (name: string) => t.numbers[name];
   return {
     t: c('t_s'), prisms: c('prisms'), inclSamples: c('incl_samples'), inclRejected: c('incl_rejected'),
@@ -129,7 +116,7 @@ function cols(t: ResultTable) {
     tailXY: [c('tail_x'), c('tail_y')], headXY: [c('head_x'), c('head_y')],
   };
 }
-type Cols = ReturnType<typeof cols>;
+export type Cols = ReturnType<typeof cols>;
 
 function all<T extends (Float64Array | undefined)[]>(a: T, i: number): number[] | null {
   const out: number[] = [];
@@ -142,11 +129,18 @@ function all<T extends (Float64Array | undefined)[]>(a: T, i: number): number[] 
 }
 const triple = (a: (Float64Array | undefined)[], i: number) => all(a, i) as [number, number, number] | null;
 
-/** Row i of the results table. */
-export function rowOf(t: ResultTable, c: Cols, i: number): CycleRow {
-  const hasAxis = t.axis !== null;
+/** A whole table as one part (views, no copy): what rowOf and infoOf read. */
+export function whole(t: ResultTable): TablePart {
+  return {
+    from: 0, n: t.n, cycle: t.cycle, time: t.time, status: t.status, excluded: t.excluded, statusCode: t.statusCode,
+    statusMessage: t.statusMessage, numbers: t.numbers, sampleStart: t.sampleStart, hasAxis: t.axis !== null,
+  };
+}
+
+/** Row i of a part (cycle t.from + i of the run). */
+export function rowOf(t: TablePart, c: Cols, i: number): CycleRow {
   let axis: AxisRow | null = null;
-  if (hasAxis) {
+  if (t.hasAxis) {
     const a = c.axis;
     const alarm = val(c.alarm, i);
     axis = {
@@ -161,7 +155,7 @@ export function rowOf(t: ResultTable, c: Cols, i: number): CycleRow {
     prisms: val(c.prisms, i), excluded: t.excluded[i], inclSamples: val(c.inclSamples, i), inclRejected: val(c.inclRejected, i),
     tail: triple(c.tail, i), head: triple(c.head, i), pitch: val(c.pitch, i), roll: val(c.roll, i), yaw: val(c.yaw, i),
     sdTail: triple(c.sdTail, i), sdHead: triple(c.sdHead, i), sigma0: val(c.sigma0, i), flagged: val(c.flagged, i),
-    index: i, axis,
+    index: t.from + i, axis,
   };
 }
 
@@ -171,8 +165,8 @@ function dev(c: Cols['axis'], which: 'tail' | 'head', i: number): Dev | null {
   return { chainage_m: ch, hdev_mm: hd, vdev_mm: vd, sd_hdev_mm: val(c[`sd_hdev_${which}_mm`], i) ?? 0, sd_vdev_mm: val(c[`sd_vdev_${which}_mm`], i) ?? 0 };
 }
 
-/** Cycle i for the plots, the guidance and the quality view (the samples stay in the detail). */
-export function infoOf(t: ResultTable, c: Cols, i: number): CycleInfo {
+/** Cycle i of a part for the plots, the guidance and the quality view (the samples stay in the detail). */
+export function infoOf(t: TablePart, c: Cols, i: number): CycleInfo {
   const cycle = t.cycle[i];
   const solved = t.statusCode[i] !== 3;
   let robust: RobustInfo | null = null;
@@ -200,7 +194,7 @@ export function infoOf(t: ResultTable, c: Cols, i: number): CycleInfo {
   const alarm = val(c.alarm, i);
   return {
     cycle, status: t.status[i], pitch: val(c.pitch, i), roll: val(c.roll, i), yaw: val(c.yaw, i),
-    axis: solved && t.axis ? { cycle, tail: dev(c.axis, 'tail', i), head: dev(c.axis, 'head', i), alarm: alarm === null ? null : alarm === 1 } : null,
+    axis: solved && t.hasAxis ? { cycle, tail: dev(c.axis, 'tail', i), head: dev(c.axis, 'head', i), alarm: alarm === null ? null : alarm === 1 } : null,
     robust, quality,
   };
 }
@@ -232,57 +226,20 @@ export function detailByName(t: ResultTable, cycle: string): CycleDetail | null 
 
 /** Every row of the table (tests, small runs). */
 export function rowsOfTable(t: ResultTable): CycleRow[] {
-  const c = cols(t);
-  return Array.from({ length: t.n }, (_, i) => rowOf(t, c, i));
+  const p = whole(t), c = cols(t);
+  return Array.from({ length: t.n }, (_, i) => rowOf(p, c, i));
 }
 
 /** Every cycle of the table for the plots (tests, small runs). */
 export function infosOfTable(t: ResultTable): CycleInfo[] {
-  const c = cols(t);
-  return Array.from({ length: t.n }, (_, i) => infoOf(t, c, i));
+  const p = whole(t), c = cols(t);
+  return Array.from({ length: t.n }, (_, i) => infoOf(p, c, i));
 }
 
-function axisOf(t: ResultTable): AxisInfo | null {
+export function axisOf(t: ResultTable): AxisInfo | null {
   const a = t.axis;
   if (!a) return null;
   return { source: a.source, start_chainage_m: a.start_chainage_m, end_chainage_m: a.end_chainage_m, tolerance_mm: a.tolerance_mm };
-}
-
-export interface Prepared {
-  head: RunHead;
-  /** made one at a time as they are taken: the worker cuts the next part while the main thread
-   * takes the last one */
-  parts: Iterable<RunPart>;
-}
-
-/** Cuts a run's typed results into the head and the parts for the main thread. */
-export function prepare(key: string, out: RunOutput, table: Blob): Prepared {
-  const t = out.table;
-  const head: RunHead = {
-    key, axis: axisOf(t), messages: out.messages, stderrText: out.stderrText, cyclesSolved: out.cyclesSolved, elapsedMs: out.elapsedMs, files: out.files, table,
-    ...(out.timings ? { timings: out.timings } : {}),
-    ...('inputs' in out && out.inputs ? { inputs: out.inputs as RunInput } : {}),
-    ...(out.rings !== undefined ? { rings: out.rings } : {}),
-    prepareMs: 0,
-  };
-  const steerOf = steeringLookup(out);
-  function* parts(): Generator<RunPart> {
-    const c = cols(t);
-    const preload = t.n <= PRELOAD_CYCLES;
-    for (let i = 0; i === 0 || i < t.n; i += PART_ROWS) {
-      const t0 = performance.now();
-      const part: RunPart = { rows: [], cycles: [] };
-      if (preload) part.details = [];
-      for (let k = i; k < Math.min(i + PART_ROWS, t.n); k++) {
-        part.rows.push(rowOf(t, c, k));
-        part.cycles.push(infoOf(t, c, k));
-        part.details?.push([t.cycle[k], withSteering(detailOf(t, k), steerOf(t.cycle[k]))]);
-      }
-      head.prepareMs! += performance.now() - t0;
-      yield part;
-    }
-  }
-  return { head, parts: parts() };
 }
 
 /** A run's steering rows of a cycle: on request, or from the rows of every cycle. */
@@ -301,31 +258,6 @@ export function steeringByCycle(s: CycleSteering[] | undefined): Map<string, Ste
 export function withSteering(d: CycleDetail, rows: SteeringRow[] | undefined): CycleDetail {
   if (rows) d.steering = rows;
   return d;
-}
-
-/** The per-cycle lists of a run, filled part by part (each part in the task it arrives in). */
-export class Assembly {
-  rows: CycleRow[] = [];
-  cycles: CycleInfo[] = [];
-  byCycle = new Map<string, CycleInfo>();
-  details = new Map<string, CycleDetail>();
-  add(p: RunPart) {
-    for (const r of p.rows) this.rows.push(r);
-    for (const c of p.cycles) {
-      this.cycles.push(c);
-      this.byCycle.set(c.cycle, c);
-    }
-    if (p.details) for (const [c, d] of p.details) this.details.set(c, d);
-  }
-  done(head: RunHead): RunSummary {
-    return { ...head, rows: this.rows, cycles: this.cycles, byCycle: this.byCycle, details: this.details };
-  }
-}
-
-export function assemble(head: RunHead, parts: Iterable<RunPart>): RunSummary {
-  const a = new Assembly();
-  for (const p of parts) a.add(p);
-  return a.done(head);
 }
 
 /** What IndexedDB keeps of a run: Blobs and a few small values (no big strings, no objects). */

@@ -1,20 +1,22 @@
 /// <reference lib="webworker" />
 // Runs the wasm core's chunked pipeline off the main thread. The wasm bytes come from the main
 // thread (one copy in the bundle, and it works for the single-file build from file:// too).
-// The core's typed results are cut into compact per-cycle parts for the main thread here; the
-// table stays here for each cycle's detail on request (and is packed into a Blob for IndexedDB).
+// The core's typed results go to the main thread in parts of columns (parts.ts), sent while the
+// run goes; the table stays here for each cycle's detail on request (and is packed into a Blob
+// for IndexedDB).
 // A run over two workers (jobs.ts) has two instances of this worker: one 'read's, one 'solve's.
 import init, { Pipeline } from '../pkg/shieldpose.js';
 import { runPipeline, wasmFactory } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
-import { detailByName, packTable, prepare, steeringLookup, unpackTable, withSteering, type Prepared, type ResultTable, type RunOutput } from './results';
+import { detailByName, packTable, steeringLookup, unpackTable, withSteering, type ResultTable, type RunOutput } from './results';
+import { PartStream, prepare, transferables, type Prepared } from './parts';
 import type { SteeringRow } from './steering';
 import { wire } from './core-error';
 import { runReader, runSolver } from './jobs';
 
 declare const self: DedicatedWorkerGlobalScope;
 let ready: Promise<unknown> | null = null;
-const post = (m: FromWorker) => self.postMessage(m);
+const post = (m: FromWorker, transfer: Transferable[] = []) => self.postMessage(m, transfer);
 
 /** the typed results of the last run shown (for the detail of a cycle) */
 let current: { key: string; table: Promise<ResultTable>; steerOf?: (cycle: string) => SteeringRow[] | undefined; free?: () => void } | null = null;
@@ -25,28 +27,14 @@ function show(key: string, table: Promise<ResultTable>, out?: RunOutput) {
   current = { key, table, ...(out ? { steerOf: steeringLookup(out), ...(out.steerFree ? { free: out.steerFree } : {}) } : {}) };
 }
 
-/** counts the main thread's acknowledgements of the parts being sent */
-let acked: { id: number; resolve: () => void } | null = null;
-
-/** Parts the main thread has not acknowledged yet, at most: the next part is cut while the main
- * thread takes the last one, and each part is still its own message (its own short task there),
- * so queued messages never add up to one long stretch. */
-const PARTS_IN_FLIGHT = 3;
-
-async function send(id: number, p: Prepared) {
-  let out = 0;
-  let wake: (() => void) | null = null;
-  const taken = () => new Promise<void>((resolve) => (wake = resolve));
-  acked = { id, resolve: () => { out--; const w = wake; wake = null; w?.(); } };
-  for (const part of p.parts) {
-    while (out >= PARTS_IN_FLIGHT) await taken();
-    out++;
-    post({ type: 'part', id, part });
-  }
-  while (out > 0) await taken();
-  acked = null;
+/** Posts the parts left and then the head (the main thread takes each part in a task of its own). */
+function send(id: number, p: Prepared) {
+  for (const part of p.parts) post({ type: 'part', id, part }, transferables(part.table));
   post({ type: 'done', id, head: p.head });
 }
+
+/** The parts of run `id` as its cycles are solved. */
+const streamOf = (id: number) => new PartStream((part) => post({ type: 'part', id, part }, transferables(part.table)));
 
 self.onmessage = async (ev: MessageEvent<ToWorker>) => {
   const msg = ev.data;
@@ -58,10 +46,6 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
     } catch (e) {
       post({ type: 'error', id: -1, ...wire(e) });
     }
-    return;
-  }
-  if (msg.type === 'ack') {
-    if (acked?.id === msg.id) acked.resolve();
     return;
   }
   if (msg.type === 'detail') {
@@ -80,7 +64,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       const o = msg.output;
       const table = await unpackTable(o.table);
       show(msg.key, Promise.resolve(table));
-      await send(msg.id, prepare(msg.key, { ...o, table }, o.table));
+      send(msg.id, prepare(msg.key, { ...o, table }, o.table));
     } catch (e) {
       post({ type: 'error', id: msg.id, ...wire(e) });
     }
@@ -104,10 +88,11 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
     try {
       if (!ready) throw new Error('core not initialised');
       await ready;
-      const output = await runSolver(wasmFactory(Pipeline), input, port);
+      const stream = streamOf(id);
+      const output = await runSolver(wasmFactory(Pipeline), input, port, { onCycles: (p, end) => stream.take(p, end) });
       port.close();
       show(key, Promise.resolve(output.table), output);
-      await send(id, prepare(key, output, packTable(output.table)));
+      send(id, prepare(key, output, packTable(output.table), stream.sent, stream.ms));
     } catch (e) {
       port.close();
       post({ type: 'error', id, ...wire(e) });
@@ -118,9 +103,10 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
     try {
       if (!ready) throw new Error('core not initialised');
       await ready;
-      const output = await runPipeline(wasmFactory(Pipeline), msg, (progress) => post({ type: 'progress', id: msg.id, progress }));
+      const stream = streamOf(msg.id);
+      const output = await runPipeline(wasmFactory(Pipeline), msg, (progress) => post({ type: 'progress', id: msg.id, progress }), { onCycles: (p, end) => stream.take(p, end) });
       show(msg.key, Promise.resolve(output.table), output);
-      await send(msg.id, prepare(msg.key, output, packTable(output.table)));
+      send(msg.id, prepare(msg.key, output, packTable(output.table), stream.sent, stream.ms));
     } catch (e) {
       post({ type: 'error', id: msg.id, ...wire(e) });
     }

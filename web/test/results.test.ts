@@ -2,7 +2,8 @@ import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { PAPER, SHARED } from './shared';
 import { tableFromCsv } from './table-from-csv';
-import { detailOf, detailByName, infosOfTable, packTable, prepare, assemble, rowsOfTable, unpackTable, PART_ROWS, type RunOutput } from '../src/results';
+import { detailOf, detailByName, infosOfTable, packTable, rowsOfTable, unpackTable, type RunOutput } from '../src/results';
+import { prepare, assemble, PART_ROWS } from '../src/parts';
 import { rejectedByReason, reasonKind, statusCounts } from '../src/cycles';
 import type { RejectedRow, ResultTable } from '../pkg/shieldpose.js';
 
@@ -83,7 +84,8 @@ describe('parts and IndexedDB', () => {
     const p = prepare('k', out, new Blob([]));
     const parts = [...p.parts];
     const sizes = Array.from({ length: Math.ceil(2500 / PART_ROWS) }, (_, i) => Math.min(PART_ROWS, 2500 - i * PART_ROWS));
-    expect(parts.map((x) => x.rows.length)).toEqual(sizes);
+    expect(parts.map((x) => x.table.n)).toEqual(sizes);
+    expect(parts.map((x) => x.table.from)).toEqual(sizes.map((_, i) => i * PART_ROWS));
     expect(sizes.reduce((a, b) => a + b)).toBe(2500);
     expect(parts[0].details).toBeUndefined(); // a long run keeps its detail in the worker
     const s = assemble(p.head, parts);

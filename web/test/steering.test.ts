@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { runPipeline, type PipelineLike } from '../src/pipeline';
-import { prepare } from '../src/results';
+import { prepare } from '../src/parts';
 import { tableFromCsv } from './table-from-csv';
 import type { ResultTable, RunMessages } from '../pkg/shieldpose.js';
 

@@ -9,7 +9,8 @@ import init, * as wasm from '../pkg/shieldpose.js';
 import initCold, { designAxisGeometry } from '../pkg-cold/shieldpose_cold.js';
 import { setCore } from '../src/core';
 import { defaults } from '../src/project';
-import { infosOfTable, prepare, type RunOutput } from '../src/results';
+import { infosOfTable, type RunOutput } from '../src/results';
+import { prepare } from '../src/parts';
 import { deviationData, type CycleAxis } from '../src/viz';
 import { SHARED } from './shared';
 

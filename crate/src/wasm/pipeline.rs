@@ -428,6 +428,25 @@ impl Pipeline {
     }
 
     #[cfg(any(feature = "hot", not(feature = "cold")))]
+    /// The typed results of cycles `from..from + max` solved so far (fewer at the end), while
+    /// the run goes or after `finish()`: the per-cycle fields of `table()` (`TablePart` in the
+    /// .d.ts), for the app to show the cycles as they are solved.
+    #[wasm_bindgen(js_name = tablePart)]
+    pub fn table_part(&self, from: usize, max: usize) -> Result<typed::JsTablePart, JsError> {
+        let has_axis = match &self.state {
+            State::Running(c) => c.design_axis().is_some(),
+            State::Done(o) => o.design_axis.is_some(),
+            State::Failed => false,
+        };
+        let t = self
+            .table
+            .0
+            .lock()
+            .map_err(|_| JsError::new("result table poisoned"))?;
+        typed::part(&t, from, max, has_axis).map_err(|e| JsError::new(&format!("{e:?}")))
+    }
+
+    #[cfg(any(feature = "hot", not(feature = "cold")))]
     /// After `finish()`: the run's messages as data (`RunMessages` in web/src/results.ts):
     /// per log its accounting and rejected rows `{code, params, file, line, column, text}`
     /// (`code`: the core's stable reason code), the failed cycles and the warnings.

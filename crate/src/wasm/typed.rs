@@ -44,6 +44,22 @@ export interface ResultTable {
   /** the design axis the run used (the JSON export's design_axis), or null */
   axis: { source: string; start_chainage_m: number; end_chainage_m: number; tolerance_mm: number } | null;
 }
+/** Cycles from .. from + n of a run's typed results so far (Pipeline.tablePart(), also while it
+ * runs): the per-cycle fields of ResultTable only; sampleStart has n + 1 entries (cycle from + i
+ * kept samples when sampleStart[i + 1] > sampleStart[i]); hasAxis: the run has a design axis. */
+export interface TablePart {
+  from: number;
+  n: number;
+  cycle: string[];
+  time: string[];
+  status: string[];
+  excluded: string[];
+  statusCode: Uint8Array;
+  statusMessage: (CoreMessage | null)[];
+  numbers: NumberColumns;
+  sampleStart: Uint32Array;
+  hasAxis: boolean;
+}
 /** A typed core message (crate/src/messages): rendered in a language by messageText(code, params, lang). */
 export interface CoreMessage { code: string; params: Record<string, string | number | object> }
 /** A rejected row: code is the core's stable reason code, params its values by name. */
@@ -59,6 +75,8 @@ extern "C" {
     pub type JsResultTable;
     #[wasm_bindgen(typescript_type = "RunMessages")]
     pub type JsRunMessages;
+    #[wasm_bindgen(typescript_type = "TablePart")]
+    pub type JsTablePart;
 }
 
 fn set(o: &Object, k: &str, v: &JsValue) -> Result<(), JsValue> {
@@ -152,6 +170,47 @@ pub(super) fn table(t: &ResultTable, run: &RunSummary) -> Result<JsResultTable, 
         tolerance_mm: a.tolerance_mm,
     });
     set(&o, "axis", &axis.serialize(&serializer())?)?;
+    Ok(JsValue::from(o).unchecked_into())
+}
+
+/// Cycles `from..from + max` of `t` (fewer at its end): the per-cycle fields of [`table`].
+pub(super) fn part(
+    t: &ResultTable,
+    from: usize,
+    max: usize,
+    has_axis: bool,
+) -> Result<JsTablePart, JsValue> {
+    let from = from.min(t.len());
+    let to = from.saturating_add(max).min(t.len());
+    let cols: Vec<&[f64]> = t.numbers.iter().map(|c| &c[from..to]).collect();
+    let o = Object::new();
+    set(&o, "from", &JsValue::from(from as u32))?;
+    set(&o, "n", &JsValue::from((to - from) as u32))?;
+    set(&o, "cycle", &texts(&t.cycle[from..to]))?;
+    set(&o, "time", &texts(&t.time[from..to]))?;
+    set(&o, "status", &texts(&t.status[from..to]))?;
+    set(&o, "excluded", &texts(&t.excluded[from..to]))?;
+    set(
+        &o,
+        "statusCode",
+        &Uint8Array::from(&t.status_code[from..to]).into(),
+    )?;
+    set(
+        &o,
+        "statusMessage",
+        &t.status_message[from..to].serialize(&serializer())?,
+    )?;
+    let numbers = Object::new();
+    for (n, c) in CYCLE_F64.iter().zip(cols) {
+        set(&numbers, n, &Float64Array::from(c).into())?;
+    }
+    set(&o, "numbers", &numbers.into())?;
+    set(
+        &o,
+        "sampleStart",
+        &Uint32Array::from(&t.sample_start[from..=to]).into(),
+    )?;
+    set(&o, "hasAxis", &JsValue::from(has_axis))?;
     Ok(JsValue::from(o).unchecked_into())
 }
 
