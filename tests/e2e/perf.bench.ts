@@ -90,7 +90,13 @@ test('bench: a 100 MB inclinometer log imported and solved in the browser', asyn
       setTimeout(ping, 0);
     });
     const t0 = Date.now();
-    await page.evaluate(() => performance.mark('shieldpose:solve-click'));
+    await page.evaluate(() => {
+      performance.mark('shieldpose:solve-click');
+      // the click event itself (Playwright's click comes some ms after the mark above)
+      document.addEventListener('click', (e) => {
+        if ((e.target as HTMLElement | null)?.closest?.('#solve') && !performance.getEntriesByName('bench:click').length) performance.mark('bench:click');
+      }, { capture: true });
+    });
     await page.getByRole('button', { name: 'Solve', exact: true }).click();
     await expect(page.locator('.ptext')).toContainText(/[\d,]+ rows\/s, [\d.]+ MB\/s/);
     // round trips from the test while the worker reads: each must come back promptly too
@@ -147,17 +153,17 @@ test('bench: a 100 MB inclinometer log imported and solved in the browser', asyn
     // clocks, as epoch ms, mapped onto the page's), when the solver had solved the last cycle,
     // when the result parts and the final message arrived, when the status said "Solved"
     const flow = await page.evaluate(() => {
-      const click = performance.getEntriesByName('shieldpose:solve-click').at(-1)?.startTime ?? 0;
+      const click = (performance.getEntriesByName('bench:click').at(-1) ?? performance.getEntriesByName('shieldpose:solve-click').at(-1))?.startTime ?? 0;
       const at = (n: string) => performance.getEntriesByName(n).filter((e) => e.startTime >= click).map((e) => e.startTime - click);
       const t = (performance.getEntriesByName('shieldpose:run-timings').at(-1) as PerformanceMark | undefined)?.detail as Record<string, number> | undefined;
       const rel = (abs: number | undefined) => (typeof abs === 'number' ? abs - performance.timeOrigin - click : NaN);
       const parts = at('shieldpose:part');
-      return { start: rel(t?.startAt), reader: rel(t?.reader_startAt), solved: rel(t?.solvedAt), done: at('shieldpose:run-done')[0] ?? NaN,
+      return { posted: at('shieldpose:run-posted')[0] ?? NaN, start: rel(t?.startAt), reader: rel(t?.reader_startAt), solved: rel(t?.solvedAt), done: at('shieldpose:run-done')[0] ?? NaN,
         shown: at('bench:solved')[0] ?? NaN, n: parts.length, first: parts[0] ?? NaN, last: parts.at(-1) ?? NaN };
     });
     const ms = (x: number) => (Number.isFinite(x) ? `${x.toFixed(0)}` : 'n/a');
     const vsEnd = (x: number) => (Number.isFinite(x) && Number.isFinite(flow.solved) ? `${x - flow.solved >= 0 ? '+' : ''}${(x - flow.solved).toFixed(0)}` : 'n/a');
-    note('run flow (ms after the click; [±ms] against the solver\'s end)', `solver worker start @${ms(flow.start)}${t2(timings) ? `, reader start @${ms(flow.reader)}` : ''}, solver end @${ms(flow.solved)}; `
+    note('run flow (ms after the click event; [±ms] against the solver\'s end)', `posted to the workers @${ms(flow.posted)}, solver worker start @${ms(flow.start)}${t2(timings) ? `, reader start @${ms(flow.reader)}` : ''}, solver end @${ms(flow.solved)}; `
       + `${flow.n} parts, first @${ms(flow.first)} [${vsEnd(flow.first)}], last @${ms(flow.last)} [${vsEnd(flow.last)}]; final message @${ms(flow.done)} [${vsEnd(flow.done)}]; "Solved" shown @${ms(flow.shown)} [${vsEnd(flow.shown)}]`,
       flow.shown - flow.solved, 'ms');
     note('incl.csv', `${(inclBytes / 1e6).toFixed(1)} MB, ${CYCLES} cycles`, inclBytes / 1e6, 'MB');

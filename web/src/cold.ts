@@ -106,13 +106,38 @@ export function rememberAxisGeometry(axis: Blob, projectJson: string, geometry: 
  * `setDesignAxisGeometry` takes (throws the reader's `PATH:LINE: REASON`). */
 export async function withAxisGeometry(input: RunInput): Promise<RunInput> {
   if (!input.axis || input.axisGeometry) return input;
-  let g = geometries.get(input.axis)?.get(unitKey(input.projectJson));
-  if (!g) {
-    const m = await loadColdModule();
-    g = m.designAxisGeometry(input.projectJson, input.axisName ?? 'axis', new Uint8Array(await input.axis.arrayBuffer()));
-    rememberAxisGeometry(input.axis, input.projectJson, g);
-  }
+  const g = geometries.get(input.axis)?.get(unitKey(input.projectJson)) ?? (await readAxis(input.axis, input.projectJson, input.axisName ?? 'axis'));
   return { ...input, axisGeometry: g };
+}
+
+/** Axis reads under way, by file and unit (a run started while its axis is being read waits
+ * for that read); a failed read is dropped, so that the run reads again and shows the error. */
+const reading = new WeakMap<Blob, Map<string, Promise<Uint8Array>>>();
+
+function readAxis(axis: Blob, projectJson: string, name: string): Promise<Uint8Array> {
+  const k = unitKey(projectJson);
+  let m = reading.get(axis);
+  if (!m) reading.set(axis, (m = new Map()));
+  let p = m.get(k);
+  if (!p) {
+    const own = m;
+    p = (async () => {
+      const mod = await loadColdModule();
+      const g = mod.designAxisGeometry(projectJson, name, new Uint8Array(await axis.arrayBuffer()));
+      rememberAxisGeometry(axis, projectJson, g);
+      return g;
+    })();
+    m.set(k, p);
+    p.then(() => own.delete(k), () => own.delete(k));
+  }
+  return p;
+}
+
+/** Reads a design axis the user has just chosen, ahead of the run (the cold module loads now
+ * rather than at the click on Solve); its error, if any, is the run's to show. */
+export function readAxisAhead(axis: Blob, projectJson: string, name: string) {
+  if (geometries.get(axis)?.has(unitKey(projectJson))) return;
+  readAxis(axis, projectJson, name).catch(() => {});
 }
 
 // ---------------------------------------------------------------- the cold jobs, in a worker

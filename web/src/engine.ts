@@ -271,7 +271,9 @@ export class Engine {
   async run(input: RunInput, onProgress: (p: Progress) => void): Promise<RunSummary> {
     // a design axis is read by the cold module (cold.ts) into the bytes the hot one takes
     const seq = ++this.runSeq;
+    const a0 = performance.now();
     input = await withAxisGeometry(input);
+    performance.measure('shieldpose:axis', { start: a0, end: performance.now() });
     if (seq !== this.runSeq) throw new CancelledError();
     return this.start(onProgress, (id, key) => ({ type: 'run', id, key, ...input }), input, async (job, key) => {
       const core = await import('../pkg/shieldpose.js');
@@ -330,6 +332,7 @@ export class Engine {
         const m = msg(id, key);
         job.overTwo = m.type === 'run' && !!input && this.overTwo(id, key, input);
         if (!job.overTwo) this.worker.postMessage(m);
+        performance.mark('shieldpose:run-posted');
       } else {
         void this.runHere(job, key, here);
       }

@@ -91,6 +91,9 @@ export interface Progress {
 }
 
 export const CHUNK_BYTES = 1024 * 1024;
+/** Chunk reads kept in flight ahead of the core (each a `Blob.slice().arrayBuffer()`): with one,
+ * the reader worker waited ≈ 0.5 s for I/O on the 104 MB log (docs/performance.md "the run's flow"). */
+export const READS_AHEAD = 4;
 /** Inclinometer samples kept for the point cloud, over all cycles: 24 bytes each (pitch, roll,
  * weight as f64) in the typed results: 500 k ≈ 12 MB. */
 export const KEEP_SAMPLES = 500_000;
@@ -116,6 +119,8 @@ export interface RunOptions {
   now?: () => number;
   /** Minimum milliseconds between two progress reports (the last one is always sent). */
   progressEveryMs?: number;
+  /** chunk reads in flight (default READS_AHEAD) */
+  readsAhead?: number;
   /** After each push that may have solved cycles, and once after finish() (`end`), before the
    * outputs are made: the worker sends the cycles solved so far (parts.ts PartStream). */
   onCycles?: (p: PipelineLike, end: boolean) => void;
@@ -165,15 +170,25 @@ export async function drive<P extends DriveLike>(
   const check = () => {
     if (opts.isCancelled?.()) throw new CancelledError();
   };
+  const ahead = Math.max(1, opts.readsAhead ?? READS_AHEAD);
   const feed = async (blob: Blob, phase: Phase, push: (c: Uint8Array) => void, after?: () => void | Promise<void>) => {
-    // the next chunk is read while the core works on this one
-    const read = (off: number) => (off < blob.size ? blob.slice(off, off + chunkBytes).arrayBuffer() : null);
-    let next = read(0);
-    for (let off = 0; next; off += chunkBytes) {
+    // the next chunks are read while the core works on this one (a cancelled run leaves its
+    // reads unawaited: they are caught here)
+    const reads: Promise<ArrayBuffer>[] = [];
+    let next = 0;
+    const fill = () => {
+      for (; reads.length < ahead && next < blob.size; next += chunkBytes) {
+        const r = blob.slice(next, next + chunkBytes).arrayBuffer();
+        r.catch(() => {});
+        reads.push(r);
+      }
+    };
+    fill();
+    while (reads.length) {
       check();
       const w0 = now();
-      const chunk = new Uint8Array(await next);
-      next = read(off + chunkBytes);
+      const chunk = new Uint8Array(await reads.shift()!);
+      fill();
       const w1 = now();
       push(chunk);
       timings.wait += w1 - w0;

@@ -11,6 +11,8 @@ import { S, engine, announce, keepFocus, panels } from './app';
 import { dropUndo, solve, cancelRun } from './main';
 import { importSection } from './view-import';
 import { calibrationCard } from './view-calibration';
+import { readAxisAhead } from './cold';
+import { serializeProject } from './project';
 
 // ---------------------------------------------------------------- logs
 
@@ -51,6 +53,7 @@ export function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
   S.incl = r.inputs.incl;
   S.axis = r.inputs.axis;
   void store.set(which, f);
+  if (which === 'axis' && f) readAxisAhead(f, serializeProject(S.project), f.name);
   if (r.droppedAxis) {
     void store.set('axis', null);
     announce(() => t('example.droppedAxis'));

@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { runJsonExport, runPipeline, wasmFactory, CancelledError, KEEP_SAMPLES, type PipelineLike, type Progress } from '../src/pipeline';
+import { runJsonExport, runPipeline, wasmFactory, CancelledError, KEEP_SAMPLES, READS_AHEAD, type PipelineLike, type Progress } from '../src/pipeline';
 import { tableFromCsv } from './table-from-csv';
 import type { ResultTable, RunMessages } from '../pkg/shieldpose.js';
 
@@ -78,6 +78,28 @@ describe('runPipeline', () => {
     expect(last.rows).toBe(51 + 301);
     expect(progress.at(-1)!.phase).toBe('solve');
     expect(progress.every((p) => p.rowsPerSec >= 0 && p.mbPerSec >= 0)).toBe(true);
+  });
+
+  it('keeps READS_AHEAD chunk reads in flight, and pushes the chunks in file order whatever order the reads end in', async () => {
+    // a Blob whose slices' reads end after a delay that does not follow their order
+    let pending = 0, most = 0;
+    const slow = (b: Blob): Blob => ({
+      size: b.size,
+      slice: (a?: number, z?: number) => ({
+        arrayBuffer: () => {
+          most = Math.max(most, ++pending);
+          const delay = ((a ?? 0) / 100) % 3 === 0 ? 8 : 1;
+          return new Promise<ArrayBuffer>((r) => setTimeout(() => { pending--; r(b.slice(a, z).arrayBuffer()); }, delay));
+        },
+      }),
+    }) as unknown as Blob;
+    let made: MockPipeline | null = null;
+    await runPipeline((p, a, b) => (made = new MockPipeline(p, a, b)), { projectJson: '{}', ts: slow(new Blob([tsText])), tsName: 't', incl: slow(new Blob([inclText])), inclName: 'i' }, () => {}, { chunkBytes: 100 });
+    const m = made as unknown as MockPipeline;
+    expect(m.ts).toBe(tsText);
+    expect(m.incl).toBe(inclText);
+    expect(most).toBe(READS_AHEAD);
+    expect(pending).toBe(0);
   });
 
   it('stops between chunks when cancelled, and frees the pipeline', async () => {
