@@ -60,6 +60,15 @@ test('a long drive: paged table, residuals on selection, downloads byte-identica
     expect(got.cycles.length).toBe(CYCLES);
     expect(got).toEqual(want);
     expect(dl.suggestedFilename()).toMatch(/\.results\.json$/);
+    // the stored run (the worker's table, joined from the parts it sent while the run went)
+    // comes back after a reload: the same rows, and a cycle's residuals from the stored table
+    const res = readFileSync(RES, 'utf8').split('\n').filter((l) => l.startsWith('1,')).length;
+    await page.reload();
+    await ready(page);
+    await tab(page, 'Results');
+    await expect(page.getByText(`rows 1–250 of ${CYCLES}`, { exact: true }).first()).toBeVisible();
+    await table.locator('tbody tr button.cyc').first().click();
+    await expect(page.locator('.card.residuals:not([aria-busy])').getByRole('table', { name: 'Residuals', exact: true }).locator('tbody tr')).toHaveCount(res);
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }

@@ -106,7 +106,7 @@ export async function runSolver(
   factory: PipelineFactory,
   input: RunInput,
   port: Port<ToSolver, ToReader>,
-  opts: Pick<RunOptions, 'now' | 'onCycles'> = {},
+  opts: Pick<RunOptions, 'now' | 'onCycles' | 'table'> = {},
 ): Promise<RunOutput> {
   const now = opts.now ?? (() => performance.now());
   const t0 = now();
@@ -151,7 +151,7 @@ export async function runSolver(
         ready = now();
       };
     });
-    return outputsOf(p, input, steer, timings, t0, now);
+    return outputsOf(p, input, steer, timings, t0, now, opts.table);
   } finally {
     try {
       p.free?.();

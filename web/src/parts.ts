@@ -1,13 +1,16 @@
 // A run's per-cycle results on their way from the worker to the main thread (docs/performance.md
-// "the run's flow"): parts of PART_ROWS cycles as columns (`TablePart`: typed arrays, transferred,
-// and a few string arrays), cut from the core's table while the run goes (`Pipeline.tablePart`:
+// "the run's flow"): parts of PART_ROWS cycles as columns (`TablePart`: typed arrays and a few
+// string arrays, no object per cycle), cut from the core's table while the run goes (`Pipeline.tablePart`:
 // the core solves the cycles in order, so the cycles before the last one solved are final) or
 // from a whole table (a saved run, the end of a small run), and turned into the rows and plot
 // cycles on the main thread (results.ts rowOf / infoOf), one part per task. At the end of a long
-// run only the last part and the head remain to be sent.
+// run only the last part and the head remain to be sent, and the worker's own whole table is the
+// parts it sent joined with the core's rest of it (joinTable: no second copy of the per-cycle
+// fields out of wasm memory).
 import type { CycleInfo } from './viz';
 import type { CycleRow } from './cycles';
 import type { RunInput } from './pipeline';
+import type { TableRest } from '../pkg/shieldpose.js';
 import { axisOf, cols, detailOf, infoOf, rowOf, steeringLookup, withSteering, type CycleDetail, type ResultTable, type RunHead, type RunOutput, type RunSummary, type TablePart } from './results';
 
 /** cycles per part: each part is its own message and its own main-thread task */
@@ -41,10 +44,38 @@ export function transferables(p: TablePart): ArrayBuffer[] {
   return [...s];
 }
 
+/** The whole table of a run from the parts it sent (in order, every cycle) and the core's rest
+ * of it (`tableRest()`: residual rows, kept samples, names, axis): what `table()` gives, without
+ * making the per-cycle fields a second time. */
+export function joinTable(parts: TablePart[], rest: TableRest): ResultTable {
+  const n = rest.n;
+  let at = 0;
+  for (const p of parts) {
+    if (p.from !== at) throw new PartOrderError(p.from, at);
+    at += p.n;
+  }
+  if (at !== n) throw new Error(`the parts have ${at} cycles, the table ${n}`);
+  const texts = (k: 'cycle' | 'time' | 'status' | 'excluded') => parts.flatMap((p) => p[k]);
+  const numbers: Record<string, Float64Array> = {};
+  for (const k of Object.keys(parts[0]?.numbers ?? {})) {
+    const a = new Float64Array(n);
+    for (const p of parts) a.set(p.numbers[k], p.from);
+    numbers[k] = a;
+  }
+  const statusCode = new Uint8Array(n);
+  for (const p of parts) statusCode.set(p.statusCode, p.from);
+  return {
+    ...rest, cycle: texts('cycle'), time: texts('time'), status: texts('status'), excluded: texts('excluded'),
+    statusCode, statusMessage: parts.flatMap((p) => p.statusMessage), numbers,
+  };
+}
+
 /** What a PartStream reads of the core's Pipeline. */
 export interface PartSource {
   cyclesSolved(): number;
   tablePart?(from: number, max: number): TablePart;
+  table?(): ResultTable;
+  tableRest?(): TableRest;
 }
 
 /** The worker's side while a run goes: posts each whole part of PART_ROWS cycles as soon as
@@ -57,10 +88,23 @@ export class PartStream {
   ms = 0;
   private readonly rows: number;
   private readonly after: number;
+  /** the parts sent (for table(); kept when `keep`: they must then be posted without transfer) */
+  private readonly kept: TablePart[] | null;
   /** `rows`, `after`: PART_ROWS and PRELOAD_CYCLES (tests use smaller ones) */
-  constructor(private readonly post: (part: RunPart) => void, opts: { rows?: number; after?: number } = {}) {
+  constructor(private readonly post: (part: RunPart) => void, opts: { rows?: number; after?: number; keep?: boolean } = {}) {
     this.rows = opts.rows ?? PART_ROWS;
     this.after = opts.after ?? PRELOAD_CYCLES;
+    this.kept = opts.keep ? [] : null;
+  }
+
+  /** After finish(): the run's whole table, joined from the parts kept and the core's rest when
+   * every cycle went as a part, else the core's table(). */
+  table(p: PartSource & { table(): ResultTable }): ResultTable {
+    if (this.kept && this.sent > 0 && typeof p.tableRest === 'function') {
+      const rest = p.tableRest();
+      if (rest.n === this.sent) return joinTable(this.kept, rest);
+    }
+    return p.table();
   }
 
   /** After a push (end: after finish(), every cycle left). */
@@ -73,6 +117,7 @@ export class PartStream {
       const table = p.tablePart(this.sent, this.rows);
       if (table.n === 0 || (!end && table.n < this.rows)) break;
       this.post({ table });
+      this.kept?.push(table);
       this.sent += table.n;
     }
     this.ms += performance.now() - t0;

@@ -3,7 +3,7 @@
 // Vitest with a mock. The real class is `Pipeline` of web/pkg.
 import type { Pipeline } from '../pkg/shieldpose.js';
 import type { Pipeline as ColdPipeline } from '../pkg-cold/shieldpose_cold.js';
-import type { RunFiles, RunOutput } from './results';
+import type { ResultTable, RunFiles, RunOutput } from './results';
 import type { RingRecord, SteeringRow } from './steering';
 
 /** What every run through a core uses (the hot module's `Pipeline`, web/pkg, and the cold
@@ -18,8 +18,8 @@ export type DriveLike = Pick<Pipeline, 'pushTotalStation' | 'endTotalStation' | 
 
 /** What runPipeline uses of the hot module's class. */
 export type PipelineLike = DriveLike & Pick<Pipeline, 'table' | 'messages' | 'resultsCsvBytes' | 'residualsCsvBytes' | 'stderrText'>
-  // the cycles solved so far, while the run goes (parts.ts PartStream)
-  & Partial<Pick<Pipeline, 'tablePart'>>
+  // the cycles solved so far, while the run goes, and the rest of the table (parts.ts PartStream)
+  & Partial<Pick<Pipeline, 'tablePart' | 'tableRest'>>
   // the steering (docs/steering.md): a cycle's rows computed when it is looked at, and the ring table
   & { keepSteering?(): { rows(cycle: string): unknown; free?(): void }; rings?(): unknown };
 
@@ -59,6 +59,10 @@ export interface RunTimings {
    * across the page and its workers; `make bench-web` maps them onto the page's clock) */
   startAt?: number;
   solvedAt?: number;
+  /** of `outputs`: ms in the core's table() (the rest: the download Blobs, the messages) */
+  table?: number;
+  /** ms packing the typed results into a Blob (packTable, for IndexedDB) */
+  pack?: number;
 }
 
 /** Now in epoch ms (performance.timeOrigin + now: the same clock in the page and its workers). */
@@ -124,6 +128,8 @@ export interface RunOptions {
   /** After each push that may have solved cycles, and once after finish() (`end`), before the
    * outputs are made: the worker sends the cycles solved so far (parts.ts PartStream). */
   onCycles?: (p: PipelineLike, end: boolean) => void;
+  /** the run's typed results after finish() (default: the core's table()) */
+  table?: (p: PipelineLike) => ResultTable;
 }
 
 /** What `drive` leaves to its callers: set the outputs up before the logs, take them after. */
@@ -270,7 +276,7 @@ export async function runPipeline(
       },
     });
     opts.onCycles?.(p, true);
-    return outputsOf(p, input, steer as SteeringSource | null, timings, t0, now);
+    return outputsOf(p, input, steer as SteeringSource | null, timings, t0, now, opts.table);
   } finally {
     freed(p);
   }
@@ -278,14 +284,16 @@ export async function runPipeline(
 
 /** The outputs of a finished run (the one worker's or the solver's): the downloads as Blobs of
  * the wasm bytes, the typed results, the messages, the ring table. */
-export function outputsOf(p: PipelineLike, input: RunInput, steer: SteeringSource | null, timings: RunTimings, t0: number, now: () => number): RunOutput {
+export function outputsOf(p: PipelineLike, input: RunInput, steer: SteeringSource | null, timings: RunTimings, t0: number, now: () => number, tableOf?: (p: PipelineLike) => ResultTable): RunOutput {
   const f1 = now();
   const files: RunFiles = {
     resultsCsv: blob(p.resultsCsvBytes(), 'text/csv'),
     residualsCsv: blob(p.residualsCsvBytes(), 'text/csv'),
     ...(typeof p.reportHtmlBytes === 'function' ? { reportHtml: blob(p.reportHtmlBytes(input.lang), 'text/html') } : {}),
   };
-  const table = p.table();
+  const f2 = now();
+  const table = tableOf ? tableOf(p) : p.table();
+  timings.table = now() - f2;
   timings.outputs = now() - f1;
   return {
     ...(steer ? steer.output() : {}),

@@ -33,8 +33,17 @@ function send(id: number, p: Prepared) {
   post({ type: 'done', id, head: p.head });
 }
 
-/** The parts of run `id` as its cycles are solved. */
-const streamOf = (id: number) => new PartStream((part) => post({ type: 'part', id, part }, transferables(part.table)));
+/** The typed results packed for IndexedDB (packTable), timed for `make bench-web`. */
+function packed(out: RunOutput): Blob {
+  const t0 = performance.now();
+  const b = packTable(out.table);
+  if (out.timings) out.timings.pack = performance.now() - t0;
+  return b;
+}
+
+/** The parts of run `id` as its cycles are solved; they are kept (posted as copies) for the run's
+ * whole table (PartStream.table). */
+const streamOf = (id: number) => new PartStream((part) => post({ type: 'part', id, part }), { keep: true });
 
 self.onmessage = async (ev: MessageEvent<ToWorker>) => {
   const msg = ev.data;
@@ -89,10 +98,10 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       if (!ready) throw new Error('core not initialised');
       await ready;
       const stream = streamOf(id);
-      const output = await runSolver(wasmFactory(Pipeline), input, port, { onCycles: (p, end) => stream.take(p, end) });
+      const output = await runSolver(wasmFactory(Pipeline), input, port, { onCycles: (p, end) => stream.take(p, end), table: (p) => stream.table(p) });
       port.close();
       show(key, Promise.resolve(output.table), output);
-      send(id, prepare(key, output, packTable(output.table), stream.sent, stream.ms));
+      send(id, prepare(key, output, packed(output), stream.sent, stream.ms));
     } catch (e) {
       port.close();
       post({ type: 'error', id, ...wire(e) });
@@ -104,9 +113,9 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       if (!ready) throw new Error('core not initialised');
       await ready;
       const stream = streamOf(msg.id);
-      const output = await runPipeline(wasmFactory(Pipeline), msg, (progress) => post({ type: 'progress', id: msg.id, progress }), { onCycles: (p, end) => stream.take(p, end) });
+      const output = await runPipeline(wasmFactory(Pipeline), msg, (progress) => post({ type: 'progress', id: msg.id, progress }), { onCycles: (p, end) => stream.take(p, end), table: (p) => stream.table(p) });
       show(msg.key, Promise.resolve(output.table), output);
-      send(msg.id, prepare(msg.key, output, packTable(output.table), stream.sent, stream.ms));
+      send(msg.id, prepare(msg.key, output, packed(output), stream.sent, stream.ms));
     } catch (e) {
       post({ type: 'error', id: msg.id, ...wire(e) });
     }

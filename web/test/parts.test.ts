@@ -9,8 +9,8 @@ import init, { Pipeline } from '../pkg/shieldpose.js';
 import initCold, { designAxisGeometry } from '../pkg-cold/shieldpose_cold.js';
 import { runPipeline, wasmFactory, type PipelineLike, type RunInput } from '../src/pipeline';
 import { runReader, runSolver, type Port, type ToReader, type ToSolver } from '../src/jobs';
-import { infosOfTable, rowsOfTable, type ResultTable, type RunOutput } from '../src/results';
-import { assemble, Assembly, PartOrderError, PartStream, prepare, sliceTable, transferables, PART_ROWS, PRELOAD_CYCLES, type RunPart } from '../src/parts';
+import { infosOfTable, packTable, rowsOfTable, unpackTable, type ResultTable, type RunOutput } from '../src/results';
+import { assemble, Assembly, joinTable, PartOrderError, PartStream, prepare, sliceTable, transferables, PART_ROWS, PRELOAD_CYCLES, type RunPart } from '../src/parts';
 import { tableFromCsv } from './table-from-csv';
 import { SHARED } from './shared';
 
@@ -177,6 +177,47 @@ describe('parts from the core while it reads (web/pkg tablePart)', () => {
       }
     });
   }
+
+  for (const [d, axis] of [['mixed_formats', false], ['design_axis', true]] as const) {
+    it(`the parts sent joined with tableRest are the core's table(): ${d}`, async () => {
+      const want = await runPipeline(wasmFactory(Pipeline), input(d, axis), () => {}, { chunkBytes: 4099 });
+      const s1 = new PartStream(() => {}, { rows: 9, after: 5, keep: true });
+      const one = await runPipeline(wasmFactory(Pipeline), input(d, axis), () => {}, { chunkBytes: 4099, onCycles: (p, end) => s1.take(p, end), table: (p) => s1.table(p) });
+      const s2 = new PartStream(() => {}, { rows: 9, after: 5, keep: true });
+      const c = new MessageChannel();
+      const factory = wasmFactory(Pipeline);
+      const [, two] = await Promise.all([
+        runReader(factory, input(d, axis), c.port1 as unknown as Port<ToReader, ToSolver>, () => {}, { chunkBytes: 4099 }),
+        runSolver(factory, input(d, axis), c.port2 as unknown as Port<ToSolver, ToReader>, { onCycles: (p, end) => s2.take(p, end), table: (p) => s2.table(p) }),
+      ]);
+      c.port1.close();
+      c.port2.close();
+      expect(s1.sent).toBe(want.table.n);
+      expect(s2.sent).toBe(want.table.n);
+      expect(one.table).toEqual(want.table);
+      expect(two.table).toEqual(want.table);
+      // the packed table of a reload is the same too
+      expect(await unpackTable(packTable(one.table))).toEqual(want.table);
+    });
+  }
+
+  it('joinTable refuses parts that miss or repeat cycles', async () => {
+    const p = new Pipeline(file('paper_example', 'project.json').toString('utf8'), 'ts.csv', 'incl.csv');
+    try {
+      p.pushTotalStation(file('paper_example', 'ts.csv'));
+      p.endTotalStation();
+      p.pushInclinometer(file('paper_example', 'incl.csv'));
+      p.finish();
+      const rest = p.tableRest();
+      const [a, b, c] = [p.tablePart(0, 20), p.tablePart(20, 20), p.tablePart(40, 100)];
+      expect(joinTable([a, b, c], rest)).toEqual(p.table());
+      expect(() => joinTable([a, c], rest)).toThrow(PartOrderError);
+      expect(() => joinTable([a, a, b, c], rest)).toThrow(PartOrderError);
+      expect(() => joinTable([a, b], rest)).toThrow(/40 cycles, the table 60/);
+    } finally {
+      p.free();
+    }
+  });
 
   it('tablePart is the table\'s slice, clamped at its end', async () => {
     const p = new Pipeline(file('design_axis', 'project.json').toString('utf8'), 'ts.csv', 'incl.csv');

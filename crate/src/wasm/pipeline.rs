@@ -428,6 +428,20 @@ impl Pipeline {
     }
 
     #[cfg(any(feature = "hot", not(feature = "cold")))]
+    /// After `finish()`: `table()` without the per-cycle fields that `tablePart` gave (the
+    /// residual rows, kept samples, names, design axis).
+    #[wasm_bindgen(js_name = tableRest)]
+    pub fn table_rest(&self) -> Result<typed::JsTableRest, JsError> {
+        let run = self.output()?;
+        let t = self
+            .table
+            .0
+            .lock()
+            .map_err(|_| JsError::new("result table poisoned"))?;
+        typed::table_rest(&t, run).map_err(|e| JsError::new(&format!("{e:?}")))
+    }
+
+    #[cfg(any(feature = "hot", not(feature = "cold")))]
     /// The typed results of cycles `from..from + max` solved so far (fewer at the end), while
     /// the run goes or after `finish()`: the per-cycle fields of `table()` (`TablePart` in the
     /// .d.ts), for the app to show the cycles as they are solved.

@@ -60,6 +60,9 @@ export interface TablePart {
   sampleStart: Uint32Array;
   hasAxis: boolean;
 }
+/** ResultTable without the per-cycle fields of TablePart (Pipeline.tableRest(), after finish()):
+ * the app joins it with the parts it has sent (web/src/parts.ts joinTable). */
+export type TableRest = Omit<ResultTable, 'cycle' | 'time' | 'status' | 'excluded' | 'statusCode' | 'statusMessage' | 'numbers'>;
 /** A typed core message (crate/src/messages): rendered in a language by messageText(code, params, lang). */
 export interface CoreMessage { code: string; params: Record<string, string | number | object> }
 /** A rejected row: code is the core's stable reason code, params its values by name. */
@@ -77,6 +80,8 @@ extern "C" {
     pub type JsRunMessages;
     #[wasm_bindgen(typescript_type = "TablePart")]
     pub type JsTablePart;
+    #[wasm_bindgen(typescript_type = "TableRest")]
+    pub type JsTableRest;
 }
 
 fn set(o: &Object, k: &str, v: &JsValue) -> Result<(), JsValue> {
@@ -105,8 +110,7 @@ fn serializer() -> serde_wasm_bindgen::Serializer {
 }
 
 pub(super) fn table(t: &ResultTable, run: &RunSummary) -> Result<JsResultTable, JsValue> {
-    let o = Object::new();
-    set(&o, "n", &JsValue::from(t.len() as u32))?;
+    let o = rest(t, run)?;
     set(&o, "cycle", &texts(&t.cycle))?;
     set(&o, "time", &texts(&t.time))?;
     set(&o, "status", &texts(&t.status))?;
@@ -122,6 +126,14 @@ pub(super) fn table(t: &ResultTable, run: &RunSummary) -> Result<JsResultTable, 
         &t.status_message.serialize(&serializer())?,
     )?;
     set(&o, "numbers", &numbers(&CYCLE_F64, &t.numbers)?)?;
+    Ok(JsValue::from(o).unchecked_into())
+}
+
+/// What [`table`] has beyond the per-cycle fields of [`part`]: the cycle count, the residual
+/// rows, the kept samples, the names and the design axis (`TableRest` in the .d.ts).
+fn rest(t: &ResultTable, run: &RunSummary) -> Result<Object, JsValue> {
+    let o = Object::new();
+    set(&o, "n", &JsValue::from(t.len() as u32))?;
     set(
         &o,
         "residualStart",
@@ -170,7 +182,11 @@ pub(super) fn table(t: &ResultTable, run: &RunSummary) -> Result<JsResultTable, 
         tolerance_mm: a.tolerance_mm,
     });
     set(&o, "axis", &axis.serialize(&serializer())?)?;
-    Ok(JsValue::from(o).unchecked_into())
+    Ok(o)
+}
+
+pub(super) fn table_rest(t: &ResultTable, run: &RunSummary) -> Result<JsTableRest, JsValue> {
+    Ok(JsValue::from(rest(t, run)?).unchecked_into())
 }
 
 /// Cycles `from..from + max` of `t` (fewer at its end): the per-cycle fields of [`table`].
