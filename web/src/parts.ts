@@ -55,7 +55,9 @@ export function joinTable(parts: TablePart[], rest: TableRest): ResultTable {
     at += p.n;
   }
   if (at !== n) throw new Error(`the parts have ${at} cycles, the table ${n}`);
-  const texts = (k: 'cycle' | 'time' | 'status' | 'excluded') => parts.flatMap((p) => p[k]);
+  // concat, not flatMap: V8's flatMap is tens of times slower on 22 000 strings
+  const texts = <K extends 'cycle' | 'time' | 'status' | 'excluded' | 'statusMessage'>(k: K): TablePart[K] =>
+    ([] as unknown[]).concat(...parts.map((p) => p[k])) as TablePart[K];
   const numbers: Record<string, Float64Array> = {};
   for (const k of Object.keys(parts[0]?.numbers ?? {})) {
     const a = new Float64Array(n);
@@ -66,7 +68,7 @@ export function joinTable(parts: TablePart[], rest: TableRest): ResultTable {
   for (const p of parts) statusCode.set(p.statusCode, p.from);
   return {
     ...rest, cycle: texts('cycle'), time: texts('time'), status: texts('status'), excluded: texts('excluded'),
-    statusCode, statusMessage: parts.flatMap((p) => p.statusMessage), numbers,
+    statusCode, statusMessage: texts('statusMessage'), numbers,
   };
 }
 
