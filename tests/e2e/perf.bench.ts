@@ -143,11 +143,14 @@ test('bench: a 100 MB inclinometer log imported and solved in the browser', asyn
       const click = performance.getEntriesByName('shieldpose:solve-click').at(-1)?.startTime ?? 0;
       const l = w.__lag.long.filter(([t]) => t >= click);
       // the app's steps of showing the run (performance.measure 'shieldpose:…') and its parts' arrivals
-      const steps = performance.getEntriesByType('measure').filter((e) => e.name.startsWith('shieldpose:') && e.startTime >= click)
+      const steps = performance.getEntriesByType('measure').filter((e) => e.name.startsWith('shieldpose:') && e.name !== 'shieldpose:part' && e.startTime >= click)
         .map((e) => `${e.name.slice(11)} ${e.duration.toFixed(0)} ms @${(e.startTime - click).toFixed(0)}`);
-      const parts = performance.getEntriesByName('shieldpose:part').filter((e) => e.startTime >= click).map((e) => (e.startTime - click).toFixed(0));
+      const partEntries = performance.getEntriesByName('shieldpose:part').filter((e) => e.startTime >= click);
+      const parts = partEntries.map((e) => (e.startTime - click).toFixed(0));
+      const partMs = partEntries.map((e) => e.duration);
       return { n: l.length, over100: l.filter(([, d]) => d > 100).length, max: l.reduce((m, [, d]) => Math.max(m, d), 0),
-        list: l.map(([t, d]) => `${d.toFixed(0)} ms @${(t - click).toFixed(0)}`).join(', '), steps: steps.join(', '), parts: `${parts.length} parts from @${parts[0]} to @${parts.at(-1)}` };
+        list: l.map(([t, d]) => `${d.toFixed(0)} ms @${(t - click).toFixed(0)}`).join(', '), steps: steps.join(', '), parts: `${parts.length} parts from @${parts[0]} to @${parts.at(-1)}`
+          + (partMs.some((d) => d > 0) ? `, each made into rows in max ${Math.max(...partMs).toFixed(1)} ms, ${partMs.reduce((a, b) => a + b, 0).toFixed(0)} ms in all` : '') };
     });
     // the run's flow in the page's clock, from the click: when the workers started (their own
     // clocks, as epoch ms, mapped onto the page's), when the solver had solved the last cycle,

@@ -227,6 +227,7 @@ export class Engine {
     else if (m.type === 'part') {
       // the worker's output is arriving (the e2e tests split main-thread stalls at this mark)
       if (!job.nParts++) performance.mark('shieldpose:run-output');
+      const p0 = performance.now();
       try {
         job.parts.add(m.part);
       } catch (e) {
@@ -236,7 +237,8 @@ export class Engine {
         job.reject(e instanceof Error ? e : new Error(String(e)));
         return;
       }
-      performance.mark('shieldpose:part');
+      // its arrival and the time it took to become rows (`make bench-web`)
+      performance.measure('shieldpose:part', { start: p0, end: performance.now() });
     } else if (m.type === 'done') {
       performance.mark('shieldpose:run-done');
       this.job = null;

@@ -13,8 +13,9 @@ import type { RunInput } from './pipeline';
 import type { TableRest } from '../pkg/shieldpose.js';
 import { axisOf, cols, detailOf, infoOf, rowOf, steeringLookup, withSteering, type CycleDetail, type ResultTable, type RunHead, type RunOutput, type RunSummary, type TablePart } from './results';
 
-/** cycles per part: each part is its own message and its own main-thread task */
-export const PART_ROWS = 500;
+/** cycles per part: each part is its own message and its own main-thread task (≈ 2–4 ms on a
+ * quiet machine to make 250 rows; 500 reached 80 ms at load 8 on the 2 cores) */
+export const PART_ROWS = 250;
 /** runs with at most this many cycles send every cycle's detail along (cut at the run's end) */
 export const PRELOAD_CYCLES = 2000;
 

@@ -51,9 +51,11 @@ describe('parts while the run goes', () => {
     }
     const before = posted.length;
     s.take(g.source, true);
-    // 2613 = 5 whole parts + 113: the whole ones while the run went, the last at its end
-    expect(before).toBe(Math.floor(N / PART_ROWS));
-    expect(posted.map(([f, n]) => [f, n])).toEqual([[0, 500], [500, 500], [1000, 500], [1500, 500], [2000, 500], [2500, 113]]);
+    // 2613 = whole parts + the rest: the whole ones while the run went, the rest at its end
+    const whole = Math.floor(N / PART_ROWS);
+    expect(before).toBe(whole);
+    expect(posted.map(([f, n]) => [f, n])).toEqual([...Array.from({ length: whole }, (_, i) => [i * PART_ROWS, PART_ROWS]), [whole * PART_ROWS, N % PART_ROWS]]);
+    expect(N % PART_ROWS).toBeGreaterThan(0);
     // a part is only sent once all its cycles are solved
     for (const [f, n, solved] of posted) expect(f + n).toBeLessThanOrEqual(solved);
     expect(s.sent).toBe(N);
@@ -117,7 +119,8 @@ describe('parts while the run goes', () => {
     s.take(g.source, true);
     expect(posted).toEqual([]);
     const parts = [...prepare('k', { ...empty, table: small }, new Blob([]), s.sent).parts];
-    expect(parts.map((p) => p.table.n)).toEqual([500, 500, 200]);
+    expect(parts.map((p) => p.table.n)).toEqual(Array.from({ length: Math.ceil(1200 / PART_ROWS) }, (_, i) => Math.min(PART_ROWS, 1200 - i * PART_ROWS)));
+    expect(parts.map((p) => p.table.from)).toEqual(parts.map((_, i) => i * PART_ROWS));
     expect(parts.every((p) => p.details?.length === p.table.n)).toBe(true);
   });
 });
