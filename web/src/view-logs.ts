@@ -10,6 +10,8 @@ import { store } from './store';
 import { S, engine, announce, keepFocus, panels } from './app';
 import { dropUndo, solve, cancelRun } from './main';
 import { axisInfoView, startAxisInfo } from './axis-info';
+import { readAxisAhead } from './cold';
+import { serializeProject } from './project';
 
 // ---------------------------------------------------------------- the parts loaded on first need
 
@@ -76,8 +78,12 @@ export function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
   S.incl = r.inputs.incl;
   S.axis = r.inputs.axis;
   void store.set(which, f);
-  // an axis file: the cold module (which reads it for the run) loads now, and says what it holds
-  if (which === 'axis' && f) startAxisInfo(f, axisUnit());
+  // an axis file: the cold module (which reads it for the run) loads now, says what it holds and
+  // reads it ahead of the run
+  if (which === 'axis' && f) {
+    startAxisInfo(f, axisUnit());
+    readAxisAhead(f, serializeProject(S.project), f.name);
+  }
   if (r.droppedAxis) {
     void store.set('axis', null);
     announce(() => t('example.droppedAxis'));
