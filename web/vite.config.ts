@@ -116,6 +116,9 @@ export default defineConfig(({ mode }) => {
     test: {
       include: ['test/**/*.test.ts'],
       environment: 'node',
+      // Tests run whole drives through the real wasm (1–2 s each on a quiet machine); on a loaded
+      // CI machine the default 5 s failed a correct change. No test asserts a time.
+      testTimeout: 60_000,
     },
   };
 });
