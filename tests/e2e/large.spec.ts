@@ -45,8 +45,9 @@ test('a long drive: paged table, residuals on selection, downloads byte-identica
     await first.click();
     await expect(page.locator('.card.residuals:not([aria-busy])').getByRole('table', { name: 'Residuals', exact: true }).or(page.getByText('No residuals for this cycle.'))).toBeVisible();
     await tab(page, 'Export');
+    // the CSVs are made on request (the same run again in the cold module's worker, both at once)
     for (const [label, file] of [['Download results CSV', R], ['Download residuals CSV', RES]] as const) {
-      const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('link', { name: label, exact: true }).click()]);
+      const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 120_000 }), page.getByRole('button', { name: label, exact: true }).click()]);
       const got = readFileSync((await dl.path())!);
       const want = readFileSync(file);
       expect(got.length, `${label}: size`).toBe(want.length);
@@ -60,6 +61,15 @@ test('a long drive: paged table, residuals on selection, downloads byte-identica
     expect(got.cycles.length).toBe(CYCLES);
     expect(got).toEqual(want);
     expect(dl.suggestedFilename()).toMatch(/\.results\.json$/);
+    // the stored run (the worker's table, joined from the parts it sent while the run went)
+    // comes back after a reload: the same rows, and a cycle's residuals from the stored table
+    const res = readFileSync(RES, 'utf8').split('\n').filter((l) => l.startsWith('1,')).length;
+    await page.reload();
+    await ready(page);
+    await tab(page, 'Results');
+    await expect(page.getByText(`rows 1–250 of ${CYCLES}`, { exact: true }).first()).toBeVisible();
+    await table.locator('tbody tr button.cyc').first().click();
+    await expect(page.locator('.card.residuals:not([aria-busy])').getByRole('table', { name: 'Residuals', exact: true }).locator('tbody tr')).toHaveCount(res);
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }

@@ -9,7 +9,8 @@ import CoreWorker from './worker?worker&inline';
 import { CancelledError, runPipeline, wasmFactory, type Progress, type RunInput } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
 import type { SteeringRow } from './steering';
-import { assemble, Assembly, detailByName, steeringLookup, withSteering, isStoredOutput, packTable, prepare, unpackTable, type CycleDetail, type Prepared, type ResultTable, type RunSummary, type StoredOutput } from './results';
+import { detailByName, steeringLookup, withSteering, isStoredOutput, packTable, unpackTable, type CycleDetail, type ResultTable, type RunSummary, type StoredOutput } from './results';
+import { assemble, Assembly, prepare, type Prepared } from './parts';
 import { withAxisGeometry } from './cold';
 import { fromWire, type WireError } from './core-error';
 
@@ -226,13 +227,20 @@ export class Engine {
     else if (m.type === 'part') {
       // the worker's output is arriving (the e2e tests split main-thread stalls at this mark)
       if (!job.nParts++) performance.mark('shieldpose:run-output');
-      job.parts.add(m.part);
-      performance.mark('shieldpose:part');
-      const w = this.worker;
-      setTimeout(() => {
-        if (this.job === job && this.worker === w) w?.postMessage({ type: 'ack', id: job.id } satisfies ToWorker);
-      }, 0);
+      const p0 = performance.now();
+      try {
+        job.parts.add(m.part);
+      } catch (e) {
+        this.job = null;
+        this.dropWorker();
+        void this.prepare();
+        job.reject(e instanceof Error ? e : new Error(String(e)));
+        return;
+      }
+      // its arrival and the time it took to become rows (`make bench-web`)
+      performance.measure('shieldpose:part', { start: p0, end: performance.now() });
     } else if (m.type === 'done') {
+      performance.mark('shieldpose:run-done');
       this.job = null;
       // for `make bench-web`: where the worker's time went (a run over two: the reader's too)
       const { reader, ...solver } = m.head.timings ?? { wait: 0, push: 0, finish: 0, outputs: 0 };
@@ -265,7 +273,9 @@ export class Engine {
   async run(input: RunInput, onProgress: (p: Progress) => void): Promise<RunSummary> {
     // a design axis is read by the cold module (cold.ts) into the bytes the hot one takes
     const seq = ++this.runSeq;
+    const a0 = performance.now();
     input = await withAxisGeometry(input);
+    performance.measure('shieldpose:axis', { start: a0, end: performance.now() });
     if (seq !== this.runSeq) throw new CancelledError();
     return this.start(onProgress, (id, key) => ({ type: 'run', id, key, ...input }), input, async (job, key) => {
       const core = await import('../pkg/shieldpose.js');
@@ -324,6 +334,7 @@ export class Engine {
         const m = msg(id, key);
         job.overTwo = m.type === 'run' && !!input && this.overTwo(id, key, input);
         if (!job.overTwo) this.worker.postMessage(m);
+        performance.mark('shieldpose:run-posted');
       } else {
         void this.runHere(job, key, here);
       }
