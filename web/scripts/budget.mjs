@@ -7,7 +7,11 @@
 //   410.3 KB after round 2 session 4's branch `size`: the Logs tab's parts, the Chinese texts and
 //   the import preview's texts as chunks loaded on need, one sort instance, no solver-thread code
 //   and no serde_json::Value for the project editor in the wasm; docs/performance.md "Round 2
-//   session 4: the first load"), so the guard is 415 KB. The lazily loaded chunks of the app's own
+//   session 4: the first load"), so the guard was 415 KB; branch `words` (the parsers' English
+//   typed: serde's and roxmltree's texts as `serde.*`/`xml.*` messages en+zh, the key path in the
+//   wasm, the chosen axis described) adds 8.8 KB gzip (hot wasm +8.0, JS +0.8; docs/performance.md
+//   "Round 2 session 4: the parsers' own English typed"): 423.5 KB merged with main at 5b7148c,
+//   so the guard is 425 KB (total 945 → 965 KB, 961.3 merged). The lazily loaded chunks of the app's own
 //   JS (view-logs-parts, i18n-zh) count in total only: a Chinese first load fetches i18n-zh too.
 // - total: every JS/CSS/wasm file, with the lazily loaded cold module (web/pkg-cold: report, JSON
 //   export, design-axis readers, calibration check, import preview; cold.ts) and its chunks,
@@ -37,8 +41,8 @@ import { join, relative } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const dir = process.argv[2] ?? '../dist';
-const LIMIT_INITIAL = 415 * 1000;
-const LIMIT_TOTAL = 945 * 1000;
+const LIMIT_INITIAL = 425 * 1000;
+const LIMIT_TOTAL = 965 * 1000;
 
 const files = [];
 const walk = (d) => {
