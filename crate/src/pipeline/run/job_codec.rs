@@ -265,9 +265,11 @@ impl JobWriter {
         );
     }
 
-    /// The records written since the last take.
+    /// The records written since the last take. The next records go into a buffer the size of
+    /// these (a take per chunk of log: about the same size each), not one grown from empty.
     pub fn take(&mut self) -> Vec<u8> {
-        std::mem::take(&mut self.buf)
+        let next = Vec::with_capacity(self.buf.len());
+        std::mem::replace(&mut self.buf, next)
     }
 }
 
