@@ -5,7 +5,7 @@
 // (crate/src/pipeline/run/job_codec.rs); nothing here reads them. The solver acknowledges each
 // message with its count of solved cycles: the reader keeps at most MAX_IN_FLIGHT messages
 // unacknowledged (bounded memory when the solver is the slower one) and reports that count.
-import { drive, outputsOf, setAxis, setupOutputs, steeringSource, type PipelineFactory, type PipelineLike, type Progress, type ReaderTimings, type RunInput, type RunOptions } from './pipeline';
+import { drive, epochNow, outputsOf, setAxis, setupOutputs, steeringSource, type PipelineFactory, type PipelineLike, type Progress, type ReaderTimings, type RunInput, type RunOptions } from './pipeline';
 import type { RunOutput } from './results';
 import { fromWire, wire, type WireError } from './core-error';
 
@@ -51,6 +51,7 @@ export async function runReader(
 ): Promise<ReaderTimings> {
   const now = opts.now ?? (() => performance.now());
   const t0 = now();
+  const startAt = epochNow();
   let solved = 0;
   let inFlight = 0;
   let wake: (() => void) | null = null;
@@ -84,7 +85,7 @@ export async function runReader(
       },
       solved: () => solved,
     });
-    const rt: ReaderTimings = { wait: timings.wait, push: timings.push, blocked, finish: timings.finish, elapsed: now() - t0 };
+    const rt: ReaderTimings = { wait: timings.wait, push: timings.push, blocked, finish: timings.finish, elapsed: now() - t0, startAt };
     const buf = own(last ?? new Uint8Array());
     port.postMessage({ type: 'end', bytes: buf, timings: rt }, [buf]);
     return rt;
@@ -105,10 +106,11 @@ export async function runSolver(
   factory: PipelineFactory,
   input: RunInput,
   port: Port<ToSolver, ToReader>,
-  opts: { now?: () => number } = {},
+  opts: Pick<RunOptions, 'now' | 'onCycles' | 'table'> = {},
 ): Promise<RunOutput> {
   const now = opts.now ?? (() => performance.now());
   const t0 = now();
+  const startAt = epochNow();
   const p = factory(input.projectJson, input.tsName, input.inclName);
   try {
     const pushJobs = need(p, 'pushJobs');
@@ -116,7 +118,7 @@ export async function runSolver(
     setupOutputs(p, input);
     const steer = steeringSource(p, input);
     const drain = () => steer?.drain();
-    const timings = { wait: 0, push: 0, finish: 0, outputs: 0, idle: 0 } as RunOutput['timings'] & { idle: number };
+    const timings = { wait: 0, push: 0, finish: 0, outputs: 0, idle: 0, startAt } as RunOutput['timings'] & { idle: number };
     let ready = now();
     await new Promise<void>((resolve, reject) => {
       port.onmessage = (e) => {
@@ -133,12 +135,15 @@ export async function runSolver(
             p.finish();
             drain();
             timings.finish = now() - t1;
+            timings.solvedAt = epochNow();
             timings.reader = m.timings;
             port.onmessage = null;
+            opts.onCycles?.(p, true);
             resolve();
             return;
           }
           port.postMessage({ type: 'took', solved: p.cyclesSolved() }, []);
+          opts.onCycles?.(p, false);
         } catch (err) {
           port.onmessage = null;
           reject(err instanceof Error ? err : new Error(String(err)));
@@ -146,7 +151,7 @@ export async function runSolver(
         ready = now();
       };
     });
-    return outputsOf(p, input, steer, timings, t0, now);
+    return outputsOf(p, input, steer, timings, t0, now, opts.table);
   } finally {
     try {
       p.free?.();

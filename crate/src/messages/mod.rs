@@ -11,6 +11,7 @@
 mod catalogue;
 mod catalogue_errors;
 mod catalogue_project;
+mod catalogue_syntax;
 mod errors;
 
 use serde::{Deserialize, Serialize};
@@ -144,6 +145,12 @@ impl fmt::Display for Message {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.render(Lang::En))
     }
+}
+
+/// The code under `prefix` whose English text, without parameters, is `english` (a parser's
+/// fixed texts read back as codes: serde_json's syntax problems, `serde.syntax.*`).
+pub fn code_of(prefix: &str, english: &str) -> Option<&'static str> {
+    catalogue::code_of(prefix, english)
 }
 
 /// The text of `{code, params}` in `lang` (the wasm `messageText`).

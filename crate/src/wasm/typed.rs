@@ -44,6 +44,25 @@ export interface ResultTable {
   /** the design axis the run used (the JSON export's design_axis), or null */
   axis: { source: string; start_chainage_m: number; end_chainage_m: number; tolerance_mm: number } | null;
 }
+/** Cycles from .. from + n of a run's typed results so far (Pipeline.tablePart(), also while it
+ * runs): the per-cycle fields of ResultTable only; sampleStart has n + 1 entries (cycle from + i
+ * kept samples when sampleStart[i + 1] > sampleStart[i]); hasAxis: the run has a design axis. */
+export interface TablePart {
+  from: number;
+  n: number;
+  cycle: string[];
+  time: string[];
+  status: string[];
+  excluded: string[];
+  statusCode: Uint8Array;
+  statusMessage: (CoreMessage | null)[];
+  numbers: NumberColumns;
+  sampleStart: Uint32Array;
+  hasAxis: boolean;
+}
+/** ResultTable without the per-cycle fields of TablePart (Pipeline.tableRest(), after finish()):
+ * the app joins it with the parts it has sent (web/src/parts.ts joinTable). */
+export type TableRest = Omit<ResultTable, 'cycle' | 'time' | 'status' | 'excluded' | 'statusCode' | 'statusMessage' | 'numbers'>;
 /** A typed core message (crate/src/messages): rendered in a language by messageText(code, params, lang). */
 export interface CoreMessage { code: string; params: Record<string, string | number | object> }
 /** A rejected row: code is the core's stable reason code, params its values by name. */
@@ -59,6 +78,10 @@ extern "C" {
     pub type JsResultTable;
     #[wasm_bindgen(typescript_type = "RunMessages")]
     pub type JsRunMessages;
+    #[wasm_bindgen(typescript_type = "TablePart")]
+    pub type JsTablePart;
+    #[wasm_bindgen(typescript_type = "TableRest")]
+    pub type JsTableRest;
 }
 
 fn set(o: &Object, k: &str, v: &JsValue) -> Result<(), JsValue> {
@@ -87,8 +110,7 @@ fn serializer() -> serde_wasm_bindgen::Serializer {
 }
 
 pub(super) fn table(t: &ResultTable, run: &RunSummary) -> Result<JsResultTable, JsValue> {
-    let o = Object::new();
-    set(&o, "n", &JsValue::from(t.len() as u32))?;
+    let o = rest(t, run)?;
     set(&o, "cycle", &texts(&t.cycle))?;
     set(&o, "time", &texts(&t.time))?;
     set(&o, "status", &texts(&t.status))?;
@@ -104,6 +126,14 @@ pub(super) fn table(t: &ResultTable, run: &RunSummary) -> Result<JsResultTable, 
         &t.status_message.serialize(&serializer())?,
     )?;
     set(&o, "numbers", &numbers(&CYCLE_F64, &t.numbers)?)?;
+    Ok(JsValue::from(o).unchecked_into())
+}
+
+/// What [`table`] has beyond the per-cycle fields of [`part`]: the cycle count, the residual
+/// rows, the kept samples, the names and the design axis (`TableRest` in the .d.ts).
+fn rest(t: &ResultTable, run: &RunSummary) -> Result<Object, JsValue> {
+    let o = Object::new();
+    set(&o, "n", &JsValue::from(t.len() as u32))?;
     set(
         &o,
         "residualStart",
@@ -152,6 +182,51 @@ pub(super) fn table(t: &ResultTable, run: &RunSummary) -> Result<JsResultTable, 
         tolerance_mm: a.tolerance_mm,
     });
     set(&o, "axis", &axis.serialize(&serializer())?)?;
+    Ok(o)
+}
+
+pub(super) fn table_rest(t: &ResultTable, run: &RunSummary) -> Result<JsTableRest, JsValue> {
+    Ok(JsValue::from(rest(t, run)?).unchecked_into())
+}
+
+/// Cycles `from..from + max` of `t` (fewer at its end): the per-cycle fields of [`table`].
+pub(super) fn part(
+    t: &ResultTable,
+    from: usize,
+    max: usize,
+    has_axis: bool,
+) -> Result<JsTablePart, JsValue> {
+    let from = from.min(t.len());
+    let to = from.saturating_add(max).min(t.len());
+    let cols: Vec<&[f64]> = t.numbers.iter().map(|c| &c[from..to]).collect();
+    let o = Object::new();
+    set(&o, "from", &JsValue::from(from as u32))?;
+    set(&o, "n", &JsValue::from((to - from) as u32))?;
+    set(&o, "cycle", &texts(&t.cycle[from..to]))?;
+    set(&o, "time", &texts(&t.time[from..to]))?;
+    set(&o, "status", &texts(&t.status[from..to]))?;
+    set(&o, "excluded", &texts(&t.excluded[from..to]))?;
+    set(
+        &o,
+        "statusCode",
+        &Uint8Array::from(&t.status_code[from..to]).into(),
+    )?;
+    set(
+        &o,
+        "statusMessage",
+        &t.status_message[from..to].serialize(&serializer())?,
+    )?;
+    let numbers = Object::new();
+    for (n, c) in CYCLE_F64.iter().zip(cols) {
+        set(&numbers, n, &Float64Array::from(c).into())?;
+    }
+    set(&o, "numbers", &numbers.into())?;
+    set(
+        &o,
+        "sampleStart",
+        &Uint32Array::from(&t.sample_start[from..=to]).into(),
+    )?;
+    set(&o, "hasAxis", &JsValue::from(has_axis))?;
     Ok(JsValue::from(o).unchecked_into())
 }
 
@@ -203,6 +278,16 @@ struct Messages<'a> {
     warnings: Vec<&'a crate::messages::Message>,
 }
 
+/// A rejection's params as a map, by insertion (`collect` into a `BTreeMap` sorts the pairs
+/// first: one more sort instance in the wasm; the same map, a repeated key keeps its last value).
+fn param_map(params: Vec<(&'static str, String)>) -> BTreeMap<&'static str, String> {
+    let mut m = BTreeMap::new();
+    for (k, v) in params {
+        m.insert(k, v);
+    }
+    m
+}
+
 pub(super) fn messages(run: &RunSummary) -> Result<JsRunMessages, serde_wasm_bindgen::Error> {
     let logs = [&run.total_station, &run.inclinometer];
     let m = Messages {
@@ -222,7 +307,7 @@ pub(super) fn messages(run: &RunSummary) -> Result<JsRunMessages, serde_wasm_bin
             .flat_map(|f| {
                 f.rejections.iter().map(|r| Rejected {
                     code: r.reason.code(),
-                    params: r.reason.params().into_iter().collect(),
+                    params: param_map(r.reason.params()),
                     file: &f.path,
                     line: r.line,
                     column: &r.column,
