@@ -56,7 +56,8 @@ web-test: web-build web-cli
 
 # The browser timings (tests/e2e/perf.bench.ts): a 100 MB inclinometer log (22000 cycles) and the
 # first result at first start. Prints `[perf]` lines and appends them to test-results/bench-web.json;
-# asserts no time.
+# asserts no time. E2E_BIG_DIR=/tmp/big reuses a simulated drive, E2E_BENCH_REPEAT=n runs n times,
+# E2E_BENCH_WORKERS=2 only the two-worker run (docs/performance.md "the run's flow").
 bench-web: web-build web-cli
 	@bash -euo pipefail -c 'cd web && NO_COLOR=1 ./node_modules/.bin/playwright test -c ../tests/e2e/playwright.bench.config.ts'
 
