@@ -9,10 +9,35 @@ import type { Progress } from './pipeline';
 import { store } from './store';
 import { S, engine, announce, keepFocus, panels } from './app';
 import { dropUndo, solve, cancelRun } from './main';
-import { importSection } from './view-import';
-import { calibrationCard } from './view-calibration';
+import { axisInfoView, startAxisInfo } from './axis-info';
 import { readAxisAhead } from './cold';
 import { serializeProject } from './project';
+
+// ---------------------------------------------------------------- the parts loaded on first need
+
+type Parts = typeof import('./view-logs-parts');
+let parts: Parts | null = null;
+let partsLoading: Promise<void> | null = null;
+
+/** Loads the import preview and the calibration check (view-logs-parts.ts, a chunk of its own:
+ * not part of the first page load) and puts them in the Logs tab; called when the tab is shown. */
+export function loadLogParts(): Promise<void> {
+  partsLoading ??= import('./view-logs-parts').then((m) => {
+    parts = m;
+    for (const el of panels.logs.querySelectorAll<HTMLElement>('.lazy-part')) el.replaceWith(part(el.dataset.part === 'import' ? 'import' : 'calibration'));
+  }, (e: unknown) => {
+    // tried again the next time the tab is shown
+    partsLoading = null;
+    throw e;
+  });
+  return partsLoading;
+}
+
+/** A part, or its empty place until its chunk is there. */
+function part(name: 'import' | 'calibration'): HTMLElement {
+  if (parts) return name === 'import' ? parts.importSection() : parts.calibrationCard();
+  return h('div', { class: 'lazy-part', 'data-part': name, 'aria-busy': 'true' });
+}
 
 // ---------------------------------------------------------------- logs
 
@@ -53,7 +78,12 @@ export function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
   S.incl = r.inputs.incl;
   S.axis = r.inputs.axis;
   void store.set(which, f);
-  if (which === 'axis' && f) readAxisAhead(f, serializeProject(S.project), f.name);
+  // an axis file: the cold module (which reads it for the run) loads now, says what it holds and
+  // reads it ahead of the run
+  if (which === 'axis' && f) {
+    startAxisInfo(f, axisUnit());
+    readAxisAhead(f, serializeProject(S.project), f.name);
+  }
   if (r.droppedAxis) {
     void store.set('axis', null);
     announce(() => t('example.droppedAxis'));
@@ -61,6 +91,9 @@ export function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
   // the file input that was used keeps the focus (or, after "Remove design axis", the axis input)
   keepFocus(renderLogs, which === 'axis' && !f ? 'axis-file' : undefined);
 }
+
+/** The project's `design_axis.linear_unit` (how the core reads the axis file). */
+const axisUnit = () => (S.project as { design_axis?: { linear_unit?: string } }).design_axis?.linear_unit;
 
 export function renderLogs() {
   progressEl = h('progress', { max: 1, value: 0, 'aria-label': t('logs.solve') });
@@ -74,15 +107,17 @@ export function renderLogs() {
         fileZone('incl-file', t('logs.incl'), S.incl, (f) => setLog('incl', f))),
       h('div', { class: 'drops axis' },
         fileZone('axis-file', t('logs.axis'), S.axis, (f) => setLog('axis', f), '.xml,.csv,.txt,application/xml,text/xml,text/csv'),
-        S.axis ? h('div', { class: 'btnrow' }, h('button', { type: 'button', class: 'btn secondary', onclick: () => setLog('axis', null) }, t('logs.axisRemove'))) : h('p', { class: 'muted' }, t('logs.axisHint'))),
+        S.axis ? h('div', { class: 'btnrow' }, h('button', { type: 'button', class: 'btn secondary', onclick: () => setLog('axis', null) }, t('logs.axisRemove'))) : h('p', { class: 'muted' }, t('logs.axisHint')),
+        axisInfoView(S.axis, axisUnit())),
       h('div', { class: 'btnrow' },
         h('button', { type: 'button', class: 'btn primary', id: 'solve', onclick: () => void solve() }, t('logs.solve')),
         running ? h('button', { type: 'button', class: 'btn danger', onclick: cancelRun }, t('logs.cancel')) : null),
       h('div', { class: 'progress', hidden: !running }, progressEl, progressText),
       engine.mode === 'main-thread' ? h('p', { class: 'muted', title: engine.fallbackReason }, t('logs.engineMain'), h('span', { class: 'why', translate: 'no' }, ` (${engine.fallbackReason})`)) : null),
-    importSection(),
+    part('import'),
     summary,
-    calibrationCard());
+    part('calibration'));
+  if (!parts && S.tab === 'logs') void loadLogParts().catch(() => { /* the next showing tries again */ });
 }
 
 export function renderSummary(s: RunMessages) {

@@ -19,6 +19,7 @@ pub mod profile;
 pub mod projection;
 pub mod stations;
 pub mod units;
+mod xml_error;
 
 pub use alignment::{
     Alignment, AlignmentBuilder, AlignmentError, Element, ElementKind, PlanFoot, PlanPoint,
@@ -35,6 +36,7 @@ pub use profile::{CurveProblem, Profile, ProfileError, Pvi, VerticalCurve};
 pub use projection::{hdev_gradient, project, project_with, vdev_gradient, AxisPoint};
 pub use stations::StationEquations;
 pub use units::{LinearUnit, Station};
+pub use xml_error::{XmlError, XmlProblem};
 
 use serde::Serialize;
 use thiserror::Error;
@@ -57,6 +59,8 @@ pub struct AxisInfo {
     pub profile_m: Option<(f64, f64)>,
     /// `PATH:LINE: warning: REASON` lines.
     pub warnings: Vec<String>,
+    /// The same warnings typed (`axis.warning-at`: the app shows them in its language).
+    pub warning_messages: Vec<crate::messages::Message>,
 }
 
 impl AxisInfo {
@@ -86,6 +90,11 @@ impl AxisInfo {
             end_chainage_m: axis.end_chainage(),
             profile_m: axis.profile_range(),
             warnings: axis.warnings().iter().map(|w| w.to_string()).collect(),
+            warning_messages: axis
+                .warnings()
+                .iter()
+                .map(|w| w.located_message())
+                .collect(),
         })
     }
 }

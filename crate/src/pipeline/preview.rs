@@ -11,6 +11,7 @@ use super::inspect::{guess_roles, AxisNames, Inspection, Inspector};
 use super::reader::{ChunkedCsv, Fields, Header};
 use super::reason::Rejection;
 use super::rows::{FileState, InclRows, PolarReading, TsRows};
+use super::serde_text::{key_path_at, SerdeText};
 use super::time::{format_ns, TimeKind};
 use super::timefmt::{format_iso, TimeFormat};
 use super::{PipelineError, Project};
@@ -150,8 +151,15 @@ struct Context {
 }
 
 /// Previews `import.<kind>` of `project_json` (the project file as the app would store it)
-/// on the head of a log. `axes` is how the name guesses read X and Y.
-pub fn preview(bytes: &[u8], kind: LogKind, project_json: &str, axes: AxisNames) -> Preview {
+/// on the head of a log. `file` is the log's name, as the messages name it (`FILE:LINE: …`,
+/// as a run names it); `axes` is how the name guesses read X and Y.
+pub fn preview(
+    bytes: &[u8],
+    file: &str,
+    kind: LogKind,
+    project_json: &str,
+    axes: AxisNames,
+) -> Preview {
     let (ctx, mapping_errors, project_error) = context(kind, project_json);
     let project_used = project_error.is_none() && mapping_errors.is_empty();
     let mut inspector = Inspector::new(Some(kind), Some(ctx.map.clone()));
@@ -173,7 +181,7 @@ pub fn preview(bytes: &[u8], kind: LogKind, project_json: &str, axes: AxisNames)
         let before = st.read;
         if ok {
             if let Reader::None = reader {
-                match Reader::new(kind, h, &ctx) {
+                match Reader::new(kind, file, h, &ctx) {
                     Ok(r) => reader = r,
                     Err(e) => {
                         failure = Some(e);
@@ -229,16 +237,14 @@ pub fn preview(bytes: &[u8], kind: LogKind, project_json: &str, axes: AxisNames)
     let mut failure = match (r, failure) {
         (_, Some(e)) => Some(e),
         (Err(e), None) => Some(PipelineError::BadHeader {
-            file: "the log".into(),
+            file: file.into(),
             line: e.line,
             reason: e.reason,
         }),
         _ => None,
     };
     let Some(h) = header else {
-        let e = PipelineError::NoHeader {
-            file: "the log".into(),
-        };
+        let e = PipelineError::NoHeader { file: file.into() };
         return Preview {
             inspection: Inspector::new(Some(kind), None).findings(&Header {
                 names: Vec::new(),
@@ -264,7 +270,7 @@ pub fn preview(bytes: &[u8], kind: LogKind, project_json: &str, axes: AxisNames)
         // a header without data rows still has its columns checked; a pattern that matches
         // no row stops a run
         if let Reader::None = reader {
-            if let Err(e) = Reader::new(kind, &h, &ctx) {
+            if let Err(e) = Reader::new(kind, file, &h, &ctx) {
                 failure = Some(e);
             }
         }
@@ -273,7 +279,7 @@ pub fn preview(bytes: &[u8], kind: LogKind, project_json: &str, axes: AxisNames)
             && !st.time_failures.is_empty()
         {
             failure = Some(PipelineError::TimeFormatMatchesNothing {
-                file: "the log".into(),
+                file: file.into(),
                 format: format!("{}", ctx.map.time.format),
                 samples: st.time_failures.clone(),
             });
@@ -315,18 +321,12 @@ enum Reader {
 }
 
 impl Reader {
-    fn new(kind: LogKind, h: &Header, ctx: &Context) -> Result<Reader, PipelineError> {
+    fn new(kind: LogKind, file: &str, h: &Header, ctx: &Context) -> Result<Reader, PipelineError> {
         Ok(match kind {
-            LogKind::TotalStation => Reader::Ts(TsRows::new(
-                "the log",
-                h,
-                &ctx.map,
-                ctx.use_station,
-                ctx.polar,
-            )?),
-            LogKind::Inclinometer => {
-                Reader::Incl(InclRows::new("the log", h, &ctx.map, ctx.range_deg)?)
+            LogKind::TotalStation => {
+                Reader::Ts(TsRows::new(file, h, &ctx.map, ctx.use_station, ctx.polar)?)
             }
+            LogKind::Inclinometer => Reader::Incl(InclRows::new(file, h, &ctx.map, ctx.range_deg)?),
         })
     }
 }
@@ -349,23 +349,32 @@ fn context(kind: LogKind, project_json: &str) -> (Context, Vec<MappingError>, Op
     let mut mapping_errors = Vec::new();
     if let Some(j) = value.get("import").and_then(|i| i.get(kind.key())) {
         // parsed from its text (not `from_value`): the project reader's instantiation of the
-        // mapping's deserialisation, not a second one in the wasm (issue 12); the message
-        // without the position in that text, as `from_value` gives it
-        match serde_json::from_str::<LogImportJson>(&j.to_string()).map_err(|e| {
-            let m = e.to_string();
-            let at = format!(" at line {} column {}", e.line(), e.column());
-            m.strip_suffix(&at).map(str::to_string).unwrap_or(m)
-        }) {
+        // mapping's deserialisation, not a second one in the wasm (issue 12); serde's message
+        // typed, without the position in that text (as `from_value` gives it), at the key path
+        // of that position
+        let text = j.to_string();
+        match serde_json::from_str::<LogImportJson>(&text) {
             Ok(j) => {
                 // an invalid mapping still says how to split the rows for the table
                 let (m, e) = LogMapping::read_json(kind, &j);
                 ctx.map = m;
                 mapping_errors = e;
             }
-            Err(e) => mapping_errors.push(MappingError {
-                key: format!("import.{}", kind.key()),
-                problem: MappingProblem::Json(e),
-            }),
+            Err(e) => {
+                let m = e.to_string();
+                let at = format!(" at line {} column {}", e.line(), e.column());
+                let m = m.strip_suffix(&at).map(str::to_string).unwrap_or(m);
+                let detail = SerdeText::parse(&m);
+                let mut key = format!("import.{}", kind.key());
+                let inner = key_path_at(&text, e.line(), e.column(), &detail);
+                if !inner.is_empty() {
+                    key = format!("{key}.{inner}");
+                }
+                mapping_errors.push(MappingError {
+                    key,
+                    problem: MappingProblem::Json(detail),
+                });
+            }
         }
     }
     match Project::parse(project_json) {
@@ -422,12 +431,51 @@ mod tests {
             let got: Vec<_> = errors
                 .iter()
                 .filter_map(|e| match &e.problem {
-                    MappingProblem::Json(m) => Some(m.clone()),
+                    MappingProblem::Json(m) => Some(m.to_string()),
                     _ => None,
                 })
                 .collect();
             assert_eq!(got, vec![want.to_string()], "{bad}");
             assert!(!got[0].contains(" at line "), "{bad}: {}", got[0]);
         }
+    }
+
+    /// A malformed block is typed (serde's English read back as data) at its key path.
+    #[test]
+    fn mapping_json_error_is_typed_at_its_key_path() {
+        let one = |block: &str| {
+            let project = format!(r#"{{"import": {{"inclinometer": {block}}}}}"#);
+            let (_, mut errors, _) = context(LogKind::Inclinometer, &project);
+            assert_eq!(errors.len(), 1, "{block}");
+            let e = errors.remove(0);
+            match e.problem {
+                MappingProblem::Json(t) => (e.key, t),
+                p => panic!("{block}: {p:?}"),
+            }
+        };
+        let (key, t) = one(r#"{"header": "yes"}"#);
+        assert_eq!(key, "import.inclinometer.header");
+        assert_eq!(
+            t,
+            SerdeText::InvalidType {
+                found: crate::pipeline::Found {
+                    kind: "string".into(),
+                    value: Some("\"yes\"".into())
+                },
+                expected: "a boolean".into()
+            }
+        );
+        let (key, t) = one(r#"{"time": {"zone": "+01:00", "fromat": "%H"}}"#);
+        assert_eq!(key, "import.inclinometer.time.fromat");
+        assert_eq!(
+            t,
+            SerdeText::UnknownField {
+                field: "fromat".into(),
+                known: vec!["format".into(), "zone".into(), "date".into()]
+            }
+        );
+        let (key, t) = one(r#"{"skip_lines": -1}"#);
+        assert_eq!(key, "import.inclinometer.skip_lines");
+        assert!(matches!(t, SerdeText::InvalidValue { ref expected, .. } if expected == "u64"));
     }
 }
