@@ -1,7 +1,7 @@
 import { readFileSync, writeFileSync, mkdtempSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { test, expect, ready, tab, importAndSolve, compareResults, parseCsv, EXAMPLE, SHARED, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+import { test, expect, ready, tab, showPlots, importAndSolve, compareResults, parseCsv, EXAMPLE, SHARED, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
 
 const files = { project: `${EXAMPLE}project.json`, ts: `${EXAMPLE}ts.csv`, incl: `${EXAMPLE}incl.csv` };
 
@@ -261,6 +261,7 @@ test('a tap on a plot selects that cycle and shows its residuals', async ({ page
   await page.goto('./');
   await ready(page);
   await tab(page, 'Results');
+  await showPlots(page);
   const over = page.locator('.plot .u-over').first();
   await over.scrollIntoViewIfNeeded();
   const box = (await over.boundingBox())!;
@@ -297,6 +298,7 @@ test('design axis: deviation plots along chainage, guidance view and inclinomete
   await page.getByRole('button', { name: 'New project', exact: true }).click();
   await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
   await tab(page, 'Results');
+  await showPlots(page);
   for (const name of ['Horizontal deviation along chainage (mm)', 'Vertical deviation along chainage (mm)']) {
     const fig = page.getByRole('figure', { name, exact: true });
     await expect(fig).toBeVisible();
@@ -358,9 +360,11 @@ test('the first-start example: guidance view with its design axis, or the note t
   await expect(card.locator('.att-v')).toHaveCount(3);
   if (existsSync(`${ROOT}static/example/axis.xml`)) {
     await expect(card.getByRole('img', { name: /^Guidance of cycle \d+;/ })).toBeVisible();
+    await showPlots(page);
     await expect(page.getByRole('figure', { name: 'Horizontal deviation along chainage (mm)', exact: true })).toBeVisible();
   } else {
     await expect(card).toContainText('No design axis loaded');
+    await showPlots(page);
     await expect(page.getByRole('figure', { name: 'Horizontal deviation along chainage (mm)', exact: true })).toHaveCount(0);
   }
   await page.screenshot({ path: `${SHOTS}1024x768-example-guidance.png` });

@@ -4,7 +4,7 @@
 import { readFileSync, writeFileSync, mkdtempSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { test, expect, ready, tab, importAndSolve, parseCsv, EXAMPLE, SHARED, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+import { test, expect, ready, tab, showPlots, importAndSolve, parseCsv, EXAMPLE, SHARED, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
 import { latinInZh, layoutProblems, axeSerious } from './checks';
 
 const D = `${SHARED}drives/design_axis/`;
@@ -250,6 +250,7 @@ test('one time display: the log zone (+02:00), 24-hour, in the table, guidance a
   await table(page).locator('tr[data-cycle="1"] button.cyc').click();
   await expect(page.locator('.guidance .sel-time')).toHaveText('Time: 2025-11-03 15:05:18.45 UTC+02:00');
   // the time plots: axis title and the legend's time of the hovered cycle in the log zone
+  await showPlots(page);
   const fig = page.getByRole('figure', { name: 'Pitch and roll (°)', exact: true });
   await fig.scrollIntoViewIfNeeded();
   await expect(fig.locator('.u-legend')).toContainText('time (UTC+02:00)');
@@ -361,6 +362,7 @@ test('zh-CN: no Latin UI text outside numbers, units and file names, on every sc
   await page.getByRole('button', { name: '解算', exact: true }).click();
   await expect(page.getByRole('status')).toContainText(/已解算 60 个周期/, { timeout: 60_000 });
   await page.getByRole('tab', { name: '结果', exact: true }).click();
+  await showPlots(page);
   await expect(page.getByRole('figure', { name: '沿里程的水平偏差 (mm)', exact: true })).toBeVisible();
   expect(await latinInZh(page), 'zh results with a design axis').toEqual([]);
 });
@@ -404,6 +406,8 @@ test('keyboard: focus stays after file choice, import and Solve; the table is on
   const inTable = await page.evaluate(() => !!document.activeElement?.closest('table.results tbody'));
   expect(inTable).toBe(false);
   // every canvas has a text alternative
+  await showPlots(page);
+  expect(await page.locator('canvas').count()).toBeGreaterThan(0);
   const bare = await page.locator('canvas:not([aria-label])').count();
   expect(bare).toBe(0);
 });

@@ -43,6 +43,13 @@ export async function tab(page: Page, name: string) {
   await page.getByRole('tab', { name, exact: true }).click();
 }
 
+/** Scrolls the results' plot card into view and waits for its plots: they are a chunk of their
+ * own, loaded and drawn when the card comes near the viewport (web/src/plot-loader.ts). */
+export async function showPlots(page: Page) {
+  await page.locator('.plots').scrollIntoViewIfNeeded();
+  await page.locator('.plots figure.plot').first().waitFor();
+}
+
 /** Imports the example (or given) files through the labelled inputs and solves. */
 export async function importAndSolve(page: Page, files: { project?: string; ts: string; incl: string; axis?: string }) {
   if (files.project) {

@@ -8,7 +8,7 @@ import { existsSync, mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from '@playwright/test';
-import { test, expect, ready, tab, importAndSolve, parseCsv, ROOT, SHARED, SHOTS } from './fixtures';
+import { test, expect, ready, tab, showPlots, importAndSolve, parseCsv, ROOT, SHARED, SHOTS } from './fixtures';
 
 // the page's own fetches only (the service worker would precache the cold module in the background)
 test.use({ serviceWorkers: 'block' });
@@ -126,6 +126,37 @@ test("a design axis of the user's brings the cold module; the deviations are exp
     const [dr] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download report', exact: true }).click()]);
     expect(readFileSync((await dr.path())!, 'utf8')).toBe(readFileSync(out, 'utf8'));
   }
+});
+
+test('the plots are a chunk of their own: fetched when their card is scrolled to, and drawn before Print', async ({ page, requests }) => {
+  const b = budget();
+  const isPlots = (f: string) => /(^|\/)plots-[^/]*\.js$/.test(f);
+  expect(b.lazy.some(isPlots)).toBe(true);
+  expect(b.initial.some(isPlots)).toBe(false);
+  await page.goto('./');
+  await ready(page);
+  await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
+  await page.waitForLoadState('networkidle');
+  // the first screen: guidance and table; the plot card is below them, not drawn yet
+  await expect(page.locator('.plots figure.plot')).toHaveCount(0);
+  expect(assets(requests).some(isPlots)).toBe(false);
+  await showPlots(page);
+  await expect(page.getByRole('figure', { name: 'Pitch and roll (°)', exact: true }).locator('canvas')).toHaveCount(1);
+  expect(assets(requests).some(isPlots)).toBe(true);
+
+  // Print on a fresh page (the plots not scrolled to): they are drawn before window.print
+  const p2 = await page.context().newPage();
+  await p2.goto('./');
+  await ready(p2);
+  await expect(p2.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
+  await p2.evaluate(() => {
+    const w = window as unknown as { plotsAtPrint: number };
+    w.plotsAtPrint = -1;
+    window.print = () => { w.plotsAtPrint = document.querySelectorAll('.plots figure.plot canvas').length; };
+  });
+  await p2.getByRole('button', { name: 'Print', exact: true }).click();
+  await expect.poll(() => p2.evaluate(() => (window as unknown as { plotsAtPrint: number }).plotsAtPrint)).toBeGreaterThan(0);
+  await p2.close();
 });
 
 test('a broken axis file is refused by the cold reader with its line, before the run', async ({ page }) => {

@@ -8,7 +8,7 @@ import { execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { test, expect, ready, tab, importAndSolve, parseCsv, SHARED, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+import { test, expect, ready, tab, showPlots, importAndSolve, parseCsv, SHARED, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
 
 const D = `${SHARED}drives/design_axis/`;
 const target = process.env.CARGO_TARGET_DIR ?? `${ROOT}target`;
@@ -37,6 +37,7 @@ test('steering: target arrows, per-ring prognosis and correction, dashed curve e
   await page.getByRole('button', { name: 'New project', exact: true }).click();
   await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
   await tab(page, 'Results');
+  await showPlots(page);
   for (const c of ['19', '4', '45']) {
     await page.getByRole('table', { name: 'Cycle results', exact: true }).locator(`tbody tr[data-cycle="${c}"] button.cyc`).click();
     const mine = rowsOf(c);

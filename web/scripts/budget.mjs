@@ -4,11 +4,12 @@
 //   (web/pkg); tests/e2e/lazy.spec.ts checks in the browser that the page fetches no other script
 //   or wasm until the cold module is needed. Issue 12's goal is 330 KB: not met (433.5 KB after
 //   the split, 460.3 KB after merging main at 23:3x; docs/performance.md "the lazy module";
-//   410.3 KB after round 2 session 4's branch `size`: the Logs tab's parts, the Chinese texts and
-//   the import preview's texts as chunks loaded on need, one sort instance, no solver-thread code
-//   and no serde_json::Value for the project editor in the wasm; docs/performance.md "Round 2
-//   session 4: the first load"), so the guard is 415 KB. The lazily loaded chunks of the app's own
-//   JS (view-logs-parts, i18n-zh) count in total only: a Chinese first load fetches i18n-zh too.
+//   385.9 KB after round 2 session 4's branch `size`: the Logs tab's parts, the plots, the Chinese
+//   texts and the import preview's texts as chunks loaded on need, one sort instance, no
+//   solver-thread code and no serde_json::Value for the project editor in the wasm;
+//   docs/performance.md "Round 2 session 4: the first load"), so the guard is 390 KB. The lazily
+//   loaded chunks of the app's own JS (view-logs-parts, plots, i18n-zh) count in total only: a
+//   Chinese first load fetches i18n-zh (5.8 KB) too.
 // - total: every JS/CSS/wasm file, with the lazily loaded cold module (web/pkg-cold: report, JSON
 //   export, design-axis readers, calibration check, import preview; cold.ts) and its chunks,
 //   which the service worker precaches after the first visit. A guard against growth.
@@ -37,7 +38,7 @@ import { join, relative } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const dir = process.argv[2] ?? '../dist';
-const LIMIT_INITIAL = 415 * 1000;
+const LIMIT_INITIAL = 390 * 1000;
 const LIMIT_TOTAL = 945 * 1000;
 
 const files = [];

@@ -13,11 +13,11 @@ import { loadCore } from './core';
 import { storedOf } from './results';
 import { store } from './store';
 import { loadExample } from './example';
-import { destroyPlots } from './plots';
+import { destroyPlots } from './plot-loader';
 import { type Tab, TABS, type Saved, type Snapshot, type Theme, S, engine, app, live, undoBar, setOutput, announce, saveUi, applyTheme, keepFocus, panels, tabButtons, setSubtitle, watchSystemTheme } from './app';
 import { renderProject } from './view-project';
 import { renderLogs, showProgress, loadLogParts } from './view-logs';
-import { renderResults, renderPlots, forgetPlots } from './view-results';
+import { renderResults, renderPlots, forgetPlots, ensurePlots } from './view-results';
 import { renderExport } from './view-export';
 
 // ---------------------------------------------------------------- undo of destructive actions
@@ -154,8 +154,8 @@ export function render() {
 /** Print: the results (guidance, table, plots) on paper; the print stylesheet hides the controls. */
 export function printResults() {
   if (S.out && S.tab !== 'results') selectTab('results');
-  // the plots are drawn in the next frame: print after it
-  requestAnimationFrame(() => requestAnimationFrame(() => window.print()));
+  // the plots (a chunk of their own, drawn once scrolled to) are drawn in the next frame: print after it
+  void ensurePlots().then(() => requestAnimationFrame(() => requestAnimationFrame(() => window.print())));
 }
 
 export async function changeLang(l: Lang) {

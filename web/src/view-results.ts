@@ -8,7 +8,8 @@ import { sortCycles, toggleSort, type SortKey } from './table';
 import { latestCycle, age, filterRows, type FilterMode } from './state';
 import { formatInstant, parseLogTime, runZone } from './timefmt';
 import { type CycleDetail } from './results';
-import { drawPlots, setSelected, type AxisPlots, type PlotText } from './plots';
+import type { AxisPlots, PlotText } from './plots';
+import { loadPlots, plotsModule, setSelected } from './plot-loader';
 import { type Report } from './viz';
 import { defaults } from './project';
 import { renderGuidance } from './guidance';
@@ -426,12 +427,38 @@ export function renderPlots(force = false) {
   cancelAnimationFrame(plotRaf);
   plotRaf = requestAnimationFrame(() => {
     if (!plotBox || S.tab !== 'results' || !S.rows.length) return;
+    const plots = plotsModule();
+    if (!plots) {
+      whenNear(plotBox);
+      return;
+    }
     if (!force && drawnBox === plotBox && Math.abs(app.clientWidth - lastW) <= 20) return;
     drawnBox = plotBox;
     lastW = app.clientWidth;
     const sel = S.rows.find((r) => r.cycle === S.selected)?.t ?? null;
-    drawPlots(plotBox, S.rows, plotText(), sel, (c) => selectCycle(c, false), axisPlots(), S.selected);
+    plots.drawPlots(plotBox, S.rows, plotText(), sel, (c) => selectCycle(c, false), axisPlots(), S.selected);
   });
+}
+
+let nearBox: IntersectionObserver | null = null;
+/** Loads the plots' chunk (plot-loader.ts) when the plot card comes within 300 px of the
+ * viewport, then draws. */
+function whenNear(box: HTMLElement) {
+  nearBox?.disconnect();
+  nearBox = new IntersectionObserver((entries) => {
+    if (!entries.some((e) => e.isIntersecting)) return;
+    nearBox?.disconnect();
+    nearBox = null;
+    void loadPlots().then(() => renderPlots(true), () => { /* the next render tries again */ });
+  }, { rootMargin: '300px 0px' });
+  nearBox.observe(box);
+}
+
+/** The plots drawn whether seen or not (before printing): loads their chunk, then draws in the
+ * next frame. */
+export async function ensurePlots() {
+  await loadPlots().catch(() => { /* printed without plots */ });
+  renderPlots(true);
 }
 export let lastW = 0;
 new ResizeObserver(() => {

@@ -6,7 +6,7 @@
 import { h, s } from './dom';
 import { t, fmt } from './i18n';
 import { guidanceGeometry, signed, type CycleInfo } from './viz';
-import { setSteerCurve } from './plots';
+import { setSteerCurve } from './plot-loader';
 import { steerCurve, type RingRecord, type SteeringRow } from './steering';
 import { S } from './app';
 import { cycleDetail } from './view-results';
