@@ -5,7 +5,7 @@
 // its worker and its wasm are separate chunks of the web build (precached by the service worker
 // for offline use); the single-file build inlines them. While it loads, a status line says so.
 import coldWasmUrl from '../pkg-cold/shieldpose_cold_bg.wasm?url';
-import { CancelledError, runJsonExport, runReport, wasmFactory, type RunInput } from './pipeline';
+import { CancelledError, runCsvExport, runJsonExport, runReport, wasmFactory, type CsvFiles, type RunInput } from './pipeline';
 import { runCalibration as runCalibrationHere, calibrationFactory, type CalibrationInput, type CalibrationProgress, type CalibrationResult } from './calibration';
 import type { ColdFromWorker, ColdToWorker } from './cold-protocol';
 import { t } from './i18n';
@@ -106,13 +106,38 @@ export function rememberAxisGeometry(axis: Blob, projectJson: string, geometry: 
  * `setDesignAxisGeometry` takes (throws the reader's `PATH:LINE: REASON`). */
 export async function withAxisGeometry(input: RunInput): Promise<RunInput> {
   if (!input.axis || input.axisGeometry) return input;
-  let g = geometries.get(input.axis)?.get(unitKey(input.projectJson));
-  if (!g) {
-    const m = await loadColdModule();
-    g = m.designAxisGeometry(input.projectJson, input.axisName ?? 'axis', new Uint8Array(await input.axis.arrayBuffer()));
-    rememberAxisGeometry(input.axis, input.projectJson, g);
-  }
+  const g = geometries.get(input.axis)?.get(unitKey(input.projectJson)) ?? (await readAxis(input.axis, input.projectJson, input.axisName ?? 'axis'));
   return { ...input, axisGeometry: g };
+}
+
+/** Axis reads under way, by file and unit (a run started while its axis is being read waits
+ * for that read); a failed read is dropped, so that the run reads again and shows the error. */
+const reading = new WeakMap<Blob, Map<string, Promise<Uint8Array>>>();
+
+function readAxis(axis: Blob, projectJson: string, name: string): Promise<Uint8Array> {
+  const k = unitKey(projectJson);
+  let m = reading.get(axis);
+  if (!m) reading.set(axis, (m = new Map()));
+  let p = m.get(k);
+  if (!p) {
+    const own = m;
+    p = (async () => {
+      const mod = await loadColdModule();
+      const g = mod.designAxisGeometry(projectJson, name, new Uint8Array(await axis.arrayBuffer()));
+      rememberAxisGeometry(axis, projectJson, g);
+      return g;
+    })();
+    m.set(k, p);
+    p.then(() => own.delete(k), () => own.delete(k));
+  }
+  return p;
+}
+
+/** Reads a design axis the user has just chosen, ahead of the run (the cold module loads now
+ * rather than at the click on Solve); its error, if any, is the run's to show. */
+export function readAxisAhead(axis: Blob, projectJson: string, name: string) {
+  if (geometries.get(axis)?.has(unitKey(projectJson))) return;
+  readAxis(axis, projectJson, name).catch(() => {});
 }
 
 // ---------------------------------------------------------------- the cold jobs, in a worker
@@ -170,7 +195,7 @@ class ColdEngine {
     }
     this.reqs.delete(m.req);
     if (m.type === 'error') r.reject(fromWire(m));
-    else r.resolve((m.type === 'blob' ? m.blob : m.result) as never);
+    else r.resolve((m.type === 'blob' ? m.blob : m.type === 'csv' ? m.files : m.result) as never);
   }
 
   private async ask<T>(msg: (req: number) => ColdToWorker, here: (m: ColdModule) => Promise<T>, extra: Partial<Pending> = {}): Promise<T> {
@@ -197,6 +222,11 @@ class ColdEngine {
   /** The JSON export of a run's inputs (formats.md "JSON export"). */
   async json(input: RunInput): Promise<Blob> {
     return this.ask((req) => ({ type: 'json', req, input }), (m) => runJsonExport(wasmFactory(m.Pipeline), input, () => {}, { between: yieldNow }));
+  }
+
+  /** The results and residuals CSVs of a run's inputs (the CLI's `--out` and `--residuals` files). */
+  async csv(input: RunInput): Promise<CsvFiles> {
+    return this.ask((req) => ({ type: 'csv', req, input }), (m) => runCsvExport(wasmFactory(m.Pipeline), input, { between: yieldNow }));
   }
 
   /** The HTML report of a run's inputs in `lang` (the CLI's `--report` file). */

@@ -3,7 +3,7 @@
 // Vitest with a mock. The real class is `Pipeline` of web/pkg.
 import type { Pipeline } from '../pkg/shieldpose.js';
 import type { Pipeline as ColdPipeline } from '../pkg-cold/shieldpose_cold.js';
-import type { RunFiles, RunOutput } from './results';
+import type { ResultTable, RunFiles, RunOutput } from './results';
 import type { RingRecord, SteeringRow } from './steering';
 
 /** What every run through a core uses (the hot module's `Pipeline`, web/pkg, and the cold
@@ -14,10 +14,14 @@ export type DriveLike = Pick<Pipeline, 'pushTotalStation' | 'endTotalStation' | 
     // a run over two workers: the reader's and the solver's side (jobs.ts)
     | 'emitJobs' | 'takeJobs' | 'finishJobs' | 'pushJobs'>>
   // the cold module's: the axis readers, the JSON export and the report
-  & Partial<Pick<ColdPipeline, 'setDesignAxis' | 'reportHtmlBytes' | 'setJsonOnly' | 'takeJsonCycles' | 'jsonHead' | 'jsonTail'>>;
+  & Partial<Pick<ColdPipeline, 'setDesignAxis' | 'reportHtmlBytes' | 'setJsonOnly' | 'takeJsonCycles' | 'jsonHead' | 'jsonTail'
+    // the CSVs on request (runCsvExport)
+    | 'setCsvOnly' | 'takeResultsCsvBytes' | 'takeResidualsCsvBytes'>>;
 
 /** What runPipeline uses of the hot module's class. */
-export type PipelineLike = DriveLike & Pick<Pipeline, 'table' | 'messages' | 'resultsCsvBytes' | 'residualsCsvBytes' | 'stderrText'>
+export type PipelineLike = DriveLike & Pick<Pipeline, 'table' | 'messages' | 'stderrText'>
+  // the cycles solved so far, while the run goes, and the rest of the table (parts.ts PartStream)
+  & Partial<Pick<Pipeline, 'tablePart' | 'tableRest'>>
   // the steering (docs/steering.md): a cycle's rows computed when it is looked at, and the ring table
   & { keepSteering?(): { rows(cycle: string): unknown; free?(): void }; rings?(): unknown };
 
@@ -53,7 +57,18 @@ export interface RunTimings {
   reader?: ReaderTimings;
   /** the solver: ms waiting for the reader's next jobs */
   idle?: number;
+  /** when the run started and when its last cycle was solved (epoch ms, `epochNow`: comparable
+   * across the page and its workers; `make bench-web` maps them onto the page's clock) */
+  startAt?: number;
+  solvedAt?: number;
+  /** of `outputs`: ms in the core's table() (the rest: the download Blobs, the messages) */
+  table?: number;
+  /** ms packing the typed results into a Blob (packTable, for IndexedDB) */
+  pack?: number;
 }
+
+/** Now in epoch ms (performance.timeOrigin + now: the same clock in the page and its workers). */
+export const epochNow = () => performance.timeOrigin + performance.now();
 
 /** The reader worker's time (ms): waiting for Blob chunks, in its push calls (parsing, cycle
  * windows, encoding the jobs), and waiting for the solver to take its jobs (flow control). */
@@ -63,6 +78,8 @@ export interface ReaderTimings {
   blocked: number;
   finish: number;
   elapsed: number;
+  /** epoch ms (epochNow) */
+  startAt?: number;
 }
 
 export interface Progress {
@@ -80,6 +97,9 @@ export interface Progress {
 }
 
 export const CHUNK_BYTES = 1024 * 1024;
+/** Chunk reads kept in flight ahead of the core (each a `Blob.slice().arrayBuffer()`): with one,
+ * the reader worker waited ≈ 0.5 s for I/O on the 104 MB log (docs/performance.md "the run's flow"). */
+export const READS_AHEAD = 4;
 /** Inclinometer samples kept for the point cloud, over all cycles: 24 bytes each (pitch, roll,
  * weight as f64) in the typed results: 500 k ≈ 12 MB. */
 export const KEEP_SAMPLES = 500_000;
@@ -105,6 +125,13 @@ export interface RunOptions {
   now?: () => number;
   /** Minimum milliseconds between two progress reports (the last one is always sent). */
   progressEveryMs?: number;
+  /** chunk reads in flight (default READS_AHEAD) */
+  readsAhead?: number;
+  /** After each push that may have solved cycles, and once after finish() (`end`), before the
+   * outputs are made: the worker sends the cycles solved so far (parts.ts PartStream). */
+  onCycles?: (p: PipelineLike, end: boolean) => void;
+  /** the run's typed results after finish() (default: the core's table()) */
+  table?: (p: PipelineLike) => ResultTable;
 }
 
 /** What `drive` leaves to its callers: set the outputs up before the logs, take them after. */
@@ -138,7 +165,7 @@ export async function drive<P extends DriveLike>(
   let rows = 0;
   let lastReport = -Infinity;
   let ended = false;
-  const timings: RunTimings = { wait: 0, push: 0, finish: 0, outputs: 0 };
+  const timings: RunTimings = { wait: 0, push: 0, finish: 0, outputs: 0, startAt: epochNow() };
   const solved = () => { try { return stage.solved ? stage.solved() : p.cyclesSolved(); } catch { return undefined; } };
   const count = () => { try { return ended && p.cycleCount ? p.cycleCount() : undefined; } catch { return undefined; } };
   const report = (phase: Phase, force = false) => {
@@ -151,15 +178,25 @@ export async function drive<P extends DriveLike>(
   const check = () => {
     if (opts.isCancelled?.()) throw new CancelledError();
   };
+  const ahead = Math.max(1, opts.readsAhead ?? READS_AHEAD);
   const feed = async (blob: Blob, phase: Phase, push: (c: Uint8Array) => void, after?: () => void | Promise<void>) => {
-    // the next chunk is read while the core works on this one
-    const read = (off: number) => (off < blob.size ? blob.slice(off, off + chunkBytes).arrayBuffer() : null);
-    let next = read(0);
-    for (let off = 0; next; off += chunkBytes) {
+    // the next chunks are read while the core works on this one (a cancelled run leaves its
+    // reads unawaited: they are caught here)
+    const reads: Promise<ArrayBuffer>[] = [];
+    let next = 0;
+    const fill = () => {
+      for (; reads.length < ahead && next < blob.size; next += chunkBytes) {
+        const r = blob.slice(next, next + chunkBytes).arrayBuffer();
+        r.catch(() => {});
+        reads.push(r);
+      }
+    };
+    fill();
+    while (reads.length) {
       check();
       const w0 = now();
-      const chunk = new Uint8Array(await next);
-      next = read(off + chunkBytes);
+      const chunk = new Uint8Array(await reads.shift()!);
+      fill();
       const w1 = now();
       push(chunk);
       timings.wait += w1 - w0;
@@ -192,6 +229,7 @@ export async function drive<P extends DriveLike>(
     await stage.drain?.(p);
   }
   timings.finish = now() - f0;
+  timings.solvedAt = epochNow();
   return { timings, t0, now };
 }
 
@@ -214,10 +252,9 @@ function freed(p: DriveLike) {
 
 const blob = (b: Uint8Array | Uint8Array[], type: string) => new Blob((Array.isArray(b) ? b : [b]) as Uint8Array<ArrayBuffer>[], { type });
 
-/** Runs both logs through the core and returns its typed results, its messages and the
- * downloads (Blobs of the wasm bytes, no text decoding: byte-identical to the CLI's files). The
- * JSON export is not made here (it is as large as everything else together): runJsonExport
- * makes it when it is asked for. */
+/** Runs both logs through the core and returns its typed results and its messages. The
+ * downloads are not made here: the results and residuals CSVs (runCsvExport) and the JSON export
+ * (runJsonExport) are made when they are asked for, by another run of the same inputs. */
 export async function runPipeline(
   factory: PipelineFactory,
   input: RunInput,
@@ -231,29 +268,29 @@ export async function runPipeline(
       afterTs(p) {
         steer = steeringSource(p, input);
       },
-      drain() {
+      drain(p) {
         steer?.drain();
+        opts.onCycles?.(p, false);
       },
       setup(p) {
         setupOutputs(p, input);
       },
     });
-    return outputsOf(p, input, steer as SteeringSource | null, timings, t0, now);
+    opts.onCycles?.(p, true);
+    return outputsOf(p, input, steer as SteeringSource | null, timings, t0, now, opts.table);
   } finally {
     freed(p);
   }
 }
 
-/** The outputs of a finished run (the one worker's or the solver's): the downloads as Blobs of
- * the wasm bytes, the typed results, the messages, the ring table. */
-export function outputsOf(p: PipelineLike, input: RunInput, steer: SteeringSource | null, timings: RunTimings, t0: number, now: () => number): RunOutput {
+/** The outputs of a finished run (the one worker's or the solver's): the typed results, the
+ * messages, the ring table (and the report, from a core that makes it during the run). */
+export function outputsOf(p: PipelineLike, input: RunInput, steer: SteeringSource | null, timings: RunTimings, t0: number, now: () => number, tableOf?: (p: PipelineLike) => ResultTable): RunOutput {
   const f1 = now();
-  const files: RunFiles = {
-    resultsCsv: blob(p.resultsCsvBytes(), 'text/csv'),
-    residualsCsv: blob(p.residualsCsvBytes(), 'text/csv'),
-    ...(typeof p.reportHtmlBytes === 'function' ? { reportHtml: blob(p.reportHtmlBytes(input.lang), 'text/html') } : {}),
-  };
-  const table = p.table();
+  const files: RunFiles = typeof p.reportHtmlBytes === 'function' ? { reportHtml: blob(p.reportHtmlBytes(input.lang), 'text/html') } : {};
+  const f2 = now();
+  const table = tableOf ? tableOf(p) : p.table();
+  timings.table = now() - f2;
   timings.outputs = now() - f1;
   return {
     ...(steer ? steer.output() : {}),
@@ -278,11 +315,12 @@ export function steeringSource(p: PipelineLike, input: RunInput): SteeringSource
   };
 }
 
-/** The solver's side of setting up a run (one worker, or the solver of two): results, residuals
- * and the report summary, no JSON; the kept samples for the typed results only. */
+/** The solver's side of setting up a run (one worker, or the solver of two): the typed results
+ * and the report summary, no CSV text (made on request: runCsvExport), no JSON; the kept samples
+ * for the typed results only. */
 export function setupOutputs(p: PipelineLike, input: RunInput) {
   // the report's summary only in a core that makes the report (the hot module does not: cold.ts)
-  p.setOutputs?.(false, typeof p.reportHtmlBytes === 'function');
+  p.setOutputs?.(false, typeof p.reportHtmlBytes === 'function', false);
   if (typeof p.keepSamples === 'function') p.keepSamples(input.keepSamples ?? KEEP_SAMPLES);
   // the samples go to the typed results only: the JSON export stays the CLI's
   if (typeof p.samplesInJson === 'function') p.samplesInJson(false);
@@ -312,6 +350,41 @@ export async function runJsonExport(factory: Factory<DriveLike>, input: RunInput
   }
 }
 
+/** The results and residuals CSVs of a run (the CLI's `--out` and `--residuals` files, byte for
+ * byte), made by running the same inputs again with only the two CSVs on; their bytes are taken
+ * out of wasm memory after each chunk (no text decoding) into the Blobs. */
+export async function runCsvExport(factory: Factory<DriveLike>, input: RunInput, opts: RunOptions = {}): Promise<CsvFiles> {
+  const p = factory(input.projectJson, input.tsName, input.inclName);
+  const results: Uint8Array[] = [];
+  const residuals: Uint8Array[] = [];
+  const take = (p: DriveLike) => {
+    const r = p.takeResultsCsvBytes!();
+    if (r.length) results.push(r);
+    const s = p.takeResidualsCsvBytes!();
+    if (s.length) residuals.push(s);
+  };
+  try {
+    await drive(p, input, () => {}, opts, {
+      setup(p) {
+        if (typeof p.setCsvOnly !== 'function' || typeof p.takeResultsCsvBytes !== 'function' || typeof p.takeResidualsCsvBytes !== 'function') throw new Error('this build of the core cannot make the CSV files');
+        p.setCsvOnly();
+      },
+      // the headers are written when the total-station log ends
+      afterTs: take,
+      drain: take,
+    });
+    return { resultsCsv: blob(results, 'text/csv'), residualsCsv: blob(residuals, 'text/csv') };
+  } finally {
+    freed(p);
+  }
+}
+
+/** The two CSV downloads of a run. */
+export interface CsvFiles {
+  resultsCsv: Blob;
+  residualsCsv: Blob;
+}
+
 /** The HTML report of a run (the CLI's `--report` file, in `lang`), made by running the same
  * inputs again with only the report's summary kept (the cold module: web/pkg-cold). */
 export async function runReport(factory: Factory<DriveLike>, input: RunInput, lang?: string, opts: RunOptions = {}): Promise<Blob> {
@@ -320,12 +393,8 @@ export async function runReport(factory: Factory<DriveLike>, input: RunInput, la
     await drive(p, input, () => {}, opts, {
       setup(p) {
         if (typeof p.reportHtmlBytes !== 'function' || typeof p.setOutputs !== 'function') throw new Error('this build of the core cannot make the report');
-        p.setOutputs(false, true);
-      },
-      drain(p) {
-        // the CSVs are not kept (they were downloaded from the run itself)
-        p.takeResultsCsv?.();
-        p.takeResidualsCsv?.();
+        // the report's summary only, no CSV text
+        p.setOutputs(false, true, false);
       },
     });
     return blob(p.reportHtmlBytes!(lang ?? input.lang), 'text/html');

@@ -40,10 +40,12 @@ mod reader;
 mod reason;
 mod report;
 mod results;
+mod ring_log;
 mod rings;
 mod rows;
 mod run;
 mod segment;
+mod serde_text;
 mod solve;
 mod steering;
 mod steering_log;
@@ -55,7 +57,7 @@ pub use error::PipelineError;
 pub use export::{
     summary_line, text_field, DESIGN_AXIS_COLUMNS, RESIDUALS_COLUMNS, RESULTS_COLUMNS,
 };
-pub use observer::CycleObserver;
+pub use observer::{CycleObserver, RunSize};
 pub use project::SteeringJson;
 pub use project::{
     linear_unit_of, CycleSplit, CyclesJson, DesignAxisJson, Project, ProjectJson, TotalStationJson,
@@ -83,6 +85,7 @@ pub use rings::{parse_rings, RingsError};
 pub use rows::{FileState, InclRow, InclRows, PolarReading, Rejection, TsRow, TsRows};
 pub use run::{CycleTap, JobCodecError, Pipeline, StreamOutputs};
 pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};
+pub use serde_text::{key_path_at, Found, SerdeText};
 pub use solve::{prism_observations, solve, solve_keeping};
 pub use steering::{
     ring_cycle, ring_rows, ring_table_csv, steering_csv, steering_of, steering_rows, CycleSteering,

@@ -42,6 +42,17 @@ pub struct RingCycle {
     pub prognosis: Option<(f64, PointPrognosis)>,
     /// The correction curve's rejoin distance (m) and feasibility.
     pub correction: Option<(f64, bool)>,
+    /// What the prognosis and the correction curve are made from, when they are computed
+    /// later (for a ring's last cycle only): tail, head (m) and their covariance (m²).
+    pub steering_input: Option<SteeringInput>,
+}
+
+/// A solved cycle's tail, head (m) and their 6×6 covariance (m²).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SteeringInput {
+    pub tail_m: [f64; 3],
+    pub head_m: [f64; 3],
+    pub d_tail_head_m2: [[f64; 6]; 6],
 }
 
 #[derive(Debug, Clone, Default)]
@@ -240,6 +251,7 @@ mod tests {
             alarm: None,
             prognosis: None,
             correction: None,
+            steering_input: None,
         }
     }
 
