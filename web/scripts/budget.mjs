@@ -4,18 +4,18 @@
 //   (web/pkg); tests/e2e/lazy.spec.ts checks in the browser that the page fetches no other script
 //   or wasm until the cold module is needed. Issue 12's goal is 330 KB: not met (433.5 KB after
 //   the split, 460.3 KB after merging main at 23:3x; docs/performance.md "the lazy module";
-//   410.3 KB after round 2 session 4's branch `size`: the Logs tab's parts, the Chinese texts and
-//   the import preview's texts as chunks loaded on need, one sort instance, no solver-thread code
-//   and no serde_json::Value for the project editor in the wasm; docs/performance.md "Round 2
-//   session 4: the first load"), so the guard was 415 KB; branch `words` (the parsers' English
-//   typed: serde's and roxmltree's texts as `serde.*`/`xml.*` messages en+zh, the key path in the
-//   wasm, the chosen axis described) adds 8.8 KB gzip (hot wasm +8.0, JS +0.8; docs/performance.md
-//   "Round 2 session 4: the parsers' own English typed"): 423.5 KB merged with main at 5b7148c,
-//   so the guard is 425 KB (total 945 → 965 KB, 961.3 merged). The lazily loaded chunks of the app's own
-//   JS (view-logs-parts, i18n-zh) count in total only: a Chinese first load fetches i18n-zh too.
+//   385.9 KB after round 2 session 4's branch `size`: the Logs tab's parts, the plots, the Chinese
+//   texts and the import preview's texts as chunks loaded on need, one sort instance, no
+//   solver-thread code and no serde_json::Value for the project editor in the wasm;
+//   docs/performance.md "Round 2 session 4: the first load"); 399.0 KB after merging main at
+//   02:4x (the branches speed, solver and words: +11.4 KB of hot wasm; words typed the parsers'
+//   English: serde's and roxmltree's texts as `serde.*`/`xml.*` messages, +8.8 KB), so the guard is 400 KB.
+//   The lazily loaded chunks of the app's own JS (view-logs-parts, plots, i18n-zh) count in total
+//   only: a Chinese first load fetches i18n-zh (6.0 KB) too.
 // - total: every JS/CSS/wasm file, with the lazily loaded cold module (web/pkg-cold: report, JSON
 //   export, design-axis readers, calibration check, import preview; cold.ts) and its chunks,
-//   which the service worker precaches after the first visit. A guard against growth.
+//   which the service worker precaches after the first visit. A guard against growth: 939.0 KB on
+//   branch size, 962.2 KB after merging main at 02:4x, so 965 KB.
 // History: round 2 took the single module from 275 KB to 445 KB gzip (limit 350 → 560 KB); round
 // 2 session 2 to 607.3 KB (limit 612 KB, docs/performance.md "Wasm size"); round 2 session 3 614 KB
 // for issue 12's typed errors (+5.6 KB). Round 2 session 3 (branch lazy, docs/performance.md "the
@@ -41,7 +41,7 @@ import { join, relative } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const dir = process.argv[2] ?? '../dist';
-const LIMIT_INITIAL = 425 * 1000;
+const LIMIT_INITIAL = 400 * 1000;
 const LIMIT_TOTAL = 965 * 1000;
 
 const files = [];
