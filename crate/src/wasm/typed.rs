@@ -47,19 +47,10 @@ export interface ResultTable {
 /** Cycles from .. from + n of a run's typed results so far (Pipeline.tablePart(), also while it
  * runs): the per-cycle fields of ResultTable only; sampleStart has n + 1 entries (cycle from + i
  * kept samples when sampleStart[i + 1] > sampleStart[i]); hasAxis: the run has a design axis. */
-export interface TablePart {
+export type TablePart = Pick<ResultTable, 'n' | 'cycle' | 'time' | 'status' | 'excluded' | 'statusCode' | 'statusMessage' | 'numbers' | 'sampleStart'> & {
   from: number;
-  n: number;
-  cycle: string[];
-  time: string[];
-  status: string[];
-  excluded: string[];
-  statusCode: Uint8Array;
-  statusMessage: (CoreMessage | null)[];
-  numbers: NumberColumns;
-  sampleStart: Uint32Array;
   hasAxis: boolean;
-}
+};
 /** ResultTable without the per-cycle fields of TablePart (Pipeline.tableRest(), after finish()):
  * the app joins it with the parts it has sent (web/src/parts.ts joinTable). */
 export type TableRest = Omit<ResultTable, 'cycle' | 'time' | 'status' | 'excluded' | 'statusCode' | 'statusMessage' | 'numbers'>;
