@@ -34,6 +34,9 @@ async function watchLoading(page: Page) {
 }
 const shown = (page: Page) => page.evaluate(() => (window as unknown as { coldShown: string[] }).coldShown);
 
+/** the plots' chunk (plot-loader.ts) */
+const isPlotsChunk = (f: string) => /(^|\/)plots-[^/]*\.(js|css)$/.test(f);
+
 test('the first load fetches only the hot module; the report brings the cold one', async ({ page, requests }) => {
   const b = budget();
   expect(b.initial.some((f) => /shieldpose_bg-.*\.wasm$/.test(f))).toBe(true);
@@ -45,7 +48,9 @@ test('the first load fetches only the hot module; the report brings the cold one
   const table = page.getByRole('table', { name: 'Cycle results', exact: true });
   await expect(table.locator('tbody tr')).toHaveCount(60);
   await page.waitForLoadState('networkidle');
-  expect(assets(requests)).toEqual(b.initial.filter((f) => f !== 'sw.js').sort());
+  // the plots' chunk is fetched at idle once results are shown (for the browser's own print; it
+  // is not needed for them, as the service worker's precache of the lazy files is not)
+  expect(assets(requests).filter((f) => !isPlotsChunk(f))).toEqual(b.initial.filter((f) => f !== 'sw.js').sort());
   expect(await page.evaluate(() => document.documentElement.dataset.coldLoaded)).toBeUndefined();
   expect(await shown(page)).toEqual([]);
   await tab(page, 'Export');
@@ -100,7 +105,7 @@ test("a design axis of the user's brings the cold module; the deviations are exp
   await page.goto('./');
   await ready(page);
   await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
-  expect(assets(requests).some((f) => b.lazy.includes(f))).toBe(false);
+  expect(assets(requests).some((f) => b.lazy.includes(f) && !isPlotsChunk(f))).toBe(false);
   await page.getByRole('button', { name: 'New project', exact: true }).click();
   await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
   expect(await shown(page)).toEqual(['Loading the report and design-axis module…']);
@@ -132,18 +137,18 @@ test("a design axis of the user's brings the cold module; the deviations are exp
   }
 });
 
-test('the plots are a chunk of their own: fetched when their card is scrolled to, and drawn before Print', async ({ page, requests }) => {
+test("the plots are a chunk of their own: drawn when their card is scrolled to, before the Print button prints, and at the browser's own print", async ({ page, requests }) => {
   const b = budget();
-  const isPlots = (f: string) => /(^|\/)plots-[^/]*\.js$/.test(f);
+  const isPlots = isPlotsChunk;
   expect(b.lazy.some(isPlots)).toBe(true);
   expect(b.initial.some(isPlots)).toBe(false);
   await page.goto('./');
   await ready(page);
   await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
   await page.waitForLoadState('networkidle');
-  // the first screen: guidance and table; the plot card is below them, not drawn yet
+  // the first screen: guidance and table; the plot card is below them, not drawn yet (the chunk
+  // is not part of the first load; it is fetched at idle once results are shown, for Ctrl+P)
   await expect(page.locator('.plots figure.plot')).toHaveCount(0);
-  expect(assets(requests).some(isPlots)).toBe(false);
   await showPlots(page);
   await expect(page.getByRole('figure', { name: 'Pitch and roll (°)', exact: true }).locator('canvas')).toHaveCount(1);
   expect(assets(requests).some(isPlots)).toBe(true);
@@ -161,6 +166,26 @@ test('the plots are a chunk of their own: fetched when their card is scrolled to
   await p2.getByRole('button', { name: 'Print', exact: true }).click();
   await expect.poll(() => p2.evaluate(() => (window as unknown as { plotsAtPrint: number }).plotsAtPrint)).toBeGreaterThan(0);
   await p2.close();
+
+  // the browser's own print (Ctrl+P) on a fresh page, the plots not scrolled to: the chunk came at
+  // idle, and `beforeprint` draws them at once (print cannot wait for a fetch)
+  const p3 = await page.context().newPage();
+  const fetched: string[] = [];
+  p3.on('request', (r) => { fetched.push(new URL(r.url()).pathname); });
+  await p3.goto('./');
+  await ready(p3);
+  await expect(p3.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
+  await expect(p3.locator('.plots figure.plot')).toHaveCount(0);
+  await expect.poll(() => fetched.some(isPlots)).toBe(true);
+  await p3.waitForLoadState('networkidle');
+  const drawn = await p3.evaluate(async () => {
+    window.dispatchEvent(new Event('beforeprint'));
+    const figures = document.querySelectorAll('.plots figure.plot canvas').length;
+    await new Promise<void>((r) => queueMicrotask(r));
+    return figures;
+  });
+  expect(drawn).toBeGreaterThan(0);
+  await p3.close();
 });
 
 test('a broken axis file is refused by the cold reader with its line, before the run', async ({ page }) => {

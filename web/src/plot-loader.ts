@@ -30,6 +30,26 @@ export function loadPlots(): Promise<Plots> {
   return loading;
 }
 
+/** the chunk fetched ahead (at idle once results are shown), not yet in use */
+let fetched: Plots | null = null;
+
+/** Fetches the chunk without drawing anything, so that the browser's own print (Ctrl+P, which
+ * cannot wait for a fetch) can draw the plots at once in `beforeprint` (view-results.ts). */
+export function prefetchPlots() {
+  if (mod || fetched) return;
+  import('./plots').then((m) => { fetched = m; }, () => { /* loaded on need instead */ });
+}
+
+/** The plots' module at once if it is there (loaded, or fetched ahead), else null. */
+export function plotsNow(): Plots | null {
+  if (!mod && fetched) {
+    mod = fetched;
+    mod.setSteerCurve(steer);
+    loading ??= Promise.resolve(mod);
+  }
+  return mod;
+}
+
 /** plots.ts `setSelected` (nothing is drawn before the chunk is there). */
 export function setSelected(t: number | null, cycle: string | null) {
   mod?.setSelected(t, cycle);

@@ -9,7 +9,7 @@ import { latestCycle, age, filterRows, type FilterMode } from './state';
 import { formatInstant, parseLogTime, runZone } from './timefmt';
 import { type CycleDetail } from './results';
 import type { AxisPlots, PlotText } from './plots';
-import { loadPlots, plotsModule, setSelected } from './plot-loader';
+import { loadPlots, plotsModule, plotsNow, prefetchPlots, setSelected } from './plot-loader';
 import { type Report } from './viz';
 import { defaults } from './project';
 import { renderGuidance } from './guidance';
@@ -425,25 +425,37 @@ export let plotRaf = 0;
 export let drawnBox: HTMLElement | null = null;
 export function renderPlots(force = false) {
   cancelAnimationFrame(plotRaf);
-  plotRaf = requestAnimationFrame(() => {
-    if (!plotBox || S.tab !== 'results' || !S.rows.length) return;
-    const plots = plotsModule();
-    if (!plots) {
-      whenNear(plotBox);
-      return;
-    }
-    if (!force && drawnBox === plotBox && Math.abs(app.clientWidth - lastW) <= 20) return;
-    drawnBox = plotBox;
-    lastW = app.clientWidth;
-    const sel = S.rows.find((r) => r.cycle === S.selected)?.t ?? null;
-    plots.drawPlots(plotBox, S.rows, plotText(), sel, (c) => selectCycle(c, false), axisPlots(), S.selected);
-  });
+  plotRaf = requestAnimationFrame(() => drawPlotsNow(force));
 }
+
+/** renderPlots' drawing, in this task. */
+function drawPlotsNow(force: boolean) {
+  if (!plotBox || S.tab !== 'results' || !S.rows.length) return;
+  const plots = plotsModule();
+  if (!plots) {
+    whenNear(plotBox);
+    return;
+  }
+  if (!force && drawnBox === plotBox && Math.abs(app.clientWidth - lastW) <= 20) return;
+  drawnBox = plotBox;
+  lastW = app.clientWidth;
+  const sel = S.rows.find((r) => r.cycle === S.selected)?.t ?? null;
+  plots.drawPlots(plotBox, S.rows, plotText(), sel, (c) => selectCycle(c, false), axisPlots(), S.selected);
+}
+
+// The browser's own print (Ctrl+P, the menu): it cannot wait for the plots' chunk, so the chunk is
+// fetched at idle once results are shown (whenNear) and the plots are drawn here at once. (The
+// Print button loads and draws them before it prints: main.ts printResults.)
+window.addEventListener('beforeprint', () => {
+  if (plotBox && plotsNow() && drawnBox !== plotBox) drawPlotsNow(true);
+});
 
 let nearBox: IntersectionObserver | null = null;
 /** Loads the plots' chunk (plot-loader.ts) when the plot card comes within 300 px of the
  * viewport, then draws. */
 function whenNear(box: HTMLElement) {
+  if ('requestIdleCallback' in window) requestIdleCallback(() => prefetchPlots());
+  else setTimeout(() => prefetchPlots(), 200);
   nearBox?.disconnect();
   nearBox = new IntersectionObserver((entries) => {
     if (!entries.some((e) => e.isIntersecting)) return;
