@@ -8,6 +8,7 @@ import { execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import type { Page } from '@playwright/test';
 import { test, expect, ready, tab, showPlots, importAndSolve, parseCsv, SHARED, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
 
 const D = `${SHARED}drives/design_axis/`;
@@ -27,11 +28,45 @@ function cliSteering() {
 
 const num = (s: string | null | undefined) => (s === null || s === undefined || s === '' || s === 'null' ? null : Number(s));
 
+/** The guidance card of cycle `c` (selected) shows the CLI's steering rows `mine`: the arrows
+ * on the crosshair and the per-ring panel. */
+async function expectSteering(page: Page, cli: ReturnType<typeof cliSteering>, c: string) {
+  const mine = cli.rows.filter((r) => r[0] === c);
+  expect(mine.length).toBe(5);
+  const card = page.locator('.guidance');
+  // the arrows on the crosshair: the first ring's steering, as the CLI gives it
+  const arrows = card.locator('svg.guide-svg g.steer-arrows');
+  await expect(arrows).toHaveCount(1);
+  await expect(arrows).toHaveAttribute('data-cycle', c);
+  for (const [plane, name] of [['h', 'steer_h_mm_per_m'], ['v', 'steer_v_mm_per_m']] as const) {
+    const g = arrows.locator(`g.steer-${plane}`);
+    await expect(g).toHaveCount(1);
+    expect(num(await g.getAttribute('data-steer-mm-per-m'))).toBe(num(mine[0][cli.col(name)]));
+    const perRing = num(mine[0][cli.col(name)])! * num(mine[0][cli.col('ahead_m')])!;
+    await expect(g.locator('text')).toHaveText(Math.abs(perRing).toFixed(1));
+  }
+  // the panel: one row per ring ahead with the prognosis and the correction curve
+  const table = card.getByRole('region', { name: 'Prognosis and correction curve per ring ahead' }).locator('tbody tr');
+  await expect(table).toHaveCount(5);
+  for (let k = 0; k < 5; k++) {
+    const tr = table.nth(k);
+    await expect(tr).toHaveAttribute('data-ahead-m', String(num(mine[k][cli.col('ahead_m')])));
+    for (const [cls, name] of [['prog-h', 'hdev_head_mm'], ['prog-v', 'vdev_head_mm'], ['corr-h', 'corr_hdev_head_mm'], ['corr-v', 'corr_vdev_head_mm'], ['steer-h', 'steer_h_mm_per_m'], ['steer-v', 'steer_v_mm_per_m']]) {
+      const td = tr.locator(`td.${cls}`);
+      const want = num(mine[k][cli.col(name)]);
+      expect(num(await td.getAttribute('data-v')), `cycle ${c} ring ${k + 1} ${name}`).toBe(want);
+      // what the user reads: the CLI's number rounded
+      const shown = Number((await td.evaluate((e) => e.firstChild?.textContent ?? '')).replace('−', '-').replace('+', ''));
+      expect(Math.abs(shown - want!)).toBeLessThanOrEqual(cls.startsWith('steer') ? 0.005 + 1e-9 : 0.05 + 1e-9);
+    }
+  }
+  return mine;
+}
+
 test('steering: target arrows, per-ring prognosis and correction, dashed curve equal the CLI steering CSV', async ({ page }) => {
   test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
   test.skip(!CLI, `no native CLI in ${target} (cargo build --bin shieldpose)`);
   const cli = cliSteering();
-  const rowsOf = (c: string) => cli.rows.filter((r) => r[0] === c);
   await page.goto('./');
   await ready(page);
   await page.getByRole('button', { name: 'New project', exact: true }).click();
@@ -40,36 +75,8 @@ test('steering: target arrows, per-ring prognosis and correction, dashed curve e
   await showPlots(page);
   for (const c of ['19', '4', '45']) {
     await page.getByRole('table', { name: 'Cycle results', exact: true }).locator(`tbody tr[data-cycle="${c}"] button.cyc`).click();
-    const mine = rowsOf(c);
-    expect(mine.length).toBe(5);
-    const card = page.locator('.guidance');
-    // the arrows on the crosshair: the first ring's steering, as the CLI gives it
-    const arrows = card.locator('svg.guide-svg g.steer-arrows');
-    await expect(arrows).toHaveCount(1);
-    await expect(arrows).toHaveAttribute('data-cycle', c);
-    for (const [plane, name] of [['h', 'steer_h_mm_per_m'], ['v', 'steer_v_mm_per_m']] as const) {
-      const g = arrows.locator(`g.steer-${plane}`);
-      await expect(g).toHaveCount(1);
-      expect(num(await g.getAttribute('data-steer-mm-per-m'))).toBe(num(mine[0][cli.col(name)]));
-      const perRing = num(mine[0][cli.col(name)])! * num(mine[0][cli.col('ahead_m')])!;
-      await expect(g.locator('text')).toHaveText(Math.abs(perRing).toFixed(1));
-    }
-    // the panel: one row per ring ahead with the prognosis and the correction curve
-    const table = card.getByRole('region', { name: 'Prognosis and correction curve per ring ahead' }).locator('tbody tr');
-    await expect(table).toHaveCount(5);
-    for (let k = 0; k < 5; k++) {
-      const tr = table.nth(k);
-      await expect(tr).toHaveAttribute('data-ahead-m', String(num(mine[k][cli.col('ahead_m')])));
-      for (const [cls, name] of [['prog-h', 'hdev_head_mm'], ['prog-v', 'vdev_head_mm'], ['corr-h', 'corr_hdev_head_mm'], ['corr-v', 'corr_vdev_head_mm'], ['steer-h', 'steer_h_mm_per_m'], ['steer-v', 'steer_v_mm_per_m']]) {
-        const td = tr.locator(`td.${cls}`);
-        const want = num(mine[k][cli.col(name)]);
-        expect(num(await td.getAttribute('data-v')), `cycle ${c} ring ${k + 1} ${name}`).toBe(want);
-        // what the user reads: the CLI's number rounded
-        const shown = Number((await td.evaluate((e) => e.firstChild?.textContent ?? '')).replace('−', '-').replace('+', ''));
-        expect(Math.abs(shown - want!)).toBeLessThanOrEqual(cls.startsWith('steer') ? 0.005 + 1e-9 : 0.05 + 1e-9);
-      }
-    }
-    await expect(card.locator('.steer-text li').first()).toHaveText(/^Steer (right|left) [\d.]+ mm\/m over the next 1\.50 m ring/);
+    const mine = await expectSteering(page, cli, c);
+    await expect(page.locator('.guidance .steer-text li').first()).toHaveText(/^Steer (right|left) [\d.]+ mm\/m over the next 1\.50 m ring/);
     // the dashed curve and the prognosis in both deviation plots: the selected cycle's numbers
     for (const [name, corr, prog] of [['Horizontal deviation along chainage (mm)', 'corr_hdev_head_mm', 'hdev_head_mm'], ['Vertical deviation along chainage (mm)', 'corr_vdev_head_mm', 'vdev_head_mm']]) {
       const fig = page.getByRole('figure', { name, exact: true });
@@ -103,6 +110,30 @@ test('steering: target arrows, per-ring prognosis and correction, dashed curve e
       await expect(page.locator('.steer-text li').first()).toHaveText(/^下一环（1\.50 m）向(左|右)纠偏/);
     }
   }
+});
+
+test('steering of a saved run: after a reload the core makes it again from the saved logs, the CLI\'s numbers', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  test.skip(!CLI, `no native CLI in ${target} (cargo build --bin shieldpose)`);
+  const cli = cliSteering();
+  await page.goto('./');
+  await ready(page);
+  await page.getByRole('button', { name: 'New project', exact: true }).click();
+  await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
+  await tab(page, 'Results');
+  const cycles = page.getByRole('table', { name: 'Cycle results', exact: true });
+  await cycles.locator('tbody tr[data-cycle="19"] button.cyc').click();
+  await expectSteering(page, cli, '19');
+  // the run is stored without its steering log (each cycle's covariance); after a reload the
+  // same rows come back, for the kept cycle and for another one
+  await page.reload();
+  await ready(page);
+  await tab(page, 'Results');
+  await expect(cycles.locator('tbody tr.selected')).toHaveAttribute('data-cycle', '19');
+  await expectSteering(page, cli, '19');
+  await cycles.locator('tbody tr[data-cycle="45"] button.cyc').click();
+  await expectSteering(page, cli, '45');
+  await expect(page.locator('.steer-wait')).toHaveCount(0);
 });
 
 test('steering settings in the project view reach the run: ring length and rings ahead', async ({ page }) => {

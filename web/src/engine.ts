@@ -6,7 +6,7 @@
 // thread, yielding between chunks.
 import wasmUrl from '../pkg/shieldpose_bg.wasm?url';
 import CoreWorker from './worker?worker&inline';
-import { CancelledError, runPipeline, wasmFactory, type Progress, type RunInput } from './pipeline';
+import { CancelledError, runPipeline, steeringRows, wasmFactory, type Progress, type RunInput, type SteeringHolder } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
 import type { SteeringRow } from './steering';
 import { detailByName, steeringLookup, withSteering, isStoredOutput, packTable, unpackTable, type CycleDetail, type ResultTable, type RunSummary, type StoredOutput } from './results';
@@ -98,7 +98,8 @@ export class Engine {
   private runSeq = 0;
   private reqs = new Map<number, { resolve: (d: CycleDetail | null) => void; reject: (e: Error) => void }>();
   /** main-thread fallback: the detail of the last run parsed here */
-  private local: { key: string; table: Promise<ResultTable>; steerOf?: (cycle: string) => SteeringRow[] | undefined; free?: () => void } | null = null;
+  private local: ({ key: string; table: Promise<ResultTable> } & SteeringHolder) | null = null;
+  private steerReqs = new Map<number, { resolve: (rows: SteeringRow[] | undefined) => void; reject: (e: Error) => void }>();
   mode: EngineMode = 'worker';
   /** why the worker could not be used, when mode is main-thread */
   fallbackReason = '';
@@ -206,8 +207,9 @@ export class Engine {
   }
 
   private dropWorker() {
-    for (const r of this.reqs.values()) r.reject(new CancelledError());
+    for (const r of [...this.reqs.values(), ...this.steerReqs.values()]) r.reject(new CancelledError());
     this.reqs.clear();
+    this.steerReqs.clear();
     this.worker?.terminate();
     this.worker = null;
     this.workerReady = null;
@@ -219,6 +221,13 @@ export class Engine {
       const r = this.reqs.get(m.req);
       this.reqs.delete(m.req);
       if (r) r.resolve(m.detail);
+      return;
+    }
+    if (m.type === 'steer') {
+      const r = this.steerReqs.get(m.req);
+      this.steerReqs.delete(m.req);
+      if (m.message !== undefined) r?.reject(fromWire(m));
+      else r?.resolve(m.rows);
       return;
     }
     const job = this.job;
@@ -296,7 +305,7 @@ export class Engine {
     return this.start(() => {}, (id, key) => ({ type: 'load', id, key, output }), output.inputs, async (_job, key) => {
       const table = await unpackTable(output.table);
       this.local?.free?.();
-      this.local = { key, table: Promise.resolve(table) };
+      this.local = { key, table: Promise.resolve(table), ...(output.inputs ? { inputs: output.inputs } : {}) };
       return prepare(key, { ...output, table }, output.table);
     });
   }
@@ -319,6 +328,27 @@ export class Engine {
     const local = this.local;
     const d = detailByName(await local.table, cycle);
     return d && withSteering(d, local.steerOf?.(cycle));
+  }
+
+  /** One cycle's steering rows of run `key` (docs/steering.md), where it was parsed: a saved
+   * run's steering is made again from its inputs at the first request (a read of its logs). */
+  async steering(key: string, cycle: string): Promise<SteeringRow[] | undefined> {
+    if (this.mode === 'worker') await this.prepare();
+    if (this.mode === 'worker' && this.worker) {
+      const req = this.nextReq++;
+      const w = this.worker;
+      return new Promise((resolve, reject) => {
+        this.steerReqs.set(req, { resolve, reject });
+        w.postMessage({ type: 'steer', req, key, cycle } satisfies ToWorker);
+      });
+    }
+    const local = this.local;
+    if (!local || local.key !== key) return undefined;
+    return steeringRows(local, cycle, async () => {
+      const core = await import('../pkg/shieldpose.js');
+      await core.default({ module_or_path: await loadWasmBytes() });
+      return wasmFactory(core.Pipeline);
+    }, () => this.local === local, { between: () => new Promise((r) => setTimeout(r, 0)) });
   }
 
   private async start(onProgress: (p: Progress) => void, msg: (id: number, key: string) => ToWorker, input: RunInput | undefined, here: (job: Job, key: string) => Promise<Prepared>): Promise<RunSummary> {

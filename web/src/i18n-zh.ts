@@ -302,6 +302,7 @@ export const ZH: Record<BaseKey, string> = {
   'steer.none': '此方向无纠偏（超出轴线或纵断面范围）。',
   'steer.rejoin': '{m} m（{k} 环）后回到设计轴线。',
   'steer.noRejoin': '无纠偏曲线（切口超出轴线范围）。',
+  'steer.computing': '纠偏：正在重新读取已保存的日志以计算…',
   'steer.feasible': '在项目的纠偏限值内。',
   'steer.infeasible': '在设定距离内无法满足项目的纠偏限值：所示曲线为限值下最快的回归曲线。',
   'steer.legend': '十字线上的琥珀色箭头：下一环的纠偏方向（数字：该环内的方向变化，mm/m）。预测：保持当前方向时切口的位置（±1σ）；纠偏：沿回归曲线时切口的位置。偏差单位 mm，向右、向上为正。',

@@ -304,6 +304,7 @@ const en = {
   'steer.none': 'No correction in this plane (outside the axis or the profile).',
   'steer.rejoin': 'Back on the axis after {m} m ({k} rings).',
   'steer.noRejoin': 'No correction curve (the head is outside the axis).',
+  'steer.computing': 'Steering: reading the saved logs again to compute it…',
   'steer.feasible': 'Within the project’s steering limits.',
   'steer.infeasible': 'Not possible within the project’s steering limits in the set distance: the curve shown is the quickest at the limit.',
   'steer.legend': 'Amber arrows on the crosshair: where to steer during the next ring (number: change of direction over the ring, mm/m). Prognosis: the head if the shield keeps its course (±1σ); correction: the head along the curve back to the axis. Deviations in mm, right and up positive.',

@@ -315,6 +315,60 @@ export function steeringSource(p: PipelineLike, input: RunInput): SteeringSource
   };
 }
 
+/** The steering of a saved run (docs/steering.md), made again after a reload: the run's saved
+ * inputs read once more with no output but the steering log (`keepSteering`), whose rows are
+ * then computed when a cycle is looked at — the same core, the same numbers as the run's own.
+ * `null` when the inputs hold no design axis read into the hot module's bytes (`axisGeometry`). */
+export async function runSteering(factory: PipelineFactory, input: RunInput, opts: RunOptions = {}): Promise<Pick<RunOutput, 'steerOf' | 'steerFree'> | null> {
+  if (!input.axis || !input.axisGeometry) return null;
+  const p = factory(input.projectJson, input.tsName, input.inclName);
+  let steer: SteeringSource | null = null;
+  try {
+    await drive(p, input, () => {}, opts, {
+      setup(p) {
+        // no CSV text, no report summary, no kept samples: only the steering log
+        p.setOutputs?.(false, false, false);
+        p.keepSamples?.(0);
+      },
+      afterTs(p) {
+        steer = steeringSource(p, input);
+      },
+    });
+    return (steer as SteeringSource | null)?.output() ?? null;
+  } finally {
+    freed(p);
+  }
+}
+
+/** Where a shown run's steering is (the worker's run shown, the main-thread fallback's). */
+export interface SteeringHolder {
+  steerOf?: (cycle: string) => SteeringRow[] | undefined;
+  free?: () => void;
+  /** a saved run's inputs: its steering is made again from them at the first request */
+  inputs?: RunInput;
+  steering?: Promise<void>;
+}
+
+/** A cycle's steering rows of the run in `h`; for a saved run the steering log is made first
+ * (runSteering, once; the read stops as soon as `shown()` says another run is shown). */
+export async function steeringRows(h: SteeringHolder, cycle: string, factory: () => Promise<PipelineFactory>, shown: () => boolean, opts: RunOptions = {}): Promise<SteeringRow[] | undefined> {
+  if (!h.steerOf && h.inputs && !h.steering) {
+    const inputs = h.inputs;
+    h.steering = (async () => {
+      const o = await runSteering(await factory(), inputs, { ...opts, isCancelled: () => !shown() });
+      if (!o) return;
+      if (!shown()) {
+        o.steerFree?.();
+        return;
+      }
+      h.steerOf = o.steerOf;
+      if (o.steerFree) h.free = o.steerFree;
+    })();
+  }
+  await h.steering;
+  return h.steerOf?.(cycle);
+}
+
 /** The solver's side of setting up a run (one worker, or the solver of two): the typed results
  * and the report summary, no CSV text (made on request: runCsvExport), no JSON; the kept samples
  * for the typed results only. */

@@ -2,6 +2,7 @@ import type { Progress } from './pipeline';
 import type { CycleDetail, RunHead, StoredOutput } from './results';
 import type { RunPart } from './parts';
 import type { WireError } from './core-error';
+import type { SteeringRow } from './steering';
 
 export type ToWorker =
   /** the core: compiled once on the main thread and shared by the workers (their instances share
@@ -12,6 +13,8 @@ export type ToWorker =
   | { type: 'load'; id: number; key: string; output: StoredOutput }
   /** one cycle's detail of run `key`; the worker re-reads `table` (packTable) when it holds another run */
   | { type: 'detail'; req: number; key: string; cycle: string; table: Blob }
+  /** one cycle's steering rows of run `key` (a saved run's are made again from its inputs, once) */
+  | { type: 'steer'; req: number; key: string; cycle: string }
   /** a run over two workers (jobs.ts): this worker reads both logs and sends the cycle jobs on `port` */
   | { type: 'read'; id: number; port: MessagePort; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string }
   /** a run over two workers: this worker solves the jobs from `port` and gives the run's output like 'run' */
@@ -24,4 +27,6 @@ export type FromWorker =
   | { type: 'part'; id: number; part: RunPart }
   | { type: 'done'; id: number; head: RunHead }
   | ({ type: 'detail'; req: number; detail: CycleDetail | null } & Partial<WireError>)
+  /** the rows of a 'steer' request (undefined: the cycle has none, or the run cannot have any) */
+  | ({ type: 'steer'; req: number; rows?: SteeringRow[] } & Partial<WireError>)
   | ({ type: 'error'; id: number } & WireError);

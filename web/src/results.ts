@@ -24,7 +24,7 @@ export interface RunFiles {
 /** A saved run: the downloads, the typed results packed into a Blob (packTable) and a few numbers. */
 export interface StoredOutput {
   files: RunFiles;
-  /** the inputs of the run (for the JSON export on request) */
+  /** the inputs of the run (for the downloads on request, and a saved run's steering) */
   inputs?: RunInput;
   table: Blob;
   messages: RunMessages;
@@ -73,7 +73,7 @@ export interface RunHead {
   files: RunFiles;
   /** the typed results packed (for IndexedDB and for re-reading the detail in a new worker) */
   table: Blob;
-  /** the inputs of the run (for the JSON export on request) */
+  /** the inputs of the run (for the downloads on request, and a saved run's steering) */
   inputs?: RunInput;
   timings?: RunTimings;
   /** ms the worker spent cutting the typed results into parts */

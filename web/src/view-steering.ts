@@ -8,7 +8,7 @@ import { t, fmt } from './i18n';
 import { guidanceGeometry, signed, type CycleInfo } from './viz';
 import { setSteerCurve } from './plot-loader';
 import { steerCurve, type RingRecord, type SteeringRow } from './steering';
-import { S } from './app';
+import { S, engine } from './app';
 import { cycleDetail } from './view-results';
 
 const ARROW = '#b45309';
@@ -104,9 +104,25 @@ export function attachSteering(card: HTMLElement, c: CycleInfo | null, tol: numb
     const head = c.axis!.head!;
     setSteerCurve(steerCurve(c.cycle, { chainage_m: head.chainage_m, hdev_mm: head.hdev_mm, vdev_mm: head.vdev_mm }, rows));
   };
+  // the detail of a saved run has no steering: the core makes it again from the run's inputs
+  // (a read of its logs, once per run), shown when it is ready
+  const out = S.out;
+  const orAsk = (rows: SteeringRow[] | undefined) => {
+    if (rows?.length || !out) return show(rows);
+    const note = h('p', { class: 'muted steer-wait', 'aria-live': 'polite' }, t('steer.computing'));
+    const later = setTimeout(() => { if (S.selected === c.cycle) card.querySelector('.guide-side')?.append(note); }, 150);
+    void engine.steering(out.key, c.cycle).then((r) => {
+      clearTimeout(later);
+      note.remove();
+      if (S.out === out) show(r);
+    }, () => {
+      clearTimeout(later);
+      note.remove();
+    });
+  };
   const d = cycleDetail(c.cycle);
-  if (d instanceof Promise) void d.then((x) => show(x?.steering));
-  else show(d?.steering);
+  if (d instanceof Promise) void d.then((x) => orAsk(x?.steering));
+  else orAsk(d?.steering);
 }
 
 /** The ring table card (docs/steering.md "Ring table"), or null when the run knew no rings. */

@@ -6,11 +6,10 @@
 // for IndexedDB).
 // A run over two workers (jobs.ts) has two instances of this worker: one 'read's, one 'solve's.
 import init, { Pipeline } from '../pkg/shieldpose.js';
-import { runPipeline, wasmFactory } from './pipeline';
+import { runPipeline, steeringRows, wasmFactory, type RunInput, type SteeringHolder } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
 import { detailByName, packTable, steeringLookup, unpackTable, withSteering, type ResultTable, type RunOutput } from './results';
 import { PartStream, prepare, transferables, type Prepared } from './parts';
-import type { SteeringRow } from './steering';
 import { wire } from './core-error';
 import { runReader, runSolver } from './jobs';
 
@@ -18,13 +17,18 @@ declare const self: DedicatedWorkerGlobalScope;
 let ready: Promise<unknown> | null = null;
 const post = (m: FromWorker, transfer: Transferable[] = []) => self.postMessage(m, transfer);
 
-/** the typed results of the last run shown (for the detail of a cycle) */
-let current: { key: string; table: Promise<ResultTable>; steerOf?: (cycle: string) => SteeringRow[] | undefined; free?: () => void } | null = null;
+/** The run shown now: its typed results (for the detail of a cycle) and its steering. */
+interface Current extends SteeringHolder {
+  key: string;
+  table: Promise<ResultTable>;
+}
+let current: Current | null = null;
 
-/** The run shown now (the last one's steering log is freed). */
-function show(key: string, table: Promise<ResultTable>, out?: RunOutput) {
+/** The run shown now (the last one's steering log is freed); a saved run's `inputs` make its
+ * steering again when it is first asked for. */
+function show(key: string, table: Promise<ResultTable>, out?: RunOutput, inputs?: RunInput) {
   current?.free?.();
-  current = { key, table, ...(out ? { steerOf: steeringLookup(out), ...(out.steerFree ? { free: out.steerFree } : {}) } : {}) };
+  current = { key, table, ...(out ? { steerOf: steeringLookup(out), ...(out.steerFree ? { free: out.steerFree } : {}) } : {}), ...(inputs ? { inputs } : {}) };
 }
 
 /** Posts the parts left and then the head (the main thread takes each part in a task of its own). */
@@ -68,11 +72,26 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
     }
     return;
   }
+  if (msg.type === 'steer') {
+    try {
+      const cur = current;
+      const rows = cur && cur.key === msg.key
+        ? await steeringRows(cur, msg.cycle, async () => {
+          await ready;
+          return wasmFactory(Pipeline);
+        }, () => current === cur)
+        : undefined;
+      post({ type: 'steer', req: msg.req, ...(rows ? { rows } : {}) });
+    } catch (e) {
+      post({ type: 'steer', req: msg.req, ...wire(e) });
+    }
+    return;
+  }
   if (msg.type === 'load') {
     try {
       const o = msg.output;
       const table = await unpackTable(o.table);
-      show(msg.key, Promise.resolve(table));
+      show(msg.key, Promise.resolve(table), undefined, o.inputs);
       send(msg.id, prepare(msg.key, { ...o, table }, o.table));
     } catch (e) {
       post({ type: 'error', id: msg.id, ...wire(e) });
