@@ -134,6 +134,59 @@ fn the_cold_reader_and_report() {
     assert!(html.starts_with("<!DOCTYPE html>") && html.contains("axis.xml"));
 }
 
+/// `designAxisRead`, the app's one read of a chosen axis file: its bytes are
+/// `designAxisGeometry`'s and its info says what the file holds (the drive's LandXML alignment,
+/// the stations of the file read independently here from its text).
+#[cfg(any(feature = "cold", not(feature = "hot")))]
+#[wasm_bindgen_test]
+fn one_read_gives_the_info_and_the_geometry() {
+    let r = shieldpose::wasm::design_axis_read(
+        drive!("project.json"),
+        "axis.xml",
+        drive!("axis.xml").as_bytes(),
+        None,
+    )
+    .map_err(message)
+    .expect("read");
+    let get = |k: &str| js_sys::Reflect::get(&r, &JsValue::from_str(k)).expect(k);
+    let geometry = js_sys::Uint8Array::from(get("geometry")).to_vec();
+    let g = shieldpose::wasm::design_axis_geometry(
+        drive!("project.json"),
+        "axis.xml",
+        drive!("axis.xml").as_bytes(),
+        None,
+    )
+    .map_err(message)
+    .expect("geometry");
+    assert_eq!(geometry, g);
+    let info = get("info");
+    let field = |k: &str| js_sys::Reflect::get(&info, &JsValue::from_str(k)).expect(k);
+    assert_eq!(field("source").as_string().as_deref(), Some("landxml"));
+    // the file's own alignment name and its staStart / length, from its text
+    let xml = drive!("axis.xml");
+    let attr = |name: &str| {
+        let at = xml.find("<Alignment ").expect("alignment");
+        let tag = &xml[at..at + xml[at..].find('>').expect("tag end")];
+        let v = tag.find(&format!(" {name}=\"")).expect(name) + name.len() + 3;
+        tag[v..v + tag[v..].find('"').expect("quote")].to_string()
+    };
+    assert_eq!(field("name").as_string(), Some(attr("name")));
+    let start: f64 = attr("staStart").parse().expect("staStart");
+    let length: f64 = attr("length").parse().expect("length");
+    assert_eq!(field("start_chainage_m").as_f64(), Some(start));
+    assert!((field("end_chainage_m").as_f64().expect("end") - (start + length)).abs() < 1e-9);
+    // a broken file: the same located error as the run's reader
+    let e = shieldpose::wasm::design_axis_read(
+        drive!("project.json"),
+        "broken.xml",
+        b"<LandXML>",
+        None,
+    )
+    .map_err(message)
+    .expect_err("broken");
+    assert!(e.starts_with("broken.xml:"), "{e}");
+}
+
 /// Both modules' exports (the Node build): the cold reader's bytes in the hot `Pipeline` give
 /// byte-identical outputs to the one-module path (`setDesignAxis` on the file).
 #[cfg(not(any(feature = "hot", feature = "cold")))]

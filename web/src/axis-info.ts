@@ -1,13 +1,14 @@
 // What a chosen design-axis file holds, before a run (issue 12's leftovers): choosing the file
-// starts loading the cold module at once (the run needs it to read the axis), and the core's
-// `designAxisInfo` (crate/src/wasm/design_axis.rs, crate/src/design_axis/mod.rs AxisInfo) says
-// which alignment it read, the chainages it covers, its unit and warnings — or why the file
-// cannot be read, in the UI language (the core's typed message). No rule here: the reading is the
+// starts loading the cold module at once and reads the file once, for this summary and for the
+// run (cold.ts readAxisFile); the core's `designAxisRead` (crate/src/wasm/design_axis.rs,
+// crate/src/design_axis/mod.rs AxisInfo) says which alignment it read, the chainages it covers,
+// its unit and warnings — or why the file cannot be read, in the UI language (the core's typed
+// message). No rule here: the reading is the
 // core's, this module only shows it.
 import { h } from './dom';
 import { t, coreMessage, failureText } from './i18n';
 import { failureOf, type Failure } from './core-error';
-import { loadColdModule } from './cold';
+import { readAxisFile, unitKey } from './cold';
 import type { CoreMessage } from './core';
 
 /** crate/src/design_axis/mod.rs AxisInfo. */
@@ -23,26 +24,22 @@ export interface AxisInfo {
   warning_messages: CoreMessage[];
 }
 
-interface Core {
-  designAxisInfo(fileName: string, bytes: Uint8Array, alignment?: string | null, linearUnit?: string | null): AxisInfo;
-}
-
 type Read = { info: AxisInfo } | { failure: Failure };
 
-/** Read results by file and the project's `design_axis.linear_unit`. */
+/** Read results by file and the project's `design_axis.linear_unit` (cold.ts unitKey). */
 const reads = new WeakMap<File, Map<string, Read>>();
 
 const ID = 'axis-info';
 
-/** The axis file as the core reads it with the project's unit (cached per file and unit). */
-export async function readAxisInfo(f: File, linearUnit: string | undefined): Promise<Read> {
-  const key = linearUnit ?? '';
+/** The axis file as the core reads it with the project's unit: one read for this summary and the
+ * run (cold.ts readAxisFile; cached per file and unit). */
+export async function readAxisInfo(f: File, projectJson: string): Promise<Read> {
+  const key = unitKey(projectJson);
   const known = reads.get(f)?.get(key);
   if (known) return known;
   let r: Read;
   try {
-    const m = (await loadColdModule()) as unknown as Core;
-    r = { info: m.designAxisInfo(f.name, new Uint8Array(await f.arrayBuffer()), null, linearUnit ?? null) };
+    r = { info: (await readAxisFile(f, projectJson, f.name)).info };
   } catch (e) {
     r = { failure: failureOf(e) };
   }
@@ -60,21 +57,21 @@ const started = new WeakSet<File>();
 
 /** The user chose `f`: loads the cold module now and reads the file; the summary (if shown)
  * is swapped in place once read. */
-export function startAxisInfo(f: File, linearUnit: string | undefined) {
+export function startAxisInfo(f: File, projectJson: string) {
   started.add(f);
-  void readAxisInfo(f, linearUnit).then((r) => {
+  void readAxisInfo(f, projectJson).then((r) => {
     const el = document.getElementById(ID);
     if (el && el.dataset.file === f.name) el.replaceWith(render(r, f.name));
   });
 }
 
 /** The summary of `f` when its reading was started (a placeholder until it is read). */
-export function axisInfoView(f: File | null, linearUnit: string | undefined): HTMLElement | null {
+export function axisInfoView(f: File | null, projectJson: string): HTMLElement | null {
   if (!f || !started.has(f)) return null;
-  const known = reads.get(f)?.get(linearUnit ?? '');
+  const known = reads.get(f)?.get(unitKey(projectJson));
   if (known) return render(known, f.name);
   // read again with another unit (the project changed)
-  if (!known) startAxisInfo(f, linearUnit);
+  startAxisInfo(f, projectJson);
   return h('p', { id: ID, class: 'muted axis-info', 'data-file': f.name, 'aria-live': 'polite' }, t('axisInfo.reading'));
 }
 

@@ -10,6 +10,7 @@ import { runCalibration as runCalibrationHere, calibrationFactory, type Calibrat
 import type { ColdFromWorker, ColdToWorker } from './cold-protocol';
 import { t } from './i18n';
 import { fromWire } from './core-error';
+import type { AxisInfo } from './axis-info';
 
 export type ColdModule = typeof import('../pkg-cold/shieldpose_cold.js');
 
@@ -86,7 +87,9 @@ export function loadColdModule(): Promise<ColdModule> {
  * project key the reader takes): the example's come with the build (no cold module at first start). */
 const geometries = new WeakMap<Blob, Map<string, Uint8Array>>();
 
-function unitKey(projectJson: string): string {
+/** The cache key of a project for its axis reads: its `design_axis.linear_unit` (the one project
+ * key the reader takes). */
+export function unitKey(projectJson: string): string {
   try {
     const u = (JSON.parse(projectJson) as { design_axis?: { linear_unit?: unknown } })?.design_axis?.linear_unit;
     return typeof u === 'string' ? u : '';
@@ -106,15 +109,25 @@ export function rememberAxisGeometry(axis: Blob, projectJson: string, geometry: 
  * `setDesignAxisGeometry` takes (throws the reader's `PATH:LINE: REASON`). */
 export async function withAxisGeometry(input: RunInput): Promise<RunInput> {
   if (!input.axis || input.axisGeometry) return input;
-  const g = geometries.get(input.axis)?.get(unitKey(input.projectJson)) ?? (await readAxis(input.axis, input.projectJson, input.axisName ?? 'axis'));
+  const g = geometries.get(input.axis)?.get(unitKey(input.projectJson)) ?? (await readAxisFile(input.axis, input.projectJson, input.axisName ?? 'axis')).geometry;
   return { ...input, axisGeometry: g };
 }
 
-/** Axis reads under way, by file and unit (a run started while its axis is being read waits
- * for that read); a failed read is dropped, so that the run reads again and shows the error. */
-const reading = new WeakMap<Blob, Map<string, Promise<Uint8Array>>>();
+/** A design-axis file read by the core (`designAxisRead`): what the app shows about it and the
+ * bytes of the run's axis. */
+export interface AxisRead {
+  info: AxisInfo;
+  geometry: Uint8Array;
+}
 
-function readAxis(axis: Blob, projectJson: string, name: string): Promise<Uint8Array> {
+/** Axis reads under way or done, by file and unit: the file is read once when the user chooses
+ * it, for its summary (axis-info.ts) and for the run (a run started while its axis is being
+ * read waits for that read); a failed read is dropped, so that the run reads again and shows
+ * the error. */
+const reading = new WeakMap<Blob, Map<string, Promise<AxisRead>>>();
+
+/** Reads `axis` with `projectJson`'s `design_axis.linear_unit` (once per file and unit). */
+export function readAxisFile(axis: Blob, projectJson: string, name: string): Promise<AxisRead> {
   const k = unitKey(projectJson);
   let m = reading.get(axis);
   if (!m) reading.set(axis, (m = new Map()));
@@ -123,21 +136,14 @@ function readAxis(axis: Blob, projectJson: string, name: string): Promise<Uint8A
     const own = m;
     p = (async () => {
       const mod = await loadColdModule();
-      const g = mod.designAxisGeometry(projectJson, name, new Uint8Array(await axis.arrayBuffer()));
-      rememberAxisGeometry(axis, projectJson, g);
-      return g;
+      const r = mod.designAxisRead(projectJson, name, new Uint8Array(await axis.arrayBuffer())) as AxisRead;
+      rememberAxisGeometry(axis, projectJson, r.geometry);
+      return r;
     })();
     m.set(k, p);
-    p.then(() => own.delete(k), () => own.delete(k));
+    p.catch(() => own.delete(k));
   }
   return p;
-}
-
-/** Reads a design axis the user has just chosen, ahead of the run (the cold module loads now
- * rather than at the click on Solve); its error, if any, is the run's to show. */
-export function readAxisAhead(axis: Blob, projectJson: string, name: string) {
-  if (geometries.get(axis)?.has(unitKey(projectJson))) return;
-  readAxis(axis, projectJson, name).catch(() => {});
 }
 
 // ---------------------------------------------------------------- the cold jobs, in a worker

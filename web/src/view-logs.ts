@@ -10,7 +10,6 @@ import { store } from './store';
 import { S, engine, announce, keepFocus, panels } from './app';
 import { dropUndo, solve, cancelRun } from './main';
 import { axisInfoView, startAxisInfo } from './axis-info';
-import { readAxisAhead } from './cold';
 import { serializeProject } from './project';
 
 // ---------------------------------------------------------------- the parts loaded on first need
@@ -81,8 +80,7 @@ export function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
   // an axis file: the cold module (which reads it for the run) loads now, says what it holds and
   // reads it ahead of the run
   if (which === 'axis' && f) {
-    startAxisInfo(f, axisUnit());
-    readAxisAhead(f, serializeProject(S.project), f.name);
+    startAxisInfo(f, serializeProject(S.project));
   }
   if (r.droppedAxis) {
     void store.set('axis', null);
@@ -91,9 +89,6 @@ export function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
   // the file input that was used keeps the focus (or, after "Remove design axis", the axis input)
   keepFocus(renderLogs, which === 'axis' && !f ? 'axis-file' : undefined);
 }
-
-/** The project's `design_axis.linear_unit` (how the core reads the axis file). */
-const axisUnit = () => (S.project as { design_axis?: { linear_unit?: string } }).design_axis?.linear_unit;
 
 export function renderLogs() {
   progressEl = h('progress', { max: 1, value: 0, 'aria-label': t('logs.solve') });
@@ -108,7 +103,7 @@ export function renderLogs() {
       h('div', { class: 'drops axis' },
         fileZone('axis-file', t('logs.axis'), S.axis, (f) => setLog('axis', f), '.xml,.csv,.txt,application/xml,text/xml,text/csv'),
         S.axis ? h('div', { class: 'btnrow' }, h('button', { type: 'button', class: 'btn secondary', onclick: () => setLog('axis', null) }, t('logs.axisRemove'))) : h('p', { class: 'muted' }, t('logs.axisHint')),
-        axisInfoView(S.axis, axisUnit())),
+        axisInfoView(S.axis, serializeProject(S.project))),
       h('div', { class: 'btnrow' },
         h('button', { type: 'button', class: 'btn primary', id: 'solve', onclick: () => void solve() }, t('logs.solve')),
         running ? h('button', { type: 'button', class: 'btn danger', onclick: cancelRun }, t('logs.cancel')) : null),

@@ -67,7 +67,13 @@ impl AxisInfo {
     /// Reads the file as [`DesignAxis::parse_with`] does and describes it.
     pub fn read(bytes: &[u8], path: &str, opts: &AxisOptions) -> Result<AxisInfo, DesignAxisError> {
         let axis = DesignAxis::parse_with(bytes, path, opts)?;
-        let (source, name, unit, alignments) = match &axis {
+        Ok(AxisInfo::of(&axis, bytes, opts))
+    }
+
+    /// Describes `axis`, read from `bytes` with `opts` (the file's other alignments are
+    /// listed from the bytes).
+    pub fn of(axis: &DesignAxis, bytes: &[u8], opts: &AxisOptions) -> AxisInfo {
+        let (source, name, unit, alignments) = match axis {
             DesignAxis::Elements(a) => {
                 let text =
                     std::str::from_utf8(bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes))
@@ -81,7 +87,7 @@ impl AxisInfo {
                 Vec::new(),
             ),
         };
-        Ok(AxisInfo {
+        AxisInfo {
             source,
             name,
             alignments,
@@ -95,7 +101,7 @@ impl AxisInfo {
                 .iter()
                 .map(|w| w.located_message())
                 .collect(),
-        })
+        }
     }
 }
 

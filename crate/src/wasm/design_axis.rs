@@ -1,38 +1,41 @@
-//! The design-axis readers for the app (cold module): `designAxisInfo(fileName, bytes,
-//! alignment?, linearUnit?)`, what the app shows about an axis file before a run (its unit, the
-//! alignment read and the others to pick from, the stations covered, the warnings, typed), a
-//! plain JS object ([`AxisInfo`]); `designAxisGeometry(projectJson, fileName, bytes, alignment?)`, the axis read
-//! with the project's `design_axis.linear_unit` as the bytes of `design_axis::encoding`, for the
-//! hot module's `Pipeline.setDesignAxisGeometry`. Both throw `PATH:LINE: REASON` (typed).
+//! The design-axis readers for the app (cold module): `designAxisGeometry(projectJson, fileName,
+//! bytes, alignment?)`, the axis read with the project's `design_axis.linear_unit` as the bytes
+//! of `design_axis::encoding`, for the hot module's `Pipeline.setDesignAxisGeometry`; and
+//! `designAxisRead(…)`, the same read once when the user chooses the file, with what the app
+//! shows about it before a run (its unit, the alignment read and the others to pick from, the
+//! stations covered, the warnings, typed: [`AxisInfo`]). Both throw `PATH:LINE: REASON` (typed).
 
 in_cold! {
     use super::error::{err, JsError};
-    use crate::design_axis::{encoding, AxisInfo, AxisOptions, DesignAxis, LinearUnit};
+    use crate::design_axis::{encoding, AxisInfo, AxisOptions, DesignAxis};
     use wasm_bindgen::prelude::*;
 
-    /// `linearUnit`: the project's `design_axis.linear_unit` (`"m"`, `"ft"`, `"usft"`), if any.
-    #[wasm_bindgen(js_name = designAxisInfo)]
-    pub fn design_axis_info(
+    /// The axis file read once for the app, when the user chooses it: `{ info, geometry }`,
+    /// what the app shows about it ([`AxisInfo`], a plain object) and the bytes of
+    /// `designAxisGeometry` for the run, both of the file read with the project's
+    /// `design_axis.linear_unit` as the run reads it.
+    #[wasm_bindgen(js_name = designAxisRead)]
+    pub fn design_axis_read(
+        project_json: &str,
         file_name: &str,
         bytes: &[u8],
         alignment: Option<String>,
-        linear_unit: Option<String>,
     ) -> Result<JsValue, JsError> {
-        let linear_unit = match linear_unit.as_deref() {
-            None => None,
-            Some(u) => Some(LinearUnit::from_project(u).ok_or_else(|| {
-                JsError::new(&format!(
-                    "design_axis.linear_unit must be \"m\", \"ft\" or \"usft\" (got \"{u}\")"
-                ))
-            })?),
-        };
         let opts = AxisOptions {
             alignment,
-            linear_unit,
+            linear_unit: crate::pipeline::linear_unit_of(project_json),
         };
-        let info = AxisInfo::read(bytes, file_name, &opts).map_err(err)?;
-        serde::Serialize::serialize(&info, &serde_wasm_bindgen::Serializer::json_compatible())
-            .map_err(|e| JsError::new(&e.to_string()))
+        let axis = DesignAxis::parse_with(bytes, file_name, &opts).map_err(err)?;
+        let info = AxisInfo::of(&axis, bytes, &opts);
+        let info = serde::Serialize::serialize(&info, &serde_wasm_bindgen::Serializer::json_compatible())
+            .map_err(|e| JsError::new(&e.to_string()))?;
+        let out = js_sys::Object::new();
+        let geometry = js_sys::Uint8Array::from(encoding::encode(&axis).as_slice());
+        for (k, v) in [("info", info), ("geometry", geometry.into())] {
+            js_sys::Reflect::set(&out, &JsValue::from_str(k), &v)
+                .map_err(|_| JsError::new("designAxisRead: cannot build its result"))?;
+        }
+        Ok(out.into())
     }
 
     /// The axis file read as `new Pipeline(projectJson, …).setDesignAxis(fileName, bytes,
