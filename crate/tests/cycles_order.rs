@@ -409,17 +409,27 @@ fn project_keys_are_checked() {
         Err(e @ (PipelineError::Project(_) | PipelineError::ProjectSyntax { .. })) => e.to_string(),
         other => panic!("{other:?}"),
     };
+    // serde's own words (typed for the app: serde_text.rs), at the key path and the value
     let m = err("split", "repeats".into());
     assert!(
-        m.contains(r#"cycles.split: must be "order" or "repeat" (got "repeats")"#),
+        m.contains("cycles.split: unknown variant `repeats`, expected `order` or `repeat`"),
         "{m}"
     );
     let m = err("split", 1.into());
-    assert!(m.contains("cycles.split"), "{m}");
+    assert!(
+        m.contains(r#"cycles.split: invalid type: integer `1`, expected "order" or "repeat""#),
+        "{m}"
+    );
     let m = err("order", serde_json::json!(["P1", 2]));
-    assert!(m.contains("cycles.order[1]: must be a prism name"), "{m}");
+    assert!(
+        m.contains("cycles.order[1]: invalid type: integer `2`, expected a string"),
+        "{m}"
+    );
     let m = err("order", "P1".into());
-    assert!(m.contains("cycles.order: must be a list"), "{m}");
+    assert!(
+        m.contains(r#"cycles.order: invalid type: string "P1", expected a sequence"#),
+        "{m}"
+    );
     let m = err("order", serde_json::json!(["P1", "P2", "P1"]));
     assert!(m.contains("cycles.order[2]") && m.contains("twice"), "{m}");
     let m = err("order", serde_json::json!(["P1", "P7"]));

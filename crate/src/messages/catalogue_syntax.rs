@@ -326,6 +326,7 @@ pub(super) const WORDS: &[(&str, &str)] = &[
     ("f64", "数字"),
     ("f32", "数字"),
     ("an array of length 3", "含 3 个数的数组"),
+    ("\"order\" or \"repeat\"", "\"order\" 或 \"repeat\""),
     ("struct ProjectJson", "项目对象"),
     ("struct CalibrationJson", "对象"),
     ("struct PrismJson", "对象"),

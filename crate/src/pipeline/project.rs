@@ -112,10 +112,8 @@ pub const DEFAULT_REFRACTION_K: f64 = 0.13;
 pub struct CyclesJson {
     pub max_gap_s: f64,
     pub margin_s: f64,
-    #[serde(
-        skip_serializing_if = "Option::is_none",
-        deserialize_with = "prism_names"
-    )]
+    /// Prism names (`null`: none); serde's own errors, at the element (`cycles.order[1]`).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub order: Option<Vec<String>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub split: Option<CycleSplit>,
@@ -133,7 +131,8 @@ impl Default for CyclesJson {
 }
 
 /// `cycles.split`: `"order"` (default: the measuring order) or `"repeat"` (version 1's rule: a
-/// new cycle where a point repeats or at a gap).
+/// new cycle where a point repeats or at a gap). serde's own errors (an unknown variant, a value
+/// of another type), typed like every project key's (`serde_text.rs`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum CycleSplit {
@@ -142,38 +141,24 @@ pub enum CycleSplit {
     Repeat,
 }
 
+/// A string only (serde's derive would call a number "expected value", a syntax error's words).
 impl<'de> Deserialize<'de> for CycleSplit {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let v = serde_json::Value::deserialize(d)?;
-        match v.as_str() {
-            Some("order") => Ok(CycleSplit::Order),
-            Some("repeat") => Ok(CycleSplit::Repeat),
-            _ => Err(serde::de::Error::custom(format!(
-                "cycles.split: must be \"order\" or \"repeat\" (got {v})"
-            ))),
+        struct Split;
+        impl serde::de::Visitor<'_> for Split {
+            type Value = CycleSplit;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("\"order\" or \"repeat\"")
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<CycleSplit, E> {
+                match v {
+                    "order" => Ok(CycleSplit::Order),
+                    "repeat" => Ok(CycleSplit::Repeat),
+                    _ => Err(E::unknown_variant(v, &["order", "repeat"])),
+                }
+            }
         }
-    }
-}
-
-/// `cycles.order`: a list of strings (`null` is no order).
-fn prism_names<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Vec<String>>, D::Error> {
-    use serde::de::Error;
-    match serde_json::Value::deserialize(d)? {
-        serde_json::Value::Null => Ok(None),
-        serde_json::Value::Array(a) => a
-            .into_iter()
-            .enumerate()
-            .map(|(i, x)| match x {
-                serde_json::Value::String(s) => Ok(s),
-                x => Err(D::Error::custom(format!(
-                    "cycles.order[{i}]: must be a prism name, a string (got {x})"
-                ))),
-            })
-            .collect::<Result<Vec<String>, _>>()
-            .map(Some),
-        v => Err(D::Error::custom(format!(
-            "cycles.order: must be a list of prism names (got {v})"
-        ))),
+        d.deserialize_str(Split)
     }
 }
 

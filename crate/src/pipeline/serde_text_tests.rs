@@ -82,6 +82,19 @@ fn serde_data_errors_are_typed_and_give_their_text_back() {
                 matches!(t, SerdeText::UnknownField { field, known } if field == "fromat" && known == &["format", "zone", "date"])
             },
         ),
+        // the measuring order and the split rule (formats.md 1.1 "Observation cycles")
+        (format!("{{{base}, \"cycles\": {{\"split\": \"repeats\"}}}}"), |t| {
+            matches!(t, SerdeText::UnknownVariant { variant, known } if variant == "repeats" && known == &["order", "repeat"])
+        }),
+        (format!("{{{base}, \"cycles\": {{\"split\": 1}}}}"), |t| {
+            matches!(t, SerdeText::InvalidType { found, expected } if found.kind == "integer" && expected == "\"order\" or \"repeat\"")
+        }),
+        (format!("{{{base}, \"cycles\": {{\"order\": [\"P1\", 2]}}}}"), |t| {
+            matches!(t, SerdeText::InvalidType { found, expected } if found.kind == "integer" && expected == "a string")
+        }),
+        (format!("{{{base}, \"cycles\": {{\"order\": \"P1\"}}}}"), |t| {
+            matches!(t, SerdeText::InvalidType { found, expected } if found.kind == "string" && expected == "a sequence")
+        }),
     ];
     for (json, is) in cases {
         let (text, _) = serde_text(json);
