@@ -51,7 +51,7 @@ export async function showPlots(page: Page) {
 }
 
 /** Imports the example (or given) files through the labelled inputs and solves. */
-export async function importAndSolve(page: Page, files: { project?: string; ts: string; incl: string; axis?: string }) {
+export async function importAndSolve(page: Page, files: { project?: string; ts: string; incl: string; axis?: string; rings?: string }) {
   if (files.project) {
     await tab(page, 'Project');
     await page.getByLabel('Project file', { exact: true }).setInputFiles(files.project);
@@ -61,6 +61,7 @@ export async function importAndSolve(page: Page, files: { project?: string; ts: 
   await page.getByLabel('Total station log', { exact: true }).setInputFiles(files.ts);
   await page.getByLabel('Inclinometer log', { exact: true }).setInputFiles(files.incl);
   if (files.axis) await page.getByLabel('Design axis', { exact: true }).setInputFiles(files.axis);
+  if (files.rings) await page.getByLabel('Rings file', { exact: true }).setInputFiles(files.rings);
   await page.getByRole('button', { name: 'Solve', exact: true }).click();
   await expect(page.getByRole('status')).toContainText(/Solved \d+ cycles/, { timeout: 60_000 });
 }

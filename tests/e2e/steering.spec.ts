@@ -226,3 +226,77 @@ test('ring table: a log with a ring column gives the CLI\'s --ring-table, keyboa
   }
   await expect(page.locator('section.rings h2')).toHaveText('管片环（15）');
 });
+
+test('a rings file in the app: the ring table is the CLI\'s --rings --ring-table, over one and two workers, kept over a reload; a bad row stops the run with its line', async ({ page }) => {
+  test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
+  test.skip(!CLI, `no native CLI in ${target} (cargo build --bin shieldpose)`);
+  const d = mkdtempSync(join(tmpdir(), 'ringsfile-e2e-'));
+  // the drive's tail chainages (expected.csv), rings every 1.5 m over them, as a site's file
+  // might be written: `;` delimiter, a comment line, ring numbers as text
+  const exp = parseCsv(readFileSync(`${D}expected.csv`, 'utf8'));
+  const tails = exp.rows.map((r) => Number(r[exp.header.indexOf('chainage_tail_m')])).filter(Number.isFinite);
+  const lo = Math.floor(Math.min(...tails)) - 1.5, hi = Math.max(...tails) + 1.5;
+  const lines = ['# rings as built', 'Ring;chainage_m'];
+  for (let k = 0, c = lo; c <= hi; k++, c += 1.5) lines.push(`R${500 + k};${c.toFixed(3)}`);
+  const rings = join(d, 'rings.csv');
+  writeFileSync(rings, `${lines.join('\n')}\n`);
+  execFileSync(CLI, ['solve', '--project', `${D}project.json`, '--total-station', `${D}ts.csv`, '--inclinometer', `${D}incl.csv`,
+    '--design-axis', `${D}axis.xml`, '--rings', rings, '--out', join(d, 'results.csv'), '--ring-table', join(d, 'table.csv')], { stdio: 'pipe' });
+  const want = parseCsv(readFileSync(join(d, 'table.csv'), 'utf8'));
+  const col = (name: string) => want.header.indexOf(name);
+  // the app lists the rings with cycles
+  const built = want.rows.filter((r) => Number(r[col('cycles')]) > 0);
+  expect(built.length).toBeGreaterThan(3);
+  expect(built.length).toBeLessThan(want.rows.length);
+  const sgn = (v: string) => {
+    if (v === '') return '—';
+    const a = Math.abs(Number(v)).toFixed(0);
+    return Number(a) === 0 ? a : `${Number(v) > 0 ? '+' : '−'}${a}`;
+  };
+  const expectTable = async () => {
+    const card = page.locator('section.rings');
+    await expect(card.getByRole('heading', { name: `Rings (${built.length})` })).toBeVisible();
+    const trs = card.locator('tbody tr');
+    await expect(trs).toHaveCount(built.length);
+    for (let k = 0; k < built.length; k++) {
+      const r = built[k];
+      const tr = trs.nth(k);
+      await expect(tr.locator('th')).toHaveText(r[col('ring')]);
+      const tds = tr.locator('td');
+      await expect(tds.nth(0)).toHaveText(Number(r[col('chainage_m')]).toFixed(2));
+      await expect(tds.nth(1)).toHaveText(r[col('cycles')]);
+      await expect(tds.nth(3)).toHaveText(`${sgn(r[col('hdev_head_mm')])} / ${sgn(r[col('vdev_head_mm')])}`);
+      await expect(tds.nth(5)).toHaveText(`${sgn(r[col('prog_hdev_head_mm')])} / ${sgn(r[col('prog_vdev_head_mm')])}`);
+    }
+  };
+  for (const q of ['', '?workers=1']) {
+    await page.goto(`./${q}`);
+    await ready(page);
+    await page.getByRole('button', { name: 'New project', exact: true }).click();
+    await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml`, rings });
+    await tab(page, 'Results');
+    await expectTable();
+  }
+  // the file stays chosen over a reload, the stored run keeps its table
+  await page.reload();
+  await ready(page);
+  await tab(page, 'Logs');
+  await expect(page.locator('.drop', { has: page.locator('#rings-file') }).locator('.fname')).toContainText('rings.csv');
+  await tab(page, 'Results');
+  await expectTable();
+  // without the axis the file is not used, and the Logs tab says so
+  await tab(page, 'Logs');
+  await page.getByRole('button', { name: 'Remove design axis', exact: true }).click();
+  await expect(page.locator('#rings-hint')).toHaveText('The rings file is used only with a design axis: choose one to get the ring table.');
+  // a bad row: the run stops, naming the file, line and column (typed: in Chinese too)
+  const bad = join(d, 'bad-rings.csv');
+  writeFileSync(bad, 'ring,chainage_m\nR1,2100.0\nR2,21O1.5\n');
+  await page.getByLabel('Design axis', { exact: true }).setInputFiles(`${D}axis.xml`);
+  await page.getByLabel('Rings file', { exact: true }).setInputFiles(bad);
+  await page.getByRole('button', { name: 'Solve', exact: true }).click();
+  await expect(page.getByRole('status')).toContainText("bad-rings.csv:3:chainage_m: unparsable number '21O1.5'");
+  await page.getByLabel('Language').selectOption('zh');
+  await page.getByRole('button', { name: '解算', exact: true }).click();
+  await expect(page.getByRole('status')).toContainText('bad-rings.csv:3:chainage_m');
+  await expect(page.getByRole('status')).not.toContainText('unparsable');
+});

@@ -30,6 +30,7 @@ export interface Snapshot {
   ts: File | null;
   incl: File | null;
   axis: File | null;
+  rings: File | null;
   out: RunSummary | null;
   saved: Saved | null;
   outExample: boolean;
@@ -44,6 +45,8 @@ export const S = {
   ts: null as File | null,
   incl: null as File | null,
   axis: null as File | null,
+  /** the rings file (docs/steering.md "Ring table"; used with a design axis) */
+  rings: null as File | null,
   out: null as RunSummary | null,
   report: null as Report | null,
   rows: [] as CycleRow[],

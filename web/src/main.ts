@@ -32,7 +32,7 @@ function timed(name: string, f: () => void) {
 
 export function snapshot(): Snapshot {
   return {
-    project: serializeProject(S.project), ts: S.ts, incl: S.incl, axis: S.axis,
+    project: serializeProject(S.project), ts: S.ts, incl: S.incl, axis: S.axis, rings: S.rings,
     out: S.out, saved: S.lastSaved, outExample: S.outExample, failed: S.failed,
   };
 }
@@ -68,6 +68,7 @@ export async function undo() {
   S.ts = u.ts;
   S.incl = u.incl;
   S.axis = u.axis;
+  S.rings = u.rings;
   S.failed = u.failed;
   S.showAllErrors = true;
   setOutput(u.out, u.outExample);
@@ -76,6 +77,7 @@ export async function undo() {
   void store.set('ts', u.ts);
   void store.set('incl', u.incl);
   void store.set('axis', u.axis);
+  void store.set('rings', u.rings);
   void store.set('results', u.saved);
   announce(() => t('undo.restored'));
   render();
@@ -202,7 +204,7 @@ export async function solve(opts: { quiet?: boolean; showResults?: boolean; exam
   if (hideNote) hideNote.hidden = false;
   try {
     const out = await engine.run(
-      { projectJson: serializeProject(S.project), ts: S.ts, tsName: S.ts.name, incl: S.incl, inclName: S.incl.name, axis: S.axis, axisName: S.axis?.name, lang: getLang() },
+      { projectJson: serializeProject(S.project), ts: S.ts, tsName: S.ts.name, incl: S.incl, inclName: S.incl.name, axis: S.axis, axisName: S.axis?.name, ...(S.axis && S.rings ? { rings: S.rings, ringsName: S.rings.name } : {}), lang: getLang() },
       (p) => { if (id === S.runId) showProgress(p); },
     );
     if (id !== S.runId) return;
@@ -280,7 +282,7 @@ export function cancelRun() {
 
 /** Is there anything a destructive action would lose? */
 export function hasWork(): boolean {
-  return !!(S.out || S.ts || S.incl || S.axis || S.project.name || S.project.calibration.prisms.some((p) => p.xyz_m.some(Number.isFinite)));
+  return !!(S.out || S.ts || S.incl || S.axis || S.rings || S.project.name || S.project.calibration.prisms.some((p) => p.xyz_m.some(Number.isFinite)));
 }
 
 /** "New project": a fresh form, no logs, no results, no example banner; Undo brings back what
@@ -289,7 +291,7 @@ export function newProject() {
   if (S.running) cancelRun();
   const snap = hasWork() ? snapshot() : null;
   S.project = emptyProject();
-  S.ts = S.incl = S.axis = null;
+  S.ts = S.incl = S.axis = S.rings = null;
   S.importMsg = null;
   S.failed = null;
   S.touched.clear();
@@ -300,6 +302,7 @@ export function newProject() {
   void store.set('ts', null);
   void store.set('incl', null);
   void store.set('axis', null);
+  void store.set('rings', null);
   void store.set('results', null);
   S.tab = 'project';
   S.message = () => '';
@@ -317,6 +320,7 @@ export async function useExample(solveNow: boolean, offer = true) {
   S.ts = ex.ts;
   S.incl = ex.incl;
   S.axis = ex.axis;
+  S.rings = null;
   S.importMsg = null;
   S.failed = null;
   S.follow = true;
@@ -327,6 +331,7 @@ export async function useExample(solveNow: boolean, offer = true) {
   void store.set('ts', ex.ts);
   void store.set('incl', ex.incl);
   void store.set('axis', ex.axis);
+  void store.set('rings', null);
   if (snap) {
     // the example's results replace the user's: shown only once solved, Undo brings them back
     setOutput(null);
@@ -372,6 +377,7 @@ export async function boot() {
     S.ts = (await store.get<File>('ts')) ?? null;
     S.incl = (await store.get<File>('incl')) ?? null;
     S.axis = (await store.get<File>('axis')) ?? null;
+    S.rings = (await store.get<File>('rings')) ?? null;
     const saved = await store.get<Saved>('results');
     // the tab and the selected cycle are those of before the reload
     S.tab = ui.tab;

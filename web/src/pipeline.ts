@@ -10,7 +10,7 @@ import type { RingRecord, SteeringRow } from './steering';
  * module's, web/pkg-cold): their exact signatures (the optional ones may be missing in a mock or in
  * one of the two modules). */
 export type DriveLike = Pick<Pipeline, 'pushTotalStation' | 'endTotalStation' | 'pushInclinometer' | 'finish' | 'cyclesSolved'>
-  & Partial<Pick<Pipeline, 'cycleCount' | 'takeResultsCsv' | 'takeResidualsCsv' | 'setDesignAxisGeometry' | 'keepSamples' | 'samplesInJson' | 'setOutputs' | 'free'
+  & Partial<Pick<Pipeline, 'cycleCount' | 'takeResultsCsv' | 'takeResidualsCsv' | 'setDesignAxisGeometry' | 'setRings' | 'keepSamples' | 'samplesInJson' | 'setOutputs' | 'free'
     // a run over two workers: the reader's and the solver's side (jobs.ts)
     | 'emitJobs' | 'takeJobs' | 'finishJobs' | 'pushJobs'>>
   // the cold module's: the axis readers, the JSON export and the report
@@ -38,6 +38,9 @@ export interface RunInput {
   axisName?: string;
   /** the axis read by the cold module (cold.ts withAxisGeometry): what the hot module takes */
   axisGeometry?: Uint8Array;
+  /** the rings file (`ring,chainage_m`, docs/steering.md "Ring table"; needs the axis) */
+  rings?: Blob | null;
+  ringsName?: string;
   /** the report's language (the UI language: 'en' or 'zh') */
   lang?: string;
   /** maximum number of inclinometer samples kept for the point cloud (default KEEP_SAMPLES) */
@@ -234,12 +237,15 @@ export async function drive<P extends DriveLike>(
 }
 
 /** The run's design axis: the bytes the cold module read it into (hot module), else the file
- * (the cold module's own reader). */
+ * (the cold module's own reader); then the rings file, if any (the core reads it whole). */
 export async function setAxis(p: DriveLike, input: RunInput) {
   if (!input.axis) return;
   if (input.axisGeometry && typeof p.setDesignAxisGeometry === 'function') p.setDesignAxisGeometry(input.axisName ?? 'axis', input.axisGeometry);
   else if (typeof p.setDesignAxis === 'function') p.setDesignAxis(input.axisName ?? 'axis', new Uint8Array(await input.axis.arrayBuffer()));
   else throw new Error('this build of the core cannot read a design axis');
+  if (!input.rings) return;
+  if (typeof p.setRings !== 'function') throw new Error('this build of the core cannot read a rings file');
+  p.setRings(input.ringsName ?? 'rings.csv', new Uint8Array(await input.rings.arrayBuffer()));
 }
 
 function freed(p: DriveLike) {

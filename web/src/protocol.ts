@@ -8,7 +8,7 @@ export type ToWorker =
   /** the core: compiled once on the main thread and shared by the workers (their instances share
    * its code and its tier-up), or its bytes where a module cannot be posted */
   | { type: 'init'; wasm: ArrayBuffer | WebAssembly.Module }
-  | { type: 'run'; id: number; key: string; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string; axis?: Blob | null; axisName?: string; axisGeometry?: Uint8Array; lang?: string }
+  | { type: 'run'; id: number; key: string; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string; axis?: Blob | null; axisName?: string; axisGeometry?: Uint8Array; rings?: Blob | null; ringsName?: string; lang?: string }
   /** a saved run: parse it (the summary comes back like a run's) and keep its detail */
   | { type: 'load'; id: number; key: string; output: StoredOutput }
   /** one cycle's detail of run `key`; the worker re-reads `table` (packTable) when it holds another run */
@@ -18,7 +18,7 @@ export type ToWorker =
   /** a run over two workers (jobs.ts): this worker reads both logs and sends the cycle jobs on `port` */
   | { type: 'read'; id: number; port: MessagePort; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string }
   /** a run over two workers: this worker solves the jobs from `port` and gives the run's output like 'run' */
-  | { type: 'solve'; id: number; key: string; port: MessagePort; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string; axis?: Blob | null; axisName?: string; axisGeometry?: Uint8Array; lang?: string };
+  | { type: 'solve'; id: number; key: string; port: MessagePort; projectJson: string; ts: Blob; tsName: string; incl: Blob; inclName: string; axis?: Blob | null; axisName?: string; axisGeometry?: Uint8Array; rings?: Blob | null; ringsName?: string; lang?: string };
 
 export type FromWorker =
   | { type: 'ready' }

@@ -31,6 +31,8 @@ export interface StoredOutput {
   stderrText: string;
   cyclesSolved: number;
   elapsedMs: number;
+  /** the ring table (one small record per ring), when the run knew rings */
+  rings?: RingRecord[] | null;
 }
 
 /** What a run hands over (the worker's runPipeline), before it is cut into parts. */
@@ -261,9 +263,13 @@ export function withSteering(d: CycleDetail, rows: SteeringRow[] | undefined): C
   return d;
 }
 
-/** What IndexedDB keeps of a run: Blobs and a few small values (no big strings, no objects). */
+/** What IndexedDB keeps of a run: Blobs and a few small values (no big strings, no per-cycle
+ * objects; the ring table's one record per ring). */
 export function storedOf(s: RunHead): StoredOutput {
-  return { files: s.files, ...(s.inputs ? { inputs: s.inputs } : {}), table: s.table, messages: s.messages, stderrText: s.stderrText, cyclesSolved: s.cyclesSolved, elapsedMs: s.elapsedMs };
+  return {
+    files: s.files, ...(s.inputs ? { inputs: s.inputs } : {}), table: s.table, messages: s.messages, stderrText: s.stderrText, cyclesSolved: s.cyclesSolved, elapsedMs: s.elapsedMs,
+    ...(s.rings !== undefined ? { rings: s.rings } : {}),
+  };
 }
 
 /** Whether a saved value is a run this app can show (saved runs of older apps kept CSV text). */

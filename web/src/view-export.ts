@@ -105,7 +105,7 @@ export async function clearAll() {
     localStorage.removeItem('shieldpose.ui');
   } catch { /* blocked */ }
   S.project = emptyProject();
-  S.ts = S.incl = S.axis = null;
+  S.ts = S.incl = S.axis = S.rings = null;
   setOutput(null);
   S.lastSaved = null;
   S.undo = null;

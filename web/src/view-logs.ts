@@ -90,6 +90,20 @@ export function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
   keepFocus(renderLogs, which === 'axis' && !f ? 'axis-file' : undefined);
 }
 
+/** The rings file (docs/steering.md "Ring table"): read by the core with the design axis when
+ * the logs are solved; `null` removes it. */
+export function setRings(f: File | null) {
+  if (engine.busy) {
+    engine.cancel();
+    S.running = false;
+    announce(() => t('logs.cancelled'));
+  }
+  dropUndo();
+  S.rings = f;
+  void store.set('rings', f);
+  keepFocus(renderLogs, f ? undefined : 'rings-file');
+}
+
 export function renderLogs() {
   progressEl = h('progress', { max: 1, value: 0, 'aria-label': t('logs.solve') });
   progressText = h('span', { class: 'ptext' });
@@ -103,7 +117,15 @@ export function renderLogs() {
       h('div', { class: 'drops axis' },
         fileZone('axis-file', t('logs.axis'), S.axis, (f) => setLog('axis', f), '.xml,.csv,.txt,application/xml,text/xml,text/csv'),
         S.axis ? h('div', { class: 'btnrow' }, h('button', { type: 'button', class: 'btn secondary', onclick: () => setLog('axis', null) }, t('logs.axisRemove'))) : h('p', { class: 'muted' }, t('logs.axisHint')),
-        axisInfoView(S.axis, serializeProject(S.project))),
+        axisInfoView(S.axis, serializeProject(S.project)),
+        fileZone('rings-file', t('logs.rings'), S.rings, (f) => setRings(f)),
+        S.rings
+          ? h('div', { class: 'btnrow' }, h('button', { type: 'button', class: 'btn secondary', onclick: () => setRings(null) }, t('logs.ringsRemove')))
+          : null,
+        // a rings file is read only with a design axis (as the CLI's --rings needs --design-axis)
+        S.rings && !S.axis
+          ? h('p', { class: 'note info', id: 'rings-hint' }, t('logs.ringsNeedAxis'))
+          : h('p', { class: 'muted', id: 'rings-hint' }, t('logs.ringsHint'), ' ', h('code', { translate: 'no' }, 'ring,chainage_m'))),
       h('div', { class: 'btnrow' },
         h('button', { type: 'button', class: 'btn primary', id: 'solve', onclick: () => void solve() }, t('logs.solve')),
         running ? h('button', { type: 'button', class: 'btn danger', onclick: cancelRun }, t('logs.cancel')) : null),

@@ -1,9 +1,30 @@
 //! The texts of the project file's build problems and syntax errors (`project.invalid.*`,
-//! `project.serde.*`), a vertical curve's and a file's encoding problems, English and Chinese: `(code, English, Chinese)` as in
+//! `project.serde.*`), a vertical curve's and a file's encoding problems, the rings file's
+//! (`rings.*`, docs/steering.md "Ring table"), English and Chinese: `(code, English, Chinese)` as in
 //! [`super::catalogue`], whose rules they follow. The English is the `Display` text of the typed
 //! error (checked by the tests of `errors.rs`).
 
 pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
+    // the rings file (crate::pipeline::RingsError)
+    ("rings.no-header", "{file}:1: no header line", "{file}:1：没有表头行"),
+    (
+        "rings.missing-column",
+        "{file}:{line}: header has no '{column}' column",
+        "{file}:{line}：表头缺少 '{column}' 列",
+    ),
+    (
+        "rings.row",
+        "{file}:{line}:{column}: {reason}",
+        "{file}:{line}:{column}：{reason}",
+    ),
+    ("rings.empty", "{file}: no rings", "{file}：文件中没有管片环"),
+    ("rings.header", "header: {reason}", "表头：{reason}"),
+    ("rings.missing", "missing field", "缺少字段"),
+    (
+        "rings.same-chainage",
+        "ring {name} has the chainage of ring {other} (line {other_line}): {chainage_m}",
+        "管片环 {name} 与第 {other_line} 行的管片环 {other} 里程相同：{chainage_m}",
+    ),
     (
         "project.invalid.steering",
         "{key}: must be {expected} (got {value})",

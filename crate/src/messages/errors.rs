@@ -1,5 +1,6 @@
 //! The typed messages of the errors that stop a run, a design-axis read or a calibration check
-//! (`run.*`, `axis.*`, `landxml.*`, `profile.*`, `alignment.*`, `axis-table.*`, `calibrate.*`
+//! (`run.*`, `axis.*`, `landxml.*`, `profile.*`, `alignment.*`, `axis-table.*`, `calibrate.*`,
+//! `rings.*`
 //! codes of [`super::catalogue`]). Each `message()` renders in English to exactly the error's
 //! `Display` text (the CLI's stderr, formats.md "What the CLI prints on stderr"); the app
 //! renders the same `{code, params}` in its language. A location (`file`, `line`) is a
@@ -14,7 +15,7 @@ use crate::design_axis::{
 };
 use crate::pipeline::import::MappingProblem;
 use crate::pipeline::timefmt::TimeFormatError;
-use crate::pipeline::{LineError, PipelineError, ProjectProblem};
+use crate::pipeline::{LineError, PipelineError, ProjectProblem, Reason, RingReason, RingsError};
 
 /// One copy of the construction for the few hundred messages below (keeps the wasm small).
 #[inline(never)]
@@ -132,6 +133,53 @@ impl crate::pipeline::JobCodecError {
                 .with("tag", u64::from(*tag))
                 .with("at", *at),
             E::Utf8 { at } => m("run.jobs-utf8").with("at", *at),
+        }
+    }
+}
+
+impl RingsError {
+    /// The typed message (`rings.*`; a row's number problem is the log rows' reason code).
+    pub fn message(&self) -> Message {
+        match self {
+            RingsError::NoHeader { path } => m("rings.no-header").with("file", path.as_str()),
+            RingsError::MissingColumn { path, line, column } => m("rings.missing-column")
+                .with("file", path.as_str())
+                .with("line", *line)
+                .with("column", column.as_str()),
+            RingsError::Row {
+                path,
+                line,
+                column,
+                reason,
+            } => m("rings.row")
+                .with("file", path.as_str())
+                .with("line", *line)
+                .with("column", column.as_str())
+                .with("reason", reason.message()),
+            RingsError::Empty { path } => m("rings.empty").with("file", path.as_str()),
+        }
+    }
+}
+
+impl RingReason {
+    /// The typed message of a rings-file row's problem.
+    pub fn message(&self) -> Message {
+        match self {
+            RingReason::Line(e) => e.message(),
+            RingReason::Header(e) => m("rings.header").with("reason", e.message()),
+            RingReason::Missing => m("rings.missing"),
+            RingReason::Number(t) => Reason::Number(t.clone()).message(),
+            RingReason::NonFinite(t) => Reason::NonFinite(t.clone()).message(),
+            RingReason::SameChainage {
+                name,
+                other,
+                other_line,
+                chainage_m,
+            } => m("rings.same-chainage")
+                .with("name", name.as_str())
+                .with("other", other.as_str())
+                .with("other_line", *other_line)
+                .with("chainage_m", *chainage_m),
         }
     }
 }

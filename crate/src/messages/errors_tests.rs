@@ -514,3 +514,25 @@ fn zh_keeps_the_data_and_translates_the_words() {
     };
     assert_eq!(e.message().render(Lang::Zh), "a.csv：没有表头行");
 }
+
+#[test]
+fn rings_file_errors_render_their_display_text() {
+    use crate::pipeline::parse_rings;
+    // each from a real read of a broken rings file
+    for bytes in [
+        &b""[..],
+        b"ring,chainage\n1,10\n",
+        b"ring,chainage_m\n1,10\n2,x\n",
+        b"ring,chainage_m\n1,10\n2,inf\n",
+        b"ring,chainage_m\n1,10\n,11\n",
+        b"ring,chainage_m\n1,10\n2,10\n",
+        b"ring,chainage_m\n1,\"10\n",
+        b"ring,chainage_m\n",
+        b"\"ring,chainage_m\n",
+    ] {
+        let e = parse_rings(bytes, "rings.csv").expect_err("broken");
+        let m = e.message();
+        assert!(m.code.starts_with("rings."), "{}", m.code);
+        check(m, e.to_string());
+    }
+}

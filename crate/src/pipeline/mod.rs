@@ -81,7 +81,7 @@ pub use results::{
     ResultTable, TableObserver, CYCLE_F64, RESIDUAL_F64, STATUS_ERROR, STATUS_OK,
     STATUS_PRISMS_ONLY, STATUS_PRISM_EXCLUDED,
 };
-pub use rings::{parse_rings, RingsError};
+pub use rings::{parse_rings, RingReason, RingsError};
 pub use rows::{FileState, InclRow, InclRows, PolarReading, Rejection, TsRow, TsRows};
 pub use run::{CycleTap, JobCodecError, Pipeline, StreamOutputs};
 pub use segment::{segment, CycleDef, CycleObs, Segmenter, SplitRule};

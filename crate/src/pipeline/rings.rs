@@ -3,11 +3,12 @@
 //! tab), but like a design axis it is never read in part: any bad row stops the run with
 //! `PATH:LINE:COLUMN: REASON`.
 
-use super::{ChunkedCsv, Fields, Header};
+use super::reader::quote_field;
+use super::{ChunkedCsv, Fields, Header, LineError};
 use crate::steering::rings::Ring;
 use thiserror::Error;
 
-/// Why a rings file cannot be used.
+/// Why a rings file cannot be used (typed: `rings.*` messages, `crate::messages::errors`).
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum RingsError {
     #[error("{path}:1: no header line")]
@@ -23,14 +24,40 @@ pub enum RingsError {
         path: String,
         line: u64,
         column: String,
-        reason: String,
+        reason: RingReason,
     },
     #[error("{path}: no rings")]
     Empty { path: String },
 }
 
+/// What is wrong with a row of the rings file.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum RingReason {
+    /// The physical line cannot be split into fields.
+    #[error("{0}")]
+    Line(LineError),
+    /// The header line itself cannot be split.
+    #[error("header: {0}")]
+    Header(LineError),
+    #[error("missing field")]
+    Missing,
+    /// Not a number (the field's text, cut to 60 characters).
+    #[error("unparsable number '{0}'")]
+    Number(String),
+    #[error("non-finite value '{0}'")]
+    NonFinite(String),
+    /// Two rings at one chainage (the other's name and line).
+    #[error("ring {name} has the chainage of ring {other} (line {other_line}): {chainage_m}")]
+    SameChainage {
+        name: String,
+        other: String,
+        other_line: u64,
+        chainage_m: f64,
+    },
+}
+
 /// A chainage field: a finite number, `,` as decimal point only with `;` or tab delimiters.
-fn parse_number(s: &str, decimal_comma: bool) -> Result<f64, String> {
+fn parse_number(s: &str, decimal_comma: bool) -> Result<f64, RingReason> {
     let t = if decimal_comma && s.contains(',') && !s.contains('.') {
         s.replacen(',', ".", 1)
     } else {
@@ -41,16 +68,8 @@ fn parse_number(s: &str, decimal_comma: bool) -> Result<f64, String> {
         .all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E'));
     match t.parse::<f64>() {
         Ok(v) if v.is_finite() && plain => Ok(v),
-        Ok(_) if plain => Err(format!("non-finite value '{s}'")),
-        _ => Err(format!("unparsable number '{}'", clip(s))),
-    }
-}
-
-/// At most 60 characters of a field, then `…` (formats.md).
-fn clip(s: &str) -> String {
-    match s.char_indices().nth(60) {
-        Some((i, _)) => format!("{}…", &s[..i]),
-        None => s.to_string(),
+        Ok(_) if plain => Err(RingReason::NonFinite(s.to_string())),
+        _ => Err(RingReason::Number(quote_field(s))),
     }
 }
 
@@ -79,7 +98,7 @@ pub fn parse_rings(bytes: &[u8], path: &str) -> Result<Vec<Ring>, RingsError> {
                 }
             },
         };
-        let row_err = |column: &str, reason: String| RingsError::Row {
+        let row_err = |column: &str, reason: RingReason| RingsError::Row {
             path: path.into(),
             line,
             column: column.into(),
@@ -88,7 +107,7 @@ pub fn parse_rings(bytes: &[u8], path: &str) -> Result<Vec<Ring>, RingsError> {
         let fields = match fields {
             Ok(f) => f,
             Err(e) => {
-                error = Some(row_err("-", e.to_string()));
+                error = Some(row_err("-", RingReason::Line(e)));
                 return;
             }
         };
@@ -101,7 +120,7 @@ pub fn parse_rings(bytes: &[u8], path: &str) -> Result<Vec<Ring>, RingsError> {
         for (i, is_ring) in order {
             let column = h.names[i].as_str();
             let Some(v) = get(i) else {
-                error = Some(row_err(column, "missing field".into()));
+                error = Some(row_err(column, RingReason::Missing));
                 return;
             };
             if is_ring {
@@ -122,10 +141,12 @@ pub fn parse_rings(bytes: &[u8], path: &str) -> Result<Vec<Ring>, RingsError> {
         if let Some((l, r)) = rings.iter().find(|(_, r)| r.chainage_m == chainage_m) {
             error = Some(row_err(
                 h.names[ci].as_str(),
-                format!(
-                    "ring {name} has the chainage of ring {} (line {l}): {chainage_m}",
-                    r.name
-                ),
+                RingReason::SameChainage {
+                    name,
+                    other: r.name.clone(),
+                    other_line: *l,
+                    chainage_m,
+                },
             ));
             return;
         }
@@ -142,7 +163,7 @@ pub fn parse_rings(bytes: &[u8], path: &str) -> Result<Vec<Ring>, RingsError> {
             path: path.into(),
             line: e.line,
             column: "-".into(),
-            reason: format!("header: {}", e.reason),
+            reason: RingReason::Header(e.reason),
         });
     }
     match csv.header() {

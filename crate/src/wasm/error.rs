@@ -9,7 +9,7 @@
 use crate::calibrate::LogCheckError;
 use crate::design_axis::DesignAxisError;
 use crate::messages::{Message, Param};
-use crate::pipeline::PipelineError;
+use crate::pipeline::{PipelineError, RingsError};
 use js_sys::Reflect;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -52,6 +52,12 @@ impl From<JsError> for JsValue {
 
 impl From<PipelineError> for JsError {
     fn from(e: PipelineError) -> JsError {
+        JsError::typed(&e.message())
+    }
+}
+
+impl From<RingsError> for JsError {
+    fn from(e: RingsError) -> JsError {
         JsError::typed(&e.message())
     }
 }

@@ -24,6 +24,7 @@ mod benchmark;
 mod design_axis;
 mod error;
 mod pipeline;
+mod rings;
 #[cfg(feature = "dev-tools")]
 mod simulate;
 

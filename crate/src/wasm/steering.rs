@@ -3,7 +3,8 @@
 //! gives that cycle's steering when it is looked at, as plain objects
 //! `[{ahead_m, hdev_head_mm, …, corr_hdev_head_mm, steer_h_mm_per_m, …}]` (the steering CSV's
 //! columns, `null` where the CSV field is empty); after `finish()`,
-//! `pipeline.rings()` gives the ring table (`null` when the run knew no rings). No logic here:
+//! `pipeline.rings()` gives the ring table (`null` when the run knew no rings), whose rings
+//! come from the log's `ring` column and/or a rings file (`pipeline.setRings`, rings.rs). No logic here:
 //! the rows are the core's `SteeringRow`s, the same numbers `solve --steering` writes.
 
 use super::error::JsError;
