@@ -1,7 +1,7 @@
 import { readFileSync, writeFileSync, mkdtempSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { test, expect, ready, tab, showPlots, importAndSolve, compareResults, parseCsv, EXAMPLE, SHARED, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+import { test, expect, ready, tab, showPlots, importAndSolve, compareResults, parseCsv, EXAMPLE, SHARED, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON, toZh } from './fixtures';
 
 const files = { project: `${EXAMPLE}project.json`, ts: `${EXAMPLE}ts.csv`, incl: `${EXAMPLE}incl.csv` };
 
@@ -67,7 +67,7 @@ test('a value the core refuses is refused in the form, at the core key path, in 
   await theta.fill('120');
   await expect(theta).toHaveAttribute('aria-invalid', 'true');
   await expect(page.locator('#err-calibration\\.theta_deg')).toHaveText('must be between -90 and 90 degrees (exclusive) (got 120)');
-  await page.getByLabel('Language').selectOption('zh');
+  await toZh(page);
   await expect(page.locator('#err-calibration\\.theta_deg')).toHaveText('必须介于 -90° 与 90° 之间（不含端点）（实际为 120）');
   await page.getByLabel('语言').selectOption('en');
   await theta.fill('0.1');
@@ -78,7 +78,7 @@ test('a value the core refuses is refused in the form, at the core key path, in 
 test('language switch to Simplified Chinese is remembered', async ({ page }) => {
   await page.goto('./');
   await ready(page);
-  await page.getByLabel('Language').selectOption('zh');
+  await toZh(page);
   await expect(page.getByRole('tab', { name: '结果' })).toBeVisible();
   await page.reload();
   await ready(page);

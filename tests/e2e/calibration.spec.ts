@@ -11,7 +11,7 @@ import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from '@playwright/test';
-import { test, expect, ready, tab, ROOT, SHOTS, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+import { test, expect, ready, tab, ROOT, SHOTS, HAS_PIPELINE, NO_PIPELINE_REASON, toZh } from './fixtures';
 import { axeSerious, latinInZh } from './checks';
 
 const CLI = join(process.env.CARGO_TARGET_DIR ?? `${ROOT}target`, 'release', 'shieldpose');
@@ -112,7 +112,7 @@ test('a wrong installation: the app\'s estimate equals the CLI\'s, the verdict s
     expect(await axeSerious(page), 'axe on the Logs tab with the check').toEqual([]);
     await noSidewaysScroll(page, 'en');
 
-    await page.getByLabel('Language').selectOption('zh');
+    await toZh(page);
     await expect(card(page).locator('.verdict-text')).toHaveText(/^项目的标定与掘进数据不一致（α = 0\.001）/);
     expect(await latinInZh(page), 'zh Logs tab with the check').toEqual([]);
     await noSidewaysScroll(page, 'zh');

@@ -4,7 +4,7 @@
 import { readFileSync, writeFileSync, mkdtempSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { test, expect, ready, tab, showPlots, importAndSolve, parseCsv, EXAMPLE, SHARED, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+import { test, expect, ready, tab, showPlots, importAndSolve, parseCsv, EXAMPLE, SHARED, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON, toZh } from './fixtures';
 import { latinInZh, layoutProblems, axeSerious } from './checks';
 
 const D = `${SHARED}drives/design_axis/`;
@@ -263,7 +263,7 @@ test('one time display: the log zone (+02:00), 24-hour, in the table, guidance a
   await expect(fig.locator('canvas').first()).toHaveAttribute('aria-label', 'Plot: Pitch and roll (°)');
   await expect(fig.locator('.sr-only')).toContainText('60 cycles from 2025-11-03 15:05:18.45 UTC+02:00 to 2025-11-03 15:29:38.05 UTC+02:00');
   // zh: the same times
-  await page.getByLabel('Language').selectOption('zh');
+  await toZh(page);
   await expect(page.getByRole('table', { name: '周期结果', exact: true }).getByRole('columnheader', { name: /^时间（UTC\+02:00）/ })).toBeVisible();
   await expect(page.getByRole('figure', { name: '俯仰与横滚 (°)', exact: true }).locator('.u-legend')).toContainText('时间（UTC+02:00）');
   await ctx.close();
@@ -280,7 +280,7 @@ test('portrait tablets, phones and landscape: no sideways scrolling, readouts fu
   await tab(page, 'Results');
   await table(page).locator('tbody tr[data-cycle="21"] button.cyc').click();
   for (const lang of ['en', 'zh'] as const) {
-    if (lang === 'zh') await page.getByLabel('Language').selectOption('zh');
+    if (lang === 'zh') await toZh(page);
     const tabs = lang === 'en' ? ['Results', 'Project', 'Logs', 'Export'] : ['结果', '项目', '日志', '导出'];
     for (const [w, hgt] of VIEWPORTS) {
       await page.setViewportSize({ width: w, height: hgt });
@@ -325,7 +325,7 @@ test('the user\'s font size is respected (no root font-size override)', async ({
 test('zh-CN: no Latin UI text outside numbers, units and file names, on every screen', async ({ page }) => {
   await page.goto('./');
   await ready(page);
-  await page.getByLabel('Language').selectOption('zh');
+  await toZh(page);
   await expect(page.getByRole('table', { name: '周期结果', exact: true }).locator('tbody tr')).toHaveCount(60);
   for (const name of ['结果', '项目', '日志', '导出']) {
     await page.getByRole('tab', { name, exact: true }).click();

@@ -39,6 +39,13 @@ export async function ready(page: Page) {
   await page.waitForFunction(() => document.body.dataset.ready === '1');
 }
 
+/** Switches the UI to Chinese and waits until the page is drawn in it (the Chinese texts are a
+ * chunk of their own: the page is drawn again once it has arrived). */
+export async function toZh(page: Page) {
+  await page.getByLabel('Language').selectOption('zh');
+  await expect(page.locator('html')).toHaveAttribute('lang', 'zh-Hans');
+}
+
 export async function tab(page: Page, name: string) {
   await page.getByRole('tab', { name, exact: true }).click();
 }

@@ -6,7 +6,7 @@
 import { readFileSync, writeFileSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { test, expect, ready, tab, EXAMPLE, SHOTS, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+import { test, expect, ready, tab, EXAMPLE, SHOTS, HAS_PIPELINE, NO_PIPELINE_REASON, toZh } from './fixtures';
 import { latinInZh } from './checks';
 import type { Locator, Page } from '@playwright/test';
 
@@ -65,7 +65,7 @@ test('swap and signs: the first row is read swapped then signed, and the mapping
   await page.getByRole('button', { name: 'Preview import of Inclinometer log', exact: true }).click();
   await expect(prev.getByLabel('Pitch sign', { exact: true })).toHaveValue('-1');
   await expect(prev.getByLabel("Swap the sensor's X and Y (pitch ↔ roll)", { exact: true })).toBeChecked();
-  await page.getByLabel('Language').selectOption('zh');
+  await toZh(page);
   const zh = page.getByRole('region', { name: '导入预览：倾斜仪日志' });
   await expect(zh.getByLabel('横滚符号', { exact: true })).toHaveValue('-1');
   await expect(zh.getByLabel('交换传感器的 X 与 Y（俯仰 ↔ 横滚）', { exact: true })).toBeChecked();

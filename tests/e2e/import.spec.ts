@@ -7,7 +7,7 @@
 import { readFileSync, writeFileSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { test, expect, ready, tab, EXAMPLE, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+import { test, expect, ready, tab, EXAMPLE, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON, toZh } from './fixtures';
 import { layoutProblems, axeSerious, latinInZh, AXE_PATH } from './checks';
 
 const ULYXES = `${ROOT}crate/tests/data/real/logs/ulyxes_monitoring.csv`;
@@ -88,7 +88,7 @@ test('a real total-station export: roles picked over the first rows, the core co
 
   // narrow screens, both languages: no sideways page scroll, axe-clean
   for (const lang of ['en', 'zh'] as const) {
-    if (lang === 'zh') await page.getByLabel('Language').selectOption('zh');
+    if (lang === 'zh') await toZh(page);
     for (const [w, hgt] of [[390, 844], [820, 1180]] as const) {
       await page.setViewportSize({ width: w, height: hgt });
       await page.locator(lang === 'en' ? '#imp-ts-open' : '#imp-ts-open').scrollIntoViewIfNeeded();

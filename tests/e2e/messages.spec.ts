@@ -8,7 +8,7 @@
 import { readFileSync, writeFileSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { test, expect, ready, EXAMPLE, SHARED, SHOTS, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+import { test, expect, ready, EXAMPLE, SHARED, SHOTS, HAS_PIPELINE, NO_PIPELINE_REASON, toZh } from './fixtures';
 import { latinInZh } from './checks';
 import type { Page } from '@playwright/test';
 
@@ -32,7 +32,7 @@ function temp(name: string, text: string): string {
 async function inZh(page: Page) {
   await page.goto('./');
   await ready(page);
-  await page.getByLabel('Language').selectOption('zh');
+  await toZh(page);
   // the first-start example has run
   await expect(page.getByRole('table', { name: '周期结果', exact: true }).locator('tbody tr')).toHaveCount(60);
 }

@@ -3,7 +3,7 @@
 // the guidance view draws the tail/head standard ellipses in plan with a text alternative.
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
-import { test, expect, ready, tab, parseCsv, EXAMPLE, SHOTS, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+import { test, expect, ready, tab, parseCsv, EXAMPLE, SHOTS, HAS_PIPELINE, NO_PIPELINE_REASON, toZh } from './fixtures';
 
 const CYCLE = '5';
 const OBS = 'P1.x';
@@ -60,7 +60,7 @@ test('residual view: MDB equals the residuals CSV, global test and ellipses show
   }
 
   await page.setViewportSize({ width: 1024, height: 768 });
-  await page.getByLabel('Language').selectOption('zh');
+  await toZh(page);
   await expect(mdbCell(page, '残差')).toHaveText(mdb.toFixed(2));
   await expect(box.locator('.global-test')).toContainText(/整体检验：σ0² = [\d.]+，界限/);
   await expect(page.locator('.guidance').getByRole('img', { name: new RegExp(`^周期 ${CYCLE} 的平面标准误差椭圆`) })).toBeVisible();

@@ -9,7 +9,7 @@ import { existsSync, mkdtempSync, readFileSync, statSync, writeFileSync } from '
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from '@playwright/test';
-import { test, expect, ready, tab, showPlots, importAndSolve, parseCsv, SHARED, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON } from './fixtures';
+import { test, expect, ready, tab, showPlots, importAndSolve, parseCsv, SHARED, SHOTS, ROOT, HAS_PIPELINE, NO_PIPELINE_REASON, toZh } from './fixtures';
 
 const D = `${SHARED}drives/design_axis/`;
 const target = process.env.CARGO_TARGET_DIR ?? `${ROOT}target`;
@@ -95,7 +95,7 @@ test('steering: target arrows, per-ring prognosis and correction, dashed curve e
   await expect(page.locator('.steer-wrap')).toBeFocused();
 
   for (const lang of ['en', 'zh']) {
-    if (lang === 'zh') await page.getByLabel('Language').selectOption('zh');
+    if (lang === 'zh') await toZh(page);
     for (const [w, hgt] of [[390, 844], [768, 1024], [1024, 768]]) {
       await page.setViewportSize({ width: w, height: hgt });
       await page.waitForTimeout(300);
@@ -215,7 +215,7 @@ test('ring table: a log with a ring column gives the CLI\'s --ring-table, keyboa
   await card.locator('.rings-wrap').focus();
   await expect(card.locator('.rings-wrap')).toBeFocused();
   for (const lang of ['en', 'zh']) {
-    if (lang === 'zh') await page.getByLabel('Language').selectOption('zh');
+    if (lang === 'zh') await toZh(page);
     for (const [w, hgt] of [[390, 844], [768, 1024], [1024, 768]]) {
       await page.setViewportSize({ width: w, height: hgt });
       await page.waitForTimeout(200);
@@ -295,7 +295,7 @@ test('a rings file in the app: the ring table is the CLI\'s --rings --ring-table
   await page.getByLabel('Rings file', { exact: true }).setInputFiles(bad);
   await page.getByRole('button', { name: 'Solve', exact: true }).click();
   await expect(page.getByRole('status')).toContainText("bad-rings.csv:3:chainage_m: unparsable number '21O1.5'");
-  await page.getByLabel('Language').selectOption('zh');
+  await toZh(page);
   await page.getByRole('button', { name: '解算', exact: true }).click();
   await expect(page.getByRole('status')).toContainText('bad-rings.csv:3:chainage_m');
   await expect(page.getByRole('status')).not.toContainText('unparsable');
