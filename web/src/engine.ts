@@ -96,10 +96,10 @@ export class Engine {
   private nextReq = 1;
   /** runs asked for (a later one wins over one still reading its axis) */
   private runSeq = 0;
-  private reqs = new Map<number, { resolve: (d: CycleDetail | null) => void; reject: (e: Error) => void }>();
+  /** the worker's answers awaited ('detail', 'steer'), by request number */
+  private reqs = new Map<number, { resolve: (v: never) => void; reject: (e: Error) => void }>();
   /** main-thread fallback: the detail of the last run parsed here */
   private local: ({ key: string; table: Promise<ResultTable> } & SteeringHolder) | null = null;
-  private steerReqs = new Map<number, { resolve: (rows: SteeringRow[] | undefined) => void; reject: (e: Error) => void }>();
   mode: EngineMode = 'worker';
   /** why the worker could not be used, when mode is main-thread */
   fallbackReason = '';
@@ -207,9 +207,8 @@ export class Engine {
   }
 
   private dropWorker() {
-    for (const r of [...this.reqs.values(), ...this.steerReqs.values()]) r.reject(new CancelledError());
+    for (const r of this.reqs.values()) r.reject(new CancelledError());
     this.reqs.clear();
-    this.steerReqs.clear();
     this.worker?.terminate();
     this.worker = null;
     this.workerReady = null;
@@ -217,17 +216,13 @@ export class Engine {
   }
 
   private onMessage(m: FromWorker) {
-    if (m.type === 'detail') {
+    if (m.type === 'detail' || m.type === 'steer') {
       const r = this.reqs.get(m.req);
       this.reqs.delete(m.req);
-      if (r) r.resolve(m.detail);
-      return;
-    }
-    if (m.type === 'steer') {
-      const r = this.steerReqs.get(m.req);
-      this.steerReqs.delete(m.req);
-      if (m.message !== undefined) r?.reject(fromWire(m));
-      else r?.resolve(m.rows);
+      if (!r) return;
+      if (m.type === 'detail') r.resolve(m.detail as never);
+      else if (m.message !== undefined) r.reject(fromWire(m));
+      else r.resolve(m.rows as never);
       return;
     }
     const job = this.job;
@@ -310,17 +305,25 @@ export class Engine {
     });
   }
 
+  /** Asks the worker (when the runs are parsed there) and waits for its answer; null on the
+   * main thread. */
+  private async ask<T>(msg: (req: number) => ToWorker): Promise<{ answer: Promise<T> } | null> {
+    if (this.mode === 'worker') await this.prepare();
+    const w = this.worker;
+    if (this.mode !== 'worker' || !w) return null;
+    const req = this.nextReq++;
+    return {
+      answer: new Promise<T>((resolve, reject) => {
+        this.reqs.set(req, { resolve: resolve as (v: never) => void, reject });
+        w.postMessage(msg(req));
+      }),
+    };
+  }
+
   /** One cycle's residuals and kept samples, from where run `key` was parsed. */
   async detail(key: string, cycle: string, table: Blob): Promise<CycleDetail | null> {
-    if (this.mode === 'worker') await this.prepare();
-    if (this.mode === 'worker' && this.worker) {
-      const req = this.nextReq++;
-      const w = this.worker;
-      return new Promise((resolve, reject) => {
-        this.reqs.set(req, { resolve, reject });
-        w.postMessage({ type: 'detail', req, key, cycle, table } satisfies ToWorker);
-      });
-    }
+    const asked = await this.ask<CycleDetail | null>((req) => ({ type: 'detail', req, key, cycle, table }));
+    if (asked) return asked.answer;
     if (!this.local || this.local.key !== key) {
       this.local?.free?.();
       this.local = { key, table: unpackTable(table) };
@@ -333,15 +336,8 @@ export class Engine {
   /** One cycle's steering rows of run `key` (docs/steering.md), where it was parsed: a saved
    * run's steering is made again from its inputs at the first request (a read of its logs). */
   async steering(key: string, cycle: string): Promise<SteeringRow[] | undefined> {
-    if (this.mode === 'worker') await this.prepare();
-    if (this.mode === 'worker' && this.worker) {
-      const req = this.nextReq++;
-      const w = this.worker;
-      return new Promise((resolve, reject) => {
-        this.steerReqs.set(req, { resolve, reject });
-        w.postMessage({ type: 'steer', req, key, cycle } satisfies ToWorker);
-      });
-    }
+    const asked = await this.ask<SteeringRow[] | undefined>((req) => ({ type: 'steer', req, key, cycle }));
+    if (asked) return asked.answer;
     const local = this.local;
     if (!local || local.key !== key) return undefined;
     return steeringRows(local, cycle, async () => {
