@@ -76,6 +76,47 @@ fn check_deviations(got: &str) {
     assert!(n > 100);
 }
 
+/// The deviations of the typed results (`table()`: a `Float64Array` per number column in
+/// `numbers`) against expected.csv, as [`check_deviations`] checks a results CSV's.
+#[cfg(any(feature = "hot", not(feature = "cold")))]
+fn check_table_deviations(table: &JsValue) {
+    let get = |o: &JsValue, k: &str| js_sys::Reflect::get(o, &JsValue::from_str(k)).expect(k);
+    let want = drive!("expected.csv");
+    let head: Vec<&str> = want.lines().next().unwrap_or_default().split(',').collect();
+    let cycles = js_sys::Array::from(&get(table, "cycle"));
+    assert_eq!(cycles.length() as usize, want.lines().count() - 1, "cycles");
+    for (i, w) in want.lines().skip(1).enumerate() {
+        assert_eq!(
+            cycles.get(i as u32).as_string().as_deref(),
+            w.split(',').next()
+        );
+    }
+    let numbers = get(table, "numbers");
+    let mut n = 0;
+    for name in [
+        "chainage_tail_m",
+        "hdev_tail_mm",
+        "vdev_tail_mm",
+        "hdev_head_mm",
+        "vdev_head_mm",
+        "alarm",
+    ] {
+        let k = head.iter().position(|h| *h == name).expect(name);
+        let got = js_sys::Float64Array::from(get(&numbers, name)).to_vec();
+        assert_eq!(got.len(), want.lines().count() - 1, "{name}");
+        for (a, w) in got.iter().zip(want.lines().skip(1)) {
+            let w = w.split(',').nth(k).unwrap_or_default();
+            let b: f64 = w.parse().unwrap_or(f64::NAN);
+            assert!(
+                (a - b).abs() <= 1e-6 * b.abs().max(1.0),
+                "{name}: {a} vs {w}"
+            );
+            n += 1;
+        }
+    }
+    assert!(n > 100);
+}
+
 /// The hot module alone: the axis bytes made by the core's reader and encoder (linked into
 /// this test natively as Rust, as the cold module's `designAxisGeometry` makes them).
 #[cfg(any(feature = "hot", not(feature = "cold")))]
@@ -88,9 +129,17 @@ fn the_hot_pipeline_takes_the_axis_as_bytes() {
         .map_err(message)
         .expect("geometry");
     let p = run(p);
-    check_deviations(&p.results_csv().unwrap_or_default());
-    // the typed results are there, with the axis columns
-    assert!(p.table().is_ok());
+    // the typed results (the hot module writes no CSV text), with the axis columns
+    check_table_deviations(&p.table().map_err(message).expect("table").into());
+    // the hot module alone writes no CSV or JSON text: asking for it throws
+    #[cfg(all(feature = "hot", not(feature = "cold")))]
+    for (json, csv) in [(false, true), (true, false)] {
+        let e = new_pipeline()
+            .set_outputs(json, false, Some(csv))
+            .map_err(message)
+            .expect_err("text in the hot module");
+        assert!(e.contains("writes no CSV or JSON text"), "{e}");
+    }
     // bytes that are not an axis: a JS Error naming the encoding
     let e = new_pipeline()
         .set_design_axis_geometry("axis.xml", b"<LandXML/>")

@@ -10,13 +10,13 @@ import type { RingRecord, SteeringRow } from './steering';
  * module's, web/pkg-cold): their exact signatures (the optional ones may be missing in a mock or in
  * one of the two modules). */
 export type DriveLike = Pick<Pipeline, 'pushTotalStation' | 'endTotalStation' | 'pushInclinometer' | 'finish' | 'cyclesSolved'>
-  & Partial<Pick<Pipeline, 'cycleCount' | 'takeResultsCsv' | 'takeResidualsCsv' | 'setDesignAxisGeometry' | 'keepSamples' | 'samplesInJson' | 'setOutputs' | 'free'
+  & Partial<Pick<Pipeline, 'cycleCount' | 'setDesignAxisGeometry' | 'keepSamples' | 'samplesInJson' | 'setOutputs' | 'free'
     // a run over two workers: the reader's and the solver's side (jobs.ts)
     | 'emitJobs' | 'takeJobs' | 'finishJobs' | 'pushJobs'>>
   // the cold module's: the axis readers, the JSON export and the report
   & Partial<Pick<ColdPipeline, 'setDesignAxis' | 'reportHtmlBytes' | 'setJsonOnly' | 'takeJsonCycles' | 'jsonHead' | 'jsonTail'
-    // the CSVs on request (runCsvExport)
-    | 'setCsvOnly' | 'takeResultsCsvBytes' | 'takeResidualsCsvBytes'>>;
+    // the CSVs on request (runCsvExport; the hot module writes no CSV text)
+    | 'setCsvOnly' | 'takeResultsCsvBytes' | 'takeResidualsCsvBytes' | 'takeResultsCsv' | 'takeResidualsCsv'>>;
 
 /** What runPipeline uses of the hot module's class. */
 export type PipelineLike = DriveLike & Pick<Pipeline, 'table' | 'messages' | 'stderrText'>

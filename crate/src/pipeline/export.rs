@@ -288,6 +288,7 @@ pub(crate) fn json_doc(h: &JsonHead<'_>, cycles: &[CycleResult]) -> String {
 
 /// One cycle object as it appears in the JSON export's `cycles` array (indented for it), with
 /// the separator before it (`first`: the first cycle).
+#[cfg_attr(all(feature = "hot", not(feature = "cold")), allow(dead_code))]
 pub(crate) fn json_cycle(c: &CycleResult, first: bool, out: &mut String) {
     out.push_str(if first { "\n    " } else { ",\n    " });
     let text =

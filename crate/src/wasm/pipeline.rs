@@ -45,6 +45,7 @@ impl std::io::Write for Buf {
 }
 
 impl Buf {
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     fn take(&self) -> String {
         let v = self
             .0
@@ -53,6 +54,7 @@ impl Buf {
             .unwrap_or_default();
         String::from_utf8(v).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
     }
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     fn text(&self) -> String {
         self.0
             .lock()
@@ -63,6 +65,7 @@ impl Buf {
     fn bytes(&self) -> Vec<u8> {
         self.0.lock().map(|v| v.clone()).unwrap_or_default()
     }
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// The bytes, leaving the buffer empty.
     fn take_bytes(&self) -> Vec<u8> {
         self.0
@@ -106,9 +109,9 @@ impl Pipeline {
             table: TableObserver::default(),
             order: None,
         };
-        // the hot module (web app) has neither the JSON export nor the report: both off there
+        // the hot module (web app) has neither the JSON export, the report nor the CSVs: off there
         let cold = cfg!(any(feature = "cold", not(feature = "hot")));
-        p.set_outputs(cold, cold, None)?;
+        p.set_outputs(cold, cold, Some(cold))?;
         let table = Box::new(p.table.clone());
         p.running()?.observe(table).map_err(err)?;
         Ok(p)
@@ -132,7 +135,8 @@ impl Pipeline {
     /// summary (`reportHtml()`); both on by default. Turn them off for a long log whose results
     /// are drained with `takeResultsCsv()`. `csv` (default on): whether the run writes the
     /// results and residuals CSVs at all; the app's run does not (its results are `table()`,
-    /// the CSVs are made for a download by another run, `setCsvOnly`). Call before
+    /// the CSVs are made for a download by another run, `setCsvOnly`). The hot module writes
+    /// no text: there `csv` is off by default and `json` or `csv` on throws. Call before
     /// `endTotalStation`.
     #[wasm_bindgen(js_name = setOutputs)]
     pub fn set_outputs(
@@ -141,7 +145,8 @@ impl Pipeline {
         report: bool,
         csv: Option<bool>,
     ) -> Result<(), JsError> {
-        let csv = csv.unwrap_or(true);
+        // the hot module writes no CSV (pipeline/run/streamer.rs `write_texts`): off there
+        let csv = csv.unwrap_or(cfg!(any(feature = "cold", not(feature = "hot"))));
         let (results, residuals) = (self.results.clone(), self.residuals.clone());
         let json_buf = json.then(Buf::default);
         let outputs = StreamOutputs {
@@ -391,6 +396,7 @@ impl Pipeline {
         }
     }
 
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// The results CSV written since the last take (the header comes with the first), and
     /// empties the buffer. Works while running and after `finish()`.
     #[wasm_bindgen(js_name = takeResultsCsv)]
@@ -398,12 +404,14 @@ impl Pipeline {
         self.results.take()
     }
 
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// The residuals CSV written since the last take, and empties the buffer.
     #[wasm_bindgen(js_name = takeResidualsCsv)]
     pub fn take_residuals_csv(&self) -> String {
         self.residuals.take()
     }
 
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// After `finish()`: the results CSV not yet taken (the whole file without takes).
     #[wasm_bindgen(js_name = resultsCsv)]
     pub fn results_csv(&self) -> Result<String, JsError> {
@@ -411,6 +419,7 @@ impl Pipeline {
         Ok(self.results.text())
     }
 
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// After `finish()`: the residuals CSV not yet taken (the whole file without takes).
     #[wasm_bindgen(js_name = residualsCsv)]
     pub fn residuals_csv(&self) -> Result<String, JsError> {
@@ -511,6 +520,7 @@ impl Pipeline {
         typed::messages(self.output()?).map_err(|e| JsError::new(&e.to_string()))
     }
 
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// After `finish()`: the results CSV not yet taken, as bytes (UTF-8, for a download Blob),
     /// and empties the buffer.
     #[wasm_bindgen(js_name = resultsCsvBytes)]
@@ -519,6 +529,7 @@ impl Pipeline {
         Ok(self.results.take_bytes())
     }
 
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// After `finish()`: the residuals CSV not yet taken, as bytes; empties the buffer.
     #[wasm_bindgen(js_name = residualsCsvBytes)]
     pub fn residuals_csv_bytes(&self) -> Result<Vec<u8>, JsError> {

@@ -200,6 +200,15 @@ impl Pipeline {
         let State::TotalStation(t) = &mut self.state else {
             return Err(PipelineError::Order("stream after end_total_station"));
         };
+        // The web app's hot wasm module writes no CSV or JSON text (streamer.rs `write_texts`).
+        #[cfg(all(feature = "hot", not(feature = "cold")))]
+        if outputs.results.is_some() || outputs.residuals.is_some() || outputs.json_cycles.is_some()
+        {
+            return Err(PipelineError::Write(
+                "this module writes no CSV or JSON text (the cold module makes the downloads)"
+                    .into(),
+            ));
+        }
         let report = outputs.report.then(ReportSummary::default);
         // Natively the cycles are then solved and written on a thread of their own.
         t.thread = cfg!(not(target_arch = "wasm32"));

@@ -23,7 +23,9 @@ pub struct StreamOutputs {
 pub(super) struct Streamer {
     pub(super) out: StreamOutputs,
     pub(super) ncols: usize,
+    #[cfg_attr(all(feature = "hot", not(feature = "cold")), allow(dead_code))]
     pub(super) json_first: bool,
+    #[cfg_attr(all(feature = "hot", not(feature = "cold")), allow(dead_code))]
     pub(super) buf: String,
     pub(super) by_status: BTreeMap<String, usize>,
     pub(super) errors: Vec<(String, crate::pipeline::results::CycleError)>,
@@ -66,14 +68,23 @@ impl Streamer {
         if let Outcome::Error(e) = &c.outcome {
             self.errors.push((c.cycle.clone(), e.clone()));
         }
+        self.write_texts(&c);
+        if let Some(r) = &mut self.report {
+            r.push(&c);
+        }
+    }
+
+    /// The cycle's results and residual rows and its JSON object, to the writers given.
+    #[cfg(any(feature = "cold", not(feature = "hot")))]
+    fn write_texts(&mut self, c: &CycleResult) {
         if self.out.results.is_some() {
             self.buf.clear();
-            export::write_results_row(&c, self.ncols, &mut self.buf);
+            export::write_results_row(c, self.ncols, &mut self.buf);
             Self::write(&mut self.out.results, self.buf.as_bytes(), &mut self.error);
         }
         if self.out.residuals.is_some() {
             self.buf.clear();
-            export::write_residual_rows(&c, &mut self.buf);
+            export::write_residual_rows(c, &mut self.buf);
             Self::write(
                 &mut self.out.residuals,
                 self.buf.as_bytes(),
@@ -82,7 +93,7 @@ impl Streamer {
         }
         if self.out.json_cycles.is_some() {
             self.buf.clear();
-            export::json_cycle(&c, self.json_first, &mut self.buf);
+            export::json_cycle(c, self.json_first, &mut self.buf);
             self.json_first = false;
             Self::write(
                 &mut self.out.json_cycles,
@@ -90,10 +101,13 @@ impl Streamer {
                 &mut self.error,
             );
         }
-        if let Some(r) = &mut self.report {
-            r.push(&c);
-        }
     }
+
+    /// The web app's hot module writes no text ([`Pipeline::stream`] refuses the writers):
+    /// its results are the typed table, its downloads are made by the cold module, so the CSV
+    /// and JSON writers are not linked into it.
+    #[cfg(all(feature = "hot", not(feature = "cold")))]
+    fn write_texts(&mut self, _: &CycleResult) {}
 
     pub(super) fn flush(&mut self) -> std::io::Result<()> {
         if let Some(e) = self.error.take() {
