@@ -156,12 +156,13 @@ pub struct Header {
 }
 
 impl Header {
-    /// Index of a column by case-insensitive trimmed name (the first one when repeated).
+    /// Index of a column by case-insensitive trimmed name (the first one when repeated). The
+    /// case of the ASCII letters is ignored, every other character must be the same: Unicode's
+    /// case folding (`str::to_lowercase`) would bring its case tables into the web app's first
+    /// load (≈ 11 KB gzip, docs/performance.md "Round 2 session 5: the first load").
     pub fn find(&self, name: &str) -> Option<usize> {
         let name = name.trim();
-        self.names
-            .iter()
-            .position(|n| n.to_lowercase() == name.to_lowercase())
+        self.names.iter().position(|n| n.eq_ignore_ascii_case(name))
     }
 
     /// The column's name as the file spells it: its header name, or without a header its
@@ -617,6 +618,31 @@ mod tests {
 
     fn rows(text: &[u8], chunk: usize) -> (Header, Vec<RawRow>) {
         rows_with(text, chunk, ReadOptions::default())
+    }
+
+    #[test]
+    fn columns_are_found_ignoring_the_ascii_case_only() {
+        let h = Header {
+            names: ["Cycle", "TIME", "Höhe", "ΣΤΑΘΜΟΣ", "time"]
+                .map(String::from)
+                .to_vec(),
+            line: 1,
+            dialect: Dialect {
+                delimiter: Delimiter::Byte(b','),
+                decimal_comma: false,
+            },
+            present: true,
+        };
+        assert_eq!(h.find("cycle"), Some(0));
+        assert_eq!(h.find(" CYCLE "), Some(0));
+        // the first of two names that differ in case only
+        assert_eq!(h.find("Time"), Some(1));
+        assert_eq!(h.find("Höhe"), Some(2));
+        assert_eq!(h.find("HöHE"), Some(2));
+        assert_eq!(h.find("HÖHE"), None);
+        assert_eq!(h.find("ΣΤΑΘΜΟΣ"), Some(3));
+        assert_eq!(h.find("σταθμος"), None);
+        assert_eq!(h.find("station"), None);
     }
 
     #[test]
