@@ -131,11 +131,15 @@ fn the_hot_pipeline_takes_the_axis_as_bytes() {
     let p = run(p);
     // the typed results (the hot module writes no CSV text), with the axis columns
     check_table_deviations(&p.table().map_err(message).expect("table").into());
-    // the hot module alone writes no CSV or JSON text: asking for it throws
+    // the hot module alone writes no CSV or JSON text and keeps no report: asking throws
     #[cfg(all(feature = "hot", not(feature = "cold")))]
-    for (json, csv) in [(false, true), (true, false)] {
+    for (json, report, csv) in [
+        (false, false, true),
+        (true, false, false),
+        (false, true, false),
+    ] {
         let e = new_pipeline()
-            .set_outputs(json, false, Some(csv))
+            .set_outputs(json, report, Some(csv))
             .map_err(message)
             .expect_err("text in the hot module");
         assert!(e.contains("writes no CSV or JSON text"), "{e}");

@@ -200,12 +200,16 @@ impl Pipeline {
         let State::TotalStation(t) = &mut self.state else {
             return Err(PipelineError::Order("stream after end_total_station"));
         };
-        // The web app's hot wasm module writes no CSV or JSON text (streamer.rs `write_texts`).
+        // The web app's hot wasm module writes no CSV or JSON text and keeps no report
+        // (streamer.rs `write_texts`).
         #[cfg(all(feature = "hot", not(feature = "cold")))]
-        if outputs.results.is_some() || outputs.residuals.is_some() || outputs.json_cycles.is_some()
+        if outputs.results.is_some()
+            || outputs.residuals.is_some()
+            || outputs.json_cycles.is_some()
+            || outputs.report
         {
             return Err(PipelineError::Write(
-                "this module writes no CSV or JSON text (the cold module makes the downloads)"
+                "this module writes no CSV or JSON text and no report (the cold module makes them)"
                     .into(),
             ));
         }

@@ -69,14 +69,15 @@ impl Streamer {
             self.errors.push((c.cycle.clone(), e.clone()));
         }
         self.write_texts(&c);
-        if let Some(r) = &mut self.report {
-            r.push(&c);
-        }
     }
 
-    /// The cycle's results and residual rows and its JSON object, to the writers given.
+    /// The cycle's results and residual rows and its JSON object, to the writers given, and
+    /// its part of the report's summary (when kept).
     #[cfg(any(feature = "cold", not(feature = "hot")))]
     fn write_texts(&mut self, c: &CycleResult) {
+        if let Some(r) = &mut self.report {
+            r.push(c);
+        }
         if self.out.results.is_some() {
             self.buf.clear();
             export::write_results_row(c, self.ncols, &mut self.buf);
@@ -103,9 +104,10 @@ impl Streamer {
         }
     }
 
-    /// The web app's hot module writes no text ([`Pipeline::stream`] refuses the writers):
-    /// its results are the typed table, its downloads are made by the cold module, so the CSV
-    /// and JSON writers are not linked into it.
+    /// The web app's hot module writes no text and keeps no report ([`Pipeline::stream`]
+    /// refuses them): its results are the typed table, its downloads and the report are made
+    /// by the cold module, so the CSV and JSON writers and the report's summary are not linked
+    /// into it.
     #[cfg(all(feature = "hot", not(feature = "cold")))]
     fn write_texts(&mut self, _: &CycleResult) {}
 
