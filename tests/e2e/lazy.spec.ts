@@ -197,3 +197,22 @@ test('a broken axis file is refused by the cold reader with its line, before the
   await page.getByRole('button', { name: 'Solve', exact: true }).click();
   await expect(page.getByRole('status')).toContainText('broken.xml:', { timeout: 60_000 });
 });
+
+test('the Project tab\'s form is a chunk of its own: fetched when the tab is shown, and drawn', async ({ page, requests }) => {
+  const isProjectChunk = (f: string) => /(^|\/)view-project-[^/]*\.js$/.test(f);
+  expect(budget().lazy.some(isProjectChunk)).toBe(true);
+  await page.goto('./');
+  await ready(page);
+  await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
+  await page.waitForLoadState('networkidle');
+  expect(assets(requests).some(isProjectChunk)).toBe(false);
+  await tab(page, 'Project');
+  // the example's project in the form, with its derived shield frame
+  await expect(page.getByLabel('Project file', { exact: true })).toBeAttached();
+  await expect(page.locator('.derived')).toContainText('6.88006 m');
+  expect(assets(requests).some(isProjectChunk)).toBe(true);
+  // a reload with the Project tab current draws it at boot
+  await page.reload();
+  await ready(page);
+  await expect(page.locator('.derived')).toContainText('6.88006 m');
+});

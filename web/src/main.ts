@@ -15,7 +15,6 @@ import { store } from './store';
 import { loadExample } from './example';
 import { destroyPlots } from './plot-loader';
 import { type Tab, TABS, type Saved, type Snapshot, type Theme, S, engine, app, live, undoBar, setOutput, announce, saveUi, applyTheme, keepFocus, panels, tabButtons, setSubtitle, watchSystemTheme } from './app';
-import { renderProject } from './view-project';
 import { renderLogs, showProgress, loadLogParts } from './view-logs';
 import { renderResults, renderPlots, forgetPlots, ensurePlots } from './view-results';
 import { renderExport } from './view-export';
@@ -83,6 +82,31 @@ export async function undo() {
   tabButtons[S.tab].focus();
 }
 
+let projectView: typeof import('./view-project') | null = null;
+let projectLoading: Promise<void> | null = null;
+
+/** Loads the Project tab's form (view-project.ts with its steering settings, a chunk of its own:
+ * not part of the first page load unless the Project tab is the first screen) and draws it;
+ * called when the tab is shown, or by a render while it is the current tab. */
+export function loadProjectView(): Promise<void> {
+  projectLoading ??= import('./view-project').then((m) => {
+    projectView = m;
+    m.renderProject();
+  }, (e: unknown) => {
+    // tried again the next time the tab is shown
+    projectLoading = null;
+    throw e;
+  });
+  return projectLoading;
+}
+
+/** Draws the Project tab: at once once its chunk is there; else it is drawn when the chunk
+ * arrives (the tab is empty until then, and loads it only while shown). */
+export function renderProject() {
+  if (projectView) projectView.renderProject();
+  else if (S.tab === 'project') void loadProjectView().catch(() => { /* the next showing tries again */ });
+}
+
 export function selectTab(tab: Tab, focus = false) {
   S.tab = tab;
   for (const k of TABS) {
@@ -96,6 +120,7 @@ export function selectTab(tab: Tab, focus = false) {
   // the project download is built from the project as it is now (edited, or a mapping stored)
   if (tab === 'export') renderExport();
   if (tab === 'logs') void loadLogParts().catch(() => { /* the next showing tries again */ });
+  if (tab === 'project' && !projectView) void loadProjectView().catch(() => { /* the next showing tries again */ });
   if (tab === 'results') renderPlots();
   else {
     destroyPlots();

@@ -16,8 +16,7 @@ import { serializeProject } from './project';
 import { parseLogTime, tickLabel, displayTime } from './timefmt';
 import { S, announce, keepFocus, panels, saveProject } from './app';
 import { cold } from './cold';
-import { offerUndo, snapshot } from './main';
-import { renderProject } from './view-project';
+import { offerUndo, snapshot, renderProject } from './main';
 
 const SYMBOL: Record<Param, string> = { omega_p_deg: 'ω_p', omega_s_deg: 'ω_s', theta_deg: 'θ' };
 
