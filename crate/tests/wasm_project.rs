@@ -64,6 +64,28 @@ fn message_text_renders_the_catalogue() {
         params.clone().into(),
         "en",
     ));
+    // the hot module alone is built without the Chinese: English until the app gives it the
+    // texts of web/src/catalogue-zh.json (its Chinese chunk), as key\ttext lines
+    #[cfg(all(feature = "hot", not(feature = "cold")))]
+    {
+        assert_eq!(
+            ok(message_text(
+                "unparsable-number",
+                params.clone().into(),
+                "zh"
+            )),
+            "unparsable number 'abc'"
+        );
+        let file: Value = serde_json::from_str(include_str!("../../web/src/catalogue-zh.json"))
+            .expect("catalogue-zh.json");
+        let lines = |k: &str| -> String {
+            let map = file[k].as_object().expect(k);
+            map.iter()
+                .map(|(k, v)| format!("{k}\t{}\n", v.as_str().unwrap_or_default()))
+                .collect()
+        };
+        shieldpose::wasm::set_chinese_texts(&lines("templates"), &lines("words"));
+    }
     let zh = ok(message_text("unparsable-number", params.into(), "zh-CN"));
     assert_eq!(en, "unparsable number 'abc'");
     assert_eq!(zh, "无法解析的数字 'abc'");
@@ -72,5 +94,14 @@ fn message_text_renders_the_catalogue() {
     assert_eq!(
         ok(message_text("cycle.no-usable-inclinometer", n.into(), "zh")),
         "2 个棱镜且没有可用的倾斜仪样本"
+    );
+    // a word marked for translation (`{kind:w}`) and a nested message
+    let m = js_sys::Object::new();
+    js_sys::Reflect::set(&m, &"kind".into(), &"ISO 8601".into()).unwrap();
+    js_sys::Reflect::set(&m, &"log".into(), &"numeric".into()).unwrap();
+    js_sys::Reflect::set(&m, &"text".into(), &"2025-09-16T08:05:08Z".into()).unwrap();
+    assert_eq!(
+        ok(message_text("time-kind", m.into(), "zh")),
+        "数值时间的日志中出现ISO 8601 时间 2025-09-16T08:05:08Z"
     );
 }

@@ -4,6 +4,14 @@
 // service worker, inlined in the single-file build (docs/performance.md "Round 2 session 4: the
 // first load").
 import type { BaseKey } from './i18n';
+// the core's message texts in Chinese (crate/src/messages, checked against its tables by
+// catalogue::tests::chinese_texts_file_is_current): the hot wasm module is built without them
+import CATALOGUE from './catalogue-zh.json';
+
+const lines = (m: Record<string, string>) => Object.entries(m).map(([k, v]) => `${k}\t${v}\n`).join('');
+
+/** The core's Chinese texts as the hot module's `setChineseTexts` takes them. */
+export const CORE_ZH = { templates: lines(CATALOGUE.templates), words: lines(CATALOGUE.words) };
 
 export const ZH: Record<BaseKey, string> = {
   'app.title': 'ShieldPose',

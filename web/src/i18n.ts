@@ -356,12 +356,16 @@ export function addTexts(texts: Record<Lang, Partial<Record<Key, string>>>) {
 }
 
 let zhLoading: Promise<void> | null = null;
+/** The core's Chinese message texts (i18n-zh.ts), once loaded; the core they were given to. */
+let coreZh: { templates: string; words: string } | null = null;
+let coreZhGiven: unknown = null;
 
 /** Makes `lang`'s texts available (Chinese: loads i18n-zh.ts once); call before `setLang`. */
 export function loadLang(lang: Lang): Promise<void> {
   if (lang !== 'zh') return Promise.resolve();
   zhLoading ??= import('./i18n-zh').then((m) => {
     Object.assign(DICTS.zh, m.ZH);
+    coreZh = m.CORE_ZH;
   }, (e: unknown) => {
     zhLoading = null;
     throw e;
@@ -404,7 +408,13 @@ export function fmt(v: number | null | undefined, decimals: number): string {
  * wasm `messageText`); before the core is loaded, its code. */
 export function coreMessage(m: CoreMessage, lang: Lang = current): string {
   if (!coreLoaded()) return m.code;
-  return core().messageText(m.code, m.params ?? {}, lang);
+  const c = core();
+  // the hot module is built without its Chinese texts: they come with i18n-zh.ts (loadLang)
+  if (lang === 'zh' && coreZh && coreZhGiven !== c) {
+    c.setChineseTexts?.(coreZh.templates, coreZh.words);
+    coreZhGiven = c;
+  }
+  return c.messageText(m.code, m.params ?? {}, lang);
 }
 
 /** Why something failed, in the UI language: the core's typed message through the catalogue;

@@ -5,7 +5,7 @@ import { describe, it, expect, beforeAll } from 'vitest';
 import { readFileSync } from 'node:fs';
 import init, * as wasm from '../pkg/shieldpose.js';
 import { setCore } from '../src/core';
-import { coreMessage } from '../src/i18n';
+import { coreMessage, loadLang } from '../src/i18n';
 import { PAPER } from './shared';
 import { parseProject, serializeProject, validateProject, deriveFrame, emptyProject, defaults, fieldOf, ProjectFileError, type Project } from '../src/project';
 
@@ -95,7 +95,9 @@ describe('validation (the core checks, at the form fields)', () => {
     expect(codes(q)).toEqual(['calibration.head_m:project.vertical-shield']);
     expect(deriveFrame(q)).toBeNull();
   });
-  it('speaks the UI language through the core catalogue', () => {
+  it('speaks the UI language through the core catalogue', async () => {
+    // the hot module's Chinese texts come with the Chinese chunk, as in the app
+    await loadLang('zh');
     const p = parseProject(text);
     p.outliers.alpha = 1.5;
     const [i] = validateProject(p);

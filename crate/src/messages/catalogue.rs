@@ -7,7 +7,7 @@
 use super::{Lang, Message, Param};
 
 /// `(code, English, Chinese)`.
-const TEMPLATES: &[(&str, &str, &str)] = &[
+const TEMPLATES: &[(&str, &str, &str)] = texts![
     // Rejected rows (pipeline::reason::Reason::code; formats.md "What the CLI prints on stderr").
     (
         "line-too-long",
@@ -252,6 +252,7 @@ const TEMPLATES: &[(&str, &str, &str)] = &[
 ];
 
 /// Enumerated words of the core that appear as parameters: time kinds, expected ranges.
+#[cfg_attr(all(feature = "hot", not(feature = "cold")), allow(dead_code))]
 const WORDS: &[(&str, &str)] = &[
     ("ISO 8601", "ISO 8601 "),
     ("numeric", "数值"),
@@ -292,7 +293,20 @@ pub(super) fn template(code: &str, lang: Lang) -> Option<&'static str> {
         .chain(super::catalogue_project::TEMPLATES)
         .chain(super::catalogue_syntax::TEMPLATES)
         .find(|t| t.0 == code)
-        .map(|t| if lang == Lang::Zh { t.2 } else { t.1 })
+        .map(|t| if lang == Lang::Zh { chinese(t) } else { t.1 })
+}
+
+/// A template's Chinese: its table's.
+#[cfg(any(feature = "cold", not(feature = "hot")))]
+fn chinese(t: &(&'static str, &'static str, &'static str)) -> &'static str {
+    t.2
+}
+
+/// A template's Chinese in the hot module: the one the app gave ([`super::chinese`]), else
+/// the English.
+#[cfg(all(feature = "hot", not(feature = "cold")))]
+fn chinese(t: &(&'static str, &'static str, &'static str)) -> &'static str {
+    super::chinese::template(t.0).unwrap_or(t.1)
 }
 
 /// The code under `prefix` whose English template (without parameters) is `english`.
@@ -310,14 +324,29 @@ pub(super) fn code_of(prefix: &str, english: &str) -> Option<&'static str> {
 fn word(w: &str, lang: Lang) -> String {
     match lang {
         Lang::En => w.to_string(),
-        Lang::Zh => WORDS
-            .iter()
-            .chain(super::catalogue_errors::WORDS)
-            .chain(super::catalogue_project::WORDS)
-            .chain(super::catalogue_syntax::WORDS)
-            .find(|x| x.0 == w)
-            .map_or_else(|| w.to_string(), |x| x.1.to_string()),
+        Lang::Zh => chinese_word(w).map_or_else(|| w.to_string(), str::to_string),
     }
+}
+
+/// Every enumerated word with its Chinese.
+#[cfg(any(feature = "cold", not(feature = "hot")))]
+fn words() -> impl Iterator<Item = &'static (&'static str, &'static str)> {
+    WORDS
+        .iter()
+        .chain(super::catalogue_errors::WORDS)
+        .chain(super::catalogue_project::WORDS)
+        .chain(super::catalogue_syntax::WORDS)
+}
+
+#[cfg(any(feature = "cold", not(feature = "hot")))]
+fn chinese_word(w: &str) -> Option<&'static str> {
+    words().find(|x| x.0 == w).map(|x| x.1)
+}
+
+/// In the hot module: the Chinese the app gave ([`super::chinese`]).
+#[cfg(all(feature = "hot", not(feature = "cold")))]
+fn chinese_word(w: &str) -> Option<&'static str> {
+    super::chinese::word(w)
 }
 
 fn param_text(p: &Param, lang: Lang, translate: bool) -> String {
@@ -391,7 +420,8 @@ pub(super) fn render(m: &Message, lang: Lang) -> String {
     out
 }
 
-#[cfg(test)]
+// The tables' own tests: with their Chinese (not the hot module's build, `texts!`).
+#[cfg(all(test, any(feature = "cold", not(feature = "hot"))))]
 mod tests {
     use super::*;
 
@@ -446,6 +476,46 @@ mod tests {
         assert_eq!(
             Message::new("no-such-code").with("x", 1.5).render(Lang::Zh),
             "no-such-code (x=1.5)"
+        );
+    }
+
+    /// `web/src/catalogue-zh.json`, the Chinese texts the app gives the hot module (built
+    /// without them: `super::super::chinese`), is these tables' Chinese. To rewrite it after
+    /// changing a text: `SHIELDPOSE_WRITE_CATALOGUE_ZH=1 cargo test -p shieldpose --lib
+    /// chinese_texts_file`.
+    #[test]
+    fn chinese_texts_file_is_current() {
+        let mut templates = std::collections::BTreeMap::new();
+        for t in TEMPLATES
+            .iter()
+            .chain(super::super::catalogue_errors::TEMPLATES)
+            .chain(super::super::catalogue_project::TEMPLATES)
+            .chain(super::super::catalogue_syntax::TEMPLATES)
+        {
+            templates.insert(t.0, t.2);
+        }
+        // the first of a word listed twice, as `chinese_word` finds it
+        let mut zh_words = std::collections::BTreeMap::new();
+        for w in words() {
+            zh_words.entry(w.0).or_insert(w.1);
+        }
+        // the hot module takes them as `key\ttext` lines (chinese.rs)
+        for (k, v) in templates.iter().chain(&zh_words) {
+            assert!(!format!("{k}{v}").contains(['\t', '\n']), "{k}");
+        }
+        let want = serde_json::to_string_pretty(
+            &serde_json::json!({ "templates": templates, "words": zh_words }),
+        )
+        .unwrap_or_default()
+            + "\n";
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../web/src/catalogue-zh.json");
+        if std::env::var_os("SHIELDPOSE_WRITE_CATALOGUE_ZH").is_some() {
+            std::fs::write(path, &want).expect("write web/src/catalogue-zh.json");
+        }
+        assert!(
+            std::fs::read_to_string(path).unwrap_or_default() == want,
+            "web/src/catalogue-zh.json is not the catalogue's Chinese: rewrite it with \
+             SHIELDPOSE_WRITE_CATALOGUE_ZH=1 cargo test -p shieldpose --lib chinese_texts_file"
         );
     }
 }

@@ -3,7 +3,7 @@
 //! [`super::catalogue`], whose rules they follow. The English is the `Display` text of the
 //! typed error (checked by the tests of `errors.rs`).
 
-pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
+pub(super) const TEMPLATES: &[(&str, &str, &str)] = texts![
     (
         "project.problem-at",
         "{key}: {problem}",
@@ -464,6 +464,7 @@ pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
 
 /// Enumerated words of the errors (the points a LandXML element's shape is checked from, the
 /// values of an alignment element).
+#[cfg_attr(all(feature = "hot", not(feature = "cold")), allow(dead_code))]
 pub(super) const WORDS: &[(&str, &str)] = &[
     ("its Start and length", "其起点和长度"),
     ("its Start and radius", "其起点和半径"),

@@ -3,7 +3,7 @@
 //! [`super::catalogue`], whose rules they follow. The English is the `Display` text of the typed
 //! error (checked by the tests of `errors.rs`).
 
-pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
+pub(super) const TEMPLATES: &[(&str, &str, &str)] = texts![
     (
         "project.invalid.steering",
         "{key}: must be {expected} (got {value})",
@@ -117,4 +117,5 @@ pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
 ];
 
 /// Enumerated words of these messages.
+#[cfg_attr(all(feature = "hot", not(feature = "cold")), allow(dead_code))]
 pub(super) const WORDS: &[(&str, &str)] = &[(">= 0", "≥ 0")];

@@ -4,7 +4,7 @@
 //! English is serde's and roxmltree's own text (checked by the tests of `errors.rs` and
 //! `serde_text.rs`); names from the file (keys, tags, attributes) are data, quoted.
 
-pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
+pub(super) const TEMPLATES: &[(&str, &str, &str)] = texts![
     // serde_json's syntax problems (its ErrorCode texts)
     (
         "serde.syntax.eof-list",
@@ -297,6 +297,7 @@ pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
 
 /// Enumerated words: the kinds of value serde finds, the types it expects (serde's words and
 /// the project file's types), roxmltree's words for the characters it expects.
+#[cfg_attr(all(feature = "hot", not(feature = "cold")), allow(dead_code))]
 pub(super) const WORDS: &[(&str, &str)] = &[
     ("boolean", "布尔值"),
     ("true", "真"),

@@ -8,10 +8,25 @@
 //! language. Parameters are data (quoted field text, numbers, names) and are kept as they are,
 //! except the few enumerated words a template marks for translation.
 
+/// A `(code, English, Chinese)` table of the catalogue ([`catalogue`]). The web app's hot module
+/// (`--features hot` alone) is built with the Chinese column empty: the app gives it the Chinese
+/// texts from its Chinese chunk ([`chinese`]), so an English first load does not fetch them.
+#[cfg(any(feature = "cold", not(feature = "hot")))]
+macro_rules! texts {
+    ($(($code:expr, $en:expr, $zh:expr $(,)?)),* $(,)?) => { &[$(($code, $en, $zh)),*] };
+}
+/// The hot module's tables: the Chinese column empty (see above).
+#[cfg(all(feature = "hot", not(feature = "cold")))]
+macro_rules! texts {
+    ($(($code:expr, $en:expr, $zh:expr $(,)?)),* $(,)?) => { &[$(($code, $en, "")),*] };
+}
+
 mod catalogue;
 mod catalogue_errors;
 mod catalogue_project;
 mod catalogue_syntax;
+#[cfg(all(feature = "hot", not(feature = "cold")))]
+pub mod chinese;
 mod errors;
 
 use serde::{Deserialize, Serialize};

@@ -51,5 +51,7 @@ pub use benchmark::benchmark_cycle;
 pub use design_axis::*;
 pub use error::JsError;
 pub use pipeline::Pipeline;
+#[cfg(all(feature = "hot", not(feature = "cold")))]
+pub use project::set_chinese_texts;
 #[cfg(feature = "dev-tools")]
 pub use simulate::simulate;

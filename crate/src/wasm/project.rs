@@ -92,6 +92,16 @@ pub fn message_text(code: &str, params: JsValue, lang: &str) -> Result<String, J
     Ok(m.render(lang.parse().unwrap_or(Lang::En)))
 }
 
+/// The core's Chinese message texts, given to the web app's hot module, which is built without
+/// them (`messages::chinese`): `templates` as `code\ttemplate` lines, `words` as
+/// `English\tChinese` lines (web/src/catalogue-zh.json). Call before a Chinese `messageText`;
+/// until then it renders Chinese messages in English. The first call counts.
+#[cfg(all(feature = "hot", not(feature = "cold")))]
+#[wasm_bindgen(js_name = setChineseTexts)]
+pub fn set_chinese_texts(templates: &str, words: &str) {
+    crate::messages::chinese::set(templates, words);
+}
+
 /// A JS `params` object: numbers, strings, nested `{code, params}` (read with js_sys: no serde
 /// deserialiser for it in the module); other values are left out.
 fn params_of(v: &JsValue) -> BTreeMap<String, Param> {
