@@ -88,7 +88,11 @@ test('a real total-station export: roles picked over the first rows, the core co
 
   // narrow screens, both languages: no sideways page scroll, axe-clean
   for (const lang of ['en', 'zh'] as const) {
-    if (lang === 'zh') await page.getByLabel('Language').selectOption('zh');
+    if (lang === 'zh') {
+      await page.getByLabel('Language').selectOption('zh');
+      // the page is drawn again in Chinese once the Chinese chunk is there
+      await expect(page.locator('html')).toHaveAttribute('lang', 'zh-Hans');
+    }
     for (const [w, hgt] of [[390, 844], [820, 1180]] as const) {
       await page.setViewportSize({ width: w, height: hgt });
       await page.locator(lang === 'en' ? '#imp-ts-open' : '#imp-ts-open').scrollIntoViewIfNeeded();

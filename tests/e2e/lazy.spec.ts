@@ -198,13 +198,20 @@ test('a broken axis file is refused by the cold reader with its line, before the
   await expect(page.getByRole('status')).toContainText('broken.xml:', { timeout: 60_000 });
 });
 
-test('the Project tab\'s form is a chunk of its own: fetched when the tab is shown, and drawn', async ({ page, requests }) => {
+test('the Project and Export tabs are chunks of their own: fetched when the tab is shown, and drawn', async ({ page, requests }) => {
   const isProjectChunk = (f: string) => /(^|\/)view-project-[^/]*\.js$/.test(f);
+  const isExportChunk = (f: string) => /(^|\/)view-export-[^/]*\.js$/.test(f);
   expect(budget().lazy.some(isProjectChunk)).toBe(true);
+  expect(budget().lazy.some(isExportChunk)).toBe(true);
   await page.goto('./');
   await ready(page);
   await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
   await page.waitForLoadState('networkidle');
+  expect(assets(requests).some(isProjectChunk)).toBe(false);
+  expect(assets(requests).some(isExportChunk)).toBe(false);
+  await tab(page, 'Export');
+  await expect(page.getByRole('button', { name: 'Download results CSV', exact: true })).toBeVisible();
+  expect(assets(requests).some(isExportChunk)).toBe(true);
   expect(assets(requests).some(isProjectChunk)).toBe(false);
   await tab(page, 'Project');
   // the example's project in the form, with its derived shield frame

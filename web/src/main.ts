@@ -17,7 +17,6 @@ import { destroyPlots } from './plot-loader';
 import { type Tab, TABS, type Saved, type Snapshot, type Theme, S, engine, app, live, undoBar, setOutput, announce, saveUi, applyTheme, keepFocus, panels, tabButtons, setSubtitle, watchSystemTheme } from './app';
 import { renderLogs, showProgress, loadLogParts } from './view-logs';
 import { renderResults, renderPlots, forgetPlots, ensurePlots } from './view-results';
-import { renderExport } from './view-export';
 
 // ---------------------------------------------------------------- undo of destructive actions
 
@@ -82,29 +81,45 @@ export async function undo() {
   tabButtons[S.tab].focus();
 }
 
-let projectView: typeof import('./view-project') | null = null;
-let projectLoading: Promise<void> | null = null;
-
-/** Loads the Project tab's form (view-project.ts with its steering settings, a chunk of its own:
- * not part of the first page load unless the Project tab is the first screen) and draws it;
- * called when the tab is shown, or by a render while it is the current tab. */
-export function loadProjectView(): Promise<void> {
-  projectLoading ??= import('./view-project').then((m) => {
-    projectView = m;
-    m.renderProject();
+/** A tab's view as a chunk of its own (not part of the first page load unless its tab is the
+ * first screen): loaded when the tab is shown, or by a render while it is the current tab, and
+ * drawn when it arrives; the tab's panel is empty until then. */
+function lazyTab<M>(tab: Tab, load: () => Promise<M>, draw: (m: M) => void) {
+  let view: M | null = null;
+  let loading: Promise<void> | null = null;
+  const ensure = (): Promise<void> => (loading ??= load().then((m) => {
+    view = m;
+    draw(m);
   }, (e: unknown) => {
     // tried again the next time the tab is shown
-    projectLoading = null;
+    loading = null;
     throw e;
-  });
-  return projectLoading;
+  }));
+  return {
+    /** loads the view when it is not there yet (and draws it then) */
+    show() {
+      if (!view) void ensure().catch(() => { /* the next showing tries again */ });
+    },
+    /** draws the view at once once it is there; else loads it while its tab is the current one */
+    render() {
+      if (view) draw(view);
+      else if (S.tab === tab) void ensure().catch(() => { /* the next showing tries again */ });
+    },
+  };
 }
 
-/** Draws the Project tab: at once once its chunk is there; else it is drawn when the chunk
- * arrives (the tab is empty until then, and loads it only while shown). */
+/** The Project tab's form (view-project.ts with its steering settings). */
+const projectTab = lazyTab('project', () => import('./view-project'), (m) => m.renderProject());
+/** The Export tab (view-export.ts). */
+const exportTab = lazyTab('export', () => import('./view-export'), (m) => m.renderExport());
+
+/** Draws the Project tab (when its chunk is there: lazyTab). */
 export function renderProject() {
-  if (projectView) projectView.renderProject();
-  else if (S.tab === 'project') void loadProjectView().catch(() => { /* the next showing tries again */ });
+  projectTab.render();
+}
+/** Draws the Export tab (when its chunk is there: lazyTab). */
+export function renderExport() {
+  exportTab.render();
 }
 
 export function selectTab(tab: Tab, focus = false) {
@@ -120,7 +135,7 @@ export function selectTab(tab: Tab, focus = false) {
   // the project download is built from the project as it is now (edited, or a mapping stored)
   if (tab === 'export') renderExport();
   if (tab === 'logs') void loadLogParts().catch(() => { /* the next showing tries again */ });
-  if (tab === 'project' && !projectView) void loadProjectView().catch(() => { /* the next showing tries again */ });
+  if (tab === 'project') projectTab.show();
   if (tab === 'results') renderPlots();
   else {
     destroyPlots();
