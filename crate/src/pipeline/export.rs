@@ -70,7 +70,7 @@ pub const RESIDUALS_COLUMNS: [&str; 10] = [
 fn is_number(s: &str) -> bool {
     s.bytes()
         .all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E'))
-        && s.parse::<f64>().is_ok_and(f64::is_finite)
+        && super::float_parse::parse_f64(s).is_some_and(f64::is_finite)
 }
 
 /// A text field for a written CSV: a leading `'` against formula injection (text starting with

@@ -22,6 +22,7 @@ mod columns;
 pub mod cycles;
 mod error;
 mod export;
+pub mod float_parse;
 pub mod float_text;
 pub mod import;
 mod incl_rows;

@@ -39,9 +39,9 @@ fn parse_number(s: &str, decimal_comma: bool) -> Result<f64, String> {
     let plain = t
         .bytes()
         .all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E'));
-    match t.parse::<f64>() {
-        Ok(v) if v.is_finite() && plain => Ok(v),
-        Ok(_) if plain => Err(format!("non-finite value '{s}'")),
+    match super::float_parse::parse_f64(&t) {
+        Some(v) if v.is_finite() && plain => Ok(v),
+        Some(_) if plain => Err(format!("non-finite value '{s}'")),
         _ => Err(format!("unparsable number '{}'", clip(s))),
     }
 }

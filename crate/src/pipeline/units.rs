@@ -164,10 +164,10 @@ pub fn parse_number_general(s: &str, decimal_comma: bool) -> Result<f64, Reason>
 }
 
 fn parse_plain(t: &str, s: &str) -> Result<f64, Reason> {
-    match t.parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) => Err(Reason::non_finite(s)),
-        Err(_) => Err(Reason::number(s)),
+    match super::float_parse::parse_f64(t) {
+        Some(v) if v.is_finite() => Ok(v),
+        Some(_) => Err(Reason::non_finite(s)),
+        None => Err(Reason::number(s)),
     }
 }
 
@@ -207,8 +207,44 @@ fn decimal_parts(s: &str) -> Option<(bool, u128, i32)> {
 /// `±mant · 10^exp · num / den` to 40 significant digits by long division, rounded to `f64`
 /// once (`None` on overflow).
 fn rational(neg: bool, mant: u128, exp: i32, num: u128, den: u128) -> Option<f64> {
+    rational_with(neg, mant, exp, num, den, true)
+}
+
+/// [`rational`]; `exact_fast`: when the quotient's decimal ends within the digits, its integer
+/// of digits is at most 2^53 and its power of ten at most 22 (Clinger's exact case, as
+/// [`fast_decimal`] for a text), the one correctly rounded `f64` multiplication or division
+/// instead of the decimal text and a float parse (the same `f64`: both round the exact value
+/// once; the unit tests compare the two).
+fn rational_with(
+    neg: bool,
+    mant: u128,
+    exp: i32,
+    num: u128,
+    den: u128,
+    exact_fast: bool,
+) -> Option<f64> {
     let n = mant.checked_mul(num)?;
     let (q, mut r) = (n / den, n % den);
+    if exact_fast {
+        // the digits of an exact quotient, as an integer: q, then up to 22 decimals
+        let (mut digits, mut rr, mut decimals) = (q, r, 0i32);
+        while rr != 0 && decimals < 22 && digits <= 1 << 53 {
+            rr *= 10;
+            digits = digits * 10 + rr / den;
+            rr %= den;
+            decimals += 1;
+        }
+        let e = exp - decimals;
+        if rr == 0 && digits <= 1 << 53 && (-22..=22).contains(&e) {
+            let m = digits as f64;
+            let v = if e >= 0 {
+                m * POW10[e as usize]
+            } else {
+                m / POW10[(-e) as usize]
+            };
+            return Some(if neg { -v } else { v });
+        }
+    }
     let mut text = String::with_capacity(64);
     if neg {
         text.push('-');
@@ -229,7 +265,7 @@ fn rational(neg: bool, mant: u128, exp: i32, num: u128, den: u128) -> Option<f64
     }
     text.push('e');
     text.push_str(&exp.to_string());
-    text.parse::<f64>().ok()
+    super::float_parse::parse_f64(&text)
 }
 
 /// `s · num / den`, exact on the decimal digits and rounded once (see the module doc).
@@ -291,6 +327,35 @@ fn dms(s: &str, decimal_comma: bool) -> Result<f64, Reason> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The exact case of [`rational_with`] gives the `f64` of the decimal text and its parse,
+    /// for every unit factor, over mantissas of 0 to 30 digits and exponents of ±30.
+    #[test]
+    fn exact_fast_rational_is_the_text_path() {
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            x = x.wrapping_add(0x9e37_79b9_7f4a_7c15);
+            let mut z = x;
+            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            z ^ (z >> 31)
+        };
+        for _ in 0..100_000 {
+            let digits = (next() % 31) as u32;
+            let mant = (u128::from(next()) << 64 | u128::from(next())) % 10u128.pow(digits).max(1);
+            let exp = (next() % 61) as i32 - 30;
+            let neg = next() % 2 == 0;
+            for (num, den) in [(1, 1000), (3048, 10_000), (1200, 3937), (9, 10), (1, 3600)] {
+                let a = rational_with(neg, mant, exp, num, den, true);
+                let b = rational_with(neg, mant, exp, num, den, false);
+                assert_eq!(
+                    a.map(f64::to_bits),
+                    b.map(f64::to_bits),
+                    "{neg} {mant}e{exp} · {num}/{den}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn exact_decimal_units() {
