@@ -29,10 +29,10 @@ web/pkg-cold/shieldpose_cold_bg.wasm: $(WEB_CRATE_SOURCES) | web-setup
 	@touch web/pkg/shieldpose_bg.wasm web/pkg/shieldpose.js web/pkg-cold/shieldpose_cold_bg.wasm
 
 # dist/ (the PWA) and dist/shieldpose-offline.html (single file, both wasm modules inlined); checks
-# the bundle budget (web/scripts/budget.mjs, gzip): the first page load (JS+CSS+hot wasm) <= 370 KB,
-# issue 12's target 330 KB not met (366.7 KB); everything with the lazily loaded cold module
+# the bundle budget (web/scripts/budget.mjs, gzip): the first page load (JS+CSS+hot wasm) <= 355 KB,
+# issue 12's target 330 KB not met (354.7 KB); everything with the lazily loaded cold module
 # (web/pkg-cold: report, JSON export, axis readers, calibration, import preview) and the app's
-# lazily loaded chunks <= 945 KB (docs/performance.md "the lazy module", "Round 2 session 4: the
+# lazily loaded chunks <= 935 KB (docs/performance.md "the lazy module", "Round 2 session 4: the
 # first load", "Round 2 session 5: the first load").
 web-build: web-setup web/pkg/shieldpose_bg.wasm web/pkg/shieldpose.js web/pkg-cold/shieldpose_cold_bg.wasm
 	@bash -euo pipefail -c 'cd web && NO_COLOR=1 npm run --silent build'

@@ -10,18 +10,18 @@
 //   docs/performance.md "Round 2 session 4: the first load"); 399.0 KB after merging main at
 //   02:4x (the branches speed, solver and words: +11.4 KB of hot wasm; words typed the parsers'
 //   English: serde's and roxmltree's texts as `serde.*`/`xml.*` messages, +8.8 KB), so the guard was
-//   400 KB; 366.7 KB after round 2 session 5's branch `size` (no CSV/JSON writers nor report
+//   400 KB; 354.7 KB after round 2 session 5's branch `size` (no CSV/JSON writers nor report
 //   summary in the hot module, header names matched with ASCII case folding, the catalogue's
-//   Chinese with the i18n-zh chunk, the Project and Export tabs as chunks; docs/performance.md
-//   "Round 2 session 5: the first load"), so the guard is 370 KB.
+//   Chinese with the i18n-zh chunk, the Project and Export tabs as chunks, one float parser;
+//   docs/performance.md "Round 2 session 5: the first load"), so the guard is 355 KB.
 //   The lazily loaded chunks of the app's own JS (view-logs-parts, plots, i18n-zh) count in total
 //   only: a Chinese first load fetches i18n-zh (12.6 KB with the core's Chinese texts) too; the
 //   Project and Export tabs (view-project, view-export) come when the tab is first shown.
 // - total: every JS/CSS/wasm file, with the lazily loaded cold module (web/pkg-cold: report, JSON
 //   export, design-axis readers, calibration check, import preview; cold.ts) and its chunks,
 //   which the service worker precaches after the first visit. A guard against growth: 939.0 KB on
-//   branch size, 962.2 KB after merging main at 02:4x; 941.4 KB after session 5's branch size,
-//   so 945 KB.
+//   branch size, 962.2 KB after merging main at 02:4x; 931.0 KB after session 5's branch size,
+//   so 935 KB.
 // History: round 2 took the single module from 275 KB to 445 KB gzip (limit 350 → 560 KB); round
 // 2 session 2 to 607.3 KB (limit 612 KB, docs/performance.md "Wasm size"); round 2 session 3 614 KB
 // for issue 12's typed errors (+5.6 KB). Round 2 session 3 (branch lazy, docs/performance.md "the
@@ -47,8 +47,8 @@ import { join, relative } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const dir = process.argv[2] ?? '../dist';
-const LIMIT_INITIAL = 370 * 1000;
-const LIMIT_TOTAL = 945 * 1000;
+const LIMIT_INITIAL = 355 * 1000;
+const LIMIT_TOTAL = 935 * 1000;
 
 const files = [];
 const walk = (d) => {
