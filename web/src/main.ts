@@ -15,10 +15,8 @@ import { store } from './store';
 import { loadExample } from './example';
 import { destroyPlots } from './plot-loader';
 import { type Tab, TABS, type Saved, type Snapshot, type Theme, S, engine, app, live, undoBar, setOutput, announce, saveUi, applyTheme, keepFocus, panels, tabButtons, setSubtitle, watchSystemTheme } from './app';
-import { renderProject } from './view-project';
 import { renderLogs, showProgress, loadLogParts } from './view-logs';
 import { renderResults, renderPlots, forgetPlots, ensurePlots } from './view-results';
-import { renderExport } from './view-export';
 
 // ---------------------------------------------------------------- undo of destructive actions
 
@@ -85,6 +83,47 @@ export async function undo() {
   tabButtons[S.tab].focus();
 }
 
+/** A tab's view as a chunk of its own (not part of the first page load unless its tab is the
+ * first screen): loaded when the tab is shown, or by a render while it is the current tab, and
+ * drawn when it arrives; the tab's panel is empty until then. */
+function lazyTab<M>(tab: Tab, load: () => Promise<M>, draw: (m: M) => void) {
+  let view: M | null = null;
+  let loading: Promise<void> | null = null;
+  const ensure = (): Promise<void> => (loading ??= load().then((m) => {
+    view = m;
+    draw(m);
+  }, (e: unknown) => {
+    // tried again the next time the tab is shown
+    loading = null;
+    throw e;
+  }));
+  return {
+    /** loads the view when it is not there yet (and draws it then) */
+    show() {
+      if (!view) void ensure().catch(() => { /* the next showing tries again */ });
+    },
+    /** draws the view at once once it is there; else loads it while its tab is the current one */
+    render() {
+      if (view) draw(view);
+      else if (S.tab === tab) void ensure().catch(() => { /* the next showing tries again */ });
+    },
+  };
+}
+
+/** The Project tab's form (view-project.ts with its steering settings). */
+const projectTab = lazyTab('project', () => import('./view-project'), (m) => m.renderProject());
+/** The Export tab (view-export.ts). */
+const exportTab = lazyTab('export', () => import('./view-export'), (m) => m.renderExport());
+
+/** Draws the Project tab (when its chunk is there: lazyTab). */
+export function renderProject() {
+  projectTab.render();
+}
+/** Draws the Export tab (when its chunk is there: lazyTab). */
+export function renderExport() {
+  exportTab.render();
+}
+
 export function selectTab(tab: Tab, focus = false) {
   S.tab = tab;
   for (const k of TABS) {
@@ -98,6 +137,7 @@ export function selectTab(tab: Tab, focus = false) {
   // the project download is built from the project as it is now (edited, or a mapping stored)
   if (tab === 'export') renderExport();
   if (tab === 'logs') void loadLogParts().catch(() => { /* the next showing tries again */ });
+  if (tab === 'project') projectTab.show();
   if (tab === 'results') renderPlots();
   else {
     destroyPlots();

@@ -4,7 +4,7 @@
 //! [`super::catalogue`], whose rules they follow. The English is the `Display` text of the typed
 //! error (checked by the tests of `errors.rs`).
 
-pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
+pub(super) const TEMPLATES: &[(&str, &str, &str)] = texts![
     // the rings file (crate::pipeline::RingsError)
     ("rings.no-header", "{file}:1: no header line", "{file}:1：没有表头行"),
     (
@@ -138,4 +138,5 @@ pub(super) const TEMPLATES: &[(&str, &str, &str)] = &[
 ];
 
 /// Enumerated words of these messages.
+#[cfg_attr(all(feature = "hot", not(feature = "cold")), allow(dead_code))]
 pub(super) const WORDS: &[(&str, &str)] = &[(">= 0", "≥ 0")];

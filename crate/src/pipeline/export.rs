@@ -70,7 +70,7 @@ pub const RESIDUALS_COLUMNS: [&str; 10] = [
 fn is_number(s: &str) -> bool {
     s.bytes()
         .all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E'))
-        && s.parse::<f64>().is_ok_and(f64::is_finite)
+        && super::float_parse::parse_f64(s).is_some_and(f64::is_finite)
 }
 
 /// A text field for a written CSV: a leading `'` against formula injection (text starting with
@@ -288,6 +288,7 @@ pub(crate) fn json_doc(h: &JsonHead<'_>, cycles: &[CycleResult]) -> String {
 
 /// One cycle object as it appears in the JSON export's `cycles` array (indented for it), with
 /// the separator before it (`first`: the first cycle).
+#[cfg_attr(all(feature = "hot", not(feature = "cold")), allow(dead_code))]
 pub(crate) fn json_cycle(c: &CycleResult, first: bool, out: &mut String) {
     out.push_str(if first { "\n    " } else { ",\n    " });
     let text =
