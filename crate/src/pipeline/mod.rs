@@ -27,6 +27,7 @@ pub mod float_text;
 pub mod import;
 mod incl_rows;
 pub mod inspect;
+mod name_case;
 mod nivel;
 mod observer;
 mod plain_line;

@@ -156,13 +156,14 @@ pub struct Header {
 }
 
 impl Header {
-    /// Index of a column by case-insensitive trimmed name (the first one when repeated). The
-    /// case of the ASCII letters is ignored, every other character must be the same: Unicode's
-    /// case folding (`str::to_lowercase`) would bring its case tables into the web app's first
-    /// load (≈ 11 KB gzip, docs/performance.md "Round 2 session 5: the first load").
+    /// Index of a column by case-insensitive trimmed name (the first one when repeated): the
+    /// case of ASCII, Latin-1, Greek and basic Cyrillic letters is ignored (`name_case.rs`, as
+    /// `char::to_lowercase` folds them, without Unicode's tables in the app's first load).
     pub fn find(&self, name: &str) -> Option<usize> {
         let name = name.trim();
-        self.names.iter().position(|n| n.eq_ignore_ascii_case(name))
+        self.names
+            .iter()
+            .position(|n| super::name_case::same_name(n, name))
     }
 
     /// The column's name as the file spells it: its header name, or without a header its
@@ -621,7 +622,7 @@ mod tests {
     }
 
     #[test]
-    fn columns_are_found_ignoring_the_ascii_case_only() {
+    fn columns_are_found_ignoring_case() {
         let h = Header {
             names: ["Cycle", "TIME", "Höhe", "ΣΤΑΘΜΟΣ", "time"]
                 .map(String::from)
@@ -639,9 +640,10 @@ mod tests {
         assert_eq!(h.find("Time"), Some(1));
         assert_eq!(h.find("Höhe"), Some(2));
         assert_eq!(h.find("HöHE"), Some(2));
-        assert_eq!(h.find("HÖHE"), None);
+        assert_eq!(h.find("HÖHE"), Some(2));
         assert_eq!(h.find("ΣΤΑΘΜΟΣ"), Some(3));
-        assert_eq!(h.find("σταθμος"), None);
+        assert_eq!(h.find("σταθμος"), Some(3));
+        assert_eq!(h.find("Hohe"), None);
         assert_eq!(h.find("station"), None);
     }
 
