@@ -53,7 +53,7 @@ setup: setup-rust setup-browser $(if $(wildcard web/web.mk),web-setup)
 ## (Cargo.toml) builds the crate at opt-level 2 (dependencies at "z") and panics aborting.
 WASM_PACK = WASM_PACK_CACHE=$(CURDIR)/target/wasm-pack-cache wasm-pack
 WASM_PACK_BUILD = $(WASM_PACK) build crate --mode no-install --no-opt --no-pack --profile wasm --out-name shieldpose
-WASM_OPT_FLAGS = -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals
+WASM_OPT_FLAGS = -Oz --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals --enable-simd
 
 # The production module: no `dev-tools` feature (no `simulate`, no `benchmarkCycle`).
 # Two modules from the same crate (docs/performance.md "the lazy module"): the hot one (web/pkg,
