@@ -66,6 +66,7 @@ pub mod calibration;
 pub mod cycle;
 pub mod design_axis;
 pub mod error;
+pub mod fast_hash;
 mod fm;
 pub mod fusion;
 pub mod inclinometer;

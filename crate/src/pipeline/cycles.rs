@@ -19,7 +19,7 @@
 //! assert_eq!(cycle_starts(&rows, 120 * s, Some(&order)), [0, 3, 6]);
 //! ```
 
-use std::collections::HashMap;
+use crate::fast_hash::{FastMap, FastSet};
 use std::hash::Hash;
 
 /// Per ordered pair (a, b) of consecutive accepted rows within `max_gap_ns`: how often b
@@ -27,8 +27,8 @@ use std::hash::Hash;
 fn pair_counts<P: Eq + Hash>(
     rows: &[(P, i64)],
     max_gap_ns: i64,
-) -> HashMap<(&P, &P), (usize, usize)> {
-    let mut counts: HashMap<(&P, &P), (usize, usize)> = HashMap::new();
+) -> FastMap<(&P, &P), (usize, usize)> {
+    let mut counts: FastMap<(&P, &P), (usize, usize)> = FastMap::default();
     for (i, w) in rows.windows(2).enumerate() {
         if w[1].1.saturating_sub(w[0].1) <= max_gap_ns {
             counts.entry((&w[0].0, &w[1].0)).or_insert((0, i)).0 += 1;
@@ -64,7 +64,7 @@ pub fn learn_order<P: Clone + Eq + Hash>(rows: &[(P, i64)], max_gap_ns: i64) -> 
     let first = &rows.first()?.0;
     let counts = pair_counts(rows, max_gap_ns);
     // Successor of each point: the most frequent follower, ties to the pair seen first.
-    let mut succ: HashMap<&P, (&P, usize, usize)> = HashMap::new();
+    let mut succ: FastMap<&P, (&P, usize, usize)> = FastMap::default();
     for (&(a, b), &(n, at)) in &counts {
         match succ.get(a) {
             Some(&(_, m, first_at)) if m > n || (m == n && first_at < at) => {}
@@ -75,7 +75,7 @@ pub fn learn_order<P: Clone + Eq + Hash>(rows: &[(P, i64)], max_gap_ns: i64) -> 
     }
     let mut points: Vec<&P> = Vec::new();
     {
-        let mut seen = std::collections::HashSet::new();
+        let mut seen = FastSet::default();
         for (p, _) in rows {
             if seen.insert(p) {
                 points.push(p);
@@ -85,7 +85,7 @@ pub fn learn_order<P: Clone + Eq + Hash>(rows: &[(P, i64)], max_gap_ns: i64) -> 
     // The round from the log's first point: it must visit every point once and come back.
     let n = points.len();
     let mut walk: Vec<&P> = Vec::with_capacity(n);
-    let mut visited = std::collections::HashSet::new();
+    let mut visited = FastSet::default();
     let mut p = first;
     for _ in 0..n {
         if !visited.insert(p) {
@@ -98,7 +98,7 @@ pub fn learn_order<P: Clone + Eq + Hash>(rows: &[(P, i64)], max_gap_ns: i64) -> 
         return None;
     }
     // The time gaps of each step of the round (a -> succ(a)), in walk order.
-    let step: HashMap<&P, usize> = walk.iter().enumerate().map(|(i, &a)| (a, i)).collect();
+    let step: FastMap<&P, usize> = walk.iter().enumerate().map(|(i, &a)| (a, i)).collect();
     let mut gaps: Vec<Vec<i64>> = vec![Vec::new(); n];
     for w in rows.windows(2) {
         let dt = w[1].1.saturating_sub(w[0].1);
@@ -124,7 +124,7 @@ pub fn learn_order<P: Clone + Eq + Hash>(rows: &[(P, i64)], max_gap_ns: i64) -> 
 /// A given order (`cycles.order`) completed with the log's other points in order of first
 /// appearance (a point listed twice keeps its first place).
 pub fn complete_order<P: Clone + Eq + Hash>(given: &[P], rows: &[(P, i64)]) -> Vec<P> {
-    let mut seen = std::collections::HashSet::new();
+    let mut seen = FastSet::default();
     let mut order = Vec::new();
     for p in given.iter().chain(rows.iter().map(|(p, _)| p)) {
         if seen.insert(p) {
@@ -172,7 +172,7 @@ pub fn cycle_starts<P: Eq + Hash>(
     starts.push(0);
     match order {
         Some(order) => {
-            let pos: HashMap<&P, usize> = order.iter().enumerate().map(|(i, p)| (p, i)).collect();
+            let pos: FastMap<&P, usize> = order.iter().enumerate().map(|(i, p)| (p, i)).collect();
             let at = |p: &P| pos.get(p).copied().unwrap_or(order.len());
             for (i, w) in rows.windows(2).enumerate() {
                 if w[1].1.saturating_sub(w[0].1) > max_gap_ns || at(&w[1].0) <= at(&w[0].0) {
