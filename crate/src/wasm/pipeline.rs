@@ -381,6 +381,16 @@ impl Pipeline {
         self.solved
     }
 
+    /// Data rows read so far from both logs (for progress; the app counted line ends in JS,
+    /// ≈ 0.1 s of the reader worker's time on the 104 MB log).
+    #[wasm_bindgen(js_name = rowsRead)]
+    pub fn rows_read(&self) -> usize {
+        match &self.state {
+            State::Running(c) => c.rows_read(),
+            _ => 0,
+        }
+    }
+
     /// Cycles of the total-station log (known after `endTotalStation`).
     #[wasm_bindgen(js_name = cycleCount)]
     pub fn cycle_count(&self) -> usize {

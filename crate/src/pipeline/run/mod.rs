@@ -321,6 +321,12 @@ impl Pipeline {
         self.solved.load(Ordering::Relaxed)
     }
 
+    /// Data rows read so far from both logs, accepted or rejected (for progress: what the
+    /// messages count as "rows read").
+    pub fn rows_read(&self) -> usize {
+        self.ts.read + self.incl.read
+    }
+
     /// Natively, whether a streaming run solves and writes the cycles on a thread of its own
     /// (the default after `stream`); call before `end_total_station`.
     pub fn solve_on_thread(&mut self, on: bool) {
