@@ -10,7 +10,7 @@ import type { RingRecord, SteeringRow } from './steering';
  * module's, web/pkg-cold): their exact signatures (the optional ones may be missing in a mock or in
  * one of the two modules). */
 export type DriveLike = Pick<Pipeline, 'pushTotalStation' | 'endTotalStation' | 'pushInclinometer' | 'finish' | 'cyclesSolved'>
-  & Partial<Pick<Pipeline, 'cycleCount' | 'takeResultsCsv' | 'takeResidualsCsv' | 'setDesignAxisGeometry' | 'keepSamples' | 'samplesInJson' | 'setOutputs' | 'free'
+  & Partial<Pick<Pipeline, 'cycleCount' | 'rowsRead' | 'takeResultsCsv' | 'takeResidualsCsv' | 'setDesignAxisGeometry' | 'keepSamples' | 'samplesInJson' | 'setOutputs' | 'free'
     // a run over two workers: the reader's and the solver's side (jobs.ts)
     | 'emitJobs' | 'takeJobs' | 'finishJobs' | 'pushJobs'>>
   // the cold module's: the axis readers, the JSON export and the report
@@ -97,13 +97,15 @@ export interface Progress {
 }
 
 export const CHUNK_BYTES = 1024 * 1024;
-/** Chunk reads kept in flight ahead of the core (each a `Blob.slice().arrayBuffer()`): with one,
- * the reader worker waited ≈ 0.5 s for I/O on the 104 MB log (docs/performance.md "the run's flow"). */
+/** Chunk reads kept in flight ahead of the core (each a `Blob.slice().arrayBuffer()`) when the Blob
+ * cannot stream: with one, the reader worker waited ≈ 0.5 s for I/O on the 104 MB log
+ * (docs/performance.md "the run's flow"); a Blob with `stream()` is read as a stream. */
 export const READS_AHEAD = 4;
 /** Inclinometer samples kept for the point cloud, over all cycles: 24 bytes each (pitch, roll,
  * weight as f64) in the typed results: 500 k ≈ 12 MB. */
 export const KEEP_SAMPLES = 500_000;
 
+/** The line ends of a chunk: the rows of a core without `rowsRead` (a mock). */
 function countLines(chunk: Uint8Array): number {
   let n = 0;
   for (let i = chunk.indexOf(10); i >= 0; i = chunk.indexOf(10, i + 1)) n++;
@@ -125,7 +127,7 @@ export interface RunOptions {
   now?: () => number;
   /** Minimum milliseconds between two progress reports (the last one is always sent). */
   progressEveryMs?: number;
-  /** chunk reads in flight (default READS_AHEAD) */
+  /** chunk reads in flight (default READS_AHEAD) for a Blob without `stream()` */
   readsAhead?: number;
   /** After each push that may have solved cycles, and once after finish() (`end`), before the
    * outputs are made: the worker sends the cycles solved so far (parts.ts PartStream). */
@@ -179,7 +181,59 @@ export async function drive<P extends DriveLike>(
     if (opts.isCancelled?.()) throw new CancelledError();
   };
   const ahead = Math.max(1, opts.readsAhead ?? READS_AHEAD);
-  const feed = async (blob: Blob, phase: Phase, push: (c: Uint8Array) => void, after?: () => void | Promise<void>) => {
+  type Push = (c: Uint8Array) => void;
+  type After = (() => void | Promise<void>) | undefined;
+  /** After each `chunkBytes` of the file (and its last bytes): the stage's drain, progress. */
+  const boundary = async (phase: Phase, size: number, lines: number, after: After) => {
+    const d = after?.();
+    if (d) await d;
+    bytes += size;
+    rows = p.rowsRead ? p.rowsRead() : rows + lines;
+    report(phase);
+    if (opts.between) await opts.between();
+  };
+  const pushTimed = (push: Push, c: Uint8Array) => {
+    const t = now();
+    push(c);
+    timings.push += now() - t;
+  };
+  // The file as the browser streams it (Blob.stream(): no Blob slice, read or ArrayBuffer per
+  // chunk; docs/performance.md "Round 2 session 5"): its pieces pushed as they come, cut at the
+  // multiples of `chunkBytes`, where the stage drains (one jobs message per chunk, as before).
+  const feedStream = async (blob: Blob, phase: Phase, push: Push, after: After) => {
+    const reader = blob.stream().getReader();
+    let done = false;
+    try {
+      let inChunk = 0, lines = 0;
+      for (;;) {
+        check();
+        const w0 = now();
+        const r = await reader.read();
+        timings.wait += now() - w0;
+        if (r.done) break;
+        let v: Uint8Array = r.value;
+        while (v.length) {
+          check();
+          const piece = v.length > chunkBytes - inChunk ? v.subarray(0, chunkBytes - inChunk) : v;
+          v = v.subarray(piece.length);
+          pushTimed(push, piece);
+          if (!p.rowsRead) lines += countLines(piece);
+          inChunk += piece.length;
+          if (inChunk === chunkBytes) {
+            await boundary(phase, inChunk, lines, after);
+            inChunk = lines = 0;
+          }
+        }
+      }
+      done = true;
+      if (inChunk) await boundary(phase, inChunk, lines, after);
+    } finally {
+      if (!done) reader.cancel().catch(() => {});
+    }
+    report(phase, true);
+  };
+  const feed = async (blob: Blob, phase: Phase, push: Push, after?: After) => {
+    if (typeof blob.stream === 'function') return feedStream(blob, phase, push, after);
     // the next chunks are read while the core works on this one (a cancelled run leaves its
     // reads unawaited: they are caught here)
     const reads: Promise<ArrayBuffer>[] = [];
@@ -197,16 +251,9 @@ export async function drive<P extends DriveLike>(
       const w0 = now();
       const chunk = new Uint8Array(await reads.shift()!);
       fill();
-      const w1 = now();
-      push(chunk);
-      timings.wait += w1 - w0;
-      timings.push += now() - w1;
-      const d = after?.();
-      if (d) await d;
-      bytes += chunk.length;
-      rows += countLines(chunk);
-      report(phase);
-      if (opts.between) await opts.between();
+      timings.wait += now() - w0;
+      pushTimed(push, chunk);
+      await boundary(phase, chunk.length, p.rowsRead ? 0 : countLines(chunk), after);
     }
     report(phase, true);
   };

@@ -101,6 +101,46 @@ describe('runPipeline', () => {
     expect(pending).toBe(0);
   });
 
+  it('reads a Blob that streams as it streams: its pieces cut at the multiples of chunkBytes, where progress (and the drain) come, and the rows from the core when it counts them', async () => {
+    // a Blob whose stream gives pieces of sizes that do not follow the chunks
+    const sizes = [37, 250, 3, 1, 99, 100, 501];
+    const streamed = (text: string): Blob => {
+      const b = enc(text);
+      return {
+        size: b.length,
+        stream: () => {
+          let at = 0, k = 0;
+          return new ReadableStream<Uint8Array>({
+            pull(c) {
+              if (at >= b.length) return c.close();
+              const n = sizes[k++ % sizes.length];
+              c.enqueue(b.slice(at, at + n));
+              at += n;
+            },
+          });
+        },
+      } as unknown as Blob;
+    };
+    class Counting extends MockPipeline {
+      rowsRead() { return (this.ts.match(/\n/g)?.length ?? 0) * 10 + (this.incl.match(/\n/g)?.length ?? 0); }
+    }
+    const progress: Progress[] = [];
+    let made: Counting | null = null;
+    await runPipeline((p, a, b) => (made = new Counting(p, a, b)), { projectJson: '{}', ts: streamed(tsText), tsName: 't', incl: streamed(inclText), inclName: 'i' },
+      (p) => progress.push(p), { chunkBytes: 100, progressEveryMs: 0 });
+    const m = made as unknown as Counting;
+    expect(m.ts).toBe(tsText);
+    expect(m.incl).toBe(inclText);
+    const pieces = m.calls.filter((c) => c.startsWith('incl:')).map((c) => Number(c.slice(5)));
+    expect(Math.max(...pieces)).toBeLessThanOrEqual(100);
+    expect(pieces.length).toBeGreaterThan(Math.ceil(inclText.length / 100));
+    // one report per chunk of the file (and the phase's end), at the chunks' ends
+    const incl = progress.filter((p) => p.phase === 'incl').map((p) => p.bytes - tsText.length);
+    const ends = Array.from({ length: Math.ceil(inclText.length / 100) }, (_, k) => Math.min(100 * (k + 1), inclText.length));
+    expect(incl).toEqual([...ends, inclText.length]);
+    expect(progress.filter((p) => p.phase === 'incl').at(-1)!.rows).toBe(51 * 10 + 301);
+  });
+
   it('stops between chunks when cancelled, and frees the pipeline', async () => {
     let n = 0;
     let made: MockPipeline | null = null;
