@@ -83,7 +83,7 @@ lint:
 
 # wasm-bindgen-test under Node (the runner from PATH, as wasm-bindgen).
 test-wasm: setup-rust wasm-node
-	$(WASM_PACK) test --node --mode no-install crate --no-default-features --features dev-tools --test wasm --test drives_wasm --test wasm_inspect --test wasm_project --test wasm_split
+	$(WASM_PACK) test --node --mode no-install crate --no-default-features --features dev-tools --test wasm --test drives_wasm --test wasm_inspect --test wasm_project --test wasm_split --test reader_lines
 	$(WASM_PACK) test --node --mode no-install crate --no-default-features --features hot --test wasm_split --test wasm_project
 	$(WASM_PACK) test --node --mode no-install crate --no-default-features --features cold --test wasm_split --test wasm_inspect
 	$(CARGO) build --release -p shieldpose --bin shieldpose
