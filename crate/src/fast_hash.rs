@@ -1,9 +1,10 @@
 //! A fast, deterministic hasher for the crate's hash maps on hot paths whose keys come from
 //! the crate itself (prism indices, pair of them), not from an adversary: the multiply-rotate
-//! word hash of rustc's `FxHasher`. The standard `RandomState` (SipHash-1-3) took ≈ 60 ms of the
-//! reader's ≈ 550 ms of wasm CPU on the 104 MB drive in the measuring order's three passes over
-//! the total-station rows (docs/performance.md "Round 2 session 5"). Only lookups and insertions
-//! change speed: every use iterates in an order-independent way or not at all.
+//! word hash of rustc's `FxHasher`. With the standard `RandomState` (SipHash-1-3) the measuring
+//! order's passes over the total-station rows of the 104 MB drive took 39–43 ms of wasm CPU on
+//! a fresh instance (6.3 ms warm), with this 28–30 ms (3.8 ms warm; docs/performance.md "Round 2
+//! session 5"). Only lookups and insertions change speed: every use iterates in an
+//! order-independent way or not at all.
 
 use std::collections::{HashMap, HashSet};
 use std::hash::{BuildHasherDefault, Hasher};
