@@ -21,7 +21,7 @@
 //   export, design-axis readers, calibration check, import preview; cold.ts) and its chunks,
 //   which the service worker precaches after the first visit. A guard against growth: 939.0 KB on
 //   branch size, 962.2 KB after merging main at 02:4x; 931.0 KB after session 5's branch size,
-//   so 935 KB.
+//   892.3 KB with LLVM's inline threshold 20 (.cargo/config.toml), so 895 KB.
 // History: round 2 took the single module from 275 KB to 445 KB gzip (limit 350 → 560 KB); round
 // 2 session 2 to 607.3 KB (limit 612 KB, docs/performance.md "Wasm size"); round 2 session 3 614 KB
 // for issue 12's typed errors (+5.6 KB). Round 2 session 3 (branch lazy, docs/performance.md "the
@@ -47,8 +47,8 @@ import { join, relative } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const dir = process.argv[2] ?? '../dist';
-const LIMIT_INITIAL = 355 * 1000;
-const LIMIT_TOTAL = 935 * 1000;
+const LIMIT_INITIAL = 345 * 1000;
+const LIMIT_TOTAL = 895 * 1000;
 
 const files = [];
 const walk = (d) => {
