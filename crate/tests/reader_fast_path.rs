@@ -7,25 +7,10 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
-use shieldpose::pipeline::{ChunkedCsv, Delimiter, DelimiterChoice, LineError, ReadOptions};
-
-/// Every data row of `text` (no header line): its line and fields (or the line's error).
-fn records(text: &[u8], d: u8, chunk: usize) -> Vec<(u64, Result<Vec<String>, LineError>)> {
-    let mut c = ChunkedCsv::with_options(ReadOptions {
-        header: false,
-        delimiter: DelimiterChoice::Fixed(Delimiter::Byte(d)),
-        ..ReadOptions::default()
-    });
-    let mut out = Vec::new();
-    let mut on = |_: &_, line: u64, f: Result<&[&str], LineError>| {
-        out.push((line, f.map(|f| f.iter().map(|s| s.to_string()).collect())));
-    };
-    for part in text.chunks(chunk) {
-        c.push_records(part, &mut on).expect("no header to fail");
-    }
-    c.finish_records(&mut on).expect("no header to fail");
-    out
-}
+#[path = "support/records.rs"]
+mod support;
+use shieldpose::pipeline::LineError;
+use support::records;
 
 /// A field's bytes: digits, letters, spaces, tabs, the other delimiters, UTF-8 and stray bytes
 /// that make it invalid, but never a quote, a line end or the delimiter.

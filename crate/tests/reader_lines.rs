@@ -5,30 +5,12 @@
 //! 16-byte block), 1 to 40 fields (past the 32 lent without allocation), invalid UTF-8, and a
 //! quoted field holding the delimiter at any place (the fast path must hand that line to csv-core).
 
-use shieldpose::pipeline::{ChunkedCsv, Delimiter, DelimiterChoice, LineError, ReadOptions};
+#[path = "support/records.rs"]
+mod support;
+use support::records;
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
-
-type Record = (u64, Result<Vec<String>, LineError>);
-
-/// Every data row of `text` (no header line): its line and fields (or the line's error).
-fn records(text: &[u8], d: u8, chunk: usize) -> Vec<Record> {
-    let mut c = ChunkedCsv::with_options(ReadOptions {
-        header: false,
-        delimiter: DelimiterChoice::Fixed(Delimiter::Byte(d)),
-        ..ReadOptions::default()
-    });
-    let mut out = Vec::new();
-    let mut on = |_: &_, line: u64, f: Result<&[&str], LineError>| {
-        out.push((line, f.map(|f| f.iter().map(|s| s.to_string()).collect())));
-    };
-    for part in text.chunks(chunk) {
-        c.push_records(part, &mut on).expect("no header to fail");
-    }
-    c.finish_records(&mut on).expect("no header to fail");
-    out
-}
 
 /// A small deterministic generator (64-bit LCG, the high bits).
 struct Lcg(u64);

@@ -43,66 +43,24 @@ fn run(mut p: Pipeline) -> Pipeline {
     p
 }
 
-/// The deviations of a results CSV against expected.csv (the drive author's computation).
-#[allow(dead_code)]
-fn check_deviations(got: &str) {
-    let want = drive!("expected.csv");
-    let head: Vec<&str> = want.lines().next().unwrap_or_default().split(',').collect();
-    assert_eq!(got.lines().next(), want.lines().next(), "header");
-    assert_eq!(got.lines().count(), want.lines().count());
-    let mut n = 0;
-    for name in [
-        "chainage_tail_m",
-        "hdev_tail_mm",
-        "vdev_tail_mm",
-        "hdev_head_mm",
-        "vdev_head_mm",
-        "alarm",
-    ] {
-        let k = head.iter().position(|h| *h == name).expect(name);
-        for (g, w) in got.lines().zip(want.lines()).skip(1) {
-            let (g, w) = (
-                g.split(',').nth(k).unwrap_or_default(),
-                w.split(',').nth(k).unwrap_or_default(),
-            );
-            let (a, b): (f64, f64) = (g.parse().unwrap_or(f64::NAN), w.parse().unwrap_or(f64::NAN));
-            assert!(
-                (a - b).abs() <= 1e-6 * b.abs().max(1.0),
-                "{name}: {g} vs {w}"
-            );
-            n += 1;
-        }
-    }
-    assert!(n > 100);
-}
+/// The design-axis columns compared with expected.csv (the drive author's computation).
+const DEVIATIONS: [&str; 6] = [
+    "chainage_tail_m",
+    "hdev_tail_mm",
+    "vdev_tail_mm",
+    "hdev_head_mm",
+    "vdev_head_mm",
+    "alarm",
+];
 
-/// The deviations of the typed results (`table()`: a `Float64Array` per number column in
-/// `numbers`) against expected.csv, as [`check_deviations`] checks a results CSV's.
-#[cfg(any(feature = "hot", not(feature = "cold")))]
-fn check_table_deviations(table: &JsValue) {
-    let get = |o: &JsValue, k: &str| js_sys::Reflect::get(o, &JsValue::from_str(k)).expect(k);
+/// Each of [`DEVIATIONS`] as `values(name)` gives it (one value per cycle) against expected.csv's.
+fn compare_deviations(values: impl Fn(&str) -> Vec<f64>) {
     let want = drive!("expected.csv");
     let head: Vec<&str> = want.lines().next().unwrap_or_default().split(',').collect();
-    let cycles = js_sys::Array::from(&get(table, "cycle"));
-    assert_eq!(cycles.length() as usize, want.lines().count() - 1, "cycles");
-    for (i, w) in want.lines().skip(1).enumerate() {
-        assert_eq!(
-            cycles.get(i as u32).as_string().as_deref(),
-            w.split(',').next()
-        );
-    }
-    let numbers = get(table, "numbers");
     let mut n = 0;
-    for name in [
-        "chainage_tail_m",
-        "hdev_tail_mm",
-        "vdev_tail_mm",
-        "hdev_head_mm",
-        "vdev_head_mm",
-        "alarm",
-    ] {
+    for name in DEVIATIONS {
         let k = head.iter().position(|h| *h == name).expect(name);
-        let got = js_sys::Float64Array::from(get(&numbers, name)).to_vec();
+        let got = values(name);
         assert_eq!(got.len(), want.lines().count() - 1, "{name}");
         for (a, w) in got.iter().zip(want.lines().skip(1)) {
             let w = w.split(',').nth(k).unwrap_or_default();
@@ -115,6 +73,41 @@ fn check_table_deviations(table: &JsValue) {
         }
     }
     assert!(n > 100);
+}
+
+/// The deviations of a results CSV against expected.csv.
+#[allow(dead_code)]
+fn check_deviations(got: &str) {
+    let want = drive!("expected.csv");
+    assert_eq!(got.lines().next(), want.lines().next(), "header");
+    assert_eq!(got.lines().count(), want.lines().count());
+    let head: Vec<&str> = got.lines().next().unwrap_or_default().split(',').collect();
+    compare_deviations(|name| {
+        let k = head.iter().position(|h| *h == name).expect(name);
+        got.lines()
+            .skip(1)
+            .map(|l| l.split(',').nth(k).unwrap_or_default())
+            .map(|v| v.parse().unwrap_or(f64::NAN))
+            .collect()
+    });
+}
+
+/// The deviations of the typed results (`table()`: a `Float64Array` per number column in
+/// `numbers`) against expected.csv, as [`check_deviations`] checks a results CSV's.
+#[cfg(any(feature = "hot", not(feature = "cold")))]
+fn check_table_deviations(table: &JsValue) {
+    let get = |o: &JsValue, k: &str| js_sys::Reflect::get(o, &JsValue::from_str(k)).expect(k);
+    let want = drive!("expected.csv");
+    let cycles = js_sys::Array::from(&get(table, "cycle"));
+    assert_eq!(cycles.length() as usize, want.lines().count() - 1, "cycles");
+    for (i, w) in want.lines().skip(1).enumerate() {
+        assert_eq!(
+            cycles.get(i as u32).as_string().as_deref(),
+            w.split(',').next()
+        );
+    }
+    let numbers = get(table, "numbers");
+    compare_deviations(|name| js_sys::Float64Array::from(get(&numbers, name)).to_vec());
 }
 
 /// The hot module alone: the axis bytes made by the core's reader and encoder (linked into
