@@ -23,6 +23,7 @@ macro_rules! in_cold {
 mod benchmark;
 mod design_axis;
 mod error;
+mod jobs;
 mod pipeline;
 mod rings;
 #[cfg(feature = "dev-tools")]
@@ -37,6 +38,7 @@ in_hot! {
 }
 in_cold! {
     mod calibrate;
+    mod text_outputs;
     mod inspect;
     mod preview;
     mod solve_cycle;

@@ -7,7 +7,9 @@
 //! return what has accumulated since the last take (header first) and empty the buffer, at any
 //! time, so a long log needs no more memory than the JS side keeps. `resultsCsv()`,
 //! `residualsCsv()` (what was not taken), `json()`, `stderrText()` and `reportHtml()` are read
-//! after `finish()`.
+//! after `finish()` (those text outputs are the cold module's: `text_outputs.rs`; the typed
+//! results `table()`, `tablePart()`, `messages()` the hot module's; the run over two workers'
+//! exports in `jobs.rs`, the rings file in `rings.rs`, the steering in `steering.rs`).
 //! Every method throws an `Error` with the message on failure.
 
 use super::error::{err, JsError};
@@ -15,13 +17,11 @@ use super::error::{err, JsError};
 use super::typed;
 #[cfg(any(feature = "cold", not(feature = "hot")))]
 use crate::design_axis::{AxisOptions, DesignAxis};
-#[cfg(any(feature = "cold", not(feature = "hot")))]
-use crate::pipeline::{Lang, ReportOptions};
 use crate::pipeline::{Pipeline as Core, RunSummary, StreamOutputs, TableObserver};
 use std::sync::{Arc, Mutex};
 use wasm_bindgen::prelude::*;
 
-enum State {
+pub(super) enum State {
     Running(Box<Core>),
     Done(Box<RunSummary>),
     Failed,
@@ -29,7 +29,7 @@ enum State {
 
 /// An output buffer shared by the core's writer and the JS methods.
 #[derive(Clone, Default)]
-struct Buf(Arc<Mutex<Vec<u8>>>);
+pub(super) struct Buf(Arc<Mutex<Vec<u8>>>);
 
 impl std::io::Write for Buf {
     fn write(&mut self, b: &[u8]) -> std::io::Result<usize> {
@@ -46,7 +46,7 @@ impl std::io::Write for Buf {
 
 impl Buf {
     #[cfg(any(feature = "cold", not(feature = "hot")))]
-    fn take(&self) -> String {
+    pub(super) fn take(&self) -> String {
         let v = self
             .0
             .lock()
@@ -55,19 +55,19 @@ impl Buf {
         String::from_utf8(v).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
     }
     #[cfg(any(feature = "cold", not(feature = "hot")))]
-    fn text(&self) -> String {
+    pub(super) fn text(&self) -> String {
         self.0
             .lock()
             .map(|v| String::from_utf8_lossy(&v).into_owned())
             .unwrap_or_default()
     }
     #[cfg(any(feature = "cold", not(feature = "hot")))]
-    fn bytes(&self) -> Vec<u8> {
+    pub(super) fn bytes(&self) -> Vec<u8> {
         self.0.lock().map(|v| v.clone()).unwrap_or_default()
     }
     #[cfg(any(feature = "cold", not(feature = "hot")))]
     /// The bytes, leaving the buffer empty.
-    fn take_bytes(&self) -> Vec<u8> {
+    pub(super) fn take_bytes(&self) -> Vec<u8> {
         self.0
             .lock()
             .map(|mut v| std::mem::take(&mut *v))
@@ -78,14 +78,14 @@ impl Buf {
 /// The chunked pipeline (formats.md), as in `shieldpose solve`.
 #[wasm_bindgen]
 pub struct Pipeline {
-    state: State,
-    solved: usize,
-    results: Buf,
-    residuals: Buf,
-    json: Option<Buf>,
+    pub(super) state: State,
+    pub(super) solved: usize,
+    pub(super) results: Buf,
+    pub(super) residuals: Buf,
+    pub(super) json: Option<Buf>,
     report: bool,
     /// The design-axis file's name, for the report.
-    axis_file: Option<String>,
+    pub(super) axis_file: Option<String>,
     /// The typed results, filled as the cycles are solved.
     table: TableObserver,
     /// The measuring order the cycles were split by (after `endTotalStation`).
@@ -343,43 +343,6 @@ impl Pipeline {
         }
     }
 
-    /// A reader run (the first of two workers, `docs/performance.md`): the closed cycle
-    /// windows are not solved here but encoded as jobs (`takeJobs()`, the last ones from
-    /// `finishJobs()`) for a solver run's `pushJobs`. Call before `endTotalStation`.
-    #[wasm_bindgen(js_name = emitJobs)]
-    pub fn emit_jobs(&mut self) -> Result<(), JsError> {
-        self.running()?.emit_jobs().map_err(err)
-    }
-
-    /// A reader run: the encoded jobs since the last take (bytes to transfer to the solver).
-    #[wasm_bindgen(js_name = takeJobs)]
-    pub fn take_jobs(&mut self) -> Result<Vec<u8>, JsError> {
-        Ok(self.running()?.take_jobs())
-    }
-
-    /// A reader run: ends both logs; the last jobs and the reader's accounting of the logs
-    /// (rows read, rejected rows) for the solver run. The run is over afterwards.
-    #[wasm_bindgen(js_name = finishJobs)]
-    pub fn finish_jobs(&mut self) -> Result<Vec<u8>, JsError> {
-        match std::mem::replace(&mut self.state, State::Failed) {
-            State::Running(c) => c.finish_jobs().map_err(err),
-            other => {
-                self.state = other;
-                Err(JsError::new("pipeline already finished"))
-            }
-        }
-    }
-
-    /// A solver run: a reader run's job bytes, instead of the logs (set the run up as usual
-    /// first); `finish()` after the reader's last bytes.
-    #[wasm_bindgen(js_name = pushJobs)]
-    pub fn push_jobs(&mut self, bytes: &[u8]) -> Result<(), JsError> {
-        let c = self.running()?;
-        let r = c.push_jobs(bytes).map_err(err);
-        self.solved = c.cycles_solved();
-        r
-    }
-
     /// Cycles solved so far (for progress).
     #[wasm_bindgen(js_name = cyclesSolved)]
     pub fn cycles_solved(&self) -> usize {
@@ -406,74 +369,9 @@ impl Pipeline {
         }
     }
 
-    #[cfg(any(feature = "cold", not(feature = "hot")))]
-    /// The results CSV written since the last take (the header comes with the first), and
-    /// empties the buffer. Works while running and after `finish()`.
-    #[wasm_bindgen(js_name = takeResultsCsv)]
-    pub fn take_results_csv(&self) -> String {
-        self.results.take()
-    }
-
-    #[cfg(any(feature = "cold", not(feature = "hot")))]
-    /// The residuals CSV written since the last take, and empties the buffer.
-    #[wasm_bindgen(js_name = takeResidualsCsv)]
-    pub fn take_residuals_csv(&self) -> String {
-        self.residuals.take()
-    }
-
-    #[cfg(any(feature = "cold", not(feature = "hot")))]
-    /// After `finish()`: the results CSV not yet taken (the whole file without takes).
-    #[wasm_bindgen(js_name = resultsCsv)]
-    pub fn results_csv(&self) -> Result<String, JsError> {
-        self.output()?;
-        Ok(self.results.text())
-    }
-
-    #[cfg(any(feature = "cold", not(feature = "hot")))]
-    /// After `finish()`: the residuals CSV not yet taken (the whole file without takes).
-    #[wasm_bindgen(js_name = residualsCsv)]
-    pub fn residuals_csv(&self) -> Result<String, JsError> {
-        self.output()?;
-        Ok(self.residuals.text())
-    }
-
     #[wasm_bindgen(js_name = stderrText)]
     pub fn stderr_text(&self) -> Result<String, JsError> {
         Ok(self.output()?.stderr_text())
-    }
-
-    #[cfg(any(feature = "cold", not(feature = "hot")))]
-    /// The JSON export (throws when `setOutputs` turned it off).
-    pub fn json(&self) -> Result<String, JsError> {
-        let out = self.output()?;
-        let cycles = self
-            .json
-            .as_ref()
-            .ok_or_else(|| JsError::new("the JSON export was turned off (setOutputs)"))?
-            .bytes();
-        let mut doc = Vec::new();
-        out.write_json(&mut cycles.as_slice(), &mut doc)
-            .map_err(err)?;
-        String::from_utf8(doc).map_err(err)
-    }
-
-    #[cfg(any(feature = "cold", not(feature = "hot")))]
-    /// The HTML report (throws when `setOutputs` turned it off); `lang`: `"en"` (default) or
-    /// `"zh"` (a browser language such as `"zh-CN"` works too).
-    #[wasm_bindgen(js_name = reportHtml)]
-    pub fn report_html(&self, lang: Option<String>) -> Result<String, JsError> {
-        let lang = match lang.as_deref() {
-            None | Some("") => Lang::En,
-            Some(l) => l.parse().map_err(err)?,
-        };
-        let opts = ReportOptions {
-            lang,
-            axis_file: self.axis_file.clone(),
-            axis_unit: None,
-        };
-        self.output()?
-            .report_html_with(&opts)
-            .ok_or_else(|| JsError::new("the report was turned off (setOutputs)"))
     }
 
     #[cfg(any(feature = "hot", not(feature = "cold")))]
@@ -528,45 +426,5 @@ impl Pipeline {
     /// (`code`: the core's stable reason code), the failed cycles and the warnings.
     pub fn messages(&self) -> Result<typed::JsRunMessages, JsError> {
         typed::messages(self.output()?).map_err(|e| JsError::new(&e.to_string()))
-    }
-
-    #[cfg(any(feature = "cold", not(feature = "hot")))]
-    /// After `finish()`: the results CSV not yet taken, as bytes (UTF-8, for a download Blob),
-    /// and empties the buffer.
-    #[wasm_bindgen(js_name = resultsCsvBytes)]
-    pub fn results_csv_bytes(&self) -> Result<Vec<u8>, JsError> {
-        self.output()?;
-        Ok(self.results.take_bytes())
-    }
-
-    #[cfg(any(feature = "cold", not(feature = "hot")))]
-    /// After `finish()`: the residuals CSV not yet taken, as bytes; empties the buffer.
-    #[wasm_bindgen(js_name = residualsCsvBytes)]
-    pub fn residuals_csv_bytes(&self) -> Result<Vec<u8>, JsError> {
-        self.output()?;
-        Ok(self.residuals.take_bytes())
-    }
-
-    #[cfg(any(feature = "cold", not(feature = "hot")))]
-    /// `json()` as bytes.
-    #[wasm_bindgen(js_name = jsonBytes)]
-    pub fn json_bytes(&self) -> Result<Vec<u8>, JsError> {
-        let out = self.output()?;
-        let json = self
-            .json
-            .as_ref()
-            .ok_or_else(|| JsError::new("the JSON export was turned off (setOutputs)"))?;
-        let cycles = json.take_bytes();
-        let mut doc = Vec::new();
-        out.write_json(&mut cycles.as_slice(), &mut doc)
-            .map_err(err)?;
-        Ok(doc)
-    }
-
-    #[cfg(any(feature = "cold", not(feature = "hot")))]
-    /// `reportHtml(lang)` as bytes.
-    #[wasm_bindgen(js_name = reportHtmlBytes)]
-    pub fn report_html_bytes(&self, lang: Option<String>) -> Result<Vec<u8>, JsError> {
-        Ok(self.report_html(lang)?.into_bytes())
     }
 }
