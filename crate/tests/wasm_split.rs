@@ -145,20 +145,26 @@ fn the_hot_pipeline_takes_the_axis_as_bytes() {
     assert!(e.contains("encoded design axis"), "{e}");
 }
 
-/// The cold module alone: its reader's bytes decode to the file's axis; a broken file is a
-/// located error; its `Pipeline` makes the report with the axis.
+/// The drive's axis file as the cold module's `designAxisGeometry` encodes it.
 #[cfg(any(feature = "cold", not(feature = "hot")))]
-#[wasm_bindgen_test]
-fn the_cold_reader_and_report() {
-    use shieldpose::design_axis::{encoding, DesignAxis};
-    let g = shieldpose::wasm::design_axis_geometry(
+fn drive_geometry() -> Vec<u8> {
+    shieldpose::wasm::design_axis_geometry(
         drive!("project.json"),
         "axis.xml",
         drive!("axis.xml").as_bytes(),
         None,
     )
     .map_err(message)
-    .expect("geometry");
+    .expect("geometry")
+}
+
+/// The cold module alone: its reader's bytes decode to the file's axis; a broken file is a
+/// located error; its `Pipeline` makes the report with the axis.
+#[cfg(any(feature = "cold", not(feature = "hot")))]
+#[wasm_bindgen_test]
+fn the_cold_reader_and_report() {
+    use shieldpose::design_axis::{encoding, DesignAxis};
+    let g = drive_geometry();
     let axis = DesignAxis::parse(drive!("axis.xml").as_bytes(), "axis.xml", None).expect("axis");
     assert_eq!(encoding::decode(&g), Ok(axis));
     let e = shieldpose::wasm::design_axis_geometry(
@@ -196,14 +202,7 @@ fn one_read_gives_the_info_and_the_geometry() {
     .expect("read");
     let get = |k: &str| js_sys::Reflect::get(&r, &JsValue::from_str(k)).expect(k);
     let geometry = js_sys::Uint8Array::from(get("geometry")).to_vec();
-    let g = shieldpose::wasm::design_axis_geometry(
-        drive!("project.json"),
-        "axis.xml",
-        drive!("axis.xml").as_bytes(),
-        None,
-    )
-    .map_err(message)
-    .expect("geometry");
+    let g = drive_geometry();
     assert_eq!(geometry, g);
     let info = get("info");
     let field = |k: &str| js_sys::Reflect::get(&info, &JsValue::from_str(k)).expect(k);
@@ -238,14 +237,7 @@ fn one_read_gives_the_info_and_the_geometry() {
 #[cfg(not(any(feature = "hot", feature = "cold")))]
 #[wasm_bindgen_test]
 fn through_both_modules_the_outputs_are_byte_identical() {
-    let g = shieldpose::wasm::design_axis_geometry(
-        drive!("project.json"),
-        "axis.xml",
-        drive!("axis.xml").as_bytes(),
-        None,
-    )
-    .map_err(message)
-    .expect("geometry");
+    let g = drive_geometry();
     let mut a = new_pipeline();
     a.set_design_axis_geometry("axis.xml", &g)
         .map_err(message)

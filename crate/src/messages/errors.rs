@@ -15,7 +15,7 @@ use crate::design_axis::{
 };
 use crate::pipeline::import::MappingProblem;
 use crate::pipeline::timefmt::TimeFormatError;
-use crate::pipeline::{LineError, PipelineError, ProjectProblem, Reason, RingReason, RingsError};
+use crate::pipeline::{LineError, PipelineError, ProjectProblem, RingReason, RingsError};
 
 /// One copy of the construction for the few hundred messages below (keeps the wasm small).
 #[inline(never)]
@@ -165,11 +165,9 @@ impl RingReason {
     /// The typed message of a rings-file row's problem.
     pub fn message(&self) -> Message {
         match self {
-            RingReason::Line(e) => e.message(),
+            RingReason::Field(r) => r.message(),
             RingReason::Header(e) => m("rings.header").with("reason", e.message()),
             RingReason::Missing => m("rings.missing"),
-            RingReason::Number(t) => Reason::Number(t.clone()).message(),
-            RingReason::NonFinite(t) => Reason::NonFinite(t.clone()).message(),
             RingReason::SameChainage {
                 name,
                 other,

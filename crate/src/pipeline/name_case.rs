@@ -26,7 +26,7 @@ fn fold(c: char) -> char {
 
 /// Whether two column names are the same ignoring case.
 pub fn same_name(a: &str, b: &str) -> bool {
-    (a.len() == b.len() && a.eq_ignore_ascii_case(b)) || a.chars().map(fold).eq(b.chars().map(fold))
+    a.chars().map(fold).eq(b.chars().map(fold))
 }
 
 #[cfg(test)]

@@ -3,8 +3,7 @@
 //! tab), but like a design axis it is never read in part: any bad row stops the run with
 //! `PATH:LINE:COLUMN: REASON`.
 
-use super::reader::quote_field;
-use super::{ChunkedCsv, Fields, Header, LineError};
+use super::{ChunkedCsv, Fields, Header, LineError, Reason};
 use crate::steering::rings::Ring;
 use thiserror::Error;
 
@@ -33,19 +32,15 @@ pub enum RingsError {
 /// What is wrong with a row of the rings file.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum RingReason {
-    /// The physical line cannot be split into fields.
+    /// A reason a log's row has too: the line cannot be split into fields, or the chainage is
+    /// not a (finite) number.
     #[error("{0}")]
-    Line(LineError),
+    Field(Reason),
     /// The header line itself cannot be split.
     #[error("header: {0}")]
     Header(LineError),
     #[error("missing field")]
     Missing,
-    /// Not a number (the field's text, cut to 60 characters).
-    #[error("unparsable number '{0}'")]
-    Number(String),
-    #[error("non-finite value '{0}'")]
-    NonFinite(String),
     /// Two rings at one chainage (the other's name and line).
     #[error("ring {name} has the chainage of ring {other} (line {other_line}): {chainage_m}")]
     SameChainage {
@@ -68,8 +63,8 @@ fn parse_number(s: &str, decimal_comma: bool) -> Result<f64, RingReason> {
         .all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E'));
     match super::float_parse::parse_f64(&t) {
         Some(v) if v.is_finite() && plain => Ok(v),
-        Some(_) if plain => Err(RingReason::NonFinite(s.to_string())),
-        _ => Err(RingReason::Number(quote_field(s))),
+        Some(_) if plain => Err(RingReason::Field(Reason::NonFinite(s.to_string()))),
+        _ => Err(RingReason::Field(Reason::number(s))),
     }
 }
 
@@ -107,7 +102,7 @@ pub fn parse_rings(bytes: &[u8], path: &str) -> Result<Vec<Ring>, RingsError> {
         let fields = match fields {
             Ok(f) => f,
             Err(e) => {
-                error = Some(row_err("-", RingReason::Line(e)));
+                error = Some(row_err("-", RingReason::Field(Reason::Line(e))));
                 return;
             }
         };

@@ -10,6 +10,21 @@ in_cold! {
     use crate::design_axis::{encoding, AxisInfo, AxisOptions, DesignAxis};
     use wasm_bindgen::prelude::*;
 
+    /// The axis file read as the run reads it: with the project's `design_axis.linear_unit`.
+    fn read(
+        project_json: &str,
+        file_name: &str,
+        bytes: &[u8],
+        alignment: Option<String>,
+    ) -> Result<(DesignAxis, AxisOptions), JsError> {
+        let opts = AxisOptions {
+            alignment,
+            linear_unit: crate::pipeline::linear_unit_of(project_json),
+        };
+        let axis = DesignAxis::parse_with(bytes, file_name, &opts).map_err(err)?;
+        Ok((axis, opts))
+    }
+
     /// The axis file read once for the app, when the user chooses it: `{ info, geometry }`,
     /// what the app shows about it ([`AxisInfo`], a plain object) and the bytes of
     /// `designAxisGeometry` for the run, both of the file read with the project's
@@ -21,11 +36,7 @@ in_cold! {
         bytes: &[u8],
         alignment: Option<String>,
     ) -> Result<JsValue, JsError> {
-        let opts = AxisOptions {
-            alignment,
-            linear_unit: crate::pipeline::linear_unit_of(project_json),
-        };
-        let axis = DesignAxis::parse_with(bytes, file_name, &opts).map_err(err)?;
+        let (axis, opts) = read(project_json, file_name, bytes, alignment)?;
         let info = AxisInfo::of(&axis, bytes, &opts);
         let info = serde::Serialize::serialize(&info, &serde_wasm_bindgen::Serializer::json_compatible())
             .map_err(|e| JsError::new(&e.to_string()))?;
@@ -47,11 +58,7 @@ in_cold! {
         bytes: &[u8],
         alignment: Option<String>,
     ) -> Result<Vec<u8>, JsError> {
-        let opts = AxisOptions {
-            alignment,
-            linear_unit: crate::pipeline::linear_unit_of(project_json),
-        };
-        let axis = DesignAxis::parse_with(bytes, file_name, &opts).map_err(err)?;
+        let (axis, _) = read(project_json, file_name, bytes, alignment)?;
         Ok(encoding::encode(&axis))
     }
 }
