@@ -28,6 +28,23 @@ function cliSteering() {
 
 const num = (s: string | null | undefined) => (s === null || s === undefined || s === '' || s === 'null' ? null : Number(s));
 
+/** A CSV field as the ring table shows it: signed, `d` decimals, `—` for an empty field
+ * (written here from the CSV's text, not through the app's formatting). */
+const sgn = (v: string, d = 0) => {
+  if (v === '') return '—';
+  const a = Math.abs(Number(v)).toFixed(d);
+  return Number(a) === 0 ? a : `${Number(v) > 0 ? '+' : '−'}${a}`;
+};
+
+/** A fresh page (`query`: the URL's), a new project, and the design-axis drive (its files, or
+ * `files` instead) imported and solved. */
+async function solveDrive(page: Page, files: { ts?: string; rings?: string } = {}, query = '') {
+  await page.goto(`./${query}`);
+  await ready(page);
+  await page.getByRole('button', { name: 'New project', exact: true }).click();
+  await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml`, ...files });
+}
+
 /** The guidance card of cycle `c` (selected) shows the CLI's steering rows `mine`: the arrows
  * on the crosshair and the per-ring panel. */
 async function expectSteering(page: Page, cli: ReturnType<typeof cliSteering>, c: string) {
@@ -67,10 +84,7 @@ test('steering: target arrows, per-ring prognosis and correction, dashed curve e
   test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
   test.skip(!CLI, `no native CLI in ${target} (cargo build --bin shieldpose)`);
   const cli = cliSteering();
-  await page.goto('./');
-  await ready(page);
-  await page.getByRole('button', { name: 'New project', exact: true }).click();
-  await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
+  await solveDrive(page);
   await tab(page, 'Results');
   await showPlots(page);
   for (const c of ['19', '4', '45']) {
@@ -116,10 +130,7 @@ test('steering of a saved run: after a reload the core makes it again from the s
   test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
   test.skip(!CLI, `no native CLI in ${target} (cargo build --bin shieldpose)`);
   const cli = cliSteering();
-  await page.goto('./');
-  await ready(page);
-  await page.getByRole('button', { name: 'New project', exact: true }).click();
-  await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
+  await solveDrive(page);
   await tab(page, 'Results');
   const cycles = page.getByRole('table', { name: 'Cycle results', exact: true });
   await cycles.locator('tbody tr[data-cycle="19"] button.cyc').click();
@@ -138,10 +149,7 @@ test('steering of a saved run: after a reload the core makes it again from the s
 
 test('steering settings in the project view reach the run: ring length and rings ahead', async ({ page }) => {
   test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
-  await page.goto('./');
-  await ready(page);
-  await page.getByRole('button', { name: 'New project', exact: true }).click();
-  await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
+  await solveDrive(page);
   await tab(page, 'Project');
   const ring = page.getByLabel('Ring length (m)', { exact: true });
   await expect(ring).toBeVisible();
@@ -186,20 +194,12 @@ test('ring table: a log with a ring column gives the CLI\'s --ring-table, keyboa
   const want = parseCsv(readFileSync(join(d, 'rings.csv'), 'utf8'));
   const col = (name: string) => want.header.indexOf(name);
   expect(want.rows.length).toBe(15);
-  await page.goto('./');
-  await ready(page);
-  await page.getByRole('button', { name: 'New project', exact: true }).click();
-  await importAndSolve(page, { project: `${D}project.json`, ts, incl: `${D}incl.csv`, axis: `${D}axis.xml` });
+  await solveDrive(page, { ts });
   await tab(page, 'Results');
   const card = page.locator('section.rings');
   await expect(card.getByRole('heading', { name: 'Rings (15)' })).toBeVisible();
   const trs = card.locator('tbody tr');
   await expect(trs).toHaveCount(15);
-  const sgn = (v: string, d = 0) => {
-    if (v === '') return '—';
-    const a = Math.abs(Number(v)).toFixed(d);
-    return Number(a) === 0 ? a : `${Number(v) > 0 ? '+' : '−'}${a}`;
-  };
   for (let k = 0; k < 15; k++) {
     const r = want.rows[k];
     const tr = trs.nth(k);
@@ -248,11 +248,6 @@ test('a rings file in the app: the ring table is the CLI\'s --rings --ring-table
   const built = want.rows.filter((r) => Number(r[col('cycles')]) > 0);
   expect(built.length).toBeGreaterThan(3);
   expect(built.length).toBeLessThan(want.rows.length);
-  const sgn = (v: string) => {
-    if (v === '') return '—';
-    const a = Math.abs(Number(v)).toFixed(0);
-    return Number(a) === 0 ? a : `${Number(v) > 0 ? '+' : '−'}${a}`;
-  };
   const expectTable = async () => {
     const card = page.locator('section.rings');
     await expect(card.getByRole('heading', { name: `Rings (${built.length})` })).toBeVisible();
@@ -270,10 +265,7 @@ test('a rings file in the app: the ring table is the CLI\'s --rings --ring-table
     }
   };
   for (const q of ['', '?workers=1']) {
-    await page.goto(`./${q}`);
-    await ready(page);
-    await page.getByRole('button', { name: 'New project', exact: true }).click();
-    await importAndSolve(page, { project: `${D}project.json`, ts: `${D}ts.csv`, incl: `${D}incl.csv`, axis: `${D}axis.xml`, rings });
+    await solveDrive(page, { rings }, q);
     await tab(page, 'Results');
     await expectTable();
   }

@@ -3,8 +3,7 @@
 // run (cold.ts readAxisFile); the core's `designAxisRead` (crate/src/wasm/design_axis.rs,
 // crate/src/design_axis/mod.rs AxisInfo) says which alignment it read, the chainages it covers,
 // its unit and warnings — or why the file cannot be read, in the UI language (the core's typed
-// message). No rule here: the reading is the
-// core's, this module only shows it.
+// message). No rule here: the reading is the core's, this module only shows it.
 import { h } from './dom';
 import { t, coreMessage, failureText } from './i18n';
 import { failureOf, type Failure } from './core-error';

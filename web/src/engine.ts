@@ -12,6 +12,7 @@ import type { SteeringRow } from './steering';
 import { detailByName, steeringLookup, withSteering, isStoredOutput, packTable, unpackTable, type CycleDetail, type ResultTable, type RunSummary, type StoredOutput } from './results';
 import { assemble, Assembly, prepare, type Prepared } from './parts';
 import { withAxisGeometry } from './cold';
+import { loadCore } from './core';
 import { fromWire, type WireError } from './core-error';
 
 export { CancelledError };
@@ -82,6 +83,11 @@ function workersWanted(): 1 | 2 {
   const q = typeof location === 'object' ? new URLSearchParams(location.search).get('workers') : null;
   return q === '1' ? 1 : 2;
 }
+
+/** The main-thread fallback's pipelines: the core loaded on the main thread (core.ts, the same
+ * instance as the project check's), and a yield to the event loop between chunks. */
+const hereFactory = async () => wasmFactory((await loadCore(loadWasmBytes)).Pipeline);
+const yieldHere = () => new Promise<void>((r) => setTimeout(r, 0));
 
 export class Engine {
   private worker: Worker | null = null;
@@ -282,10 +288,8 @@ export class Engine {
     performance.measure('shieldpose:axis', { start: a0, end: performance.now() });
     if (seq !== this.runSeq) throw new CancelledError();
     return this.start(onProgress, (id, key) => ({ type: 'run', id, key, ...input }), input, async (job, key) => {
-      const core = await import('../pkg/shieldpose.js');
-      await core.default({ module_or_path: await loadWasmBytes() });
-      const out = await runPipeline(wasmFactory(core.Pipeline), input, job.onProgress, {
-        between: () => new Promise((r) => setTimeout(r, 0)),
+      const out = await runPipeline(await hereFactory(), input, job.onProgress, {
+        between: yieldHere,
         isCancelled: () => !!job.cancelled,
       });
       this.local?.free?.();
@@ -340,11 +344,7 @@ export class Engine {
     if (asked) return asked.answer;
     const local = this.local;
     if (!local || local.key !== key) return undefined;
-    return steeringRows(local, cycle, async () => {
-      const core = await import('../pkg/shieldpose.js');
-      await core.default({ module_or_path: await loadWasmBytes() });
-      return wasmFactory(core.Pipeline);
-    }, () => this.local === local, { between: () => new Promise((r) => setTimeout(r, 0)) });
+    return steeringRows(local, cycle, hereFactory, () => this.local === local, { between: yieldHere });
   }
 
   private async start(onProgress: (p: Progress) => void, msg: (id: number, key: string) => ToWorker, input: RunInput | undefined, here: (job: Job, key: string) => Promise<Prepared>): Promise<RunSummary> {

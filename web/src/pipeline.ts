@@ -16,7 +16,7 @@ export type DriveLike = Pick<Pipeline, 'pushTotalStation' | 'endTotalStation' | 
   // the cold module's: the axis readers, the JSON export and the report
   & Partial<Pick<ColdPipeline, 'setDesignAxis' | 'reportHtmlBytes' | 'setJsonOnly' | 'takeJsonCycles' | 'jsonHead' | 'jsonTail'
     // the CSVs on request (runCsvExport; the hot module writes no CSV text)
-    | 'setCsvOnly' | 'takeResultsCsvBytes' | 'takeResidualsCsvBytes' | 'takeResultsCsv' | 'takeResidualsCsv'>>;
+    | 'setCsvOnly' | 'takeResultsCsvBytes' | 'takeResidualsCsvBytes'>>;
 
 /** What runPipeline uses of the hot module's class. */
 export type PipelineLike = DriveLike & Pick<Pipeline, 'table' | 'messages' | 'stderrText'>

@@ -65,13 +65,18 @@ export function fileZone(id: string, label: string, current: File | null, set: (
   return zone;
 }
 
-export function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
+/** A new input file: a run in progress is cancelled (it read the old one), Undo is dropped. */
+function beforeNewInput() {
   if (engine.busy) {
     engine.cancel();
     S.running = false;
     announce(() => t('logs.cancelled'));
   }
   dropUndo();
+}
+
+export function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
+  beforeNewInput();
   const r = afterLogChoice({ ts: S.ts, incl: S.incl, axis: S.axis }, which, f);
   S.ts = r.inputs.ts;
   S.incl = r.inputs.incl;
@@ -93,12 +98,7 @@ export function setLog(which: 'ts' | 'incl' | 'axis', f: File | null) {
 /** The rings file (docs/steering.md "Ring table"): read by the core with the design axis when
  * the logs are solved; `null` removes it. */
 export function setRings(f: File | null) {
-  if (engine.busy) {
-    engine.cancel();
-    S.running = false;
-    announce(() => t('logs.cancelled'));
-  }
-  dropUndo();
+  beforeNewInput();
   S.rings = f;
   void store.set('rings', f);
   keepFocus(renderLogs, f ? undefined : 'rings-file');

@@ -111,14 +111,12 @@ export function attachSteering(card: HTMLElement, c: CycleInfo | null, tol: numb
     if (rows?.length || !out) return show(rows);
     const note = h('p', { class: 'muted steer-wait', 'aria-live': 'polite' }, t('steer.computing'));
     const later = setTimeout(() => { if (S.selected === c.cycle) card.querySelector('.guide-side')?.append(note); }, 150);
-    void engine.steering(out.key, c.cycle).then((r) => {
-      clearTimeout(later);
-      note.remove();
-      if (S.out === out) show(r);
-    }, () => {
-      clearTimeout(later);
-      note.remove();
-    });
+    void engine.steering(out.key, c.cycle)
+      .then((r) => { if (S.out === out) show(r); }, () => { /* the worker was replaced: the next selection asks again */ })
+      .finally(() => {
+        clearTimeout(later);
+        note.remove();
+      });
   };
   const d = cycleDetail(c.cycle);
   if (d instanceof Promise) void d.then((x) => orAsk(x?.steering));
