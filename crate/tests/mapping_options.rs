@@ -410,6 +410,8 @@ fn accelerations_radian_units_and_the_range() {
     );
     let (st, _) = read_incl(&p, "time,roll,pitch\n1,0,0\n2,-91,95\n");
     assert_eq!(st.rejections[0].column, "roll");
+    let (st, _) = read_incl(&p, "time,pitch,roll\n1,0,0\n2,-91,95\n");
+    assert_eq!(st.rejections[0].column, "pitch");
     let mut j = base();
     j["inclinometer"]["range_deg"] = serde_json::json!(5);
     let p = Project::parse(&j.to_string()).unwrap();

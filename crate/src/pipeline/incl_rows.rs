@@ -248,8 +248,12 @@ impl InclRows {
             .filter(|&k| r[k].abs() > self.range_deg)
             .map(|k| (k, names[k]))
             .collect();
-        if let Some(cols) = &self.cols {
-            bad.sort_by_key(|(_, n)| cols.index_of_name(n));
+        // In header order: at most two readings, so a swap (a stable sort here would be the
+        // only instance of the standard library's stable sort in the app's wasm, about 5 KB gzip).
+        if let (Some(cols), [a, b]) = (&self.cols, bad.as_mut_slice()) {
+            if cols.index_of_name(b.1) < cols.index_of_name(a.1) {
+                std::mem::swap(a, b);
+            }
         }
         match bad.first() {
             Some(&(_, name)) => Err((

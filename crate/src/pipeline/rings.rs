@@ -109,7 +109,9 @@ pub fn parse_rings(bytes: &[u8], path: &str) -> Result<Vec<Ring>, RingsError> {
         let get = |i: usize| fields.get(i).copied().filter(|s| !s.is_empty());
         // The first bad field in header order is named.
         let mut order = [(ri, true), (ci, false)];
-        order.sort_by_key(|o| o.0);
+        if ci < ri {
+            order.swap(0, 1);
+        }
         let mut name = None;
         let mut chainage = None;
         for (i, is_ring) in order {
@@ -198,6 +200,11 @@ mod tests {
         assert_eq!(e.to_string(), "r.csv:3:chainage_m: unparsable number 'x'");
         let e = parse_rings(b"ring,chainage_m\n1,10\n,11\n", "r.csv").unwrap_err();
         assert_eq!(e.to_string(), "r.csv:3:ring: missing field");
+        // both fields bad: the first in header order is named, whichever column comes first
+        let e = parse_rings(b"ring,chainage_m\n,x\n", "r.csv").unwrap_err();
+        assert_eq!(e.to_string(), "r.csv:2:ring: missing field");
+        let e = parse_rings(b"chainage_m,ring\nx,\n", "r.csv").unwrap_err();
+        assert_eq!(e.to_string(), "r.csv:2:chainage_m: unparsable number 'x'");
         let e = parse_rings(b"ring,chainage\n1,10\n", "r.csv").unwrap_err();
         assert_eq!(e.to_string(), "r.csv:1: header has no 'chainage_m' column");
         let e = parse_rings(b"ring,chainage_m\n1,10\n2,10\n", "r.csv").unwrap_err();

@@ -30,7 +30,7 @@ use super::segment::{CycleDef, Segmenter};
 use crate::design_axis::{DesignAxis, LinearUnit};
 pub use solver::CycleTap;
 use solver::{Sink, Solver, Tap, Worker};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, VecDeque};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
 use streamer::Streamer;
@@ -129,7 +129,7 @@ impl Pipeline {
         let solver = Box::new(Solver {
             project: project.clone(),
             axis: None,
-            pending: BTreeMap::new(),
+            pending: VecDeque::new(),
             next_emit: 0,
             sink: Sink::Collect(Vec::new()),
             observers: Default::default(),

@@ -9,7 +9,7 @@ use crate::pipeline::project::Project;
 use crate::pipeline::results::{AxisColumns, CycleResult, Outcome};
 use crate::pipeline::segment::CycleDef;
 use crate::pipeline::solve::solve_keeping;
-use std::collections::BTreeMap;
+use std::collections::VecDeque;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
 
@@ -118,8 +118,10 @@ impl Worker {
 pub(super) struct Solver {
     pub(super) project: Arc<Project>,
     pub(super) axis: Option<Arc<DesignAxis>>,
-    /// Solved cycles not yet emitted (the reorder buffer) and the next cycle to emit.
-    pub(super) pending: BTreeMap<usize, CycleResult>,
+    /// Solved cycles not yet emitted (the reorder buffer: slot `k` holds cycle `next_emit + k`)
+    /// and the next cycle to emit. A deque, not a map: the cycles come nearly in order, and the
+    /// wasm holds no B-tree for it (about 2 KB gzip of the app's first load).
+    pub(super) pending: VecDeque<Option<CycleResult>>,
     pub(super) next_emit: usize,
     pub(super) sink: Sink,
     /// Extra per-cycle outputs ([`super::Pipeline::observe`]).
@@ -175,10 +177,20 @@ impl Solver {
             }
             s.design_axis = Some(a);
         }
-        self.pending.insert(i, r);
-        while let Some(r) = self.pending.remove(&self.next_emit) {
-            self.next_emit += 1;
-            self.emit(r);
+        // each cycle is solved once, so `i >= next_emit` and its slot is empty
+        let Some(k) = i.checked_sub(self.next_emit) else {
+            debug_assert!(false, "cycle {i} solved twice");
+            return;
+        };
+        if self.pending.len() <= k {
+            self.pending.resize_with(k + 1, || None);
+        }
+        self.pending[k] = Some(r);
+        while let Some(Some(_)) = self.pending.front() {
+            if let Some(Some(r)) = self.pending.pop_front() {
+                self.next_emit += 1;
+                self.emit(r);
+            }
         }
         self.solved.fetch_add(1, Ordering::Relaxed);
     }
