@@ -36,6 +36,25 @@ function noGlueWasmUrl(): Plugin {
   };
 }
 
+type ModuleInfoOf = (id: string) => { importedIds: readonly string[] } | null;
+let closure: Set<string> | null = null;
+/** worker.ts and the modules it imports statically (Rollup's module ids). */
+function workerClosure(info: ModuleInfoOf): Set<string> {
+  if (closure) return closure;
+  const root = fileURLToPath(new URL('./src/worker.ts', import.meta.url));
+  const seen = new Set<string>();
+  const visit = (id: string) => {
+    if (seen.has(id)) return;
+    const m = info(id);
+    if (!m) return;
+    seen.add(id);
+    m.importedIds.forEach(visit);
+  };
+  visit(root);
+  if (seen.size > 0) closure = seen;
+  return seen;
+}
+
 function csp(single: boolean): Plugin {
   return {
     name: 'shieldpose-csp',
@@ -112,6 +131,11 @@ export default defineConfig(({ mode }) => {
       reportCompressedSize: false,
       // which files the first page load fetches (scripts/budget.mjs: initial vs total)
       manifest: !single,
+      // The core worker (worker.ts) and every module it imports in one chunk, which the page
+      // imports and the workers load as their module (engine.ts coreWorker): one copy of the run's
+      // code and of the wasm glue in the first load. The chunk imports no other chunk (the
+      // closure of its static imports is in it), so a worker never runs the page's code.
+      rollupOptions: single ? {} : { output: { manualChunks: (id, { getModuleInfo }) => (workerClosure(getModuleInfo).has(id) ? 'run' : undefined) } },
     },
     test: {
       include: ['test/**/*.test.ts'],

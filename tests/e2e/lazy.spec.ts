@@ -53,6 +53,13 @@ test('the first load fetches only the hot module; the report brings the cold one
   expect(assets(requests).filter((f) => !isPlotsChunk(f))).toEqual(b.initial.filter((f) => f !== 'sw.js').sort());
   expect(await page.evaluate(() => document.documentElement.dataset.coldLoaded)).toBeUndefined();
   expect(await shown(page)).toEqual([]);
+  // the example ran in a worker whose module is the page's own run chunk (engine.ts coreWorker;
+  // no second copy of the run's code or of the glue), not on the main thread
+  const run = b.initial.find((f) => /(^|\/)run-[^/]*\.js$/.test(f));
+  expect(run).toBeTruthy();
+  expect(page.workers().map((w) => new URL(w.url()).pathname.replace(/^\//, ''))).toContain(run);
+  await tab(page, 'Logs');
+  await expect(page.getByText('Running on the main thread', { exact: false })).toHaveCount(0);
   await tab(page, 'Export');
 
   // first need: the report (the CSVs too: made on request by the cold module, below). The cold wasm is held back until the loading line has been seen
@@ -198,17 +205,25 @@ test('a broken axis file is refused by the cold reader with its line, before the
   await expect(page.getByRole('status')).toContainText('broken.xml:', { timeout: 60_000 });
 });
 
-test('the Project and Export tabs are chunks of their own: fetched when the tab is shown, and drawn', async ({ page, requests }) => {
+test('the Logs, Project and Export tabs are chunks of their own: fetched when the tab is shown, and drawn', async ({ page, requests }) => {
   const isProjectChunk = (f: string) => /(^|\/)view-project-[^/]*\.js$/.test(f);
   const isExportChunk = (f: string) => /(^|\/)view-export-[^/]*\.js$/.test(f);
+  const isLogsChunk = (f: string) => /(^|\/)view-logs-[^/]*\.js$/.test(f) && !/view-logs-parts-/.test(f);
   expect(budget().lazy.some(isProjectChunk)).toBe(true);
   expect(budget().lazy.some(isExportChunk)).toBe(true);
+  expect(budget().lazy.some(isLogsChunk)).toBe(true);
   await page.goto('./');
   await ready(page);
   await expect(page.getByRole('table', { name: 'Cycle results', exact: true }).locator('tbody tr')).toHaveCount(60);
   await page.waitForLoadState('networkidle');
   expect(assets(requests).some(isProjectChunk)).toBe(false);
   expect(assets(requests).some(isExportChunk)).toBe(false);
+  expect(assets(requests).some(isLogsChunk)).toBe(false);
+  await tab(page, 'Logs');
+  // the example's files listed in their zones, and the run's summary
+  await expect(page.getByRole('button', { name: 'Solve', exact: true })).toBeVisible();
+  await expect(page.locator('#panel-logs')).toContainText('ts.csv');
+  expect(assets(requests).some(isLogsChunk)).toBe(true);
   await tab(page, 'Export');
   await expect(page.getByRole('button', { name: 'Download results CSV', exact: true })).toBeVisible();
   expect(assets(requests).some(isExportChunk)).toBe(true);

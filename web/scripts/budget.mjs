@@ -14,6 +14,12 @@
 //   summary in the hot module, header names matched with ASCII case folding, the catalogue's
 //   Chinese with the i18n-zh chunk, the Project and Export tabs as chunks, one float parser;
 //   docs/performance.md "Round 2 session 5: the first load"), so the guard is 355 KB.
+//   341.7 KB after session 5 (LLVM's inline threshold 20); 328.7 KB in round 2 session 6
+//   (docs/performance.md "Round 2 session 6: the first load under 330 KB"): no stable sort and no
+//   B-tree in the hot module's run (-7.6 KB of wasm), the core worker loading the page's own run
+//   chunk instead of an inlined second copy of the run's code and the glue (-3.3 KB), the Logs tab
+//   as a chunk of its own (-1.9 KB), a rejection's params without a map type (-0.7 KB). The guard
+//   is issue 12's goal, 330 KB.
 //   The lazily loaded chunks of the app's own JS (view-logs-parts, plots, i18n-zh) count in total
 //   only: a Chinese first load fetches i18n-zh (12.6 KB with the core's Chinese texts) too; the
 //   Project and Export tabs (view-project, view-export) come when the tab is first shown.
@@ -21,7 +27,8 @@
 //   export, design-axis readers, calibration check, import preview; cold.ts) and its chunks,
 //   which the service worker precaches after the first visit. A guard against growth: 939.0 KB on
 //   branch size, 962.2 KB after merging main at 02:4x; 931.0 KB after session 5's branch size,
-//   892.3 KB with LLVM's inline threshold 20 (.cargo/config.toml), so 895 KB.
+//   892.3 KB with LLVM's inline threshold 20 (.cargo/config.toml), so 895 KB; 875.9 KB in
+//   session 6, so 880 KB.
 // History: round 2 took the single module from 275 KB to 445 KB gzip (limit 350 → 560 KB); round
 // 2 session 2 to 607.3 KB (limit 612 KB, docs/performance.md "Wasm size"); round 2 session 3 614 KB
 // for issue 12's typed errors (+5.6 KB). Round 2 session 3 (branch lazy, docs/performance.md "the
@@ -47,8 +54,8 @@ import { join, relative } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 const dir = process.argv[2] ?? '../dist';
-const LIMIT_INITIAL = 345 * 1000;
-const LIMIT_TOTAL = 895 * 1000;
+const LIMIT_INITIAL = 330 * 1000;
+const LIMIT_TOTAL = 880 * 1000;
 
 const files = [];
 const walk = (d) => {

@@ -5,7 +5,7 @@
 // (e.g. a browser that blocks Blob workers on file://), the same chunked run happens on the main
 // thread, yielding between chunks.
 import wasmUrl from '../pkg/shieldpose_bg.wasm?url';
-import CoreWorker from './worker?worker&inline';
+import { WORKER_URL } from './worker';
 import { CancelledError, runPipeline, steeringRows, wasmFactory, type Progress, type RunInput, type SteeringHolder } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
 import type { SteeringRow } from './steering';
@@ -74,6 +74,17 @@ interface Job {
   overTwo?: boolean;
 }
 
+/** A worker running worker.ts: in the served build a module worker of the page's own chunk (one
+ * copy of the run's code and the glue); in the single-file build, where a module worker does not
+ * load from file://, a classic one inlined (Vite drops the branch of the other build). */
+async function coreWorker(): Promise<Worker> {
+  if (import.meta.env.MODE === 'singlefile') {
+    const { default: Inline } = await import('./worker?worker&inline');
+    return new Inline();
+  }
+  return new Worker(WORKER_URL, { type: 'module', name: 'shieldpose-core' });
+}
+
 export type EngineMode = 'worker' | 'main-thread';
 
 /** Workers a run of the logs uses: 2 unless the page's URL says `?workers=1` (`make bench-web`
@@ -114,7 +125,7 @@ export class Engine {
   private async spawn(onMessage: (m: FromWorker) => void): Promise<Worker> {
     const bytes = await loadWasmBytes();
     const mod = await compiledModule();
-    const w = new CoreWorker();
+    const w = await coreWorker();
     try {
       await new Promise<void>((resolve, reject) => {
         const timer = setTimeout(() => reject(new Error('worker did not start')), 10000);

@@ -15,7 +15,6 @@ import { store } from './store';
 import { loadExample } from './example';
 import { destroyPlots } from './plot-loader';
 import { type Tab, TABS, type Saved, type Snapshot, type Theme, S, engine, app, live, undoBar, setOutput, announce, saveUi, applyTheme, keepFocus, panels, tabButtons, setSubtitle, watchSystemTheme } from './app';
-import { renderLogs, showProgress, loadLogParts } from './view-logs';
 import { renderResults, renderPlots, forgetPlots, ensurePlots } from './view-results';
 
 // ---------------------------------------------------------------- undo of destructive actions
@@ -91,7 +90,9 @@ function lazyTab<M>(tab: Tab, load: () => Promise<M>, draw: (m: M) => void) {
   let loading: Promise<void> | null = null;
   const ensure = (): Promise<void> => (loading ??= load().then((m) => {
     view = m;
-    draw(m);
+    // the panel may have been drawn already (view-project draws the Logs tab after an import)
+    // and an input of it focused meanwhile: the focus stays
+    keepFocus(() => draw(m));
   }, (e: unknown) => {
     // tried again the next time the tab is shown
     loading = null;
@@ -107,7 +108,19 @@ function lazyTab<M>(tab: Tab, load: () => Promise<M>, draw: (m: M) => void) {
       if (view) draw(view);
       else if (S.tab === tab) void ensure().catch(() => { /* the next showing tries again */ });
     },
+    /** the view's module when it is there */
+    now: (): M | null => view,
+    /** the view's module, loaded (and drawn) first when it is not there yet */
+    loaded: (): Promise<M> => ensure().then(() => view as M),
   };
+}
+
+/** The Logs tab (view-logs.ts: the file zones, Solve with its progress, the import summary). */
+const logsTab = lazyTab('logs', () => import('./view-logs'), (m) => m.renderLogs());
+
+/** Draws the Logs tab (when its chunk is there: lazyTab). */
+function renderLogs() {
+  logsTab.render();
 }
 
 /** The Project tab's form (view-project.ts with its steering settings). */
@@ -136,7 +149,7 @@ export function selectTab(tab: Tab, focus = false) {
   saveUi();
   // the project download is built from the project as it is now (edited, or a mapping stored)
   if (tab === 'export') renderExport();
-  if (tab === 'logs') void loadLogParts().catch(() => { /* the next showing tries again */ });
+  if (tab === 'logs') void logsTab.loaded().then((m) => m.loadLogParts()).catch(() => { /* the next showing tries again */ });
   if (tab === 'project') projectTab.show();
   if (tab === 'results') renderPlots();
   else {
@@ -245,7 +258,7 @@ export async function solve(opts: { quiet?: boolean; showResults?: boolean; exam
   try {
     const out = await engine.run(
       { projectJson: serializeProject(S.project), ts: S.ts, tsName: S.ts.name, incl: S.incl, inclName: S.incl.name, axis: S.axis, axisName: S.axis?.name, ...(S.axis && S.rings ? { rings: S.rings, ringsName: S.rings.name } : {}), lang: getLang() },
-      (p) => { if (id === S.runId) showProgress(p); },
+      (p) => { if (id === S.runId) logsTab.now()?.showProgress(p); },
     );
     if (id !== S.runId) return;
     timed('setOutput', () => setOutput(out, example));

@@ -5,6 +5,10 @@
 // run goes; the table stays here for each cycle's detail on request (and is packed into a Blob
 // for IndexedDB).
 // A run over two workers (jobs.ts) has two instances of this worker: one 'read's, one 'solve's.
+// The served build loads this module as a module worker from the chunk the page loads it in
+// (`WORKER_URL`; vite.config.ts puts its imports in that one chunk), so the page holds one copy
+// of the run's code and of the wasm glue instead of a second one inlined for the worker; the
+// single-file build (file://, where a module worker does not load) inlines it (engine.ts).
 import init, { Pipeline } from '../pkg/shieldpose.js';
 import { runPipeline, steeringRows, wasmFactory, type RunInput, type SteeringHolder } from './pipeline';
 import type { FromWorker, ToWorker } from './protocol';
@@ -49,94 +53,103 @@ function packed(out: RunOutput): Blob {
  * whole table (PartStream.table). */
 const streamOf = (id: number) => new PartStream((part) => post({ type: 'part', id, part }), { keep: true });
 
-self.onmessage = async (ev: MessageEvent<ToWorker>) => {
-  const msg = ev.data;
-  if (msg.type === 'init') {
-    ready = init({ module_or_path: msg.wasm });
-    try {
-      await ready;
-      post({ type: 'ready' });
-    } catch (e) {
-      post({ type: 'error', id: -1, ...wire(e) });
+/** Answers the main thread's messages: this module is a worker's own. */
+function serve() {
+  self.onmessage = async (ev: MessageEvent<ToWorker>) => {
+    const msg = ev.data;
+    if (msg.type === 'init') {
+      ready = init({ module_or_path: msg.wasm });
+      try {
+        await ready;
+        post({ type: 'ready' });
+      } catch (e) {
+        post({ type: 'error', id: -1, ...wire(e) });
+      }
+      return;
     }
-    return;
-  }
-  if (msg.type === 'detail') {
-    try {
-      if (!current || current.key !== msg.key) show(msg.key, unpackTable(msg.table));
-      const cur = current!;
-      const d = detailByName(await cur.table, msg.cycle);
-      post({ type: 'detail', req: msg.req, detail: d && withSteering(d, cur.steerOf?.(msg.cycle)) });
-    } catch (e) {
-      post({ type: 'detail', req: msg.req, detail: null, ...wire(e) });
+    if (msg.type === 'detail') {
+      try {
+        if (!current || current.key !== msg.key) show(msg.key, unpackTable(msg.table));
+        const cur = current!;
+        const d = detailByName(await cur.table, msg.cycle);
+        post({ type: 'detail', req: msg.req, detail: d && withSteering(d, cur.steerOf?.(msg.cycle)) });
+      } catch (e) {
+        post({ type: 'detail', req: msg.req, detail: null, ...wire(e) });
+      }
+      return;
     }
-    return;
-  }
-  if (msg.type === 'steer') {
-    try {
-      const cur = current;
-      const rows = cur && cur.key === msg.key
-        ? await steeringRows(cur, msg.cycle, async () => {
-          await ready;
-          return wasmFactory(Pipeline);
-        }, () => current === cur)
-        : undefined;
-      post({ type: 'steer', req: msg.req, ...(rows ? { rows } : {}) });
-    } catch (e) {
-      post({ type: 'steer', req: msg.req, ...wire(e) });
+    if (msg.type === 'steer') {
+      try {
+        const cur = current;
+        const rows = cur && cur.key === msg.key
+          ? await steeringRows(cur, msg.cycle, async () => {
+            await ready;
+            return wasmFactory(Pipeline);
+          }, () => current === cur)
+          : undefined;
+        post({ type: 'steer', req: msg.req, ...(rows ? { rows } : {}) });
+      } catch (e) {
+        post({ type: 'steer', req: msg.req, ...wire(e) });
+      }
+      return;
     }
-    return;
-  }
-  if (msg.type === 'load') {
-    try {
-      const o = msg.output;
-      const table = await unpackTable(o.table);
-      show(msg.key, Promise.resolve(table), undefined, o.inputs);
-      send(msg.id, prepare(msg.key, { ...o, table }, o.table));
-    } catch (e) {
-      post({ type: 'error', id: msg.id, ...wire(e) });
+    if (msg.type === 'load') {
+      try {
+        const o = msg.output;
+        const table = await unpackTable(o.table);
+        show(msg.key, Promise.resolve(table), undefined, o.inputs);
+        send(msg.id, prepare(msg.key, { ...o, table }, o.table));
+      } catch (e) {
+        post({ type: 'error', id: msg.id, ...wire(e) });
+      }
+      return;
     }
-    return;
-  }
-  if (msg.type === 'read') {
-    const { id, port, ...input } = msg;
-    try {
-      if (!ready) throw new Error('core not initialised');
-      await ready;
-      await runReader(wasmFactory(Pipeline), input, port, (progress) => post({ type: 'progress', id, progress }));
-    } catch (e) {
-      post({ type: 'error', id, ...wire(e) });
-    } finally {
-      port.close();
+    if (msg.type === 'read') {
+      const { id, port, ...input } = msg;
+      try {
+        if (!ready) throw new Error('core not initialised');
+        await ready;
+        await runReader(wasmFactory(Pipeline), input, port, (progress) => post({ type: 'progress', id, progress }));
+      } catch (e) {
+        post({ type: 'error', id, ...wire(e) });
+      } finally {
+        port.close();
+      }
+      return;
     }
-    return;
-  }
-  if (msg.type === 'solve') {
-    const { id, key, port, ...input } = msg;
-    try {
-      if (!ready) throw new Error('core not initialised');
-      await ready;
-      const stream = streamOf(id);
-      const output = await runSolver(wasmFactory(Pipeline), input, port, { onCycles: (p, end) => stream.take(p, end), table: (p) => stream.table(p) });
-      port.close();
-      show(key, Promise.resolve(output.table), output);
-      send(id, prepare(key, output, packed(output), stream.sent, stream.ms));
-    } catch (e) {
-      port.close();
-      post({ type: 'error', id, ...wire(e) });
+    if (msg.type === 'solve') {
+      const { id, key, port, ...input } = msg;
+      try {
+        if (!ready) throw new Error('core not initialised');
+        await ready;
+        const stream = streamOf(id);
+        const output = await runSolver(wasmFactory(Pipeline), input, port, { onCycles: (p, end) => stream.take(p, end), table: (p) => stream.table(p) });
+        port.close();
+        show(key, Promise.resolve(output.table), output);
+        send(id, prepare(key, output, packed(output), stream.sent, stream.ms));
+      } catch (e) {
+        port.close();
+        post({ type: 'error', id, ...wire(e) });
+      }
+      return;
     }
-    return;
-  }
-  if (msg.type === 'run') {
-    try {
-      if (!ready) throw new Error('core not initialised');
-      await ready;
-      const stream = streamOf(msg.id);
-      const output = await runPipeline(wasmFactory(Pipeline), msg, (progress) => post({ type: 'progress', id: msg.id, progress }), { onCycles: (p, end) => stream.take(p, end), table: (p) => stream.table(p) });
-      show(msg.key, Promise.resolve(output.table), output);
-      send(msg.id, prepare(msg.key, output, packed(output), stream.sent, stream.ms));
-    } catch (e) {
-      post({ type: 'error', id: msg.id, ...wire(e) });
+    if (msg.type === 'run') {
+      try {
+        if (!ready) throw new Error('core not initialised');
+        await ready;
+        const stream = streamOf(msg.id);
+        const output = await runPipeline(wasmFactory(Pipeline), msg, (progress) => post({ type: 'progress', id: msg.id, progress }), { onCycles: (p, end) => stream.take(p, end), table: (p) => stream.table(p) });
+        show(msg.key, Promise.resolve(output.table), output);
+        send(msg.id, prepare(msg.key, output, packed(output), stream.sent, stream.ms));
+      } catch (e) {
+        post({ type: 'error', id: msg.id, ...wire(e) });
+      }
     }
-  }
-};
+  };
+}
+
+/** This module's URL (the chunk that holds it, in the served build), for the workers (engine.ts). */
+export const WORKER_URL = import.meta.url;
+
+// a worker's own module answers; the page imports it for WORKER_URL only
+if (typeof document === 'undefined' && typeof WorkerGlobalScope !== 'undefined' && self instanceof WorkerGlobalScope) serve();

@@ -233,7 +233,7 @@ struct AxisOut {
 #[serde(rename_all = "camelCase")]
 struct Rejected<'a> {
     code: &'static str,
-    params: BTreeMap<&'static str, String>,
+    params: Params,
     file: &'a str,
     line: u64,
     column: &'a str,
@@ -269,14 +269,24 @@ struct Messages<'a> {
     warnings: Vec<&'a crate::messages::Message>,
 }
 
-/// A rejection's params as a map, by insertion (`collect` into a `BTreeMap` sorts the pairs
-/// first: one more sort instance in the wasm; the same map, a repeated key keeps its last value).
-fn param_map(params: Vec<(&'static str, String)>) -> BTreeMap<&'static str, String> {
-    let mut m = BTreeMap::new();
-    for (k, v) in params {
-        m.insert(k, v);
+/// A rejection's params, serialised as an object (`{name: text}`; a repeated name keeps its last
+/// text, as a map's insert would). Not a `BTreeMap`: the wasm would hold a B-tree instance of its
+/// own for it (about 1 KB gzip of the app's first load).
+struct Params(Vec<(&'static str, String)>);
+
+impl Serialize for Params {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let last = |i: usize, k: &str| self.0[i + 1..].iter().all(|(k2, _)| *k2 != k);
+        let n = (0..self.0.len()).filter(|&i| last(i, self.0[i].0)).count();
+        let mut m = s.serialize_map(Some(n))?;
+        for (i, (k, v)) in self.0.iter().enumerate() {
+            if last(i, k) {
+                m.serialize_entry(k, v)?;
+            }
+        }
+        m.end()
     }
-    m
 }
 
 pub(super) fn messages(run: &RunSummary) -> Result<JsRunMessages, serde_wasm_bindgen::Error> {
@@ -298,7 +308,7 @@ pub(super) fn messages(run: &RunSummary) -> Result<JsRunMessages, serde_wasm_bin
             .flat_map(|f| {
                 f.rejections.iter().map(|r| Rejected {
                     code: r.reason.code(),
-                    params: param_map(r.reason.params()),
+                    params: Params(r.reason.params()),
                     file: &f.path,
                     line: r.line,
                     column: &r.column,
