@@ -1,3 +1,10 @@
+// A whole run's CPU on the hot wasm module under Node, in-process (docs/performance.md "Round 2
+// session 6"): `node web/scripts/run-cpu.mjs PKG DIR [reps]` runs one reader pipeline (emitJobs:
+// both logs pushed in 1 MiB chunks, the jobs taken after each) and one solver pipeline fed those
+// jobs, `reps` times (default 3), and prints each repetition's and the least CPU of each side
+// (process.cpuUsage). PKG: a wasm-pack --target web directory (e.g. web/pkg); DIR holds
+// project.json, ts.csv and incl.csv (e.g. /tmp/big from `shieldpose simulate`). A way to weigh a
+// build option's size against the run's speed before a browser run (`make bench-web`).
 import { readFileSync } from 'node:fs';
 const [PKG, dir] = process.argv.slice(2); const reps = +(process.argv[4] ?? 3);
 const { default: init, Pipeline } = await import(`${PKG}/shieldpose.js`);
