@@ -186,11 +186,10 @@ impl Solver {
             self.pending.resize_with(k + 1, || None);
         }
         self.pending[k] = Some(r);
-        while let Some(Some(_)) = self.pending.front() {
-            if let Some(Some(r)) = self.pending.pop_front() {
-                self.next_emit += 1;
-                self.emit(r);
-            }
+        while let Some(r) = self.pending.front_mut().and_then(Option::take) {
+            self.pending.pop_front();
+            self.next_emit += 1;
+            self.emit(r);
         }
         self.solved.fetch_add(1, Ordering::Relaxed);
     }
