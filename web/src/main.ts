@@ -87,12 +87,11 @@ export async function undo() {
  * drawn when it arrives; the tab's panel is empty until then. */
 function lazyTab<M>(tab: Tab, load: () => Promise<M>, draw: (m: M) => void) {
   let view: M | null = null;
-  let loading: Promise<void> | null = null;
-  const ensure = (): Promise<void> => (loading ??= load().then((m) => {
+  let loading: Promise<M> | null = null;
+  const ensure = (): Promise<M> => (loading ??= load().then((m) => {
     view = m;
-    // the panel may have been drawn already (view-project draws the Logs tab after an import)
-    // and an input of it focused meanwhile: the focus stays
-    keepFocus(() => draw(m));
+    draw(m);
+    return m;
   }, (e: unknown) => {
     // tried again the next time the tab is shown
     loading = null;
@@ -111,7 +110,7 @@ function lazyTab<M>(tab: Tab, load: () => Promise<M>, draw: (m: M) => void) {
     /** the view's module when it is there */
     now: (): M | null => view,
     /** the view's module, loaded (and drawn) first when it is not there yet */
-    loaded: (): Promise<M> => ensure().then(() => view as M),
+    loaded: ensure,
   };
 }
 
@@ -119,7 +118,7 @@ function lazyTab<M>(tab: Tab, load: () => Promise<M>, draw: (m: M) => void) {
 const logsTab = lazyTab('logs', () => import('./view-logs'), (m) => m.renderLogs());
 
 /** Draws the Logs tab (when its chunk is there: lazyTab). */
-function renderLogs() {
+export function renderLogs() {
   logsTab.render();
 }
 

@@ -7,8 +7,7 @@ import { parseProject, validateProject, deriveFrame, isPolar, defaults, ProjectF
 import { afterProjectImport } from './state';
 import { store } from './store';
 import { S, app, saveProject, announce, keepFocus, panels, setSubtitle } from './app';
-import { renderLogs } from './view-logs';
-import { dropUndo, clearResults, useExample } from './main';
+import { dropUndo, clearResults, useExample, renderLogs } from './main';
 import { steeringFieldset } from './steering-settings';
 
 // ---------------------------------------------------------------- project

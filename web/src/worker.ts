@@ -152,4 +152,4 @@ function serve() {
 export const WORKER_URL = import.meta.url;
 
 // a worker's own module answers; the page imports it for WORKER_URL only
-if (typeof document === 'undefined' && typeof WorkerGlobalScope !== 'undefined' && self instanceof WorkerGlobalScope) serve();
+if (typeof WorkerGlobalScope !== 'undefined' && self instanceof WorkerGlobalScope) serve();
