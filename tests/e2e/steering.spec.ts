@@ -167,6 +167,28 @@ test('steering settings in the project view reach the run: ring length and rings
   await expect(rows.nth(2)).toHaveAttribute('data-ahead-m', '3.6');
 });
 
+/** The Results tab's ring card against rows of the CLI's `--ring-table` CSV (`header`): one table
+ * row per ring, each column as the app shows it. */
+async function expectRingCard(page: Page, header: string[], rows: string[][]) {
+  const col = (name: string) => header.indexOf(name);
+  const card = page.locator('section.rings');
+  await expect(card.getByRole('heading', { name: `Rings (${rows.length})` })).toBeVisible();
+  const trs = card.locator('tbody tr');
+  await expect(trs).toHaveCount(rows.length);
+  for (let k = 0; k < rows.length; k++) {
+    const r = rows[k];
+    const tr = trs.nth(k);
+    await expect(tr.locator('th')).toHaveText(r[col('ring')]);
+    const tds = tr.locator('td');
+    await expect(tds.nth(0)).toHaveText(Number(r[col('chainage_m')]).toFixed(2));
+    await expect(tds.nth(1)).toHaveText(r[col('cycles')]);
+    await expect(tds.nth(2)).toHaveText(`${sgn(r[col('hdev_tail_mm')])} / ${sgn(r[col('vdev_tail_mm')])}`);
+    await expect(tds.nth(3)).toHaveText(`${sgn(r[col('hdev_head_mm')])} / ${sgn(r[col('vdev_head_mm')])}`);
+    await expect(tds.nth(4)).toHaveText(r[col('alarms')]);
+    await expect(tds.nth(5)).toHaveText(`${sgn(r[col('prog_hdev_head_mm')])} / ${sgn(r[col('prog_vdev_head_mm')])}`);
+  }
+}
+
 test('ring table: a log with a ring column gives the CLI\'s --ring-table, keyboard-reachable', async ({ page }) => {
   test.skip(!HAS_PIPELINE, NO_PIPELINE_REASON);
   test.skip(!CLI, `no native CLI in ${target} (cargo build --bin shieldpose)`);
@@ -192,26 +214,11 @@ test('ring table: a log with a ring column gives the CLI\'s --ring-table, keyboa
   execFileSync(CLI, ['solve', '--project', `${D}project.json`, '--total-station', ts, '--inclinometer', `${D}incl.csv`,
     '--design-axis', `${D}axis.xml`, '--out', join(d, 'results.csv'), '--ring-table', join(d, 'rings.csv')], { stdio: 'pipe' });
   const want = parseCsv(readFileSync(join(d, 'rings.csv'), 'utf8'));
-  const col = (name: string) => want.header.indexOf(name);
   expect(want.rows.length).toBe(15);
   await solveDrive(page, { ts });
   await tab(page, 'Results');
+  await expectRingCard(page, want.header, want.rows);
   const card = page.locator('section.rings');
-  await expect(card.getByRole('heading', { name: 'Rings (15)' })).toBeVisible();
-  const trs = card.locator('tbody tr');
-  await expect(trs).toHaveCount(15);
-  for (let k = 0; k < 15; k++) {
-    const r = want.rows[k];
-    const tr = trs.nth(k);
-    await expect(tr.locator('th')).toHaveText(r[col('ring')]);
-    const tds = tr.locator('td');
-    await expect(tds.nth(0)).toHaveText(Number(r[col('chainage_m')]).toFixed(2));
-    await expect(tds.nth(1)).toHaveText(r[col('cycles')]);
-    await expect(tds.nth(2)).toHaveText(`${sgn(r[col('hdev_tail_mm')])} / ${sgn(r[col('vdev_tail_mm')])}`);
-    await expect(tds.nth(3)).toHaveText(`${sgn(r[col('hdev_head_mm')])} / ${sgn(r[col('vdev_head_mm')])}`);
-    await expect(tds.nth(4)).toHaveText(r[col('alarms')]);
-    await expect(tds.nth(5)).toHaveText(`${sgn(r[col('prog_hdev_head_mm')])} / ${sgn(r[col('prog_vdev_head_mm')])}`);
-  }
   await card.locator('.rings-wrap').focus();
   await expect(card.locator('.rings-wrap')).toBeFocused();
   for (const lang of ['en', 'zh']) {
@@ -248,22 +255,7 @@ test('a rings file in the app: the ring table is the CLI\'s --rings --ring-table
   const built = want.rows.filter((r) => Number(r[col('cycles')]) > 0);
   expect(built.length).toBeGreaterThan(3);
   expect(built.length).toBeLessThan(want.rows.length);
-  const expectTable = async () => {
-    const card = page.locator('section.rings');
-    await expect(card.getByRole('heading', { name: `Rings (${built.length})` })).toBeVisible();
-    const trs = card.locator('tbody tr');
-    await expect(trs).toHaveCount(built.length);
-    for (let k = 0; k < built.length; k++) {
-      const r = built[k];
-      const tr = trs.nth(k);
-      await expect(tr.locator('th')).toHaveText(r[col('ring')]);
-      const tds = tr.locator('td');
-      await expect(tds.nth(0)).toHaveText(Number(r[col('chainage_m')]).toFixed(2));
-      await expect(tds.nth(1)).toHaveText(r[col('cycles')]);
-      await expect(tds.nth(3)).toHaveText(`${sgn(r[col('hdev_head_mm')])} / ${sgn(r[col('vdev_head_mm')])}`);
-      await expect(tds.nth(5)).toHaveText(`${sgn(r[col('prog_hdev_head_mm')])} / ${sgn(r[col('prog_vdev_head_mm')])}`);
-    }
-  };
+  const expectTable = () => expectRingCard(page, want.header, built);
   for (const q of ['', '?workers=1']) {
     await solveDrive(page, { rings }, q);
     await tab(page, 'Results');
